@@ -1,0 +1,868 @@
+//! The Goldfarb–Idnani dual active-set method on fixed-size arrays.
+//!
+//! This module owns the algorithm and its scratch memory. The data layout lives in
+//! [`problem`](crate::problem), the reported outcome in [`status`](crate::status).
+//!
+//! # How a solve goes
+//!
+//! 1. **Equilibrate.** Variables are scaled by `D = diag(1/√H_jj)` and each constraint row by
+//!    the inverse of its norm, so weights spanning 1e-5..1e10 become a unit diagonal.
+//! 2. **Make the Hessian definite, exactly.** H may be only semi-definite; it is the
+//!    equalities that make the problem strictly convex. On the set `A_eq x = b_eq` the cost
+//!    `½xᵀ(H + ρA_eqᵀA_eq)x + (f − ρA_eqᵀb_eq)ᵀx` differs from the original by a constant, so
+//!    both have the same minimiser and the same multipliers, and `H + ρA_eqᵀA_eq` is positive
+//!    definite exactly when H is positive definite on the null space of A_eq. This is an
+//!    augmented Lagrangian, not a regularisation: the answer does not move.
+//! 3. **Goldfarb–Idnani.** From the unconstrained minimiser, equalities are added first and
+//!    never dropped; then the most violated inequality is added, dropping active ones whose
+//!    multiplier would turn negative. The factors `J = L⁻ᵀQ` and `R` are updated with Givens
+//!    rotations, O(N²) per change. The dual objective rises strictly with every non-zero step,
+//!    so the method terminates; the iteration cap makes the worst case explicit.
+//! 4. **Warm start.** The previous active set is imposed as equalities in one pass (no
+//!    violation scans), constraints whose multiplier came out negative are released one by
+//!    one along the exact parametric path, and step 3 continues from there.
+
+use crate::active_set::ActiveSet;
+use crate::problem::Problem;
+use crate::settings::Settings;
+use crate::status::{Infeasibility, NumericalFault, SettingsError, Status};
+
+/// The result of one solve, in the caller's units.
+///
+/// On any status other than [`Status::Solved`], `x` is the solver's last iterate (zero for
+/// [`Status::InvalidInput`] and [`Status::NotStrictlyConvex`]) and must not be applied
+/// without the caller's own fallback.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solution<const N: usize, const ME: usize, const MI: usize> {
+    /// What happened.
+    pub status: Status,
+    /// The minimiser.
+    pub x: [f64; N],
+    /// Multipliers λ_eq of the equalities (zero for rows found redundant).
+    pub eq_multipliers: [f64; ME],
+    /// Multipliers λ_in ≥ 0 of the inequalities (zero for inactive rows).
+    /// With them `Hx + f + A_eqᵀλ_eq + A_inᵀλ_in = 0`.
+    pub ineq_multipliers: [f64; MI],
+    /// The inequalities held at equality; pass it to the next solve to warm-start.
+    pub active_set: ActiveSet<MI>,
+    /// Active-set changes made (additions, removals and warm-start releases).
+    pub iterations: u32,
+    /// ½xᵀHx + fᵀx at `x`.
+    pub objective: f64,
+}
+
+impl<const N: usize, const ME: usize, const MI: usize> Solution<N, ME, MI> {
+    fn failed(status: Status) -> Self {
+        Self {
+            status,
+            x: [0.0; N],
+            eq_multipliers: [0.0; ME],
+            ineq_multipliers: [0.0; MI],
+            active_set: ActiveSet::empty(),
+            iterations: 0,
+            objective: 0.0,
+        }
+    }
+}
+
+/// Which constraint sits at a position of the active set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Row {
+    Equality(usize),
+    Inequality(usize),
+}
+
+/// Values of the augmented-Lagrangian weight ρ tried in turn. For a semi-definite H the
+/// first always works in exact arithmetic; larger ones are for indefinite H that is
+/// definite on the null space of A_eq (Finsler's lemma).
+const AUGMENTATION_WEIGHTS: [f64; 3] = [1.0, 1e3, 1e6];
+
+/// A warm-start row whose normal is this close to the span of the rows already imposed is
+/// skipped: imposing it would be badly conditioned, and skipping a guess is always safe.
+const WARM_START_DEPENDENCY_TOLERANCE: f64 = 1e-4;
+
+/// An active multiplier above −DUAL_TOLERANCE·(1 + max|u|) counts as non-negative.
+const DUAL_TOLERANCE: f64 = 1e-12;
+
+/// A Cholesky pivot below this fraction of the largest diagonal entry counts as zero.
+const PIVOT_TOLERANCE: f64 = 1e-13;
+
+/// The solver: settings plus every byte of scratch memory a solve needs, sized by the const
+/// generics. Construct it once (outside the control loop) and call [`Solver::solve`] each tick.
+#[derive(Clone, Debug)]
+pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
+    settings: Settings,
+    /// D: variable scaling, x = D x̃.
+    col_scale: [f64; N],
+    /// Row scaling of the equalities.
+    eq_scale: [f64; ME],
+    /// Row scaling of the inequalities.
+    in_scale: [f64; MI],
+    /// Scaled equality normals in Goldfarb–Idnani form `nᵀx̃ = c` (n = −E a D, c = −E b).
+    eq_normal: [[f64; N]; ME],
+    eq_bound: [f64; ME],
+    /// Scaled inequality normals in Goldfarb–Idnani form `nᵀx̃ ≥ c`.
+    in_normal: [[f64; N]; MI],
+    in_bound: [f64; MI],
+    /// H̄ = DHD + ρÃ_eqᵀÃ_eq, then overwritten by its Cholesky factor L (lower, row-major).
+    chol: [[f64; N]; N],
+    /// f̄ = Df − ρÃ_eqᵀb̃_eq.
+    lin: [f64; N],
+    /// J, stored by columns: `j[col][row]`.
+    j: [[f64; N]; N],
+    /// R, upper triangular, stored by columns: `r[col][row]`.
+    r: [[f64; N]; N],
+    r_norm: f64,
+    x: [f64; N],
+    /// The augmented-Lagrangian weight ρ in use.
+    rho: f64,
+    /// Multipliers by active position.
+    u: [f64; N],
+    active: [Row; N],
+    n_active: usize,
+    n_active_eq: usize,
+    in_active: [bool; MI],
+    eq_redundant: [bool; ME],
+    d: [f64; N],
+    z: [f64; N],
+    dual_step: [f64; N],
+    iterations: u32,
+}
+
+/// How an inner step sequence ended when it did not simply succeed.
+enum Stop {
+    Status(Status),
+}
+
+impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
+    /// Validates `settings` and reserves the scratch memory.
+    pub fn new(settings: Settings) -> Result<Self, SettingsError> {
+        settings.validate()?;
+        Ok(Self {
+            settings,
+            col_scale: [1.0; N],
+            eq_scale: [1.0; ME],
+            in_scale: [1.0; MI],
+            eq_normal: [[0.0; N]; ME],
+            eq_bound: [0.0; ME],
+            in_normal: [[0.0; N]; MI],
+            in_bound: [0.0; MI],
+            chol: [[0.0; N]; N],
+            lin: [0.0; N],
+            j: [[0.0; N]; N],
+            r: [[0.0; N]; N],
+            r_norm: 1.0,
+            x: [0.0; N],
+            rho: 0.0,
+            u: [0.0; N],
+            active: [Row::Equality(0); N],
+            n_active: 0,
+            n_active_eq: 0,
+            in_active: [false; MI],
+            eq_redundant: [false; ME],
+            d: [0.0; N],
+            z: [0.0; N],
+            dual_step: [0.0; N],
+            iterations: 0,
+        })
+    }
+
+    /// The settings this solver was built with.
+    #[must_use]
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// Solves `problem`. With `warm_start`, those inequality rows are tried as the active set
+    /// first (typically the previous control tick's [`Solution::active_set`]); the answer is
+    /// the same either way, only the work differs.
+    ///
+    /// Never panics; every failure is a [`Status`].
+    pub fn solve(
+        &mut self,
+        problem: &Problem<N, ME, MI>,
+        warm_start: Option<&ActiveSet<MI>>,
+    ) -> Solution<N, ME, MI> {
+        if let Err(why) = problem.validate(self.settings.symmetry_tolerance) {
+            return Solution::failed(Status::InvalidInput(why));
+        }
+        self.load_scaled(problem);
+        if !self.factor_augmented_hessian(problem) {
+            return Solution::failed(Status::NotStrictlyConvex);
+        }
+        self.start_unconstrained();
+
+        let status = match self.run(problem, warm_start) {
+            Ok(()) => Status::Solved,
+            Err(Stop::Status(status)) => status,
+        };
+        self.unscaled_solution(problem, status)
+    }
+
+    /// Copies the data into Goldfarb–Idnani form, with equilibration.
+    fn load_scaled(&mut self, problem: &Problem<N, ME, MI>) {
+        let equilibrate = self.settings.equilibrate;
+        for (col, scale) in self.col_scale.iter_mut().enumerate() {
+            *scale = 1.0;
+            if !equilibrate {
+                continue;
+            }
+            let diagonal = problem.hessian[col][col];
+            if diagonal > 0.0 {
+                *scale = 1.0 / libm::sqrt(diagonal);
+            } else {
+                let largest = column_max_abs(&problem.eq_matrix, col)
+                    .max(column_max_abs(&problem.ineq_matrix, col));
+                if largest > 0.0 {
+                    *scale = 1.0 / largest;
+                }
+            }
+        }
+        scale_rows(
+            &problem.eq_matrix,
+            &problem.eq_rhs,
+            &self.col_scale,
+            equilibrate,
+            &mut self.eq_normal,
+            &mut self.eq_bound,
+            &mut self.eq_scale,
+        );
+        scale_rows(
+            &problem.ineq_matrix,
+            &problem.ineq_rhs,
+            &self.col_scale,
+            equilibrate,
+            &mut self.in_normal,
+            &mut self.in_bound,
+            &mut self.in_scale,
+        );
+    }
+
+    /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its Cholesky factor exists.
+    fn factor_augmented_hessian(&mut self, problem: &Problem<N, ME, MI>) -> bool {
+        for (attempt, rho) in AUGMENTATION_WEIGHTS.iter().enumerate() {
+            if attempt > 0 && ME == 0 {
+                break;
+            }
+            for row in 0..N {
+                for col in 0..=row {
+                    // Symmetrise from both triangles so tiny asymmetries cannot bias L.
+                    let h = 0.5 * (problem.hessian[row][col] + problem.hessian[col][row]);
+                    let mut value = h * self.col_scale[row] * self.col_scale[col];
+                    for normal in &self.eq_normal {
+                        value += rho * normal[row] * normal[col];
+                    }
+                    self.chol[row][col] = value;
+                }
+                let mut lin = problem.linear[row] * self.col_scale[row];
+                for (normal, bound) in self.eq_normal.iter().zip(&self.eq_bound) {
+                    lin -= rho * normal[row] * bound;
+                }
+                self.lin[row] = lin;
+            }
+            if cholesky_in_place(&mut self.chol) {
+                self.rho = *rho;
+                return true;
+            }
+        }
+        false
+    }
+
+    /// J = L⁻ᵀ, R = 0, x = −H̄⁻¹f̄ = −JJᵀf̄.
+    fn start_unconstrained(&mut self) {
+        // Column c of J = L⁻ᵀ is row c of L⁻¹, and row c of L⁻¹ is
+        // (e_c − Σ_{k<c} L[c][k]·row_k(L⁻¹)) / L[c][c]: row-oriented axpys on rows already found.
+        for col in 0..N {
+            let mut column = [0.0; N];
+            column[col] = 1.0;
+            let l_row = self.chol[col];
+            for (k, earlier) in self.j.iter().take(col).enumerate() {
+                axpy(&mut column, -l_row[k], earlier);
+            }
+            let inverse = 1.0 / l_row[col];
+            for value in column.iter_mut() {
+                *value *= inverse;
+            }
+            self.j[col] = column;
+        }
+        self.r = [[0.0; N]; N];
+        self.r_norm = 1.0;
+        self.u = [0.0; N];
+        self.n_active = 0;
+        self.n_active_eq = 0;
+        self.in_active = [false; MI];
+        self.eq_redundant = [false; ME];
+        self.iterations = 0;
+        self.x = [0.0; N];
+        for column in &self.j {
+            let projection = dot(column, &self.lin);
+            axpy(&mut self.x, -projection, column);
+        }
+    }
+
+    fn run(
+        &mut self,
+        problem: &Problem<N, ME, MI>,
+        warm_start: Option<&ActiveSet<MI>>,
+    ) -> Result<(), Stop> {
+        for row in 0..ME {
+            self.impose(Row::Equality(row), self.settings.dependency_tolerance)?;
+        }
+        if let Some(warm) = warm_start {
+            for row in warm.iter() {
+                if row < MI {
+                    self.impose(Row::Inequality(row), WARM_START_DEPENDENCY_TOLERANCE)?;
+                }
+            }
+        }
+        // Each pass ends with x and u recomputed from the active set alone, then checked
+        // against every condition; a pass can only be wrong after round-off misled it (a
+        // badly conditioned warm-start guess), and the next pass starts from the exact point.
+        loop {
+            self.release_negative_multipliers()?;
+            self.dual_iterations()?;
+            self.refine_on_active_set(problem);
+            if self.is_optimal() {
+                return Ok(());
+            }
+        }
+    }
+
+    /// Dual feasibility (active inequality multipliers non-negative, to round-off) and primal
+    /// feasibility (no inactive inequality violated beyond tolerance).
+    fn is_optimal(&self) -> bool {
+        let largest = self.u[..self.n_active]
+            .iter()
+            .fold(0.0_f64, |m, u| m.max(libm::fabs(*u)));
+        let dual_ok = self.u[self.n_active_eq..self.n_active]
+            .iter()
+            .all(|u| *u >= -DUAL_TOLERANCE * (1.0 + largest));
+        dual_ok && self.most_violated().is_none()
+    }
+
+    /// Recomputes x and the multipliers from the final active set alone, against the
+    /// unfactored data: one Newton step on the (linear) optimality conditions of the
+    /// equality-constrained problem on that set. It discards the round-off accumulated along
+    /// the path (long warm-start detours in particular) and refines the rest.
+    ///
+    /// With g = H̄x + f̄ − Nu and p = Nᵀx − c, the correction solves H̄Δx − NΔu = −g,
+    /// NᵀΔx = −p; with JᵀN = [R; 0] and H̄⁻¹ = JJᵀ that is Δx = −JJᵀg + J₁w, Δu = R⁻¹w where
+    /// Rᵀw = −p − Nᵀ(−JJᵀg).
+    fn refine_on_active_set(&mut self, problem: &Problem<N, ME, MI>) {
+        let q = self.n_active;
+        let mut residual = self.lin;
+        for (row, (h_row, scale)) in problem.hessian.iter().zip(&self.col_scale).enumerate() {
+            let mut hx = 0.0;
+            for ((h, d), x) in h_row.iter().zip(&self.col_scale).zip(&self.x) {
+                hx += h * d * x;
+            }
+            residual[row] += scale * hx;
+        }
+        for normal in &self.eq_normal {
+            let weight = self.rho * dot(normal, &self.x);
+            axpy(&mut residual, weight, normal);
+        }
+        for position in 0..q {
+            let (normal, _) = self.normal(self.active[position]);
+            axpy(&mut residual, -self.u[position], &normal);
+        }
+        let mut dx = [0.0; N];
+        for column in &self.j {
+            let projection = dot(column, &residual);
+            axpy(&mut dx, -projection, column);
+        }
+        let mut w = [0.0; N];
+        for position in 0..q {
+            let (normal, bound) = self.normal(self.active[position]);
+            let mut value = bound - dot(&normal, &self.x) - dot(&normal, &dx);
+            for earlier in 0..position {
+                value -= self.r[position][earlier] * w[earlier];
+            }
+            w[position] = value / self.r[position][position];
+        }
+        for position in 0..q {
+            axpy(&mut dx, w[position], &self.j[position]);
+        }
+        for position in (0..q).rev() {
+            let mut value = w[position];
+            for later in (position + 1)..q {
+                value -= self.r[later][position] * self.dual_step[later];
+            }
+            self.dual_step[position] = value / self.r[position][position];
+        }
+        for k in 0..N {
+            self.x[k] += dx[k];
+        }
+        for position in 0..q {
+            self.u[position] += self.dual_step[position];
+        }
+    }
+
+    /// Holds `row` at equality whatever the sign of its multiplier (equalities, and the
+    /// warm-start guess). A row dependent on the active ones is skipped when it is met
+    /// and is infeasible when it is not.
+    fn impose(&mut self, row: Row, dependency_tolerance: f64) -> Result<(), Stop> {
+        let (normal, bound) = self.normal(row);
+        self.directions(&normal);
+        let slack = dot(&normal, &self.x) - bound;
+        if self.is_dependent(dependency_tolerance) {
+            return if libm::fabs(slack)
+                <= self.settings.feasibility_tolerance * (1.0 + libm::fabs(bound))
+            {
+                match row {
+                    Row::Equality(index) => {
+                        if let Some(flag) = self.eq_redundant.get_mut(index) {
+                            *flag = true;
+                        }
+                        Ok(())
+                    }
+                    Row::Inequality(_) => Ok(()),
+                }
+            } else {
+                match row {
+                    Row::Equality(index) => Err(Stop::Status(Status::Infeasible(
+                        Infeasibility::InconsistentEqualities { row: index },
+                    ))),
+                    // A wrong warm-start guess, not a verdict: leave it to the dual iterations.
+                    Row::Inequality(_) => Ok(()),
+                }
+            };
+        }
+        self.count_iteration()?;
+        let step = -slack / dot(&self.z, &normal);
+        axpy(&mut self.x, step, &self.z);
+        for position in 0..self.n_active {
+            self.u[position] -= step * self.dual_step[position];
+        }
+        self.add_active(row, step)
+    }
+
+    /// After a warm start, releases (one at a time, the most negative first) inequalities
+    /// whose multiplier is negative, moving x along the exact path on which that multiplier
+    /// rises to zero.
+    fn release_negative_multipliers(&mut self) -> Result<(), Stop> {
+        loop {
+            let mut worst: Option<(usize, f64)> = None;
+            for position in self.n_active_eq..self.n_active {
+                let multiplier = self.u[position];
+                if multiplier < 0.0 && worst.is_none_or(|(_, w)| multiplier < w) {
+                    worst = Some((position, multiplier));
+                }
+            }
+            let Some((position, multiplier)) = worst else {
+                return Ok(());
+            };
+            self.count_iteration()?;
+            let row = self.active[position];
+            self.drop_inequality(position);
+            let (normal, _) = self.normal(row);
+            self.directions(&normal);
+            let step = -multiplier;
+            axpy(&mut self.x, step, &self.z);
+            for active in 0..self.n_active {
+                self.u[active] -= step * self.dual_step[active];
+            }
+        }
+    }
+
+    /// The Goldfarb–Idnani iterations proper: add the most violated inequality, taking
+    /// partial steps (and dropping a constraint) whenever a multiplier would go negative.
+    fn dual_iterations(&mut self) -> Result<(), Stop> {
+        loop {
+            let Some(row) = self.most_violated() else {
+                return Ok(());
+            };
+            let (normal, bound) = self.normal(Row::Inequality(row));
+            let mut added_multiplier = 0.0;
+            loop {
+                self.count_iteration()?;
+                self.directions(&normal);
+                let slack = dot(&normal, &self.x) - bound;
+
+                // Partial (dual) step: the first active inequality whose multiplier hits zero.
+                let mut partial: Option<(usize, f64)> = None;
+                for position in self.n_active_eq..self.n_active {
+                    let rate = self.dual_step[position];
+                    if rate > 0.0 {
+                        let length = self.u[position] / rate;
+                        if partial.is_none_or(|(_, best)| length < best) {
+                            partial = Some((position, length));
+                        }
+                    }
+                }
+                let full = if self.is_dependent(self.settings.dependency_tolerance) {
+                    None
+                } else {
+                    Some(-slack / dot(&self.z, &normal))
+                };
+
+                match (full, partial) {
+                    (None, None) => {
+                        return Err(Stop::Status(Status::Infeasible(
+                            Infeasibility::Inequality { row },
+                        )));
+                    }
+                    (None, Some((position, length))) => {
+                        // The new normal is a combination of active ones: move in the dual only.
+                        self.shift_multipliers(length);
+                        added_multiplier += length;
+                        self.drop_inequality(position);
+                    }
+                    (Some(full), partial) => {
+                        let take_full = partial.is_none_or(|(_, length)| full <= length);
+                        let length = match partial {
+                            Some((_, partial_length)) if !take_full => partial_length,
+                            _ => full,
+                        };
+                        axpy(&mut self.x, length, &self.z);
+                        self.shift_multipliers(length);
+                        added_multiplier += length;
+                        if take_full {
+                            self.add_active(Row::Inequality(row), added_multiplier)?;
+                            break;
+                        }
+                        if let Some((position, _)) = partial {
+                            self.drop_inequality(position);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn shift_multipliers(&mut self, length: f64) {
+        for position in 0..self.n_active {
+            self.u[position] -= length * self.dual_step[position];
+        }
+    }
+
+    fn drop_inequality(&mut self, position: usize) {
+        if let Some(Row::Inequality(row)) = self.active.get(position).copied() {
+            if let Some(flag) = self.in_active.get_mut(row) {
+                *flag = false;
+            }
+        }
+        self.remove_active(position);
+    }
+
+    fn count_iteration(&mut self) -> Result<(), Stop> {
+        if self.iterations >= self.settings.max_iterations {
+            return Err(Stop::Status(Status::MaxIterations));
+        }
+        self.iterations += 1;
+        Ok(())
+    }
+
+    /// The inactive inequality violated the most (beyond tolerance), if any.
+    fn most_violated(&self) -> Option<usize> {
+        let tolerance = self.settings.feasibility_tolerance;
+        let mut worst: Option<(usize, f64)> = None;
+        for (row, (normal, bound)) in self.in_normal.iter().zip(&self.in_bound).enumerate() {
+            if self.in_active[row] {
+                continue;
+            }
+            let slack = dot(normal, &self.x) - bound;
+            if slack < -tolerance * (1.0 + libm::fabs(*bound))
+                && worst.is_none_or(|(_, w)| slack < w)
+            {
+                worst = Some((row, slack));
+            }
+        }
+        worst.map(|(row, _)| row)
+    }
+
+    fn normal(&self, row: Row) -> ([f64; N], f64) {
+        let found = match row {
+            Row::Equality(index) => self.eq_normal.get(index).zip(self.eq_bound.get(index)),
+            Row::Inequality(index) => self.in_normal.get(index).zip(self.in_bound.get(index)),
+        };
+        match found {
+            Some((normal, bound)) => (*normal, *bound),
+            None => ([0.0; N], 0.0),
+        }
+    }
+
+    /// d = Jᵀn, the primal direction z = J₂d₂ and the dual direction r = R⁻¹d₁.
+    fn directions(&mut self, normal: &[f64; N]) {
+        for (d, column) in self.d.iter_mut().zip(&self.j) {
+            *d = dot(column, normal);
+        }
+        self.z = [0.0; N];
+        for position in self.n_active..N {
+            axpy(&mut self.z, self.d[position], &self.j[position]);
+        }
+        for position in (0..self.n_active).rev() {
+            let mut sum = self.d[position];
+            for later in (position + 1)..self.n_active {
+                sum -= self.r[later][position] * self.dual_step[later];
+            }
+            self.dual_step[position] = sum / self.r[position][position];
+        }
+    }
+
+    /// Whether the last normal passed to [`Self::directions`] lies in the span of the active
+    /// normals: its component d₂ outside them is negligible.
+    fn is_dependent(&self, tolerance: f64) -> bool {
+        let total: f64 = self.d.iter().map(|v| v * v).sum();
+        let outside: f64 = self.d[self.n_active..].iter().map(|v| v * v).sum();
+        outside <= tolerance * tolerance * total
+    }
+
+    /// Appends `row` (whose d is in `self.d`) to the active set: Givens rotations zero
+    /// d below position q, turning J accordingly, and d₁ becomes R's new column.
+    fn add_active(&mut self, row: Row, multiplier: f64) -> Result<(), Stop> {
+        let q = self.n_active;
+        if q >= N {
+            return Err(Stop::Status(Status::NumericalError(fault(row))));
+        }
+        for lower in ((q + 1)..N).rev() {
+            let upper = lower - 1;
+            let (a, b) = (self.d[upper], self.d[lower]);
+            let h = libm::sqrt(a * a + b * b);
+            if h == 0.0 {
+                continue;
+            }
+            let (mut cc, mut ss) = (a / h, b / h);
+            self.d[lower] = 0.0;
+            if cc < 0.0 {
+                cc = -cc;
+                ss = -ss;
+                self.d[upper] = -h;
+            } else {
+                self.d[upper] = h;
+            }
+            rotate_columns(&mut self.j, upper, lower, cc, ss);
+        }
+        self.r[q] = [0.0; N];
+        self.r[q][..=q].copy_from_slice(&self.d[..=q]);
+        let pivot = libm::fabs(self.d[q]);
+        if pivot <= f64::EPSILON * self.r_norm {
+            return Err(Stop::Status(Status::NumericalError(fault(row))));
+        }
+        self.r_norm = self.r_norm.max(pivot);
+        self.active[q] = row;
+        self.u[q] = multiplier;
+        self.n_active = q + 1;
+        match row {
+            Row::Equality(_) => self.n_active_eq = self.n_active,
+            Row::Inequality(index) => {
+                if let Some(flag) = self.in_active.get_mut(index) {
+                    *flag = true;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Removes the constraint at `position`, restoring R's triangular shape with Givens
+    /// rotations on its rows and the matching ones on J's columns.
+    fn remove_active(&mut self, position: usize) {
+        let q = self.n_active;
+        if position >= q {
+            return;
+        }
+        for k in position..(q - 1) {
+            self.active[k] = self.active[k + 1];
+            self.u[k] = self.u[k + 1];
+            self.r[k] = self.r[k + 1];
+        }
+        self.r[q - 1] = [0.0; N];
+        self.u[q - 1] = 0.0;
+        let q = q - 1;
+        self.n_active = q;
+        for k in position..q {
+            let (a, b) = (self.r[k][k], self.r[k][k + 1]);
+            let h = libm::sqrt(a * a + b * b);
+            if h == 0.0 {
+                continue;
+            }
+            let (mut cc, mut ss) = (a / h, b / h);
+            self.r[k][k + 1] = 0.0;
+            if cc < 0.0 {
+                self.r[k][k] = -h;
+                cc = -cc;
+                ss = -ss;
+            } else {
+                self.r[k][k] = h;
+            }
+            let xny = ss / (1.0 + cc);
+            for col in (k + 1)..q {
+                let t1 = self.r[col][k];
+                let t2 = self.r[col][k + 1];
+                let rotated = t1 * cc + t2 * ss;
+                self.r[col][k] = rotated;
+                self.r[col][k + 1] = xny * (t1 + rotated) - t2;
+            }
+            rotate_columns(&mut self.j, k, k + 1, cc, ss);
+        }
+    }
+
+    fn unscaled_solution(
+        &self,
+        problem: &Problem<N, ME, MI>,
+        status: Status,
+    ) -> Solution<N, ME, MI> {
+        let mut solution = Solution::failed(status);
+        for ((x, scaled), scale) in solution.x.iter_mut().zip(&self.x).zip(&self.col_scale) {
+            *x = scaled * scale;
+        }
+        for (position, row) in self.active.iter().take(self.n_active).enumerate() {
+            let multiplier = self.u[position];
+            match *row {
+                Row::Equality(index) => {
+                    if let (Some(out), Some(scale)) = (
+                        solution.eq_multipliers.get_mut(index),
+                        self.eq_scale.get(index),
+                    ) {
+                        *out = multiplier * scale;
+                    }
+                }
+                Row::Inequality(index) => {
+                    if let (Some(out), Some(scale)) = (
+                        solution.ineq_multipliers.get_mut(index),
+                        self.in_scale.get(index),
+                    ) {
+                        *out = multiplier * scale;
+                    }
+                    // Cannot fail: index < MI by construction.
+                    let _ = solution.active_set.insert(index);
+                }
+            }
+        }
+        solution.iterations = self.iterations;
+        solution.objective = problem.objective(&solution.x);
+        solution
+    }
+}
+
+fn fault(row: Row) -> NumericalFault {
+    match row {
+        Row::Equality(row) => NumericalFault::DegenerateAdd {
+            row,
+            equality: true,
+        },
+        Row::Inequality(row) => NumericalFault::DegenerateAdd {
+            row,
+            equality: false,
+        },
+    }
+}
+
+/// The Givens update shared by constraint addition and removal (the `xny` form of
+/// Goldfarb–Idnani, which reuses the rotated first column for the second). `first < second`.
+fn rotate_columns<const N: usize>(
+    j: &mut [[f64; N]; N],
+    first: usize,
+    second: usize,
+    cc: f64,
+    ss: f64,
+) {
+    let xny = ss / (1.0 + cc);
+    let (head, tail) = j.split_at_mut(second);
+    let (Some(a), Some(b)) = (head.get_mut(first), tail.first_mut()) else {
+        return;
+    };
+    for (a_k, b_k) in a.iter_mut().zip(b.iter_mut()) {
+        let rotated = *a_k * cc + *b_k * ss;
+        *b_k = xny * (*a_k + rotated) - *b_k;
+        *a_k = rotated;
+    }
+}
+
+/// In-place Cholesky H = LLᵀ of the lower triangle (row-major). False when a pivot is not
+/// clearly positive.
+fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
+    let mut largest = 0.0_f64;
+    for (k, row) in a.iter().enumerate() {
+        largest = largest.max(libm::fabs(row[k]));
+    }
+    if largest == 0.0 && N > 0 {
+        return false;
+    }
+    for col in 0..N {
+        let mut pivot = a[col][col];
+        for k in 0..col {
+            pivot -= a[col][k] * a[col][k];
+        }
+        if pivot.is_nan() || pivot <= PIVOT_TOLERANCE * largest {
+            return false;
+        }
+        let diagonal = libm::sqrt(pivot);
+        a[col][col] = diagonal;
+        for row in (col + 1)..N {
+            let mut value = a[row][col];
+            for k in 0..col {
+                value -= a[row][k] * a[col][k];
+            }
+            a[row][col] = value / diagonal;
+        }
+    }
+    true
+}
+
+/// Scales rows to unit norm (after the column scaling) and stores them negated, in the
+/// `nᵀx ≥ c` form Goldfarb–Idnani works with.
+fn scale_rows<const N: usize, const M: usize>(
+    matrix: &[[f64; N]; M],
+    rhs: &[f64; M],
+    col_scale: &[f64; N],
+    equilibrate: bool,
+    normal: &mut [[f64; N]; M],
+    bound: &mut [f64; M],
+    row_scale: &mut [f64; M],
+) {
+    for (((row, b), (n, c)), e) in matrix
+        .iter()
+        .zip(rhs)
+        .zip(normal.iter_mut().zip(bound.iter_mut()))
+        .zip(row_scale.iter_mut())
+    {
+        for ((n_k, a_k), d_k) in n.iter_mut().zip(row).zip(col_scale) {
+            *n_k = a_k * d_k;
+        }
+        let norm = libm::sqrt(dot(n, n));
+        *e = if equilibrate && norm > 0.0 {
+            1.0 / norm
+        } else {
+            1.0
+        };
+        for n_k in n.iter_mut() {
+            *n_k *= -*e;
+        }
+        *c = -*e * b;
+    }
+}
+
+fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: usize) -> f64 {
+    matrix
+        .iter()
+        .filter_map(|row| row.get(col))
+        .fold(0.0, |acc: f64, v| acc.max(libm::fabs(*v)))
+}
+
+/// a·b with two interleaved pairs of partial sums, a shape LLVM turns into packed SSE2/NEON
+/// multiply-adds.
+#[inline(always)]
+fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let (mut p0, mut p1, mut p2, mut p3) = (0.0, 0.0, 0.0, 0.0);
+    let mut k = 0;
+    while k + 4 <= N {
+        p0 += a[k] * b[k];
+        p1 += a[k + 1] * b[k + 1];
+        p2 += a[k + 2] * b[k + 2];
+        p3 += a[k + 3] * b[k + 3];
+        k += 4;
+    }
+    while k < N {
+        p0 += a[k] * b[k];
+        k += 1;
+    }
+    (p0 + p2) + (p1 + p3)
+}
+
+#[inline(always)]
+fn axpy<const N: usize>(y: &mut [f64; N], alpha: f64, x: &[f64; N]) {
+    for (yk, xk) in y.iter_mut().zip(x) {
+        *yk += alpha * xk;
+    }
+}

@@ -1,0 +1,198 @@
+//! What a solve reports: the status enum and the facts each failure carries.
+//!
+//! Every variant is small and `Copy` so the control loop can log it without allocating.
+
+use core::fmt;
+
+/// The outcome of [`Solver::solve`](crate::Solver::solve).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Status {
+    /// x is the optimum to the solver's tolerances; multipliers and active set are valid.
+    Solved,
+    /// No x satisfies the constraints.
+    Infeasible(Infeasibility),
+    /// The iteration cap of [`Settings::max_iterations`](crate::Settings) was reached;
+    /// x is the last (dual-feasible, possibly primal-infeasible) iterate.
+    MaxIterations,
+    /// H is not positive definite on the null space of A_eq: the minimiser is not unique
+    /// (or does not exist), which this solver does not handle.
+    NotStrictlyConvex,
+    /// Round-off broke an invariant (a degenerate factor update).
+    NumericalError(NumericalFault),
+    /// The data contain NaN/Inf or an asymmetric Hessian; nothing was solved.
+    InvalidInput(InvalidInput),
+}
+
+impl Status {
+    /// True only for [`Status::Solved`].
+    #[must_use]
+    pub const fn is_solved(&self) -> bool {
+        matches!(self, Status::Solved)
+    }
+}
+
+/// Why a problem is infeasible.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Infeasibility {
+    /// Equality `row` contradicts the equalities before it.
+    InconsistentEqualities {
+        /// The equality row that could not be met.
+        row: usize,
+    },
+    /// Inequality `row` cannot be met together with the constraints active at the time:
+    /// the dual problem is unbounded along its direction.
+    Inequality {
+        /// The inequality row that could not be met.
+        row: usize,
+    },
+}
+
+/// Which invariant round-off broke.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum NumericalFault {
+    /// Adding constraint `row` left a zero on the diagonal of the triangular factor R.
+    DegenerateAdd {
+        /// The constraint being added (equalities first, then inequalities, 0-based in each).
+        row: usize,
+        /// Whether `row` counts equalities.
+        equality: bool,
+    },
+}
+
+/// The data field an [`InvalidInput`] refers to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Field {
+    /// H.
+    Hessian,
+    /// f.
+    Linear,
+    /// A_eq.
+    EqMatrix,
+    /// b_eq.
+    EqRhs,
+    /// A_in.
+    IneqMatrix,
+    /// b_in.
+    IneqRhs,
+}
+
+/// What is wrong with the problem data.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum InvalidInput {
+    /// A NaN or infinite entry.
+    NonFinite {
+        /// The field it is in.
+        field: Field,
+        /// Its row (the index, for vectors).
+        row: usize,
+        /// Its column (0 for vectors).
+        col: usize,
+    },
+    /// H\[row\]\[col\] and H\[col\]\[row\] differ by more than the symmetry tolerance.
+    AsymmetricHessian {
+        /// Row of the upper-triangle entry.
+        row: usize,
+        /// Column of the upper-triangle entry.
+        col: usize,
+    },
+}
+
+/// A [`Settings`](crate::Settings) value outside its documented range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum SettingsError {
+    /// `max_iterations` is zero.
+    ZeroIterationCap,
+    /// A tolerance is not finite and positive, or is not below one.
+    Tolerance {
+        /// The name of the offending setting.
+        name: &'static str,
+    },
+}
+
+impl fmt::Display for Field {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Field::Hessian => "hessian",
+            Field::Linear => "linear cost",
+            Field::EqMatrix => "equality matrix",
+            Field::EqRhs => "equality right-hand side",
+            Field::IneqMatrix => "inequality matrix",
+            Field::IneqRhs => "inequality right-hand side",
+        })
+    }
+}
+
+impl fmt::Display for InvalidInput {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InvalidInput::NonFinite { field, row, col } => {
+                write!(f, "non-finite value in the {field} at ({row}, {col})")
+            }
+            InvalidInput::AsymmetricHessian { row, col } => {
+                write!(f, "hessian is not symmetric at ({row}, {col})")
+            }
+        }
+    }
+}
+
+impl fmt::Display for Infeasibility {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Infeasibility::InconsistentEqualities { row } => {
+                write!(f, "equality {row} contradicts the equalities before it")
+            }
+            Infeasibility::Inequality { row } => {
+                write!(
+                    f,
+                    "inequality {row} cannot be met with the active constraints"
+                )
+            }
+        }
+    }
+}
+
+impl fmt::Display for NumericalFault {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NumericalFault::DegenerateAdd { row, equality } => {
+                let kind = if *equality { "equality" } else { "inequality" };
+                write!(f, "adding {kind} {row} made the triangular factor singular")
+            }
+        }
+    }
+}
+
+impl fmt::Display for Status {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Status::Solved => f.write_str("solved"),
+            Status::Infeasible(why) => write!(f, "infeasible: {why}"),
+            Status::MaxIterations => f.write_str("iteration cap reached"),
+            Status::NotStrictlyConvex => {
+                f.write_str("hessian is not positive definite on the null space of the equalities")
+            }
+            Status::NumericalError(why) => write!(f, "numerical error: {why}"),
+            Status::InvalidInput(why) => write!(f, "invalid input: {why}"),
+        }
+    }
+}
+
+impl fmt::Display for SettingsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SettingsError::ZeroIterationCap => f.write_str("max_iterations must be at least 1"),
+            SettingsError::Tolerance { name } => {
+                write!(f, "{name} must be finite, positive and below 1")
+            }
+        }
+    }
+}
+
+impl core::error::Error for SettingsError {}
+impl core::error::Error for InvalidInput {}
