@@ -1,0 +1,184 @@
+//! qp-lite against its peers on 1,000 problems of the AMBER2 CLF-CBF-QP shape (12 variables,
+//! 3 equalities, 24 inequalities, weights 1e-5..1e10), all in one run:
+//!
+//! - `qp-lite/cold`: every problem from scratch;
+//! - `qp-lite/warm`: each problem warm-started from the previous one's active set, along a
+//!   slowly varying sequence (as successive 1 kHz control ticks are);
+//! - `clarabel/update`: Clarabel through its data-update path (one solver, new values each
+//!   solve; presolve off, verbose off);
+//! - `osqp/update`: OSQP 0.6 (the C library, through the `osqp` crate; 1.0 downloads a
+//!   dependency at build time, which CI cannot) through its update path, ε = 1e-6, polishing on.
+//!
+//! One criterion iteration is one solve; the problems are visited in ping-pong order so that
+//! consecutive solves are always neighbours in the sequence.
+
+use std::hint::black_box;
+
+use clarabel::solver::{DefaultSolver, IPSolver};
+use criterion::{Criterion, criterion_group, criterion_main};
+use host_sim::qp_fixtures::ProblemGenerator;
+use host_sim::qp_oracle::{self, ConicData};
+use qp_lite::{ActiveSet, Problem, Settings, Solver};
+
+const PROBLEMS: usize = 1000;
+
+type Amber2Qp = Problem<12, 3, 24>;
+
+fn sequence() -> Vec<Amber2Qp> {
+    ProblemGenerator::new(2024).amber2_sequence(PROBLEMS)
+}
+
+/// 0, 1, …, n−1, n−2, …, 1, 0, 1, … : neighbours are always adjacent problems.
+struct PingPong {
+    index: usize,
+    step: isize,
+    len: usize,
+}
+
+impl PingPong {
+    fn new(len: usize) -> Self {
+        Self {
+            index: 0,
+            step: 1,
+            len,
+        }
+    }
+
+    fn next(&mut self) -> usize {
+        let current = self.index;
+        if self.len > 1 {
+            if (self.index == self.len - 1 && self.step > 0) || (self.index == 0 && self.step < 0) {
+                self.step = -self.step;
+            }
+            self.index = (self.index as isize + self.step) as usize;
+        }
+        current
+    }
+}
+
+fn qp_lite_benches(c: &mut Criterion, problems: &[Amber2Qp]) {
+    let mut group = c.benchmark_group("amber2-qp");
+    let mut solver = Solver::<12, 3, 24>::new(Settings::default()).expect("valid settings");
+    for problem in problems {
+        assert!(
+            solver.solve(problem, None).status.is_solved(),
+            "benchmark problems must be solvable"
+        );
+    }
+    let mut order = PingPong::new(problems.len());
+    group.bench_function("qp-lite/cold", |b| {
+        b.iter(|| solver.solve(black_box(&problems[order.next()]), None))
+    });
+    let mut order = PingPong::new(problems.len());
+    let mut previous = ActiveSet::<24>::empty();
+    group.bench_function("qp-lite/warm", |b| {
+        b.iter(|| {
+            let solution = solver.solve(black_box(&problems[order.next()]), Some(&previous));
+            previous = solution.active_set;
+            solution
+        })
+    });
+    group.finish();
+}
+
+/// Clarabel's P values, q, A values and b for one problem.
+type ClarabelValues = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
+fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
+    let data: Vec<ClarabelValues> = problems
+        .iter()
+        .map(|p| {
+            let conic = ConicData::new(p);
+            (conic.p.nzval, conic.q, conic.a.nzval, conic.b)
+        })
+        .collect();
+    let first = ConicData::new(&problems[0]);
+    let mut solver = DefaultSolver::new(
+        &first.p,
+        &first.q,
+        &first.a,
+        &first.b,
+        &first.cones,
+        qp_oracle::benchmark_settings(),
+    )
+    .expect("Clarabel accepts the problem");
+    let mut order = PingPong::new(problems.len());
+    let mut group = c.benchmark_group("amber2-qp");
+    group.bench_function("clarabel/update", |b| {
+        b.iter(|| {
+            let (p, q, a, rhs) = &data[order.next()];
+            solver.update_P(p).expect("pattern fits");
+            solver.update_q(q).expect("size fits");
+            solver.update_A(a).expect("pattern fits");
+            solver.update_b(rhs).expect("size fits");
+            solver.solve();
+            black_box(solver.solution.status)
+        })
+    });
+    group.finish();
+}
+
+fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
+    use osqp::{CscMatrix, Problem as Osqp, Settings as OsqpSettings};
+    let upper = |p: &Amber2Qp| {
+        CscMatrix::from_row_iter_dense(12, 12, p.hessian.iter().flatten().copied()).into_upper_tri()
+    };
+    let constraints = |p: &Amber2Qp| {
+        CscMatrix::from_row_iter_dense(
+            27,
+            12,
+            p.eq_matrix.iter().chain(&p.ineq_matrix).flatten().copied(),
+        )
+    };
+    let bounds = |p: &Amber2Qp| {
+        let lower: Vec<f64> = p
+            .eq_rhs
+            .iter()
+            .copied()
+            .chain(std::iter::repeat_n(f64::NEG_INFINITY, 24))
+            .collect();
+        let upper: Vec<f64> = p.eq_rhs.iter().chain(&p.ineq_rhs).copied().collect();
+        (lower, upper)
+    };
+    let settings = OsqpSettings::default()
+        .verbose(false)
+        .eps_abs(1e-6)
+        .eps_rel(1e-6)
+        .polish(true);
+    let (l0, u0) = bounds(&problems[0]);
+    let mut solver = Osqp::new(
+        upper(&problems[0]),
+        &problems[0].linear,
+        constraints(&problems[0]),
+        &l0,
+        &u0,
+        &settings,
+    )
+    .expect("OSQP accepts the problem");
+    let data: Vec<_> = problems
+        .iter()
+        .map(|p| (upper(p), constraints(p), p.linear, bounds(p)))
+        .collect();
+    let mut order = PingPong::new(problems.len());
+    let mut group = c.benchmark_group("amber2-qp");
+    group.bench_function("osqp/update", |b| {
+        b.iter(|| {
+            let (p, a, q, (l, u)) = &data[order.next()];
+            solver.update_P_A(p, a);
+            solver.update_lin_cost(q);
+            solver.update_bounds(l, u);
+            black_box(solver.solve().x().map(|x| x[0]))
+        })
+    });
+    group.finish();
+}
+
+fn amber2_shaped(c: &mut Criterion) {
+    let problems = sequence();
+    qp_lite_benches(c, &problems);
+    clarabel_bench(c, &problems);
+    osqp_bench(c, &problems);
+}
+
+criterion_group!(benches, amber2_shaped);
+criterion_main!(benches);

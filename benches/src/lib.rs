@@ -1,0 +1,3 @@
+//! The criterion benchmarks live in `benches/` (`cargo bench -p benchmarks`); this library
+//! is empty. `examples/qp_profile.rs` runs the same problems for instruction counting under
+//! callgrind.
