@@ -285,7 +285,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             }
             self.j[col] = column;
         }
-        self.r = [[0.0; N]; N];
+        // R needs no clearing: a column is written whole when its constraint is added, and
+        // nothing reads past the active count.
         self.r_norm = 1.0;
         self.u = [0.0; N];
         self.n_active = 0;
