@@ -87,7 +87,9 @@ impl fmt::Display for Summary {
     }
 }
 
-fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
+/// ‖a − b‖∞ / (1 + ‖b‖∞): how far `a` is from the reference `b`.
+#[must_use]
+pub fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
     let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     a.iter()
         .zip(b)

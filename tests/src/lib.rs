@@ -66,16 +66,7 @@ fn oracle_residuals<const N: usize, const ME: usize, const MI: usize>(
     KktResiduals::evaluate(problem, &x, &eq, &ineq).worst()
 }
 
-/// ‖a − b‖∞ / (1 + ‖b‖∞).
-#[must_use]
-pub fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let diff = a
-        .iter()
-        .zip(b)
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
-    diff / (1.0 + scale)
-}
+pub use host_sim::qp_check::relative_difference;
 
 /// What one class at one size gave.
 #[derive(Clone, Debug, Default)]
