@@ -129,11 +129,6 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     iterations: u32,
 }
 
-/// How an inner step sequence ended when it did not simply succeed.
-enum Stop {
-    Status(Status),
-}
-
 impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Validates `settings` and reserves the scratch memory.
     pub fn new(settings: Settings) -> Result<Self, SettingsError> {
@@ -194,7 +189,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 
         let status = match self.run(problem, warm_start) {
             Ok(()) => Status::Solved,
-            Err(Stop::Status(status)) => status,
+            Err(status) => status,
         };
         self.unscaled_solution(problem, status)
     }
@@ -305,7 +300,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         &mut self,
         problem: &Problem<N, ME, MI>,
         warm_start: Option<&ActiveSet<MI>>,
-    ) -> Result<(), Stop> {
+    ) -> Result<(), Status> {
         for row in 0..ME {
             self.impose(Row::Equality(row), self.settings.dependency_tolerance)?;
         }
@@ -402,7 +397,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Holds `row` at equality whatever the sign of its multiplier (equalities, and the
     /// warm-start guess). A row dependent on the active ones is skipped when it is met
     /// and is infeasible when it is not.
-    fn impose(&mut self, row: Row, dependency_tolerance: f64) -> Result<(), Stop> {
+    fn impose(&mut self, row: Row, dependency_tolerance: f64) -> Result<(), Status> {
         let (normal, bound) = self.normal(row);
         self.directions(&normal);
         let slack = dot(&normal, &self.x) - bound;
@@ -421,9 +416,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 }
             } else {
                 match row {
-                    Row::Equality(index) => Err(Stop::Status(Status::Infeasible(
-                        Infeasibility::InconsistentEqualities { row: index },
-                    ))),
+                    Row::Equality(index) => {
+                        Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
+                            row: index,
+                        }))
+                    }
                     // A wrong warm-start guess, not a verdict: leave it to the dual iterations.
                     Row::Inequality(_) => Ok(()),
                 }
@@ -441,7 +438,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// After a warm start, releases (one at a time, the most negative first) inequalities
     /// whose multiplier is negative, moving x along the exact path on which that multiplier
     /// rises to zero.
-    fn release_negative_multipliers(&mut self) -> Result<(), Stop> {
+    fn release_negative_multipliers(&mut self) -> Result<(), Status> {
         loop {
             let mut worst: Option<(usize, f64)> = None;
             for position in self.n_active_eq..self.n_active {
@@ -468,7 +465,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 
     /// The Goldfarb–Idnani iterations proper: add the most violated inequality, taking
     /// partial steps (and dropping a constraint) whenever a multiplier would go negative.
-    fn dual_iterations(&mut self) -> Result<(), Stop> {
+    fn dual_iterations(&mut self) -> Result<(), Status> {
         loop {
             let Some(row) = self.most_violated() else {
                 return Ok(());
@@ -499,9 +496,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 
                 match (full, partial) {
                     (None, None) => {
-                        return Err(Stop::Status(Status::Infeasible(
-                            Infeasibility::Inequality { row },
-                        )));
+                        return Err(Status::Infeasible(Infeasibility::Inequality { row }));
                     }
                     (None, Some((position, length))) => {
                         // The new normal is a combination of active ones: move in the dual only.
@@ -546,9 +541,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.remove_active(position);
     }
 
-    fn count_iteration(&mut self) -> Result<(), Stop> {
+    fn count_iteration(&mut self) -> Result<(), Status> {
         if self.iterations >= self.settings.max_iterations {
-            return Err(Stop::Status(Status::MaxIterations));
+            return Err(Status::MaxIterations);
         }
         self.iterations += 1;
         Ok(())
@@ -611,10 +606,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 
     /// Appends `row` (whose d is in `self.d`) to the active set: Givens rotations zero
     /// d below position q, turning J accordingly, and d₁ becomes R's new column.
-    fn add_active(&mut self, row: Row, multiplier: f64) -> Result<(), Stop> {
+    fn add_active(&mut self, row: Row, multiplier: f64) -> Result<(), Status> {
         let q = self.n_active;
         if q >= N {
-            return Err(Stop::Status(Status::NumericalError(fault(row))));
+            return Err(Status::NumericalError(fault(row)));
         }
         for lower in ((q + 1)..N).rev() {
             let upper = lower - 1;
@@ -638,7 +633,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.r[q][..=q].copy_from_slice(&self.d[..=q]);
         let pivot = libm::fabs(self.d[q]);
         if pivot <= f64::EPSILON * self.r_norm {
-            return Err(Stop::Status(Status::NumericalError(fault(row))));
+            return Err(Status::NumericalError(fault(row)));
         }
         self.r_norm = self.r_norm.max(pivot);
         self.active[q] = row;
