@@ -513,11 +513,11 @@ impl Amber2Shape {
         }
         for e in 0..3 {
             problem.eq_matrix[e][..9].copy_from_slice(&self.contact[e]);
-            problem.eq_rhs[e] = dot9(&self.contact[e], &self.point);
+            problem.eq_rhs[e] = dot(&self.contact[e], &self.point);
         }
         let mut output_accel = self.l_f;
         for (o, acc) in output_accel.iter_mut().enumerate() {
-            *acc += dot9(&self.a_bar[o], &self.point);
+            *acc += dot(&self.a_bar[o], &self.point);
         }
         let mut row = 0;
         // CLF_i: ψ_{i,0} + ψ_{i,1}ᵀ(Āū + L_f) ≤ δ_i.
@@ -528,8 +528,8 @@ impl Amber2Shape {
             }
             problem.ineq_matrix[row][9 + i] = -1.0;
             // ψ_{i,0} is what makes the residual at the operating point clf_residual[i].
-            let psi0 = self.clf_residual[i] - dot6(&self.psi1[i], &output_accel);
-            problem.ineq_rhs[row] = -psi0 - dot6(&self.psi1[i], &self.l_f);
+            let psi0 = self.clf_residual[i] - dot(&self.psi1[i], &output_accel);
+            problem.ineq_rhs[row] = -psi0 - dot(&self.psi1[i], &self.l_f);
             row += 1;
         }
         for joint in 0..6 {
@@ -551,7 +551,7 @@ impl Amber2Shape {
         row += 4;
         for (cbf, slack) in self.cbf.iter().zip(self.cbf_slack) {
             problem.ineq_matrix[row][..9].copy_from_slice(cbf);
-            problem.ineq_rhs[row] = dot9(cbf, &self.point) + slack;
+            problem.ineq_rhs[row] = dot(cbf, &self.point) + slack;
             row += 1;
         }
         problem
@@ -587,14 +587,6 @@ fn rescale<const N: usize, const ME: usize, const MI: usize>(
 
 fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-fn dot9(a: &[f64; 9], b: &[f64; 9]) -> f64 {
-    dot(a, b)
-}
-
-fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
-    dot(a, b)
 }
 
 fn mat_vec<const N: usize>(m: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
