@@ -1,0 +1,219 @@
+//! Rapidly exponentially stabilising control Lyapunov functions (RES-CLF, Definition 1 and
+//! section 4.1) for linear output dynamics η̇ = Fη + Gμ.
+//!
+//! Owns V_ε(η) = ηᵀP_εη built from the CARE solution P ([`crate::care`]) and the CLF row
+//! ψ₀ + ψ₁ᵀμ ≤ δ of (2.8)–(2.9) / (4.21). It does not know how μ depends on the torques;
+//! the caller substitutes μ = L_f + A ū (4.11) into the row.
+//!
+//! # ε-scaling
+//!
+//! P_ε = I_ε P I_ε with I_ε = diag(1/ε on position entries, 1 on rate entries), as in Ames
+//! et al. (RES-CLF, 2014): for a relative-degree-two output the position gets weight 1/ε²,
+//! the rate 1, so the bounds (2.2) hold with c₂/ε and the condition V̇ ≤ −(c₃/ε)V is
+//! achievable for every 0 < ε < 1. The default c₃ is λ_min(Q)/λ_max(P).
+
+use core::fmt;
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::ParameterError;
+use crate::care::{CareError, CareSettings, solve_care};
+use crate::spectrum::symmetric_eigenvalue_range;
+
+/// Why a RES-CLF could not be built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ClfError {
+    /// A parameter is out of range.
+    Parameter(ParameterError),
+    /// The CARE has no usable solution.
+    Care(CareError),
+}
+
+impl fmt::Display for ClfError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Parameter(e) => write!(f, "{e}"),
+            Self::Care(e) => write!(f, "CARE: {e}"),
+        }
+    }
+}
+
+impl From<ParameterError> for ClfError {
+    fn from(e: ParameterError) -> Self {
+        Self::Parameter(e)
+    }
+}
+
+impl From<CareError> for ClfError {
+    fn from(e: CareError) -> Self {
+        Self::Care(e)
+    }
+}
+
+/// The output dynamics of (4.14) for M outputs of one relative degree: with N = M the
+/// outputs have relative degree one (η = y, F = 0, G = I); with N = 2M relative degree
+/// two (η = (y, ẏ), ÿ = μ). Returns F, G and which entries of η are positions (scaled by
+/// 1/ε). Any other N does not compile.
+#[must_use]
+pub fn output_dynamics<const N: usize, const M: usize>()
+-> (SMatrix<f64, N, N>, SMatrix<f64, N, M>, [bool; N]) {
+    const { assert!(N == M || N == 2 * M, "N must be M or 2M") };
+    let mut f = SMatrix::<f64, N, N>::zeros();
+    let mut g = SMatrix::<f64, N, M>::zeros();
+    let mut positions = [false; N];
+    if N == M {
+        for i in 0..M {
+            g[(i, i)] = 1.0;
+            positions[i] = true;
+        }
+    } else {
+        for i in 0..M {
+            f[(i, M + i)] = 1.0;
+            g[(M + i, i)] = 1.0;
+            positions[i] = true;
+        }
+    }
+    (f, g, positions)
+}
+
+/// Tuning of a RES-CLF.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ResClfSettings {
+    /// ε in (0, 1): smaller is faster convergence.
+    pub epsilon: f64,
+    /// c₃ in V̇ ≤ −(c₃/ε)V; `None` uses λ_min(Q)/λ_max(P).
+    pub rate: Option<f64>,
+    /// How the CARE is solved.
+    pub care: CareSettings,
+}
+
+impl Default for ResClfSettings {
+    fn default() -> Self {
+        Self {
+            epsilon: 0.1,
+            rate: None,
+            care: CareSettings::default(),
+        }
+    }
+}
+
+/// The CLF condition at one state: ψ₀ + ψ₁ᵀμ ≤ δ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClfCondition<const M: usize> {
+    /// V_ε(η).
+    pub value: f64,
+    /// ψ₀ = L_fV_ε + (c₃/ε)V_ε.
+    pub psi0: f64,
+    /// ψ₁ = (L_gV_ε)ᵀ = 2GᵀP_εη.
+    pub psi1: SVector<f64, M>,
+}
+
+/// A RES-CLF V_ε(η) = ηᵀP_εη for η̇ = Fη + Gμ, with η ∈ R^N and μ ∈ R^M.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ResClf<const N: usize, const M: usize> {
+    f: SMatrix<f64, N, N>,
+    g: SMatrix<f64, N, M>,
+    p: SMatrix<f64, N, N>,
+    p_epsilon: SMatrix<f64, N, N>,
+    drift_form: SMatrix<f64, N, N>,
+    decay: f64,
+    care_residual: f64,
+}
+
+impl<const N: usize, const M: usize> ResClf<N, M> {
+    /// Solves the CARE for (F, G, Q) and scales P by ε on the entries marked in
+    /// `positions`.
+    pub fn new(
+        f: SMatrix<f64, N, N>,
+        g: SMatrix<f64, N, M>,
+        q: SMatrix<f64, N, N>,
+        positions: [bool; N],
+        settings: &ResClfSettings,
+    ) -> Result<Self, ClfError> {
+        let epsilon = settings.epsilon;
+        ParameterError::require_positive("epsilon", epsilon)?;
+        if epsilon >= 1.0 {
+            return Err(ParameterError {
+                name: "epsilon",
+                value: epsilon,
+                requirement: "in (0, 1)",
+            }
+            .into());
+        }
+        let care = solve_care(&f, &g, &q, &settings.care)?;
+        let c3 = match settings.rate {
+            Some(rate) => {
+                ParameterError::require_positive("rate", rate)?;
+                rate
+            }
+            None => {
+                let not_finite = ClfError::Care(CareError::InvalidInput);
+                let (q_min, _) = symmetric_eigenvalue_range(&q).ok_or(not_finite)?;
+                let (_, p_max) = symmetric_eigenvalue_range(&care.p).ok_or(not_finite)?;
+                ParameterError::require_positive("lambda_min(Q)", q_min)?;
+                q_min / p_max
+            }
+        };
+        let scaling =
+            SVector::<f64, N>::from_fn(|i, _| if positions[i] { 1.0 / epsilon } else { 1.0 });
+        let scaling = SMatrix::<f64, N, N>::from_diagonal(&scaling);
+        let p_epsilon = scaling * care.p * scaling;
+        let drift_form = f.transpose() * p_epsilon + p_epsilon * f;
+        Ok(Self {
+            f,
+            g,
+            p: care.p,
+            p_epsilon,
+            drift_form,
+            decay: c3 / epsilon,
+            care_residual: care.relative_residual,
+        })
+    }
+
+    /// The CARE solution P (before ε-scaling).
+    #[must_use]
+    pub fn care_solution(&self) -> &SMatrix<f64, N, N> {
+        &self.p
+    }
+
+    /// The relative CARE residual of [`Self::care_solution`].
+    #[must_use]
+    pub fn care_residual(&self) -> f64 {
+        self.care_residual
+    }
+
+    /// P_ε = I_ε P I_ε.
+    #[must_use]
+    pub fn scaled_solution(&self) -> &SMatrix<f64, N, N> {
+        &self.p_epsilon
+    }
+
+    /// The decay rate c₃/ε demanded of V.
+    #[must_use]
+    pub fn decay_rate(&self) -> f64 {
+        self.decay
+    }
+
+    /// F and G of the output dynamics.
+    #[must_use]
+    pub fn dynamics(&self) -> (&SMatrix<f64, N, N>, &SMatrix<f64, N, M>) {
+        (&self.f, &self.g)
+    }
+
+    /// V_ε, ψ₀ and ψ₁ at η. `None` if η is not finite.
+    #[must_use]
+    pub fn condition(&self, eta: &SVector<f64, N>) -> Option<ClfCondition<M>> {
+        if !eta.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let p_eta = self.p_epsilon * eta;
+        let value = eta.dot(&p_eta);
+        let lf_v = eta.dot(&(self.drift_form * eta));
+        Some(ClfCondition {
+            value,
+            psi0: lf_v + self.decay * value,
+            psi1: self.g.transpose() * p_eta * 2.0,
+        })
+    }
+}
