@@ -19,7 +19,7 @@
 //! (eq. 2.33; (2.37) read literally would say z₁z₂ there). Because z_n = w⁽ⁿ⁻¹⁾ + (terms in
 //! lower derivatives), ż_n = w⁽ⁿ⁾ + (drift), so the condition is affine in w⁽ⁿ⁾ with gain z_n.
 //! The derivatives of B₁′ along the trajectory are computed exactly with truncated Taylor
-//! series ([`crate::jet`]), so no symbolic derivative has to be written per n.
+//! series (the private `jet` module), so no symbolic derivative has to be written per n.
 
 use core::fmt;
 
