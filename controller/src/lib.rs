@@ -8,6 +8,7 @@
 )]
 
 pub mod barrier;
+pub mod biped;
 pub mod care;
 pub mod clf;
 pub mod example;

@@ -1,0 +1,32 @@
+//! The planar 7-link biped with flat feet (thesis section 3; SPEC sections 3 and 5):
+//! parameters, rigid-body model in extended coordinates, and the outputs the controller
+//! uses. Shared by the controller and the host's plant simulation, so both use one model.
+
+pub mod model;
+pub mod outputs;
+pub mod parameters;
+
+pub use model::{
+    BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError, Impact,
+    JOINTS, Link, Torques, index, relabel_joints,
+};
+pub use outputs::{LinearOutput, OutputMotion, WalkingOutputs};
+pub use parameters::{BipedParameters, Foot, LegLink, Torso};
+
+/// The thesis's initial configuration (section 5) for the joints (θ_sa, θ_sk, θ_sh,
+/// θ_nsh, θ_nsk, θ_nsa), with the stance foot flat at the origin and its ankle at
+/// `ankle_height` above the ground.
+#[must_use]
+pub fn thesis_initial_configuration(ankle_height: f64) -> Coordinates {
+    Coordinates::from_row_slice(&[
+        0.0,
+        ankle_height,
+        0.0,
+        0.2707,
+        0.1569,
+        -0.3525,
+        0.2056,
+        0.3370,
+        -0.4675,
+    ])
+}

@@ -1,0 +1,691 @@
+//! Kinematics and rigid-body dynamics of the planar biped in extended coordinates
+//! (SPEC section 3): q = (p_x, p_z, θ_sf, θ_sa, θ_sk, θ_sh, θ_nsh, θ_nsk, θ_nsa).
+//!
+//! Owns forward kinematics, Jacobians and J̇q̇ of every point, D(q), H(q, q̇), the energies,
+//! the stance-foot-held dynamics and the plastic impact with relabelling. It knows nothing
+//! about control; outputs for the controller are in [`super::outputs`].
+//!
+//! # Method
+//!
+//! Every link k has an absolute angle φ_k = a_kᵀq (a_k a constant 0/±1 row) and every
+//! point of the robot is the stance ankle plus a sum of link vectors R(φ_k)v_k fixed in
+//! the links' frames. So a point's Jacobian is [I₂ on (p_x, p_z)] + Σ perp(R(φ_k)v_k) a_kᵀ
+//! and J̇q̇ = −Σ R(φ_k)v_k φ̇_k², both exact. The equations of motion are Newton–Euler
+//! projected on q: D = Σ m J_cᵀJ_c + I a aᵀ and H = Σ m J_cᵀ(J̇_c q̇) + m g J_{c,z}ᵀ, which
+//! equals Lagrange's D q̈ + H for a planar chain (no gyroscopic term in the plane). The
+//! tests check both against finite differences of the energies computed from positions
+//! alone.
+
+use core::fmt;
+
+use nalgebra::{Cholesky, Const, SMatrix, SVector, Vector2, Vector3};
+
+use super::parameters::BipedParameters;
+use crate::ParameterError;
+
+/// Number of extended coordinates.
+pub const DOF: usize = 9;
+/// Number of actuated joints.
+pub const JOINTS: usize = 6;
+/// Extended configuration or velocity.
+pub type Coordinates = SVector<f64, DOF>;
+/// Joint torques (θ_sa, θ_sk, θ_sh, θ_nsh, θ_nsk, θ_nsa order).
+pub type Torques = SVector<f64, JOINTS>;
+
+/// The ground's wrench on the stance foot, conjugate to h(q) = (p_x, p_z, θ_sf): it acts
+/// on the dynamics as J_hᵀ(F^fx, F^fz, F^my).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactWrench {
+    /// F^fx, horizontal force, N (positive forward).
+    pub horizontal: f64,
+    /// F^fz, vertical force, N (positive pushes the foot up: a compressive contact).
+    pub vertical: f64,
+    /// F^my, moment about the ankle axis, N·m (counter-clockwise positive).
+    pub moment: f64,
+}
+
+impl ContactWrench {
+    /// From (F^fx, F^fz, F^my), the order of h(q).
+    #[must_use]
+    pub fn from_constraint_order(v: &Vector3<f64>) -> Self {
+        Self {
+            horizontal: v.x,
+            vertical: v.y,
+            moment: v.z,
+        }
+    }
+
+    /// Centre of pressure on the sole, m ahead of the ankle: the ground force's moment
+    /// about the ankle is (x_cop)F^fz + (ankle height)F^fx. `None` without contact force.
+    #[must_use]
+    pub fn center_of_pressure(&self, ankle_height: f64) -> Option<f64> {
+        if self.vertical > 0.0 {
+            Some((self.moment - ankle_height * self.horizontal) / self.vertical)
+        } else {
+            None
+        }
+    }
+}
+
+/// Indices of the extended coordinates.
+pub mod index {
+    /// Stance ankle x.
+    pub const PX: usize = 0;
+    /// Stance ankle z.
+    pub const PZ: usize = 1;
+    /// Stance foot angle.
+    pub const SF: usize = 2;
+    /// Stance ankle.
+    pub const SA: usize = 3;
+    /// Stance knee.
+    pub const SK: usize = 4;
+    /// Stance hip.
+    pub const SH: usize = 5;
+    /// Non-stance hip.
+    pub const NSH: usize = 6;
+    /// Non-stance knee.
+    pub const NSK: usize = 7;
+    /// Non-stance ankle.
+    pub const NSA: usize = 8;
+    /// First joint coordinate: q[JOINT_START..] are the six actuated joints.
+    pub const JOINT_START: usize = 3;
+}
+
+/// The seven links, in the order of their absolute angles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Link {
+    /// φ_sf = θ_sf.
+    StanceFoot = 0,
+    /// φ_sc = φ_sf + θ_sa.
+    StanceCalf = 1,
+    /// φ_st = φ_sc + θ_sk.
+    StanceThigh = 2,
+    /// φ_tor = φ_st + θ_sh.
+    Torso = 3,
+    /// φ_nst = φ_tor − θ_nsh.
+    SwingThigh = 4,
+    /// φ_nsc = φ_nst − θ_nsk.
+    SwingCalf = 5,
+    /// φ_nsf = φ_nsc − θ_nsa.
+    SwingFoot = 6,
+}
+
+const LINKS: usize = 7;
+
+/// a_k with φ_k = a_kᵀ q.
+const ANGLE_MAP: [[f64; DOF]; LINKS] = [
+    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, -1.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, -1.0, -1.0],
+];
+
+/// The absolute angle map row of `link`.
+#[must_use]
+pub fn angle_map(link: Link) -> [f64; DOF] {
+    ANGLE_MAP[link as usize]
+}
+
+/// A point fixed in the robot: the stance ankle plus link vectors (forward, up) in the
+/// frames of the listed links.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ChainPoint {
+    terms: [(usize, [f64; 2]); LINKS],
+    len: usize,
+}
+
+impl ChainPoint {
+    const ANKLE: Self = Self {
+        terms: [(0, [0.0; 2]); LINKS],
+        len: 0,
+    };
+
+    fn then(mut self, link: Link, forward: f64, up: f64) -> Self {
+        if let Some(slot) = self.terms.get_mut(self.len) {
+            *slot = (link as usize, [forward, up]);
+            self.len += 1;
+        }
+        self
+    }
+
+    fn terms(&self) -> &[(usize, [f64; 2])] {
+        self.terms.get(..self.len).unwrap_or(&[])
+    }
+}
+
+/// cos φ_k and sin φ_k of every link at one configuration, and the angular rates.
+#[derive(Clone, Copy, Debug)]
+struct Frames {
+    cos: [f64; LINKS],
+    sin: [f64; LINKS],
+}
+
+impl Frames {
+    fn new(q: &Coordinates) -> Self {
+        let mut cos = [0.0; LINKS];
+        let mut sin = [0.0; LINKS];
+        for k in 0..LINKS {
+            let phi = link_angle(k, q);
+            cos[k] = libm::cos(phi);
+            sin[k] = libm::sin(phi);
+        }
+        Self { cos, sin }
+    }
+
+    /// R(φ_k)·(forward, up).
+    fn rotate(&self, k: usize, v: [f64; 2]) -> [f64; 2] {
+        let (c, s) = (self.cos[k], self.sin[k]);
+        [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+    }
+}
+
+fn link_angle(k: usize, q: &Coordinates) -> f64 {
+    ANGLE_MAP[k]
+        .iter()
+        .zip(q.iter())
+        .map(|(a, qi)| a * qi)
+        .sum()
+}
+
+/// A point's position, Jacobian and J̇q̇.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointMotion {
+    /// (x, z).
+    pub position: Vector2<f64>,
+    /// ∂(x, z)/∂q.
+    pub jacobian: SMatrix<f64, 2, DOF>,
+    /// J̇q̇.
+    pub bias: Vector2<f64>,
+}
+
+impl PointMotion {
+    /// Velocity J q̇.
+    #[must_use]
+    pub fn velocity(&self, qd: &Coordinates) -> Vector2<f64> {
+        self.jacobian * qd
+    }
+}
+
+fn point_position(frames: &Frames, q: &Coordinates, point: &ChainPoint) -> Vector2<f64> {
+    let mut p = Vector2::new(q[index::PX], q[index::PZ]);
+    for &(k, v) in point.terms() {
+        let r = frames.rotate(k, v);
+        p.x += r[0];
+        p.y += r[1];
+    }
+    p
+}
+
+fn point_motion(
+    frames: &Frames,
+    q: &Coordinates,
+    qd: &Coordinates,
+    point: &ChainPoint,
+) -> PointMotion {
+    let mut position = Vector2::new(q[index::PX], q[index::PZ]);
+    let mut jacobian = SMatrix::<f64, 2, DOF>::zeros();
+    jacobian[(0, index::PX)] = 1.0;
+    jacobian[(1, index::PZ)] = 1.0;
+    let mut bias = Vector2::zeros();
+    for &(k, v) in point.terms() {
+        let r = frames.rotate(k, v);
+        position.x += r[0];
+        position.y += r[1];
+        let rate = link_angle(k, qd);
+        for j in 0..DOF {
+            let a = ANGLE_MAP[k][j];
+            if a != 0.0 {
+                jacobian[(0, j)] -= r[1] * a;
+                jacobian[(1, j)] += r[0] * a;
+            }
+        }
+        bias.x -= r[0] * rate * rate;
+        bias.y -= r[1] * rate * rate;
+    }
+    PointMotion {
+        position,
+        jacobian,
+        bias,
+    }
+}
+
+/// A rigid body of the model: its mass, inertia, link and centre of mass.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Body {
+    mass: f64,
+    inertia: f64,
+    link: usize,
+    com: ChainPoint,
+}
+
+/// Points of one foot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootPoints {
+    /// Ankle axis.
+    pub ankle: Vector2<f64>,
+    /// Heel (sole, back edge).
+    pub heel: Vector2<f64>,
+    /// Toe (sole, front edge).
+    pub toe: Vector2<f64>,
+    /// Absolute foot angle (0 flat).
+    pub angle: f64,
+}
+
+/// Positions of every joint and foot point at one configuration, for drawing and checks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Skeleton {
+    /// Stance foot.
+    pub stance_foot: FootPoints,
+    /// Stance knee.
+    pub stance_knee: Vector2<f64>,
+    /// Hip.
+    pub hip: Vector2<f64>,
+    /// End of the torso's centre-of-mass offset (a point on the torso axis).
+    pub torso_com: Vector2<f64>,
+    /// Swing knee.
+    pub swing_knee: Vector2<f64>,
+    /// Swing foot.
+    pub swing_foot: FootPoints,
+    /// Whole-robot centre of mass.
+    pub center_of_mass: Vector2<f64>,
+}
+
+/// The swing foot's pose (ankle x, ankle z, angle), its Jacobian and J̇q̇: the three
+/// constraints of a flat foot on the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SwingFootMotion {
+    /// (x, z, φ_nsf).
+    pub pose: Vector3<f64>,
+    /// ∂pose/∂q.
+    pub jacobian: SMatrix<f64, 3, DOF>,
+    /// J̇q̇.
+    pub bias: Vector3<f64>,
+}
+
+/// Why the dynamics could not be evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum DynamicsError {
+    /// q, q̇ or the torques hold NaN or infinity.
+    NonFinite,
+    /// The inertia matrix (or its constrained block) is not numerically positive definite.
+    SingularInertia,
+}
+
+impl fmt::Display for DynamicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite => write!(f, "state or torques are not finite"),
+            Self::SingularInertia => write!(f, "inertia matrix is not positive definite"),
+        }
+    }
+}
+
+/// Accelerations and contact wrench with the stance foot held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstrainedDynamics {
+    /// q̈ (its first three entries are zero: the stance foot does not move).
+    pub acceleration: Coordinates,
+    /// The ground's force and moment on the stance foot.
+    pub wrench: ContactWrench,
+}
+
+/// The result of a swing-foot impact, before and after relabelling.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Impact {
+    /// Velocity just after impact in the old labelling (swing foot at rest).
+    pub velocity_after: Coordinates,
+    /// The impulse (Λ_x, Λ_z, Λ_φ) the ground applies to the swing foot.
+    pub impulse: Vector3<f64>,
+    /// Configuration relabelled: the old swing foot is the new stance foot.
+    pub q: Coordinates,
+    /// Velocity relabelled.
+    pub qd: Coordinates,
+}
+
+/// The planar biped: parameters turned into bodies and points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BipedModel {
+    parameters: BipedParameters,
+    bodies: [Body; LINKS],
+    stance_heel: ChainPoint,
+    stance_toe: ChainPoint,
+    stance_knee: ChainPoint,
+    hip: ChainPoint,
+    swing_knee: ChainPoint,
+    swing_ankle: ChainPoint,
+    swing_heel: ChainPoint,
+    swing_toe: ChainPoint,
+}
+
+impl BipedModel {
+    /// Validates `parameters` and builds the model.
+    pub fn new(parameters: BipedParameters) -> Result<Self, ParameterError> {
+        parameters.validate()?;
+        let BipedParameters {
+            foot,
+            calf,
+            thigh,
+            torso,
+            ..
+        } = parameters;
+        let (lc, lt) = (calf.length, thigh.length);
+        let ankle = ChainPoint::ANKLE;
+        let stance_knee = ankle.then(Link::StanceCalf, 0.0, lc);
+        let hip = stance_knee.then(Link::StanceThigh, 0.0, lt);
+        let swing_knee = hip.then(Link::SwingThigh, 0.0, -lt);
+        let swing_ankle = swing_knee.then(Link::SwingCalf, 0.0, -lc);
+        let sole = -foot.ankle_height;
+        let body = |mass, inertia, link: Link, com| Body {
+            mass,
+            inertia,
+            link: link as usize,
+            com,
+        };
+        let bodies = [
+            body(
+                foot.mass,
+                foot.inertia,
+                Link::StanceFoot,
+                ankle.then(Link::StanceFoot, foot.com_forward, -foot.com_below_ankle),
+            ),
+            body(
+                calf.mass,
+                calf.inertia,
+                Link::StanceCalf,
+                ankle.then(Link::StanceCalf, 0.0, calf.com_from_lower_joint),
+            ),
+            body(
+                thigh.mass,
+                thigh.inertia,
+                Link::StanceThigh,
+                stance_knee.then(Link::StanceThigh, 0.0, thigh.com_from_lower_joint),
+            ),
+            body(
+                torso.mass,
+                torso.inertia,
+                Link::Torso,
+                hip.then(Link::Torso, 0.0, torso.com_above_hip),
+            ),
+            body(
+                thigh.mass,
+                thigh.inertia,
+                Link::SwingThigh,
+                hip.then(Link::SwingThigh, 0.0, -(lt - thigh.com_from_lower_joint)),
+            ),
+            body(
+                calf.mass,
+                calf.inertia,
+                Link::SwingCalf,
+                swing_knee.then(Link::SwingCalf, 0.0, -(lc - calf.com_from_lower_joint)),
+            ),
+            body(
+                foot.mass,
+                foot.inertia,
+                Link::SwingFoot,
+                swing_ankle.then(Link::SwingFoot, foot.com_forward, -foot.com_below_ankle),
+            ),
+        ];
+        Ok(Self {
+            parameters,
+            bodies,
+            stance_heel: ankle.then(Link::StanceFoot, -foot.heel, sole),
+            stance_toe: ankle.then(Link::StanceFoot, foot.toe, sole),
+            stance_knee,
+            hip,
+            swing_knee,
+            swing_ankle,
+            swing_heel: swing_ankle.then(Link::SwingFoot, -foot.heel, sole),
+            swing_toe: swing_ankle.then(Link::SwingFoot, foot.toe, sole),
+        })
+    }
+
+    /// The parameters the model was built from.
+    #[must_use]
+    pub fn parameters(&self) -> &BipedParameters {
+        &self.parameters
+    }
+
+    /// Absolute angle of `link` at q.
+    #[must_use]
+    pub fn link_angle(&self, link: Link, q: &Coordinates) -> f64 {
+        link_angle(link as usize, q)
+    }
+
+    /// Every joint and foot point at q.
+    #[must_use]
+    pub fn skeleton(&self, q: &Coordinates) -> Skeleton {
+        let frames = Frames::new(q);
+        let at = |point: &ChainPoint| point_position(&frames, q, point);
+        let foot = |ankle: Vector2<f64>, heel, toe, link: Link| FootPoints {
+            ankle,
+            heel: at(heel),
+            toe: at(toe),
+            angle: link_angle(link as usize, q),
+        };
+        Skeleton {
+            stance_foot: foot(
+                at(&ChainPoint::ANKLE),
+                &self.stance_heel,
+                &self.stance_toe,
+                Link::StanceFoot,
+            ),
+            stance_knee: at(&self.stance_knee),
+            hip: at(&self.hip),
+            torso_com: at(&self.bodies[Link::Torso as usize].com),
+            swing_knee: at(&self.swing_knee),
+            swing_foot: foot(
+                at(&self.swing_ankle),
+                &self.swing_heel,
+                &self.swing_toe,
+                Link::SwingFoot,
+            ),
+            center_of_mass: self.center_of_mass(q),
+        }
+    }
+
+    /// The whole robot's centre of mass.
+    #[must_use]
+    pub fn center_of_mass(&self, q: &Coordinates) -> Vector2<f64> {
+        let frames = Frames::new(q);
+        let weighted = self.bodies.iter().fold(Vector2::zeros(), |sum, b| {
+            sum + point_position(&frames, q, &b.com) * b.mass
+        });
+        weighted / self.parameters.total_mass()
+    }
+
+    /// Position, Jacobian and J̇q̇ of the hip.
+    #[must_use]
+    pub fn hip_motion(&self, q: &Coordinates, qd: &Coordinates) -> PointMotion {
+        point_motion(&Frames::new(q), q, qd, &self.hip)
+    }
+
+    /// Position, Jacobian and J̇q̇ of the swing heel and toe.
+    #[must_use]
+    pub fn swing_heel_toe(&self, q: &Coordinates, qd: &Coordinates) -> [PointMotion; 2] {
+        let frames = Frames::new(q);
+        [
+            point_motion(&frames, q, qd, &self.swing_heel),
+            point_motion(&frames, q, qd, &self.swing_toe),
+        ]
+    }
+
+    /// Swing ankle pose (x, z, φ_nsf), its Jacobian and J̇q̇.
+    #[must_use]
+    pub fn swing_foot(&self, q: &Coordinates, qd: &Coordinates) -> SwingFootMotion {
+        let ankle = point_motion(&Frames::new(q), q, qd, &self.swing_ankle);
+        let angle_row = ANGLE_MAP[Link::SwingFoot as usize];
+        let mut jacobian = SMatrix::<f64, 3, DOF>::zeros();
+        jacobian.fixed_rows_mut::<2>(0).copy_from(&ankle.jacobian);
+        for j in 0..DOF {
+            jacobian[(2, j)] = angle_row[j];
+        }
+        SwingFootMotion {
+            pose: Vector3::new(
+                ankle.position.x,
+                ankle.position.y,
+                link_angle(Link::SwingFoot as usize, q),
+            ),
+            jacobian,
+            bias: Vector3::new(ankle.bias.x, ankle.bias.y, 0.0),
+        }
+    }
+
+    /// The inertia matrix D(q).
+    #[must_use]
+    pub fn mass_matrix(&self, q: &Coordinates) -> SMatrix<f64, DOF, DOF> {
+        let frames = Frames::new(q);
+        let zero = Coordinates::zeros();
+        let mut d = SMatrix::<f64, DOF, DOF>::zeros();
+        for body in &self.bodies {
+            let j = point_motion(&frames, q, &zero, &body.com).jacobian;
+            d += j.transpose() * j * body.mass;
+            let a = SVector::<f64, DOF>::from_row_slice(&ANGLE_MAP[body.link]);
+            d += a * a.transpose() * body.inertia;
+        }
+        d
+    }
+
+    /// H(q, q̇): Coriolis, centrifugal and gravity terms of D q̈ + H = Bu + J_hᵀF.
+    #[must_use]
+    pub fn bias_forces(&self, q: &Coordinates, qd: &Coordinates) -> Coordinates {
+        let frames = Frames::new(q);
+        let g = self.parameters.gravity;
+        let mut h = Coordinates::zeros();
+        for body in &self.bodies {
+            let motion = point_motion(&frames, q, qd, &body.com);
+            let force = (motion.bias + Vector2::new(0.0, g)) * body.mass;
+            h += motion.jacobian.transpose() * force;
+        }
+        h
+    }
+
+    /// Kinetic energy ½q̇ᵀD(q)q̇.
+    #[must_use]
+    pub fn kinetic_energy(&self, q: &Coordinates, qd: &Coordinates) -> f64 {
+        0.5 * qd.dot(&(self.mass_matrix(q) * qd))
+    }
+
+    /// Potential energy Σ m g z_c (zero at z = 0).
+    #[must_use]
+    pub fn potential_energy(&self, q: &Coordinates) -> f64 {
+        self.parameters.total_mass() * self.parameters.gravity * self.center_of_mass(q).y
+    }
+
+    /// Unconstrained (flying) dynamics: q̈ = D⁻¹(Bu − H).
+    pub fn free_dynamics(
+        &self,
+        q: &Coordinates,
+        qd: &Coordinates,
+        torques: &Torques,
+    ) -> Result<Coordinates, DynamicsError> {
+        check_finite(q, qd, torques)?;
+        let d = self.mass_matrix(q);
+        let mut rhs = -self.bias_forces(q, qd);
+        let mut joint_rows = rhs.fixed_rows_mut::<JOINTS>(index::JOINT_START);
+        joint_rows += torques;
+        let cholesky = Cholesky::new(d).ok_or(DynamicsError::SingularInertia)?;
+        Ok(cholesky.solve(&rhs))
+    }
+
+    /// Dynamics with the stance foot held (h(q) = const, J_h = [I₃ 0], J̇_h = 0): the
+    /// joints obey D₂₂θ̈ = u − H₂ and the ground supplies (F^fx, F^fz, F^my) = D₁₂θ̈ + H₁.
+    pub fn constrained_dynamics(
+        &self,
+        q: &Coordinates,
+        qd: &Coordinates,
+        torques: &Torques,
+    ) -> Result<ConstrainedDynamics, DynamicsError> {
+        check_finite(q, qd, torques)?;
+        let d = self.mass_matrix(q);
+        let h = self.bias_forces(q, qd);
+        let d22 = d.fixed_view::<JOINTS, JOINTS>(index::JOINT_START, index::JOINT_START);
+        let h2 = h.fixed_rows::<JOINTS>(index::JOINT_START);
+        let cholesky = Cholesky::<f64, Const<JOINTS>>::new(d22.into_owned())
+            .ok_or(DynamicsError::SingularInertia)?;
+        let joint_acceleration = cholesky.solve(&(torques - h2));
+        let d12 = d.fixed_view::<3, JOINTS>(0, index::JOINT_START);
+        let wrench = ContactWrench::from_constraint_order(
+            &(d12 * joint_acceleration + h.fixed_rows::<3>(0)),
+        );
+        let mut acceleration = Coordinates::zeros();
+        acceleration
+            .fixed_rows_mut::<JOINTS>(index::JOINT_START)
+            .copy_from(&joint_acceleration);
+        Ok(ConstrainedDynamics {
+            acceleration,
+            wrench,
+        })
+    }
+
+    /// Plastic impact of the flat swing foot (3 constraints: ankle x, z and foot angle) on
+    /// the extended inertia matrix, then the relabelling Δ of SPEC section 3.
+    pub fn impact(&self, q: &Coordinates, qd: &Coordinates) -> Result<Impact, DynamicsError> {
+        check_finite(q, qd, &Torques::zeros())?;
+        let d = self.mass_matrix(q);
+        let cholesky = Cholesky::new(d).ok_or(DynamicsError::SingularInertia)?;
+        let foot = self.swing_foot(q, qd);
+        let jt = foot.jacobian.transpose();
+        let d_inv_jt = cholesky.solve(&jt);
+        let schur = foot.jacobian * d_inv_jt;
+        let schur = Cholesky::new(schur).ok_or(DynamicsError::SingularInertia)?;
+        let impulse = schur.solve(&(-(foot.jacobian * qd)));
+        let velocity_after = qd + d_inv_jt * impulse;
+
+        let relabel = |values: &Coordinates, pose: Vector3<f64>| {
+            let mut out = Coordinates::zeros();
+            out[index::PX] = pose.x;
+            out[index::PZ] = pose.y;
+            out[index::SF] = pose.z;
+            for (new, old) in RELABEL {
+                out[new] = values[old];
+            }
+            out
+        };
+        let foot_rate = foot.jacobian * velocity_after;
+        Ok(Impact {
+            velocity_after,
+            impulse,
+            q: relabel(q, foot.pose),
+            qd: relabel(&velocity_after, foot_rate),
+        })
+    }
+}
+
+/// (new index, old index) of the joint permutation at impact.
+const RELABEL: [(usize, usize); JOINTS] = [
+    (index::SA, index::NSA),
+    (index::SK, index::NSK),
+    (index::SH, index::NSH),
+    (index::NSH, index::SH),
+    (index::NSK, index::SK),
+    (index::NSA, index::SA),
+];
+
+/// Applies the joint relabelling of SPEC section 3 to q (the stance-foot pose is left as
+/// it is): an involution, so applying it twice is the identity.
+#[must_use]
+pub fn relabel_joints(q: &Coordinates) -> Coordinates {
+    let mut out = *q;
+    for (new, old) in RELABEL {
+        out[new] = q[old];
+    }
+    out
+}
+
+fn check_finite(q: &Coordinates, qd: &Coordinates, torques: &Torques) -> Result<(), DynamicsError> {
+    let finite = q
+        .iter()
+        .chain(qd.iter())
+        .chain(torques.iter())
+        .all(|v| v.is_finite());
+    if finite {
+        Ok(())
+    } else {
+        Err(DynamicsError::NonFinite)
+    }
+}
