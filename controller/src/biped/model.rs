@@ -543,9 +543,22 @@ impl BipedModel {
         let mut d = SMatrix::<f64, DOF, DOF>::zeros();
         for body in &self.bodies {
             let j = point_motion(&frames, q, &zero, &body.com).jacobian;
-            d += j.transpose() * j * body.mass;
-            let a = SVector::<f64, DOF>::from_row_slice(&ANGLE_MAP[body.link]);
-            d += a * a.transpose() * body.inertia;
+            // Link k's point depends on (p_x, p_z) and the angles of links 0..=k, i.e. on the
+            // first k + 3 coordinates only: accumulate that block's upper triangle.
+            let columns = body.link + 3;
+            let angle_row = &ANGLE_MAP[body.link];
+            for r in 0..columns {
+                for c in r..columns {
+                    let translational = j[(0, r)] * j[(0, c)] + j[(1, r)] * j[(1, c)];
+                    d[(r, c)] +=
+                        body.mass * translational + body.inertia * angle_row[r] * angle_row[c];
+                }
+            }
+        }
+        for r in 0..DOF {
+            for c in 0..r {
+                d[(r, c)] = d[(c, r)];
+            }
         }
         d
     }

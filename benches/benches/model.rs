@@ -1,0 +1,85 @@
+//! The biped model's per-tick costs and the simulator's throughput: D(q), H(q, q̇), the
+//! stance-held dynamics (D, H, a 6×6 Cholesky and the wrench) at the thesis's initial
+//! state, and 10 s of single support at 1 kHz (10 RK4 sub-steps per tick, a joint-PD
+//! posture controller, every physical check on).
+
+use std::hint::black_box;
+
+use controller::biped::{
+    BipedModel, BipedParameters, Coordinates, Torques, thesis_initial_configuration,
+};
+use criterion::{Criterion, criterion_group, criterion_main};
+use host_sim::hybrid::{BipedState, HybridSimulator, JointPd, Outcome, SimulationSettings};
+
+fn state(model: &BipedModel) -> (Coordinates, Coordinates) {
+    let q = thesis_initial_configuration(model.parameters().foot.ankle_height);
+    let qd = Coordinates::from_row_slice(&[0.0, 0.0, 0.0, -1.1, 0.4, 0.6, 0.9, -0.8, 0.3]);
+    (q, qd)
+}
+
+fn model_terms(c: &mut Criterion) {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let (q, qd) = state(&model);
+    let u = Torques::from_row_slice(&[5.0, -10.0, 3.0, 2.0, -4.0, 1.0]);
+    let mut group = c.benchmark_group("biped-model");
+    group.bench_function("mass_matrix", |b| {
+        b.iter(|| model.mass_matrix(black_box(&q)))
+    });
+    group.bench_function("bias_forces", |b| {
+        b.iter(|| model.bias_forces(black_box(&q), black_box(&qd)))
+    });
+    group.bench_function("constrained_dynamics", |b| {
+        b.iter(|| model.constrained_dynamics(black_box(&q), black_box(&qd), black_box(&u)))
+    });
+    group.finish();
+}
+
+/// The one-legged standing posture of the simulator tests (centre of mass 5 cm ahead of
+/// the stance ankle), found the same way.
+fn standing(model: &BipedModel) -> Coordinates {
+    let a_h = model.parameters().foot.ankle_height;
+    let posture = |sa: f64| {
+        let (sk, nsh, nsk) = (0.1, -0.4, 0.8);
+        Coordinates::from_row_slice(&[0.0, a_h, 0.0, sa, sk, -(sa + sk), nsh, nsk, -nsh - nsk])
+    };
+    let (mut lo, mut hi) = (-0.4, 0.4);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if model.center_of_mass(&posture(mid)).x > 0.05 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    posture(0.5 * (lo + hi))
+}
+
+fn simulation(c: &mut Criterion) {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let q = standing(&model);
+    let mut target = [0.0; 6];
+    target.copy_from_slice(&q.as_slice()[3..]);
+    let mut settings = SimulationSettings::for_model(&model, 10.0);
+    settings.record_every = 100;
+    let sim = HybridSimulator::new(model, settings).unwrap();
+    let mut group = c.benchmark_group("hybrid-simulator");
+    group.sample_size(10);
+    group.bench_function("single_support_10s_at_1kHz", |b| {
+        b.iter(|| {
+            let mut pd = JointPd::new(model, target, 300.0, 30.0);
+            let run = sim.run(
+                &mut pd,
+                BipedState {
+                    q,
+                    qd: Coordinates::zeros(),
+                },
+            );
+            assert_eq!(run.outcome, Outcome::Completed);
+            run.end_time
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, model_terms, simulation);
+criterion_main!(benches);
