@@ -5,8 +5,8 @@
 //! impact's defining properties; and the thesis's initial condition.
 
 use controller::biped::{
-    BipedModel, BipedParameters, Coordinates, DOF, Link, Torques, WalkingOutputs, index,
-    relabel_joints, thesis_initial_configuration,
+    BipedModel, BipedParameters, Coordinates, DOF, Link, Torques, WalkingOutputs, actuation_matrix,
+    index, relabel_joints, stance_constraint_jacobian, thesis_initial_configuration,
 };
 use nalgebra::Vector2;
 use rand::{RngExt, SeedableRng};
@@ -268,11 +268,12 @@ fn constrained_dynamics_satisfy_the_full_equations_of_motion() {
         qd.fixed_rows_mut::<3>(0).fill(0.0);
         let u = Torques::from_fn(|_, _| rng.random_range(-30.0..30.0));
         let c = model.constrained_dynamics(&q, &qd, &u).unwrap();
-        let mut generalized = Coordinates::zeros();
-        generalized[index::PX] = c.wrench.horizontal;
-        generalized[index::PZ] = c.wrench.vertical;
-        generalized[index::SF] = c.wrench.moment;
-        generalized.fixed_rows_mut::<6>(3).copy_from(&u);
+        let wrench =
+            nalgebra::Vector3::new(c.wrench.horizontal, c.wrench.vertical, c.wrench.moment);
+        let generalized =
+            actuation_matrix() * u + stance_constraint_jacobian().transpose() * wrench;
+        // J_h q̈ + J̇_h q̇ = 0 with J̇_h = 0.
+        assert_eq!((stance_constraint_jacobian() * c.acceleration).norm(), 0.0);
         let residual =
             model.mass_matrix(&q) * c.acceleration + model.bias_forces(&q, &qd) - generalized;
         assert!(

@@ -8,7 +8,7 @@ pub mod parameters;
 
 pub use model::{
     BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError, Impact,
-    JOINTS, Link, Torques, index, relabel_joints,
+    JOINTS, Link, Torques, actuation_matrix, index, relabel_joints, stance_constraint_jacobian,
 };
 pub use outputs::{LinearOutput, OutputMotion, WalkingOutputs};
 pub use parameters::{BipedParameters, Foot, LegLink, Torso};

@@ -669,6 +669,25 @@ impl BipedModel {
     }
 }
 
+/// B = [0₃ₓ₆; I₆]: the six motors drive the six joints directly (SPEC section 3).
+#[must_use]
+pub fn actuation_matrix() -> SMatrix<f64, DOF, JOINTS> {
+    SMatrix::from_fn(|r, c| {
+        if r == index::JOINT_START + c {
+            1.0
+        } else {
+            0.0
+        }
+    })
+}
+
+/// J_h = [I₃ 0], the Jacobian of the stance-foot constraint h(q) = (p_x, p_z, θ_sf) − h₀.
+/// It is constant, so J̇_h q̇ = 0.
+#[must_use]
+pub fn stance_constraint_jacobian() -> SMatrix<f64, 3, DOF> {
+    SMatrix::from_fn(|r, c| if r == c { 1.0 } else { 0.0 })
+}
+
 /// (new index, old index) of the joint permutation at impact.
 const RELABEL: [(usize, usize); JOINTS] = [
     (index::SA, index::NSA),
