@@ -267,15 +267,19 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     fn start_unconstrained(&mut self) {
         // Column c of J = L⁻ᵀ is row c of L⁻¹, and row c of L⁻¹ is
         // (e_c − Σ_{k<c} L[c][k]·row_k(L⁻¹)) / L[c][c]: row-oriented axpys on rows already found.
+        // Row k of L⁻¹ is zero beyond entry k, so each axpy stops there.
         for col in 0..N {
             let mut column = [0.0; N];
             column[col] = 1.0;
             let l_row = self.chol[col];
             for (k, earlier) in self.j.iter().take(col).enumerate() {
-                axpy(&mut column, -l_row[k], earlier);
+                let weight = l_row[k];
+                for (value, e) in column.iter_mut().zip(earlier).take(k + 1) {
+                    *value -= weight * e;
+                }
             }
             let inverse = 1.0 / l_row[col];
-            for value in column.iter_mut() {
+            for value in column.iter_mut().take(col + 1) {
                 *value *= inverse;
             }
             self.j[col] = column;
@@ -604,30 +608,47 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         outside <= tolerance * tolerance * total
     }
 
-    /// Appends `row` (whose d is in `self.d`) to the active set: Givens rotations zero
-    /// d below position q, turning J accordingly, and d₁ becomes R's new column.
+    /// Appends `row` (whose d is in `self.d`) to the active set: one Householder reflection
+    /// of J's columns q.. maps d₂ onto its first entry, and d₁ with that entry becomes R's
+    /// new column. (A reflection rather than a sweep of Givens rotations: one square root
+    /// on the critical path instead of one per rotation, and two vectorisable passes.)
     fn add_active(&mut self, row: Row, multiplier: f64) -> Result<(), Status> {
         let q = self.n_active;
         if q >= N {
             return Err(Status::NumericalError(fault(row)));
         }
-        for lower in ((q + 1)..N).rev() {
-            let upper = lower - 1;
-            let (a, b) = (self.d[upper], self.d[lower]);
-            let h = libm::sqrt(a * a + b * b);
-            if h == 0.0 {
-                continue;
+        let tail_norm = libm::sqrt(self.d[q..].iter().map(|v| v * v).sum::<f64>());
+        let head = self.d[q];
+        if tail_norm > 0.0 && self.d[q + 1..].iter().any(|v| *v != 0.0) {
+            // v = d₂ + sign(d_q)‖d₂‖e₁ (no cancellation), H = I − vvᵀ/(‖d₂‖(‖d₂‖ + |d_q|)).
+            let sigma = if head < 0.0 { -tail_norm } else { tail_norm };
+            let mut v = [0.0; N];
+            v[q..].copy_from_slice(&self.d[q..]);
+            v[q] += sigma;
+            let beta = 1.0 / (sigma * v[q]);
+            // y = J₂v, then J₂ ← J₂ − βyvᵀ, column by column.
+            let mut y = [0.0; N];
+            for c in q..N {
+                axpy(&mut y, v[c], &self.j[c]);
             }
-            let (mut cc, mut ss) = (a / h, b / h);
-            self.d[lower] = 0.0;
-            if cc < 0.0 {
-                cc = -cc;
-                ss = -ss;
-                self.d[upper] = -h;
-            } else {
-                self.d[upper] = h;
+            for c in q..N {
+                axpy(&mut self.j[c], -beta * v[c], &y);
             }
-            rotate_columns(&mut self.j, upper, lower, cc, ss);
+            // H d₂ = −σe₁; when that is negative, flip column q so R's diagonal is positive.
+            if sigma > 0.0 {
+                for value in self.j[q].iter_mut() {
+                    *value = -*value;
+                }
+            }
+            self.d[q] = tail_norm;
+            for value in self.d[q + 1..].iter_mut() {
+                *value = 0.0;
+            }
+        } else if head < 0.0 {
+            for value in self.j[q].iter_mut() {
+                *value = -*value;
+            }
+            self.d[q] = -head;
         }
         self.r[q] = [0.0; N];
         self.r[q][..=q].copy_from_slice(&self.d[..=q]);
@@ -746,6 +767,7 @@ fn fault(row: Row) -> NumericalFault {
 
 /// The Givens update shared by constraint addition and removal (the `xny` form of
 /// Goldfarb–Idnani, which reuses the rotated first column for the second). `first < second`.
+#[inline(always)]
 fn rotate_columns<const N: usize>(
     j: &mut [[f64; N]; N],
     first: usize,
@@ -754,15 +776,18 @@ fn rotate_columns<const N: usize>(
     ss: f64,
 ) {
     let xny = ss / (1.0 + cc);
-    let (head, tail) = j.split_at_mut(second);
-    let (Some(a), Some(b)) = (head.get_mut(first), tail.first_mut()) else {
+    let (Some(&a), Some(&b)) = (j.get(first), j.get(second)) else {
         return;
     };
-    for (a_k, b_k) in a.iter_mut().zip(b.iter_mut()) {
-        let rotated = *a_k * cc + *b_k * ss;
-        *b_k = xny * (*a_k + rotated) - *b_k;
-        *a_k = rotated;
+    let mut rotated_a = [0.0; N];
+    let mut rotated_b = [0.0; N];
+    for k in 0..N {
+        let rotated = a[k] * cc + b[k] * ss;
+        rotated_b[k] = xny * (a[k] + rotated) - b[k];
+        rotated_a[k] = rotated;
     }
+    j[first] = rotated_a;
+    j[second] = rotated_b;
 }
 
 /// In-place Cholesky H = LLᵀ of the lower triangle (row-major). False when a pivot is not
@@ -784,13 +809,14 @@ fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
             return false;
         }
         let diagonal = libm::sqrt(pivot);
+        let inverse = 1.0 / diagonal;
         a[col][col] = diagonal;
         for row in (col + 1)..N {
             let mut value = a[row][col];
             for k in 0..col {
                 value -= a[row][k] * a[col][k];
             }
-            a[row][col] = value / diagonal;
+            a[row][col] = value * inverse;
         }
     }
     true
