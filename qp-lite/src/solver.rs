@@ -112,6 +112,8 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     j: [[f64; N]; N],
     /// R, upper triangular, stored by columns: `r[col][row]`.
     r: [[f64; N]; N],
+    /// 1/R[k][k], so the triangular solves on the critical path multiply instead of divide.
+    r_inverse_diagonal: [f64; N],
     r_norm: f64,
     x: [f64; N],
     /// The augmented-Lagrangian weight ρ in use.
@@ -146,6 +148,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             lin: [0.0; N],
             j: [[0.0; N]; N],
             r: [[0.0; N]; N],
+            r_inverse_diagonal: [0.0; N],
             r_norm: 1.0,
             x: [0.0; N],
             rho: 0.0,
@@ -305,16 +308,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         problem: &Problem<N, ME, MI>,
         warm_start: Option<&ActiveSet<MI>>,
     ) -> Result<(), Status> {
-        for row in 0..ME {
-            self.impose(Row::Equality(row), self.settings.dependency_tolerance)?;
-        }
-        if let Some(warm) = warm_start {
-            for row in warm.iter() {
-                if row < MI {
-                    self.impose(Row::Inequality(row), WARM_START_DEPENDENCY_TOLERANCE)?;
-                }
-            }
-        }
+        self.impose_block(warm_start)?;
         // Each pass ends with x and u recomputed from the active set alone, then checked
         // against every condition; a pass can only be wrong after round-off misled it (a
         // badly conditioned warm-start guess), and the next pass starts from the exact point.
@@ -378,7 +372,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             for earlier in 0..position {
                 value -= self.r[position][earlier] * w[earlier];
             }
-            w[position] = value / self.r[position][position];
+            w[position] = value * self.r_inverse_diagonal[position];
         }
         for position in 0..q {
             axpy(&mut dx, w[position], &self.j[position]);
@@ -388,7 +382,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             for later in (position + 1)..q {
                 value -= self.r[later][position] * self.dual_step[later];
             }
-            self.dual_step[position] = value / self.r[position][position];
+            self.dual_step[position] = value * self.r_inverse_diagonal[position];
         }
         for k in 0..N {
             self.x[k] += dx[k];
@@ -398,45 +392,94 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         }
     }
 
-    /// Holds `row` at equality whatever the sign of its multiplier (equalities, and the
-    /// warm-start guess). A row dependent on the active ones is skipped when it is met
-    /// and is infeasible when it is not.
-    fn impose(&mut self, row: Row, dependency_tolerance: f64) -> Result<(), Status> {
-        let (normal, bound) = self.normal(row);
-        self.directions(&normal);
-        let slack = dot(&normal, &self.x) - bound;
-        if self.is_dependent(dependency_tolerance) {
-            return if libm::fabs(slack)
-                <= self.settings.feasibility_tolerance * (1.0 + libm::fabs(bound))
+    /// Imposes the equalities and then the warm-start rows at equality in one block, from
+    /// the unconstrained minimiser x₀: each independent row is appended to the factors
+    /// (d = Jᵀn and one reflection), and only then is x = x₀ + J₁w found from Rᵀw = c − Nᵀx₀
+    /// and u = R⁻¹w — the same point and multipliers as imposing them one at a time, without
+    /// the intermediate steps. A dependent equality is redundant when the accepted
+    /// equalities satisfy it and infeasible otherwise; a dependent warm-start row is skipped.
+    fn impose_block(&mut self, warm_start: Option<&ActiveSet<MI>>) -> Result<(), Status> {
+        let start = self.x;
+        let mut dependent = [false; ME];
+        for row in 0..ME {
+            if !self
+                .append_if_independent(Row::Equality(row), self.settings.dependency_tolerance)?
             {
-                match row {
-                    Row::Equality(index) => {
-                        if let Some(flag) = self.eq_redundant.get_mut(index) {
-                            *flag = true;
-                        }
-                        Ok(())
-                    }
-                    Row::Inequality(_) => Ok(()),
+                dependent[row] = true;
+            }
+        }
+        let mut w = [0.0; N];
+        self.solve_block(&start, &mut w, 0);
+        let tolerance = self.settings.feasibility_tolerance;
+        for (row, is_dependent) in dependent.iter().enumerate() {
+            if *is_dependent {
+                let (normal, bound) = self.normal(Row::Equality(row));
+                let slack = dot(&normal, &self.x) - bound;
+                if libm::fabs(slack) > tolerance * (1.0 + libm::fabs(bound)) {
+                    return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
+                        row,
+                    }));
                 }
-            } else {
-                match row {
-                    Row::Equality(index) => {
-                        Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
-                            row: index,
-                        }))
-                    }
-                    // A wrong warm-start guess, not a verdict: leave it to the dual iterations.
-                    Row::Inequality(_) => Ok(()),
+                self.eq_redundant[row] = true;
+            }
+        }
+        if let Some(warm) = warm_start {
+            let first_warm = self.n_active;
+            for row in warm.iter() {
+                if row < MI && !self.in_active[row] {
+                    self.append_if_independent(
+                        Row::Inequality(row),
+                        WARM_START_DEPENDENCY_TOLERANCE,
+                    )?;
                 }
-            };
+            }
+            self.solve_block(&start, &mut w, first_warm);
+        }
+        // u = R⁻¹w.
+        let q = self.n_active;
+        for position in (0..q).rev() {
+            let mut value = w[position];
+            for later in (position + 1)..q {
+                value -= self.r[later][position] * self.u[later];
+            }
+            self.u[position] = value * self.r_inverse_diagonal[position];
+        }
+        Ok(())
+    }
+
+    /// Appends `row` to the factors unless its normal lies in the span of the active ones.
+    fn append_if_independent(
+        &mut self,
+        row: Row,
+        dependency_tolerance: f64,
+    ) -> Result<bool, Status> {
+        let (normal, _) = self.normal(row);
+        for (d, column) in self.d.iter_mut().zip(&self.j) {
+            *d = dot(column, &normal);
+        }
+        if self.is_dependent(dependency_tolerance) {
+            return Ok(false);
         }
         self.count_iteration()?;
-        let step = -slack / dot(&self.z, &normal);
-        axpy(&mut self.x, step, &self.z);
-        for position in 0..self.n_active {
-            self.u[position] -= step * self.dual_step[position];
+        self.add_active(row, 0.0)?;
+        Ok(true)
+    }
+
+    /// Forward substitution Rᵀw = c − Nᵀx₀ for positions `from..` of the active set, then
+    /// x = x₀ + Σ_{p<q} w_p J_p.
+    fn solve_block(&mut self, start: &[f64; N], w: &mut [f64; N], from: usize) {
+        for position in from..self.n_active {
+            let (normal, bound) = self.normal(self.active[position]);
+            let mut value = bound - dot(&normal, start);
+            for earlier in 0..position {
+                value -= self.r[position][earlier] * w[earlier];
+            }
+            w[position] = value * self.r_inverse_diagonal[position];
         }
-        self.add_active(row, step)
+        self.x = *start;
+        for position in 0..self.n_active {
+            axpy(&mut self.x, w[position], &self.j[position]);
+        }
     }
 
     /// After a warm start, releases (one at a time, the most negative first) inequalities
@@ -596,7 +639,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             for later in (position + 1)..self.n_active {
                 sum -= self.r[later][position] * self.dual_step[later];
             }
-            self.dual_step[position] = sum / self.r[position][position];
+            self.dual_step[position] = sum * self.r_inverse_diagonal[position];
         }
     }
 
@@ -657,6 +700,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             return Err(Status::NumericalError(fault(row)));
         }
         self.r_norm = self.r_norm.max(pivot);
+        self.r_inverse_diagonal[q] = 1.0 / self.d[q];
         self.active[q] = row;
         self.u[q] = multiplier;
         self.n_active = q + 1;
@@ -711,6 +755,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 self.r[col][k + 1] = xny * (t1 + rotated) - t2;
             }
             rotate_columns(&mut self.j, k, k + 1, cc, ss);
+        }
+        for k in position..q {
+            self.r_inverse_diagonal[k] = 1.0 / self.r[k][k];
         }
     }
 
