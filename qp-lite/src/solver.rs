@@ -909,24 +909,23 @@ fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: u
         .fold(0.0, |acc: f64, v| acc.max(libm::fabs(*v)))
 }
 
-/// a·b with two interleaved pairs of partial sums, a shape LLVM turns into packed SSE2/NEON
-/// multiply-adds.
+/// a·b with four partial sums in an array, a shape LLVM turns into packed SSE2/NEON
+/// multiply-adds (two 2-wide accumulators) without a horizontal add per element.
 #[inline(always)]
 fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    let (mut p0, mut p1, mut p2, mut p3) = (0.0, 0.0, 0.0, 0.0);
-    let mut k = 0;
-    while k + 4 <= N {
-        p0 += a[k] * b[k];
-        p1 += a[k + 1] * b[k + 1];
-        p2 += a[k + 2] * b[k + 2];
-        p3 += a[k + 3] * b[k + 3];
-        k += 4;
+    let mut partial = [0.0; 4];
+    let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
+    for (ca, cb) in a_chunks.zip(b_chunks) {
+        for i in 0..4 {
+            partial[i] += ca[i] * cb[i];
+        }
     }
-    while k < N {
-        p0 += a[k] * b[k];
-        k += 1;
+    let mut tail = 0.0;
+    for (x, y) in a_rest.iter().zip(b_rest) {
+        tail += x * y;
     }
-    (p0 + p2) + (p1 + p3)
+    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
 }
 
 #[inline(always)]
