@@ -65,6 +65,15 @@ impl<const N: usize, const ME: usize, const MI: usize> Solution<N, ME, MI> {
     }
 }
 
+/// What [`Solver::factor_augmented_hessian`] found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Factorization {
+    Definite,
+    NotDefinite,
+    /// Non-finite or asymmetric data: validate the problem to say which.
+    Suspicious,
+}
+
 /// Which constraint sits at a position of the active set.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Row {
@@ -181,11 +190,18 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         problem: &Problem<N, ME, MI>,
         warm_start: Option<&ActiveSet<MI>>,
     ) -> Solution<N, ME, MI> {
-        if let Err(why) = problem.validate(self.settings.symmetry_tolerance) {
-            return Solution::failed(Status::InvalidInput(why));
+        // Validation rides on the set-up passes, which read every number anyway: a NaN or
+        // infinity anywhere reaches a row norm, a bound, f̄ or H̄, and the symmetry of H is
+        // compared where both triangles are loaded. Only when a probe trips is the problem
+        // scanned, to name the entry.
+        let rows_finite = self.load_scaled(problem);
+        let factored = self.factor_augmented_hessian(problem);
+        if !rows_finite || factored == Factorization::Suspicious {
+            if let Err(why) = problem.validate(self.settings.symmetry_tolerance) {
+                return Solution::failed(Status::InvalidInput(why));
+            }
         }
-        self.load_scaled(problem);
-        if !self.factor_augmented_hessian(problem) {
+        if factored != Factorization::Definite {
             return Solution::failed(Status::NotStrictlyConvex);
         }
         self.start_unconstrained();
@@ -197,8 +213,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.unscaled_solution(problem, status)
     }
 
-    /// Copies the data into Goldfarb–Idnani form, with equilibration.
-    fn load_scaled(&mut self, problem: &Problem<N, ME, MI>) {
+    /// Copies the data into Goldfarb–Idnani form, with equilibration. False if a row norm or
+    /// bound came out non-finite (so the data holds NaN or infinity).
+    fn load_scaled(&mut self, problem: &Problem<N, ME, MI>) -> bool {
         let equilibrate = self.settings.equilibrate;
         for (col, scale) in self.col_scale.iter_mut().enumerate() {
             *scale = 1.0;
@@ -234,19 +251,37 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.in_bound,
             &mut self.in_scale,
         );
+        // 0·v is 0 for finite v and NaN otherwise; a NaN or infinite entry of a row makes its
+        // scaled normal or bound non-finite.
+        let mut probe = 0.0;
+        for (normal, bound) in self.eq_normal.iter().zip(&self.eq_bound) {
+            probe += bound * 0.0 + normal.iter().map(|v| v * 0.0).sum::<f64>();
+        }
+        for (normal, bound) in self.in_normal.iter().zip(&self.in_bound) {
+            probe += bound * 0.0 + normal.iter().map(|v| v * 0.0).sum::<f64>();
+        }
+        probe == 0.0
     }
 
-    /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its Cholesky factor exists.
-    fn factor_augmented_hessian(&mut self, problem: &Problem<N, ME, MI>) -> bool {
+    /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its Cholesky factor exists. On the
+    /// first pass it also probes H and f̄ for non-finite values and H for asymmetry.
+    fn factor_augmented_hessian(&mut self, problem: &Problem<N, ME, MI>) -> Factorization {
+        let tolerance = self.settings.symmetry_tolerance;
         for (attempt, rho) in AUGMENTATION_WEIGHTS.iter().enumerate() {
             if attempt > 0 && ME == 0 {
                 break;
             }
+            let mut probe = 0.0;
+            let mut symmetric = true;
             for row in 0..N {
                 for col in 0..=row {
                     // Symmetrise from both triangles so tiny asymmetries cannot bias L.
-                    let h = 0.5 * (problem.hessian[row][col] + problem.hessian[col][row]);
+                    let (lower, upper) = (problem.hessian[row][col], problem.hessian[col][row]);
+                    symmetric &= libm::fabs(upper - lower)
+                        <= tolerance * (libm::fabs(upper) + libm::fabs(lower));
+                    let h = 0.5 * (lower + upper);
                     let mut value = h * self.col_scale[row] * self.col_scale[col];
+                    probe += value * 0.0;
                     for normal in &self.eq_normal {
                         value += rho * normal[row] * normal[col];
                     }
@@ -257,13 +292,18 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                     lin -= rho * normal[row] * bound;
                 }
                 self.lin[row] = lin;
+                probe += lin * 0.0;
+            }
+            // NaN compares false, so a NaN-tainted symmetry test also trips this.
+            if attempt == 0 && !(symmetric && probe == 0.0) {
+                return Factorization::Suspicious;
             }
             if cholesky_in_place(&mut self.chol) {
                 self.rho = *rho;
-                return true;
+                return Factorization::Definite;
             }
         }
-        false
+        Factorization::NotDefinite
     }
 
     /// J = L⁻ᵀ, R = 0, x = −H̄⁻¹f̄ = −JJᵀf̄.
