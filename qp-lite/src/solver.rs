@@ -113,6 +113,13 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// Scaled inequality normals in Goldfarb–Idnani form `nᵀx̃ ≥ c`.
     in_normal: [[f64; N]; MI],
     in_bound: [f64; MI],
+    /// The largest ‖n_i‖ of the scaled inequality normals (1 when equilibrated).
+    in_norm_max: f64,
+    /// From the last violation scan that found none: the smallest distance of an inactive
+    /// slack to its violation threshold.
+    scan_margin: f64,
+    /// ‖Δx‖ of the last refinement step.
+    refine_step: f64,
     /// H̄ = DHD + ρÃ_eqᵀÃ_eq, then overwritten by its Cholesky factor L (lower, row-major).
     chol: [[f64; N]; N],
     /// f̄ = Df − ρÃ_eqᵀb̃_eq.
@@ -153,6 +160,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             eq_bound: [0.0; ME],
             in_normal: [[0.0; N]; MI],
             in_bound: [0.0; MI],
+            in_norm_max: 0.0,
+            scan_margin: 0.0,
+            refine_step: f64::INFINITY,
             chol: [[0.0; N]; N],
             lin: [0.0; N],
             j: [[0.0; N]; N],
@@ -242,7 +252,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.eq_bound,
             &mut self.eq_scale,
         );
-        scale_rows(
+        self.in_norm_max = scale_rows(
             &problem.ineq_matrix,
             &problem.ineq_rhs,
             &self.col_scale,
@@ -371,7 +381,16 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         let dual_ok = self.u[self.n_active_eq..self.n_active]
             .iter()
             .all(|u| *u >= -DUAL_TOLERANCE * (1.0 + largest));
-        dual_ok && self.most_violated().is_none()
+        if !dual_ok {
+            return false;
+        }
+        // The last scan found every inactive slack at least `scan_margin` clear of its
+        // threshold, and refinement moved each slack by at most ‖n_i‖‖Δx‖: when that is
+        // well inside the margin no row can have become violated, and the scan is skipped.
+        if self.in_norm_max * self.refine_step < 0.5 * self.scan_margin {
+            return true;
+        }
+        self.most_violated().is_none()
     }
 
     /// Recomputes x and the multipliers from the final active set alone, against the
@@ -385,12 +404,12 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     fn refine_on_active_set(&mut self, problem: &Problem<N, ME, MI>) {
         let q = self.n_active;
         let mut residual = self.lin;
+        let mut unscaled_x = [0.0; N];
+        for ((u, x), d) in unscaled_x.iter_mut().zip(&self.x).zip(&self.col_scale) {
+            *u = x * d;
+        }
         for (row, (h_row, scale)) in problem.hessian.iter().zip(&self.col_scale).enumerate() {
-            let mut hx = 0.0;
-            for ((h, d), x) in h_row.iter().zip(&self.col_scale).zip(&self.x) {
-                hx += h * d * x;
-            }
-            residual[row] += scale * hx;
+            residual[row] += scale * dot(h_row, &unscaled_x);
         }
         for normal in &self.eq_normal {
             let weight = self.rho * dot(normal, &self.x);
@@ -427,6 +446,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         for k in 0..N {
             self.x[k] += dx[k];
         }
+        self.refine_step = libm::sqrt(dot(&dx, &dx));
         for position in 0..q {
             self.u[position] += self.dual_step[position];
         }
@@ -554,7 +574,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// partial steps (and dropping a constraint) whenever a multiplier would go negative.
     fn dual_iterations(&mut self) -> Result<(), Status> {
         loop {
-            let Some(row) = self.most_violated() else {
+            let (found, margin) = self.scan();
+            self.scan_margin = margin;
+            let Some(row) = found else {
                 return Ok(());
             };
             let (normal, bound) = self.normal(Row::Inequality(row));
@@ -636,22 +658,29 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         Ok(())
     }
 
-    /// The inactive inequality violated the most (beyond tolerance), if any.
-    fn most_violated(&self) -> Option<usize> {
+    /// The inactive inequality violated the most (beyond tolerance), if any, and the
+    /// smallest margin slack − threshold over the inactive rows.
+    fn scan(&self) -> (Option<usize>, f64) {
         let tolerance = self.settings.feasibility_tolerance;
         let mut worst: Option<(usize, f64)> = None;
+        let mut margin = f64::INFINITY;
         for (row, (normal, bound)) in self.in_normal.iter().zip(&self.in_bound).enumerate() {
             if self.in_active[row] {
                 continue;
             }
             let slack = dot(normal, &self.x) - bound;
-            if slack < -tolerance * (1.0 + libm::fabs(*bound))
-                && worst.is_none_or(|(_, w)| slack < w)
-            {
+            let distance = slack + tolerance * (1.0 + libm::fabs(*bound));
+            margin = margin.min(distance);
+            if distance < 0.0 && worst.is_none_or(|(_, w)| slack < w) {
                 worst = Some((row, slack));
             }
         }
-        worst.map(|(row, _)| row)
+        (worst.map(|(row, _)| row), margin)
+    }
+
+    /// The inactive inequality violated the most (beyond tolerance), if any.
+    fn most_violated(&self) -> Option<usize> {
+        self.scan().0
     }
 
     fn normal(&self, row: Row) -> ([f64; N], f64) {
@@ -733,8 +762,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             }
             self.d[q] = -head;
         }
-        self.r[q] = [0.0; N];
-        self.r[q][..=q].copy_from_slice(&self.d[..=q]);
+        // d is zero below position q by now, so it is R's new column as it stands.
+        self.r[q] = self.d;
         let pivot = libm::fabs(self.d[q]);
         if pivot <= f64::EPSILON * self.r_norm {
             return Err(Status::NumericalError(fault(row)));
@@ -919,7 +948,8 @@ fn scale_rows<const N: usize, const M: usize>(
     normal: &mut [[f64; N]; M],
     bound: &mut [f64; M],
     row_scale: &mut [f64; M],
-) {
+) -> f64 {
+    let mut largest: f64 = 0.0;
     for (((row, b), (n, c)), e) in matrix
         .iter()
         .zip(rhs)
@@ -939,7 +969,9 @@ fn scale_rows<const N: usize, const M: usize>(
             *n_k *= -*e;
         }
         *c = -*e * b;
+        largest = largest.max(norm * *e);
     }
+    largest
 }
 
 fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: usize) -> f64 {
