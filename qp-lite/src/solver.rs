@@ -917,25 +917,40 @@ fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
         return false;
     }
     for col in 0..N {
-        let mut pivot = a[col][col];
-        for k in 0..col {
-            pivot -= a[col][k] * a[col][k];
-        }
+        // Row `col` is final left of the diagonal; later rows only read it.
+        let pivot_row = a[col];
+        let pivot = pivot_row[col] - dot_prefix(&pivot_row, &pivot_row, col);
         if pivot.is_nan() || pivot <= PIVOT_TOLERANCE * largest {
             return false;
         }
         let diagonal = libm::sqrt(pivot);
         let inverse = 1.0 / diagonal;
         a[col][col] = diagonal;
-        for row in (col + 1)..N {
-            let mut value = a[row][col];
-            for k in 0..col {
-                value -= a[row][k] * a[col][k];
-            }
-            a[row][col] = value * inverse;
+        for row in a.iter_mut().skip(col + 1) {
+            let value = row[col] - dot_prefix(row, &pivot_row, col);
+            row[col] = value * inverse;
         }
     }
     true
+}
+
+/// Σ_{k<len} a_k b_k with four partial sums (see [`dot`]).
+#[inline(always)]
+fn dot_prefix<const N: usize>(a: &[f64; N], b: &[f64; N], len: usize) -> f64 {
+    let (a, b) = (&a[..len.min(N)], &b[..len.min(N)]);
+    let mut partial = [0.0; 4];
+    let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
+    for (ca, cb) in a_chunks.zip(b_chunks) {
+        for i in 0..4 {
+            partial[i] += ca[i] * cb[i];
+        }
+    }
+    let mut tail = 0.0;
+    for (x, y) in a_rest.iter().zip(b_rest) {
+        tail += x * y;
+    }
+    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
 }
 
 /// Scales rows to unit norm (after the column scaling) and stores them negated, in the
