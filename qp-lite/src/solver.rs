@@ -243,7 +243,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 }
             }
         }
-        scale_rows(
+        let (_, eq_finite) = scale_rows(
             &problem.eq_matrix,
             &problem.eq_rhs,
             &self.col_scale,
@@ -252,7 +252,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.eq_bound,
             &mut self.eq_scale,
         );
-        self.in_norm_max = scale_rows(
+        let (in_norm_max, in_finite) = scale_rows(
             &problem.ineq_matrix,
             &problem.ineq_rhs,
             &self.col_scale,
@@ -261,16 +261,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.in_bound,
             &mut self.in_scale,
         );
-        // 0·v is 0 for finite v and NaN otherwise; a NaN or infinite entry of a row makes its
-        // scaled normal or bound non-finite.
-        let mut probe = 0.0;
-        for (normal, bound) in self.eq_normal.iter().zip(&self.eq_bound) {
-            probe += bound * 0.0 + normal.iter().map(|v| v * 0.0).sum::<f64>();
-        }
-        for (normal, bound) in self.in_normal.iter().zip(&self.in_bound) {
-            probe += bound * 0.0 + normal.iter().map(|v| v * 0.0).sum::<f64>();
-        }
-        probe == 0.0
+        self.in_norm_max = in_norm_max;
+        eq_finite && in_finite
     }
 
     /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its Cholesky factor exists. On the
@@ -954,7 +946,8 @@ fn dot_prefix<const N: usize>(a: &[f64; N], b: &[f64; N], len: usize) -> f64 {
 }
 
 /// Scales rows to unit norm (after the column scaling) and stores them negated, in the
-/// `nᵀx ≥ c` form Goldfarb–Idnani works with.
+/// `nᵀx ≥ c` form Goldfarb–Idnani works with. Returns the largest scaled norm and whether
+/// every row norm and bound is finite (a NaN or infinite entry makes its row's norm so).
 fn scale_rows<const N: usize, const M: usize>(
     matrix: &[[f64; N]; M],
     rhs: &[f64; M],
@@ -963,8 +956,9 @@ fn scale_rows<const N: usize, const M: usize>(
     normal: &mut [[f64; N]; M],
     bound: &mut [f64; M],
     row_scale: &mut [f64; M],
-) -> f64 {
+) -> (f64, bool) {
     let mut largest: f64 = 0.0;
+    let mut finite = true;
     for (((row, b), (n, c)), e) in matrix
         .iter()
         .zip(rhs)
@@ -985,8 +979,9 @@ fn scale_rows<const N: usize, const M: usize>(
         }
         *c = -*e * b;
         largest = largest.max(norm * *e);
+        finite &= norm.is_finite() && b.is_finite();
     }
-    largest
+    (largest, finite)
 }
 
 fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: usize) -> f64 {
