@@ -707,9 +707,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Whether the last normal passed to [`Self::directions`] lies in the span of the active
     /// normals: its component d₂ outside them is negligible.
     fn is_dependent(&self, tolerance: f64) -> bool {
-        let total: f64 = self.d.iter().map(|v| v * v).sum();
-        let outside: f64 = self.d[self.n_active..].iter().map(|v| v * v).sum();
-        outside <= tolerance * tolerance * total
+        let q = self.n_active;
+        let inside = dot_prefix(&self.d, &self.d, q);
+        let outside = dot_suffix(&self.d, &self.d, q);
+        outside <= tolerance * tolerance * (inside + outside)
     }
 
     /// Appends `row` (whose d is in `self.d`) to the active set: one Householder reflection
@@ -721,7 +722,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         if q >= N {
             return Err(Status::NumericalError(fault(row)));
         }
-        let tail_norm = libm::sqrt(self.d[q..].iter().map(|v| v * v).sum::<f64>());
+        let tail_norm = libm::sqrt(dot_suffix(&self.d, &self.d, q));
         let head = self.d[q];
         if tail_norm > 0.0 && self.d[q + 1..].iter().any(|v| *v != 0.0) {
             // v = d₂ + sign(d_q)‖d₂‖e₁ (no cancellation), H = I − vvᵀ/(‖d₂‖(‖d₂‖ + |d_q|)).
@@ -929,7 +930,17 @@ fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
 /// Σ_{k<len} a_k b_k with four partial sums (see [`dot`]).
 #[inline(always)]
 fn dot_prefix<const N: usize>(a: &[f64; N], b: &[f64; N], len: usize) -> f64 {
-    let (a, b) = (&a[..len.min(N)], &b[..len.min(N)]);
+    dot_slices(&a[..len.min(N)], &b[..len.min(N)])
+}
+
+/// Σ_{k≥start} a_k b_k with four partial sums.
+#[inline(always)]
+fn dot_suffix<const N: usize>(a: &[f64; N], b: &[f64; N], start: usize) -> f64 {
+    dot_slices(&a[start.min(N)..], &b[start.min(N)..])
+}
+
+#[inline(always)]
+fn dot_slices(a: &[f64], b: &[f64]) -> f64 {
     let mut partial = [0.0; 4];
     let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
     let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
