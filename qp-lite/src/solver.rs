@@ -15,12 +15,23 @@
 //!    augmented Lagrangian, not a regularisation: the answer does not move.
 //! 3. **Goldfarb–Idnani.** From the unconstrained minimiser, equalities are added first and
 //!    never dropped; then the most violated inequality is added, dropping active ones whose
-//!    multiplier would turn negative. The factors `J = L⁻ᵀQ` and `R` are updated with Givens
-//!    rotations, O(N²) per change. The dual objective rises strictly with every non-zero step,
-//!    so the method terminates; the iteration cap makes the worst case explicit.
-//! 4. **Warm start.** The previous active set is imposed as equalities in one pass (no
-//!    violation scans), constraints whose multiplier came out negative are released one by
-//!    one along the exact parametric path, and step 3 continues from there.
+//!    multiplier would turn negative. The factors `J = L⁻ᵀQ` and `R` are updated in O(N²)
+//!    per change: one Householder reflection per addition (a single square root on the
+//!    critical path), Givens rotations per removal. The dual objective rises strictly with
+//!    every non-zero step, so the method terminates; the iteration cap makes the worst case
+//!    explicit.
+//! 4. **Warm start.** The equalities and the previous active set are imposed as one block:
+//!    each independent row is appended to the factors, then x and the multipliers come from
+//!    one triangular solve (no violation scans, no intermediate steps). Constraints whose
+//!    multiplier came out negative are released one by one along the exact parametric path,
+//!    and step 3 continues from there.
+//! 5. **Refine and check.** x and the multipliers are recomputed from the final active set
+//!    against the unfactored data (one Newton step on its optimality conditions), then
+//!    primal and dual feasibility are checked; a pass that fails the check continues.
+//!
+//! The code is written for latency as much as for operation count: at N = 12 a solve is a
+//! chain of short reductions, so dot products keep four partial sums and divisions on the
+//! critical path are replaced by stored reciprocals.
 
 use crate::active_set::ActiveSet;
 use crate::problem::Problem;
