@@ -979,31 +979,38 @@ fn scale_rows<const N: usize, const M: usize>(
     bound: &mut [f64; M],
     row_scale: &mut [f64; M],
 ) -> (f64, bool) {
-    let mut largest: f64 = 0.0;
-    let mut finite = true;
-    for (((row, b), (n, c)), e) in matrix
-        .iter()
-        .zip(rhs)
-        .zip(normal.iter_mut().zip(bound.iter_mut()))
-        .zip(row_scale.iter_mut())
-    {
+    // Three passes, so the M square roots and divisions are independent of one another and
+    // pipeline, instead of each row waiting for its own.
+    let mut squared = [0.0; M];
+    for ((n, row), sq) in normal.iter_mut().zip(matrix).zip(squared.iter_mut()) {
         for ((n_k, a_k), d_k) in n.iter_mut().zip(row).zip(col_scale) {
             *n_k = a_k * d_k;
         }
-        let norm = libm::sqrt(dot(n, n));
-        *e = if equilibrate && norm > 0.0 {
-            1.0 / norm
+        *sq = dot(n, n);
+    }
+    for (e, sq) in row_scale.iter_mut().zip(&squared) {
+        *e = if equilibrate && *sq > 0.0 {
+            1.0 / libm::sqrt(*sq)
         } else {
             1.0
         };
+    }
+    let mut largest: f64 = 0.0;
+    let mut finite = true;
+    for (((n, c), (e, b)), sq) in normal
+        .iter_mut()
+        .zip(bound.iter_mut())
+        .zip(row_scale.iter().zip(rhs))
+        .zip(&squared)
+    {
         for n_k in n.iter_mut() {
             *n_k *= -*e;
         }
         *c = -*e * b;
-        largest = largest.max(norm * *e);
-        finite &= norm.is_finite() && b.is_finite();
+        largest = largest.max(sq * e * e);
+        finite &= sq.is_finite() && b.is_finite();
     }
-    (largest, finite)
+    (libm::sqrt(largest), finite)
 }
 
 fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: usize) -> f64 {
