@@ -323,19 +323,18 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     fn start_unconstrained(&mut self) {
         // Column c of J = L⁻ᵀ is row c of L⁻¹, and row c of L⁻¹ is
         // (e_c − Σ_{k<c} L[c][k]·row_k(L⁻¹)) / L[c][c]: row-oriented axpys on rows already found.
-        // Row k of L⁻¹ is zero beyond entry k, so each axpy stops there.
+        // Full-length axpys although row k of L⁻¹ is zero beyond entry k: partial-length
+        // updates mix scalar stores with vector loads of the same row and stall on
+        // store-to-load forwarding, which costs far more than the wasted multiplies.
         for col in 0..N {
             let mut column = [0.0; N];
             column[col] = 1.0;
             let l_row = self.chol[col];
             for (k, earlier) in self.j.iter().take(col).enumerate() {
-                let weight = l_row[k];
-                for (value, e) in column.iter_mut().zip(earlier).take(k + 1) {
-                    *value -= weight * e;
-                }
+                axpy(&mut column, -l_row[k], earlier);
             }
             let inverse = 1.0 / l_row[col];
-            for value in column.iter_mut().take(col + 1) {
+            for value in column.iter_mut() {
                 *value *= inverse;
             }
             self.j[col] = column;
