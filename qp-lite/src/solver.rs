@@ -153,6 +153,9 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     in_active: [bool; MI],
     eq_redundant: [bool; ME],
     d: [f64; N],
+    /// ‖d₁‖² and ‖d₂‖² of the current d (split at the active count), left by `project`.
+    d_inside_squared: f64,
+    d_outside_squared: f64,
     z: [f64; N],
     dual_step: [f64; N],
     iterations: u32,
@@ -189,6 +192,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             in_active: [false; MI],
             eq_redundant: [false; ME],
             d: [0.0; N],
+            d_inside_squared: 0.0,
+            d_outside_squared: 0.0,
             z: [0.0; N],
             dual_step: [0.0; N],
             iterations: 0,
@@ -516,9 +521,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         dependency_tolerance: f64,
     ) -> Result<bool, Status> {
         let (normal, _) = self.normal(row);
-        for (d, column) in self.d.iter_mut().zip(&self.j) {
-            *d = dot(column, &normal);
-        }
+        self.project(&normal);
         if self.is_dependent(dependency_tolerance) {
             return Ok(false);
         }
@@ -698,9 +701,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 
     /// d = Jᵀn, the primal direction z = J₂d₂ and the dual direction r = R⁻¹d₁.
     fn directions(&mut self, normal: &[f64; N]) {
-        for (d, column) in self.d.iter_mut().zip(&self.j) {
-            *d = dot(column, normal);
-        }
+        self.project(normal);
         self.z = [0.0; N];
         for position in self.n_active..N {
             axpy(&mut self.z, self.d[position], &self.j[position]);
@@ -717,10 +718,26 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Whether the last normal passed to [`Self::directions`] lies in the span of the active
     /// normals: its component d₂ outside them is negligible.
     fn is_dependent(&self, tolerance: f64) -> bool {
-        let q = self.n_active;
-        let inside = dot_prefix(&self.d, &self.d, q);
-        let outside = dot_suffix(&self.d, &self.d, q);
+        let (inside, outside) = (self.d_inside_squared, self.d_outside_squared);
         outside <= tolerance * tolerance * (inside + outside)
+    }
+
+    /// d = Jᵀn, with ‖d₁‖² and ‖d₂‖² accumulated as it is written (reading d back as
+    /// vectors right after its scalar stores would stall on store-to-load forwarding).
+    fn project(&mut self, normal: &[f64; N]) {
+        let q = self.n_active;
+        let (mut inside, mut outside) = (0.0, 0.0);
+        for (c, (d, column)) in self.d.iter_mut().zip(&self.j).enumerate() {
+            let value = dot(column, normal);
+            *d = value;
+            if c < q {
+                inside += value * value;
+            } else {
+                outside += value * value;
+            }
+        }
+        self.d_inside_squared = inside;
+        self.d_outside_squared = outside;
     }
 
     /// Appends `row` (whose d is in `self.d`) to the active set: one Householder reflection
@@ -732,7 +749,12 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         if q >= N {
             return Err(Status::NumericalError(fault(row)));
         }
-        let tail_norm = libm::sqrt(dot_suffix(&self.d, &self.d, q));
+        let tail_norm = libm::sqrt(self.d_outside_squared);
+        // R's new column: d₁, then the entry the reflection leaves at q, then zeros.
+        self.r[q] = self.d;
+        for value in self.r[q][q + 1..].iter_mut() {
+            *value = 0.0;
+        }
         let head = self.d[q];
         if tail_norm > 0.0 && self.d[q + 1..].iter().any(|v| *v != 0.0) {
             // v = d₂ + sign(d_q)‖d₂‖e₁ (no cancellation), H = I − vvᵀ/(‖d₂‖(‖d₂‖ + |d_q|)).
@@ -755,24 +777,19 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                     *value = -*value;
                 }
             }
-            self.d[q] = tail_norm;
-            for value in self.d[q + 1..].iter_mut() {
-                *value = 0.0;
-            }
+            self.r[q][q] = tail_norm;
         } else if head < 0.0 {
             for value in self.j[q].iter_mut() {
                 *value = -*value;
             }
-            self.d[q] = -head;
+            self.r[q][q] = -head;
         }
-        // d is zero below position q by now, so it is R's new column as it stands.
-        self.r[q] = self.d;
-        let pivot = libm::fabs(self.d[q]);
+        let pivot = libm::fabs(self.r[q][q]);
         if pivot <= f64::EPSILON * self.r_norm {
             return Err(Status::NumericalError(fault(row)));
         }
         self.r_norm = self.r_norm.max(pivot);
-        self.r_inverse_diagonal[q] = 1.0 / self.d[q];
+        self.r_inverse_diagonal[q] = 1.0 / self.r[q][q];
         self.active[q] = row;
         self.u[q] = multiplier;
         self.n_active = q + 1;
@@ -941,12 +958,6 @@ fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
 #[inline(always)]
 fn dot_prefix<const N: usize>(a: &[f64; N], b: &[f64; N], len: usize) -> f64 {
     dot_slices(&a[..len.min(N)], &b[..len.min(N)])
-}
-
-/// Σ_{k≥start} a_k b_k with four partial sums.
-#[inline(always)]
-fn dot_suffix<const N: usize>(a: &[f64; N], b: &[f64; N], start: usize) -> f64 {
-    dot_slices(&a[start.min(N)..], &b[start.min(N)..])
 }
 
 #[inline(always)]
