@@ -423,18 +423,29 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             axpy(&mut residual, weight, normal);
         }
         for position in 0..q {
-            let (normal, _) = self.normal(self.active[position]);
-            axpy(&mut residual, -self.u[position], &normal);
+            if let Some((normal, _)) = self.normal_ref(self.active[position]) {
+                axpy(&mut residual, -self.u[position], normal);
+            }
         }
         let mut dx = [0.0; N];
         for column in &self.j {
             let projection = dot(column, &residual);
             axpy(&mut dx, -projection, column);
         }
+        // The independent products first, so only the triangular solve is a chain.
+        let mut moved = self.x;
+        for (m, step) in moved.iter_mut().zip(&dx) {
+            *m += step;
+        }
+        let mut rhs = [0.0; N];
+        for position in 0..q {
+            if let Some((normal, bound)) = self.normal_ref(self.active[position]) {
+                rhs[position] = bound - dot(normal, &moved);
+            }
+        }
         let mut w = [0.0; N];
         for position in 0..q {
-            let (normal, bound) = self.normal(self.active[position]);
-            let mut value = bound - dot(&normal, &self.x) - dot(&normal, &dx);
+            let mut value = rhs[position];
             for earlier in 0..position {
                 value -= self.r[position][earlier] * w[earlier];
             }
@@ -533,9 +544,14 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Forward substitution Rᵀw = c − Nᵀx₀ for positions `from..` of the active set, then
     /// x = x₀ + Σ_{p<q} w_p J_p.
     fn solve_block(&mut self, start: &[f64; N], w: &mut [f64; N], from: usize) {
+        let mut rhs = [0.0; N];
         for position in from..self.n_active {
-            let (normal, bound) = self.normal(self.active[position]);
-            let mut value = bound - dot(&normal, start);
+            if let Some((normal, bound)) = self.normal_ref(self.active[position]) {
+                rhs[position] = bound - dot(normal, start);
+            }
+        }
+        for position in from..self.n_active {
+            let mut value = rhs[position];
             for earlier in 0..position {
                 value -= self.r[position][earlier] * w[earlier];
             }
@@ -686,6 +702,19 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// The inactive inequality violated the most (beyond tolerance), if any.
     fn most_violated(&self) -> Option<usize> {
         self.scan().0
+    }
+
+    fn normal_ref(&self, row: Row) -> Option<(&[f64; N], f64)> {
+        match row {
+            Row::Equality(index) => self
+                .eq_normal
+                .get(index)
+                .zip(self.eq_bound.get(index).copied()),
+            Row::Inequality(index) => self
+                .in_normal
+                .get(index)
+                .zip(self.in_bound.get(index).copied()),
+        }
     }
 
     fn normal(&self, row: Row) -> ([f64; N], f64) {
