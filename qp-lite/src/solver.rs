@@ -135,6 +135,8 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     chol: [[f64; N]; N],
     /// f̄ = Df − ρÃ_eqᵀb̃_eq.
     lin: [f64; N],
+    /// 1/L[i][i], left by the factorisation.
+    l_inverse_diagonal: [f64; N],
     /// J, stored by columns: `j[col][row]`.
     j: [[f64; N]; N],
     /// R, upper triangular, stored by columns: `r[col][row]`.
@@ -179,6 +181,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             refine_step: f64::INFINITY,
             chol: [[0.0; N]; N],
             lin: [0.0; N],
+            l_inverse_diagonal: [0.0; N],
             j: [[0.0; N]; N],
             r: [[0.0; N]; N],
             r_inverse_diagonal: [0.0; N],
@@ -316,7 +319,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             if attempt == 0 && !(symmetric && probe == 0.0) {
                 return Factorization::Suspicious;
             }
-            if cholesky_in_place(&mut self.chol) {
+            if cholesky_in_place(&mut self.chol, &mut self.l_inverse_diagonal) {
                 self.rho = *rho;
                 return Factorization::Definite;
             }
@@ -338,7 +341,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             for (k, earlier) in self.j.iter().take(col).enumerate() {
                 axpy(&mut column, -l_row[k], earlier);
             }
-            let inverse = 1.0 / l_row[col];
+            let inverse = self.l_inverse_diagonal[col];
             for value in column.iter_mut() {
                 *value *= inverse;
             }
@@ -957,7 +960,10 @@ fn rotate_columns<const N: usize>(
 
 /// In-place Cholesky H = LLᵀ of the lower triangle (row-major). False when a pivot is not
 /// clearly positive.
-fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
+fn cholesky_in_place<const N: usize>(
+    a: &mut [[f64; N]; N],
+    inverse_diagonal: &mut [f64; N],
+) -> bool {
     let mut largest = 0.0_f64;
     for (k, row) in a.iter().enumerate() {
         largest = largest.max(libm::fabs(row[k]));
@@ -975,6 +981,7 @@ fn cholesky_in_place<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
         let diagonal = libm::sqrt(pivot);
         let inverse = 1.0 / diagonal;
         a[col][col] = diagonal;
+        inverse_diagonal[col] = inverse;
         for row in a.iter_mut().skip(col + 1) {
             let value = row[col] - dot_prefix(row, &pivot_row, col);
             row[col] = value * inverse;
