@@ -246,22 +246,29 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// bound came out non-finite (so the data holds NaN or infinity).
     fn load_scaled(&mut self, problem: &Problem<N, ME, MI>) -> bool {
         let equilibrate = self.settings.equilibrate;
-        for (col, scale) in self.col_scale.iter_mut().enumerate() {
-            *scale = 1.0;
-            if !equilibrate {
-                continue;
-            }
-            let diagonal = problem.hessian[col][col];
-            if diagonal > 0.0 {
-                *scale = 1.0 / libm::sqrt(diagonal);
-            } else {
-                let largest = column_max_abs(&problem.eq_matrix, col)
-                    .max(column_max_abs(&problem.ineq_matrix, col));
-                if largest > 0.0 {
-                    *scale = 1.0 / largest;
-                }
+        // Branch-free over the columns (so it vectorises and the scales are stored as
+        // vectors, which the row scaling then loads without a forwarding stall); columns
+        // whose Hessian diagonal is not positive are fixed up afterwards.
+        let mut scale = [1.0; N];
+        let mut all_positive = true;
+        if equilibrate {
+            for (col, s) in scale.iter_mut().enumerate() {
+                let diagonal = problem.hessian[col][col];
+                all_positive &= diagonal > 0.0;
+                *s = 1.0 / libm::sqrt(diagonal);
             }
         }
+        if equilibrate && !all_positive {
+            for (col, s) in scale.iter_mut().enumerate() {
+                if problem.hessian[col][col] > 0.0 {
+                    continue;
+                }
+                let largest = column_max_abs(&problem.eq_matrix, col)
+                    .max(column_max_abs(&problem.ineq_matrix, col));
+                *s = if largest > 0.0 { 1.0 / largest } else { 1.0 };
+            }
+        }
+        self.col_scale = scale;
         let (_, eq_finite) = scale_rows(
             &problem.eq_matrix,
             &problem.eq_rhs,
