@@ -415,8 +415,10 @@ impl HybridSimulator {
             });
         }
         let sole = [-p.foot.heel, p.foot.toe];
-        if let Some(cop) = w.center_of_pressure(p.foot.ankle_height)
-            && (cop < sole[0] || cop > sole[1])
+        let outside_sole = |cop: &f64| *cop < sole[0] || *cop > sole[1];
+        if let Some(cop) = w
+            .center_of_pressure(p.foot.ankle_height)
+            .filter(outside_sole)
         {
             return Err(FailureKind::Tipping {
                 center_of_pressure: cop,
