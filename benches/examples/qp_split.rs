@@ -37,4 +37,18 @@ fn main() {
         }
         println!("{name}: {:.3} µs per solve (best of 20 passes)", best * 1e6);
     }
+    let mut best = f64::INFINITY;
+    for _ in 0..20 {
+        let mut previous = qp_lite::ActiveSet::<24>::empty();
+        let start = Instant::now();
+        for p in problems.iter() {
+            let solution = solver.solve(std::hint::black_box(p), Some(&previous));
+            previous = solution.active_set;
+        }
+        best = best.min(start.elapsed().as_secs_f64() / problems.len() as f64);
+    }
+    println!(
+        "warm-started along the sequence: {:.3} µs per solve (best of 20 passes)",
+        best * 1e6
+    );
 }
