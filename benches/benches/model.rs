@@ -9,7 +9,10 @@ use controller::biped::{
     BipedModel, BipedParameters, Coordinates, Torques, thesis_initial_configuration,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
-use host_sim::hybrid::{BipedState, HybridSimulator, JointPd, Outcome, SimulationSettings};
+use host_sim::hybrid::{
+    BipedState, HybridSimulator, JointPd, Outcome, SimulationSettings, joint_angles,
+    one_legged_stance,
+};
 
 fn state(model: &BipedModel) -> (Coordinates, Coordinates) {
     let q = thesis_initial_configuration(model.parameters().foot.ankle_height);
@@ -34,31 +37,10 @@ fn model_terms(c: &mut Criterion) {
     group.finish();
 }
 
-/// The one-legged standing posture of the simulator tests (centre of mass 5 cm ahead of
-/// the stance ankle), found the same way.
-fn standing(model: &BipedModel) -> Coordinates {
-    let a_h = model.parameters().foot.ankle_height;
-    let posture = |sa: f64| {
-        let (sk, nsh, nsk) = (0.1, -0.4, 0.8);
-        Coordinates::from_row_slice(&[0.0, a_h, 0.0, sa, sk, -(sa + sk), nsh, nsk, -nsh - nsk])
-    };
-    let (mut lo, mut hi) = (-0.4, 0.4);
-    for _ in 0..80 {
-        let mid = 0.5 * (lo + hi);
-        if model.center_of_mass(&posture(mid)).x > 0.05 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    posture(0.5 * (lo + hi))
-}
-
 fn simulation(c: &mut Criterion) {
     let model = BipedModel::new(BipedParameters::default()).unwrap();
-    let q = standing(&model);
-    let mut target = [0.0; 6];
-    target.copy_from_slice(&q.as_slice()[3..]);
+    let q = one_legged_stance(&model, 0.05);
+    let target = joint_angles(&q);
     let mut settings = SimulationSettings::for_model(&model, 10.0);
     settings.record_every = 100;
     let sim = HybridSimulator::new(model, settings).unwrap();

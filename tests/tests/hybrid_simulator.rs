@@ -7,51 +7,20 @@
 use controller::biped::{BipedModel, BipedParameters, Coordinates, Torques, index};
 use host_sim::hybrid::{
     BipedState, FailureKind, HybridSimulator, JointPd, Limp, Outcome, SimulationSettings,
-    StepContext, TorqueController,
+    StepContext, TorqueController, joint_angles, one_legged_stance,
 };
 
 fn model() -> BipedModel {
     BipedModel::new(BipedParameters::default()).unwrap()
 }
 
-/// A one-legged standing posture: stance knee slightly bent, torso upright, swing leg
-/// lifted forward with its foot flat, and the stance ankle angle chosen (bisection) so the
-/// centre of mass is `com_ahead` in front of the ankle.
-fn standing_posture(model: &BipedModel, com_ahead: f64) -> Coordinates {
-    let a_h = model.parameters().foot.ankle_height;
-    let posture = |theta_sa: f64| {
-        let (sk, nsh, nsk) = (0.1, -0.4, 0.8);
-        let sh = -(theta_sa + sk);
-        // φ_nsf = φ_tor − θ_nsh − θ_nsk − θ_nsa = 0 with φ_tor = 0.
-        let nsa = -nsh - nsk;
-        Coordinates::from_row_slice(&[0.0, a_h, 0.0, theta_sa, sk, sh, nsh, nsk, nsa])
-    };
-    let (mut lo, mut hi) = (-0.4, 0.4);
-    for _ in 0..80 {
-        let mid = 0.5 * (lo + hi);
-        // A larger θ_sa tips the leg back (−x), so COM x decreases with θ_sa.
-        if model.center_of_mass(&posture(mid)).x > com_ahead {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    posture(0.5 * (lo + hi))
-}
-
-fn joints(q: &Coordinates) -> [f64; 6] {
-    let mut j = [0.0; 6];
-    j.copy_from_slice(&q.as_slice()[index::JOINT_START..]);
-    j
-}
-
 #[test]
 fn joint_pd_holds_a_standing_posture_for_5_s_with_the_cop_inside_the_foot() {
     let model = model();
-    let q = standing_posture(&model, 0.05);
+    let q = one_legged_stance(&model, 0.05);
     let settings = SimulationSettings::for_model(&model, 5.0);
     let sim = HybridSimulator::new(model, settings).unwrap();
-    let mut pd = JointPd::new(model, joints(&q), 300.0, 30.0);
+    let mut pd = JointPd::new(model, joint_angles(&q), 300.0, 30.0);
     // Start slightly off the target so the PD has something to do.
     let mut start = q;
     start[index::SH] += 0.05;
@@ -91,7 +60,7 @@ fn joint_pd_holds_a_standing_posture_for_5_s_with_the_cop_inside_the_foot() {
 #[test]
 fn limp_robot_falls_conserving_energy_until_contact_changes() {
     let model = model();
-    let q = standing_posture(&model, 0.05);
+    let q = one_legged_stance(&model, 0.05);
     let settings = SimulationSettings::for_model(&model, 3.0);
     let sim = HybridSimulator::new(model, settings).unwrap();
     let run = sim.run(
@@ -166,7 +135,7 @@ impl TorqueController for Blend {
     fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
         if step.step != self.step {
             self.step = step.step;
-            self.from = joints(&step.start_configuration);
+            self.from = joint_angles(&step.start_configuration);
             self.to = self.from;
             self.to[4] += self.lift_on_new_step;
             self.to[5] -= self.lift_on_new_step;
@@ -184,7 +153,7 @@ impl TorqueController for Blend {
 #[test]
 fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     let model = model();
-    let q = standing_posture(&model, 0.05);
+    let q = one_legged_stance(&model, 0.05);
     // Crouch on a symmetric stance leg (hip over the ankle, torso upright) and straighten
     // the swing leg just ahead of the hip with its foot flat: that ankle target is about
     // 1 cm under the ground, so the foot must strike it, 6 cm ahead of the stance foot.
@@ -195,8 +164,8 @@ fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     settings.max_steps = Some(1);
     let sim = HybridSimulator::new(model, settings).unwrap();
     let mut controller = Blend {
-        pd: JointPd::new(model, joints(&q), 300.0, 30.0),
-        from: joints(&q),
+        pd: JointPd::new(model, joint_angles(&q), 300.0, 30.0),
+        from: joint_angles(&q),
         to: target,
         duration: 0.6,
         lift_on_new_step: 0.0,
@@ -243,8 +212,8 @@ fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     // Light damping after the landing: it leaves the joints moving at ~0.6 rad/s, and a
     // stiff damper on the new stance ankle would tip the foot (CoP ≈ τ_ankle / F^fz).
     let mut controller = Blend {
-        pd: JointPd::new(model, joints(&q), 300.0, 30.0),
-        from: joints(&q),
+        pd: JointPd::new(model, joint_angles(&q), 300.0, 30.0),
+        from: joint_angles(&q),
         to: target,
         duration: 0.6,
         lift_on_new_step: 0.3,
@@ -274,10 +243,10 @@ fn failures_are_named_with_their_numbers() {
     let model = model();
     // Holding a posture whose centre of mass is ahead of the toe: the foot tips at once.
     // (A limp robot never tips: with no ankle torque the foot carries only its own weight.)
-    let q = standing_posture(&model, 0.2);
+    let q = one_legged_stance(&model, 0.2);
     let settings = SimulationSettings::for_model(&model, 1.0);
     let sim = HybridSimulator::new(model, settings).unwrap();
-    let mut pd = JointPd::new(model, joints(&q), 300.0, 30.0);
+    let mut pd = JointPd::new(model, joint_angles(&q), 300.0, 30.0);
     let run = sim.run(
         &mut pd,
         BipedState {
