@@ -1003,6 +1003,7 @@ fn dot_prefix<const N: usize>(a: &[f64; N], b: &[f64; N], len: usize) -> f64 {
     dot_slices(&a[..len.min(N)], &b[..len.min(N)])
 }
 
+/// Σ a_k b_k over two slices of equal length, with the partial sums of [`dot`].
 #[inline(always)]
 fn dot_slices(a: &[f64], b: &[f64]) -> f64 {
     let mut partial = [0.0; 4];
@@ -1077,19 +1078,7 @@ fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: u
 /// multiply-adds (two 2-wide accumulators) without a horizontal add per element.
 #[inline(always)]
 fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    let mut partial = [0.0; 4];
-    let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
-    for (ca, cb) in a_chunks.zip(b_chunks) {
-        for i in 0..4 {
-            partial[i] += ca[i] * cb[i];
-        }
-    }
-    let mut tail = 0.0;
-    for (x, y) in a_rest.iter().zip(b_rest) {
-        tail += x * y;
-    }
-    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
+    dot_slices(a, b)
 }
 
 #[inline(always)]
