@@ -19,6 +19,7 @@
 
 use std::fmt;
 
+use controller::ParameterError;
 use controller::biped::{
     BipedModel, ContactWrench, Coordinates, DynamicsError, JOINTS, Torques, index,
 };
@@ -77,6 +78,32 @@ pub struct SimulationSettings {
 }
 
 impl SimulationSettings {
+    /// Checks every setting: durations, rates, friction and tolerance finite and positive;
+    /// sub-steps and the recording stride at least 1. The height and knee limits are free.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        let positive = ParameterError::require_positive;
+        positive("duration", self.duration)?;
+        positive("control_rate", self.control_rate)?;
+        positive("friction", self.friction)?;
+        positive("penetration_tolerance", self.penetration_tolerance)?;
+        for (name, count) in [
+            ("substeps", self.substeps),
+            ("record_every", self.record_every),
+        ] {
+            if count == 0 {
+                return Err(ParameterError {
+                    name,
+                    value: 0.0,
+                    requirement: ">= 1",
+                });
+            }
+        }
+        ParameterError::require_finite("min_hip_height", self.min_hip_height)?;
+        ParameterError::require_finite("min_torso_height", self.min_torso_height)?;
+        ParameterError::require_finite("min_knee_angle", self.min_knee_angle)?;
+        Ok(())
+    }
+
     /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, 1 mm penetration, hip above 60 %
     /// of the leg length, torso centre of mass above 70 % of it, knees not past −0.01 rad.
     #[must_use]
@@ -300,21 +327,8 @@ enum SubstepResult {
 
 impl HybridSimulator {
     /// Checks the settings.
-    pub fn new(model: BipedModel, settings: SimulationSettings) -> Result<Self, String> {
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(format!("{name} = {v} must be finite and > 0"))
-            }
-        };
-        positive("duration", settings.duration)?;
-        positive("control_rate", settings.control_rate)?;
-        positive("friction", settings.friction)?;
-        positive("penetration_tolerance", settings.penetration_tolerance)?;
-        if settings.substeps == 0 || settings.record_every == 0 {
-            return Err("substeps and record_every must be at least 1".into());
-        }
+    pub fn new(model: BipedModel, settings: SimulationSettings) -> Result<Self, ParameterError> {
+        settings.validate()?;
         Ok(Self { model, settings })
     }
 

@@ -266,5 +266,8 @@ fn failures_are_named_with_their_numbers() {
         friction: -1.0,
         ..SimulationSettings::for_model(&model, 1.0)
     };
-    assert!(HybridSimulator::new(model, bad).is_err());
+    assert_eq!(
+        HybridSimulator::new(model, bad).err().map(|e| e.name),
+        Some("friction")
+    );
 }
