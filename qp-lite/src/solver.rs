@@ -728,14 +728,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     fn normal(&self, row: Row) -> ([f64; N], f64) {
-        let found = match row {
-            Row::Equality(index) => self.eq_normal.get(index).zip(self.eq_bound.get(index)),
-            Row::Inequality(index) => self.in_normal.get(index).zip(self.in_bound.get(index)),
-        };
-        match found {
-            Some((normal, bound)) => (*normal, *bound),
-            None => ([0.0; N], 0.0),
-        }
+        self.normal_ref(row)
+            .map_or(([0.0; N], 0.0), |(normal, bound)| (*normal, bound))
     }
 
     /// d = Jᵀn, the primal direction z = J₂d₂ and the dual direction r = R⁻¹d₁.

@@ -131,6 +131,21 @@ struct Blend {
     step: usize,
 }
 
+impl Blend {
+    /// Moves the PD target from posture `q` to `to` over 0.6 s.
+    fn new(model: BipedModel, q: &Coordinates, to: [f64; 6], lift: f64, kd_after: f64) -> Self {
+        Self {
+            pd: JointPd::new(model, joint_angles(q), 300.0, 30.0),
+            from: joint_angles(q),
+            to,
+            duration: 0.6,
+            lift_on_new_step: lift,
+            kd_on_new_step: kd_after,
+            step: 0,
+        }
+    }
+}
+
 impl TorqueController for Blend {
     fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
         if step.step != self.step {
@@ -163,15 +178,7 @@ fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     let mut settings = SimulationSettings::for_model(&model, 3.0);
     settings.max_steps = Some(1);
     let sim = HybridSimulator::new(model, settings).unwrap();
-    let mut controller = Blend {
-        pd: JointPd::new(model, joint_angles(&q), 300.0, 30.0),
-        from: joint_angles(&q),
-        to: target,
-        duration: 0.6,
-        lift_on_new_step: 0.0,
-        kd_on_new_step: 30.0,
-        step: 0,
-    };
+    let mut controller = Blend::new(model, &q, target, 0.0, 30.0);
     let run = sim.run(
         &mut controller,
         BipedState {
@@ -211,15 +218,7 @@ fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     let sim = HybridSimulator::new(model, settings).unwrap();
     // Light damping after the landing: it leaves the joints moving at ~0.6 rad/s, and a
     // stiff damper on the new stance ankle would tip the foot (CoP ≈ τ_ankle / F^fz).
-    let mut controller = Blend {
-        pd: JointPd::new(model, joint_angles(&q), 300.0, 30.0),
-        from: joint_angles(&q),
-        to: target,
-        duration: 0.6,
-        lift_on_new_step: 0.3,
-        kd_on_new_step: 3.0,
-        step: 0,
-    };
+    let mut controller = Blend::new(model, &q, target, 0.3, 3.0);
     let run_on = sim.run(
         &mut controller,
         BipedState {
