@@ -12,7 +12,9 @@
 //!    `½xᵀ(H + ρA_eqᵀA_eq)x + (f − ρA_eqᵀb_eq)ᵀx` differs from the original by a constant, so
 //!    both have the same minimiser and the same multipliers, and `H + ρA_eqᵀA_eq` is positive
 //!    definite exactly when H is positive definite on the null space of A_eq. This is an
-//!    augmented Lagrangian, not a regularisation: the answer does not move.
+//!    augmented Lagrangian, not a regularisation: the answer does not move. H̄ = LLᵀ is not
+//!    factored by Cholesky: one Gaussian elimination on `[H̄ | I]` gives H̄ = L̂DL̂ᵀ and L̂⁻¹
+//!    together, so `L⁻ᵀ = L̂⁻ᵀD^{-1/2}` costs whole-row axpys and one division per pivot.
 //! 3. **Goldfarb–Idnani.** From the unconstrained minimiser, equalities are added first and
 //!    never dropped; then the most violated inequality is added, dropping active ones whose
 //!    multiplier would turn negative. The factors `J = L⁻ᵀQ` and `R` are updated in O(N²)
@@ -104,7 +106,7 @@ const WARM_START_DEPENDENCY_TOLERANCE: f64 = 1e-4;
 /// An active multiplier above −DUAL_TOLERANCE·(1 + max|u|) counts as non-negative.
 const DUAL_TOLERANCE: f64 = 1e-12;
 
-/// A Cholesky pivot below this fraction of the largest diagonal entry counts as zero.
+/// An elimination pivot below this fraction of the largest diagonal entry counts as zero.
 const PIVOT_TOLERANCE: f64 = 1e-13;
 
 /// The solver: settings plus every byte of scratch memory a solve needs, sized by the const
@@ -124,6 +126,8 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// Scaled inequality normals in Goldfarb–Idnani form `nᵀx̃ ≥ c`.
     in_normal: [[f64; N]; MI],
     in_bound: [f64; MI],
+    /// c − tol·(1 + |c|): an inactive row with nᵀx̃ below it is violated beyond tolerance.
+    in_threshold: [f64; MI],
     /// The largest ‖n_i‖ of the scaled inequality normals (1 when equilibrated).
     in_norm_max: f64,
     /// From the last violation scan that found none: the smallest distance of an inactive
@@ -131,12 +135,13 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     scan_margin: f64,
     /// ‖Δx‖ of the last refinement step.
     refine_step: f64,
-    /// H̄ = DHD + ρÃ_eqᵀÃ_eq, then overwritten by its Cholesky factor L (lower, row-major).
-    chol: [[f64; N]; N],
+    /// H̄ = DHD + ρÃ_eqᵀÃ_eq (row-major, both triangles), then overwritten by its packed
+    /// elimination (see [`eliminate_in_place`]).
+    elimination: [[f64; N]; N],
     /// f̄ = Df − ρÃ_eqᵀb̃_eq.
     lin: [f64; N],
-    /// 1/L[i][i], left by the factorisation.
-    l_inverse_diagonal: [f64; N],
+    /// D^{-1/2} of H̄ = L̂DL̂ᵀ, left by the elimination.
+    inverse_sqrt_pivot: [f64; N],
     /// J, stored by columns: `j[col][row]`.
     j: [[f64; N]; N],
     /// R, upper triangular, stored by columns: `r[col][row]`.
@@ -176,12 +181,13 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             eq_bound: [0.0; ME],
             in_normal: [[0.0; N]; MI],
             in_bound: [0.0; MI],
+            in_threshold: [0.0; MI],
             in_norm_max: 0.0,
             scan_margin: 0.0,
             refine_step: f64::INFINITY,
-            chol: [[0.0; N]; N],
+            elimination: [[0.0; N]; N],
             lin: [0.0; N],
-            l_inverse_diagonal: [0.0; N],
+            inverse_sqrt_pivot: [0.0; N],
             j: [[0.0; N]; N],
             r: [[0.0; N]; N],
             r_inverse_diagonal: [0.0; N],
@@ -288,45 +294,37 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.in_scale,
         );
         self.in_norm_max = in_norm_max;
+        let tolerance = self.settings.feasibility_tolerance;
+        for (threshold, bound) in self.in_threshold.iter_mut().zip(&self.in_bound) {
+            *threshold = bound - tolerance * (1.0 + libm::fabs(*bound));
+        }
         eq_finite && in_finite
     }
 
-    /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its Cholesky factor exists. On the
+    /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its elimination succeeds. On the
     /// first pass it also probes H and f̄ for non-finite values and H for asymmetry.
     fn factor_augmented_hessian(&mut self, problem: &Problem<N, ME, MI>) -> Factorization {
         let tolerance = self.settings.symmetry_tolerance;
+        let scale = self.col_scale;
         for (attempt, rho) in AUGMENTATION_WEIGHTS.iter().enumerate() {
             if attempt > 0 && ME == 0 {
                 break;
             }
-            let mut probe = 0.0;
-            let mut symmetric = true;
-            for row in 0..N {
-                for col in 0..=row {
-                    // Symmetrise from both triangles so tiny asymmetries cannot bias L.
-                    let (lower, upper) = (problem.hessian[row][col], problem.hessian[col][row]);
-                    symmetric &= libm::fabs(upper - lower)
-                        <= tolerance * (libm::fabs(upper) + libm::fabs(lower));
-                    let h = 0.5 * (lower + upper);
-                    let mut value = h * self.col_scale[row] * self.col_scale[col];
-                    probe += value * 0.0;
-                    for normal in &self.eq_normal {
-                        value += rho * normal[row] * normal[col];
-                    }
-                    self.chol[row][col] = value;
-                }
-                let mut lin = problem.linear[row] * self.col_scale[row];
-                for (normal, bound) in self.eq_normal.iter().zip(&self.eq_bound) {
-                    lin -= rho * normal[row] * bound;
-                }
-                self.lin[row] = lin;
-                probe += lin * 0.0;
-            }
+            let sound = augment(
+                problem,
+                &scale,
+                &self.eq_normal,
+                &self.eq_bound,
+                *rho,
+                tolerance,
+                &mut self.elimination,
+                &mut self.lin,
+            );
             // NaN compares false, so a NaN-tainted symmetry test also trips this.
-            if attempt == 0 && !(symmetric && probe == 0.0) {
+            if attempt == 0 && !sound {
                 return Factorization::Suspicious;
             }
-            if cholesky_in_place(&mut self.chol, &mut self.l_inverse_diagonal) {
+            if eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
                 self.rho = *rho;
                 return Factorization::Definite;
             }
@@ -334,25 +332,26 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         Factorization::NotDefinite
     }
 
-    /// J = L⁻ᵀ, R = 0, x = −H̄⁻¹f̄ = −JJᵀf̄.
+    /// J = L⁻ᵀ (L = L̂D^{1/2}), R = 0, x = −H̄⁻¹f̄ = −JJᵀf̄.
     fn start_unconstrained(&mut self) {
-        // Column c of J = L⁻ᵀ is row c of L⁻¹, and row c of L⁻¹ is
-        // (e_c − Σ_{k<c} L[c][k]·row_k(L⁻¹)) / L[c][c]: row-oriented axpys on rows already found.
-        // Full-length axpys although row k of L⁻¹ is zero beyond entry k: partial-length
-        // updates mix scalar stores with vector loads of the same row and stall on
-        // store-to-load forwarding, which costs far more than the wasted multiplies.
-        for col in 0..N {
-            let mut column = [0.0; N];
-            column[col] = 1.0;
-            let l_row = self.chol[col];
-            for (k, earlier) in self.j.iter().take(col).enumerate() {
-                axpy(&mut column, -l_row[k], earlier);
+        // Column c of J is row c of L̂⁻¹ (left of the diagonal in the packed elimination,
+        // 1 on it) scaled by D_c^{-1/2}.
+        for (c, (column, (packed, scale))) in self
+            .j
+            .iter_mut()
+            .zip(self.elimination.iter().zip(&self.inverse_sqrt_pivot))
+            .enumerate()
+        {
+            for (k, (value, p)) in column.iter_mut().zip(packed).enumerate() {
+                let entry = if k < c {
+                    *p
+                } else if k == c {
+                    1.0
+                } else {
+                    0.0
+                };
+                *value = entry * scale;
             }
-            let inverse = self.l_inverse_diagonal[col];
-            for value in column.iter_mut() {
-                *value *= inverse;
-            }
-            self.j[col] = column;
         }
         // R needs no clearing: a column is written whole when its constraint is added, and
         // nothing reads past the active count.
@@ -547,7 +546,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             return Ok(false);
         }
         self.count_iteration()?;
-        self.add_active(row, 0.0)?;
+        self.add_active(row, 0.0, false)?;
         Ok(true)
     }
 
@@ -654,7 +653,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                         self.shift_multipliers(length);
                         added_multiplier += length;
                         if take_full {
-                            self.add_active(Row::Inequality(row), added_multiplier)?;
+                            self.add_active(Row::Inequality(row), added_multiplier, true)?;
                             break;
                         }
                         if let Some((position, _)) = partial {
@@ -692,21 +691,32 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// The inactive inequality violated the most (beyond tolerance), if any, and the
     /// smallest margin slack − threshold over the inactive rows.
     fn scan(&self) -> (Option<usize>, f64) {
-        let tolerance = self.settings.feasibility_tolerance;
-        let mut worst: Option<(usize, f64)> = None;
+        let mut worst_row = MI;
+        let mut worst_slack = f64::INFINITY;
         let mut margin = f64::INFINITY;
-        for (row, (normal, bound)) in self.in_normal.iter().zip(&self.in_bound).enumerate() {
-            if self.in_active[row] {
+        let rows = self
+            .in_normal
+            .iter()
+            .zip(self.in_bound.iter().zip(&self.in_threshold))
+            .zip(&self.in_active);
+        for (row, ((normal, (bound, threshold)), active)) in rows.enumerate() {
+            if *active {
                 continue;
             }
-            let slack = dot(normal, &self.x) - bound;
-            let distance = slack + tolerance * (1.0 + libm::fabs(*bound));
-            margin = margin.min(distance);
-            if distance < 0.0 && worst.is_none_or(|(_, w)| slack < w) {
-                worst = Some((row, slack));
+            let value = dot(normal, &self.x);
+            let distance = value - threshold;
+            if distance < margin {
+                margin = distance;
+            }
+            if distance < 0.0 {
+                let slack = value - bound;
+                if slack < worst_slack {
+                    worst_slack = slack;
+                    worst_row = row;
+                }
             }
         }
-        (worst.map(|(row, _)| row), margin)
+        ((worst_row < MI).then_some(worst_row), margin)
     }
 
     /// The inactive inequality violated the most (beyond tolerance), if any.
@@ -773,33 +783,49 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.d_outside_squared = outside;
     }
 
-    /// Appends `row` (whose d is in `self.d`) to the active set: one Householder reflection
+    /// Appends `row` (whose d is in `self.d`, and whose z too when `direction_is_current`) to
+    /// the active set: one Householder reflection
     /// of J's columns q.. maps d₂ onto its first entry, and d₁ with that entry becomes R's
     /// new column. (A reflection rather than a sweep of Givens rotations: one square root
     /// on the critical path instead of one per rotation, and two vectorisable passes.)
-    fn add_active(&mut self, row: Row, multiplier: f64) -> Result<(), Status> {
+    fn add_active(
+        &mut self,
+        row: Row,
+        multiplier: f64,
+        direction_is_current: bool,
+    ) -> Result<(), Status> {
         let q = self.n_active;
         if q >= N {
             return Err(Status::NumericalError(fault(row)));
         }
         let tail_norm = libm::sqrt(self.d_outside_squared);
         // R's new column: d₁, then the entry the reflection leaves at q, then zeros.
-        self.r[q] = self.d;
-        for value in self.r[q][q + 1..].iter_mut() {
-            *value = 0.0;
+        // (Whole-array selects rather than partial copies, which become memcpy/memset calls.)
+        let mut column = [0.0; N];
+        for (k, (value, d)) in column.iter_mut().zip(&self.d).enumerate() {
+            *value = if k <= q { *d } else { 0.0 };
         }
+        self.r[q] = column;
         let head = self.d[q];
         if tail_norm > 0.0 && self.d[q + 1..].iter().any(|v| *v != 0.0) {
             // v = d₂ + sign(d_q)‖d₂‖e₁ (no cancellation), H = I − vvᵀ/(‖d₂‖(‖d₂‖ + |d_q|)).
             let sigma = if head < 0.0 { -tail_norm } else { tail_norm };
             let mut v = [0.0; N];
-            v[q..].copy_from_slice(&self.d[q..]);
+            for (k, (value, d)) in v.iter_mut().zip(&self.d).enumerate() {
+                *value = if k < q { 0.0 } else { *d };
+            }
             v[q] += sigma;
             let beta = 1.0 / (sigma * v[q]);
-            // y = J₂v, then J₂ ← J₂ − βyvᵀ, column by column.
+            // y = J₂v, then J₂ ← J₂ − βyvᵀ, column by column. After `directions` for this
+            // same normal, J₂d₂ is the primal direction z already at hand: y = z + σJ_q.
             let mut y = [0.0; N];
-            for c in q..N {
-                axpy(&mut y, v[c], &self.j[c]);
+            if direction_is_current {
+                y = self.z;
+                axpy(&mut y, sigma, &self.j[q]);
+            } else {
+                for c in q..N {
+                    axpy(&mut y, v[c], &self.j[c]);
+                }
             }
             for c in q..N {
                 axpy(&mut self.j[c], -beta * v[c], &y);
@@ -959,11 +985,99 @@ fn rotate_columns<const N: usize>(
     j[second] = rotated_b;
 }
 
-/// In-place Cholesky H = LLᵀ of the lower triangle (row-major). False when a pivot is not
-/// clearly positive.
-fn cholesky_in_place<const N: usize>(
+/// H̄ = DHD + ρÑ_eqᵀÑ_eq and f̄ = Df − ρÑ_eqᵀb̃_eq (Ñ, b̃ the scaled equalities). False if
+/// H or f̄ holds NaN or infinity, or H is not symmetric to `tolerance`.
+// Out of line (as is `eliminate_in_place`): inlined into `solve`, both made the whole solve
+// 1.5–2.5 % slower in interleaved runs, from register pressure in the larger function.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn augment<const N: usize, const ME: usize, const MI: usize>(
+    problem: &Problem<N, ME, MI>,
+    scale: &[f64; N],
+    eq_normal: &[[f64; N]; ME],
+    eq_bound: &[f64; ME],
+    rho: f64,
+    tolerance: f64,
+    hbar: &mut [[f64; N]; N],
+    lin_out: &mut [f64; N],
+) -> bool {
+    // √ρ·ñ, so that ρñ_rñ_c is one product of two factors whichever triangle it
+    // lands in: H̄ comes out exactly symmetric, which the elimination relies on.
+    let root = libm::sqrt(rho);
+    let mut weighted = [[0.0; N]; ME];
+    for (w, normal) in weighted.iter_mut().zip(eq_normal) {
+        for (w_k, n_k) in w.iter_mut().zip(normal) {
+            *w_k = root * n_k;
+        }
+    }
+    // DHD + Σ (√ρñ_e)(√ρñ_e)ᵀ by whole rows, probed for NaN and infinity on the way
+    // (0·v is NaN exactly when v is). Each entry is the same products in the same
+    // order as its mirror image, so a symmetric H gives a bitwise symmetric H̄.
+    let mut probe_rows = [0.0; N];
+    for ((row, h_row), s_row) in hbar.iter_mut().zip(&problem.hessian).zip(scale) {
+        for ((value, h), s_col) in row.iter_mut().zip(h_row).zip(scale) {
+            *value = h * (s_row * s_col);
+        }
+    }
+    for (r, row) in hbar.iter_mut().enumerate() {
+        for w in &weighted {
+            axpy(row, w[r], w);
+        }
+        for (p, value) in probe_rows.iter_mut().zip(row.iter()) {
+            *p += value * 0.0;
+        }
+    }
+    let mut probe = probe_rows.iter().sum::<f64>();
+    // The elimination needs H̄ exactly symmetric. A symmetric H (the usual case) only
+    // needs confirming; otherwise H must be symmetric to tolerance, and H̄ is
+    // replaced by its symmetric part.
+    let mut mirrored = true;
+    for r in 0..N {
+        for c in 0..r {
+            mirrored &= problem.hessian[r][c] == problem.hessian[c][r];
+        }
+    }
+    let mut symmetric = true;
+    if !mirrored {
+        for r in 0..N {
+            for c in 0..r {
+                let (lower, upper) = (problem.hessian[r][c], problem.hessian[c][r]);
+                symmetric &= libm::fabs(upper - lower)
+                    <= tolerance * (libm::fabs(upper) + libm::fabs(lower));
+                let value = 0.5 * (hbar[r][c] + hbar[c][r]);
+                hbar[r][c] = value;
+                hbar[c][r] = value;
+            }
+        }
+    }
+    let mut lin = [0.0; N];
+    for ((l, f), s) in lin.iter_mut().zip(&problem.linear).zip(scale) {
+        *l = f * s;
+    }
+    for (w, bound) in weighted.iter().zip(eq_bound) {
+        axpy(&mut lin, -root * bound, w);
+    }
+    for l in &lin {
+        probe += l * 0.0;
+    }
+    *lin_out = lin;
+    symmetric && probe == 0.0
+}
+
+/// Gaussian elimination of the symmetric positive definite `a` (row-major, both triangles),
+/// carried out on `[a | I]` in one array: step k subtracts multiples of row k from the rows
+/// below it, and the identity's half of each row is kept in the columns the elimination has
+/// just zeroed. It leaves row c of L̂⁻¹ left of the diagonal of row c (a = L̂DL̂ᵀ, L̂ unit
+/// lower triangular), D_c on it, and D^{-1/2} in `inverse_sqrt_pivot`. False when a pivot is
+/// not clearly positive.
+///
+/// Every update is a whole-row axpy, and each step waits for one division: no square root
+/// and no short reductions on the critical path, which is what a 12×12 Cholesky factor and
+/// a separate triangular inverse spend their time on.
+#[inline(never)]
+fn eliminate_in_place<const N: usize>(
     a: &mut [[f64; N]; N],
-    inverse_diagonal: &mut [f64; N],
+    inverse_sqrt_pivot: &mut [f64; N],
 ) -> bool {
     let mut largest = 0.0_f64;
     for (k, row) in a.iter().enumerate() {
@@ -972,29 +1086,22 @@ fn cholesky_in_place<const N: usize>(
     if largest == 0.0 && N > 0 {
         return false;
     }
-    for col in 0..N {
-        // Row `col` is final left of the diagonal; later rows only read it.
-        let pivot_row = a[col];
-        let pivot = pivot_row[col] - dot_prefix(&pivot_row, &pivot_row, col);
+    for k in 0..N {
+        let pivot = a[k][k];
         if pivot.is_nan() || pivot <= PIVOT_TOLERANCE * largest {
             return false;
         }
-        let diagonal = libm::sqrt(pivot);
-        let inverse = 1.0 / diagonal;
-        a[col][col] = diagonal;
-        inverse_diagonal[col] = inverse;
-        for row in a.iter_mut().skip(col + 1) {
-            let value = row[col] - dot_prefix(row, &pivot_row, col);
-            row[col] = value * inverse;
+        let inverse = 1.0 / pivot;
+        inverse_sqrt_pivot[k] = 1.0 / libm::sqrt(pivot);
+        let pivot_row = a[k];
+        for row in a.iter_mut().skip(k + 1) {
+            let multiplier = row[k] * inverse;
+            axpy(row, -multiplier, &pivot_row);
+            // The identity's half: e_i − m·(row k of L̂⁻¹), whose entry k is −m.
+            row[k] = -multiplier;
         }
     }
     true
-}
-
-/// Σ_{k<len} a_k b_k with four partial sums (see [`dot`]).
-#[inline(always)]
-fn dot_prefix<const N: usize>(a: &[f64; N], b: &[f64; N], len: usize) -> f64 {
-    dot_slices(&a[..len.min(N)], &b[..len.min(N)])
 }
 
 /// Σ a_k b_k over two slices of equal length, with the partial sums of [`dot`].
