@@ -1135,13 +1135,15 @@ fn scale_rows<const N: usize, const M: usize>(
     row_scale: &mut [f64; M],
 ) -> (f64, bool) {
     // Three passes, so the M square roots and divisions are independent of one another and
-    // pipeline, instead of each row waiting for its own.
+    // pipeline, instead of each row waiting for its own. The scaled row is formed twice
+    // (for its norm, then to store it) rather than stored and read back three times.
     let mut squared = [0.0; M];
-    for ((n, row), sq) in normal.iter_mut().zip(matrix).zip(squared.iter_mut()) {
-        for ((n_k, a_k), d_k) in n.iter_mut().zip(row).zip(col_scale) {
+    for (row, sq) in matrix.iter().zip(squared.iter_mut()) {
+        let mut scaled = [0.0; N];
+        for ((n_k, a_k), d_k) in scaled.iter_mut().zip(row).zip(col_scale) {
             *n_k = a_k * d_k;
         }
-        *sq = dot(n, n);
+        *sq = dot(&scaled, &scaled);
     }
     for (e, sq) in row_scale.iter_mut().zip(&squared) {
         *e = if equilibrate && *sq > 0.0 {
@@ -1152,14 +1154,15 @@ fn scale_rows<const N: usize, const M: usize>(
     }
     let mut largest: f64 = 0.0;
     let mut finite = true;
-    for (((n, c), (e, b)), sq) in normal
+    for ((((n, row), c), (e, b)), sq) in normal
         .iter_mut()
+        .zip(matrix)
         .zip(bound.iter_mut())
         .zip(row_scale.iter().zip(rhs))
         .zip(&squared)
     {
-        for n_k in n.iter_mut() {
-            *n_k *= -*e;
+        for ((n_k, a_k), d_k) in n.iter_mut().zip(row).zip(col_scale) {
+            *n_k = a_k * d_k * -*e;
         }
         *c = -*e * b;
         largest = largest.max(sq * e * e);
