@@ -144,7 +144,8 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     inverse_sqrt_pivot: [f64; N],
     /// J, stored by columns: `j[col][row]`.
     j: [[f64; N]; N],
-    /// R, upper triangular, stored by columns: `r[col][row]`.
+    /// R, upper triangular, stored by columns: `r[col][row]`; what lies below its diagonal
+    /// is unspecified and never read.
     r: [[f64; N]; N],
     /// 1/R[k][k], so the triangular solves on the critical path multiply instead of divide.
     r_inverse_diagonal: [f64; N],
@@ -332,7 +333,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         Factorization::NotDefinite
     }
 
-    /// J = L⁻ᵀ (L = L̂D^{1/2}), R = 0, x = −H̄⁻¹f̄ = −JJᵀf̄.
+    /// J = L⁻ᵀ (L = L̂D^{1/2}) and an empty active set.
     fn start_unconstrained(&mut self) {
         // Column c of J is row c of L̂⁻¹ (left of the diagonal in the packed elimination,
         // 1 on it) scaled by D_c^{-1/2}.
@@ -363,10 +364,6 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.eq_redundant = [false; ME];
         self.iterations = 0;
         self.x = [0.0; N];
-        for column in &self.j {
-            let projection = dot(column, &self.lin);
-            axpy(&mut self.x, -projection, column);
-        }
     }
 
     fn run(
@@ -479,14 +476,13 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         }
     }
 
-    /// Imposes the equalities and then the warm-start rows at equality in one block, from
-    /// the unconstrained minimiser x₀: each independent row is appended to the factors
-    /// (d = Jᵀn and one reflection), and only then is x = x₀ + J₁w found from Rᵀw = c − Nᵀx₀
-    /// and u = R⁻¹w — the same point and multipliers as imposing them one at a time, without
-    /// the intermediate steps. A dependent equality is redundant when the accepted
-    /// equalities satisfy it and infeasible otherwise; a dependent warm-start row is skipped.
+    /// Imposes the equalities and then the warm-start rows at equality in one block: each
+    /// independent row is appended to the factors (d = Jᵀn and one reflection), and only then
+    /// are x and the multipliers found, by [`Self::solve_on_active_set`] — the same point as
+    /// imposing them one at a time, without the intermediate steps. A dependent equality is
+    /// redundant when the accepted equalities satisfy it and infeasible otherwise; a
+    /// dependent warm-start row is skipped.
     fn impose_block(&mut self, warm_start: Option<&ActiveSet<MI>>) -> Result<(), Status> {
-        let start = self.x;
         let mut dependent = [false; ME];
         for row in 0..ME {
             if !self
@@ -495,23 +491,23 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 dependent[row] = true;
             }
         }
-        let mut w = [0.0; N];
-        self.solve_block(&start, &mut w, 0);
-        let tolerance = self.settings.feasibility_tolerance;
-        for (row, is_dependent) in dependent.iter().enumerate() {
-            if *is_dependent {
-                let (normal, bound) = self.normal(Row::Equality(row));
-                let slack = dot(&normal, &self.x) - bound;
-                if libm::fabs(slack) > tolerance * (1.0 + libm::fabs(bound)) {
-                    return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
-                        row,
-                    }));
+        if dependent.iter().any(|d| *d) {
+            self.solve_on_active_set();
+            let tolerance = self.settings.feasibility_tolerance;
+            for (row, is_dependent) in dependent.iter().enumerate() {
+                if *is_dependent {
+                    let (normal, bound) = self.normal(Row::Equality(row));
+                    let slack = dot(&normal, &self.x) - bound;
+                    if libm::fabs(slack) > tolerance * (1.0 + libm::fabs(bound)) {
+                        return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
+                            row,
+                        }));
+                    }
+                    self.eq_redundant[row] = true;
                 }
-                self.eq_redundant[row] = true;
             }
         }
         if let Some(warm) = warm_start {
-            let first_warm = self.n_active;
             for row in warm.iter() {
                 if row < MI && !self.in_active[row] {
                     self.append_if_independent(
@@ -520,18 +516,50 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                     )?;
                 }
             }
-            self.solve_block(&start, &mut w, first_warm);
         }
-        // u = R⁻¹w.
-        let q = self.n_active;
+        self.solve_on_active_set();
+        Ok(())
+    }
+
+    /// x and u of the equality-constrained problem on the active set, from the factors alone:
+    /// with x = J₁α + J₂β and t = Jᵀf̄, the active rows give Rᵀα = c and stationarity gives
+    /// β = −t₂, u = R⁻¹(α + t₁). (Written from the unconstrained minimiser x₀ = −JJᵀf̄ instead,
+    /// x = x₀ + J₁w would cancel most of x₀ when x₀ is large beside x, and leave the active
+    /// rows' residual at round-off times ‖x₀‖.)
+    fn solve_on_active_set(&mut self) {
+        let q = self.n_active.min(N);
+        let mut t = [0.0; N];
+        for (t_c, column) in t.iter_mut().zip(&self.j) {
+            *t_c = dot(column, &self.lin);
+        }
+        let mut alpha = [0.0; N];
+        for position in 0..q {
+            let bound = self
+                .normal_ref(self.active[position])
+                .map_or(0.0, |(_, c)| c);
+            let mut value = bound;
+            for earlier in 0..position {
+                value -= self.r[position][earlier] * alpha[earlier];
+            }
+            alpha[position] = value * self.r_inverse_diagonal[position];
+        }
+        let mut x = [0.0; N];
+        for (position, column) in self.j.iter().enumerate() {
+            let weight = if position < q {
+                alpha[position]
+            } else {
+                -t[position]
+            };
+            axpy(&mut x, weight, column);
+        }
+        self.x = x;
         for position in (0..q).rev() {
-            let mut value = w[position];
+            let mut value = alpha[position] + t[position];
             for later in (position + 1)..q {
                 value -= self.r[later][position] * self.u[later];
             }
             self.u[position] = value * self.r_inverse_diagonal[position];
         }
-        Ok(())
     }
 
     /// Appends `row` to the factors unless its normal lies in the span of the active ones.
@@ -548,28 +576,6 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.count_iteration()?;
         self.add_active(row, 0.0, false)?;
         Ok(true)
-    }
-
-    /// Forward substitution Rᵀw = c − Nᵀx₀ for positions `from..` of the active set, then
-    /// x = x₀ + Σ_{p<q} w_p J_p.
-    fn solve_block(&mut self, start: &[f64; N], w: &mut [f64; N], from: usize) {
-        let mut rhs = [0.0; N];
-        for position in from..self.n_active {
-            if let Some((normal, bound)) = self.normal_ref(self.active[position]) {
-                rhs[position] = bound - dot(normal, start);
-            }
-        }
-        for position in from..self.n_active {
-            let mut value = rhs[position];
-            for earlier in 0..position {
-                value -= self.r[position][earlier] * w[earlier];
-            }
-            w[position] = value * self.r_inverse_diagonal[position];
-        }
-        self.x = *start;
-        for position in 0..self.n_active {
-            axpy(&mut self.x, w[position], &self.j[position]);
-        }
     }
 
     /// After a warm start, releases (one at a time, the most negative first) inequalities
@@ -799,21 +805,16 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             return Err(Status::NumericalError(fault(row)));
         }
         let tail_norm = libm::sqrt(self.d_outside_squared);
-        // R's new column: d₁, then the entry the reflection leaves at q, then zeros.
-        // (Whole-array selects rather than partial copies, which become memcpy/memset calls.)
-        let mut column = [0.0; N];
-        for (k, (value, d)) in column.iter_mut().zip(&self.d).enumerate() {
-            *value = if k <= q { *d } else { 0.0 };
-        }
-        self.r[q] = column;
+        // R's new column: d₁, then the entry the reflection leaves at q. Entries below R's
+        // diagonal are never read, so the column is d copied whole (a partial copy or a
+        // zeroed tail costs more than the rows it saves).
+        self.r[q] = self.d;
         let head = self.d[q];
         if tail_norm > 0.0 && self.d[q + 1..].iter().any(|v| *v != 0.0) {
             // v = d₂ + sign(d_q)‖d₂‖e₁ (no cancellation), H = I − vvᵀ/(‖d₂‖(‖d₂‖ + |d_q|)).
             let sigma = if head < 0.0 { -tail_norm } else { tail_norm };
-            let mut v = [0.0; N];
-            for (k, (value, d)) in v.iter_mut().zip(&self.d).enumerate() {
-                *value = if k < q { 0.0 } else { *d };
-            }
+            // Only v's entries from q on are read.
+            let mut v = self.d;
             v[q] += sigma;
             let beta = 1.0 / (sigma * v[q]);
             // y = J₂v, then J₂ ← J₂ − βyvᵀ, column by column. After `directions` for this
