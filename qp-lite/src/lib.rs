@@ -8,6 +8,7 @@
 )]
 
 pub mod active_set;
+mod kernels;
 pub mod kkt;
 pub mod problem;
 pub mod settings;

@@ -2,6 +2,7 @@
 //!
 //! This module owns the data layout and its validation; it knows nothing of the algorithm.
 
+use crate::kernels::dot;
 use crate::status::{Field, InvalidInput};
 
 /// A strictly convex quadratic program with `N` variables, `ME` equality rows and `MI`
@@ -56,9 +57,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Problem<N, ME, MI> {
     #[must_use]
     pub fn objective(&self, x: &[f64; N]) -> f64 {
         let mut value = 0.0;
-        for (row, (h_row, f_i)) in self.hessian.iter().zip(&self.linear).enumerate() {
-            let hx: f64 = h_row.iter().zip(x).map(|(h, xj)| h * xj).sum();
-            value += x[row] * (0.5 * hx + f_i);
+        for ((h_row, f_i), x_i) in self.hessian.iter().zip(&self.linear).zip(x) {
+            value += x_i * (0.5 * dot(h_row, x) + f_i);
         }
         value
     }

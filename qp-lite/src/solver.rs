@@ -36,6 +36,7 @@
 //! critical path are replaced by stored reciprocals.
 
 use crate::active_set::ActiveSet;
+use crate::kernels::{axpy, dot};
 use crate::problem::Problem;
 use crate::settings::Settings;
 use crate::status::{Infeasibility, NumericalFault, SettingsError, Status};
@@ -568,8 +569,15 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         row: Row,
         dependency_tolerance: f64,
     ) -> Result<bool, Status> {
-        let (normal, _) = self.normal(row);
-        self.project(&normal);
+        let normal = match row {
+            Row::Equality(index) => self.eq_normal.get(index),
+            Row::Inequality(index) => self.in_normal.get(index),
+        };
+        let Some(normal) = normal else {
+            return Ok(false);
+        };
+        (self.d_inside_squared, self.d_outside_squared) =
+            project_onto(&self.j, normal, self.n_active, &mut self.d);
         if self.is_dependent(dependency_tolerance) {
             return Ok(false);
         }
@@ -771,22 +779,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         outside <= tolerance * tolerance * (inside + outside)
     }
 
-    /// d = Jᵀn, with ‖d₁‖² and ‖d₂‖² accumulated as it is written (reading d back as
-    /// vectors right after its scalar stores would stall on store-to-load forwarding).
+    /// d = Jᵀn, with ‖d₁‖² and ‖d₂‖² (split at the active count).
     fn project(&mut self, normal: &[f64; N]) {
-        let q = self.n_active;
-        let (mut inside, mut outside) = (0.0, 0.0);
-        for (c, (d, column)) in self.d.iter_mut().zip(&self.j).enumerate() {
-            let value = dot(column, normal);
-            *d = value;
-            if c < q {
-                inside += value * value;
-            } else {
-                outside += value * value;
-            }
-        }
-        self.d_inside_squared = inside;
-        self.d_outside_squared = outside;
+        (self.d_inside_squared, self.d_outside_squared) =
+            project_onto(&self.j, normal, self.n_active, &mut self.d);
     }
 
     /// Appends `row` (whose d is in `self.d`, and whose z too when `direction_is_current`) to
@@ -948,6 +944,29 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 }
 
+/// d = Jᵀn, returning ‖d₁‖² and ‖d₂‖² with d₁ the first `active` entries, accumulated as d
+/// is written (reading d back as vectors right after its scalar stores would stall on
+/// store-to-load forwarding). A free function so that `normal` may borrow the solver's rows
+/// while `d` is written.
+fn project_onto<const N: usize>(
+    j: &[[f64; N]; N],
+    normal: &[f64; N],
+    active: usize,
+    d: &mut [f64; N],
+) -> (f64, f64) {
+    let (mut inside, mut outside) = (0.0, 0.0);
+    for (c, (d, column)) in d.iter_mut().zip(j).enumerate() {
+        let value = dot(column, normal);
+        *d = value;
+        if c < active {
+            inside += value * value;
+        } else {
+            outside += value * value;
+        }
+    }
+    (inside, outside)
+}
+
 fn fault(row: Row) -> NumericalFault {
     match row {
         Row::Equality(row) => NumericalFault::DegenerateAdd {
@@ -1105,24 +1124,6 @@ fn eliminate_in_place<const N: usize>(
     true
 }
 
-/// Σ a_k b_k over two slices of equal length, with the partial sums of [`dot`].
-#[inline(always)]
-fn dot_slices(a: &[f64], b: &[f64]) -> f64 {
-    let mut partial = [0.0; 4];
-    let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
-    for (ca, cb) in a_chunks.zip(b_chunks) {
-        for i in 0..4 {
-            partial[i] += ca[i] * cb[i];
-        }
-    }
-    let mut tail = 0.0;
-    for (x, y) in a_rest.iter().zip(b_rest) {
-        tail += x * y;
-    }
-    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
-}
-
 /// Scales rows to unit norm (after the column scaling) and stores them negated, in the
 /// `nᵀx ≥ c` form Goldfarb–Idnani works with. Returns the largest scaled norm and whether
 /// every row norm and bound is finite (a NaN or infinite entry makes its row's norm so).
@@ -1177,18 +1178,4 @@ fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: u
         .iter()
         .filter_map(|row| row.get(col))
         .fold(0.0, |acc: f64, v| acc.max(libm::fabs(*v)))
-}
-
-/// a·b with four partial sums in an array, a shape LLVM turns into packed SSE2/NEON
-/// multiply-adds (two 2-wide accumulators) without a horizontal add per element.
-#[inline(always)]
-fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    dot_slices(a, b)
-}
-
-#[inline(always)]
-fn axpy<const N: usize>(y: &mut [f64; N], alpha: f64, x: &[f64; N]) {
-    for (yk, xk) in y.iter_mut().zip(x) {
-        *yk += alpha * xk;
-    }
 }
