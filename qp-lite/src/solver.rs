@@ -389,10 +389,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Dual feasibility (active inequality multipliers non-negative, to round-off) and primal
     /// feasibility (no inactive inequality violated beyond tolerance).
     fn is_optimal(&self) -> bool {
-        let largest = self.u[..self.n_active]
+        let (first, q) = (self.equality_count(), self.active_count());
+        let largest = self.u[..q]
             .iter()
             .fold(0.0_f64, |m, u| m.max(libm::fabs(*u)));
-        let dual_ok = self.u[self.n_active_eq..self.n_active]
+        let dual_ok = self.u[first..q]
             .iter()
             .all(|u| *u >= -DUAL_TOLERANCE * (1.0 + largest));
         if !dual_ok {
@@ -416,7 +417,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// NᵀΔx = −p; with JᵀN = [R; 0] and H̄⁻¹ = JJᵀ that is Δx = −JJᵀg + J₁w, Δu = R⁻¹w where
     /// Rᵀw = −p − Nᵀ(−JJᵀg).
     fn refine_on_active_set(&mut self, problem: &Problem<N, ME, MI>) {
-        let q = self.n_active;
+        let q = self.active_count();
         let mut residual = self.lin;
         let mut unscaled_x = [0.0; N];
         for ((u, x), d) in unscaled_x.iter_mut().zip(&self.x).zip(&self.col_scale) {
@@ -528,7 +529,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// x = x₀ + J₁w would cancel most of x₀ when x₀ is large beside x, and leave the active
     /// rows' residual at round-off times ‖x₀‖.)
     fn solve_on_active_set(&mut self) {
-        let q = self.n_active.min(N);
+        let q = self.active_count();
         let mut t = [0.0; N];
         for (t_c, column) in t.iter_mut().zip(&self.j) {
             *t_c = dot(column, &self.lin);
@@ -592,7 +593,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     fn release_negative_multipliers(&mut self) -> Result<(), Status> {
         loop {
             let mut worst: Option<(usize, f64)> = None;
-            for position in self.n_active_eq..self.n_active {
+            for position in self.equality_count()..self.active_count() {
                 let multiplier = self.u[position];
                 if multiplier < 0.0 && worst.is_none_or(|(_, w)| multiplier < w) {
                     worst = Some((position, multiplier));
@@ -601,14 +602,16 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             let Some((position, multiplier)) = worst else {
                 return Ok(());
             };
+            let Some(&row) = self.active.get(position) else {
+                return Ok(());
+            };
             self.count_iteration()?;
-            let row = self.active[position];
             self.drop_inequality(position);
             let (normal, _) = self.normal(row);
             self.directions(&normal);
             let step = -multiplier;
             axpy(&mut self.x, step, &self.z);
-            for active in 0..self.n_active {
+            for active in 0..self.active_count() {
                 self.u[active] -= step * self.dual_step[active];
             }
         }
@@ -632,7 +635,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 
                 // Partial (dual) step: the first active inequality whose multiplier hits zero.
                 let mut partial: Option<(usize, f64)> = None;
-                for position in self.n_active_eq..self.n_active {
+                for position in self.equality_count()..self.active_count() {
                     let rate = self.dual_step[position];
                     if rate > 0.0 {
                         let length = self.u[position] / rate;
@@ -680,7 +683,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     fn shift_multipliers(&mut self, length: f64) {
-        for position in 0..self.n_active {
+        for position in 0..self.active_count() {
             self.u[position] -= length * self.dual_step[position];
         }
     }
@@ -692,6 +695,18 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             }
         }
         self.remove_active(position);
+    }
+
+    /// The active count, which never exceeds N (`add_active` refuses the N+1-th row); the
+    /// `min` says so to the compiler, which then drops every bounds check of the loops over
+    /// the active positions (the panic check in `.ci/run` holds it to that).
+    fn active_count(&self) -> usize {
+        self.n_active.min(N)
+    }
+
+    /// The equalities' share of the active positions, which come first.
+    fn equality_count(&self) -> usize {
+        self.n_active_eq.min(self.active_count())
     }
 
     fn count_iteration(&mut self) -> Result<(), Status> {
@@ -760,12 +775,13 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     fn directions(&mut self, normal: &[f64; N]) {
         self.project(normal);
         self.z = [0.0; N];
-        for position in self.n_active..N {
+        let q = self.active_count();
+        for position in q..N {
             axpy(&mut self.z, self.d[position], &self.j[position]);
         }
-        for position in (0..self.n_active).rev() {
+        for position in (0..q).rev() {
             let mut sum = self.d[position];
-            for later in (position + 1)..self.n_active {
+            for later in (position + 1)..q {
                 sum -= self.r[later][position] * self.dual_step[later];
             }
             self.dual_step[position] = sum * self.r_inverse_diagonal[position];
@@ -863,7 +879,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Removes the constraint at `position`, restoring R's triangular shape with Givens
     /// rotations on its rows and the matching ones on J's columns.
     fn remove_active(&mut self, position: usize) {
-        let q = self.n_active;
+        let q = self.active_count();
         if position >= q {
             return;
         }
@@ -915,7 +931,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         for ((x, scaled), scale) in solution.x.iter_mut().zip(&self.x).zip(&self.col_scale) {
             *x = scaled * scale;
         }
-        for (position, row) in self.active.iter().take(self.n_active).enumerate() {
+        for (position, row) in self.active.iter().take(self.active_count()).enumerate() {
             let multiplier = self.u[position];
             match *row {
                 Row::Equality(index) => {
