@@ -15,7 +15,7 @@
 //!    augmented Lagrangian, not a regularisation: the answer does not move. H̄ = LLᵀ is not
 //!    factored by Cholesky: one Gaussian elimination on `[H̄ | I]` gives H̄ = L̂DL̂ᵀ and L̂⁻¹
 //!    together, so `L⁻ᵀ = L̂⁻ᵀD^{-1/2}` costs whole-row axpys and one division per pivot.
-//! 3. **Goldfarb–Idnani.** From the unconstrained minimiser, equalities are added first and
+//! 3. **Goldfarb–Idnani.** The equalities are imposed first (as the block of step 4) and
 //!    never dropped; then the most violated inequality is added, dropping active ones whose
 //!    multiplier would turn negative. The factors `J = L⁻ᵀQ` and `R` are updated in O(N²)
 //!    per change: one Householder reflection per addition (a single square root on the
@@ -24,7 +24,8 @@
 //!    explicit.
 //! 4. **Warm start.** The equalities and the previous active set are imposed as one block:
 //!    each independent row is appended to the factors, then x and the multipliers come from
-//!    one triangular solve (no violation scans, no intermediate steps). Constraints whose
+//!    `t = Jᵀf̄` and two triangular solves (no violation scans, no intermediate steps, and no
+//!    unconstrained minimiser for the answer to cancel against). Constraints whose
 //!    multiplier came out negative are released one by one along the exact parametric path,
 //!    and step 3 continues from there.
 //! 5. **Refine and check.** x and the multipliers are recomputed from the final active set
@@ -33,7 +34,9 @@
 //!
 //! The code is written for latency as much as for operation count: at N = 12 a solve is a
 //! chain of short reductions, so dot products keep four partial sums and divisions on the
-//! critical path are replaced by stored reciprocals.
+//! critical path are replaced by stored reciprocals. No index can fail: loops over the
+//! active positions are bounded by `n_active.min(N)`, a bound the compiler can see, and
+//! `.ci/panic-check` verifies on the linked Cortex-M7 code that no panic is left.
 
 use crate::active_set::ActiveSet;
 use crate::kernels::{axpy, dot};
