@@ -244,7 +244,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         if factored != Factorization::Definite {
             return Solution::failed(Status::NotStrictlyConvex);
         }
-        self.start_unconstrained();
+        self.start_with_empty_active_set();
 
         let status = match self.run(problem, warm_start) {
             Ok(()) => Status::Solved,
@@ -338,7 +338,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     /// J = L⁻ᵀ (L = L̂D^{1/2}) and an empty active set.
-    fn start_unconstrained(&mut self) {
+    fn start_with_empty_active_set(&mut self) {
         // Column c of J is row c of L̂⁻¹ (left of the diagonal in the packed elimination,
         // 1 on it) scaled by D_c^{-1/2}.
         for (c, (column, (packed, scale))) in self
