@@ -75,9 +75,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Problem<N, ME, MI> {
             for col in (row + 1)..N {
                 let upper = self.hessian[row][col];
                 let lower = self.hessian[col][row];
-                if libm::fabs(upper - lower)
-                    > symmetry_tolerance * (libm::fabs(upper) + libm::fabs(lower))
-                {
+                if !symmetric_within(upper, lower, symmetry_tolerance) {
                     return Err(InvalidInput::AsymmetricHessian { row, col });
                 }
             }
@@ -127,4 +125,10 @@ fn check_matrix<const R: usize, const C: usize>(
         }
     }
     Ok(())
+}
+
+/// The symmetry rule for a pair `H[i][j]`, `H[j][i]`: equal to `tolerance` relative (false for
+/// NaN). One definition for `validate` and for the solver's set-up, which must agree on it.
+pub(crate) fn symmetric_within(upper: f64, lower: f64, tolerance: f64) -> bool {
+    libm::fabs(upper - lower) <= tolerance * (libm::fabs(upper) + libm::fabs(lower))
 }

@@ -40,7 +40,7 @@
 
 use crate::active_set::ActiveSet;
 use crate::kernels::{axpy, dot};
-use crate::problem::Problem;
+use crate::problem::{Problem, symmetric_within};
 use crate::settings::Settings;
 use crate::status::{Infeasibility, NumericalFault, SettingsError, Status};
 
@@ -1081,8 +1081,7 @@ fn augment<const N: usize, const ME: usize, const MI: usize>(
         for r in 0..N {
             for c in 0..r {
                 let (lower, upper) = (problem.hessian[r][c], problem.hessian[c][r]);
-                symmetric &= libm::fabs(upper - lower)
-                    <= tolerance * (libm::fabs(upper) + libm::fabs(lower));
+                symmetric &= symmetric_within(upper, lower, tolerance);
                 let value = 0.5 * (hbar[r][c] + hbar[c][r]);
                 hbar[r][c] = value;
                 hbar[c][r] = value;
