@@ -8,6 +8,7 @@
 //!   solve; presolve off, verbose off);
 //! - `osqp/update`: OSQP 0.6 (the C library, through the `osqp` crate; 1.0 downloads a
 //!   dependency at build time, which CI cannot) through its update path, ε = 1e-6, polishing on.
+//!   Opt-in (`--features osqp`): its build needs cmake, which a fresh machine lacks.
 //!
 //! One criterion iteration is one solve; the problems are visited in ping-pong order so that
 //! consecutive solves are always neighbours in the sequence.
@@ -118,6 +119,7 @@ fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
     group.finish();
 }
 
+#[cfg(feature = "osqp")]
 fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
     use osqp::{CscMatrix, Problem as Osqp, Settings as OsqpSettings};
     let upper = |p: &Amber2Qp| {
@@ -177,6 +179,7 @@ fn amber2_shaped(c: &mut Criterion) {
     let problems = sequence();
     qp_lite_benches(c, &problems);
     clarabel_bench(c, &problems);
+    #[cfg(feature = "osqp")]
     osqp_bench(c, &problems);
 }
 

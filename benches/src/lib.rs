@@ -1,3 +1,3 @@
-//! The criterion benchmarks live in `benches/` (`cargo bench -p benchmarks`); this library
+//! The criterion benchmarks live in `benches/` (`cargo bench -p benches`); this library
 //! is empty. `examples/qp_profile.rs` runs the same problems for instruction counting under
 //! callgrind.

@@ -5,7 +5,7 @@
 //! active set and from a wrong one), which must give the same answer.
 
 use host_sim::qp_fixtures::{ProblemClass, ProblemGenerator};
-use integration_tests::{cross_check, cross_check_all_classes};
+use tests::{cross_check, cross_check_all_classes};
 
 const PER_CLASS: usize = 140;
 
