@@ -16,14 +16,15 @@
 use std::hint::black_box;
 
 use clarabel::solver::{DefaultSolver, IPSolver};
+use controller::walking::layout::{WalkingActiveSet, WalkingQp, WalkingSolver};
 use criterion::{Criterion, criterion_group, criterion_main};
-use host_sim::qp_fixtures::ProblemGenerator;
-use host_sim::qp_oracle::{self, ConicData};
-use qp_lite::{ActiveSet, Problem, Settings, Solver};
+use host_sim::oracle::{self, ConicData};
+use qp_lite::Settings;
+use testkit::qp_fixtures::ProblemGenerator;
 
 const PROBLEMS: usize = 1000;
 
-type Amber2Qp = Problem<12, 3, 24>;
+type Amber2Qp = WalkingQp;
 
 fn sequence() -> Vec<Amber2Qp> {
     ProblemGenerator::new(2024).amber2_sequence(PROBLEMS)
@@ -59,7 +60,7 @@ impl PingPong {
 
 fn qp_lite_benches(c: &mut Criterion, problems: &[Amber2Qp]) {
     let mut group = c.benchmark_group("amber2-qp");
-    let mut solver = Solver::<12, 3, 24>::new(Settings::default()).expect("valid settings");
+    let mut solver = WalkingSolver::new(Settings::default()).expect("valid settings");
     for problem in problems {
         assert!(
             solver.solve(problem, None).status.is_solved(),
@@ -71,7 +72,7 @@ fn qp_lite_benches(c: &mut Criterion, problems: &[Amber2Qp]) {
         b.iter(|| solver.solve(black_box(&problems[order.next()]), None))
     });
     let mut order = PingPong::new(problems.len());
-    let mut previous = ActiveSet::<24>::empty();
+    let mut previous = WalkingActiveSet::empty();
     group.bench_function("qp-lite/warm", |b| {
         b.iter(|| {
             let solution = solver.solve(black_box(&problems[order.next()]), Some(&previous));
@@ -100,7 +101,7 @@ fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
         &first.a,
         &first.b,
         &first.cones,
-        qp_oracle::benchmark_settings(),
+        oracle::benchmark_settings(),
     )
     .expect("Clarabel accepts the problem");
     let mut order = PingPong::new(problems.len());
@@ -121,14 +122,16 @@ fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
 
 #[cfg(feature = "osqp")]
 fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
+    use controller::walking::layout::{EQUALITIES, INEQUALITIES, VARIABLES};
     use osqp::{CscMatrix, Problem as Osqp, Settings as OsqpSettings};
     let upper = |p: &Amber2Qp| {
-        CscMatrix::from_row_iter_dense(12, 12, p.hessian.iter().flatten().copied()).into_upper_tri()
+        CscMatrix::from_row_iter_dense(VARIABLES, VARIABLES, p.hessian.iter().flatten().copied())
+            .into_upper_tri()
     };
     let constraints = |p: &Amber2Qp| {
         CscMatrix::from_row_iter_dense(
-            27,
-            12,
+            EQUALITIES + INEQUALITIES,
+            VARIABLES,
             p.eq_matrix.iter().chain(&p.ineq_matrix).flatten().copied(),
         )
     };
@@ -137,7 +140,7 @@ fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
             .eq_rhs
             .iter()
             .copied()
-            .chain(std::iter::repeat_n(f64::NEG_INFINITY, 24))
+            .chain(std::iter::repeat_n(f64::NEG_INFINITY, INEQUALITIES))
             .collect();
         let upper: Vec<f64> = p.eq_rhs.iter().chain(&p.ineq_rhs).copied().collect();
         (lower, upper)

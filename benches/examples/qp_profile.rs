@@ -1,12 +1,13 @@
 //! Solves the benchmark sequence many times, for instruction-level profiling under
 //! `valgrind --tool=callgrind` (wall time is not measured here).
-use host_sim::qp_fixtures::ProblemGenerator;
-use qp_lite::{Settings, Solver};
+use controller::walking::{WalkingActiveSet, WalkingSolver};
+use qp_lite::Settings;
+use testkit::qp_fixtures::ProblemGenerator;
 fn main() {
     let problems = ProblemGenerator::new(2024).amber2_sequence(1000);
-    let mut solver = Solver::<12, 3, 24>::new(Settings::default()).expect("valid");
+    let mut solver = WalkingSolver::new(Settings::default()).expect("valid");
     let warm = std::env::args().any(|a| a == "--warm");
-    let mut previous = qp_lite::ActiveSet::<24>::empty();
+    let mut previous = WalkingActiveSet::empty();
     let mut iterations = 0u64;
     for _ in 0..5 {
         for p in &problems {

@@ -1,15 +1,16 @@
 //! Rough split of a cold solve's time into the fixed part and the iterations: the same
 //! 1,000 problems solved as given and with every inequality relaxed out of reach.
-use host_sim::qp_fixtures::ProblemGenerator;
-use qp_lite::{Settings, Solver};
+use controller::walking::{WalkingActiveSet, WalkingSolver};
+use qp_lite::Settings;
 use std::time::Instant;
+use testkit::qp_fixtures::ProblemGenerator;
 fn main() {
     let problems = ProblemGenerator::new(2024).amber2_sequence(1000);
     let mut relaxed = problems.clone();
     for p in &mut relaxed {
-        p.ineq_rhs = [1e9; 24];
+        p.ineq_rhs = [1e9; controller::walking::INEQUALITIES];
     }
-    let mut solver = Solver::<12, 3, 24>::new(Settings::default()).expect("valid");
+    let mut solver = WalkingSolver::new(Settings::default()).expect("valid");
     if std::env::args().any(|a| a == "--profile-fixed") {
         for _ in 0..2000 {
             for p in relaxed.iter() {
@@ -39,7 +40,7 @@ fn main() {
     }
     let mut best = f64::INFINITY;
     for _ in 0..20 {
-        let mut previous = qp_lite::ActiveSet::<24>::empty();
+        let mut previous = WalkingActiveSet::empty();
         let start = Instant::now();
         for p in problems.iter() {
             let solution = solver.solve(std::hint::black_box(p), Some(&previous));

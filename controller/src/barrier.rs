@@ -59,6 +59,8 @@ impl fmt::Display for BarrierError {
     }
 }
 
+impl core::error::Error for BarrierError {}
+
 /// B(z) = −log(z/(1+z)) = log(1 + 1/z), the reciprocal-type barrier of (2.24): positive on
 /// z > 0, infinite at the boundary z = 0, tending to 0 far inside.
 pub fn reciprocal_barrier(z: f64) -> Result<f64, BarrierError> {

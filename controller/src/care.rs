@@ -41,12 +41,31 @@ impl Default for CareSettings {
     }
 }
 
+impl CareSettings {
+    /// Checks every field: the shift (if given) and the tolerance finite and positive, at
+    /// least one iteration.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        if let Some(shift) = self.shift {
+            ParameterError::require_positive("care.shift", shift)?;
+        }
+        ParameterError::require_positive("care.tolerance", self.tolerance)?;
+        ParameterError::require(
+            "care.max_iterations",
+            self.max_iterations as f64,
+            self.max_iterations >= 1,
+            ">= 1",
+        )
+    }
+}
+
 /// Why the CARE could not be solved.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum CareError {
-    /// F, G or Q holds NaN or infinity, or the settings are out of range.
+    /// F, G or Q holds NaN or infinity.
     InvalidInput,
+    /// A setting is out of range.
+    Settings(ParameterError),
     /// Q is not symmetric.
     AsymmetricWeight,
     /// F − rI or a Cayley-transform matrix is singular: choose another shift.
@@ -74,7 +93,8 @@ pub enum CareError {
 impl fmt::Display for CareError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::InvalidInput => write!(f, "F, G, Q or the settings are not finite or valid"),
+            Self::InvalidInput => write!(f, "F, G or Q is not finite"),
+            Self::Settings(e) => write!(f, "{e}"),
             Self::AsymmetricWeight => write!(f, "Q is not symmetric"),
             Self::SingularShift { shift } => {
                 write!(f, "F - rI is singular for the shift r = {shift}")
@@ -90,6 +110,8 @@ impl fmt::Display for CareError {
         }
     }
 }
+
+impl core::error::Error for CareError {}
 
 /// The stabilising solution P of the CARE and how well it satisfies it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -113,18 +135,11 @@ pub fn solve_care<const N: usize, const M: usize>(
     if !finite(f.as_slice()) || !finite(g.as_slice()) || !finite(q.as_slice()) {
         return Err(CareError::InvalidInput);
     }
-    if ParameterError::require_positive("tolerance", settings.tolerance).is_err()
-        || settings.max_iterations == 0
-    {
-        return Err(CareError::InvalidInput);
-    }
+    settings.validate().map_err(CareError::Settings)?;
     if (q - q.transpose()).norm() > 1e-12 * q.norm().max(1.0) {
         return Err(CareError::AsymmetricWeight);
     }
     let shift = settings.shift.unwrap_or(1.0 + f.norm());
-    if !(shift.is_finite() && shift > 0.0) {
-        return Err(CareError::InvalidInput);
-    }
     let (mut p, mut iterations) = doubling(f, g, q, shift, settings)?;
     let mut residual = care_relative_residual(f, g, q, &p);
     // Defect correction: P + X solves the CARE iff X solves the CARE of the closed loop

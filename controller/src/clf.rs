@@ -39,6 +39,36 @@ impl fmt::Display for ClfError {
     }
 }
 
+impl core::error::Error for ClfError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match self {
+            Self::Parameter(e) => Some(e),
+            Self::Care(e) => Some(e),
+        }
+    }
+}
+
+/// Why a CLF condition has no value at a state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ClfStateError {
+    /// Entry `index` of η is NaN or infinite.
+    NonFinite {
+        /// Position in η.
+        index: usize,
+    },
+}
+
+impl fmt::Display for ClfStateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite { index } => write!(f, "output error η[{index}] is not finite"),
+        }
+    }
+}
+
+impl core::error::Error for ClfStateError {}
+
 impl From<ParameterError> for ClfError {
     fn from(e: ParameterError) -> Self {
         Self::Parameter(e)
@@ -88,6 +118,23 @@ pub struct ResClfSettings {
     pub care: CareSettings,
 }
 
+impl ResClfSettings {
+    /// Checks every field: ε in (0, 1), the rate (if given) finite and positive, and the
+    /// CARE's settings.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::require(
+            "epsilon",
+            self.epsilon,
+            self.epsilon > 0.0 && self.epsilon < 1.0,
+            "in (0, 1)",
+        )?;
+        if let Some(rate) = self.rate {
+            ParameterError::require_positive("rate", rate)?;
+        }
+        self.care.validate()
+    }
+}
+
 impl Default for ResClfSettings {
     fn default() -> Self {
         Self {
@@ -131,22 +178,11 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         positions: [bool; N],
         settings: &ResClfSettings,
     ) -> Result<Self, ClfError> {
+        settings.validate()?;
         let epsilon = settings.epsilon;
-        ParameterError::require_positive("epsilon", epsilon)?;
-        if epsilon >= 1.0 {
-            return Err(ParameterError {
-                name: "epsilon",
-                value: epsilon,
-                requirement: "in (0, 1)",
-            }
-            .into());
-        }
         let care = solve_care(&f, &g, &q, &settings.care)?;
         let c3 = match settings.rate {
-            Some(rate) => {
-                ParameterError::require_positive("rate", rate)?;
-                rate
-            }
+            Some(rate) => rate,
             None => {
                 let not_finite = ClfError::Care(CareError::InvalidInput);
                 let (q_min, _) = symmetric_eigenvalue_range(&q).ok_or(not_finite)?;
@@ -201,16 +237,15 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         (&self.f, &self.g)
     }
 
-    /// V_ε, ψ₀ and ψ₁ at η. `None` if η is not finite.
-    #[must_use]
-    pub fn condition(&self, eta: &SVector<f64, N>) -> Option<ClfCondition<M>> {
-        if !eta.iter().all(|v| v.is_finite()) {
-            return None;
+    /// V_ε, ψ₀ and ψ₁ at η.
+    pub fn condition(&self, eta: &SVector<f64, N>) -> Result<ClfCondition<M>, ClfStateError> {
+        if let Some(index) = eta.iter().position(|v| !v.is_finite()) {
+            return Err(ClfStateError::NonFinite { index });
         }
         let p_eta = self.p_epsilon * eta;
         let value = eta.dot(&p_eta);
         let lf_v = eta.dot(&(self.drift_form * eta));
-        Some(ClfCondition {
+        Ok(ClfCondition {
             value,
             psi0: lf_v + self.decay * value,
             psi1: self.g.transpose() * p_eta * 2.0,

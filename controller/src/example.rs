@@ -22,8 +22,8 @@ use core::fmt;
 
 use qp_lite::{ActiveSet, Problem, Settings, Solver, Status};
 
-use crate::ParameterError;
 use crate::barrier::{BacksteppingCbf, BarrierError};
+use crate::{ParameterError, SetupError};
 
 /// QP variables: u and the CLF relaxation δ.
 pub const VARIABLES: usize = 2;
@@ -120,6 +120,8 @@ pub enum ExampleFault {
     Qp(Status),
 }
 
+impl core::error::Error for ExampleFault {}
+
 impl fmt::Display for ExampleFault {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -171,13 +173,9 @@ pub struct ExampleController {
 
 impl ExampleController {
     /// Validates `parameters` and builds the controller.
-    pub fn new(parameters: ExampleParameters) -> Result<Self, ParameterError> {
+    pub fn new(parameters: ExampleParameters) -> Result<Self, SetupError> {
         parameters.validate()?;
-        let solver = Solver::new(Settings::default()).map_err(|_| ParameterError {
-            name: "qp settings",
-            value: f64::NAN,
-            requirement: "valid qp-lite settings",
-        })?;
+        let solver = Solver::new(Settings::default())?;
         Ok(Self {
             lower: BacksteppingCbf::new(parameters.gamma_lower)?,
             upper: BacksteppingCbf::new(parameters.gamma_upper)?,
@@ -342,6 +340,12 @@ mod tests {
             ..ExampleParameters::default()
         };
         let error = ExampleController::new(parameters).unwrap_err();
-        assert_eq!(error.name, "k_c");
+        assert!(
+            matches!(
+                error,
+                SetupError::Parameter(ParameterError { name: "k_c", .. })
+            ),
+            "{error}"
+        );
     }
 }

@@ -2,7 +2,10 @@
 //! against central finite differences of B_n along the flow, and forward invariance of the
 //! safe set in closed loop on chains of integrators of order 2, 3 and 4.
 
+use std::convert::Infallible;
+
 use controller::barrier::{BacksteppingCbf, BarrierCondition};
+use controller::integrate::rk4_step;
 use qp_lite::{Problem, Settings, Solver, Status};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -62,23 +65,12 @@ fn barrier_rate_matches_finite_differences_for_relative_degree_1_to_5() {
     println!("worst relative FD error per relative degree 1..5: {worst:?}");
 }
 
+/// One RK4 step of the chain under a held input.
 fn rk4<const N: usize>(x: &[f64; N], u: f64, h: f64) -> [f64; N] {
-    let add = |a: &[f64; N], b: &[f64; N], s: f64| {
-        let mut r = *a;
-        for (ri, bi) in r.iter_mut().zip(b) {
-            *ri += s * bi;
-        }
-        r
-    };
-    let k1 = chain_flow(x, u);
-    let k2 = chain_flow(&add(x, &k1, h / 2.0), u);
-    let k3 = chain_flow(&add(x, &k2, h / 2.0), u);
-    let k4 = chain_flow(&add(x, &k3, h), u);
-    let mut r = *x;
-    for i in 0..N {
-        r[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    match rk4_step(x, h, |x| Ok::<_, Infallible>(chain_flow(x, u))) {
+        Ok(next) => next,
+        Err(never) => match never {},
     }
-    r
 }
 
 /// A nominal controller that drives x₁ to −1, well outside the safe set: pole placement at

@@ -4,10 +4,14 @@
 //! energy conservation of the unactuated model, flying and with the stance foot held; the
 //! impact's defining properties; and the thesis's initial condition.
 
+use std::convert::Infallible;
+
 use controller::biped::{
-    BipedModel, BipedParameters, Coordinates, DOF, Link, Torques, WalkingOutputs, actuation_matrix,
-    index, relabel_joints, stance_constraint_jacobian, thesis_initial_configuration,
+    BipedModel, BipedParameters, BipedState, Coordinates, DOF, Kinematics, Link, Torques,
+    WalkingOutputs, actuation_matrix, index, output, relabel_joints, stance_constraint_jacobian,
+    thesis_initial_configuration,
 };
+use controller::integrate::rk4_step;
 use nalgebra::Vector2;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -131,7 +135,7 @@ fn kinematics_match_the_reference_written_from_the_spec_table() {
     for _ in 0..200 {
         let (q, _) = random_state(&mut rng);
         let r = reference(&p, &q);
-        let s = model.skeleton(&q);
+        let s = model.skeleton(&Kinematics::at_rest(&q));
         assert!((s.hip - r.hip).norm() < 1e-14);
         assert!((s.swing_foot.ankle - r.swing_ankle).norm() < 1e-14);
         assert!((s.torso_com - r.com[3]).norm() < 1e-14);
@@ -151,7 +155,7 @@ fn mass_matrix_is_symmetric_positive_definite_and_matches_the_energy() {
     let mut worst: f64 = 0.0;
     for _ in 0..200 {
         let (q, qd) = random_state(&mut rng);
-        let d = model.mass_matrix(&q);
+        let d = model.mass_matrix(&Kinematics::at_rest(&q));
         assert!((d - d.transpose()).norm() < 1e-14 * d.norm());
         assert!(d.cholesky().is_some());
         let from_positions = kinetic_energy_from_positions(&p, &q, &qd);
@@ -185,30 +189,12 @@ fn bias_forces_match_euler_lagrange_by_finite_differences() {
         };
         let dl_dq = Coordinates::from_fn(|k, _| directional(lagrangian, &q, &unit(k), 1e-3));
         let expected = momentum_rate - dl_dq;
-        let h = model.bias_forces(&q, &qd);
+        let h = model.bias_forces(&Kinematics::new(&q, &qd));
         let error = (h - expected).norm() / expected.norm();
         worst = worst.max(error);
     }
     println!("worst relative error of H vs Euler–Lagrange by finite differences: {worst:e}");
     assert!(worst < 1e-6);
-}
-
-fn rk4_step<F>(f: &F, x: &(Coordinates, Coordinates), h: f64) -> (Coordinates, Coordinates)
-where
-    F: Fn(&Coordinates, &Coordinates) -> Coordinates,
-{
-    let (q, qd) = x;
-    let k1 = (*qd, f(q, qd));
-    let s2 = (q + k1.0 * (h / 2.0), qd + k1.1 * (h / 2.0));
-    let k2 = (s2.1, f(&s2.0, &s2.1));
-    let s3 = (q + k2.0 * (h / 2.0), qd + k2.1 * (h / 2.0));
-    let k3 = (s3.1, f(&s3.0, &s3.1));
-    let s4 = (q + k3.0 * h, qd + k3.1 * h);
-    let k4 = (s4.1, f(&s4.0, &s4.1));
-    (
-        q + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0),
-        qd + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0),
-    )
 }
 
 /// Largest |E(t) − E(0)| over 2 s of RK4 at 0.1 ms, relative to the largest kinetic energy
@@ -217,17 +203,21 @@ fn energy_drift<F>(model: &BipedModel, f: F, q0: Coordinates, qd0: Coordinates) 
 where
     F: Fn(&Coordinates, &Coordinates) -> Coordinates,
 {
-    let energy = |x: &(Coordinates, Coordinates)| {
-        (
-            model.kinetic_energy(&x.0, &x.1),
-            model.potential_energy(&x.0),
-        )
+    let energy = |x: &BipedState| {
+        let k = Kinematics::new(&x.q, &x.qd);
+        (model.kinetic_energy(&k), model.potential_energy(&k))
     };
-    let mut x = (q0, qd0);
+    let rate = |x: &BipedState| {
+        Ok::<_, Infallible>(BipedState {
+            q: x.qd,
+            qd: f(&x.q, &x.qd),
+        })
+    };
+    let mut x = BipedState { q: q0, qd: qd0 };
     let (t0, v0) = energy(&x);
     let (mut drift, mut largest_kinetic): (f64, f64) = (0.0, t0);
     for _ in 0..20_000 {
-        x = rk4_step(&f, &x, 1e-4);
+        x = rk4_step(&x, 1e-4, rate).unwrap();
         let (t, v) = energy(&x);
         drift = drift.max((t + v - t0 - v0).abs());
         largest_kinetic = largest_kinetic.max(t);
@@ -243,13 +233,15 @@ fn unactuated_model_conserves_energy_flying_and_with_the_foot_held() {
     let (mut worst_free, mut worst_pinned): (f64, f64) = (0.0, 0.0);
     for _ in 0..3 {
         let (q, qd) = random_state(&mut rng);
-        let free = |q: &Coordinates, qd: &Coordinates| model.free_dynamics(q, qd, &zero).unwrap();
+        let free = |q: &Coordinates, qd: &Coordinates| {
+            model.free_dynamics(&Kinematics::new(q, qd), &zero).unwrap()
+        };
         worst_free = worst_free.max(energy_drift(&model, free, q, qd));
         let mut qd_joints = qd;
         qd_joints.fixed_rows_mut::<3>(0).fill(0.0);
         let pinned = |q: &Coordinates, qd: &Coordinates| {
             model
-                .constrained_dynamics(q, qd, &zero)
+                .constrained_dynamics(&Kinematics::new(q, qd), &zero)
                 .unwrap()
                 .acceleration
         };
@@ -267,15 +259,14 @@ fn constrained_dynamics_satisfy_the_full_equations_of_motion() {
         let (q, mut qd) = random_state(&mut rng);
         qd.fixed_rows_mut::<3>(0).fill(0.0);
         let u = Torques::from_fn(|_, _| rng.random_range(-30.0..30.0));
-        let c = model.constrained_dynamics(&q, &qd, &u).unwrap();
-        let wrench =
-            nalgebra::Vector3::new(c.wrench.horizontal, c.wrench.vertical, c.wrench.moment);
+        let k = Kinematics::new(&q, &qd);
+        let c = model.constrained_dynamics(&k, &u).unwrap();
+        let wrench = c.wrench.constraint_order();
         let generalized =
             actuation_matrix() * u + stance_constraint_jacobian().transpose() * wrench;
         // J_h q̈ + J̇_h q̇ = 0 with J̇_h = 0.
         assert_eq!((stance_constraint_jacobian() * c.acceleration).norm(), 0.0);
-        let residual =
-            model.mass_matrix(&q) * c.acceleration + model.bias_forces(&q, &qd) - generalized;
+        let residual = model.mass_matrix(&k) * c.acceleration + model.bias_forces(&k) - generalized;
         assert!(
             residual.norm() < 1e-10 * generalized.norm().max(1.0),
             "{residual}"
@@ -296,14 +287,16 @@ fn jacobians_and_bias_terms_match_finite_differences() {
     };
     for _ in 0..100 {
         let (q, qd) = random_state(&mut rng);
-        let foot = model.swing_foot(&q, &qd);
-        let hip = model.hip_motion(&q, &qd);
-        let height = model.swing_height(&q, &qd);
-        let ahead = model.swing_foot_ahead(&q, &qd);
-        let [heel, toe] = model.swing_heel_toe(&q, &qd);
+        let at = |x: &Coordinates| Kinematics::new(x, &qd);
+        let k = at(&q);
+        let foot = model.swing_foot(&k);
+        let hip = model.hip_motion(&k);
+        let height = model.swing_height(&k);
+        let ahead = model.swing_foot_ahead(&k);
+        let [heel, toe] = model.swing_heel_toe(&k);
         for j in 0..DOF {
             let e = unit(j);
-            let dpose = directional(|x| model.swing_foot(x, &qd).pose, &q, &e, 1e-4);
+            let dpose = directional(|x| model.swing_foot(&at(x)).pose, &q, &e, 1e-4);
             for r in 0..3 {
                 check(foot.jacobian[(r, j)], dpose[r]);
             }
@@ -312,25 +305,25 @@ fn jacobians_and_bias_terms_match_finite_differences() {
             check(hip.jacobian[(1, j)], dhip.y);
             check(
                 height.jacobian[j],
-                directional(|x| model.swing_height(x, &qd).value, &q, &e, 1e-4),
+                directional(|x| model.swing_height(&at(x)).value, &q, &e, 1e-4),
             );
             check(
                 ahead.jacobian[j],
-                directional(|x| model.swing_foot_ahead(x, &qd).value, &q, &e, 1e-4),
+                directional(|x| model.swing_foot_ahead(&at(x)).value, &q, &e, 1e-4),
             );
-            let dheel = directional(|x| model.skeleton(x).swing_foot.heel, &q, &e, 1e-4);
-            let dtoe = directional(|x| model.skeleton(x).swing_foot.toe, &q, &e, 1e-4);
+            let dheel = directional(|x| model.skeleton(&at(x)).swing_foot.heel, &q, &e, 1e-4);
+            let dtoe = directional(|x| model.skeleton(&at(x)).swing_foot.toe, &q, &e, 1e-4);
             check(heel.jacobian[(1, j)], dheel.y);
             check(toe.jacobian[(0, j)], dtoe.x);
         }
         // J̇q̇ = d/dt(J) q̇ along the motion.
-        let jdot = directional(|x| model.swing_foot(x, &qd).jacobian, &q, &qd, 1e-4) * qd;
+        let jdot = directional(|x| model.swing_foot(&at(x)).jacobian, &q, &qd, 1e-4) * qd;
         for r in 0..3 {
             check(foot.bias[r], jdot[r]);
         }
-        let hdot = directional(|x| model.swing_height(x, &qd).jacobian, &q, &qd, 1e-4).dot(&qd);
+        let hdot = directional(|x| model.swing_height(&at(x)).jacobian, &q, &qd, 1e-4).dot(&qd);
         check(height.bias, hdot);
-        let hip_dot = directional(|x| model.hip_motion(x, &qd).jacobian, &q, &qd, 1e-4) * qd;
+        let hip_dot = directional(|x| model.hip_motion(&at(x)).jacobian, &q, &qd, 1e-4) * qd;
         check(hip.bias.x, hip_dot.x);
     }
     println!("worst relative Jacobian / J̇q̇ error vs finite differences: {worst:e}");
@@ -342,29 +335,31 @@ fn impact_stops_the_swing_foot_without_creating_energy() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     for _ in 0..200 {
         let (q, qd) = random_state(&mut rng);
-        let impact = model.impact(&q, &qd).unwrap();
-        let foot = model.swing_foot(&q, &impact.velocity_after);
+        let k = Kinematics::new(&q, &qd);
+        let impact = model.impact(&k).unwrap();
+        let landed = Kinematics::new(&q, &impact.velocity_after);
+        let foot = model.swing_foot(&landed);
         let foot_velocity = foot.jacobian * impact.velocity_after;
         assert!(foot_velocity.norm() < 1e-10 * qd.norm(), "{foot_velocity}");
         // D(q̇⁺ − q̇⁻) must lie in range(Jᵀ): its least-squares residual is zero.
-        let jump = model.mass_matrix(&q) * (impact.velocity_after - qd);
+        let jump = model.mass_matrix(&k) * (impact.velocity_after - qd);
         let j = foot.jacobian;
         let fit = (j * j.transpose()).cholesky().unwrap().solve(&(j * jump));
         let outside = jump - j.transpose() * fit;
         assert!(outside.norm() < 1e-10 * jump.norm().max(1.0), "{outside}");
-        let before = model.kinetic_energy(&q, &qd);
-        let after = model.kinetic_energy(&q, &impact.velocity_after);
+        let before = model.kinetic_energy(&k);
+        let after = model.kinetic_energy(&landed);
         assert!(after <= before * (1.0 + 1e-12), "{after} > {before}");
         // The relabelled state has the new stance foot where the old swing foot was, at rest.
-        let s = model.skeleton(&q);
+        let s = model.skeleton(&k);
         assert!((impact.q[index::PX] - s.swing_foot.ankle.x).abs() < 1e-15);
         assert!(impact.qd.fixed_rows::<3>(0).norm() < 1e-10 * qd.norm());
         // Absolute angles are unchanged by relabelling (same bodies, new names).
-        let s_new = model.skeleton(&impact.q);
+        let relabelled = Kinematics::at_rest(&impact.q);
+        let s_new = model.skeleton(&relabelled);
         assert!((s_new.hip - s.hip).norm() < 1e-12);
         assert!((s_new.swing_foot.ankle - s.stance_foot.ankle).norm() < 1e-12);
-        let torso = |x: &Coordinates| model.link_angle(Link::Torso, x);
-        assert!((torso(&impact.q) - torso(&q)).abs() < 1e-15);
+        assert!((relabelled.link_angle(Link::Torso) - k.link_angle(Link::Torso)).abs() < 1e-15);
     }
 }
 
@@ -381,10 +376,10 @@ fn thesis_initial_condition_with_the_default_model() {
     let (model, p) = model();
     let q0 = thesis_initial_configuration(p.foot.ankle_height);
     let outputs = WalkingOutputs::new(&model);
-    let zero = Coordinates::zeros();
-    let foot_angle = outputs.swing_foot_angle.value(&q0);
-    let height = model.swing_height(&q0, &zero).value;
-    let s = model.skeleton(&q0);
+    let k0 = Kinematics::at_rest(&q0);
+    let foot_angle = outputs.values(&q0)[output::SWING_FOOT_ANGLE];
+    let height = model.swing_height(&k0).value;
+    let s = model.skeleton(&k0);
     println!(
         "q0: theta_nsf = {foot_angle:e}, h_R = {height:.6} m, hip x = {:.4}, swing ankle x = {:.4}",
         s.hip.x, s.swing_foot.ankle.x
@@ -401,7 +396,7 @@ fn thesis_initial_condition_with_the_default_model() {
         let mut p = p;
         p.calf.length = leg * ratio / (1.0 + ratio);
         p.thigh.length = leg / (1.0 + ratio);
-        BipedModel::new(p).unwrap().swing_height(&q0, &zero).value
+        BipedModel::new(p).unwrap().swing_height(&k0).value
     };
     let (mut lo, mut hi) = (0.8, 1.5);
     assert!(height_for(lo).signum() != height_for(hi).signum());
@@ -433,9 +428,10 @@ fn linear_outputs_are_the_linearisations_of_the_geometry() {
                 rng.random_range(-1e-3..1e-3)
             }
         });
-        let s = model.skeleton(&q);
-        assert!((outputs.hip_position.value(&q) - s.hip.x).abs() < 1e-5);
+        let s = model.skeleton(&Kinematics::at_rest(&q));
+        let y = outputs.values(&q);
+        assert!((y[output::HIP_POSITION] - s.hip.x).abs() < 1e-5);
         let slope = (s.hip.x - s.swing_foot.ankle.x) / (lc + lt);
-        assert!((outputs.swing_leg_slope.value(&q) - slope).abs() < 1e-5);
+        assert!((y[output::SWING_SLOPE] - slope).abs() < 1e-5);
     }
 }

@@ -4,10 +4,12 @@
 //! controller (4.22) achieves in closed loop.
 
 use controller::care::{CareSettings, care_relative_residual, solve_care};
-use controller::clf::{ResClf, ResClfSettings, output_dynamics};
+use controller::clf::{ClfStateError, ResClf, ResClfSettings, output_dynamics};
+use controller::integrate::rk4_step;
 use nalgebra::{SMatrix, SVector};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::convert::Infallible;
 
 fn random_matrix<const R: usize, const C: usize>(rng: &mut ChaCha8Rng) -> SMatrix<f64, R, C> {
     SMatrix::from_fn(|_, _| rng.random_range(-1.0..1.0))
@@ -98,7 +100,10 @@ fn clf_rows_match_finite_differences_of_v() {
             "{fd} vs {predicted}"
         );
     }
-    assert!(clf.condition(&SVector::from_element(f64::NAN)).is_none());
+    assert_eq!(
+        clf.condition(&SVector::from_element(f64::NAN)),
+        Err(ClfStateError::NonFinite { index: 0 })
+    );
 }
 
 /// The min-norm controller (4.22) applied to the output dynamics: V_ε must decay at least
@@ -125,11 +130,7 @@ fn min_norm_controller_decays_at_the_promised_rate() {
     let v0 = clf.condition(&eta).unwrap().value;
     let h = 1e-4;
     for step in 1..=10_000 {
-        let k1 = flow(&eta);
-        let k2 = flow(&(eta + k1 * (h / 2.0)));
-        let k3 = flow(&(eta + k2 * (h / 2.0)));
-        let k4 = flow(&(eta + k3 * h));
-        eta += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        eta = rk4_step(&eta, h, |e| Ok::<_, Infallible>(flow(e))).unwrap();
         let t = step as f64 * h;
         let v = clf.condition(&eta).unwrap().value;
         let envelope = v0 * (-clf.decay_rate() * t).exp();

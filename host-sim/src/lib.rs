@@ -1,9 +1,23 @@
-//! Host-side tools for the AMBER2 CLF-CBF-QP controller: the solver oracle (Clarabel),
-//! seeded problem generators, and the command-line front end built on them.
+//! Host-side tools for the AMBER2 CLF-CBF-QP controller: the plant simulation, the runs the
+//! command line starts, Clarabel as an independent oracle for every QP, and the figures.
+//!
+//! - [`sim`]: the fixed-rate control loop (zero-order hold), the hybrid walking simulator
+//!   and its failure taxonomy;
+//! - [`runs`]: the section 2.5 example (thesis Fig. 2.1);
+//! - [`oracle`]: qp-lite's problems translated for Clarabel;
+//! - [`qp_check`]: qp-lite against Clarabel along a sequence of AMBER2-shaped problems;
+//! - [`plot`] and [`output`]: SVG figures, and files written atomically into an output
+//!   directory;
+//! - [`error`]: what can go wrong, by name.
+//!
+//! The controller and the model it simulates are the `no_std` crate `controller`; the test
+//! fixtures are `testkit`.
 
-pub mod example_run;
-pub mod hybrid;
+pub mod cli;
+pub mod error;
+pub mod oracle;
+pub mod output;
 pub mod plot;
 pub mod qp_check;
-pub mod qp_fixtures;
-pub mod qp_oracle;
+pub mod runs;
+pub mod sim;

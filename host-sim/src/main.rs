@@ -1,11 +1,21 @@
-//! `host-sim`: the command-line front end of the host simulation.
+//! `host-sim`: the command line of the host simulation. Every value is checked by
+//! [`host_sim::cli`]'s parsers before anything runs; a bad one is a usage error (exit
+//! code 2) and nothing is written. A run that fails afterwards exits with 1 and names what
+//! failed.
 
-use clap::{Parser, Subcommand};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::error::ErrorKind;
+use clap::{CommandFactory, Parser, Subcommand};
 
 use controller::example::ExampleParameters;
-use host_sim::example_run::{self, ExampleRunSettings};
+use host_sim::cli;
+use host_sim::error::RunError;
+use host_sim::output::OutputDir;
 use host_sim::qp_check;
+use host_sim::runs::section_2_5::{self, ExampleRunSettings};
+use host_sim::sim::ControlClock;
 
 #[derive(Parser)]
 #[command(
@@ -19,32 +29,33 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Solve seeded AMBER2-shaped QPs (12 variables, 3 equalities, 24 inequalities) with
-    /// qp-lite, cold and warm-started along a slowly varying sequence, and with Clarabel;
-    /// print how closely they agree and qp-lite's own KKT residuals.
+    /// Solve seeded AMBER2-shaped QPs with qp-lite, cold and warm-started along a slowly
+    /// varying sequence, and with Clarabel; print how closely they agree and qp-lite's own
+    /// KKT residuals.
     QpCheck {
-        /// Number of problems in the sequence.
-        #[arg(long, default_value_t = 1000)]
+        /// Number of problems in the sequence (1..=1000000).
+        #[arg(long, default_value_t = 1000, value_parser = |v: &str| cli::count(v, 1_000_000))]
         problems: usize,
         /// Seed of the problem generator.
         #[arg(long, default_value_t = 2024)]
         seed: u64,
     },
     /// Simulate the thesis's section 2.5 example (CLF tracking 0.5 sin t, CBFs keeping
-    /// |x1| <= 0.4) at a fixed control rate; write example.csv, the three panels of
-    /// Fig. 2.1 as SVG and a summary into DIR. Every QP is also solved by Clarabel.
+    /// |x1| <= 0.4) at a fixed control rate; write the CSV, the panels of Fig. 2.1 as SVG
+    /// and a summary into DIR. Every QP is also solved by Clarabel.
     Example {
         /// Output directory (created if missing).
-        #[arg(long, default_value = "out/example")]
+        #[arg(long, default_value = "out/example", value_parser = cli::output_dir)]
         out: PathBuf,
-        /// Simulated time, s.
-        #[arg(long, default_value_t = 20.0)]
+        /// Simulated time, s, in (0, 3600].
+        #[arg(long, default_value_t = 20.0, value_parser = cli::duration)]
         duration: f64,
-        /// Control rate, Hz (zero-order hold between ticks).
-        #[arg(long, default_value_t = 1000.0)]
+        /// Control rate, Hz, in (0, 100000] (zero-order hold between ticks); duration × rate
+        /// is at most 2e7 ticks.
+        #[arg(long, default_value_t = 1000.0, value_parser = cli::rate)]
         rate: f64,
-        /// γ of both barriers (thesis Table 2.1: 1).
-        #[arg(long, default_value_t = 1.0)]
+        /// γ of both barriers, in (0, 1e6] (thesis Table 2.1: 1).
+        #[arg(long, default_value_t = 1.0, value_parser = cli::gamma)]
         gamma: f64,
         /// Run the same CLF without the two barriers, for comparison.
         #[arg(long)]
@@ -53,11 +64,35 @@ enum Command {
         #[arg(long)]
         no_clarabel: bool,
     },
+    /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
+    /// γ = 1, without barriers, and with γ = 10), summaries included, into DIR.
+    Figures {
+        /// Output directory (created if missing).
+        #[arg(long, default_value = "docs/figures", value_parser = cli::output_dir)]
+        out: PathBuf,
+    },
 }
 
-fn main() -> std::process::ExitCode {
+/// A usage error found after parsing (a combination of values): printed like clap's own,
+/// exit code 2.
+fn usage_error(message: impl std::fmt::Display) -> ! {
+    Cli::command()
+        .error(ErrorKind::ValueValidation, message)
+        .exit()
+}
+
+fn main() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {
+    let (name, result) = match cli.command {
+        Command::QpCheck { problems, seed } => {
+            let summary = qp_check::run(problems, seed);
+            println!("{summary}");
+            return if summary.all_agree() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            };
+        }
         Command::Example {
             out,
             duration,
@@ -68,7 +103,10 @@ fn main() -> std::process::ExitCode {
         } => {
             let settings = ExampleRunSettings {
                 duration,
-                control_rate: rate,
+                clock: ControlClock {
+                    rate,
+                    ..ControlClock::DEFAULT
+                },
                 cross_check: !no_clarabel,
                 parameters: ExampleParameters {
                     barriers: !no_cbf,
@@ -78,45 +116,54 @@ fn main() -> std::process::ExitCode {
                 },
                 ..ExampleRunSettings::default()
             };
-            match run_example(&settings, &out) {
-                Ok(()) => std::process::ExitCode::SUCCESS,
-                Err(e) => {
-                    eprintln!("example: {e}");
-                    std::process::ExitCode::FAILURE
-                }
+            if let Err(e) = settings.validate() {
+                usage_error(format!(
+                    "--duration {duration} at --rate {rate} Hz: {}",
+                    e.requirement
+                ));
             }
+            ("example", run_example(&settings, &out, true))
         }
-        Command::QpCheck { problems, seed } => {
-            let summary = qp_check::run(problems, seed);
-            println!("{summary}");
-            if summary.all_agree() {
-                std::process::ExitCode::SUCCESS
-            } else {
-                std::process::ExitCode::FAILURE
-            }
+        Command::Figures { out } => ("figures", figures(&out)),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("host-sim {name}: {e}");
+            ExitCode::FAILURE
         }
     }
 }
 
-fn run_example(
-    settings: &ExampleRunSettings,
-    out: &std::path::Path,
-) -> Result<(), Box<dyn std::error::Error>> {
-    std::fs::create_dir_all(out)?;
-    let run = example_run::run(settings)?;
-    let (csv, prefix) = if settings.parameters.barriers {
-        ("example.csv", "example_")
-    } else {
-        ("example_no_cbf.csv", "example_no_cbf_")
-    };
-    run.write_csv(out, csv)?;
-    run.write_plots(out, prefix, settings.parameters.bound)?;
-    let summary = run.summary.to_string();
-    std::fs::write(
-        out.join(format!("{prefix}summary.txt")),
-        format!("{summary}\n"),
-    )?;
-    println!("{summary}");
-    println!("wrote {} and {prefix}*.svg in {}", csv, out.display());
+fn run_example(settings: &ExampleRunSettings, out: &Path, with_csv: bool) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let run = section_2_5::run(settings)?;
+    let written = run.write(&dir, with_csv)?;
+    println!("{}", run.summary);
+    println!("wrote {} in {}", written.join(", "), dir.path().display());
     Ok(())
+}
+
+/// The committed figures, each from the command a user would type: `example`,
+/// `example --no-cbf`, `example --gamma 10` (into `gamma10/`).
+fn figures(out: &Path) -> Result<(), RunError> {
+    let base = ExampleRunSettings::default();
+    let no_cbf = ExampleRunSettings {
+        parameters: ExampleParameters {
+            barriers: false,
+            ..base.parameters
+        },
+        ..base
+    };
+    let gamma10 = ExampleRunSettings {
+        parameters: ExampleParameters {
+            gamma_lower: 10.0,
+            gamma_upper: 10.0,
+            ..base.parameters
+        },
+        ..base
+    };
+    run_example(&base, out, false)?;
+    run_example(&no_cbf, out, false)?;
+    run_example(&gamma10, &out.join("gamma10"), false)
 }

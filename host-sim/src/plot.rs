@@ -1,11 +1,12 @@
-//! Line plots as SVG files (plotters' SVG backend: no system fonts or image libraries needed,
+//! Line plots as SVG text (plotters' SVG backend: no system fonts or image libraries needed,
 //! so the plots build on a fresh machine).
 //!
-//! Owns the figure layout shared by every command; callers hand over named series.
-
-use std::path::Path;
+//! Owns the figure layout shared by every command; callers hand over named series and
+//! write the returned text where they like (atomically, through [`crate::output`]).
 
 use plotters::prelude::*;
+
+use crate::error::RunError;
 
 /// One curve of a plot.
 pub struct Series<'a> {
@@ -17,6 +18,30 @@ pub struct Series<'a> {
     pub color: RGBColor,
     /// Dashed (for references and bounds) or solid.
     pub dashed: bool,
+}
+
+impl<'a> Series<'a> {
+    /// A solid curve (measured or actual signals).
+    #[must_use]
+    pub fn solid(label: &'a str, points: &'a [(f64, f64)], color: RGBColor) -> Self {
+        Self {
+            label,
+            points,
+            color,
+            dashed: false,
+        }
+    }
+
+    /// A dashed curve (references and bounds).
+    #[must_use]
+    pub fn dashed(label: &'a str, points: &'a [(f64, f64)], color: RGBColor) -> Self {
+        Self {
+            label,
+            points,
+            color,
+            dashed: true,
+        }
+    }
 }
 
 /// Colours used across figures, so "actual" and "desired" look the same everywhere.
@@ -32,9 +57,23 @@ pub mod colors {
     pub const SECOND: RGBColor = RGBColor(44, 160, 44);
 }
 
-/// Writes one plot with a title, axis labels and a legend to `path` (SVG, 900×420).
+/// One plot with a title, axis labels and a legend, as SVG text (900×420).
 pub fn line_plot(
-    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series<'_>],
+) -> Result<String, RunError> {
+    let mut svg = String::new();
+    draw_line_plot(&mut svg, title, x_label, y_label, series).map_err(|e| RunError::Plot {
+        title: title.to_owned(),
+        message: e.to_string(),
+    })?;
+    Ok(svg)
+}
+
+fn draw_line_plot(
+    svg: &mut String,
     title: &str,
     x_label: &str,
     y_label: &str,
@@ -62,7 +101,7 @@ pub fn line_plot(
         return Err(format!("{title}: nothing to plot").into());
     }
     let pad = 0.06 * (y_max - y_min).max(1e-9);
-    let root = SVGBackend::new(path, (900, 420)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (900, 420)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))

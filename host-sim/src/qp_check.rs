@@ -3,10 +3,13 @@
 
 use core::fmt;
 
-use qp_lite::{ActiveSet, KktResiduals, Settings, Solver};
+use qp_lite::{KktResiduals, Settings};
 
-use crate::qp_fixtures::ProblemGenerator;
-use crate::qp_oracle::{self, OracleStatus};
+use controller::walking::{WalkingActiveSet, WalkingSolver};
+use testkit::qp_fixtures::ProblemGenerator;
+use testkit::tolerances::relative_difference;
+
+use crate::oracle::{self, OracleStatus};
 
 /// qp-lite and Clarabel agree when x differs by at most this (relative, ∞-norm).
 pub const AGREEMENT: f64 = 1e-5;
@@ -87,21 +90,11 @@ impl fmt::Display for Summary {
     }
 }
 
-/// ‖a − b‖∞ / (1 + ‖b‖∞): how far `a` is from the reference `b`.
-#[must_use]
-pub fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    a.iter()
-        .zip(b)
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
-        / (1.0 + scale)
-}
-
 /// Runs the check on `problems` problems from `seed`.
 #[must_use]
 pub fn run(problems: usize, seed: u64) -> Summary {
     let sequence = ProblemGenerator::new(seed).amber2_sequence(problems);
-    let Ok(mut solver) = Solver::<12, 3, 24>::new(Settings::default()) else {
+    let Ok(mut solver) = WalkingSolver::new(Settings::default()) else {
         return Summary {
             qp_lite_failures: problems,
             ..Summary::default()
@@ -111,7 +104,7 @@ pub fn run(problems: usize, seed: u64) -> Summary {
         problems,
         ..Summary::default()
     };
-    let mut previous = ActiveSet::<24>::empty();
+    let mut previous = WalkingActiveSet::empty();
     let (mut cold_total, mut warm_total) = (0u64, 0u64);
     for problem in &sequence {
         let cold = solver.solve(problem, None);
@@ -137,7 +130,7 @@ pub fn run(problems: usize, seed: u64) -> Summary {
         summary.worst_warm_difference = summary
             .worst_warm_difference
             .max(relative_difference(&warm.x, &cold.x));
-        let reference = qp_oracle::solve(problem, qp_oracle::reference_settings());
+        let reference = oracle::solve(problem, oracle::reference_settings());
         if reference.status == OracleStatus::Solved {
             summary.worst_x_difference = summary
                 .worst_x_difference

@@ -1,63 +1,14 @@
-//! Shared pieces of the cross-crate tests: the one table of tolerances qp-lite is held to
-//! against Clarabel, and the comparison that applies it.
+//! Shared pieces of the cross-crate tests: the comparison of qp-lite against Clarabel that
+//! applies the tolerance table of [`testkit::tolerances`].
 
-use host_sim::qp_fixtures::{ProblemClass, ProblemGenerator};
-use host_sim::qp_oracle::{self, OracleStatus};
+use host_sim::oracle::{self, OracleStatus};
 use qp_lite::{ActiveSet, KktResiduals, Problem, Settings, Solver, Status};
-
-/// How closely qp-lite must agree with Clarabel, and how small its own KKT residuals must be.
-/// Every entry is relative (see [`relative_difference`] and [`KktResiduals`]).
-#[derive(Clone, Copy, Debug)]
-pub struct Tolerances {
-    /// On x.
-    pub x: f64,
-    /// On the objective.
-    pub objective: f64,
-    /// On the multipliers (only where they are unique).
-    pub multipliers: f64,
-    /// On qp-lite's KKT residuals (no Clarabel involved).
-    pub kkt: f64,
-}
-
-/// The table. Clarabel runs at 1e-13 gap and feasibility tolerances (see
-/// [`qp_oracle::reference_settings`]), so agreement is limited by the interior-point answer;
-/// qp-lite's own KKT residuals, which involve no Clarabel at all, stay at round-off.
-/// Measured worst cases over the 10,940 problems (x86-64, this repository's seeds):
-/// x 3.4e-6 (AMBER2 shape; 4.3e-8 for the rest), objective 9.7e-11, multipliers 2.5e-7 (badly scaled),
-/// KKT 7.3e-14.
-#[must_use]
-pub fn tolerances(class: ProblemClass) -> Tolerances {
-    match class {
-        ProblemClass::BadlyScaled => Tolerances {
-            x: 1e-6,
-            objective: 1e-9,
-            multipliers: 1e-5,
-            kkt: 1e-12,
-        },
-        // δ₂ is weighted 1e-5 beside 1e10 for δ₃: along it the cost is so flat that the
-        // interior-point reference fixes x only to a few parts in 1e6.
-        ProblemClass::Amber2Shape => Tolerances {
-            x: 1e-5,
-            objective: 1e-9,
-            multipliers: 1e-6,
-            kkt: 1e-12,
-        },
-        _ => Tolerances {
-            x: 1e-6,
-            objective: 1e-9,
-            multipliers: 1e-6,
-            kkt: 1e-12,
-        },
-    }
-}
-
-/// A Clarabel answer whose own worst relative KKT residual exceeds this is not used as a
-/// reference (it happens with `AlmostSolved`).
-pub const ORACLE_KKT_LIMIT: f64 = 1e-7;
+use testkit::qp_fixtures::{ProblemClass, ProblemGenerator};
+use testkit::tolerances::{ORACLE_KKT_LIMIT, tolerances};
 
 fn oracle_residuals<const N: usize, const ME: usize, const MI: usize>(
     problem: &Problem<N, ME, MI>,
-    answer: &qp_oracle::OracleSolution,
+    answer: &oracle::OracleSolution,
 ) -> f64 {
     let (mut x, mut eq, mut ineq) = ([0.0; N], [0.0; ME], [0.0; MI]);
     x.copy_from_slice(&answer.x);
@@ -66,7 +17,7 @@ fn oracle_residuals<const N: usize, const ME: usize, const MI: usize>(
     KktResiduals::evaluate(problem, &x, &eq, &ineq).worst()
 }
 
-pub use host_sim::qp_check::relative_difference;
+pub use testkit::tolerances::relative_difference;
 
 /// What one class at one size gave.
 #[derive(Clone, Debug, Default)]
@@ -109,7 +60,7 @@ pub fn cross_check<const N: usize, const ME: usize, const MI: usize>(
         let problem: Problem<N, ME, MI> = generator.problem(class);
         let context = format!("{} N={N} ME={ME} MI={MI} #{index}", class.name());
         let ours = solver.solve(&problem, None);
-        let theirs = qp_oracle::solve(&problem, qp_oracle::reference_settings());
+        let theirs = oracle::solve(&problem, oracle::reference_settings());
 
         if !class.is_feasible() {
             assert!(

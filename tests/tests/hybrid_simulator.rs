@@ -4,11 +4,13 @@
 //! pressure inside the foot, and a swing foot driven into the ground produces an impact
 //! located in time to 1e-9 s, after which the relabelled robot goes on.
 
-use controller::biped::{BipedModel, BipedParameters, Coordinates, Torques, index};
-use host_sim::hybrid::{
-    BipedState, FailureKind, HybridSimulator, JointPd, Limp, Outcome, SimulationSettings,
-    StepContext, TorqueController, joint_angles, one_legged_stance,
+use controller::biped::{
+    BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext,
+    TorqueController, Torques, index,
 };
+use host_sim::sim::{FailureKind, HybridSimulator, Outcome, SimulationSettings};
+use testkit::controllers::{JointPd, Limp};
+use testkit::postures::{joint_angles, one_legged_stance};
 
 fn model() -> BipedModel {
     BipedModel::new(BipedParameters::default()).unwrap()
@@ -54,7 +56,8 @@ fn joint_pd_holds_a_standing_posture_for_5_s_with_the_cop_inside_the_foot() {
     // Static balance at the end: CoP under the centre of mass, weight on the foot.
     let weight = model.parameters().total_mass() * model.parameters().gravity;
     assert!((last.wrench.vertical - weight).abs() < 1e-3 * weight);
-    assert!((cop.last().unwrap() - model.center_of_mass(&last.state.q).x).abs() < 1e-3);
+    let com = model.center_of_mass(&Kinematics::at_rest(&last.state.q));
+    assert!((cop.last().unwrap() - com.x).abs() < 1e-3);
 }
 
 #[test]
@@ -81,7 +84,7 @@ fn limp_robot_falls_conserving_energy_until_contact_changes() {
     let exchanged = run
         .samples
         .iter()
-        .map(|s| model.kinetic_energy(&s.state.q, &s.state.qd))
+        .map(|s| model.kinetic_energy(&Kinematics::new(&s.state.q, &s.state.qd)))
         .fold(0.0, f64::max);
     let drift = run
         .samples
@@ -96,12 +99,13 @@ fn limp_robot_falls_conserving_energy_until_contact_changes() {
     assert!(drift / exchanged < 1e-8);
     // The hip went down, and Newton's law holds for the centre of mass:
     // M·a_com = (F^fx, F^fz − M g), a_com by central differences of the recorded COM.
-    let first_hip = model.skeleton(&run.samples[0].state.q).hip.y;
-    let last_hip = model.skeleton(&run.samples.last().unwrap().state.q).hip.y;
+    let hip_height = |q: &Coordinates| model.skeleton(&Kinematics::at_rest(q)).hip.y;
+    let first_hip = hip_height(&run.samples[0].state.q);
+    let last_hip = hip_height(&run.samples.last().unwrap().state.q);
     assert!(last_hip < first_hip);
     let p = model.parameters();
     let (m, g) = (p.total_mass(), p.gravity);
-    let com = |k: usize| model.center_of_mass(&run.samples[k].state.q);
+    let com = |k: usize| model.center_of_mass(&Kinematics::at_rest(&run.samples[k].state.q));
     let dt = run.samples[1].t - run.samples[0].t;
     for k in (1..run.samples.len() - 1).step_by(7) {
         let accel = (com(k + 1) - com(k) * 2.0 + com(k - 1)) / (dt * dt);
@@ -128,7 +132,7 @@ struct Blend {
     duration: f64,
     lift_on_new_step: f64,
     kd_on_new_step: f64,
-    step: usize,
+    step: u32,
 }
 
 impl Blend {
@@ -191,8 +195,8 @@ fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     }
     let impact = run.impacts.first().expect("one impact");
     let before = impact.before;
-    let height = model.swing_height(&before.q, &before.qd);
-    let rate = height.jacobian.dot(&before.qd);
+    let height = model.swing_height(&Kinematics::new(&before.q, &before.qd));
+    let rate = height.rate(&before.qd);
     let time_error = height.value.abs() / rate.abs();
     println!(
         "impact at t = {:.9} s: h_R = {:.2e} m, dh_R/dt = {rate:.4} m/s, time error {time_error:.1e} s, KE {:.4} -> {:.4} J",
@@ -203,7 +207,7 @@ fn swing_foot_driven_into_the_ground_impacts_and_the_robot_is_relabelled() {
     assert!(impact.kinetic_energy[1] <= impact.kinetic_energy[0]);
     assert!(impact.impulse[1] > 0.0);
     // The old swing ankle is the new stance ankle, at rest.
-    let old = model.skeleton(&before.q);
+    let old = model.skeleton(&Kinematics::at_rest(&before.q));
     assert!((impact.after.q[index::PX] - old.swing_foot.ankle.x).abs() < 1e-14);
     assert!((impact.after.q[index::PZ] - old.swing_foot.ankle.y).abs() < 1e-14);
     assert_eq!(impact.after.qd.fixed_rows::<3>(0).norm(), 0.0);

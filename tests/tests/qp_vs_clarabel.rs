@@ -4,7 +4,7 @@
 //! the AMBER2 shape. Each feasible one is also solved warm-started twice (from the right
 //! active set and from a wrong one), which must give the same answer.
 
-use host_sim::qp_fixtures::{ProblemClass, ProblemGenerator};
+use testkit::qp_fixtures::{ProblemClass, ProblemGenerator};
 use tests::{cross_check, cross_check_all_classes};
 
 const PER_CLASS: usize = 140;

@@ -3,7 +3,7 @@
 //! Clarabel, and the same CLF without barriers for comparison.
 
 use controller::example::ExampleParameters;
-use host_sim::example_run::{ExampleRunSettings, run};
+use host_sim::runs::section_2_5::{ExampleRunSettings, run};
 
 fn settings(barriers: bool) -> ExampleRunSettings {
     ExampleRunSettings {
@@ -24,11 +24,12 @@ fn barriers_keep_x1_inside_the_bounds_and_qp_lite_agrees_with_clarabel() {
     assert_eq!(summary.ticks, 20_000);
     assert!(summary.smallest_margin > 0.0, "{}", summary.smallest_margin);
     assert_eq!(summary.faults, 0);
-    assert_eq!(summary.clarabel_failures, 0);
+    let check = summary.cross_check.expect("cross-checked");
+    assert_eq!(check.clarabel_failures, 0);
     assert!(
-        summary.largest_clarabel_difference < 1e-6,
+        check.largest_difference < 1e-6,
         "{:e}",
-        summary.largest_clarabel_difference
+        check.largest_difference
     );
 }
 
@@ -45,5 +46,11 @@ fn clf_alone_tracks_the_reference_and_leaves_the_bounds() {
     );
     assert!(summary.x1_max > 0.45 && summary.x1_min < -0.45);
     assert!(summary.smallest_margin < 0.0);
-    assert!(summary.largest_clarabel_difference < 1e-6);
+    assert!(
+        summary
+            .cross_check
+            .expect("cross-checked")
+            .largest_difference
+            < 1e-6
+    );
 }

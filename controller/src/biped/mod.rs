@@ -1,24 +1,28 @@
-//! The planar 7-link biped with flat feet (thesis section 3; SPEC sections 3 and 5):
-//! parameters, rigid-body model in extended coordinates, and the outputs the controller
-//! uses. Shared by the controller and the host's plant simulation, so both use one model.
+//! The planar 7-link biped with flat feet (thesis section 3; the project's conventions are
+//! in `docs/conventions.md`): parameters, rigid-body model in extended coordinates, the
+//! outputs the controller uses, and the state a control tick consumes. Shared by the
+//! controller and the host's plant simulation, so both use one model.
 
 pub mod model;
 pub mod outputs;
 pub mod parameters;
+pub mod state;
 
 pub use model::{
-    BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError, Impact,
-    JOINTS, Link, Torques, actuation_matrix, index, relabel_joints, stance_constraint_jacobian,
+    BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError,
+    EquationsOfMotion, FootPoints, Impact, JOINTS, Kinematics, Link, PointMotion, Skeleton,
+    SwingFootMotion, Torques, actuation_matrix, index, relabel_joints, stance_constraint_jacobian,
 };
-pub use outputs::{LinearOutput, OutputMotion, WalkingOutputs};
+pub use outputs::{OUTPUTS, OutputMotion, OutputVector, WalkingOutputs, output};
 pub use parameters::{BipedParameters, Foot, LegLink, Torso};
+pub use state::{BipedState, StepContext, TorqueController};
 
 /// The thesis's initial configuration (section 5) for the joints (θ_sa, θ_sk, θ_sh,
 /// θ_nsh, θ_nsk, θ_nsa), with the stance foot flat at the origin and its ankle at
 /// `ankle_height` above the ground.
 #[must_use]
 pub fn thesis_initial_configuration(ankle_height: f64) -> Coordinates {
-    Coordinates::from_row_slice(&[
+    Coordinates::from([
         0.0,
         ankle_height,
         0.0,

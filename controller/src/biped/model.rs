@@ -65,6 +65,13 @@ impl ContactWrench {
             None
         }
     }
+
+    /// The same wrench as (F^fx, F^fz, F^my), the order of h(q) and of the QP's wrench
+    /// variables.
+    #[must_use]
+    pub fn constraint_order(&self) -> Vector3<f64> {
+        Vector3::new(self.horizontal, self.vertical, self.moment)
+    }
 }
 
 /// Indices of the extended coordinates.
@@ -93,7 +100,7 @@ pub mod index {
 
 /// The seven links, in the order of their absolute angles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(usize)]
+#[repr(u8)]
 pub enum Link {
     /// φ_sf = θ_sf.
     StanceFoot = 0,
@@ -113,82 +120,148 @@ pub enum Link {
 
 const LINKS: usize = 7;
 
-/// a_k with φ_k = a_kᵀ q.
-const ANGLE_MAP: [[f64; DOF]; LINKS] = [
-    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, -1.0, 0.0],
-    [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, -1.0, -1.0],
-];
+impl Link {
+    /// Every link, in order.
+    pub const ALL: [Link; LINKS] = [
+        Link::StanceFoot,
+        Link::StanceCalf,
+        Link::StanceThigh,
+        Link::Torso,
+        Link::SwingThigh,
+        Link::SwingCalf,
+        Link::SwingFoot,
+    ];
 
-/// The absolute angle map row of `link`.
-#[must_use]
-pub fn angle_map(link: Link) -> [f64; DOF] {
-    ANGLE_MAP[link as usize]
+    /// The link's position in [`Link::ALL`]; below 7 by construction, so indexing a
+    /// per-link array with it never fails.
+    #[must_use]
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// a_k with φ_k = a_kᵀ q.
+    #[must_use]
+    pub const fn angle_map(self) -> [f64; DOF] {
+        // φ_k sums θ_sf and the joints up the chain; the swing leg's joints enter with a minus
+        // sign (SPEC section 3).
+        const MAP: [[f64; DOF]; LINKS] = [
+            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0, 1.0, 1.0, 1.0, -1.0, -1.0, -1.0],
+        ];
+        MAP[self as usize]
+    }
+
+    /// How many leading coordinates φ_k depends on: (p_x, p_z) for its position, θ_sf and
+    /// the joints up to this link for its angle.
+    const fn coordinates_used(self) -> usize {
+        self as usize + 3
+    }
+}
+
+/// φ_k = a_kᵀ v for a configuration or a velocity.
+fn link_angle(link: Link, v: &Coordinates) -> f64 {
+    link.angle_map()
+        .iter()
+        .zip(v.iter())
+        .map(|(a, x)| a * x)
+        .sum()
+}
+
+/// The trigonometry of one configuration and the link rates of one velocity, computed once
+/// per tick and shared by every model function: a tick evaluates each link's sine and
+/// cosine once, however many Jacobians it needs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Kinematics {
+    q: Coordinates,
+    qd: Coordinates,
+    angle: [f64; LINKS],
+    rate: [f64; LINKS],
+    cos: [f64; LINKS],
+    sin: [f64; LINKS],
+}
+
+impl Kinematics {
+    /// The snapshot of state (q, q̇).
+    #[must_use]
+    pub fn new(q: &Coordinates, qd: &Coordinates) -> Self {
+        let angle = Link::ALL.map(|link| link_angle(link, q));
+        Self {
+            q: *q,
+            qd: *qd,
+            angle,
+            rate: Link::ALL.map(|link| link_angle(link, qd)),
+            cos: angle.map(libm::cos),
+            sin: angle.map(libm::sin),
+        }
+    }
+
+    /// The snapshot of configuration q at rest (for positions and D(q) alone).
+    #[must_use]
+    pub fn at_rest(q: &Coordinates) -> Self {
+        Self::new(q, &Coordinates::zeros())
+    }
+
+    /// q.
+    #[must_use]
+    pub fn q(&self) -> &Coordinates {
+        &self.q
+    }
+
+    /// q̇.
+    #[must_use]
+    pub fn qd(&self) -> &Coordinates {
+        &self.qd
+    }
+
+    /// Absolute angle φ of `link`.
+    #[must_use]
+    pub fn link_angle(&self, link: Link) -> f64 {
+        self.angle[link.index()]
+    }
+
+    /// Whether q and q̇ are finite (the angles and trigonometry then are too).
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.q.iter().chain(self.qd.iter()).all(|v| v.is_finite())
+    }
+
+    /// R(φ_k)·(forward, up).
+    fn rotate(&self, link: Link, v: [f64; 2]) -> [f64; 2] {
+        let (c, s) = (self.cos[link.index()], self.sin[link.index()]);
+        [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+    }
 }
 
 /// A point fixed in the robot: the stance ankle plus link vectors (forward, up) in the
 /// frames of the listed links.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ChainPoint {
-    terms: [(usize, [f64; 2]); LINKS],
+    terms: [(Link, [f64; 2]); LINKS],
     len: usize,
 }
 
 impl ChainPoint {
     const ANKLE: Self = Self {
-        terms: [(0, [0.0; 2]); LINKS],
+        terms: [(Link::StanceFoot, [0.0; 2]); LINKS],
         len: 0,
     };
 
     fn then(mut self, link: Link, forward: f64, up: f64) -> Self {
         if let Some(slot) = self.terms.get_mut(self.len) {
-            *slot = (link as usize, [forward, up]);
+            *slot = (link, [forward, up]);
             self.len += 1;
         }
         self
     }
 
-    fn terms(&self) -> &[(usize, [f64; 2])] {
+    fn terms(&self) -> &[(Link, [f64; 2])] {
         self.terms.get(..self.len).unwrap_or(&[])
     }
-}
-
-/// cos φ_k and sin φ_k of every link at one configuration, and the angular rates.
-#[derive(Clone, Copy, Debug)]
-struct Frames {
-    cos: [f64; LINKS],
-    sin: [f64; LINKS],
-}
-
-impl Frames {
-    fn new(q: &Coordinates) -> Self {
-        let mut cos = [0.0; LINKS];
-        let mut sin = [0.0; LINKS];
-        for k in 0..LINKS {
-            let phi = link_angle(k, q);
-            cos[k] = libm::cos(phi);
-            sin[k] = libm::sin(phi);
-        }
-        Self { cos, sin }
-    }
-
-    /// R(φ_k)·(forward, up).
-    fn rotate(&self, k: usize, v: [f64; 2]) -> [f64; 2] {
-        let (c, s) = (self.cos[k], self.sin[k]);
-        [c * v[0] - s * v[1], s * v[0] + c * v[1]]
-    }
-}
-
-fn link_angle(k: usize, q: &Coordinates) -> f64 {
-    ANGLE_MAP[k]
-        .iter()
-        .zip(q.iter())
-        .map(|(a, qi)| a * qi)
-        .sum()
 }
 
 /// A point's position, Jacobian and J̇q̇.
@@ -210,39 +283,34 @@ impl PointMotion {
     }
 }
 
-fn point_position(frames: &Frames, q: &Coordinates, point: &ChainPoint) -> Vector2<f64> {
-    let mut p = Vector2::new(q[index::PX], q[index::PZ]);
-    for &(k, v) in point.terms() {
-        let r = frames.rotate(k, v);
+fn point_position(k: &Kinematics, point: &ChainPoint) -> Vector2<f64> {
+    let mut p = Vector2::new(k.q[index::PX], k.q[index::PZ]);
+    for &(link, v) in point.terms() {
+        let r = k.rotate(link, v);
         p.x += r[0];
         p.y += r[1];
     }
     p
 }
 
-fn point_motion(
-    frames: &Frames,
-    q: &Coordinates,
-    qd: &Coordinates,
-    point: &ChainPoint,
-) -> PointMotion {
-    let mut position = Vector2::new(q[index::PX], q[index::PZ]);
+fn point_motion(k: &Kinematics, point: &ChainPoint) -> PointMotion {
+    let mut position = Vector2::new(k.q[index::PX], k.q[index::PZ]);
     let mut jacobian = SMatrix::<f64, 2, DOF>::zeros();
     jacobian[(0, index::PX)] = 1.0;
     jacobian[(1, index::PZ)] = 1.0;
     let mut bias = Vector2::zeros();
-    for &(k, v) in point.terms() {
-        let r = frames.rotate(k, v);
+    for &(link, v) in point.terms() {
+        let r = k.rotate(link, v);
         position.x += r[0];
         position.y += r[1];
-        let rate = link_angle(k, qd);
-        for j in 0..DOF {
-            let a = ANGLE_MAP[k][j];
+        // ∂(R v)/∂φ = perp(R v) = (−r_z, r_x), spread over the coordinates φ depends on.
+        for (j, a) in link.angle_map().into_iter().enumerate() {
             if a != 0.0 {
                 jacobian[(0, j)] -= r[1] * a;
                 jacobian[(1, j)] += r[0] * a;
             }
         }
+        let rate = k.rate[link.index()];
         bias.x -= r[0] * rate * rate;
         bias.y -= r[1] * rate * rate;
     }
@@ -258,7 +326,7 @@ fn point_motion(
 struct Body {
     mass: f64,
     inertia: f64,
-    link: usize,
+    link: Link,
     com: ChainPoint,
 }
 
@@ -325,6 +393,17 @@ impl fmt::Display for DynamicsError {
     }
 }
 
+impl core::error::Error for DynamicsError {}
+
+/// D(q) and H(q, q̇) of D q̈ + H = B u + J_hᵀ F, in extended coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EquationsOfMotion {
+    /// The inertia matrix D(q), symmetric positive definite.
+    pub mass_matrix: SMatrix<f64, DOF, DOF>,
+    /// H(q, q̇): Coriolis, centrifugal and gravity terms.
+    pub bias_forces: Coordinates,
+}
+
 /// Accelerations and contact wrench with the stance foot held.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConstrainedDynamics {
@@ -383,7 +462,7 @@ impl BipedModel {
         let body = |mass, inertia, link: Link, com| Body {
             mass,
             inertia,
-            link: link as usize,
+            link,
             com,
         };
         let bodies = [
@@ -450,22 +529,15 @@ impl BipedModel {
         &self.parameters
     }
 
-    /// Absolute angle of `link` at q.
+    /// Every joint and foot point.
     #[must_use]
-    pub fn link_angle(&self, link: Link, q: &Coordinates) -> f64 {
-        link_angle(link as usize, q)
-    }
-
-    /// Every joint and foot point at q.
-    #[must_use]
-    pub fn skeleton(&self, q: &Coordinates) -> Skeleton {
-        let frames = Frames::new(q);
-        let at = |point: &ChainPoint| point_position(&frames, q, point);
+    pub fn skeleton(&self, k: &Kinematics) -> Skeleton {
+        let at = |point: &ChainPoint| point_position(k, point);
         let foot = |ankle: Vector2<f64>, heel, toe, link: Link| FootPoints {
             ankle,
             heel: at(heel),
             toe: at(toe),
-            angle: link_angle(link as usize, q),
+            angle: k.link_angle(link),
         };
         Skeleton {
             stance_foot: foot(
@@ -476,7 +548,7 @@ impl BipedModel {
             ),
             stance_knee: at(&self.stance_knee),
             hip: at(&self.hip),
-            torso_com: at(&self.bodies[Link::Torso as usize].com),
+            torso_com: at(&self.bodies[Link::Torso.index()].com),
             swing_knee: at(&self.swing_knee),
             swing_foot: foot(
                 at(&self.swing_ankle),
@@ -484,124 +556,121 @@ impl BipedModel {
                 &self.swing_toe,
                 Link::SwingFoot,
             ),
-            center_of_mass: self.center_of_mass(q),
+            center_of_mass: self.center_of_mass(k),
         }
     }
 
     /// The whole robot's centre of mass.
     #[must_use]
-    pub fn center_of_mass(&self, q: &Coordinates) -> Vector2<f64> {
-        let frames = Frames::new(q);
+    pub fn center_of_mass(&self, k: &Kinematics) -> Vector2<f64> {
         let weighted = self.bodies.iter().fold(Vector2::zeros(), |sum, b| {
-            sum + point_position(&frames, q, &b.com) * b.mass
+            sum + point_position(k, &b.com) * b.mass
         });
         weighted / self.parameters.total_mass()
     }
 
     /// Position, Jacobian and J̇q̇ of the hip.
     #[must_use]
-    pub fn hip_motion(&self, q: &Coordinates, qd: &Coordinates) -> PointMotion {
-        point_motion(&Frames::new(q), q, qd, &self.hip)
+    pub fn hip_motion(&self, k: &Kinematics) -> PointMotion {
+        point_motion(k, &self.hip)
     }
 
     /// Position, Jacobian and J̇q̇ of the swing heel and toe.
     #[must_use]
-    pub fn swing_heel_toe(&self, q: &Coordinates, qd: &Coordinates) -> [PointMotion; 2] {
-        let frames = Frames::new(q);
+    pub fn swing_heel_toe(&self, k: &Kinematics) -> [PointMotion; 2] {
         [
-            point_motion(&frames, q, qd, &self.swing_heel),
-            point_motion(&frames, q, qd, &self.swing_toe),
+            point_motion(k, &self.swing_heel),
+            point_motion(k, &self.swing_toe),
         ]
     }
 
     /// Swing ankle pose (x, z, φ_nsf), its Jacobian and J̇q̇.
     #[must_use]
-    pub fn swing_foot(&self, q: &Coordinates, qd: &Coordinates) -> SwingFootMotion {
-        let ankle = point_motion(&Frames::new(q), q, qd, &self.swing_ankle);
-        let angle_row = ANGLE_MAP[Link::SwingFoot as usize];
+    pub fn swing_foot(&self, k: &Kinematics) -> SwingFootMotion {
+        let ankle = point_motion(k, &self.swing_ankle);
         let mut jacobian = SMatrix::<f64, 3, DOF>::zeros();
         jacobian.fixed_rows_mut::<2>(0).copy_from(&ankle.jacobian);
-        for j in 0..DOF {
-            jacobian[(2, j)] = angle_row[j];
+        for (j, a) in Link::SwingFoot.angle_map().into_iter().enumerate() {
+            jacobian[(2, j)] = a;
         }
         SwingFootMotion {
             pose: Vector3::new(
                 ankle.position.x,
                 ankle.position.y,
-                link_angle(Link::SwingFoot as usize, q),
+                k.link_angle(Link::SwingFoot),
             ),
             jacobian,
             bias: Vector3::new(ankle.bias.x, ankle.bias.y, 0.0),
         }
     }
 
-    /// The inertia matrix D(q).
+    /// D(q) and H(q, q̇) together, from one Jacobian and J̇q̇ per body.
     #[must_use]
-    pub fn mass_matrix(&self, q: &Coordinates) -> SMatrix<f64, DOF, DOF> {
-        let frames = Frames::new(q);
-        let zero = Coordinates::zeros();
+    pub fn equations_of_motion(&self, k: &Kinematics) -> EquationsOfMotion {
+        let g = self.parameters.gravity;
         let mut d = SMatrix::<f64, DOF, DOF>::zeros();
+        let mut h = Coordinates::zeros();
         for body in &self.bodies {
-            let j = point_motion(&frames, q, &zero, &body.com).jacobian;
-            // Link k's point depends on (p_x, p_z) and the angles of links 0..=k, i.e. on the
-            // first k + 3 coordinates only: accumulate that block's upper triangle.
-            let columns = body.link + 3;
-            let angle_row = &ANGLE_MAP[body.link];
-            for r in 0..columns {
-                for c in r..columns {
+            let motion = point_motion(k, &body.com);
+            let j = &motion.jacobian;
+            // A body on link k depends on the first k + 3 coordinates only: accumulate that
+            // block's upper triangle. (The bound is at most DOF by construction; `min` lets
+            // the compiler see it, so no bounds check survives.)
+            let used = body.link.coordinates_used().min(DOF);
+            let angle_row = body.link.angle_map();
+            for r in 0..used {
+                for c in r..used {
                     let translational = j[(0, r)] * j[(0, c)] + j[(1, r)] * j[(1, c)];
                     d[(r, c)] +=
                         body.mass * translational + body.inertia * angle_row[r] * angle_row[c];
                 }
             }
+            let force = (motion.bias + Vector2::new(0.0, g)) * body.mass;
+            h += j.transpose() * force;
         }
-        for r in 0..DOF {
-            for c in 0..r {
-                d[(r, c)] = d[(c, r)];
-            }
+        d.fill_lower_triangle_with_upper_triangle();
+        EquationsOfMotion {
+            mass_matrix: d,
+            bias_forces: h,
         }
-        d
+    }
+
+    /// The inertia matrix D(q).
+    #[must_use]
+    pub fn mass_matrix(&self, k: &Kinematics) -> SMatrix<f64, DOF, DOF> {
+        self.equations_of_motion(k).mass_matrix
     }
 
     /// H(q, q̇): Coriolis, centrifugal and gravity terms of D q̈ + H = Bu + J_hᵀF.
     #[must_use]
-    pub fn bias_forces(&self, q: &Coordinates, qd: &Coordinates) -> Coordinates {
-        let frames = Frames::new(q);
-        let g = self.parameters.gravity;
-        let mut h = Coordinates::zeros();
-        for body in &self.bodies {
-            let motion = point_motion(&frames, q, qd, &body.com);
-            let force = (motion.bias + Vector2::new(0.0, g)) * body.mass;
-            h += motion.jacobian.transpose() * force;
-        }
-        h
+    pub fn bias_forces(&self, k: &Kinematics) -> Coordinates {
+        self.equations_of_motion(k).bias_forces
     }
 
     /// Kinetic energy ½q̇ᵀD(q)q̇.
     #[must_use]
-    pub fn kinetic_energy(&self, q: &Coordinates, qd: &Coordinates) -> f64 {
-        0.5 * qd.dot(&(self.mass_matrix(q) * qd))
+    pub fn kinetic_energy(&self, k: &Kinematics) -> f64 {
+        0.5 * k.qd.dot(&(self.mass_matrix(k) * k.qd))
     }
 
     /// Potential energy Σ m g z_c (zero at z = 0).
     #[must_use]
-    pub fn potential_energy(&self, q: &Coordinates) -> f64 {
-        self.parameters.total_mass() * self.parameters.gravity * self.center_of_mass(q).y
+    pub fn potential_energy(&self, k: &Kinematics) -> f64 {
+        self.parameters.total_mass() * self.parameters.gravity * self.center_of_mass(k).y
     }
 
     /// Unconstrained (flying) dynamics: q̈ = D⁻¹(Bu − H).
     pub fn free_dynamics(
         &self,
-        q: &Coordinates,
-        qd: &Coordinates,
+        k: &Kinematics,
         torques: &Torques,
     ) -> Result<Coordinates, DynamicsError> {
-        check_finite(q, qd, torques)?;
-        let d = self.mass_matrix(q);
-        let mut rhs = -self.bias_forces(q, qd);
+        check_finite(k, torques)?;
+        let eom = self.equations_of_motion(k);
+        let mut rhs = -eom.bias_forces;
         let mut joint_rows = rhs.fixed_rows_mut::<JOINTS>(index::JOINT_START);
         joint_rows += torques;
-        let cholesky = Cholesky::new(d).ok_or(DynamicsError::SingularInertia)?;
+        let cholesky = Cholesky::new(eom.mass_matrix).ok_or(DynamicsError::SingularInertia)?;
         Ok(cholesky.solve(&rhs))
     }
 
@@ -609,13 +678,14 @@ impl BipedModel {
     /// joints obey D₂₂θ̈ = u − H₂ and the ground supplies (F^fx, F^fz, F^my) = D₁₂θ̈ + H₁.
     pub fn constrained_dynamics(
         &self,
-        q: &Coordinates,
-        qd: &Coordinates,
+        k: &Kinematics,
         torques: &Torques,
     ) -> Result<ConstrainedDynamics, DynamicsError> {
-        check_finite(q, qd, torques)?;
-        let d = self.mass_matrix(q);
-        let h = self.bias_forces(q, qd);
+        check_finite(k, torques)?;
+        let EquationsOfMotion {
+            mass_matrix: d,
+            bias_forces: h,
+        } = self.equations_of_motion(k);
         let d22 = d.fixed_view::<JOINTS, JOINTS>(index::JOINT_START, index::JOINT_START);
         let h2 = h.fixed_rows::<JOINTS>(index::JOINT_START);
         let cholesky = Cholesky::<f64, Const<JOINTS>>::new(d22.into_owned())
@@ -637,33 +707,30 @@ impl BipedModel {
 
     /// Plastic impact of the flat swing foot (3 constraints: ankle x, z and foot angle) on
     /// the extended inertia matrix, then the relabelling Δ of SPEC section 3.
-    pub fn impact(&self, q: &Coordinates, qd: &Coordinates) -> Result<Impact, DynamicsError> {
-        check_finite(q, qd, &Torques::zeros())?;
-        let d = self.mass_matrix(q);
+    pub fn impact(&self, k: &Kinematics) -> Result<Impact, DynamicsError> {
+        check_finite(k, &Torques::zeros())?;
+        let d = self.mass_matrix(k);
         let cholesky = Cholesky::new(d).ok_or(DynamicsError::SingularInertia)?;
-        let foot = self.swing_foot(q, qd);
+        let foot = self.swing_foot(k);
         let jt = foot.jacobian.transpose();
         let d_inv_jt = cholesky.solve(&jt);
         let schur = foot.jacobian * d_inv_jt;
         let schur = Cholesky::new(schur).ok_or(DynamicsError::SingularInertia)?;
-        let impulse = schur.solve(&(-(foot.jacobian * qd)));
-        let velocity_after = qd + d_inv_jt * impulse;
+        let impulse = schur.solve(&(-(foot.jacobian * k.qd)));
+        let velocity_after = k.qd + d_inv_jt * impulse;
 
         let relabel = |values: &Coordinates, pose: Vector3<f64>| {
-            let mut out = Coordinates::zeros();
+            let mut out = relabel_joints(values);
             out[index::PX] = pose.x;
             out[index::PZ] = pose.y;
             out[index::SF] = pose.z;
-            for (new, old) in RELABEL {
-                out[new] = values[old];
-            }
             out
         };
         let foot_rate = foot.jacobian * velocity_after;
         Ok(Impact {
             velocity_after,
             impulse,
-            q: relabel(q, foot.pose),
+            q: relabel(&k.q, foot.pose),
             qd: relabel(&velocity_after, foot_rate),
         })
     }
@@ -709,13 +776,8 @@ pub fn relabel_joints(q: &Coordinates) -> Coordinates {
     out
 }
 
-fn check_finite(q: &Coordinates, qd: &Coordinates, torques: &Torques) -> Result<(), DynamicsError> {
-    let finite = q
-        .iter()
-        .chain(qd.iter())
-        .chain(torques.iter())
-        .all(|v| v.is_finite());
-    if finite {
+fn check_finite(k: &Kinematics, torques: &Torques) -> Result<(), DynamicsError> {
+    if k.is_finite() && torques.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
         Err(DynamicsError::NonFinite)

@@ -110,17 +110,7 @@ impl BipedParameters {
     /// and non-negative; toe and heel not both zero.
     pub fn validate(&self) -> Result<(), ParameterError> {
         let positive = ParameterError::require_positive;
-        let non_negative = |name: &'static str, value: f64| {
-            if value.is_finite() && value >= 0.0 {
-                Ok(())
-            } else {
-                Err(ParameterError {
-                    name,
-                    value,
-                    requirement: "finite and >= 0",
-                })
-            }
-        };
+        let non_negative = ParameterError::require_non_negative;
         positive("foot.mass", self.foot.mass)?;
         positive("foot.inertia", self.foot.inertia)?;
         positive("foot.toe", self.foot.toe)?;

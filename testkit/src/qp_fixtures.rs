@@ -4,6 +4,7 @@
 //! not, degenerate or not, how badly scaled), so a test can say what it expects before any
 //! solver runs. Nothing here solves anything.
 
+use controller::walking::layout::{self, WalkingQp, equality, row, variable};
 use qp_lite::Problem;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -47,7 +48,9 @@ impl ProblemClass {
         match self {
             ProblemClass::InfeasibleEqualities => me >= 1,
             ProblemClass::InfeasibleInequalities => mi >= 1,
-            ProblemClass::Amber2Shape => (n, me, mi) == (12, 3, 24),
+            ProblemClass::Amber2Shape => {
+                (n, me, mi) == (layout::VARIABLES, layout::EQUALITIES, layout::INEQUALITIES)
+            }
             _ => true,
         }
     }
@@ -311,14 +314,15 @@ impl ProblemGenerator {
         problem
     }
 
-    /// The structure of (4.37) with the variables ū = (u ∈ R⁶, F ∈ R³) and δ ∈ R³: cost
+    /// The structure of (4.37) on the controller's layout
+    /// ([`controller::walking::layout`]): variables ū = (u ∈ R⁶, F ∈ R³) and δ ∈ R³, cost
     /// ūᵀĀᵀĀū + 2L_fᵀĀū + δᵀpδ with Ā of rank 6 and p = diag(1, 1e-5, 1e10); three
     /// contact equalities; 3 CLF rows, 12 torque bounds, 2 ZMP, 2 friction and 5 CBF rows.
     /// Needs `N = 12, ME = 3, MI = 24`; other sizes get a well-scaled problem.
     fn amber2_shape<const N: usize, const ME: usize, const MI: usize>(
         &mut self,
     ) -> Problem<N, ME, MI> {
-        if (N, ME, MI) != (12, 3, 24) {
+        if (N, ME, MI) != (layout::VARIABLES, layout::EQUALITIES, layout::INEQUALITIES) {
             return self.well_scaled();
         }
         let data = self.amber2_data();
@@ -345,14 +349,14 @@ impl ProblemGenerator {
     }
 
     /// A random AMBER2-shaped problem at its native sizes.
-    pub fn amber2_data(&mut self) -> Problem<12, 3, 24> {
+    pub fn amber2_data(&mut self) -> WalkingQp {
         let state = Amber2Shape::random(self);
         state.problem()
     }
 
     /// A slowly varying sequence of AMBER2-shaped problems, as successive control ticks
     /// would produce: the data drift smoothly from one problem to the next.
-    pub fn amber2_sequence(&mut self, length: usize) -> Vec<Problem<12, 3, 24>> {
+    pub fn amber2_sequence(&mut self, length: usize) -> Vec<WalkingQp> {
         let start = Amber2Shape::random(self);
         let end = Amber2Shape::random(self);
         (0..length)
@@ -419,18 +423,13 @@ impl Amber2Shape {
         // A physically sensible operating point: torques inside the bounds, the stance foot
         // pressed down (F_z ≈ 280 N, the robot's weight) with the CoP inside the foot.
         let fz = 276.0 * (1.0 + 0.2 * g.normal());
-        let ufeasible: [f64; 6] = core::array::from_fn(|_| g.uniform(-0.5, 0.5) * U_MAX);
-        let point = [
-            ufeasible[0],
-            ufeasible[1],
-            ufeasible[2],
-            ufeasible[3],
-            ufeasible[4],
-            ufeasible[5],
-            0.2 * fz * g.uniform(-1.0, 1.0),
-            fz * g.uniform(-0.8 * HEEL, 0.8 * TOE),
-            fz,
-        ];
+        let mut point = [0.0; 9];
+        for u in &mut point[variable::TORQUES] {
+            *u = g.uniform(-0.5, 0.5) * U_MAX;
+        }
+        point[variable::FORCE_X] = 0.2 * fz * g.uniform(-1.0, 1.0);
+        point[variable::FORCE_Z] = fz;
+        point[variable::MOMENT] = fz * g.uniform(-0.8 * HEEL, 0.8 * TOE);
         let l_f = core::array::from_fn(|_| 40.0 * g.normal());
         let mut psi1 = [[0.0; 6]; 3];
         for (i, row) in psi1.iter_mut().enumerate() {
@@ -496,63 +495,60 @@ impl Amber2Shape {
         }
     }
 
-    fn problem(&self) -> Problem<12, 3, 24> {
-        let mut problem = Problem::<12, 3, 24>::zeroed();
+    fn problem(&self) -> WalkingQp {
+        let mut problem = WalkingQp::zeroed();
+        let inputs = variable::INPUTS;
+        let relaxations = variable::RELAXATIONS;
         // Cost: 2·(½ ūᵀ ĀᵀĀ ū) + 2 L_fᵀĀū + δᵀpδ  →  H = 2·blkdiag(ĀᵀĀ, p), f = (2ĀᵀL_f, 0).
         for i in 0..9 {
             for j in 0..9 {
-                problem.hessian[i][j] = 2.0
+                problem.hessian[inputs.start + i][inputs.start + j] = 2.0
                     * (0..6)
                         .map(|k| self.a_bar[k][i] * self.a_bar[k][j])
                         .sum::<f64>();
             }
-            problem.linear[i] = 2.0 * (0..6).map(|k| self.a_bar[k][i] * self.l_f[k]).sum::<f64>();
+            problem.linear[inputs.start + i] =
+                2.0 * (0..6).map(|k| self.a_bar[k][i] * self.l_f[k]).sum::<f64>();
         }
         for (i, p) in CLF_WEIGHTS.iter().enumerate() {
-            problem.hessian[9 + i][9 + i] = 2.0 * p;
+            problem.hessian[relaxations.start + i][relaxations.start + i] = 2.0 * p;
         }
-        for e in 0..3 {
-            problem.eq_matrix[e][..9].copy_from_slice(&self.contact[e]);
-            problem.eq_rhs[e] = dot(&self.contact[e], &self.point);
+        for (e, contact) in equality::CONTACT.zip(&self.contact) {
+            problem.eq_matrix[e][inputs.clone()].copy_from_slice(contact);
+            problem.eq_rhs[e] = dot(contact, &self.point);
         }
         let mut output_accel = self.l_f;
         for (o, acc) in output_accel.iter_mut().enumerate() {
             *acc += dot(&self.a_bar[o], &self.point);
         }
-        let mut row = 0;
         // CLF_i: ψ_{i,0} + ψ_{i,1}ᵀ(Āū + L_f) ≤ δ_i.
-        for i in 0..3 {
+        for (i, r) in row::CLF.enumerate() {
             for k in 0..9 {
-                problem.ineq_matrix[row][k] =
+                problem.ineq_matrix[r][inputs.start + k] =
                     (0..6).map(|o| self.psi1[i][o] * self.a_bar[o][k]).sum();
             }
-            problem.ineq_matrix[row][9 + i] = -1.0;
+            problem.ineq_matrix[r][relaxations.start + i] = -1.0;
             // ψ_{i,0} is what makes the residual at the operating point clf_residual[i].
             let psi0 = self.clf_residual[i] - dot(&self.psi1[i], &output_accel);
-            problem.ineq_rhs[row] = -psi0 - dot(&self.psi1[i], &self.l_f);
-            row += 1;
+            problem.ineq_rhs[r] = -psi0 - dot(&self.psi1[i], &self.l_f);
         }
-        for joint in 0..6 {
-            problem.ineq_matrix[row][joint] = 1.0;
-            problem.ineq_rhs[row] = U_MAX;
-            problem.ineq_matrix[row + 1][joint] = -1.0;
-            problem.ineq_rhs[row + 1] = U_MAX;
-            row += 2;
+        for (r, joint, sign) in layout::torque_bound_rows() {
+            problem.ineq_matrix[r][joint] = sign;
+            problem.ineq_rhs[r] = U_MAX;
         }
-        // ZMP: −l_h F_z ≤ F_my ≤ l_t F_z; friction |F_x| ≤ μ F_z. (u: 0..6, F = (F_x, F_my, F_z).)
-        problem.ineq_matrix[row][7] = 1.0;
-        problem.ineq_matrix[row][8] = -TOE;
-        problem.ineq_matrix[row + 1][7] = -1.0;
-        problem.ineq_matrix[row + 1][8] = -HEEL;
-        problem.ineq_matrix[row + 2][6] = 1.0;
-        problem.ineq_matrix[row + 2][8] = -MU_FRICTION;
-        problem.ineq_matrix[row + 3][6] = -1.0;
-        problem.ineq_matrix[row + 3][8] = -MU_FRICTION;
-        row += 4;
-        for (cbf, slack) in self.cbf.iter().zip(self.cbf_slack) {
-            problem.ineq_matrix[row][..9].copy_from_slice(cbf);
-            problem.ineq_rhs[row] = dot(cbf, &self.point) + slack;
-            row += 1;
+        // Centre of pressure −l_h F_z ≤ F_my ≤ l_t F_z; friction |F_x| ≤ μ F_z.
+        let (fx, fz, my) = (variable::FORCE_X, variable::FORCE_Z, variable::MOMENT);
+        problem.ineq_matrix[row::COP_TOE][my] = 1.0;
+        problem.ineq_matrix[row::COP_TOE][fz] = -TOE;
+        problem.ineq_matrix[row::COP_HEEL][my] = -1.0;
+        problem.ineq_matrix[row::COP_HEEL][fz] = -HEEL;
+        problem.ineq_matrix[row::FRICTION_FORWARD][fx] = 1.0;
+        problem.ineq_matrix[row::FRICTION_FORWARD][fz] = -MU_FRICTION;
+        problem.ineq_matrix[row::FRICTION_BACKWARD][fx] = -1.0;
+        problem.ineq_matrix[row::FRICTION_BACKWARD][fz] = -MU_FRICTION;
+        for ((r, cbf), slack) in row::CBF.zip(&self.cbf).zip(self.cbf_slack) {
+            problem.ineq_matrix[r][inputs.clone()].copy_from_slice(cbf);
+            problem.ineq_rhs[r] = dot(cbf, &self.point) + slack;
         }
         problem
     }

@@ -1,0 +1,41 @@
+//! The errors of host-sim's runs and commands, each naming what it concerns (a parameter,
+//! a path, a figure) so the command line can print it as it is.
+
+use std::io;
+use std::path::PathBuf;
+
+use controller::{ParameterError, SetupError};
+
+/// Why a run or a command could not finish.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RunError {
+    /// A parameter or setting is out of range.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// A controller could not be built.
+    #[error(transparent)]
+    Setup(#[from] SetupError),
+    /// The output path exists and is not a directory.
+    #[error("output directory {path}: it exists and is not a directory")]
+    NotADirectory {
+        /// The path given.
+        path: PathBuf,
+    },
+    /// A file or directory could not be created or written.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// The file or directory.
+        path: PathBuf,
+        /// What the system said.
+        source: io::Error,
+    },
+    /// A figure could not be drawn.
+    #[error("figure \"{title}\": {message}")]
+    Plot {
+        /// Its title.
+        title: String,
+        /// What went wrong.
+        message: String,
+    },
+}

@@ -1,0 +1,212 @@
+//! The failure taxonomy of the hybrid simulator: every way the physics can say that the
+//! robot did not walk, each with the numbers that show it.
+//!
+//! A run counts as a walk only if none of these happened on any tick, sub-step or impact.
+//! The simulator decides; the controller never sees these (it has its own statuses).
+
+use std::fmt;
+
+use controller::biped::DynamicsError;
+
+/// Which knee.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Knee {
+    /// Stance knee θ_sk.
+    Stance,
+    /// Non-stance knee θ_nsk.
+    Swing,
+}
+
+/// Why a run ended before its duration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum FailureKind {
+    /// The stance foot would need the ground to pull it down (F^fz ≤ 0).
+    PullingContact {
+        /// F^fz, N.
+        vertical: f64,
+    },
+    /// The centre of pressure left the sole: the foot would tip about heel or toe.
+    Tipping {
+        /// Centre of pressure ahead of the ankle, m.
+        center_of_pressure: f64,
+        /// Sole extent behind (negative) and ahead of the ankle, m.
+        sole: [f64; 2],
+    },
+    /// |F^fx| > μ F^fz: the stance foot would slip.
+    Slipping {
+        /// F^fx, N.
+        horizontal: f64,
+        /// F^fz, N.
+        vertical: f64,
+        /// μ used.
+        friction: f64,
+    },
+    /// Heel or toe of the swing foot under the ground away from the guard, or the guard
+    /// reached with the swing foot behind the stance foot.
+    Scuffing {
+        /// Heel height, m.
+        heel_height: f64,
+        /// Toe height, m.
+        toe_height: f64,
+        /// Swing ankle ahead of the stance ankle, m.
+        swing_foot_ahead: f64,
+    },
+    /// The hip fell below its limit.
+    HipTooLow {
+        /// Hip height, m.
+        height: f64,
+    },
+    /// The torso's centre of mass fell below its limit.
+    TorsoTooLow {
+        /// Height, m.
+        height: f64,
+    },
+    /// A knee left its joint range: bent backwards (below the lower limit) or folded past
+    /// the upper one.
+    KneeOutOfRange {
+        /// Which knee.
+        knee: Knee,
+        /// Its angle, rad.
+        angle: f64,
+        /// The joint range [lower, upper], rad.
+        range: [f64; 2],
+    },
+    /// The impact would need the ground to pull the landing foot (normal impulse ≤ 0).
+    ImpactPulls {
+        /// Vertical impulse, N·s.
+        vertical_impulse: f64,
+    },
+    /// The impact impulse lies outside the friction cone: the landing foot would slide.
+    ImpactSlips {
+        /// Horizontal impulse, N·s.
+        horizontal_impulse: f64,
+        /// Vertical impulse, N·s.
+        vertical_impulse: f64,
+        /// μ used.
+        friction: f64,
+    },
+    /// After the impact the old stance foot (now the swing foot) moves into the ground: the
+    /// robot would stay in double support, which this model does not have.
+    TrailingFootIntoGround {
+        /// Vertical velocity of its heel and toe just after the impact, m/s.
+        heel_toe_velocity: [f64; 2],
+    },
+    /// The controller returned NaN or infinite torques.
+    NonFiniteTorque,
+    /// The dynamics could not be evaluated.
+    Dynamics(DynamicsError),
+}
+
+impl FailureKind {
+    /// A stable snake_case name, for summaries and tables.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::PullingContact { .. } => "pulling_contact",
+            Self::Tipping { .. } => "tipping",
+            Self::Slipping { .. } => "slipping",
+            Self::Scuffing { .. } => "scuffing",
+            Self::HipTooLow { .. } => "hip_too_low",
+            Self::TorsoTooLow { .. } => "torso_too_low",
+            Self::KneeOutOfRange { .. } => "knee_out_of_range",
+            Self::ImpactPulls { .. } => "impact_pulls",
+            Self::ImpactSlips { .. } => "impact_slips",
+            Self::TrailingFootIntoGround { .. } => "trailing_foot_into_ground",
+            Self::NonFiniteTorque => "non_finite_torque",
+            Self::Dynamics(_) => "dynamics",
+        }
+    }
+}
+
+impl fmt::Display for FailureKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::PullingContact { vertical } => {
+                write!(f, "stance foot pulled: F^fz = {vertical:.2} N <= 0")
+            }
+            Self::Tipping {
+                center_of_pressure,
+                sole,
+            } => write!(
+                f,
+                "tipping: centre of pressure {center_of_pressure:+.4} m outside the sole [{:+.4}, {:+.4}] m",
+                sole[0], sole[1]
+            ),
+            Self::Slipping {
+                horizontal,
+                vertical,
+                friction,
+            } => write!(
+                f,
+                "slipping: |F^fx| = {:.2} N > μ F^fz = {:.2} N (μ = {friction})",
+                horizontal.abs(),
+                friction * vertical
+            ),
+            Self::Scuffing {
+                heel_height,
+                toe_height,
+                swing_foot_ahead,
+            } => write!(
+                f,
+                "scuffing: swing heel {heel_height:+.4} m, toe {toe_height:+.4} m, {swing_foot_ahead:+.4} m ahead of the stance foot"
+            ),
+            Self::HipTooLow { height } => write!(f, "hip too low: {height:.4} m"),
+            Self::TorsoTooLow { height } => write!(f, "torso too low: {height:.4} m"),
+            Self::KneeOutOfRange { knee, angle, range } => write!(
+                f,
+                "{knee:?} knee out of its range: {angle:+.4} rad outside [{:+.3}, {:+.3}]",
+                range[0], range[1]
+            ),
+            Self::ImpactPulls { vertical_impulse } => write!(
+                f,
+                "impact would pull the landing foot: vertical impulse {vertical_impulse:.4} N·s"
+            ),
+            Self::ImpactSlips {
+                horizontal_impulse,
+                vertical_impulse,
+                friction,
+            } => write!(
+                f,
+                "impact outside the friction cone: |Λx| = {:.4} N·s > μ Λz = {:.4} N·s (μ = {friction})",
+                horizontal_impulse.abs(),
+                friction * vertical_impulse
+            ),
+            Self::TrailingFootIntoGround { heel_toe_velocity } => write!(
+                f,
+                "after the impact the trailing foot moves into the ground: heel {:+.4} m/s, toe {:+.4} m/s",
+                heel_toe_velocity[0], heel_toe_velocity[1]
+            ),
+            Self::NonFiniteTorque => write!(f, "controller returned non-finite torques"),
+            Self::Dynamics(e) => write!(f, "dynamics: {e}"),
+        }
+    }
+}
+
+/// A failure: what, when, during which step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Failure {
+    /// Time, s.
+    pub t: f64,
+    /// Steps completed before it.
+    pub step: usize,
+    /// What happened, with the numbers.
+    pub kind: FailureKind,
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "t = {:.4} s, step {}: {}", self.t, self.step, self.kind)
+    }
+}
+
+impl std::error::Error for Failure {}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// The full duration (or step count) was simulated.
+    Completed,
+    /// The physics said the robot did not walk.
+    Failed(Failure),
+}

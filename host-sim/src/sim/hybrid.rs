@@ -1,0 +1,514 @@
+//! The hybrid walking simulator: single support with the stance foot held, a controller
+//! sampled at a fixed rate with a zero-order hold ([`super::control_loop`]), the swing-foot
+//! guard located in time, the plastic impact with relabelling, and a named
+//! [`FailureKind`] as soon as the physics says the robot did not walk.
+//!
+//! Owns the plant's integration between ticks, the event handling and the physical-validity
+//! checks. The model (D, H, contact wrench, impact) is [`controller::biped`]; the controller
+//! is anything that implements [`TorqueController`].
+//!
+//! # Integrator
+//!
+//! Between ticks the torque is constant and, with the stance foot held, the joints follow
+//! the smooth ODE D₂₂θ̈ = u − H₂ — nothing switches inside a tick except at the guard. So
+//! classical RK4 ([`controller::integrate::rk4_step`]) on a fixed sub-step (default 10 per
+//! 1 ms tick) is accurate and cheap: it conserves the unactuated model's energy to ~1e-9
+//! over 2 s (the tests), and the fixed grid keeps every control tick exactly on a step
+//! boundary. The guard is located by re-taking the sub-step with a shorter length s and
+//! solving h_R(x(s)) = 0 for s by the Illinois method to 1e-12 s.
+
+use controller::ParameterError;
+use controller::biped::{
+    BipedModel, BipedState, ContactWrench, DynamicsError, Kinematics, StepContext,
+    TorqueController, Torques, index,
+};
+use controller::integrate::rk4_step;
+
+use super::control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
+use super::failure::{Failure, FailureKind, Knee, Outcome};
+
+/// Limits that decide whether the robot is still walking, and how to integrate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimulationSettings {
+    /// Simulated time, s.
+    pub duration: f64,
+    /// Control rate and integration sub-steps.
+    pub clock: ControlClock,
+    /// Physical friction coefficient between foot and ground, for the stance foot and the
+    /// impact impulse (not the QP's μ_k). 0.8: rubber sole on a hard floor.
+    pub friction: f64,
+    /// How far heel or toe may be under the ground away from the guard before it counts as
+    /// scuffing, m.
+    pub penetration_tolerance: f64,
+    /// How fast the trailing foot may move into the ground just after an impact before the
+    /// robot counts as staying in double support, m/s.
+    pub lift_off_tolerance: f64,
+    /// Lowest allowed hip height, m.
+    pub min_hip_height: f64,
+    /// Lowest allowed height of the torso's centre of mass, m.
+    pub min_torso_height: f64,
+    /// Knee joint range [lower, upper], rad (negative bends the knee backwards).
+    pub knee_range: [f64; 2],
+    /// Stop after this many steps (impacts), if set.
+    pub max_steps: Option<usize>,
+    /// Keep one sample every this many ticks in the trajectory.
+    pub record_every: usize,
+}
+
+impl SimulationSettings {
+    /// Checks every setting: duration, clock, friction and tolerances finite and positive;
+    /// the knee range ordered; the recording stride at least 1.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.clock.validate()?;
+        self.clock.ticks_in(self.duration)?;
+        let positive = ParameterError::require_positive;
+        positive("friction", self.friction)?;
+        positive("penetration_tolerance", self.penetration_tolerance)?;
+        positive("lift_off_tolerance", self.lift_off_tolerance)?;
+        ParameterError::require(
+            "record_every",
+            self.record_every as f64,
+            self.record_every >= 1,
+            ">= 1",
+        )?;
+        ParameterError::require_finite("min_hip_height", self.min_hip_height)?;
+        ParameterError::require_finite("min_torso_height", self.min_torso_height)?;
+        let [lower, upper] = self.knee_range;
+        ParameterError::require(
+            "knee_range",
+            upper,
+            lower.is_finite() && upper.is_finite() && lower < upper,
+            "finite with lower < upper",
+        )
+    }
+
+    /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, 1 mm penetration, 1 mm/s of
+    /// lift-off slack, hip above 60 % of the leg length, torso centre of mass above 70 % of
+    /// it, knees in [−0.01, 2.4] rad.
+    #[must_use]
+    pub fn for_model(model: &BipedModel, duration: f64) -> Self {
+        let p = model.parameters();
+        let leg = p.calf.length + p.thigh.length + p.foot.ankle_height;
+        Self {
+            duration,
+            clock: ControlClock::DEFAULT,
+            friction: 0.8,
+            penetration_tolerance: 1e-3,
+            lift_off_tolerance: 1e-3,
+            min_hip_height: 0.6 * leg,
+            min_torso_height: 0.7 * leg,
+            knee_range: [-0.01, 2.4],
+            max_steps: None,
+            record_every: 1,
+        }
+    }
+}
+
+/// A recorded instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// Steps completed.
+    pub step: usize,
+    /// State at t.
+    pub state: BipedState,
+    /// Torques applied from t to the next tick.
+    pub torques: Torques,
+    /// Contact wrench at t with those torques.
+    pub wrench: ContactWrench,
+    /// Kinetic plus potential energy, J.
+    pub energy: f64,
+}
+
+/// A swing-foot impact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImpactEvent {
+    /// Time of the guard crossing, s.
+    pub t: f64,
+    /// Number of the step that ended.
+    pub step: usize,
+    /// State just before impact (old labelling).
+    pub before: BipedState,
+    /// State just after impact and relabelling.
+    pub after: BipedState,
+    /// Ground impulse on the landing foot (x, z, moment), N·s.
+    pub impulse: [f64; 3],
+    /// Swing-foot height rate at the guard, m/s (negative).
+    pub height_rate: f64,
+    /// Kinetic energy before and after, J.
+    pub kinetic_energy: [f64; 2],
+    /// Vertical velocity of the trailing foot's heel and toe just after the impact, m/s
+    /// (non-negative: it leaves the ground).
+    pub trailing_foot_velocity: [f64; 2],
+}
+
+/// Everything a run produced.
+#[derive(Clone, Debug)]
+pub struct Trajectory {
+    /// Samples at control ticks.
+    pub samples: Vec<Sample>,
+    /// Impacts in order.
+    pub impacts: Vec<ImpactEvent>,
+    /// How it ended.
+    pub outcome: Outcome,
+    /// Simulated time reached, s.
+    pub end_time: f64,
+}
+
+/// The simulator for one model.
+#[derive(Clone, Debug)]
+pub struct HybridSimulator {
+    model: BipedModel,
+    settings: SimulationSettings,
+}
+
+/// Why the plant stopped: the physics, or the step limit.
+enum Halt {
+    Failed(FailureKind),
+    StepLimit,
+}
+
+impl From<FailureKind> for Halt {
+    fn from(kind: FailureKind) -> Self {
+        Self::Failed(kind)
+    }
+}
+
+impl From<DynamicsError> for Halt {
+    fn from(e: DynamicsError) -> Self {
+        Self::Failed(FailureKind::Dynamics(e))
+    }
+}
+
+/// The biped in single support as a [`Plant`]: it integrates, finds the guard, applies
+/// the impact, checks posture after every sub-step and keeps the step context.
+struct SingleSupport<'a> {
+    simulator: &'a HybridSimulator,
+    context: StepContext,
+    impacts: Vec<ImpactEvent>,
+    end_time: f64,
+}
+
+impl Plant for SingleSupport<'_> {
+    type State = BipedState;
+    type Input = Torques;
+    type Stop = Halt;
+
+    fn advance(&mut self, t: f64, state: &mut BipedState, u: &Torques, h: f64) -> Result<(), Halt> {
+        let simulator = self.simulator;
+        let mut elapsed = 0.0;
+        while elapsed < h {
+            let remaining = h - elapsed;
+            let next = simulator.rk4(state, u, remaining)?;
+            let (g0, g1) = (simulator.swing_height(state), simulator.swing_height(&next));
+            if g0 >= 0.0 && g1 < 0.0 {
+                let (s, at_guard) = simulator.locate_guard(state, u, remaining, g0, g1)?;
+                elapsed += s;
+                let t_impact = t + elapsed;
+                let event = simulator.impact(&at_guard, t_impact, &self.context)?;
+                *state = event.after;
+                self.context = StepContext {
+                    step: self.context.step + 1,
+                    started_at: t_impact,
+                    start_configuration: state.q,
+                };
+                self.impacts.push(event);
+                if simulator.settings.max_steps == Some(self.context.step as usize) {
+                    self.end_time = t_impact;
+                    return Err(Halt::StepLimit);
+                }
+            } else {
+                *state = next;
+                elapsed = h;
+            }
+        }
+        self.end_time = t + h;
+        simulator.check_posture(state).map_err(Halt::Failed)
+    }
+}
+
+impl HybridSimulator {
+    /// Checks the settings.
+    pub fn new(model: BipedModel, settings: SimulationSettings) -> Result<Self, ParameterError> {
+        settings.validate()?;
+        Ok(Self { model, settings })
+    }
+
+    /// The model.
+    #[must_use]
+    pub fn model(&self) -> &BipedModel {
+        &self.model
+    }
+
+    /// The settings.
+    #[must_use]
+    pub fn settings(&self) -> &SimulationSettings {
+        &self.settings
+    }
+
+    fn rk4(&self, x: &BipedState, u: &Torques, h: f64) -> Result<BipedState, DynamicsError> {
+        let mut next = rk4_step(x, h, |s| {
+            let dynamics = self
+                .model
+                .constrained_dynamics(&Kinematics::new(&s.q, &s.qd), u)?;
+            Ok(BipedState {
+                q: s.qd,
+                qd: dynamics.acceleration,
+            })
+        })?;
+        // The stance foot is held exactly (its accelerations are zero to rounding anyway).
+        for i in [index::PX, index::PZ, index::SF] {
+            next.q[i] = x.q[i];
+            next.qd[i] = 0.0;
+        }
+        Ok(next)
+    }
+
+    fn swing_height(&self, x: &BipedState) -> f64 {
+        self.model.swing_height(&Kinematics::at_rest(&x.q)).value
+    }
+
+    /// The sub-step length s in (0, h] at which h_R crosses zero, by Illinois (modified
+    /// regula falsi) on s ↦ h_R(RK4 step of length s), and the state there.
+    fn locate_guard(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        h: f64,
+        g0: f64,
+        g1: f64,
+    ) -> Result<(f64, BipedState), DynamicsError> {
+        let (mut a, mut fa, mut b, mut fb) = (0.0, g0, h, g1);
+        let mut side = 0;
+        let mut state_b = self.rk4(x, u, h)?;
+        while b - a > 1e-12 {
+            let s = (a * fb - b * fa) / (fb - fa);
+            let s = if s > a && s < b { s } else { 0.5 * (a + b) };
+            let trial = self.rk4(x, u, s)?;
+            let fs = self.swing_height(&trial);
+            if fs == 0.0 {
+                return Ok((s, trial));
+            }
+            if fs < 0.0 {
+                (b, fb, state_b) = (s, fs, trial);
+                if side == -1 {
+                    fa *= 0.5;
+                }
+                side = -1;
+            } else {
+                (a, fa) = (s, fs);
+                if side == 1 {
+                    fb *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok((b, state_b))
+    }
+
+    /// Checks the physical validity of the state with torques `u`; returns the wrench.
+    fn check(&self, x: &BipedState, u: &Torques) -> Result<ContactWrench, FailureKind> {
+        let p = self.model.parameters();
+        let s = &self.settings;
+        let dynamics = self
+            .model
+            .constrained_dynamics(&Kinematics::new(&x.q, &x.qd), u)
+            .map_err(FailureKind::Dynamics)?;
+        let w = dynamics.wrench;
+        if w.vertical <= 0.0 {
+            return Err(FailureKind::PullingContact {
+                vertical: w.vertical,
+            });
+        }
+        let sole = [-p.foot.heel, p.foot.toe];
+        let outside_sole = |cop: &f64| *cop < sole[0] || *cop > sole[1];
+        if let Some(cop) = w
+            .center_of_pressure(p.foot.ankle_height)
+            .filter(outside_sole)
+        {
+            return Err(FailureKind::Tipping {
+                center_of_pressure: cop,
+                sole,
+            });
+        }
+        if w.horizontal.abs() > s.friction * w.vertical {
+            return Err(FailureKind::Slipping {
+                horizontal: w.horizontal,
+                vertical: w.vertical,
+                friction: s.friction,
+            });
+        }
+        self.check_posture(x)?;
+        Ok(w)
+    }
+
+    fn check_posture(&self, x: &BipedState) -> Result<(), FailureKind> {
+        let s = &self.settings;
+        let skeleton = self.model.skeleton(&Kinematics::at_rest(&x.q));
+        if skeleton.hip.y < s.min_hip_height {
+            return Err(FailureKind::HipTooLow {
+                height: skeleton.hip.y,
+            });
+        }
+        if skeleton.torso_com.y < s.min_torso_height {
+            return Err(FailureKind::TorsoTooLow {
+                height: skeleton.torso_com.y,
+            });
+        }
+        let [lower, upper] = s.knee_range;
+        for (knee, i) in [(Knee::Stance, index::SK), (Knee::Swing, index::NSK)] {
+            if !(x.q[i] >= lower && x.q[i] <= upper) {
+                return Err(FailureKind::KneeOutOfRange {
+                    knee,
+                    angle: x.q[i],
+                    range: s.knee_range,
+                });
+            }
+        }
+        let (heel, toe) = (skeleton.swing_foot.heel.y, skeleton.swing_foot.toe.y);
+        if heel < -s.penetration_tolerance || toe < -s.penetration_tolerance {
+            return Err(FailureKind::Scuffing {
+                heel_height: heel,
+                toe_height: toe,
+                swing_foot_ahead: skeleton.swing_foot.ankle.x - x.q[index::PX],
+            });
+        }
+        Ok(())
+    }
+
+    /// Runs `controller` from `initial` (whose stance foot must be flat on the ground).
+    pub fn run<C: TorqueController>(&self, controller: &mut C, initial: BipedState) -> Trajectory {
+        let mut plant = SingleSupport {
+            simulator: self,
+            context: StepContext::first(&initial.q),
+            impacts: Vec::new(),
+            end_time: 0.0,
+        };
+        let mut samples = Vec::new();
+        let mut state = initial;
+        // Validated at construction, so this count exists.
+        let ticks = self
+            .settings
+            .clock
+            .ticks_in(self.settings.duration)
+            .unwrap_or(0);
+        let result = run_fixed_rate(
+            &mut plant,
+            &self.settings.clock,
+            ticks,
+            &mut state,
+            |plant, tick, t, x| {
+                let u = controller.torques(t, x, &plant.context);
+                if !u.iter().all(|v| v.is_finite()) {
+                    return Err(Halt::Failed(FailureKind::NonFiniteTorque));
+                }
+                let wrench = self.check(x, &u)?;
+                if tick % self.settings.record_every == 0 {
+                    let k = Kinematics::new(&x.q, &x.qd);
+                    samples.push(Sample {
+                        t,
+                        step: plant.context.step as usize,
+                        state: *x,
+                        torques: u,
+                        wrench,
+                        energy: self.model.kinetic_energy(&k) + self.model.potential_energy(&k),
+                    });
+                }
+                Ok(u)
+            },
+        );
+        let (outcome, end_time) = match result {
+            Ok(()) => (Outcome::Completed, plant.end_time),
+            Err(Stopped {
+                reason: Halt::StepLimit,
+                ..
+            }) => (Outcome::Completed, plant.end_time),
+            Err(Stopped {
+                t,
+                reason: Halt::Failed(kind),
+            }) => {
+                let failure = Failure {
+                    t,
+                    step: plant.context.step as usize,
+                    kind,
+                };
+                (Outcome::Failed(failure), t)
+            }
+        };
+        Trajectory {
+            samples,
+            impacts: plant.impacts,
+            outcome,
+            end_time,
+        }
+    }
+
+    fn impact(
+        &self,
+        x: &BipedState,
+        t: f64,
+        context: &StepContext,
+    ) -> Result<ImpactEvent, FailureKind> {
+        let k = Kinematics::new(&x.q, &x.qd);
+        let ahead = self.model.swing_foot_ahead(&k);
+        let height = self.model.swing_height(&k);
+        if ahead.value <= 0.0 {
+            let skeleton = self.model.skeleton(&k);
+            return Err(FailureKind::Scuffing {
+                heel_height: skeleton.swing_foot.heel.y,
+                toe_height: skeleton.swing_foot.toe.y,
+                swing_foot_ahead: ahead.value,
+            });
+        }
+        let impact = self.model.impact(&k).map_err(FailureKind::Dynamics)?;
+        let [horizontal_impulse, vertical_impulse, _] =
+            [impact.impulse.x, impact.impulse.y, impact.impulse.z];
+        if vertical_impulse <= 0.0 {
+            return Err(FailureKind::ImpactPulls { vertical_impulse });
+        }
+        if horizontal_impulse.abs() > self.settings.friction * vertical_impulse {
+            return Err(FailureKind::ImpactSlips {
+                horizontal_impulse,
+                vertical_impulse,
+                friction: self.settings.friction,
+            });
+        }
+        let mut after = BipedState {
+            q: impact.q,
+            qd: impact.qd,
+        };
+        // The new stance foot is at rest by construction (to rounding); hold it exactly.
+        for i in [index::PX, index::PZ, index::SF] {
+            after.qd[i] = 0.0;
+        }
+        // The old stance foot is the new swing foot, on the ground: it must leave it.
+        let after_kinematics = Kinematics::new(&after.q, &after.qd);
+        let trailing = self
+            .model
+            .swing_heel_toe(&after_kinematics)
+            .map(|point| point.velocity(&after.qd).y);
+        if trailing
+            .iter()
+            .any(|v| *v < -self.settings.lift_off_tolerance)
+        {
+            return Err(FailureKind::TrailingFootIntoGround {
+                heel_toe_velocity: trailing,
+            });
+        }
+        Ok(ImpactEvent {
+            t,
+            step: context.step as usize,
+            before: *x,
+            after,
+            impulse: [impact.impulse.x, impact.impulse.y, impact.impulse.z],
+            height_rate: height.rate(&x.qd),
+            kinetic_energy: [
+                self.model.kinetic_energy(&k),
+                self.model
+                    .kinetic_energy(&Kinematics::new(&x.q, &impact.velocity_after)),
+            ],
+            trailing_foot_velocity: trailing,
+        })
+    }
+}
