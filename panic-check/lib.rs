@@ -1,0 +1,124 @@
+//! Whether any panic is reachable from the `no_std` crates' control path, decided by the
+//! linker rather than by reading: this crate exports every function a control tick calls,
+//! and after fat LTO the archive holds only what those reach. `.ci/panic-check` fails if
+//! the panic handler (`rust_begin_unwind`) or any `core::panicking` function is among it.
+//!
+//! Exported (each `#[no_mangle]`, so each is a root the linker must keep):
+//! - qp-lite: solver construction and a warm-started solve of the walking QP;
+//! - the biped model: construction, the kinematics snapshot, D and H, the stance-held
+//!   dynamics, the impact, the swing foot's pose, height and heel/toe motion, the linear
+//!   outputs;
+//! - the section 2.5 example controller: construction and one tick.
+#![no_std]
+// `no_mangle` is an unsafe attribute; it is what makes the functions roots.
+#![allow(unsafe_code)]
+
+use core::panic::PanicInfo;
+
+use controller::ParameterError;
+use controller::SetupError;
+use controller::biped::{
+    BipedModel, BipedParameters, ConstrainedDynamics, Coordinates, DynamicsError,
+    EquationsOfMotion, Impact, Kinematics, OutputMotion, OutputVector, PointMotion,
+    SwingFootMotion, Torques, WalkingOutputs,
+};
+use controller::example::{ExampleController, ExampleOutput, ExampleParameters};
+use controller::walking::{WalkingActiveSet, WalkingQp, WalkingSolution, WalkingSolver};
+use qp_lite::{Settings, SettingsError};
+
+/// One warm-started solve of the walking QP, as the control loop makes it.
+#[unsafe(no_mangle)]
+pub fn qp_lite_solve_walking(
+    solver: &mut WalkingSolver,
+    problem: &WalkingQp,
+    warm_start: &WalkingActiveSet,
+) -> WalkingSolution {
+    solver.solve(problem, Some(warm_start))
+}
+
+/// Solver construction, which validates the settings.
+#[unsafe(no_mangle)]
+pub fn qp_lite_new_walking(settings: Settings) -> Result<WalkingSolver, SettingsError> {
+    WalkingSolver::new(settings)
+}
+
+/// Model construction, which validates the parameters.
+#[unsafe(no_mangle)]
+pub fn biped_model_new(parameters: BipedParameters) -> Result<BipedModel, ParameterError> {
+    BipedModel::new(parameters)
+}
+
+/// The kinematics snapshot of a state.
+#[unsafe(no_mangle)]
+pub fn biped_kinematics(q: &Coordinates, qd: &Coordinates) -> Kinematics {
+    Kinematics::new(q, qd)
+}
+
+/// D(q) and H(q, q̇).
+#[unsafe(no_mangle)]
+pub fn biped_equations_of_motion(model: &BipedModel, k: &Kinematics) -> EquationsOfMotion {
+    model.equations_of_motion(k)
+}
+
+/// The stance-foot-held dynamics.
+#[unsafe(no_mangle)]
+pub fn biped_constrained_dynamics(
+    model: &BipedModel,
+    k: &Kinematics,
+    torques: &Torques,
+) -> Result<ConstrainedDynamics, DynamicsError> {
+    model.constrained_dynamics(k, torques)
+}
+
+/// The plastic impact and relabelling.
+#[unsafe(no_mangle)]
+pub fn biped_impact(model: &BipedModel, k: &Kinematics) -> Result<Impact, DynamicsError> {
+    model.impact(k)
+}
+
+/// The swing foot's pose, Jacobian and J̇q̇.
+#[unsafe(no_mangle)]
+pub fn biped_swing_foot(model: &BipedModel, k: &Kinematics) -> SwingFootMotion {
+    model.swing_foot(k)
+}
+
+/// h_R and x_foot with their Jacobians.
+#[unsafe(no_mangle)]
+pub fn biped_swing_height_and_ahead(model: &BipedModel, k: &Kinematics) -> [OutputMotion; 2] {
+    [model.swing_height(k), model.swing_foot_ahead(k)]
+}
+
+/// The swing heel's and toe's motion.
+#[unsafe(no_mangle)]
+pub fn biped_swing_heel_toe(model: &BipedModel, k: &Kinematics) -> [PointMotion; 2] {
+    model.swing_heel_toe(k)
+}
+
+/// The linear outputs: construction and values.
+#[unsafe(no_mangle)]
+pub fn biped_outputs(model: &BipedModel, q: &Coordinates) -> OutputVector {
+    WalkingOutputs::new(model).values(q)
+}
+
+/// The section 2.5 controller's construction.
+#[unsafe(no_mangle)]
+pub fn example_controller_new(
+    parameters: ExampleParameters,
+) -> Result<ExampleController, SetupError> {
+    ExampleController::new(parameters)
+}
+
+/// One tick of the section 2.5 controller.
+#[unsafe(no_mangle)]
+pub fn example_controller_update(
+    controller: &mut ExampleController,
+    t: f64,
+    x: [f64; 2],
+) -> ExampleOutput {
+    controller.update(t, x)
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    loop {}
+}
