@@ -34,7 +34,7 @@ enum Command {
     /// KKT residuals.
     QpCheck {
         /// Number of problems in the sequence (1..=1000000).
-        #[arg(long, default_value_t = 1000, value_parser = |v: &str| cli::count(v, 1_000_000))]
+        #[arg(long, value_name = "COUNT", default_value_t = 1000, value_parser = |v: &str| cli::count(v, 1_000_000))]
         problems: usize,
         /// Seed of the problem generator.
         #[arg(long, default_value_t = 2024)]
@@ -45,17 +45,17 @@ enum Command {
     /// and a summary into DIR. Every QP is also solved by Clarabel.
     Example {
         /// Output directory (created if missing).
-        #[arg(long, default_value = "out/example", value_parser = cli::output_dir)]
+        #[arg(long, value_name = "DIR", default_value = "out/example", value_parser = cli::output_dir)]
         out: PathBuf,
         /// Simulated time, s, in (0, 3600].
-        #[arg(long, default_value_t = 20.0, value_parser = cli::duration)]
+        #[arg(long, value_name = "SECONDS", default_value_t = 20.0, value_parser = cli::duration, allow_negative_numbers = true)]
         duration: f64,
         /// Control rate, Hz, in (0, 100000] (zero-order hold between ticks); duration × rate
         /// is at most 2e7 ticks.
-        #[arg(long, default_value_t = 1000.0, value_parser = cli::rate)]
+        #[arg(long, value_name = "HZ", default_value_t = 1000.0, value_parser = cli::rate, allow_negative_numbers = true)]
         rate: f64,
         /// γ of both barriers, in (0, 1e6] (thesis Table 2.1: 1).
-        #[arg(long, default_value_t = 1.0, value_parser = cli::gamma)]
+        #[arg(long, value_name = "GAMMA", default_value_t = 1.0, value_parser = cli::gamma, allow_negative_numbers = true)]
         gamma: f64,
         /// Run the same CLF without the two barriers, for comparison.
         #[arg(long)]
@@ -68,7 +68,7 @@ enum Command {
     /// γ = 1, without barriers, and with γ = 10), summaries included, into DIR.
     Figures {
         /// Output directory (created if missing).
-        #[arg(long, default_value = "docs/figures", value_parser = cli::output_dir)]
+        #[arg(long, value_name = "DIR", default_value = "docs/figures", value_parser = cli::output_dir)]
         out: PathBuf,
     },
 }

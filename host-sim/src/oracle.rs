@@ -58,6 +58,16 @@ pub fn reference_settings() -> DefaultSettings<f64> {
     }
 }
 
+/// Clarabel's own defaults (1e-8 tolerances, verbose off): the second opinion when the
+/// reference settings do not converge on a nearly degenerate problem.
+#[must_use]
+pub fn default_settings() -> DefaultSettings<f64> {
+    DefaultSettings {
+        verbose: false,
+        ..DefaultSettings::default()
+    }
+}
+
 /// Settings for timing Clarabel as a peer: default accuracy, no presolve, so its data-update
 /// path is allowed.
 #[must_use]

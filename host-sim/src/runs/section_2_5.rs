@@ -150,6 +150,11 @@ pub struct CrossCheck {
     pub largest_difference: f64,
     /// Ticks where Clarabel, at its 1e-13 reference tolerances, did not report a solution.
     pub clarabel_failures: usize,
+    /// The first of them: its time and Clarabel's status.
+    pub first_failure: Option<(f64, clarabel::solver::SolverStatus)>,
+    /// On those ticks, Clarabel again at its own default tolerances (1e-8): how many it
+    /// solved, and the largest |u_qp-lite − u_Clarabel| there.
+    pub fallback: (usize, f64),
 }
 
 /// The figures a user checks after a run.
@@ -210,11 +215,23 @@ impl fmt::Display for ExampleSummary {
         )?;
         writeln!(f, "  largest |u|               {:.6}", self.largest_input)?;
         match &self.cross_check {
-            Some(check) => writeln!(
-                f,
-                "  largest |u - u_Clarabel|  {:.3e} ({} ticks Clarabel did not solve)",
-                check.largest_difference, check.clarabel_failures
-            )?,
+            Some(check) => {
+                writeln!(
+                    f,
+                    "  largest |u - u_Clarabel|  {:.3e} over the ticks Clarabel solved",
+                    check.largest_difference
+                )?;
+                write!(f, "  Clarabel unsolved ticks   {}", check.clarabel_failures)?;
+                match check.first_failure {
+                    Some((t, status)) => writeln!(
+                        f,
+                        " at 1e-13 (first at t = {t:.3} s: {status:?}); at Clarabel's default \
+                         1e-8 it solved {} of them, |u - u_Clarabel| <= {:.3e}",
+                        check.fallback.0, check.fallback.1
+                    )?,
+                    None => writeln!(f)?,
+                }
+            }
             None => writeln!(f, "  largest |u - u_Clarabel|  not checked (--no-clarabel)")?,
         }
         writeln!(f, "  controller faults         {}", self.faults)?;
@@ -260,6 +277,8 @@ pub fn run(settings: &ExampleRunSettings) -> Result<ExampleRun, RunError> {
     };
     let mut records = Vec::with_capacity(ticks);
     let mut clarabel_failures = 0;
+    let mut first_failure = None;
+    let mut fallback = (0, 0.0_f64);
     let finished = run_fixed_rate(&mut plant, &settings.clock, ticks, &mut x, |_, _, t, x| {
         let out = controller.update(t, *x);
         let mut u_clarabel = None;
@@ -269,6 +288,11 @@ pub fn run(settings: &ExampleRunSettings) -> Result<ExampleRun, RunError> {
                 u_clarabel = oracle.x.first().copied();
             } else {
                 clarabel_failures += 1;
+                first_failure.get_or_insert((t, oracle.raw_status));
+                let again = oracle::solve(&tick.problem, oracle::default_settings());
+                if let (OracleStatus::Solved, Some(u)) = (again.status, again.x.first()) {
+                    fallback = (fallback.0 + 1, fallback.1.max((out.u - u).abs()));
+                }
             }
         }
         records.push(TickRecord {
@@ -304,6 +328,8 @@ pub fn run(settings: &ExampleRunSettings) -> Result<ExampleRun, RunError> {
             .filter_map(|r| r.u_clarabel.map(|u| (r.u - u).abs()))
             .fold(0.0, f64::max),
         clarabel_failures,
+        first_failure,
+        fallback,
     });
     let [x1_min, x1_max] = plant.x1_range;
     let summary = ExampleSummary {
