@@ -7,7 +7,7 @@
 //! field is here too ([`plant_derivative`]) because the tests and the host simulator must
 //! agree on it; integrating it is the host's business.
 //!
-//! # The QP (section 2.5.3 with SPEC E3)
+//! # The QP (section 2.5.3, read as `docs/conventions.md` readings 3 and 4 say)
 //!
 //! minimise uᵀu + p δ² over (u, δ) subject to
 //! - CLF (2.38): V̇* ≤ −ε_c V* + δ, with V* = ½z₁² + ½z₂²;

@@ -1,5 +1,5 @@
 //! The biped's rigid-body model against independent oracles: a second, hand-written
-//! forward kinematics straight from SPEC section 3's table; the Euler–Lagrange equations of
+//! forward kinematics straight from the table of `docs/conventions.md`; the Euler–Lagrange equations of
 //! the kinetic and potential energy computed from positions alone by finite differences;
 //! energy conservation of the unactuated model, flying and with the stance foot held; the
 //! impact's defining properties; and the thesis's initial condition.
@@ -16,7 +16,7 @@ use nalgebra::Vector2;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// Positions and angles of the seven bodies written out from the SPEC table, sharing no
+/// Positions and angles of the seven bodies written out from the table in `docs/conventions.md`, sharing no
 /// code with the model.
 struct ReferenceKinematics {
     com: [Vector2<f64>; 7],
@@ -387,9 +387,9 @@ fn thesis_initial_condition_with_the_default_model() {
     assert!(foot_angle.abs() < 1e-4);
     // Start of a step: hip behind the stance ankle, swing foot behind the hip.
     assert!(s.hip.x < 0.0 && s.swing_foot.ankle.x < s.hip.x);
-    // With L_c = L_t the swing foot is a few millimetres under the ground (SPEC 5).
+    // With L_c = L_t the swing foot is a few millimetres under the ground.
     assert!(height < -0.002 && height > -0.006, "{height}");
-    // The same conventions put it exactly on the ground for L_c/L_t ≈ 1.150 (SPEC 3):
+    // The same conventions put it exactly on the ground for L_c/L_t ≈ 1.150:
     // bisect the ratio at fixed leg length.
     let leg = p.calf.length + p.thigh.length;
     let height_for = |ratio: f64| {

@@ -1,5 +1,5 @@
 //! The CARE solver and the RES-CLF against independent checks: the Riccati residual on
-//! random stabilisable systems and on the AMBER2 output chains of SPEC E9, the CLF rows
+//! random stabilisable systems and on the AMBER2 output chains of the three CLFs (`docs/conventions.md`, reading 11), the CLF rows
 //! against finite differences of V_ε along the flow, and the exponential decay the min-norm
 //! controller (4.22) achieves in closed loop.
 
@@ -62,7 +62,7 @@ fn output_chain_residual<const N: usize, const M: usize>(q_scale: f64) -> f64 {
     clf.care_residual()
 }
 
-/// The three CLFs of SPEC E9: y₁ (one relative-degree-one output), the four other
+/// The three CLFs (`docs/conventions.md`, reading 11): y₁ (one relative-degree-one output), the four other
 /// relative-degree-two outputs, θ_nsf alone.
 #[test]
 fn care_residual_on_the_amber2_output_chains() {

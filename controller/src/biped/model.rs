@@ -1,5 +1,5 @@
 //! Kinematics and rigid-body dynamics of the planar biped in extended coordinates
-//! (SPEC section 3): q = (p_x, p_z, θ_sf, θ_sa, θ_sk, θ_sh, θ_nsh, θ_nsk, θ_nsa).
+//! (`docs/conventions.md`): q = (p_x, p_z, θ_sf, θ_sa, θ_sk, θ_sh, θ_nsh, θ_nsk, θ_nsa).
 //!
 //! Owns forward kinematics, Jacobians and J̇q̇ of every point, D(q), H(q, q̇), the energies,
 //! the stance-foot-held dynamics and the plastic impact with relabelling. It knows nothing
@@ -143,7 +143,7 @@ impl Link {
     #[must_use]
     pub const fn angle_map(self) -> [f64; DOF] {
         // φ_k sums θ_sf and the joints up the chain; the swing leg's joints enter with a minus
-        // sign (SPEC section 3).
+        // sign (docs/conventions.md).
         const MAP: [[f64; DOF]; LINKS] = [
             [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -706,7 +706,7 @@ impl BipedModel {
     }
 
     /// Plastic impact of the flat swing foot (3 constraints: ankle x, z and foot angle) on
-    /// the extended inertia matrix, then the relabelling Δ of SPEC section 3.
+    /// the extended inertia matrix, then the relabelling Δ of `docs/conventions.md`.
     pub fn impact(&self, k: &Kinematics) -> Result<Impact, DynamicsError> {
         check_finite(k, &Torques::zeros())?;
         let d = self.mass_matrix(k);
@@ -736,7 +736,7 @@ impl BipedModel {
     }
 }
 
-/// B = [0₃ₓ₆; I₆]: the six motors drive the six joints directly (SPEC section 3).
+/// B = [0₃ₓ₆; I₆]: the six motors drive the six joints directly.
 #[must_use]
 pub fn actuation_matrix() -> SMatrix<f64, DOF, JOINTS> {
     SMatrix::from_fn(|r, c| {
@@ -765,7 +765,7 @@ const RELABEL: [(usize, usize); JOINTS] = [
     (index::NSA, index::SA),
 ];
 
-/// Applies the joint relabelling of SPEC section 3 to q (the stance-foot pose is left as
+/// Applies the joint relabelling of `docs/conventions.md` to q (the stance-foot pose is left as
 /// it is): an involution, so applying it twice is the identity.
 #[must_use]
 pub fn relabel_joints(q: &Coordinates) -> Coordinates {

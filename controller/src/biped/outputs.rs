@@ -1,8 +1,8 @@
 //! The outputs the thesis controls and constrains, as functions of q with their Jacobians
-//! (sections 3.3 and 4; SPEC E1).
+//! (sections 3.3 and 4; `docs/conventions.md`, reading 1).
 //!
 //! Owns their definitions in extended coordinates. The thesis writes them for a flat
-//! stance foot; here every angle is the absolute one (SPEC section 3), so they stay exact
+//! stance foot; here every angle is the absolute one (`docs/conventions.md`), so they stay exact
 //! when θ_sf ≠ 0 and reduce to (4.3)–(4.7) when θ_sf = 0. The six linear outputs form one
 //! vector y = C q in the order of [`output`], so that the relative-degree-one output and
 //! the two groups of relative-degree-two outputs the CLFs own are contiguous slices:

@@ -2,7 +2,7 @@
 //!
 //! Owns the numbers and their ranges; [`super::model`] turns them into kinematics and
 //! dynamics. The default is the published flat-foot data of AMBER3 (same lab, same joint
-//! layout as AMBER2; SPEC section 5), because AMBER2's own masses and lengths are not
+//! layout as AMBER2; `docs/conventions.md`), because AMBER2's own masses and lengths are not
 //! published. Real AMBER2 numbers drop in by filling [`BipedParameters`] directly.
 
 use crate::ParameterError;
