@@ -4,58 +4,84 @@
 
 use std::path::PathBuf;
 
+/// Why a command-line value was refused: what it had to be.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ValueError {
+    /// Not a number (or not an integer) at all.
+    #[error("expected {expected}")]
+    Unparsable {
+        /// The accepted range, in words.
+        expected: String,
+    },
+    /// A number outside the accepted range.
+    #[error("must be {expected}")]
+    OutOfRange {
+        /// The accepted range, in words.
+        expected: String,
+    },
+    /// An output directory that cannot be one.
+    #[error("{reason}")]
+    NotADirectory {
+        /// Why.
+        reason: &'static str,
+    },
+}
+
 /// A finite number in `(low, high]`.
-fn number_in(value: &str, low: f64, high: f64, unit: &str) -> Result<f64, String> {
-    let range = format!("a finite number in ({low}, {high}]{unit}");
-    let parsed: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("expected {range}"))?;
+fn number_in(value: &str, low: f64, high: f64, unit: &str) -> Result<f64, ValueError> {
+    let expected = format!("a finite number in ({low}, {high}]{unit}");
+    let Ok(parsed) = value.trim().parse::<f64>() else {
+        return Err(ValueError::Unparsable { expected });
+    };
     if parsed.is_finite() && parsed > low && parsed <= high {
         Ok(parsed)
     } else {
-        Err(format!("must be {range}"))
+        Err(ValueError::OutOfRange { expected })
     }
 }
 
 /// Simulated time: (0, 3600] s.
-pub fn duration(value: &str) -> Result<f64, String> {
+pub fn duration(value: &str) -> Result<f64, ValueError> {
     number_in(value, 0.0, 3600.0, " s")
 }
 
 /// Control rate: (0, 100000] Hz.
-pub fn rate(value: &str) -> Result<f64, String> {
+pub fn rate(value: &str) -> Result<f64, ValueError> {
     number_in(value, 0.0, 1e5, " Hz")
 }
 
 /// A CBF gain γ: (0, 1e6].
-pub fn gamma(value: &str) -> Result<f64, String> {
+pub fn gamma(value: &str) -> Result<f64, ValueError> {
     number_in(value, 0.0, 1e6, "")
 }
 
 /// An output directory: any path that is not an existing file.
-pub fn output_dir(value: &str) -> Result<PathBuf, String> {
+pub fn output_dir(value: &str) -> Result<PathBuf, ValueError> {
     let path = PathBuf::from(value);
     if value.is_empty() {
-        Err("must be a directory path".into())
+        Err(ValueError::NotADirectory {
+            reason: "must be a directory path",
+        })
     } else if path.exists() && !path.is_dir() {
-        Err("exists and is not a directory; give a directory (created if missing)".into())
+        Err(ValueError::NotADirectory {
+            reason: "exists and is not a directory; give a directory (created if missing)",
+        })
     } else {
         Ok(path)
     }
 }
 
 /// A count in `1..=high`.
-pub fn count(value: &str, high: usize) -> Result<usize, String> {
-    let range = format!("an integer in 1..={high}");
-    let parsed: usize = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("expected {range}"))?;
+pub fn count(value: &str, high: usize) -> Result<usize, ValueError> {
+    let expected = format!("an integer in 1..={high}");
+    let Ok(parsed) = value.trim().parse::<usize>() else {
+        return Err(ValueError::Unparsable { expected });
+    };
     if (1..=high).contains(&parsed) {
         Ok(parsed)
     } else {
-        Err(format!("must be {range}"))
+        Err(ValueError::OutOfRange { expected })
     }
 }
 
@@ -67,10 +93,10 @@ mod tests {
     fn ranges_are_enforced_and_named() {
         assert_eq!(duration("20"), Ok(20.0));
         for bad in ["inf", "NaN", "-1", "0", "1e9", "x"] {
-            let message = duration(bad).unwrap_err();
+            let message = duration(bad).unwrap_err().to_string();
             assert!(message.contains("(0, 3600] s"), "{bad}: {message}");
         }
-        assert!(rate("1e12").unwrap_err().contains("100000"));
+        assert!(rate("1e12").unwrap_err().to_string().contains("100000"));
         assert!(gamma("0").is_err() && gamma("10").is_ok());
         assert!(count("0", 10).is_err() && count("10", 10) == Ok(10));
     }
