@@ -15,6 +15,7 @@ use host_sim::error::RunError;
 use host_sim::output::OutputDir;
 use host_sim::qp_check;
 use host_sim::runs::section_2_5::{self, ExampleRunSettings};
+use host_sim::runs::walk::{self, WalkSettings};
 use host_sim::sim::ControlClock;
 
 #[derive(Parser)]
@@ -61,6 +62,23 @@ enum Command {
         #[arg(long)]
         no_cbf: bool,
         /// Skip the per-tick Clarabel cross-check.
+        #[arg(long)]
+        no_clarabel: bool,
+    },
+    /// Walk the AMBER2 stand-in with the CLF-CBF-QP (4.37) from the thesis's initial
+    /// condition: write summary.json, walk.csv and the figures (Fig. 5.1–5.3, centre of
+    /// pressure, relaxations) into DIR. Every QP is also solved by Clarabel.
+    Walk {
+        /// Output directory (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "out/walk", value_parser = cli::output_dir)]
+        out: PathBuf,
+        /// Steps to walk, in 1..=1000.
+        #[arg(long, value_name = "COUNT", default_value_t = 20, value_parser = |v: &str| cli::count(v, 1000))]
+        steps: usize,
+        /// Run the CLF-QP (4.33) without CBF1–CBF5 from the same start.
+        #[arg(long)]
+        no_cbf: bool,
+        /// Skip the per-QP Clarabel cross-check.
         #[arg(long)]
         no_clarabel: bool,
     },
@@ -124,6 +142,21 @@ fn main() -> ExitCode {
             }
             ("example", run_example(&settings, &out, true))
         }
+        Command::Walk {
+            out,
+            steps,
+            no_cbf,
+            no_clarabel,
+        } => {
+            let mut settings = WalkSettings::thesis();
+            if no_cbf {
+                settings = settings.without_barriers();
+            }
+            settings.steps = steps;
+            settings.cross_check = !no_clarabel;
+            settings.progress = true;
+            ("walk", run_walk(&settings, &out))
+        }
         Command::Figures { out } => ("figures", figures(&out)),
     };
     match result {
@@ -140,6 +173,25 @@ fn run_example(settings: &ExampleRunSettings, out: &Path, with_csv: bool) -> Res
     let run = section_2_5::run(settings)?;
     let written = run.write(&dir, with_csv)?;
     println!("{}", run.summary);
+    println!("wrote {} in {}", written.join(", "), dir.path().display());
+    Ok(())
+}
+
+fn run_walk(settings: &WalkSettings, out: &Path) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let started = std::time::Instant::now();
+    let run = walk::run(settings)?;
+    let elapsed = started.elapsed().as_secs_f64();
+    let written = run.write(&dir)?;
+    let s = &run.summary;
+    println!(
+        "{} ({}): {} of {} steps in {:.3} s simulated ({elapsed:.1} s wall)",
+        s.name, s.controller, s.steps_completed, s.steps_requested, s.duration_s
+    );
+    match &s.failure {
+        Some(f) => println!("failure: {}", f["description"].as_str().unwrap_or("?")),
+        None => println!("no failure: every physical check held on every tick and impact"),
+    }
     println!("wrote {} in {}", written.join(", "), dir.path().display());
     Ok(())
 }

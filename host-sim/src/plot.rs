@@ -1,18 +1,20 @@
 //! Line plots as SVG text (plotters' SVG backend: no system fonts or image libraries needed,
 //! so the plots build on a fresh machine).
 //!
-//! Owns the figure layout shared by every command; callers hand over named series and
-//! write the returned text where they like (atomically, through [`crate::output`]).
+//! Owns the figure layout shared by every command; callers hand over named series, one
+//! panel or a grid of them, and write the returned text where they like (atomically,
+//! through [`crate::output`]).
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::error::RunError;
 
 /// One curve of a plot.
 pub struct Series<'a> {
-    /// Legend entry.
+    /// Legend entry (empty: no entry, e.g. a second bound line).
     pub label: &'a str,
-    /// (x, y) points in order.
+    /// (x, y) points in order; non-finite points are skipped.
     pub points: &'a [(f64, f64)],
     /// Line colour.
     pub color: RGBColor,
@@ -44,6 +46,18 @@ impl<'a> Series<'a> {
     }
 }
 
+/// One panel of a figure: its own title, axes and curves.
+pub struct Panel<'a> {
+    /// Title above the panel.
+    pub title: String,
+    /// x-axis label.
+    pub x_label: &'a str,
+    /// y-axis label.
+    pub y_label: &'a str,
+    /// The curves.
+    pub series: Vec<Series<'a>>,
+}
+
 /// Colours used across figures, so "actual" and "desired" look the same everywhere.
 pub mod colors {
     use plotters::style::RGBColor;
@@ -55,6 +69,15 @@ pub mod colors {
     pub const BOUND: RGBColor = RGBColor(60, 60, 60);
     /// A second actual signal.
     pub const SECOND: RGBColor = RGBColor(44, 160, 44);
+    /// Further signals, in order (six joints, say).
+    pub const CYCLE: [RGBColor; 6] = [
+        RGBColor(31, 119, 180),
+        RGBColor(255, 127, 14),
+        RGBColor(44, 160, 44),
+        RGBColor(214, 39, 40),
+        RGBColor(148, 103, 189),
+        RGBColor(140, 86, 75),
+    ];
 }
 
 /// One plot with a title, axis labels and a legend, as SVG text (900×420).
@@ -65,20 +88,62 @@ pub fn line_plot(
     series: &[Series<'_>],
 ) -> Result<String, RunError> {
     let mut svg = String::new();
-    draw_line_plot(&mut svg, title, x_label, y_label, series).map_err(|e| RunError::Plot {
-        title: title.to_owned(),
-        message: e.to_string(),
-    })?;
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 420)).into_drawing_area();
+        let failed = |e: Box<dyn std::error::Error>| RunError::Plot {
+            title: title.to_owned(),
+            message: e.to_string(),
+        };
+        draw_panel(&root, title, x_label, y_label, series, 20).map_err(failed)?;
+        root.present().map_err(|e| failed(e.into()))?;
+    }
     Ok(svg)
 }
 
-fn draw_line_plot(
-    svg: &mut String,
+/// A grid of panels under one title, `columns` wide, each panel 600×300, as SVG text.
+pub fn panel_grid(title: &str, panels: &[Panel<'_>], columns: usize) -> Result<String, RunError> {
+    let failed = |e: Box<dyn std::error::Error>| RunError::Plot {
+        title: title.to_owned(),
+        message: e.to_string(),
+    };
+    let columns = columns.max(1);
+    let rows = panels.len().div_ceil(columns).max(1);
+    let size = (600 * columns as u32, 300 * rows as u32 + 40);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| failed(e.into()))?;
+        let body = root
+            .titled(title, ("sans-serif", 24))
+            .map_err(|e| failed(e.into()))?;
+        let cells = body.split_evenly((rows, columns));
+        for (panel, cell) in panels.iter().zip(cells.iter()) {
+            draw_panel(
+                cell,
+                &panel.title,
+                panel.x_label,
+                panel.y_label,
+                &panel.series,
+                16,
+            )
+            .map_err(failed)?;
+        }
+        root.present().map_err(|e| failed(e.into()))?;
+    }
+    Ok(svg)
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
     title: &str,
     x_label: &str,
     y_label: &str,
     series: &[Series<'_>],
-) -> Result<(), Box<dyn std::error::Error>> {
+    font: u32,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
     let (mut x_min, mut x_max, mut y_min, mut y_max) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -101,10 +166,9 @@ fn draw_line_plot(
         return Err(format!("{title}: nothing to plot").into());
     }
     let pad = 0.06 * (y_max - y_min).max(1e-9);
-    let root = SVGBackend::with_string(svg, (900, 420)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
+    area.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", font))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
@@ -115,6 +179,7 @@ fn draw_line_plot(
         .y_desc(y_label)
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
+    let mut labelled = false;
     for s in series {
         let points = s
             .points
@@ -128,19 +193,20 @@ fn draw_line_plot(
         } else {
             chart.draw_series(LineSeries::new(points, style))?
         };
-        // An empty label continues the previous entry (a second bound line, say).
         if !s.label.is_empty() {
+            labelled = true;
             drawn.label(s.label).legend(move |(x, y)| {
                 PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2))
             });
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    root.present()?;
+    if labelled {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()?;
+    }
     Ok(())
 }

@@ -1,12 +1,436 @@
 //! The AMBER2 walking controller (thesis sections 4 and 5): human-inspired outputs, three
 //! RES-CLFs, the barriers CBF1–CBF5 and the CLF-CBF-QP (4.37), solved by qp-lite once per
-//! control tick.
+//! control tick, warm-started from the previous tick's active set.
 //!
-//! [`layout`] fixes where every variable and row of the QP is.
+//! One call per tick, [`WalkingController::update`]: measured state in; torques, a status
+//! and the tick's diagnostics out. It never panics and never returns a non-finite torque:
+//!
+//! | fault | status | output |
+//! |---|---|---|
+//! | — | [`TickStatus::Solved`] | the QP's torques |
+//! | the CLF-CBF-QP not solved (infeasible, iteration cap, numerical) | [`TickStatus::SolvedWithoutBarriers`] | the torques of the same QP with CBF1–CBF5 (and the torque bounds) removed: the contact constraints, which are physics, outrank the barriers |
+//! | that fallback not solved either, a state that is not finite, dynamics that cannot be evaluated | [`TickStatus::Held`] | the last torques applied (zero before the first) |
+//!
+//! A barrier whose state is already outside its safe set has no finite condition: its
+//! row is left out for that tick and [`BarrierReading::enforced`] says so.
+//!
+//! Modules: [`layout`] (where every variable and row is), [`desired`] (y_H, the gait),
+//! [`boundary`] (f_l, f_u), [`dynamics`] (q̈ in ū), [`tracking`] (output errors, CLFs),
+//! [`barriers`] (CBF1–CBF5), [`assemble`] (the QP), [`parameters`], [`initial`] (the
+//! thesis's initial condition).
 
+pub mod assemble;
+pub mod barriers;
+pub mod boundary;
+pub mod desired;
+pub mod dynamics;
+pub mod initial;
 pub mod layout;
+pub mod parameters;
+pub mod tracking;
 
+use core::fmt;
+
+use qp_lite::Status;
+
+use crate::SetupError;
+use crate::biped::{
+    BipedModel, BipedState, DynamicsError, Kinematics, OUTPUTS, OutputVector, StepContext,
+    TorqueController, Torques, WalkingOutputs,
+};
+use crate::clf::ClfStateError;
+use assemble::OutputDynamics;
+use barriers::{BarrierRow, WalkingBarriers};
+use desired::RELATIVE_DEGREE_TWO;
+use dynamics::InputDynamics;
+use tracking::{OutputErrors, WalkingClfs};
+
+pub use boundary::{BoundaryFunctions, BoundaryShape};
+pub use desired::{CanonicalWalkingFunction, Gait};
 pub use layout::{
     Barrier, EQUALITIES, INEQUALITIES, VARIABLES, WalkingActiveSet, WalkingQp, WalkingSolution,
     WalkingSolver,
 };
+pub use parameters::{
+    BarrierParameters, ClfParameters, ContactParameters, ControlMode, WalkingParameters,
+};
+
+/// Why a tick could not produce fresh torques.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Fault {
+    /// q or q̇ holds NaN or infinity.
+    NonFiniteState,
+    /// The model's dynamics could not be evaluated.
+    Dynamics(DynamicsError),
+    /// A CLF could not be evaluated (an output error is not finite).
+    Clf(ClfStateError),
+    /// Neither the QP nor its fallback was solved; the fallback's status.
+    Qp(Status),
+}
+
+impl fmt::Display for Fault {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFiniteState => write!(f, "state is not finite"),
+            Self::Dynamics(e) => write!(f, "dynamics: {e}"),
+            Self::Clf(e) => write!(f, "CLF: {e}"),
+            Self::Qp(status) => write!(f, "QP and its fallback not solved: {status}"),
+        }
+    }
+}
+
+impl core::error::Error for Fault {}
+
+/// How a tick's torques were obtained.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum TickStatus {
+    /// The QP of the controller's mode was solved.
+    Solved,
+    /// That QP was not solved (its status here); the same QP without the barriers and the
+    /// torque bounds was, and its torques are applied.
+    SolvedWithoutBarriers(Status),
+    /// No torques could be computed; the last ones are held.
+    Held(Fault),
+}
+
+impl TickStatus {
+    /// A stable name, for logs and tables.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Solved => "solved",
+            Self::SolvedWithoutBarriers(_) => "solved_without_barriers",
+            Self::Held(_) => "held",
+        }
+    }
+}
+
+/// One barrier at one tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BarrierReading {
+    /// h − k, the distance to the boundary of the safe set (negative: outside).
+    pub margin: f64,
+    /// B, when the barrier could be evaluated (inside its safe set).
+    pub value: Option<f64>,
+    /// Whether its row was in the QP that produced the torques.
+    pub enforced: bool,
+}
+
+/// What one tick produced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TickReport {
+    /// The torques to apply until the next tick (θ_sa … θ_nsa). Always finite.
+    pub torques: Torques,
+    /// How they were obtained.
+    pub status: TickStatus,
+    /// The QP's stance-foot wrench (F^fx, F^fz, F^my), when a QP was solved.
+    pub wrench: Option<[f64; 3]>,
+    /// The CLF relaxations (δ₁, δ₂, δ₃), when a QP was solved.
+    pub relaxations: Option<[f64; 3]>,
+    /// V of CLF1–CLF3 (NaN when the outputs could not be evaluated).
+    pub clf_values: [f64; 3],
+    /// CBF1–CBF5.
+    pub barriers: [BarrierReading; 5],
+    /// The state-based time τ.
+    pub tau: f64,
+    /// The linear outputs y = C q.
+    pub outputs: OutputVector,
+    /// The desired relative-degree-two outputs y_{d,2}(τ).
+    pub desired: [f64; RELATIVE_DEGREE_TWO],
+    /// Status of the last QP solved this tick (the fallback's, if it ran).
+    pub qp_status: Status,
+    /// Active-set changes of the QP solves this tick, together.
+    pub qp_iterations: u32,
+}
+
+/// The parts of a tick, in order, for instrumentation (the firmware splits its
+/// instruction counts by them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Kinematics snapshot, D, H and q̈ in ū.
+    Model,
+    /// Output errors and their accelerations.
+    Outputs,
+    /// The three CLF conditions.
+    Clfs,
+    /// The five barrier signals and rows.
+    Cbfs,
+    /// Cost and constraint rows.
+    Assembly,
+    /// qp-lite (and the fallback, if it ran).
+    Solve,
+}
+
+/// Watches a tick from inside: told as each [`Phase`] ends and shown every QP solved (the
+/// main one and the fallback). The firmware counts instructions per phase with it; the
+/// host cross-checks every QP against Clarabel with it. Both methods default to nothing.
+pub trait TickObserver {
+    /// `phase` has just ended.
+    fn phase_done(&mut self, phase: Phase) {
+        let _ = phase;
+    }
+
+    /// qp-lite has just solved `problem` (or failed to: see `solution.status`).
+    fn qp_solved(&mut self, problem: &WalkingQp, solution: &WalkingSolution) {
+        let _ = (problem, solution);
+    }
+}
+
+/// The observer that watches nothing.
+impl TickObserver for () {}
+
+/// Counts of each tick status since construction.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TickCounters {
+    /// Ticks run.
+    pub ticks: u64,
+    /// Ticks whose QP was solved.
+    pub solved: u64,
+    /// Ticks that fell back to the QP without barriers.
+    pub without_barriers: u64,
+    /// Ticks that held the last torques.
+    pub held: u64,
+}
+
+/// The walking controller: model, outputs, CLFs, barriers and solver, with the state it
+/// carries between ticks (warm start, last torques, counters). The step latch q⁺ comes in
+/// with every tick's [`StepContext`].
+#[derive(Clone, Debug)]
+pub struct WalkingController {
+    model: BipedModel,
+    outputs: WalkingOutputs,
+    parameters: WalkingParameters,
+    clfs: WalkingClfs,
+    barriers: WalkingBarriers,
+    solver: WalkingSolver,
+    problem: WalkingQp,
+    warm_start: Option<WalkingActiveSet>,
+    last_torques: Torques,
+    counters: TickCounters,
+}
+
+impl WalkingController {
+    /// Validates `parameters`, solves the three CAREs and builds the solver.
+    pub fn new(model: BipedModel, parameters: WalkingParameters) -> Result<Self, SetupError> {
+        parameters.validate()?;
+        let clfs = WalkingClfs::new(&parameters.clf.res_clf, parameters.clf.state_weight)?;
+        let barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
+        Ok(Self {
+            model,
+            outputs: WalkingOutputs::new(&model),
+            solver: WalkingSolver::new(parameters.qp)?,
+            parameters,
+            clfs,
+            barriers,
+            problem: WalkingQp::zeroed(),
+            warm_start: None,
+            last_torques: Torques::zeros(),
+            counters: TickCounters::default(),
+        })
+    }
+
+    /// The parameters in use.
+    #[must_use]
+    pub fn parameters(&self) -> &WalkingParameters {
+        &self.parameters
+    }
+
+    /// The model the controller plans with.
+    #[must_use]
+    pub fn model(&self) -> &BipedModel {
+        &self.model
+    }
+
+    /// The QP of the last tick (the fallback's, if it ran), for cross-checking.
+    #[must_use]
+    pub fn last_problem(&self) -> &WalkingQp {
+        &self.problem
+    }
+
+    /// Tick counts by status.
+    #[must_use]
+    pub fn counters(&self) -> &TickCounters {
+        &self.counters
+    }
+
+    /// One control tick.
+    pub fn update(&mut self, state: &BipedState, step: &StepContext) -> TickReport {
+        self.update_observed(state, step, &mut ())
+    }
+
+    /// One control tick, watched by `observer`.
+    pub fn update_observed(
+        &mut self,
+        state: &BipedState,
+        step: &StepContext,
+        observer: &mut impl TickObserver,
+    ) -> TickReport {
+        self.counters.ticks += 1;
+        let report = self.compute(state, step, observer);
+        match report.status {
+            TickStatus::Solved => self.counters.solved += 1,
+            TickStatus::SolvedWithoutBarriers(_) => self.counters.without_barriers += 1,
+            TickStatus::Held(_) => self.counters.held += 1,
+        }
+        self.last_torques = report.torques;
+        report
+    }
+
+    fn held(&self, fault: Fault) -> TickReport {
+        let reading = BarrierReading {
+            margin: f64::NAN,
+            value: None,
+            enforced: false,
+        };
+        TickReport {
+            torques: self.last_torques,
+            status: TickStatus::Held(fault),
+            wrench: None,
+            relaxations: None,
+            clf_values: [f64::NAN; 3],
+            barriers: [reading; 5],
+            tau: f64::NAN,
+            outputs: OutputVector::from_element(f64::NAN),
+            desired: [f64::NAN; RELATIVE_DEGREE_TWO],
+            qp_status: match fault {
+                Fault::Qp(status) => status,
+                _ => Status::Solved,
+            },
+            qp_iterations: 0,
+        }
+    }
+
+    fn compute(
+        &mut self,
+        state: &BipedState,
+        step: &StepContext,
+        observer: &mut impl TickObserver,
+    ) -> TickReport {
+        if !(state.is_finite() && step.start_configuration.iter().all(|v| v.is_finite())) {
+            return self.held(Fault::NonFiniteState);
+        }
+        let k = Kinematics::new(&state.q, &state.qd);
+        let dynamics = match InputDynamics::new(&self.model, &k) {
+            Ok(d) => d,
+            Err(e) => return self.held(Fault::Dynamics(e)),
+        };
+        observer.phase_done(Phase::Model);
+
+        let p = &self.parameters;
+        let errors = OutputErrors::new(
+            &self.outputs,
+            &p.gait,
+            &state.q,
+            &state.qd,
+            &step.start_configuration,
+        );
+        let output_dynamics = OutputDynamics::new(&errors, &dynamics);
+        observer.phase_done(Phase::Outputs);
+
+        let conditions = match self.clfs.conditions(&errors) {
+            Ok(c) => c,
+            Err(e) => return self.held(Fault::Clf(e)),
+        };
+        observer.phase_done(Phase::Clfs);
+
+        let signals = self
+            .barriers
+            .signals(&self.model, &self.outputs, &p.gait, &k, &errors);
+        let with_barriers = p.mode == ControlMode::ClfCbfQp;
+        let mut rows: [Option<BarrierRow>; 5] = [None; 5];
+        let mut readings = [BarrierReading {
+            margin: 0.0,
+            value: None,
+            enforced: false,
+        }; 5];
+        for ((barrier, signal), (row, reading)) in Barrier::ALL
+            .iter()
+            .zip(&signals)
+            .zip(rows.iter_mut().zip(readings.iter_mut()))
+        {
+            reading.margin = signal.margin;
+            if let Ok(built) = self.barriers.row(*barrier, signal, &dynamics) {
+                reading.value = Some(built.value);
+                if with_barriers {
+                    *row = Some(built);
+                    reading.enforced = true;
+                }
+            }
+        }
+        observer.phase_done(Phase::Cbfs);
+
+        let problem = &mut self.problem;
+        assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
+        assemble::contact_equalities(problem, &dynamics);
+        assemble::clf_rows(problem, &conditions, &output_dynamics);
+        assemble::torque_rows(problem, p.torque_limit);
+        assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);
+        assemble::barrier_rows(problem, &rows);
+        observer.phase_done(Phase::Assembly);
+
+        let mut solution = self.solver.solve(&self.problem, self.warm_start.as_ref());
+        observer.qp_solved(&self.problem, &solution);
+        let mut iterations = solution.iterations;
+        let mut status = TickStatus::Solved;
+        if !solution.status.is_solved() {
+            // The contact constraints are physics; the barriers and torque bounds are what
+            // give way (see the module's fault table).
+            let cause = solution.status;
+            assemble::torque_rows(&mut self.problem, None);
+            assemble::barrier_rows(&mut self.problem, &[None; 5]);
+            for reading in &mut readings {
+                reading.enforced = false;
+            }
+            solution = self.solver.solve(&self.problem, None);
+            observer.qp_solved(&self.problem, &solution);
+            iterations = iterations.saturating_add(solution.iterations);
+            status = TickStatus::SolvedWithoutBarriers(cause);
+        }
+        observer.phase_done(Phase::Solve);
+        if !solution.status.is_solved() {
+            self.warm_start = None;
+            let mut report = self.held(Fault::Qp(solution.status));
+            report.qp_iterations = iterations;
+            return report;
+        }
+        self.warm_start = Some(solution.active_set);
+
+        let x = &solution.x;
+        let torques = Torques::from_fn(|j, _| x.get(j).copied().unwrap_or(0.0));
+        if !torques.iter().all(|u| u.is_finite()) {
+            return self.held(Fault::Qp(solution.status));
+        }
+        let pick = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
+        let [f0, f1, f2] = [
+            layout::variable::FORCE_X,
+            layout::variable::FORCE_Z,
+            layout::variable::MOMENT,
+        ]
+        .map(pick);
+        let relaxation_start = layout::variable::RELAXATIONS.start;
+        let relaxations = [0, 1, 2].map(|i| pick(relaxation_start + i));
+        TickReport {
+            torques,
+            status,
+            wrench: Some([f0, f1, f2]),
+            relaxations: Some(relaxations),
+            clf_values: conditions.values(),
+            barriers: readings,
+            tau: errors.time.tau,
+            outputs: errors.actual,
+            desired: errors.desired.value,
+            qp_status: solution.status,
+            qp_iterations: iterations,
+        }
+    }
+}
+
+impl TorqueController for WalkingController {
+    fn torques(&mut self, _t: f64, state: &BipedState, step: &StepContext) -> Torques {
+        self.update(state, step).torques
+    }
+}
+
+const _: () = assert!(OUTPUTS == RELATIVE_DEGREE_TWO + 1);

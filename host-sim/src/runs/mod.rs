@@ -2,3 +2,4 @@
 //! results and writes its files through [`crate::output`].
 
 pub mod section_2_5;
+pub mod walk;

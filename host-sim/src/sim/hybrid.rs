@@ -27,6 +27,12 @@ use controller::integrate::rk4_step;
 use super::control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
 use super::failure::{Failure, FailureKind, Knee, Outcome};
 
+/// Relative slack of the contact checks for round-off: a controller that puts the wrench
+/// exactly on the friction cone or the centre of pressure exactly on the sole's edge (as a
+/// QP with active contact rows does) computes it through different arithmetic than the
+/// plant, so ties differ by a few ulps; 1e-9 of the force is far below anything physical.
+const ROUND_OFF: f64 = 1e-9;
+
 /// Limits that decide whether the robot is still walking, and how to integrate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimulationSettings {
@@ -322,7 +328,8 @@ impl HybridSimulator {
             });
         }
         let sole = [-p.foot.heel, p.foot.toe];
-        let outside_sole = |cop: &f64| *cop < sole[0] || *cop > sole[1];
+        let slack = ROUND_OFF * (p.foot.heel + p.foot.toe);
+        let outside_sole = |cop: &f64| *cop < sole[0] - slack || *cop > sole[1] + slack;
         if let Some(cop) = w
             .center_of_pressure(p.foot.ankle_height)
             .filter(outside_sole)
@@ -332,7 +339,7 @@ impl HybridSimulator {
                 sole,
             });
         }
-        if w.horizontal.abs() > s.friction * w.vertical {
+        if w.horizontal.abs() > s.friction * w.vertical * (1.0 + ROUND_OFF) {
             return Err(FailureKind::Slipping {
                 horizontal: w.horizontal,
                 vertical: w.vertical,
@@ -467,7 +474,8 @@ impl HybridSimulator {
         if vertical_impulse <= 0.0 {
             return Err(FailureKind::ImpactPulls { vertical_impulse });
         }
-        if horizontal_impulse.abs() > self.settings.friction * vertical_impulse {
+        if horizontal_impulse.abs() > self.settings.friction * vertical_impulse * (1.0 + ROUND_OFF)
+        {
             return Err(FailureKind::ImpactSlips {
                 horizontal_impulse,
                 vertical_impulse,

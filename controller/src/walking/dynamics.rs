@@ -1,0 +1,68 @@
+//! The tick's dynamics as the QP sees them: the joint accelerations as an affine function
+//! of the QP's inputs ū = (u, F), from D q̈ + H = B u + J_hᵀF (thesis (4.31)).
+//!
+//! Owns that map and its use: any quantity whose second derivative is g·q̈ + b becomes an
+//! affine function of ū through [`InputDynamics::affine`], which is how every CLF and CBF
+//! row and the contact equalities are built.
+
+use nalgebra::{Cholesky, SMatrix, SVector};
+
+use super::layout::variable;
+use crate::biped::{BipedModel, Coordinates, DOF, DynamicsError, Kinematics, index};
+
+/// Number of the QP's inputs ū = (u, F).
+pub const INPUTS: usize = 9;
+
+/// Coefficients of an affine function of ū.
+pub type InputRow = SVector<f64, INPUTS>;
+
+/// q̈ = gain · ū + drift, with gain = D⁻¹B̄ and drift = −D⁻¹H.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputDynamics {
+    /// ∂q̈/∂ū: column j is the acceleration per unit of ū_j.
+    pub gain: SMatrix<f64, DOF, INPUTS>,
+    /// q̈ at ū = 0.
+    pub drift: Coordinates,
+}
+
+/// g·q̈ + b written in ū: rowᵀū + constant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Affine {
+    /// Coefficients on ū.
+    pub row: InputRow,
+    /// The part that does not depend on ū.
+    pub constant: f64,
+}
+
+impl InputDynamics {
+    /// From the model at the tick's kinematics. B̄ = [B J_hᵀ] only places u on the joint
+    /// rows and F on the stance-foot rows, so D⁻¹B̄ is D⁻¹ with its columns reordered.
+    pub fn new(model: &BipedModel, k: &Kinematics) -> Result<Self, DynamicsError> {
+        if !k.is_finite() {
+            return Err(DynamicsError::NonFinite);
+        }
+        let eom = model.equations_of_motion(k);
+        let cholesky = Cholesky::new(eom.mass_matrix).ok_or(DynamicsError::SingularInertia)?;
+        let inverse = cholesky.inverse();
+        let mut gain = SMatrix::<f64, DOF, INPUTS>::zeros();
+        for (j, column) in variable::TORQUES.enumerate() {
+            gain.set_column(column, &inverse.column(index::JOINT_START + j));
+        }
+        for (i, column) in variable::WRENCH.enumerate() {
+            gain.set_column(column, &inverse.column(i));
+        }
+        Ok(Self {
+            gain,
+            drift: -(inverse * eom.bias_forces),
+        })
+    }
+
+    /// g·q̈ + b as an affine function of ū.
+    #[must_use]
+    pub fn affine(&self, g: &Coordinates, b: f64) -> Affine {
+        Affine {
+            row: self.gain.tr_mul(g),
+            constant: g.dot(&self.drift) + b,
+        }
+    }
+}

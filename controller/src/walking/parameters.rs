@@ -1,0 +1,148 @@
+//! Everything the walking controller is tuned by, as plain structs with public fields,
+//! `Default` (the thesis's values where it gives them, documented choices where it does
+//! not) and `validate()`.
+
+use qp_lite::Settings;
+
+use super::boundary::BoundaryFunctions;
+use super::desired::Gait;
+use crate::ParameterError;
+use crate::clf::ResClfSettings;
+
+/// Which QP the controller solves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControlMode {
+    /// The CLF-CBF-QP (4.37): CLFs, contact constraints and CBF1–CBF5.
+    ClfCbfQp,
+    /// The CLF-QP (4.33): the same without the barriers (their rows inert).
+    ClfQp,
+}
+
+/// The barriers' parameters (thesis section 4.2, Table 5.1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BarrierParameters {
+    /// V_max of CBF1, the largest hip velocity allowed, m/s.
+    pub v_max: f64,
+    /// γ of CBF1 … CBF5 in Ḃ ≤ γ/B: (γ_vmax, γ_fl, γ_fu, γ_sk, γ_nsl).
+    pub gamma: [f64; 5],
+    /// c_nsl of CBF5's bound 1/(1 + c_nsl τ), 1/s.
+    pub c_nsl: f64,
+    /// k_nsl, CBF5's offset above the desired slope.
+    pub k_nsl: f64,
+}
+
+/// The CLFs' parameters (thesis section 4.1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClfParameters {
+    /// ε, c₃ and the CARE settings shared by the three RES-CLFs.
+    pub res_clf: ResClfSettings,
+    /// Q = q · I of the CARE (4.15) for each CLF.
+    pub state_weight: [f64; 3],
+    /// p = diag(p₁, p₂, p₃) weighting the relaxations δ₁ (hip velocity), δ₂ (the four
+    /// joint outputs) and δ₃ (the swing foot's angle) in the cost.
+    pub relaxation_weight: [f64; 3],
+}
+
+/// The stance foot's contact constraints in the QP.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactParameters {
+    /// μ_k of |F^fx| ≤ μ_k F^fz.
+    pub friction: f64,
+    /// How far inside the sole (from heel and toe) the centre of pressure must stay, m.
+    pub cop_margin: f64,
+}
+
+/// Every parameter of the walking controller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WalkingParameters {
+    /// The desired outputs.
+    pub gait: Gait,
+    /// f_l and f_u of CBF2 and CBF3.
+    pub boundaries: BoundaryFunctions,
+    /// CBF1–CBF5.
+    pub barriers: BarrierParameters,
+    /// The three RES-CLFs.
+    pub clf: ClfParameters,
+    /// ZMP and friction.
+    pub contact: ContactParameters,
+    /// |u_j| ≤ u_max in the QP, if set (the thesis leaves torque bounds out).
+    pub torque_limit: Option<f64>,
+    /// CLF-CBF-QP or CLF-QP.
+    pub mode: ControlMode,
+    /// qp-lite's settings.
+    pub qp: Settings,
+}
+
+impl WalkingParameters {
+    /// The thesis's controller with its own values: the human gait, Table 5.1 (boundary
+    /// functions, γ, c_nsl, k_nsl, p), and for what it leaves out: V_max = 1.5 v_hip,
+    /// ε = 0.1 with Q = I, μ_k = 0.8 (the plant's ground; Table 5.1's 1000 switches
+    /// friction off), the centre of pressure 1 mm inside the sole, no torque bound.
+    #[must_use]
+    pub fn thesis() -> Self {
+        let gait = Gait::HUMAN;
+        Self {
+            gait,
+            boundaries: BoundaryFunctions::THESIS,
+            barriers: BarrierParameters {
+                v_max: 1.5 * gait.v_hip,
+                gamma: [8.0, 30.0, 20.0, 1.0, 10.0],
+                c_nsl: 50.0,
+                k_nsl: 0.1,
+            },
+            clf: ClfParameters {
+                res_clf: ResClfSettings {
+                    epsilon: 0.1,
+                    ..ResClfSettings::default()
+                },
+                state_weight: [1.0; 3],
+                relaxation_weight: [1.0, 1e-5, 1e10],
+            },
+            contact: ContactParameters {
+                friction: 0.8,
+                cop_margin: 1e-3,
+            },
+            torque_limit: None,
+            mode: ControlMode::ClfCbfQp,
+            qp: Settings::default(),
+        }
+    }
+
+    /// Checks every value against its range; the error names the field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.gait.validate()?;
+        self.boundaries.validate()?;
+        let b = &self.barriers;
+        ParameterError::require_positive("barriers.v_max", b.v_max)?;
+        ParameterError::require(
+            "barriers.v_max",
+            b.v_max,
+            b.v_max > self.gait.v_hip,
+            "above gait.v_hip (CBF1 would forbid the desired speed)",
+        )?;
+        for gamma in b.gamma {
+            ParameterError::require_positive("barriers.gamma", gamma)?;
+        }
+        ParameterError::require_non_negative("barriers.c_nsl", b.c_nsl)?;
+        ParameterError::require_finite("barriers.k_nsl", b.k_nsl)?;
+        self.clf.res_clf.validate()?;
+        for q in self.clf.state_weight {
+            ParameterError::require_positive("clf.state_weight", q)?;
+        }
+        for p in self.clf.relaxation_weight {
+            ParameterError::require_positive("clf.relaxation_weight", p)?;
+        }
+        ParameterError::require_positive("contact.friction", self.contact.friction)?;
+        ParameterError::require_non_negative("contact.cop_margin", self.contact.cop_margin)?;
+        if let Some(limit) = self.torque_limit {
+            ParameterError::require_positive("torque_limit", limit)?;
+        }
+        Ok(())
+    }
+}
+
+impl Default for WalkingParameters {
+    fn default() -> Self {
+        Self::thesis()
+    }
+}

@@ -1,0 +1,172 @@
+//! The human-inspired outputs' errors (thesis (4.9), (4.10)) and the three RES-CLFs that
+//! drive them to zero (section 4.1, with the split of `docs/conventions.md`, reading 11).
+//!
+//! Owns y₁ = δṗ_hip − v_hip, y₂ = y_{a,2}(q) − y_{d,2}(τ(q)) and ẏ₂, the map from q̈ to
+//! μ = (ẏ₁, ÿ₂) — whose τ̈ part is kept with q̈ (reading 9) — and the CLF rows
+//! ψ_{i,0} + ψ_{i,1}ᵀ μ_i ≤ δ_i.
+
+use nalgebra::{SMatrix, SVector};
+
+use super::desired::{DesiredOutputs, Gait, RELATIVE_DEGREE_TWO};
+use crate::biped::{Coordinates, DOF, OUTPUTS, OutputVector, WalkingOutputs, output};
+use crate::clf::{ClfCondition, ClfError, ClfStateError, ResClf, ResClfSettings, output_dynamics};
+
+/// The state-based time τ(q) of (4.8) and its rate, with τ̈ = δp̈_hip/v_hip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateTime {
+    /// τ = (δp_hip(q) − δp_hip(q⁺))/v_hip, s.
+    pub tau: f64,
+    /// τ̇ = δṗ_hip/v_hip.
+    pub rate: f64,
+}
+
+/// The outputs at one state: actual and desired, their errors, and their accelerations as
+/// an affine function of q̈.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutputErrors {
+    /// y = C q, every linear output.
+    pub actual: OutputVector,
+    /// ẏ = C q̇.
+    pub actual_rate: OutputVector,
+    /// The desired relative-degree-two outputs at τ.
+    pub desired: DesiredOutputs,
+    /// τ and τ̇.
+    pub time: StateTime,
+    /// y₁ = δṗ_hip − v_hip.
+    pub y1: f64,
+    /// y₂.
+    pub y2: [f64; RELATIVE_DEGREE_TWO],
+    /// ẏ₂ = C₂q̇ − y_d′(τ) τ̇.
+    pub y2_rate: [f64; RELATIVE_DEGREE_TWO],
+    /// μ = (ẏ₁, ÿ₂) = `acceleration_map` q̈ + `acceleration_drift`.
+    pub acceleration_map: SMatrix<f64, OUTPUTS, DOF>,
+    /// See `acceleration_map`: −y_d″(τ) τ̇² for the relative-degree-two rows.
+    pub acceleration_drift: OutputVector,
+}
+
+impl OutputErrors {
+    /// The errors at (q, q̇) for the step that began at `start` (q⁺).
+    #[must_use]
+    pub fn new(
+        outputs: &WalkingOutputs,
+        gait: &Gait,
+        q: &Coordinates,
+        qd: &Coordinates,
+        start: &Coordinates,
+    ) -> Self {
+        let actual = outputs.values(q);
+        let actual_rate = outputs.rates(qd);
+        let start_hip = outputs.values(start)[output::HIP_POSITION];
+        let v = gait.v_hip;
+        let time = StateTime {
+            tau: (actual[output::HIP_POSITION] - start_hip) / v,
+            rate: actual_rate[output::HIP_POSITION] / v,
+        };
+        let desired = gait.desired(time.tau);
+        let c = outputs.matrix();
+        let hip_row = c.row(output::HIP_POSITION);
+        let mut acceleration_map = *c;
+        let mut acceleration_drift = OutputVector::zeros();
+        let mut y2 = [0.0; RELATIVE_DEGREE_TWO];
+        let mut y2_rate = [0.0; RELATIVE_DEGREE_TWO];
+        for (i, row) in output::RELATIVE_DEGREE_TWO.enumerate() {
+            let (yd, yd_rate, yd_acceleration) =
+                (desired.value[i], desired.rate[i], desired.acceleration[i]);
+            y2[i] = actual[row] - yd;
+            y2_rate[i] = actual_rate[row] - yd_rate * time.rate;
+            // ÿ = C q̈ − y_d″ τ̇² − y_d′ τ̈ with τ̈ = (hip row · q̈)/v.
+            let corrected = c.row(row) - hip_row * (yd_rate / v);
+            acceleration_map.set_row(row, &corrected);
+            acceleration_drift[row] = -yd_acceleration * time.rate * time.rate;
+        }
+        Self {
+            actual,
+            actual_rate,
+            desired,
+            time,
+            y1: actual_rate[output::HIP_POSITION] - v,
+            y2,
+            y2_rate,
+            acceleration_map,
+            acceleration_drift,
+        }
+    }
+}
+
+/// The three CLF conditions at one state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClfConditions {
+    /// CLF1 on y₁ (μ₀ = ẏ₁).
+    pub hip: ClfCondition<1>,
+    /// CLF2 on the four joint outputs (μ₁…μ₄).
+    pub joints: ClfCondition<4>,
+    /// CLF3 on θ_nsf (μ₅).
+    pub swing_foot: ClfCondition<1>,
+}
+
+impl ClfConditions {
+    /// V of each CLF, in order.
+    #[must_use]
+    pub fn values(&self) -> [f64; 3] {
+        [self.hip.value, self.joints.value, self.swing_foot.value]
+    }
+
+    /// ψ_{i,0} and ψ_{i,1} spread over μ's six entries, one per CLF: the row reads
+    /// ψ_{i,0} + ψ_{i,1}ᵀ μ ≤ δ_i.
+    #[must_use]
+    pub fn rows(&self) -> [(f64, SVector<f64, OUTPUTS>); 3] {
+        let mut hip = SVector::<f64, OUTPUTS>::zeros();
+        hip[output::HIP_POSITION] = self.hip.psi1[0];
+        let mut joints = SVector::<f64, OUTPUTS>::zeros();
+        for (k, value) in self.joints.psi1.iter().enumerate() {
+            joints[output::STANCE_KNEE + k] = *value;
+        }
+        let mut foot = SVector::<f64, OUTPUTS>::zeros();
+        foot[output::SWING_FOOT_ANGLE] = self.swing_foot.psi1[0];
+        [
+            (self.hip.psi0, hip),
+            (self.joints.psi0, joints),
+            (self.swing_foot.psi0, foot),
+        ]
+    }
+}
+
+/// The three RES-CLFs of the walking controller, built once from the CARE.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WalkingClfs {
+    hip: ResClf<1, 1>,
+    joints: ResClf<8, 4>,
+    swing_foot: ResClf<2, 1>,
+}
+
+impl WalkingClfs {
+    /// Solves the three CAREs with Q = q_i I.
+    pub fn new(settings: &ResClfSettings, state_weight: [f64; 3]) -> Result<Self, ClfError> {
+        let (f1, g1, p1) = output_dynamics::<1, 1>();
+        let (f2, g2, p2) = output_dynamics::<8, 4>();
+        let (f3, g3, p3) = output_dynamics::<2, 1>();
+        Ok(Self {
+            hip: ResClf::new(f1, g1, SMatrix::identity() * state_weight[0], p1, settings)?,
+            joints: ResClf::new(f2, g2, SMatrix::identity() * state_weight[1], p2, settings)?,
+            swing_foot: ResClf::new(f3, g3, SMatrix::identity() * state_weight[2], p3, settings)?,
+        })
+    }
+
+    /// V, ψ₀, ψ₁ of each CLF at the outputs' errors.
+    pub fn conditions(&self, errors: &OutputErrors) -> Result<ClfConditions, ClfStateError> {
+        let hip = self.hip.condition(&SVector::from([errors.y1]))?;
+        let [e0, e1, e2, e3, _] = errors.y2;
+        let [r0, r1, r2, r3, _] = errors.y2_rate;
+        let joints = SVector::from([e0, e1, e2, e3, r0, r1, r2, r3]);
+        let joints = self.joints.condition(&joints)?;
+        let foot = self.swing_foot.condition(&SVector::from([
+            errors.y2[RELATIVE_DEGREE_TWO - 1],
+            errors.y2_rate[RELATIVE_DEGREE_TWO - 1],
+        ]))?;
+        Ok(ClfConditions {
+            hip,
+            joints,
+            swing_foot: foot,
+        })
+    }
+}

@@ -1,0 +1,246 @@
+//! The walking controller's pieces against independent oracles: every acceleration the QP
+//! is built from (q̈ in ū, the outputs' μ = Āū + L_f, the barriers' second derivatives) by
+//! finite differences of the quantities themselves along the constrained motion; the
+//! initial condition by its defining equations; and the tick's QP by its own rows at the
+//! answer.
+
+use controller::biped::{
+    BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext, Torques,
+    WalkingOutputs, index, output,
+};
+use controller::walking::assemble::OutputDynamics;
+use controller::walking::barriers::WalkingBarriers;
+use controller::walking::dynamics::{INPUTS, InputDynamics, InputRow};
+use controller::walking::initial::initial_condition;
+use controller::walking::layout::variable;
+use controller::walking::tracking::OutputErrors;
+use controller::walking::{Gait, TickStatus, WalkingController, WalkingParameters};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn model() -> BipedModel {
+    BipedModel::new(BipedParameters::default()).unwrap()
+}
+
+/// A walking-like state near the thesis's posture, with the stance foot at rest.
+fn random_state(rng: &mut ChaCha8Rng) -> BipedState {
+    let base = controller::biped::thesis_initial_configuration(0.0508);
+    let q = Coordinates::from_fn(|i, _| {
+        if i < 3 {
+            base[i]
+        } else {
+            base[i] + rng.random_range(-0.15..0.15)
+        }
+    });
+    let qd = Coordinates::from_fn(|i, _| {
+        if i < 3 {
+            0.0
+        } else {
+            rng.random_range(-1.5..1.5)
+        }
+    });
+    BipedState { q, qd }
+}
+
+/// A step start behind `state` (τ between 0 and about 0.35 s for the human gait).
+fn start_behind(state: &BipedState, rng: &mut ChaCha8Rng) -> Coordinates {
+    let mut start = state.q;
+    start[index::SA] += rng.random_range(0.0..0.4);
+    start
+}
+
+/// ū = (u, F) for random torques, with F the wrench the held stance foot needs; and q̈.
+fn random_input(
+    model: &BipedModel,
+    k: &Kinematics,
+    rng: &mut ChaCha8Rng,
+) -> (InputRow, Coordinates) {
+    let u = Torques::from_fn(|_, _| rng.random_range(-40.0..40.0));
+    let c = model.constrained_dynamics(k, &u).unwrap();
+    let mut input = InputRow::zeros();
+    for (j, column) in variable::TORQUES.enumerate() {
+        input[column] = u[j];
+    }
+    for (i, column) in variable::WRENCH.enumerate() {
+        input[column] = c.wrench.constraint_order()[i];
+    }
+    (input, c.acceleration)
+}
+
+/// d/dt f(q(t), q̇(t)) at t = 0 along q̇, q̈ (fourth-order central difference; the path
+/// q + q̇t + ½q̈t², q̇ + q̈t matches the motion to second order, enough for a first derivative).
+fn rate_along<F: Fn(&Coordinates, &Coordinates) -> f64>(
+    f: F,
+    state: &BipedState,
+    qdd: &Coordinates,
+) -> f64 {
+    let at = |t: f64| {
+        let q = state.q + state.qd * t + qdd * (0.5 * t * t);
+        let qd = state.qd + qdd * t;
+        f(&q, &qd)
+    };
+    let h = 1e-4;
+    (at(-2.0 * h) - 8.0 * at(-h) + 8.0 * at(h) - at(2.0 * h)) / (12.0 * h)
+}
+
+#[test]
+fn accelerations_in_the_inputs_match_the_model() {
+    let model = model();
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    for _ in 0..50 {
+        let state = random_state(&mut rng);
+        let k = Kinematics::new(&state.q, &state.qd);
+        let dynamics = InputDynamics::new(&model, &k).unwrap();
+        let (input, qdd) = random_input(&model, &k, &mut rng);
+        let predicted = dynamics.gain * input + dynamics.drift;
+        assert!(
+            (predicted - qdd).amax() < 1e-9 * (1.0 + qdd.amax()),
+            "{predicted} vs {qdd}"
+        );
+        // The stance foot rows are exactly the QP's equalities.
+        for i in 0..3 {
+            assert!(predicted[i].abs() < 1e-9);
+        }
+        assert_eq!(INPUTS, 9);
+    }
+}
+
+#[test]
+fn output_accelerations_match_finite_differences_of_the_output_rates() {
+    let model = model();
+    let outputs = WalkingOutputs::new(&model);
+    let gait = Gait::HUMAN;
+    let mut rng = ChaCha8Rng::seed_from_u64(32);
+    let mut worst: f64 = 0.0;
+    for _ in 0..50 {
+        let state = random_state(&mut rng);
+        let start = start_behind(&state, &mut rng);
+        let k = Kinematics::new(&state.q, &state.qd);
+        let dynamics = InputDynamics::new(&model, &k).unwrap();
+        let (input, qdd) = random_input(&model, &k, &mut rng);
+        let errors = OutputErrors::new(&outputs, &gait, &state.q, &state.qd, &start);
+        let mu = OutputDynamics::new(&errors, &dynamics);
+        let predicted = mu.gain * input + mu.drift;
+        // μ₀ = d/dt y₁, μ_i = d/dt ẏ₂ᵢ.
+        let fd_hip = rate_along(
+            |q, qd| OutputErrors::new(&outputs, &gait, q, qd, &start).y1,
+            &state,
+            &qdd,
+        );
+        let mut check = |analytic: f64, fd: f64| {
+            let e = (analytic - fd).abs() / (1.0 + fd.abs());
+            worst = worst.max(e);
+            assert!(e < 1e-6, "{analytic} vs {fd}");
+        };
+        check(predicted[output::HIP_POSITION], fd_hip);
+        for i in 0..5 {
+            let fd = rate_along(
+                |q, qd| OutputErrors::new(&outputs, &gait, q, qd, &start).y2_rate[i],
+                &state,
+                &qdd,
+            );
+            check(predicted[output::STANCE_KNEE + i], fd);
+            // And ẏ₂ itself is the rate of y₂.
+            let fd_rate = rate_along(
+                |q, qd| OutputErrors::new(&outputs, &gait, q, qd, &start).y2[i],
+                &state,
+                &qdd,
+            );
+            check(errors.y2_rate[i], fd_rate);
+        }
+    }
+    println!("worst relative error of μ = Āū + L_f vs finite differences: {worst:e}");
+}
+
+#[test]
+fn barrier_signals_match_finite_differences() {
+    let model = model();
+    let outputs = WalkingOutputs::new(&model);
+    let parameters = WalkingParameters::thesis();
+    let gait = parameters.gait;
+    let barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(33);
+    let mut worst: f64 = 0.0;
+    for _ in 0..50 {
+        let state = random_state(&mut rng);
+        let start = start_behind(&state, &mut rng);
+        let k = Kinematics::new(&state.q, &state.qd);
+        let (_, qdd) = random_input(&model, &k, &mut rng);
+        let signals_at = |q: &Coordinates, qd: &Coordinates| {
+            let k = Kinematics::new(q, qd);
+            let errors = OutputErrors::new(&outputs, &gait, q, qd, &start);
+            barriers.signals(&model, &outputs, &gait, &k, &errors)
+        };
+        let signals = signals_at(&state.q, &state.qd);
+        for (b, signal) in signals.iter().enumerate() {
+            let mut check = |analytic: f64, fd: f64| {
+                let e = (analytic - fd).abs() / (1.0 + fd.abs());
+                worst = worst.max(e);
+                assert!(e < 1e-6, "barrier {b}: {analytic} vs {fd}");
+            };
+            let highest = signal.acceleration_gain.dot(&qdd) + signal.acceleration_bias;
+            if b == 0 {
+                // CBF1 has relative degree one: its derivative is the highest.
+                let fd = rate_along(|q, qd| signals_at(q, qd)[0].margin, &state, &qdd);
+                check(highest, fd);
+            } else {
+                let fd_rate = rate_along(|q, qd| signals_at(q, qd)[b].margin, &state, &qdd);
+                check(signal.rate, fd_rate);
+                let fd_second = rate_along(|q, qd| signals_at(q, qd)[b].rate, &state, &qdd);
+                check(highest, fd_second);
+            }
+        }
+    }
+    println!("worst relative error of the barrier signals vs finite differences: {worst:e}");
+}
+
+#[test]
+fn initial_condition_meets_its_equations() {
+    let model = model();
+    let gait = Gait::HUMAN;
+    let ic = initial_condition(&model, &gait).unwrap();
+    let outputs = WalkingOutputs::new(&model);
+    let pre = Kinematics::at_rest(&ic.pre_impact);
+    assert!(model.swing_height(&pre).value.abs() < 1e-10);
+    let y0 = outputs.values(&ic.q);
+    let desired = gait.desired(0.0);
+    for (i, row) in output::RELATIVE_DEGREE_TWO.enumerate() {
+        assert!((y0[row] - desired.value[i]).abs() < 1e-10, "output {row}");
+    }
+    // q̇₀: the hip at v_hip, every relative-degree-two output on its desired rate.
+    let errors = OutputErrors::new(&outputs, &gait, &ic.q, &ic.qd, &ic.q);
+    assert!(errors.y1.abs() < 1e-10);
+    for r in errors.y2_rate {
+        assert!(r.abs() < 1e-10, "{r}");
+    }
+    assert_eq!(ic.qd.fixed_rows::<3>(0).norm(), 0.0);
+    let joints: Vec<f64> = ic.q.iter().skip(index::JOINT_START).copied().collect();
+    println!("q0 = {joints:.4?}, iterations {}", ic.iterations);
+}
+
+#[test]
+fn a_tick_returns_finite_torques_that_meet_its_own_constraints() {
+    let model = model();
+    let mut controller = WalkingController::new(model, WalkingParameters::thesis()).unwrap();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let state = BipedState { q: ic.q, qd: ic.qd };
+    let report = controller.update(&state, &StepContext::first(&ic.q));
+    assert!(report.torques.iter().all(|u| u.is_finite()));
+    assert!(
+        matches!(
+            report.status,
+            TickStatus::Solved | TickStatus::SolvedWithoutBarriers(_)
+        ),
+        "{:?}",
+        report.status
+    );
+    // The QP's wrench is the one the plant produces with those torques.
+    let k = Kinematics::new(&state.q, &state.qd);
+    let plant = model.constrained_dynamics(&k, &report.torques).unwrap();
+    let wrench = report.wrench.unwrap();
+    let expected = plant.wrench.constraint_order();
+    for i in 0..3 {
+        assert!((wrench[i] - expected[i]).abs() < 1e-6 * (1.0 + expected[i].abs()));
+    }
+    println!("{report:?}");
+}
