@@ -134,22 +134,22 @@ mod tests {
     use super::*;
 
     /// Table 5.1's polynomials rebuilt from their roots and peaks (read off the printed
-    /// coefficients to four digits) agree with the printed coefficients to 1e-3.
+    /// coefficients to five digits) agree with the printed coefficients to 1e-3.
     #[test]
     fn table_5_1_is_rebuilt_from_its_roots_and_peaks() {
         let upper = BoundaryShape {
-            start: -0.6136,
-            end: 0.4250,
-            peak_height: 0.2500,
+            start: -0.61356,
+            end: 0.42504,
+            peak_height: 0.25004,
             peak_at: 0.5,
         };
-        // f_l's zeros bracketing the positive stretch, and its maximum (−0.0250, 0.0926).
-        let (start, end) = (-0.3309, 0.1700);
+        // f_l's zeros bracketing the positive stretch, and its maximum (−0.025004, 0.092616).
+        let (start, end) = (-0.33091, 0.16996);
         let lower = BoundaryShape {
             start,
             end,
-            peak_height: 0.0926,
-            peak_at: (-0.0250 - start) / (end - start),
+            peak_height: 0.092616,
+            peak_at: (-0.025004 - start) / (end - start),
         };
         let built = BoundaryFunctions::from_shapes(&lower, &upper).unwrap();
         for (b, t) in built.lower.iter().zip(BoundaryFunctions::THESIS.lower) {
