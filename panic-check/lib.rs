@@ -8,7 +8,14 @@
 //! - the biped model: construction, the kinematics snapshot, D and H, the stance-held
 //!   dynamics, the impact, the swing foot's pose, height and heel/toe motion, the linear
 //!   outputs;
-//! - the section 2.5 example controller: construction and one tick.
+//! - the section 2.5 example controller: construction and one tick;
+//! - the walking controller's tick, which calls everything above it does per tick.
+//!
+//! Not exported: the walking controller's construction and its initial condition. They run
+//! once, at set-up, before the first tick, and call nalgebra's LU (the CAREs' inverses, the
+//! initial condition's Newton steps), whose row-pivot indexing keeps bounds checks the
+//! optimiser cannot remove (the pivot comes from a search over the column). For the fixed
+//! sizes used they cannot fire.
 #![no_std]
 // `no_mangle` is an unsafe attribute; it is what makes the functions roots.
 #![allow(unsafe_code)]
@@ -18,12 +25,14 @@ use core::panic::PanicInfo;
 use controller::ParameterError;
 use controller::SetupError;
 use controller::biped::{
-    BipedModel, BipedParameters, ConstrainedDynamics, Coordinates, DynamicsError,
-    EquationsOfMotion, Impact, Kinematics, OutputMotion, OutputVector, PointMotion,
+    BipedModel, BipedParameters, BipedState, ConstrainedDynamics, Coordinates, DynamicsError,
+    EquationsOfMotion, Impact, Kinematics, OutputMotion, OutputVector, PointMotion, StepContext,
     SwingFootMotion, Torques, WalkingOutputs,
 };
 use controller::example::{ExampleController, ExampleOutput, ExampleParameters};
-use controller::walking::{WalkingActiveSet, WalkingQp, WalkingSolution, WalkingSolver};
+use controller::walking::{
+    TickReport, WalkingActiveSet, WalkingController, WalkingQp, WalkingSolution, WalkingSolver,
+};
 use qp_lite::{Settings, SettingsError};
 
 /// One warm-started solve of the walking QP, as the control loop makes it.
@@ -116,6 +125,16 @@ pub fn example_controller_update(
     x: [f64; 2],
 ) -> ExampleOutput {
     controller.update(t, x)
+}
+
+/// One walking tick: measured state in, torques, status and diagnostics out.
+#[unsafe(no_mangle)]
+pub fn walking_controller_update(
+    controller: &mut WalkingController,
+    state: &BipedState,
+    step: &StepContext,
+) -> TickReport {
+    controller.update(state, step)
 }
 
 #[panic_handler]
