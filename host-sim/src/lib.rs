@@ -8,12 +8,14 @@
 //! - [`qp_check`]: qp-lite against Clarabel along a sequence of AMBER2-shaped problems;
 //! - [`plot`] and [`output`]: SVG figures, and files written atomically into an output
 //!   directory;
+//! - [`config`]: gaits, controller, model and simulation as TOML files;
 //! - [`error`]: what can go wrong, by name.
 //!
 //! The controller and the model it simulates are the `no_std` crate `controller`; the test
 //! fixtures are `testkit`.
 
 pub mod cli;
+pub mod config;
 pub mod error;
 pub mod oracle;
 pub mod output;

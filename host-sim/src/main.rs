@@ -11,12 +11,17 @@ use clap::{CommandFactory, Parser, Subcommand};
 
 use controller::example::ExampleParameters;
 use host_sim::cli;
+use host_sim::config::Config;
 use host_sim::error::RunError;
 use host_sim::output::OutputDir;
 use host_sim::qp_check;
 use host_sim::runs::section_2_5::{self, ExampleRunSettings};
+use host_sim::runs::tune;
 use host_sim::runs::walk::{self, WalkSettings};
 use host_sim::sim::ControlClock;
+
+/// `walk --steps` when not given: the configuration's own count is used then.
+const DEFAULT_STEPS: usize = 20;
 
 #[derive(Parser)]
 #[command(
@@ -72,8 +77,8 @@ enum Command {
         /// Output directory (created if missing).
         #[arg(long, value_name = "DIR", default_value = "out/walk", value_parser = cli::output_dir)]
         out: PathBuf,
-        /// Steps to walk, in 1..=1000.
-        #[arg(long, value_name = "COUNT", default_value_t = 20, value_parser = |v: &str| cli::count(v, 1000))]
+        /// Steps to walk, in 1..=1000 (default: the configuration's, 20).
+        #[arg(long, value_name = "COUNT", default_value_t = DEFAULT_STEPS, value_parser = |v: &str| cli::count(v, 1000))]
         steps: usize,
         /// Run the CLF-QP (4.33) without CBF1–CBF5 from the same start.
         #[arg(long)]
@@ -81,6 +86,45 @@ enum Command {
         /// Skip the per-QP Clarabel cross-check.
         #[arg(long)]
         no_clarabel: bool,
+        /// A gait file (TOML, as `config --print-default` writes; e.g. gaits/thesis.toml)
+        /// over the compiled-in defaults.
+        #[arg(long, value_name = "FILE")]
+        gait: Option<PathBuf>,
+        /// A configuration file (same format) over the gait: any value of the controller,
+        /// the model or the simulation.
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+    },
+    /// Rung 2 of the walk: keep a configuration's gait and search its barrier parameters and
+    /// boundary functions (seeded random search, parallel over the cores, each trial a full
+    /// walk); write DIR/best.toml (runnable with `walk --config`) and DIR/trials.csv.
+    Tune {
+        /// Output directory (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "out/tune", value_parser = cli::output_dir)]
+        out: PathBuf,
+        /// The configuration whose gait is kept (default: the thesis's).
+        #[arg(long, value_name = "FILE")]
+        base: Option<PathBuf>,
+        /// Number of trials, in 1..=100000.
+        #[arg(long, value_name = "COUNT", default_value_t = 200, value_parser = |v: &str| cli::count(v, 100_000))]
+        trials: usize,
+        /// Steps each trial walks at most, in 1..=1000.
+        #[arg(long, value_name = "COUNT", default_value_t = 20, value_parser = |v: &str| cli::count(v, 1000))]
+        steps: usize,
+        /// Seed of the search.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Write only trial INDEX's configuration (a row of trials.csv) to
+        /// DIR/trial_INDEX.toml, without searching.
+        #[arg(long, value_name = "INDEX")]
+        write_trial: Option<usize>,
+    },
+    /// Print the compiled-in configuration as a commented TOML file to edit and pass back
+    /// with `walk --config`.
+    Config {
+        /// Print the defaults (the only thing this command does; the flag says so).
+        #[arg(long, required = true)]
+        print_default: bool,
     },
     /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
     /// γ = 1, without barriers, and with γ = 10), summaries included, into DIR.
@@ -147,15 +191,72 @@ fn main() -> ExitCode {
             steps,
             no_cbf,
             no_clarabel,
+            gait,
+            config,
         } => {
-            let mut settings = WalkSettings::thesis();
+            let mut file = Config::default();
+            for path in [gait, config].into_iter().flatten() {
+                file = match Config::load(&path, &file) {
+                    Ok(loaded) => loaded,
+                    Err(e) => usage_error(e),
+                };
+            }
+            let mut settings = match WalkSettings::from_config(&file) {
+                Ok(settings) => settings,
+                Err(e) => usage_error(e),
+            };
             if no_cbf {
                 settings = settings.without_barriers();
             }
-            settings.steps = steps;
+            if steps != DEFAULT_STEPS {
+                settings.steps = steps;
+            }
             settings.cross_check = !no_clarabel;
             settings.progress = true;
             ("walk", run_walk(&settings, &out))
+        }
+        Command::Config { print_default: _ } => {
+            print!(
+                "{}",
+                Config::default().to_commented_toml(
+                    "host-sim's compiled-in configuration (host-sim config --print-default).\n\
+                     Every field is optional: a file passed to `walk --config` keeps these\n\
+                     values for whatever it leaves out."
+                )
+            );
+            return ExitCode::SUCCESS;
+        }
+        Command::Tune {
+            out,
+            base,
+            trials,
+            steps,
+            seed,
+            write_trial,
+        } => {
+            let base_config = match &base {
+                Some(path) => match Config::load(path, &Config::thesis()) {
+                    Ok(c) => c,
+                    Err(e) => usage_error(e),
+                },
+                None => Config::thesis(),
+            };
+            let command = format!(
+                "host-sim tune{} --trials {trials} --steps {steps} --seed {seed}",
+                base.as_ref()
+                    .map(|p| format!(" --base {}", p.display()))
+                    .unwrap_or_default()
+            );
+            match write_trial {
+                Some(index) => (
+                    "tune",
+                    write_tune_trial(&base_config, steps, seed, index, &command, &out),
+                ),
+                None => (
+                    "tune",
+                    run_tune(&base_config, trials, steps, seed, &command, &out),
+                ),
+            }
         }
         Command::Figures { out } => ("figures", figures(&out)),
     };
@@ -193,6 +294,69 @@ fn run_walk(settings: &WalkSettings, out: &Path) -> Result<(), RunError> {
         None => println!("no failure: every physical check held on every tick and impact"),
     }
     println!("wrote {} in {}", written.join(", "), dir.path().display());
+    Ok(())
+}
+
+fn write_tune_trial(
+    base: &Config,
+    steps: usize,
+    seed: u64,
+    index: usize,
+    command: &str,
+    out: &Path,
+) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let config = tune::trial_config(base, &tune::SearchSpace::default(), steps, seed, index)?;
+    let header = format!("Trial {index} of: {command}");
+    let name = format!("trial_{index}.toml");
+    dir.write(&name, config.to_commented_toml(&header).as_bytes())?;
+    println!("wrote {name} in {}", dir.path().display());
+    Ok(())
+}
+
+fn run_tune(
+    base: &Config,
+    trials: usize,
+    steps: usize,
+    seed: u64,
+    command: &str,
+    out: &Path,
+) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let started = std::time::Instant::now();
+    let search = tune::run(
+        base,
+        &tune::SearchSpace::default(),
+        trials,
+        steps,
+        seed,
+        true,
+    )?;
+    let elapsed = started.elapsed().as_secs_f64();
+    dir.write("trials.csv", search.csv().as_bytes())?;
+    for t in search.trials.iter().take(5) {
+        println!(
+            "trial {:>5}: {:>3} steps, {:7.3} s, {}",
+            t.index, t.steps, t.time, t.failure
+        );
+    }
+    if let Some(best) = search.trials.first() {
+        let mut config = best.config.clone();
+        config.name = format!("{}-retuned", base.name);
+        config.simulation.steps = base.simulation.steps;
+        let header = format!(
+            "Rung 2: {}'s gait with its barrier parameters and boundary functions retuned.\n\
+             Written by: {command}\n\
+             Best of {trials} trials (trial {}): {} of {steps} steps, {:.3} s, failure: {}.\n\
+             Search time {elapsed:.0} s on this machine.",
+            base.name, best.index, best.steps, best.time, best.failure
+        );
+        dir.write("best.toml", config.to_commented_toml(&header).as_bytes())?;
+    }
+    println!(
+        "{trials} trials in {elapsed:.1} s; wrote best.toml, trials.csv in {}",
+        dir.path().display()
+    );
     Ok(())
 }
 

@@ -2,4 +2,5 @@
 //! results and writes its files through [`crate::output`].
 
 pub mod section_2_5;
+pub mod tune;
 pub mod walk;

@@ -25,6 +25,7 @@ use serde::Serialize;
 use serde_json::{Value, json};
 use testkit::tolerances::relative_difference;
 
+use crate::config::Config;
 use crate::error::RunError;
 use crate::oracle::{self, OracleStatus};
 use crate::output::OutputDir;
@@ -35,13 +36,13 @@ use crate::sim::{ControlClock, HybridSimulator, Outcome, SimulationSettings, Tra
 #[derive(Clone, Debug, Serialize)]
 pub struct Change {
     /// Its name.
-    pub name: &'static str,
+    pub name: String,
     /// The thesis's value (or "not given").
     pub thesis: String,
     /// The value used.
     pub used: String,
     /// Why.
-    pub why: &'static str,
+    pub why: String,
 }
 
 /// How to run a walk.
@@ -83,6 +84,24 @@ impl WalkSettings {
         }
     }
 
+    /// The settings a configuration file describes (validated), with the cross-check on and
+    /// the changes from the thesis worked out by comparing it with the thesis's own file.
+    pub fn from_config(config: &Config) -> Result<Self, controller::SetupError> {
+        let (controller, model, clock) = config.build()?;
+        let mut changed_from_thesis = thesis_changes(&controller);
+        changed_from_thesis.extend(differences(&Config::thesis(), config));
+        Ok(Self {
+            name: config.name.clone(),
+            steps: config.simulation.steps,
+            clock,
+            model,
+            controller,
+            cross_check: true,
+            progress: false,
+            changed_from_thesis,
+        })
+    }
+
     /// The same settings with the CBFs dropped: the CLF-QP (4.33) from the same start.
     #[must_use]
     pub fn without_barriers(mut self) -> Self {
@@ -98,55 +117,82 @@ impl WalkSettings {
     }
 }
 
+/// Every field of `config` whose value differs from `thesis`, as "section.key".
+fn differences(thesis: &Config, config: &Config) -> Vec<Change> {
+    let (Ok(toml::Value::Table(a)), Ok(toml::Value::Table(b))) =
+        (toml::Value::try_from(thesis), toml::Value::try_from(config))
+    else {
+        return Vec::new();
+    };
+    let mut changes = Vec::new();
+    for (section, values) in &b {
+        let (Some(toml::Value::Table(theirs)), toml::Value::Table(ours)) = (a.get(section), values)
+        else {
+            continue;
+        };
+        for (key, value) in ours {
+            if theirs.get(key) != Some(value) {
+                changes.push(Change {
+                    name: format!("{section}.{key}"),
+                    thesis: theirs.get(key).map_or("-".into(), ToString::to_string),
+                    used: value.to_string(),
+                    why: "set by the configuration file (see its header)".into(),
+                });
+            }
+        }
+    }
+    changes
+}
+
 /// What differs from the thesis in the thesis rung itself: the values it does not give and
 /// the two it gives but cannot be used as printed.
 #[must_use]
 pub fn thesis_changes(p: &WalkingParameters) -> Vec<Change> {
     vec![
         Change {
-            name: "model",
+            name: "model".into(),
             thesis: "AMBER2 (masses, lengths, inertias not published)".into(),
             used: "AMBER3 flat-foot data (KennethChao/Amber3_FlatFeet)".into(),
-            why: "AMBER2's numbers are not public; AMBER3 has its joint layout",
+            why: "AMBER2's numbers are not public; AMBER3 has its joint layout".into(),
         },
         Change {
-            name: "q0, qdot0",
+            name: "q0, qdot0".into(),
             thesis: "(0.2707, 0.1569, -0.3525, 0.2056, 0.3370, -0.4675)".into(),
             used: "recomputed by the thesis's procedure (section 5)".into(),
-            why: "the printed q0 leaves this model's swing foot 4.3 mm under the ground",
+            why: "the printed q0 leaves this model's swing foot 4.3 mm under the ground".into(),
         },
         Change {
-            name: "contact.friction (mu_k)",
+            name: "contact.friction (mu_k)".into(),
             thesis: "1000".into(),
             used: format!("{}", p.contact.friction),
-            why: "1000 switches friction off; 0.8 is the plant's ground",
+            why: "1000 switches friction off; 0.8 is the plant's ground".into(),
         },
         Change {
-            name: "barriers.v_max",
+            name: "barriers.v_max".into(),
             thesis: "not given".into(),
             used: format!("{} m/s (1.5 v_hip)", p.barriers.v_max),
-            why: "CBF1 needs a bound; half as fast again as the desired speed",
+            why: "CBF1 needs a bound; half as fast again as the desired speed".into(),
         },
         Change {
-            name: "clf.epsilon, clf.state_weight (Q)",
+            name: "clf.epsilon, clf.state_weight (Q)".into(),
             thesis: "not given".into(),
             used: format!(
                 "epsilon = {}, Q = {:?} I",
                 p.clf.res_clf.epsilon, p.clf.state_weight
             ),
-            why: "RES-CLF defaults of the CLF literature (Ames et al. 2014)",
+            why: "RES-CLF defaults of the CLF literature (Ames et al. 2014)".into(),
         },
         Change {
-            name: "contact.cop_margin",
+            name: "contact.cop_margin".into(),
             thesis: "strict inequality".into(),
             used: format!("{} m", p.contact.cop_margin),
-            why: "strict inequalities become <= with a stated margin",
+            why: "strict inequalities become <= with a stated margin".into(),
         },
     ]
 }
 
 /// The Clarabel comparison of one QP solve.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct QpCheck {
     /// ‖ū_qp-lite − ū_Clarabel‖∞/(1 + ‖ū_Clarabel‖∞) when both solved.
     pub deviation: Option<f64>,
@@ -155,6 +201,29 @@ pub struct QpCheck {
     /// Clarabel at its 1e-13 reference tolerances did not certify, and the comparison is
     /// with its default 1e-8 tolerances.
     pub reference_failed: bool,
+    /// The QP and both answers, kept when the two disagree (in status, or by more than
+    /// [`AGREEMENT`] in ū) so that each exception can be examined.
+    pub exception: Option<Box<QpException>>,
+}
+
+/// How closely qp-lite's ū must agree with Clarabel's (relative, ∞-norm).
+pub const AGREEMENT: f64 = 1e-6;
+
+/// A QP on which qp-lite and Clarabel disagree, with what each said.
+#[derive(Clone, Debug, PartialEq)]
+pub struct QpException {
+    /// The problem.
+    pub problem: WalkingQp,
+    /// qp-lite's status and x.
+    pub qp_lite: (qp_lite::Status, Vec<f64>),
+    /// qp-lite's worst relative KKT residual at its x.
+    pub qp_lite_kkt: f64,
+    /// qp-lite's objective.
+    pub qp_lite_objective: f64,
+    /// Clarabel's status and x.
+    pub clarabel: (String, Vec<f64>),
+    /// Clarabel's objective.
+    pub clarabel_objective: f64,
 }
 
 /// Solves every QP the controller solves with Clarabel too.
@@ -181,10 +250,27 @@ impl TickObserver for ClarabelObserver {
             OracleStatus::Infeasible => matches!(solution.status, qp_lite::Status::Infeasible(_)),
             OracleStatus::Failed => false,
         };
+        let exception = (!statuses_agree || deviation.is_some_and(|d| d > AGREEMENT)).then(|| {
+            let kkt = qp_lite::KktResiduals::evaluate(
+                problem,
+                &solution.x,
+                &solution.eq_multipliers,
+                &solution.ineq_multipliers,
+            );
+            Box::new(QpException {
+                problem: *problem,
+                qp_lite: (solution.status, solution.x.to_vec()),
+                qp_lite_kkt: kkt.worst(),
+                qp_lite_objective: solution.objective,
+                clarabel: (format!("{:?}", reference.raw_status), reference.x.clone()),
+                clarabel_objective: reference.objective,
+            })
+        });
         self.checks.push(QpCheck {
             deviation,
             statuses_agree,
             reference_failed,
+            exception,
         });
     }
 }
@@ -546,7 +632,7 @@ fn summarise(
                 "status_disagreements": checks.iter().filter(|c| !c.statuses_agree).count(),
                 "reference_failed_compared_at_default_tolerance":
                     checks.iter().filter(|c| c.reference_failed).count(),
-                "over_1e-6": checks.iter().filter(|c| c.deviation.is_some_and(|d| d > 1e-6)).count(),
+                "over_1e-6": checks.iter().filter(|c| c.deviation.is_some_and(|d| d > AGREEMENT)).count(),
             })
         } else {
             json!("not checked (--no-clarabel)")
@@ -651,11 +737,51 @@ impl WalkRun {
         written.push("summary.json".to_owned());
         dir.write("walk.csv", self.csv().as_bytes())?;
         written.push("walk.csv".to_owned());
+        let exceptions = self.qp_exceptions();
+        if !exceptions.is_empty() {
+            let text = serde_json::to_string_pretty(&exceptions).unwrap_or_default();
+            dir.write("qp_exceptions.json", format!("{text}\n").as_bytes())?;
+            written.push("qp_exceptions.json".to_owned());
+        }
         for (name, svg) in self.figures()? {
             dir.write(&name, svg.as_bytes())?;
             written.push(name);
         }
         Ok(written)
+    }
+
+    /// Every QP on which qp-lite and Clarabel disagreed, with the data to examine it.
+    #[must_use]
+    pub fn qp_exceptions(&self) -> Vec<Value> {
+        let mut out = Vec::new();
+        for tick in &self.ticks {
+            for check in &tick.checks {
+                let Some(e) = &check.exception else { continue };
+                let p = &e.problem;
+                out.push(json!({
+                    "t_s": tick.t,
+                    "step": tick.step,
+                    "deviation": check.deviation,
+                    "statuses_agree": check.statuses_agree,
+                    "qp_lite_status": format!("{:?}", e.qp_lite.0),
+                    "qp_lite_x": e.qp_lite.1,
+                    "qp_lite_kkt_residual": e.qp_lite_kkt,
+                    "qp_lite_objective": e.qp_lite_objective,
+                    "clarabel_status": e.clarabel.0,
+                    "clarabel_x": e.clarabel.1,
+                    "clarabel_objective": e.clarabel_objective,
+                    "problem": {
+                        "hessian": p.hessian.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                        "linear": p.linear.to_vec(),
+                        "eq_matrix": p.eq_matrix.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                        "eq_rhs": p.eq_rhs.to_vec(),
+                        "ineq_matrix": p.ineq_matrix.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                        "ineq_rhs": p.ineq_rhs.to_vec(),
+                    },
+                }));
+            }
+        }
+        out
     }
 
     fn figures(&self) -> Result<Vec<(String, String)>, RunError> {

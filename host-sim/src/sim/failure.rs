@@ -21,7 +21,8 @@ pub enum Knee {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum FailureKind {
-    /// The stance foot would need the ground to pull it down (F^fz ≤ 0).
+    /// The stance foot would need the ground to pull it down (F^fz ≤ 0, or within
+    /// round-off of it: the contact is lost).
     PullingContact {
         /// F^fz, N.
         vertical: f64,

@@ -322,7 +322,10 @@ impl HybridSimulator {
             .constrained_dynamics(&Kinematics::new(&x.q, &x.qd), u)
             .map_err(FailureKind::Dynamics)?;
         let w = dynamics.wrench;
-        if w.vertical <= 0.0 {
+        // A normal force at round-off of the weight is contact lost, not a centre of
+        // pressure: the ratio (F^my − a F^fx)/F^fz of two round-off values means nothing.
+        let weight = p.total_mass() * p.gravity;
+        if w.vertical <= ROUND_OFF * weight {
             return Err(FailureKind::PullingContact {
                 vertical: w.vertical,
             });
@@ -451,7 +454,11 @@ impl HybridSimulator {
         }
     }
 
-    fn impact(
+    /// What the simulator does at the guard: the plastic impact of the swing foot in state
+    /// `x` at time `t`, its checks (the swing foot ahead of the stance foot, a positive
+    /// normal impulse inside the friction cone, the trailing foot leaving the ground) and
+    /// the relabelling.
+    pub fn impact(
         &self,
         x: &BipedState,
         t: f64,

@@ -1,0 +1,705 @@
+//! Configuration files: a gait, the controller's parameters, the model and the simulation
+//! as one TOML document whose fields are named as the thesis names them (v_hip, α_sk as
+//! `alpha_sk`, a_l … c_u, γ_vmax as `gamma_vmax`, p₁ as `p1`, μ_k as `mu_k`, …).
+//!
+//! Owns the file format, its defaults and its errors. Every section and every field is
+//! optional: what a file leaves out keeps the compiled-in default, so a file may change one
+//! value. An unknown key, a wrong type or a value out of range is an error that names the
+//! field and the line.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use controller::biped::{BipedParameters, Foot, LegLink, Torso};
+use controller::clf::ResClfSettings;
+use controller::walking::{
+    BarrierParameters, BoundaryFunctions, CanonicalWalkingFunction, ClfParameters,
+    ContactParameters, ControlMode, Gait, WalkingParameters,
+};
+use controller::{ParameterError, SetupError};
+use serde::{Deserialize, Serialize};
+
+use crate::sim::ControlClock;
+
+/// The desired outputs (thesis (4.1)–(4.10)).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GaitSection {
+    /// Desired hip speed, m/s.
+    pub v_hip: f64,
+    /// Nominal step duration, s.
+    pub step_time: f64,
+    /// α of θ_sk.
+    pub alpha_sk: [f64; 5],
+    /// α of θ_nsk.
+    pub alpha_nsk: [f64; 5],
+    /// α of δm_nsl.
+    pub alpha_nsl: [f64; 5],
+    /// α of θ_tor.
+    pub alpha_tor: [f64; 5],
+    /// α of θ_nsf.
+    pub alpha_nsf: [f64; 5],
+}
+
+/// f_l and f_u (section 4.2.2).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BoundarySection {
+    /// f_l = a_l x³ + b_l x² + c_l x + d_l.
+    pub a_l: f64,
+    /// See `a_l`.
+    pub b_l: f64,
+    /// See `a_l`.
+    pub c_l: f64,
+    /// See `a_l`.
+    pub d_l: f64,
+    /// f_u = a_u x² + b_u x + c_u.
+    pub a_u: f64,
+    /// See `a_u`.
+    pub b_u: f64,
+    /// See `a_u`.
+    pub c_u: f64,
+}
+
+/// CBF1–CBF5 (section 4.2).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BarrierSection {
+    /// V_max, m/s.
+    pub v_max: f64,
+    /// γ of CBF1.
+    pub gamma_vmax: f64,
+    /// γ of CBF2.
+    pub gamma_fl: f64,
+    /// γ of CBF3.
+    pub gamma_fu: f64,
+    /// γ of CBF4.
+    pub gamma_sk: f64,
+    /// γ of CBF5.
+    pub gamma_nsl: f64,
+    /// c_nsl of CBF5, 1/s.
+    pub c_nsl: f64,
+    /// k_nsl of CBF5.
+    pub k_nsl: f64,
+}
+
+/// The three RES-CLFs (section 4.1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ClfSection {
+    /// ε of the RES-CLFs.
+    pub epsilon: f64,
+    /// Q = q_i I of each CLF's CARE.
+    pub q: [f64; 3],
+    /// p₁ (hip velocity).
+    pub p1: f64,
+    /// p₂ (the four joint outputs).
+    pub p2: f64,
+    /// p₃ (the swing foot's angle).
+    pub p3: f64,
+}
+
+/// The contact constraints and the QP's mode.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControllerSection {
+    /// μ_k of the friction rows.
+    pub mu_k: f64,
+    /// Centre of pressure kept this far inside the sole, m.
+    pub cop_margin: f64,
+    /// |u_j| ≤ torque_limit in the QP; 0 means none (the thesis's choice).
+    pub torque_limit: f64,
+    /// "clf-cbf-qp" (4.37) or "clf-qp" (4.33).
+    pub mode: String,
+}
+
+/// The biped's parameters (`docs/conventions.md`, Default parameters).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ModelSection {
+    /// Foot mass, kg.
+    pub foot_mass: f64,
+    /// Toe ahead of the ankle (l_t), m.
+    pub foot_toe: f64,
+    /// Heel behind the ankle (l_h), m.
+    pub foot_heel: f64,
+    /// Ankle above the sole, m.
+    pub foot_ankle_height: f64,
+    /// Foot centre of mass ahead of the ankle, m.
+    pub foot_com_forward: f64,
+    /// Foot centre of mass below the ankle, m.
+    pub foot_com_below_ankle: f64,
+    /// Foot inertia, kg·m².
+    pub foot_inertia: f64,
+    /// Calf mass, kg.
+    pub calf_mass: f64,
+    /// Calf length L_c, m.
+    pub calf_length: f64,
+    /// Calf centre of mass above the ankle, m.
+    pub calf_com: f64,
+    /// Calf inertia, kg·m².
+    pub calf_inertia: f64,
+    /// Thigh mass, kg.
+    pub thigh_mass: f64,
+    /// Thigh length L_t, m.
+    pub thigh_length: f64,
+    /// Thigh centre of mass above the knee, m.
+    pub thigh_com: f64,
+    /// Thigh inertia, kg·m².
+    pub thigh_inertia: f64,
+    /// Torso mass, kg.
+    pub torso_mass: f64,
+    /// Torso centre of mass above the hip, m.
+    pub torso_com: f64,
+    /// Torso inertia, kg·m².
+    pub torso_inertia: f64,
+    /// Gravity, m/s².
+    pub gravity: f64,
+}
+
+/// How the walk is simulated.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulationSection {
+    /// Steps to walk.
+    pub steps: usize,
+    /// Control rate, Hz.
+    pub control_rate: f64,
+    /// RK4 sub-steps per tick.
+    pub substeps: usize,
+}
+
+/// A whole configuration file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Config {
+    /// A name for the configuration, recorded in every output.
+    pub name: String,
+    /// The gait.
+    pub gait: GaitSection,
+    /// f_l and f_u.
+    pub boundaries: BoundarySection,
+    /// CBF1–CBF5.
+    pub barriers: BarrierSection,
+    /// The RES-CLFs.
+    pub clf: ClfSection,
+    /// Contact constraints, torque bound, mode.
+    pub controller: ControllerSection,
+    /// The biped.
+    pub model: ModelSection,
+    /// The simulation.
+    pub simulation: SimulationSection,
+}
+
+/// Why a configuration file could not be used.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// Not TOML of this format: an unknown key, a wrong type (toml names the line).
+    #[error("{path}: {message}")]
+    Syntax {
+        /// The file.
+        path: PathBuf,
+        /// toml's message, with the line and the key.
+        message: String,
+    },
+    /// A value out of range.
+    #[error("{path}{line}: {source}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// ", line N" where the field is set in the file, if it is.
+        line: String,
+        /// The field and its range.
+        source: ParameterError,
+    },
+}
+
+impl Config {
+    /// The thesis's controller on the default model (the walk's rung 1).
+    #[must_use]
+    pub fn thesis() -> Self {
+        Self::from_parts(
+            "thesis",
+            &WalkingParameters::thesis(),
+            &BipedParameters::amber3_flat_foot(),
+            20,
+            &ControlClock::DEFAULT,
+        )
+    }
+
+    /// The file form of a controller, a model and a simulation.
+    #[must_use]
+    pub fn from_parts(
+        name: &str,
+        p: &WalkingParameters,
+        m: &BipedParameters,
+        steps: usize,
+        clock: &ControlClock,
+    ) -> Self {
+        let g = &p.gait;
+        let [a_l, b_l, c_l, d_l] = p.boundaries.lower;
+        let [a_u, b_u, c_u] = p.boundaries.upper;
+        let [gamma_vmax, gamma_fl, gamma_fu, gamma_sk, gamma_nsl] = p.barriers.gamma;
+        let [p1, p2, p3] = p.clf.relaxation_weight;
+        Self {
+            name: name.into(),
+            gait: GaitSection {
+                v_hip: g.v_hip,
+                step_time: g.step_time,
+                alpha_sk: g.outputs[0].alpha,
+                alpha_nsk: g.outputs[1].alpha,
+                alpha_nsl: g.outputs[2].alpha,
+                alpha_tor: g.outputs[3].alpha,
+                alpha_nsf: g.outputs[4].alpha,
+            },
+            boundaries: BoundarySection {
+                a_l,
+                b_l,
+                c_l,
+                d_l,
+                a_u,
+                b_u,
+                c_u,
+            },
+            barriers: BarrierSection {
+                v_max: p.barriers.v_max,
+                gamma_vmax,
+                gamma_fl,
+                gamma_fu,
+                gamma_sk,
+                gamma_nsl,
+                c_nsl: p.barriers.c_nsl,
+                k_nsl: p.barriers.k_nsl,
+            },
+            clf: ClfSection {
+                epsilon: p.clf.res_clf.epsilon,
+                q: p.clf.state_weight,
+                p1,
+                p2,
+                p3,
+            },
+            controller: ControllerSection {
+                mu_k: p.contact.friction,
+                cop_margin: p.contact.cop_margin,
+                torque_limit: p.torque_limit.unwrap_or(0.0),
+                mode: match p.mode {
+                    ControlMode::ClfCbfQp => "clf-cbf-qp".into(),
+                    ControlMode::ClfQp => "clf-qp".into(),
+                },
+            },
+            model: ModelSection {
+                foot_mass: m.foot.mass,
+                foot_toe: m.foot.toe,
+                foot_heel: m.foot.heel,
+                foot_ankle_height: m.foot.ankle_height,
+                foot_com_forward: m.foot.com_forward,
+                foot_com_below_ankle: m.foot.com_below_ankle,
+                foot_inertia: m.foot.inertia,
+                calf_mass: m.calf.mass,
+                calf_length: m.calf.length,
+                calf_com: m.calf.com_from_lower_joint,
+                calf_inertia: m.calf.inertia,
+                thigh_mass: m.thigh.mass,
+                thigh_length: m.thigh.length,
+                thigh_com: m.thigh.com_from_lower_joint,
+                thigh_inertia: m.thigh.inertia,
+                torso_mass: m.torso.mass,
+                torso_com: m.torso.com_above_hip,
+                torso_inertia: m.torso.inertia,
+                gravity: m.gravity,
+            },
+            simulation: SimulationSection {
+                steps,
+                control_rate: clock.rate,
+                substeps: clock.substeps,
+            },
+        }
+    }
+
+    /// The controller's parameters (not yet validated).
+    pub fn walking_parameters(&self) -> Result<WalkingParameters, ParameterError> {
+        let g = &self.gait;
+        let b = &self.boundaries;
+        let c = &self.controller;
+        let mode = match c.mode.as_str() {
+            "clf-cbf-qp" => ControlMode::ClfCbfQp,
+            "clf-qp" => ControlMode::ClfQp,
+            _ => {
+                return Err(ParameterError {
+                    name: "controller.mode",
+                    value: f64::NAN,
+                    requirement: "\"clf-cbf-qp\" or \"clf-qp\"",
+                });
+            }
+        };
+        let function = |alpha: [f64; 5]| CanonicalWalkingFunction { alpha };
+        Ok(WalkingParameters {
+            gait: Gait {
+                v_hip: g.v_hip,
+                step_time: g.step_time,
+                outputs: [
+                    function(g.alpha_sk),
+                    function(g.alpha_nsk),
+                    function(g.alpha_nsl),
+                    function(g.alpha_tor),
+                    function(g.alpha_nsf),
+                ],
+            },
+            boundaries: BoundaryFunctions {
+                lower: [b.a_l, b.b_l, b.c_l, b.d_l],
+                upper: [b.a_u, b.b_u, b.c_u],
+            },
+            barriers: BarrierParameters {
+                v_max: self.barriers.v_max,
+                gamma: [
+                    self.barriers.gamma_vmax,
+                    self.barriers.gamma_fl,
+                    self.barriers.gamma_fu,
+                    self.barriers.gamma_sk,
+                    self.barriers.gamma_nsl,
+                ],
+                c_nsl: self.barriers.c_nsl,
+                k_nsl: self.barriers.k_nsl,
+            },
+            clf: ClfParameters {
+                res_clf: ResClfSettings {
+                    epsilon: self.clf.epsilon,
+                    ..ResClfSettings::default()
+                },
+                state_weight: self.clf.q,
+                relaxation_weight: [self.clf.p1, self.clf.p2, self.clf.p3],
+            },
+            contact: ContactParameters {
+                friction: c.mu_k,
+                cop_margin: c.cop_margin,
+            },
+            torque_limit: (c.torque_limit != 0.0).then_some(c.torque_limit),
+            mode,
+            qp: qp_lite::Settings::default(),
+        })
+    }
+
+    /// The model's parameters (not yet validated).
+    #[must_use]
+    pub fn biped_parameters(&self) -> BipedParameters {
+        let m = &self.model;
+        BipedParameters {
+            foot: Foot {
+                mass: m.foot_mass,
+                toe: m.foot_toe,
+                heel: m.foot_heel,
+                ankle_height: m.foot_ankle_height,
+                com_forward: m.foot_com_forward,
+                com_below_ankle: m.foot_com_below_ankle,
+                inertia: m.foot_inertia,
+            },
+            calf: LegLink {
+                mass: m.calf_mass,
+                length: m.calf_length,
+                com_from_lower_joint: m.calf_com,
+                inertia: m.calf_inertia,
+            },
+            thigh: LegLink {
+                mass: m.thigh_mass,
+                length: m.thigh_length,
+                com_from_lower_joint: m.thigh_com,
+                inertia: m.thigh_inertia,
+            },
+            torso: Torso {
+                mass: m.torso_mass,
+                com_above_hip: m.torso_com,
+                inertia: m.torso_inertia,
+            },
+            gravity: m.gravity,
+        }
+    }
+
+    /// The control clock.
+    #[must_use]
+    pub fn clock(&self) -> ControlClock {
+        ControlClock {
+            rate: self.simulation.control_rate,
+            substeps: self.simulation.substeps,
+        }
+    }
+
+    /// Every range check of the controller, the model and the clock, with the field's name
+    /// as the file writes it.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        let rename = |e: ParameterError, name: &'static str| ParameterError { name, ..e };
+        let walking = self.walking_parameters()?;
+        walking
+            .validate()
+            .map_err(|e| rename(e, file_name(e.name)))?;
+        self.biped_parameters()
+            .validate()
+            .map_err(|e| rename(e, model_name(e.name)))?;
+        self.clock().validate().map_err(|e| {
+            let name = if e.name == "substeps" {
+                "simulation.substeps"
+            } else {
+                "simulation.control_rate"
+            };
+            rename(e, name)
+        })?;
+        ParameterError::require(
+            "simulation.steps",
+            self.simulation.steps as f64,
+            (1..=1000).contains(&self.simulation.steps),
+            "in 1..=1000",
+        )
+    }
+
+    /// Reads and checks `path`; fields it leaves out keep `base`'s values.
+    pub fn load(path: &Path, base: &Config) -> Result<Self, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::parse(&text, path, base)
+    }
+
+    /// Parses `text` (read from `path`, for messages) over `base`.
+    pub fn parse(text: &str, path: &Path, base: &Config) -> Result<Self, ConfigError> {
+        let overlay: toml::Table = toml::from_str(text).map_err(|e| ConfigError::Syntax {
+            path: path.to_owned(),
+            message: e.to_string(),
+        })?;
+        // The base's values, with the file's over them; parsing the file on its own first
+        // (above) gives toml's line numbers for syntax errors, parsing it again as a Config
+        // gives them for unknown keys and wrong types.
+        let config: Config = {
+            let _strict: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {
+                path: path.to_owned(),
+                message: e.to_string(),
+            })?;
+            let mut merged = toml::Table::try_from(base).map_err(|e| ConfigError::Syntax {
+                path: path.to_owned(),
+                message: e.to_string(),
+            })?;
+            merge(&mut merged, overlay);
+            merged
+                .try_into()
+                .map_err(|e: toml::de::Error| ConfigError::Syntax {
+                    path: path.to_owned(),
+                    message: e.to_string(),
+                })?
+        };
+        config.validate().map_err(|source| ConfigError::Invalid {
+            path: path.to_owned(),
+            line: line_of(text, source.name)
+                .map(|n| format!(", line {n}"))
+                .unwrap_or_default(),
+            source,
+        })?;
+        Ok(config)
+    }
+
+    /// The configuration as a commented TOML file a user can edit.
+    #[must_use]
+    pub fn to_commented_toml(&self, header: &str) -> String {
+        let mut out = String::new();
+        for line in header.lines() {
+            let _ = writeln!(out, "# {line}");
+        }
+        let body = toml::to_string(self).unwrap_or_default();
+        let comment = |key: &str| -> Option<&'static str> {
+            Some(match key {
+                "name" => "a name recorded in every output",
+                "[gait]" => {
+                    "the desired outputs y_H(t, α) = e^(-α4 t)(α1 cos α2 t + α3 sin α2 t) + α5 (thesis 4.1)"
+                }
+                "v_hip" => "desired forward speed of the linearised hip, m/s",
+                "step_time" => "nominal step duration, s",
+                "[boundaries]" => {
+                    "f_l = a_l x^3 + b_l x^2 + c_l x + d_l, f_u = a_u x^2 + b_u x + c_u (section 4.2.2)"
+                }
+                "[barriers]" => {
+                    "CBF1-CBF5 (section 4.2): V_max, the γ of each, c_nsl and k_nsl of CBF5"
+                }
+                "[clf]" => "the three RES-CLFs: ε, Q = q_i I, relaxation weights p1-p3",
+                "[controller]" => {
+                    "contact rows, torque bound (0: none), mode (clf-cbf-qp or clf-qp)"
+                }
+                "[model]" => "the biped (default: AMBER3's published flat-foot data)",
+                "[simulation]" => "steps to walk, control rate (Hz), RK4 sub-steps per tick",
+                _ => return None,
+            })
+        };
+        for line in body.lines() {
+            let key = line.split('=').next().unwrap_or("").trim();
+            if let Some(text) = comment(key) {
+                let _ = writeln!(out, "# {text}");
+            }
+            let _ = writeln!(out, "{line}");
+        }
+        out
+    }
+
+    /// The controller, the model and the clock, validated.
+    pub fn build(&self) -> Result<(WalkingParameters, BipedParameters, ControlClock), SetupError> {
+        self.validate()?;
+        Ok((
+            self.walking_parameters()?,
+            self.biped_parameters(),
+            self.clock(),
+        ))
+    }
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Self::thesis()
+    }
+}
+
+macro_rules! section_defaults {
+    ($($section:ident => $field:ident),*) => {
+        $(impl Default for $section {
+            fn default() -> Self {
+                Config::thesis().$field
+            }
+        })*
+    };
+}
+
+section_defaults!(
+    GaitSection => gait,
+    BoundarySection => boundaries,
+    BarrierSection => barriers,
+    ClfSection => clf,
+    ControllerSection => controller,
+    ModelSection => model,
+    SimulationSection => simulation
+);
+
+/// Deep-merges `overlay` into `base`: tables merge key by key, anything else replaces.
+fn merge(base: &mut toml::Table, overlay: toml::Table) {
+    for (key, value) in overlay {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(inner)), toml::Value::Table(over)) => merge(inner, over),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
+/// The controller's field names as the file spells them.
+fn file_name(name: &'static str) -> &'static str {
+    match name {
+        "gait.v_hip" => "gait.v_hip",
+        "gait.step_time" => "gait.step_time",
+        "gait.stance_knee" => "gait.alpha_sk",
+        "gait.swing_knee" => "gait.alpha_nsk",
+        "gait.swing_slope" => "gait.alpha_nsl",
+        "gait.torso" => "gait.alpha_tor",
+        "gait.swing_foot" => "gait.alpha_nsf",
+        "boundary.lower" => "boundaries.a_l",
+        "boundary.upper" => "boundaries.a_u",
+        "barriers.v_max" => "barriers.v_max",
+        "barriers.gamma" => "barriers.gamma_vmax",
+        "barriers.c_nsl" => "barriers.c_nsl",
+        "barriers.k_nsl" => "barriers.k_nsl",
+        "epsilon" => "clf.epsilon",
+        "clf.state_weight" => "clf.q",
+        "clf.relaxation_weight" => "clf.p1",
+        "contact.friction" => "controller.mu_k",
+        "contact.cop_margin" => "controller.cop_margin",
+        "torque_limit" => "controller.torque_limit",
+        other => other,
+    }
+}
+
+/// The model's field names as the file spells them.
+fn model_name(name: &'static str) -> &'static str {
+    match name {
+        "foot.mass" => "model.foot_mass",
+        "foot.inertia" => "model.foot_inertia",
+        "foot.toe" => "model.foot_toe",
+        "foot.heel" => "model.foot_heel",
+        "foot.ankle_height" => "model.foot_ankle_height",
+        "foot.com_forward" => "model.foot_com_forward",
+        "foot.com_below_ankle" => "model.foot_com_below_ankle",
+        "calf.mass" => "model.calf_mass",
+        "calf.length" => "model.calf_length",
+        "calf.inertia" => "model.calf_inertia",
+        "calf.com_from_lower_joint" => "model.calf_com",
+        "thigh.mass" => "model.thigh_mass",
+        "thigh.length" => "model.thigh_length",
+        "thigh.inertia" => "model.thigh_inertia",
+        "thigh.com_from_lower_joint" => "model.thigh_com",
+        "torso.mass" => "model.torso_mass",
+        "torso.inertia" => "model.torso_inertia",
+        "torso.com_above_hip" => "model.torso_com",
+        "gravity" => "model.gravity",
+        other => other,
+    }
+}
+
+/// The 1-based line on which `section.key` is set in `text`, if it is.
+fn line_of(text: &str, name: &str) -> Option<usize> {
+    let (section, key) = name.split_once('.')?;
+    let mut in_section = false;
+    for (number, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.starts_with('[') {
+            in_section = line.trim_matches(['[', ']', ' ']) == section;
+        } else if in_section && line.split('=').next().map(str::trim) == Some(key) {
+            return Some(number + 1);
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_defaults_round_trip_through_their_commented_file() {
+        let config = Config::thesis();
+        let text = config.to_commented_toml("test");
+        let parsed = Config::parse(&text, Path::new("defaults.toml"), &Config::thesis()).unwrap();
+        assert_eq!(parsed, config);
+    }
+
+    #[test]
+    fn a_file_may_change_one_value() {
+        let text = "[controller]\nmu_k = 0.6\n";
+        let parsed = Config::parse(text, Path::new("one.toml"), &Config::thesis()).unwrap();
+        assert_eq!(parsed.controller.mu_k, 0.6);
+        assert_eq!(parsed.gait, Config::thesis().gait);
+    }
+
+    #[test]
+    fn errors_name_the_field_and_the_line() {
+        let base = Config::thesis();
+        let path = Path::new("bad.toml");
+        let unknown = Config::parse("[gait]\nv_hip = 0.5\nspeed = 1\n", path, &base).unwrap_err();
+        assert!(unknown.to_string().contains("speed"), "{unknown}");
+        assert!(unknown.to_string().contains("line 3"), "{unknown}");
+        let wrong_type = Config::parse("[gait]\nv_hip = \"fast\"\n", path, &base).unwrap_err();
+        assert!(wrong_type.to_string().contains("line 2"), "{wrong_type}");
+        let negative = Config::parse("[model]\n\nthigh_mass = -1\n", path, &base).unwrap_err();
+        let message = negative.to_string();
+        assert!(
+            message.contains("model.thigh_mass") && message.contains("line 3"),
+            "{message}"
+        );
+        let floating = Config::parse("[boundaries]\na_u = 0.5\n", path, &base).unwrap_err();
+        assert!(
+            floating.to_string().contains("boundaries.a_u"),
+            "{floating}"
+        );
+    }
+}

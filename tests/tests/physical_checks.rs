@@ -1,0 +1,232 @@
+//! Every check by which the hybrid simulator decides that a run did not walk, each made to
+//! fail by a run (or, for the impact's checks, a touchdown) built to break it, and named
+//! with its numbers. The walking run's summary reports these names.
+
+use controller::biped::{
+    BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext,
+    TorqueController, Torques, index,
+};
+use controller::nalgebra::{SMatrix, Vector3};
+use controller::walking::Gait;
+use controller::walking::initial::initial_condition;
+use host_sim::sim::{FailureKind, HybridSimulator, Knee, Outcome, SimulationSettings};
+use testkit::controllers::{JointPd, Limp};
+use testkit::postures::{joint_angles, one_legged_stance};
+
+fn model() -> BipedModel {
+    BipedModel::new(BipedParameters::default()).unwrap()
+}
+
+fn standing() -> BipedState {
+    BipedState {
+        q: one_legged_stance(&model(), 0.05),
+        qd: Coordinates::zeros(),
+    }
+}
+
+/// Runs `controller` from `start` with `settings` and returns the failure it must end in.
+fn failure_of(
+    controller: &mut impl TorqueController,
+    start: BipedState,
+    settings: SimulationSettings,
+) -> FailureKind {
+    let sim = HybridSimulator::new(model(), settings).unwrap();
+    match sim.run(controller, start).outcome {
+        Outcome::Failed(f) => {
+            println!("{f}");
+            f.kind
+        }
+        Outcome::Completed => panic!("the run was built to fail"),
+    }
+}
+
+fn settings(duration: f64) -> SimulationSettings {
+    SimulationSettings::for_model(&model(), duration)
+}
+
+/// A joint PD that drives one joint `delta` rad away from the standing posture, hard.
+fn yank(joint: usize, delta: f64) -> JointPd {
+    let mut target = joint_angles(&standing().q);
+    target[joint] += delta;
+    JointPd::new(model(), target, 3000.0, 5.5)
+}
+
+#[test]
+fn folding_the_stance_knee_fast_drops_the_body_faster_than_gravity() {
+    // The centre of mass accelerates down faster than g: the ground would have to pull.
+    let kind = failure_of(&mut yank(1, 0.5), standing(), settings(1.0));
+    assert!(
+        matches!(kind, FailureKind::PullingContact { vertical } if vertical <= 0.0),
+        "{kind}"
+    );
+}
+
+#[test]
+fn swinging_the_torso_hard_needs_more_friction_than_the_ground_has() {
+    let kind = failure_of(&mut yank(2, 0.5), standing(), settings(1.0));
+    match kind {
+        FailureKind::Slipping {
+            horizontal,
+            vertical,
+            friction,
+        } => assert!(horizontal.abs() > friction * vertical),
+        other => panic!("{other}"),
+    }
+}
+
+#[test]
+fn driving_the_stance_knee_backwards_leaves_its_range() {
+    let mut target = joint_angles(&standing().q);
+    target[1] = -0.4;
+    let mut pd = JointPd::new(model(), target, 60.0, 10.0);
+    // Friction and tipping are not what this run is about.
+    let mut s = settings(2.0);
+    s.friction = 100.0;
+    let mut start = standing();
+    start.q[index::SK] = -0.005;
+    let kind = failure_of(&mut pd, start, s);
+    assert!(
+        matches!(kind, FailureKind::KneeOutOfRange { knee: Knee::Stance, angle, .. } if angle < -0.01),
+        "{kind}"
+    );
+}
+
+#[test]
+fn a_limp_robot_sinks_below_the_hip_and_torso_limits() {
+    let start = standing();
+    let skeleton = model().skeleton(&Kinematics::at_rest(&start.q));
+    let mut s = settings(2.0);
+    s.min_hip_height = skeleton.hip.y - 1e-3;
+    let kind = failure_of(&mut Limp, start, s);
+    assert!(
+        matches!(kind, FailureKind::HipTooLow { height } if height < skeleton.hip.y),
+        "{kind}"
+    );
+    let mut s = settings(2.0);
+    s.min_torso_height = skeleton.torso_com.y - 1e-3;
+    let kind = failure_of(&mut Limp, start, s);
+    assert!(matches!(kind, FailureKind::TorsoTooLow { .. }), "{kind}");
+}
+
+struct NotANumber;
+
+impl TorqueController for NotANumber {
+    fn torques(&mut self, _t: f64, _state: &BipedState, _step: &StepContext) -> Torques {
+        Torques::from_element(f64::NAN)
+    }
+}
+
+#[test]
+fn non_finite_torques_and_states_are_named() {
+    let kind = failure_of(&mut NotANumber, standing(), settings(1.0));
+    assert_eq!(kind, FailureKind::NonFiniteTorque);
+    let mut start = standing();
+    start.qd[index::NSK] = f64::INFINITY;
+    let kind = failure_of(&mut Limp, start, settings(1.0));
+    assert!(matches!(kind, FailureKind::Dynamics(_)), "{kind}");
+}
+
+/// The human gait's pre-impact configuration (both feet flat on the ground) with joint
+/// rates that give the swing foot the velocity (v_x, v_z, ω).
+fn touchdown(v_x: f64, v_z: f64, omega: f64) -> BipedState {
+    let model = model();
+    let q = initial_condition(&model, &Gait::HUMAN).unwrap().pre_impact;
+    let j: SMatrix<f64, 3, 6> = model
+        .swing_foot(&Kinematics::at_rest(&q))
+        .jacobian
+        .fixed_view::<3, 6>(0, index::JOINT_START)
+        .into_owned();
+    let rates =
+        j.transpose() * (j * j.transpose()).try_inverse().unwrap() * Vector3::new(v_x, v_z, omega);
+    let mut qd = Coordinates::zeros();
+    for (i, r) in rates.iter().enumerate() {
+        qd[index::JOINT_START + i] = *r;
+    }
+    BipedState { q, qd }
+}
+
+fn land(state: &BipedState) -> Result<(), FailureKind> {
+    let sim = HybridSimulator::new(model(), settings(1.0)).unwrap();
+    sim.impact(state, 0.0, &StepContext::first(&state.q))
+        .map(|_| ())
+}
+
+#[test]
+fn a_plain_touchdown_lands() {
+    // Coming down at 0.5 m/s, moving forward at 0.1 m/s.
+    assert_eq!(land(&touchdown(0.1, -0.5, 0.0)), Ok(()));
+}
+
+#[test]
+fn a_foot_sliding_back_fast_as_it_lands_needs_more_friction_than_the_ground_has() {
+    match land(&touchdown(-2.0, -0.3, 0.0)) {
+        Err(FailureKind::ImpactSlips {
+            horizontal_impulse,
+            vertical_impulse,
+            friction,
+        }) => assert!(
+            vertical_impulse > 0.0 && horizontal_impulse.abs() > friction * vertical_impulse
+        ),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_grazing_touchdown_with_a_fast_backward_foot_would_need_the_ground_to_pull() {
+    // Stopping the horizontal motion through the leg's inertia pulls the foot down harder
+    // than its slow descent pushes it: the normal impulse comes out negative.
+    assert!(matches!(
+        land(&touchdown(-2.0, -0.1, 0.0)),
+        Err(FailureKind::ImpactPulls { vertical_impulse }) if vertical_impulse <= 0.0
+    ));
+}
+
+#[test]
+fn a_landing_that_drives_the_trailing_toe_into_the_ground_is_not_single_support() {
+    // Found by a seeded search over postures and rates near the pre-impact state: the
+    // impulse turns the old stance foot heel-up, toe-down.
+    let q = Coordinates::from([
+        0.0,
+        0.0508,
+        0.0,
+        -0.548671673297124,
+        0.43891007874204924,
+        -0.09906195417707281,
+        -0.36216094127304066,
+        0.014145604295808217,
+        0.1268995978989707,
+    ]);
+    let qd = Coordinates::from([
+        0.0,
+        0.0,
+        0.0,
+        -4.7420748855548,
+        -3.3964646957457383,
+        -0.1459017511335654,
+        1.6531012742977804,
+        -1.9545411478437522,
+        -1.1539543633773706,
+    ]);
+    match land(&BipedState { q, qd }) {
+        Err(FailureKind::TrailingFootIntoGround { heel_toe_velocity }) => {
+            assert!(
+                heel_toe_velocity.iter().any(|v| *v < -1e-3),
+                "{heel_toe_velocity:?}"
+            )
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_swing_foot_behind_the_stance_foot_at_the_guard_is_scuffing() {
+    // Relabelling the landing makes the old stance foot the swing foot: it is behind.
+    let landed = touchdown(0.1, -0.5, 0.0);
+    let behind = BipedState {
+        q: controller::biped::relabel_joints(&landed.q),
+        qd: Coordinates::zeros(),
+    };
+    assert!(
+        matches!(land(&behind), Err(FailureKind::Scuffing { swing_foot_ahead, .. }) if swing_foot_ahead <= 0.0)
+    );
+}
