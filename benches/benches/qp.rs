@@ -1,5 +1,7 @@
-//! qp-lite against its peers on 1,000 problems of the AMBER2 CLF-CBF-QP shape (12 variables,
-//! 3 equalities, 24 inequalities, weights 1e-5..1e10), all in one run:
+//! qp-lite against its peers on two sequences of the AMBER2 CLF-CBF-QP (12 variables,
+//! 3 equalities, 24 inequalities): 1,000 synthetic problems of its shape (weights
+//! 1e-5..1e10; group `amber2-qp`) and every QP the walking controller solves along the main
+//! job's walk (group `walk-qp`), all in one run:
 //!
 //! - `qp-lite/cold`: every problem from scratch;
 //! - `qp-lite/warm`: each problem warm-started from the previous one's active set, along a
@@ -19,6 +21,7 @@ use clarabel::solver::{DefaultSolver, IPSolver};
 use controller::walking::layout::{WalkingActiveSet, WalkingQp, WalkingSolver};
 use criterion::{Criterion, criterion_group, criterion_main};
 use host_sim::oracle::{self, ConicData};
+use host_sim::runs::walk::{self, WalkSettings};
 use qp_lite::Settings;
 use testkit::qp_fixtures::ProblemGenerator;
 
@@ -58,8 +61,8 @@ impl PingPong {
     }
 }
 
-fn qp_lite_benches(c: &mut Criterion, problems: &[Amber2Qp]) {
-    let mut group = c.benchmark_group("amber2-qp");
+fn qp_lite_benches(c: &mut Criterion, group_name: &str, problems: &[Amber2Qp]) {
+    let mut group = c.benchmark_group(group_name);
     let mut solver = WalkingSolver::new(Settings::default()).expect("valid settings");
     for problem in problems {
         assert!(
@@ -86,7 +89,7 @@ fn qp_lite_benches(c: &mut Criterion, problems: &[Amber2Qp]) {
 /// Clarabel's P values, q, A values and b for one problem.
 type ClarabelValues = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
 
-fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
+fn clarabel_bench(c: &mut Criterion, group_name: &str, problems: &[Amber2Qp]) {
     let data: Vec<ClarabelValues> = problems
         .iter()
         .map(|p| {
@@ -105,7 +108,7 @@ fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
     )
     .expect("Clarabel accepts the problem");
     let mut order = PingPong::new(problems.len());
-    let mut group = c.benchmark_group("amber2-qp");
+    let mut group = c.benchmark_group(group_name);
     group.bench_function("clarabel/update", |b| {
         b.iter(|| {
             let (p, q, a, rhs) = &data[order.next()];
@@ -121,7 +124,7 @@ fn clarabel_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
 }
 
 #[cfg(feature = "osqp")]
-fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
+fn osqp_bench(c: &mut Criterion, group_name: &str, problems: &[Amber2Qp]) {
     use controller::walking::layout::{EQUALITIES, INEQUALITIES, VARIABLES};
     use osqp::{CscMatrix, Problem as Osqp, Settings as OsqpSettings};
     let upper = |p: &Amber2Qp| {
@@ -165,7 +168,7 @@ fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
         .map(|p| (upper(p), constraints(p), p.linear, bounds(p)))
         .collect();
     let mut order = PingPong::new(problems.len());
-    let mut group = c.benchmark_group("amber2-qp");
+    let mut group = c.benchmark_group(group_name);
     group.bench_function("osqp/update", |b| {
         b.iter(|| {
             let (p, a, q, (l, u)) = &data[order.next()];
@@ -180,11 +183,31 @@ fn osqp_bench(c: &mut Criterion, problems: &[Amber2Qp]) {
 
 fn amber2_shaped(c: &mut Criterion) {
     let problems = sequence();
-    qp_lite_benches(c, &problems);
-    clarabel_bench(c, &problems);
-    #[cfg(feature = "osqp")]
-    osqp_bench(c, &problems);
+    run_all(c, "amber2-qp", &problems);
 }
 
-criterion_group!(benches, amber2_shaped);
+/// Every QP the walking controller solves along the main job's walk, in tick order.
+fn walk_recorded(c: &mut Criterion) {
+    let mut settings = WalkSettings::main_job();
+    settings.cross_check = false;
+    settings.record_qps = true;
+    let run = walk::run(&settings).expect("the main job's walk runs");
+    println!(
+        "walk-qp: {} QPs from {} ticks ({} of {} steps)",
+        run.qps.len(),
+        run.ticks.len(),
+        run.summary.steps_completed,
+        run.summary.steps_requested
+    );
+    run_all(c, "walk-qp", &run.qps);
+}
+
+fn run_all(c: &mut Criterion, group: &str, problems: &[Amber2Qp]) {
+    qp_lite_benches(c, group, problems);
+    clarabel_bench(c, group, problems);
+    #[cfg(feature = "osqp")]
+    osqp_bench(c, group, problems);
+}
+
+criterion_group!(benches, amber2_shaped, walk_recorded);
 criterion_main!(benches);

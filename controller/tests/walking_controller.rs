@@ -244,3 +244,56 @@ fn a_tick_returns_finite_torques_that_meet_its_own_constraints() {
     }
     println!("{report:?}");
 }
+
+#[test]
+fn a_state_that_is_not_finite_holds_the_last_torques_and_the_next_good_tick_recovers() {
+    let model = model();
+    let mut controller = WalkingController::new(model, WalkingParameters::thesis()).unwrap();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let good = BipedState { q: ic.q, qd: ic.qd };
+    let step = StepContext::first(&ic.q);
+    let first = controller.update(&good, &step);
+    assert_eq!(first.status, TickStatus::Solved);
+    let mut bad = good;
+    bad.qd[index::SK] = f64::NAN;
+    let held = controller.update(&bad, &step);
+    assert!(
+        matches!(held.status, TickStatus::Held(_)),
+        "{:?}",
+        held.status
+    );
+    assert_eq!(held.torques, first.torques);
+    assert!(held.torques.iter().all(|u| u.is_finite()));
+    let again = controller.update(&good, &step);
+    assert_eq!(again.status, TickStatus::Solved);
+    assert_eq!(controller.counters().held, 1);
+}
+
+#[test]
+fn impossible_parameters_are_rejected_by_name() {
+    let model = model();
+    let mut p = WalkingParameters::thesis();
+    p.barriers.gamma[2] = 0.0;
+    assert!(
+        WalkingController::new(model, p)
+            .unwrap_err()
+            .to_string()
+            .contains("barriers.gamma")
+    );
+    let mut p = WalkingParameters::thesis();
+    p.barriers.v_max = 0.5;
+    assert!(
+        WalkingController::new(model, p)
+            .unwrap_err()
+            .to_string()
+            .contains("barriers.v_max")
+    );
+    let mut p = WalkingParameters::thesis();
+    p.boundaries.upper = [0.2, 0.0, 0.1];
+    assert!(
+        WalkingController::new(model, p)
+            .unwrap_err()
+            .to_string()
+            .contains("boundary.upper")
+    );
+}

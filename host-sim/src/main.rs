@@ -119,6 +119,20 @@ enum Command {
         #[arg(long, value_name = "INDEX")]
         write_trial: Option<usize>,
     },
+    /// The initial condition by the thesis's procedure (section 5): q0 with the
+    /// relative-degree-two outputs at their desired values at τ = 0 after the impact, the
+    /// swing foot flat on the ground, and q̇0 = Y⁻¹[v_hip; 0]; printed beside the thesis's.
+    InitialCondition {
+        /// Print {"q0": [...], "qdot0": [...]} (six joint values each, θ_sa … θ_nsa) only.
+        #[arg(long)]
+        json: bool,
+        /// A gait file over the compiled-in defaults.
+        #[arg(long, value_name = "FILE")]
+        gait: Option<PathBuf>,
+        /// A configuration file over the gait.
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+    },
     /// Print the compiled-in configuration as a commented TOML file to edit and pass back
     /// with `walk --config`.
     Config {
@@ -194,13 +208,7 @@ fn main() -> ExitCode {
             gait,
             config,
         } => {
-            let mut file = Config::default();
-            for path in [gait, config].into_iter().flatten() {
-                file = match Config::load(&path, &file) {
-                    Ok(loaded) => loaded,
-                    Err(e) => usage_error(e),
-                };
-            }
+            let file = load_configs(gait, config);
             let mut settings = match WalkSettings::from_config(&file) {
                 Ok(settings) => settings,
                 Err(e) => usage_error(e),
@@ -214,6 +222,16 @@ fn main() -> ExitCode {
             settings.cross_check = !no_clarabel;
             settings.progress = true;
             ("walk", run_walk(&settings, &out))
+        }
+        Command::InitialCondition { json, gait, config } => {
+            let file = load_configs(gait, config);
+            return match print_initial_condition(&file, json) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("host-sim initial-condition: {e}");
+                    ExitCode::FAILURE
+                }
+            };
         }
         Command::Config { print_default: _ } => {
             print!(
@@ -275,6 +293,72 @@ fn run_example(settings: &ExampleRunSettings, out: &Path, with_csv: bool) -> Res
     let written = run.write(&dir, with_csv)?;
     println!("{}", run.summary);
     println!("wrote {} in {}", written.join(", "), dir.path().display());
+    Ok(())
+}
+
+/// The compiled-in configuration with `gait`, then `config`, read over it; a bad file is a
+/// usage error.
+fn load_configs(gait: Option<PathBuf>, config: Option<PathBuf>) -> Config {
+    let mut file = Config::default();
+    for path in [gait, config].into_iter().flatten() {
+        file = match Config::load(&path, &file) {
+            Ok(loaded) => loaded,
+            Err(e) => usage_error(e),
+        };
+    }
+    file
+}
+
+fn print_initial_condition(file: &Config, json: bool) -> Result<(), RunError> {
+    let (controller, model, _) = file.build()?;
+    let model = controller::biped::BipedModel::new(model)?;
+    let ic =
+        controller::walking::initial::initial_condition(&model, &controller.gait).map_err(|e| {
+            RunError::Parameter(controller::ParameterError {
+                name: "gait",
+                value: f64::NAN,
+                requirement: if matches!(
+                    e,
+                    controller::walking::initial::InitialConditionError::Singular
+                ) {
+                    "a gait whose initial-condition equations are not singular"
+                } else {
+                    "a gait whose initial-condition equations have a solution near the thesis's q0"
+                },
+            })
+        })?;
+    let joints =
+        |v: &controller::biped::Coordinates| -> Vec<f64> { v.iter().skip(3).copied().collect() };
+    let (q0, qd0) = (joints(&ic.q), joints(&ic.qd));
+    if json {
+        println!("{}", serde_json::json!({ "q0": q0, "qdot0": qd0 }));
+        return Ok(());
+    }
+    let thesis_q0 = [0.2707, 0.1569, -0.3525, 0.2056, 0.3370, -0.4675];
+    let thesis_qd0 = [-0.7807, -0.1932, 0.2514, -0.2094, 0.2446, -1.3356];
+    println!(
+        "initial condition of {} by the thesis's procedure (section 5)",
+        file.name
+    );
+    println!(
+        "  Newton iterations {}, residual {:.1e}",
+        ic.iterations, ic.residual
+    );
+    println!("  joint        q0 (this model)   q0 (thesis)   qdot0 (this model)   qdot0 (thesis)");
+    let names = [
+        "theta_sa",
+        "theta_sk",
+        "theta_sh",
+        "theta_nsh",
+        "theta_nsk",
+        "theta_nsa",
+    ];
+    for i in 0..6 {
+        println!(
+            "  {:<10} {:>+15.4} {:>+13.4} {:>+20.4} {:>+16.4}",
+            names[i], q0[i], thesis_q0[i], qd0[i], thesis_qd0[i]
+        );
+    }
     Ok(())
 }
 

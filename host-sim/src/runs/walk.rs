@@ -62,6 +62,8 @@ pub struct WalkSettings {
     pub cross_check: bool,
     /// Show a progress bar on stderr.
     pub progress: bool,
+    /// Keep every QP the controller solves (for benchmarks on real walking QPs).
+    pub record_qps: bool,
     /// What differs from the thesis, and why.
     pub changed_from_thesis: Vec<Change>,
 }
@@ -80,6 +82,7 @@ impl WalkSettings {
             controller,
             cross_check: true,
             progress: false,
+            record_qps: false,
             changed_from_thesis: thesis_changes(&controller),
         }
     }
@@ -98,8 +101,16 @@ impl WalkSettings {
             controller,
             cross_check: true,
             progress: false,
+            record_qps: false,
             changed_from_thesis,
         })
+    }
+
+    /// The README's main job: the compiled-in default configuration.
+    #[must_use]
+    pub fn main_job() -> Self {
+        // The compiled-in configuration is validated by the config tests.
+        Self::from_config(&Config::default()).unwrap_or_else(|_| Self::thesis())
     }
 
     /// The same settings with the CBFs dropped: the CLF-QP (4.33) from the same start.
@@ -226,14 +237,22 @@ pub struct QpException {
     pub clarabel_objective: f64,
 }
 
-/// Solves every QP the controller solves with Clarabel too.
+/// Solves every QP the controller solves with Clarabel too, and keeps them if asked.
 #[derive(Default)]
 struct ClarabelObserver {
+    cross_check: bool,
     checks: Vec<QpCheck>,
+    recorded: Option<Vec<WalkingQp>>,
 }
 
 impl TickObserver for ClarabelObserver {
     fn qp_solved(&mut self, problem: &WalkingQp, solution: &WalkingSolution) {
+        if let Some(recorded) = &mut self.recorded {
+            recorded.push(*problem);
+        }
+        if !self.cross_check {
+            return;
+        }
         let mut reference = oracle::solve(problem, oracle::reference_settings());
         let mut reference_failed = false;
         if reference.status == OracleStatus::Failed {
@@ -284,6 +303,8 @@ pub struct TickLog {
     pub step: u32,
     /// The measured state.
     pub state: BipedState,
+    /// The step context the controller was given.
+    pub context: StepContext,
     /// What the controller returned.
     pub report: TickReport,
     /// Clarabel on each QP solved this tick (empty without the cross-check).
@@ -295,17 +316,19 @@ struct Recorder {
     controller: WalkingController,
     cross_check: bool,
     ticks: Vec<TickLog>,
+    qps: Option<Vec<WalkingQp>>,
     progress: Option<ProgressBar>,
 }
 
 impl TorqueController for Recorder {
     fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
-        let mut observer = ClarabelObserver::default();
-        let report = if self.cross_check {
-            self.controller.update_observed(state, step, &mut observer)
-        } else {
-            self.controller.update(state, step)
+        let mut observer = ClarabelObserver {
+            cross_check: self.cross_check,
+            checks: Vec::new(),
+            recorded: self.qps.take(),
         };
+        let report = self.controller.update_observed(state, step, &mut observer);
+        self.qps = observer.recorded;
         if let Some(bar) = &self.progress {
             bar.set_position(u64::from(step.step));
         }
@@ -313,6 +336,7 @@ impl TorqueController for Recorder {
             t,
             step: step.step,
             state: *state,
+            context: *step,
             report,
             checks: observer.checks,
         });
@@ -404,6 +428,8 @@ pub struct WalkRun {
     pub trajectory: Trajectory,
     /// The controller's record, one per tick.
     pub ticks: Vec<TickLog>,
+    /// Every QP solved, in order, when [`WalkSettings::record_qps`] was set.
+    pub qps: Vec<WalkingQp>,
     /// The figures.
     pub summary: WalkSummary,
 }
@@ -441,6 +467,7 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
         controller,
         cross_check: settings.cross_check,
         ticks: Vec::new(),
+        qps: settings.record_qps.then(Vec::new),
         progress,
     };
     let trajectory = simulator.run(
@@ -461,6 +488,7 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
         initial,
         trajectory,
         ticks: recorder.ticks,
+        qps: recorder.qps.unwrap_or_default(),
         summary,
     })
 }
