@@ -141,7 +141,8 @@ enum Command {
         print_default: bool,
     },
     /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
-    /// γ = 1, without barriers, and with γ = 10), summaries included, into DIR.
+    /// γ = 1, without barriers, and with γ = 10; the walks of the thesis's configuration and
+    /// of rung 2, each with and without CBFs), summaries included, into DIR.
     Figures {
         /// Output directory (created if missing).
         #[arg(long, value_name = "DIR", default_value = "docs/figures", value_parser = cli::output_dir)]
@@ -367,7 +368,7 @@ fn run_walk(settings: &WalkSettings, out: &Path) -> Result<(), RunError> {
     let started = std::time::Instant::now();
     let run = walk::run(settings)?;
     let elapsed = started.elapsed().as_secs_f64();
-    let written = run.write(&dir)?;
+    let written = run.write(&dir, true)?;
     let s = &run.summary;
     println!(
         "{} ({}): {} of {} steps in {:.3} s simulated ({elapsed:.1} s wall)",
@@ -465,5 +466,35 @@ fn figures(out: &Path) -> Result<(), RunError> {
     };
     run_example(&base, out, false)?;
     run_example(&no_cbf, out, false)?;
-    run_example(&gamma10, &out.join("gamma10"), false)
+    run_example(&gamma10, &out.join("gamma10"), false)?;
+    // The walks, each from the command a user would type (`walk --config FILE [--no-cbf]`).
+    let walks: [(&str, Option<&str>); 3] = [
+        ("thesis", None),
+        ("thesis_retuned", Some("configs/thesis_retuned.toml")),
+        (
+            "thesis_geometry_retuned",
+            Some("configs/thesis_geometry_retuned.toml"),
+        ),
+    ];
+    for (name, file) in walks {
+        let config = load_configs(None, file.map(PathBuf::from));
+        for barriers in [true, false] {
+            let mut settings = WalkSettings::from_config(&config)?;
+            if !barriers {
+                settings = settings.without_barriers();
+            }
+            let dir = out.join("walk").join(&settings.name);
+            let dir = OutputDir::check(&dir)?;
+            let run = walk::run(&settings)?;
+            let written = run.write(&dir, false)?;
+            println!(
+                "{name}: {} of {} steps; wrote {} in {}",
+                run.summary.steps_completed,
+                run.summary.steps_requested,
+                written.join(", "),
+                dir.path().display()
+            );
+        }
+    }
+    Ok(())
 }

@@ -178,6 +178,7 @@ where
         .x_desc(x_label)
         .y_desc(y_label)
         .light_line_style(RGBColor(235, 235, 235))
+        .max_light_lines(1)
         .draw()?;
     let mut labelled = false;
     for s in series {

@@ -754,8 +754,9 @@ impl WalkRun {
         out
     }
 
-    /// Writes `summary.json`, `walk.csv` and the figures into `dir`; returns the names.
-    pub fn write(&self, dir: &OutputDir) -> Result<Vec<String>, RunError> {
+    /// Writes `summary.json` and the figures into `dir` and, if `full`, `walk.csv` and
+    /// (when there are any) `qp_exceptions.json`; returns the names.
+    pub fn write(&self, dir: &OutputDir, full: bool) -> Result<Vec<String>, RunError> {
         let mut written = Vec::new();
         let json = serde_json::to_string_pretty(&self.summary).map_err(|e| RunError::Plot {
             title: "summary.json".into(),
@@ -763,10 +764,12 @@ impl WalkRun {
         })?;
         dir.write("summary.json", format!("{json}\n").as_bytes())?;
         written.push("summary.json".to_owned());
-        dir.write("walk.csv", self.csv().as_bytes())?;
-        written.push("walk.csv".to_owned());
+        if full {
+            dir.write("walk.csv", self.csv().as_bytes())?;
+            written.push("walk.csv".to_owned());
+        }
         let exceptions = self.qp_exceptions();
-        if !exceptions.is_empty() {
+        if full && !exceptions.is_empty() {
             let text = serde_json::to_string_pretty(&exceptions).unwrap_or_default();
             dir.write("qp_exceptions.json", format!("{text}\n").as_bytes())?;
             written.push("qp_exceptions.json".to_owned());
@@ -820,7 +823,10 @@ impl WalkRun {
             self.summary.steps_completed,
             self.summary.steps_requested
         );
-        let ticks = &self.ticks;
+        // At most ~600 points per curve: as fine as a 600-pixel panel, and the SVGs stay
+        // small enough to commit.
+        let stride = self.ticks.len().div_ceil(600).max(1);
+        let ticks: Vec<&TickLog> = self.ticks.iter().step_by(stride).collect();
         let series = |f: &dyn Fn(&TickLog) -> f64| -> Vec<(f64, f64)> {
             ticks.iter().map(|t| (t.t, f(t))).collect()
         };
@@ -970,6 +976,7 @@ impl WalkRun {
             .trajectory
             .samples
             .iter()
+            .step_by(stride)
             .map(|s| {
                 (
                     s.t,
