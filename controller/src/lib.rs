@@ -13,6 +13,7 @@ pub mod care;
 pub mod clf;
 pub mod example;
 mod jet;
+pub mod protocol;
 mod spectrum;
 
 /// The linear-algebra crate the controller's matrix types come from, re-exported so
