@@ -1,0 +1,110 @@
+//! The per-tick controller interface that the firmware runs on the MCU and the host replays
+//! bit for bit, a stand-in controller behind it, and the probe API that splits a tick's cost
+//! into parts.
+//!
+//! Owns: [`TickController`] (one call per control tick: measured state in → torques, status,
+//! diagnostics out), [`Probe`] and [`Part`], and [`StandIn`]. Does not own: the wire format
+//! (`controller::protocol`), the UART or timers (the firmware), or the walking controller
+//! (`controller::walking`, which plugs in by implementing [`TickController`]).
+//!
+//! The crate is `no_std`, allocation-free and target-independent so that the very same code
+//! runs on the Cortex-M7 and on the host, which is how the HIL test can demand bit-identical
+//! torques.
+#![cfg_attr(not(test), no_std)]
+#![deny(missing_docs)]
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
+mod stand_in;
+
+pub use controller::protocol::{ControlStatus, Diagnostics, QpStatus, State};
+pub use stand_in::{StandIn, StandInSettings};
+
+/// What one tick produces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TickOutput {
+    /// Joint torques (θ_sa … θ_nsa), N·m.
+    pub torques: [f64; 6],
+    /// What the controller made of the tick.
+    pub status: ControlStatus,
+    /// The tick's diagnostics, as the reply carries them.
+    pub diagnostics: Diagnostics,
+}
+
+/// A controller the firmware calls once per control tick.
+///
+/// `tick` must not panic, allocate or block, and must return in bounded time whatever the
+/// state holds (NaN included): a bad state is a [`ControlStatus`], not an error path.
+pub trait TickController {
+    /// Computes this tick's torques from the measured `state`, telling `probe` which
+    /// [`Part`] of the work it is in as it goes.
+    fn tick<P: Probe>(&mut self, state: &State, probe: &mut P) -> TickOutput;
+}
+
+/// The parts a tick's cost is split into (thesis (4.37)'s pipeline).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Part {
+    /// D(q), H(q, q̇), kinematics, their factorisations.
+    Model = 0,
+    /// Outputs y and their Lie derivatives.
+    Outputs = 1,
+    /// The CLF rows.
+    Clfs = 2,
+    /// The CBF rows.
+    Cbfs = 3,
+    /// Cost, contact equalities, torque, ZMP and friction rows.
+    QpAssembly = 4,
+    /// The QP solve.
+    QpSolve = 5,
+    /// Whatever follows the solve: fallback, diagnostics.
+    Finish = 6,
+}
+
+impl Part {
+    /// Number of parts.
+    pub const COUNT: usize = 7;
+    /// Every part, in discriminant order.
+    pub const ALL: [Part; Part::COUNT] = [
+        Part::Model,
+        Part::Outputs,
+        Part::Clfs,
+        Part::Cbfs,
+        Part::QpAssembly,
+        Part::QpSolve,
+        Part::Finish,
+    ];
+
+    /// A short name for reports.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Part::Model => "model",
+            Part::Outputs => "outputs",
+            Part::Clfs => "clfs",
+            Part::Cbfs => "cbfs",
+            Part::QpAssembly => "qp_assembly",
+            Part::QpSolve => "qp_solve",
+            Part::Finish => "finish",
+        }
+    }
+}
+
+/// Where a controller reports its progress through a tick. `enter(part)` means "from now
+/// until the next `enter`, the work belongs to `part`"; the firmware's probe timestamps it,
+/// the host's ([`NoProbe`]) compiles to nothing.
+pub trait Probe {
+    /// The work from here on belongs to `part`.
+    fn enter(&mut self, part: Part);
+}
+
+/// A probe that records nothing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoProbe;
+
+impl Probe for NoProbe {
+    #[inline(always)]
+    fn enter(&mut self, _part: Part) {}
+}
