@@ -17,10 +17,14 @@
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod sequence;
+mod server;
 mod stand_in;
+pub mod text;
 
 pub use controller::protocol::{ControlStatus, Diagnostics, QpStatus, State};
-pub use stand_in::{StandIn, StandInSettings};
+pub use server::Server;
+pub use stand_in::{StandIn, StandInError, StandInSettings};
 
 /// What one tick produces.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,11 +65,13 @@ pub enum Part {
     QpSolve = 5,
     /// Whatever follows the solve: fallback, diagnostics.
     Finish = 6,
+    /// Outside the controller: decoding the state frame and encoding the reply.
+    Framing = 7,
 }
 
 impl Part {
     /// Number of parts.
-    pub const COUNT: usize = 7;
+    pub const COUNT: usize = 8;
     /// Every part, in discriminant order.
     pub const ALL: [Part; Part::COUNT] = [
         Part::Model,
@@ -75,6 +81,7 @@ impl Part {
         Part::QpAssembly,
         Part::QpSolve,
         Part::Finish,
+        Part::Framing,
     ];
 
     /// A short name for reports.
@@ -88,6 +95,7 @@ impl Part {
             Part::QpAssembly => "qp_assembly",
             Part::QpSolve => "qp_solve",
             Part::Finish => "finish",
+            Part::Framing => "framing",
         }
     }
 }

@@ -175,6 +175,30 @@ impl StandIn {
         })
     }
 
+    /// Builds the controller directly in `slot` (a static's, on the MCU) and returns it.
+    ///
+    /// For the MCU's RAM budget: `new` returns the whole ~15 KiB controller by value, and
+    /// the compiler does not build it in place when that value is then moved into a static,
+    /// so boot needs a 15 KiB stack temporary; filling the slot field by field leaves only
+    /// the solver (qp-lite's `Solver::new` returns it by value) as a temporary.
+    pub fn new_in(
+        slot: &mut Option<Self>,
+        parameters: BipedParameters,
+        settings: StandInSettings,
+    ) -> Result<&mut Self, StandInError> {
+        let model = BipedModel::new(parameters).map_err(StandInError::Parameter)?;
+        settings.validate().map_err(StandInError::Parameter)?;
+        let solver = Solver::new(settings.qp).map_err(StandInError::Solver)?;
+        Ok(slot.insert(Self {
+            model,
+            settings,
+            solver,
+            problem: StandInProblem::zeroed(),
+            warm: ActiveSet::empty(),
+            held: [0.0; JOINTS],
+        }))
+    }
+
     /// The problem of the last tick that got as far as building one.
     #[must_use]
     pub fn problem(&self) -> &StandInProblem {
@@ -204,6 +228,12 @@ fn diagnostics_of(x: &[f64; N], barriers: &[f64; 5], iterations: u32) -> Diagnos
         clf_relaxations: [x[RELAXATION], x[RELAXATION + 1], x[RELAXATION + 2]],
         qp_iterations: iterations,
         qp_status: QpStatus::NotRun,
+    }
+}
+
+fn clear<const R: usize>(rows: &mut [[f64; N]; R]) {
+    for row in rows.iter_mut() {
+        row.fill(0.0);
     }
 }
 
@@ -258,7 +288,14 @@ impl TickController for StandIn {
 
         probe.enter(Part::QpAssembly);
         let p = &mut self.problem;
-        *p = StandInProblem::zeroed();
+        // Cleared field by field: `*p = Problem::zeroed()` builds a 4 KiB temporary on the
+        // stack first.
+        clear(&mut p.hessian);
+        p.linear.fill(0.0);
+        clear(&mut p.eq_matrix);
+        p.eq_rhs.fill(0.0);
+        clear(&mut p.ineq_matrix);
+        p.ineq_rhs.fill(0.0);
         for i in 0..JOINTS {
             p.hessian[i][i] = 2.0 * s.torque_weight;
             p.linear[i] = -2.0 * s.torque_weight * u_ref[i];

@@ -1,0 +1,96 @@
+//! Text output for the golden run and the measurement report, without `core::fmt`: its
+//! formatting machinery brings panicking paths into the image, which the firmware's link-time
+//! panic check would then find.
+//!
+//! Owns the golden line format ([`golden_line`]); the golden file is a list of these.
+
+use crate::TickOutput;
+
+/// Where text goes: a UART, or a `Vec` on the host.
+pub trait Sink {
+    /// Writes one byte.
+    fn put(&mut self, byte: u8);
+
+    /// Writes a string's bytes.
+    fn put_str(&mut self, s: &str) {
+        for b in s.bytes() {
+            self.put(b);
+        }
+    }
+}
+
+#[cfg(test)]
+impl Sink for std::vec::Vec<u8> {
+    fn put(&mut self, byte: u8) {
+        self.push(byte);
+    }
+}
+
+const HEX: &[u8; 16] = b"0123456789abcdef";
+
+/// `v` as `digits` lower-case hexadecimal digits, most significant first.
+pub fn hex<S: Sink>(sink: &mut S, v: u64, digits: u32) {
+    for d in (0..digits.min(16)).rev() {
+        // A nibble (0..=15) indexes the 16-entry table: no bounds check.
+        sink.put(HEX[((v >> (4 * d)) & 0xF) as usize]);
+    }
+}
+
+/// `v` in decimal.
+pub fn decimal<S: Sink>(sink: &mut S, v: u64) {
+    let mut digits = [0u8; 20];
+    let mut n = 0;
+    let mut rest = v;
+    for slot in digits.iter_mut() {
+        *slot = b'0' + (rest % 10) as u8;
+        n += 1;
+        rest /= 10;
+        if rest == 0 {
+            break;
+        }
+    }
+    for &d in digits.iter().take(n).rev() {
+        sink.put(d);
+    }
+}
+
+/// One line of the golden run: `k status qp_status iterations` in decimal, then the bits of
+/// the six torques and the three CLF relaxations in hexadecimal, then a newline. Bits, not
+/// rounded decimals, so that a one-ulp change shows.
+pub fn golden_line<S: Sink>(sink: &mut S, k: u32, out: &TickOutput) {
+    decimal(sink, u64::from(k));
+    sink.put(b' ');
+    decimal(sink, out.status as u64);
+    sink.put(b' ');
+    decimal(sink, out.diagnostics.qp_status as u64);
+    sink.put(b' ');
+    decimal(sink, u64::from(out.diagnostics.qp_iterations));
+    for v in out.torques.iter().chain(&out.diagnostics.clf_relaxations) {
+        sink.put(b' ');
+        hex(sink, v.to_bits(), 16);
+    }
+    sink.put(b'\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers() {
+        let mut s = std::vec::Vec::new();
+        decimal(&mut s, 0);
+        s.put(b' ');
+        decimal(&mut s, 1_234_567_890_123);
+        s.put(b' ');
+        decimal(&mut s, u64::MAX);
+        s.put(b' ');
+        hex(&mut s, 0x3FF0_0000_0000_0000, 16);
+        s.put(b' ');
+        hex(&mut s, 0xABC, 4);
+        assert_eq!(
+            std::str::from_utf8(&s).unwrap(),
+            "0 1234567890123 18446744073709551615 3ff0000000000000 0abc"
+        );
+    }
+}

@@ -1,0 +1,190 @@
+//! Instruction counts on the emulated Cortex-M7 (run it under `-icount shift=0`; see the
+//! README): every frame of the test sequence through the server as the firmware handles it,
+//! split into the controller's parts and the frame codec around them; one libm `sqrt`
+//! against one VSQRT.F64; and the deepest stack reached. Prints `key value` lines, counts in
+//! instructions (SysTick counts × 40).
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+
+use controller::protocol::{Decoder, Event, Reply, encode};
+use cortex_m_rt::entry;
+use firmware::board::{self, Uart};
+use firmware::timing::{self, INSTRUCTIONS_PER_COUNT, TickProbe, Timer};
+use firmware::{Controller, controller, place};
+
+use control_tick::text::{Sink, decimal};
+use control_tick::{ControlStatus, Part, Server, sequence};
+
+const TICKS: usize = 400;
+const SQRT_CALLS: u32 = 2000;
+
+fn line(uart: &mut Uart, key: &str, value: u64) {
+    uart.put_str(key);
+    uart.put(b' ');
+    decimal(uart, value);
+    uart.put(b'\n');
+}
+
+/// Median and maximum of `counts` (sorted in place), in instructions.
+fn report(uart: &mut Uart, key: &str, counts: &mut [u32]) {
+    counts.sort_unstable();
+    let median = counts.get(counts.len() / 2).copied().unwrap_or(0);
+    let max = counts.last().copied().unwrap_or(0);
+    uart.put_str(key);
+    uart.put_str(" median ");
+    decimal(uart, u64::from(median * INSTRUCTIONS_PER_COUNT));
+    uart.put_str(" max ");
+    decimal(uart, u64::from(max * INSTRUCTIONS_PER_COUNT));
+    uart.put(b'\n');
+}
+
+/// SysTick counts of `SQRT_CALLS` calls of `f` on inputs spread over many binades.
+fn time_sqrt(timer: &Timer, f: impl Fn(f64) -> f64) -> (u32, f64) {
+    let mut sum = 0.0;
+    let start = timer.now();
+    for i in 0..SQRT_CALLS {
+        let x = black_box(f64::from(i) * 0.731 + 1e-3);
+        sum += black_box(f(x));
+    }
+    (Timer::counts(start, timer.now()), sum)
+}
+
+#[entry]
+fn main() -> ! {
+    let (Some(mut uart), Some(peripherals), Some(controller)) =
+        (Uart::take(), cortex_m::Peripherals::take(), controller())
+    else {
+        board::exit(false)
+    };
+    let timer = Timer::start(peripherals.SYST);
+    let (Some(server), Some(slots)) = (
+        place!(Server = Server::new()),
+        place!([[u32; TICKS]; Part::COUNT] = [[0; TICKS]; Part::COUNT]),
+    ) else {
+        board::exit(false)
+    };
+    let boot = timing::stack_use();
+    timing::repaint_stack(256);
+    let mut solved = 0;
+    let mut replies = Decoder::<Reply>::new();
+    let mut totals = [0u32; TICKS];
+    let mut controller_only = [0u32; TICKS];
+    for k in 0..TICKS {
+        let frame = encode(k as u32 + 1, &sequence::state(k as u32));
+        let Some((&delimiter, body)) = frame.split_last() else {
+            board::exit(false)
+        };
+        for &byte in body {
+            let mut probe = TickProbe::start(&timer);
+            if server.on_byte(byte, controller, &mut probe).is_some() {
+                board::exit(false);
+            }
+        }
+        // The delimiter is where the work happens: decode, tick, encode the reply.
+        let mut probe = TickProbe::start(&timer);
+        let reply = server.on_byte(delimiter, controller, &mut probe);
+        let counts = probe.finish();
+        let Some(reply) = reply else {
+            board::exit(false)
+        };
+        for (slot, &c) in slots.iter_mut().zip(&counts) {
+            if let Some(s) = slot.get_mut(k) {
+                *s = c;
+            }
+        }
+        let total: u32 = counts.iter().sum();
+        let framing = counts.get(Part::Framing as usize).copied().unwrap_or(0);
+        if let (Some(t), Some(c)) = (totals.get_mut(k), controller_only.get_mut(k)) {
+            *t = total;
+            *c = total - framing;
+        }
+        for &byte in reply.iter() {
+            if let Some(Event::Accepted { payload, .. }) = replies.push(byte) {
+                if payload.status == ControlStatus::Solved {
+                    solved += 1;
+                }
+            }
+        }
+    }
+    line(&mut uart, "ticks", TICKS as u64);
+    line(&mut uart, "ticks_solved", solved);
+    report(&mut uart, "frame_total", &mut totals);
+    report(&mut uart, "controller_tick", &mut controller_only);
+    for part in Part::ALL {
+        if let Some(s) = slots.get_mut(part as usize) {
+            // Parts the controller never enters (the stand-in has no outputs) are left out.
+            if s.iter().any(|&c| c != 0) {
+                report(&mut uart, part.name(), s);
+            }
+        }
+    }
+
+    let (baseline, b) = time_sqrt(&timer, |x| x);
+    let (soft, s) = time_sqrt(&timer, libm::sqrt);
+    let (hard, h) = time_sqrt(&timer, timing::vsqrt);
+    black_box((b, s, h));
+    let per_call = |c: u32| u64::from(c.saturating_sub(baseline) * INSTRUCTIONS_PER_COUNT);
+    line(&mut uart, "sqrt_calls", u64::from(SQRT_CALLS));
+    line(
+        &mut uart,
+        "libm_sqrt_instructions_x1000_per_call",
+        per_call(soft) * 1000 / u64::from(SQRT_CALLS),
+    );
+    line(
+        &mut uart,
+        "vsqrt_instructions_x1000_per_call",
+        per_call(hard) * 1000 / u64::from(SQRT_CALLS),
+    );
+    // The two must agree bit for bit, or routing sqrt to the FPU would change the answers.
+    let mut mismatches = 0;
+    let specials = [
+        0.0,
+        -0.0,
+        1.0,
+        2.0,
+        f64::MIN_POSITIVE,
+        5e-324,
+        1e300,
+        f64::MAX,
+        f64::INFINITY,
+    ];
+    // Positive finite doubles from every binade, subnormals included (a 64-bit LCG's bits
+    // with the sign cleared and the exponent kept below all-ones).
+    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+    for _ in 0..20_000 {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        let x = f64::from_bits((seed >> 1) % 0x7FF0_0000_0000_0000);
+        if libm::sqrt(x).to_bits() != timing::vsqrt(x).to_bits() {
+            mismatches += 1;
+        }
+    }
+    for x in specials {
+        if libm::sqrt(x).to_bits() != timing::vsqrt(x).to_bits() {
+            mismatches += 1;
+        }
+    }
+    line(&mut uart, "sqrt_bit_mismatches", mismatches);
+    let stack = timing::stack_use();
+    line(&mut uart, "stack_used_bytes_boot", u64::from(boot.used));
+    line(
+        &mut uart,
+        "stack_used_bytes_frames_and_report",
+        u64::from(stack.used),
+    );
+    line(&mut uart, "stack_available_bytes", u64::from(stack.size));
+    line(
+        &mut uart,
+        "controller_bytes",
+        core::mem::size_of::<Controller>() as u64,
+    );
+    line(
+        &mut uart,
+        "server_bytes",
+        core::mem::size_of::<Server>() as u64,
+    );
+    board::exit(true)
+}
