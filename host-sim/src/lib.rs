@@ -2,6 +2,7 @@
 //! seeded problem generators, and the command-line front end built on them.
 
 pub mod example_run;
+pub mod hil;
 pub mod hybrid;
 pub mod plot;
 pub mod qp_check;

@@ -1,0 +1,598 @@
+//! Hardware-in-the-loop link to the firmware running in QEMU: starts
+//! `qemu-system-arm -machine mps2-an500 -cpu cortex-m7` on the firmware ELF as a child
+//! process, talks to the firmware's UART with `controller::protocol` frames, and makes sure
+//! the child is gone on every way out.
+//!
+//! Owns the QEMU process, its UART and monitor connections and the host's end of the frame
+//! exchange. Does not own the frame format (`controller::protocol`) or what the firmware
+//! computes.
+//!
+//! # Why a Unix socket for the UART
+//!
+//! QEMU's UART is a chardev `socket,path=…,server=on,wait=on` that this side connects to:
+//! - it is binary-clean: with `-nographic` alone the UART shares stdio with QEMU's monitor
+//!   multiplexer, which reads 0x01 (Ctrl-A) as an escape, and COBS frames contain 0x01;
+//!   a pty would need raw-mode termios set up on top;
+//! - the standard library's `UnixStream` has read timeouts, which is what a reply deadline
+//!   is made of (stdio pipes would need a reader thread);
+//! - `wait=on` holds the guest until the host has connected, so no byte is lost at boot;
+//! - a socket file in a private temporary directory cannot collide with anyone else's run,
+//!   as a TCP port could.
+//!
+//! QEMU's stdout is discarded and its stderr kept for the error if it dies. A second socket
+//! carries QEMU's human monitor, used to read the target's RAM (stack depth).
+//!
+//! # Cleanup
+//!
+//! [`HilLink`]'s `Drop` kills the child by its handle and waits for it, so a failure, a
+//! timeout or a panic unwinding through the caller all end QEMU. Ctrl-C: after
+//! [`install_interrupt_handler`], SIGINT sets a flag that every wait checks, so the caller
+//! gets [`HilError::Interrupted`] and the link is dropped on the way out.
+
+use std::io::{self, Read, Write};
+use std::os::unix::net::UnixStream;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::time::{Duration, Instant};
+
+use controller::protocol::{Decoder, Event, Rejection, Reply, State, encode};
+
+/// How a [`HilLink`] starts QEMU and how long it waits.
+#[derive(Clone, Debug)]
+pub struct HilConfig {
+    /// The QEMU binary (looked up on `PATH` if it has no directory part).
+    pub qemu: PathBuf,
+    /// The firmware ELF.
+    pub elf: PathBuf,
+    /// How long QEMU may take to open its UART socket.
+    pub start_timeout: Duration,
+    /// How long a reply may take.
+    pub reply_timeout: Duration,
+}
+
+impl HilConfig {
+    /// `qemu-system-arm` from `PATH`, the given ELF, 10 s to start and 10 s per reply
+    /// (generous: a tick is well under a millisecond of emulated time, but the machine is
+    /// shared and these are deadlines against a hang, not measurements).
+    #[must_use]
+    pub fn new(elf: impl Into<PathBuf>) -> Self {
+        Self {
+            qemu: PathBuf::from("qemu-system-arm"),
+            elf: elf.into(),
+            start_timeout: Duration::from_secs(10),
+            reply_timeout: Duration::from_secs(10),
+        }
+    }
+}
+
+/// What can go wrong on the link.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum HilError {
+    /// The firmware ELF does not exist.
+    #[error("firmware ELF {0} not found (build it: cd firmware && cargo build --release)")]
+    MissingElf(PathBuf),
+    /// QEMU could not be started.
+    #[error("cannot start {program}: {source}")]
+    Spawn {
+        /// The program that was run.
+        program: PathBuf,
+        /// Why it could not be.
+        source: io::Error,
+    },
+    /// QEMU exited by itself.
+    #[error("QEMU exited ({status}): {stderr}")]
+    QemuExited {
+        /// Its exit status.
+        status: ExitStatus,
+        /// What it wrote to stderr.
+        stderr: String,
+    },
+    /// QEMU did not open a socket in time.
+    #[error("QEMU did not open {socket} within {timeout:?}")]
+    StartTimeout {
+        /// The socket it should have opened.
+        socket: PathBuf,
+        /// How long we waited.
+        timeout: Duration,
+    },
+    /// No reply frame arrived in time.
+    #[error("no reply from the firmware within {0:?}")]
+    Timeout(Duration),
+    /// A reply frame failed the host's checks.
+    #[error("reply frame rejected by the host: {0}")]
+    BadReply(Rejection),
+    /// The QEMU monitor did not answer as expected.
+    #[error("QEMU monitor: {0}")]
+    Monitor(String),
+    /// Ctrl-C was pressed.
+    #[error("interrupted (Ctrl-C)")]
+    Interrupted,
+    /// Socket or file i/o failed.
+    #[error("i/o: {0}")]
+    Io(#[from] io::Error),
+}
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+static HANDLER: OnceLock<Result<(), String>> = OnceLock::new();
+
+/// Makes Ctrl-C (SIGINT) set a flag that every wait on the link checks, so a run in progress
+/// returns [`HilError::Interrupted`] and its QEMU is killed when the link is dropped.
+/// Idempotent; fails if another SIGINT handler was installed through `ctrlc` first.
+pub fn install_interrupt_handler() -> Result<(), HilError> {
+    HANDLER
+        .get_or_init(|| {
+            ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst))
+                .map_err(|e| e.to_string())
+        })
+        .clone()
+        .map_err(|e| HilError::Io(io::Error::other(e)))
+}
+
+/// Whether Ctrl-C has been pressed since the start or the last [`clear_interrupt`].
+#[must_use]
+pub fn interrupted() -> bool {
+    INTERRUPTED.load(Ordering::SeqCst)
+}
+
+/// Forgets an earlier Ctrl-C (for a caller that handled it and goes on).
+pub fn clear_interrupt() {
+    INTERRUPTED.store(false, Ordering::SeqCst);
+}
+
+/// A private directory for the sockets, removed when dropped.
+#[derive(Debug)]
+struct ScratchDir(PathBuf);
+
+impl ScratchDir {
+    fn new() -> io::Result<Self> {
+        static COUNTER: AtomicU32 = AtomicU32::new(0);
+        let n = COUNTER.fetch_add(1, Ordering::SeqCst);
+        let path = std::env::temp_dir().join(format!("amber2-hil-{}-{n}", std::process::id()));
+        std::fs::create_dir(&path)?;
+        Ok(Self(path))
+    }
+}
+
+impl Drop for ScratchDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A running firmware in QEMU and the host's end of its UART.
+pub struct HilLink {
+    child: Child,
+    uart: UnixStream,
+    monitor: UnixStream,
+    decoder: Decoder<Reply>,
+    pending: Vec<u8>,
+    next_sequence: u32,
+    reply_timeout: Duration,
+    scratch: ScratchDir,
+}
+
+impl std::fmt::Debug for HilLink {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("HilLink")
+            .field("pid", &self.child.id())
+            .field("next_sequence", &self.next_sequence)
+            .finish_non_exhaustive()
+    }
+}
+
+impl HilLink {
+    /// Starts QEMU on the ELF and connects to its UART and monitor.
+    pub fn start(config: &HilConfig) -> Result<Self, HilError> {
+        if !config.elf.is_file() {
+            return Err(HilError::MissingElf(config.elf.clone()));
+        }
+        let scratch = ScratchDir::new()?;
+        let uart_path = scratch.0.join("uart.sock");
+        let monitor_path = scratch.0.join("monitor.sock");
+        let child = Command::new(&config.qemu)
+            .args(["-machine", "mps2-an500", "-cpu", "cortex-m7", "-nographic"])
+            .arg("-chardev")
+            .arg(format!(
+                "socket,id=uart0,path={},server=on,wait=on",
+                uart_path.display()
+            ))
+            .args(["-serial", "chardev:uart0"])
+            .arg("-monitor")
+            .arg(format!(
+                "unix:{},server=on,wait=off",
+                monitor_path.display()
+            ))
+            .args(["-semihosting-config", "enable=on,target=native"])
+            .arg("-kernel")
+            .arg(&config.elf)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .map_err(|source| HilError::Spawn {
+                program: config.qemu.clone(),
+                source,
+            })?;
+        // From here on a failure must not leak the child: hold it in a guard until the link
+        // owns it.
+        let mut guard = ChildGuard(Some(child));
+        let deadline = Instant::now() + config.start_timeout;
+        let uart = connect(&mut guard, &uart_path, deadline, config.start_timeout)?;
+        let monitor = connect(&mut guard, &monitor_path, deadline, config.start_timeout)?;
+        uart.set_read_timeout(Some(Duration::from_millis(50)))?;
+        monitor.set_read_timeout(Some(Duration::from_millis(50)))?;
+        let Some(child) = guard.0.take() else {
+            return Err(HilError::Io(io::Error::other("child handle lost")));
+        };
+        let mut link = Self {
+            child,
+            uart,
+            monitor,
+            decoder: Decoder::new(),
+            pending: Vec::new(),
+            next_sequence: 1,
+            reply_timeout: config.reply_timeout,
+            scratch,
+        };
+        link.monitor_command(None)?;
+        Ok(link)
+    }
+
+    /// QEMU's process id.
+    #[must_use]
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// The sequence number the next [`HilLink::exchange`] will use.
+    #[must_use]
+    pub fn next_sequence(&self) -> u32 {
+        self.next_sequence
+    }
+
+    /// Reply frames this side rejected so far.
+    #[must_use]
+    pub fn replies_rejected(&self) -> u32 {
+        self.decoder.rejected()
+    }
+
+    /// Sends `state` with the next sequence number and waits for the reply. Returns the
+    /// sequence number used and the reply (check its status: the firmware may have rejected
+    /// the frame).
+    pub fn exchange(&mut self, state: &State) -> Result<(u32, Reply), HilError> {
+        let sequence = self.next_sequence;
+        self.next_sequence = sequence.wrapping_add(1);
+        self.send_raw(&encode(sequence, state))?;
+        Ok((sequence, self.receive()?))
+    }
+
+    /// Sends bytes as they are (for injecting bad frames); read the replies with
+    /// [`HilLink::receive`], one per frame the bytes end.
+    pub fn send_raw(&mut self, bytes: &[u8]) -> Result<(), HilError> {
+        self.uart.write_all(bytes)?;
+        self.uart.flush()?;
+        Ok(())
+    }
+
+    /// Waits for the next reply frame.
+    pub fn receive(&mut self) -> Result<Reply, HilError> {
+        let deadline = Instant::now() + self.reply_timeout;
+        loop {
+            while !self.pending.is_empty() {
+                let byte = self.pending.remove(0);
+                match self.decoder.push(byte) {
+                    Some(Event::Accepted { payload, .. }) => return Ok(payload),
+                    Some(Event::Rejected(why)) => return Err(HilError::BadReply(why)),
+                    None => {}
+                }
+            }
+            self.check_alive()?;
+            if interrupted() {
+                return Err(HilError::Interrupted);
+            }
+            if Instant::now() >= deadline {
+                return Err(HilError::Timeout(self.reply_timeout));
+            }
+            let mut buf = [0u8; 512];
+            match self.uart.read(&mut buf) {
+                Ok(0) => self.check_alive()?,
+                Ok(n) => self.pending.extend_from_slice(&buf[..n]),
+                Err(e) if would_block(&e) => {}
+                Err(e) => return Err(e.into()),
+            }
+        }
+    }
+
+    /// `len` bytes of the target's memory from physical address `address`, through QEMU's
+    /// monitor (`pmemsave`), with the guest paused meanwhile.
+    pub fn read_memory(&mut self, address: u32, len: u32) -> Result<Vec<u8>, HilError> {
+        let file = self.scratch.0.join("memory.bin");
+        self.monitor_command(Some("stop"))?;
+        self.monitor_command(Some(&format!(
+            "pmemsave {address:#x} {len} \"{}\"",
+            file.display()
+        )))?;
+        self.monitor_command(Some("cont"))?;
+        let bytes = std::fs::read(&file)?;
+        if bytes.len() != len as usize {
+            return Err(HilError::Monitor(format!(
+                "pmemsave wrote {} bytes, not {len}",
+                bytes.len()
+            )));
+        }
+        Ok(bytes)
+    }
+
+    /// Kills QEMU and waits for it; returns how it ended. (Dropping the link does the same.)
+    pub fn shutdown(mut self) -> Result<ExitStatus, HilError> {
+        self.child.kill()?;
+        Ok(self.child.wait()?)
+    }
+
+    /// Sends a monitor command (or none, to read the greeting) and waits for the next prompt.
+    fn monitor_command(&mut self, command: Option<&str>) -> Result<String, HilError> {
+        let deadline = Instant::now() + self.reply_timeout;
+        let monitor = &mut self.monitor;
+        if let Some(command) = command {
+            monitor.write_all(command.as_bytes())?;
+            monitor.write_all(b"\n")?;
+        }
+        let mut answer = Vec::new();
+        let mut buf = [0u8; 256];
+        while !answer.ends_with(b"(qemu) ") {
+            if Instant::now() >= deadline {
+                return Err(HilError::Monitor(format!(
+                    "no prompt after {command:?} within {:?}",
+                    self.reply_timeout
+                )));
+            }
+            match monitor.read(&mut buf) {
+                Ok(0) => return Err(HilError::Monitor("monitor closed".into())),
+                Ok(n) => answer.extend_from_slice(&buf[..n]),
+                Err(e) if would_block(&e) => {}
+                Err(e) => return Err(e.into()),
+            }
+        }
+        Ok(String::from_utf8_lossy(&answer).into_owned())
+    }
+
+    fn check_alive(&mut self) -> Result<(), HilError> {
+        if let Some(status) = self.child.try_wait()? {
+            return Err(HilError::QemuExited {
+                status,
+                stderr: read_stderr(&mut self.child),
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Drop for HilLink {
+    fn drop(&mut self) {
+        // Killing an exited child fails harmlessly; waiting reaps it either way.
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Owns the child until [`HilLink`] does, killing it if start-up fails.
+struct ChildGuard(Option<Child>);
+
+impl Drop for ChildGuard {
+    fn drop(&mut self) {
+        if let Some(child) = self.0.as_mut() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+}
+
+fn connect(
+    guard: &mut ChildGuard,
+    socket: &Path,
+    deadline: Instant,
+    timeout: Duration,
+) -> Result<UnixStream, HilError> {
+    loop {
+        if let Some(child) = guard.0.as_mut() {
+            if let Some(status) = child.try_wait()? {
+                return Err(HilError::QemuExited {
+                    status,
+                    stderr: read_stderr(child),
+                });
+            }
+        }
+        if interrupted() {
+            return Err(HilError::Interrupted);
+        }
+        if let Ok(stream) = UnixStream::connect(socket) {
+            return Ok(stream);
+        }
+        if Instant::now() >= deadline {
+            return Err(HilError::StartTimeout {
+                socket: socket.to_path_buf(),
+                timeout,
+            });
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+fn read_stderr(child: &mut Child) -> String {
+    let mut text = String::new();
+    if let Some(stderr) = child.stderr.as_mut() {
+        let _ = stderr.read_to_string(&mut text);
+    }
+    text.trim().to_owned()
+}
+
+fn would_block(e: &io::Error) -> bool {
+    matches!(
+        e.kind(),
+        io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut | io::ErrorKind::Interrupted
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    //! The host side of the codec: CRC-32 against the `crc` crate, and round trips and
+    //! corruption of arbitrary states and replies (proptest).
+    use super::*;
+    use controller::protocol::{
+        ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, WireFrame, cobs_decode,
+        cobs_encode, crc32,
+    };
+    use proptest::prelude::*;
+
+    fn any_f64() -> impl Strategy<Value = f64> {
+        // Every bit pattern, NaNs with payloads included: the wire must carry them all.
+        any::<u64>().prop_map(f64::from_bits)
+    }
+
+    fn any_state() -> impl Strategy<Value = State> {
+        (
+            any_f64(),
+            prop::array::uniform9(any_f64()),
+            prop::array::uniform9(any_f64()),
+            any::<u32>(),
+            prop::array::uniform9(any_f64()),
+        )
+            .prop_map(|(time, q, qd, step, q_plus)| State {
+                time,
+                q,
+                qd,
+                step,
+                q_plus,
+            })
+    }
+
+    fn any_reply() -> impl Strategy<Value = Reply> {
+        (
+            any::<u32>(),
+            prop::array::uniform6(any_f64()),
+            prop::array::uniform11(any_f64()),
+            any::<u32>(),
+            any::<u32>(),
+            0u8..=8,
+        )
+            .prop_map(|(echo, torques, d, iterations, rejected, why)| Reply {
+                echo,
+                torques,
+                status: ControlStatus::Fallback,
+                diagnostics: Diagnostics {
+                    wrench: [d[0], d[1], d[2]],
+                    barriers: [d[3], d[4], d[5], d[6], d[7]],
+                    clf_relaxations: [d[8], d[9], d[10]],
+                    qp_iterations: iterations,
+                    qp_status: QpStatus::Infeasible,
+                },
+                rejected,
+                last_rejection: Rejection::from_code(why),
+            })
+    }
+
+    fn decode_all<P: Payload>(bytes: &[u8]) -> (Vec<Event<P>>, Decoder<P>) {
+        let mut d = Decoder::<P>::new();
+        let events = bytes.iter().filter_map(|&b| d.push(b)).collect();
+        (events, d)
+    }
+
+    fn bits<const N: usize>(v: &[f64; N]) -> [u64; N] {
+        v.map(f64::to_bits)
+    }
+
+    #[test]
+    fn crc32_matches_the_crc_crate() {
+        let oracle = crc::Crc::<u32>::new(&crc::CRC_32_ISO_HDLC);
+        let mut data = Vec::new();
+        for n in 0..600u32 {
+            data.push((n.wrapping_mul(2_654_435_761) >> 13) as u8);
+            assert_eq!(
+                crc32(&data),
+                oracle.checksum(&data),
+                "length {}",
+                data.len()
+            );
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn states_round_trip_bit_for_bit(seq in any::<u32>(), s in any_state()) {
+            let frame = encode(seq, &s);
+            prop_assert!(frame.len() <= MAX_WIRE);
+            let (events, d) = decode_all::<State>(&frame);
+            prop_assert_eq!(events.len(), 1);
+            let Event::Accepted { sequence, payload } = events[0] else {
+                return Err(TestCaseError::fail(format!("{events:?}")));
+            };
+            prop_assert_eq!(sequence, seq);
+            prop_assert_eq!(payload.time.to_bits(), s.time.to_bits());
+            prop_assert_eq!(bits(&payload.q), bits(&s.q));
+            prop_assert_eq!(bits(&payload.qd), bits(&s.qd));
+            prop_assert_eq!(bits(&payload.q_plus), bits(&s.q_plus));
+            prop_assert_eq!(payload.step, s.step);
+            prop_assert_eq!(d.rejected(), 0);
+        }
+
+        #[test]
+        fn replies_round_trip_bit_for_bit(seq in any::<u32>(), r in any_reply()) {
+            let (events, _) = decode_all::<Reply>(&encode(seq, &r));
+            let [Event::Accepted { payload, .. }] = events[..] else {
+                return Err(TestCaseError::fail(format!("{events:?}")));
+            };
+            prop_assert_eq!(bits(&payload.torques), bits(&r.torques));
+            prop_assert_eq!(bits(&payload.diagnostics.wrench), bits(&r.diagnostics.wrench));
+            prop_assert_eq!(bits(&payload.diagnostics.barriers), bits(&r.diagnostics.barriers));
+            prop_assert_eq!(
+                bits(&payload.diagnostics.clf_relaxations),
+                bits(&r.diagnostics.clf_relaxations)
+            );
+            prop_assert_eq!(payload.echo, r.echo);
+            prop_assert_eq!(payload.rejected, r.rejected);
+            prop_assert_eq!(payload.last_rejection, r.last_rejection);
+        }
+
+        #[test]
+        fn a_corrupted_frame_is_never_accepted(
+            s in any_state(),
+            at in any::<prop::sample::Index>(),
+            mask in 1u8..=255,
+        ) {
+            let mut frame = encode(5, &s).to_vec();
+            let i = at.index(frame.len());
+            frame[i] ^= mask;
+            let (events, d) = decode_all::<State>(&frame);
+            prop_assert!(events.iter().all(|e| matches!(e, Event::Rejected(_))), "{:?}", events);
+            prop_assert_eq!(d.last_sequence(), None);
+        }
+
+        #[test]
+        fn cobs_round_trips_any_bytes(raw in prop::collection::vec(any::<u8>(), 0..=256)) {
+            let mut out = WireFrame::new();
+            prop_assert!(cobs_encode(&raw, &mut out));
+            prop_assert!(out.iter().all(|&b| b != 0));
+            let mut back = [0u8; 1024];
+            let n = cobs_decode(&out, &mut back).unwrap();
+            prop_assert_eq!(&back[..n], &raw[..]);
+        }
+    }
+
+    #[test]
+    fn a_missing_elf_is_an_error_not_a_skip() {
+        let err = HilLink::start(&HilConfig::new("/nonexistent/firmware.elf")).unwrap_err();
+        assert!(matches!(err, HilError::MissingElf(_)), "{err}");
+    }
+
+    #[test]
+    fn a_missing_qemu_is_an_error() {
+        // Any existing file stands in for the ELF; the program is what is missing.
+        let mut config = HilConfig::new(env!("CARGO_MANIFEST_DIR").to_owned() + "/Cargo.toml");
+        config.qemu = PathBuf::from("/nonexistent/qemu-system-arm");
+        let err = HilLink::start(&config).unwrap_err();
+        assert!(matches!(err, HilError::Spawn { .. }), "{err}");
+    }
+}
