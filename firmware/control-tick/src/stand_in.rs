@@ -207,7 +207,9 @@ impl StandIn {
 
     fn fallback(&mut self, u_ref: &[f64; JOINTS], why: QpStatus, x: &[f64; N]) -> TickOutput {
         let limit = self.settings.torque_limit;
-        let torques = u_ref.map(|u| u.clamp(-limit, limit));
+        // max/min rather than clamp: clamp panics when its bounds are out of order, and the
+        // compiler cannot see that `limit` was validated positive.
+        let torques = u_ref.map(|u| u.max(-limit).min(limit));
         self.held = torques;
         self.warm = ActiveSet::empty();
         TickOutput {
@@ -335,9 +337,18 @@ impl TickController for StandIn {
             let j = index::JOINT_START + i;
             let e = state.q[j] - state.q_plus[j];
             let eta = state.qd[j] + s.clf_slope * e;
-            values[g] += eta * eta;
-            rate_terms[g] += 2.0 * eta * (s.clf_slope * state.qd[j] - drift[j]);
-            for (a, &c) in p.ineq_matrix[CLF_ROWS + g].iter_mut().zip(&accel[j]) {
+            // `g` comes from a table, so the compiler cannot see it is below 3: `get` keeps
+            // a bounds-check panic out of the image (the firmware's panic check).
+            let (Some(v), Some(r), Some(row)) = (
+                values.get_mut(g),
+                rate_terms.get_mut(g),
+                p.ineq_matrix.get_mut(CLF_ROWS + g),
+            ) else {
+                continue;
+            };
+            *v += eta * eta;
+            *r += 2.0 * eta * (s.clf_slope * state.qd[j] - drift[j]);
+            for (a, &c) in row.iter_mut().zip(&accel[j]) {
                 *a += 2.0 * eta * c;
             }
         }
@@ -347,29 +358,46 @@ impl TickController for StandIn {
         }
 
         probe.enter(Part::Cbfs);
-        // h = aᵀq + b; ḧ + k₁ḣ + k₀h ≥ 0 ⇔ −aᵀ(accel·x) ≤ k₁ḣ + k₀h − aᵀdrift.
-        let torso = [index::SF, index::SA, index::SK, index::SH];
-        let barriers: [(&[usize], f64, f64); 5] = [
-            (&[index::SK], 1.0, 0.0),
-            (&[index::NSK], 1.0, 0.0),
-            (&[index::SK], -1.0, s.knee_max),
-            (&[index::NSK], -1.0, s.knee_max),
-            (&torso, -1.0, s.torso_max),
+        // h = aᵀq + b; ḧ + k₁ḣ + k₀h ≥ 0 ⇔ −aᵀ(accel·x) ≤ k₁ḣ + k₀h − aᵀdrift. Each a is a
+        // full coefficient vector so that every sum is a zip over fixed arrays (no index that
+        // could be out of bounds, as the firmware's panic check requires).
+        let unit = |c: usize, sign: f64| {
+            let mut a = [0.0; 9];
+            if let Some(v) = a.get_mut(c) {
+                *v = sign;
+            }
+            a
+        };
+        let mut torso = [0.0; 9];
+        for c in [index::SF, index::SA, index::SK, index::SH] {
+            if let Some(v) = torso.get_mut(c) {
+                *v = -1.0;
+            }
+        }
+        let barriers: [([f64; 9], f64); 5] = [
+            (unit(index::SK, 1.0), 0.0),
+            (unit(index::NSK, 1.0), 0.0),
+            (unit(index::SK, -1.0), s.knee_max),
+            (unit(index::NSK, -1.0), s.knee_max),
+            (torso, s.torso_max),
         ];
         let mut barrier_values = [0.0; 5];
-        for (b, (coordinates, sign, offset)) in barriers.iter().enumerate() {
-            let (mut h, mut hd, mut drift_term) = (*offset, 0.0, 0.0);
-            let row = &mut p.ineq_matrix[CBF_ROWS + b];
-            for &c in coordinates.iter() {
-                h += sign * state.q[c];
-                hd += sign * state.qd[c];
-                drift_term += sign * drift[c];
-                for (a, &m) in row.iter_mut().zip(&accel[c]) {
-                    *a -= sign * m;
+        let cbf_rows = p.ineq_matrix.iter_mut().zip(p.ineq_rhs.iter_mut()).skip(CBF_ROWS);
+        for ((a, offset), ((row, rhs), value)) in barriers
+            .iter()
+            .zip(cbf_rows.zip(barrier_values.iter_mut()))
+        {
+            let dot = |v: &[f64]| a.iter().zip(v).map(|(a, v)| a * v).sum::<f64>();
+            let h = offset + dot(&state.q);
+            let hd = dot(&state.qd);
+            let drift_term = dot(drift.as_slice());
+            for (&coefficient, accel_row) in a.iter().zip(&accel) {
+                for (entry, &m) in row.iter_mut().zip(accel_row) {
+                    *entry -= coefficient * m;
                 }
             }
-            barrier_values[b] = h;
-            p.ineq_rhs[CBF_ROWS + b] = s.barrier_k1 * hd + s.barrier_k0 * h - drift_term;
+            *value = h;
+            *rhs = s.barrier_k1 * hd + s.barrier_k0 * h - drift_term;
         }
 
         probe.enter(Part::QpSolve);
