@@ -382,10 +382,13 @@ impl TickController for StandIn {
             (torso, s.torso_max),
         ];
         let mut barrier_values = [0.0; 5];
-        let cbf_rows = p.ineq_matrix.iter_mut().zip(p.ineq_rhs.iter_mut()).skip(CBF_ROWS);
-        for ((a, offset), ((row, rhs), value)) in barriers
-            .iter()
-            .zip(cbf_rows.zip(barrier_values.iter_mut()))
+        let cbf_rows = p
+            .ineq_matrix
+            .iter_mut()
+            .zip(p.ineq_rhs.iter_mut())
+            .skip(CBF_ROWS);
+        for ((a, offset), ((row, rhs), value)) in
+            barriers.iter().zip(cbf_rows.zip(barrier_values.iter_mut()))
         {
             let dot = |v: &[f64]| a.iter().zip(v).map(|(a, v)| a * v).sum::<f64>();
             let h = offset + dot(&state.q);
