@@ -1,6 +1,7 @@
 //! Instruction counts on the emulated Cortex-M7 (run it under `-icount shift=0`; see the
 //! README): every frame of the test sequence through the server as the firmware handles it,
-//! split into the controller's parts and the frame codec around them; one libm `sqrt`
+//! split into the controller's parts and the frame codec around them (`frame_total` is the
+//! work at a frame's delimiter: decode, tick, encode; the bytes before it are reported apart); one libm `sqrt`
 //! against one VSQRT.F64; and the deepest stack reached. Prints `key value` lines, counts in
 //! instructions (SysTick counts × 40).
 #![no_std]
@@ -15,7 +16,7 @@ use firmware::timing::{self, INSTRUCTIONS_PER_COUNT, TickProbe, Timer};
 use firmware::{Controller, controller, place};
 
 use control_tick::text::{Sink, decimal};
-use control_tick::{ControlStatus, Part, Server, sequence};
+use control_tick::{ControlStatus, NoProbe, Part, Server, sequence};
 
 const TICKS: usize = 400;
 const SQRT_CALLS: u32 = 2000;
@@ -71,16 +72,21 @@ fn main() -> ! {
     let mut replies = Decoder::<Reply>::new();
     let mut totals = [0u32; TICKS];
     let mut controller_only = [0u32; TICKS];
+    let mut receiving = [0u32; TICKS];
     for k in 0..TICKS {
         let frame = encode(k as u32 + 1, &sequence::state(k as u32));
         let Some((&delimiter, body)) = frame.split_last() else {
             board::exit(false)
         };
+        // Bytes before the delimiter only accumulate; timed as one interval.
+        let start = timer.now();
         for &byte in body {
-            let mut probe = TickProbe::start(&timer);
-            if server.on_byte(byte, controller, &mut probe).is_some() {
+            if server.on_byte(byte, controller, &mut NoProbe).is_some() {
                 board::exit(false);
             }
+        }
+        if let Some(r) = receiving.get_mut(k) {
+            *r = Timer::counts(start, timer.now());
         }
         // The delimiter is where the work happens: decode, tick, encode the reply.
         let mut probe = TickProbe::start(&timer);
@@ -112,6 +118,7 @@ fn main() -> ! {
     line(&mut uart, "ticks_solved", solved);
     report(&mut uart, "frame_total", &mut totals);
     report(&mut uart, "controller_tick", &mut controller_only);
+    report(&mut uart, "frame_bytes_before_delimiter", &mut receiving);
     for part in Part::ALL {
         if let Some(s) = slots.get_mut(part as usize) {
             // Parts the controller never enters (the stand-in has no outputs) are left out.
