@@ -129,6 +129,40 @@ fn pid_gone(pid: u32) -> bool {
     !Path::new(&format!("/proc/{pid}")).exists()
 }
 
+/// Text written by `control_tick::text` on the host.
+struct Text(Vec<u8>);
+
+impl control_tick::text::Sink for Text {
+    fn put(&mut self, byte: u8) {
+        self.0.push(byte);
+    }
+}
+
+/// The committed golden file (what the firmware printed in QEMU, compared byte for byte by
+/// `.ci/firmware`) is also exactly what the host computes: one more bit-for-bit check of
+/// target against host, and it needs no QEMU, so it runs with every `cargo test`.
+#[test]
+fn the_golden_file_is_what_the_host_computes() {
+    let golden = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../firmware/golden/golden.txt"),
+    )
+    .unwrap();
+    let lines: Vec<&str> = golden.lines().collect();
+    let ticks = &lines[1..lines.len() - 1];
+    assert_eq!(ticks.len(), 200);
+    let mut host = host_controller();
+    for (k, line) in ticks.iter().enumerate() {
+        let out = host.tick(&sequence::state(k as u32), &mut NoProbe);
+        let mut text = Text(Vec::new());
+        control_tick::text::golden_line(&mut text, k as u32, &out);
+        assert_eq!(
+            String::from_utf8(text.0).unwrap().trim_end(),
+            *line,
+            "tick {k}"
+        );
+    }
+}
+
 #[test]
 #[ignore = "needs qemu-system-arm and the firmware ELF: run by .ci/firmware"]
 fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
