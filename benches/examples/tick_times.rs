@@ -4,8 +4,8 @@
 //! Each tick is replayed `REPEATS` times through a controller whose warm start is the one
 //! the walk had (restored before each repetition), and the median of the repetitions is
 //! its time; the report gives the median and the maximum of those over the walk. The same
-//! for each QP with qp-lite (cold, and warm from the previous QP's active set) and Clarabel.
-//! `cargo run --release -p benches --example tick_times`.
+//! for each QP with qp-lite (cold, and warm from the previous QP's active set), Clarabel and,
+//! with `--features osqp`, OSQP. `cargo run --release -p benches --example tick_times`.
 use std::time::Instant;
 
 use controller::biped::BipedModel;
@@ -110,4 +110,47 @@ fn main() {
         })
         .collect();
     report("Clarabel (set-up + solve)", clarabel);
+    #[cfg(feature = "osqp")]
+    report("OSQP 0.6 (set-up + solve)", osqp_times(&run.qps));
+}
+
+/// OSQP on each QP from scratch (set-up and solve), ε = 1e-6, polishing on, as in the qp
+/// benchmark.
+#[cfg(feature = "osqp")]
+fn osqp_times(qps: &[controller::walking::WalkingQp]) -> Vec<f64> {
+    use controller::walking::layout::{EQUALITIES, INEQUALITIES, VARIABLES};
+    use osqp::{CscMatrix, Problem, Settings};
+    let settings = Settings::default()
+        .verbose(false)
+        .eps_abs(1e-6)
+        .eps_rel(1e-6)
+        .polish(true);
+    qps.iter()
+        .map(|p| {
+            let start = Instant::now();
+            let hessian = CscMatrix::from_row_iter_dense(
+                VARIABLES,
+                VARIABLES,
+                p.hessian.iter().flatten().copied(),
+            )
+            .into_upper_tri();
+            let a = CscMatrix::from_row_iter_dense(
+                EQUALITIES + INEQUALITIES,
+                VARIABLES,
+                p.eq_matrix.iter().chain(&p.ineq_matrix).flatten().copied(),
+            );
+            let lower: Vec<f64> = p
+                .eq_rhs
+                .iter()
+                .copied()
+                .chain(std::iter::repeat_n(f64::NEG_INFINITY, INEQUALITIES))
+                .collect();
+            let upper: Vec<f64> = p.eq_rhs.iter().chain(&p.ineq_rhs).copied().collect();
+            if let Ok(mut problem) = Problem::new(hessian, &p.linear, a, &lower, &upper, &settings)
+            {
+                std::hint::black_box(problem.solve().x().map(|x| x[0]));
+            }
+            start.elapsed().as_secs_f64()
+        })
+        .collect()
 }

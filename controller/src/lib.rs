@@ -15,6 +15,7 @@ mod error;
 pub mod example;
 pub mod integrate;
 mod jet;
+pub mod protocol;
 mod spectrum;
 pub mod walking;
 

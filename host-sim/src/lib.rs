@@ -9,6 +9,7 @@
 //! - [`plot`] and [`output`]: SVG figures, and files written atomically into an output
 //!   directory;
 //! - [`config`]: gaits, controller, model and simulation as TOML files;
+//! - [`hil`]: the host side of the host-in-the-loop run (QEMU and the serial link);
 //! - [`error`]: what can go wrong, by name.
 //!
 //! The controller and the model it simulates are the `no_std` crate `controller`; the test
@@ -17,6 +18,7 @@
 pub mod cli;
 pub mod config;
 pub mod error;
+pub mod hil;
 pub mod oracle;
 pub mod output;
 pub mod plot;

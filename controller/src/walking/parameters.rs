@@ -141,6 +141,8 @@ impl WalkingParameters {
     }
 }
 
+/// The default is the configuration the project walks: the host's main job and the
+/// firmware both start from it, so the two run the same controller.
 impl Default for WalkingParameters {
     fn default() -> Self {
         Self::thesis()
