@@ -157,6 +157,32 @@ pub struct ModelSection {
     pub gravity: f64,
 }
 
+impl From<&BipedParameters> for ModelSection {
+    fn from(m: &BipedParameters) -> Self {
+        Self {
+            foot_mass: m.foot.mass,
+            foot_toe: m.foot.toe,
+            foot_heel: m.foot.heel,
+            foot_ankle_height: m.foot.ankle_height,
+            foot_com_forward: m.foot.com_forward,
+            foot_com_below_ankle: m.foot.com_below_ankle,
+            foot_inertia: m.foot.inertia,
+            calf_mass: m.calf.mass,
+            calf_length: m.calf.length,
+            calf_com: m.calf.com_from_lower_joint,
+            calf_inertia: m.calf.inertia,
+            thigh_mass: m.thigh.mass,
+            thigh_length: m.thigh.length,
+            thigh_com: m.thigh.com_from_lower_joint,
+            thigh_inertia: m.thigh.inertia,
+            torso_mass: m.torso.mass,
+            torso_com: m.torso.com_above_hip,
+            torso_inertia: m.torso.inertia,
+            gravity: m.gravity,
+        }
+    }
+}
+
 /// How the walk is simulated.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -296,27 +322,7 @@ impl Config {
                     ControlMode::ClfQp => "clf-qp".into(),
                 },
             },
-            model: ModelSection {
-                foot_mass: m.foot.mass,
-                foot_toe: m.foot.toe,
-                foot_heel: m.foot.heel,
-                foot_ankle_height: m.foot.ankle_height,
-                foot_com_forward: m.foot.com_forward,
-                foot_com_below_ankle: m.foot.com_below_ankle,
-                foot_inertia: m.foot.inertia,
-                calf_mass: m.calf.mass,
-                calf_length: m.calf.length,
-                calf_com: m.calf.com_from_lower_joint,
-                calf_inertia: m.calf.inertia,
-                thigh_mass: m.thigh.mass,
-                thigh_length: m.thigh.length,
-                thigh_com: m.thigh.com_from_lower_joint,
-                thigh_inertia: m.thigh.inertia,
-                torso_mass: m.torso.mass,
-                torso_com: m.torso.com_above_hip,
-                torso_inertia: m.torso.inertia,
-                gravity: m.gravity,
-            },
+            model: ModelSection::from(m),
             simulation: SimulationSection {
                 steps,
                 control_rate: clock.rate,

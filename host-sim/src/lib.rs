@@ -10,6 +10,7 @@
 //!   directory;
 //! - [`config`]: gaits, controller, model and simulation as TOML files;
 //! - [`hil`]: the host side of the host-in-the-loop run (QEMU and the serial link);
+//! - [`urdf`]: the model as URDF, written and read;
 //! - [`error`]: what can go wrong, by name.
 //!
 //! The controller and the model it simulates are the `no_std` crate `controller`; the test
@@ -25,3 +26,4 @@ pub mod plot;
 pub mod qp_check;
 pub mod runs;
 pub mod sim;
+pub mod urdf;

@@ -94,6 +94,23 @@ enum Command {
         /// the model or the simulation.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
+        /// The robot from a URDF (a 7-link planar biped, as `model --export-urdf` writes),
+        /// replacing the configuration's model.
+        #[arg(long, value_name = "FILE")]
+        urdf: Option<PathBuf>,
+    },
+    /// The model as URDF: `--export-urdf FILE` writes the configuration's biped (stance foot
+    /// as the base link) for other tools (Pinocchio, RViz) to load and check.
+    Model {
+        /// Where to write the URDF.
+        #[arg(long, value_name = "FILE")]
+        export_urdf: PathBuf,
+        /// A configuration file whose model is written (default: the compiled-in one).
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+        /// Read the model from this URDF first (a round trip through this program).
+        #[arg(long, value_name = "FILE")]
+        urdf: Option<PathBuf>,
     },
     /// Rung 2 of the walk: keep a configuration's gait and search its barrier parameters and
     /// boundary functions (seeded random search, parallel over the cores, each trial a full
@@ -208,8 +225,9 @@ fn main() -> ExitCode {
             no_clarabel,
             gait,
             config,
+            urdf,
         } => {
-            let file = load_configs(gait, config);
+            let file = with_urdf(load_configs(gait, config), urdf.as_deref());
             let mut settings = match WalkSettings::from_config(&file) {
                 Ok(settings) => settings,
                 Err(e) => usage_error(e),
@@ -233,6 +251,15 @@ fn main() -> ExitCode {
                     ExitCode::FAILURE
                 }
             };
+        }
+        Command::Model {
+            export_urdf,
+            config,
+            urdf,
+        } => {
+            let file = with_urdf(load_configs(None, config), urdf.as_deref());
+            let text = host_sim::urdf::to_urdf(&file.biped_parameters(), &file.name);
+            ("model", write_file(&export_urdf, &text))
         }
         Command::Config { print_default: _ } => {
             print!(
@@ -308,6 +335,37 @@ fn load_configs(gait: Option<PathBuf>, config: Option<PathBuf>) -> Config {
         };
     }
     file
+}
+
+/// `config` with its model replaced by the URDF at `path`; a bad file is a usage error.
+fn with_urdf(mut config: Config, path: Option<&Path>) -> Config {
+    let Some(path) = path else { return config };
+    let text = match std::fs::read_to_string(path) {
+        Ok(text) => text,
+        Err(e) => usage_error(format!("--urdf {}: {e}", path.display())),
+    };
+    match host_sim::urdf::from_urdf(&text, config.model.gravity) {
+        Ok(parameters) => {
+            config.model = (&parameters).into();
+            config
+        }
+        Err(e) => usage_error(format!("--urdf {}: {e}", path.display())),
+    }
+}
+
+/// Writes one file atomically (its directory created if needed).
+fn write_file(path: &Path, text: &str) -> Result<(), RunError> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let written = OutputDir::check(dir)?.write(&name, text.as_bytes())?;
+    println!("wrote {}", written.display());
+    Ok(())
 }
 
 fn print_initial_condition(file: &Config, json: bool) -> Result<(), RunError> {

@@ -102,11 +102,15 @@ impl BoundaryFunctions {
             a < 0.0 && b * b - 4.0 * a * c > 0.0,
             "a parabola opening downwards that crosses the ground (a_u < 0, two real roots)",
         )?;
+        // Ahead of the step the lower boundary must fall below the ground for good, so a foot
+        // that lands late is still inside the safe set: its leading coefficient is negative
+        // (a_l < 0, or a_l = 0 and b_l < 0: a parabola).
+        let [a_l, b_l, _, _] = self.lower;
         ParameterError::require(
             "boundary.lower",
-            self.lower[0],
-            self.lower[0] < 0.0,
-            "a cubic falling below the ground ahead (a_l < 0)",
+            a_l,
+            a_l < 0.0 || (a_l == 0.0 && b_l < 0.0),
+            "a cubic falling below the ground ahead (a_l < 0, or a_l = 0 and b_l < 0)",
         )
     }
 
