@@ -193,6 +193,9 @@ pub struct SimulationSection {
     pub control_rate: f64,
     /// RK4 sub-steps per tick.
     pub substeps: usize,
+    /// Sample the controller again at each touchdown (a contact switch) rather than hold
+    /// the other stance's torques until the next tick.
+    pub resample_at_impact: bool,
 }
 
 /// A whole configuration file.
@@ -327,6 +330,7 @@ impl Config {
                 steps,
                 control_rate: clock.rate,
                 substeps: clock.substeps,
+                resample_at_impact: true,
             },
         }
     }
@@ -537,7 +541,9 @@ impl Config {
                     "contact rows, torque bound (0: none), mode (clf-cbf-qp or clf-qp)"
                 }
                 "[model]" => "the biped (default: AMBER3's published flat-foot data)",
-                "[simulation]" => "steps to walk, control rate (Hz), RK4 sub-steps per tick",
+                "[simulation]" => {
+                    "steps to walk, control rate (Hz), RK4 sub-steps per tick, the controller sampled again at each touchdown"
+                }
                 _ => return None,
             })
         };

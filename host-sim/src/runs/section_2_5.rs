@@ -20,7 +20,7 @@ use crate::error::RunError;
 use crate::oracle::{self, OracleStatus};
 use crate::output::OutputDir;
 use crate::plot::{Series, colors, line_plot};
-use crate::sim::control_loop::{ControlClock, Plant, run_fixed_rate};
+use crate::sim::control_loop::{Advance, ControlClock, Plant, run_fixed_rate};
 
 /// How to run the example.
 #[derive(Clone, Copy, Debug)]
@@ -259,10 +259,16 @@ impl Plant for ExamplePlant {
     type Input = f64;
     type Stop = Infallible;
 
-    fn advance(&mut self, _t: f64, x: &mut [f64; 2], u: &f64, h: f64) -> Result<(), Infallible> {
+    fn advance(
+        &mut self,
+        _t: f64,
+        x: &mut [f64; 2],
+        u: &mut f64,
+        h: f64,
+    ) -> Result<Advance, Infallible> {
         *x = rk4_step(x, h, |x| Ok::<_, Infallible>(plant_derivative(*x, *u)))?;
         self.x1_range = [self.x1_range[0].min(x[0]), self.x1_range[1].max(x[0])];
-        Ok(())
+        Ok(Advance::full(h))
     }
 }
 

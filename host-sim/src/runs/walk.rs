@@ -64,6 +64,8 @@ pub struct WalkSettings {
     pub progress: bool,
     /// Keep every QP the controller solves (for benchmarks on real walking QPs).
     pub record_qps: bool,
+    /// Sample the controller again at each touchdown.
+    pub resample_at_impact: bool,
     /// What differs from the thesis, and why.
     pub changed_from_thesis: Vec<Change>,
 }
@@ -83,6 +85,7 @@ impl WalkSettings {
             cross_check: true,
             progress: false,
             record_qps: false,
+            resample_at_impact: true,
             changed_from_thesis: thesis_changes(&controller),
         }
     }
@@ -102,6 +105,7 @@ impl WalkSettings {
             cross_check: true,
             progress: false,
             record_qps: false,
+            resample_at_impact: config.simulation.resample_at_impact,
             changed_from_thesis,
         })
     }
@@ -453,6 +457,7 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
     let mut simulation = SimulationSettings::for_model(&model, settings.duration());
     simulation.clock = settings.clock;
     simulation.max_steps = Some(settings.steps);
+    simulation.resample_at_impact = settings.resample_at_impact;
     let simulator = HybridSimulator::new(model, simulation)?;
     let progress = settings.progress.then(|| {
         let bar = ProgressBar::new(settings.steps as u64);
@@ -535,7 +540,8 @@ fn parameters_json(settings: &WalkSettings) -> Value {
         "qp": { "max_iterations": p.qp.max_iterations,
                 "feasibility_tolerance": p.qp.feasibility_tolerance },
         "simulation": { "control_rate_hz": settings.clock.rate, "rk4_substeps": settings.clock.substeps,
-                        "steps": settings.steps, "plant_friction": 0.8 },
+                        "steps": settings.steps, "plant_friction": 0.8,
+                        "resample_at_impact": settings.resample_at_impact },
     })
 }
 

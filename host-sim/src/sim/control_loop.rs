@@ -66,15 +66,39 @@ pub trait Plant {
     /// Why a run stops early (a failure, a step limit).
     type Stop;
 
-    /// Advances `state` from time `t` by `h` with `input` held. Events inside the sub-step
-    /// (an impact) are the plant's to locate and apply.
+    /// Advances `state` from time `t` by up to `h` with `input` held, and says how far it
+    /// went. Events inside the sub-step (an impact) are the plant's to locate and apply, and
+    /// so is what they do to the held input (after an impact relabels the legs, the same
+    /// motor torques sit at other indices). A plant may stop at an event and ask for the
+    /// controller to be sampled there ([`Advance::resample`]); otherwise the loop holds
+    /// whatever `input` the plant leaves until the next tick.
     fn advance(
         &mut self,
         t: f64,
         state: &mut Self::State,
-        input: &Self::Input,
+        input: &mut Self::Input,
         h: f64,
-    ) -> Result<(), Self::Stop>;
+    ) -> Result<Advance, Self::Stop>;
+}
+
+/// How far a [`Plant::advance`] went.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Advance {
+    /// Time integrated, s: the whole sub-step, or up to an event.
+    pub elapsed: f64,
+    /// Sample the controller now, at the event, before going on.
+    pub resample: bool,
+}
+
+impl Advance {
+    /// The whole sub-step of length `h`, no event.
+    #[must_use]
+    pub fn full(h: f64) -> Self {
+        Self {
+            elapsed: h,
+            resample: false,
+        }
+    }
 }
 
 /// Where a run stopped early: the time and the plant's or the controller's reason.
@@ -89,7 +113,9 @@ pub struct Stopped<S> {
 /// Runs `ticks` control ticks from `state`. At tick k (time k/rate) `control(plant, k, t,
 /// state)` returns the input to hold, or a reason to stop; the plant is then advanced to
 /// the next tick in `clock.substeps` equal sub-steps, the last one ending exactly on the
-/// tick so that rounding never shifts the grid.
+/// tick so that rounding never shifts the grid. When the plant asks at an event, `control`
+/// is called again there (same tick number, the event's time) and its input held for the
+/// rest of the tick.
 pub fn run_fixed_rate<P: Plant>(
     plant: &mut P,
     clock: &ControlClock,
@@ -102,16 +128,26 @@ pub fn run_fixed_rate<P: Plant>(
     let h = dt / substeps as f64;
     for tick in 0..ticks {
         let t = tick as f64 / clock.rate;
-        let input = control(plant, tick, t, state).map_err(|reason| Stopped { t, reason })?;
+        let mut input = control(plant, tick, t, state).map_err(|reason| Stopped { t, reason })?;
         let mut elapsed = 0.0;
         for k in 0..substeps {
             let length = if k + 1 == substeps { dt - elapsed } else { h };
-            plant
-                .advance(t + elapsed, state, &input, length)
-                .map_err(|reason| Stopped {
-                    t: t + elapsed,
-                    reason,
-                })?;
+            let mut done = 0.0;
+            while done < length {
+                let now = t + elapsed + done;
+                let step = plant
+                    .advance(now, state, &mut input, length - done)
+                    .map_err(|reason| Stopped { t: now, reason })?;
+                done += step.elapsed;
+                if step.resample {
+                    let at = t + elapsed + done;
+                    input = control(plant, tick, at, state)
+                        .map_err(|reason| Stopped { t: at, reason })?;
+                }
+                if step.elapsed <= 0.0 && !step.resample {
+                    break;
+                }
+            }
             elapsed += length;
         }
     }
@@ -133,10 +169,10 @@ mod tests {
         type Input = f64;
         type Stop = ();
 
-        fn advance(&mut self, _t: f64, x: &mut f64, u: &f64, h: f64) -> Result<(), ()> {
-            *x += u * h;
+        fn advance(&mut self, _t: f64, x: &mut f64, u: &mut f64, h: f64) -> Result<Advance, ()> {
+            *x += *u * h;
             self.advanced += h;
-            Ok(())
+            Ok(Advance::full(h))
         }
     }
 

@@ -19,12 +19,12 @@
 
 use controller::ParameterError;
 use controller::biped::{
-    BipedModel, BipedState, ContactWrench, DynamicsError, Kinematics, StepContext,
-    TorqueController, Torques, index,
+    BipedModel, BipedState, ContactWrench, Coordinates, DynamicsError, JOINTS, Kinematics,
+    StepContext, TorqueController, Torques, index, relabel_joints,
 };
 use controller::integrate::rk4_step;
 
-use super::control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
+use super::control_loop::{Advance, ControlClock, Plant, Stopped, run_fixed_rate};
 use super::failure::{Failure, FailureKind, Knee, Outcome};
 
 /// Relative slack of the contact checks for round-off: a controller that puts the wrench
@@ -57,6 +57,9 @@ pub struct SimulationSettings {
     pub knee_range: [f64; 2],
     /// Stop after this many steps (impacts), if set.
     pub max_steps: Option<usize>,
+    /// Sample the controller again at each impact (a touchdown switch), instead of holding
+    /// the pre-impact torques, which belong to the other stance, until the next tick.
+    pub resample_at_impact: bool,
     /// Keep one sample every this many ticks in the trajectory.
     pub record_every: usize,
 }
@@ -90,7 +93,7 @@ impl SimulationSettings {
 
     /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, 1 mm penetration, 1 mm/s of
     /// lift-off slack, hip above 60 % of the leg length, torso centre of mass above 70 % of
-    /// it, knees in [−0.01, 2.4] rad.
+    /// it, knees in [−0.01, 2.4] rad, the controller sampled again at each impact.
     #[must_use]
     pub fn for_model(model: &BipedModel, duration: f64) -> Self {
         let p = model.parameters();
@@ -105,6 +108,7 @@ impl SimulationSettings {
             min_torso_height: 0.7 * leg,
             knee_range: [-0.01, 2.4],
             max_steps: None,
+            resample_at_impact: true,
             record_every: 1,
         }
     }
@@ -189,8 +193,14 @@ impl From<DynamicsError> for Halt {
 
 /// The biped in single support as a [`Plant`]: it integrates, finds the guard, applies
 /// the impact, checks posture after every sub-step and keeps the step context.
+///
+/// The guard h_R = 0, ḣ_R < 0 is armed once the swing sole has risen the scuffing tolerance
+/// above the ground in the current step: a foot that has just lifted off sits at h_R = 0 to
+/// round-off, and a dip of 1e-12 m there is not a touchdown (a real one, deeper than the
+/// tolerance, is scuffing).
 struct SingleSupport<'a> {
     simulator: &'a HybridSimulator,
+    guard_armed: bool,
     context: StepContext,
     impacts: Vec<ImpactEvent>,
     end_time: f64,
@@ -201,19 +211,32 @@ impl Plant for SingleSupport<'_> {
     type Input = Torques;
     type Stop = Halt;
 
-    fn advance(&mut self, t: f64, state: &mut BipedState, u: &Torques, h: f64) -> Result<(), Halt> {
+    fn advance(
+        &mut self,
+        t: f64,
+        state: &mut BipedState,
+        u: &mut Torques,
+        h: f64,
+    ) -> Result<Advance, Halt> {
         let simulator = self.simulator;
         let mut elapsed = 0.0;
         while elapsed < h {
             let remaining = h - elapsed;
             let next = simulator.rk4(state, u, remaining)?;
             let (g0, g1) = (simulator.swing_height(state), simulator.swing_height(&next));
-            if g0 >= 0.0 && g1 < 0.0 {
+            if !self.guard_armed && g1 >= simulator.settings.penetration_tolerance {
+                self.guard_armed = true;
+            }
+            if self.guard_armed && g0 >= 0.0 && g1 < 0.0 {
                 let (s, at_guard) = simulator.locate_guard(state, u, remaining, g0, g1)?;
                 elapsed += s;
                 let t_impact = t + elapsed;
                 let event = simulator.impact(&at_guard, t_impact, &self.context)?;
                 *state = event.after;
+                // The motors keep their torques through the impact until the next tick; the
+                // relabelling moves each to the other leg's index.
+                *u = relabel_torques(u);
+                self.guard_armed = false;
                 self.context = StepContext {
                     step: self.context.step + 1,
                     started_at: t_impact,
@@ -224,14 +247,35 @@ impl Plant for SingleSupport<'_> {
                     self.end_time = t_impact;
                     return Err(Halt::StepLimit);
                 }
+                if simulator.settings.resample_at_impact {
+                    self.end_time = t_impact;
+                    simulator.check_posture(state).map_err(Halt::Failed)?;
+                    return Ok(Advance {
+                        elapsed,
+                        resample: true,
+                    });
+                }
             } else {
                 *state = next;
                 elapsed = h;
             }
         }
         self.end_time = t + h;
-        simulator.check_posture(state).map_err(Halt::Failed)
+        simulator.check_posture(state).map_err(Halt::Failed)?;
+        Ok(Advance::full(h))
     }
+}
+
+/// The torques in the labelling after an impact: the same motors, so each torque moves to
+/// its joint's new index (the model's one relabelling, applied to the joint entries).
+fn relabel_torques(u: &Torques) -> Torques {
+    let mut joints = Coordinates::zeros();
+    joints
+        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
+        .copy_from(u);
+    relabel_joints(&joints)
+        .fixed_rows::<JOINTS>(index::JOINT_START)
+        .into_owned()
 }
 
 impl HybridSimulator {
@@ -391,6 +435,7 @@ impl HybridSimulator {
     pub fn run<C: TorqueController>(&self, controller: &mut C, initial: BipedState) -> Trajectory {
         let mut plant = SingleSupport {
             simulator: self,
+            guard_armed: false,
             context: StepContext::first(&initial.q),
             impacts: Vec::new(),
             end_time: 0.0,
