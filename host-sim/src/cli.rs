@@ -56,6 +56,11 @@ pub fn gamma(value: &str) -> Result<f64, ValueError> {
     number_in(value, 0.0, 1e6, "")
 }
 
+/// A finite-difference step: (0, 0.01].
+pub fn fd_step(value: &str) -> Result<f64, ValueError> {
+    number_in(value, 0.0, 0.01, "")
+}
+
 /// An output directory: any path that is not an existing file.
 pub fn output_dir(value: &str) -> Result<PathBuf, ValueError> {
     let path = PathBuf::from(value);

@@ -30,6 +30,14 @@ pub enum RunError {
         /// What the system said.
         source: io::Error,
     },
+    /// An analysis found no answer (a fixed point, a fit).
+    #[error("{what}: {message}")]
+    Analysis {
+        /// Which analysis.
+        what: &'static str,
+        /// Why.
+        message: String,
+    },
     /// A figure could not be drawn.
     #[error("figure \"{title}\": {message}")]
     Plot {

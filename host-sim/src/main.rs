@@ -16,8 +16,8 @@ use host_sim::error::RunError;
 use host_sim::output::OutputDir;
 use host_sim::qp_check;
 use host_sim::runs::section_2_5::{self, ExampleRunSettings};
-use host_sim::runs::tune;
 use host_sim::runs::walk::{self, WalkSettings};
+use host_sim::runs::{poincare, tune};
 use host_sim::sim::ControlClock;
 
 /// `walk --steps` when not given: the configuration's own count is used then.
@@ -98,6 +98,24 @@ enum Command {
         /// replacing the configuration's model.
         #[arg(long, value_name = "FILE")]
         urdf: Option<PathBuf>,
+    },
+    /// The walk as a limit cycle: the fixed point of the step-to-step map of the closed loop
+    /// `walk` runs (Newton's method on a finite-difference Jacobian), its eigenvalues (with
+    /// the halving study that chose the difference step) beside the thesis's 0.4432, and the
+    /// periodic gait's figures; writes DIR/summary.json.
+    Poincare {
+        /// Output directory (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "out/poincare", value_parser = cli::output_dir)]
+        out: PathBuf,
+        /// A gait file over the compiled-in defaults.
+        #[arg(long, value_name = "FILE")]
+        gait: Option<PathBuf>,
+        /// A configuration file over the gait.
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+        /// The first finite-difference step, halved until the eigenvalues settle.
+        #[arg(long, value_name = "H", default_value_t = 1e-4, value_parser = cli::fd_step)]
+        step: f64,
     },
     /// The model as URDF: `--export-urdf FILE` writes the configuration's biped (stance foot
     /// as the base link) for other tools (Pinocchio, RViz) to load and check.
@@ -252,6 +270,19 @@ fn main() -> ExitCode {
                 }
             };
         }
+        Command::Poincare {
+            out,
+            gait,
+            config,
+            step,
+        } => {
+            let file = load_configs(gait, config);
+            let settings = match WalkSettings::from_config(&file) {
+                Ok(settings) => settings,
+                Err(e) => usage_error(e),
+            };
+            ("poincare", run_poincare(&settings, step, &out))
+        }
         Command::Model {
             export_urdf,
             config,
@@ -321,6 +352,21 @@ fn run_example(settings: &ExampleRunSettings, out: &Path, with_csv: bool) -> Res
     let written = run.write(&dir, with_csv)?;
     println!("{}", run.summary);
     println!("wrote {} in {}", written.join(", "), dir.path().display());
+    Ok(())
+}
+
+fn run_poincare(settings: &WalkSettings, step: f64, out: &Path) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let started = std::time::Instant::now();
+    let summary = poincare::analyse(settings, step).map_err(|e| RunError::Analysis {
+        what: "poincare",
+        message: e.to_string(),
+    })?;
+    print!("{}", summary.report());
+    println!("({:.1} s)", started.elapsed().as_secs_f64());
+    let json = serde_json::to_string_pretty(&summary).unwrap_or_default();
+    dir.write("summary.json", format!("{json}\n").as_bytes())?;
+    println!("wrote summary.json in {}", dir.path().display());
     Ok(())
 }
 
