@@ -1026,6 +1026,20 @@ impl WalkRun {
             },
         ];
         figures.push((
+            "walk_phase_portraits.svg".into(),
+            super::gait_figures::phase_portraits(self)?,
+        ));
+        if self.summary.steps_completed > 0 {
+            figures.push((
+                "walk_gait_tiles.svg".into(),
+                super::gait_figures::gait_tiles(self, None, 9)?,
+            ));
+        }
+        figures.push((
+            "walk_animation.svg".into(),
+            super::gait_figures::animation(self, &self.settings.controller.boundaries, 20.0)?,
+        ));
+        figures.push((
             "walk_contact.svg".into(),
             panel_grid(
                 &format!("Centre of pressure and relaxations — {tag}"),
