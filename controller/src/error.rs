@@ -9,6 +9,7 @@ use core::fmt;
 use qp_lite::SettingsError;
 
 use crate::clf::ClfError;
+use crate::walking::initial::InitialConditionError;
 
 /// A parameter outside the range the mathematics allows, found at construction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,6 +89,18 @@ pub enum SetupError {
     QpSettings(SettingsError),
     /// A control Lyapunov function could not be built.
     Clf(ClfError),
+    /// The gait has no initial condition (needed to check the torque bound against it).
+    InitialCondition(InitialConditionError),
+    /// `torque_limit` is below what holding the gait's first posture q₀ still against
+    /// gravity needs: the QP could not even stand.
+    TorqueLimitBelowGravity {
+        /// The bound, N·m.
+        limit: f64,
+        /// The largest static torque at q₀, N·m.
+        needed: f64,
+        /// The joint that needs it (0 = θ_sa … 5 = θ_nsa).
+        joint: usize,
+    },
 }
 
 impl fmt::Display for SetupError {
@@ -96,6 +109,16 @@ impl fmt::Display for SetupError {
             Self::Parameter(e) => write!(f, "{e}"),
             Self::QpSettings(e) => write!(f, "QP solver settings: {e}"),
             Self::Clf(e) => write!(f, "control Lyapunov function: {e}"),
+            Self::InitialCondition(e) => write!(f, "the gait's initial condition: {e}"),
+            Self::TorqueLimitBelowGravity {
+                limit,
+                needed,
+                joint,
+            } => write!(
+                f,
+                "parameter `torque_limit` = {limit} N·m is below the {needed:.3} N·m that joint \
+                 {joint} needs to hold the gait's first posture against gravity"
+            ),
         }
     }
 }
@@ -106,6 +129,8 @@ impl core::error::Error for SetupError {
             Self::Parameter(e) => Some(e),
             Self::QpSettings(e) => Some(e),
             Self::Clf(e) => Some(e),
+            Self::InitialCondition(e) => Some(e),
+            Self::TorqueLimitBelowGravity { .. } => None,
         }
     }
 }

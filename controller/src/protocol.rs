@@ -142,6 +142,12 @@ pub enum ControlStatus {
     /// The controller could compute no torques (neither its QP nor its fallback solved);
     /// the torques are its last ones, held.
     Held = 4,
+    /// The state was outside the model's domain (swing sole in the ground, a knee past its
+    /// range); the torques are the last ones, held.
+    OutsideDomain = 5,
+    /// The QP asked the ground for a wrench it cannot give (too little normal force, past
+    /// the friction cone, the centre of pressure off the sole); the last torques, held.
+    UngroundedWrench = 6,
 }
 
 impl ControlStatus {
@@ -154,6 +160,8 @@ impl ControlStatus {
             2 => Some(Self::InvalidState),
             3 => Some(Self::Rejected),
             4 => Some(Self::Held),
+            5 => Some(Self::OutsideDomain),
+            6 => Some(Self::UngroundedWrench),
             _ => None,
         }
     }
@@ -1016,6 +1024,24 @@ mod tests {
             feed(&mut dr, &wire(0x52, Reply::LEN as u16, 1, &r)),
             [Event::Rejected(Rejection::Field)]
         );
+    }
+
+    #[test]
+    fn every_control_status_has_its_own_code() {
+        let all = [
+            ControlStatus::Solved,
+            ControlStatus::Fallback,
+            ControlStatus::InvalidState,
+            ControlStatus::Rejected,
+            ControlStatus::Held,
+            ControlStatus::OutsideDomain,
+            ControlStatus::UngroundedWrench,
+        ];
+        for (code, status) in all.into_iter().enumerate() {
+            assert_eq!(status as usize, code);
+            assert_eq!(ControlStatus::from_code(code as u8), Some(status));
+        }
+        assert_eq!(ControlStatus::from_code(all.len() as u8), None);
     }
 
     #[test]

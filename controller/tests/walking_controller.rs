@@ -5,8 +5,8 @@
 //! answer.
 
 use controller::biped::{
-    BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext, Torques,
-    WalkingOutputs, index, output,
+    BipedModel, BipedParameters, BipedState, Coordinates, DomainViolation, Kinematics, Knee,
+    StepContext, Torques, WalkingOutputs, index, output,
 };
 use controller::walking::assemble::OutputDynamics;
 use controller::walking::barriers::WalkingBarriers;
@@ -14,7 +14,10 @@ use controller::walking::dynamics::{INPUTS, InputDynamics, InputRow};
 use controller::walking::initial::initial_condition;
 use controller::walking::layout::variable;
 use controller::walking::tracking::OutputErrors;
-use controller::walking::{Gait, TickStatus, WalkingController, WalkingParameters};
+use controller::walking::{
+    Fault, Gait, TickStatus, WalkingController, WalkingParameters, WrenchViolation,
+};
+use qp_lite::Status;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -289,11 +292,192 @@ fn impossible_parameters_are_rejected_by_name() {
             .contains("barriers.v_max")
     );
     let mut p = WalkingParameters::thesis();
+    p.clf.relaxation_weight[1] = -1.0;
+    assert!(
+        WalkingController::new(model, p)
+            .unwrap_err()
+            .to_string()
+            .contains("clf.relaxation_weight")
+    );
+    let mut negative_mass = BipedParameters::default();
+    negative_mass.torso.mass = -1.0;
+    assert!(
+        BipedModel::new(negative_mass)
+            .unwrap_err()
+            .to_string()
+            .contains("torso.mass")
+    );
+    let mut zero_length = BipedParameters::default();
+    zero_length.thigh.length = 0.0;
+    assert!(
+        BipedModel::new(zero_length)
+            .unwrap_err()
+            .to_string()
+            .contains("thigh.length")
+    );
+    let mut p = WalkingParameters::thesis();
+    p.contact.min_normal_force = 0.0;
+    assert!(
+        WalkingController::new(model, p)
+            .unwrap_err()
+            .to_string()
+            .contains("contact.min_normal_force")
+    );
+    let mut p = WalkingParameters::thesis();
     p.boundaries.upper = [0.2, 0.0, 0.1];
     assert!(
         WalkingController::new(model, p)
             .unwrap_err()
             .to_string()
             .contains("boundary.upper")
+    );
+}
+
+/// The thesis's controller at its initial condition, after one solved tick.
+fn solved_once(
+    parameters: WalkingParameters,
+) -> (WalkingController, BipedState, StepContext, Torques) {
+    let model = model();
+    let mut controller = WalkingController::new(model, parameters).unwrap();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let good = BipedState { q: ic.q, qd: ic.qd };
+    let step = StepContext::first(&ic.q);
+    let first = controller.update(&good, &step);
+    assert_eq!(first.status, TickStatus::Solved);
+    (controller, good, step, first.torques)
+}
+
+#[test]
+fn a_state_outside_the_domain_holds_the_last_torques_and_the_next_good_tick_recovers() {
+    let (mut controller, good, step, first) = solved_once(WalkingParameters::thesis());
+    // The swing knee straightened: the heel goes 4.8 cm below the stance sole, more than
+    // the 2 cm of unseen ground the controller allows.
+    let mut straightened = good;
+    straightened.q[index::NSK] = 0.0;
+    let held = controller.update(&straightened, &step);
+    match held.status {
+        TickStatus::Held(Fault::OutsideDomain(DomainViolation::SwingSoleBelowGround {
+            heel_height,
+            ..
+        })) => assert!(heel_height < -0.04, "{heel_height}"),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(held.torques, first);
+    // Lowering the whole robot moves the stance sole with it: still inside the domain.
+    let mut sunk = good;
+    sunk.q[index::PZ] -= 0.01;
+    let sunk = controller.update(&sunk, &step);
+    assert!(
+        !matches!(sunk.status, TickStatus::Held(_)),
+        "{:?}",
+        sunk.status
+    );
+    let last = sunk.torques;
+    let mut folded = good;
+    folded.q[index::NSK] = 2.6;
+    let held = controller.update(&folded, &step);
+    assert!(
+        matches!(
+            held.status,
+            TickStatus::Held(Fault::OutsideDomain(DomainViolation::KneeOutOfRange {
+                knee: Knee::Swing,
+                ..
+            }))
+        ),
+        "{:?}",
+        held.status
+    );
+    assert_eq!(held.torques, last);
+    assert_eq!(controller.update(&good, &step).status, TickStatus::Solved);
+    assert_eq!(controller.counters().held, 2);
+}
+
+#[test]
+fn a_wrench_the_ground_cannot_give_holds_the_last_torques_and_the_next_good_tick_recovers() {
+    let (mut controller, good, step, first) = solved_once(WalkingParameters::thesis());
+    // Four times the initial speeds: tracking them would need the ground to pull the stance
+    // foot down, so the QP's best is F^fz = 0, the foot lifting off.
+    let fast = BipedState {
+        q: good.q,
+        qd: good.qd * 4.0,
+    };
+    let held = controller.update(&fast, &step);
+    match held.status {
+        TickStatus::Held(Fault::Wrench(WrenchViolation::NormalForce { vertical })) => {
+            assert!(vertical < 1.0, "{vertical}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(held.torques, first);
+    // The report keeps what the QP asked for.
+    assert!(held.wrench.is_some() && held.relaxations.is_some());
+    assert_eq!(controller.update(&good, &step).status, TickStatus::Solved);
+}
+
+#[test]
+fn an_infeasible_qp_falls_back_to_the_qp_without_barriers_and_the_next_good_tick_recovers() {
+    let mut parameters = WalkingParameters::thesis();
+    // Just above the 59.6 N·m that holding q0 needs at the stance ankle.
+    parameters.torque_limit = Some(60.0);
+    let (mut controller, good, step, _) = solved_once(parameters);
+    let mut swinging = good;
+    swinging.qd[index::SA] += 4.0;
+    let fallback = controller.update(&swinging, &step);
+    assert!(
+        matches!(
+            fallback.status,
+            TickStatus::SolvedWithoutBarriers(Status::Infeasible(_))
+        ),
+        "{:?}",
+        fallback.status
+    );
+    assert!(fallback.torques.iter().all(|u| u.is_finite()));
+    assert!(fallback.barriers.iter().all(|b| !b.enforced));
+    assert_eq!(controller.update(&good, &step).status, TickStatus::Solved);
+    assert_eq!(controller.counters().without_barriers, 1);
+}
+
+#[test]
+fn the_iteration_cap_falls_back_or_holds_and_a_capped_solve_continues_next_tick() {
+    let model = model();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let good = BipedState { q: ic.q, qd: ic.qd };
+    let step = StepContext::first(&ic.q);
+    // A cold solve of this QP takes 7 active-set changes, the QP without barriers 4.
+    let capped = |cap| {
+        let mut parameters = WalkingParameters::thesis();
+        parameters.qp.max_iterations = cap;
+        WalkingController::new(model, parameters).unwrap()
+    };
+    let mut tight = capped(3);
+    let held = tight.update(&good, &step);
+    assert_eq!(
+        held.status,
+        TickStatus::Held(Fault::Qp(Status::MaxIterations))
+    );
+    assert_eq!(held.torques, Torques::zeros(), "nothing to hold yet: zero");
+    let mut short = capped(6);
+    let first = short.update(&good, &step);
+    assert_eq!(
+        first.status,
+        TickStatus::SolvedWithoutBarriers(Status::MaxIterations)
+    );
+    assert!(first.torques.iter().all(|u| u.is_finite()));
+    // The next tick starts from where the capped solve stopped and finishes under the cap.
+    let second = short.update(&good, &step);
+    assert_eq!(second.status, TickStatus::Solved);
+    assert!(second.qp_iterations <= 6);
+}
+
+#[test]
+fn a_torque_limit_that_cannot_hold_the_first_posture_is_rejected_at_set_up() {
+    let mut parameters = WalkingParameters::thesis();
+    parameters.torque_limit = Some(40.0);
+    let message = WalkingController::new(model(), parameters)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("torque_limit") && message.contains("59.6"),
+        "{message}"
     );
 }

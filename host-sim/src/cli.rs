@@ -90,6 +90,31 @@ pub fn count(value: &str, high: usize) -> Result<usize, ValueError> {
     }
 }
 
+/// A shard `i/n` of a sweep: n in 1..=100000 and i in 0..n.
+pub fn shard(value: &str) -> Result<(usize, usize), ValueError> {
+    let expected = || "i/n with n in 1..=100000 and i in 0..n (e.g. 0/4)".to_owned();
+    let (i, n) = value.split_once('/').ok_or(ValueError::Unparsable {
+        expected: expected(),
+    })?;
+    let (Ok(i), Ok(n)) = (i.trim().parse::<usize>(), n.trim().parse::<usize>()) else {
+        return Err(ValueError::Unparsable {
+            expected: expected(),
+        });
+    };
+    if (1..=100_000).contains(&n) && i < n {
+        Ok((i, n))
+    } else {
+        Err(ValueError::OutOfRange {
+            expected: expected(),
+        })
+    }
+}
+
+/// A torque bound: (0, 1000] N·m.
+pub fn torque(value: &str) -> Result<f64, ValueError> {
+    number_in(value, 0.0, 1000.0, " N·m")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,5 +129,9 @@ mod tests {
         assert!(rate("1e12").unwrap_err().to_string().contains("100000"));
         assert!(gamma("0").is_err() && gamma("10").is_ok());
         assert!(count("0", 10).is_err() && count("10", 10) == Ok(10));
+        assert_eq!(shard("1/4"), Ok((1, 4)));
+        for bad in ["4/4", "0/0", "1", "a/b", "-1/3"] {
+            assert!(shard(bad).unwrap_err().to_string().contains("i/n"), "{bad}");
+        }
     }
 }

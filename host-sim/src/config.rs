@@ -107,6 +107,9 @@ pub struct ControllerSection {
     pub mu_k: f64,
     /// Centre of pressure kept this far inside the sole, m.
     pub cop_margin: f64,
+    /// The smallest normal force a solved QP may ask of the ground, N (below it the tick
+    /// holds its torques).
+    pub min_normal_force: f64,
     /// |u_j| ≤ torque_limit in the QP; 0 means none (the thesis's choice).
     pub torque_limit: f64,
     /// "clf-cbf-qp" (4.37) or "clf-qp" (4.33).
@@ -319,6 +322,7 @@ impl Config {
             controller: ControllerSection {
                 mu_k: p.contact.friction,
                 cop_margin: p.contact.cop_margin,
+                min_normal_force: p.contact.min_normal_force,
                 torque_limit: p.torque_limit.unwrap_or(0.0),
                 mode: match p.mode {
                     ControlMode::ClfCbfQp => "clf-cbf-qp".into(),
@@ -391,7 +395,9 @@ impl Config {
             contact: ContactParameters {
                 friction: c.mu_k,
                 cop_margin: c.cop_margin,
+                min_normal_force: c.min_normal_force,
             },
+            domain: controller::biped::Domain::CONTROLLER,
             torque_limit: (c.torque_limit != 0.0).then_some(c.torque_limit),
             mode,
             qp: qp_lite::Settings::default(),
@@ -538,7 +544,7 @@ impl Config {
                 }
                 "[clf]" => "the three RES-CLFs: ε, Q = q_i I, relaxation weights p1-p3",
                 "[controller]" => {
-                    "contact rows, torque bound (0: none), mode (clf-cbf-qp or clf-qp)"
+                    "contact rows, the least normal force (N), torque bound (0: none), mode (clf-cbf-qp or clf-qp)"
                 }
                 "[model]" => "the biped (default: AMBER3's published flat-foot data)",
                 "[simulation]" => {
@@ -627,6 +633,7 @@ fn file_name(name: &'static str) -> &'static str {
         "clf.relaxation_weight" => "clf.p1",
         "contact.friction" => "controller.mu_k",
         "contact.cop_margin" => "controller.cop_margin",
+        "contact.min_normal_force" => "controller.min_normal_force",
         "torque_limit" => "controller.torque_limit",
         other => other,
     }

@@ -38,6 +38,14 @@ pub enum RunError {
         /// Why.
         message: String,
     },
+    /// A file could not be read.
+    #[error("cannot read {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        source: io::Error,
+    },
     /// A figure could not be drawn.
     #[error("figure \"{title}\": {message}")]
     Plot {

@@ -17,7 +17,7 @@ use host_sim::output::OutputDir;
 use host_sim::qp_check;
 use host_sim::runs::section_2_5::{self, ExampleRunSettings};
 use host_sim::runs::walk::{self, WalkSettings};
-use host_sim::runs::{poincare, tune};
+use host_sim::runs::{poincare, sweep, tune};
 use host_sim::sim::ControlClock;
 
 /// `walk --steps` when not given: the configuration's own count is used then.
@@ -154,6 +154,41 @@ enum Command {
         #[arg(long, value_name = "INDEX")]
         write_trial: Option<usize>,
     },
+    /// The robustness sweep: seeded Monte Carlo walks under model error (plant masses and
+    /// inertias ±10/20 %), encoder quantisation and noise, 1–2 ticks of delay, pushes on
+    /// the torso and ±1 cm ground steps, each with and without a torque bound, with the
+    /// CLF-CBF-QP and the CLF-QP on the same draws; parallel over the cores, appended to
+    /// DIR/runs.jsonl as runs finish (run it again to resume), shardable; writes
+    /// DIR/table.csv and DIR/table.svg. `sweep merge` combines shards.
+    #[command(args_conflicts_with_subcommands = true)]
+    Sweep {
+        #[command(subcommand)]
+        action: Option<SweepAction>,
+        /// Output directory (created if missing; its runs.jsonl is resumed).
+        #[arg(long, value_name = "DIR", default_value = "out/sweep", value_parser = cli::output_dir)]
+        out: PathBuf,
+        /// A gait file over the compiled-in defaults.
+        #[arg(long, value_name = "FILE")]
+        gait: Option<PathBuf>,
+        /// A configuration file over the gait.
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+        /// Runs per condition, controller and bound, in 1..=100000.
+        #[arg(long, value_name = "COUNT", default_value_t = 20, value_parser = |v: &str| cli::count(v, 100_000))]
+        runs: usize,
+        /// Steps each run walks, in 1..=1000 (default: the configuration's).
+        #[arg(long, value_name = "COUNT", value_parser = |v: &str| cli::count(v, 1000))]
+        steps: Option<usize>,
+        /// Seed of every draw.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Run only this part of the sweep: jobs whose index is i modulo n.
+        #[arg(long, value_name = "I/N", default_value = "0/1", value_parser = cli::shard)]
+        shard: (usize, usize),
+        /// The torque bound compared with none, N·m, in (0, 1000].
+        #[arg(long, value_name = "NM", default_value_t = 30.0, value_parser = cli::torque)]
+        torque_limit: f64,
+    },
     /// The initial condition by the thesis's procedure (section 5): q0 with the
     /// relative-degree-two outputs at their desired values at τ = 0 after the impact, the
     /// swing foot flat on the ground, and q̇0 = Y⁻¹[v_hip; 0]; printed beside the thesis's.
@@ -182,6 +217,20 @@ enum Command {
         /// Output directory (created if missing).
         #[arg(long, value_name = "DIR", default_value = "docs/figures", value_parser = cli::output_dir)]
         out: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum SweepAction {
+    /// Combine sweep directories (shards, or pieces of a resumed sweep) into DIR: one
+    /// runs.jsonl without duplicates, and its table.csv and table.svg.
+    Merge {
+        /// Output directory (created if missing).
+        #[arg(long, value_name = "DIR", value_parser = cli::output_dir)]
+        out: PathBuf,
+        /// The sweep directories to combine.
+        #[arg(required = true, value_name = "PART")]
+        parts: Vec<PathBuf>,
     },
 }
 
@@ -334,6 +383,39 @@ fn main() -> ExitCode {
                     run_tune(&base_config, trials, steps, seed, &command, &out),
                 ),
             }
+        }
+        Command::Sweep {
+            action: Some(SweepAction::Merge { out, parts }),
+            ..
+        } => ("sweep merge", run_sweep_merge(&parts, &out)),
+        Command::Sweep {
+            action: None,
+            out,
+            gait,
+            config,
+            runs,
+            steps,
+            seed,
+            shard,
+            torque_limit,
+        } => {
+            let file = load_configs(gait, config);
+            let mut base = match WalkSettings::from_config(&file) {
+                Ok(settings) => settings,
+                Err(e) => usage_error(e),
+            };
+            if let Some(steps) = steps {
+                base.steps = steps;
+            }
+            let settings = sweep::SweepSettings {
+                base,
+                conditions: sweep::Condition::standard(),
+                runs,
+                torque_limits: vec![None, Some(torque_limit)],
+                seed,
+                shard,
+            };
+            ("sweep", run_sweep(&settings, &out))
         }
         Command::Figures { out } => ("figures", figures(&out)),
     };
@@ -544,6 +626,32 @@ fn run_tune(
     }
     println!(
         "{trials} trials in {elapsed:.1} s; wrote best.toml, trials.csv in {}",
+        dir.path().display()
+    );
+    Ok(())
+}
+
+fn run_sweep(settings: &sweep::SweepSettings, out: &Path) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let started = std::time::Instant::now();
+    let (ran, total) = sweep::run(settings, &dir, true)?;
+    println!(
+        "{ran} runs now ({} already done) of this shard's {total} in {:.1} s; wrote {}, table.csv, table.svg in {}",
+        total - ran,
+        started.elapsed().as_secs_f64(),
+        sweep::RUNS_FILE,
+        dir.path().display()
+    );
+    Ok(())
+}
+
+fn run_sweep_merge(parts: &[PathBuf], out: &Path) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    let runs = sweep::merge(parts, &dir)?;
+    println!(
+        "{runs} runs from {} parts; wrote {}, table.csv, table.svg in {}",
+        parts.len(),
+        sweep::RUNS_FILE,
         dir.path().display()
     );
     Ok(())

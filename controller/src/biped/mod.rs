@@ -3,11 +3,13 @@
 //! outputs the controller uses, and the state a control tick consumes. Shared by the
 //! controller and the host's plant simulation, so both use one model.
 
+pub mod domain;
 pub mod model;
 pub mod outputs;
 pub mod parameters;
 pub mod state;
 
+pub use domain::{Domain, DomainViolation, Knee};
 pub use model::{
     BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError,
     EquationsOfMotion, FootPoints, Impact, JOINTS, Kinematics, Link, PointMotion, Skeleton,

@@ -575,6 +575,12 @@ impl BipedModel {
         point_motion(k, &self.hip)
     }
 
+    /// Position, Jacobian and J̇q̇ of the torso's centre of mass (where a push lands).
+    #[must_use]
+    pub fn torso_com_motion(&self, k: &Kinematics) -> PointMotion {
+        point_motion(k, &self.bodies[Link::Torso.index()].com)
+    }
+
     /// Position, Jacobian and J̇q̇ of the swing heel and toe.
     #[must_use]
     pub fn swing_heel_toe(&self, k: &Kinematics) -> [PointMotion; 2] {
@@ -681,11 +687,29 @@ impl BipedModel {
         k: &Kinematics,
         torques: &Torques,
     ) -> Result<ConstrainedDynamics, DynamicsError> {
+        self.constrained_dynamics_pushed(k, torques, None)
+    }
+
+    /// [`Self::constrained_dynamics`] with an external generalised force τ_ext (e.g. Jᵀf of
+    /// a push f on a point) on the right-hand side: D q̈ + H = B u + J_hᵀF + τ_ext, so H
+    /// becomes H − τ_ext.
+    pub fn constrained_dynamics_pushed(
+        &self,
+        k: &Kinematics,
+        torques: &Torques,
+        external: Option<&Coordinates>,
+    ) -> Result<ConstrainedDynamics, DynamicsError> {
         check_finite(k, torques)?;
         let EquationsOfMotion {
             mass_matrix: d,
-            bias_forces: h,
+            bias_forces: mut h,
         } = self.equations_of_motion(k);
+        if let Some(external) = external {
+            if !external.iter().all(|v| v.is_finite()) {
+                return Err(DynamicsError::NonFinite);
+            }
+            h -= external;
+        }
         let d22 = d.fixed_view::<JOINTS, JOINTS>(index::JOINT_START, index::JOINT_START);
         let h2 = h.fixed_rows::<JOINTS>(index::JOINT_START);
         let cholesky = Cholesky::<f64, Const<JOINTS>>::new(d22.into_owned())

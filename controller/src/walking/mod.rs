@@ -35,8 +35,8 @@ use qp_lite::Status;
 
 use crate::SetupError;
 use crate::biped::{
-    BipedModel, BipedState, DynamicsError, Kinematics, OUTPUTS, OutputVector, StepContext,
-    TorqueController, Torques, WalkingOutputs,
+    BipedModel, BipedState, DomainViolation, DynamicsError, Foot, Kinematics, OUTPUTS,
+    OutputVector, StepContext, TorqueController, Torques, WalkingOutputs,
 };
 use crate::clf::ClfStateError;
 use assemble::OutputDynamics;
@@ -67,6 +67,100 @@ pub enum Fault {
     Clf(ClfStateError),
     /// Neither the QP nor its fallback was solved; the fallback's status.
     Qp(Status),
+    /// The state is outside the model's domain (swing sole in the ground, a knee past its
+    /// range): the model does not describe the robot there.
+    OutsideDomain(DomainViolation),
+    /// The solved QP asks of the ground a wrench it cannot give.
+    Wrench(WrenchViolation),
+}
+
+/// How a QP's stance-foot wrench fails the ground the controller was told of (μ_k, the
+/// sole, the least normal force). The QP's rows enforce the first two, but qp-lite's
+/// tolerance is per unit row norm after equilibration, and F^fz = 0 satisfies them all.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WrenchViolation {
+    /// F^fz below `contact.min_normal_force` (or not finite).
+    NormalForce {
+        /// F^fz, N.
+        vertical: f64,
+    },
+    /// |F^fx| > μ_k F^fz.
+    Friction {
+        /// F^fx, N.
+        horizontal: f64,
+        /// F^fz, N.
+        vertical: f64,
+    },
+    /// The centre of pressure off the sole.
+    CenterOfPressure {
+        /// Ahead of the ankle, m.
+        center_of_pressure: f64,
+    },
+}
+
+impl fmt::Display for WrenchViolation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NormalForce { vertical } => write!(f, "normal force {vertical} N too small"),
+            Self::Friction {
+                horizontal,
+                vertical,
+            } => write!(f, "|F^fx| = {} N beyond μ_k·{vertical} N", horizontal.abs()),
+            Self::CenterOfPressure { center_of_pressure } => {
+                write!(f, "centre of pressure {center_of_pressure} m off the sole")
+            }
+        }
+    }
+}
+
+/// Relative slack of the wrench check: the QP's rows hold to qp-lite's feasibility
+/// tolerance (1e-9 per unit row norm in its scaled units); 1e-6 of the normal force is
+/// far above that and far below anything a foot feels.
+const WRENCH_SLACK: f64 = 1e-6;
+
+impl WrenchViolation {
+    /// Checks `wrench` = (F^fx, F^fz, F^my) against `contact` and `foot`.
+    fn check(wrench: [f64; 3], contact: &ContactParameters, foot: &Foot) -> Result<(), Self> {
+        let [horizontal, vertical, moment] = wrench;
+        // Written so that NaN fails each test.
+        let pressed = vertical >= contact.min_normal_force;
+        if !pressed {
+            return Err(Self::NormalForce { vertical });
+        }
+        let slack = WRENCH_SLACK * vertical;
+        let within_cone = horizontal.abs() <= contact.friction * vertical + slack;
+        if !within_cone {
+            return Err(Self::Friction {
+                horizontal,
+                vertical,
+            });
+        }
+        // Moment form of heel ≤ x_cop ≤ toe, as the QP's rows state it.
+        let moment_about_sole = moment - foot.ankle_height * horizontal;
+        let on_sole = moment_about_sole <= foot.toe * vertical + slack * foot.toe
+            && -moment_about_sole <= foot.heel * vertical + slack * foot.heel;
+        if !on_sole {
+            return Err(Self::CenterOfPressure {
+                center_of_pressure: moment_about_sole / vertical,
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Fault {
+    /// A stable name, for logs and tables.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::NonFiniteState => "non_finite_state",
+            Self::Dynamics(_) => "dynamics",
+            Self::Clf(_) => "clf",
+            Self::Qp(_) => "qp_not_solved",
+            Self::OutsideDomain(_) => "outside_domain",
+            Self::Wrench(_) => "wrench",
+        }
+    }
 }
 
 impl fmt::Display for Fault {
@@ -76,6 +170,8 @@ impl fmt::Display for Fault {
             Self::Dynamics(e) => write!(f, "dynamics: {e}"),
             Self::Clf(e) => write!(f, "CLF: {e}"),
             Self::Qp(status) => write!(f, "QP and its fallback not solved: {status}"),
+            Self::OutsideDomain(v) => write!(f, "outside the model's domain: {v}"),
+            Self::Wrench(v) => write!(f, "the ground cannot give the QP's wrench: {v}"),
         }
     }
 }
@@ -194,6 +290,28 @@ pub struct TickCounters {
     pub held: u64,
 }
 
+/// A torque bound must at least hold the gait's first posture q₀ still: with q̇ = 0 and
+/// the stance foot held (B = [0; I], J_h = [I 0]), the joint rows of D q̈ + H = B u + J_hᵀF
+/// at q̈ = 0 give u = G_joints(q₀).
+fn check_torque_limit(model: &BipedModel, gait: &Gait, limit: f64) -> Result<(), SetupError> {
+    let start = initial::initial_condition(model, gait).map_err(SetupError::InitialCondition)?;
+    let gravity = model.bias_forces(&Kinematics::at_rest(&start.q));
+    let (joint, needed) = (0..crate::biped::JOINTS)
+        .map(|j| (j, gravity[crate::biped::index::JOINT_START + j].abs()))
+        .fold(
+            (0, 0.0),
+            |best, next| if next.1 > best.1 { next } else { best },
+        );
+    if needed > limit {
+        return Err(SetupError::TorqueLimitBelowGravity {
+            limit,
+            needed,
+            joint,
+        });
+    }
+    Ok(())
+}
+
 /// The walking controller: model, outputs, CLFs, barriers and solver, with the state it
 /// carries between ticks (warm start, last torques, counters). The step latch q⁺ comes in
 /// with every tick's [`StepContext`].
@@ -215,6 +333,9 @@ impl WalkingController {
     /// Validates `parameters`, solves the three CAREs and builds the solver.
     pub fn new(model: BipedModel, parameters: WalkingParameters) -> Result<Self, SetupError> {
         parameters.validate()?;
+        if let Some(limit) = parameters.torque_limit {
+            check_torque_limit(&model, &parameters.gait, limit)?;
+        }
         let clfs = WalkingClfs::new(&parameters.clf.res_clf, parameters.clf.state_weight)?;
         let barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
         Ok(Self {
@@ -312,6 +433,17 @@ impl WalkingController {
             return self.held(Fault::NonFiniteState);
         }
         let k = Kinematics::new(&state.q, &state.qd);
+        let skeleton = self.model.skeleton(&k);
+        // The swing sole is measured from the stance sole: the controller cannot see the
+        // ground ahead.
+        let stance_sole = skeleton.stance_foot.heel.y.min(skeleton.stance_foot.toe.y);
+        if let Err(violation) = self
+            .parameters
+            .domain
+            .check(&state.q, &skeleton, |_| stance_sole)
+        {
+            return self.held(Fault::OutsideDomain(violation));
+        }
         let dynamics = match InputDynamics::new(&self.model, &k) {
             Ok(d) => d,
             Err(e) => return self.held(Fault::Dynamics(e)),
@@ -374,10 +506,16 @@ impl WalkingController {
         observer.qp_solved(&self.problem, &solution);
         let mut iterations = solution.iterations;
         let mut status = TickStatus::Solved;
+        // A solve stopped by the iteration cap leaves a dual-feasible active set on the way
+        // to the optimum: the next tick starts from it, so a long solve is spread over ticks.
+        let mut capped = None;
         if !solution.status.is_solved() {
             // The contact constraints are physics; the barriers and torque bounds are what
             // give way (see the module's fault table).
             let cause = solution.status;
+            if cause == Status::MaxIterations {
+                capped = Some(solution.active_set);
+            }
             assemble::torque_rows(&mut self.problem, None);
             assemble::barrier_rows(&mut self.problem, &[None; 5]);
             for reading in &mut readings {
@@ -390,12 +528,12 @@ impl WalkingController {
         }
         observer.phase_done(Phase::Solve);
         if !solution.status.is_solved() {
-            self.warm_start = None;
+            self.warm_start = capped;
             let mut report = self.held(Fault::Qp(solution.status));
             report.qp_iterations = iterations;
             return report;
         }
-        self.warm_start = Some(solution.active_set);
+        self.warm_start = Some(capped.unwrap_or(solution.active_set));
 
         let x = &solution.x;
         let torques = Torques::from_fn(|j, _| x.get(j).copied().unwrap_or(0.0));
@@ -409,12 +547,26 @@ impl WalkingController {
             layout::variable::MOMENT,
         ]
         .map(pick);
+        let wrench = [f0, f1, f2];
+        // A wrench the ground cannot give keeps the whole report (what the QP asked for is
+        // the diagnosis) but holds the last torques.
+        let (torques, status) = match WrenchViolation::check(
+            wrench,
+            &self.parameters.contact,
+            &self.model.parameters().foot,
+        ) {
+            Ok(()) => (torques, status),
+            Err(violation) => (
+                self.last_torques,
+                TickStatus::Held(Fault::Wrench(violation)),
+            ),
+        };
         let relaxation_start = layout::variable::RELAXATIONS.start;
         let relaxations = [0, 1, 2].map(|i| pick(relaxation_start + i));
         TickReport {
             torques,
             status,
-            wrench: Some([f0, f1, f2]),
+            wrench: Some(wrench),
             relaxations: Some(relaxations),
             clf_values: conditions.values(),
             barriers: readings,

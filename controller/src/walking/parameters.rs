@@ -7,6 +7,7 @@ use qp_lite::Settings;
 use super::boundary::BoundaryFunctions;
 use super::desired::Gait;
 use crate::ParameterError;
+use crate::biped::Domain;
 use crate::clf::ResClfSettings;
 
 /// Which QP the controller solves.
@@ -50,6 +51,9 @@ pub struct ContactParameters {
     pub friction: f64,
     /// How far inside the sole (from heel and toe) the centre of pressure must stay, m.
     pub cop_margin: f64,
+    /// The smallest F^fz a solved QP may ask of the ground, N. The friction rows allow
+    /// F^fz = 0, which is the stance foot lifting off: below this the tick is held.
+    pub min_normal_force: f64,
 }
 
 /// Every parameter of the walking controller.
@@ -65,6 +69,8 @@ pub struct WalkingParameters {
     pub clf: ClfParameters,
     /// ZMP and friction.
     pub contact: ContactParameters,
+    /// The states the controller acts on; outside them it holds its torques.
+    pub domain: Domain,
     /// |u_j| ≤ u_max in the QP, if set (the thesis leaves torque bounds out).
     pub torque_limit: Option<f64>,
     /// CLF-CBF-QP or CLF-QP.
@@ -77,7 +83,8 @@ impl WalkingParameters {
     /// The thesis's controller with its own values: the human gait, Table 5.1 (boundary
     /// functions, γ, c_nsl, k_nsl, p), and for what it leaves out: V_max = 1.5 v_hip,
     /// ε = 0.1 with Q = I, μ_k = 0.8 (the plant's ground; Table 5.1's 1000 switches
-    /// friction off), the centre of pressure 1 mm inside the sole, no torque bound.
+    /// friction off), the centre of pressure 1 mm inside the sole, at least 1 N on the
+    /// ground (0.3 % of the default robot's weight), the controller's domain, no torque bound.
     #[must_use]
     pub fn thesis() -> Self {
         let gait = Gait::HUMAN;
@@ -101,7 +108,9 @@ impl WalkingParameters {
             contact: ContactParameters {
                 friction: 0.8,
                 cop_margin: 1e-3,
+                min_normal_force: 1.0,
             },
+            domain: Domain::CONTROLLER,
             torque_limit: None,
             mode: ControlMode::ClfCbfQp,
             qp: Settings::default(),
@@ -134,6 +143,11 @@ impl WalkingParameters {
         }
         ParameterError::require_positive("contact.friction", self.contact.friction)?;
         ParameterError::require_non_negative("contact.cop_margin", self.contact.cop_margin)?;
+        ParameterError::require_positive(
+            "contact.min_normal_force",
+            self.contact.min_normal_force,
+        )?;
+        self.domain.validate()?;
         if let Some(limit) = self.torque_limit {
             ParameterError::require_positive("torque_limit", limit)?;
         }

@@ -4,5 +4,6 @@
 pub mod gait_figures;
 pub mod poincare;
 pub mod section_2_5;
+pub mod sweep;
 pub mod tune;
 pub mod walk;

@@ -17,7 +17,7 @@ use controller::biped::{
 use controller::walking::initial::{InitialCondition, initial_condition};
 use controller::walking::layout::{Barrier, variable};
 use controller::walking::{
-    ControlMode, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
+    ControlMode, Fault, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
     WalkingQp, WalkingSolution,
 };
 use indicatif::{ProgressBar, ProgressStyle};
@@ -30,7 +30,10 @@ use crate::error::RunError;
 use crate::oracle::{self, OracleStatus};
 use crate::output::OutputDir;
 use crate::plot::{Panel, Series, colors, line_plot, panel_grid};
-use crate::sim::{ControlClock, HybridSimulator, Outcome, SimulationSettings, Trajectory};
+use crate::sim::{
+    ControlClock, GroundStep, HybridSimulator, Outcome, Push, Sensed, Sensing, SimulationSettings,
+    Trajectory,
+};
 
 /// A parameter that differs from the thesis, and why.
 #[derive(Clone, Debug, Serialize)]
@@ -68,6 +71,38 @@ pub struct WalkSettings {
     pub resample_at_impact: bool,
     /// What differs from the thesis, and why.
     pub changed_from_thesis: Vec<Change>,
+    /// How the plant and the sensors differ from what the controller assumes (nothing, by
+    /// default; the robustness sweep sets it).
+    pub perturbation: Perturbation,
+}
+
+/// Everything by which the simulated world departs from the controller's model of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Perturbation {
+    /// The plant's own parameters (model error); the controller keeps `WalkSettings::model`.
+    pub plant_model: Option<BipedParameters>,
+    /// Quantisation, noise and delay between plant and controller.
+    pub sensing: Sensing,
+    /// A push on the torso.
+    pub push: Option<Push>,
+    /// A step up or down of the ground.
+    pub ground_step: Option<GroundStep>,
+}
+
+impl Perturbation {
+    /// The world exactly as the controller assumes it.
+    pub const NONE: Self = Self {
+        plant_model: None,
+        sensing: Sensing::PERFECT,
+        push: None,
+        ground_step: None,
+    };
+}
+
+impl Default for Perturbation {
+    fn default() -> Self {
+        Self::NONE
+    }
 }
 
 impl WalkSettings {
@@ -87,6 +122,7 @@ impl WalkSettings {
             record_qps: false,
             resample_at_impact: true,
             changed_from_thesis: thesis_changes(&controller),
+            perturbation: Perturbation::NONE,
         }
     }
 
@@ -107,6 +143,7 @@ impl WalkSettings {
             record_qps: false,
             resample_at_impact: config.simulation.resample_at_impact,
             changed_from_thesis,
+            perturbation: Perturbation::NONE,
         })
     }
 
@@ -202,6 +239,15 @@ pub fn thesis_changes(p: &WalkingParameters) -> Vec<Change> {
             thesis: "strict inequality".into(),
             used: format!("{} m", p.contact.cop_margin),
             why: "strict inequalities become <= with a stated margin".into(),
+        },
+        Change {
+            name: "contact.min_normal_force".into(),
+            thesis: "not given (the friction rows allow F^fz = 0)".into(),
+            used: format!(
+                "{} N, checked on each solved QP",
+                p.contact.min_normal_force
+            ),
+            why: "F^fz = 0 is the stance foot lifting off: the tick holds instead".into(),
         },
     ]
 }
@@ -400,7 +446,8 @@ pub struct WalkSummary {
     pub clarabel: Value,
     /// Most active-set changes in one tick.
     pub max_qp_iterations: u32,
-    /// Ticks whose QP was not solved (the barriers then gave way, or the torques were held).
+    /// Ticks whose CLF-CBF-QP was not solved (the barriers then gave way, or neither QP
+    /// solved and the torques were held).
     pub infeasible_ticks: usize,
     /// Ticks by status.
     pub tick_statuses: Value,
@@ -454,11 +501,18 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
             },
         })
     })?;
-    let mut simulation = SimulationSettings::for_model(&model, settings.duration());
+    let perturbation = &settings.perturbation;
+    let plant = match perturbation.plant_model {
+        Some(parameters) => BipedModel::new(parameters)?,
+        None => model,
+    };
+    let mut simulation = SimulationSettings::for_model(&plant, settings.duration());
     simulation.clock = settings.clock;
     simulation.max_steps = Some(settings.steps);
     simulation.resample_at_impact = settings.resample_at_impact;
-    let simulator = HybridSimulator::new(model, simulation)?;
+    simulation.push = perturbation.push;
+    simulation.ground_step = perturbation.ground_step;
+    let simulator = HybridSimulator::new(plant, simulation)?;
     let progress = settings.progress.then(|| {
         let bar = ProgressBar::new(settings.steps as u64);
         bar.set_style(
@@ -468,20 +522,22 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
         bar.set_message(settings.name.clone());
         bar
     });
-    let mut recorder = Recorder {
+    let recorder = Recorder {
         controller,
         cross_check: settings.cross_check,
         ticks: Vec::new(),
         qps: settings.record_qps.then(Vec::new),
         progress,
     };
+    let mut sensed = Sensed::new(recorder, perturbation.sensing);
     let trajectory = simulator.run(
-        &mut recorder,
+        &mut sensed,
         BipedState {
             q: initial.q,
             qd: initial.qd,
         },
     );
+    let recorder = sensed.into_inner();
     if let Some(bar) = &recorder.progress {
         bar.set_position(trajectory.impacts.len() as u64);
         bar.finish();
@@ -534,7 +590,7 @@ fn parameters_json(settings: &WalkSettings) -> Value {
         "clf": { "epsilon": p.clf.res_clf.epsilon, "rate": p.clf.res_clf.rate,
                  "state_weight_q": p.clf.state_weight.to_vec(),
                  "relaxation_weight_p": p.clf.relaxation_weight.to_vec() },
-        "contact": { "mu_k": p.contact.friction, "cop_margin": p.contact.cop_margin },
+        "contact": { "mu_k": p.contact.friction, "cop_margin": p.contact.cop_margin, "min_normal_force": p.contact.min_normal_force },
         "torque_limit": p.torque_limit,
         "mode": match p.mode { ControlMode::ClfCbfQp => "CLF-CBF-QP", ControlMode::ClfQp => "CLF-QP" },
         "qp": { "max_iterations": p.qp.max_iterations,
@@ -641,6 +697,13 @@ fn summarise(
             .filter(|t| t.report.status.name() == name)
             .count()
     };
+    let mut held_by_fault = serde_json::Map::new();
+    for tick in ticks {
+        if let TickStatus::Held(fault) = tick.report.status {
+            let count = held_by_fault.entry(fault.name()).or_insert(json!(0));
+            *count = json!(count.as_u64().unwrap_or(0) + 1);
+        }
+    }
     let max_relaxation = core::array::from_fn(|i| {
         ticks
             .iter()
@@ -678,12 +741,18 @@ fn summarise(
             .unwrap_or(0),
         infeasible_ticks: ticks
             .iter()
-            .filter(|t| t.report.status != TickStatus::Solved)
+            .filter(|t| {
+                matches!(
+                    t.report.status,
+                    TickStatus::SolvedWithoutBarriers(_) | TickStatus::Held(Fault::Qp(_))
+                )
+            })
             .count(),
         tick_statuses: json!({
             "solved": status_count("solved"),
             "solved_without_barriers": status_count("solved_without_barriers"),
             "held": status_count("held"),
+            "held_by_fault": held_by_fault,
         }),
         cbf_active_ticks: Value::Object(active),
         max_relaxation,

@@ -7,15 +7,7 @@
 use std::fmt;
 
 use controller::biped::DynamicsError;
-
-/// Which knee.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Knee {
-    /// Stance knee θ_sk.
-    Stance,
-    /// Non-stance knee θ_nsk.
-    Swing,
-}
+pub use controller::biped::Knee;
 
 /// Why a run ended before its duration.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -156,7 +148,7 @@ impl fmt::Display for FailureKind {
             Self::TorsoTooLow { height } => write!(f, "torso too low: {height:.4} m"),
             Self::KneeOutOfRange { knee, angle, range } => write!(
                 f,
-                "{knee:?} knee out of its range: {angle:+.4} rad outside [{:+.3}, {:+.3}]",
+                "{knee} out of its range: {angle:+.4} rad outside [{:+.3}, {:+.3}]",
                 range[0], range[1]
             ),
             Self::ImpactPulls { vertical_impulse } => write!(

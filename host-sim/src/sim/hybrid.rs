@@ -19,13 +19,13 @@
 
 use controller::ParameterError;
 use controller::biped::{
-    BipedModel, BipedState, ContactWrench, Coordinates, DynamicsError, JOINTS, Kinematics,
-    StepContext, TorqueController, Torques, index, relabel_joints,
+    BipedModel, BipedState, ContactWrench, Coordinates, Domain, DomainViolation, DynamicsError,
+    JOINTS, Kinematics, StepContext, TorqueController, Torques, index, relabel_joints,
 };
 use controller::integrate::rk4_step;
 
 use super::control_loop::{Advance, ControlClock, Plant, Stopped, run_fixed_rate};
-use super::failure::{Failure, FailureKind, Knee, Outcome};
+use super::failure::{Failure, FailureKind, Outcome};
 
 /// Relative slack of the contact checks for round-off: a controller that puts the wrench
 /// exactly on the friction cone or the centre of pressure exactly on the sole's edge (as a
@@ -43,9 +43,10 @@ pub struct SimulationSettings {
     /// Physical friction coefficient between foot and ground, for the stance foot and the
     /// impact impulse (not the QP's μ_k). 0.8: rubber sole on a hard floor.
     pub friction: f64,
-    /// How far heel or toe may be under the ground away from the guard before it counts as
-    /// scuffing, m.
-    pub penetration_tolerance: f64,
+    /// The model's domain: how far heel or toe may be under the ground away from the guard
+    /// before it counts as scuffing, and the knees' range. The controller holds its torques
+    /// outside the same domain.
+    pub domain: Domain,
     /// How fast the trailing foot may move into the ground just after an impact before the
     /// robot counts as staying in double support, m/s.
     pub lift_off_tolerance: f64,
@@ -53,8 +54,6 @@ pub struct SimulationSettings {
     pub min_hip_height: f64,
     /// Lowest allowed height of the torso's centre of mass, m.
     pub min_torso_height: f64,
-    /// Knee joint range [lower, upper], rad (negative bends the knee backwards).
-    pub knee_range: [f64; 2],
     /// Stop after this many steps (impacts), if set.
     pub max_steps: Option<usize>,
     /// Sample the controller again at each impact (a touchdown switch), instead of holding
@@ -62,17 +61,64 @@ pub struct SimulationSettings {
     pub resample_at_impact: bool,
     /// Keep one sample every this many ticks in the trajectory.
     pub record_every: usize,
+    /// A horizontal push on the torso, if any.
+    pub push: Option<Push>,
+    /// A change of ground height, if any (otherwise the ground is flat at z = 0).
+    pub ground_step: Option<GroundStep>,
+}
+
+/// A horizontal force on the torso's centre of mass, held over whole control ticks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Push {
+    /// When it starts, s (it acts from the first tick at or after this).
+    pub start: f64,
+    /// How long it lasts, s.
+    pub duration: f64,
+    /// The force, N (positive forward); the impulse is force × duration.
+    pub force: f64,
+}
+
+impl Push {
+    /// The force during the tick that starts at `t` (ticks of length `h`).
+    fn force_at(&self, t: f64, h: f64) -> Option<f64> {
+        // Half a tick of slack so that the window is whole ticks despite round-off in t.
+        (t >= self.start - 0.5 * h && t < self.start + self.duration - 0.5 * h)
+            .then_some(self.force)
+    }
+}
+
+/// The ground ahead of the stance ankle is `height` from the landing that ends step `step`
+/// on (a step up or down that the controller does not know of). In the sagittal plane the
+/// feet overlap, so each foot has its own lane: the swing foot is over the tile it lifted
+/// from while behind the stance ankle and over the tile it lands on once ahead of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundStep {
+    /// The step whose landing is the first on the new height (0: the first step).
+    pub step: u32,
+    /// The new height, m.
+    pub height: f64,
+}
+
+impl GroundStep {
+    /// Height of tile `j`: tile 0 is where the walk starts, tile j + 1 is where step j lands.
+    fn tile(&self, j: i64) -> f64 {
+        if j > i64::from(self.step) {
+            self.height
+        } else {
+            0.0
+        }
+    }
 }
 
 impl SimulationSettings {
     /// Checks every setting: duration, clock, friction and tolerances finite and positive;
-    /// the knee range ordered; the recording stride at least 1.
+    /// the domain's limits; the recording stride at least 1.
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.clock.validate()?;
         self.clock.ticks_in(self.duration)?;
         let positive = ParameterError::require_positive;
         positive("friction", self.friction)?;
-        positive("penetration_tolerance", self.penetration_tolerance)?;
+        self.domain.validate()?;
         positive("lift_off_tolerance", self.lift_off_tolerance)?;
         ParameterError::require(
             "record_every",
@@ -82,18 +128,26 @@ impl SimulationSettings {
         )?;
         ParameterError::require_finite("min_hip_height", self.min_hip_height)?;
         ParameterError::require_finite("min_torso_height", self.min_torso_height)?;
-        let [lower, upper] = self.knee_range;
-        ParameterError::require(
-            "knee_range",
-            upper,
-            lower.is_finite() && upper.is_finite() && lower < upper,
-            "finite with lower < upper",
-        )
+        if let Some(push) = &self.push {
+            ParameterError::require_non_negative("push.start", push.start)?;
+            ParameterError::require_positive("push.duration", push.duration)?;
+            ParameterError::require_finite("push.force", push.force)?;
+        }
+        if let Some(ground) = &self.ground_step {
+            ParameterError::require(
+                "ground_step.height",
+                ground.height,
+                ground.height.is_finite() && ground.height.abs() < 0.2,
+                "finite and within ±0.2 m",
+            )?;
+        }
+        Ok(())
     }
 
-    /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, 1 mm penetration, 1 mm/s of
-    /// lift-off slack, hip above 60 % of the leg length, torso centre of mass above 70 % of
-    /// it, knees in [−0.01, 2.4] rad, the controller sampled again at each impact.
+    /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, the default domain (1 mm
+    /// penetration, knees in [−0.01, 2.4] rad), 1 mm/s of lift-off slack, hip above 60 % of
+    /// the leg length, torso centre of mass above 70 % of it, the controller sampled again
+    /// at each impact.
     #[must_use]
     pub fn for_model(model: &BipedModel, duration: f64) -> Self {
         let p = model.parameters();
@@ -102,14 +156,15 @@ impl SimulationSettings {
             duration,
             clock: ControlClock::DEFAULT,
             friction: 0.8,
-            penetration_tolerance: 1e-3,
+            domain: Domain::PHYSICAL,
             lift_off_tolerance: 1e-3,
             min_hip_height: 0.6 * leg,
             min_torso_height: 0.7 * leg,
-            knee_range: [-0.01, 2.4],
             max_steps: None,
             resample_at_impact: true,
             record_every: 1,
+            push: None,
+            ground_step: None,
         }
     }
 }
@@ -166,6 +221,14 @@ pub struct Trajectory {
     pub end_time: f64,
 }
 
+/// The ground under the swing foot in one step: the tile it lifted from (behind the stance
+/// ankle) and the one it lands on (ahead).
+#[derive(Clone, Copy, Debug)]
+struct SwingGround {
+    behind: f64,
+    ahead: f64,
+}
+
 /// The simulator for one model.
 #[derive(Clone, Debug)]
 pub struct HybridSimulator {
@@ -219,16 +282,22 @@ impl Plant for SingleSupport<'_> {
         h: f64,
     ) -> Result<Advance, Halt> {
         let simulator = self.simulator;
+        let push = simulator.push_at(t, h);
+        let ground = simulator.ground(self.context.step);
         let mut elapsed = 0.0;
         while elapsed < h {
             let remaining = h - elapsed;
-            let next = simulator.rk4(state, u, remaining)?;
-            let (g0, g1) = (simulator.swing_height(state), simulator.swing_height(&next));
-            if !self.guard_armed && g1 >= simulator.settings.penetration_tolerance {
+            let next = simulator.rk4(state, u, remaining, push)?;
+            let (g0, g1) = (
+                simulator.guard(state, &ground),
+                simulator.guard(&next, &ground),
+            );
+            if !self.guard_armed && g1 >= simulator.settings.domain.penetration_tolerance {
                 self.guard_armed = true;
             }
             if self.guard_armed && g0 >= 0.0 && g1 < 0.0 {
-                let (s, at_guard) = simulator.locate_guard(state, u, remaining, g0, g1)?;
+                let (s, at_guard) =
+                    simulator.locate_guard(state, u, remaining, [g0, g1], push, &ground)?;
                 elapsed += s;
                 let t_impact = t + elapsed;
                 let event = simulator.impact(&at_guard, t_impact, &self.context)?;
@@ -249,7 +318,9 @@ impl Plant for SingleSupport<'_> {
                 }
                 if simulator.settings.resample_at_impact {
                     self.end_time = t_impact;
-                    simulator.check_posture(state).map_err(Halt::Failed)?;
+                    simulator
+                        .check_posture(state, self.context.step)
+                        .map_err(Halt::Failed)?;
                     return Ok(Advance {
                         elapsed,
                         resample: true,
@@ -261,7 +332,9 @@ impl Plant for SingleSupport<'_> {
             }
         }
         self.end_time = t + h;
-        simulator.check_posture(state).map_err(Halt::Failed)?;
+        simulator
+            .check_posture(state, self.context.step)
+            .map_err(Halt::Failed)?;
         Ok(Advance::full(h))
     }
 }
@@ -297,11 +370,57 @@ impl HybridSimulator {
         &self.settings
     }
 
-    fn rk4(&self, x: &BipedState, u: &Torques, h: f64) -> Result<BipedState, DynamicsError> {
+    /// The push's force during the tick starting at `t`, if one acts then.
+    fn push_at(&self, t: f64, h: f64) -> Option<f64> {
+        self.settings.push.and_then(|p| p.force_at(t, h))
+    }
+
+    /// The generalised force Jᵀ(f, 0) of a horizontal force f on the torso's centre of mass.
+    fn push_force(&self, k: &Kinematics, force: f64) -> Coordinates {
+        let torso = self.model.torso_com_motion(k);
+        torso.jacobian.row(0).transpose() * force
+    }
+
+    fn dynamics(
+        &self,
+        k: &Kinematics,
+        u: &Torques,
+        push: Option<f64>,
+    ) -> Result<controller::biped::ConstrainedDynamics, DynamicsError> {
+        let external = push.map(|f| self.push_force(k, f));
+        self.model
+            .constrained_dynamics_pushed(k, u, external.as_ref())
+    }
+
+    /// The ground under the swing foot during `step`.
+    fn ground(&self, step: u32) -> SwingGround {
+        let step = i64::from(step);
+        match &self.settings.ground_step {
+            None => SwingGround {
+                behind: 0.0,
+                ahead: 0.0,
+            },
+            Some(g) => SwingGround {
+                behind: g.tile(step - 1),
+                ahead: g.tile(step + 1),
+            },
+        }
+    }
+
+    /// The guard function: the swing sole's height above the tile it lands on.
+    fn guard(&self, x: &BipedState, ground: &SwingGround) -> f64 {
+        self.swing_height(x) - ground.ahead
+    }
+
+    fn rk4(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        h: f64,
+        push: Option<f64>,
+    ) -> Result<BipedState, DynamicsError> {
         let mut next = rk4_step(x, h, |s| {
-            let dynamics = self
-                .model
-                .constrained_dynamics(&Kinematics::new(&s.q, &s.qd), u)?;
+            let dynamics = self.dynamics(&Kinematics::new(&s.q, &s.qd), u, push)?;
             Ok(BipedState {
                 q: s.qd,
                 qd: dynamics.acceleration,
@@ -326,17 +445,18 @@ impl HybridSimulator {
         x: &BipedState,
         u: &Torques,
         h: f64,
-        g0: f64,
-        g1: f64,
+        [g0, g1]: [f64; 2],
+        push: Option<f64>,
+        ground: &SwingGround,
     ) -> Result<(f64, BipedState), DynamicsError> {
         let (mut a, mut fa, mut b, mut fb) = (0.0, g0, h, g1);
         let mut side = 0;
-        let mut state_b = self.rk4(x, u, h)?;
+        let mut state_b = self.rk4(x, u, h, push)?;
         while b - a > 1e-12 {
             let s = (a * fb - b * fa) / (fb - fa);
             let s = if s > a && s < b { s } else { 0.5 * (a + b) };
-            let trial = self.rk4(x, u, s)?;
-            let fs = self.swing_height(&trial);
+            let trial = self.rk4(x, u, s, push)?;
+            let fs = self.guard(&trial, ground);
             if fs == 0.0 {
                 return Ok((s, trial));
             }
@@ -357,13 +477,19 @@ impl HybridSimulator {
         Ok((b, state_b))
     }
 
-    /// Checks the physical validity of the state with torques `u`; returns the wrench.
-    fn check(&self, x: &BipedState, u: &Torques) -> Result<ContactWrench, FailureKind> {
+    /// Checks the physical validity of the state with torques `u` (and the push acting in
+    /// this tick) during `step`; returns the wrench.
+    fn check(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        push: Option<f64>,
+        step: u32,
+    ) -> Result<ContactWrench, FailureKind> {
         let p = self.model.parameters();
         let s = &self.settings;
         let dynamics = self
-            .model
-            .constrained_dynamics(&Kinematics::new(&x.q, &x.qd), u)
+            .dynamics(&Kinematics::new(&x.q, &x.qd), u, push)
             .map_err(FailureKind::Dynamics)?;
         let w = dynamics.wrench;
         // A normal force at round-off of the weight is contact lost, not a centre of
@@ -393,11 +519,11 @@ impl HybridSimulator {
                 friction: s.friction,
             });
         }
-        self.check_posture(x)?;
+        self.check_posture(x, step)?;
         Ok(w)
     }
 
-    fn check_posture(&self, x: &BipedState) -> Result<(), FailureKind> {
+    fn check_posture(&self, x: &BipedState, step: u32) -> Result<(), FailureKind> {
         let s = &self.settings;
         let skeleton = self.model.skeleton(&Kinematics::at_rest(&x.q));
         if skeleton.hip.y < s.min_hip_height {
@@ -410,23 +536,30 @@ impl HybridSimulator {
                 height: skeleton.torso_com.y,
             });
         }
-        let [lower, upper] = s.knee_range;
-        for (knee, i) in [(Knee::Stance, index::SK), (Knee::Swing, index::NSK)] {
-            if !(x.q[i] >= lower && x.q[i] <= upper) {
-                return Err(FailureKind::KneeOutOfRange {
-                    knee,
-                    angle: x.q[i],
-                    range: s.knee_range,
+        let ground = self.ground(step);
+        let stance_ankle = x.q[index::PX];
+        let under = |at: f64| {
+            if at >= stance_ankle {
+                ground.ahead
+            } else {
+                ground.behind
+            }
+        };
+        match s.domain.check(&x.q, &skeleton, under) {
+            Ok(()) => {}
+            Err(DomainViolation::KneeOutOfRange { knee, angle, range }) => {
+                return Err(FailureKind::KneeOutOfRange { knee, angle, range });
+            }
+            Err(DomainViolation::SwingSoleBelowGround {
+                heel_height,
+                toe_height,
+            }) => {
+                return Err(FailureKind::Scuffing {
+                    heel_height,
+                    toe_height,
+                    swing_foot_ahead: skeleton.swing_foot.ankle.x - x.q[index::PX],
                 });
             }
-        }
-        let (heel, toe) = (skeleton.swing_foot.heel.y, skeleton.swing_foot.toe.y);
-        if heel < -s.penetration_tolerance || toe < -s.penetration_tolerance {
-            return Err(FailureKind::Scuffing {
-                heel_height: heel,
-                toe_height: toe,
-                swing_foot_ahead: skeleton.swing_foot.ankle.x - x.q[index::PX],
-            });
         }
         Ok(())
     }
@@ -458,7 +591,8 @@ impl HybridSimulator {
                 if !u.iter().all(|v| v.is_finite()) {
                     return Err(Halt::Failed(FailureKind::NonFiniteTorque));
                 }
-                let wrench = self.check(x, &u)?;
+                let push = self.push_at(t, self.settings.clock.period());
+                let wrench = self.check(x, &u, push, plant.context.step)?;
                 if tick % self.settings.record_every == 0 {
                     let k = Kinematics::new(&x.q, &x.qd);
                     samples.push(Sample {

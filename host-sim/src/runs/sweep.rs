@@ -1,0 +1,741 @@
+//! The walking robustness sweep: seeded Monte Carlo over what the controller does not know
+//! (the plant's masses and inertias, encoder quantisation and noise, delay, a push on the
+//! torso, a step in the ground) and a torque bound, each run with the CLF-CBF-QP and the
+//! CLF-QP from the same draws, so the two columns differ only by the barriers.
+//!
+//! Owns the conditions, the jobs, the record of one run and the table. A run is one
+//! [`super::walk::run`] with a [`Perturbation`]. Runs are independent: they go in parallel
+//! over the cores, each appended to `runs.jsonl` as it finishes, so a sweep that stops can
+//! be resumed (finished jobs are skipped), split with `--shard i/n` across machines, and its
+//! parts combined by [`merge`].
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+use std::fs;
+use std::io::{BufRead, Write as _};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use controller::biped::BipedParameters;
+use indicatif::{ProgressBar, ProgressStyle};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use super::walk::{self, Perturbation, WalkSettings};
+use crate::error::RunError;
+use crate::output::OutputDir;
+use crate::plot::{Panel, Series, panel_grid};
+use crate::sim::{GroundStep, Outcome, Push, Sensing};
+
+/// The record file inside a sweep directory, one JSON object per finished run.
+pub const RUNS_FILE: &str = "runs.jsonl";
+
+/// How long a push lasts, s: a shove, short against a step of 0.84 s.
+const PUSH_DURATION: f64 = 0.1;
+
+/// One way the world differs from the controller's model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Condition {
+    /// Nothing differs.
+    Nominal,
+    /// Each of the plant's link masses and inertias scaled by its own factor drawn from
+    /// [1 − spread, 1 + spread].
+    ModelError {
+        /// e.g. 0.1 for ±10 %.
+        spread: f64,
+    },
+    /// Joint angles rounded to an encoder count, plus Gaussian noise on angles and rates.
+    Sensing {
+        /// Counts per revolution.
+        counts: u32,
+        /// σ on each joint angle, rad.
+        angle_noise: f64,
+        /// σ on each joint rate, rad/s.
+        rate_noise: f64,
+    },
+    /// Torques applied this many ticks after the state they were computed from.
+    Delay {
+        /// Ticks.
+        ticks: usize,
+    },
+    /// A horizontal force on the torso for 0.1 s, at a random phase of a random step
+    /// (2..18), forward or backward at random.
+    Push {
+        /// Impulse, N·s.
+        impulse: f64,
+    },
+    /// The ground ahead changes height at a random step (2..18) and stays there.
+    Ground {
+        /// Height change, m.
+        height: f64,
+    },
+}
+
+impl Condition {
+    /// The conditions of the README's robustness table.
+    #[must_use]
+    pub fn standard() -> Vec<Self> {
+        vec![
+            Self::Nominal,
+            Self::ModelError { spread: 0.1 },
+            Self::ModelError { spread: 0.2 },
+            Self::Sensing {
+                counts: 4096,
+                angle_noise: 0.0,
+                rate_noise: 0.01,
+            },
+            Self::Sensing {
+                counts: 1024,
+                angle_noise: 1e-3,
+                rate_noise: 0.05,
+            },
+            Self::Delay { ticks: 1 },
+            Self::Delay { ticks: 2 },
+            Self::Push { impulse: 2.0 },
+            Self::Push { impulse: 4.0 },
+            Self::Push { impulse: 8.0 },
+            Self::Ground { height: 0.01 },
+            Self::Ground { height: -0.01 },
+        ]
+    }
+
+    /// A stable name for tables and records.
+    #[must_use]
+    pub fn name(&self) -> String {
+        match self {
+            Self::Nominal => "nominal".into(),
+            Self::ModelError { spread } => format!("mass_inertia_pm{:.0}pct", spread * 100.0),
+            Self::Sensing {
+                counts,
+                angle_noise,
+                rate_noise,
+            } => format!("encoder_{counts}_noise_{angle_noise:e}_{rate_noise:e}"),
+            Self::Delay { ticks } => format!("delay_{ticks}_tick"),
+            Self::Push { impulse } => format!("push_{impulse}Ns"),
+            Self::Ground { height } => format!("ground_{:+.0}mm", height * 1000.0),
+        }
+    }
+
+    /// What it does, in words, for the table.
+    #[must_use]
+    pub fn description(&self) -> String {
+        match self {
+            Self::Nominal => "no perturbation".into(),
+            Self::ModelError { spread } => {
+                format!("plant masses and inertias ±{:.0} %", spread * 100.0)
+            }
+            Self::Sensing {
+                counts,
+                angle_noise,
+                rate_noise,
+            } => {
+                format!("encoders {counts}/rev, σ_q = {angle_noise} rad, σ_q̇ = {rate_noise} rad/s")
+            }
+            Self::Delay { ticks } => format!("{ticks} tick(s) of delay"),
+            Self::Push { impulse } => format!("±{impulse} N·s on the torso over 0.1 s"),
+            Self::Ground { height } => format!("ground {:+.0} mm at a step", height * 1000.0),
+        }
+    }
+
+    /// This condition's perturbation for run `draws` (already seeded for the run).
+    fn perturbation(
+        &self,
+        nominal: &BipedParameters,
+        step_time: f64,
+        rng: &mut ChaCha8Rng,
+        seed: u64,
+    ) -> (Perturbation, Draws) {
+        let mut perturbation = Perturbation::NONE;
+        let mut draws = Draws::default();
+        match *self {
+            Self::Nominal => {}
+            Self::ModelError { spread } => {
+                let mut plant = *nominal;
+                let mut factor = || 1.0 + spread * (2.0 * rng.random::<f64>() - 1.0);
+                let factors = [
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                ];
+                plant.foot.mass *= factors[0];
+                plant.foot.inertia *= factors[1];
+                plant.calf.mass *= factors[2];
+                plant.calf.inertia *= factors[3];
+                plant.thigh.mass *= factors[4];
+                plant.thigh.inertia *= factors[5];
+                plant.torso.mass *= factors[6];
+                plant.torso.inertia *= factors[7];
+                draws.mass_inertia_factors = Some(factors);
+                perturbation.plant_model = Some(plant);
+            }
+            Self::Sensing {
+                counts,
+                angle_noise,
+                rate_noise,
+            } => {
+                perturbation.sensing = Sensing {
+                    encoder_counts: Some(counts),
+                    angle_noise,
+                    rate_noise,
+                    delay_ticks: 0,
+                    seed,
+                };
+            }
+            Self::Delay { ticks } => {
+                perturbation.sensing = Sensing {
+                    delay_ticks: ticks,
+                    ..Sensing::PERFECT
+                };
+            }
+            Self::Push { impulse } => {
+                let step = rng.random_range(2..18u32);
+                let phase: f64 = rng.random();
+                let sign = if rng.random::<bool>() { 1.0 } else { -1.0 };
+                let start = (f64::from(step) + phase) * step_time;
+                perturbation.push = Some(Push {
+                    start,
+                    duration: PUSH_DURATION,
+                    force: sign * impulse / PUSH_DURATION,
+                });
+                draws.event_step = Some(step);
+                draws.push_start = Some(start);
+                draws.push_impulse = Some(sign * impulse);
+            }
+            Self::Ground { height } => {
+                let step = rng.random_range(2..18u32);
+                perturbation.ground_step = Some(GroundStep { step, height });
+                draws.event_step = Some(step);
+            }
+        }
+        (perturbation, draws)
+    }
+}
+
+/// What a run drew, kept in its record so any run can be repeated and read.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Draws {
+    /// Plant factors: foot mass, foot inertia, calf mass, calf inertia, thigh mass, thigh
+    /// inertia, torso mass, torso inertia.
+    pub mass_inertia_factors: Option<[f64; 8]>,
+    /// The step of the push or the ground change.
+    pub event_step: Option<u32>,
+    /// When the push starts, s.
+    pub push_start: Option<f64>,
+    /// Its signed impulse, N·s.
+    pub push_impulse: Option<f64>,
+}
+
+/// One run to do.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Job {
+    /// Position in the whole sweep (the shard key).
+    pub index: usize,
+    /// The perturbation.
+    pub condition: Condition,
+    /// With the CBFs (the CLF-CBF-QP) or without (the CLF-QP).
+    pub barriers: bool,
+    /// The torque bound, N·m, if any.
+    pub torque_limit: Option<f64>,
+    /// Which draw of the condition (the same for both controllers and both bounds).
+    pub run: usize,
+}
+
+impl Job {
+    /// The record key: what identifies the run across resumptions and shards.
+    #[must_use]
+    pub fn key(&self) -> String {
+        format!(
+            "{}|{}|{}|{}",
+            self.condition.name(),
+            controller_name(self.barriers),
+            bound_name(self.torque_limit),
+            self.run
+        )
+    }
+}
+
+fn controller_name(barriers: bool) -> &'static str {
+    if barriers { "clf-cbf-qp" } else { "clf-qp" }
+}
+
+fn bound_name(limit: Option<f64>) -> String {
+    limit.map_or_else(|| "none".into(), |l| format!("{l}Nm"))
+}
+
+/// A sweep: the base configuration and what varies.
+#[derive(Clone, Debug)]
+pub struct SweepSettings {
+    /// The walk every run starts from (its controller, model and gait).
+    pub base: WalkSettings,
+    /// The conditions.
+    pub conditions: Vec<Condition>,
+    /// Runs per condition, controller and bound.
+    pub runs: usize,
+    /// The torque bounds to try (`None`: unbounded, as the thesis).
+    pub torque_limits: Vec<Option<f64>>,
+    /// The seed of every draw.
+    pub seed: u64,
+    /// Run only jobs whose index is `shard.0` modulo `shard.1`.
+    pub shard: (usize, usize),
+}
+
+impl SweepSettings {
+    /// Every job of the sweep, in a fixed order, before sharding.
+    #[must_use]
+    pub fn jobs(&self) -> Vec<Job> {
+        let mut jobs = Vec::new();
+        for condition in &self.conditions {
+            for &torque_limit in &self.torque_limits {
+                for barriers in [true, false] {
+                    for run in 0..self.runs {
+                        jobs.push(Job {
+                            index: jobs.len(),
+                            condition: *condition,
+                            barriers,
+                            torque_limit,
+                            run,
+                        });
+                    }
+                }
+            }
+        }
+        jobs
+    }
+
+    /// The walk of `job`, and what it drew. The draws depend on the seed, the condition and
+    /// the run only, so both controllers and both bounds meet the same world.
+    fn walk_settings(&self, job: &Job) -> (WalkSettings, Draws) {
+        let stream = self
+            .conditions
+            .iter()
+            .position(|c| *c == job.condition)
+            .unwrap_or(0) as u64;
+        let run_seed = self
+            .seed
+            .wrapping_mul(1_000_003)
+            .wrapping_add(stream * 100_003 + job.run as u64);
+        let mut rng = ChaCha8Rng::seed_from_u64(run_seed);
+        let mut settings = self.base.clone();
+        let (perturbation, draws) = job.condition.perturbation(
+            &settings.model,
+            settings.controller.gait.step_time,
+            &mut rng,
+            run_seed,
+        );
+        settings.perturbation = perturbation;
+        settings.controller.torque_limit = job.torque_limit;
+        settings.cross_check = false;
+        settings.progress = false;
+        settings.record_qps = false;
+        if !job.barriers {
+            settings = settings.without_barriers();
+        }
+        (settings, draws)
+    }
+}
+
+/// The record of one finished run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// [`Job::key`].
+    pub key: String,
+    /// [`Condition::name`].
+    pub condition: String,
+    /// "clf-cbf-qp" or "clf-qp".
+    pub controller: String,
+    /// "none" or the bound.
+    pub torque_bound: String,
+    /// The draw.
+    pub run: usize,
+    /// Steps asked for.
+    pub steps_requested: usize,
+    /// Steps completed.
+    pub steps_completed: usize,
+    /// The failure's kind, if the run failed ("setup" if the walk could not start).
+    pub failure: Option<String>,
+    /// When it failed, s.
+    pub failure_time: Option<f64>,
+    /// The smallest margin of each CBF over the run (NaN when never evaluated), m or rad.
+    pub min_cbf_margin: BTreeMap<String, f64>,
+    /// Ticks whose CLF-CBF-QP was not solved.
+    pub infeasible_ticks: usize,
+    /// Ticks that held the last torques.
+    pub held_ticks: usize,
+    /// What the run drew.
+    pub draws: Draws,
+}
+
+impl RunRecord {
+    /// Whether the run walked every step asked of it.
+    #[must_use]
+    pub fn completed(&self) -> bool {
+        self.failure.is_none() && self.steps_completed >= self.steps_requested
+    }
+}
+
+fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
+    let (walk_settings, draws) = settings.walk_settings(job);
+    let mut record = RunRecord {
+        key: job.key(),
+        condition: job.condition.name(),
+        controller: controller_name(job.barriers).into(),
+        torque_bound: bound_name(job.torque_limit),
+        run: job.run,
+        steps_requested: walk_settings.steps,
+        steps_completed: 0,
+        failure: None,
+        failure_time: None,
+        min_cbf_margin: BTreeMap::new(),
+        infeasible_ticks: 0,
+        held_ticks: 0,
+        draws,
+    };
+    match walk::run(&walk_settings) {
+        Ok(run) => {
+            let s = &run.summary;
+            record.steps_completed = s.steps_completed;
+            if let Outcome::Failed(failure) = &run.trajectory.outcome {
+                record.failure = Some(failure.kind.name().into());
+                record.failure_time = Some(failure.t);
+            }
+            if let Some(margins) = s.min_cbf_margin.as_object() {
+                for (name, value) in margins {
+                    record
+                        .min_cbf_margin
+                        .insert(name.clone(), value.as_f64().unwrap_or(f64::NAN));
+                }
+            }
+            record.infeasible_ticks = s.infeasible_ticks;
+            record.held_ticks = run
+                .ticks
+                .iter()
+                .filter(|t| matches!(t.report.status, controller::walking::TickStatus::Held(_)))
+                .count();
+        }
+        // A draw the controller refuses (e.g. a torque bound below the posture's need) is a
+        // run that did not walk, recorded as such.
+        Err(e) => {
+            record.failure = Some(format!("setup: {e}"));
+        }
+    }
+    record
+}
+
+fn encode(record: &RunRecord) -> Result<String, RunError> {
+    serde_json::to_string(record).map_err(|e| RunError::Analysis {
+        what: "sweep record",
+        message: e.to_string(),
+    })
+}
+
+/// The records in `path` (a `runs.jsonl`), keyed; a missing file is none. A line that does
+/// not parse (a run cut off mid-write) is skipped, and its job runs again.
+pub fn read_records(path: &Path) -> Result<BTreeMap<String, RunRecord>, RunError> {
+    let mut records = BTreeMap::new();
+    let file = match fs::File::open(path) {
+        Ok(file) => file,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(records),
+        Err(source) => {
+            return Err(RunError::Read {
+                path: path.to_owned(),
+                source,
+            });
+        }
+    };
+    for line in std::io::BufReader::new(file).lines() {
+        let line = line.map_err(|source| RunError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        if let Ok(record) = serde_json::from_str::<RunRecord>(&line) {
+            records.insert(record.key.clone(), record);
+        }
+    }
+    Ok(records)
+}
+
+/// Runs the sweep's pending jobs (its shard, minus what `dir` already holds), appending each
+/// record to `dir/runs.jsonl` as it finishes; then writes the table and figure of everything
+/// `dir` holds. Returns (jobs run now, jobs in the shard).
+pub fn run(
+    settings: &SweepSettings,
+    dir: &OutputDir,
+    progress: bool,
+) -> Result<(usize, usize), RunError> {
+    let (shard, shards) = settings.shard;
+    let path = dir.path().join(RUNS_FILE);
+    let done = read_records(&path)?;
+    let mine: Vec<Job> = settings
+        .jobs()
+        .into_iter()
+        .filter(|job| job.index % shards == shard)
+        .collect();
+    let pending: Vec<Job> = mine
+        .iter()
+        .filter(|job| !done.contains_key(&job.key()))
+        .copied()
+        .collect();
+    fs::create_dir_all(dir.path()).map_err(|source| RunError::Write {
+        path: dir.path().to_owned(),
+        source,
+    })?;
+    let mut file = fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&path)
+        .map_err(|source| RunError::Write {
+            path: path.clone(),
+            source,
+        })?;
+    // A line cut off by an interruption is skipped when read; end it, so the next record
+    // starts a line of its own.
+    let ends_cleanly = fs::read(&path)
+        .map(|bytes| bytes.last().is_none_or(|&b| b == b'\n'))
+        .unwrap_or(true);
+    if !ends_cleanly {
+        file.write_all(b"\n").map_err(|source| RunError::Write {
+            path: path.clone(),
+            source,
+        })?;
+    }
+    let writer = Mutex::new(file);
+    let bar = progress.then(|| {
+        let bar = ProgressBar::new(pending.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template(
+                "sweep [{bar:30}] {pos}/{len} runs ({elapsed}, ~{eta} left)",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar
+    });
+    let written: Result<(), RunError> = pending.par_iter().try_for_each(|job| {
+        let record = run_job(settings, job);
+        let mut line = encode(&record)?;
+        line.push('\n');
+        // One whole line per write, under the lock, so an interrupted sweep loses at most
+        // the runs in flight.
+        let mut file = writer.lock().map_err(|_| RunError::Analysis {
+            what: "sweep record",
+            message: "a writer panicked".into(),
+        })?;
+        file.write_all(line.as_bytes())
+            .and_then(|()| file.flush())
+            .map_err(|source| RunError::Write {
+                path: path.clone(),
+                source,
+            })?;
+        if let Some(bar) = &bar {
+            bar.inc(1);
+        }
+        Ok(())
+    });
+    if let Some(bar) = &bar {
+        bar.finish();
+    }
+    written?;
+    let records = read_records(&path)?;
+    write_table(dir, &records, &settings.conditions)?;
+    Ok((pending.len(), mine.len()))
+}
+
+/// Combines the records of sweep directories `parts` (shards, or resumed pieces) into `dir`
+/// and writes its table and figure. A run in several parts is kept once. Returns the number
+/// of runs.
+pub fn merge(parts: &[PathBuf], dir: &OutputDir) -> Result<usize, RunError> {
+    let mut records = BTreeMap::new();
+    for part in parts {
+        records.extend(read_records(&part.join(RUNS_FILE))?);
+    }
+    let mut text = String::new();
+    for record in records.values() {
+        let line = encode(record)?;
+        text.push_str(&line);
+        text.push('\n');
+    }
+    dir.write(RUNS_FILE, text.as_bytes())?;
+    write_table(dir, &records, &Condition::standard())?;
+    Ok(records.len())
+}
+
+/// One row of the table: a condition, a controller, a bound.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct TableRow {
+    /// Condition name.
+    pub condition: String,
+    /// "clf-cbf-qp" or "clf-qp".
+    pub controller: String,
+    /// Torque bound.
+    pub torque_bound: String,
+    /// Runs.
+    pub runs: usize,
+    /// Runs that walked every step.
+    pub completed: usize,
+    /// Failures by kind.
+    pub failures: BTreeMap<String, usize>,
+    /// Smallest margin of each CBF over all runs.
+    pub min_cbf_margin: BTreeMap<String, f64>,
+    /// Mean infeasible ticks per run.
+    pub mean_infeasible_ticks: f64,
+    /// Most infeasible ticks in one run.
+    pub max_infeasible_ticks: usize,
+}
+
+/// Groups `records` into table rows, in the order of `order` (then any other condition).
+#[must_use]
+pub fn table(records: &BTreeMap<String, RunRecord>, order: &[Condition]) -> Vec<TableRow> {
+    let mut rows: BTreeMap<(usize, String, String, String), TableRow> = BTreeMap::new();
+    let rank = |name: &str| {
+        order
+            .iter()
+            .position(|c| c.name() == name)
+            .unwrap_or(order.len())
+    };
+    for r in records.values() {
+        let key = (
+            rank(&r.condition),
+            r.condition.clone(),
+            r.torque_bound.clone(),
+            // CLF-CBF-QP first.
+            if r.controller == "clf-cbf-qp" {
+                "0".into()
+            } else {
+                "1".into()
+            },
+        );
+        let row = rows.entry(key).or_insert_with(|| TableRow {
+            condition: r.condition.clone(),
+            controller: r.controller.clone(),
+            torque_bound: r.torque_bound.clone(),
+            ..TableRow::default()
+        });
+        row.runs += 1;
+        if r.completed() {
+            row.completed += 1;
+        } else {
+            let kind = r
+                .failure
+                .clone()
+                .unwrap_or_else(|| "steps_not_reached".into());
+            let kind = kind.split(':').next().unwrap_or("").to_owned();
+            *row.failures.entry(kind).or_insert(0) += 1;
+        }
+        for (name, &margin) in &r.min_cbf_margin {
+            if margin.is_finite() {
+                let entry = row.min_cbf_margin.entry(name.clone()).or_insert(margin);
+                *entry = entry.min(margin);
+            }
+        }
+        row.mean_infeasible_ticks += r.infeasible_ticks as f64;
+        row.max_infeasible_ticks = row.max_infeasible_ticks.max(r.infeasible_ticks);
+    }
+    rows.into_values()
+        .map(|mut row| {
+            row.mean_infeasible_ticks /= row.runs.max(1) as f64;
+            row
+        })
+        .collect()
+}
+
+fn write_table(
+    dir: &OutputDir,
+    records: &BTreeMap<String, RunRecord>,
+    order: &[Condition],
+) -> Result<(), RunError> {
+    let rows = table(records, order);
+    let barriers: BTreeSet<String> = rows
+        .iter()
+        .flat_map(|r| r.min_cbf_margin.keys().cloned())
+        .collect();
+    let mut csv = String::from(
+        "condition,controller,torque_bound,runs,completed,completed_fraction,failures,mean_infeasible_ticks,max_infeasible_ticks",
+    );
+    for b in &barriers {
+        let _ = write!(csv, ",min_margin_{b}");
+    }
+    csv.push('\n');
+    for row in &rows {
+        let failures: Vec<String> = row
+            .failures
+            .iter()
+            .map(|(kind, n)| format!("{kind}:{n}"))
+            .collect();
+        let _ = write!(
+            csv,
+            "{},{},{},{},{},{:.3},{},{:.2},{}",
+            row.condition,
+            row.controller,
+            row.torque_bound,
+            row.runs,
+            row.completed,
+            row.completed as f64 / row.runs.max(1) as f64,
+            failures.join(";"),
+            row.mean_infeasible_ticks,
+            row.max_infeasible_ticks
+        );
+        for b in &barriers {
+            match row.min_cbf_margin.get(b) {
+                Some(m) => {
+                    let _ = write!(csv, ",{m:.6}");
+                }
+                None => csv.push(','),
+            }
+        }
+        csv.push('\n');
+    }
+    dir.write("table.csv", csv.as_bytes())?;
+    dir.write("table.svg", figure(&rows)?.as_bytes())?;
+    Ok(())
+}
+
+/// Completion fraction per condition, one panel per torque bound, the CLF-CBF-QP and the
+/// CLF-QP as two curves over the conditions (x is the condition's position in the table).
+fn figure(rows: &[TableRow]) -> Result<String, RunError> {
+    let bounds: BTreeSet<&str> = rows.iter().map(|r| r.torque_bound.as_str()).collect();
+    let mut conditions: Vec<&str> = Vec::new();
+    for row in rows {
+        if !conditions.contains(&row.condition.as_str()) {
+            conditions.push(&row.condition);
+        }
+    }
+    type Curve = Vec<(f64, f64)>;
+    let mut series_points: Vec<(String, Curve, Curve)> = Vec::new();
+    for bound in &bounds {
+        let points = |controller: &str| -> Vec<(f64, f64)> {
+            rows.iter()
+                .filter(|r| r.torque_bound == *bound && r.controller == controller)
+                .filter_map(|r| {
+                    let x = conditions.iter().position(|c| *c == r.condition)?;
+                    Some((x as f64, r.completed as f64 / r.runs.max(1) as f64))
+                })
+                .collect()
+        };
+        series_points.push(((*bound).to_owned(), points("clf-cbf-qp"), points("clf-qp")));
+    }
+    let legend: String = conditions
+        .iter()
+        .enumerate()
+        .map(|(i, c)| format!("{i}: {c}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let panels: Vec<Panel> = series_points
+        .iter()
+        .map(|(bound, cbf, clf)| Panel {
+            title: format!("torque bound {bound}: fraction of runs walking every step"),
+            x_label: "condition (see the title)",
+            y_label: "fraction",
+            series: vec![
+                Series::solid("CLF-CBF-QP", cbf, plotters::style::RGBColor(31, 78, 156)),
+                Series::dashed("CLF-QP", clf, plotters::style::RGBColor(176, 65, 62)),
+            ],
+        })
+        .collect();
+    panel_grid(&format!("Robustness sweep — {legend}"), &panels, 1)
+}

@@ -1,0 +1,65 @@
+//! The sweep's bookkeeping: a finished sweep resumed runs nothing again, a cut-off record
+//! line is run again, and shards merged give exactly the records of the whole sweep.
+
+use std::path::PathBuf;
+
+use host_sim::output::OutputDir;
+use host_sim::runs::sweep::{self, Condition, RUNS_FILE, SweepSettings, read_records};
+use host_sim::runs::walk::WalkSettings;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("host-sim-sweep-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn settings(shard: (usize, usize)) -> SweepSettings {
+    SweepSettings {
+        base: WalkSettings {
+            steps: 1,
+            ..WalkSettings::thesis()
+        },
+        conditions: vec![Condition::Nominal, Condition::Push { impulse: 1.0 }],
+        runs: 2,
+        torque_limits: vec![None],
+        seed: 5,
+        shard,
+    }
+}
+
+#[test]
+fn a_sweep_resumes_where_it_stopped_and_shards_merge_to_the_whole() {
+    let whole = scratch("whole");
+    let dir = OutputDir::check(&whole).unwrap();
+    assert_eq!(sweep::run(&settings((0, 1)), &dir, false).unwrap(), (8, 8));
+    assert_eq!(sweep::run(&settings((0, 1)), &dir, false).unwrap(), (0, 8));
+    let records = read_records(&whole.join(RUNS_FILE)).unwrap();
+    assert_eq!(records.len(), 8);
+    assert!(whole.join("table.csv").exists() && whole.join("table.svg").exists());
+
+    // A line cut off by an interruption is not a record: that job runs again.
+    let path = whole.join(RUNS_FILE);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines: Vec<&str> = text.lines().collect();
+    let last = lines.pop().unwrap();
+    let cut = format!("{}\n{}", lines.join("\n"), &last[..last.len() / 2]);
+    std::fs::write(&path, cut).unwrap();
+    assert_eq!(sweep::run(&settings((0, 1)), &dir, false).unwrap(), (1, 8));
+    assert_eq!(read_records(&path).unwrap(), records);
+
+    let parts: Vec<PathBuf> = (0..3).map(|i| scratch(&format!("part{i}"))).collect();
+    for (i, part) in parts.iter().enumerate() {
+        let part_dir = OutputDir::check(part).unwrap();
+        let (ran, total) = sweep::run(&settings((i, 3)), &part_dir, false).unwrap();
+        assert_eq!(ran, total);
+    }
+    let merged = scratch("merged");
+    assert_eq!(
+        sweep::merge(&parts, &OutputDir::check(&merged).unwrap()).unwrap(),
+        8
+    );
+    assert_eq!(read_records(&merged.join(RUNS_FILE)).unwrap(), records);
+    for dir in parts.iter().chain([&whole, &merged]) {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}

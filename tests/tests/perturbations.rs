@@ -1,0 +1,130 @@
+//! The sweep's perturbations against physics and against their own definitions: a push on
+//! the torso changes the robot's horizontal momentum by its impulse (Newton's second law
+//! for the whole robot, with the ground's force from the plant's own wrench); perturbations
+//! of size zero change nothing, bit for bit; model error reaches the plant only.
+
+use controller::biped::{BipedModel, BipedParameters, BipedState, Coordinates, Kinematics};
+use host_sim::runs::walk::{self, Perturbation, WalkSettings};
+use host_sim::sim::{GroundStep, HybridSimulator, Push, Sensing, SimulationSettings};
+use testkit::controllers::JointPd;
+use testkit::postures::{joint_angles, one_legged_stance};
+
+fn model() -> BipedModel {
+    BipedModel::new(BipedParameters::default()).unwrap()
+}
+
+#[test]
+fn a_push_changes_the_horizontal_momentum_by_its_impulse() {
+    let model = model();
+    let q = one_legged_stance(&model, 0.05);
+    let mut controller = JointPd::new(model, joint_angles(&q), 400.0, 40.0);
+    let mut settings = SimulationSettings::for_model(&model, 0.3);
+    let (start, duration, force) = (0.05, 0.1, 30.0);
+    settings.push = Some(Push {
+        start,
+        duration,
+        force,
+    });
+    let sim = HybridSimulator::new(model, settings).unwrap();
+    let run = sim.run(
+        &mut controller,
+        BipedState {
+            q,
+            qd: Coordinates::zeros(),
+        },
+    );
+    let samples = &run.samples;
+    let h = sim.settings().clock.period();
+    let mass = model.parameters().total_mass();
+    // m ẋ_com by central differences of x_com between neighbouring ticks.
+    let momentum = |i: usize| {
+        let x = |j: usize| {
+            model
+                .center_of_mass(&Kinematics::at_rest(&samples[j].state.q))
+                .x
+        };
+        mass * (x(i + 1) - x(i - 1)) / (2.0 * h)
+    };
+    let (first, last) = (40, 170);
+    let change = momentum(last) - momentum(first);
+    // ∫ (F_ground + F_push) dt by the trapezoid rule on the ticks.
+    let mut ground = 0.0;
+    for i in first..last {
+        ground += 0.5 * h * (samples[i].wrench.horizontal + samples[i + 1].wrench.horizontal);
+    }
+    let impulse = force * duration;
+    let balance = change - ground - impulse;
+    println!(
+        "Δp = {change:.5} N·s, ground {ground:.5} N·s, push {impulse:.5} N·s, residual {balance:.2e}"
+    );
+    assert!(
+        balance.abs() < 0.02 * impulse,
+        "momentum balance off by {balance}"
+    );
+}
+
+#[test]
+fn perturbations_of_size_zero_change_nothing() {
+    let base = WalkSettings {
+        steps: 2,
+        cross_check: false,
+        ..WalkSettings::thesis()
+    };
+    let nominal = walk::run(&base).unwrap();
+    let zero = WalkSettings {
+        perturbation: Perturbation {
+            plant_model: Some(base.model),
+            sensing: Sensing {
+                seed: 7,
+                ..Sensing::PERFECT
+            },
+            push: Some(Push {
+                start: 0.2,
+                duration: 0.1,
+                force: 0.0,
+            }),
+            ground_step: Some(GroundStep {
+                step: 0,
+                height: 0.0,
+            }),
+        },
+        ..base.clone()
+    };
+    let perturbed = walk::run(&zero).unwrap();
+    assert_eq!(nominal.trajectory.samples, perturbed.trajectory.samples);
+    assert_eq!(nominal.trajectory.outcome, perturbed.trajectory.outcome);
+}
+
+#[test]
+fn model_error_reaches_the_plant_and_not_the_controller() {
+    let base = WalkSettings {
+        steps: 1,
+        cross_check: false,
+        ..WalkSettings::thesis()
+    };
+    let mut heavy = base.model;
+    heavy.torso.mass *= 1.2;
+    let run = walk::run(&WalkSettings {
+        perturbation: Perturbation {
+            plant_model: Some(heavy),
+            ..Perturbation::NONE
+        },
+        ..base.clone()
+    })
+    .unwrap();
+    // The controller plans with the nominal model...
+    assert_eq!(run.model.parameters(), &base.model);
+    // ...and the plant's energy is the heavier robot's from the first tick.
+    let nominal = walk::run(&base).unwrap();
+    let first = |r: &walk::WalkRun| r.trajectory.samples[0];
+    assert_eq!(first(&run).state, first(&nominal).state);
+    let energy = |parameters: BipedParameters, state: &BipedState| {
+        let m = BipedModel::new(parameters).unwrap();
+        let k = Kinematics::new(&state.q, &state.qd);
+        m.kinetic_energy(&k) + m.potential_energy(&k)
+    };
+    let state = first(&run).state;
+    assert_eq!(first(&run).energy, energy(heavy, &state));
+    assert_eq!(first(&nominal).energy, energy(base.model, &state));
+    assert!(first(&run).energy > first(&nominal).energy + 1.0);
+}
