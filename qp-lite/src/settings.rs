@@ -5,9 +5,15 @@ use crate::status::SettingsError;
 /// How [`Solver`](crate::Solver) works. Checked once by [`Solver::new`](crate::Solver::new).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {
-    /// Cap on the number of active-set changes (additions, removals, warm-start releases)
-    /// in one solve, so the worst-case time is known. Reaching it gives
+    /// Cap on the number of active-set changes in one solve, so the worst-case time is known.
+    /// Every change counts: each equality imposed, each warm-start row imposed or released,
+    /// each inequality added or dropped by the search. Reaching it gives
     /// [`Status::MaxIterations`](crate::Status::MaxIterations).
+    ///
+    /// It must be at least `ME`, the number of equalities (checked by
+    /// [`Solver::new`](crate::Solver::new) through [`Settings::validate_for`]): the equalities
+    /// are imposed first, so a smaller cap could never solve, and with `ME` or more every
+    /// answer the cap stops satisfies the equalities.
     pub max_iterations: u32,
     /// A constraint counts as violated when, after equilibration (unit-norm rows), it is
     /// violated by more than `feasibility_tolerance · (1 + |b_i|)`.
@@ -37,7 +43,8 @@ impl Default for Settings {
 }
 
 impl Settings {
-    /// Checks every field against its documented range.
+    /// Checks every field against its documented range, as far as it is independent of the
+    /// problem's size (see [`Settings::validate_for`] for the rest).
     pub fn validate(&self) -> Result<(), SettingsError> {
         if self.max_iterations == 0 {
             return Err(SettingsError::ZeroIterationCap);
@@ -51,6 +58,21 @@ impl Settings {
             if !(value.is_finite() && value > 0.0 && value < 1.0) {
                 return Err(SettingsError::Tolerance { name });
             }
+        }
+        Ok(())
+    }
+
+    /// [`Settings::validate`], and the iteration cap against the number of equalities of the
+    /// solver these settings are for (what [`Solver::new`](crate::Solver::new) checks).
+    pub fn validate_for(&self, equalities: usize) -> Result<(), SettingsError> {
+        self.validate()?;
+        // A cap beyond usize (16-bit targets) exceeds any equality count.
+        let cap = usize::try_from(self.max_iterations).unwrap_or(usize::MAX);
+        if cap < equalities {
+            return Err(SettingsError::IterationCapBelowEqualities {
+                max_iterations: self.max_iterations,
+                equalities,
+            });
         }
         Ok(())
     }

@@ -46,9 +46,24 @@ use crate::status::{Infeasibility, NumericalFault, SettingsError, Status};
 
 /// The result of one solve, in the caller's units.
 ///
-/// On any status other than [`Status::Solved`], `x` is the solver's last iterate (zero for
-/// [`Status::InvalidInput`] and [`Status::NotStrictlyConvex`]) and must not be applied
-/// without the caller's own fallback.
+/// On any status other than [`Status::Solved`], `x` must not be applied without the caller's
+/// own fallback. What it is then:
+///
+/// - [`Status::MaxIterations`]: the last dual-feasible iterate. With the multipliers returned
+///   it satisfies stationarity (`Hx + f + A_eqᵀλ_eq + A_inᵀλ_in = 0`) and the equalities, with
+///   `λ_in ≥ 0`; only inequalities may be violated. It minimises the cost subject to the
+///   equalities, the rows of `active_set` at equality and, when the cap fell while an
+///   inequality p was being added, p held at its current value: p's multiplier is then in
+///   `ineq_multipliers` although p is not in `active_set`. A cap that falls while warm-start
+///   rows are being imposed or released (points that are not dual feasible: an imposed row's
+///   multiplier may be negative until it is released) gives the minimiser subject to the
+///   equalities alone, with an empty `active_set`.
+///
+///   The cap is at least `ME` ([`Solver::new`] refuses less) and each equality counts once,
+///   so the equalities are always in.
+/// - [`Status::Infeasible`] and [`Status::NumericalError`]: the iterate at which the solve
+///   stopped.
+/// - [`Status::InvalidInput`] and [`Status::NotStrictlyConvex`]: zero.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Solution<const N: usize, const ME: usize, const MI: usize> {
     /// What happened.
@@ -57,7 +72,8 @@ pub struct Solution<const N: usize, const ME: usize, const MI: usize> {
     pub x: [f64; N],
     /// Multipliers λ_eq of the equalities (zero for rows found redundant).
     pub eq_multipliers: [f64; ME],
-    /// Multipliers λ_in ≥ 0 of the inequalities (zero for inactive rows).
+    /// Multipliers λ_in ≥ 0 of the inequalities (zero for rows outside `active_set`, except
+    /// the row being added when [`Status::MaxIterations`] stopped the solve).
     /// With them `Hx + f + A_eqᵀλ_eq + A_inᵀλ_in = 0`.
     pub ineq_multipliers: [f64; MI],
     /// The inequalities held at equality; pass it to the next solve to warm-start.
@@ -171,12 +187,16 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     z: [f64; N],
     dual_step: [f64; N],
     iterations: u32,
+    /// The inequality being added, and its multiplier so far, when the cap stopped the search
+    /// in the middle of that addition (the iterate is dual feasible only with it).
+    pending: Option<(usize, f64)>,
 }
 
 impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
-    /// Validates `settings` and reserves the scratch memory.
+    /// Validates `settings` (including, through [`Settings::validate_for`], that the iteration
+    /// cap covers the `ME` equalities) and reserves the scratch memory.
     pub fn new(settings: Settings) -> Result<Self, SettingsError> {
-        settings.validate()?;
+        settings.validate_for(ME)?;
         Ok(Self {
             settings,
             col_scale: [1.0; N],
@@ -211,6 +231,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             z: [0.0; N],
             dual_step: [0.0; N],
             iterations: 0,
+            pending: None,
         })
     }
 
@@ -367,6 +388,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.in_active = [false; MI];
         self.eq_redundant = [false; ME];
         self.iterations = 0;
+        self.pending = None;
         self.x = [0.0; N];
     }
 
@@ -375,18 +397,44 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         problem: &Problem<N, ME, MI>,
         warm_start: Option<&ActiveSet<MI>>,
     ) -> Result<(), Status> {
-        self.impose_block(warm_start)?;
+        // From the block to the end of the releases, x has multipliers that may be
+        // negative: stopped there by the cap, the solve falls back to the last dual-feasible
+        // point.
+        if let Err(status) = self.impose_block(warm_start) {
+            return Err(self.settle_if_capped(status));
+        }
         // Each pass ends with x and u recomputed from the active set alone, then checked
         // against every condition; a pass can only be wrong after round-off misled it (a
         // badly conditioned warm-start guess), and the next pass starts from the exact point.
         loop {
-            self.release_negative_multipliers()?;
+            if let Err(status) = self.release_negative_multipliers() {
+                return Err(self.settle_if_capped(status));
+            }
             self.dual_iterations()?;
             self.refine_on_active_set(problem);
             if self.is_optimal() {
                 return Ok(());
             }
         }
+    }
+
+    /// Passes `status` on; when it is the cap, first replaces the iterate (which is not dual
+    /// feasible) by x and u of the equalities alone, the first dual-feasible point of every
+    /// solve.
+    #[cold]
+    #[inline(never)]
+    fn settle_if_capped(&mut self, status: Status) -> Status {
+        if status != Status::MaxIterations {
+            return status;
+        }
+        // The equalities hold the first positions, and no later addition or removal touches
+        // their columns of R or J, so truncating the active set leaves exactly the factors of
+        // the equalities alone. The cap is at least ME (`Solver::new`), so all of them are in.
+        self.n_active = self.equality_count();
+        self.in_active = [false; MI];
+        self.pending = None;
+        self.solve_on_active_set();
+        status
     }
 
     /// Dual feasibility (active inequality multipliers non-negative, to round-off) and primal
@@ -632,7 +680,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             let (normal, bound) = self.normal(Row::Inequality(row));
             let mut added_multiplier = 0.0;
             loop {
-                self.count_iteration()?;
+                // `count_iteration` written out, so that the stop can record the row.
+                if self.iterations >= self.settings.max_iterations {
+                    return Err(self.stop_while_adding(row, added_multiplier));
+                }
+                self.iterations += 1;
                 self.directions(&normal);
                 let slack = dot(&normal, &self.x) - bound;
 
@@ -681,6 +733,26 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                         }
                     }
                 }
+            }
+        }
+    }
+
+    /// The cap fell while `row` was being added: the iterate is dual feasible as it stands,
+    /// with `row` carrying the multiplier gathered so far.
+    #[cold]
+    #[inline(never)]
+    fn stop_while_adding(&mut self, row: usize, multiplier: f64) -> Status {
+        self.pending = Some((row, multiplier));
+        Status::MaxIterations
+    }
+
+    /// Writes the pending row's multiplier (in the caller's units) into `out`.
+    #[cold]
+    #[inline(never)]
+    fn report_pending(&self, out: &mut [f64; MI]) {
+        if let Some((row, multiplier)) = self.pending {
+            if let (Some(out), Some(scale)) = (out.get_mut(row), self.in_scale.get(row)) {
+                *out = multiplier * scale;
             }
         }
     }
@@ -956,6 +1028,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                     let _ = solution.active_set.insert(index);
                 }
             }
+        }
+        // Out of line, as is the stop that sets it: the solve compiles to one large function,
+        // whose hot loops lost instructions to register pressure when these were inline.
+        if self.pending.is_some() {
+            self.report_pending(&mut solution.ineq_multipliers);
         }
         solution.iterations = self.iterations;
         solution.objective = problem.objective(&solution.x);

@@ -108,6 +108,14 @@ pub enum InvalidInput {
 pub enum SettingsError {
     /// `max_iterations` is zero.
     ZeroIterationCap,
+    /// `max_iterations` is below the number of equalities, each of which counts as one
+    /// active-set change, so no solve could finish imposing them.
+    IterationCapBelowEqualities {
+        /// The cap asked for.
+        max_iterations: u32,
+        /// The solver's `ME`.
+        equalities: usize,
+    },
     /// A tolerance is not finite and positive, or is not below one.
     Tolerance {
         /// The name of the offending setting.
@@ -187,6 +195,13 @@ impl fmt::Display for SettingsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SettingsError::ZeroIterationCap => f.write_str("max_iterations must be at least 1"),
+            SettingsError::IterationCapBelowEqualities {
+                max_iterations,
+                equalities,
+            } => write!(
+                f,
+                "max_iterations {max_iterations} is below the {equalities} equalities it must impose"
+            ),
             SettingsError::Tolerance { name } => {
                 write!(f, "{name} must be finite, positive and below 1")
             }
