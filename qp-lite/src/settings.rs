@@ -15,8 +15,13 @@ pub struct Settings {
     /// are imposed first, so a smaller cap could never solve, and with `ME` or more every
     /// answer the cap stops satisfies the equalities.
     pub max_iterations: u32,
-    /// A constraint counts as violated when, after equilibration (unit-norm rows), it is
-    /// violated by more than `feasibility_tolerance · (1 + |b_i|)`.
+    /// τ: an inequality row a·x ≤ b counts as met when, in the caller's units,
+    /// `a·x − b ≤ τ·(‖a‖₂ + |b|)`. The test is relative to the row's size, so scaling a row
+    /// (a and b together) does not change it, and it is the same with equilibration on or
+    /// off. A [`Status::Solved`](crate::Status::Solved) answer meets every row so (to
+    /// round-off); active rows hold at equality. A linearly dependent equality is redundant
+    /// when `|a·x − b| ≤ τ·(‖a‖₂ + |b|)` at the other equalities' solution, and contradicts
+    /// them otherwise.
     pub feasibility_tolerance: f64,
     /// A new constraint normal counts as linearly dependent on the active ones when its
     /// component outside their span is below `dependency_tolerance` of its size.

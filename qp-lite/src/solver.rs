@@ -31,6 +31,8 @@
 //! 5. **Refine and check.** x and the multipliers are recomputed from the final active set
 //!    against the unfactored data (one Newton step on its optimality conditions), then
 //!    primal and dual feasibility are checked; a pass that fails the check continues.
+//!    Primal feasibility is the caller's: `a·x − b ≤ τ(‖a‖ + |b|)` in unscaled units, read
+//!    in the scaled ones through each row's scale (see `in_threshold`).
 //!
 //! The code is written for latency as much as for operation count: at N = 12 a solve is a
 //! chain of short reductions, so dot products keep four partial sums and divisions on the
@@ -136,6 +138,9 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     settings: Settings,
     /// D: variable scaling, x = D x̃.
     col_scale: [f64; N],
+    /// D⁻¹, and its largest entry: a scaled normal n = −e·(a∘D) gives back e‖a‖ = ‖n∘D⁻¹‖.
+    col_unscale: [f64; N],
+    unscale_max: f64,
     /// Row scaling of the equalities.
     eq_scale: [f64; ME],
     /// Row scaling of the inequalities.
@@ -146,8 +151,13 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// Scaled inequality normals in Goldfarb–Idnani form `nᵀx̃ ≥ c`.
     in_normal: [[f64; N]; MI],
     in_bound: [f64; MI],
-    /// c − tol·(1 + |c|): an inactive row with nᵀx̃ below it is violated beyond tolerance.
+    /// The feasibility test of an inactive inequality, a·x − b ≤ τ(‖a‖ + |b|) in the caller's
+    /// units, reads nᵀx̃ ≥ c − τ(e‖a‖ + |c|) here (nᵀx̃ − c = −e(a·x − b), e the row scale).
+    /// e‖a‖ costs a pass over the row, so it is bracketed instead: `in_threshold` is
+    /// c − τ|c| (above the true threshold) and `in_threshold_low` c − τ(s + |c|) with
+    /// s ≥ e‖a‖ (below it); only a value between the two needs e‖a‖, which is then formed.
     in_threshold: [f64; MI],
+    in_threshold_low: [f64; MI],
     /// The largest ‖n_i‖ of the scaled inequality normals (1 when equilibrated).
     in_norm_max: f64,
     /// From the last violation scan that found none: the smallest distance of an inactive
@@ -200,6 +210,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         Ok(Self {
             settings,
             col_scale: [1.0; N],
+            col_unscale: [1.0; N],
+            unscale_max: 1.0,
             eq_scale: [1.0; ME],
             in_scale: [1.0; MI],
             eq_normal: [[0.0; N]; ME],
@@ -207,6 +219,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             in_normal: [[0.0; N]; MI],
             in_bound: [0.0; MI],
             in_threshold: [0.0; MI],
+            in_threshold_low: [0.0; MI],
             in_norm_max: 0.0,
             scan_margin: 0.0,
             refine_step: f64::INFINITY,
@@ -282,25 +295,33 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         // vectors, which the row scaling then loads without a forwarding stall); columns
         // whose Hessian diagonal is not positive are fixed up afterwards.
         let mut scale = [1.0; N];
+        let mut unscale = [1.0; N];
         let mut all_positive = true;
         if equilibrate {
-            for (col, s) in scale.iter_mut().enumerate() {
+            for (col, (s, u)) in scale.iter_mut().zip(&mut unscale).enumerate() {
                 let diagonal = problem.hessian[col][col];
                 all_positive &= diagonal > 0.0;
-                *s = 1.0 / libm::sqrt(diagonal);
+                *u = libm::sqrt(diagonal);
+                *s = 1.0 / *u;
             }
         }
         if equilibrate && !all_positive {
-            for (col, s) in scale.iter_mut().enumerate() {
+            for (col, (s, u)) in scale.iter_mut().zip(&mut unscale).enumerate() {
                 if problem.hessian[col][col] > 0.0 {
                     continue;
                 }
                 let largest = column_max_abs(&problem.eq_matrix, col)
                     .max(column_max_abs(&problem.ineq_matrix, col));
-                *s = if largest > 0.0 { 1.0 / largest } else { 1.0 };
+                (*s, *u) = if largest > 0.0 {
+                    (1.0 / largest, largest)
+                } else {
+                    (1.0, 1.0)
+                };
             }
         }
         self.col_scale = scale;
+        self.col_unscale = unscale;
+        self.unscale_max = unscale.iter().fold(0.0, |m: f64, u| m.max(*u));
         let (_, eq_finite) = scale_rows(
             &problem.eq_matrix,
             &problem.eq_rhs,
@@ -320,9 +341,17 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.in_scale,
         );
         self.in_norm_max = in_norm_max;
+        // e‖a‖ = ‖n∘D⁻¹‖ ≤ ‖n‖·max D⁻¹, and ‖n‖ ≤ `in_norm_max` (1 when equilibrated).
         let tolerance = self.settings.feasibility_tolerance;
-        for (threshold, bound) in self.in_threshold.iter_mut().zip(&self.in_bound) {
-            *threshold = bound - tolerance * (1.0 + libm::fabs(*bound));
+        let widening = tolerance * in_norm_max * self.unscale_max;
+        for ((upper, lower), bound) in self
+            .in_threshold
+            .iter_mut()
+            .zip(&mut self.in_threshold_low)
+            .zip(&self.in_bound)
+        {
+            *upper = bound - tolerance * libm::fabs(*bound);
+            *lower = *upper - widening;
         }
         eq_finite && in_finite
     }
@@ -551,7 +580,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 if *is_dependent {
                     let (normal, bound) = self.normal(Row::Equality(row));
                     let slack = dot(&normal, &self.x) - bound;
-                    if libm::fabs(slack) > tolerance * (1.0 + libm::fabs(bound)) {
+                    // |a·x − b| ≤ τ(‖a‖ + |b|) in the caller's units, as for inequalities.
+                    let size = self.caller_norm(&normal);
+                    if libm::fabs(slack) > tolerance * (size + libm::fabs(bound)) {
                         return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
                             row,
                         }));
@@ -793,26 +824,28 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     /// The inactive inequality violated the most (beyond tolerance), if any, and the
-    /// smallest margin slack − threshold over the inactive rows.
+    /// smallest margin nᵀx̃ − `in_threshold` over the inactive rows (never more than the
+    /// margin to the true threshold, which lies below `in_threshold`).
     fn scan(&self) -> (Option<usize>, f64) {
         let mut worst_row = MI;
         let mut worst_slack = f64::INFINITY;
         let mut margin = f64::INFINITY;
+        let thresholds = self.in_threshold.iter().zip(&self.in_threshold_low);
         let rows = self
             .in_normal
             .iter()
-            .zip(self.in_bound.iter().zip(&self.in_threshold))
+            .zip(self.in_bound.iter().zip(thresholds))
             .zip(&self.in_active);
-        for (row, ((normal, (bound, threshold)), active)) in rows.enumerate() {
+        for (row, ((normal, (bound, (upper, lower))), active)) in rows.enumerate() {
             if *active {
                 continue;
             }
             let value = dot(normal, &self.x);
-            let distance = value - threshold;
+            let distance = value - upper;
             if distance < margin {
                 margin = distance;
             }
-            if distance < 0.0 {
+            if distance < 0.0 && (value < *lower || self.beyond_tolerance(normal, value, *bound)) {
                 let slack = value - bound;
                 if slack < worst_slack {
                     worst_slack = slack;
@@ -821,6 +854,24 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             }
         }
         ((worst_row < MI).then_some(worst_row), margin)
+    }
+
+    /// The exact feasibility test of a row at `nᵀx̃ = value`: nᵀx̃ < c − τ(e‖a‖ + |c|).
+    /// Out of line: it runs only for a value between the row's two thresholds.
+    #[inline(never)]
+    fn beyond_tolerance(&self, normal: &[f64; N], value: f64, bound: f64) -> bool {
+        let size = self.caller_norm(normal);
+        value < bound - self.settings.feasibility_tolerance * (size + libm::fabs(bound))
+    }
+
+    /// e‖a‖₂ of the row whose scaled normal is `normal` (‖a‖ in the caller's units, e its row
+    /// scale): the size the feasibility tolerance is relative to, in the scaled row's units.
+    fn caller_norm(&self, normal: &[f64; N]) -> f64 {
+        let mut unscaled = [0.0; N];
+        for ((v, n), u) in unscaled.iter_mut().zip(normal).zip(&self.col_unscale) {
+            *v = n * u;
+        }
+        libm::sqrt(dot(&unscaled, &unscaled))
     }
 
     /// The inactive inequality violated the most (beyond tolerance), if any.
