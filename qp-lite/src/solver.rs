@@ -116,10 +116,20 @@ enum Row {
     Inequality(usize),
 }
 
-/// Values of the augmented-Lagrangian weight ρ tried in turn. For a semi-definite H the
-/// first always works in exact arithmetic; larger ones are for indefinite H that is
-/// definite on the null space of A_eq (Finsler's lemma).
-const AUGMENTATION_WEIGHTS: [f64; 3] = [1.0, 1e3, 1e6];
+/// Augmented-Lagrangian weights ρ tried after ρ = 1, as multiples of s = max(1, max|H̃ᵢⱼ|)
+/// (H̃ = DHD, equilibrated).
+///
+/// For a positive semi-definite H, ρ = 1 works in exact arithmetic. An indefinite H that is
+/// definite on null(A_eq) needs ρ > ρ₀ for some ρ₀ (Finsler's lemma), and with the
+/// unit-norm rows Ñ of the equalities, ρ₀ ≤ (‖H̃‖ + ‖H̃‖²/μ)/σ², μ the least eigenvalue of
+/// H̃ on null(Ñ) and σ the least singular value of Ñ. The ladder reaches 1e7·s, and
+/// ‖H̃‖₂ ≤ N·s, so it covers every problem with N + N²s/μ < 1e7σ² (H = diag(1, −1e7) with
+/// x₁ fixed, equilibrated to diag(1, −1): ρ₀ = 1, solved at 10s). A problem beyond that is
+/// within about 1e-7
+/// (relative) of not being strictly convex and is refused as
+/// [`Status::NotStrictlyConvex`]; so is one whose μ falls below the elimination's pivot
+/// tolerance, `PIVOT_TOLERANCE` times H̄'s largest diagonal entry (about ρ).
+const AUGMENTATION_LADDER: [f64; 4] = [10.0, 1e3, 1e5, 1e7];
 
 /// A warm-start row whose normal is this close to the span of the rows already imposed is
 /// skipped: imposing it would be badly conditioned, and skipping a guess is always safe.
@@ -307,7 +317,16 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         }
         if equilibrate && !all_positive {
             for (col, (s, u)) in scale.iter_mut().zip(&mut unscale).enumerate() {
-                if problem.hessian[col][col] > 0.0 {
+                let diagonal = problem.hessian[col][col];
+                if diagonal > 0.0 {
+                    continue;
+                }
+                // A negative diagonal scales to −1, as a positive one to 1: left unscaled,
+                // strong negative curvature would dwarf the rest of H̃ and push the weight
+                // the augmentation needs beyond what the elimination resolves.
+                if diagonal < 0.0 {
+                    *u = libm::sqrt(-diagonal);
+                    *s = 1.0 / *u;
                     continue;
                 }
                 let largest = column_max_abs(&problem.eq_matrix, col)
@@ -359,32 +378,57 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its elimination succeeds. On the
     /// first pass it also probes H and f̄ for non-finite values and H for asymmetry.
     fn factor_augmented_hessian(&mut self, problem: &Problem<N, ME, MI>) -> Factorization {
-        let tolerance = self.settings.symmetry_tolerance;
-        let scale = self.col_scale;
-        for (attempt, rho) in AUGMENTATION_WEIGHTS.iter().enumerate() {
-            if attempt > 0 && ME == 0 {
+        let sound = self.augment_with(problem, 1.0);
+        // NaN compares false, so a NaN-tainted symmetry test also trips this.
+        if !sound {
+            return Factorization::Suspicious;
+        }
+        if eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
+            self.rho = 1.0;
+            return Factorization::Definite;
+        }
+        if ME == 0 {
+            return Factorization::NotDefinite;
+        }
+        self.factor_with_larger_weights(problem)
+    }
+
+    /// The rest of [`AUGMENTATION_LADDER`], for an H that is not positive semi-definite.
+    #[cold]
+    #[inline(never)]
+    fn factor_with_larger_weights(&mut self, problem: &Problem<N, ME, MI>) -> Factorization {
+        let mut largest = 1.0_f64;
+        for (h_row, s_row) in problem.hessian.iter().zip(&self.col_scale) {
+            for (h, s_col) in h_row.iter().zip(&self.col_scale) {
+                largest = largest.max(libm::fabs(h * (s_row * s_col)));
+            }
+        }
+        for factor in AUGMENTATION_LADDER {
+            let rho = largest * factor;
+            if !rho.is_finite() {
                 break;
             }
-            let sound = augment(
-                problem,
-                &scale,
-                &self.eq_normal,
-                &self.eq_bound,
-                *rho,
-                tolerance,
-                &mut self.elimination,
-                &mut self.lin,
-            );
-            // NaN compares false, so a NaN-tainted symmetry test also trips this.
-            if attempt == 0 && !sound {
-                return Factorization::Suspicious;
-            }
+            self.augment_with(problem, rho);
             if eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
-                self.rho = *rho;
+                self.rho = rho;
                 return Factorization::Definite;
             }
         }
         Factorization::NotDefinite
+    }
+
+    /// [`augment`] on this solver's data with weight `rho`.
+    fn augment_with(&mut self, problem: &Problem<N, ME, MI>, rho: f64) -> bool {
+        augment(
+            problem,
+            &self.col_scale,
+            &self.eq_normal,
+            &self.eq_bound,
+            rho,
+            self.settings.symmetry_tolerance,
+            &mut self.elimination,
+            &mut self.lin,
+        )
     }
 
     /// J = L⁻ᵀ (L = L̂D^{1/2}) and an empty active set.

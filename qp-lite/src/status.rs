@@ -17,6 +17,12 @@ pub enum Status {
     MaxIterations,
     /// H is not positive definite on the null space of A_eq: the minimiser is not unique
     /// (or does not exist), which this solver does not handle.
+    ///
+    /// Also reported for an indefinite H that is definite on that null space only barely.
+    /// Such an H is made definite by the exact augmented Lagrangian H + ρA_eqᵀA_eq, with ρ
+    /// tried up to 1e7·s (s = max(1, largest entry of the equilibrated H)); that suffices
+    /// whenever N + N²s/μ < 1e7σ², μ the least eigenvalue of the equilibrated H on the null
+    /// space and σ the least singular value of the unit-norm equality rows.
     NotStrictlyConvex,
     /// Round-off broke an invariant (a degenerate factor update).
     NumericalError(NumericalFault),

@@ -118,6 +118,46 @@ fn indefinite_hessian_definite_on_the_equality_null_space_is_solved() {
     assert!((solution.eq_multipliers[0] - 1.0).abs() < 1e-9);
 }
 
+/// The reported case: H = diag(1, −1e7) is definite on the null space of x₁ = 0.5 (the x₀
+/// axis) but needs an augmentation weight above 1e7, beyond the old fixed ladder's 1e6.
+/// Optimum (1, 0.5); stationarity in x₁: −1e7·0.5 + λ = 0. The same at other curvatures,
+/// up to 1e20.
+#[test]
+fn strong_negative_curvature_across_the_equalities_is_solved() {
+    for curvature in [1e2, 1e6, 1e7, 1e10, 1e14, 1e20] {
+        let mut problem = Problem::<2, 1, 0>::zeroed();
+        problem.hessian = [[1.0, 0.0], [0.0, -curvature]];
+        problem.linear = [-1.0, 0.0];
+        problem.eq_matrix = [[0.0, 1.0]];
+        problem.eq_rhs = [0.5];
+        let solution = solver().solve(&problem, None);
+        assert_eq!(solution.status, Status::Solved, "curvature {curvature:e}");
+        assert_close(&solution.x, &[1.0, 0.5], TIGHT);
+        let lambda = 0.5 * curvature;
+        assert!(
+            (solution.eq_multipliers[0] - lambda).abs() <= 1e-9 * lambda,
+            "curvature {curvature:e}: λ = {:e}",
+            solution.eq_multipliers[0]
+        );
+        assert_kkt(&problem, &solution);
+    }
+}
+
+/// The documented limit of the weight ladder (1e7 times the largest equilibrated Hessian
+/// entry, here 1e8): H = [[1, 1e8], [1e8, −1]] is definite on the x₀ axis, the null space
+/// of x₁ = 0.5, but only H + ρe₁e₁ᵀ with ρ > 1 + 1e16 is definite. Refused, as documented.
+#[test]
+fn a_weight_beyond_the_ladder_is_refused_as_not_strictly_convex() {
+    let mut problem = Problem::<2, 1, 0>::zeroed();
+    problem.hessian = [[1.0, 1e8], [1e8, -1.0]];
+    problem.eq_matrix = [[0.0, 1.0]];
+    problem.eq_rhs = [0.5];
+    assert_eq!(
+        solver().solve(&problem, None).status,
+        Status::NotStrictlyConvex
+    );
+}
+
 #[test]
 fn nan_in_the_hessian_is_invalid_input_naming_the_entry() {
     let mut problem = Problem::<2, 0, 0>::zeroed();
