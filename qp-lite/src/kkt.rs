@@ -7,7 +7,9 @@
 
 use crate::problem::Problem;
 
-/// The four Karush–Kuhn–Tucker conditions, each as a worst-case relative residual.
+/// The Karush–Kuhn–Tucker conditions as five worst-case relative residuals: stationarity,
+/// primal feasibility (split into the equalities and the inequalities), dual feasibility and
+/// complementarity.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct KktResiduals {
     /// ‖Hx + f + A_eqᵀλ_eq + A_inᵀλ_in‖∞ over max(1, ‖Hx‖∞, ‖f‖∞, ‖A_eqᵀλ_eq‖∞, ‖A_inᵀλ_in‖∞).

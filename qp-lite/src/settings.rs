@@ -61,7 +61,7 @@ impl Settings {
         ];
         for (name, value) in tolerances {
             if !(value.is_finite() && value > 0.0 && value < 1.0) {
-                return Err(SettingsError::Tolerance { name });
+                return Err(SettingsError::Tolerance { name, value });
             }
         }
         Ok(())

@@ -104,7 +104,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solution<N, ME, MI> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Factorization {
     Definite,
-    NotDefinite,
+    /// The elimination at the last weight tried met a pivot that is not clearly positive.
+    NotDefinite {
+        pivot: usize,
+    },
     /// Non-finite or asymmetric data: validate the problem to say which.
     Suspicious,
 }
@@ -285,8 +288,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 return Solution::failed(Status::InvalidInput(why));
             }
         }
-        if factored != Factorization::Definite {
-            return Solution::failed(Status::NotStrictlyConvex);
+        if let Factorization::NotDefinite { pivot } = factored {
+            return Solution::failed(Status::NotStrictlyConvex { pivot });
         }
         self.start_with_empty_active_set();
 
@@ -383,20 +386,24 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         if !sound {
             return Factorization::Suspicious;
         }
-        if eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
-            self.rho = 1.0;
-            return Factorization::Definite;
+        match eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
+            Ok(()) => {
+                self.rho = 1.0;
+                Factorization::Definite
+            }
+            Err(pivot) if ME == 0 => Factorization::NotDefinite { pivot },
+            Err(pivot) => self.factor_with_larger_weights(problem, pivot),
         }
-        if ME == 0 {
-            return Factorization::NotDefinite;
-        }
-        self.factor_with_larger_weights(problem)
     }
 
     /// The rest of [`AUGMENTATION_LADDER`], for an H that is not positive semi-definite.
     #[cold]
     #[inline(never)]
-    fn factor_with_larger_weights(&mut self, problem: &Problem<N, ME, MI>) -> Factorization {
+    fn factor_with_larger_weights(
+        &mut self,
+        problem: &Problem<N, ME, MI>,
+        mut pivot: usize,
+    ) -> Factorization {
         let mut largest = 1.0_f64;
         for (h_row, s_row) in problem.hessian.iter().zip(&self.col_scale) {
             for (h, s_col) in h_row.iter().zip(&self.col_scale) {
@@ -409,12 +416,15 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 break;
             }
             self.augment_with(problem, rho);
-            if eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
-                self.rho = rho;
-                return Factorization::Definite;
+            match eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
+                Ok(()) => {
+                    self.rho = rho;
+                    return Factorization::Definite;
+                }
+                Err(failed) => pivot = failed,
             }
         }
-        Factorization::NotDefinite
+        Factorization::NotDefinite { pivot }
     }
 
     /// [`augment`] on this solver's data with weight `rho`.
@@ -1278,8 +1288,8 @@ fn augment<const N: usize, const ME: usize, const MI: usize>(
 /// carried out on `[a | I]` in one array: step k subtracts multiples of row k from the rows
 /// below it, and the identity's half of each row is kept in the columns the elimination has
 /// just zeroed. It leaves row c of L̂⁻¹ left of the diagonal of row c (a = L̂DL̂ᵀ, L̂ unit
-/// lower triangular), D_c on it, and D^{-1/2} in `inverse_sqrt_pivot`. False when a pivot is
-/// not clearly positive.
+/// lower triangular), D_c on it, and D^{-1/2} in `inverse_sqrt_pivot`. Fails with the index
+/// of the first pivot that is not clearly positive.
 ///
 /// Every update is a whole-row axpy, and each step waits for one division: no square root
 /// and no short reductions on the critical path, which is what a 12×12 Cholesky factor and
@@ -1288,18 +1298,18 @@ fn augment<const N: usize, const ME: usize, const MI: usize>(
 fn eliminate_in_place<const N: usize>(
     a: &mut [[f64; N]; N],
     inverse_sqrt_pivot: &mut [f64; N],
-) -> bool {
+) -> Result<(), usize> {
     let mut largest = 0.0_f64;
     for (k, row) in a.iter().enumerate() {
         largest = largest.max(libm::fabs(row[k]));
     }
     if largest == 0.0 && N > 0 {
-        return false;
+        return Err(0);
     }
     for k in 0..N {
         let pivot = a[k][k];
         if pivot.is_nan() || pivot <= PIVOT_TOLERANCE * largest {
-            return false;
+            return Err(k);
         }
         let inverse = 1.0 / pivot;
         inverse_sqrt_pivot[k] = 1.0 / libm::sqrt(pivot);
@@ -1311,7 +1321,7 @@ fn eliminate_in_place<const N: usize>(
             row[k] = -multiplier;
         }
     }
-    true
+    Ok(())
 }
 
 /// Scales rows to unit norm (after the column scaling) and stores them negated, in the

@@ -12,8 +12,10 @@ pub enum Status {
     Solved,
     /// No x satisfies the constraints.
     Infeasible(Infeasibility),
-    /// The iteration cap of [`Settings::max_iterations`](crate::Settings) was reached;
-    /// x is the last (dual-feasible, possibly primal-infeasible) iterate.
+    /// The iteration cap of [`Settings::max_iterations`](crate::Settings) was reached
+    /// (the count is [`Solution::iterations`](crate::Solution)); x is the last
+    /// dual-feasible, possibly primal-infeasible, iterate (see
+    /// [`Solution`](crate::Solution) for exactly what holds).
     MaxIterations,
     /// H is not positive definite on the null space of A_eq: the minimiser is not unique
     /// (or does not exist), which this solver does not handle.
@@ -23,7 +25,12 @@ pub enum Status {
     /// tried up to 1e7·s (s = max(1, largest entry of the equilibrated H)); that suffices
     /// whenever N + N²s/μ < 1e7σ², μ the least eigenvalue of the equilibrated H on the null
     /// space and σ the least singular value of the unit-norm equality rows.
-    NotStrictlyConvex,
+    NotStrictlyConvex {
+        /// The variable at which the elimination of H + ρA_eqᵀA_eq (equilibrated, at the
+        /// largest ρ tried) met a pivot that is not clearly positive: the Hessian restricted
+        /// to variables 0..=pivot is where definiteness fails.
+        pivot: usize,
+    },
     /// Round-off broke an invariant (a degenerate factor update).
     NumericalError(NumericalFault),
     /// The data contain NaN/Inf or an asymmetric Hessian; nothing was solved.
@@ -109,7 +116,8 @@ pub enum InvalidInput {
 }
 
 /// A [`Settings`](crate::Settings) value outside its documented range.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+// Not `Eq`: it carries the offending f64.
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum SettingsError {
     /// `max_iterations` is zero.
@@ -126,6 +134,8 @@ pub enum SettingsError {
     Tolerance {
         /// The name of the offending setting.
         name: &'static str,
+        /// Its value.
+        value: f64,
     },
 }
 
@@ -188,9 +198,11 @@ impl fmt::Display for Status {
             Status::Solved => f.write_str("solved"),
             Status::Infeasible(why) => write!(f, "infeasible: {why}"),
             Status::MaxIterations => f.write_str("iteration cap reached"),
-            Status::NotStrictlyConvex => {
-                f.write_str("hessian is not positive definite on the null space of the equalities")
-            }
+            Status::NotStrictlyConvex { pivot } => write!(
+                f,
+                "hessian is not positive definite on the null space of the equalities \
+                 (pivot {pivot} of the augmented hessian)"
+            ),
             Status::NumericalError(why) => write!(f, "numerical error: {why}"),
             Status::InvalidInput(why) => write!(f, "invalid input: {why}"),
         }
@@ -208,12 +220,20 @@ impl fmt::Display for SettingsError {
                 f,
                 "max_iterations {max_iterations} is below the {equalities} equalities it must impose"
             ),
-            SettingsError::Tolerance { name } => {
-                write!(f, "{name} must be finite, positive and below 1")
+            SettingsError::Tolerance { name, value } => {
+                write!(
+                    f,
+                    "{name} must be finite, positive and below 1, not {value:e}"
+                )
             }
         }
     }
 }
 
+// Each Display already names the inner cause, so none reports a `source`.
 impl core::error::Error for SettingsError {}
 impl core::error::Error for InvalidInput {}
+impl core::error::Error for Infeasibility {}
+impl core::error::Error for NumericalFault {}
+/// So a caller that treats anything but [`Status::Solved`] as failure can return it with `?`.
+impl core::error::Error for Status {}

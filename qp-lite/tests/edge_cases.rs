@@ -88,7 +88,8 @@ fn semidefinite_hessian_without_equalities_is_not_strictly_convex() {
     problem.ineq_matrix = [[0.0, 1.0]];
     problem.ineq_rhs = [1.0];
     let solution = solver().solve(&problem, None);
-    assert_eq!(solution.status, Status::NotStrictlyConvex);
+    // Variable 1 has no curvature and no equality to supply it.
+    assert_eq!(solution.status, Status::NotStrictlyConvex { pivot: 1 });
     assert_eq!(solution.x, [0.0, 0.0]);
 }
 
@@ -98,7 +99,7 @@ fn indefinite_hessian_is_not_strictly_convex() {
     problem.hessian = [[1.0, 0.0], [0.0, -1.0]];
     assert_eq!(
         solver().solve(&problem, None).status,
-        Status::NotStrictlyConvex
+        Status::NotStrictlyConvex { pivot: 1 }
     );
 }
 
@@ -152,10 +153,10 @@ fn a_weight_beyond_the_ladder_is_refused_as_not_strictly_convex() {
     problem.hessian = [[1.0, 1e8], [1e8, -1.0]];
     problem.eq_matrix = [[0.0, 1.0]];
     problem.eq_rhs = [0.5];
-    assert_eq!(
+    assert!(matches!(
         solver().solve(&problem, None).status,
-        Status::NotStrictlyConvex
-    );
+        Status::NotStrictlyConvex { .. }
+    ));
 }
 
 #[test]
@@ -419,12 +420,44 @@ fn settings_outside_their_range_are_rejected_by_new() {
         feasibility_tolerance: f64::NAN,
         ..Settings::default()
     };
-    assert_eq!(
+    assert!(matches!(
         Solver::<1, 0, 0>::new(nan).err(),
         Some(SettingsError::Tolerance {
-            name: "feasibility_tolerance"
-        })
-    );
+            name: "feasibility_tolerance",
+            value
+        }) if value.is_nan()
+    ));
+    for (settings, name, value) in [
+        (
+            Settings {
+                dependency_tolerance: 0.0,
+                ..Settings::default()
+            },
+            "dependency_tolerance",
+            0.0,
+        ),
+        (
+            Settings {
+                symmetry_tolerance: 1.0,
+                ..Settings::default()
+            },
+            "symmetry_tolerance",
+            1.0,
+        ),
+        (
+            Settings {
+                feasibility_tolerance: f64::INFINITY,
+                ..Settings::default()
+            },
+            "feasibility_tolerance",
+            f64::INFINITY,
+        ),
+    ] {
+        assert_eq!(
+            settings.validate(),
+            Err(SettingsError::Tolerance { name, value })
+        );
+    }
 }
 
 #[test]
@@ -454,5 +487,55 @@ fn status_messages_name_the_problem() {
     assert_eq!(
         status.to_string(),
         "infeasible: inequality 4 cannot be met with the active constraints"
+    );
+    assert_eq!(
+        Status::NotStrictlyConvex { pivot: 3 }.to_string(),
+        "hessian is not positive definite on the null space of the equalities \
+         (pivot 3 of the augmented hessian)"
+    );
+    assert_eq!(
+        SettingsError::Tolerance {
+            name: "dependency_tolerance",
+            value: -1.0
+        }
+        .to_string(),
+        "dependency_tolerance must be finite, positive and below 1, not -1e0"
+    );
+    assert_eq!(
+        SettingsError::IterationCapBelowEqualities {
+            max_iterations: 2,
+            equalities: 3
+        }
+        .to_string(),
+        "max_iterations 2 is below the 3 equalities it must impose"
+    );
+}
+
+/// Every error and status type is a `core::error::Error`, so callers can box or `?` them.
+#[test]
+fn every_error_type_is_an_error() {
+    fn boxed(error: impl std::error::Error + 'static) -> Box<dyn std::error::Error> {
+        Box::new(error)
+    }
+    let errors = [
+        boxed(Status::MaxIterations),
+        boxed(Infeasibility::InconsistentEqualities { row: 1 }),
+        boxed(qp_lite::NumericalFault::DegenerateAdd {
+            row: 2,
+            equality: false,
+        }),
+        boxed(InvalidInput::AsymmetricHessian { row: 0, col: 1 }),
+        boxed(SettingsError::ZeroIterationCap),
+    ];
+    let messages: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
+    assert_eq!(
+        messages,
+        [
+            "iteration cap reached",
+            "equality 1 contradicts the equalities before it",
+            "adding inequality 2 made the triangular factor singular",
+            "hessian is not symmetric at (0, 1)",
+            "max_iterations must be at least 1",
+        ]
     );
 }
