@@ -44,7 +44,7 @@ use crate::active_set::ActiveSet;
 use crate::kernels::{axpy, dot};
 use crate::problem::{Problem, symmetric_within};
 use crate::settings::Settings;
-use crate::status::{Infeasibility, NumericalFault, SettingsError, Status};
+use crate::status::{Field, Infeasibility, NumericalFault, SettingsError, Status};
 
 /// The result of one solve, in the caller's units.
 ///
@@ -287,6 +287,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             if let Err(why) = problem.validate(self.settings.symmetry_tolerance) {
                 return Solution::failed(Status::InvalidInput(why));
             }
+            // Valid data that tripped a probe overflowed in the scaling.
+            return Solution::failed(Status::NumericalError(self.find_overflow(problem)));
         }
         if let Factorization::NotDefinite { pivot } = factored {
             return Solution::failed(Status::NotStrictlyConvex { pivot });
@@ -439,6 +441,46 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.elimination,
             &mut self.lin,
         )
+    }
+
+    /// Which scaled data overflowed, for finite data whose probes tripped: the first row of
+    /// A_eq or A_in whose scaled squared norm is infinite, else the first non-finite row of H̄
+    /// (as left by the first augmentation) or entry of f̄.
+    #[cold]
+    #[inline(never)]
+    fn find_overflow(&self, problem: &Problem<N, ME, MI>) -> NumericalFault {
+        let overflows = |row: &[f64; N]| {
+            let mut scaled = [0.0; N];
+            for ((s, a), d) in scaled.iter_mut().zip(row).zip(&self.col_scale) {
+                *s = a * d;
+            }
+            !dot(&scaled, &scaled).is_finite()
+        };
+        let first = |rows: &[[f64; N]]| rows.iter().position(overflows);
+        if let Some(row) = first(&problem.eq_matrix) {
+            return NumericalFault::Overflow {
+                field: Field::EqMatrix,
+                row,
+            };
+        }
+        if let Some(row) = first(&problem.ineq_matrix) {
+            return NumericalFault::Overflow {
+                field: Field::IneqMatrix,
+                row,
+            };
+        }
+        let finite = |row: &[f64; N]| row.iter().all(|v| v.is_finite());
+        if let Some(row) = self.elimination.iter().position(|row| !finite(row)) {
+            return NumericalFault::Overflow {
+                field: Field::Hessian,
+                row,
+            };
+        }
+        let row = self.lin.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        NumericalFault::Overflow {
+            field: Field::Linear,
+            row,
+        }
     }
 
     /// J = L⁻ᵀ (L = L̂D^{1/2}) and an empty active set.

@@ -62,10 +62,21 @@ pub enum Infeasibility {
     },
 }
 
-/// Which invariant round-off broke.
+/// Which invariant round-off broke, or which finite data overflowed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum NumericalFault {
+    /// Finite data overflowed once scaled: equilibration (a column scaled by 1/√H_jj for a
+    /// tiny H_jj, say) or the augmented Lagrangian made an entry or a row's squared norm
+    /// infinite. Nothing was solved; the data's magnitudes, or their ratios, are near the
+    /// limits of f64.
+    Overflow {
+        /// The field whose scaled form overflowed ([`Field::Hessian`] for H̄,
+        /// [`Field::Linear`] for f̄, which also carries b_eq).
+        field: Field,
+        /// Its row (the index, for vectors).
+        row: usize,
+    },
     /// Adding constraint `row` left a zero on the diagonal of the triangular factor R.
     DegenerateAdd {
         /// The constraint being added (equalities first, then inequalities, 0-based in each).
@@ -184,6 +195,9 @@ impl fmt::Display for Infeasibility {
 impl fmt::Display for NumericalFault {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            NumericalFault::Overflow { field, row } => {
+                write!(f, "the {field} overflowed at row {row} once scaled")
+            }
             NumericalFault::DegenerateAdd { row, equality } => {
                 let kind = if *equality { "equality" } else { "inequality" };
                 write!(f, "adding {kind} {row} made the triangular factor singular")

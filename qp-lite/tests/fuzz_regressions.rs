@@ -1,0 +1,51 @@
+//! Inputs on which the fuzz target (`fuzz/`, `cargo +nightly fuzz run solve`) found a bug,
+//! written out as data, with the behaviour the fix gives.
+
+use qp_lite::{Field, NumericalFault, Problem, Settings, Solver, Status};
+
+fn solve<const N: usize, const ME: usize, const MI: usize>(
+    problem: &Problem<N, ME, MI>,
+) -> qp_lite::Solution<N, ME, MI> {
+    Solver::new(Settings::default())
+        .expect("default settings are valid")
+        .solve(problem, None)
+}
+
+/// A subnormal Hessian (1.26e-321) scales its column by 1/√H₀₀ ≈ 2.8e160, so the rows'
+/// scaled squared norms overflow. The row scales came out 0, the rows vanished, and x = 0
+/// was reported Solved although it violates 712500·x ≤ −0.0625. Finite data that overflow in
+/// the scaling are now a numerical error naming the row.
+#[test]
+fn rows_that_overflow_once_scaled_are_a_numerical_error_not_an_answer() {
+    let mut problem = Problem::<1, 0, 2>::zeroed();
+    problem.hessian = [[1.26e-321]];
+    problem.ineq_matrix = [[712500.0], [712500.0]];
+    problem.ineq_rhs = [-0.0625, -0.0625];
+    let solution = solve(&problem);
+    assert_eq!(
+        solution.status,
+        Status::NumericalError(NumericalFault::Overflow {
+            field: Field::IneqMatrix,
+            row: 0
+        })
+    );
+    assert_eq!(solution.x, [0.0]);
+}
+
+/// The same failure in the Hessian (found next to the one above): tiny diagonals scale the
+/// columns by 1e150, so the scaled off-diagonal entry 1e10 overflows. The data are finite and
+/// symmetric, so this is not invalid input; nor is it a verdict on convexity.
+#[test]
+fn a_hessian_that_overflows_once_scaled_is_a_numerical_error() {
+    let mut problem = Problem::<2, 0, 1>::zeroed();
+    problem.hessian = [[1e-300, 1e10], [1e10, 1e-300]];
+    problem.ineq_matrix = [[1.0, 1.0]];
+    problem.ineq_rhs = [1.0];
+    assert_eq!(
+        solve(&problem).status,
+        Status::NumericalError(NumericalFault::Overflow {
+            field: Field::Hessian,
+            row: 0
+        })
+    );
+}
