@@ -141,6 +141,10 @@ const WARM_START_DEPENDENCY_TOLERANCE: f64 = 1e-4;
 /// An active multiplier above −DUAL_TOLERANCE·(1 + max|u|) counts as non-negative.
 const DUAL_TOLERANCE: f64 = 1e-12;
 
+/// A refinement step larger than this fraction of 1 + ‖x̃‖ means the iterate was wrong by
+/// that much; two in a row, that the factors cannot resolve the problem.
+const REFINEMENT_TOLERANCE: f64 = 1e-6;
+
 /// An elimination pivot below this fraction of the largest diagonal entry counts as zero.
 const PIVOT_TOLERANCE: f64 = 1e-13;
 
@@ -176,8 +180,9 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// From the last violation scan that found none: the smallest distance of an inactive
     /// slack to its violation threshold.
     scan_margin: f64,
-    /// ‖Δx‖ of the last refinement step.
+    /// ‖Δx‖ of the last refinement step, and ‖x̃‖² after it.
     refine_step: f64,
+    refined_size_squared: f64,
     /// H̄ = DHD + ρÃ_eqᵀÃ_eq (row-major, both triangles), then overwritten by its packed
     /// elimination (see [`eliminate_in_place`]).
     elimination: [[f64; N]; N],
@@ -236,6 +241,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             in_norm_max: 0.0,
             scan_margin: 0.0,
             refine_step: f64::INFINITY,
+            refined_size_squared: 0.0,
             elimination: [[0.0; N]; N],
             lin: [0.0; N],
             inverse_sqrt_pivot: [0.0; N],
@@ -537,6 +543,14 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             }
             self.dual_iterations()?;
             self.refine_on_active_set(problem);
+            if !self.refinement_settled() {
+                // One more Newton step from the refined point: it settles unless round-off
+                // dominates the residual itself, and then no answer here can be trusted.
+                self.refine_on_active_set(problem);
+                if !self.refinement_settled() {
+                    return Err(Status::NumericalError(NumericalFault::Inaccurate));
+                }
+            }
             if self.is_optimal() {
                 return Ok(());
             }
@@ -560,6 +574,14 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.pending = None;
         self.solve_on_active_set();
         status
+    }
+
+    /// Whether the last refinement step was small beside x̃: at most `REFINEMENT_TOLERANCE`
+    /// of 1 + ‖x̃‖ (it is round-off, about 1e-15 of it, on any problem the factors resolve).
+    fn refinement_settled(&self) -> bool {
+        let step = self.refine_step;
+        step * step
+            <= REFINEMENT_TOLERANCE * REFINEMENT_TOLERANCE * (1.0 + self.refined_size_squared)
     }
 
     /// Dual feasibility (active inequality multipliers non-negative, to round-off) and primal
@@ -649,6 +671,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             self.x[k] += dx[k];
         }
         self.refine_step = libm::sqrt(dot(&dx, &dx));
+        self.refined_size_squared = dot(&self.x, &self.x);
         for position in 0..q {
             self.u[position] += self.dual_step[position];
         }

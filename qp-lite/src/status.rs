@@ -77,6 +77,11 @@ pub enum NumericalFault {
         /// Its row (the index, for vectors).
         row: usize,
     },
+    /// Two refinement steps in a row each moved x by more than 1e-6 of its size: round-off
+    /// dominates the optimality conditions on the final active set (data whose cancellation
+    /// leaves fewer digits than f64 holds, such as a linear term of 1e150 that the equalities
+    /// cancel exactly), so the answer found is not reported as solved.
+    Inaccurate,
     /// Adding constraint `row` left a zero on the diagonal of the triangular factor R.
     DegenerateAdd {
         /// The constraint being added (equalities first, then inequalities, 0-based in each).
@@ -195,6 +200,9 @@ impl fmt::Display for Infeasibility {
 impl fmt::Display for NumericalFault {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            NumericalFault::Inaccurate => {
+                f.write_str("round-off dominates the optimality conditions; no answer is reliable")
+            }
             NumericalFault::Overflow { field, row } => {
                 write!(f, "the {field} overflowed at row {row} once scaled")
             }

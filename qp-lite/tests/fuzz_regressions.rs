@@ -49,3 +49,28 @@ fn a_hessian_that_overflows_once_scaled_is_a_numerical_error() {
         })
     );
 }
+
+/// f = (−1.6875e150, −1.6875e150) equals the equality row, so on x₀ + x₁ = −3.375 the linear
+/// term is constant, but in floating point its projection onto the equality's null space is
+/// round-off of 1e150: x came out near (7e122, −1.6e121), violating the equality by 100 %
+/// and row 0 by 6e271, and was reported Solved. Now refinement sees that it cannot settle.
+#[test]
+fn an_answer_that_refinement_cannot_settle_is_not_reported_solved() {
+    let mut problem = Problem::<2, 1, 3>::zeroed();
+    problem.hessian = [[19140.62501, 0.0], [0.0, 1e-5]];
+    problem.linear = [-1.6875e150, -1.6875e150];
+    problem.eq_matrix = [[-1.6875e150, -1.6875e150]];
+    problem.eq_rhs = [5.6953125000000005e150];
+    problem.ineq_matrix = [[-1.25e142, -4.1249999999999996e150], [0.0, 0.0], [0.0, 0.0]];
+    problem.ineq_rhs = [6.960937521093748e150, 0.0, 0.0];
+    let settings = Settings {
+        symmetry_tolerance: 0.5,
+        ..Settings::default()
+    };
+    let solution = Solver::new(settings).expect("valid").solve(&problem, None);
+    assert_eq!(
+        solution.status,
+        Status::NumericalError(NumericalFault::Inaccurate),
+        "{solution:?}"
+    );
+}
