@@ -546,10 +546,14 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             if !self.refinement_settled() {
                 // One more Newton step from the refined point: it settles unless round-off
                 // dominates the residual itself, and then no answer here can be trusted.
+                let first = self.refine_step;
                 self.refine_on_active_set(problem);
                 if !self.refinement_settled() {
                     return Err(Status::NumericalError(NumericalFault::Inaccurate));
                 }
+                // `is_optimal` bounds how far the slacks moved since the last scan by the
+                // refinement's movement: both steps.
+                self.refine_step += first;
             }
             if self.is_optimal() {
                 return Ok(());

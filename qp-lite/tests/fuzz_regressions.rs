@@ -74,3 +74,33 @@ fn an_answer_that_refinement_cannot_settle_is_not_reported_solved() {
         "{solution:?}"
     );
 }
+
+/// Without equilibration, the unconstrained minimiser −f/H ≈ −1.55e149 is pulled back to
+/// x ≥ 0 (row 1) with round-off of 1e133, which the first refinement step removes and a
+/// second confirms. The final check skipped its scan because only the second, zero, step was
+/// weighed against the margin of the last scan, and x = 0 was reported Solved although it
+/// violates x ≥ 1 (row 0). Both steps now count.
+#[test]
+fn the_final_check_weighs_every_refinement_step_since_the_last_scan() {
+    let mut problem = Problem::<1, 0, 2>::zeroed();
+    problem.hessian = [[22.97265625]];
+    problem.linear = [3.5625e150];
+    problem.ineq_matrix = [[-6.2499999999999995e-6], [-5e13]];
+    problem.ineq_rhs = [-6.2499999999999995e-6, 0.0];
+    for equilibrate in [false, true] {
+        let settings = Settings {
+            feasibility_tolerance: 1e-15,
+            equilibrate,
+            ..Settings::default()
+        };
+        let solution = Solver::new(settings).expect("valid").solve(&problem, None);
+        match solution.status {
+            // Equilibrated, the rows are alike and x = 1 is found.
+            Status::Solved => assert!((solution.x[0] - 1.0).abs() < 1e-12, "{solution:?}"),
+            // Unequilibrated, the rows' norms differ by 1e19 and the factor update of row 0
+            // degenerates: an honest refusal.
+            Status::NumericalError(_) if !equilibrate => {}
+            _ => panic!("equilibrate {equilibrate}: {solution:?}"),
+        }
+    }
+}
