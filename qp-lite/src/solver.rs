@@ -620,7 +620,17 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Rᵀw = −p − Nᵀ(−JJᵀg).
     fn refine_on_active_set(&mut self, problem: &Problem<N, ME, MI>) {
         let q = self.active_count();
-        let mut residual = self.lin;
+        // g = H̄x̃ + f̄ − Nu, with the augmentation as ρÑᵀ(Ñx̃ − c̃): formed as ρÑᵀÑx̃ and
+        // −ρÑᵀc̃ apart (inside H̄ and f̄), the two cancel on the equalities and leave
+        // round-off of ρ‖Ñ‖²‖x̃‖, which is all a refinement could then resolve.
+        let mut residual = [0.0; N];
+        for ((r, f), d) in residual
+            .iter_mut()
+            .zip(&problem.linear)
+            .zip(&self.col_scale)
+        {
+            *r = f * d;
+        }
         let mut unscaled_x = [0.0; N];
         for ((u, x), d) in unscaled_x.iter_mut().zip(&self.x).zip(&self.col_scale) {
             *u = x * d;
@@ -628,8 +638,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         for (row, (h_row, scale)) in problem.hessian.iter().zip(&self.col_scale).enumerate() {
             residual[row] += scale * dot(h_row, &unscaled_x);
         }
-        for normal in &self.eq_normal {
-            let weight = self.rho * dot(normal, &self.x);
+        for (normal, bound) in self.eq_normal.iter().zip(&self.eq_bound) {
+            let weight = self.rho * (dot(normal, &self.x) - bound);
             axpy(&mut residual, weight, normal);
         }
         for position in 0..q {

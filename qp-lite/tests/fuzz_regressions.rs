@@ -104,3 +104,46 @@ fn the_final_check_weighs_every_refinement_step_since_the_last_scan() {
         }
     }
 }
+
+/// Unequilibrated, three copies of an equality of norm 6568 make ρÑᵀÑ about 1e8 beside a
+/// Hessian of order 1. Refinement formed the augmentation as ρÑᵀÑx and −ρÑᵀc apart, whose
+/// cancellation left round-off of about 3e-8 in its residual: x₀, x₁, x₂ (equal by symmetry)
+/// came out differing by 1.6e-8 (stationarity 4.3e-9). It is now formed as ρÑᵀ(Ñx − c), and
+/// x agrees with the equilibrated solve to round-off.
+#[test]
+fn refinement_forms_the_augmentation_from_the_equality_residual() {
+    let mut problem = Problem::<5, 3, 6>::zeroed();
+    problem.hessian = [
+        [1.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 42.44140625, 41.44140625],
+        [0.0, 0.0, 0.0, 41.44140625, 42.44140625],
+    ];
+    problem.linear = [6.4375, 6.4375, 6.4375, -2.9375, -2.9375];
+    problem.eq_matrix = [[-2937.5; 5]; 3];
+    problem.eq_rhs = [43144.53125; 3];
+    problem.ineq_matrix = [[-2937.5; 5]; 6];
+    problem.ineq_matrix[4] = [-0.0029375; 5];
+    problem.ineq_rhs = [43147.46875; 6];
+    problem.ineq_rhs[4] = 0.04314746875;
+    let solve = |equilibrate| {
+        let settings = Settings {
+            max_iterations: 10,
+            feasibility_tolerance: 1e-12,
+            dependency_tolerance: 1e-12,
+            symmetry_tolerance: 1e-12,
+            equilibrate,
+        };
+        Solver::new(settings).expect("valid").solve(&problem, None)
+    };
+    let (plain, equilibrated) = (solve(false), solve(true));
+    assert_eq!(plain.status, Status::Solved);
+    assert_eq!(equilibrated.status, Status::Solved);
+    for (p, e) in plain.x.iter().zip(&equilibrated.x) {
+        assert!(
+            (p - e).abs() <= 1e-13 * (1.0 + e.abs()),
+            "{plain:?}\n{equilibrated:?}"
+        );
+    }
+}
