@@ -1219,6 +1219,19 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             self.report_pending(&mut solution.ineq_multipliers);
         }
         solution.iterations = self.iterations;
+        // An answer finite in the scaled units can overflow in the caller's (a multiplier
+        // times a huge row scale, say); `Solved` promises finite numbers. 0·v is NaN exactly
+        // when v is not finite.
+        if status == Status::Solved {
+            let values = solution
+                .x
+                .iter()
+                .chain(&solution.eq_multipliers)
+                .chain(&solution.ineq_multipliers);
+            if values.fold(0.0, |probe, v| probe + v * 0.0) != 0.0 {
+                solution.status = Status::NumericalError(NumericalFault::AnswerOverflow);
+            }
+        }
         solution.objective = problem.objective(&solution.x);
         solution
     }

@@ -77,6 +77,10 @@ pub enum NumericalFault {
         /// Its row (the index, for vectors).
         row: usize,
     },
+    /// The answer, finite in the solver's equilibrated units, overflows in the caller's: an
+    /// entry of x or a multiplier is beyond f64's range once unscaled. The values are
+    /// returned as they came out.
+    AnswerOverflow,
     /// Two refinement steps in a row each moved x by more than 1e-6 of its size: round-off
     /// dominates the optimality conditions on the final active set (data whose cancellation
     /// leaves fewer digits than f64 holds, such as a linear term of 1e150 that the equalities
@@ -200,6 +204,9 @@ impl fmt::Display for Infeasibility {
 impl fmt::Display for NumericalFault {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            NumericalFault::AnswerOverflow => {
+                f.write_str("the answer overflows once unscaled to the caller's units")
+            }
             NumericalFault::Inaccurate => {
                 f.write_str("round-off dominates the optimality conditions; no answer is reliable")
             }

@@ -147,3 +147,49 @@ fn refinement_forms_the_augmentation_from_the_equality_residual() {
         );
     }
 }
+
+/// f₁ = f64::MAX and a row of norm 9e-9 (its row scale ≈ 1e8 times the column scale): the
+/// answer is finite in the solver's units, but that row's multiplier overflows once
+/// unscaled, and the solve reported Solved with an infinite multiplier. Solved now promises
+/// finite numbers.
+#[test]
+fn an_answer_that_overflows_once_unscaled_is_not_reported_solved() {
+    let mut problem = Problem::<2, 1, 3>::zeroed();
+    problem.hessian = [
+        [1225000000000025.5, 172812524.37890625],
+        [172812524.37890625, 49.7578125],
+    ];
+    problem.linear = [-6.25e148, f64::MAX];
+    problem.eq_matrix = [[4.9375, -62500.0]];
+    problem.eq_rhs = [-308593.7499997562];
+    problem.ineq_matrix = [
+        [4.9375, 4.9375],
+        [-6.25e-9, -6.25e-9],
+        [-687500000.0, 0.0625],
+    ];
+    problem.ineq_rhs = [29.316406493789064, 0.6874999691406247, -33.63671875];
+    let settings = Settings {
+        max_iterations: 30,
+        ..Settings::default()
+    };
+    let mut solver = Solver::new(settings).expect("valid");
+    let mut every_row = qp_lite::ActiveSet::<3>::empty();
+    for row in 0..3 {
+        every_row.insert(row).expect("in range");
+    }
+    for warm in [None, Some(&every_row)] {
+        let solution = solver.solve(&problem, warm);
+        let finite = solution
+            .x
+            .iter()
+            .chain(&solution.eq_multipliers)
+            .chain(&solution.ineq_multipliers)
+            .all(|v| v.is_finite());
+        assert!(
+            finite || solution.status == Status::NumericalError(NumericalFault::AnswerOverflow),
+            "warm {}: {solution:?}",
+            warm.is_some()
+        );
+        assert!(!solution.status.is_solved() || finite, "{solution:?}");
+    }
+}
