@@ -616,8 +616,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// the path (long warm-start detours in particular) and refines the rest.
     ///
     /// With g = H̄x + f̄ − Nu and p = Nᵀx − c, the correction solves H̄Δx − NΔu = −g,
-    /// NᵀΔx = −p; with JᵀN = [R; 0] and H̄⁻¹ = JJᵀ that is Δx = −JJᵀg + J₁w, Δu = R⁻¹w where
-    /// Rᵀw = −p − Nᵀ(−JJᵀg).
+    /// NᵀΔx = −p; with JᵀN = [R; 0], H̄⁻¹ = JJᵀ and t = Jᵀg that is Δx = J₁α − J₂t₂,
+    /// Δu = R⁻¹(α + t₁) where Rᵀα = −p, as in [`Self::solve_on_active_set`]. (Written as
+    /// Δx = −JJᵀg + J₁w instead, the active directions get −J₁t₁ and then +J₁t₁ back
+    /// inside J₁w: when g is round-off of a large f̄, that cancellation swallows p.)
     fn refine_on_active_set(&mut self, problem: &Problem<N, ME, MI>) {
         let q = self.active_count();
         // g = H̄x̃ + f̄ − Nu, with the augmentation as ρÑᵀ(Ñx̃ − c̃): formed as ρÑᵀÑx̃ and
@@ -647,35 +649,36 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 axpy(&mut residual, -self.u[position], normal);
             }
         }
-        let mut dx = [0.0; N];
-        for column in &self.j {
-            let projection = dot(column, &residual);
-            axpy(&mut dx, -projection, column);
+        // t = Jᵀg and the active rows' residuals c − nᵀx̃ are independent of one another;
+        // only the triangular solves are chains.
+        let mut t = [0.0; N];
+        for (t_c, column) in t.iter_mut().zip(&self.j) {
+            *t_c = dot(column, &residual);
         }
-        // The independent products first, so only the triangular solve is a chain.
-        let mut moved = self.x;
-        for (m, step) in moved.iter_mut().zip(&dx) {
-            *m += step;
-        }
-        let mut rhs = [0.0; N];
+        let mut alpha = [0.0; N];
         for position in 0..q {
             if let Some((normal, bound)) = self.normal_ref(self.active[position]) {
-                rhs[position] = bound - dot(normal, &moved);
+                alpha[position] = bound - dot(normal, &self.x);
             }
         }
-        let mut w = [0.0; N];
         for position in 0..q {
-            let mut value = rhs[position];
+            let mut value = alpha[position];
             for earlier in 0..position {
-                value -= self.r[position][earlier] * w[earlier];
+                value -= self.r[position][earlier] * alpha[earlier];
             }
-            w[position] = value * self.r_inverse_diagonal[position];
+            alpha[position] = value * self.r_inverse_diagonal[position];
         }
-        for position in 0..q {
-            axpy(&mut dx, w[position], &self.j[position]);
+        // The weights of J's columns: α on the active ones, −t₂ on the rest.
+        let mut weight = [0.0; N];
+        for (position, (w, t_c)) in weight.iter_mut().zip(&t).enumerate() {
+            *w = if position < q { alpha[position] } else { -t_c };
+        }
+        let mut dx = [0.0; N];
+        for (w, column) in weight.iter().zip(&self.j) {
+            axpy(&mut dx, *w, column);
         }
         for position in (0..q).rev() {
-            let mut value = w[position];
+            let mut value = alpha[position] + t[position];
             for later in (position + 1)..q {
                 value -= self.r[later][position] * self.dual_step[later];
             }

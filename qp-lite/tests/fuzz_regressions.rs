@@ -193,3 +193,37 @@ fn an_answer_that_overflows_once_unscaled_is_not_reported_solved() {
         assert!(!solution.status.is_solved() || finite, "{solution:?}");
     }
 }
+
+/// f = (2.5e150, −1.6875e150) and the bound x₀ ≥ 2.625 (row 0, of norm 6e151): the bound is
+/// active, so x₀ = 2.625 whatever f. Refinement wrote its step as −JJᵀg + J₁w, subtracting
+/// and adding back g's share along the active directions; with g one ulp of 1.8e148 that
+/// cancellation swallowed the bound's 363 (scaled), and x₀ = 0 was reported Solved. The step
+/// is now J₁α − J₂t₂ with α from the active rows' residuals alone. The one-variable core
+/// of it too.
+#[test]
+fn refinement_keeps_an_active_bound_beside_a_huge_linear_term() {
+    let mut problem = Problem::<2, 1, 3>::zeroed();
+    problem.hessian = [[19140.62501, 0.0], [0.0, 1e-5]];
+    problem.linear = [2.5e150, -1.6875e150];
+    problem.eq_matrix = [[0.0, -1.6875e150]];
+    problem.eq_rhs = [2.8476562500000002e150];
+    problem.ineq_matrix = [[-6.25e151, 0.0], [0.0, 0.0], [0.0, 0.0]];
+    problem.ineq_rhs = [-1.640625e152, 0.0, 0.0];
+    let settings = Settings {
+        symmetry_tolerance: 0.5,
+        ..Settings::default()
+    };
+    let solution = Solver::new(settings).expect("valid").solve(&problem, None);
+    assert_eq!(solution.status, Status::Solved);
+    assert!((solution.x[0] - 2.625).abs() < 1e-12, "{solution:?}");
+    assert!((solution.x[1] + 1.6875).abs() < 1e-12, "{solution:?}");
+
+    let mut core = Problem::<1, 0, 1>::zeroed();
+    core.hessian = [[19140.62501]];
+    core.linear = [2.5e150];
+    core.ineq_matrix = [[-6.25e151]];
+    core.ineq_rhs = [-1.640625e152];
+    let solution = solve(&core);
+    assert_eq!(solution.status, Status::Solved);
+    assert_eq!(solution.x, [2.625], "{solution:?}");
+}
