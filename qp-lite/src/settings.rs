@@ -20,8 +20,10 @@ pub struct Settings {
     /// (a and b together) does not change it, and it is the same with equilibration on or
     /// off. A [`Status::Solved`](crate::Status::Solved) answer meets every row so (to
     /// round-off); active rows hold at equality. A linearly dependent equality is redundant
-    /// when `|a·x − b| ≤ τ·(‖a‖₂ + |b|)` at the other equalities' solution, and contradicts
-    /// them otherwise.
+    /// when `|a·x − b| ≤ τ·(‖a‖₂ + |b|)` at the other equalities' solution, plus the
+    /// round-off of that solution (a few ulps of ‖a‖‖x‖ in the equilibrated units, so that a
+    /// τ below round-off does not make an exact copy inconsistent), and contradicts them
+    /// otherwise.
     pub feasibility_tolerance: f64,
     /// A new constraint normal counts as linearly dependent on the active ones when its
     /// component outside their span is below `dependency_tolerance` of its size.

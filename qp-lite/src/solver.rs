@@ -141,6 +141,9 @@ const WARM_START_DEPENDENCY_TOLERANCE: f64 = 1e-4;
 /// An active multiplier above −DUAL_TOLERANCE·(1 + max|u|) counts as non-negative.
 const DUAL_TOLERANCE: f64 = 1e-12;
 
+/// Per variable, the ulps a computed nᵀx̃ may be off by (relative to ‖n‖‖x̃‖ + |c|).
+const ROUND_OFF: f64 = 8.0 * f64::EPSILON;
+
 /// A refinement step larger than this fraction of 1 + ‖x̃‖ means the iterate was wrong by
 /// that much; two in a row, that the factors cannot resolve the problem.
 const REFINEMENT_TOLERANCE: f64 = 1e-6;
@@ -716,9 +719,13 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 if *is_dependent {
                     let (normal, bound) = self.normal(Row::Equality(row));
                     let slack = dot(&normal, &self.x) - bound;
-                    // |a·x − b| ≤ τ(‖a‖ + |b|) in the caller's units, as for inequalities.
+                    // |a·x − b| ≤ τ(‖a‖ + |b|) in the caller's units, as for inequalities,
+                    // plus the round-off the solve leaves in nᵀx̃: a consistent copy misses
+                    // by that much, and a τ below it must not call the copy inconsistent.
                     let size = self.caller_norm(&normal);
-                    if libm::fabs(slack) > tolerance * (size + libm::fabs(bound)) {
+                    let magnitude = libm::sqrt(dot(&normal, &normal) * dot(&self.x, &self.x));
+                    let round_off = ROUND_OFF * (N as f64) * (magnitude + libm::fabs(bound));
+                    if libm::fabs(slack) > tolerance * (size + libm::fabs(bound)) + round_off {
                         return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
                             row,
                         }));

@@ -227,3 +227,26 @@ fn refinement_keeps_an_active_bound_beside_a_huge_linear_term() {
     assert_eq!(solution.status, Status::Solved);
     assert_eq!(solution.x, [2.625], "{solution:?}");
 }
+
+/// With τ = 1e-300 (valid: positive and below 1), the exact copy 8.5·x₀ = 0 of 4.25·x₀ = 0
+/// was called inconsistent because the other equalities' solution had x₀ = −7e-18, round-off.
+/// Clarabel solves it; the consistency test now allows the solve's round-off beside τ.
+#[test]
+fn an_exact_copy_of_an_equality_is_consistent_whatever_the_tolerance() {
+    let mut problem = Problem::<2, 3, 3>::zeroed();
+    problem.hessian = [[63.015625, 62.015625], [62.015625, 63.015625]];
+    problem.linear = [7.875, 7.875];
+    problem.eq_matrix = [[4.25, 0.0], [0.0, 0.0], [8.5, 0.0]];
+    problem.ineq_matrix = [[0.0, 0.0], [-5.5625, -5.5625], [0.0, 0.0]];
+    problem.ineq_rhs = [0.0, -5.5625, 0.0];
+    for tolerance in [1e-300, 1e-15, 1e-9] {
+        let settings = Settings {
+            feasibility_tolerance: tolerance,
+            ..Settings::default()
+        };
+        let solution = Solver::new(settings).expect("valid").solve(&problem, None);
+        assert_eq!(solution.status, Status::Solved, "τ = {tolerance:e}");
+        // x₀ = 0 and the bound x₀ + x₁ ≥ 1 active: x = (0, 1).
+        assert!(solution.x[0].abs() < 1e-12 && (solution.x[1] - 1.0).abs() < 1e-12);
+    }
+}
