@@ -26,7 +26,9 @@ pub struct Settings {
     /// otherwise.
     pub feasibility_tolerance: f64,
     /// A new constraint normal counts as linearly dependent on the active ones when its
-    /// component outside their span is below `dependency_tolerance` of its size.
+    /// component outside their span is below `dependency_tolerance` of its size. Values below
+    /// 1e-14 act as 1e-14: round-off leaves an exact copy of an active normal about that far
+    /// outside their span, and a smaller tolerance would impose the copy as independent.
     pub dependency_tolerance: f64,
     /// Relative tolerance on |H\[i\]\[j\] − H\[j\]\[i\]|; larger asymmetry is
     /// [`InvalidInput`](crate::InvalidInput).

@@ -141,6 +141,11 @@ const WARM_START_DEPENDENCY_TOLERANCE: f64 = 1e-4;
 /// An active multiplier above −DUAL_TOLERANCE·(1 + max|u|) counts as non-negative.
 const DUAL_TOLERANCE: f64 = 1e-12;
 
+/// The smallest dependency tolerance in effect: the relative component an exactly dependent
+/// normal keeps outside the active span after round-off in J (documented on
+/// `Settings::dependency_tolerance`).
+const DEPENDENCY_FLOOR: f64 = 1e-14;
+
 /// Per variable, the ulps a computed nᵀx̃ may be off by (relative to ‖n‖‖x̃‖ + |c|).
 const ROUND_OFF: f64 = 8.0 * f64::EPSILON;
 
@@ -1060,6 +1065,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Whether the last normal passed to [`Self::directions`] lies in the span of the active
     /// normals: its component d₂ outside them is negligible.
     fn is_dependent(&self, tolerance: f64) -> bool {
+        // Below round-off, an exact copy of an active normal would count as independent.
+        let tolerance = tolerance.max(DEPENDENCY_FLOOR);
         let (inside, outside) = (self.d_inside_squared, self.d_outside_squared);
         outside <= tolerance * tolerance * (inside + outside)
     }

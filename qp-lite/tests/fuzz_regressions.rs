@@ -250,3 +250,32 @@ fn an_exact_copy_of_an_equality_is_consistent_whatever_the_tolerance() {
         assert!(solution.x[0].abs() < 1e-12 && (solution.x[1] - 1.0).abs() < 1e-12);
     }
 }
+
+/// With dependency_tolerance = 1e-300, the second and third copies of x₀ + x₁ = 1 kept a
+/// round-off component outside the first's span, were imposed as independent, and broke the
+/// factor (NumericalError on a well-posed problem). Tolerances below 1e-14 now act as 1e-14.
+#[test]
+fn a_dependency_tolerance_below_round_off_still_finds_exact_copies() {
+    let mut problem = Problem::<2, 3, 3>::zeroed();
+    problem.hessian = [[63.015625, 20.1796875], [20.1796875, 7.56640625]];
+    problem.linear = [7.875, 7.875];
+    problem.eq_matrix = [[7.875, 7.875]; 3];
+    problem.eq_rhs = [7.875; 3];
+    problem.ineq_matrix = [[4.6875, 4.6875], [4.6875, 7.875], [-1.0, 0.0]];
+    problem.ineq_rhs = [6.0, 0.0, 7.875];
+    let settings = Settings {
+        feasibility_tolerance: 1e-15,
+        dependency_tolerance: 1e-300,
+        ..Settings::default()
+    };
+    let mut solver = Solver::new(settings).expect("valid");
+    let reference = solve(&problem);
+    assert_eq!(reference.status, Status::Solved);
+    for warm in [None, Some(&qp_lite::ActiveSet::<3>::empty())] {
+        let solution = solver.solve(&problem, warm);
+        assert_eq!(solution.status, Status::Solved, "{solution:?}");
+        for (x, r) in solution.x.iter().zip(&reference.x) {
+            assert!((x - r).abs() < 1e-12, "{solution:?}\n{reference:?}");
+        }
+    }
+}
