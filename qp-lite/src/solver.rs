@@ -458,8 +458,9 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     /// Which scaled data overflowed, for finite data whose probes tripped: the first row of
-    /// A_eq or A_in whose scaled squared norm is infinite, else the first non-finite row of H̄
-    /// (as left by the first augmentation) or entry of f̄.
+    /// A_eq or A_in whose scaled squared norm is infinite, else the first scaled bound that
+    /// is, else the first non-finite row of H̄ (as left by the first augmentation) or entry
+    /// of f̄.
     #[cold]
     #[inline(never)]
     fn find_overflow(&self, problem: &Problem<N, ME, MI>) -> NumericalFault {
@@ -480,6 +481,18 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         if let Some(row) = first(&problem.ineq_matrix) {
             return NumericalFault::Overflow {
                 field: Field::IneqMatrix,
+                row,
+            };
+        }
+        if let Some(row) = self.eq_bound.iter().position(|c| !c.is_finite()) {
+            return NumericalFault::Overflow {
+                field: Field::EqRhs,
+                row,
+            };
+        }
+        if let Some(row) = self.in_bound.iter().position(|c| !c.is_finite()) {
+            return NumericalFault::Overflow {
+                field: Field::IneqRhs,
                 row,
             };
         }
@@ -1435,7 +1448,8 @@ fn eliminate_in_place<const N: usize>(
 
 /// Scales rows to unit norm (after the column scaling) and stores them negated, in the
 /// `nᵀx ≥ c` form Goldfarb–Idnani works with. Returns the largest scaled norm and whether
-/// every row norm and bound is finite (a NaN or infinite entry makes its row's norm so).
+/// every row norm and scaled bound is finite (a NaN or infinite entry makes its row's norm
+/// or bound so, and so does an overflow in the scaling).
 fn scale_rows<const N: usize, const M: usize>(
     matrix: &[[f64; N]; M],
     rhs: &[f64; M],
@@ -1477,7 +1491,8 @@ fn scale_rows<const N: usize, const M: usize>(
         }
         *c = -*e * b;
         largest = largest.max(sq * e * e);
-        finite &= sq.is_finite() && b.is_finite();
+        // The scaled bound, not b: a finite b times a large row scale can overflow.
+        finite &= sq.is_finite() && c.is_finite();
     }
     (libm::sqrt(largest), finite)
 }

@@ -279,3 +279,23 @@ fn a_dependency_tolerance_below_round_off_still_finds_exact_copies() {
         }
     }
 }
+
+/// Row 0, −6.25e-9·x ≤ −1e300, has row scale 1.6e12 once the column is scaled by 1e-4, so
+/// its scaled bound overflows although b is finite. The probe looked at b, the threshold came
+/// out NaN, the row never counted as violated, and x = 6e-17 was reported Solved. The probe
+/// now looks at the scaled bound.
+#[test]
+fn a_bound_that_overflows_once_scaled_is_a_numerical_error() {
+    let mut problem = Problem::<1, 0, 2>::zeroed();
+    problem.hessian = [[1e8]];
+    problem.linear = [-6.25e-9];
+    problem.ineq_matrix = [[-6.25e-9], [-6.25e-9]];
+    problem.ineq_rhs = [-1e300, 6.2500000390625e-9];
+    assert_eq!(
+        solve(&problem).status,
+        Status::NumericalError(NumericalFault::Overflow {
+            field: Field::IneqRhs,
+            row: 0
+        })
+    );
+}
