@@ -18,8 +18,10 @@ pub struct Settings {
     /// τ: an inequality row a·x ≤ b counts as met when, in the caller's units,
     /// `a·x − b ≤ τ·(‖a‖₂ + |b|)`. The test is relative to the row's size, so scaling a row
     /// (a and b together) does not change it, and it is the same with equilibration on or
-    /// off. A [`Status::Solved`](crate::Status::Solved) answer meets every row so (to
-    /// round-off); active rows hold at equality. A linearly dependent equality is redundant
+    /// off. A [`Status::Solved`](crate::Status::Solved) answer meets every row so, or to
+    /// round-off where that is larger: a few ulps of ‖a∘D‖·‖D⁻¹x‖ + |b| (D the variable
+    /// scaling), which a large x can make exceed τ(‖a‖ + |b|). Active rows hold at equality
+    /// to round-off. A linearly dependent equality is redundant
     /// when `|a·x − b| ≤ τ·(‖a‖₂ + |b|)` at the other equalities' solution, plus the
     /// round-off of that solution (a few ulps of ‖a‖‖x‖ in the equilibrated units, so that a
     /// τ below round-off does not make an exact copy inconsistent), and contradicts them

@@ -1014,7 +1014,19 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 }
             }
         }
-        ((worst_row < MI).then_some(worst_row), margin)
+        let Some(bound) = self.in_bound.get(worst_row) else {
+            return (None, margin);
+        };
+        // A violation within the round-off of nᵀx̃ is none: large x̃ (cancellation along the
+        // path) can leave a row that the active ones imply, or an exact copy of one, that
+        // far outside, and adding it would find it dependent and call the problem
+        // infeasible. If the worst slack is within it, every other is too.
+        let size = libm::sqrt(dot(&self.x, &self.x));
+        let noise = ROUND_OFF * (N as f64) * (self.in_norm_max * size + libm::fabs(*bound));
+        if worst_slack >= -noise {
+            return (None, margin);
+        }
+        (Some(worst_row), margin)
     }
 
     /// The exact feasibility test of a row at `nᵀx̃ = value`: nᵀx̃ < c − τ(e‖a‖ + |c|).

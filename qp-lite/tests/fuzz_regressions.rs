@@ -299,3 +299,104 @@ fn a_bound_that_overflows_once_scaled_is_a_numerical_error() {
         })
     );
 }
+
+/// Three cases of one failure, found in the 35-minute run: x is large beside the data (up to
+/// 3e10, from cheap variables and a strong linear term), so the active rows hold only to
+/// the round-off of nᵀx̃ at that size, and an inactive row parallel to them (a copy of the
+/// equality as an inequality, or a multiple of a row) read as violated by that round-off.
+/// Added, it was dependent on the active rows with no multiplier to trade, and the problem
+/// was called infeasible; Clarabel solves all three. A violation within the round-off of
+/// nᵀx̃ no longer counts.
+#[test]
+fn a_row_violated_only_by_round_off_does_not_make_the_problem_infeasible() {
+    let settings = |max_iterations, tolerance| Settings {
+        max_iterations,
+        feasibility_tolerance: tolerance,
+        dependency_tolerance: 1e-12,
+        symmetry_tolerance: 1e-12,
+        equilibrate: true,
+    };
+    let mut first = Problem::<2, 1, 3>::zeroed();
+    first.hessian = [[0.001, 0.0], [0.0, 0.001]];
+    first.linear = [-500000.0, 5.5625];
+    first.eq_matrix = [[5.5625, 5.5625]];
+    first.eq_rhs = [61.8828125];
+    first.ineq_matrix = [[5.5625, 5.5625], [5.5625, 5.5625], [0.0, 0.0]];
+    first.ineq_rhs = [67.4453125, 61.8828125, 0.0];
+    let solution = Solver::new(settings(2, 1e-12))
+        .expect("valid")
+        .solve(&first, None);
+    assert_eq!(solution.status, Status::Solved, "{solution:?}");
+    assert!((solution.x[0] + solution.x[1] - 11.125).abs() < 1e-6);
+
+    let mut second = Problem::<2, 1, 3>::zeroed();
+    second.hessian = [[1e-5, 0.0], [0.0, 1e-5]];
+    second.linear = [0.0, -625000.0];
+    second.eq_matrix = [[-0.625, -0.625]];
+    second.eq_rhs = [-0.625];
+    second.ineq_matrix = [[7.875, 7.875]; 3];
+    second.ineq_rhs = [7.875; 3];
+    let mut every_row = qp_lite::ActiveSet::<3>::empty();
+    for row in 0..3 {
+        every_row.insert(row).expect("in range");
+    }
+    let mut solver = Solver::new(Settings {
+        max_iterations: 10_000,
+        ..Settings::default()
+    })
+    .expect("valid");
+    for warm in [None, Some(&every_row)] {
+        let solution = solver.solve(&second, warm);
+        assert_eq!(solution.status, Status::Solved, "{solution:?}");
+        assert!((solution.x[0] + solution.x[1] - 1.0).abs() < 1e-4);
+    }
+
+    let mut third = Problem::<5, 3, 6>::zeroed();
+    third.hessian = [
+        [0.001, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.001, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 309.41506250000003, 3.094140625, 3.094140625],
+        [0.0, 0.0, 3.094140625, 0.03194140625, 0.03094140625],
+        [0.0, 0.0, 3.094140625, 0.03094140625, 0.03194140625],
+    ];
+    third.linear = [5.875; 5];
+    third.eq_matrix = [
+        [4.8125, 6.0625, 625.0, 0.0, 0.0],
+        [9.625, 12.125, 1250.0, 0.0, 0.0],
+        [9.625, 12.125, 1250.0, 0.0, 0.0],
+    ];
+    third.eq_rhs = [-3.875, -7.75, -7.75];
+    third.ineq_matrix = [
+        [-2.9375, -2937.5, 2812.5, -2937.5, 7187.5],
+        [
+            8.62890625,
+            8628.90625,
+            -8261.71875,
+            8628.90625,
+            -21113.28125,
+        ],
+        [6062.5, -62.5, 0.0, 4687.5, 4687.5],
+        [62.5, 6312.5, 7312.5, 0.0, 0.0],
+        [0.0, 62.5, 0.0, 2562.5, 5875.0],
+        [0.0, 125.0, 0.0, 5125.0, 11750.0],
+    ];
+    third.ineq_rhs = [7250.0, -21296.875, 4687.5, 0.0, 5875.0, 11750.000005875];
+    let mut solver = Solver::new(settings(3, 1e-15)).expect("valid");
+    let all = {
+        let mut set = qp_lite::ActiveSet::<6>::empty();
+        for row in 0..6 {
+            set.insert(row).expect("in range");
+        }
+        set
+    };
+    // As the fuzz target ran it: cold, from every row, from the cold answer's set.
+    let cold = solver.solve(&third, None);
+    let from_all = solver.solve(&third, Some(&all));
+    let again = solver.solve(&third, Some(&cold.active_set));
+    for solution in [cold, from_all, again] {
+        assert!(
+            !matches!(solution.status, Status::Infeasible(_)),
+            "{solution:?}"
+        );
+    }
+}
