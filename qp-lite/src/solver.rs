@@ -558,7 +558,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         // Each pass ends with x and u recomputed from the active set alone, then checked
         // against every condition; a pass can only be wrong after round-off misled it (a
         // badly conditioned warm-start guess), and the next pass starts from the exact point.
+        // A pass that changes nothing cannot make the next one differ but by refinement, so
+        // two in a row end the solve: the cap bounds the changes, and this bounds the rest.
+        let mut idle_passes = 0;
         loop {
+            let changes_before = self.iterations;
             if let Err(status) = self.release_negative_multipliers() {
                 return Err(self.settle_if_capped(status));
             }
@@ -578,6 +582,16 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             }
             if self.is_optimal() {
                 return Ok(());
+            }
+            if self.iterations == changes_before {
+                idle_passes += 1;
+                if idle_passes >= 2 {
+                    // Optimality fails on something no active-set change addresses (a NaN
+                    // from overflow in the multipliers, say).
+                    return Err(Status::NumericalError(NumericalFault::Inaccurate));
+                }
+            } else {
+                idle_passes = 0;
             }
         }
     }

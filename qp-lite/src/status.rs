@@ -81,10 +81,11 @@ pub enum NumericalFault {
     /// entry of x or a multiplier is beyond f64's range once unscaled. The values are
     /// returned as they came out.
     AnswerOverflow,
-    /// Two refinement steps in a row each moved x by more than 1e-6 of its size: round-off
-    /// dominates the optimality conditions on the final active set (data whose cancellation
-    /// leaves fewer digits than f64 holds, such as a linear term of 1e150 that the equalities
-    /// cancel exactly), so the answer found is not reported as solved.
+    /// Round-off dominates the optimality conditions on the final active set (data whose
+    /// cancellation leaves fewer digits than f64 holds, such as a linear term of 1e150 that
+    /// the equalities cancel exactly): two refinement steps in a row each moved x by more
+    /// than 1e-6 of its size, or two passes in a row changed nothing and still failed the
+    /// optimality check. The answer found is not reported as solved.
     Inaccurate,
     /// Adding constraint `row` left a zero on the diagonal of the triangular factor R.
     DegenerateAdd {

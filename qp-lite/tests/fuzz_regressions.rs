@@ -400,3 +400,40 @@ fn a_row_violated_only_by_round_off_does_not_make_the_problem_infeasible() {
         );
     }
 }
+
+/// A hang, found by the 35-minute run (libFuzzer's 10 s timeout) on the code before the
+/// round-off rule above: f₁ = f64::MAX without equilibration; the solve sat in its outer
+/// loop, each pass failing the final check without changing the active set, so without
+/// counting an iteration. The round-off rule ends this input (NumericalError); the general
+/// mechanism (the final check failing on something no change addresses, such as NaN
+/// multipliers: NaN is neither ≥ −tol nor < 0) is now bounded too: two passes in a row that
+/// change nothing end the solve with NumericalError(Inaccurate). On regression this test
+/// hangs rather than fails.
+#[test]
+fn a_pass_that_changes_nothing_twice_ends_the_solve() {
+    let mut problem = Problem::<2, 1, 3>::zeroed();
+    problem.hessian = [[1000.0, 0.0], [0.0, 1000.0]];
+    problem.linear = [-6.25e-9, f64::MAX];
+    problem.eq_matrix = [[-6.25e-9, -6.25e-9]];
+    problem.eq_rhs = [7.812499999999999e-17];
+    problem.ineq_matrix = [[-6.25e-9, -6.25e-9], [-6.25e-9, 0.0], [4.25, 2.5625]];
+    problem.ineq_rhs = [
+        6.250000078125e-9,
+        6.2500000390625e-9,
+        -4.2578124999999996e-8,
+    ];
+    let settings = Settings {
+        equilibrate: false,
+        ..Settings::default()
+    };
+    let mut solver = Solver::new(settings).expect("valid");
+    let cold = solver.solve(&problem, None);
+    let warm = solver.solve(&problem, Some(&cold.active_set));
+    for solution in [cold, warm] {
+        assert!(solution.iterations <= 100);
+        assert!(
+            matches!(solution.status, Status::NumericalError(_)),
+            "{solution:?}"
+        );
+    }
+}
