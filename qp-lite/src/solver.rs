@@ -188,9 +188,10 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// From the last violation scan that found none: the smallest distance of an inactive
     /// slack to its violation threshold.
     scan_margin: f64,
-    /// ‖Δx‖ of the last refinement step, and ‖x̃‖² after it.
+    /// ‖Δx‖ of the last refinement step, and √N·max|x̃ₖ| (≥ ‖x̃‖, and free of overflow in
+    /// squares) after it.
     refine_step: f64,
-    refined_size_squared: f64,
+    refined_size: f64,
     /// H̄ = DHD + ρÃ_eqᵀÃ_eq (row-major, both triangles), then overwritten by its packed
     /// elimination (see [`eliminate_in_place`]).
     elimination: [[f64; N]; N],
@@ -249,7 +250,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             in_norm_max: 0.0,
             scan_margin: 0.0,
             refine_step: f64::INFINITY,
-            refined_size_squared: 0.0,
+            refined_size: 0.0,
             elimination: [[0.0; N]; N],
             lin: [0.0; N],
             inverse_sqrt_pivot: [0.0; N],
@@ -616,11 +617,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     /// Whether the last refinement step was small beside x̃: at most `REFINEMENT_TOLERANCE`
-    /// of 1 + ‖x̃‖ (it is round-off, about 1e-15 of it, on any problem the factors resolve).
+    /// of 1 + √N·max|x̃ₖ| (it is round-off, about 1e-15 of it, on any problem the factors
+    /// resolve). An overflowed step (∞, NaN) is not settled.
     fn refinement_settled(&self) -> bool {
-        let step = self.refine_step;
-        step * step
-            <= REFINEMENT_TOLERANCE * REFINEMENT_TOLERANCE * (1.0 + self.refined_size_squared)
+        self.refine_step <= REFINEMENT_TOLERANCE * (1.0 + self.refined_size)
     }
 
     /// Dual feasibility (active inequality multipliers non-negative, to round-off) and primal
@@ -723,7 +723,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             self.x[k] += dx[k];
         }
         self.refine_step = libm::sqrt(dot(&dx, &dx));
-        self.refined_size_squared = dot(&self.x, &self.x);
+        self.refined_size = libm::sqrt(N as f64) * max_abs(&self.x);
         for position in 0..q {
             self.u[position] += self.dual_step[position];
         }
@@ -1035,7 +1035,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         // path) can leave a row that the active ones imply, or an exact copy of one, that
         // far outside, and adding it would find it dependent and call the problem
         // infeasible. If the worst slack is within it, every other is too.
-        let size = libm::sqrt(dot(&self.x, &self.x));
+        // √N·max|x̃ₖ| ≥ ‖x̃‖, without the squares that overflow for x̃ beyond 1e154.
+        let size = libm::sqrt(N as f64) * max_abs(&self.x);
         let noise = ROUND_OFF * (N as f64) * (self.in_norm_max * size + libm::fabs(*bound));
         if worst_slack >= -noise {
             return (None, margin);
@@ -1528,4 +1529,9 @@ fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: u
         .iter()
         .filter_map(|row| row.get(col))
         .fold(0.0, |acc: f64, v| acc.max(libm::fabs(*v)))
+}
+
+/// max_k |v_k|.
+fn max_abs<const N: usize>(v: &[f64; N]) -> f64 {
+    v.iter().fold(0.0, |m: f64, x| m.max(libm::fabs(*x)))
 }

@@ -429,11 +429,50 @@ fn a_pass_that_changes_nothing_twice_ends_the_solve() {
     let mut solver = Solver::new(settings).expect("valid");
     let cold = solver.solve(&problem, None);
     let warm = solver.solve(&problem, Some(&cold.active_set));
+    // What this pins is that the solve ends within the cap and does not claim an answer.
+    // (It ends Infeasible, which is wrong: x₀ ∈ [−1, −6e-9] is feasible. The path runs
+    // through iterates near 1e289, where the dual step's verdict is round-off; open.)
     for solution in [cold, warm] {
         assert!(solution.iterations <= 100);
+        assert!(!solution.status.is_solved(), "{solution:?}");
+    }
+}
+
+/// f₀ = −1e300 beside H ≈ 6e-5 puts the unconstrained minimiser near 1.6e304. The round-off
+/// yardsticks (‖x̃‖ for the scan's round-off rule, ‖x̃‖² for "refinement settled") were
+/// formed from squares, which overflowed: every violation counted as round-off, every step as
+/// settled, and x = (8e303, −8e303), violating row 0 (x₀ ≲ −26) by 100 % and the equality, was
+/// reported Solved. Both yardsticks are now √N·max|x̃ₖ|. Found by the 35-minute run
+/// (eleven inputs of this kind, x from 1e238 to 1e304).
+#[test]
+fn round_off_yardsticks_do_not_overflow_for_huge_iterates() {
+    let mut problem = Problem::<2, 1, 3>::zeroed();
+    problem.hessian = [
+        [6.25e-5, -6.250000000000001e-13],
+        [-6.250000000000001e-13, 6.25e-5],
+    ];
+    problem.linear = [-1e300, -6.25e-5];
+    problem.eq_matrix = [[-4.875e-8, -4.875e-8]];
+    problem.eq_rhs = [-4.875e-8];
+    problem.ineq_matrix = [
+        [1.8750000000000002e-9, -4.8750000000000003e-17],
+        [-4.875e-8, -4.875e-8],
+        [-6.249999999999999e-17, -6.249999999999999e-17],
+    ];
+    problem.ineq_rhs = [-4.875e-8, 0.0, 0.0];
+    for equilibrate in [false, true] {
+        let settings = Settings {
+            feasibility_tolerance: 1e-12,
+            dependency_tolerance: 1e-12,
+            symmetry_tolerance: 1e-12,
+            equilibrate,
+            ..Settings::default()
+        };
+        let solution = Solver::new(settings).expect("valid").solve(&problem, None);
+        // The optimum, x ≈ (−26, 27), has a multiplier near 1e308: not reportable either way.
         assert!(
             matches!(solution.status, Status::NumericalError(_)),
-            "{solution:?}"
+            "equilibrate {equilibrate}: {solution:?}"
         );
     }
 }
