@@ -1,4 +1,4 @@
-//! The two vector kernels every pass of a solve is made of, written for N ≈ 12: vectors that
+//! The vector kernels every pass of a solve is made of, written for N ≈ 12: vectors that
 //! short make latency, not bandwidth, the limit, so the reduction keeps four partial sums.
 
 /// a·b with four partial sums in an array, a shape LLVM turns into packed SSE2/NEON
@@ -26,4 +26,23 @@ pub(crate) fn axpy<const N: usize>(y: &mut [f64; N], alpha: f64, x: &[f64; N]) {
     for (yk, xk) in y.iter_mut().zip(x) {
         *yk += alpha * xk;
     }
+}
+
+/// ‖v‖₁ with four partial sums, as in [`dot`] (a running maximum, with its NaN rules, would
+/// not vectorise).
+#[inline(always)]
+pub(crate) fn abs_sum<const N: usize>(v: &[f64; N]) -> f64 {
+    let mut partial = [0.0; 4];
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for i in 0..4 {
+            partial[i] += libm::fabs(c[i]);
+        }
+    }
+    let mut tail = 0.0;
+    for x in rest {
+        tail += libm::fabs(*x);
+    }
+    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
 }

@@ -41,7 +41,7 @@
 //! `.ci/panic-check` verifies on the linked Cortex-M7 code that no panic is left.
 
 use crate::active_set::ActiveSet;
-use crate::kernels::{axpy, dot};
+use crate::kernels::{abs_sum, axpy, dot};
 use crate::problem::{Problem, symmetric_within};
 use crate::settings::Settings;
 use crate::status::{Field, Infeasibility, NumericalFault, SettingsError, Status};
@@ -188,7 +188,7 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// From the last violation scan that found none: the smallest distance of an inactive
     /// slack to its violation threshold.
     scan_margin: f64,
-    /// ‖Δx‖ of the last refinement step, and √N·max|x̃ₖ| (≥ ‖x̃‖, and free of overflow in
+    /// ‖Δx‖ of the last refinement step, and ‖x̃‖₁ (≥ ‖x̃‖₂, and free of overflow in
     /// squares) after it.
     refine_step: f64,
     refined_size: f64,
@@ -617,8 +617,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     /// Whether the last refinement step was small beside x̃: at most `REFINEMENT_TOLERANCE`
-    /// of 1 + √N·max|x̃ₖ| (it is round-off, about 1e-15 of it, on any problem the factors
-    /// resolve). An overflowed step (∞, NaN) is not settled.
+    /// of 1 + ‖x̃‖₁ (it is round-off, about 1e-15 of it, on any problem the factors resolve).
+    /// An overflowed step (∞, NaN) is not settled.
     fn refinement_settled(&self) -> bool {
         self.refine_step <= REFINEMENT_TOLERANCE * (1.0 + self.refined_size)
     }
@@ -723,7 +723,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             self.x[k] += dx[k];
         }
         self.refine_step = libm::sqrt(dot(&dx, &dx));
-        self.refined_size = libm::sqrt(N as f64) * max_abs(&self.x);
+        self.refined_size = abs_sum(&self.x);
         for position in 0..q {
             self.u[position] += self.dual_step[position];
         }
@@ -1035,8 +1035,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         // path) can leave a row that the active ones imply, or an exact copy of one, that
         // far outside, and adding it would find it dependent and call the problem
         // infeasible. If the worst slack is within it, every other is too.
-        // √N·max|x̃ₖ| ≥ ‖x̃‖, without the squares that overflow for x̃ beyond 1e154.
-        let size = libm::sqrt(N as f64) * max_abs(&self.x);
+        // ‖x̃‖₁ ≥ ‖x̃‖₂, without the squares that overflow for x̃ beyond 1e154.
+        let size = abs_sum(&self.x);
         let noise = ROUND_OFF * (N as f64) * (self.in_norm_max * size + libm::fabs(*bound));
         if worst_slack >= -noise {
             return (None, margin);
@@ -1529,9 +1529,4 @@ fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: u
         .iter()
         .filter_map(|row| row.get(col))
         .fold(0.0, |acc: f64, v| acc.max(libm::fabs(*v)))
-}
-
-/// max_k |v_k|.
-fn max_abs<const N: usize>(v: &[f64; N]) -> f64 {
-    v.iter().fold(0.0, |m: f64, x| m.max(libm::fabs(*x)))
 }
