@@ -26,6 +26,11 @@ pub struct Settings {
     /// round-off of that solution (a few ulps of ‖a‖‖x‖ in the equilibrated units, so that a
     /// τ below round-off does not make an exact copy inconsistent), and contradicts them
     /// otherwise.
+    ///
+    /// Keep τ at 1e-12 or above: the round-off allowed is that of the final x, and where the
+    /// solve reached it by cancelling much larger terms (a linear term far larger than the
+    /// answer) x carries more; a smaller τ can then read a copy of an active row as violated
+    /// and call a feasible problem infeasible (the fuzz target found such cases at 1e-15).
     pub feasibility_tolerance: f64,
     /// A new constraint normal counts as linearly dependent on the active ones when its
     /// component outside their span is below `dependency_tolerance` of its size. Values below
