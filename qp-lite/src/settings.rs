@@ -21,11 +21,11 @@ pub struct Settings {
     /// off. A [`Status::Solved`](crate::Status::Solved) answer meets every row so, or to
     /// round-off where that is larger: a few ulps of ‖a∘D‖·‖D⁻¹x‖ + |b| (D the variable
     /// scaling), which a large x can make exceed τ(‖a‖ + |b|). Active rows hold at equality
-    /// to round-off. A linearly dependent equality is redundant
-    /// when `|a·x − b| ≤ τ·(‖a‖₂ + |b|)` at the other equalities' solution, plus the
-    /// round-off of that solution (a few ulps of ‖a‖‖x‖ in the equilibrated units, so that a
-    /// τ below round-off does not make an exact copy inconsistent), and contradicts them
-    /// otherwise.
+    /// to round-off. A linearly dependent equality is redundant when `|a·x − b| ≤
+    /// τ·(‖a‖₂ + |b|)` at the other equalities' solution, plus the round-off of that solution
+    /// (a few ulps of Σ|aₖxₖ| + |b| and about one of ‖a‖‖x‖, in the equilibrated units, so
+    /// that a τ below round-off does not make an exact copy inconsistent), and contradicts
+    /// them otherwise.
     ///
     /// Keep τ at 1e-12 or above: the round-off allowed is that of the final x, and where the
     /// solve reached it by cancelling much larger terms (a linear term far larger than the

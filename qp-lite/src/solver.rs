@@ -755,8 +755,17 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                     // plus the round-off the solve leaves in nᵀx̃: a consistent copy misses
                     // by that much, and a τ below it must not call the copy inconsistent.
                     let size = self.caller_norm(&normal);
-                    let magnitude = libm::sqrt(dot(&normal, &normal) * dot(&self.x, &self.x));
-                    let round_off = ROUND_OFF * (N as f64) * (magnitude + libm::fabs(bound));
+                    // The round-off of the sum nᵀx̃ − c, a few ulps of Σ|nₖx̃ₖ| + |c|, and
+                    // the solve's error along n, about an ulp of ‖n‖‖x̃‖ (two allowed). A
+                    // looser 8Nε‖n‖‖x̃‖ passed a copy nudged by 3e-9 of its size at
+                    // ‖x̃‖ = 1e6, in components the row does not touch.
+                    let touched = normal
+                        .iter()
+                        .zip(&self.x)
+                        .fold(0.0, |sum, (n, x)| sum + libm::fabs(n * x));
+                    let spread = libm::sqrt(dot(&normal, &normal) * dot(&self.x, &self.x));
+                    let round_off = ROUND_OFF * (N as f64) * (touched + libm::fabs(bound))
+                        + 2.0 * f64::EPSILON * spread;
                     if libm::fabs(slack) > tolerance * (size + libm::fabs(bound)) + round_off {
                         return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
                             row,
