@@ -543,7 +543,10 @@ fn check_feasibility<const N: usize, const ME: usize, const MI: usize>(
             scaled_norm * scaled_x
         };
         let round_off = 64.0 * (N as f64) * f64::EPSILON * (size + product + b.abs());
-        let allowance = settings.feasibility_tolerance * (norm + b.abs()) + round_off;
+        // Not below the smallest normal number: a residual of a few subnormals is round-off
+        // whatever the row.
+        let allowance =
+            (settings.feasibility_tolerance * (norm + b.abs()) + round_off).max(f64::MIN_POSITIVE);
         assert!(
             value - b <= allowance,
             "{context}: row {i} violated by {:e}, allowed {allowance:e} (x = {x:?})",
