@@ -1048,9 +1048,40 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         let size = abs_sum(&self.x);
         let noise = ROUND_OFF * (N as f64) * (self.in_norm_max * size + libm::fabs(*bound));
         if worst_slack >= -noise {
-            return (None, margin);
+            // The bound took the largest row norm; without equilibration a short row's own
+            // round-off is far smaller, and its violation may still count.
+            return (self.scan_past_own_round_off(size), margin);
         }
         (Some(worst_row), margin)
+    }
+
+    /// The scan again, each violated row held to its own round-off 8Nε(‖n‖‖x̃‖₁ + |c|):
+    /// for when the worst slack was within the bound that used the largest ‖n‖.
+    #[cold]
+    #[inline(never)]
+    fn scan_past_own_round_off(&self, size: f64) -> Option<usize> {
+        let mut worst: Option<(usize, f64)> = None;
+        let rows = self
+            .in_normal
+            .iter()
+            .zip(self.in_bound.iter().zip(&self.in_threshold))
+            .zip(&self.in_active);
+        for (row, ((normal, (bound, threshold)), active)) in rows.enumerate() {
+            if *active {
+                continue;
+            }
+            let value = dot(normal, &self.x);
+            if !(value < *threshold && self.beyond_tolerance(normal, value, *bound)) {
+                continue;
+            }
+            let slack = value - bound;
+            let own = libm::sqrt(dot(normal, normal));
+            let noise = ROUND_OFF * (N as f64) * (own * size + libm::fabs(*bound));
+            if slack < -noise && worst.is_none_or(|(_, w)| slack < w) {
+                worst = Some((row, slack));
+            }
+        }
+        worst.map(|(row, _)| row)
     }
 
     /// The exact feasibility test of a row at `nᵀx̃ = value`: nᵀx̃ < c − τ(e‖a‖ + |c|).

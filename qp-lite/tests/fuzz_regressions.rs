@@ -777,3 +777,40 @@ fn a_nudged_copy_of_an_equality_is_not_passed_as_round_off() {
     let loose = Solver::new(settings(1e-8)).expect("valid").solve(&p, None);
     assert_eq!(loose.status, Status::Solved, "{loose:?}");
 }
+
+/// Found when the final code replayed the corpus (for coverage): without equilibration the
+/// rows' norms run from 6e-9 to 5.5e6, and the round-off rule above took the largest for
+/// every row, so row 0 (norm 6e-9) violated by 4.8e-7 at x₀ = −77 counted as round-off and
+/// x was reported Solved. A row within that bound is now held to its own norm.
+#[test]
+fn a_short_row_is_held_to_its_own_round_off() {
+    let mut problem = Problem::<5, 3, 6>::zeroed();
+    for k in 0..5 {
+        problem.hessian[k][k] = 6.75;
+    }
+    problem.linear = [6.75; 5];
+    problem.ineq_matrix = [
+        [-6.25e-9, -6.25e-14, 0.0, 0.0, 0.0],
+        [-6.25e-9, -5000000.0, -6.25e-9, -2375000.0, -2.375],
+        [0.0625, 0.0, 6.6875, 6.6875, 0.0],
+        [-2.375, 0.0, -2375000.0, -2.375, -2.375],
+        [-2.375, -2.375, -2.375, -2.375, -2.375],
+        [-6.25e-9, 3687500.0, -4.9375, 10000.0, 2.5],
+    ];
+    problem.ineq_rhs = [0.0, -2.375, -4.8125, -2.375, -2.375, 2.5];
+    let settings = Settings {
+        feasibility_tolerance: 1e-12,
+        equilibrate: false,
+        ..Settings::default()
+    };
+    let solution = Solver::new(settings).expect("valid").solve(&problem, None);
+    if solution.status == Status::Solved {
+        let row = problem.ineq_matrix[0];
+        let value: f64 = row.iter().zip(&solution.x).map(|(a, x)| a * x).sum();
+        assert!(value <= 1e-18, "row 0 at {value:e}: {solution:?}");
+    }
+    assert!(
+        !matches!(solution.status, Status::Infeasible(_)),
+        "{solution:?}"
+    );
+}
