@@ -31,6 +31,8 @@
 //! 5. **Refine and check.** x and the multipliers are recomputed from the final active set
 //!    against the unfactored data (one Newton step on its optimality conditions), then
 //!    primal and dual feasibility are checked; a pass that fails the check continues.
+//!    Primal feasibility is the caller's: `a·x − b ≤ τ(‖a‖ + |b|)` in unscaled units, read
+//!    in the scaled ones through each row's scale (see `in_threshold`).
 //!
 //! The code is written for latency as much as for operation count: at N = 12 a solve is a
 //! chain of short reductions, so dot products keep four partial sums and divisions on the
@@ -39,16 +41,31 @@
 //! `.ci/panic-check` verifies on the linked Cortex-M7 code that no panic is left.
 
 use crate::active_set::ActiveSet;
-use crate::kernels::{axpy, dot};
+use crate::kernels::{abs_sum, axpy, dot};
 use crate::problem::{Problem, symmetric_within};
 use crate::settings::Settings;
-use crate::status::{Infeasibility, NumericalFault, SettingsError, Status};
+use crate::status::{Field, Infeasibility, NumericalFault, SettingsError, Status};
 
 /// The result of one solve, in the caller's units.
 ///
-/// On any status other than [`Status::Solved`], `x` is the solver's last iterate (zero for
-/// [`Status::InvalidInput`] and [`Status::NotStrictlyConvex`]) and must not be applied
-/// without the caller's own fallback.
+/// On any status other than [`Status::Solved`], `x` must not be applied without the caller's
+/// own fallback. What it is then:
+///
+/// - [`Status::MaxIterations`]: the last dual-feasible iterate. With the multipliers returned
+///   it satisfies stationarity (`Hx + f + A_eqᵀλ_eq + A_inᵀλ_in = 0`) and the equalities, with
+///   `λ_in ≥ 0`; only inequalities may be violated. It minimises the cost subject to the
+///   equalities, the rows of `active_set` at equality and, when the cap fell while an
+///   inequality p was being added, p held at its current value: p's multiplier is then in
+///   `ineq_multipliers` although p is not in `active_set`. A cap that falls while warm-start
+///   rows are being imposed or released (points that are not dual feasible: an imposed row's
+///   multiplier may be negative until it is released) gives the minimiser subject to the
+///   equalities alone, with an empty `active_set`.
+///
+///   The cap is at least `ME` ([`Solver::new`] refuses less) and each equality counts once,
+///   so the equalities are always in.
+/// - [`Status::Infeasible`] and [`Status::NumericalError`]: the iterate at which the solve
+///   stopped.
+/// - [`Status::InvalidInput`] and [`Status::NotStrictlyConvex`]: zero.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Solution<const N: usize, const ME: usize, const MI: usize> {
     /// What happened.
@@ -57,7 +74,8 @@ pub struct Solution<const N: usize, const ME: usize, const MI: usize> {
     pub x: [f64; N],
     /// Multipliers λ_eq of the equalities (zero for rows found redundant).
     pub eq_multipliers: [f64; ME],
-    /// Multipliers λ_in ≥ 0 of the inequalities (zero for inactive rows).
+    /// Multipliers λ_in ≥ 0 of the inequalities (zero for rows outside `active_set`, except
+    /// the row being added when [`Status::MaxIterations`] stopped the solve).
     /// With them `Hx + f + A_eqᵀλ_eq + A_inᵀλ_in = 0`.
     pub ineq_multipliers: [f64; MI],
     /// The inequalities held at equality; pass it to the next solve to warm-start.
@@ -86,7 +104,10 @@ impl<const N: usize, const ME: usize, const MI: usize> Solution<N, ME, MI> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Factorization {
     Definite,
-    NotDefinite,
+    /// The elimination at the last weight tried met a pivot that is not clearly positive.
+    NotDefinite {
+        pivot: usize,
+    },
     /// Non-finite or asymmetric data: validate the problem to say which.
     Suspicious,
 }
@@ -98,10 +119,20 @@ enum Row {
     Inequality(usize),
 }
 
-/// Values of the augmented-Lagrangian weight ρ tried in turn. For a semi-definite H the
-/// first always works in exact arithmetic; larger ones are for indefinite H that is
-/// definite on the null space of A_eq (Finsler's lemma).
-const AUGMENTATION_WEIGHTS: [f64; 3] = [1.0, 1e3, 1e6];
+/// Augmented-Lagrangian weights ρ tried after ρ = 1, as multiples of s = max(1, max|H̃ᵢⱼ|)
+/// (H̃ = DHD, equilibrated).
+///
+/// For a positive semi-definite H, ρ = 1 works in exact arithmetic. An indefinite H that is
+/// definite on null(A_eq) needs ρ > ρ₀ for some ρ₀ (Finsler's lemma), and with the
+/// unit-norm rows Ñ of the equalities, ρ₀ ≤ (‖H̃‖ + ‖H̃‖²/μ)/σ², μ the least eigenvalue of
+/// H̃ on null(Ñ) and σ the least singular value of Ñ. The ladder reaches 1e7·s, and
+/// ‖H̃‖₂ ≤ N·s, so it covers every problem with N + N²s/μ < 1e7σ² (H = diag(1, −1e7) with
+/// x₁ fixed, equilibrated to diag(1, −1): ρ₀ = 1, solved at 10s). A problem beyond that is
+/// within about 1e-7
+/// (relative) of not being strictly convex and is refused as
+/// [`Status::NotStrictlyConvex`]; so is one whose μ falls below the elimination's pivot
+/// tolerance, `PIVOT_TOLERANCE` times H̄'s largest diagonal entry (about ρ).
+const AUGMENTATION_LADDER: [f64; 4] = [10.0, 1e3, 1e5, 1e7];
 
 /// A warm-start row whose normal is this close to the span of the rows already imposed is
 /// skipped: imposing it would be badly conditioned, and skipping a guess is always safe.
@@ -109,6 +140,18 @@ const WARM_START_DEPENDENCY_TOLERANCE: f64 = 1e-4;
 
 /// An active multiplier above −DUAL_TOLERANCE·(1 + max|u|) counts as non-negative.
 const DUAL_TOLERANCE: f64 = 1e-12;
+
+/// The smallest dependency tolerance in effect: the relative component an exactly dependent
+/// normal keeps outside the active span after round-off in J (documented on
+/// `Settings::dependency_tolerance`).
+const DEPENDENCY_FLOOR: f64 = 1e-14;
+
+/// Per variable, the ulps a computed nᵀx̃ may be off by (relative to ‖n‖‖x̃‖ + |c|).
+const ROUND_OFF: f64 = 8.0 * f64::EPSILON;
+
+/// A refinement step larger than this fraction of 1 + ‖x̃‖ means the iterate was wrong by
+/// that much; two in a row, that the factors cannot resolve the problem.
+const REFINEMENT_TOLERANCE: f64 = 1e-6;
 
 /// An elimination pivot below this fraction of the largest diagonal entry counts as zero.
 const PIVOT_TOLERANCE: f64 = 1e-13;
@@ -120,6 +163,9 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     settings: Settings,
     /// D: variable scaling, x = D x̃.
     col_scale: [f64; N],
+    /// D⁻¹, and its largest entry: a scaled normal n = −e·(a∘D) gives back e‖a‖ = ‖n∘D⁻¹‖.
+    col_unscale: [f64; N],
+    unscale_max: f64,
     /// Row scaling of the equalities.
     eq_scale: [f64; ME],
     /// Row scaling of the inequalities.
@@ -130,15 +176,22 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     /// Scaled inequality normals in Goldfarb–Idnani form `nᵀx̃ ≥ c`.
     in_normal: [[f64; N]; MI],
     in_bound: [f64; MI],
-    /// c − tol·(1 + |c|): an inactive row with nᵀx̃ below it is violated beyond tolerance.
+    /// The feasibility test of an inactive inequality, a·x − b ≤ τ(‖a‖ + |b|) in the caller's
+    /// units, reads nᵀx̃ ≥ c − τ(e‖a‖ + |c|) here (nᵀx̃ − c = −e(a·x − b), e the row scale).
+    /// e‖a‖ costs a pass over the row, so it is bracketed instead: `in_threshold` is
+    /// c − τ|c| (above the true threshold) and `in_threshold_low` c − τ(s + |c|) with
+    /// s ≥ e‖a‖ (below it); only a value between the two needs e‖a‖, which is then formed.
     in_threshold: [f64; MI],
+    in_threshold_low: [f64; MI],
     /// The largest ‖n_i‖ of the scaled inequality normals (1 when equilibrated).
     in_norm_max: f64,
     /// From the last violation scan that found none: the smallest distance of an inactive
     /// slack to its violation threshold.
     scan_margin: f64,
-    /// ‖Δx‖ of the last refinement step.
+    /// ‖Δx‖ of the last refinement step, and ‖x̃‖₁ (≥ ‖x̃‖₂, and free of overflow in
+    /// squares) after it.
     refine_step: f64,
+    refined_size: f64,
     /// H̄ = DHD + ρÃ_eqᵀÃ_eq (row-major, both triangles), then overwritten by its packed
     /// elimination (see [`eliminate_in_place`]).
     elimination: [[f64; N]; N],
@@ -171,15 +224,21 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
     z: [f64; N],
     dual_step: [f64; N],
     iterations: u32,
+    /// The inequality being added, and its multiplier so far, when the cap stopped the search
+    /// in the middle of that addition (the iterate is dual feasible only with it).
+    pending: Option<(usize, f64)>,
 }
 
 impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
-    /// Validates `settings` and reserves the scratch memory.
+    /// Validates `settings` (including, through [`Settings::validate_for`], that the iteration
+    /// cap covers the `ME` equalities) and reserves the scratch memory.
     pub fn new(settings: Settings) -> Result<Self, SettingsError> {
-        settings.validate()?;
+        settings.validate_for(ME)?;
         Ok(Self {
             settings,
             col_scale: [1.0; N],
+            col_unscale: [1.0; N],
+            unscale_max: 1.0,
             eq_scale: [1.0; ME],
             in_scale: [1.0; MI],
             eq_normal: [[0.0; N]; ME],
@@ -187,9 +246,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             in_normal: [[0.0; N]; MI],
             in_bound: [0.0; MI],
             in_threshold: [0.0; MI],
+            in_threshold_low: [0.0; MI],
             in_norm_max: 0.0,
             scan_margin: 0.0,
             refine_step: f64::INFINITY,
+            refined_size: 0.0,
             elimination: [[0.0; N]; N],
             lin: [0.0; N],
             inverse_sqrt_pivot: [0.0; N],
@@ -211,6 +272,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             z: [0.0; N],
             dual_step: [0.0; N],
             iterations: 0,
+            pending: None,
         })
     }
 
@@ -240,9 +302,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             if let Err(why) = problem.validate(self.settings.symmetry_tolerance) {
                 return Solution::failed(Status::InvalidInput(why));
             }
+            // Valid data that tripped a probe overflowed in the scaling.
+            return Solution::failed(Status::NumericalError(self.find_overflow(problem)));
         }
-        if factored != Factorization::Definite {
-            return Solution::failed(Status::NotStrictlyConvex);
+        if let Factorization::NotDefinite { pivot } = factored {
+            return Solution::failed(Status::NotStrictlyConvex { pivot });
         }
         self.start_with_empty_active_set();
 
@@ -261,25 +325,42 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         // vectors, which the row scaling then loads without a forwarding stall); columns
         // whose Hessian diagonal is not positive are fixed up afterwards.
         let mut scale = [1.0; N];
+        let mut unscale = [1.0; N];
         let mut all_positive = true;
         if equilibrate {
-            for (col, s) in scale.iter_mut().enumerate() {
+            for (col, (s, u)) in scale.iter_mut().zip(&mut unscale).enumerate() {
                 let diagonal = problem.hessian[col][col];
                 all_positive &= diagonal > 0.0;
-                *s = 1.0 / libm::sqrt(diagonal);
+                *u = libm::sqrt(diagonal);
+                *s = 1.0 / *u;
             }
         }
         if equilibrate && !all_positive {
-            for (col, s) in scale.iter_mut().enumerate() {
-                if problem.hessian[col][col] > 0.0 {
+            for (col, (s, u)) in scale.iter_mut().zip(&mut unscale).enumerate() {
+                let diagonal = problem.hessian[col][col];
+                if diagonal > 0.0 {
+                    continue;
+                }
+                // A negative diagonal scales to −1, as a positive one to 1: left unscaled,
+                // strong negative curvature would dwarf the rest of H̃ and push the weight
+                // the augmentation needs beyond what the elimination resolves.
+                if diagonal < 0.0 {
+                    *u = libm::sqrt(-diagonal);
+                    *s = 1.0 / *u;
                     continue;
                 }
                 let largest = column_max_abs(&problem.eq_matrix, col)
                     .max(column_max_abs(&problem.ineq_matrix, col));
-                *s = if largest > 0.0 { 1.0 / largest } else { 1.0 };
+                (*s, *u) = if largest > 0.0 {
+                    (1.0 / largest, largest)
+                } else {
+                    (1.0, 1.0)
+                };
             }
         }
         self.col_scale = scale;
+        self.col_unscale = unscale;
+        self.unscale_max = unscale.iter().fold(0.0, |m: f64, u| m.max(*u));
         let (_, eq_finite) = scale_rows(
             &problem.eq_matrix,
             &problem.eq_rhs,
@@ -299,9 +380,17 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             &mut self.in_scale,
         );
         self.in_norm_max = in_norm_max;
+        // e‖a‖ = ‖n∘D⁻¹‖ ≤ ‖n‖·max D⁻¹, and ‖n‖ ≤ `in_norm_max` (1 when equilibrated).
         let tolerance = self.settings.feasibility_tolerance;
-        for (threshold, bound) in self.in_threshold.iter_mut().zip(&self.in_bound) {
-            *threshold = bound - tolerance * (1.0 + libm::fabs(*bound));
+        let widening = tolerance * in_norm_max * self.unscale_max;
+        for ((upper, lower), bound) in self
+            .in_threshold
+            .iter_mut()
+            .zip(&mut self.in_threshold_low)
+            .zip(&self.in_bound)
+        {
+            *upper = bound - tolerance * libm::fabs(*bound);
+            *lower = *upper - widening;
         }
         eq_finite && in_finite
     }
@@ -309,32 +398,117 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Forms H̄ = DHD + ρÃ_eqᵀÃ_eq for increasing ρ until its elimination succeeds. On the
     /// first pass it also probes H and f̄ for non-finite values and H for asymmetry.
     fn factor_augmented_hessian(&mut self, problem: &Problem<N, ME, MI>) -> Factorization {
-        let tolerance = self.settings.symmetry_tolerance;
-        let scale = self.col_scale;
-        for (attempt, rho) in AUGMENTATION_WEIGHTS.iter().enumerate() {
-            if attempt > 0 && ME == 0 {
-                break;
+        let sound = self.augment_with(problem, 1.0);
+        // NaN compares false, so a NaN-tainted symmetry test also trips this.
+        if !sound {
+            return Factorization::Suspicious;
+        }
+        match eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
+            Ok(()) => {
+                self.rho = 1.0;
+                Factorization::Definite
             }
-            let sound = augment(
-                problem,
-                &scale,
-                &self.eq_normal,
-                &self.eq_bound,
-                *rho,
-                tolerance,
-                &mut self.elimination,
-                &mut self.lin,
-            );
-            // NaN compares false, so a NaN-tainted symmetry test also trips this.
-            if attempt == 0 && !sound {
-                return Factorization::Suspicious;
-            }
-            if eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
-                self.rho = *rho;
-                return Factorization::Definite;
+            Err(pivot) if ME == 0 => Factorization::NotDefinite { pivot },
+            Err(pivot) => self.factor_with_larger_weights(problem, pivot),
+        }
+    }
+
+    /// The rest of [`AUGMENTATION_LADDER`], for an H that is not positive semi-definite.
+    #[cold]
+    #[inline(never)]
+    fn factor_with_larger_weights(
+        &mut self,
+        problem: &Problem<N, ME, MI>,
+        mut pivot: usize,
+    ) -> Factorization {
+        let mut largest = 1.0_f64;
+        for (h_row, s_row) in problem.hessian.iter().zip(&self.col_scale) {
+            for (h, s_col) in h_row.iter().zip(&self.col_scale) {
+                largest = largest.max(libm::fabs(h * (s_row * s_col)));
             }
         }
-        Factorization::NotDefinite
+        for factor in AUGMENTATION_LADDER {
+            let rho = largest * factor;
+            if !rho.is_finite() {
+                break;
+            }
+            self.augment_with(problem, rho);
+            match eliminate_in_place(&mut self.elimination, &mut self.inverse_sqrt_pivot) {
+                Ok(()) => {
+                    self.rho = rho;
+                    return Factorization::Definite;
+                }
+                Err(failed) => pivot = failed,
+            }
+        }
+        Factorization::NotDefinite { pivot }
+    }
+
+    /// [`augment`] on this solver's data with weight `rho`.
+    fn augment_with(&mut self, problem: &Problem<N, ME, MI>, rho: f64) -> bool {
+        augment(
+            problem,
+            &self.col_scale,
+            &self.eq_normal,
+            &self.eq_bound,
+            rho,
+            self.settings.symmetry_tolerance,
+            &mut self.elimination,
+            &mut self.lin,
+        )
+    }
+
+    /// Which scaled data overflowed, for finite data whose probes tripped: the first row of
+    /// A_eq or A_in whose scaled squared norm is infinite, else the first scaled bound that
+    /// is, else the first non-finite row of H̄ (as left by the first augmentation) or entry
+    /// of f̄.
+    #[cold]
+    #[inline(never)]
+    fn find_overflow(&self, problem: &Problem<N, ME, MI>) -> NumericalFault {
+        let overflows = |row: &[f64; N]| {
+            let mut scaled = [0.0; N];
+            for ((s, a), d) in scaled.iter_mut().zip(row).zip(&self.col_scale) {
+                *s = a * d;
+            }
+            !dot(&scaled, &scaled).is_finite()
+        };
+        let first = |rows: &[[f64; N]]| rows.iter().position(overflows);
+        if let Some(row) = first(&problem.eq_matrix) {
+            return NumericalFault::Overflow {
+                field: Field::EqMatrix,
+                row,
+            };
+        }
+        if let Some(row) = first(&problem.ineq_matrix) {
+            return NumericalFault::Overflow {
+                field: Field::IneqMatrix,
+                row,
+            };
+        }
+        if let Some(row) = self.eq_bound.iter().position(|c| !c.is_finite()) {
+            return NumericalFault::Overflow {
+                field: Field::EqRhs,
+                row,
+            };
+        }
+        if let Some(row) = self.in_bound.iter().position(|c| !c.is_finite()) {
+            return NumericalFault::Overflow {
+                field: Field::IneqRhs,
+                row,
+            };
+        }
+        let finite = |row: &[f64; N]| row.iter().all(|v| v.is_finite());
+        if let Some(row) = self.elimination.iter().position(|row| !finite(row)) {
+            return NumericalFault::Overflow {
+                field: Field::Hessian,
+                row,
+            };
+        }
+        let row = self.lin.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        NumericalFault::Overflow {
+            field: Field::Linear,
+            row,
+        }
     }
 
     /// J = L⁻ᵀ (L = L̂D^{1/2}) and an empty active set.
@@ -367,6 +541,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.in_active = [false; MI];
         self.eq_redundant = [false; ME];
         self.iterations = 0;
+        self.pending = None;
         self.x = [0.0; N];
     }
 
@@ -375,18 +550,77 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         problem: &Problem<N, ME, MI>,
         warm_start: Option<&ActiveSet<MI>>,
     ) -> Result<(), Status> {
-        self.impose_block(warm_start)?;
+        // From the block to the end of the releases, x has multipliers that may be
+        // negative: stopped there by the cap, the solve falls back to the last dual-feasible
+        // point.
+        if let Err(status) = self.impose_block(warm_start) {
+            return Err(self.settle_if_capped(status));
+        }
         // Each pass ends with x and u recomputed from the active set alone, then checked
         // against every condition; a pass can only be wrong after round-off misled it (a
         // badly conditioned warm-start guess), and the next pass starts from the exact point.
+        // A pass that changes nothing cannot make the next one differ but by refinement, so
+        // two in a row end the solve: the cap bounds the changes, and this bounds the rest.
+        let mut idle_passes = 0;
         loop {
-            self.release_negative_multipliers()?;
+            let changes_before = self.iterations;
+            if let Err(status) = self.release_negative_multipliers() {
+                return Err(self.settle_if_capped(status));
+            }
             self.dual_iterations()?;
             self.refine_on_active_set(problem);
+            if !self.refinement_settled() {
+                // One more Newton step from the refined point: it settles unless round-off
+                // dominates the residual itself, and then no answer here can be trusted.
+                let first = self.refine_step;
+                self.refine_on_active_set(problem);
+                if !self.refinement_settled() {
+                    return Err(Status::NumericalError(NumericalFault::Inaccurate));
+                }
+                // `is_optimal` bounds how far the slacks moved since the last scan by the
+                // refinement's movement: both steps.
+                self.refine_step += first;
+            }
             if self.is_optimal() {
                 return Ok(());
             }
+            if self.iterations == changes_before {
+                idle_passes += 1;
+                if idle_passes >= 2 {
+                    // Optimality fails on something no active-set change addresses (a NaN
+                    // from overflow in the multipliers, say).
+                    return Err(Status::NumericalError(NumericalFault::Inaccurate));
+                }
+            } else {
+                idle_passes = 0;
+            }
         }
+    }
+
+    /// Passes `status` on; when it is the cap, first replaces the iterate (which is not dual
+    /// feasible) by x and u of the equalities alone, the first dual-feasible point of every
+    /// solve.
+    #[cold]
+    #[inline(never)]
+    fn settle_if_capped(&mut self, status: Status) -> Status {
+        if status != Status::MaxIterations {
+            return status;
+        }
+        // The equalities hold the first positions, and no later addition or removal touches
+        // their columns of R or J, so truncating the active set leaves exactly the factors of
+        // the equalities alone. The cap is at least ME (`Solver::new`), so all of them are in.
+        self.n_active = self.equality_count();
+        self.in_active = [false; MI];
+        self.pending = None;
+        self.solve_on_active_set();
+        status
+    }
+
+    /// Whether the last refinement step was small beside x̃: at most `REFINEMENT_TOLERANCE`
+    /// of 1 + ‖x̃‖₁ (it is round-off, about 1e-15 of it, on any problem the factors resolve).
+    /// An overflowed step (∞, NaN) is not settled.
+    fn refinement_settled(&self) -> bool {
+        self.refine_step <= REFINEMENT_TOLERANCE * (1.0 + self.refined_size)
     }
 
     /// Dual feasibility (active inequality multipliers non-negative, to round-off) and primal
@@ -417,11 +651,23 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// the path (long warm-start detours in particular) and refines the rest.
     ///
     /// With g = H̄x + f̄ − Nu and p = Nᵀx − c, the correction solves H̄Δx − NΔu = −g,
-    /// NᵀΔx = −p; with JᵀN = [R; 0] and H̄⁻¹ = JJᵀ that is Δx = −JJᵀg + J₁w, Δu = R⁻¹w where
-    /// Rᵀw = −p − Nᵀ(−JJᵀg).
+    /// NᵀΔx = −p; with JᵀN = [R; 0], H̄⁻¹ = JJᵀ and t = Jᵀg that is Δx = J₁α − J₂t₂,
+    /// Δu = R⁻¹(α + t₁) where Rᵀα = −p, as in [`Self::solve_on_active_set`]. (Written as
+    /// Δx = −JJᵀg + J₁w instead, the active directions get −J₁t₁ and then +J₁t₁ back
+    /// inside J₁w: when g is round-off of a large f̄, that cancellation swallows p.)
     fn refine_on_active_set(&mut self, problem: &Problem<N, ME, MI>) {
         let q = self.active_count();
-        let mut residual = self.lin;
+        // g = H̄x̃ + f̄ − Nu, with the augmentation as ρÑᵀ(Ñx̃ − c̃): formed as ρÑᵀÑx̃ and
+        // −ρÑᵀc̃ apart (inside H̄ and f̄), the two cancel on the equalities and leave
+        // round-off of ρ‖Ñ‖²‖x̃‖, which is all a refinement could then resolve.
+        let mut residual = [0.0; N];
+        for ((r, f), d) in residual
+            .iter_mut()
+            .zip(&problem.linear)
+            .zip(&self.col_scale)
+        {
+            *r = f * d;
+        }
         let mut unscaled_x = [0.0; N];
         for ((u, x), d) in unscaled_x.iter_mut().zip(&self.x).zip(&self.col_scale) {
             *u = x * d;
@@ -429,8 +675,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         for (row, (h_row, scale)) in problem.hessian.iter().zip(&self.col_scale).enumerate() {
             residual[row] += scale * dot(h_row, &unscaled_x);
         }
-        for normal in &self.eq_normal {
-            let weight = self.rho * dot(normal, &self.x);
+        for (normal, bound) in self.eq_normal.iter().zip(&self.eq_bound) {
+            let weight = self.rho * (dot(normal, &self.x) - bound);
             axpy(&mut residual, weight, normal);
         }
         for position in 0..q {
@@ -438,35 +684,36 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 axpy(&mut residual, -self.u[position], normal);
             }
         }
-        let mut dx = [0.0; N];
-        for column in &self.j {
-            let projection = dot(column, &residual);
-            axpy(&mut dx, -projection, column);
+        // t = Jᵀg and the active rows' residuals c − nᵀx̃ are independent of one another;
+        // only the triangular solves are chains.
+        let mut t = [0.0; N];
+        for (t_c, column) in t.iter_mut().zip(&self.j) {
+            *t_c = dot(column, &residual);
         }
-        // The independent products first, so only the triangular solve is a chain.
-        let mut moved = self.x;
-        for (m, step) in moved.iter_mut().zip(&dx) {
-            *m += step;
-        }
-        let mut rhs = [0.0; N];
+        let mut alpha = [0.0; N];
         for position in 0..q {
             if let Some((normal, bound)) = self.normal_ref(self.active[position]) {
-                rhs[position] = bound - dot(normal, &moved);
+                alpha[position] = bound - dot(normal, &self.x);
             }
         }
-        let mut w = [0.0; N];
         for position in 0..q {
-            let mut value = rhs[position];
+            let mut value = alpha[position];
             for earlier in 0..position {
-                value -= self.r[position][earlier] * w[earlier];
+                value -= self.r[position][earlier] * alpha[earlier];
             }
-            w[position] = value * self.r_inverse_diagonal[position];
+            alpha[position] = value * self.r_inverse_diagonal[position];
         }
-        for position in 0..q {
-            axpy(&mut dx, w[position], &self.j[position]);
+        // The weights of J's columns: α on the active ones, −t₂ on the rest.
+        let mut weight = [0.0; N];
+        for (position, (w, t_c)) in weight.iter_mut().zip(&t).enumerate() {
+            *w = if position < q { alpha[position] } else { -t_c };
+        }
+        let mut dx = [0.0; N];
+        for (w, column) in weight.iter().zip(&self.j) {
+            axpy(&mut dx, *w, column);
         }
         for position in (0..q).rev() {
-            let mut value = w[position];
+            let mut value = alpha[position] + t[position];
             for later in (position + 1)..q {
                 value -= self.r[later][position] * self.dual_step[later];
             }
@@ -476,6 +723,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             self.x[k] += dx[k];
         }
         self.refine_step = libm::sqrt(dot(&dx, &dx));
+        self.refined_size = abs_sum(&self.x);
         for position in 0..q {
             self.u[position] += self.dual_step[position];
         }
@@ -503,7 +751,22 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 if *is_dependent {
                     let (normal, bound) = self.normal(Row::Equality(row));
                     let slack = dot(&normal, &self.x) - bound;
-                    if libm::fabs(slack) > tolerance * (1.0 + libm::fabs(bound)) {
+                    // |a·x − b| ≤ τ(‖a‖ + |b|) in the caller's units, as for inequalities,
+                    // plus the round-off the solve leaves in nᵀx̃: a consistent copy misses
+                    // by that much, and a τ below it must not call the copy inconsistent.
+                    let size = self.caller_norm(&normal);
+                    // The round-off of the sum nᵀx̃ − c, a few ulps of Σ|nₖx̃ₖ| + |c|, and
+                    // the solve's error along n, about an ulp of ‖n‖‖x̃‖ (two allowed). A
+                    // looser 8Nε‖n‖‖x̃‖ passed a copy nudged by 3e-9 of its size at
+                    // ‖x̃‖ = 1e6, in components the row does not touch.
+                    let touched = normal
+                        .iter()
+                        .zip(&self.x)
+                        .fold(0.0, |sum, (n, x)| sum + libm::fabs(n * x));
+                    let spread = libm::sqrt(dot(&normal, &normal) * dot(&self.x, &self.x));
+                    let round_off = ROUND_OFF * (N as f64) * (touched + libm::fabs(bound))
+                        + 2.0 * f64::EPSILON * spread;
+                    if libm::fabs(slack) > tolerance * (size + libm::fabs(bound)) + round_off {
                         return Err(Status::Infeasible(Infeasibility::InconsistentEqualities {
                             row,
                         }));
@@ -632,7 +895,11 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             let (normal, bound) = self.normal(Row::Inequality(row));
             let mut added_multiplier = 0.0;
             loop {
-                self.count_iteration()?;
+                // `count_iteration` written out, so that the stop can record the row.
+                if self.iterations >= self.settings.max_iterations {
+                    return Err(self.stop_while_adding(row, added_multiplier));
+                }
+                self.iterations += 1;
                 self.directions(&normal);
                 let slack = dot(&normal, &self.x) - bound;
 
@@ -685,6 +952,26 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         }
     }
 
+    /// The cap fell while `row` was being added: the iterate is dual feasible as it stands,
+    /// with `row` carrying the multiplier gathered so far.
+    #[cold]
+    #[inline(never)]
+    fn stop_while_adding(&mut self, row: usize, multiplier: f64) -> Status {
+        self.pending = Some((row, multiplier));
+        Status::MaxIterations
+    }
+
+    /// Writes the pending row's multiplier (in the caller's units) into `out`.
+    #[cold]
+    #[inline(never)]
+    fn report_pending(&self, out: &mut [f64; MI]) {
+        if let Some((row, multiplier)) = self.pending {
+            if let (Some(out), Some(scale)) = (out.get_mut(row), self.in_scale.get(row)) {
+                *out = multiplier * scale;
+            }
+        }
+    }
+
     fn shift_multipliers(&mut self, length: f64) {
         for position in 0..self.active_count() {
             self.u[position] -= length * self.dual_step[position];
@@ -721,11 +1008,59 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     }
 
     /// The inactive inequality violated the most (beyond tolerance), if any, and the
-    /// smallest margin slack − threshold over the inactive rows.
+    /// smallest margin nᵀx̃ − `in_threshold` over the inactive rows (never more than the
+    /// margin to the true threshold, which lies below `in_threshold`).
     fn scan(&self) -> (Option<usize>, f64) {
         let mut worst_row = MI;
         let mut worst_slack = f64::INFINITY;
         let mut margin = f64::INFINITY;
+        let thresholds = self.in_threshold.iter().zip(&self.in_threshold_low);
+        let rows = self
+            .in_normal
+            .iter()
+            .zip(self.in_bound.iter().zip(thresholds))
+            .zip(&self.in_active);
+        for (row, ((normal, (bound, (upper, lower))), active)) in rows.enumerate() {
+            if *active {
+                continue;
+            }
+            let value = dot(normal, &self.x);
+            let distance = value - upper;
+            if distance < margin {
+                margin = distance;
+            }
+            if distance < 0.0 && (value < *lower || self.beyond_tolerance(normal, value, *bound)) {
+                let slack = value - bound;
+                if slack < worst_slack {
+                    worst_slack = slack;
+                    worst_row = row;
+                }
+            }
+        }
+        let Some(bound) = self.in_bound.get(worst_row) else {
+            return (None, margin);
+        };
+        // A violation within the round-off of nᵀx̃ is none: large x̃ (cancellation along the
+        // path) can leave a row that the active ones imply, or an exact copy of one, that
+        // far outside, and adding it would find it dependent and call the problem
+        // infeasible. If the worst slack is within it, every other is too.
+        // ‖x̃‖₁ ≥ ‖x̃‖₂, without the squares that overflow for x̃ beyond 1e154.
+        let size = abs_sum(&self.x);
+        let noise = ROUND_OFF * (N as f64) * (self.in_norm_max * size + libm::fabs(*bound));
+        if worst_slack >= -noise {
+            // The bound took the largest row norm; without equilibration a short row's own
+            // round-off is far smaller, and its violation may still count.
+            return (self.scan_past_own_round_off(size), margin);
+        }
+        (Some(worst_row), margin)
+    }
+
+    /// The scan again, each violated row held to its own round-off 8Nε(‖n‖‖x̃‖₁ + |c|):
+    /// for when the worst slack was within the bound that used the largest ‖n‖.
+    #[cold]
+    #[inline(never)]
+    fn scan_past_own_round_off(&self, size: f64) -> Option<usize> {
+        let mut worst: Option<(usize, f64)> = None;
         let rows = self
             .in_normal
             .iter()
@@ -736,19 +1071,35 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 continue;
             }
             let value = dot(normal, &self.x);
-            let distance = value - threshold;
-            if distance < margin {
-                margin = distance;
+            if !(value < *threshold && self.beyond_tolerance(normal, value, *bound)) {
+                continue;
             }
-            if distance < 0.0 {
-                let slack = value - bound;
-                if slack < worst_slack {
-                    worst_slack = slack;
-                    worst_row = row;
-                }
+            let slack = value - bound;
+            let own = libm::sqrt(dot(normal, normal));
+            let noise = ROUND_OFF * (N as f64) * (own * size + libm::fabs(*bound));
+            if slack < -noise && worst.is_none_or(|(_, w)| slack < w) {
+                worst = Some((row, slack));
             }
         }
-        ((worst_row < MI).then_some(worst_row), margin)
+        worst.map(|(row, _)| row)
+    }
+
+    /// The exact feasibility test of a row at `nᵀx̃ = value`: nᵀx̃ < c − τ(e‖a‖ + |c|).
+    /// Out of line: it runs only for a value between the row's two thresholds.
+    #[inline(never)]
+    fn beyond_tolerance(&self, normal: &[f64; N], value: f64, bound: f64) -> bool {
+        let size = self.caller_norm(normal);
+        value < bound - self.settings.feasibility_tolerance * (size + libm::fabs(bound))
+    }
+
+    /// e‖a‖₂ of the row whose scaled normal is `normal` (‖a‖ in the caller's units, e its row
+    /// scale): the size the feasibility tolerance is relative to, in the scaled row's units.
+    fn caller_norm(&self, normal: &[f64; N]) -> f64 {
+        let mut unscaled = [0.0; N];
+        for ((v, n), u) in unscaled.iter_mut().zip(normal).zip(&self.col_unscale) {
+            *v = n * u;
+        }
+        libm::sqrt(dot(&unscaled, &unscaled))
     }
 
     /// The inactive inequality violated the most (beyond tolerance), if any.
@@ -794,6 +1145,8 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Whether the last normal passed to [`Self::directions`] lies in the span of the active
     /// normals: its component d₂ outside them is negligible.
     fn is_dependent(&self, tolerance: f64) -> bool {
+        // Below round-off, an exact copy of an active normal would count as independent.
+        let tolerance = tolerance.max(DEPENDENCY_FLOOR);
         let (inside, outside) = (self.d_inside_squared, self.d_outside_squared);
         outside <= tolerance * tolerance * (inside + outside)
     }
@@ -957,7 +1310,25 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 }
             }
         }
+        // Out of line, as is the stop that sets it: the solve compiles to one large function,
+        // whose hot loops lost instructions to register pressure when these were inline.
+        if self.pending.is_some() {
+            self.report_pending(&mut solution.ineq_multipliers);
+        }
         solution.iterations = self.iterations;
+        // An answer finite in the scaled units can overflow in the caller's (a multiplier
+        // times a huge row scale, say); `Solved` promises finite numbers. 0·v is NaN exactly
+        // when v is not finite.
+        if status == Status::Solved {
+            let values = solution
+                .x
+                .iter()
+                .chain(&solution.eq_multipliers)
+                .chain(&solution.ineq_multipliers);
+            if values.fold(0.0, |probe, v| probe + v * 0.0) != 0.0 {
+                solution.status = Status::NumericalError(NumericalFault::AnswerOverflow);
+            }
+        }
         solution.objective = problem.objective(&solution.x);
         solution
     }
@@ -1106,8 +1477,8 @@ fn augment<const N: usize, const ME: usize, const MI: usize>(
 /// carried out on `[a | I]` in one array: step k subtracts multiples of row k from the rows
 /// below it, and the identity's half of each row is kept in the columns the elimination has
 /// just zeroed. It leaves row c of L̂⁻¹ left of the diagonal of row c (a = L̂DL̂ᵀ, L̂ unit
-/// lower triangular), D_c on it, and D^{-1/2} in `inverse_sqrt_pivot`. False when a pivot is
-/// not clearly positive.
+/// lower triangular), D_c on it, and D^{-1/2} in `inverse_sqrt_pivot`. Fails with the index
+/// of the first pivot that is not clearly positive.
 ///
 /// Every update is a whole-row axpy, and each step waits for one division: no square root
 /// and no short reductions on the critical path, which is what a 12×12 Cholesky factor and
@@ -1116,18 +1487,18 @@ fn augment<const N: usize, const ME: usize, const MI: usize>(
 fn eliminate_in_place<const N: usize>(
     a: &mut [[f64; N]; N],
     inverse_sqrt_pivot: &mut [f64; N],
-) -> bool {
+) -> Result<(), usize> {
     let mut largest = 0.0_f64;
     for (k, row) in a.iter().enumerate() {
         largest = largest.max(libm::fabs(row[k]));
     }
     if largest == 0.0 && N > 0 {
-        return false;
+        return Err(0);
     }
     for k in 0..N {
         let pivot = a[k][k];
         if pivot.is_nan() || pivot <= PIVOT_TOLERANCE * largest {
-            return false;
+            return Err(k);
         }
         let inverse = 1.0 / pivot;
         inverse_sqrt_pivot[k] = 1.0 / libm::sqrt(pivot);
@@ -1139,12 +1510,13 @@ fn eliminate_in_place<const N: usize>(
             row[k] = -multiplier;
         }
     }
-    true
+    Ok(())
 }
 
 /// Scales rows to unit norm (after the column scaling) and stores them negated, in the
 /// `nᵀx ≥ c` form Goldfarb–Idnani works with. Returns the largest scaled norm and whether
-/// every row norm and bound is finite (a NaN or infinite entry makes its row's norm so).
+/// every row norm and scaled bound is finite (a NaN or infinite entry makes its row's norm
+/// or bound so, and so does an overflow in the scaling).
 fn scale_rows<const N: usize, const M: usize>(
     matrix: &[[f64; N]; M],
     rhs: &[f64; M],
@@ -1186,7 +1558,8 @@ fn scale_rows<const N: usize, const M: usize>(
         }
         *c = -*e * b;
         largest = largest.max(sq * e * e);
-        finite &= sq.is_finite() && b.is_finite();
+        // The scaled bound, not b: a finite b times a large row scale can overflow.
+        finite &= sq.is_finite() && c.is_finite();
     }
     (libm::sqrt(largest), finite)
 }
