@@ -143,7 +143,7 @@ pub enum ControlStatus {
     /// the torques are its last ones, held.
     Held = 4,
     /// The state was outside the model's domain (swing sole in the ground, a knee past its
-    /// range); the torques are the last ones, held.
+    /// range) or its step latch was not this step's; the torques are the last ones, held.
     OutsideDomain = 5,
     /// The QP asked the ground for a wrench it cannot give (too little normal force, past
     /// the friction cone, the centre of pressure off the sole); the last torques, held.
@@ -211,7 +211,7 @@ impl From<qp_lite::Status> for QpStatus {
             qp_lite::Status::Solved => Self::Solved,
             qp_lite::Status::Infeasible(_) => Self::Infeasible,
             qp_lite::Status::MaxIterations => Self::MaxIterations,
-            qp_lite::Status::NotStrictlyConvex => Self::NotStrictlyConvex,
+            qp_lite::Status::NotStrictlyConvex { .. } => Self::NotStrictlyConvex,
             qp_lite::Status::NumericalError(_) => Self::NumericalError,
             // InvalidInput and any status qp-lite adds later.
             _ => Self::InvalidInput,

@@ -393,6 +393,22 @@ fn a_state_outside_the_domain_holds_the_last_torques_and_the_next_good_tick_reco
 }
 
 #[test]
+fn a_step_latch_from_another_step_holds_the_last_torques_and_the_next_good_tick_recovers() {
+    let (mut controller, good, step, first) = solved_once(WalkingParameters::thesis());
+    // q⁺ two metres of hip travel away: τ is far outside any step.
+    let mut stale = step;
+    stale.start_configuration[index::SA] += 2.0;
+    let held = controller.update(&good, &stale);
+    assert!(
+        matches!(held.status, TickStatus::Held(Fault::PhaseOutOfRange { .. })),
+        "{:?}",
+        held.status
+    );
+    assert_eq!(held.torques, first);
+    assert_eq!(controller.update(&good, &step).status, TickStatus::Solved);
+}
+
+#[test]
 fn a_wrench_the_ground_cannot_give_holds_the_last_torques_and_the_next_good_tick_recovers() {
     let (mut controller, good, step, first) = solved_once(WalkingParameters::thesis());
     // Four times the initial speeds: tracking them would need the ground to pull the stance

@@ -72,7 +72,18 @@ pub enum Fault {
     OutsideDomain(DomainViolation),
     /// The solved QP asks of the ground a wrench it cannot give.
     Wrench(WrenchViolation),
+    /// The state-based time τ is outside [−1, 3] nominal steps: the step latch q⁺ does not
+    /// belong to this step (stale or corrupt), and the desired outputs would be evaluated
+    /// far from where they were fitted.
+    PhaseOutOfRange {
+        /// τ, s.
+        tau: f64,
+    },
 }
+
+/// The range of τ a step may reach, in nominal step times: a hip that rolls back after an
+/// impact makes τ briefly negative, and a slow step can last a few nominal ones.
+pub const PHASE_RANGE: [f64; 2] = [-1.0, 3.0];
 
 /// How a QP's stance-foot wrench fails the ground the controller was told of (μ_k, the
 /// sole, the least normal force). The QP's rows enforce the first two, but qp-lite's
@@ -159,6 +170,7 @@ impl Fault {
             Self::Qp(_) => "qp_not_solved",
             Self::OutsideDomain(_) => "outside_domain",
             Self::Wrench(_) => "wrench",
+            Self::PhaseOutOfRange { .. } => "phase_out_of_range",
         }
     }
 }
@@ -172,6 +184,11 @@ impl fmt::Display for Fault {
             Self::Qp(status) => write!(f, "QP and its fallback not solved: {status}"),
             Self::OutsideDomain(v) => write!(f, "outside the model's domain: {v}"),
             Self::Wrench(v) => write!(f, "the ground cannot give the QP's wrench: {v}"),
+            Self::PhaseOutOfRange { tau } => write!(
+                f,
+                "τ = {tau} s is outside [{}, {}] nominal steps: the step latch is not this step's",
+                PHASE_RANGE[0], PHASE_RANGE[1]
+            ),
         }
     }
 }
@@ -458,6 +475,11 @@ impl WalkingController {
             &state.qd,
             &step.start_configuration,
         );
+        let tau = errors.time.tau;
+        let phase_range = PHASE_RANGE.map(|n| n * p.gait.step_time);
+        if !(tau >= phase_range[0] && tau <= phase_range[1]) {
+            return self.held(Fault::PhaseOutOfRange { tau });
+        }
         let output_dynamics = OutputDynamics::new(&errors, &dynamics);
         observer.phase_done(Phase::Outputs);
 

@@ -75,7 +75,9 @@ pub fn control_status(status: &TickStatus) -> ControlStatus {
         TickStatus::Solved => ControlStatus::Solved,
         TickStatus::SolvedWithoutBarriers(_) => ControlStatus::Fallback,
         TickStatus::Held(Fault::NonFiniteState) => ControlStatus::InvalidState,
-        TickStatus::Held(Fault::OutsideDomain(_)) => ControlStatus::OutsideDomain,
+        TickStatus::Held(Fault::OutsideDomain(_) | Fault::PhaseOutOfRange { .. }) => {
+            ControlStatus::OutsideDomain
+        }
         TickStatus::Held(Fault::Wrench(_)) => ControlStatus::UngroundedWrench,
         // Held for any other reason, and any status the controller adds later.
         _ => ControlStatus::Held,
