@@ -1,8 +1,10 @@
 //! `host-sim fit-gait`: refit the human-inspired gait (v_hip and the α of the four fitted
 //! outputs) to the model near the human curves, so that the CLF-CBF-QP walks (SPEC
 //! section 7). This module grows with the port of the investigation (`h-gait`): first the
-//! perfect-tracking motion on the controller's model ([`motion`]).
+//! perfect-tracking motion on the controller's model ([`motion`]), then the problem on it
+//! ([`constraints`]: variables, cost, every constraint group).
 
+pub mod constraints;
 pub mod motion;
 
 use controller::walking::{CanonicalWalkingFunction, Gait};

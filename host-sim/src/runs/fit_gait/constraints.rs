@@ -1,0 +1,782 @@
+//! The fit's problem: its decision variables, its cost and every constraint, evaluated on a
+//! perfect-tracking step of [`super::motion`].
+//!
+//! Owns the limits ([`Limits`]), the cost and the constraint groups, each written
+//! c(x) ≥ 0 and scaled so that one unit is a meaningful amount (a centimetre of centre of
+//! pressure, 10 N·m of torque, the tolerance of a band); it does not search
+//! ([`super::optimise`] does).
+//!
+//! Decision variables x = (v_hip, α_sk, α_nsk, α_nsl, α_tor, τ_g, p*) ∈ R²³ (α_nsf = 0,
+//! the thesis's): the gait, the step's length in τ and its start hip position. Cost, with
+//! s_k = k/N phase-normalised and T_H = 0.57 s the human fit's step:
+//!
+//! J = Σ_{i ∈ {sk, nsk, nsl, tor}} (1/(N+1)) Σ_k (y_H(s_k τ_g, α_i) − y_H(s_k T_H, α_i^H))²
+//!     + w_v (v_hip − v_hip^H)².
+
+use controller::ParameterError;
+use controller::walking::desired::RELATIVE_DEGREE_TWO;
+use controller::walking::{CanonicalWalkingFunction, Gait};
+
+use super::motion::{Motion, StepAnalysis};
+
+/// Number of decision variables.
+pub const VARIABLES: usize = 23;
+/// Position of τ_g in x.
+pub const TAU_END: usize = 21;
+/// Position of p* in x.
+pub const START: usize = 22;
+
+/// A point counts as feasible if no scaled constraint is below −FEASIBLE (1e-6 of a unit:
+/// 1e-8 m of centre of pressure, 1e-5 N·m of torque).
+pub const FEASIBLE: f64 = 1e-6;
+
+/// What the fit demands of the perfect-tracking step; every value is stated in the output
+/// file's header. Physical limits carry margins: the plant's friction is μ = 0.8, the fit
+/// asks 0.6; the sole runs from −0.0508 m to 0.1524 m, the fit keeps the centre of pressure
+/// 2 cm from the heel and 1 cm from the toe.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Centre-of-pressure margin from the toe, m.
+    pub cop_margin_toe: f64,
+    /// Centre-of-pressure margin from the heel, m (more than the toe's: the closed loop's
+    /// post-impact transient pushes the centre of pressure heelwards).
+    pub cop_margin_heel: f64,
+    /// |F^fx| ≤ friction · F^fz in single support.
+    pub friction: f64,
+    /// |Λx| ≤ impact_friction · Λz for the impact impulse.
+    pub impact_friction: f64,
+    /// Impulsive centre-of-pressure margin from heel and toe, m.
+    pub impact_cop_margin: f64,
+    /// Smallest normal force in single support, N.
+    pub min_normal: f64,
+    /// Smallest normal impulse at the impact, N·s.
+    pub min_normal_impulse: f64,
+    /// |u_j| ≤ torque, N·m.
+    pub torque: f64,
+    /// Both knees within [lower, upper], rad (the simulator allows [−0.01, 2.4]).
+    pub knee_range: [f64; 2],
+    /// Mid-step clearance of the swing heel and toe, m; near touchdown the envelope falls
+    /// at `clearance_rate` m/s, near lift-off it rises as `clearance_accel` t² (the old
+    /// stance toe barely moves in the impact, so the new swing foot rises by acceleration):
+    /// clearance ≥ min(c, a t², r (T − t)).
+    pub clearance: f64,
+    /// See `clearance`, m/s.
+    pub clearance_rate: f64,
+    /// See `clearance`, m/s².
+    pub clearance_accel: f64,
+    /// A definite touchdown: ḣ_R ≤ −touchdown_rate at the guard, m/s.
+    pub touchdown_rate: f64,
+    /// The old stance heel and toe rise at least this fast after the impact, m/s.
+    pub liftoff_rate: f64,
+    /// ḣ_R of the new swing ankle at τ = 0 at least this, m/s.
+    pub ankle_liftoff_rate: f64,
+    /// |y₂(q⁺) − y_d(0)| ≤ this, rad (partial hybrid zero dynamics: nearly invariant).
+    pub position_tol: f64,
+    /// |ẏ₂⁺ − y_d′(0) τ̇⁺| ≤ this for θ_sk, θ_nsk, δm_nsl, θ_tor, rad/s.
+    pub rate_tol: f64,
+    /// The same for θ_nsf, rad/s.
+    pub rate_tol_nsf: f64,
+    /// r_min ≤ δṗ_hip⁺/v_hip ≤ r_max: the hip velocity after the impact is consistent
+    /// with the transient the timing assumes.
+    pub hip_ratio: [f64; 2],
+    /// Rate at which the hip velocity returns to v_hip after an impact, 1/s.
+    pub k_hip: f64,
+    /// |P(p*) − p*| ≤ this, m (periodic).
+    pub start_tol: f64,
+    /// |h_R| ≤ this at both ends of the step, m.
+    pub ground_tol: f64,
+    /// |dP/dp| ≤ this (the step-to-step map contracts).
+    pub slope: f64,
+    /// Smallest step length, m.
+    pub min_length: f64,
+    /// Hip height floor, m.
+    pub min_hip: f64,
+    /// Torso centre-of-mass height floor, m.
+    pub min_torso: f64,
+    /// Cost weight on (v_hip − v_hip^H)², (s/m)².
+    pub w_speed: f64,
+    /// Samples along the step (N: N + 1 instants).
+    pub samples: usize,
+    /// Guard search horizon, s of τ.
+    pub horizon: f64,
+    /// Inside the optimiser every scaled constraint must exceed this instead of 0, so that
+    /// the step solved afresh (initial-condition procedure, guard search, more samples)
+    /// still meets every stated limit.
+    pub safety: f64,
+    /// Bounds on v_hip, m/s.
+    pub v_bounds: [f64; 2],
+}
+
+impl Default for Limits {
+    /// The investigation's values (`h-gait`, README and `src/fit.rs`), with the two ground
+    /// bands tightened from 1e-7 to 1e-8 m so that the step solved afresh meets the bands
+    /// (at 1e-7 its post-impact rate errors exceeded theirs by 1 %).
+    fn default() -> Self {
+        Self {
+            cop_margin_toe: 0.01,
+            cop_margin_heel: 0.02,
+            friction: 0.6,
+            impact_friction: 0.6,
+            impact_cop_margin: 0.01,
+            min_normal: 30.0,
+            min_normal_impulse: 0.1,
+            torque: 30.0,
+            knee_range: [0.02, 2.38],
+            clearance: 0.01,
+            clearance_rate: 0.03,
+            clearance_accel: 0.5,
+            touchdown_rate: 0.03,
+            liftoff_rate: 0.0,
+            ankle_liftoff_rate: 0.0,
+            position_tol: 2e-4,
+            rate_tol: 3e-3,
+            rate_tol_nsf: 2e-2,
+            hip_ratio: [0.85, 1.02],
+            k_hip: 10.0,
+            start_tol: 2e-4,
+            ground_tol: 1e-8,
+            slope: 0.5,
+            min_length: 0.03,
+            min_hip: 0.55,
+            min_torso: 0.64,
+            w_speed: 0.01,
+            samples: 80,
+            horizon: 2.0,
+            safety: 0.005,
+            v_bounds: [0.05, 0.5],
+        }
+    }
+}
+
+impl Limits {
+    /// Checks every limit's range; the error names the field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        for (name, v) in [
+            ("cop_margin_toe", self.cop_margin_toe),
+            ("cop_margin_heel", self.cop_margin_heel),
+            ("impact_cop_margin", self.impact_cop_margin),
+            ("min_normal", self.min_normal),
+            ("min_normal_impulse", self.min_normal_impulse),
+            ("clearance", self.clearance),
+            ("safety", self.safety),
+            ("min_length", self.min_length),
+        ] {
+            ParameterError::require_non_negative(name, v)?;
+        }
+        for (name, v) in [
+            ("friction", self.friction),
+            ("impact_friction", self.impact_friction),
+            ("torque", self.torque),
+            ("clearance_rate", self.clearance_rate),
+            ("clearance_accel", self.clearance_accel),
+            ("position_tol", self.position_tol),
+            ("rate_tol", self.rate_tol),
+            ("rate_tol_nsf", self.rate_tol_nsf),
+            ("start_tol", self.start_tol),
+            ("ground_tol", self.ground_tol),
+            ("slope", self.slope),
+            ("w_speed", self.w_speed),
+            ("horizon", self.horizon),
+        ] {
+            ParameterError::require_positive(name, v)?;
+        }
+        for (name, v) in [
+            ("touchdown_rate", self.touchdown_rate),
+            ("liftoff_rate", self.liftoff_rate),
+            ("ankle_liftoff_rate", self.ankle_liftoff_rate),
+            ("min_hip", self.min_hip),
+            ("min_torso", self.min_torso),
+        ] {
+            ParameterError::require_finite(name, v)?;
+        }
+        ParameterError::require_non_negative("k_hip", self.k_hip)?;
+        let ordered = |[a, b]: [f64; 2]| a.is_finite() && b.is_finite() && a < b;
+        ParameterError::require(
+            "knee_range",
+            self.knee_range[0],
+            ordered(self.knee_range),
+            "finite with lower < upper",
+        )?;
+        ParameterError::require(
+            "hip_ratio",
+            self.hip_ratio[0],
+            ordered(self.hip_ratio) && self.hip_ratio[0] > 0.0,
+            "finite with 0 < lower < upper",
+        )?;
+        ParameterError::require(
+            "v_bounds",
+            self.v_bounds[0],
+            ordered(self.v_bounds) && self.v_bounds[0] > 0.0,
+            "finite with 0 < lower < upper",
+        )?;
+        ParameterError::require(
+            "samples",
+            self.samples as f64,
+            (2..=100_000).contains(&self.samples),
+            "in 2..=100000",
+        )
+    }
+}
+
+/// One constraint group: its values, each ≥ 0 when satisfied, in units of `unit`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    /// What c ≥ 0 says.
+    pub name: String,
+    /// One scaled unit in physical units.
+    pub unit: f64,
+    /// The physical unit's name.
+    pub unit_name: &'static str,
+    /// Whether the optimiser asks it to exceed the safety margin (every group but the
+    /// two ground bands, whose width is their tolerance).
+    pub safety: bool,
+    /// The values (one per sample for path constraints, one or two for point constraints).
+    pub values: Vec<f64>,
+}
+
+impl Group {
+    /// The smallest value (the group's margin), in scaled units.
+    #[must_use]
+    pub fn margin(&self) -> f64 {
+        self.values.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// Every constraint group of one evaluation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constraints {
+    /// The groups, in a fixed order.
+    pub groups: Vec<Group>,
+}
+
+/// Value pushed for a constraint that could not be evaluated (no step, non-finite).
+const FAILED: f64 = -100.0;
+
+impl Constraints {
+    fn push(&mut self, name: impl Into<String>, unit: f64, unit_name: &'static str, v: &[f64]) {
+        let values = v
+            .iter()
+            .map(|x| if x.is_finite() { *x } else { FAILED })
+            .collect();
+        self.groups.push(Group {
+            name: name.into(),
+            unit,
+            unit_name,
+            safety: true,
+            values,
+        });
+    }
+
+    /// The smallest value of each group.
+    #[must_use]
+    pub fn margins(&self) -> Vec<f64> {
+        self.groups.iter().map(Group::margin).collect()
+    }
+
+    /// Every value in one vector (its length depends only on the number of samples).
+    #[must_use]
+    pub fn flat(&self) -> Vec<f64> {
+        self.groups
+            .iter()
+            .flat_map(|g| g.values.iter().copied())
+            .collect()
+    }
+
+    /// The largest violation (0 when every constraint holds).
+    #[must_use]
+    pub fn max_violation(&self) -> f64 {
+        self.margins().iter().fold(0.0f64, |m, &v| m.max(-v))
+    }
+
+    /// Whether every constraint holds to [`FEASIBLE`].
+    #[must_use]
+    pub fn feasible(&self) -> bool {
+        self.max_violation() <= FEASIBLE
+    }
+
+    /// One line per group: what it says, its margin in scaled and in physical units.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        let mut s = String::new();
+        for g in &self.groups {
+            let m = g.margin();
+            s.push_str(&format!(
+                "  {:<64} {m:+10.4} units = {:+.4e} {}{}\n",
+                g.name,
+                m * g.unit,
+                g.unit_name,
+                if m < -FEASIBLE { "  VIOLATED" } else { "" }
+            ));
+        }
+        s
+    }
+}
+
+/// The decision variables as a gait, τ_g and p*.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Variables {
+    /// v_hip and α (α_nsf = 0; `step_time` = τ_g).
+    pub gait: Gait,
+    /// τ_g, the path's length, s.
+    pub tau_end: f64,
+    /// p*, the start hip position, m.
+    pub start: f64,
+}
+
+/// Rows of α in x after v_hip: the controller's output order without θ_nsf.
+const ALPHA_ROWS: usize = RELATIVE_DEGREE_TWO - 1;
+
+impl Variables {
+    /// x.
+    #[must_use]
+    pub fn to_vector(&self) -> [f64; VARIABLES] {
+        let mut x = [0.0; VARIABLES];
+        x[0] = self.gait.v_hip;
+        for (r, f) in self.gait.outputs.iter().take(ALPHA_ROWS).enumerate() {
+            x[1 + 5 * r..6 + 5 * r].copy_from_slice(&f.alpha);
+        }
+        x[TAU_END] = self.tau_end;
+        x[START] = self.start;
+        x
+    }
+
+    /// From x (at least [`VARIABLES`] entries; missing ones are 0).
+    #[must_use]
+    pub fn from_vector(x: &[f64]) -> Self {
+        let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+        let mut outputs = [CanonicalWalkingFunction::ZERO; RELATIVE_DEGREE_TWO];
+        for (r, f) in outputs.iter_mut().take(ALPHA_ROWS).enumerate() {
+            f.alpha = core::array::from_fn(|c| at(1 + 5 * r + c));
+        }
+        Self {
+            gait: Gait {
+                v_hip: at(0),
+                step_time: at(TAU_END),
+                outputs,
+            },
+            tau_end: at(TAU_END),
+            start: at(START),
+        }
+    }
+}
+
+/// Variable scales: the optimiser works in z = (x − x₀)/scale, so one unit of z is a
+/// comparable change of each.
+#[must_use]
+pub fn scales() -> [f64; VARIABLES] {
+    let mut s = [0.0; VARIABLES];
+    s[0] = 0.02;
+    for r in 0..ALPHA_ROWS {
+        s[1 + 5 * r..6 + 5 * r].copy_from_slice(&[0.02, 0.5, 0.02, 0.5, 0.02]);
+    }
+    s[TAU_END] = 0.02;
+    s[START] = 0.005;
+    s
+}
+
+/// Box bounds on x.
+#[must_use]
+pub fn bounds(limits: &Limits) -> [(f64, f64); VARIABLES] {
+    let mut b = [(0.0, 0.0); VARIABLES];
+    b[0] = (limits.v_bounds[0], limits.v_bounds[1]);
+    for r in 0..ALPHA_ROWS {
+        b[1 + 5 * r..6 + 5 * r].copy_from_slice(&[
+            (-1.5, 1.5),
+            (0.5, 25.0),
+            (-1.5, 1.5),
+            (-12.0, 12.0),
+            (-1.5, 1.5),
+        ]);
+    }
+    b[TAU_END] = (0.2, 1.5);
+    b[START] = (-0.3, 0.2);
+    b
+}
+
+/// Mean squared distance of each output (sk, nsk, nsl, tor) to the human curve over one
+/// phase-normalised step of `n` + 1 samples: the refit over [0, τ_g], the human fit over
+/// [0, T_H].
+#[must_use]
+pub fn curve_distance(gait: &Gait, tau_end: f64, n: usize) -> [f64; ALPHA_ROWS] {
+    let human = Gait::HUMAN;
+    let n = n.max(1);
+    core::array::from_fn(|i| {
+        let sum: f64 = (0..=n)
+            .map(|k| {
+                let s = k as f64 / n as f64;
+                let a = gait.outputs[i].evaluate(s * tau_end)[0];
+                let b = human.outputs[i].evaluate(s * human.step_time)[0];
+                (a - b) * (a - b)
+            })
+            .sum();
+        sum / (n + 1) as f64
+    })
+}
+
+/// The cost J of a gait with path length τ_g.
+#[must_use]
+pub fn cost(gait: &Gait, tau_end: f64, limits: &Limits) -> f64 {
+    let d: f64 = curve_distance(gait, tau_end, limits.samples).iter().sum();
+    d + limits.w_speed * (gait.v_hip - Gait::HUMAN.v_hip).powi(2)
+}
+
+/// One evaluation: the cost, every constraint, and the step (if it could be formed).
+#[derive(Clone, Debug)]
+pub struct Evaluation {
+    /// J.
+    pub cost: f64,
+    /// Every group, without the safety margin.
+    pub constraints: Constraints,
+    /// The perfect-tracking step.
+    pub step: Option<StepAnalysis>,
+}
+
+/// Cost and constraints at the optimiser's x: the step from p* whose path ends at τ_g,
+/// with h_R(0) = h_R(τ_g) = 0 as bands (smooth in x: no root finding inside the fit).
+#[must_use]
+pub fn evaluate_at(motion: &Motion, x: &[f64], limits: &Limits) -> Evaluation {
+    let v = Variables::from_vector(x);
+    let step = motion
+        .step_between(&v.gait, v.start, v.tau_end, limits.samples, limits.k_hip)
+        .ok();
+    finish(motion, &v.gait, v.tau_end, step, limits)
+}
+
+/// Cost and constraints of a gait with its start found by the thesis's initial-condition
+/// procedure and its end by the guard search (the controller's view: h_R = 0 at both
+/// ends), with `limits.samples` samples.
+#[must_use]
+pub fn evaluate_gait(motion: &Motion, gait: &Gait, limits: &Limits) -> Evaluation {
+    let step = motion
+        .step(gait, limits.samples, limits.horizon, limits.k_hip)
+        .ok();
+    let tau_end = step.as_ref().map_or(gait.step_time, |s| s.tau_duration);
+    finish(motion, gait, tau_end, step, limits)
+}
+
+fn finish(
+    motion: &Motion,
+    gait: &Gait,
+    tau_end: f64,
+    step: Option<StepAnalysis>,
+    limits: &Limits,
+) -> Evaluation {
+    let cost = cost(gait, tau_end, limits);
+    let constraints = match &step {
+        Some(s) => assess(motion, s, limits),
+        None => failed(motion, limits),
+    };
+    Evaluation {
+        cost,
+        constraints,
+        step,
+    }
+}
+
+/// The same groups as a real evaluation, every value violated by 100 units.
+fn failed(motion: &Motion, limits: &Limits) -> Constraints {
+    let mut c = assess(motion, &StepAnalysis::undefined(limits.samples), limits);
+    for g in &mut c.groups {
+        g.name.push_str(" (no step)");
+    }
+    c
+}
+
+/// Every constraint group of a formed step.
+#[must_use]
+pub fn assess(motion: &Motion, step: &StepAnalysis, s: &Limits) -> Constraints {
+    let mut c = Constraints { groups: Vec::new() };
+    let p = motion.model.parameters();
+    let mg = p.total_mass() * p.gravity;
+    let xs = &step.samples;
+    let per =
+        |f: &dyn Fn(&super::motion::Instant) -> f64| -> Vec<f64> { xs.iter().map(f).collect() };
+    let cm = 0.01;
+    c.push(
+        format!("CoP ≥ heel + {} m", s.cop_margin_heel),
+        cm,
+        "m",
+        &per(&|x| (x.cop + motion.heel - s.cop_margin_heel) / cm),
+    );
+    c.push(
+        format!("CoP ≤ toe − {} m", s.cop_margin_toe),
+        cm,
+        "m",
+        &per(&|x| (motion.toe - s.cop_margin_toe - x.cop) / cm),
+    );
+    let friction_unit = 0.1 * mg;
+    let friction: Vec<f64> = xs
+        .iter()
+        .flat_map(|x| {
+            let (fx, fz) = (x.wrench.horizontal, x.wrench.vertical);
+            [
+                (s.friction * fz - fx) / friction_unit,
+                (s.friction * fz + fx) / friction_unit,
+            ]
+        })
+        .collect();
+    c.push(
+        format!("|F^fx| ≤ {} F^fz (single support)", s.friction),
+        friction_unit,
+        "N",
+        &friction,
+    );
+    c.push(
+        format!("F^fz ≥ {} N", s.min_normal),
+        mg,
+        "N",
+        &per(&|x| (x.wrench.vertical - s.min_normal) / mg),
+    );
+    let torque: Vec<f64> = xs
+        .iter()
+        .flat_map(|x| {
+            x.torques
+                .iter()
+                .flat_map(|u| [(s.torque - u) / 10.0, (s.torque + u) / 10.0])
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    c.push(
+        format!("|u_j| ≤ {} N·m, every joint", s.torque),
+        10.0,
+        "N·m",
+        &torque,
+    );
+    let [lo, hi] = s.knee_range;
+    for (name, i) in [
+        ("θ_sk", controller::biped::index::SK),
+        ("θ_nsk", controller::biped::index::NSK),
+    ] {
+        let v: Vec<f64> = xs
+            .iter()
+            .flat_map(|x| [(x.q[i] - lo) / 0.02, (hi - x.q[i]) / 0.02])
+            .collect();
+        c.push(format!("{name} in [{lo}, {hi}] rad"), 0.02, "rad", &v);
+    }
+    let tg = step.duration;
+    let interior = xs.get(1..xs.len().saturating_sub(1)).unwrap_or(&[]);
+    let clearance: Vec<f64> = interior
+        .iter()
+        .map(|x| {
+            let envelope = s
+                .clearance
+                .min(s.clearance_accel * x.t * x.t)
+                .min(s.clearance_rate * (tg - x.t));
+            (x.heel_height.min(x.toe_height) - envelope) / 0.005
+        })
+        .collect();
+    c.push(
+        format!(
+            "swing heel and toe ≥ min({} m, {} t², {} (T − t))",
+            s.clearance, s.clearance_accel, s.clearance_rate
+        ),
+        0.005,
+        "m",
+        &clearance,
+    );
+    c.push(
+        format!("hip height ≥ {} m", s.min_hip),
+        0.1,
+        "m",
+        &per(&|x| (x.hip_height - s.min_hip) / 0.1),
+    );
+    c.push(
+        format!("torso centre of mass height ≥ {} m", s.min_torso),
+        0.1,
+        "m",
+        &per(&|x| (x.torso_height - s.min_torso) / 0.1),
+    );
+    let td = &step.touchdown;
+    c.push(
+        format!(
+            "ḣ_R at the guard ≤ −{} m/s (definite touchdown)",
+            s.touchdown_rate
+        ),
+        0.03,
+        "m/s",
+        &[(-td.h_r_rate - s.touchdown_rate) / 0.03],
+    );
+    let first_rate = xs.first().map_or(f64::NAN, |x| x.h_r_rate);
+    c.push(
+        format!("ḣ_R at lift-off ≥ {} m/s", s.ankle_liftoff_rate),
+        0.03,
+        "m/s",
+        &[(first_rate - s.ankle_liftoff_rate) / 0.03],
+    );
+    c.push(
+        format!("step length ≥ {} m", s.min_length),
+        cm,
+        "m",
+        &[(step.length - s.min_length) / cm],
+    );
+    let im = &step.impact;
+    let [lx, lz, _] = im.impulse;
+    c.push(
+        format!(
+            "Λz ≥ {} N·s (normal impulse positive)",
+            s.min_normal_impulse
+        ),
+        1.0,
+        "N·s",
+        &[lz - s.min_normal_impulse],
+    );
+    c.push(
+        format!("|Λx| ≤ {} Λz (impact friction)", s.impact_friction),
+        0.1,
+        "N·s",
+        &[
+            (s.impact_friction * lz - lx) / 0.1,
+            (s.impact_friction * lz + lx) / 0.1,
+        ],
+    );
+    c.push(
+        format!("impulsive CoP ≥ heel + {} m", s.impact_cop_margin),
+        cm,
+        "m",
+        &[(im.cop + motion.heel - s.impact_cop_margin) / cm],
+    );
+    c.push(
+        format!("impulsive CoP ≤ toe − {} m", s.impact_cop_margin),
+        cm,
+        "m",
+        &[(motion.toe - s.impact_cop_margin - im.cop) / cm],
+    );
+    c.push(
+        format!(
+            "old stance heel rises after the impact ≥ {} m/s",
+            s.liftoff_rate
+        ),
+        0.03,
+        "m/s",
+        &[(im.liftoff_heel_rate - s.liftoff_rate) / 0.03],
+    );
+    c.push(
+        format!(
+            "old stance toe rises after the impact ≥ {} m/s",
+            s.liftoff_rate
+        ),
+        0.03,
+        "m/s",
+        &[(im.liftoff_toe_rate - s.liftoff_rate) / 0.03],
+    );
+    let band = |e: f64, tol: f64| [(tol - e) / tol, (tol + e) / tol];
+    let names = ["θ_sk", "θ_nsk", "δm_nsl", "θ_tor", "θ_nsf"];
+    for (name, e) in names.iter().zip(im.position_error) {
+        c.push(
+            format!("|y₂⁺ − y_d(0)| ≤ {} rad, {name} (PHZD)", s.position_tol),
+            s.position_tol,
+            "rad",
+            &band(e, s.position_tol),
+        );
+    }
+    for (i, (name, e)) in names.iter().zip(im.rate_error).enumerate() {
+        let tol = if i == RELATIVE_DEGREE_TWO - 1 {
+            s.rate_tol_nsf
+        } else {
+            s.rate_tol
+        };
+        c.push(
+            format!("|ẏ₂⁺ − y_d′(0) τ̇⁺| ≤ {tol} rad/s, {name} (PHZD)"),
+            tol,
+            "rad/s",
+            &band(e, tol),
+        );
+    }
+    let [r_min, r_max] = s.hip_ratio;
+    let r = im.hip_rate_ratio;
+    c.push(
+        format!("{r_min} ≤ δṗ_hip⁺/v_hip ≤ {r_max}"),
+        0.01,
+        "1",
+        &[(r_max - r) / 0.01, (r - r_min) / 0.01],
+    );
+    c.push(
+        format!("|P(p*) − p*| ≤ {} m (periodic)", s.start_tol),
+        s.start_tol,
+        "m",
+        &band(im.next_start - step.start, s.start_tol),
+    );
+    c.push(
+        format!("|dP/dp| ≤ {}", s.slope),
+        0.1,
+        "1",
+        &[(s.slope - step.slope.abs()) / 0.1],
+    );
+    c.push(
+        format!("|h_R| ≤ {:e} m at lift-off", s.ground_tol),
+        1e-4,
+        "m",
+        &band(step.start_height, s.ground_tol).map(|v| v * s.ground_tol / 1e-4),
+    );
+    c.push(
+        format!("|h_R| ≤ {:e} m at the guard", s.ground_tol),
+        1e-4,
+        "m",
+        &band(td.h_r, s.ground_tol).map(|v| v * s.ground_tol / 1e-4),
+    );
+    for g in c.groups.iter_mut().rev().take(2) {
+        g.safety = false;
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variables_round_trip() {
+        let v = Variables {
+            gait: Gait {
+                step_time: 0.7,
+                ..super::super::TEMPLATE
+            },
+            tau_end: 0.7,
+            start: -0.03,
+        };
+        assert_eq!(Variables::from_vector(&v.to_vector()), v);
+    }
+
+    #[test]
+    fn the_human_curves_are_at_distance_zero_from_themselves() {
+        let d = curve_distance(&Gait::HUMAN, Gait::HUMAN.step_time, 50);
+        assert!(d.iter().all(|&x| x < 1e-30), "{d:?}");
+    }
+
+    #[test]
+    fn a_failed_evaluation_has_the_shape_of_a_real_one() {
+        use controller::biped::{BipedModel, BipedParameters};
+        let m = Motion::new(BipedModel::new(BipedParameters::amber3_flat_foot()).unwrap()).unwrap();
+        let limits = Limits {
+            samples: 10,
+            ..Limits::default()
+        };
+        let real = evaluate_gait(&m, &super::super::TEMPLATE, &limits);
+        assert!(real.step.is_some());
+        let failed = evaluate_at(&m, &[f64::NAN; VARIABLES], &limits);
+        assert!(failed.step.is_none());
+        assert_eq!(
+            real.constraints.flat().len(),
+            failed.constraints.flat().len()
+        );
+        for (a, b) in real
+            .constraints
+            .groups
+            .iter()
+            .zip(&failed.constraints.groups)
+        {
+            assert!(b.name.starts_with(&a.name) && a.safety == b.safety);
+            assert!(b.values.iter().all(|&v| v == FAILED));
+        }
+    }
+
+    #[test]
+    fn default_limits_are_valid() {
+        Limits::default().validate().unwrap();
+        let bad = Limits {
+            knee_range: [1.0, 0.5],
+            ..Limits::default()
+        };
+        assert_eq!(bad.validate().unwrap_err().name, "knee_range");
+    }
+}
