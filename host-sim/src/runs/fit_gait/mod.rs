@@ -2,10 +2,12 @@
 //! outputs) to the model near the human curves, so that the CLF-CBF-QP walks (SPEC
 //! section 7). This module grows with the port of the investigation (`h-gait`): first the
 //! perfect-tracking motion on the controller's model ([`motion`]), then the problem on it
-//! ([`constraints`]: variables, cost, every constraint group).
+//! ([`constraints`]: variables, cost, every constraint group), and the search
+//! ([`optimise`]: SLSQP, seeded multistart, continuation in the torque bound).
 
 pub mod constraints;
 pub mod motion;
+pub mod optimise;
 
 use controller::walking::{CanonicalWalkingFunction, Gait};
 
