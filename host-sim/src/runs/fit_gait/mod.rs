@@ -3,11 +3,16 @@
 //! section 7). This module grows with the port of the investigation (`h-gait`): first the
 //! perfect-tracking motion on the controller's model ([`motion`]), then the problem on it
 //! ([`constraints`]: variables, cost, every constraint group), and the search
-//! ([`optimise`]: SLSQP, seeded multistart, continuation in the torque bound).
+//! ([`optimise`]: SLSQP, seeded multistart, continuation in the torque bound); the
+//! controller's parameters chosen for a fitted gait ([`boundary`]: f_l, f_u; [`tuning`]:
+//! γ, V_max, ε, p), and what the README shows of it ([`report`]).
 
+pub mod boundary;
 pub mod constraints;
 pub mod motion;
 pub mod optimise;
+pub mod report;
+pub mod tuning;
 
 use controller::walking::{CanonicalWalkingFunction, Gait};
 

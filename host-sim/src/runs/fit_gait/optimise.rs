@@ -7,14 +7,15 @@
 //! parallel, the best feasible point seen), the multistart and the continuation. It does
 //! not write an optimiser.
 //!
-//! Why SLSQP: the problem has 23 variables and about 1500 smooth inequality constraints
-//! (every sample of every path constraint is one), several of them narrow bands standing
-//! for equalities. SLSQP takes each constraint's gradient and solves a least-squares QP per
-//! iteration, so it follows such bands; the derivative-free COBYLA (crate `cobyla`, the same
-//! maintainer and NLopt translation) builds linear models from n + 1 points and had to see
-//! each group as its minimum, which is not smooth: in the investigation it ran 20000
-//! evaluations without reaching a feasible point where SLSQP reached one in a few thousand.
-//! argmin has no solver for general nonlinear constraints.
+//! Why SLSQP: the problem has 23 variables and about 2000 smooth inequality constraints
+//! (1981 at 80 samples: every sample of every path constraint is one), several of them
+//! narrow bands standing for equalities. SLSQP takes each constraint's gradient and solves
+//! a least-squares QP per iteration, so it follows such bands. The derivative-free COBYLA
+//! (crate `cobyla`, the same maintainer and NLopt translation) builds linear models from
+//! n + 1 points and had to see each group as its minimum, which is not smooth: in the
+//! investigation it ran 20000 evaluations without reaching a feasible point; SLSQP
+//! reached one after about 6400 (`h-gait/runs/pipeline30.log`, first start). argmin has
+//! no solver for general nonlinear constraints.
 //!
 //! Reproducible: every draw comes from ChaCha8 seeded by the given seed, the gradient's
 //! evaluations are independent and collected in order, and nothing depends on time.
