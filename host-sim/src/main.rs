@@ -15,6 +15,7 @@ use host_sim::config::Config;
 use host_sim::error::RunError;
 use host_sim::output::OutputDir;
 use host_sim::qp_check;
+use host_sim::runs::fit_gait;
 use host_sim::runs::section_2_5::{self, ExampleRunSettings};
 use host_sim::runs::walk::{self, WalkSettings};
 use host_sim::runs::{poincare, sweep, tune};
@@ -189,6 +190,12 @@ enum Command {
         #[arg(long, value_name = "NM", default_value_t = 30.0, value_parser = cli::torque)]
         torque_limit: f64,
     },
+    /// Refit the gait (v_hip and the α of the four fitted outputs) to the model near the
+    /// human curves (SLSQP: periodic, centre of pressure, friction, clearance, knees, torque
+    /// bound), choose f_l, f_u, the CBF gains, V_max, ε and p for it, walk it with and
+    /// without CBFs, and write the configuration to FILE (its header says how it was made
+    /// and every final margin).
+    FitGait(fit_gait::FitGaitArgs),
     /// The initial condition by the thesis's procedure (section 5): q0 with the
     /// relative-degree-two outputs at their desired values at τ = 0 after the impact, the
     /// swing foot flat on the ground, and q̇0 = Y⁻¹[v_hip; 0]; printed beside the thesis's.
@@ -418,6 +425,13 @@ fn main() -> ExitCode {
             ("sweep", run_sweep(&settings, &out))
         }
         Command::Figures { out } => ("figures", figures(&out)),
+        Command::FitGait(args) => {
+            let settings = args.settings().unwrap_or_else(|e| usage_error(e));
+            (
+                "fit-gait",
+                fit_gait::command(&settings, &args.out).map(|_| ()),
+            )
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
