@@ -79,7 +79,8 @@ pub struct Limits {
     /// r_min ≤ δṗ_hip⁺/v_hip ≤ r_max: the hip velocity after the impact is consistent
     /// with the transient the timing assumes.
     pub hip_ratio: [f64; 2],
-    /// Rate at which the hip velocity returns to v_hip after an impact, 1/s.
+    /// Rate at which the hip velocity returns to v_hip after an impact, 1/s (`fit-gait`
+    /// sets it to the output CLF1's rate, `tuning::hip_rate`).
     pub k_hip: f64,
     /// |P(p*) − p*| ≤ this, m (periodic).
     pub start_tol: f64,

@@ -165,16 +165,26 @@ pub struct FitGaitSettings {
 
 impl FitGaitSettings {
     /// The defaults over `base` (the compiled-in configuration with [`TEMPLATE`] as its
-    /// gait, unless a file is given).
+    /// gait, unless a file is given), the fit's hip-velocity transient that of the CLF1 the
+    /// output will have ([`tuning::hip_rate`]).
     #[must_use]
     pub fn new(base: Config) -> Self {
+        let tuning = TuningRule::default();
+        let mut limits = Limits::default();
+        if let Some(rate) = base
+            .walking_parameters()
+            .ok()
+            .and_then(|p| tuning::hip_rate(&tuning, &p.clf).ok())
+        {
+            limits.k_hip = rate;
+        }
         Self {
             base,
             name: "refit".into(),
-            limits: Limits::default(),
+            limits,
             search: SearchSettings::default(),
             boundary: BoundaryRule::default(),
-            tuning: TuningRule::default(),
+            tuning,
             check_samples: 1000,
             walk: true,
             command: String::new(),

@@ -13,11 +13,16 @@
 //! - ε = 1/ω, with ω the output-tracking bandwidth the investigation validated in closed
 //!   loop with this gait's kind (ω = 30 rad/s walked 20 steps and converged; 5 to 100 all
 //!   walked); p₁ = p₂ large so the relaxations stay small, p₃ = 1e10 as the thesis.
+//! - The fit's hip-velocity transient ([`super::constraints::Limits::k_hip`]) is the one
+//!   this CLF1 imposes ([`hip_rate`]): V₁ ∝ y₁² with V̇₁ ≤ −(c₃/ε)V₁, so y₁ = δṗ_hip − v_hip
+//!   decays at c₃/(2ε), 15 1/s for ε = 1/30 and Q = 1 (the walk measures 15 1/s after each
+//!   impact). The investigation's own tracking controller had 10 1/s.
 
 use controller::ParameterError;
 use controller::barrier::{BacksteppingCbf, BarrierError};
 use controller::biped::{Kinematics, WalkingOutputs};
-use controller::clf::ResClfSettings;
+use controller::clf::{ClfError, ResClf, ResClfSettings, output_dynamics};
+use controller::nalgebra::SMatrix;
 use controller::walking::barriers::WalkingBarriers;
 use controller::walking::tracking::OutputErrors;
 use controller::walking::{BarrierParameters, BoundaryFunctions, ClfParameters, Gait};
@@ -73,6 +78,24 @@ impl TuningRule {
         }
         Ok(())
     }
+}
+
+/// The rate at which CLF1 returns the hip velocity to v_hip, 1/s: half the decay rate
+/// c₃/ε its RES-CLF demands of V₁ ∝ y₁², with the rule's ε and `base`'s Q and c₃ setting.
+pub fn hip_rate(rule: &TuningRule, base: &ClfParameters) -> Result<f64, ClfError> {
+    let (f, g, positions) = output_dynamics::<1, 1>();
+    let settings = ResClfSettings {
+        epsilon: 1.0 / rule.omega,
+        ..base.res_clf
+    };
+    let clf = ResClf::new(
+        f,
+        g,
+        SMatrix::identity() * base.state_weight[0],
+        positions,
+        &settings,
+    )?;
+    Ok(clf.decay_rate() / 2.0)
 }
 
 /// The five barriers along the nominal step.
@@ -176,4 +199,18 @@ pub fn choose(
         clf,
         load,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use controller::walking::WalkingParameters;
+
+    /// With ε = 1/30 and Q = 1, CLF1 returns the hip velocity at 1/(2ε) = 15 1/s (c₃ = 1:
+    /// the one-dimensional CARE with Q = 1 has P = 1).
+    #[test]
+    fn the_hip_returns_at_half_the_clf_decay_rate() {
+        let rate = hip_rate(&TuningRule::default(), &WalkingParameters::thesis().clf).unwrap();
+        assert!((rate - 15.0).abs() < 1e-9, "{rate}");
+    }
 }
