@@ -268,6 +268,20 @@ impl Config {
         )
     }
 
+    /// The configuration the project walks, compiled in: the refit gait and the parameters
+    /// chosen for it ([`WalkingParameters::refit`]) on the default model. `gaits/refit.toml`
+    /// is this, as `host-sim fit-gait` wrote it (a test keeps the two equal).
+    #[must_use]
+    pub fn refit() -> Self {
+        Self::from_parts(
+            "refit",
+            &WalkingParameters::refit(),
+            &BipedParameters::amber3_flat_foot(),
+            20,
+            &ControlClock::DEFAULT,
+        )
+    }
+
     /// The file form of a controller, a model and a simulation.
     #[must_use]
     pub fn from_parts(
@@ -576,7 +590,7 @@ impl Config {
 
 impl Default for Config {
     fn default() -> Self {
-        Self::thesis()
+        Self::refit()
     }
 }
 
@@ -584,7 +598,7 @@ macro_rules! section_defaults {
     ($($section:ident => $field:ident),*) => {
         $(impl Default for $section {
             fn default() -> Self {
-                Config::thesis().$field
+                Config::default().$field
             }
         })*
     };
@@ -690,6 +704,19 @@ mod tests {
         let text = config.to_commented_toml("test");
         let parsed = Config::parse(&text, Path::new("defaults.toml"), &Config::thesis()).unwrap();
         assert_eq!(parsed, config);
+    }
+
+    #[test]
+    fn the_committed_gait_files_are_the_compiled_configurations() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        for (file, compiled) in [
+            ("gaits/refit.toml", Config::refit()),
+            ("gaits/thesis.toml", Config::thesis()),
+        ] {
+            let loaded = Config::load(&root.join(file), &Config::default()).unwrap();
+            assert_eq!(loaded, compiled, "{file}");
+        }
+        assert_eq!(Config::default(), Config::refit());
     }
 
     #[test]

@@ -218,8 +218,9 @@ enum Command {
         print_default: bool,
     },
     /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
-    /// γ = 1, without barriers, and with γ = 10; the walks of the thesis's configuration and
-    /// of rung 2, each with and without CBFs), summaries included, into DIR.
+    /// γ = 1, without barriers, and with γ = 10; the walks of the refit gait, of the
+    /// thesis's configuration and of rung 2, each with and without CBFs), summaries
+    /// included, into DIR.
     Figures {
         /// Output directory (created if missing).
         #[arg(long, value_name = "DIR", default_value = "docs/figures", value_parser = cli::output_dir)]
@@ -694,8 +695,9 @@ fn figures(out: &Path) -> Result<(), RunError> {
     run_example(&no_cbf, out, false)?;
     run_example(&gamma10, &out.join("gamma10"), false)?;
     // The walks, each from the command a user would type (`walk --config FILE [--no-cbf]`).
-    let walks: [(&str, Option<&str>); 3] = [
-        ("thesis", None),
+    let walks: [(&str, Option<&str>); 4] = [
+        ("refit", None),
+        ("thesis", Some("gaits/thesis.toml")),
         ("thesis_retuned", Some("configs/thesis_retuned.toml")),
         (
             "thesis_geometry_retuned",
@@ -722,5 +724,37 @@ fn figures(out: &Path) -> Result<(), RunError> {
             );
         }
     }
+    // Fig. 5.4 wants a walk that starts away from the limit cycle: the main job's with the
+    // stance knee's initial rate 0.1 rad/s off (the limit-cycle test's perturbation).
+    let mut off_cycle = WalkSettings::main_job();
+    off_cycle.name = "refit-off-cycle".into();
+    let model = controller::biped::BipedModel::new(off_cycle.model)?;
+    let start = controller::walking::initial::initial_condition(&model, &off_cycle.controller.gait)
+        .map_err(|e| RunError::Analysis {
+            what: "initial condition",
+            message: e.to_string(),
+        })?;
+    let mut qd = start.qd;
+    qd[controller::biped::index::SK] += 0.1;
+    off_cycle.start = Some(controller::biped::BipedState { q: start.q, qd });
+    let dir = OutputDir::check(&out.join("walk").join(&off_cycle.name))?;
+    let run = walk::run(&off_cycle)?;
+    let written = run.write(&dir, false)?;
+    println!(
+        "refit, off the cycle: {} of {} steps; wrote {} in {}",
+        run.summary.steps_completed,
+        run.summary.steps_requested,
+        written.join(", "),
+        dir.path().display()
+    );
+    // The refit's outputs beside the human curves it was fitted to.
+    let gait = controller::walking::Gait::REFIT;
+    let figure = host_sim::runs::fit_gait::report::output_figure(&gait, gait.step_time)?;
+    let dir = OutputDir::check(&out.join("fit"))?;
+    dir.write("outputs_human_vs_refit.svg", figure.as_bytes())?;
+    println!(
+        "wrote outputs_human_vs_refit.svg in {}",
+        dir.path().display()
+    );
     Ok(())
 }

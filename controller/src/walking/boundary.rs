@@ -40,6 +40,18 @@ impl BoundaryFunctions {
         upper: [-0.9272, -0.1748, 0.2418],
     };
 
+    /// The refit gait's (`gaits/refit.toml`): 5 mm from its nominal swing-foot path, f_l a
+    /// parabola (a_l = 0).
+    pub const REFIT: Self = Self {
+        lower: [
+            0.0,
+            -6.283340481272045,
+            -0.001743553828632352,
+            0.015999879046028048,
+        ],
+        upper: [-1.9882990558467433, -0.5297271339390976, 0.1548415999364592],
+    };
+
     /// The boundaries with the given shapes: f_u the parabola through (start, 0) and
     /// (end, 0) peaking at `peak_height` (its `peak_at` is ignored: a parabola peaks
     /// midway); f_l the cubic through (start, 0) and (end, 0) with its maximum

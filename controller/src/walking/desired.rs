@@ -87,6 +87,55 @@ impl Gait {
         ],
     };
 
+    /// The gait refit to this robot (`gaits/refit.toml`, written by `host-sim fit-gait`
+    /// with seed 7): the outputs nearest the human curves in least squares whose
+    /// perfect-tracking step is periodic through the impact on this model, with the centre of
+    /// pressure 2 cm inside the heel, friction within 0.6, the swing sole clear, the knees in
+    /// range and every torque within 30 N·m. The project walks it.
+    pub const REFIT: Self = Self {
+        v_hip: 0.1562321327000926,
+        step_time: 0.8188767679260345,
+        outputs: [
+            CanonicalWalkingFunction {
+                alpha: [
+                    0.027529932239856218,
+                    0.5011718923580816,
+                    1.2295537682520323,
+                    10.086071726647152,
+                    0.31056357691576214,
+                ],
+            },
+            CanonicalWalkingFunction {
+                alpha: [
+                    -0.4063442589130666,
+                    7.584022366300483,
+                    0.0016653123696682257,
+                    0.0813918167201571,
+                    0.7171450279507791,
+                ],
+            },
+            CanonicalWalkingFunction {
+                alpha: [
+                    -0.11025280680293126,
+                    7.451743051409832,
+                    0.04154658314815287,
+                    -1.0219617178578906,
+                    0.20319371979461873,
+                ],
+            },
+            CanonicalWalkingFunction {
+                alpha: [
+                    -0.0001989043176668087,
+                    14.561027384279141,
+                    -0.003221961192320596,
+                    12.0,
+                    0.07558287325271375,
+                ],
+            },
+            CanonicalWalkingFunction::ZERO,
+        ],
+    };
+
     /// Checks v_hip and the step time (finite, positive) and every α (finite).
     pub fn validate(&self) -> Result<(), ParameterError> {
         ParameterError::require_positive("gait.v_hip", self.v_hip)?;

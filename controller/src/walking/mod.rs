@@ -229,6 +229,9 @@ pub struct BarrierReading {
     pub value: Option<f64>,
     /// Whether its row was in the QP that produced the torques.
     pub enforced: bool,
+    /// Whether its row was binding there (in the solution's active set): the barrier, not
+    /// the walking objective, decided the torques.
+    pub binding: bool,
 }
 
 /// What one tick produced.
@@ -421,6 +424,7 @@ impl WalkingController {
             margin: f64::NAN,
             value: None,
             enforced: false,
+            binding: false,
         };
         TickReport {
             torques: self.last_torques,
@@ -498,6 +502,7 @@ impl WalkingController {
             margin: 0.0,
             value: None,
             enforced: false,
+            binding: false,
         }; 5];
         for ((barrier, signal), (row, reading)) in Barrier::ALL
             .iter()
@@ -556,6 +561,9 @@ impl WalkingController {
             return report;
         }
         self.warm_start = Some(capped.unwrap_or(solution.active_set));
+        for (reading, row) in readings.iter_mut().zip(layout::row::CBF) {
+            reading.binding = reading.enforced && solution.active_set.contains(row);
+        }
 
         let x = &solution.x;
         let torques = Torques::from_fn(|j, _| x.get(j).copied().unwrap_or(0.0));

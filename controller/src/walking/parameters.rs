@@ -117,6 +117,42 @@ impl WalkingParameters {
         }
     }
 
+    /// The controller the project walks: the refit gait (`gaits/refit.toml`, from
+    /// `host-sim fit-gait`) with the parameters chosen for it by that command's rules:
+    /// f_l and f_u 5 mm from the nominal swing-foot path, each γ twice the largest B·Ḃ along
+    /// the nominal step (at least 1), V_max = 1.5 v_hip, ε = 1/30 (the hip speed's CLF then
+    /// returns at c₃/(2ε) = 15 1/s, the rate the fit assumed), p = (10⁶, 10⁶, 10¹⁰); contact,
+    /// domain and solver as [`Self::thesis`]; no torque bound in the QP (the gait's own
+    /// torques stay within 30 N·m).
+    #[must_use]
+    pub fn refit() -> Self {
+        Self {
+            gait: Gait::REFIT,
+            boundaries: BoundaryFunctions::REFIT,
+            barriers: BarrierParameters {
+                v_max: 0.23434819905013887,
+                gamma: [
+                    9.962060948133864,
+                    365.26197398282966,
+                    250.20888362160196,
+                    1.0,
+                    3.2095687654128313,
+                ],
+                c_nsl: 50.0,
+                k_nsl: 0.1,
+            },
+            clf: ClfParameters {
+                res_clf: ResClfSettings {
+                    epsilon: 0.03333333333333333,
+                    ..ResClfSettings::default()
+                },
+                state_weight: [1.0, 1.0, 1.0],
+                relaxation_weight: [1000000.0, 1000000.0, 10000000000.0],
+            },
+            ..Self::thesis()
+        }
+    }
+
     /// Checks every value against its range; the error names the field.
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.gait.validate()?;
@@ -155,10 +191,10 @@ impl WalkingParameters {
     }
 }
 
-/// The default is the configuration the project walks: the host's main job and the
-/// firmware both start from it, so the two run the same controller.
+/// The default is the configuration the project walks, [`WalkingParameters::refit`]: the
+/// host's main job and the firmware both start from it, so the two run the same controller.
 impl Default for WalkingParameters {
     fn default() -> Self {
-        Self::thesis()
+        Self::refit()
     }
 }

@@ -74,6 +74,9 @@ pub struct WalkSettings {
     /// How the plant and the sensors differ from what the controller assumes (nothing, by
     /// default; the robustness sweep sets it).
     pub perturbation: Perturbation,
+    /// The state to start from instead of the gait's initial condition (stance foot flat at
+    /// the origin), e.g. one off the limit cycle.
+    pub start: Option<BipedState>,
 }
 
 /// Everything by which the simulated world departs from the controller's model of it.
@@ -123,6 +126,7 @@ impl WalkSettings {
             resample_at_impact: true,
             changed_from_thesis: thesis_changes(&controller),
             perturbation: Perturbation::NONE,
+            start: None,
         }
     }
 
@@ -144,6 +148,7 @@ impl WalkSettings {
             resample_at_impact: config.simulation.resample_at_impact,
             changed_from_thesis,
             perturbation: Perturbation::NONE,
+            start: None,
         })
     }
 
@@ -451,8 +456,10 @@ pub struct WalkSummary {
     pub infeasible_ticks: usize,
     /// Ticks by status.
     pub tick_statuses: Value,
-    /// Ticks on which each barrier was active in the QP.
+    /// Ticks on which each barrier's row was in the QP (enforced).
     pub cbf_active_ticks: Value,
+    /// Ticks on which each barrier's row was binding (in the solution's active set).
+    pub cbf_binding_ticks: Value,
     /// Largest relaxation δ₁, δ₂, δ₃.
     pub max_relaxation: [f64; 3],
     /// The six joint angles of q0, θ_sa … θ_nsa.
@@ -530,19 +537,23 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
         progress,
     };
     let mut sensed = Sensed::new(recorder, perturbation.sensing);
-    let trajectory = simulator.run(
-        &mut sensed,
-        BipedState {
-            q: initial.q,
-            qd: initial.qd,
-        },
-    );
+    let start = settings.start.unwrap_or(BipedState {
+        q: initial.q,
+        qd: initial.qd,
+    });
+    let trajectory = simulator.run(&mut sensed, start);
     let recorder = sensed.into_inner();
     if let Some(bar) = &recorder.progress {
         bar.set_position(trajectory.impacts.len() as u64);
         bar.finish();
     }
-    let summary = summarise(settings, &model, &initial, &trajectory, &recorder.ticks);
+    // The summary's q0 and q̇0 are where the walk started.
+    let started = InitialCondition {
+        q: start.q,
+        qd: start.qd,
+        ..initial
+    };
+    let summary = summarise(settings, &model, &started, &trajectory, &recorder.ticks);
     Ok(WalkRun {
         settings: settings.clone(),
         model,
@@ -670,6 +681,7 @@ fn summarise(
     };
     let mut margins = serde_json::Map::new();
     let mut active = serde_json::Map::new();
+    let mut binding = serde_json::Map::new();
     for barrier in Barrier::ALL {
         let i = barrier as usize;
         let smallest = ticks
@@ -683,6 +695,11 @@ fn summarise(
             .filter(|t| t.report.barriers[i].enforced)
             .count();
         active.insert(barrier.name().into(), json!(count));
+        let binding_count = ticks
+            .iter()
+            .filter(|t| t.report.barriers[i].binding)
+            .count();
+        binding.insert(barrier.name().into(), json!(binding_count));
     }
     let checks: Vec<&QpCheck> = ticks.iter().flat_map(|t| &t.checks).collect();
     let max_deviation = settings.cross_check.then(|| {
@@ -755,6 +772,7 @@ fn summarise(
             "held_by_fault": held_by_fault,
         }),
         cbf_active_ticks: Value::Object(active),
+        cbf_binding_ticks: Value::Object(binding),
         max_relaxation,
         q0: joints(&initial.q),
         qdot0: joints(&initial.qd),

@@ -1,11 +1,12 @@
 //! `host-sim fit-gait`: refit the human-inspired gait (v_hip and the α of the four fitted
 //! outputs) to the model, and choose the controller's parameters that go with it, so that
-//! the CLF-CBF-QP walks (SPEC section 7).
+//! the CLF-CBF-QP walks (the README, "Why the thesis's gait does not walk here").
 //!
 //! # The problem
 //!
-//! Minimise the least-squares distance to the human output curves (the SPEC α sampled over
-//! the nominal step, phase-normalised; [`constraints`] states J) over
+//! Minimise the least-squares distance to the human output curves (the human-fit α of
+//! docs/conventions.md sampled over the nominal step, phase-normalised; [`constraints`]
+//! states J) over
 //! x = (v_hip, α_sk, α_nsk, α_nsl, α_tor, τ_g, p*) ∈ R²³, subject to, on the
 //! perfect-tracking step from start hip position p* whose path ends at τ_g ([`motion`]):
 //!
@@ -191,10 +192,11 @@ impl FitGaitSettings {
         }
     }
 
-    /// The compiled-in configuration with the template gait: the default base.
+    /// The thesis's configuration with the template gait: the default base (the thesis's,
+    /// not the compiled default, which is this command's own output).
     #[must_use]
     pub fn default_base() -> Config {
-        let mut base = Config::default();
+        let mut base = Config::thesis();
         let p = base.walking_parameters().ok();
         if let Some(mut p) = p {
             p.gait = TEMPLATE;
@@ -453,7 +455,7 @@ impl FitGaitRun {
         );
         let _ = writeln!(
             h,
-            "Cost: mean squared distance to the human output curves (SPEC section 5 α, phase-normalised) + {} (v_hip - 0.9337)^2 = {:.6e}.",
+            "Cost: mean squared distance to the human output curves (the human-fit α of docs/conventions.md, phase-normalised) + {} (v_hip - 0.9337)^2 = {:.6e}.",
             limits.w_speed, self.nominal.cost
         );
         if let Some(step) = self.step() {

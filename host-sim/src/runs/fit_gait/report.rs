@@ -32,7 +32,7 @@ pub fn rms_distance(gait: &Gait, tau_end: f64, samples: usize) -> [f64; 4] {
 
 /// The table "human vs refit" as Markdown: α of each output, then v_hip, step length,
 /// speed, period, τ_g and the RMS distance per output. The human curves have no periodic
-/// step on this model (SPEC section 7), so their step length and speed are left out and
+/// step on this model (see the README), so their step length and speed are left out and
 /// their period is the fit's nominal 0.57 s.
 #[must_use]
 pub fn comparison_table(refit: &Gait, step: &StepAnalysis) -> String {
@@ -52,7 +52,7 @@ pub fn comparison_table(refit: &Gait, step: &StepAnalysis) -> String {
     }
     let _ = writeln!(s);
     let rms = rms_distance(refit, step.tau_duration, 200);
-    let _ = writeln!(s, "| | human (SPEC §5) | refit |");
+    let _ = writeln!(s, "| | human fit | refit |");
     let _ = writeln!(s, "|---|---|---|");
     let _ = writeln!(
         s,
@@ -113,7 +113,7 @@ pub fn output_figure(refit: &Gait, tau_end: f64) -> Result<String, RunError> {
             x_label: "phase s (τ/τ_g; human: t/0.57 s)",
             y_label: unit,
             series: vec![
-                Series::dashed("human fit (SPEC §5)", h, colors::DESIRED),
+                Series::dashed("human fit", h, colors::DESIRED),
                 Series::solid("refit", r, colors::ACTUAL),
             ],
         })
