@@ -122,3 +122,98 @@ fn outputs_record_their_parameters_and_say_what_was_not_checked() {
     assert!(!stdout.contains("NaN"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Writes `text` to a fresh file and returns its path.
+fn config_file(name: &str, text: &str) -> PathBuf {
+    let path = fresh_dir(name).with_extension("toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_configuration_file_that_changes_one_value_walks_with_it_and_keeps_the_rest() {
+    let file = config_file("one-value", "[clf]\nepsilon = 0.05\n");
+    let dir = fresh_dir("one-value-walk");
+    let output = host_sim(&[
+        "walk",
+        "--config",
+        file.to_str().unwrap(),
+        "--steps",
+        "2",
+        "--no-clarabel",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let summary: serde_json::Value = serde_json::from_str(&read(&dir, "summary.json")).unwrap();
+    let parameters = &summary["parameters"];
+    assert_eq!(parameters["clf"]["epsilon"], 0.05);
+    // Everything else is the compiled default (the refit gait).
+    let default = controller::walking::WalkingParameters::default();
+    assert_eq!(parameters["gait"]["v_hip"], default.gait.v_hip);
+    assert_eq!(
+        parameters["contact"]["cop_margin"],
+        default.contact.cop_margin
+    );
+    assert_eq!(summary["steps_completed"], 2, "{summary}");
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+fn a_bad_configuration_file_is_a_usage_error_naming_the_field_and_its_line() {
+    for (name, text, expected) in [
+        (
+            "unknown-key",
+            "[gait]\nv_hip = 0.2\nspeed = 1\n",
+            ["speed", "line 3"],
+        ),
+        (
+            "negative-mass",
+            "name = \"x\"\n[model]\ntorso_mass = -2\n",
+            ["model.torso_mass", "line 3"],
+        ),
+        (
+            "no-ground",
+            "[boundaries]\n\na_u = 0.5\n",
+            ["boundaries.a_u", "line 3"],
+        ),
+        (
+            "wrong-type",
+            "[clf]\nepsilon = \"small\"\n",
+            ["epsilon", "line 2"],
+        ),
+    ] {
+        let file = config_file(name, text);
+        let dir = fresh_dir(&format!("{name}-walk"));
+        let output = host_sim(&[
+            "walk",
+            "--config",
+            file.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        let message = stderr(&output);
+        assert_eq!(output.status.code(), Some(2), "{name}: {message}");
+        for piece in expected {
+            assert!(
+                message.contains(piece),
+                "{name}: {piece:?} not in {message}"
+            );
+        }
+        assert!(!dir.exists(), "{name}: the run wrote {}", dir.display());
+        std::fs::remove_file(&file).unwrap();
+    }
+    for shard in ["2/2", "1", "x/3"] {
+        let output = host_sim(&["sweep", "--shard", shard, "--out", "/nonexistent/sweep"]);
+        assert_eq!(output.status.code(), Some(2), "{shard}");
+        assert!(
+            stderr(&output).contains("i/n"),
+            "{shard}: {}",
+            stderr(&output)
+        );
+    }
+    let missing = host_sim(&["walk", "--config", "/nonexistent/amber2.toml"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(stderr(&missing).contains("/nonexistent/amber2.toml"));
+}
