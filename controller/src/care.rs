@@ -18,6 +18,9 @@ use core::fmt;
 use nalgebra::SMatrix;
 
 use crate::ParameterError;
+use crate::dense::fixed::{
+    add, identity, inverse, is_positive_definite, mul, norm, scale, sub, transpose,
+};
 
 /// Settings of the doubling iteration.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -136,23 +139,25 @@ pub fn solve_care<const N: usize, const M: usize>(
         return Err(CareError::InvalidInput);
     }
     settings.validate().map_err(CareError::Settings)?;
-    if (q - q.transpose()).norm() > 1e-12 * q.norm().max(1.0) {
+    if norm(&sub(q, &transpose(q))) > 1e-12 * norm(q).max(1.0) {
         return Err(CareError::AsymmetricWeight);
     }
-    let shift = settings.shift.unwrap_or(1.0 + f.norm());
-    let (mut p, mut iterations) = doubling(f, g, q, shift, settings)?;
+    let shift = settings.shift.unwrap_or(1.0 + norm(f));
+    let gram = mul(g, &transpose(g));
+    let (mut p, mut iterations) = doubling(f, &gram, q, shift, settings)?;
     let mut residual = care_relative_residual(f, g, q, &p);
     // Defect correction: P + X solves the CARE iff X solves the CARE of the closed loop
     // F − GGᵀP with the (tiny, indefinite) residual as weight. One or two passes recover
     // the digits ill-conditioned problems (large P) lose in the first.
     for _pass in 0..2 {
-        let closed_loop = f - g * g.transpose() * p;
-        let defect = f.transpose() * p + p * f - p * g * g.transpose() * p + q;
-        let defect = (defect + defect.transpose()) * 0.5;
-        let Ok((correction, steps)) = doubling(&closed_loop, g, &defect, shift, settings) else {
+        let closed_loop = sub(f, &mul(&gram, &p));
+        let defect = residual_matrix(f, g, q, &p);
+        let defect = scale(&add(&defect, &transpose(&defect)), 0.5);
+        let Ok((correction, steps)) = doubling(&closed_loop, &gram, &defect, shift, settings)
+        else {
             break;
         };
-        let candidate = p + correction;
+        let candidate = add(&p, &correction);
         let candidate_residual = care_relative_residual(f, g, q, &candidate);
         // A NaN residual fails this comparison too.
         if candidate_residual.partial_cmp(&residual) != Some(core::cmp::Ordering::Less) {
@@ -162,7 +167,7 @@ pub fn solve_care<const N: usize, const M: usize>(
         residual = candidate_residual;
         iterations += steps;
     }
-    if p.cholesky().is_none() {
+    if !is_positive_definite(&p) {
         return Err(CareError::NotPositiveDefinite);
     }
     Ok(CareSolution {
@@ -172,30 +177,39 @@ pub fn solve_care<const N: usize, const M: usize>(
     })
 }
 
-/// The doubling iteration proper: the symmetric limit of Hₖ and the steps taken.
-fn doubling<const N: usize, const M: usize>(
+/// The doubling iteration proper on (F, GGᵀ, Q): the symmetric limit of Hₖ and the steps
+/// taken.
+///
+/// Every product is written in the order the nalgebra expression it replaced associated it
+/// (left to right), so the iterates are bit for bit those of that expression.
+fn doubling<const N: usize>(
     f: &SMatrix<f64, N, N>,
-    g: &SMatrix<f64, N, M>,
+    gram: &SMatrix<f64, N, N>,
     q: &SMatrix<f64, N, N>,
     shift: f64,
     settings: &CareSettings,
 ) -> Result<(SMatrix<f64, N, N>, usize), CareError> {
-    let identity = SMatrix::<f64, N, N>::identity();
-    let gram = g * g.transpose();
+    let identity = identity::<N>();
 
     // Cayley transform of the Hamiltonian [F, −GGᵀ; −Q, −Fᵀ] with shift r.
-    let f_shifted = f - identity * shift;
+    let f_shifted = sub(f, &scale(&identity, shift));
     let singular = CareError::SingularShift { shift };
-    let f_shifted_inv = f_shifted.try_inverse().ok_or(singular)?;
-    let w = (f_shifted.transpose() + q * f_shifted_inv * gram)
-        .try_inverse()
-        .ok_or(singular)?;
-    let v = (f_shifted + gram * f_shifted_inv.transpose() * q)
-        .try_inverse()
-        .ok_or(singular)?;
-    let mut a_k = identity + v * (2.0 * shift);
-    let mut g_k = f_shifted_inv * gram * w * (2.0 * shift);
-    let mut h_k = w * q * f_shifted_inv * (2.0 * shift);
+    let f_shifted_inv = inverse(&f_shifted).ok_or(singular)?;
+    // W = (F_rᵀ + Q F_r⁻¹ GGᵀ)⁻¹, V = (F_r + GGᵀ F_r⁻ᵀ Q)⁻¹.
+    let w = inverse(&add(
+        &transpose(&f_shifted),
+        &mul(&mul(q, &f_shifted_inv), gram),
+    ))
+    .ok_or(singular)?;
+    let v = inverse(&add(
+        &f_shifted,
+        &mul(&mul(gram, &transpose(&f_shifted_inv)), q),
+    ))
+    .ok_or(singular)?;
+    let two_r = 2.0 * shift;
+    let mut a_k = add(&identity, &scale(&v, two_r));
+    let mut g_k = scale(&mul(&mul(&f_shifted_inv, gram), &w), two_r);
+    let mut h_k = scale(&mul(&mul(&w, q), &f_shifted_inv), two_r);
 
     let mut iterations = 0;
     let mut change = f64::INFINITY;
@@ -204,15 +218,18 @@ fn doubling<const N: usize, const M: usize>(
             return Err(CareError::NotConverged { iterations, change });
         }
         iterations += 1;
-        let inner = (identity + g_k * h_k)
-            .try_inverse()
-            .ok_or(CareError::SingularIteration {
+        let inner =
+            inverse(&add(&identity, &mul(&g_k, &h_k))).ok_or(CareError::SingularIteration {
                 iteration: iterations,
             })?;
-        let a_next = a_k * inner * a_k;
-        let g_next = g_k + a_k * inner * g_k * a_k.transpose();
-        let h_next = h_k + a_k.transpose() * h_k * inner * a_k;
-        change = (h_next - h_k).norm() / h_next.norm().max(f64::MIN_POSITIVE);
+        // A_{k+1} = A (I + GH)⁻¹ A; G_{k+1} = G + A (I + GH)⁻¹ G Aᵀ;
+        // H_{k+1} = H + Aᵀ H (I + GH)⁻¹ A.
+        let a_inner = mul(&a_k, &inner);
+        let a_t = transpose(&a_k);
+        let a_next = mul(&a_inner, &a_k);
+        let g_next = add(&g_k, &mul(&mul(&a_inner, &g_k), &a_t));
+        let h_next = add(&h_k, &mul(&mul(&mul(&a_t, &h_k), &inner), &a_k));
+        change = norm(&sub(&h_next, &h_k)) / norm(&h_next).max(f64::MIN_POSITIVE);
         if !change.is_finite() {
             return Err(CareError::SingularIteration {
                 iteration: iterations,
@@ -223,7 +240,19 @@ fn doubling<const N: usize, const M: usize>(
         h_k = h_next;
     }
 
-    Ok(((h_k + h_k.transpose()) * 0.5, iterations))
+    Ok((scale(&add(&h_k, &transpose(&h_k)), 0.5), iterations))
+}
+
+/// FᵀP + PF − PGGᵀP + Q, summed left to right.
+fn residual_matrix<const N: usize, const M: usize>(
+    f: &SMatrix<f64, N, N>,
+    g: &SMatrix<f64, N, M>,
+    q: &SMatrix<f64, N, N>,
+    p: &SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
+    let quadratic = mul(&mul(&mul(p, g), &transpose(g)), p);
+    let linear = add(&mul(&transpose(f), p), &mul(p, f));
+    add(&sub(&linear, &quadratic), q)
 }
 
 /// ‖FᵀP + PF − PGGᵀP + Q‖_F / (‖FᵀP‖_F + ‖PF‖_F + ‖PGGᵀP‖_F + ‖Q‖_F).
@@ -234,13 +263,13 @@ pub fn care_relative_residual<const N: usize, const M: usize>(
     q: &SMatrix<f64, N, N>,
     p: &SMatrix<f64, N, N>,
 ) -> f64 {
-    let ft_p = f.transpose() * p;
-    let p_f = p * f;
-    let pg = p * g;
-    let quadratic = pg * pg.transpose();
-    let residual = ft_p + p_f - quadratic + q;
-    let scale = ft_p.norm() + p_f.norm() + quadratic.norm() + q.norm();
-    residual.norm() / scale.max(f64::MIN_POSITIVE)
+    let ft_p = mul(&transpose(f), p);
+    let p_f = mul(p, f);
+    let pg = mul(p, g);
+    let quadratic = mul(&pg, &transpose(&pg));
+    let residual = add(&sub(&add(&ft_p, &p_f), &quadratic), q);
+    let scale = norm(&ft_p) + norm(&p_f) + norm(&quadratic) + norm(q);
+    norm(&residual) / scale.max(f64::MIN_POSITIVE)
 }
 
 #[cfg(test)]

@@ -18,6 +18,7 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::ParameterError;
 use crate::care::{CareError, CareSettings, solve_care};
+use crate::dense::fixed as dense;
 use crate::spectrum::symmetric_eigenvalue_range;
 
 /// Why a RES-CLF could not be built.
@@ -194,8 +195,13 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         let scaling =
             SVector::<f64, N>::from_fn(|i, _| if positions[i] { 1.0 / epsilon } else { 1.0 });
         let scaling = SMatrix::<f64, N, N>::from_diagonal(&scaling);
-        let p_epsilon = scaling * care.p * scaling;
-        let drift_form = f.transpose() * p_epsilon + p_epsilon * f;
+        // Set-up arithmetic through the out-of-line kernels (one copy for every N), in the
+        // order of the expressions S P S and FᵀP_ε + P_εF.
+        let p_epsilon = dense::mul(&dense::mul(&scaling, &care.p), &scaling);
+        let drift_form = dense::add(
+            &dense::mul(&dense::transpose(&f), &p_epsilon),
+            &dense::mul(&p_epsilon, &f),
+        );
         Ok(Self {
             f,
             g,

@@ -11,6 +11,7 @@ pub mod barrier;
 pub mod biped;
 pub mod care;
 pub mod clf;
+mod dense;
 mod error;
 pub mod example;
 pub mod integrate;
