@@ -37,6 +37,16 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// Every field zero: not valid (see [`Solver::zeroed`](crate::Solver::zeroed), whose
+    /// storage holds it until set up).
+    pub(crate) const ZEROED: Self = Self {
+        max_iterations: 0,
+        feasibility_tolerance: 0.0,
+        dependency_tolerance: 0.0,
+        symmetry_tolerance: 0.0,
+        equilibrate: false,
+    };
+
     /// Checks every field against its documented range.
     pub fn validate(&self) -> Result<(), SettingsError> {
         if self.max_iterations == 0 {

@@ -176,12 +176,24 @@ pub struct Solver<const N: usize, const ME: usize, const MI: usize> {
 impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// Validates `settings` and reserves the scratch memory.
     pub fn new(settings: Settings) -> Result<Self, SettingsError> {
-        settings.validate()?;
-        Ok(Self {
-            settings,
-            col_scale: [1.0; N],
-            eq_scale: [1.0; ME],
-            in_scale: [1.0; MI],
+        let mut solver = Self::zeroed();
+        solver.set_up(settings)?;
+        Ok(solver)
+    }
+
+    /// A solver's storage with every byte zero, settings included, to be set up in place by
+    /// [`Solver::set_up`]. For a firmware: a `static` initialised with it lies in `.bss`
+    /// (no flash), and setting it up in place puts no copy of its kilobytes on the stack, as
+    /// [`Solver::new`]'s return value would. Its zero settings are not valid (a zero
+    /// iteration cap), so before `set_up` a [`Solver::solve`] answers with a status, never a
+    /// panic, but not a solution: set it up first.
+    #[must_use]
+    pub const fn zeroed() -> Self {
+        Self {
+            settings: Settings::ZEROED,
+            col_scale: [0.0; N],
+            eq_scale: [0.0; ME],
+            in_scale: [0.0; MI],
             eq_normal: [[0.0; N]; ME],
             eq_bound: [0.0; ME],
             in_normal: [[0.0; N]; MI],
@@ -189,14 +201,14 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             in_threshold: [0.0; MI],
             in_norm_max: 0.0,
             scan_margin: 0.0,
-            refine_step: f64::INFINITY,
+            refine_step: 0.0,
             elimination: [[0.0; N]; N],
             lin: [0.0; N],
             inverse_sqrt_pivot: [0.0; N],
             j: [[0.0; N]; N],
             r: [[0.0; N]; N],
             r_inverse_diagonal: [0.0; N],
-            r_norm: 1.0,
+            r_norm: 0.0,
             x: [0.0; N],
             rho: 0.0,
             u: [0.0; N],
@@ -211,7 +223,47 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             z: [0.0; N],
             dual_step: [0.0; N],
             iterations: 0,
-        })
+        }
+    }
+
+    /// Validates `settings` and sets the solver up in place, exactly as [`Solver::new`]
+    /// builds one. On an error the solver is left as it was.
+    pub fn set_up(&mut self, settings: Settings) -> Result<(), SettingsError> {
+        settings.validate()?;
+        self.settings = settings;
+        self.col_scale = [1.0; N];
+        self.eq_scale = [1.0; ME];
+        self.in_scale = [1.0; MI];
+        self.eq_normal = [[0.0; N]; ME];
+        self.eq_bound = [0.0; ME];
+        self.in_normal = [[0.0; N]; MI];
+        self.in_bound = [0.0; MI];
+        self.in_threshold = [0.0; MI];
+        self.in_norm_max = 0.0;
+        self.scan_margin = 0.0;
+        self.refine_step = f64::INFINITY;
+        self.elimination = [[0.0; N]; N];
+        self.lin = [0.0; N];
+        self.inverse_sqrt_pivot = [0.0; N];
+        self.j = [[0.0; N]; N];
+        self.r = [[0.0; N]; N];
+        self.r_inverse_diagonal = [0.0; N];
+        self.r_norm = 1.0;
+        self.x = [0.0; N];
+        self.rho = 0.0;
+        self.u = [0.0; N];
+        self.active = [Row::Equality(0); N];
+        self.n_active = 0;
+        self.n_active_eq = 0;
+        self.in_active = [false; MI];
+        self.eq_redundant = [false; ME];
+        self.d = [0.0; N];
+        self.d_inside_squared = 0.0;
+        self.d_outside_squared = 0.0;
+        self.z = [0.0; N];
+        self.dual_step = [0.0; N];
+        self.iterations = 0;
+        Ok(())
     }
 
     /// The settings this solver was built with.

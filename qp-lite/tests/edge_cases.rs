@@ -416,3 +416,47 @@ fn status_messages_name_the_problem() {
         "infeasible: inequality 4 cannot be met with the active constraints"
     );
 }
+
+/// A solver set up in place from zeroed storage (the firmware's way, no stack copy) solves
+/// exactly as one from `new`, cold and warm; a bad setting is refused and changes nothing;
+/// and zeroed storage that was never set up answers with a status instead of panicking.
+#[test]
+fn a_solver_set_up_in_place_is_the_solver_new_builds() {
+    // min ½‖x − (2, 2)‖² subject to x0 + x1 = 1 + x2, x0 ≤ 0.2, x2 ≥ 0.
+    let mut problem = Problem::<3, 1, 2>::zeroed();
+    problem.hessian = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    problem.linear = [-2.0, -2.0, 0.0];
+    problem.eq_matrix = [[1.0, 1.0, -1.0]];
+    problem.eq_rhs = [1.0];
+    problem.ineq_matrix = [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0]];
+    problem.ineq_rhs = [0.2, 0.0];
+    let mut built = solver::<3, 1, 2>();
+    let mut in_place = Solver::<3, 1, 2>::zeroed();
+    assert_eq!(
+        in_place.solve(&problem, None).status,
+        Status::MaxIterations,
+        "never set up: a status, no solution"
+    );
+    in_place.set_up(Settings::default()).unwrap();
+    let cold = built.solve(&problem, None);
+    assert_eq!(cold.status, Status::Solved);
+    let bits = |s: &qp_lite::Solution<3, 1, 2>| {
+        let mut v: Vec<u64> = s.x.iter().map(|x| x.to_bits()).collect();
+        v.extend(s.ineq_multipliers.iter().map(|x| x.to_bits()));
+        v.extend(s.eq_multipliers.iter().map(|x| x.to_bits()));
+        v
+    };
+    assert_eq!(bits(&in_place.solve(&problem, None)), bits(&cold));
+    let warm = built.solve(&problem, Some(&cold.active_set));
+    assert_eq!(
+        bits(&in_place.solve(&problem, Some(&cold.active_set))),
+        bits(&warm)
+    );
+    let bad = Settings {
+        max_iterations: 0,
+        ..Settings::default()
+    };
+    assert_eq!(in_place.set_up(bad), Err(SettingsError::ZeroIterationCap));
+    assert_eq!(in_place.settings(), &Settings::default(), "left as it was");
+    assert_eq!(bits(&in_place.solve(&problem, None)), bits(&cold));
+}
