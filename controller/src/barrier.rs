@@ -123,6 +123,9 @@ pub struct BacksteppingCbf<const N: usize> {
 }
 
 impl<const N: usize> BacksteppingCbf<N> {
+    /// γ = 0: the storage of a controller that is not set up yet, never evaluated.
+    pub(crate) const UNSET: Self = Self { gamma: 0.0 };
+
     /// A barrier with class-K gain γ in Ḃ ≤ γ/B. Relative degrees outside 1..=7 do not
     /// compile.
     pub fn new(gamma: f64) -> Result<Self, ParameterError> {

@@ -18,9 +18,7 @@ use core::fmt;
 use nalgebra::SMatrix;
 
 use crate::ParameterError;
-use crate::dense::fixed::{
-    add, identity, inverse, is_positive_definite, mul, norm, scale, sub, transpose,
-};
+use crate::dense;
 
 /// Settings of the doubling iteration.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -127,132 +125,45 @@ pub struct CareSolution<const N: usize> {
     pub iterations: usize,
 }
 
+/// n × n buffers of scratch a solve uses: the doubling's eight, which the defect
+/// correction also builds its inputs in.
+const SCRATCH: usize = 8;
+
 /// Solves FᵀP + PF − PGGᵀP + Q = 0 for the stabilising P (F − GGᵀP Hurwitz).
+///
+/// Generic only at its edges: the work is done by one copy of the code for every size, on
+/// column-major slices of a workspace on the stack (eight N × N buffers and two N × M,
+/// 4.5 KiB at N = 8, M = 4), every intermediate written into a buffer that is then reused.
+/// So the set-up path needs neither a copy of the solver per size in flash nor a stack slot
+/// per temporary. Every product, sum and inverse is formed in the order the nalgebra
+/// expression it replaced associated it (left to right; the comments give each), so the
+/// results are bit for bit those of that expression.
+// Out of line, so that each size's workspace is on the stack only while that size is solved.
+#[inline(never)]
 pub fn solve_care<const N: usize, const M: usize>(
     f: &SMatrix<f64, N, N>,
     g: &SMatrix<f64, N, M>,
     q: &SMatrix<f64, N, N>,
     settings: &CareSettings,
 ) -> Result<CareSolution<N>, CareError> {
-    let finite = |values: &[f64]| values.iter().all(|v| v.is_finite());
-    if !finite(f.as_slice()) || !finite(g.as_slice()) || !finite(q.as_slice()) {
-        return Err(CareError::InvalidInput);
-    }
-    settings.validate().map_err(CareError::Settings)?;
-    if norm(&sub(q, &transpose(q))) > 1e-12 * norm(q).max(1.0) {
-        return Err(CareError::AsymmetricWeight);
-    }
-    let shift = settings.shift.unwrap_or(1.0 + norm(f));
-    let gram = mul(g, &transpose(g));
-    let (mut p, mut iterations) = doubling(f, &gram, q, shift, settings)?;
-    let mut residual = care_relative_residual(f, g, q, &p);
-    // Defect correction: P + X solves the CARE iff X solves the CARE of the closed loop
-    // F − GGᵀP with the (tiny, indefinite) residual as weight. One or two passes recover
-    // the digits ill-conditioned problems (large P) lose in the first.
-    for _pass in 0..2 {
-        let closed_loop = sub(f, &mul(&gram, &p));
-        let defect = residual_matrix(f, g, q, &p);
-        let defect = scale(&add(&defect, &transpose(&defect)), 0.5);
-        let Ok((correction, steps)) = doubling(&closed_loop, &gram, &defect, shift, settings)
-        else {
-            break;
-        };
-        let candidate = add(&p, &correction);
-        let candidate_residual = care_relative_residual(f, g, q, &candidate);
-        // A NaN residual fails this comparison too.
-        if candidate_residual.partial_cmp(&residual) != Some(core::cmp::Ordering::Less) {
-            break;
-        }
-        p = candidate;
-        residual = candidate_residual;
-        iterations += steps;
-    }
-    if !is_positive_definite(&p) {
-        return Err(CareError::NotPositiveDefinite);
-    }
+    let mut square = [[[0.0; N]; N]; SCRATCH];
+    let mut wide = [[[0.0; N]; M]; 2];
+    let mut p = SMatrix::<f64, N, N>::zeros();
+    let (relative_residual, iterations) = solve(
+        Shape { n: N, m: M },
+        f.as_slice(),
+        g.as_slice(),
+        q.as_slice(),
+        settings,
+        p.as_mut_slice(),
+        square.as_flattened_mut().as_flattened_mut(),
+        wide.as_flattened_mut().as_flattened_mut(),
+    )?;
     Ok(CareSolution {
         p,
-        relative_residual: residual,
+        relative_residual,
         iterations,
     })
-}
-
-/// The doubling iteration proper on (F, GGᵀ, Q): the symmetric limit of Hₖ and the steps
-/// taken.
-///
-/// Every product is written in the order the nalgebra expression it replaced associated it
-/// (left to right), so the iterates are bit for bit those of that expression.
-fn doubling<const N: usize>(
-    f: &SMatrix<f64, N, N>,
-    gram: &SMatrix<f64, N, N>,
-    q: &SMatrix<f64, N, N>,
-    shift: f64,
-    settings: &CareSettings,
-) -> Result<(SMatrix<f64, N, N>, usize), CareError> {
-    let identity = identity::<N>();
-
-    // Cayley transform of the Hamiltonian [F, −GGᵀ; −Q, −Fᵀ] with shift r.
-    let f_shifted = sub(f, &scale(&identity, shift));
-    let singular = CareError::SingularShift { shift };
-    let f_shifted_inv = inverse(&f_shifted).ok_or(singular)?;
-    // W = (F_rᵀ + Q F_r⁻¹ GGᵀ)⁻¹, V = (F_r + GGᵀ F_r⁻ᵀ Q)⁻¹.
-    let w = inverse(&add(
-        &transpose(&f_shifted),
-        &mul(&mul(q, &f_shifted_inv), gram),
-    ))
-    .ok_or(singular)?;
-    let v = inverse(&add(
-        &f_shifted,
-        &mul(&mul(gram, &transpose(&f_shifted_inv)), q),
-    ))
-    .ok_or(singular)?;
-    let two_r = 2.0 * shift;
-    let mut a_k = add(&identity, &scale(&v, two_r));
-    let mut g_k = scale(&mul(&mul(&f_shifted_inv, gram), &w), two_r);
-    let mut h_k = scale(&mul(&mul(&w, q), &f_shifted_inv), two_r);
-
-    let mut iterations = 0;
-    let mut change = f64::INFINITY;
-    while change > settings.tolerance {
-        if iterations == settings.max_iterations {
-            return Err(CareError::NotConverged { iterations, change });
-        }
-        iterations += 1;
-        let inner =
-            inverse(&add(&identity, &mul(&g_k, &h_k))).ok_or(CareError::SingularIteration {
-                iteration: iterations,
-            })?;
-        // A_{k+1} = A (I + GH)⁻¹ A; G_{k+1} = G + A (I + GH)⁻¹ G Aᵀ;
-        // H_{k+1} = H + Aᵀ H (I + GH)⁻¹ A.
-        let a_inner = mul(&a_k, &inner);
-        let a_t = transpose(&a_k);
-        let a_next = mul(&a_inner, &a_k);
-        let g_next = add(&g_k, &mul(&mul(&a_inner, &g_k), &a_t));
-        let h_next = add(&h_k, &mul(&mul(&mul(&a_t, &h_k), &inner), &a_k));
-        change = norm(&sub(&h_next, &h_k)) / norm(&h_next).max(f64::MIN_POSITIVE);
-        if !change.is_finite() {
-            return Err(CareError::SingularIteration {
-                iteration: iterations,
-            });
-        }
-        a_k = a_next;
-        g_k = g_next;
-        h_k = h_next;
-    }
-
-    Ok((scale(&add(&h_k, &transpose(&h_k)), 0.5), iterations))
-}
-
-/// FᵀP + PF − PGGᵀP + Q, summed left to right.
-fn residual_matrix<const N: usize, const M: usize>(
-    f: &SMatrix<f64, N, N>,
-    g: &SMatrix<f64, N, M>,
-    q: &SMatrix<f64, N, N>,
-    p: &SMatrix<f64, N, N>,
-) -> SMatrix<f64, N, N> {
-    let quadratic = mul(&mul(&mul(p, g), &transpose(g)), p);
-    let linear = add(&mul(&transpose(f), p), &mul(p, f));
-    add(&sub(&linear, &quadratic), q)
 }
 
 /// ‖FᵀP + PF − PGGᵀP + Q‖_F / (‖FᵀP‖_F + ‖PF‖_F + ‖PGGᵀP‖_F + ‖Q‖_F).
@@ -263,13 +174,303 @@ pub fn care_relative_residual<const N: usize, const M: usize>(
     q: &SMatrix<f64, N, N>,
     p: &SMatrix<f64, N, N>,
 ) -> f64 {
-    let ft_p = mul(&transpose(f), p);
-    let p_f = mul(p, f);
-    let pg = mul(p, g);
-    let quadratic = mul(&pg, &transpose(&pg));
-    let residual = add(&sub(&add(&ft_p, &p_f), &quadratic), q);
-    let scale = norm(&ft_p) + norm(&p_f) + norm(&quadratic) + norm(q);
-    norm(&residual) / scale.max(f64::MIN_POSITIVE)
+    let mut square = [[[0.0; N]; N]; 2];
+    let mut wide = [[[0.0; N]; M]; 2];
+    relative_residual(
+        Shape { n: N, m: M },
+        f.as_slice(),
+        g.as_slice(),
+        q.as_slice(),
+        p.as_slice(),
+        square.as_flattened_mut().as_flattened_mut(),
+        wide.as_flattened_mut().as_flattened_mut(),
+    )
+    .unwrap_or(f64::NAN)
+}
+
+/// The problem's sizes: F is n × n, G is n × m.
+#[derive(Clone, Copy)]
+struct Shape {
+    n: usize,
+    m: usize,
+}
+
+/// `$name`s: disjoint n × n buffers from the front of `$work`; a workspace too small
+/// returns `$error` (never: the callers size it).
+macro_rules! buffers {
+    ($work:expr, $n:expr, $error:expr, [$($name:ident),+]) => {
+        let mut chunks = $work.chunks_exact_mut(($n * $n).max(1));
+        $(let Some($name) = chunks.next() else { return Err($error) };)+
+    };
+}
+
+/// The solve on slices: `p` receives the solution; returns its relative residual and the
+/// doubling steps taken. `work` holds [`SCRATCH`] n × n buffers, `wide` two n × m.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn solve(
+    shape: Shape,
+    f: &[f64],
+    g: &[f64],
+    q: &[f64],
+    settings: &CareSettings,
+    p: &mut [f64],
+    work: &mut [f64],
+    wide: &mut [f64],
+) -> Result<(f64, usize), CareError> {
+    let n = shape.n;
+    let invalid = CareError::InvalidInput;
+    let finite = |values: &[f64]| values.iter().all(|v| v.is_finite());
+    if !finite(f) || !finite(g) || !finite(q) {
+        return Err(invalid);
+    }
+    settings.validate().map_err(CareError::Settings)?;
+    {
+        buffers!(work, n, invalid, [b0, b1, b2]);
+        // (Q − Qᵀ).norm() > 1e-12 · Q.norm().max(1)
+        dense::transpose(b0, q, n);
+        dense::sub(b1, q, b0);
+        if dense::norm(b1, n) > 1e-12 * dense::norm(q, n).max(1.0) {
+            return Err(CareError::AsymmetricWeight);
+        }
+        // The doubling's inputs: F, G · Gᵀ, Q.
+        dense::copy(b0, f);
+        gram(shape, g, b1, wide)?;
+        dense::copy(b2, q);
+    }
+    let shift = settings.shift.unwrap_or(1.0 + dense::norm(f, n));
+    let mut iterations = doubling(n, shift, settings, work)?;
+    {
+        buffers!(work, n, invalid, [limit]);
+        dense::copy(p, limit);
+    }
+    let mut residual = relative_residual(shape, f, g, q, p, work, wide)?;
+    // Defect correction: P + X solves the CARE iff X solves the CARE of the closed loop
+    // F − GGᵀP with the (tiny, indefinite) residual as weight. One or two passes recover the
+    // digits ill-conditioned problems (large P) lose in the first.
+    for _pass in 0..2 {
+        {
+            buffers!(work, n, invalid, [b0, b1, b2, b3, b4, b5]);
+            // The doubling's inputs: F − (GGᵀ · P), G · Gᵀ, and (D + Dᵀ) · 0.5 with
+            // D = FᵀP + PF − PGGᵀP + Q.
+            gram(shape, g, b1, wide)?;
+            dense::mul(b3, b1, p, n, n);
+            dense::sub(b0, f, b3);
+            residual_matrix(shape, f, g, q, p, b4, b3, b5, wide)?;
+            dense::transpose(b3, b4, n);
+            dense::add(b5, b4, b3);
+            dense::scale(b2, b5, 0.5);
+        }
+        let Ok(steps) = doubling(n, shift, settings, work) else {
+            break;
+        };
+        let Some((candidate, rest)) = work.split_at_mut_checked(n * n) else {
+            return Err(invalid);
+        };
+        // P + X
+        dense::add_assign(candidate, p);
+        let candidate_residual = relative_residual(shape, f, g, q, candidate, rest, wide)?;
+        // A NaN residual fails this comparison too.
+        if candidate_residual.partial_cmp(&residual) != Some(core::cmp::Ordering::Less) {
+            break;
+        }
+        dense::copy(p, candidate);
+        residual = candidate_residual;
+        iterations += steps;
+    }
+    buffers!(work, n, invalid, [scratch]);
+    if !dense::is_positive_definite(p, scratch, n) {
+        return Err(CareError::NotPositiveDefinite);
+    }
+    Ok((residual, iterations))
+}
+
+/// G · Gᵀ into `out` (Gᵀ in `wide`'s second n × m).
+fn gram(shape: Shape, g: &[f64], out: &mut [f64], wide: &mut [f64]) -> Result<(), CareError> {
+    let Shape { n, m } = shape;
+    let Some((_, gt)) = wide.split_at_mut_checked(n * m) else {
+        return Err(CareError::InvalidInput);
+    };
+    dense::transpose(gt, g, n);
+    dense::mul(out, g, gt, n, m);
+    Ok(())
+}
+
+/// The doubling iteration proper. On entry the first three n × n buffers of `work` hold F,
+/// GGᵀ and Q (they are consumed); on return the first holds the symmetric limit of Hₖ.
+/// Returns the steps taken. `work` holds [`SCRATCH`] n × n buffers.
+#[inline(never)]
+fn doubling(
+    n: usize,
+    shift: f64,
+    settings: &CareSettings,
+    work: &mut [f64],
+) -> Result<usize, CareError> {
+    let singular = CareError::SingularShift { shift };
+    buffers!(
+        work,
+        n,
+        CareError::InvalidInput,
+        [b0, b1, b2, b3, b4, b5, b6, b7]
+    );
+    let (f, gram, q) = (b0, b1, b2);
+    // Cayley transform of the Hamiltonian [F, −GGᵀ; −Q, −Fᵀ] with shift r.
+    // F_r = F − I·r (b4), F_r⁻¹ (b5)
+    dense::identity(b3, n);
+    dense::scale_assign(b3, shift);
+    dense::sub(b4, f, b3);
+    dense::copy(b5, b4);
+    if !dense::invert(b5, b3, n) {
+        return Err(singular);
+    }
+    // W = (F_rᵀ + (Q · F_r⁻¹) · GGᵀ)⁻¹ (in F's buffer, b0)
+    dense::mul(b3, q, b5, n, n);
+    dense::mul(b6, b3, gram, n, n);
+    dense::transpose(b3, b4, n);
+    let w = f;
+    dense::add(w, b3, b6);
+    if !dense::invert(w, b3, n) {
+        return Err(singular);
+    }
+    // V = (F_r + (GGᵀ · F_r⁻ᵀ) · Q)⁻¹ (b7)
+    dense::transpose(b3, b5, n);
+    dense::mul(b6, gram, b3, n, n);
+    dense::mul(b3, b6, q, n, n);
+    dense::add(b7, b4, b3);
+    if !dense::invert(b7, b3, n) {
+        return Err(singular);
+    }
+    let two_r = 2.0 * shift;
+    // A = I + V · 2r (b6)
+    dense::scale(b3, b7, two_r);
+    dense::identity(b4, n);
+    dense::add(b6, b4, b3);
+    // G = ((F_r⁻¹ · GGᵀ) · W) · 2r (b7)
+    dense::mul(b3, b5, gram, n, n);
+    dense::mul(b4, b3, w, n, n);
+    dense::scale(b7, b4, two_r);
+    // H = ((W · Q) · F_r⁻¹) · 2r (in GGᵀ's buffer, b1)
+    dense::mul(b3, w, q, n, n);
+    dense::mul(b4, b3, b5, n, n);
+    let h = gram;
+    dense::scale(h, b4, two_r);
+    let (a, g) = (b6, b7);
+    // Free from here: b0 (W), b2 (Q), b3, b4, b5 (F_r⁻¹).
+    let (b0, b2) = (w, q);
+
+    let mut iterations = 0;
+    let mut change = f64::INFINITY;
+    while change > settings.tolerance {
+        if iterations == settings.max_iterations {
+            return Err(CareError::NotConverged { iterations, change });
+        }
+        iterations += 1;
+        let not_regular = CareError::SingularIteration {
+            iteration: iterations,
+        };
+        // (I + G · H)⁻¹ (b3)
+        dense::mul(b0, g, h, n, n);
+        dense::identity(b2, n);
+        dense::add(b3, b2, b0);
+        if !dense::invert(b3, b0, n) {
+            return Err(not_regular);
+        }
+        // A · (I + GH)⁻¹ (b0), Aᵀ (b2)
+        dense::mul(b0, a, b3, n, n);
+        dense::transpose(b2, a, n);
+        // G ← G + ((A(I + GH)⁻¹) · G) · Aᵀ
+        dense::mul(b4, b0, g, n, n);
+        dense::mul(b5, b4, b2, n, n);
+        dense::add_assign(g, b5);
+        // H_next = H + ((Aᵀ · H) · (I + GH)⁻¹) · A (b5)
+        dense::mul(b4, b2, h, n, n);
+        dense::mul(b5, b4, b3, n, n);
+        dense::mul(b4, b5, a, n, n);
+        dense::add(b5, h, b4);
+        // ‖H_next − H‖ / max(‖H_next‖, MIN_POSITIVE)
+        dense::sub(b4, b5, h);
+        change = dense::norm(b4, n) / dense::norm(b5, n).max(f64::MIN_POSITIVE);
+        if !change.is_finite() {
+            return Err(not_regular);
+        }
+        dense::copy(h, b5);
+        // A ← (A(I + GH)⁻¹) · A
+        dense::mul(b4, b0, a, n, n);
+        dense::copy(a, b4);
+    }
+    // (H + Hᵀ) · 0.5 into the first buffer (b0).
+    dense::transpose(b2, h, n);
+    dense::add(b3, h, b2);
+    dense::scale(b0, b3, 0.5);
+    Ok(iterations)
+}
+
+/// FᵀP + PF − PGGᵀP + Q into `out`, summed left to right; `t`, `u` and `wide` are scratch.
+#[allow(clippy::too_many_arguments)]
+fn residual_matrix(
+    shape: Shape,
+    f: &[f64],
+    g: &[f64],
+    q: &[f64],
+    p: &[f64],
+    out: &mut [f64],
+    t: &mut [f64],
+    u: &mut [f64],
+    wide: &mut [f64],
+) -> Result<(), CareError> {
+    let Shape { n, m } = shape;
+    let Some((pg, gt)) = wide.split_at_mut_checked(n * m) else {
+        return Err(CareError::InvalidInput);
+    };
+    // ((P · G) · Gᵀ) · P (u)
+    dense::mul(pg, p, g, n, n);
+    dense::transpose(gt, g, n);
+    dense::mul(t, pg, gt, n, m);
+    dense::mul(u, t, p, n, n);
+    // ((Fᵀ · P + P · F) − PGGᵀP) + Q
+    dense::transpose(t, f, n);
+    dense::mul(out, t, p, n, n);
+    dense::mul(t, p, f, n, n);
+    dense::add_assign(out, t);
+    dense::sub_assign(out, u);
+    dense::add_assign(out, q);
+    Ok(())
+}
+
+/// The relative residual of P on slices; `square` holds two n × n buffers, `wide` two
+/// n × m.
+#[inline(never)]
+fn relative_residual(
+    shape: Shape,
+    f: &[f64],
+    g: &[f64],
+    q: &[f64],
+    p: &[f64],
+    square: &mut [f64],
+    wide: &mut [f64],
+) -> Result<f64, CareError> {
+    let Shape { n, m } = shape;
+    buffers!(square, n, CareError::InvalidInput, [linear, t]);
+    let Some((pg, pgt)) = wide.split_at_mut_checked(n * m) else {
+        return Err(CareError::InvalidInput);
+    };
+    // Fᵀ · P, its norm, then + P · F
+    dense::transpose(t, f, n);
+    dense::mul(linear, t, p, n, n);
+    let ft_p = dense::norm(linear, n);
+    dense::mul(t, p, f, n, n);
+    let p_f = dense::norm(t, n);
+    dense::add_assign(linear, t);
+    // (P · G) · (P · G)ᵀ
+    dense::mul(pg, p, g, n, n);
+    dense::transpose(pgt, pg, n);
+    dense::mul(t, pg, pgt, n, m);
+    let quadratic = dense::norm(t, n);
+    // ((FᵀP + PF) − PGGᵀP) + Q
+    dense::sub_assign(linear, t);
+    dense::add_assign(linear, q);
+    let scale = ft_p + p_f + quadratic + dense::norm(q, n);
+    Ok(dense::norm(linear, n) / scale.max(f64::MIN_POSITIVE))
 }
 
 #[cfg(test)]

@@ -14,11 +14,11 @@
 
 use core::fmt;
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{ArrayStorage, SMatrix, SVector};
 
 use crate::ParameterError;
 use crate::care::{CareError, CareSettings, solve_care};
-use crate::dense::fixed as dense;
+use crate::dense;
 use crate::spectrum::symmetric_eigenvalue_range;
 
 /// Why a RES-CLF could not be built.
@@ -170,6 +170,17 @@ pub struct ResClf<const N: usize, const M: usize> {
 }
 
 impl<const N: usize, const M: usize> ResClf<N, M> {
+    /// All zero: the storage of a controller that is not set up yet, never evaluated.
+    pub(crate) const UNSET: Self = Self {
+        f: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
+        g: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; M])),
+        p: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
+        p_epsilon: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
+        drift_form: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
+        decay: 0.0,
+        care_residual: 0.0,
+    };
+
     /// Solves the CARE for (F, G, Q) and scales P by ε on the entries marked in
     /// `positions`.
     pub fn new(
@@ -179,14 +190,32 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         positions: [bool; N],
         settings: &ResClfSettings,
     ) -> Result<Self, ClfError> {
+        let mut clf = Self::UNSET;
+        clf.set_up(&f, &g, &q, positions, settings)?;
+        Ok(clf)
+    }
+
+    /// [`ResClf::new`] where `self` lies (the walking controller's set-up in place): the same
+    /// CLF, with the stack holding the CARE's workspace and two N × N buffers, not a copy of
+    /// the CLF. On an error `self` is partly overwritten.
+    // Out of line: set-up code, whose temporaries should leave the stack when it returns.
+    #[inline(never)]
+    pub(crate) fn set_up(
+        &mut self,
+        f: &SMatrix<f64, N, N>,
+        g: &SMatrix<f64, N, M>,
+        q: &SMatrix<f64, N, N>,
+        positions: [bool; N],
+        settings: &ResClfSettings,
+    ) -> Result<(), ClfError> {
         settings.validate()?;
         let epsilon = settings.epsilon;
-        let care = solve_care(&f, &g, &q, &settings.care)?;
+        let care = solve_care(f, g, q, &settings.care)?;
         let c3 = match settings.rate {
             Some(rate) => rate,
             None => {
                 let not_finite = ClfError::Care(CareError::InvalidInput);
-                let (q_min, _) = symmetric_eigenvalue_range(&q).ok_or(not_finite)?;
+                let (q_min, _) = symmetric_eigenvalue_range(q).ok_or(not_finite)?;
                 let (_, p_max) = symmetric_eigenvalue_range(&care.p).ok_or(not_finite)?;
                 ParameterError::require_positive("lambda_min(Q)", q_min)?;
                 q_min / p_max
@@ -194,23 +223,29 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         };
         let scaling =
             SVector::<f64, N>::from_fn(|i, _| if positions[i] { 1.0 / epsilon } else { 1.0 });
-        let scaling = SMatrix::<f64, N, N>::from_diagonal(&scaling);
-        // Set-up arithmetic through the out-of-line kernels (one copy for every N), in the
-        // order of the expressions S P S and FᵀP_ε + P_εF.
-        let p_epsilon = dense::mul(&dense::mul(&scaling, &care.p), &scaling);
-        let drift_form = dense::add(
-            &dense::mul(&dense::transpose(&f), &p_epsilon),
-            &dense::mul(&p_epsilon, &f),
+        let mut s = SMatrix::<f64, N, N>::from_diagonal(&scaling);
+        let mut t = SMatrix::<f64, N, N>::zeros();
+        // Through the out-of-line kernels, in the order of the expressions they replace
+        // (bit for bit): P_ε = (S · P) · S, then FᵀP_ε + P_εF with Fᵀ put in S's buffer.
+        dense::mul(t.as_mut_slice(), s.as_slice(), care.p.as_slice(), N, N);
+        dense::mul(
+            self.p_epsilon.as_mut_slice(),
+            t.as_slice(),
+            s.as_slice(),
+            N,
+            N,
         );
-        Ok(Self {
-            f,
-            g,
-            p: care.p,
-            p_epsilon,
-            drift_form,
-            decay: c3 / epsilon,
-            care_residual: care.relative_residual,
-        })
+        let p_epsilon = self.p_epsilon.as_slice();
+        dense::transpose(s.as_mut_slice(), f.as_slice(), N);
+        dense::mul(t.as_mut_slice(), s.as_slice(), p_epsilon, N, N);
+        dense::mul(s.as_mut_slice(), p_epsilon, f.as_slice(), N, N);
+        dense::add(self.drift_form.as_mut_slice(), t.as_slice(), s.as_slice());
+        self.f = *f;
+        self.g = *g;
+        self.p = care.p;
+        self.decay = c3 / epsilon;
+        self.care_residual = care.relative_residual;
+        Ok(())
     }
 
     /// The CARE solution P (before ε-scaling).

@@ -48,11 +48,12 @@ pub(crate) fn mul(out: &mut [f64], a: &[f64], b: &[f64], rows: usize, inner: usi
 /// `out = aᵀ` for `a` (rows × cols), `out` (cols × rows).
 #[inline(never)]
 pub(crate) fn transpose(out: &mut [f64], a: &[f64], rows: usize) {
-    if rows == 0 {
+    let cols = a.len() / rows.max(1);
+    if rows == 0 || cols == 0 {
         return;
     }
     // Column i of `out` is row i of `a`: every rows-th entry of `a`, starting at i.
-    for (i, out_col) in out.chunks_exact_mut(a.len() / rows.max(1)).enumerate() {
+    for (i, out_col) in out.chunks_exact_mut(cols).enumerate() {
         for (o, &x) in out_col.iter_mut().zip(a.iter().skip(i).step_by(rows)) {
             *o = x;
         }
@@ -72,6 +73,38 @@ pub(crate) fn add(out: &mut [f64], a: &[f64], b: &[f64]) {
 pub(crate) fn sub(out: &mut [f64], a: &[f64], b: &[f64]) {
     for ((o, &x), &y) in out.iter_mut().zip(a).zip(b) {
         *o = x - y;
+    }
+}
+
+/// `out += a`, element by element (`out + a`: IEEE addition is commutative).
+#[inline(never)]
+pub(crate) fn add_assign(out: &mut [f64], a: &[f64]) {
+    for (o, &x) in out.iter_mut().zip(a) {
+        *o += x;
+    }
+}
+
+/// `out −= a`, element by element.
+#[inline(never)]
+pub(crate) fn sub_assign(out: &mut [f64], a: &[f64]) {
+    for (o, &x) in out.iter_mut().zip(a) {
+        *o -= x;
+    }
+}
+
+/// `out *= s`, element by element.
+#[inline(never)]
+pub(crate) fn scale_assign(out: &mut [f64], s: f64) {
+    for o in out.iter_mut() {
+        *o *= s;
+    }
+}
+
+/// `out = a` (on the overlap: no length check that could panic).
+#[inline(never)]
+pub(crate) fn copy(out: &mut [f64], a: &[f64]) {
+    for (o, &x) in out.iter_mut().zip(a) {
+        *o = x;
     }
 }
 
@@ -186,7 +219,7 @@ fn lu_invert(a: &mut [f64], work: &mut [f64], n: usize) -> bool {
     for i in 0..n {
         // The first entry of largest magnitude on or below the diagonal (strict >, as
         // nalgebra's icamax).
-        let column = work.chunks_exact(n).nth(i).unwrap_or(&[]);
+        let column = work.chunks_exact(n.max(1)).nth(i).unwrap_or(&[]);
         let mut pivot = i;
         let mut largest = column.get(i).map_or(0.0, |v| v.abs());
         for (r, v) in column.iter().enumerate().skip(i + 1) {
@@ -206,8 +239,8 @@ fn lu_invert(a: &mut [f64], work: &mut [f64], n: usize) -> bool {
         gauss_step(work, n, i, pivot, diag);
     }
     // L y = b with L's unit diagonal, column by column of the right-hand side.
-    for b in a.chunks_exact_mut(n) {
-        for (i, l_col) in work.chunks_exact(n).enumerate().take(n - 1) {
+    for b in a.chunks_exact_mut(n.max(1)) {
+        for (i, l_col) in work.chunks_exact(n.max(1)).enumerate().take(n - 1) {
             let coefficient = b.get(i).copied().unwrap_or(0.0);
             for (y, &l) in b.iter_mut().zip(l_col).skip(i + 1) {
                 *y += -coefficient * l;
@@ -215,8 +248,8 @@ fn lu_invert(a: &mut [f64], work: &mut [f64], n: usize) -> bool {
         }
     }
     // U x = y, from the last row up.
-    for b in a.chunks_exact_mut(n) {
-        for (i, u_col) in work.chunks_exact(n).enumerate().rev() {
+    for b in a.chunks_exact_mut(n.max(1)) {
+        for (i, u_col) in work.chunks_exact(n.max(1)).enumerate().rev() {
             let diag = u_col.get(i).copied().unwrap_or(0.0);
             if diag == 0.0 {
                 return false;
@@ -236,7 +269,7 @@ fn lu_invert(a: &mut [f64], work: &mut [f64], n: usize) -> bool {
 
 /// Swaps rows `r1` and `r2` of the n-row column-major `m` in its first `cols` columns.
 fn swap_rows(m: &mut [f64], n: usize, r1: usize, r2: usize, cols: usize) {
-    for col in m.chunks_exact_mut(n).take(cols) {
+    for col in m.chunks_exact_mut(n.max(1)).take(cols) {
         swap(col, r1, r2);
     }
 }
@@ -252,7 +285,7 @@ fn swap(v: &mut [f64], i: usize, j: usize) {
 /// `diag` from row `pivot` (the rows of the columns left of `i` are already swapped).
 fn gauss_step(m: &mut [f64], n: usize, i: usize, pivot: usize, diag: f64) {
     let inverse_diag = 1.0 / diag;
-    let mut cols = m.chunks_exact_mut(n).skip(i);
+    let mut cols = m.chunks_exact_mut(n.max(1)).skip(i);
     let Some(coefficients) = cols.next() else {
         return;
     };
@@ -279,11 +312,13 @@ pub(crate) fn is_positive_definite(a: &[f64], work: &mut [f64], n: usize) -> boo
     }
     work.copy_from_slice(a);
     for j in 0..n {
-        let (left, right) = work.split_at_mut(j * n);
+        let Some((left, right)) = work.split_at_mut_checked(j * n) else {
+            return false;
+        };
         let Some(col_j) = right.get_mut(..n) else {
             return false;
         };
-        for col_k in left.chunks_exact(n) {
+        for col_k in left.chunks_exact(n.max(1)) {
             let factor = -col_k.get(j).copied().unwrap_or(0.0);
             for (y, &x) in col_j.iter_mut().zip(col_k).skip(j) {
                 *y += factor * x;
@@ -303,95 +338,6 @@ pub(crate) fn is_positive_definite(a: &[f64], work: &mut [f64], n: usize) -> boo
         }
     }
     true
-}
-
-/// Fixed-size forms of the kernels for the set-up code: thin, inlined wrappers that pass
-/// nalgebra matrices' column-major storage to the single out-of-line kernels.
-pub(crate) mod fixed {
-    use nalgebra::SMatrix;
-
-    /// a·b.
-    #[inline(always)]
-    pub(crate) fn mul<const R: usize, const K: usize, const C: usize>(
-        a: &SMatrix<f64, R, K>,
-        b: &SMatrix<f64, K, C>,
-    ) -> SMatrix<f64, R, C> {
-        let mut out = SMatrix::<f64, R, C>::zeros();
-        super::mul(out.as_mut_slice(), a.as_slice(), b.as_slice(), R, K);
-        out
-    }
-
-    /// aᵀ.
-    #[inline(always)]
-    pub(crate) fn transpose<const R: usize, const C: usize>(
-        a: &SMatrix<f64, R, C>,
-    ) -> SMatrix<f64, C, R> {
-        let mut out = SMatrix::<f64, C, R>::zeros();
-        super::transpose(out.as_mut_slice(), a.as_slice(), R);
-        out
-    }
-
-    /// a + b.
-    #[inline(always)]
-    pub(crate) fn add<const R: usize, const C: usize>(
-        a: &SMatrix<f64, R, C>,
-        b: &SMatrix<f64, R, C>,
-    ) -> SMatrix<f64, R, C> {
-        let mut out = SMatrix::<f64, R, C>::zeros();
-        super::add(out.as_mut_slice(), a.as_slice(), b.as_slice());
-        out
-    }
-
-    /// a − b.
-    #[inline(always)]
-    pub(crate) fn sub<const R: usize, const C: usize>(
-        a: &SMatrix<f64, R, C>,
-        b: &SMatrix<f64, R, C>,
-    ) -> SMatrix<f64, R, C> {
-        let mut out = SMatrix::<f64, R, C>::zeros();
-        super::sub(out.as_mut_slice(), a.as_slice(), b.as_slice());
-        out
-    }
-
-    /// a·s.
-    #[inline(always)]
-    pub(crate) fn scale<const R: usize, const C: usize>(
-        a: &SMatrix<f64, R, C>,
-        s: f64,
-    ) -> SMatrix<f64, R, C> {
-        let mut out = SMatrix::<f64, R, C>::zeros();
-        super::scale(out.as_mut_slice(), a.as_slice(), s);
-        out
-    }
-
-    /// The n × n identity.
-    #[inline(always)]
-    pub(crate) fn identity<const N: usize>() -> SMatrix<f64, N, N> {
-        let mut out = SMatrix::<f64, N, N>::zeros();
-        super::identity(out.as_mut_slice(), N);
-        out
-    }
-
-    /// ‖a‖_F.
-    #[inline(always)]
-    pub(crate) fn norm<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>) -> f64 {
-        super::norm(a.as_slice(), R)
-    }
-
-    /// a⁻¹, or `None` if a is singular.
-    #[inline(always)]
-    pub(crate) fn inverse<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
-        let mut out = *a;
-        let mut work = SMatrix::<f64, N, N>::zeros();
-        super::invert(out.as_mut_slice(), work.as_mut_slice(), N).then_some(out)
-    }
-
-    /// Whether the symmetric a is positive definite.
-    #[inline(always)]
-    pub(crate) fn is_positive_definite<const N: usize>(a: &SMatrix<f64, N, N>) -> bool {
-        let mut work = SMatrix::<f64, N, N>::zeros();
-        super::is_positive_definite(a.as_slice(), work.as_mut_slice(), N)
-    }
 }
 
 #[cfg(test)]

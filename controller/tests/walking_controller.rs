@@ -14,7 +14,9 @@ use controller::walking::dynamics::{INPUTS, InputDynamics, InputRow};
 use controller::walking::initial::initial_condition;
 use controller::walking::layout::variable;
 use controller::walking::tracking::OutputErrors;
-use controller::walking::{Gait, TickStatus, WalkingController, WalkingParameters};
+use controller::walking::{
+    ControlMode, Fault, Gait, TickStatus, WalkingController, WalkingParameters,
+};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -267,6 +269,48 @@ fn a_state_that_is_not_finite_holds_the_last_torques_and_the_next_good_tick_reco
     let again = controller.update(&good, &step);
     assert_eq!(again.status, TickStatus::Solved);
     assert_eq!(controller.counters().held, 1);
+}
+
+/// The firmware's way to build a controller (zeroed storage set up where it lies) gives the
+/// controller `new` returns, tick for tick, and so does setting one up again with other
+/// parameters; storage never set up, or whose set-up failed, holds zero torques.
+#[test]
+fn a_controller_set_up_in_place_is_the_controller_new_builds() {
+    let model = model();
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let states: Vec<(BipedState, StepContext)> = (0..30)
+        .map(|_| {
+            let state = random_state(&mut rng);
+            let step = StepContext {
+                step: 0,
+                started_at: 0.0,
+                start_configuration: start_behind(&state, &mut rng),
+            };
+            (state, step)
+        })
+        .collect();
+    let mut in_place = WalkingController::UNSET;
+    let unset = in_place.update(&states[0].0, &states[0].1);
+    assert_eq!(unset.status, TickStatus::Held(Fault::NotSetUp));
+    assert_eq!(unset.torques, Torques::zeros());
+    let mut clf_qp = WalkingParameters::thesis();
+    clf_qp.mode = ControlMode::ClfQp;
+    clf_qp.clf.state_weight = [2.0, 0.5, 3.0];
+    for parameters in [WalkingParameters::thesis(), clf_qp] {
+        in_place.set_up(model.parameters(), &parameters).unwrap();
+        let mut built = WalkingController::new(model, parameters).unwrap();
+        for (state, step) in &states {
+            let (a, b) = (in_place.update(state, step), built.update(state, step));
+            // Debug prints every f64 in its shortest round-trip form: equal text, equal bits.
+            assert_eq!(format!("{a:?}"), format!("{b:?}"));
+        }
+        assert_eq!(in_place.counters(), built.counters());
+    }
+    let mut bad = WalkingParameters::thesis();
+    bad.clf.res_clf.epsilon = 2.0;
+    assert!(in_place.set_up(model.parameters(), &bad).is_err());
+    let held = in_place.update(&states[0].0, &states[0].1);
+    assert_eq!(held.status, TickStatus::Held(Fault::NotSetUp));
 }
 
 #[test]

@@ -20,7 +20,7 @@ use core::fmt;
 
 use nalgebra::{Cholesky, Const, SMatrix, SVector, Vector2, Vector3};
 
-use super::parameters::BipedParameters;
+use super::parameters::{BipedParameters, Foot, LegLink, Torso};
 use crate::ParameterError;
 
 /// Number of extended coordinates.
@@ -442,6 +442,54 @@ pub struct BipedModel {
 }
 
 impl BipedModel {
+    /// All zero: the storage of a controller not yet set up (`WalkingController::UNSET`),
+    /// never evaluated.
+    pub(crate) const UNSET: Self = {
+        let link = LegLink {
+            mass: 0.0,
+            length: 0.0,
+            com_from_lower_joint: 0.0,
+            inertia: 0.0,
+        };
+        let point = ChainPoint::ANKLE;
+        let body = Body {
+            mass: 0.0,
+            inertia: 0.0,
+            link: Link::StanceFoot,
+            com: point,
+        };
+        Self {
+            parameters: BipedParameters {
+                foot: Foot {
+                    mass: 0.0,
+                    toe: 0.0,
+                    heel: 0.0,
+                    ankle_height: 0.0,
+                    com_forward: 0.0,
+                    com_below_ankle: 0.0,
+                    inertia: 0.0,
+                },
+                calf: link,
+                thigh: link,
+                torso: Torso {
+                    mass: 0.0,
+                    com_above_hip: 0.0,
+                    inertia: 0.0,
+                },
+                gravity: 0.0,
+            },
+            bodies: [body; LINKS],
+            stance_heel: point,
+            stance_toe: point,
+            stance_knee: point,
+            hip: point,
+            swing_knee: point,
+            swing_ankle: point,
+            swing_heel: point,
+            swing_toe: point,
+        }
+    };
+
     /// Validates `parameters` and builds the model.
     pub fn new(parameters: BipedParameters) -> Result<Self, ParameterError> {
         parameters.validate()?;

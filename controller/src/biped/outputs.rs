@@ -52,6 +52,11 @@ pub struct WalkingOutputs {
 }
 
 impl WalkingOutputs {
+    /// All zero: the storage of a controller not yet set up, never evaluated.
+    pub(crate) const UNSET: Self = Self {
+        matrix: SMatrix::from_array_storage(nalgebra::ArrayStorage([[0.0; OUTPUTS]; DOF])),
+    };
+
     /// The outputs for `model`'s leg lengths.
     #[must_use]
     pub fn new(model: &BipedModel) -> Self {

@@ -60,6 +60,22 @@ pub struct WalkingBarriers {
 }
 
 impl WalkingBarriers {
+    /// All zero: the storage of a controller not yet set up (`WalkingController::UNSET`).
+    pub(crate) const UNSET: Self = Self {
+        parameters: BarrierParameters {
+            v_max: 0.0,
+            gamma: [0.0; 5],
+            c_nsl: 0.0,
+            k_nsl: 0.0,
+        },
+        boundaries: BoundaryFunctions {
+            lower: [0.0; 4],
+            upper: [0.0; 3],
+        },
+        hip: BacksteppingCbf::UNSET,
+        second_order: [BacksteppingCbf::UNSET; 4],
+    };
+
     /// Validates the γ and builds the barriers.
     pub fn new(
         parameters: &BarrierParameters,

@@ -31,14 +31,16 @@ pub mod tracking;
 
 use core::fmt;
 
-use qp_lite::Status;
+use nalgebra::ArrayStorage;
+use qp_lite::{Settings, Status};
 
 use crate::SetupError;
 use crate::biped::{
-    BipedModel, BipedState, DynamicsError, Kinematics, OUTPUTS, OutputVector, StepContext,
-    TorqueController, Torques, WalkingOutputs,
+    BipedModel, BipedParameters, BipedState, DynamicsError, JOINTS, Kinematics, OUTPUTS,
+    OutputVector, StepContext, TorqueController, Torques, WalkingOutputs,
 };
-use crate::clf::ClfStateError;
+use crate::care::CareSettings;
+use crate::clf::{ClfStateError, ResClfSettings};
 use assemble::OutputDynamics;
 use barriers::{BarrierRow, WalkingBarriers};
 use desired::RELATIVE_DEGREE_TWO;
@@ -67,6 +69,9 @@ pub enum Fault {
     Clf(ClfStateError),
     /// Neither the QP nor its fallback was solved; the fallback's status.
     Qp(Status),
+    /// The controller has not been set up ([`WalkingController::UNSET`] before a successful
+    /// [`WalkingController::set_up`]).
+    NotSetUp,
 }
 
 impl fmt::Display for Fault {
@@ -76,6 +81,7 @@ impl fmt::Display for Fault {
             Self::Dynamics(e) => write!(f, "dynamics: {e}"),
             Self::Clf(e) => write!(f, "CLF: {e}"),
             Self::Qp(status) => write!(f, "QP and its fallback not solved: {status}"),
+            Self::NotSetUp => write!(f, "controller not set up"),
         }
     }
 }
@@ -197,6 +203,11 @@ pub struct TickCounters {
 /// The walking controller: model, outputs, CLFs, barriers and solver, with the state it
 /// carries between ticks (warm start, last torques, counters). The step latch q⁺ comes in
 /// with every tick's [`StepContext`].
+///
+/// Two ways to build one: [`WalkingController::new`] returns it (about 18 KiB) by value;
+/// [`WalkingController::UNSET`] and [`WalkingController::set_up`] build it where it already
+/// lies, for a firmware that keeps it in a `static` and cannot afford a stack copy of it.
+/// `new` is `UNSET` set up, so the two are the same controller.
 #[derive(Clone, Debug)]
 pub struct WalkingController {
     model: BipedModel,
@@ -206,29 +217,130 @@ pub struct WalkingController {
     barriers: WalkingBarriers,
     solver: WalkingSolver,
     problem: WalkingQp,
-    warm_start: Option<WalkingActiveSet>,
+    /// The previous tick's active set, used when `warm` (a flag beside the set rather than an
+    /// `Option`, whose `None` would not be all-zero bytes: see [`WalkingController::UNSET`]).
+    warm_start: WalkingActiveSet,
+    warm: bool,
     last_torques: Torques,
     counters: TickCounters,
+    /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
+    ready: bool,
 }
 
+/// Every parameter zero (not valid): the placeholder of [`WalkingController::UNSET`].
+const UNSET_PARAMETERS: WalkingParameters = WalkingParameters {
+    gait: Gait {
+        v_hip: 0.0,
+        step_time: 0.0,
+        outputs: [CanonicalWalkingFunction::ZERO; RELATIVE_DEGREE_TWO],
+    },
+    boundaries: BoundaryFunctions {
+        lower: [0.0; 4],
+        upper: [0.0; 3],
+    },
+    barriers: BarrierParameters {
+        v_max: 0.0,
+        gamma: [0.0; 5],
+        c_nsl: 0.0,
+        k_nsl: 0.0,
+    },
+    clf: ClfParameters {
+        res_clf: ResClfSettings {
+            epsilon: 0.0,
+            rate: None,
+            care: CareSettings {
+                shift: None,
+                tolerance: 0.0,
+                max_iterations: 0,
+            },
+        },
+        state_weight: [0.0; 3],
+        relaxation_weight: [0.0; 3],
+    },
+    contact: ContactParameters {
+        friction: 0.0,
+        cop_margin: 0.0,
+    },
+    torque_limit: None,
+    mode: ControlMode::ClfCbfQp,
+    qp: Settings {
+        max_iterations: 0,
+        feasibility_tolerance: 0.0,
+        dependency_tolerance: 0.0,
+        symmetry_tolerance: 0.0,
+        equilibrate: false,
+    },
+};
+
 impl WalkingController {
-    /// Validates `parameters`, solves the three CAREs and builds the solver.
+    /// A controller that is not set up: every field zero, every tick
+    /// [`TickStatus::Held`]`(`[`Fault::NotSetUp`]`)` with zero torques, its accessors'
+    /// values placeholders. All of its bytes are zero, so a `static` initialised with it
+    /// lies in `.bss` (no flash) and [`WalkingController::set_up`] then builds the
+    /// controller in place, field by field, with no copy of it on the stack.
+    pub const UNSET: Self = Self {
+        model: BipedModel::UNSET,
+        outputs: WalkingOutputs::UNSET,
+        parameters: UNSET_PARAMETERS,
+        clfs: WalkingClfs::UNSET,
+        barriers: WalkingBarriers::UNSET,
+        solver: WalkingSolver::zeroed(),
+        problem: WalkingQp::zeroed(),
+        warm_start: WalkingActiveSet::empty(),
+        warm: false,
+        last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
+        counters: TickCounters {
+            ticks: 0,
+            solved: 0,
+            without_barriers: 0,
+            held: 0,
+        },
+        ready: false,
+    };
+
+    /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
+    /// rebuilt from its parameters, of which `BipedModel::new` is a function.)
     pub fn new(model: BipedModel, parameters: WalkingParameters) -> Result<Self, SetupError> {
+        let mut controller = Self::UNSET;
+        controller.set_up(model.parameters(), &parameters)?;
+        Ok(controller)
+    }
+
+    /// Builds the controller for the model of `model` and for `parameters` where `self`
+    /// lies, whatever it held before: the controller [`WalkingController::new`] returns
+    /// (warm start, torques and counters reset). Every field is built in place, the model
+    /// and the CLFs in calls of their own, so the stack holds the largest one part's work
+    /// (the CAREs', about 6 KiB) and never a copy of the controller. On an error `self` is
+    /// left not set up: every tick holds until a `set_up` succeeds.
+    pub fn set_up(
+        &mut self,
+        model: &BipedParameters,
+        parameters: &WalkingParameters,
+    ) -> Result<(), SetupError> {
+        self.ready = false;
         parameters.validate()?;
-        let clfs = WalkingClfs::new(&parameters.clf.res_clf, parameters.clf.state_weight)?;
-        let barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
-        Ok(Self {
-            model,
-            outputs: WalkingOutputs::new(&model),
-            solver: WalkingSolver::new(parameters.qp)?,
-            parameters,
-            clfs,
-            barriers,
-            problem: WalkingQp::zeroed(),
-            warm_start: None,
-            last_torques: Torques::zeros(),
-            counters: TickCounters::default(),
-        })
+        self.clfs
+            .set_up(&parameters.clf.res_clf, parameters.clf.state_weight)?;
+        self.barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
+        self.solver.set_up(parameters.qp)?;
+        self.set_up_model(model)?;
+        self.parameters = *parameters;
+        self.problem = WalkingQp::zeroed();
+        self.warm_start = WalkingActiveSet::empty();
+        self.warm = false;
+        self.last_torques = Torques::zeros();
+        self.counters = TickCounters::default();
+        self.ready = true;
+        Ok(())
+    }
+
+    /// The model and its outputs, in a call of its own so that the model's temporary
+    /// (3 KiB) is off the stack while the CAREs are solved.
+    #[inline(never)]
+    fn set_up_model(&mut self, model: &BipedParameters) -> Result<(), SetupError> {
+        self.model = BipedModel::new(*model)?;
+        self.outputs = WalkingOutputs::new(&self.model);
+        Ok(())
     }
 
     /// The parameters in use.
@@ -302,12 +414,19 @@ impl WalkingController {
         }
     }
 
+    // Out of line: the tick's temporaries (a few KiB of matrices) then occupy the stack
+    // only during the tick, never on top of a caller's own (the firmware's boot-time
+    // set-up, for one).
+    #[inline(never)]
     fn compute(
         &mut self,
         state: &BipedState,
         step: &StepContext,
         observer: &mut impl TickObserver,
     ) -> TickReport {
+        if !self.ready {
+            return self.held(Fault::NotSetUp);
+        }
         if !(state.is_finite() && step.start_configuration.iter().all(|v| v.is_finite())) {
             return self.held(Fault::NonFiniteState);
         }
@@ -370,7 +489,8 @@ impl WalkingController {
         assemble::barrier_rows(problem, &rows);
         observer.phase_done(Phase::Assembly);
 
-        let mut solution = self.solver.solve(&self.problem, self.warm_start.as_ref());
+        let warm_start = self.warm.then_some(&self.warm_start);
+        let mut solution = self.solver.solve(&self.problem, warm_start);
         observer.qp_solved(&self.problem, &solution);
         let mut iterations = solution.iterations;
         let mut status = TickStatus::Solved;
@@ -390,12 +510,13 @@ impl WalkingController {
         }
         observer.phase_done(Phase::Solve);
         if !solution.status.is_solved() {
-            self.warm_start = None;
+            self.warm = false;
             let mut report = self.held(Fault::Qp(solution.status));
             report.qp_iterations = iterations;
             return report;
         }
-        self.warm_start = Some(solution.active_set);
+        self.warm_start = solution.active_set;
+        self.warm = true;
 
         let x = &solution.x;
         let torques = Torques::from_fn(|j, _| x.get(j).copied().unwrap_or(0.0));

@@ -140,16 +140,39 @@ pub struct WalkingClfs {
 }
 
 impl WalkingClfs {
+    /// All zero: the storage of a controller not yet set up (`WalkingController::UNSET`).
+    pub(crate) const UNSET: Self = Self {
+        hip: ResClf::UNSET,
+        joints: ResClf::UNSET,
+        swing_foot: ResClf::UNSET,
+    };
+
     /// Solves the three CAREs with Q = q_i I.
     pub fn new(settings: &ResClfSettings, state_weight: [f64; 3]) -> Result<Self, ClfError> {
+        let mut clfs = Self::UNSET;
+        clfs.set_up(settings, state_weight)?;
+        Ok(clfs)
+    }
+
+    /// [`WalkingClfs::new`] where `self` lies (the controller's set-up in place: no stack
+    /// copy of the three CLFs).
+    pub(crate) fn set_up(
+        &mut self,
+        settings: &ResClfSettings,
+        state_weight: [f64; 3],
+    ) -> Result<(), ClfError> {
         let (f1, g1, p1) = output_dynamics::<1, 1>();
         let (f2, g2, p2) = output_dynamics::<8, 4>();
         let (f3, g3, p3) = output_dynamics::<2, 1>();
-        Ok(Self {
-            hip: ResClf::new(f1, g1, SMatrix::identity() * state_weight[0], p1, settings)?,
-            joints: ResClf::new(f2, g2, SMatrix::identity() * state_weight[1], p2, settings)?,
-            swing_foot: ResClf::new(f3, g3, SMatrix::identity() * state_weight[2], p3, settings)?,
-        })
+        let (q1, q2, q3) = (
+            SMatrix::identity() * state_weight[0],
+            SMatrix::identity() * state_weight[1],
+            SMatrix::identity() * state_weight[2],
+        );
+        self.hip.set_up(&f1, &g1, &q1, p1, settings)?;
+        self.joints.set_up(&f2, &g2, &q2, p2, settings)?;
+        self.swing_foot.set_up(&f3, &g3, &q3, p3, settings)?;
+        Ok(())
     }
 
     /// V, ψ₀, ψ₁ of each CLF at the outputs' errors.
