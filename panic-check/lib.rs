@@ -9,13 +9,14 @@
 //!   dynamics, the impact, the swing foot's pose, height and heel/toe motion, the linear
 //!   outputs;
 //! - the section 2.5 example controller: construction and one tick;
-//! - the walking controller's tick, which calls everything above it does per tick.
+//! - the walking controller's tick, which calls everything above it does per tick;
+//! - the walking controller's construction, by value and in place (validation, the three
+//!   CAREs, the solver's set-up): what the firmware runs at boot.
 //!
-//! Not exported: the walking controller's construction and its initial condition. They run
-//! once, at set-up, before the first tick, and call nalgebra's LU (the CAREs' inverses, the
-//! initial condition's Newton steps), whose row-pivot indexing keeps bounds checks the
-//! optimiser cannot remove (the pivot comes from a search over the column). For the fixed
-//! sizes used they cannot fire.
+//! Not exported: the thesis's initial condition. It runs on the host only (the plant's
+//! starting state), and its Newton steps call nalgebra's LU, whose row-pivot indexing keeps
+//! bounds checks the optimiser cannot remove (the pivot comes from a search over the
+//! column). The CAREs use the controller's own panic-free inverse instead (`dense.rs`).
 #![no_std]
 // `no_mangle` is an unsafe attribute; it is what makes the functions roots.
 #![allow(unsafe_code)]
@@ -31,7 +32,8 @@ use controller::biped::{
 };
 use controller::example::{ExampleController, ExampleOutput, ExampleParameters};
 use controller::walking::{
-    TickReport, WalkingActiveSet, WalkingController, WalkingQp, WalkingSolution, WalkingSolver,
+    TickReport, WalkingActiveSet, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
+    WalkingSolver,
 };
 use qp_lite::{Settings, SettingsError};
 
@@ -125,6 +127,25 @@ pub fn example_controller_update(
     x: [f64; 2],
 ) -> ExampleOutput {
     controller.update(t, x)
+}
+
+/// The walking controller's construction: parameters validated, three CAREs solved.
+#[unsafe(no_mangle)]
+pub fn walking_controller_new(
+    model: BipedModel,
+    parameters: WalkingParameters,
+) -> Result<WalkingController, SetupError> {
+    WalkingController::new(model, parameters)
+}
+
+/// The same, in place (the firmware's boot).
+#[unsafe(no_mangle)]
+pub fn walking_controller_set_up(
+    controller: &mut WalkingController,
+    model: &BipedParameters,
+    parameters: &WalkingParameters,
+) -> Result<(), SetupError> {
+    controller.set_up(model, parameters)
 }
 
 /// One walking tick: measured state in, torques, status and diagnostics out.
