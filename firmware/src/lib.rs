@@ -9,8 +9,9 @@
 //! the controller and link state live in statics.
 #![no_std]
 #![deny(missing_docs)]
-// Raw register and linker-symbol access is confined to `board` and `timing`, each of which
-// allows it locally and says why each access is sound.
+// Raw register and linker-symbol access is confined to `board` and `timing`, and the one
+// static handed out by reference to `place!`; each allows `unsafe` locally and says why each
+// access is sound.
 #![deny(unsafe_code)]
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -38,19 +39,42 @@ pub type Controller = Walking;
 
 /// Builds the controller (validating its parameters, solving its CAREs) in its static,
 /// once, at boot; `None` if a parameter is invalid or this was already called.
+///
+/// The static starts as [`Walking::UNSET`] (all zero, in `.bss`) and is set up where it
+/// lies: the controller is never on the stack, only one of its fields at a time.
+#[inline(never)]
 pub fn controller() -> Option<&'static mut Controller> {
-    let slot = place!(Option<Controller> = None)?;
-    Some(slot.insert(Walking::firmware().ok()?))
+    let slot = place!(Controller = Walking::UNSET)?;
+    slot.set_up_firmware().ok()?;
+    Some(slot)
 }
 
 /// Puts `value` in a static and hands out the only reference to it; `None` if this call site
 /// already ran. Keeps the controller and the link state (tens of KiB) out of the stack, where
 /// they would count towards every stack frame's depth, and in `.bss`, where `size` shows them.
+///
+/// Like `cortex_m::singleton!`, except that `value` must be a constant and is the static's
+/// initialiser: singleton! evaluates its value at run time on the stack and copies it in,
+/// which for the controller would be an 18 KiB stack temporary. A constant whose bytes are
+/// all zero puts the static in `.bss`, costing no flash (`firmware.size` shows `.data`).
 #[macro_export]
 macro_rules! place {
-    ($ty:ty = $value:expr) => {
-        cortex_m::singleton!(: $ty = $value)
-    };
+    ($ty:ty = $value:expr) => {{
+        static mut SLOT: ($ty, bool) = ($value, false);
+        cortex_m::interrupt::free(|_| {
+            // SAFETY: SLOT is only reached through this block, with interrupts off, and the
+            // flag hands out its `&'static mut` at most once, so no two references to it
+            // ever coexist (cortex_m::singleton!'s argument). `&raw mut` takes no reference.
+            #[allow(unsafe_code)]
+            let slot = unsafe { &mut *(&raw mut SLOT) };
+            if slot.1 {
+                None
+            } else {
+                slot.1 = true;
+                Some(&mut slot.0)
+            }
+        })
+    }};
 }
 
 #[panic_handler]

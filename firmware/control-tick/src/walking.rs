@@ -20,13 +20,25 @@ pub struct Walking {
 }
 
 impl Walking {
+    /// Not set up: all zero, so a `static` holding it lies in `.bss`; every tick holds
+    /// until [`Walking::set_up_firmware`] (see `WalkingController::UNSET`).
+    pub const UNSET: Self = Self {
+        controller: WalkingController::UNSET,
+    };
+
     /// The controller the firmware runs: the default model and the default walking
     /// parameters, the host's main job's too.
     pub fn firmware() -> Result<Self, SetupError> {
-        Self::new(
-            BipedModel::new(BipedParameters::default())?,
-            WalkingParameters::default(),
-        )
+        let mut walking = Self::UNSET;
+        walking.set_up_firmware()?;
+        Ok(walking)
+    }
+
+    /// Sets `self` up in place as [`Walking::firmware`] builds it, with no copy of the
+    /// controller on the stack: how the firmware fills its static at boot.
+    pub fn set_up_firmware(&mut self) -> Result<(), SetupError> {
+        self.controller
+            .set_up(&BipedParameters::default(), &WalkingParameters::default())
     }
 
     /// Builds the controller (validating `parameters`, solving the CAREs).

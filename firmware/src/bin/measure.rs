@@ -12,7 +12,7 @@ use core::hint::black_box;
 use controller::protocol::{Decoder, Event, Reply, encode};
 use cortex_m_rt::entry;
 use firmware::board::{self, Uart};
-use firmware::timing::{self, INSTRUCTIONS_PER_COUNT, TickProbe, Timer};
+use firmware::timing::{self, INSTRUCTIONS_PER_COUNT, StackUse, TickProbe, Timer};
 use firmware::{Controller, controller, place};
 
 use control_tick::text::{Sink, decimal};
@@ -60,19 +60,52 @@ fn main() -> ! {
         board::exit(false)
     };
     let timer = Timer::start(peripherals.SYST);
-    let (Some(server), Some(slots)) = (
+    // Every record in a static, so that the stack painted below holds only what the frames
+    // themselves use (and this function's few scalars).
+    let (Some(server), Some(slots), Some(records), Some(replies)) = (
         place!(Server = Server::new()),
         place!([[u32; TICKS]; Part::COUNT] = [[0; TICKS]; Part::COUNT]),
+        place!([[u32; TICKS]; 3] = [[0; TICKS]; 3]),
+        place!(Decoder<Reply> = Decoder::new()),
     ) else {
         board::exit(false)
     };
     let boot = timing::stack_use();
     timing::repaint_stack(256);
+    let frames = run_frames(&timer, server, controller, slots, records, replies);
+    let ticking = timing::stack_use();
+    let [totals, controller_only, receiving] = records;
+    let solved = frames;
+    line(&mut uart, "ticks", TICKS as u64);
+    line(&mut uart, "ticks_solved", solved);
+    report(&mut uart, "frame_total", totals);
+    report(&mut uart, "controller_tick", controller_only);
+    report(&mut uart, "frame_bytes_before_delimiter", receiving);
+    for part in Part::ALL {
+        if let Some(s) = slots.get_mut(part as usize) {
+            // Parts the controller never enters (the stand-in has no outputs) are left out.
+            if s.iter().any(|&c| c != 0) {
+                report(&mut uart, part.name(), s);
+            }
+        }
+    }
+    finish(&mut uart, &timer, boot, ticking)
+}
+
+/// Every frame of the test sequence through the server, counted per part; returns how many
+/// ticks solved their QP. Out of line, so that its frame is the only one the per-tick
+/// stack figure adds to the server's own path.
+#[inline(never)]
+fn run_frames(
+    timer: &Timer,
+    server: &mut Server,
+    controller: &mut Controller,
+    slots: &mut [[u32; TICKS]; Part::COUNT],
+    records: &mut [[u32; TICKS]; 3],
+    replies: &mut Decoder<Reply>,
+) -> u64 {
     let mut solved = 0;
-    let mut replies = Decoder::<Reply>::new();
-    let mut totals = [0u32; TICKS];
-    let mut controller_only = [0u32; TICKS];
-    let mut receiving = [0u32; TICKS];
+    let [totals, controller_only, receiving] = records;
     for k in 0..TICKS {
         let frame = encode(k as u32 + 1, &sequence::state(k as u32));
         let Some((&delimiter, body)) = frame.split_last() else {
@@ -89,7 +122,7 @@ fn main() -> ! {
             *r = Timer::counts(start, timer.now());
         }
         // The delimiter is where the work happens: decode, tick, encode the reply.
-        let mut probe = TickProbe::start(&timer);
+        let mut probe = TickProbe::start(timer);
         let reply = server.on_byte(delimiter, controller, &mut probe);
         let counts = probe.finish();
         let Some(reply) = reply else {
@@ -114,33 +147,24 @@ fn main() -> ! {
             }
         }
     }
-    line(&mut uart, "ticks", TICKS as u64);
-    line(&mut uart, "ticks_solved", solved);
-    report(&mut uart, "frame_total", &mut totals);
-    report(&mut uart, "controller_tick", &mut controller_only);
-    report(&mut uart, "frame_bytes_before_delimiter", &mut receiving);
-    for part in Part::ALL {
-        if let Some(s) = slots.get_mut(part as usize) {
-            // Parts the controller never enters (the stand-in has no outputs) are left out.
-            if s.iter().any(|&c| c != 0) {
-                report(&mut uart, part.name(), s);
-            }
-        }
-    }
+    solved
+}
 
-    let (baseline, b) = time_sqrt(&timer, |x| x);
-    let (soft, s) = time_sqrt(&timer, libm::sqrt);
-    let (hard, h) = time_sqrt(&timer, timing::vsqrt);
+/// The square-root figures, the stack figures and the sizes; ends the run.
+fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> ! {
+    let (baseline, b) = time_sqrt(timer, |x| x);
+    let (soft, s) = time_sqrt(timer, libm::sqrt);
+    let (hard, h) = time_sqrt(timer, timing::vsqrt);
     black_box((b, s, h));
     let per_call = |c: u32| u64::from(c.saturating_sub(baseline) * INSTRUCTIONS_PER_COUNT);
-    line(&mut uart, "sqrt_calls", u64::from(SQRT_CALLS));
+    line(uart, "sqrt_calls", u64::from(SQRT_CALLS));
     line(
-        &mut uart,
+        uart,
         "libm_sqrt_instructions_x1000_per_call",
         per_call(soft) * 1000 / u64::from(SQRT_CALLS),
     );
     line(
-        &mut uart,
+        uart,
         "vsqrt_instructions_x1000_per_call",
         per_call(hard) * 1000 / u64::from(SQRT_CALLS),
     );
@@ -174,24 +198,15 @@ fn main() -> ! {
             mismatches += 1;
         }
     }
-    line(&mut uart, "sqrt_bit_mismatches", mismatches);
-    let stack = timing::stack_use();
-    line(&mut uart, "stack_used_bytes_boot", u64::from(boot.used));
+    line(uart, "sqrt_bit_mismatches", mismatches);
+    line(uart, "stack_used_bytes_boot", u64::from(boot.used));
+    line(uart, "stack_used_bytes_frames", u64::from(ticking.used));
+    line(uart, "stack_available_bytes", u64::from(ticking.size));
     line(
-        &mut uart,
-        "stack_used_bytes_frames_and_report",
-        u64::from(stack.used),
-    );
-    line(&mut uart, "stack_available_bytes", u64::from(stack.size));
-    line(
-        &mut uart,
+        uart,
         "controller_bytes",
         core::mem::size_of::<Controller>() as u64,
     );
-    line(
-        &mut uart,
-        "server_bytes",
-        core::mem::size_of::<Server>() as u64,
-    );
+    line(uart, "server_bytes", core::mem::size_of::<Server>() as u64);
     board::exit(true)
 }
