@@ -262,6 +262,61 @@ impl Diagnostics {
     }
 }
 
+/// What the tick a reply answers cost on the MCU, part by part, as the firmware's SysTick
+/// probe counted it. This struct, its `write` and its `read` are the one place its layout is
+/// defined.
+///
+/// Counts are SysTick counts of the core clock: cycles on silicon; under QEMU's
+/// `-icount shift=0` on mps2-an500, where SysTick counts at 25 MHz of virtual time and each
+/// instruction takes 1 ns, one count is 40 instructions. All zero when the image does not
+/// measure, and in the reply to a rejected frame (no tick ran).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TickCost {
+    /// Counts per part, in the order of [`TickCost::PARTS`].
+    pub counts: [u32; TickCost::PART_COUNT],
+}
+
+impl TickCost {
+    /// Number of parts.
+    pub const PART_COUNT: usize = 7;
+    /// The parts of a tick, in wire order: the model (D, H, q̈ in ū), the outputs and their
+    /// accelerations, the CLF rows, the CBF rows, the rest of the QP's assembly, its solve,
+    /// and what follows (fallback, report).
+    pub const PARTS: [&'static str; TickCost::PART_COUNT] = [
+        "model",
+        "outputs",
+        "clfs",
+        "cbfs",
+        "qp_assembly",
+        "qp_solve",
+        "finish",
+    ];
+    /// Length on the wire.
+    pub const LEN: usize = 4 * Self::PART_COUNT;
+    /// Nothing measured.
+    pub const NONE: Self = Self {
+        counts: [0; Self::PART_COUNT],
+    };
+
+    /// The whole tick: every part's counts, summed.
+    #[must_use]
+    pub fn total(&self) -> u64 {
+        self.counts.iter().map(|&c| u64::from(c)).sum()
+    }
+
+    fn write(&self, w: &mut Writer<'_>) {
+        for &c in &self.counts {
+            w.u32(c);
+        }
+    }
+
+    fn read(r: &mut Reader<'_>) -> Self {
+        Self {
+            counts: core::array::from_fn(|_| r.u32()),
+        }
+    }
+}
+
 /// MCU → host: the answer to one received frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Reply {
@@ -278,11 +333,14 @@ pub struct Reply {
     pub rejected: u32,
     /// Why the most recent rejected frame was rejected (`None` if none was).
     pub last_rejection: Option<Rejection>,
+    /// What computing these torques cost on the MCU ([`TickCost::NONE`] for a rejected
+    /// frame, or an image that does not measure).
+    pub cost: TickCost,
 }
 
 impl Payload for Reply {
     const KIND: u8 = 0x52;
-    const LEN: usize = 4 + 8 * JOINTS + 1 + Diagnostics::LEN + 4 + 1;
+    const LEN: usize = 4 + 8 * JOINTS + 1 + Diagnostics::LEN + 4 + 1 + TickCost::LEN;
 
     fn write(&self, w: &mut Writer<'_>) {
         w.u32(self.echo);
@@ -291,6 +349,7 @@ impl Payload for Reply {
         self.diagnostics.write(w);
         w.u32(self.rejected);
         w.u8(self.last_rejection.map_or(0, |r| r as u8));
+        self.cost.write(w);
     }
 
     fn read(r: &mut Reader<'_>) -> Option<Self> {
@@ -303,6 +362,7 @@ impl Payload for Reply {
             0 => None,
             code => Some(Rejection::from_code(code)?),
         };
+        let cost = TickCost::read(r);
         Some(Self {
             echo,
             torques,
@@ -310,6 +370,7 @@ impl Payload for Reply {
             diagnostics,
             rejected,
             last_rejection,
+            cost,
         })
     }
 }
@@ -819,6 +880,9 @@ mod tests {
             },
             rejected: 3,
             last_rejection: Some(Rejection::OutOfOrder),
+            cost: TickCost {
+                counts: [610, 110, 41, 91, 121, 940, 9],
+            },
         }
     }
 

@@ -8,7 +8,7 @@
 //! silicon the same counts are cycles (at 480 MHz on the STM32H743).
 #![allow(unsafe_code)]
 
-use control_tick::{Part, Probe};
+use control_tick::{Part, Probe, TickCost};
 use cortex_m::peripheral::SYST;
 use cortex_m::peripheral::syst::SystClkSource;
 
@@ -84,6 +84,16 @@ impl Probe for TickProbe<'_> {
     #[inline(always)]
     fn enter(&mut self, part: Part) {
         self.charge(part as usize);
+    }
+
+    /// The controller's parts as charged so far (the server asks once the tick has ended,
+    /// after entering [`Part::Framing`], which charges the last of them).
+    fn cost(&self) -> TickCost {
+        let mut cost = TickCost::NONE;
+        for (c, &n) in cost.counts.iter_mut().zip(&self.counts) {
+            *c = n;
+        }
+        cost
     }
 }
 

@@ -442,8 +442,8 @@ mod tests {
     //! corruption of arbitrary states and replies (proptest).
     use super::*;
     use controller::protocol::{
-        ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, WireFrame, cobs_decode,
-        cobs_encode, crc32,
+        ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, TickCost, WireFrame,
+        cobs_decode, cobs_encode, crc32,
     };
     use proptest::prelude::*;
 
@@ -477,8 +477,9 @@ mod tests {
             any::<u32>(),
             any::<u32>(),
             0u8..=8,
+            prop::array::uniform7(any::<u32>()),
         )
-            .prop_map(|(echo, torques, d, iterations, rejected, why)| Reply {
+            .prop_map(|(echo, torques, d, iterations, rejected, why, counts)| Reply {
                 echo,
                 torques,
                 status: ControlStatus::Fallback,
@@ -491,6 +492,7 @@ mod tests {
                 },
                 rejected,
                 last_rejection: Rejection::from_code(why),
+                cost: TickCost { counts },
             })
     }
 
@@ -552,6 +554,7 @@ mod tests {
                 bits(&r.diagnostics.clf_relaxations)
             );
             prop_assert_eq!(payload.echo, r.echo);
+            prop_assert_eq!(payload.cost, r.cost);
             prop_assert_eq!(payload.rejected, r.rejected);
             prop_assert_eq!(payload.last_rejection, r.last_rejection);
         }

@@ -22,7 +22,7 @@ mod server;
 pub mod text;
 mod walking;
 
-pub use controller::protocol::{ControlStatus, Diagnostics, QpStatus, State};
+pub use controller::protocol::{ControlStatus, Diagnostics, QpStatus, State, TickCost};
 pub use server::Server;
 pub use walking::{Walking, control_status, diagnostics};
 
@@ -84,7 +84,8 @@ impl Part {
         Part::Framing,
     ];
 
-    /// A short name for reports.
+    /// A short name for reports (for the controller's parts, the wire's name of the part:
+    /// [`TickCost::PARTS`], as a test checks).
     #[must_use]
     pub const fn name(self) -> &'static str {
         match self {
@@ -106,6 +107,12 @@ impl Part {
 pub trait Probe {
     /// The work from here on belongs to `part`.
     fn enter(&mut self, part: Part);
+
+    /// What the controller's parts have cost so far, for the reply ([`TickCost::NONE`] for
+    /// a probe that does not measure).
+    fn cost(&self) -> TickCost {
+        TickCost::NONE
+    }
 }
 
 /// A probe that records nothing.
@@ -115,4 +122,20 @@ pub struct NoProbe;
 impl Probe for NoProbe {
     #[inline(always)]
     fn enter(&mut self, _part: Part) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The reply's cost carries the controller's parts in `Part` order, under the same names.
+    #[test]
+    fn the_controllers_parts_are_the_wires_parts() {
+        for (i, name) in TickCost::PARTS.iter().enumerate() {
+            assert_eq!(Part::ALL[i] as usize, i);
+            assert_eq!(Part::ALL[i].name(), *name);
+        }
+        assert_eq!(Part::ALL[TickCost::PART_COUNT], Part::Framing);
+        assert_eq!(Part::COUNT, TickCost::PART_COUNT + 1);
+    }
 }

@@ -8,7 +8,7 @@
 
 use controller::protocol::{Decoder, Event, Reply, WireFrame, encode};
 
-use crate::{ControlStatus, Diagnostics, Part, Probe, State, TickController};
+use crate::{ControlStatus, Diagnostics, Part, Probe, State, TickController, TickCost};
 
 /// Decoder, reply sequence counter and the last accepted reply.
 pub struct Server {
@@ -38,6 +38,7 @@ impl Server {
                 diagnostics: Diagnostics::empty(),
                 rejected: 0,
                 last_rejection: None,
+                cost: TickCost::NONE,
             },
         }
     }
@@ -50,7 +51,8 @@ impl Server {
 
     /// Takes one received byte; when it ends a frame, the reply to send. `probe` sees the
     /// controller's parts, then [`Part::Framing`] for the reply's encoding (a probe that
-    /// starts before this call counts the decoding in its initial part).
+    /// starts before this call counts the decoding in its initial part); the reply carries
+    /// the controller's parts' [`Probe::cost`].
     pub fn on_byte<C: TickController, P: Probe>(
         &mut self,
         byte: u8,
@@ -68,6 +70,7 @@ impl Server {
                     diagnostics: out.diagnostics,
                     rejected: self.decoder.rejected(),
                     last_rejection: self.decoder.last_rejection(),
+                    cost: probe.cost(),
                 };
                 self.last
             }
@@ -75,6 +78,8 @@ impl Server {
                 status: ControlStatus::Rejected,
                 rejected: self.decoder.rejected(),
                 last_rejection: self.decoder.last_rejection(),
+                // Nothing was computed for this frame.
+                cost: TickCost::NONE,
                 ..self.last
             },
         };
@@ -123,6 +128,50 @@ mod tests {
             time,
             ..State::zeroed()
         }
+    }
+
+    /// Counts the parts it is told about; its cost says how often each was entered.
+    struct Counting([u32; Part::COUNT]);
+
+    impl Probe for Counting {
+        fn enter(&mut self, part: Part) {
+            if let Some(c) = self.0.get_mut(part as usize) {
+                *c += 1;
+            }
+        }
+
+        fn cost(&self) -> TickCost {
+            let mut cost = TickCost::NONE;
+            for (c, n) in cost.counts.iter_mut().zip(self.0) {
+                *c = 10 + n;
+            }
+            cost
+        }
+    }
+
+    #[test]
+    fn an_accepted_reply_carries_the_probes_cost_and_a_rejection_none() {
+        let (mut server, mut c) = (Server::new(), Echo(0));
+        let mut probe = Counting([0; Part::COUNT]);
+        let mut replies = std::vec::Vec::new();
+        let mut bad = encode(2, &state(9.0)).to_vec();
+        bad[12] ^= 0x10;
+        for frame in [encode(1, &state(0.5)).to_vec(), bad] {
+            for &b in &frame {
+                if let Some(reply) = server.on_byte(b, &mut c, &mut probe) {
+                    let mut d = Decoder::<Reply>::new();
+                    for &r in reply.iter() {
+                        if let Some(Event::Accepted { payload, .. }) = d.push(r) {
+                            replies.push(payload);
+                        }
+                    }
+                }
+            }
+        }
+        // Echo enters no part; the server enters Framing once, before asking for the cost.
+        assert_eq!(replies[0].cost.counts, [10; TickCost::PART_COUNT]);
+        assert_eq!(replies[1].status, ControlStatus::Rejected);
+        assert_eq!(replies[1].cost, TickCost::NONE);
     }
 
     #[test]
