@@ -30,6 +30,10 @@ pub enum RunError {
         /// What the system said.
         source: io::Error,
     },
+    /// The host-in-the-loop run could not start or continue (QEMU, the firmware ELF, the
+    /// link, or a configuration the firmware does not run): the message says which.
+    #[error("{0}")]
+    Hil(String),
     /// A figure could not be drawn.
     #[error("figure \"{title}\": {message}")]
     Plot {

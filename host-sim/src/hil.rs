@@ -39,6 +39,14 @@ use std::time::{Duration, Instant};
 
 use controller::protocol::{Decoder, Event, Rejection, Reply, State, encode};
 
+/// Instructions per SysTick count under `-icount shift=0` on mps2-an500: each instruction
+/// takes 1 ns of virtual time and SysTick counts at 25 MHz, so a count is 40 instructions
+/// (the firmware's `timing::INSTRUCTIONS_PER_COUNT`, the same fact on the target's side).
+pub const QEMU_INSTRUCTIONS_PER_COUNT: u32 = 40;
+
+/// The command that builds the ELF a link expects, from the repository root.
+pub const BUILD_COMMAND: &str = "(cd firmware && scripts/cargo build --release)";
+
 /// How a [`HilLink`] starts QEMU and how long it waits.
 #[derive(Clone, Debug)]
 pub struct HilConfig {
@@ -46,6 +54,10 @@ pub struct HilConfig {
     pub qemu: PathBuf,
     /// The firmware ELF.
     pub elf: PathBuf,
+    /// Run QEMU with `-icount shift=0`: one instruction per nanosecond of virtual time, so
+    /// the SysTick counts in each reply's cost are instruction counts (×
+    /// [`QEMU_INSTRUCTIONS_PER_COUNT`]), deterministic.
+    pub icount: bool,
     /// How long QEMU may take to open its UART socket.
     pub start_timeout: Duration,
     /// How long a reply may take.
@@ -53,14 +65,15 @@ pub struct HilConfig {
 }
 
 impl HilConfig {
-    /// `qemu-system-arm` from `PATH`, the given ELF, 10 s to start and 10 s per reply
-    /// (generous: a tick is well under a millisecond of emulated time, but the machine is
-    /// shared and these are deadlines against a hang, not measurements).
+    /// `qemu-system-arm` from `PATH`, the given ELF, `-icount shift=0`, 10 s to start and
+    /// 10 s per reply (generous: a tick is well under a millisecond of emulated time, but the
+    /// machine is shared and these are deadlines against a hang, not measurements).
     #[must_use]
     pub fn new(elf: impl Into<PathBuf>) -> Self {
         Self {
             qemu: PathBuf::from("qemu-system-arm"),
             elf: elf.into(),
+            icount: true,
             start_timeout: Duration::from_secs(10),
             reply_timeout: Duration::from_secs(10),
         }
@@ -72,7 +85,9 @@ impl HilConfig {
 #[non_exhaustive]
 pub enum HilError {
     /// The firmware ELF does not exist.
-    #[error("firmware ELF {0} not found (build it: cd firmware && cargo build --release)")]
+    #[error(
+        "firmware ELF {0} not found: build it first, from the repository root: {BUILD_COMMAND}"
+    )]
     MissingElf(PathBuf),
     /// QEMU could not be started.
     #[error("cannot start {program}: {source}")]
@@ -206,6 +221,11 @@ impl HilLink {
                 monitor_path.display()
             ))
             .args(["-semihosting-config", "enable=on,target=native"])
+            .args(if config.icount {
+                &["-icount", "shift=0"][..]
+            } else {
+                &[]
+            })
             .arg("-kernel")
             .arg(&config.elf)
             .stdin(Stdio::null())
@@ -442,8 +462,8 @@ mod tests {
     //! corruption of arbitrary states and replies (proptest).
     use super::*;
     use controller::protocol::{
-        ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, TickCost, WireFrame,
-        cobs_decode, cobs_encode, crc32,
+        ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, TickCost, WireFrame, cobs_decode,
+        cobs_encode, crc32,
     };
     use proptest::prelude::*;
 
@@ -479,21 +499,23 @@ mod tests {
             0u8..=8,
             prop::array::uniform7(any::<u32>()),
         )
-            .prop_map(|(echo, torques, d, iterations, rejected, why, counts)| Reply {
-                echo,
-                torques,
-                status: ControlStatus::Fallback,
-                diagnostics: Diagnostics {
-                    wrench: [d[0], d[1], d[2]],
-                    barriers: [d[3], d[4], d[5], d[6], d[7]],
-                    clf_relaxations: [d[8], d[9], d[10]],
-                    qp_iterations: iterations,
-                    qp_status: QpStatus::Infeasible,
+            .prop_map(
+                |(echo, torques, d, iterations, rejected, why, counts)| Reply {
+                    echo,
+                    torques,
+                    status: ControlStatus::Fallback,
+                    diagnostics: Diagnostics {
+                        wrench: [d[0], d[1], d[2]],
+                        barriers: [d[3], d[4], d[5], d[6], d[7]],
+                        clf_relaxations: [d[8], d[9], d[10]],
+                        qp_iterations: iterations,
+                        qp_status: QpStatus::Infeasible,
+                    },
+                    rejected,
+                    last_rejection: Rejection::from_code(why),
+                    cost: TickCost { counts },
                 },
-                rejected,
-                last_rejection: Rejection::from_code(why),
-                cost: TickCost { counts },
-            })
+            )
     }
 
     fn decode_all<P: Payload>(bytes: &[u8]) -> (Vec<Event<P>>, Decoder<P>) {

@@ -13,8 +13,10 @@ use controller::example::ExampleParameters;
 use host_sim::cli;
 use host_sim::config::Config;
 use host_sim::error::RunError;
+use host_sim::hil::HilConfig;
 use host_sim::output::OutputDir;
 use host_sim::qp_check;
+use host_sim::runs::hil;
 use host_sim::runs::section_2_5::{self, ExampleRunSettings};
 use host_sim::runs::tune;
 use host_sim::runs::walk::{self, WalkSettings};
@@ -94,6 +96,38 @@ enum Command {
         /// the model or the simulation.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
+    },
+    /// The walk with the firmware in the loop: the host integrates the plant, the firmware in
+    /// QEMU (mps2-an500, Cortex-M7, -icount shift=0) computes every tick's torques over the
+    /// serial link, and the host's own controller runs beside it on the same states. Writes
+    /// the walk's summary.json (plus max_torque_deviation_vs_host, frames_rejected and the
+    /// firmware's instructions per part), walk.csv and the figures into DIR; fails if any
+    /// torque differs from the host's by more than 1e-9 N·m. Needs qemu-system-arm and the
+    /// firmware ELF built first, from the repository root:
+    /// (cd firmware && scripts/cargo build --release). The firmware runs its compiled-in
+    /// configuration, so --gait/--config may change only the simulation.
+    Hil {
+        /// Output directory (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "out/hil", value_parser = cli::output_dir)]
+        out: PathBuf,
+        /// Steps to walk, in 1..=1000 (default: the configuration's).
+        #[arg(long, value_name = "COUNT", value_parser = |v: &str| cli::count(v, 1000))]
+        steps: Option<usize>,
+        /// Skip the per-QP Clarabel cross-check of the host's controller.
+        #[arg(long)]
+        no_clarabel: bool,
+        /// A gait file over the compiled-in defaults (as for walk).
+        #[arg(long, value_name = "FILE")]
+        gait: Option<PathBuf>,
+        /// A configuration file over the gait (as for walk).
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+        /// The firmware ELF (default: this checkout's firmware/target/thumbv7em-none-eabihf/release/firmware).
+        #[arg(long, value_name = "FILE")]
+        elf: Option<PathBuf>,
+        /// The QEMU binary.
+        #[arg(long, value_name = "FILE", default_value = "qemu-system-arm")]
+        qemu: PathBuf,
     },
     /// Rung 2 of the walk: keep a configuration's gait and search its barrier parameters and
     /// boundary functions (seeded random search, parallel over the cores, each trial a full
@@ -223,6 +257,32 @@ fn main() -> ExitCode {
             settings.cross_check = !no_clarabel;
             settings.progress = true;
             ("walk", run_walk(&settings, &out))
+        }
+        Command::Hil {
+            out,
+            steps,
+            no_clarabel,
+            gait,
+            config,
+            elf,
+            qemu,
+        } => {
+            let file = load_configs(gait, config);
+            let mut walk = match WalkSettings::from_config(&file) {
+                Ok(settings) => settings,
+                Err(e) => usage_error(e),
+            };
+            if let Some(steps) = steps {
+                walk.steps = steps;
+            }
+            walk.cross_check = !no_clarabel;
+            walk.progress = true;
+            if let Err(e) = hil::check_configuration(&walk) {
+                usage_error(e);
+            }
+            let mut link = HilConfig::new(elf.unwrap_or_else(hil::default_elf));
+            link.qemu = qemu;
+            ("hil", run_hil(&hil::HilSettings { walk, link }, &out))
         }
         Command::InitialCondition { json, gait, config } => {
             let file = load_configs(gait, config);
@@ -379,6 +439,42 @@ fn run_walk(settings: &WalkSettings, out: &Path) -> Result<(), RunError> {
         None => println!("no failure: every physical check held on every tick and impact"),
     }
     println!("wrote {} in {}", written.join(", "), dir.path().display());
+    Ok(())
+}
+
+fn run_hil(settings: &hil::HilSettings, out: &Path) -> Result<(), RunError> {
+    let dir = OutputDir::check(out)?;
+    host_sim::hil::install_interrupt_handler().map_err(|e| RunError::Hil(e.to_string()))?;
+    let started = std::time::Instant::now();
+    let run = hil::run(settings)?;
+    let elapsed = started.elapsed().as_secs_f64();
+    let written = run.walk.write(&dir, true)?;
+    let (s, c) = (&run.walk.summary, &run.comparison);
+    println!(
+        "{} ({}) with the firmware in the loop: {} of {} steps in {:.3} s simulated ({elapsed:.1} s wall)",
+        s.name, s.controller, s.steps_completed, s.steps_requested, s.duration_s
+    );
+    match &s.failure {
+        Some(f) => println!("failure: {}", f["description"].as_str().unwrap_or("?")),
+        None => println!("no failure: every physical check held on every tick and impact"),
+    }
+    println!(
+        "{} ticks computed by the firmware, {} bit-identical to the host's; largest |u_firmware - u_host| = {:e} N·m; frames rejected by the firmware {}, replies rejected by the host {}",
+        c.ticks,
+        c.bit_identical_ticks,
+        c.max_torque_deviation,
+        c.frames_rejected,
+        c.replies_rejected
+    );
+    print!("{}", hil::cost_table(c));
+    println!("wrote {} in {}", written.join(", "), dir.path().display());
+    if c.max_torque_deviation > hil::TORQUE_AGREEMENT || !c.max_torque_deviation.is_finite() {
+        return Err(RunError::Hil(format!(
+            "the firmware's torques differ from the host's by {:e} N·m (limit {:e})",
+            c.max_torque_deviation,
+            hil::TORQUE_AGREEMENT
+        )));
+    }
     Ok(())
 }
 

@@ -122,3 +122,41 @@ fn outputs_record_their_parameters_and_say_what_was_not_checked() {
     assert!(!stdout.contains("NaN"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `hil` says what it needs before it needs it: the firmware ELF and the command that builds
+/// it (in --help and, when the ELF is missing, in the error, with nothing written and no
+/// QEMU started), and a configuration the firmware does not run is a usage error that names
+/// the fields.
+#[test]
+fn hil_names_the_firmware_it_needs_and_refuses_a_configuration_it_does_not_run() {
+    let help = host_sim(&["hil", "--help"]);
+    let text = String::from_utf8_lossy(&help.stdout);
+    assert!(help.status.success());
+    assert!(
+        text.contains("cd firmware && scripts/cargo build --release"),
+        "{text}"
+    );
+    let out = fresh_dir("hil-missing-elf");
+    let out_arg = out.to_string_lossy().into_owned();
+    let missing = host_sim(&[
+        "hil",
+        "--elf",
+        "/nonexistent/firmware",
+        "--out",
+        &out_arg,
+        "--no-clarabel",
+    ]);
+    let message = stderr(&missing);
+    assert_eq!(missing.status.code(), Some(1), "{message}");
+    assert!(message.contains("/nonexistent/firmware"), "{message}");
+    assert!(
+        message.contains("cd firmware && scripts/cargo build --release"),
+        "{message}"
+    );
+    assert!(!out.exists(), "a failed start wrote {}", out.display());
+    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../configs/thesis_retuned.toml");
+    rejected(
+        &["hil", "--config", &config.to_string_lossy()],
+        &["compiled-in configuration", "barriers.gamma_vmax"],
+    );
+}

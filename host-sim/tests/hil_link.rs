@@ -306,3 +306,42 @@ fn qemu_is_cleaned_up_after_a_timeout_an_error_and_ctrl_c() {
     hil::clear_interrupt();
     assert!(pid_gone(pid), "after Ctrl-C");
 }
+
+/// The HIL walk (`host-sim hil`) closes the loop through the firmware: every tick the host's
+/// plant applies the firmware's torques, which equal the host controller's bit for bit, and
+/// every reply carries what each part of its tick cost on the target.
+#[test]
+#[ignore = "needs qemu-system-arm and the firmware ELF: run by .ci/firmware"]
+fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let mut walk = host_sim::runs::walk::WalkSettings::main_job();
+    walk.steps = 1;
+    walk.cross_check = false;
+    let settings = host_sim::runs::hil::HilSettings {
+        walk,
+        link: HilConfig::new(elf()),
+    };
+    let run = host_sim::runs::hil::run(&settings).unwrap_or_else(|e| panic!("{e}"));
+    let c = &run.comparison;
+    assert_eq!(c.ticks, run.walk.ticks.len(), "one exchange per tick");
+    assert!(c.ticks > 100, "{} ticks", c.ticks);
+    assert_eq!(c.bit_identical_ticks, c.ticks);
+    assert_eq!(c.max_torque_deviation, 0.0);
+    assert_eq!((c.frames_rejected, c.replies_rejected), (0, 0));
+    assert_eq!(c.costs.len(), c.ticks);
+    // Every tick starts with the model; a tick that held would skip the later parts, so
+    // those are asked of the typical (median) tick.
+    assert!(c.costs.iter().all(|cost| cost.counts[0] > 0));
+    let spreads = c.instructions().unwrap();
+    assert!(spreads.iter().all(|s| s.median > 0), "{spreads:?}");
+    let summary = serde_json::to_value(&run.walk.summary).unwrap();
+    assert_eq!(summary["max_torque_deviation_vs_host"], 0.0);
+    assert_eq!(summary["frames_rejected"], 0);
+    assert!(
+        summary["firmware"]["instructions"]["tick"]["max"]
+            .as_u64()
+            .unwrap()
+            > 0
+    );
+    println!("{}", host_sim::runs::hil::cost_table(c));
+}

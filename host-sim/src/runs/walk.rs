@@ -311,16 +311,18 @@ pub struct TickLog {
     pub checks: Vec<QpCheck>,
 }
 
-/// The controller, recording every tick.
-struct Recorder {
+/// The controller, recording every tick; `apply` turns each tick's record into the torques
+/// the plant gets.
+struct Recorder<A> {
     controller: WalkingController,
     cross_check: bool,
     ticks: Vec<TickLog>,
     qps: Option<Vec<WalkingQp>>,
     progress: Option<ProgressBar>,
+    apply: A,
 }
 
-impl TorqueController for Recorder {
+impl<A: FnMut(&mut TickLog) -> Torques> TorqueController for Recorder<A> {
     fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
         let mut observer = ClarabelObserver {
             cross_check: self.cross_check,
@@ -340,7 +342,10 @@ impl TorqueController for Recorder {
             report,
             checks: observer.checks,
         });
-        report.torques
+        match self.ticks.last_mut() {
+            Some(log) => (self.apply)(log),
+            None => report.torques,
+        }
     }
 }
 
@@ -414,6 +419,10 @@ pub struct WalkSummary {
     pub changed_from_thesis: Vec<Change>,
     /// One entry per completed step.
     pub steps: Vec<StepSummary>,
+    /// What a run adds to the walk's own figures (the host-in-the-loop run's comparison
+    /// with the host); empty for `walk`, and then absent from `summary.json`.
+    #[serde(flatten)]
+    pub extra: serde_json::Map<String, Value>,
 }
 
 /// A finished walk.
@@ -436,6 +445,17 @@ pub struct WalkRun {
 
 /// Runs the walk.
 pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
+    run_with(settings, |log| log.report.torques)
+}
+
+/// Runs the walk with the plant's torques chosen by `apply` from each tick's record, as the
+/// host's controller made it (and `apply` may amend the record): [`run`] applies the host
+/// controller's own torques; the host-in-the-loop run (`runs::hil`) sends the tick to the
+/// firmware and applies the firmware's.
+pub fn run_with(
+    settings: &WalkSettings,
+    apply: impl FnMut(&mut TickLog) -> Torques,
+) -> Result<WalkRun, RunError> {
     let model = BipedModel::new(settings.model)?;
     let controller = WalkingController::new(model, settings.controller)?;
     let initial = initial_condition(&model, &settings.controller.gait).map_err(|e| {
@@ -469,6 +489,7 @@ pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
         ticks: Vec::new(),
         qps: settings.record_qps.then(Vec::new),
         progress,
+        apply,
     };
     let trajectory = simulator.run(
         &mut recorder,
@@ -686,6 +707,7 @@ fn summarise(
         parameters: parameters_json(settings),
         changed_from_thesis: settings.changed_from_thesis.clone(),
         steps,
+        extra: serde_json::Map::new(),
     }
 }
 
