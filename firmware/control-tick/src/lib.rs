@@ -1,6 +1,6 @@
 //! The per-tick controller interface that the firmware runs on the MCU and the host replays
-//! bit for bit, a stand-in controller behind it, and the probe API that splits a tick's cost
-//! into parts.
+//! bit for bit, the walking controller behind it, and the probe API that splits a tick's
+//! cost into parts (and hands the parts' cost to the reply).
 //!
 //! Owns: [`TickController`] (one call per control tick: measured state in → torques, status,
 //! diagnostics out), [`Probe`] and [`Part`], and [`Walking`], the walking controller behind

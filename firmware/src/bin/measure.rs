@@ -83,7 +83,7 @@ fn main() -> ! {
     report(&mut uart, "frame_bytes_before_delimiter", receiving);
     for part in Part::ALL {
         if let Some(s) = slots.get_mut(part as usize) {
-            // Parts the controller never enters (the stand-in has no outputs) are left out.
+            // Parts a controller never enters would be all zero: left out.
             if s.iter().any(|&c| c != 0) {
                 report(&mut uart, part.name(), s);
             }
