@@ -59,6 +59,16 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// Every field zero: not valid (see [`Solver::zeroed`](crate::Solver::zeroed), whose
+    /// storage holds it until set up).
+    pub(crate) const ZEROED: Self = Self {
+        max_iterations: 0,
+        feasibility_tolerance: 0.0,
+        dependency_tolerance: 0.0,
+        symmetry_tolerance: 0.0,
+        equilibrate: false,
+    };
+
     /// Checks every field against its documented range, as far as it is independent of the
     /// problem's size (see [`Settings::validate_for`] for the rest).
     pub fn validate(&self) -> Result<(), SettingsError> {

@@ -116,7 +116,14 @@ pub fn initial_condition(
         if residual < 1e-13 {
             break;
         }
-        let step = j.lu().solve(&r).ok_or(InitialConditionError::Singular)?;
+        // The set-up's panic-free inverse (nalgebra's LU would link a panic into the
+        // controller's set-up, which the link-time check forbids).
+        let mut inverse = j;
+        let mut work = [0.0; JOINTS * JOINTS];
+        if !crate::dense::invert(inverse.as_mut_slice(), &mut work, JOINTS) {
+            return Err(InitialConditionError::Singular);
+        }
+        let step = inverse * r;
         for (i, s) in step.iter().enumerate() {
             theta[index::JOINT_START + i] -= s;
         }

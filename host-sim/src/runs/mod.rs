@@ -3,6 +3,7 @@
 
 pub mod fit_gait;
 pub mod gait_figures;
+pub mod hil;
 pub mod poincare;
 pub mod section_2_5;
 pub mod sweep;
