@@ -155,9 +155,16 @@ fn check<P: Payload + Copy>(stream: &[u8]) {
             Some(Event::Accepted { sequence, payload }) => {
                 let received = &stream[start..=i];
                 let again = encode(sequence, &payload);
-                assert_eq!(received, &again[..], "an accepted frame is not a valid frame");
+                assert_eq!(
+                    received,
+                    &again[..],
+                    "an accepted frame is not a valid frame"
+                );
                 if let Some(last) = last {
-                    assert!((sequence.wrapping_sub(last) as i32) > 0, "out of order accepted");
+                    assert!(
+                        (sequence.wrapping_sub(last) as i32) > 0,
+                        "out of order accepted"
+                    );
                 }
                 last = Some(sequence);
                 assert_eq!(decoder.last_sequence(), Some(sequence));

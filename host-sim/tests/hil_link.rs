@@ -168,7 +168,7 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
     let mut compared = 0;
     let mut last_good: Option<Reply> = None;
     let mut rejected = 0;
-    let mut statuses = [0u32; 4];
+    let mut statuses = [0u32; 7];
 
     for k in 0..TICKS {
         let s = state(k);

@@ -10,7 +10,9 @@
 
 use core::fmt;
 
-use super::{Coordinates, Skeleton, index};
+use nalgebra::Vector2;
+
+use super::{Coordinates, index};
 use crate::ParameterError;
 
 /// Which knee.
@@ -113,12 +115,12 @@ impl Domain {
         )
     }
 
-    /// Whether `q`, drawn as `skeleton`, is inside the domain over the ground whose height at
-    /// x is `ground(x)`. NaN counts as outside.
+    /// Whether `q`, with its swing sole's heel and toe at `swing_sole`, is inside the domain
+    /// over the ground whose height at x is `ground(x)`. NaN counts as outside.
     pub fn check(
         &self,
         q: &Coordinates,
-        skeleton: &Skeleton,
+        swing_sole: &[Vector2<f64>; 2],
         ground: impl Fn(f64) -> f64,
     ) -> Result<(), DomainViolation> {
         let [lower, upper] = self.knee_range;
@@ -132,11 +134,7 @@ impl Domain {
                 });
             }
         }
-        let foot = &skeleton.swing_foot;
-        let (heel, toe) = (
-            foot.heel.y - ground(foot.heel.x),
-            foot.toe.y - ground(foot.toe.x),
-        );
+        let [heel, toe] = swing_sole.map(|p| p.y - ground(p.x));
         let depth = -self.penetration_tolerance;
         if !(heel >= depth && toe >= depth) {
             return Err(DomainViolation::SwingSoleBelowGround {

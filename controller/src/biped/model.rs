@@ -623,6 +623,16 @@ impl BipedModel {
         point_motion(k, &self.hip)
     }
 
+    /// The swing sole's heel and toe, positions only (what the domain check needs, without
+    /// the rest of the [`Skeleton`]).
+    #[must_use]
+    pub fn swing_sole(&self, k: &Kinematics) -> [Vector2<f64>; 2] {
+        [
+            point_position(k, &self.swing_heel),
+            point_position(k, &self.swing_toe),
+        ]
+    }
+
     /// Position, Jacobian and J̇q̇ of the torso's centre of mass (where a push lands).
     #[must_use]
     pub fn torso_com_motion(&self, k: &Kinematics) -> PointMotion {

@@ -149,10 +149,12 @@ pub fn initial_condition(
     }
     let mut target = SVector::<f64, JOINTS>::zeros();
     target[0] = v;
-    let joint_rates = y_matrix
-        .lu()
-        .solve(&target)
-        .ok_or(InitialConditionError::Singular)?;
+    let mut y_inverse = y_matrix;
+    let mut work = [0.0; JOINTS * JOINTS];
+    if !crate::dense::invert(y_inverse.as_mut_slice(), &mut work, JOINTS) {
+        return Err(InitialConditionError::Singular);
+    }
+    let joint_rates = y_inverse * target;
     let mut qd = Coordinates::zeros();
     for (i, rate) in joint_rates.iter().enumerate() {
         qd[index::JOINT_START + i] = *rate;

@@ -444,7 +444,16 @@ impl WalkingController {
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
     /// rebuilt from its parameters, of which `BipedModel::new` is a function.)
+    ///
+    /// With a torque bound, it also checks that the bound can hold the gait's first posture
+    /// against gravity (which needs the gait's initial condition, a Newton solve: the
+    /// firmware, whose compiled-in parameters have no bound, sets up with
+    /// [`WalkingController::set_up`] and does not carry that code).
     pub fn new(model: BipedModel, parameters: WalkingParameters) -> Result<Self, SetupError> {
+        if let Some(limit) = parameters.torque_limit {
+            parameters.validate()?;
+            check_torque_limit(&model, &parameters.gait, limit)?;
+        }
         let mut controller = Self::UNSET;
         controller.set_up(model.parameters(), &parameters)?;
         Ok(controller)
@@ -468,9 +477,6 @@ impl WalkingController {
         self.barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
         self.solver.set_up(parameters.qp)?;
         self.set_up_model(model)?;
-        if let Some(limit) = parameters.torque_limit {
-            check_torque_limit(&self.model, &parameters.gait, limit)?;
-        }
         self.parameters = *parameters;
         self.problem = WalkingQp::zeroed();
         self.warm_start = WalkingActiveSet::empty();
@@ -579,14 +585,17 @@ impl WalkingController {
             return self.held(Fault::NonFiniteState);
         }
         let k = Kinematics::new(&state.q, &state.qd);
-        let skeleton = self.model.skeleton(&k);
+        let swing_sole = self.model.swing_sole(&k);
         // The swing sole is measured from the stance sole: the controller cannot see the
         // ground ahead.
-        let stance_sole = skeleton.stance_foot.heel.y.min(skeleton.stance_foot.toe.y);
+        // The stance foot is flat on its ground (the model's single support), its sole the
+        // ankle height below the ankle.
+        let stance_sole =
+            state.q[crate::biped::index::PZ] - self.model.parameters().foot.ankle_height;
         if let Err(violation) = self
             .parameters
             .domain
-            .check(&state.q, &skeleton, |_| stance_sole)
+            .check(&state.q, &swing_sole, |_| stance_sole)
         {
             return self.held(Fault::OutsideDomain(violation));
         }

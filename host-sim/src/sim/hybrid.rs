@@ -545,7 +545,8 @@ impl HybridSimulator {
                 ground.behind
             }
         };
-        match s.domain.check(&x.q, &skeleton, under) {
+        let swing_sole = [skeleton.swing_foot.heel, skeleton.swing_foot.toe];
+        match s.domain.check(&x.q, &swing_sole, under) {
             Ok(()) => {}
             Err(DomainViolation::KneeOutOfRange { knee, angle, range }) => {
                 return Err(FailureKind::KneeOutOfRange { knee, angle, range });
