@@ -7,6 +7,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::RunError;
 
@@ -209,5 +210,121 @@ where
             .position(SeriesLabelPosition::UpperRight)
             .draw()?;
     }
+    Ok(())
+}
+
+/// One group of bars in a [`bar_chart`]: a legend entry and one value per category.
+pub struct BarGroup<'a> {
+    /// Legend entry.
+    pub label: &'a str,
+    /// One value per category, in the categories' order.
+    pub values: &'a [f64],
+    /// Bar colour.
+    pub color: RGBColor,
+    /// Drawn as an outline instead of filled (a second variant of the same colour's group).
+    pub outline: bool,
+}
+
+/// Horizontal grouped bars: one row per category (labelled on the left), one bar per group
+/// in each row, values on [0, `x_max`], each bar's value printed at its end; as SVG text.
+pub fn bar_chart(
+    title: &str,
+    x_label: &str,
+    categories: &[String],
+    groups: &[BarGroup<'_>],
+    x_max: f64,
+) -> Result<String, RunError> {
+    let failed = |e: Box<dyn std::error::Error>| RunError::Plot {
+        title: title.to_owned(),
+        message: e.to_string(),
+    };
+    if categories.is_empty() || groups.is_empty() {
+        return Err(failed(format!("{title}: nothing to plot").into()));
+    }
+    let rows = categories.len();
+    let height = 90 + 22 * (groups.len() as u32 + 1) * rows as u32;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, height)).into_drawing_area();
+        draw_bars(&root, title, x_label, categories, groups, x_max).map_err(failed)?;
+        root.present().map_err(|e| failed(e.into()))?;
+    }
+    Ok(svg)
+}
+
+fn draw_bars<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    x_label: &str,
+    categories: &[String],
+    groups: &[BarGroup<'_>],
+    x_max: f64,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
+    area.fill(&WHITE)?;
+    let rows = categories.len();
+    // Row r spans [r, r + 1) on the y axis, drawn top-down; its bars share 80 % of it.
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(330)
+        // Room right of x_max for the longest bar's value.
+        .build_cartesian_2d(0.0..1.08 * x_max, (rows as f64)..0.0)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .disable_y_mesh()
+        .y_labels(rows * 2 + 1)
+        .y_label_formatter(&|y| {
+            // Labels at the rows' centres only.
+            let centre = y - 0.5;
+            let index = centre.round();
+            if (centre - index).abs() < 1e-6 && index >= 0.0 && (index as usize) < rows {
+                categories[index as usize].clone()
+            } else {
+                String::new()
+            }
+        })
+        .light_line_style(RGBColor(235, 235, 235))
+        .max_light_lines(1)
+        .draw()?;
+    let band = 0.8 / groups.len() as f64;
+    for (g, group) in groups.iter().enumerate() {
+        let color = group.color;
+        let style = if group.outline {
+            color.stroke_width(2)
+        } else {
+            color.filled()
+        };
+        let bars = group.values.iter().enumerate().map(move |(r, &v)| {
+            let top = r as f64 + 0.1 + g as f64 * band;
+            Rectangle::new([(0.0, top), (v.clamp(0.0, x_max), top + band * 0.9)], style)
+        });
+        chart
+            .draw_series(bars)?
+            .label(group.label)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], style));
+        let values = group.values.iter().enumerate().map(move |(r, &v)| {
+            let centre = r as f64 + 0.1 + (g as f64 + 0.45) * band;
+            Text::new(
+                format!("{v:.2}"),
+                (v.clamp(0.0, x_max) + 0.01 * x_max, centre),
+                ("sans-serif", 11)
+                    .into_font()
+                    .color(&BLACK)
+                    .pos(Pos::new(HPos::Left, VPos::Center)),
+            )
+        });
+        chart.draw_series(values)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()?;
     Ok(())
 }

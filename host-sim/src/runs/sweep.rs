@@ -18,6 +18,7 @@ use std::sync::Mutex;
 
 use controller::biped::BipedParameters;
 use indicatif::{ProgressBar, ProgressStyle};
+use plotters::style::RGBColor;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -26,7 +27,7 @@ use serde::{Deserialize, Serialize};
 use super::walk::{self, Perturbation, WalkSettings};
 use crate::error::RunError;
 use crate::output::OutputDir;
-use crate::plot::{Panel, Series, panel_grid};
+use crate::plot::{BarGroup, bar_chart};
 use crate::sim::{GroundStep, Outcome, Push, Sensing};
 
 /// The record file inside a sweep directory, one JSON object per finished run.
@@ -695,47 +696,67 @@ fn write_table(
     Ok(())
 }
 
-/// Completion fraction per condition, one panel per torque bound, the CLF-CBF-QP and the
-/// CLF-QP as two curves over the conditions (x is the condition's position in the table).
+/// Completion fraction per condition: one row per condition (named by its description),
+/// one bar per controller and torque bound.
 fn figure(rows: &[TableRow]) -> Result<String, RunError> {
-    let bounds: BTreeSet<&str> = rows.iter().map(|r| r.torque_bound.as_str()).collect();
     let mut conditions: Vec<&str> = Vec::new();
     for row in rows {
         if !conditions.contains(&row.condition.as_str()) {
             conditions.push(&row.condition);
         }
     }
-    type Curve = Vec<(f64, f64)>;
-    let mut series_points: Vec<(String, Curve, Curve)> = Vec::new();
-    for bound in &bounds {
-        let points = |controller: &str| -> Vec<(f64, f64)> {
-            rows.iter()
-                .filter(|r| r.torque_bound == *bound && r.controller == controller)
-                .filter_map(|r| {
-                    let x = conditions.iter().position(|c| *c == r.condition)?;
-                    Some((x as f64, r.completed as f64 / r.runs.max(1) as f64))
-                })
-                .collect()
-        };
-        series_points.push(((*bound).to_owned(), points("clf-cbf-qp"), points("clf-qp")));
-    }
-    let legend: String = conditions
+    let labels: Vec<String> = conditions
         .iter()
-        .enumerate()
-        .map(|(i, c)| format!("{i}: {c}"))
-        .collect::<Vec<_>>()
-        .join(", ");
-    let panels: Vec<Panel> = series_points
-        .iter()
-        .map(|(bound, cbf, clf)| Panel {
-            title: format!("torque bound {bound}: fraction of runs walking every step"),
-            x_label: "condition (see the title)",
-            y_label: "fraction",
-            series: vec![
-                Series::solid("CLF-CBF-QP", cbf, plotters::style::RGBColor(31, 78, 156)),
-                Series::dashed("CLF-QP", clf, plotters::style::RGBColor(176, 65, 62)),
-            ],
+        .map(|name| {
+            Condition::standard()
+                .iter()
+                .find(|c| c.name() == *name)
+                .map_or_else(|| (*name).to_owned(), Condition::description)
         })
         .collect();
-    panel_grid(&format!("Robustness sweep — {legend}"), &panels, 1)
+    let bounds: BTreeSet<&str> = rows.iter().map(|r| r.torque_bound.as_str()).collect();
+    let mut groups: Vec<(String, Vec<f64>, RGBColor, bool)> = Vec::new();
+    for (controller, name, color) in [
+        ("clf-cbf-qp", "CLF-CBF-QP", RGBColor(31, 78, 156)),
+        ("clf-qp", "CLF-QP", RGBColor(176, 65, 62)),
+    ] {
+        for bound in &bounds {
+            let values = conditions
+                .iter()
+                .map(|condition| {
+                    rows.iter()
+                        .find(|r| {
+                            r.condition == *condition
+                                && r.controller == controller
+                                && r.torque_bound == *bound
+                        })
+                        .map_or(f64::NAN, |r| r.completed as f64 / r.runs.max(1) as f64)
+                })
+                .collect();
+            let limited = *bound != "none";
+            let label = if limited {
+                format!("{name}, |u| ≤ {bound}")
+            } else {
+                format!("{name}, no torque bound")
+            };
+            groups.push((label, values, color, limited));
+        }
+    }
+    let runs = rows.iter().map(|r| r.runs).max().unwrap_or(0);
+    let bars: Vec<BarGroup<'_>> = groups
+        .iter()
+        .map(|(label, values, color, outline)| BarGroup {
+            label,
+            values,
+            color: *color,
+            outline: *outline,
+        })
+        .collect();
+    bar_chart(
+        &format!("Robustness sweep: fraction of {runs} runs per bar that walk every step"),
+        "fraction of runs walking every step",
+        &labels,
+        &bars,
+        1.0,
+    )
 }
