@@ -262,8 +262,10 @@ pub fn thesis_changes(p: &WalkingParameters) -> Vec<Change> {
 pub struct QpCheck {
     /// ‖ū_qp-lite − ū_Clarabel‖∞/(1 + ‖ū_Clarabel‖∞) when both solved.
     pub deviation: Option<f64>,
-    /// Whether both reported the same verdict (solved, or infeasible).
-    pub statuses_agree: bool,
+    /// Whether both reported the same verdict (solved, or infeasible); `None` when Clarabel
+    /// reached no verdict at either tolerance (e.g. `InsufficientProgress`), so there is
+    /// nothing to agree with.
+    pub statuses_agree: Option<bool>,
     /// Clarabel at its 1e-13 reference tolerances did not certify, and the comparison is
     /// with its default 1e-8 tolerances.
     pub reference_failed: bool,
@@ -320,26 +322,29 @@ impl TickObserver for ClarabelObserver {
             relative_difference(&solution.x[inputs.clone()], &reference.x[inputs])
         });
         let statuses_agree = match reference.status {
-            OracleStatus::Solved => ours_solved,
-            OracleStatus::Infeasible => matches!(solution.status, qp_lite::Status::Infeasible(_)),
-            OracleStatus::Failed => false,
+            OracleStatus::Solved => Some(ours_solved),
+            OracleStatus::Infeasible => {
+                Some(matches!(solution.status, qp_lite::Status::Infeasible(_)))
+            }
+            OracleStatus::Failed => None,
         };
-        let exception = (!statuses_agree || deviation.is_some_and(|d| d > AGREEMENT)).then(|| {
-            let kkt = qp_lite::KktResiduals::evaluate(
-                problem,
-                &solution.x,
-                &solution.eq_multipliers,
-                &solution.ineq_multipliers,
-            );
-            Box::new(QpException {
-                problem: *problem,
-                qp_lite: (solution.status, solution.x.to_vec()),
-                qp_lite_kkt: kkt.worst(),
-                qp_lite_objective: solution.objective,
-                clarabel: (format!("{:?}", reference.raw_status), reference.x.clone()),
-                clarabel_objective: reference.objective,
-            })
-        });
+        let exception = (statuses_agree != Some(true) || deviation.is_some_and(|d| d > AGREEMENT))
+            .then(|| {
+                let kkt = qp_lite::KktResiduals::evaluate(
+                    problem,
+                    &solution.x,
+                    &solution.eq_multipliers,
+                    &solution.ineq_multipliers,
+                );
+                Box::new(QpException {
+                    problem: *problem,
+                    qp_lite: (solution.status, solution.x.to_vec()),
+                    qp_lite_kkt: kkt.worst(),
+                    qp_lite_objective: solution.objective,
+                    clarabel: (format!("{:?}", reference.raw_status), reference.x.clone()),
+                    clarabel_objective: reference.objective,
+                })
+            });
         self.checks.push(QpCheck {
             deviation,
             statuses_agree,
@@ -764,7 +769,8 @@ fn summarise(
             json!({
                 "qps_solved_by_qp_lite_and_checked": checks.len(),
                 "compared": checks.iter().filter(|c| c.deviation.is_some()).count(),
-                "status_disagreements": checks.iter().filter(|c| !c.statuses_agree).count(),
+                "status_disagreements": checks.iter().filter(|c| c.statuses_agree == Some(false)).count(),
+                "reference_unsolved_at_both_tolerances": checks.iter().filter(|c| c.statuses_agree.is_none()).count(),
                 "reference_failed_compared_at_default_tolerance":
                     checks.iter().filter(|c| c.reference_failed).count(),
                 "over_1e-6": checks.iter().filter(|c| c.deviation.is_some_and(|d| d > AGREEMENT)).count(),
