@@ -110,6 +110,32 @@ pub fn shard(value: &str) -> Result<(usize, usize), ValueError> {
     }
 }
 
+/// A standard sweep condition by its table name (e.g. `delay_1_tick`).
+pub fn condition(value: &str) -> Result<crate::runs::sweep::Condition, ValueError> {
+    use crate::runs::sweep::Condition;
+    Condition::from_name(value.trim()).ok_or_else(|| ValueError::Unparsable {
+        expected: format!(
+            "one of {}",
+            Condition::standard()
+                .iter()
+                .map(Condition::name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    })
+}
+
+/// A sweep's controller: `clf-cbf-qp` (true: with the barriers) or `clf-qp` (false).
+pub fn controller(value: &str) -> Result<bool, ValueError> {
+    match value.trim() {
+        "clf-cbf-qp" => Ok(true),
+        "clf-qp" => Ok(false),
+        _ => Err(ValueError::Unparsable {
+            expected: "clf-cbf-qp or clf-qp".into(),
+        }),
+    }
+}
+
 /// A torque bound: (0, 1000] N·m.
 pub fn torque(value: &str) -> Result<f64, ValueError> {
     number_in(value, 0.0, 1000.0, " N·m")
@@ -130,6 +156,13 @@ mod tests {
         assert!(gamma("0").is_err() && gamma("10").is_ok());
         assert!(count("0", 10).is_err() && count("10", 10) == Ok(10));
         assert_eq!(shard("1/4"), Ok((1, 4)));
+        assert_eq!(
+            condition("delay_1_tick"),
+            Ok(crate::runs::sweep::Condition::Delay { ticks: 1 })
+        );
+        let message = condition("delay").unwrap_err().to_string();
+        assert!(message.contains("push_2Ns"), "{message}");
+        assert!(controller("clf-qp") == Ok(false) && controller("qp").is_err());
         for bad in ["4/4", "0/0", "1", "a/b", "-1/3"] {
             assert!(shard(bad).unwrap_err().to_string().contains("i/n"), "{bad}");
         }

@@ -223,6 +223,15 @@ enum Command {
         /// The torque bound compared with none, N·m, in (0, 1000].
         #[arg(long, value_name = "NM", default_value_t = 30.0, value_parser = cli::torque)]
         torque_limit: f64,
+        /// Only these conditions, by their table names (default: all of them).
+        #[arg(long, value_name = "NAME,…", value_delimiter = ',', value_parser = cli::condition)]
+        conditions: Vec<sweep::Condition>,
+        /// Only these controllers: clf-cbf-qp, clf-qp (default: both).
+        #[arg(long, value_name = "NAME,…", value_delimiter = ',', value_parser = cli::controller)]
+        controllers: Vec<bool>,
+        /// Only without the torque bound.
+        #[arg(long)]
+        unbounded_only: bool,
     },
     /// Refit the gait (v_hip and the α of the four fitted outputs) to the model near the
     /// human curves (SLSQP: periodic, centre of pressure, friction, clearance, knees, torque
@@ -466,6 +475,9 @@ fn main() -> ExitCode {
             seed,
             shard,
             torque_limit,
+            conditions,
+            controllers,
+            unbounded_only,
         } => {
             let file = load_configs(gait, config);
             let mut base = match WalkSettings::from_config(&file) {
@@ -477,9 +489,22 @@ fn main() -> ExitCode {
             }
             let settings = sweep::SweepSettings {
                 base,
-                conditions: sweep::Condition::standard(),
+                conditions: if conditions.is_empty() {
+                    sweep::Condition::standard()
+                } else {
+                    conditions
+                },
                 runs,
-                torque_limits: vec![None, Some(torque_limit)],
+                torque_limits: if unbounded_only {
+                    vec![None]
+                } else {
+                    vec![None, Some(torque_limit)]
+                },
+                controllers: if controllers.is_empty() {
+                    vec![true, false]
+                } else {
+                    controllers
+                },
                 seed,
                 shard,
             };

@@ -22,6 +22,7 @@ fn settings(shard: (usize, usize)) -> SweepSettings {
         conditions: vec![Condition::Nominal, Condition::Push { impulse: 1.0 }],
         runs: 2,
         torque_limits: vec![None],
+        controllers: vec![true, false],
         seed: 5,
         shard,
     }

@@ -101,6 +101,12 @@ impl Condition {
         ]
     }
 
+    /// The standard condition called `name` ([`Self::name`]), if there is one.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::standard().into_iter().find(|c| c.name() == name)
+    }
+
     /// A stable name for tables and records.
     #[must_use]
     pub fn name(&self) -> String {
@@ -280,6 +286,8 @@ pub struct SweepSettings {
     pub runs: usize,
     /// The torque bounds to try (`None`: unbounded, as the thesis).
     pub torque_limits: Vec<Option<f64>>,
+    /// The controllers to run: `true` the CLF-CBF-QP, `false` the CLF-QP.
+    pub controllers: Vec<bool>,
     /// The seed of every draw.
     pub seed: u64,
     /// Run only jobs whose index is `shard.0` modulo `shard.1`.
@@ -293,7 +301,7 @@ impl SweepSettings {
         let mut jobs = Vec::new();
         for condition in &self.conditions {
             for &torque_limit in &self.torque_limits {
-                for barriers in [true, false] {
+                for &barriers in &self.controllers {
                     for run in 0..self.runs {
                         jobs.push(Job {
                             index: jobs.len(),
@@ -310,12 +318,21 @@ impl SweepSettings {
     }
 
     /// The walk of `job`, and what it drew. The draws depend on the seed, the condition and
-    /// the run only, so both controllers and both bounds meet the same world.
-    fn walk_settings(&self, job: &Job) -> (WalkSettings, Draws) {
-        let stream = self
-            .conditions
+    /// the run only, so both controllers and both bounds meet the same world; a standard
+    /// condition's stream is its place in [`Condition::standard`], so a sweep of some of
+    /// them draws what the whole sweep draws (any other condition's follows those).
+    #[must_use]
+    pub fn walk_settings(&self, job: &Job) -> (WalkSettings, Draws) {
+        let standard = Condition::standard();
+        let stream = standard
             .iter()
             .position(|c| *c == job.condition)
+            .or_else(|| {
+                self.conditions
+                    .iter()
+                    .position(|c| *c == job.condition)
+                    .map(|i| standard.len() + i)
+            })
             .unwrap_or(0) as u64;
         let run_seed = self
             .seed
