@@ -40,6 +40,7 @@ fn a_short_fit_from_a_fixed_seed_meets_the_margins_it_reports() {
         starts: 2,
         max_evals: 30,
         torque_path: vec![29.0],
+        robust_path: vec![1.0],
         first_samples: 80,
         first_safety: 0.005,
         progress: false,

@@ -58,16 +58,34 @@ pub struct Limits {
     /// Mid-step clearance of the swing heel and toe, m; near touchdown the envelope falls
     /// at `clearance_rate` m/s, near lift-off it rises as `clearance_accel` t² (the old
     /// stance toe barely moves in the impact, so the new swing foot rises by acceleration):
-    /// clearance ≥ min(c, a t², r (T − t)).
+    /// clearance ≥ min(c, v t + a t², r (T − t)), v the linear rise `clearance_lift`.
     pub clearance: f64,
+    /// See `clearance`, m/s.
+    pub clearance_lift: f64,
     /// See `clearance`, m/s.
     pub clearance_rate: f64,
     /// See `clearance`, m/s².
     pub clearance_accel: f64,
     /// A definite touchdown: ḣ_R ≤ −touchdown_rate at the guard, m/s.
     pub touchdown_rate: f64,
+    /// The touchdown limits (rate, normal impulse, impact friction) hold also for a
+    /// touchdown up to this long before the guard (the ground higher, or the closed loop
+    /// ahead of the nominal step), s: checked at [`EARLY_POINTS`] instants of the last
+    /// `early_window` of the step, as if the ground were under the swing sole there.
+    pub early_window: f64,
     /// The old stance heel and toe rise at least this fast after the impact, m/s.
     pub liftoff_rate: f64,
+    /// How long the pre-impact torques (relabelled) act after the impact before the
+    /// controller's own arrive, s: up to a control tick with one tick of delay.
+    pub stale_time: f64,
+    /// The old stance heel and toe still rise at least this fast after `stale_time` of the
+    /// pre-impact torques, m/s.
+    pub stale_liftoff_rate: f64,
+    /// Under those torques just after the impact, the new stance foot's centre of pressure
+    /// at least this far from heel and toe, m (negative: allowed off the sole by as much).
+    pub stale_cop_margin: f64,
+    /// … and its |F^fx| ≤ this · F^fz.
+    pub stale_friction: f64,
     /// ḣ_R of the new swing ankle at τ = 0 at least this, m/s.
     pub ankle_liftoff_rate: f64,
     /// |y₂(q⁺) − y_d(0)| ≤ this, rad (partial hybrid zero dynamics: nearly invariant).
@@ -106,50 +124,113 @@ pub struct Limits {
     pub safety: f64,
     /// Bounds on v_hip, m/s.
     pub v_bounds: [f64; 2],
+    /// Upper bound of p*, m: the hip starts at least this far behind the new stance ankle.
+    /// The initial-condition procedure's equations have a mirror root at −p* (the hip as
+    /// far ahead), and the two meet at p* = 0, where the start is ill-conditioned; the
+    /// procedure finds the root behind.
+    pub max_start: f64,
 }
 
 impl Default for Limits {
-    /// The investigation's values (`h-gait`, README and `src/fit.rs`), with the two ground
-    /// bands tightened from 1e-7 to 1e-8 m so that the step solved afresh meets the bands
-    /// (at 1e-7 its post-impact rate errors exceeded theirs by 1 %).
     fn default() -> Self {
-        Self {
-            cop_margin_toe: 0.01,
-            cop_margin_heel: 0.02,
-            friction: 0.6,
-            impact_friction: 0.6,
-            impact_cop_margin: 0.01,
-            min_normal: 30.0,
-            min_normal_impulse: 0.1,
-            torque: 30.0,
-            knee_range: [0.02, 2.38],
-            clearance: 0.01,
-            clearance_rate: 0.03,
-            clearance_accel: 0.5,
-            touchdown_rate: 0.03,
-            liftoff_rate: 0.0,
-            ankle_liftoff_rate: 0.0,
-            position_tol: 2e-4,
-            rate_tol: 3e-3,
-            rate_tol_nsf: 2e-2,
-            hip_ratio: [0.85, 1.02],
-            k_hip: 10.0,
-            start_tol: 2e-4,
-            ground_tol: 1e-8,
-            slope: 0.5,
-            min_length: 0.03,
-            min_hip: 0.55,
-            min_torso: 0.64,
-            w_speed: 0.01,
-            samples: 80,
-            horizon: 2.0,
-            safety: 0.005,
-            v_bounds: [0.05, 0.5],
-        }
+        Self::DEFAULT
     }
 }
 
 impl Limits {
+    /// The investigation's values (`h-gait`, README and `src/fit.rs`), with the two ground
+    /// bands tightened from 1e-7 to 1e-8 m so that the step solved afresh meets the bands
+    /// (at 1e-7 its post-impact rate errors exceeded theirs by 1 %).
+    pub const DEFAULT: Self = Self {
+        cop_margin_toe: 0.01,
+        cop_margin_heel: 0.02,
+        friction: 0.6,
+        impact_friction: 0.6,
+        impact_cop_margin: 0.01,
+        min_normal: 30.0,
+        min_normal_impulse: 0.1,
+        torque: 30.0,
+        knee_range: [0.02, 2.38],
+        clearance: 0.01,
+        clearance_lift: 0.0,
+        clearance_rate: 0.03,
+        clearance_accel: 0.5,
+        touchdown_rate: 0.03,
+        early_window: 0.0,
+        liftoff_rate: 0.0,
+        stale_time: 0.001,
+        stale_liftoff_rate: -1.0,
+        stale_cop_margin: -0.1,
+        stale_friction: 2.0,
+        ankle_liftoff_rate: 0.0,
+        position_tol: 2e-4,
+        rate_tol: 3e-3,
+        rate_tol_nsf: 2e-2,
+        hip_ratio: [0.85, 1.02],
+        k_hip: 10.0,
+        start_tol: 2e-4,
+        ground_tol: 1e-8,
+        slope: 0.5,
+        min_length: 0.03,
+        min_hip: 0.55,
+        min_torso: 0.64,
+        w_speed: 0.01,
+        samples: 80,
+        horizon: 2.0,
+        safety: 0.005,
+        v_bounds: [0.05, 0.5],
+        max_start: -0.02,
+    };
+
+    /// The thresholds of the first fit (gaits/refit.toml before the robust refit), where
+    /// the search starts its continuation in them ([`Self::blend`]); the stale-torque
+    /// limits, which it did not have, as loose as that gait's values allow (the old stance
+    /// toe came down at 0.2 m/s after a tick of its pre-impact torques, their centre of
+    /// pressure 2.7 cm inside the heel, their friction ratio 0.7).
+    pub const LENIENT: Self = Self {
+        cop_margin_toe: 0.01,
+        cop_margin_heel: 0.02,
+        impact_friction: 0.6,
+        min_normal_impulse: 0.1,
+        clearance: 0.01,
+        clearance_lift: 0.0,
+        clearance_accel: 0.5,
+        clearance_rate: 0.03,
+        touchdown_rate: 0.03,
+        early_window: 0.0,
+        liftoff_rate: 0.0,
+        stale_liftoff_rate: -1.0,
+        stale_cop_margin: -0.1,
+        stale_friction: 2.0,
+        ..Self::DEFAULT
+    };
+
+    /// `self`'s thresholds a fraction `f` of the way to `target`'s (0: `self`, 1: `target`),
+    /// every other field `target`'s: the robustness thresholds (centre-of-pressure
+    /// margins, impact friction, normal impulse, the clearance envelope, touchdown and
+    /// lift-off rates, the stale-torque limits) tightened step by step.
+    #[must_use]
+    pub fn blend(&self, target: &Self, f: f64) -> Self {
+        let mix = |a: f64, b: f64| if f >= 1.0 { b } else { a + f * (b - a) };
+        Self {
+            cop_margin_toe: mix(self.cop_margin_toe, target.cop_margin_toe),
+            cop_margin_heel: mix(self.cop_margin_heel, target.cop_margin_heel),
+            impact_friction: mix(self.impact_friction, target.impact_friction),
+            min_normal_impulse: mix(self.min_normal_impulse, target.min_normal_impulse),
+            clearance: mix(self.clearance, target.clearance),
+            clearance_lift: mix(self.clearance_lift, target.clearance_lift),
+            clearance_accel: mix(self.clearance_accel, target.clearance_accel),
+            clearance_rate: mix(self.clearance_rate, target.clearance_rate),
+            touchdown_rate: mix(self.touchdown_rate, target.touchdown_rate),
+            early_window: mix(self.early_window, target.early_window),
+            liftoff_rate: mix(self.liftoff_rate, target.liftoff_rate),
+            stale_liftoff_rate: mix(self.stale_liftoff_rate, target.stale_liftoff_rate),
+            stale_cop_margin: mix(self.stale_cop_margin, target.stale_cop_margin),
+            stale_friction: mix(self.stale_friction, target.stale_friction),
+            ..*target
+        }
+    }
+
     /// Checks every limit's range; the error names the field.
     pub fn validate(&self) -> Result<(), ParameterError> {
         for (name, v) in [
@@ -159,6 +240,10 @@ impl Limits {
             ("min_normal", self.min_normal),
             ("min_normal_impulse", self.min_normal_impulse),
             ("clearance", self.clearance),
+            ("clearance_lift", self.clearance_lift),
+            ("stale_time", self.stale_time),
+            ("early_window", self.early_window),
+            ("stale_friction", self.stale_friction),
             ("safety", self.safety),
             ("min_length", self.min_length),
         ] {
@@ -184,6 +269,8 @@ impl Limits {
         for (name, v) in [
             ("touchdown_rate", self.touchdown_rate),
             ("liftoff_rate", self.liftoff_rate),
+            ("stale_liftoff_rate", self.stale_liftoff_rate),
+            ("stale_cop_margin", self.stale_cop_margin),
             ("ankle_liftoff_rate", self.ankle_liftoff_rate),
             ("min_hip", self.min_hip),
             ("min_torso", self.min_torso),
@@ -209,6 +296,12 @@ impl Limits {
             self.v_bounds[0],
             ordered(self.v_bounds) && self.v_bounds[0] > 0.0,
             "finite with 0 < lower < upper",
+        )?;
+        ParameterError::require(
+            "max_start",
+            self.max_start,
+            self.max_start > -0.3 && self.max_start <= 0.2,
+            "in (-0.3, 0.2] m (the box of p* starts at -0.3 m)",
         )?;
         ParameterError::require(
             "samples",
@@ -249,6 +342,10 @@ pub struct Constraints {
     /// The groups, in a fixed order.
     pub groups: Vec<Group>,
 }
+
+/// Instants of the early-touchdown window ([`Limits::early_window`]) at which the
+/// touchdown limits are checked besides the guard.
+pub const EARLY_POINTS: usize = 4;
 
 /// Value pushed for a constraint that could not be evaluated (no step, non-finite).
 const FAILED: f64 = -100.0;
@@ -390,7 +487,7 @@ pub fn bounds(limits: &Limits) -> [(f64, f64); VARIABLES] {
         ]);
     }
     b[TAU_END] = (0.2, 1.5);
-    b[START] = (-0.3, 0.2);
+    b[START] = (-0.3, limits.max_start);
     b
 }
 
@@ -464,8 +561,8 @@ fn finish(
 ) -> Evaluation {
     let cost = cost(gait, tau_end, limits);
     let constraints = match &step {
-        Some(s) => assess(motion, s, limits),
-        None => failed(motion, limits),
+        Some(s) => assess(motion, gait, s, limits),
+        None => failed(motion, gait, limits),
     };
     Evaluation {
         cost,
@@ -475,17 +572,22 @@ fn finish(
 }
 
 /// The same groups as a real evaluation, every value violated by 100 units.
-fn failed(motion: &Motion, limits: &Limits) -> Constraints {
-    let mut c = assess(motion, &StepAnalysis::undefined(limits.samples), limits);
+fn failed(motion: &Motion, gait: &Gait, limits: &Limits) -> Constraints {
+    let mut c = assess(
+        motion,
+        gait,
+        &StepAnalysis::undefined(limits.samples),
+        limits,
+    );
     for g in &mut c.groups {
         g.name.push_str(" (no step)");
     }
     c
 }
 
-/// Every constraint group of a formed step.
+/// Every constraint group of a formed step of `gait`.
 #[must_use]
-pub fn assess(motion: &Motion, step: &StepAnalysis, s: &Limits) -> Constraints {
+pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> Constraints {
     let mut c = Constraints { groups: Vec::new() };
     let p = motion.model.parameters();
     let mg = p.total_mass() * p.gravity;
@@ -561,15 +663,15 @@ pub fn assess(motion: &Motion, step: &StepAnalysis, s: &Limits) -> Constraints {
         .map(|x| {
             let envelope = s
                 .clearance
-                .min(s.clearance_accel * x.t * x.t)
+                .min(s.clearance_lift * x.t + s.clearance_accel * x.t * x.t)
                 .min(s.clearance_rate * (tg - x.t));
             (x.heel_height.min(x.toe_height) - envelope) / 0.005
         })
         .collect();
     c.push(
         format!(
-            "swing heel and toe ≥ min({} m, {} t², {} (T − t))",
-            s.clearance, s.clearance_accel, s.clearance_rate
+            "swing heel and toe ≥ min({} m, {} t + {} t², {} (T − t))",
+            s.clearance, s.clearance_lift, s.clearance_accel, s.clearance_rate
         ),
         0.005,
         "m",
@@ -596,6 +698,48 @@ pub fn assess(motion: &Motion, step: &StepAnalysis, s: &Limits) -> Constraints {
         0.03,
         "m/s",
         &[(-td.h_r_rate - s.touchdown_rate) / 0.03],
+    );
+    // A touchdown earlier than the guard, at EARLY_POINTS instants of the last
+    // `early_window` s: the impact there as if the ground were under the swing sole.
+    let early: Vec<(f64, [f64; 3])> = (1..=EARLY_POINTS)
+        .map(|k| {
+            let t = tg - s.early_window * k as f64 / EARLY_POINTS as f64;
+            let x = motion.instant(gait, step.start, t, &step.timing);
+            let impulse = motion
+                .impact(gait, &x.q, &x.qd, &x.torques)
+                .map_or([f64::NAN; 3], |i| i.impulse);
+            (x.h_r_rate, impulse)
+        })
+        .collect();
+    c.push(
+        format!(
+            "ḣ_R ≤ −{} m/s up to {} s before the guard",
+            s.touchdown_rate, s.early_window
+        ),
+        0.03,
+        "m/s",
+        &early
+            .iter()
+            .map(|(rate, _)| (-rate - s.touchdown_rate) / 0.03)
+            .collect::<Vec<_>>(),
+    );
+    c.push(
+        format!(
+            "a touchdown up to {} s early: Λz ≥ {} N·s, |Λx| ≤ {} Λz",
+            s.early_window, s.min_normal_impulse, s.impact_friction
+        ),
+        0.1,
+        "N·s",
+        &early
+            .iter()
+            .flat_map(|(_, [lx, lz, _])| {
+                [
+                    (lz - s.min_normal_impulse) / 0.1,
+                    (s.impact_friction * lz - lx) / 0.1,
+                    (s.impact_friction * lz + lx) / 0.1,
+                ]
+            })
+            .collect::<Vec<_>>(),
     );
     let first_rate = xs.first().map_or(f64::NAN, |x| x.h_r_rate);
     c.push(
@@ -659,6 +803,51 @@ pub fn assess(motion: &Motion, step: &StepAnalysis, s: &Limits) -> Constraints {
         0.03,
         "m/s",
         &[(im.liftoff_toe_rate - s.liftoff_rate) / 0.03],
+    );
+    for (name, rate, acceleration) in [
+        ("heel", im.liftoff_heel_rate, im.stale_heel_acceleration),
+        ("toe", im.liftoff_toe_rate, im.stale_toe_acceleration),
+    ] {
+        c.push(
+            format!(
+                "old stance {name} after {} s of the pre-impact torques ≥ {} m/s",
+                s.stale_time, s.stale_liftoff_rate
+            ),
+            0.03,
+            "m/s",
+            &[(rate + s.stale_time * acceleration - s.stale_liftoff_rate) / 0.03],
+        );
+    }
+    let stale = &im.stale_wrench;
+    c.push(
+        format!(
+            "pre-impact torques after the impact: CoP ≥ heel + {} m",
+            s.stale_cop_margin
+        ),
+        cm,
+        "m",
+        &[(im.stale_cop + motion.heel - s.stale_cop_margin) / cm],
+    );
+    c.push(
+        format!(
+            "pre-impact torques after the impact: CoP ≤ toe − {} m",
+            s.stale_cop_margin
+        ),
+        cm,
+        "m",
+        &[(motion.toe - s.stale_cop_margin - im.stale_cop) / cm],
+    );
+    c.push(
+        format!(
+            "pre-impact torques after the impact: |F^fx| ≤ {} F^fz",
+            s.stale_friction
+        ),
+        friction_unit,
+        "N",
+        &[
+            (s.stale_friction * stale.vertical - stale.horizontal) / friction_unit,
+            (s.stale_friction * stale.vertical + stale.horizontal) / friction_unit,
+        ],
     );
     let band = |e: f64, tol: f64| [(tol - e) / tol, (tol + e) / tol];
     let names = ["θ_sk", "θ_nsk", "δm_nsl", "θ_tor", "θ_nsf"];

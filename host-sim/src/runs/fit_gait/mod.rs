@@ -16,15 +16,20 @@
 //!   [0.85, 1.02] v_hip (consistent with the transient the step's timing assumes), and the
 //!   next step starting where this one did;
 //! - the step-to-step map contracting, |dP/dp| ≤ 0.5, and a definite touchdown,
-//!   ḣ_R ≤ −0.03 m/s at the guard;
+//!   ḣ_R ≤ −0.03 m/s at the guard (`--touchdown-rate`);
 //! - the centre of pressure on the sole, 2 cm from the heel and 1 cm from the toe, all
 //!   along the step; friction |F^fx| ≤ 0.6 F^fz (the plant's μ is 0.8) in single support,
-//!   |Λx| ≤ 0.6 Λz for the impact impulse, whose normal part Λz ≥ 0.1 N·s; the impulsive
-//!   centre of pressure on the sole; the old stance foot lifting after the impact;
-//! - the swing heel and toe above the ground (an envelope rising from lift-off and falling
-//!   to the guard) until the guard; the knees in [0.02, 2.38] rad; hip and torso heights;
+//!   |Λx| ≤ 0.6 Λz for the impact impulse (`--impact-friction`), whose normal part
+//!   Λz ≥ 0.1 N·s; the impulsive centre of pressure on the sole; the old stance foot
+//!   lifting after the impact, also after a tick of the pre-impact torques (what the
+//!   motors apply with a tick of delay; as loose as the first fit's gait allowed);
+//! - the swing heel and toe above the ground (an envelope rising from lift-off, 1 cm
+//!   mid-step (`--clearance`), falling to the guard) until the guard; the knees in
+//!   [0.02, 2.38] rad; hip and torso heights;
 //! - |u_j| ≤ the torque bound, 30 N·m (the stand-in's published bound), reached by
-//!   continuation from 70 N·m.
+//!   continuation from 70 N·m, then the robustness thresholds reached by continuation
+//!   from the first fit's (`--robust-path`).
+
 //!
 //! Every value is evaluated on the controller's model (`controller::biped`), outputs
 //! (`WalkingOutputs`), desired outputs (`CanonicalWalkingFunction`) and initial-condition
@@ -116,6 +121,58 @@ pub struct FitGaitArgs {
     /// Torque bound of each continuation stage, N·m (the last is the fit's).
     #[arg(long, value_name = "N·m,…", value_delimiter = ',', default_values_t = [70.0, 60.0, 50.0, 42.0, 36.0, 32.0, 30.0])]
     pub torque_path: Vec<f64>,
+    /// Each stage's robustness thresholds, as a fraction of the way from the first fit's
+    /// (0) to the ones below (1); stages continue the shorter of this and --torque-path
+    /// with its last value, and the last stage has the thresholds below.
+    #[arg(long, value_name = "F,…", value_delimiter = ',', default_values_t = SearchSettings::default().robust_path)]
+    pub robust_path: Vec<f64>,
+    /// A definite touchdown: ḣ_R ≤ −this at the guard, m/s.
+    #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.touchdown_rate, allow_negative_numbers = true)]
+    pub touchdown_rate: f64,
+    /// The touchdown limits hold for a touchdown up to this long before the guard, s.
+    #[arg(long, value_name = "S", default_value_t = Limits::DEFAULT.early_window)]
+    pub early_window: f64,
+    /// The old stance heel and toe rise at least this fast just after the impact, m/s.
+    #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.liftoff_rate, allow_negative_numbers = true)]
+    pub liftoff_rate: f64,
+    /// How long the pre-impact torques (relabelled) act after the impact, s.
+    #[arg(long, value_name = "S", default_value_t = Limits::DEFAULT.stale_time)]
+    pub stale_time: f64,
+    /// The old stance heel and toe still rise at least this fast after --stale-time of the
+    /// pre-impact torques, m/s.
+    #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.stale_liftoff_rate, allow_negative_numbers = true)]
+    pub stale_liftoff_rate: f64,
+    /// Centre of pressure of the new stance foot under the pre-impact torques just after
+    /// the impact at least this far from heel and toe, m.
+    #[arg(long, value_name = "M", default_value_t = Limits::DEFAULT.stale_cop_margin, allow_negative_numbers = true)]
+    pub stale_cop_margin: f64,
+    /// … and its |F^fx| ≤ this · F^fz.
+    #[arg(long, value_name = "RATIO", default_value_t = Limits::DEFAULT.stale_friction)]
+    pub stale_friction: f64,
+    /// Smallest normal impulse of the impact, N·s.
+    #[arg(long, value_name = "N·S", default_value_t = Limits::DEFAULT.min_normal_impulse)]
+    pub min_normal_impulse: f64,
+    /// |Λx| ≤ this · Λz for the impact impulse (the plant's μ is 0.8).
+    #[arg(long, value_name = "RATIO", default_value_t = Limits::DEFAULT.impact_friction)]
+    pub impact_friction: f64,
+    /// Centre of pressure at least this far from the heel, m.
+    #[arg(long, value_name = "M", default_value_t = Limits::DEFAULT.cop_margin_heel)]
+    pub cop_margin_heel: f64,
+    /// Centre of pressure at least this far from the toe, m.
+    #[arg(long, value_name = "M", default_value_t = Limits::DEFAULT.cop_margin_toe)]
+    pub cop_margin_toe: f64,
+    /// Swing clearance envelope min(c, v t + a t², r (T − t)): the mid-step c, m.
+    #[arg(long, value_name = "M", default_value_t = Limits::DEFAULT.clearance)]
+    pub clearance: f64,
+    /// The envelope's v, m/s.
+    #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.clearance_lift)]
+    pub clearance_lift: f64,
+    /// The envelope's a, m/s².
+    #[arg(long, value_name = "M/S²", default_value_t = Limits::DEFAULT.clearance_accel)]
+    pub clearance_accel: f64,
+    /// The envelope's r, m/s.
+    #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.clearance_rate)]
+    pub clearance_rate: f64,
 }
 
 impl FitGaitArgs {
@@ -133,6 +190,23 @@ impl FitGaitArgs {
         settings.search.max_evals = self.max_evals;
         settings.search.spread = self.spread;
         settings.search.torque_path.clone_from(&self.torque_path);
+        settings.search.robust_path.clone_from(&self.robust_path);
+        let l = &mut settings.limits;
+        l.touchdown_rate = self.touchdown_rate;
+        l.early_window = self.early_window;
+        l.liftoff_rate = self.liftoff_rate;
+        l.stale_time = self.stale_time;
+        l.stale_liftoff_rate = self.stale_liftoff_rate;
+        l.stale_cop_margin = self.stale_cop_margin;
+        l.stale_friction = self.stale_friction;
+        l.min_normal_impulse = self.min_normal_impulse;
+        l.impact_friction = self.impact_friction;
+        l.cop_margin_heel = self.cop_margin_heel;
+        l.cop_margin_toe = self.cop_margin_toe;
+        l.clearance = self.clearance;
+        l.clearance_lift = self.clearance_lift;
+        l.clearance_accel = self.clearance_accel;
+        l.clearance_rate = self.clearance_rate;
         settings.validate()?;
         settings.command = settings.command_line(&self.out, self.base.as_deref());
         Ok(settings)
@@ -236,8 +310,15 @@ impl FitGaitSettings {
             .iter()
             .map(ToString::to_string)
             .collect();
+        let robust: Vec<String> = self
+            .search
+            .robust_path
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        let l = &self.limits;
         format!(
-            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {}",
+            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
             out.display(),
             base.map(|b| format!(" --base {}", b.display()))
                 .unwrap_or_default(),
@@ -245,17 +326,32 @@ impl FitGaitSettings {
             self.search.starts,
             self.search.max_evals,
             self.search.spread,
-            path.join(",")
+            path.join(","),
+            robust.join(","),
+            l.touchdown_rate,
+            l.early_window,
+            l.liftoff_rate,
+            l.stale_time,
+            l.stale_liftoff_rate,
+            l.stale_cop_margin,
+            l.stale_friction,
+            l.min_normal_impulse,
+            l.impact_friction,
+            l.cop_margin_heel,
+            l.cop_margin_toe,
+            l.clearance,
+            l.clearance_lift,
+            l.clearance_accel,
+            l.clearance_rate
         )
     }
 
-    /// The limits of the last stage: the fit's own torque bound, samples and safety.
+    /// The limits of the last stage: the fit's own torque bound, thresholds, samples and
+    /// safety.
     #[must_use]
     pub fn final_limits(&self) -> Limits {
-        self.search.stage_limits(
-            &self.limits,
-            self.search.torque_path.len().saturating_sub(1),
-        )
+        self.search
+            .stage_limits(&self.limits, self.search.stages().saturating_sub(1))
     }
 }
 
@@ -337,9 +433,14 @@ pub fn run(settings: &FitGaitSettings) -> Result<FitGaitRun, RunError> {
     };
     let nominal = evaluate_gait(&motion, &variables.gait, &dense);
     let Some(step) = &nominal.step else {
-        return Err(fit_error(
-            "the fitted gait has no step: no initial condition or no guard",
-        ));
+        let why = motion
+            .step(&variables.gait, dense.samples, dense.horizon, dense.k_hip)
+            .err()
+            .map_or_else(String::new, |e| format!(": {e}"));
+        return Err(fit_error(format!(
+            "the fitted gait (the optimiser's x = {:?}) has no step{why}",
+            variables.to_vector()
+        )));
     };
     let gait = Gait {
         step_time: step.tau_duration,
@@ -445,8 +546,12 @@ impl FitGaitRun {
         );
         let _ = writeln!(
             h,
-            "Search: SLSQP (crate slsqp) from {} seeded starts around the base gait ({}), at most {} objective evaluations a run, each run polished by a second; then continuation in the torque bound {:?} N·m.",
-            s.search.starts, s.base.name, s.search.max_evals, s.search.torque_path
+            "Search: SLSQP (crate slsqp) from {} seeded starts around the base gait ({}), at most {} objective evaluations a run, each run polished by a second; then continuation in the torque bound {:?} N·m and in the robustness thresholds {:?} of the way from the first fit's to these.",
+            s.search.starts,
+            s.base.name,
+            s.search.max_evals,
+            s.search.torque_path,
+            s.search.robust_path
         );
         let _ = writeln!(
             h,

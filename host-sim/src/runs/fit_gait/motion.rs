@@ -22,7 +22,7 @@
 
 use controller::biped::{
     BipedModel, ContactWrench, Coordinates, Impact, JOINTS, Kinematics, OutputVector, Torques,
-    WalkingOutputs, index, output,
+    WalkingOutputs, index, output, relabel_joints,
 };
 use controller::nalgebra::SMatrix;
 use controller::walking::Gait;
@@ -98,6 +98,17 @@ pub struct ImpactAnalysis {
     pub liftoff_heel_rate: f64,
     /// Vertical velocity of the old stance toe just after the impact, m/s.
     pub liftoff_toe_rate: f64,
+    /// Vertical acceleration of the old stance heel just after the impact under the
+    /// pre-impact torques relabelled (what the motors apply until the controller's first
+    /// post-impact torques arrive: a tick late with one tick of delay), m/s².
+    pub stale_heel_acceleration: f64,
+    /// The same for the old stance toe, m/s².
+    pub stale_toe_acceleration: f64,
+    /// The ground wrench on the new stance foot just after the impact under those torques.
+    pub stale_wrench: ContactWrench,
+    /// Its centre of pressure ahead of the new stance ankle, m (NaN without a normal
+    /// force).
+    pub stale_cop: f64,
     /// y₂(q⁺) − y_d(0) in the order (sk, nsk, nsl, tor, nsf), rad.
     pub position_error: [f64; RELATIVE_DEGREE_TWO],
     /// ẏ₂(q⁺, q̇⁺) − y_d′(0) τ̇⁺ in the same order, rad/s (τ̇⁺ = δṗ_hip⁺/v_hip).
@@ -181,6 +192,10 @@ impl StepAnalysis {
                 cop: nan,
                 liftoff_heel_rate: nan,
                 liftoff_toe_rate: nan,
+                stale_heel_acceleration: nan,
+                stale_toe_acceleration: nan,
+                stale_wrench: instant.wrench,
+                stale_cop: nan,
                 position_error: [nan; RELATIVE_DEGREE_TWO],
                 rate_error: [nan; RELATIVE_DEGREE_TWO],
                 hip_rate_ratio: nan,
@@ -256,6 +271,18 @@ impl Timing {
         }
         t
     }
+}
+
+/// The joint torques in the labelling after an impact (each motor's torque at its joint's
+/// new index).
+fn relabelled(u: &Torques) -> Torques {
+    let mut joints = Coordinates::zeros();
+    joints
+        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
+        .copy_from(u);
+    relabel_joints(&joints)
+        .fixed_rows::<JOINTS>(index::JOINT_START)
+        .into_owned()
 }
 
 /// Guard search: scan step, s.
@@ -427,12 +454,14 @@ impl Motion {
         )
     }
 
-    /// The impact at (q⁻, q̇⁻) and the next step's output errors for `gait`.
+    /// The impact at (q⁻, q̇⁻) with the torques `u` applied before it, and the next step's
+    /// output errors for `gait`.
     pub fn impact(
         &self,
         gait: &Gait,
         q: &Coordinates,
         qd: &Coordinates,
+        u: &Torques,
     ) -> Result<ImpactAnalysis, StepError> {
         let impact = self
             .model
@@ -445,6 +474,21 @@ impl Motion {
         // The old stance foot is the new swing foot: its heel and toe after the impact.
         let after = Kinematics::new(&impact.q, &impact.qd);
         let [heel, toe] = self.model.swing_heel_toe(&after);
+        // The same motors after the impact drive the other leg's joints.
+        let stale = self.model.constrained_dynamics(&after, &relabelled(u)).ok();
+        let stale_acceleration = |p: &controller::biped::PointMotion| {
+            stale
+                .as_ref()
+                .map_or(f64::NAN, |cd| (p.jacobian * cd.acceleration + p.bias).y)
+        };
+        let stale_wrench = stale.as_ref().map_or(
+            ContactWrench {
+                horizontal: f64::NAN,
+                vertical: f64::NAN,
+                moment: f64::NAN,
+            },
+            |cd| cd.wrench,
+        );
         let y = self.outputs.values(&impact.q);
         let yd = self.outputs.rates(&impact.qd);
         let d0 = gait.desired(0.0);
@@ -461,6 +505,12 @@ impl Motion {
             cop,
             liftoff_heel_rate: heel.velocity(&impact.qd).y,
             liftoff_toe_rate: toe.velocity(&impact.qd).y,
+            stale_heel_acceleration: stale_acceleration(&heel),
+            stale_toe_acceleration: stale_acceleration(&toe),
+            stale_wrench,
+            stale_cop: stale_wrench
+                .center_of_pressure(self.ankle_height)
+                .unwrap_or(f64::NAN),
             position_error,
             rate_error,
             hip_rate_ratio: ratio,
@@ -511,7 +561,7 @@ impl Motion {
     ) -> Result<StepAnalysis, StepError> {
         let mut timing = Timing::IDEAL;
         let mut touchdown = self.instant(gait, p0, tau_end, &timing);
-        let mut impact = self.impact(gait, &touchdown.q, &touchdown.qd)?;
+        let mut impact = self.impact(gait, &touchdown.q, &touchdown.qd, &touchdown.torques)?;
         if k_hip > 0.0 {
             for _ in 0..3 {
                 timing = Timing {
@@ -519,7 +569,7 @@ impl Motion {
                     k: k_hip,
                 };
                 touchdown = self.instant(gait, p0, timing.time_of(tau_end), &timing);
-                impact = self.impact(gait, &touchdown.q, &touchdown.qd)?;
+                impact = self.impact(gait, &touchdown.q, &touchdown.qd, &touchdown.torques)?;
             }
         }
         let duration = touchdown.t;

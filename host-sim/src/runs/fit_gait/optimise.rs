@@ -50,6 +50,11 @@ pub struct SearchSettings {
     pub speed: [f64; 2],
     /// Torque bound of each stage, N·m; the last is the fit's bound.
     pub torque_path: Vec<f64>,
+    /// How far each stage's robustness thresholds are from [`Limits::LENIENT`] (0) to the
+    /// fit's (1) ([`Limits::blend`]). There are as many stages as the longer of this and
+    /// `torque_path`; the shorter is continued with its last value, and the last stage
+    /// has the fit's own thresholds whatever this says.
+    pub robust_path: Vec<f64>,
     /// Samples of the first stage (fewer: it only has to find the basin).
     pub first_samples: usize,
     /// Safety margin of the first stage.
@@ -68,6 +73,7 @@ impl Default for SearchSettings {
             spread: 0.5,
             speed: [0.14, 0.2],
             torque_path: vec![70.0, 60.0, 50.0, 42.0, 36.0, 32.0, 30.0],
+            robust_path: vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25, 0.5, 0.75, 1.0],
             first_samples: 40,
             first_safety: 0.0,
             progress: true,
@@ -76,13 +82,35 @@ impl Default for SearchSettings {
 }
 
 impl SearchSettings {
-    /// The limits of stage `i`: `limits` with that stage's torque bound, and the first
-    /// stage's samples and safety for stage 0.
+    /// Number of stages.
+    #[must_use]
+    pub fn stages(&self) -> usize {
+        self.torque_path.len().max(self.robust_path.len())
+    }
+
+    /// Stage `i`'s torque bound, N·m.
+    #[must_use]
+    pub fn stage_torque(&self, i: usize) -> Option<f64> {
+        self.torque_path.get(i).or(self.torque_path.last()).copied()
+    }
+
+    /// The limits of stage `i`: `limits` with that stage's torque bound and robustness
+    /// thresholds (the fit's own at the last stage), and the first stage's samples and
+    /// safety for stage 0.
     #[must_use]
     pub fn stage_limits(&self, limits: &Limits, i: usize) -> Limits {
+        let f = if i + 1 >= self.stages() {
+            1.0
+        } else {
+            self.robust_path
+                .get(i)
+                .or(self.robust_path.last())
+                .copied()
+                .unwrap_or(1.0)
+        };
         let mut l = Limits {
-            torque: self.torque_path.get(i).copied().unwrap_or(limits.torque),
-            ..*limits
+            torque: self.stage_torque(i).unwrap_or(limits.torque),
+            ..Limits::LENIENT.blend(limits, f)
         };
         if i == 0 {
             l.samples = self.first_samples;
@@ -119,6 +147,14 @@ impl SearchSettings {
             !self.torque_path.is_empty()
                 && self.torque_path.iter().all(|u| u.is_finite() && *u > 0.0),
             "at least one bound, each finite and > 0",
+        )?;
+        ParameterError::require(
+            "robust_path",
+            self.robust_path.len() as f64,
+            self.robust_path
+                .iter()
+                .all(|f| f.is_finite() && (0.0..=1.0).contains(f)),
+            "each fraction in [0, 1]",
         )?;
         ParameterError::require(
             "first_samples",
@@ -544,9 +580,13 @@ pub fn search(
     let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
     let mut stages: Vec<Stage> = Vec::new();
     let mut gait = *base;
-    for (i, torque) in settings.torque_path.iter().enumerate() {
+    for i in 0..settings.stages() {
         let l = settings.stage_limits(limits, i);
-        let name = format!("stage {i} ({torque} N·m)");
+        let torque = l.torque;
+        let name = format!(
+            "stage {i} ({torque} N·m, ḣ_R ≤ −{:.3} m/s)",
+            l.touchdown_rate
+        );
         let starts = if i == 0 { settings.starts } else { 1 };
         let runs = stage(
             motion,
@@ -570,8 +610,19 @@ pub fn search(
         });
         gait = best.variables().gait;
         if settings.progress {
+            // The most violated group, named, when the stage ended infeasible.
+            let worst = if best.violation > FEASIBLE {
+                let c = evaluate_at(motion, &best.x, &l).constraints;
+                c.groups
+                    .iter()
+                    .map(|g| (g.margin(), g.name.as_str()))
+                    .min_by(|a, b| a.0.total_cmp(&b.0))
+                    .map_or_else(String::new, |(m, n)| format!(" (worst: {n}, {m:+.3})"))
+            } else {
+                String::new()
+            };
             let line = format!(
-                "{name}: best {} cost {:.6e}, violation {:.3e}, v_hip {:.5}; {:.1} s so far",
+                "{name}: best {} cost {:.6e}, violation {:.3e}{worst}, v_hip {:.5}; {:.1} s so far",
                 best.label,
                 best.cost,
                 best.violation,
@@ -580,11 +631,7 @@ pub fn search(
             );
             say(&line, progress.as_ref());
         }
-        stages.push(Stage {
-            torque: *torque,
-            runs,
-            best,
-        });
+        stages.push(Stage { torque, runs, best });
     }
     if let Some(bar) = &progress {
         bar.finish_and_clear();
