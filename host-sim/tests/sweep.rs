@@ -64,3 +64,51 @@ fn a_sweep_resumes_where_it_stopped_and_shards_merge_to_the_whole() {
         let _ = std::fs::remove_dir_all(dir);
     }
 }
+
+/// A sweep of some standard conditions, one controller and one bound draws for each run
+/// what the whole sweep draws for it, so its table rows are the whole sweep's.
+#[test]
+fn a_reduced_sweep_draws_what_the_whole_sweep_draws() {
+    let whole = SweepSettings {
+        conditions: Condition::standard(),
+        runs: 3,
+        torque_limits: vec![None, Some(30.0)],
+        ..settings((0, 1))
+    };
+    let reduced = SweepSettings {
+        conditions: vec![
+            Condition::Delay { ticks: 2 },
+            Condition::ModelError { spread: 0.1 },
+        ],
+        torque_limits: vec![Some(30.0)],
+        controllers: vec![false],
+        ..whole.clone()
+    };
+    let jobs = reduced.jobs();
+    assert_eq!(jobs.len(), 6);
+    for job in &jobs {
+        let twin = whole
+            .jobs()
+            .into_iter()
+            .find(|j| {
+                j.condition == job.condition
+                    && j.barriers == job.barriers
+                    && j.torque_limit == job.torque_limit
+                    && j.run == job.run
+            })
+            .unwrap();
+        let (_, drawn) = reduced.walk_settings(job);
+        let (_, expected) = whole.walk_settings(&twin);
+        assert_eq!(drawn, expected, "{}", job.key());
+    }
+    // The model error's factors are drawn, and differ between runs.
+    let factors: Vec<_> = jobs
+        .iter()
+        .filter(|j| j.condition == Condition::ModelError { spread: 0.1 })
+        .map(|j| reduced.walk_settings(j).1.mass_inertia_factors)
+        .collect();
+    assert!(
+        factors[0].is_some() && factors[0] != factors[1],
+        "{factors:?}"
+    );
+}
