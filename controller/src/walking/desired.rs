@@ -90,46 +90,47 @@ impl Gait {
     /// The gait refit to this robot (`gaits/refit.toml`, written by `host-sim fit-gait`
     /// with seed 7): the outputs nearest the human curves in least squares whose
     /// perfect-tracking step is periodic through the impact on this model, with the centre of
-    /// pressure 2 cm inside the heel, friction within 0.6, the swing sole clear, the knees in
-    /// range and every torque within 30 N·m. The project walks it.
+    /// pressure 2 cm inside the heel, friction within 0.6 in stance and 0.55 at the impact,
+    /// the swing sole 2 cm clear mid-step, a definite touchdown (ḣ_R ≤ −0.1 m/s), the knees
+    /// in range and every torque within 30 N·m (docs/robust_refit.md). The project walks it.
     pub const REFIT: Self = Self {
-        v_hip: 0.1562321327000926,
-        step_time: 0.8188767679260345,
+        v_hip: 0.14338642488956055,
+        step_time: 0.8499257175552775,
         outputs: [
             CanonicalWalkingFunction {
                 alpha: [
-                    0.027529932239856218,
-                    0.5011718923580816,
-                    1.2295537682520323,
-                    10.086071726647152,
-                    0.31056357691576214,
+                    0.06386584963583056,
+                    0.5234300489512272,
+                    1.0847708973463703,
+                    5.617674004446954,
+                    0.46342601627049745,
                 ],
             },
             CanonicalWalkingFunction {
                 alpha: [
-                    -0.4063442589130666,
-                    7.584022366300483,
-                    0.0016653123696682257,
-                    0.0813918167201571,
-                    0.7171450279507791,
+                    -0.29880251677413017,
+                    6.819943349761803,
+                    0.0038180292098532417,
+                    0.12444006953757417,
+                    0.7666912021138601,
                 ],
             },
             CanonicalWalkingFunction {
                 alpha: [
-                    -0.11025280680293126,
-                    7.451743051409832,
-                    0.04154658314815287,
-                    -1.0219617178578906,
-                    0.20319371979461873,
+                    0.015859007699066507,
+                    5.25794774578527,
+                    0.0295548795228698,
+                    -1.6632583001573957,
+                    0.1092713752426482,
                 ],
             },
             CanonicalWalkingFunction {
                 alpha: [
-                    -0.0001989043176668087,
-                    14.561027384279141,
-                    -0.003221961192320596,
-                    12.0,
-                    0.07558287325271375,
+                    0.003132786621710242,
+                    7.342941153530262,
+                    0.016392219641662084,
+                    -0.36754343361584907,
+                    0.11299620789093669,
                 ],
             },
             CanonicalWalkingFunction::ZERO,

@@ -130,13 +130,13 @@ impl WalkingParameters {
             gait: Gait::REFIT,
             boundaries: BoundaryFunctions::REFIT,
             barriers: BarrierParameters {
-                v_max: 0.23434819905013887,
+                v_max: 0.21507963733434082,
                 gamma: [
-                    9.962060948133864,
-                    365.26197398282966,
-                    250.20888362160196,
+                    15.588655590389031,
+                    244.08380181193323,
+                    49.2536142333867,
                     1.0,
-                    3.2095687654128313,
+                    3.2113845794057054,
                 ],
                 c_nsl: 50.0,
                 k_nsl: 0.1,

@@ -140,22 +140,26 @@ impl Default for Limits {
 impl Limits {
     /// The investigation's values (`h-gait`, README and `src/fit.rs`), with the two ground
     /// bands tightened from 1e-7 to 1e-8 m so that the step solved afresh meets the bands
-    /// (at 1e-7 its post-impact rate errors exceeded theirs by 1 %).
+    /// (at 1e-7 its post-impact rate errors exceeded theirs by 1 %), and the robustness
+    /// thresholds the search of docs/robust_refit.md chose (`scripts/robust-refit-search`):
+    /// a touchdown at ḣ_R ≤ −0.1 m/s (the first fit: −0.03), the impact's friction within
+    /// 0.55 of its normal impulse (0.6; the plant's μ is 0.8) and 2 cm of mid-step swing
+    /// clearance (1 cm).
     pub const DEFAULT: Self = Self {
         cop_margin_toe: 0.01,
         cop_margin_heel: 0.02,
         friction: 0.6,
-        impact_friction: 0.6,
+        impact_friction: 0.55,
         impact_cop_margin: 0.01,
         min_normal: 30.0,
         min_normal_impulse: 0.1,
         torque: 30.0,
         knee_range: [0.02, 2.38],
-        clearance: 0.01,
+        clearance: 0.02,
         clearance_lift: 0.0,
         clearance_rate: 0.03,
         clearance_accel: 0.5,
-        touchdown_rate: 0.03,
+        touchdown_rate: 0.1,
         early_window: 0.0,
         liftoff_rate: 0.0,
         stale_time: 0.001,

@@ -16,20 +16,23 @@
 //!   [0.85, 1.02] v_hip (consistent with the transient the step's timing assumes), and the
 //!   next step starting where this one did;
 //! - the step-to-step map contracting, |dP/dp| ≤ 0.5, and a definite touchdown,
-//!   ḣ_R ≤ −0.03 m/s at the guard (`--touchdown-rate`);
+//!   ḣ_R ≤ −0.1 m/s at the guard (`--touchdown-rate`);
 //! - the centre of pressure on the sole, 2 cm from the heel and 1 cm from the toe, all
 //!   along the step; friction |F^fx| ≤ 0.6 F^fz (the plant's μ is 0.8) in single support,
-//!   |Λx| ≤ 0.6 Λz for the impact impulse (`--impact-friction`), whose normal part
+//!   |Λx| ≤ 0.55 Λz for the impact impulse (`--impact-friction`), whose normal part
 //!   Λz ≥ 0.1 N·s; the impulsive centre of pressure on the sole; the old stance foot
 //!   lifting after the impact, also after a tick of the pre-impact torques (what the
-//!   motors apply with a tick of delay; as loose as the first fit's gait allowed);
-//! - the swing heel and toe above the ground (an envelope rising from lift-off, 1 cm
+//!   motors apply with a tick of delay; as loose as the first fit allowed: see
+//!   docs/robust_refit.md);
+//! - the swing heel and toe above the ground (an envelope rising from lift-off, 2 cm
 //!   mid-step (`--clearance`), falling to the guard) until the guard; the knees in
 //!   [0.02, 2.38] rad; hip and torso heights;
 //! - |u_j| ≤ the torque bound, 30 N·m (the stand-in's published bound), reached by
 //!   continuation from 70 N·m, then the robustness thresholds reached by continuation
 //!   from the first fit's (`--robust-path`).
-
+//!
+//! The robustness thresholds' defaults were chosen by the search of docs/robust_refit.md
+//! (`scripts/robust-refit-search`), against the robustness sweep.
 //!
 //! Every value is evaluated on the controller's model (`controller::biped`), outputs
 //! (`WalkingOutputs`), desired outputs (`CanonicalWalkingFunction`) and initial-condition
