@@ -1,7 +1,8 @@
 //! The sweep's perturbations against physics and against their own definitions: a push on
 //! the torso changes the robot's horizontal momentum by its impulse (Newton's second law
 //! for the whole robot, with the ground's force from the plant's own wrench); perturbations
-//! of size zero change nothing, bit for bit; model error reaches the plant only.
+//! of size zero change nothing, bit for bit; model error reaches the plant only; after a
+//! step up, the trailing foot stands on its own (lower) tile.
 
 use controller::biped::{BipedModel, BipedParameters, BipedState, Coordinates, Kinematics};
 use host_sim::runs::walk::{self, Perturbation, WalkSettings};
@@ -127,4 +128,42 @@ fn model_error_reaches_the_plant_and_not_the_controller() {
     assert_eq!(first(&run).energy, energy(heavy, &state));
     assert_eq!(first(&nominal).energy, energy(base.model, &state));
     assert!(first(&run).energy > first(&nominal).energy + 1.0);
+}
+
+/// A small step up (2 mm, above the plant's 1 mm scuffing tolerance) that the walk can take:
+/// the landing onto the higher tile must not count the trailing foot, which still stands on
+/// the lower tile and whose toe reaches past the new stance ankle after the refit's 0.12 m
+/// step, as being in the higher ground. (With the tile edge of the swing lane at the stance
+/// ankle, every run scuffed within a tick of that impact.)
+#[test]
+fn after_a_step_up_the_trailing_foot_stands_on_its_own_tile() {
+    let mut settings = WalkSettings::main_job();
+    settings.cross_check = false;
+    settings.steps = 6;
+    settings.perturbation.ground_step = Some(GroundStep {
+        step: 2,
+        height: 0.002,
+    });
+    let run = walk::run(&settings).unwrap();
+    let trajectory = &run.trajectory;
+    assert!(
+        trajectory.impacts.len() > 3,
+        "the walk ended at the step up: {:?}",
+        trajectory.outcome
+    );
+    // The landing on the higher tile is impact 2; the step after it starts with the trailing
+    // toe ahead of the new stance ankle, on the lower tile.
+    let landing = &trajectory.impacts[2];
+    let model = BipedModel::new(settings.model).unwrap();
+    let skeleton = model.skeleton(&Kinematics::at_rest(&landing.after.q));
+    assert!(
+        skeleton.swing_foot.toe.x > landing.after.q[controller::biped::index::PX],
+        "the case this test is for: the trailing toe ahead of the stance ankle"
+    );
+    println!(
+        "{} of {} steps; {:?}",
+        trajectory.impacts.len(),
+        settings.steps,
+        trajectory.outcome
+    );
 }

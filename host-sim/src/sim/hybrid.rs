@@ -87,10 +87,10 @@ impl Push {
     }
 }
 
-/// The ground ahead of the stance ankle is `height` from the landing that ends step `step`
-/// on (a step up or down that the controller does not know of). In the sagittal plane the
-/// feet overlap, so each foot has its own lane: the swing foot is over the tile it lifted
-/// from while behind the stance ankle and over the tile it lands on once ahead of it.
+/// The ground is `height` from the landing that ends step `step` on (a step up or down that
+/// the controller does not know of). In the sagittal plane the feet overlap, so each foot has
+/// its own lane: the swing foot is over the tile it lifted from while behind the middle of the
+/// stance sole and over the tile it lands on once ahead of it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GroundStep {
     /// The step whose landing is the first on the new height (0: the first step).
@@ -537,9 +537,14 @@ impl HybridSimulator {
             });
         }
         let ground = self.ground(step);
-        let stance_ankle = x.q[index::PX];
+        // The swing lane's tile edge lies under the middle of the stance sole: the sole the
+        // swing foot lifted from ends before it, and the one it lands on starts after it, for
+        // any step longer than half a foot (0.10 m here). An edge at the stance ankle would
+        // put the trailing toe, which reaches past the ankle after a short step, over the
+        // next tile at the impact.
+        let edge = 0.5 * (skeleton.stance_foot.heel.x + skeleton.stance_foot.toe.x);
         let under = |at: f64| {
-            if at >= stance_ankle {
+            if at >= edge {
                 ground.ahead
             } else {
                 ground.behind
