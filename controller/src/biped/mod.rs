@@ -13,7 +13,8 @@ pub use domain::{Domain, DomainViolation, Knee};
 pub use model::{
     BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError,
     EquationsOfMotion, FootPoints, Impact, JOINTS, Kinematics, Link, PointMotion, Skeleton,
-    SwingFootMotion, Torques, actuation_matrix, index, relabel_joints, stance_constraint_jacobian,
+    SwingFootMotion, Torques, actuation_matrix, index, relabel_joints, relabel_torques,
+    stance_constraint_jacobian,
 };
 pub use outputs::{OUTPUTS, OutputMotion, OutputVector, WalkingOutputs, output};
 pub use parameters::{BipedParameters, Foot, LegLink, Torso};

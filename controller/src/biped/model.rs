@@ -858,6 +858,20 @@ pub fn relabel_joints(q: &Coordinates) -> Coordinates {
     out
 }
 
+/// The joint torques in the other labelling: the same motors, each torque moved to its
+/// joint's index after an impact swaps the legs ([`relabel_joints`] on the joint entries, so
+/// also an involution).
+#[must_use]
+pub fn relabel_torques(u: &Torques) -> Torques {
+    let mut joints = Coordinates::zeros();
+    joints
+        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
+        .copy_from(u);
+    relabel_joints(&joints)
+        .fixed_rows::<JOINTS>(index::JOINT_START)
+        .into_owned()
+}
+
 fn check_finite(k: &Kinematics, torques: &Torques) -> Result<(), DynamicsError> {
     if k.is_finite() && torques.iter().all(|v| v.is_finite()) {
         Ok(())

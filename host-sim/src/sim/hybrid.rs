@@ -20,7 +20,7 @@
 use controller::ParameterError;
 use controller::biped::{
     BipedModel, BipedState, ContactWrench, Coordinates, Domain, DomainViolation, DynamicsError,
-    JOINTS, Kinematics, StepContext, TorqueController, Torques, index, relabel_joints,
+    Kinematics, StepContext, TorqueController, Torques, index, relabel_torques,
 };
 use controller::integrate::rk4_step;
 
@@ -337,18 +337,6 @@ impl Plant for SingleSupport<'_> {
             .map_err(Halt::Failed)?;
         Ok(Advance::full(h))
     }
-}
-
-/// The torques in the labelling after an impact: the same motors, so each torque moves to
-/// its joint's new index (the model's one relabelling, applied to the joint entries).
-fn relabel_torques(u: &Torques) -> Torques {
-    let mut joints = Coordinates::zeros();
-    joints
-        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
-        .copy_from(u);
-    relabel_joints(&joints)
-        .fixed_rows::<JOINTS>(index::JOINT_START)
-        .into_owned()
 }
 
 impl HybridSimulator {

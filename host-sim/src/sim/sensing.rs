@@ -10,7 +10,7 @@
 use std::collections::VecDeque;
 
 use controller::biped::{
-    BipedState, Coordinates, JOINTS, StepContext, TorqueController, Torques, index, relabel_joints,
+    BipedState, JOINTS, StepContext, TorqueController, Torques, index, relabel_torques,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -112,18 +112,6 @@ impl<C: TorqueController> Sensed<C> {
     }
 }
 
-/// The joint torques in the other labelling (after an impact the same motors drive the
-/// other leg's indices).
-fn relabelled(u: &Torques) -> Torques {
-    let mut joints = Coordinates::zeros();
-    joints
-        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
-        .copy_from(u);
-    relabel_joints(&joints)
-        .fixed_rows::<JOINTS>(index::JOINT_START)
-        .into_owned()
-}
-
 impl<C: TorqueController> TorqueController for Sensed<C> {
     fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
         let measured = self.measure(state);
@@ -135,7 +123,7 @@ impl<C: TorqueController> TorqueController for Sensed<C> {
         // other leg's indices.
         for (computed_in, u) in &mut self.pending {
             if *computed_in != step.step {
-                *u = relabelled(u);
+                *u = relabel_torques(u);
                 *computed_in = step.step;
             }
         }
@@ -152,6 +140,7 @@ impl<C: TorqueController> TorqueController for Sensed<C> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use controller::biped::Coordinates;
 
     /// Returns torques that name the call (u₀ = call number, u₅ = −call number) and keeps
     /// the states it was shown.

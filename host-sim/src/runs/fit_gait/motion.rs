@@ -22,7 +22,7 @@
 
 use controller::biped::{
     BipedModel, ContactWrench, Coordinates, Impact, JOINTS, Kinematics, OutputVector, Torques,
-    WalkingOutputs, index, output, relabel_joints,
+    WalkingOutputs, index, output, relabel_torques,
 };
 use controller::nalgebra::SMatrix;
 use controller::walking::Gait;
@@ -273,18 +273,6 @@ impl Timing {
     }
 }
 
-/// The joint torques in the labelling after an impact (each motor's torque at its joint's
-/// new index).
-fn relabelled(u: &Torques) -> Torques {
-    let mut joints = Coordinates::zeros();
-    joints
-        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
-        .copy_from(u);
-    relabel_joints(&joints)
-        .fixed_rows::<JOINTS>(index::JOINT_START)
-        .into_owned()
-}
-
 /// Guard search: scan step, s.
 const GUARD_SCAN: f64 = 0.002;
 
@@ -475,7 +463,10 @@ impl Motion {
         let after = Kinematics::new(&impact.q, &impact.qd);
         let [heel, toe] = self.model.swing_heel_toe(&after);
         // The same motors after the impact drive the other leg's joints.
-        let stale = self.model.constrained_dynamics(&after, &relabelled(u)).ok();
+        let stale = self
+            .model
+            .constrained_dynamics(&after, &relabel_torques(u))
+            .ok();
         let stale_acceleration = |p: &controller::biped::PointMotion| {
             stale
                 .as_ref()
