@@ -6,7 +6,7 @@
 
 use controller::biped::{
     BipedModel, BipedParameters, BipedState, Coordinates, DomainViolation, Kinematics, Knee,
-    StepContext, Torques, WalkingOutputs, index, output,
+    StepContext, Torques, WalkingOutputs, index, output, relabel_torques,
 };
 use controller::walking::assemble::OutputDynamics;
 use controller::walking::barriers::WalkingBarriers;
@@ -373,6 +373,15 @@ fn impossible_parameters_are_rejected_by_name() {
             .to_string()
             .contains("boundary.upper")
     );
+    for delay in [-1e-3, 0.2, f64::NAN, f64::INFINITY] {
+        let mut p = WalkingParameters::thesis();
+        p.actuation_delay = delay;
+        let message = WalkingController::new(model, p).unwrap_err().to_string();
+        assert!(
+            message.contains("actuation_delay") && message.contains("[0, 0.1] s"),
+            "{delay}: {message}"
+        );
+    }
 }
 
 /// The thesis's controller at its initial condition, after one solved tick.
@@ -432,6 +441,33 @@ fn a_state_outside_the_domain_holds_the_last_torques_and_the_next_good_tick_reco
     assert_eq!(held.torques, last);
     assert_eq!(controller.update(&good, &step).status, TickStatus::Solved);
     assert_eq!(controller.counters().held, 2);
+}
+
+/// Held torques stay on their motors: after an impact swaps the legs (an odd change of the
+/// step count) they are the last torques relabelled; after two more, relabelled still;
+/// after an odd number more, back in the first labelling.
+#[test]
+fn held_torques_follow_their_motors_across_an_impact() {
+    let (mut controller, good, step, first) = solved_once(WalkingParameters::thesis());
+    assert_ne!(relabel_torques(&first), first, "the case this test is for");
+    let mut bad = good;
+    bad.q[index::SH] = f64::INFINITY;
+    let mut next = step;
+    for (count, expected) in [
+        (0, first),
+        (1, relabel_torques(&first)),
+        (3, relabel_torques(&first)),
+        (4, first),
+    ] {
+        next.step = count;
+        let held = controller.update(&bad, &next);
+        assert!(
+            matches!(held.status, TickStatus::Held(_)),
+            "{:?}",
+            held.status
+        );
+        assert_eq!(held.torques, expected, "step {count}");
+    }
 }
 
 #[test]

@@ -158,7 +158,10 @@ mod tests {
         assert_eq!(shard("1/4"), Ok((1, 4)));
         assert_eq!(
             condition("delay_1_tick"),
-            Ok(crate::runs::sweep::Condition::Delay { ticks: 1 })
+            Ok(crate::runs::sweep::Condition::Delay {
+                ticks: 1,
+                known: false
+            })
         );
         let message = condition("delay").unwrap_err().to_string();
         assert!(message.contains("push_2Ns"), "{message}");

@@ -112,6 +112,10 @@ pub struct ControllerSection {
     pub min_normal_force: f64,
     /// |u_j| ≤ torque_limit in the QP; 0 means none (the thesis's choice).
     pub torque_limit: f64,
+    /// The time from a state's measurement to its torques reaching the motors, s, as the
+    /// controller is told it (0: none). Across an impact the controller plans for the state
+    /// after it (`WalkingParameters::actuation_delay`).
+    pub actuation_delay: f64,
     /// "clf-cbf-qp" (4.37) or "clf-qp" (4.33).
     pub mode: String,
 }
@@ -338,6 +342,7 @@ impl Config {
                 cop_margin: p.contact.cop_margin,
                 min_normal_force: p.contact.min_normal_force,
                 torque_limit: p.torque_limit.unwrap_or(0.0),
+                actuation_delay: p.actuation_delay,
                 mode: match p.mode {
                     ControlMode::ClfCbfQp => "clf-cbf-qp".into(),
                     ControlMode::ClfQp => "clf-qp".into(),
@@ -413,6 +418,7 @@ impl Config {
             },
             domain: controller::biped::Domain::CONTROLLER,
             torque_limit: (c.torque_limit != 0.0).then_some(c.torque_limit),
+            actuation_delay: c.actuation_delay,
             mode,
             qp: qp_lite::Settings::default(),
         })
@@ -649,6 +655,7 @@ fn file_name(name: &'static str) -> &'static str {
         "contact.cop_margin" => "controller.cop_margin",
         "contact.min_normal_force" => "controller.min_normal_force",
         "torque_limit" => "controller.torque_limit",
+        "actuation_delay" => "controller.actuation_delay",
         other => other,
     }
 }

@@ -179,6 +179,11 @@ fn a_bad_configuration_file_is_a_usage_error_naming_the_field_and_its_line() {
             ["boundaries.a_u", "line 3"],
         ),
         (
+            "long-delay",
+            "[controller]\n\nactuation_delay = 0.5\n",
+            ["controller.actuation_delay", "line 3"],
+        ),
+        (
             "wrong-type",
             "[clf]\nepsilon = \"small\"\n",
             ["epsilon", "line 2"],

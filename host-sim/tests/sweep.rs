@@ -77,7 +77,10 @@ fn a_reduced_sweep_draws_what_the_whole_sweep_draws() {
     };
     let reduced = SweepSettings {
         conditions: vec![
-            Condition::Delay { ticks: 2 },
+            Condition::Delay {
+                ticks: 2,
+                known: true,
+            },
             Condition::ModelError { spread: 0.1 },
         ],
         torque_limits: vec![Some(30.0)],

@@ -14,6 +14,12 @@
 //! A barrier whose state is already outside its safe set has no finite condition: its
 //! row is left out for that tick and [`BarrierReading::enforced`] says so.
 //!
+//! Torques are indexed by the labelling of the state they are for, so the same motors
+//! change index when an impact swaps the legs: held torques are relabelled when the step
+//! count changes. With a known actuation delay, a tick whose swing foot will touch down
+//! before its torques arrive plans for the state just after that impact and returns those
+//! torques in the current labelling ([`TickReport::after_impact`]).
+//!
 //! Modules: [`layout`] (where every variable and row is), [`desired`] (y_H, the gait),
 //! [`boundary`] (f_l, f_u), [`dynamics`] (q̈ in ū), [`tracking`] (output errors, CLFs),
 //! [`barriers`] (CBF1–CBF5), [`assemble`] (the QP), [`parameters`], [`initial`] (the
@@ -38,6 +44,7 @@ use crate::SetupError;
 use crate::biped::{
     BipedModel, BipedParameters, BipedState, Domain, DomainViolation, DynamicsError, Foot, JOINTS,
     Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques, WalkingOutputs,
+    index, relabel_torques,
 };
 use crate::care::CareSettings;
 use crate::clf::{ClfStateError, ResClfSettings};
@@ -266,6 +273,10 @@ pub struct TickReport {
     pub qp_status: Status,
     /// Active-set changes of the QP solves this tick, together.
     pub qp_iterations: u32,
+    /// The tick planned for the state just after an impact it predicted within the
+    /// actuation delay (the diagnostics above are that state's; the torques are in the
+    /// labelling of the state passed in).
+    pub after_impact: bool,
 }
 
 /// The parts of a tick, in order, for instrumentation (the firmware splits its
@@ -361,6 +372,13 @@ pub struct WalkingController {
     warm_start: WalkingActiveSet,
     warm: bool,
     last_torques: Torques,
+    /// The step count of the last tick, whose parity says which labelling `last_torques`
+    /// are in.
+    last_step: u32,
+    /// The swing sole has risen the domain's penetration tolerance above the stance sole
+    /// in this step, which arms the impact prediction (as the plant's guard is armed: a
+    /// foot that has just lifted off sits at zero height, falling by round-off).
+    swing_lifted: bool,
     counters: TickCounters,
     /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
     ready: bool,
@@ -406,6 +424,7 @@ const UNSET_PARAMETERS: WalkingParameters = WalkingParameters {
         knee_range: [0.0; 2],
     },
     torque_limit: None,
+    actuation_delay: 0.0,
     mode: ControlMode::ClfCbfQp,
     qp: Settings {
         max_iterations: 0,
@@ -433,6 +452,8 @@ impl WalkingController {
         warm_start: WalkingActiveSet::empty(),
         warm: false,
         last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
+        last_step: 0,
+        swing_lifted: false,
         counters: TickCounters {
             ticks: 0,
             solved: 0,
@@ -482,6 +503,8 @@ impl WalkingController {
         self.warm_start = WalkingActiveSet::empty();
         self.warm = false;
         self.last_torques = Torques::zeros();
+        self.last_step = 0;
+        self.swing_lifted = false;
         self.counters = TickCounters::default();
         self.ready = true;
         Ok(())
@@ -533,7 +556,23 @@ impl WalkingController {
         observer: &mut impl TickObserver,
     ) -> TickReport {
         self.counters.ticks += 1;
-        let report = self.compute(state, step, observer);
+        self.follow_step(step);
+        let report = match self.impact_within_delay(state) {
+            Some(after) => {
+                let next = StepContext {
+                    step: step.step.wrapping_add(1),
+                    started_at: step.started_at,
+                    start_configuration: after.q,
+                };
+                let mut report = self.compute(&after, &next, observer);
+                if !matches!(report.status, TickStatus::Held(_)) {
+                    report.torques = relabel_torques(&report.torques);
+                }
+                report.after_impact = true;
+                report
+            }
+            None => self.compute(state, step, observer),
+        };
         match report.status {
             TickStatus::Solved => self.counters.solved += 1,
             TickStatus::SolvedWithoutBarriers(_) => self.counters.without_barriers += 1,
@@ -541,6 +580,48 @@ impl WalkingController {
         }
         self.last_torques = report.torques;
         report
+    }
+
+    /// Keeps `last_torques` on their motors across an impact, and disarms the impact
+    /// prediction until the new swing foot has lifted.
+    fn follow_step(&mut self, step: &StepContext) {
+        if step.step == self.last_step {
+            return;
+        }
+        // Each impact swaps the legs once, so only the parity of the count matters.
+        if (step.step ^ self.last_step) & 1 == 1 {
+            self.last_torques = relabel_torques(&self.last_torques);
+        }
+        self.last_step = step.step;
+        self.swing_lifted = false;
+    }
+
+    /// With an actuation delay, the state just after the impact if the swing sole, at its
+    /// present rate of descent, reaches the stance sole's level before this tick's torques
+    /// arrive (the impact map applied now: the touchdown configuration is this one to the
+    /// first order in the delay). `None` without a delay, before the swing foot has lifted,
+    /// or when the impact map gives no downward impulse.
+    fn impact_within_delay(&mut self, state: &BipedState) -> Option<BipedState> {
+        let delay = self.parameters.actuation_delay;
+        if !(self.ready && delay > 0.0) {
+            return None;
+        }
+        let k = Kinematics::new(&state.q, &state.qd);
+        let sole = self.model.swing_height(&k);
+        let stance_sole = state.q[index::PZ] - self.model.parameters().foot.ankle_height;
+        let height = sole.value - stance_sole;
+        let rate = sole.rate(&state.qd);
+        if height >= self.parameters.domain.penetration_tolerance {
+            self.swing_lifted = true;
+        }
+        if !(self.swing_lifted && rate < 0.0 && height + rate * delay <= 0.0) {
+            return None;
+        }
+        let impact = self.model.impact(&k).ok()?;
+        (impact.impulse.y > 0.0).then_some(BipedState {
+            q: impact.q,
+            qd: impact.qd,
+        })
     }
 
     fn held(&self, fault: Fault) -> TickReport {
@@ -565,6 +646,7 @@ impl WalkingController {
                 _ => Status::Solved,
             },
             qp_iterations: 0,
+            after_impact: false,
         }
     }
 
@@ -747,6 +829,7 @@ impl WalkingController {
             desired: errors.desired.value,
             qp_status: solution.status,
             qp_iterations: iterations,
+            after_impact: false,
         }
     }
 }

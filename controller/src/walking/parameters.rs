@@ -56,6 +56,11 @@ pub struct ContactParameters {
     pub min_normal_force: f64,
 }
 
+/// The longest actuation delay the impact prediction is meant for, s: a tenth of a second is
+/// a good fraction of a step, past which predicting the touchdown from the swing foot's
+/// height and rate alone is no longer a prediction.
+pub const MAX_ACTUATION_DELAY: f64 = 0.1;
+
 /// Every parameter of the walking controller.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WalkingParameters {
@@ -73,6 +78,11 @@ pub struct WalkingParameters {
     pub domain: Domain,
     /// |u_j| ≤ u_max in the QP, if set (the thesis leaves torque bounds out).
     pub torque_limit: Option<f64>,
+    /// Time from a tick's state to its torques reaching the motors, s (0: none). With a
+    /// delay, a tick whose swing foot touches down within it computes for the state just
+    /// after that impact (the impact map applied now), so the torques the motors receive
+    /// after the impact are the new step's.
+    pub actuation_delay: f64,
     /// CLF-CBF-QP or CLF-QP.
     pub mode: ControlMode,
     /// qp-lite's settings.
@@ -112,6 +122,7 @@ impl WalkingParameters {
             },
             domain: Domain::CONTROLLER,
             torque_limit: None,
+            actuation_delay: 0.0,
             mode: ControlMode::ClfCbfQp,
             qp: Settings::default(),
         }
@@ -187,6 +198,12 @@ impl WalkingParameters {
         if let Some(limit) = self.torque_limit {
             ParameterError::require_positive("torque_limit", limit)?;
         }
+        ParameterError::require(
+            "actuation_delay",
+            self.actuation_delay,
+            self.actuation_delay >= 0.0 && self.actuation_delay <= MAX_ACTUATION_DELAY,
+            "in [0, 0.1] s",
+        )?;
         Ok(())
     }
 }

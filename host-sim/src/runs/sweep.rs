@@ -60,6 +60,9 @@ pub enum Condition {
     Delay {
         /// Ticks.
         ticks: usize,
+        /// The controller is told the delay (its `actuation_delay`), so it plans across an
+        /// impact that falls within it.
+        known: bool,
     },
     /// A horizontal force on the torso for 0.1 s, at a random phase of a random step
     /// (2..18), forward or backward at random.
@@ -92,13 +95,28 @@ impl Condition {
                 angle_noise: 1e-3,
                 rate_noise: 0.05,
             },
-            Self::Delay { ticks: 1 },
-            Self::Delay { ticks: 2 },
+            Self::Delay {
+                ticks: 1,
+                known: false,
+            },
+            Self::Delay {
+                ticks: 2,
+                known: false,
+            },
             Self::Push { impulse: 2.0 },
             Self::Push { impulse: 4.0 },
             Self::Push { impulse: 8.0 },
             Self::Ground { height: 0.01 },
             Self::Ground { height: -0.01 },
+            // Last, so that the conditions before keep their streams of draws.
+            Self::Delay {
+                ticks: 1,
+                known: true,
+            },
+            Self::Delay {
+                ticks: 2,
+                known: true,
+            },
         ]
     }
 
@@ -119,7 +137,9 @@ impl Condition {
                 angle_noise,
                 rate_noise,
             } => format!("encoder_{counts}_noise_{angle_noise:e}_{rate_noise:e}"),
-            Self::Delay { ticks } => format!("delay_{ticks}_tick"),
+            Self::Delay { ticks, known } => {
+                format!("delay_{ticks}_tick{}", if *known { "_known" } else { "" })
+            }
             Self::Push { impulse } => format!("push_{impulse}Ns"),
             Self::Ground { height } => format!("ground_{:+.0}mm", height * 1000.0),
         }
@@ -140,7 +160,14 @@ impl Condition {
             } => {
                 format!("encoders {counts}/rev, σ_q = {angle_noise} rad, σ_q̇ = {rate_noise} rad/s")
             }
-            Self::Delay { ticks } => format!("{ticks} tick(s) of delay"),
+            Self::Delay { ticks, known } => format!(
+                "{ticks} tick(s) of delay, {}",
+                if *known {
+                    "the controller told"
+                } else {
+                    "unknown to the controller"
+                }
+            ),
             Self::Push { impulse } => format!("±{impulse} N·s on the torso over 0.1 s"),
             Self::Ground { height } => format!("ground {:+.0} mm at a step", height * 1000.0),
         }
@@ -195,7 +222,7 @@ impl Condition {
                     seed,
                 };
             }
-            Self::Delay { ticks } => {
+            Self::Delay { ticks, .. } => {
                 perturbation.sensing = Sensing {
                     delay_ticks: ticks,
                     ..Sensing::PERFECT
@@ -348,6 +375,9 @@ impl SweepSettings {
             run_seed,
         );
         settings.perturbation = perturbation;
+        if let Condition::Delay { ticks, known: true } = job.condition {
+            settings.controller.actuation_delay = ticks as f64 / settings.clock.rate;
+        }
         settings.controller.torque_limit = job.torque_limit;
         settings.cross_check = false;
         settings.progress = false;

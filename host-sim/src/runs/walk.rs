@@ -629,6 +629,7 @@ fn parameters_json(settings: &WalkSettings) -> Value {
                  "relaxation_weight_p": p.clf.relaxation_weight.to_vec() },
         "contact": { "mu_k": p.contact.friction, "cop_margin": p.contact.cop_margin, "min_normal_force": p.contact.min_normal_force },
         "torque_limit": p.torque_limit,
+        "actuation_delay": p.actuation_delay,
         "mode": match p.mode { ControlMode::ClfCbfQp => "CLF-CBF-QP", ControlMode::ClfQp => "CLF-QP" },
         "qp": { "max_iterations": p.qp.max_iterations,
                 "feasibility_tolerance": p.qp.feasibility_tolerance },
