@@ -564,7 +564,7 @@ impl Config {
                 }
                 "[clf]" => "the three RES-CLFs: ε, Q = q_i I, relaxation weights p1-p3",
                 "[controller]" => {
-                    "contact rows, the least normal force (N), torque bound (0: none), mode (clf-cbf-qp or clf-qp)"
+                    "contact rows, the least normal force (N), torque bound (0: none), actuation delay the controller is told (s), mode (clf-cbf-qp or clf-qp)"
                 }
                 "[model]" => "the biped (default: AMBER3's published flat-foot data)",
                 "[simulation]" => {

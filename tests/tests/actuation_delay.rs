@@ -44,14 +44,15 @@ fn at_touchdown_a_controller_told_its_delay_plans_for_the_state_after_the_impact
     let mut undelayed = controller(&settings, 0.0);
     // Mid-step the foot is far from the ground: both plan for the state they are given.
     let [a, b] = [&mut delayed, &mut undelayed].map(|c| c.update(mid_step, &step));
-    assert!(!a.after_impact && !b.after_impact);
     assert_eq!(a.torques, b.torques);
+    assert_eq!(delayed.counters().after_impact, 0);
 
     // At the guard, only the controller with a delay plans past the impact.
     let at_guard = delayed.update(&impact.before, &step);
-    assert!(at_guard.after_impact);
+    assert_eq!(delayed.counters().after_impact, 1);
     assert_eq!(at_guard.status, TickStatus::Solved);
-    assert!(!undelayed.update(&impact.before, &step).after_impact);
+    undelayed.update(&impact.before, &step);
+    assert_eq!(undelayed.counters().after_impact, 0);
 
     // What it planned is what a controller without a delay computes just after the impact
     // (the simulator's impact is the model's), given back in the labelling before it.

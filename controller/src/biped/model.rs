@@ -669,6 +669,10 @@ impl BipedModel {
     }
 
     /// D(q) and H(q, q̇) together, from one Jacobian and J̇q̇ per body.
+    // Always inlined: the control tick then builds D and H in place (out of line, once the
+    // impact is a second caller in the image, the copies cost the tick about 500 of its
+    // 82,000 instructions on the Cortex-M7).
+    #[inline(always)]
     #[must_use]
     pub fn equations_of_motion(&self, k: &Kinematics) -> EquationsOfMotion {
         let g = self.parameters.gravity;

@@ -18,7 +18,8 @@
 //! change index when an impact swaps the legs: held torques are relabelled when the step
 //! count changes. With a known actuation delay, a tick whose swing foot will touch down
 //! before its torques arrive plans for the state just after that impact and returns those
-//! torques in the current labelling ([`TickReport::after_impact`]).
+//! torques in the current labelling (its diagnostics are that state's; the ticks that did
+//! are counted in [`TickCounters::after_impact`]).
 //!
 //! Modules: [`layout`] (where every variable and row is), [`desired`] (y_H, the gait),
 //! [`boundary`] (f_l, f_u), [`dynamics`] (q̈ in ū), [`tracking`] (output errors, CLFs),
@@ -273,10 +274,6 @@ pub struct TickReport {
     pub qp_status: Status,
     /// Active-set changes of the QP solves this tick, together.
     pub qp_iterations: u32,
-    /// The tick planned for the state just after an impact it predicted within the
-    /// actuation delay (the diagnostics above are that state's; the torques are in the
-    /// labelling of the state passed in).
-    pub after_impact: bool,
 }
 
 /// The parts of a tick, in order, for instrumentation (the firmware splits its
@@ -326,6 +323,9 @@ pub struct TickCounters {
     pub without_barriers: u64,
     /// Ticks that held the last torques.
     pub held: u64,
+    /// Ticks that planned for the state after an impact predicted within the actuation
+    /// delay (counted also by how they ended, above).
+    pub after_impact: u64,
 }
 
 /// A torque bound must at least hold the gait's first posture q₀ still: with q̇ = 0 and
@@ -459,6 +459,7 @@ impl WalkingController {
             solved: 0,
             without_barriers: 0,
             held: 0,
+            after_impact: 0,
         },
         ready: false,
     };
@@ -557,22 +558,15 @@ impl WalkingController {
     ) -> TickReport {
         self.counters.ticks += 1;
         self.follow_step(step);
-        let report = match self.impact_within_delay(state) {
-            Some(after) => {
-                let next = StepContext {
-                    step: step.step.wrapping_add(1),
-                    started_at: step.started_at,
-                    start_configuration: after.q,
-                };
-                let mut report = self.compute(&after, &next, observer);
-                if !matches!(report.status, TickStatus::Held(_)) {
-                    report.torques = relabel_torques(&report.torques);
-                }
-                report.after_impact = true;
-                report
-            }
-            None => self.compute(state, step, observer),
+        let after_impact = self.impact_within_delay(state, step);
+        let (planned, planned_step) = match &after_impact {
+            Some((after, next)) => (after, next),
+            None => (state, step),
         };
+        if after_impact.is_some() {
+            self.counters.after_impact += 1;
+        }
+        let report = self.compute(planned, planned_step, after_impact.is_some(), observer);
         match report.status {
             TickStatus::Solved => self.counters.solved += 1,
             TickStatus::SolvedWithoutBarriers(_) => self.counters.without_barriers += 1,
@@ -599,9 +593,15 @@ impl WalkingController {
     /// With an actuation delay, the state just after the impact if the swing sole, at its
     /// present rate of descent, reaches the stance sole's level before this tick's torques
     /// arrive (the impact map applied now: the touchdown configuration is this one to the
-    /// first order in the delay). `None` without a delay, before the swing foot has lifted,
-    /// or when the impact map gives no downward impulse.
-    fn impact_within_delay(&mut self, state: &BipedState) -> Option<BipedState> {
+    /// first order in the delay), with the next step's context. `None` without a delay,
+    /// before the swing foot has lifted, or when the impact map gives no downward impulse.
+    // Out of line: the impact's temporaries then leave the stack before the tick's own.
+    #[inline(never)]
+    fn impact_within_delay(
+        &mut self,
+        state: &BipedState,
+        step: &StepContext,
+    ) -> Option<(BipedState, StepContext)> {
         let delay = self.parameters.actuation_delay;
         if !(self.ready && delay > 0.0) {
             return None;
@@ -618,10 +618,16 @@ impl WalkingController {
             return None;
         }
         let impact = self.model.impact(&k).ok()?;
-        (impact.impulse.y > 0.0).then_some(BipedState {
+        let next = StepContext {
+            step: step.step.wrapping_add(1),
+            started_at: step.started_at,
+            start_configuration: impact.q,
+        };
+        let after = BipedState {
             q: impact.q,
             qd: impact.qd,
-        })
+        };
+        (impact.impulse.y > 0.0).then_some((after, next))
     }
 
     fn held(&self, fault: Fault) -> TickReport {
@@ -646,7 +652,6 @@ impl WalkingController {
                 _ => Status::Solved,
             },
             qp_iterations: 0,
-            after_impact: false,
         }
     }
 
@@ -654,10 +659,13 @@ impl WalkingController {
     // only during the tick, never on top of a caller's own (the firmware's boot-time
     // set-up, for one).
     #[inline(never)]
+    /// The tick for `state`; `after_impact`: `state` is the one after a predicted impact,
+    /// and fresh torques go back to the labelling before it (held ones already are).
     fn compute(
         &mut self,
         state: &BipedState,
         step: &StepContext,
+        after_impact: bool,
         observer: &mut impl TickObserver,
     ) -> TickReport {
         if !self.ready {
@@ -809,6 +817,7 @@ impl WalkingController {
             &self.parameters.contact,
             &self.model.parameters().foot,
         ) {
+            Ok(()) if after_impact => (relabel_torques(&torques), status),
             Ok(()) => (torques, status),
             Err(violation) => (
                 self.last_torques,
@@ -829,7 +838,6 @@ impl WalkingController {
             desired: errors.desired.value,
             qp_status: solution.status,
             qp_iterations: iterations,
-            after_impact: false,
         }
     }
 }
