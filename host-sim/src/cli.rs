@@ -136,6 +136,37 @@ pub fn controller(value: &str) -> Result<bool, ValueError> {
     }
 }
 
+/// A sweep run by its record key, `condition|controller|bound|run` as `runs.jsonl` writes
+/// it (e.g. `push_4Ns|clf-cbf-qp|30Nm|7`; the bound `none` or in (0, 1000] N·m).
+pub fn sweep_run(value: &str) -> Result<crate::runs::sweep::Job, ValueError> {
+    let parts: Vec<&str> = value.trim().split('|').collect();
+    let [condition_name, controller_name, bound, run] = parts[..] else {
+        return Err(ValueError::Unparsable {
+            expected: "condition|controller|bound|run, a key of runs.jsonl (e.g. push_4Ns|clf-cbf-qp|30Nm|7)"
+                .into(),
+        });
+    };
+    let torque_limit = match bound {
+        "none" => None,
+        _ => Some(torque(bound.strip_suffix("Nm").unwrap_or(bound))?),
+    };
+    let run = run
+        .trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|r| *r < 100_000)
+        .ok_or_else(|| ValueError::Unparsable {
+            expected: "a run number in 0..100000".into(),
+        })?;
+    Ok(crate::runs::sweep::Job {
+        index: 0,
+        condition: condition(condition_name)?,
+        barriers: controller(controller_name)?,
+        torque_limit,
+        run,
+    })
+}
+
 /// A torque bound: (0, 1000] N·m.
 pub fn torque(value: &str) -> Result<f64, ValueError> {
     number_in(value, 0.0, 1000.0, " N·m")
@@ -166,6 +197,22 @@ mod tests {
         let message = condition("delay").unwrap_err().to_string();
         assert!(message.contains("push_2Ns"), "{message}");
         assert!(controller("clf-qp") == Ok(false) && controller("qp").is_err());
+        let job = sweep_run("push_4Ns|clf-cbf-qp|30Nm|7").unwrap();
+        assert_eq!(job.key(), "push_4Ns|clf-cbf-qp|30Nm|7");
+        assert_eq!(
+            sweep_run("nominal|clf-qp|none|0").unwrap().torque_limit,
+            None
+        );
+        for (bad, expected) in [
+            ("push_4Ns|clf-cbf-qp|30Nm", "condition|controller|bound|run"),
+            ("push_5Ns|clf-cbf-qp|30Nm|7", "push_2Ns"),
+            ("push_4Ns|pid|30Nm|7", "clf-cbf-qp or clf-qp"),
+            ("push_4Ns|clf-qp|0Nm|7", "(0, 1000]"),
+            ("push_4Ns|clf-qp|none|-1", "0..100000"),
+        ] {
+            let message = sweep_run(bad).unwrap_err().to_string();
+            assert!(message.contains(expected), "{bad}: {message}");
+        }
         for bad in ["4/4", "0/0", "1", "a/b", "-1/3"] {
             assert!(shard(bad).unwrap_err().to_string().contains("i/n"), "{bad}");
         }

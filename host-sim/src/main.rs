@@ -101,6 +101,15 @@ enum Command {
         /// replacing the configuration's model.
         #[arg(long, value_name = "FILE")]
         urdf: Option<PathBuf>,
+        /// Walk one run of the robustness sweep instead, named by its key in runs.jsonl
+        /// (`condition|controller|bound|run`, e.g. `push_4Ns|clf-cbf-qp|30Nm|7`): the same
+        /// draws, plant and controller as `sweep` with the same seed and configuration, with
+        /// every figure and the per-tick CSV; summary.json records the key and the draws.
+        #[arg(long, value_name = "KEY", value_parser = cli::sweep_run, conflicts_with = "no_cbf")]
+        sweep_run: Option<sweep::Job>,
+        /// The sweep's seed, for --sweep-run.
+        #[arg(long, default_value_t = 1, requires = "sweep_run")]
+        seed: u64,
     },
     /// The walk as a limit cycle: the fixed point of the step-to-step map of the closed loop
     /// `walk` runs (Newton's method on a finite-difference Jacobian), its eigenvalues (with
@@ -190,8 +199,8 @@ enum Command {
         write_trial: Option<usize>,
     },
     /// The robustness sweep: seeded Monte Carlo walks under model error (plant masses and
-    /// inertias ±10/20 %), encoder quantisation and noise, 1–2 ticks of delay, pushes on
-    /// the torso and ±1 cm ground steps, each with and without a torque bound, with the
+    /// inertias ±10/20 %), encoder quantisation and noise, 1–2 ticks of delay (unknown to
+    /// the controller, and told to it), pushes on the torso and ±1 cm ground steps, each with and without a torque bound, with the
     /// CLF-CBF-QP and the CLF-QP on the same draws; parallel over the cores, appended to
     /// DIR/runs.jsonl as runs finish (run it again to resume), shardable; writes
     /// DIR/table.csv and DIR/table.svg. `sweep merge` combines shards.
@@ -344,6 +353,8 @@ fn main() -> ExitCode {
             gait,
             config,
             urdf,
+            sweep_run,
+            seed,
         } => {
             let file = with_urdf(load_configs(gait, config), urdf.as_deref());
             let mut settings = match WalkSettings::from_config(&file) {
@@ -358,7 +369,21 @@ fn main() -> ExitCode {
             }
             settings.cross_check = !no_clarabel;
             settings.progress = true;
-            ("walk", run_walk(&settings, &out))
+            let mut extra = serde_json::Map::new();
+            if let Some(job) = sweep_run {
+                let draws;
+                (settings, draws) = sweep::replay(&settings, &job, seed);
+                extra.insert(
+                    "sweep_run".into(),
+                    serde_json::json!({
+                        "key": job.key(),
+                        "seed": seed,
+                        "condition": job.condition.description(),
+                        "draws": draws,
+                    }),
+                );
+            }
+            ("walk", run_walk(&settings, extra, &out))
         }
         Command::Hil {
             out,
@@ -649,10 +674,16 @@ fn print_initial_condition(file: &Config, json: bool) -> Result<(), RunError> {
     Ok(())
 }
 
-fn run_walk(settings: &WalkSettings, out: &Path) -> Result<(), RunError> {
+/// Walks `settings` into `out`, with `extra` added to its summary.
+fn run_walk(
+    settings: &WalkSettings,
+    extra: serde_json::Map<String, serde_json::Value>,
+    out: &Path,
+) -> Result<(), RunError> {
     let dir = OutputDir::check(out)?;
     let started = std::time::Instant::now();
-    let run = walk::run(settings)?;
+    let mut run = walk::run(settings)?;
+    run.summary.extra.extend(extra);
     let elapsed = started.elapsed().as_secs_f64();
     let written = run.write(&dir, true)?;
     let s = &run.summary;

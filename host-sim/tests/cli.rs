@@ -260,3 +260,43 @@ fn hil_names_the_firmware_it_needs_and_refuses_a_configuration_it_does_not_run()
         &["compiled-in configuration", "barriers.gamma_vmax"],
     );
 }
+
+/// A sweep run to replay is named by its record key; anything else is a usage error that
+/// says what a key looks like, and `--seed` means nothing without one.
+#[test]
+fn walk_sweep_run_takes_a_record_key() {
+    rejected(
+        &["walk", "--sweep-run", "push_4Ns|clf-cbf-qp"],
+        &["--sweep-run", "condition|controller|bound|run"],
+    );
+    rejected(
+        &["walk", "--sweep-run", "nominal|clf-qp|none|0", "--no-cbf"],
+        &["--no-cbf"],
+    );
+    rejected(&["walk", "--seed", "3"], &["--sweep-run"]);
+    let out = fresh_dir("sweep-run-replay");
+    let output = host_sim(&[
+        "walk",
+        "--sweep-run",
+        "delay_1_tick|clf-cbf-qp|none|0",
+        "--steps",
+        "2",
+        "--no-clarabel",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(
+        summary["sweep_run"]["key"],
+        "delay_1_tick|clf-cbf-qp|none|0"
+    );
+    // One tick of delay the controller is not told of: the first impact slips (README).
+    assert_eq!(
+        summary["failure"]["kind"], "slipping",
+        "{}",
+        summary["failure"]
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -115,3 +115,66 @@ fn a_reduced_sweep_draws_what_the_whole_sweep_draws() {
         "{factors:?}"
     );
 }
+
+/// `walk --sweep-run KEY` walks the run the sweep recorded under KEY: its key parses back to
+/// the job, and the replay meets the same draws (model error, seeded sensor noise) and ends
+/// the same way, at the same time, with the same smallest barrier margins.
+#[test]
+fn a_replayed_run_is_the_run_the_sweep_recorded() {
+    let base = WalkSettings {
+        steps: 3,
+        cross_check: false,
+        ..WalkSettings::main_job()
+    };
+    let seed = 11;
+    let settings = SweepSettings {
+        base: base.clone(),
+        conditions: vec![
+            Condition::ModelError { spread: 0.2 },
+            Condition::Sensing {
+                counts: 1024,
+                angle_noise: 1e-3,
+                rate_noise: 0.05,
+            },
+        ],
+        runs: 2,
+        torque_limits: vec![Some(30.0)],
+        controllers: vec![true, false],
+        seed,
+        shard: (0, 1),
+    };
+    let out = scratch("replay");
+    let dir = OutputDir::check(&out).unwrap();
+    assert_eq!(sweep::run(&settings, &dir, false).unwrap(), (8, 8));
+    let records = read_records(&out.join(RUNS_FILE)).unwrap();
+    let mut failures = 0;
+    for (key, record) in &records {
+        let job = host_sim::cli::sweep_run(key).unwrap();
+        assert_eq!(&job.key(), key);
+        let (walk_settings, draws) = sweep::replay(&base, &job, seed);
+        assert_eq!(draws, record.draws, "{key}");
+        let run = host_sim::runs::walk::run(&walk_settings).unwrap();
+        assert_eq!(run.summary.steps_completed, record.steps_completed, "{key}");
+        match &run.trajectory.outcome {
+            host_sim::sim::Outcome::Failed(failure) => {
+                failures += 1;
+                assert_eq!(
+                    record.failure.as_deref(),
+                    Some(failure.kind.name()),
+                    "{key}"
+                );
+                assert_eq!(record.failure_time, Some(failure.t), "{key}");
+            }
+            host_sim::sim::Outcome::Completed => assert_eq!(record.failure, None, "{key}"),
+        }
+        for (name, margin) in &record.min_cbf_margin {
+            let replayed = run.summary.min_cbf_margin[name].as_f64().unwrap();
+            assert_eq!(replayed.to_bits(), margin.to_bits(), "{key}: {name}");
+        }
+    }
+    assert!(
+        failures > 0,
+        "the case this test is for: runs that fail, at a time"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -428,6 +428,29 @@ impl RunRecord {
     }
 }
 
+/// One run of the sweep over `base` from `seed`, alone, for a closer look than its record
+/// gives: the world and the controller that run met (drawn as the whole sweep draws them,
+/// so its record's key names it), with `base`'s own Clarabel cross-check, progress bar and
+/// QP recording.
+#[must_use]
+pub fn replay(base: &WalkSettings, job: &Job, seed: u64) -> (WalkSettings, Draws) {
+    let sweep = SweepSettings {
+        base: base.clone(),
+        conditions: vec![job.condition],
+        runs: job.run + 1,
+        torque_limits: vec![job.torque_limit],
+        controllers: vec![job.barriers],
+        seed,
+        shard: (0, 1),
+    };
+    let (mut settings, draws) = sweep.walk_settings(job);
+    settings.cross_check = base.cross_check;
+    settings.progress = base.progress;
+    settings.record_qps = base.record_qps;
+    settings.name = format!("{}, sweep run {} (seed {seed})", settings.name, job.key());
+    (settings, draws)
+}
+
 fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
     let (walk_settings, draws) = settings.walk_settings(job);
     let mut record = RunRecord {
