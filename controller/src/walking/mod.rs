@@ -53,7 +53,7 @@ use assemble::OutputDynamics;
 use barriers::{BarrierRow, WalkingBarriers};
 use desired::RELATIVE_DEGREE_TWO;
 use dynamics::InputDynamics;
-use tracking::{OutputErrors, WalkingClfs};
+use tracking::{OutputErrors, StateTime, WalkingClfs};
 
 pub use boundary::{BoundaryFunctions, BoundaryShape};
 pub use desired::{CanonicalWalkingFunction, Gait};
@@ -375,10 +375,6 @@ pub struct WalkingController {
     /// The step count of the last tick, whose parity says which labelling `last_torques`
     /// are in.
     last_step: u32,
-    /// The swing sole has risen the domain's penetration tolerance above the stance sole
-    /// in this step, which arms the impact prediction (as the plant's guard is armed: a
-    /// foot that has just lifted off sits at zero height, falling by round-off).
-    swing_lifted: bool,
     counters: TickCounters,
     /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
     ready: bool,
@@ -453,7 +449,6 @@ impl WalkingController {
         warm: false,
         last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
         last_step: 0,
-        swing_lifted: false,
         counters: TickCounters {
             ticks: 0,
             solved: 0,
@@ -505,7 +500,6 @@ impl WalkingController {
         self.warm = false;
         self.last_torques = Torques::zeros();
         self.last_step = 0;
-        self.swing_lifted = false;
         self.counters = TickCounters::default();
         self.ready = true;
         Ok(())
@@ -576,29 +570,26 @@ impl WalkingController {
         report
     }
 
-    /// Keeps `last_torques` on their motors across an impact, and disarms the impact
-    /// prediction until the new swing foot has lifted.
+    /// Keeps `last_torques` on their motors across an impact: each swaps the legs once, so
+    /// only the parity of the step count matters.
     fn follow_step(&mut self, step: &StepContext) {
-        if step.step == self.last_step {
-            return;
-        }
-        // Each impact swaps the legs once, so only the parity of the count matters.
         if (step.step ^ self.last_step) & 1 == 1 {
             self.last_torques = relabel_torques(&self.last_torques);
         }
         self.last_step = step.step;
-        self.swing_lifted = false;
     }
 
     /// With an actuation delay, the state just after the impact if the swing sole, at its
     /// present rate of descent, reaches the stance sole's level before this tick's torques
     /// arrive (the impact map applied now: the touchdown configuration is this one to the
-    /// first order in the delay), with the next step's context. `None` without a delay,
-    /// before the swing foot has lifted, or when the impact map gives no downward impulse.
+    /// first order in the delay), with the next step's context. `None` without a delay, in
+    /// the first half of the nominal step (where the foot has just lifted off, at zero
+    /// height and perhaps falling by round-off), or when the impact map gives no downward
+    /// impulse.
     // Out of line: the impact's temporaries then leave the stack before the tick's own.
     #[inline(never)]
     fn impact_within_delay(
-        &mut self,
+        &self,
         state: &BipedState,
         step: &StepContext,
     ) -> Option<(BipedState, StepContext)> {
@@ -606,15 +597,23 @@ impl WalkingController {
         if !(self.ready && delay > 0.0) {
             return None;
         }
+        let gait = &self.parameters.gait;
+        let time = StateTime::new(
+            &self.outputs,
+            gait,
+            &state.q,
+            &state.qd,
+            &step.start_configuration,
+        );
+        if time.tau < 0.5 * gait.step_time {
+            return None;
+        }
         let k = Kinematics::new(&state.q, &state.qd);
         let sole = self.model.swing_height(&k);
         let stance_sole = state.q[index::PZ] - self.model.parameters().foot.ankle_height;
         let height = sole.value - stance_sole;
         let rate = sole.rate(&state.qd);
-        if height >= self.parameters.domain.penetration_tolerance {
-            self.swing_lifted = true;
-        }
-        if !(self.swing_lifted && rate < 0.0 && height + rate * delay <= 0.0) {
+        if !(rate < 0.0 && height + rate * delay <= 0.0) {
             return None;
         }
         let impact = self.model.impact(&k).ok()?;

@@ -20,6 +20,34 @@ pub struct StateTime {
     pub rate: f64,
 }
 
+impl StateTime {
+    /// τ and τ̇ at (q, q̇) for the step that began at `start` (q⁺).
+    #[must_use]
+    pub fn new(
+        outputs: &WalkingOutputs,
+        gait: &Gait,
+        q: &Coordinates,
+        qd: &Coordinates,
+        start: &Coordinates,
+    ) -> Self {
+        let hip = |x: &Coordinates| outputs.values(x)[output::HIP_POSITION];
+        Self::from_hip(
+            hip(q),
+            outputs.rates(qd)[output::HIP_POSITION],
+            hip(start),
+            gait,
+        )
+    }
+
+    /// From the hip's position and rate now and its position at q⁺.
+    fn from_hip(hip: f64, hip_rate: f64, start_hip: f64, gait: &Gait) -> Self {
+        Self {
+            tau: (hip - start_hip) / gait.v_hip,
+            rate: hip_rate / gait.v_hip,
+        }
+    }
+}
+
 /// The outputs at one state: actual and desired, their errors, and their accelerations as
 /// an affine function of q̈.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,12 +84,13 @@ impl OutputErrors {
     ) -> Self {
         let actual = outputs.values(q);
         let actual_rate = outputs.rates(qd);
-        let start_hip = outputs.values(start)[output::HIP_POSITION];
         let v = gait.v_hip;
-        let time = StateTime {
-            tau: (actual[output::HIP_POSITION] - start_hip) / v,
-            rate: actual_rate[output::HIP_POSITION] / v,
-        };
+        let time = StateTime::from_hip(
+            actual[output::HIP_POSITION],
+            actual_rate[output::HIP_POSITION],
+            outputs.values(start)[output::HIP_POSITION],
+            gait,
+        );
         let desired = gait.desired(time.tau);
         let c = outputs.matrix();
         let hip_row = c.row(output::HIP_POSITION);
