@@ -200,8 +200,8 @@ enum Command {
     },
     /// The robustness sweep: seeded Monte Carlo walks under model error (plant masses and
     /// inertias ±10/20 %), encoder quantisation and noise, 1–2 ticks of delay (unknown to
-    /// the controller, and told to it), pushes on the torso and ±1 cm ground steps, each with and without a torque bound, with the
-    /// CLF-CBF-QP and the CLF-QP on the same draws; parallel over the cores, appended to
+    /// the controller, and told to it), pushes on the torso and ±1 cm ground steps, each
+    /// with and without a torque bound, with the CLF-CBF-QP and the CLF-QP on the same draws; parallel over the cores, appended to
     /// DIR/runs.jsonl as runs finish (run it again to resume), shardable; writes
     /// DIR/table.csv and DIR/table.svg. `sweep merge` combines shards.
     #[command(args_conflicts_with_subcommands = true)]

@@ -654,12 +654,12 @@ impl WalkingController {
         }
     }
 
+    /// The tick for `state`; `after_impact`: `state` is the one after a predicted impact,
+    /// and fresh torques go back to the labelling before it (held ones already are).
     // Out of line: the tick's temporaries (a few KiB of matrices) then occupy the stack
     // only during the tick, never on top of a caller's own (the firmware's boot-time
     // set-up, for one).
     #[inline(never)]
-    /// The tick for `state`; `after_impact`: `state` is the one after a predicted impact,
-    /// and fresh torques go back to the labelling before it (held ones already are).
     fn compute(
         &mut self,
         state: &BipedState,
