@@ -10,7 +10,7 @@ use controller::biped::{
     thesis_initial_configuration,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
-use host_sim::sim::{HybridSimulator, Outcome, SimulationSettings};
+use plant::{HybridSimulator, Outcome, SimulationSettings};
 use testkit::controllers::JointPd;
 use testkit::postures::{joint_angles, one_legged_stance};
 

@@ -20,9 +20,9 @@ use std::hint::black_box;
 use clarabel::solver::{DefaultSolver, IPSolver};
 use controller::walking::layout::{WalkingActiveSet, WalkingQp, WalkingSolver};
 use criterion::{Criterion, criterion_group, criterion_main};
-use host_sim::oracle::{self, ConicData};
-use host_sim::runs::walk::{self, WalkSettings};
+use experiments::runs::walk::{self, WalkSettings};
 use qp_lite::Settings;
+use qp_oracle::{self as oracle, ConicData};
 use testkit::qp_fixtures::ProblemGenerator;
 
 const PROBLEMS: usize = 1000;

@@ -12,7 +12,7 @@ use std::hint::black_box;
 use controller::biped::BipedModel;
 use controller::walking::WalkingController;
 use criterion::{Criterion, criterion_group, criterion_main};
-use host_sim::runs::walk::{self, WalkSettings};
+use experiments::runs::walk::{self, WalkSettings};
 
 fn tick(c: &mut Criterion) {
     let mut settings = WalkSettings::main_job();

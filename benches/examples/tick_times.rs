@@ -10,8 +10,8 @@ use std::time::Instant;
 
 use controller::biped::BipedModel;
 use controller::walking::{WalkingActiveSet, WalkingController, WalkingSolver};
-use host_sim::oracle;
-use host_sim::runs::walk::{self, WalkSettings};
+use experiments::runs::walk::{self, WalkSettings};
+use qp_oracle as oracle;
 
 const REPEATS: usize = 15;
 

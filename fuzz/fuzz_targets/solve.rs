@@ -29,7 +29,7 @@
 //! holds for the cold solve and both warm-started ones.
 #![no_main]
 
-use host_sim::qp_oracle::{self, OracleStatus};
+use qp_oracle::{self as oracle, OracleStatus};
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use qp_lite::{ActiveSet, KktResiduals, Problem, Settings, Solution, Solver, Status};

@@ -4,6 +4,9 @@
 
 use std::path::PathBuf;
 
+use controller::walking::ControlMode;
+use experiments::runs::sweep::{Condition, Job};
+
 /// Why a command-line value was refused: what it had to be.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
@@ -111,8 +114,7 @@ pub fn shard(value: &str) -> Result<(usize, usize), ValueError> {
 }
 
 /// A standard sweep condition by its table name (e.g. `delay_1_tick`).
-pub fn condition(value: &str) -> Result<crate::runs::sweep::Condition, ValueError> {
-    use crate::runs::sweep::Condition;
+pub fn condition(value: &str) -> Result<Condition, ValueError> {
     Condition::from_name(value.trim()).ok_or_else(|| ValueError::Unparsable {
         expected: format!(
             "one of {}",
@@ -125,45 +127,17 @@ pub fn condition(value: &str) -> Result<crate::runs::sweep::Condition, ValueErro
     })
 }
 
-/// A sweep's controller: `clf-cbf-qp` (true: with the barriers) or `clf-qp` (false).
-pub fn controller(value: &str) -> Result<bool, ValueError> {
-    match value.trim() {
-        "clf-cbf-qp" => Ok(true),
-        "clf-qp" => Ok(false),
-        _ => Err(ValueError::Unparsable {
-            expected: "clf-cbf-qp or clf-qp".into(),
-        }),
-    }
+/// A controller by its name: `clf-cbf-qp` or `clf-qp`.
+pub fn controller(value: &str) -> Result<ControlMode, ValueError> {
+    ControlMode::from_name(value.trim()).ok_or_else(|| ValueError::Unparsable {
+        expected: "clf-cbf-qp or clf-qp".into(),
+    })
 }
 
-/// A sweep run by its record key, `condition|controller|bound|run` as `runs.jsonl` writes
-/// it (e.g. `push_4Ns|clf-cbf-qp|30Nm|7`; the bound `none` or in (0, 1000] N·m).
-pub fn sweep_run(value: &str) -> Result<crate::runs::sweep::Job, ValueError> {
-    let parts: Vec<&str> = value.trim().split('|').collect();
-    let [condition_name, controller_name, bound, run] = parts[..] else {
-        return Err(ValueError::Unparsable {
-            expected: "condition|controller|bound|run, a key of runs.jsonl (e.g. push_4Ns|clf-cbf-qp|30Nm|7)"
-                .into(),
-        });
-    };
-    let torque_limit = match bound {
-        "none" => None,
-        _ => Some(torque(bound.strip_suffix("Nm").unwrap_or(bound))?),
-    };
-    let run = run
-        .trim()
-        .parse::<usize>()
-        .ok()
-        .filter(|r| *r < 100_000)
-        .ok_or_else(|| ValueError::Unparsable {
-            expected: "a run number in 0..100000".into(),
-        })?;
-    Ok(crate::runs::sweep::Job {
-        index: 0,
-        condition: condition(condition_name)?,
-        barriers: controller(controller_name)?,
-        torque_limit,
-        run,
+/// A sweep run by its record key (see [`Job::from_key`]).
+pub fn sweep_run(value: &str) -> Result<Job, ValueError> {
+    Job::from_key(value).map_err(|e| ValueError::Unparsable {
+        expected: e.to_string(),
     })
 }
 
@@ -189,14 +163,14 @@ mod tests {
         assert_eq!(shard("1/4"), Ok((1, 4)));
         assert_eq!(
             condition("delay_1_tick"),
-            Ok(crate::runs::sweep::Condition::Delay {
+            Ok(Condition::Delay {
                 ticks: 1,
                 known: false
             })
         );
         let message = condition("delay").unwrap_err().to_string();
         assert!(message.contains("push_2Ns"), "{message}");
-        assert!(controller("clf-qp") == Ok(false) && controller("qp").is_err());
+        assert!(controller("clf-qp") == Ok(ControlMode::ClfQp) && controller("qp").is_err());
         let job = sweep_run("push_4Ns|clf-cbf-qp|30Nm|7").unwrap();
         assert_eq!(job.key(), "push_4Ns|clf-cbf-qp|30Nm|7");
         assert_eq!(

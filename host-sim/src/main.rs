@@ -1,5 +1,5 @@
 //! `host-sim`: the command line of the host simulation. Every value is checked by
-//! [`host_sim::cli`]'s parsers before anything runs; a bad one is a usage error (exit
+//! [`experiments::cli`]'s parsers before anything runs; a bad one is a usage error (exit
 //! code 2) and nothing is written. A run that fails afterwards exits with 1 and names what
 //! failed.
 
@@ -10,18 +10,18 @@ use clap::error::ErrorKind;
 use clap::{CommandFactory, Parser, Subcommand};
 
 use controller::example::ExampleParameters;
-use host_sim::cli;
-use host_sim::config::Config;
-use host_sim::error::RunError;
-use host_sim::hil::HilConfig;
-use host_sim::output::OutputDir;
-use host_sim::qp_check;
-use host_sim::runs::fit_gait;
-use host_sim::runs::hil;
-use host_sim::runs::section_2_5::{self, ExampleRunSettings};
-use host_sim::runs::walk::{self, WalkSettings};
-use host_sim::runs::{poincare, sweep, tune};
-use host_sim::sim::ControlClock;
+use experiments::config::Config;
+use experiments::error::RunError;
+use experiments::output::OutputDir;
+use experiments::runs::fit_gait;
+use experiments::runs::hil::{self, HilConfig, link};
+use experiments::runs::section_2_5::{self, ExampleRunSettings};
+use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::{poincare, sweep, tune};
+use plant::ControlClock;
+
+mod cli;
+mod fit_gait_args;
 
 /// `walk --steps` when not given: the configuration's own count is used then.
 const DEFAULT_STEPS: usize = 20;
@@ -38,17 +38,6 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Solve seeded AMBER2-shaped QPs with qp-lite, cold and warm-started along a slowly
-    /// varying sequence, and with Clarabel; print how closely they agree and qp-lite's own
-    /// KKT residuals.
-    QpCheck {
-        /// Number of problems in the sequence (1..=1000000).
-        #[arg(long, value_name = "COUNT", default_value_t = 1000, value_parser = |v: &str| cli::count(v, 1_000_000))]
-        problems: usize,
-        /// Seed of the problem generator.
-        #[arg(long, default_value_t = 2024)]
-        seed: u64,
-    },
     /// Simulate the thesis's section 2.5 example (CLF tracking 0.5 sin t, CBFs keeping
     /// |x1| <= 0.4) at a fixed control rate; write the CSV, the panels of Fig. 2.1 as SVG
     /// and a summary into DIR. Every QP is also solved by Clarabel.
@@ -237,7 +226,7 @@ enum Command {
         conditions: Vec<sweep::Condition>,
         /// Only these controllers: clf-cbf-qp, clf-qp (default: both).
         #[arg(long, value_name = "NAME,…", value_delimiter = ',', value_parser = cli::controller)]
-        controllers: Vec<bool>,
+        controllers: Vec<controller::walking::ControlMode>,
         /// Only without the torque bound.
         #[arg(long)]
         unbounded_only: bool,
@@ -247,7 +236,7 @@ enum Command {
     /// bound), choose f_l, f_u, the CBF gains, V_max, ε and p for it, walk it with and
     /// without CBFs, and write the configuration to FILE (its header says how it was made
     /// and every final margin).
-    FitGait(fit_gait::FitGaitArgs),
+    FitGait(fit_gait_args::FitGaitArgs),
     /// The initial condition by the thesis's procedure (section 5): q0 with the
     /// relative-degree-two outputs at their desired values at τ = 0 after the impact, the
     /// swing foot flat on the ground, and q̇0 = Y⁻¹[v_hip; 0]; printed beside the thesis's.
@@ -305,15 +294,6 @@ fn usage_error(message: impl std::fmt::Display) -> ! {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let (name, result) = match cli.command {
-        Command::QpCheck { problems, seed } => {
-            let summary = qp_check::run(problems, seed);
-            println!("{summary}");
-            return if summary.all_agree() {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::FAILURE
-            };
-        }
         Command::Example {
             out,
             duration,
@@ -440,7 +420,7 @@ fn main() -> ExitCode {
             urdf,
         } => {
             let file = with_urdf(load_configs(None, config), urdf.as_deref());
-            let text = host_sim::urdf::to_urdf(&file.biped_parameters(), &file.name);
+            let text = experiments::urdf::to_urdf(&file.biped_parameters(), &file.name);
             ("model", write_file(&export_urdf, &text))
         }
         Command::Config { print_default: _ } => {
@@ -526,7 +506,7 @@ fn main() -> ExitCode {
                     vec![None, Some(torque_limit)]
                 },
                 controllers: if controllers.is_empty() {
-                    vec![true, false]
+                    controller::walking::ControlMode::ALL.to_vec()
                 } else {
                     controllers
                 },
@@ -597,7 +577,7 @@ fn with_urdf(mut config: Config, path: Option<&Path>) -> Config {
         Ok(text) => text,
         Err(e) => usage_error(format!("--urdf {}: {e}", path.display())),
     };
-    match host_sim::urdf::from_urdf(&text, config.model.gravity) {
+    match experiments::urdf::from_urdf(&text, config.model.gravity) {
         Ok(parameters) => {
             config.model = (&parameters).into();
             config
@@ -701,7 +681,7 @@ fn run_walk(
 
 fn run_hil(settings: &hil::HilSettings, out: &Path) -> Result<(), RunError> {
     let dir = OutputDir::check(out)?;
-    host_sim::hil::install_interrupt_handler().map_err(|e| RunError::Hil(e.to_string()))?;
+    link::install_interrupt_handler().map_err(|e| RunError::Hil(e.to_string()))?;
     let started = std::time::Instant::now();
     let run = hil::run(settings)?;
     let elapsed = started.elapsed().as_secs_f64();
@@ -901,7 +881,7 @@ fn figures(out: &Path) -> Result<(), RunError> {
     );
     // The refit's outputs beside the human curves it was fitted to.
     let gait = controller::walking::Gait::REFIT;
-    let figure = host_sim::runs::fit_gait::report::output_figure(&gait, gait.step_time)?;
+    let figure = experiments::runs::fit_gait::report::output_figure(&gait, gait.step_time)?;
     let dir = OutputDir::check(&out.join("fit"))?;
     dir.write("outputs_human_vs_refit.svg", figure.as_bytes())?;
     println!(

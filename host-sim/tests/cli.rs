@@ -69,10 +69,6 @@ fn bad_values_are_usage_errors_that_name_the_option_and_its_range() {
     );
     rejected(&["example", "--gamma", "0"], &["--gamma", "(0, 1000000]"]);
     rejected(&["example", "--gamma", "ten"], &["--gamma", "(0, 1000000]"]);
-    rejected(
-        &["qp-check", "--problems", "0"],
-        &["--problems", "1..=1000000"],
-    );
     rejected(&["example", "--no-such-option"], &["--no-such-option"]);
 }
 

@@ -3,7 +3,7 @@
 use crate::qp_fixtures::ProblemClass;
 
 /// How closely qp-lite must agree with Clarabel, and how small its own KKT residuals must be.
-/// Every entry is relative: differences by [`relative_difference`], residuals by
+/// Every entry is relative: differences by [`qp_oracle::relative_difference`], residuals by
 /// [`qp_lite::KktResiduals`].
 #[derive(Clone, Copy, Debug)]
 pub struct Tolerances {
@@ -17,8 +17,7 @@ pub struct Tolerances {
     pub kkt: f64,
 }
 
-/// The table. Clarabel runs at 1e-13 gap and feasibility tolerances (host-sim's
-/// `oracle::reference_settings`), so agreement is limited by the interior-point answer;
+/// The table. Clarabel runs at 1e-13 gap and feasibility tolerances ([`qp_oracle::reference_settings`]), so agreement is limited by the interior-point answer;
 /// qp-lite's own KKT residuals, which involve no Clarabel at all, stay at round-off. The
 /// cross-check prints the worst case of every entry for every class it runs.
 #[must_use]
@@ -50,13 +49,3 @@ pub fn tolerances(class: ProblemClass) -> Tolerances {
 /// A Clarabel answer whose own worst relative KKT residual exceeds this is not used as a
 /// reference (it happens with `AlmostSolved`).
 pub const ORACLE_KKT_LIMIT: f64 = 1e-7;
-
-/// ‖a − b‖∞ / (1 + ‖b‖∞): how far `a` is from the reference `b`.
-#[must_use]
-pub fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    a.iter()
-        .zip(b)
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
-        / (1.0 + scale)
-}

@@ -1,8 +1,8 @@
 //! Shared pieces of the cross-crate tests: the comparison of qp-lite against Clarabel that
 //! applies the tolerance table of [`testkit::tolerances`].
 
-use host_sim::oracle::{self, OracleStatus};
 use qp_lite::{ActiveSet, KktResiduals, Problem, Settings, Solver, Status};
+use qp_oracle::{self as oracle, OracleStatus};
 use testkit::qp_fixtures::{ProblemClass, ProblemGenerator};
 use testkit::tolerances::{ORACLE_KKT_LIMIT, tolerances};
 
@@ -17,7 +17,7 @@ fn oracle_residuals<const N: usize, const ME: usize, const MI: usize>(
     KktResiduals::evaluate(problem, &x, &eq, &ineq).worst()
 }
 
-pub use testkit::tolerances::relative_difference;
+pub use qp_oracle::relative_difference;
 
 /// What one class at one size gave.
 #[derive(Clone, Debug, Default)]

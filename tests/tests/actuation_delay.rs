@@ -5,8 +5,8 @@
 
 use controller::biped::{BipedModel, StepContext, relabel_torques};
 use controller::walking::{TickStatus, WalkingController, WalkingParameters};
-use host_sim::runs::walk::{self, WalkSettings};
-use host_sim::sim::{FailureKind, Outcome, Sensing};
+use experiments::runs::walk::{self, WalkSettings};
+use plant::{FailureKind, Outcome, Sensing};
 
 /// The main job's first step, walked without a delay.
 fn first_step() -> (WalkSettings, walk::WalkRun) {

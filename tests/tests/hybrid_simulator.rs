@@ -8,7 +8,7 @@ use controller::biped::{
     BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext,
     TorqueController, Torques, index,
 };
-use host_sim::sim::{FailureKind, HybridSimulator, Outcome, SimulationSettings};
+use plant::{FailureKind, HybridSimulator, Outcome, SimulationSettings};
 use testkit::controllers::{JointPd, Limp};
 use testkit::postures::{joint_angles, one_legged_stance};
 

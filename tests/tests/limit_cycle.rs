@@ -4,8 +4,8 @@
 //! J times the last one's (whatever the eigenvalues: the refit's largest are a complex pair,
 //! |λ| 0.064), until it reaches the floor of the map's own round-off jitter (2–5e-6).
 
-use host_sim::runs::poincare::{self, SectionPoint, StepMap, section_point};
-use host_sim::runs::walk::{self, WalkSettings};
+use experiments::runs::poincare::{self, SectionPoint, StepMap, section_point};
+use experiments::runs::walk::{self, WalkSettings};
 
 /// Errors below this are at the jitter floor and say nothing about the rate.
 const FLOOR: f64 = 1e-5;

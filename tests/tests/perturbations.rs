@@ -5,8 +5,8 @@
 //! step up, the trailing foot stands on its own (lower) tile.
 
 use controller::biped::{BipedModel, BipedParameters, BipedState, Coordinates, Kinematics};
-use host_sim::runs::walk::{self, Perturbation, WalkSettings};
-use host_sim::sim::{GroundStep, HybridSimulator, Push, Sensing, SimulationSettings};
+use experiments::runs::walk::{self, Perturbation, WalkSettings};
+use plant::{GroundStep, HybridSimulator, Push, Sensing, SimulationSettings};
 use testkit::controllers::JointPd;
 use testkit::postures::{joint_angles, one_legged_stance};
 

@@ -9,7 +9,7 @@ use controller::biped::{
 use controller::nalgebra::{SMatrix, Vector3};
 use controller::walking::Gait;
 use controller::walking::initial::initial_condition;
-use host_sim::sim::{FailureKind, HybridSimulator, Knee, Outcome, SimulationSettings};
+use plant::{FailureKind, HybridSimulator, Knee, Outcome, SimulationSettings};
 use testkit::controllers::{JointPd, Limp};
 use testkit::postures::{joint_angles, one_legged_stance};
 

@@ -1,5 +1,5 @@
 //! qp-lite against Clarabel on seeded random problems: every class of
-//! [`ProblemClass`](host_sim::qp_fixtures::ProblemClass) at sizes from 2 variables to 24,
+//! [`ProblemClass`](experiments::qp_fixtures::ProblemClass) at sizes from 2 variables to 24,
 //! including the AMBER2 shape 12/3/24: 9,940 problems in the class sweep plus 1,000 more of
 //! the AMBER2 shape. Each feasible one is also solved warm-started twice (from the right
 //! active set and from a wrong one), which must give the same answer.

@@ -3,7 +3,7 @@
 //! Clarabel, and the same CLF without barriers for comparison.
 
 use controller::example::ExampleParameters;
-use host_sim::runs::section_2_5::{ExampleRunSettings, run};
+use experiments::runs::section_2_5::{ExampleRunSettings, run};
 
 fn settings(barriers: bool) -> ExampleRunSettings {
     ExampleRunSettings {

@@ -19,6 +19,41 @@ pub enum ControlMode {
     ClfQp,
 }
 
+impl ControlMode {
+    /// Both modes, the thesis's controller first.
+    pub const ALL: [Self; 2] = [Self::ClfCbfQp, Self::ClfQp];
+
+    /// The stable name of files, keys and options: `clf-cbf-qp` or `clf-qp`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::ClfCbfQp => "clf-cbf-qp",
+            Self::ClfQp => "clf-qp",
+        }
+    }
+
+    /// The name in prose and figure titles: `CLF-CBF-QP` or `CLF-QP`.
+    #[must_use]
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::ClfCbfQp => "CLF-CBF-QP",
+            Self::ClfQp => "CLF-QP",
+        }
+    }
+
+    /// The mode whose [`ControlMode::name`] is `name`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|mode| mode.name() == name)
+    }
+}
+
+impl core::fmt::Display for ControlMode {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The barriers' parameters (thesis section 4.2, Table 5.1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BarrierParameters {

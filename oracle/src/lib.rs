@@ -9,6 +9,9 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use qp_lite::Problem;
 
+/// Clarabel's own status, which [`OracleSolution::raw_status`] reports.
+pub use clarabel::solver::SolverStatus as ClarabelStatus;
+
 /// Clarabel's verdict, reduced to what the cross-check compares.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum OracleStatus {
@@ -211,4 +214,14 @@ pub fn solve<const N: usize, const ME: usize, const MI: usize>(
         ineq_multipliers: z[ME..].to_vec(),
         x,
     }
+}
+
+/// ‖a − b‖∞ / (1 + ‖b‖∞): how far `a` is from the reference `b`.
+#[must_use]
+pub fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    a.iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+        / (1.0 + scale)
 }

@@ -18,7 +18,7 @@ use controller::protocol::{
     ControlStatus, HEADER_LEN, MAX_RAW, Rejection, Reply, State, WireFrame, cobs_decode,
     cobs_encode, encode,
 };
-use host_sim::hil::{self, HilConfig, HilError, HilLink};
+use experiments::runs::hil::link::{self as hil, HilConfig, HilError, HilLink};
 
 const TICKS: u32 = 300;
 
@@ -314,14 +314,14 @@ fn qemu_is_cleaned_up_after_a_timeout_an_error_and_ctrl_c() {
 #[ignore = "needs qemu-system-arm and the firmware ELF: run by .ci/firmware"]
 fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let mut walk = host_sim::runs::walk::WalkSettings::main_job();
+    let mut walk = experiments::runs::walk::WalkSettings::main_job();
     walk.steps = 1;
     walk.cross_check = false;
-    let settings = host_sim::runs::hil::HilSettings {
+    let settings = experiments::runs::hil::HilSettings {
         walk,
         link: HilConfig::new(elf()),
     };
-    let run = host_sim::runs::hil::run(&settings).unwrap_or_else(|e| panic!("{e}"));
+    let run = experiments::runs::hil::run(&settings).unwrap_or_else(|e| panic!("{e}"));
     let c = &run.comparison;
     assert_eq!(c.ticks, run.walk.ticks.len(), "one exchange per tick");
     assert!(c.ticks > 100, "{} ticks", c.ticks);
@@ -343,5 +343,5 @@ fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
             .unwrap()
             > 0
     );
-    println!("{}", host_sim::runs::hil::cost_table(c));
+    println!("{}", experiments::runs::hil::cost_table(c));
 }

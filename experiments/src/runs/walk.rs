@@ -21,19 +21,19 @@ use controller::walking::{
     WalkingQp, WalkingSolution,
 };
 use indicatif::{ProgressBar, ProgressStyle};
+use qp_oracle::relative_difference;
 use serde::Serialize;
 use serde_json::{Value, json};
-use testkit::tolerances::relative_difference;
 
 use crate::config::Config;
 use crate::error::RunError;
-use crate::oracle::{self, OracleStatus};
 use crate::output::OutputDir;
 use crate::plot::{Panel, Series, colors, line_plot, panel_grid};
-use crate::sim::{
+use plant::{
     ControlClock, GroundStep, HybridSimulator, Outcome, Push, Sensed, Sensing, SimulationSettings,
     Trajectory,
 };
+use qp_oracle::{self as oracle, OracleStatus};
 
 /// A parameter that differs from the thesis, and why.
 #[derive(Clone, Debug, Serialize)]
@@ -630,7 +630,7 @@ fn parameters_json(settings: &WalkSettings) -> Value {
         "contact": { "mu_k": p.contact.friction, "cop_margin": p.contact.cop_margin, "min_normal_force": p.contact.min_normal_force },
         "torque_limit": p.torque_limit,
         "actuation_delay": p.actuation_delay,
-        "mode": match p.mode { ControlMode::ClfCbfQp => "CLF-CBF-QP", ControlMode::ClfQp => "CLF-QP" },
+        "mode": p.mode.label(),
         "qp": { "max_iterations": p.qp.max_iterations,
                 "feasibility_tolerance": p.qp.feasibility_tolerance },
         "simulation": { "control_rate_hz": settings.clock.rate, "rk4_substeps": settings.clock.substeps,
@@ -756,10 +756,7 @@ fn summarise(
     });
     WalkSummary {
         name: settings.name.clone(),
-        controller: match settings.controller.mode {
-            ControlMode::ClfCbfQp => "CLF-CBF-QP",
-            ControlMode::ClfQp => "CLF-QP",
-        },
+        controller: settings.controller.mode.label(),
         steps_requested: settings.steps,
         steps_completed: trajectory.impacts.len(),
         duration_s: trajectory.end_time,

@@ -3,9 +3,10 @@
 
 use std::path::PathBuf;
 
-use host_sim::output::OutputDir;
-use host_sim::runs::sweep::{self, Condition, RUNS_FILE, SweepSettings, read_records};
-use host_sim::runs::walk::WalkSettings;
+use controller::walking::ControlMode;
+use experiments::output::OutputDir;
+use experiments::runs::sweep::{self, Condition, RUNS_FILE, SweepSettings, read_records};
+use experiments::runs::walk::WalkSettings;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("host-sim-sweep-{name}-{}", std::process::id()));
@@ -22,7 +23,7 @@ fn settings(shard: (usize, usize)) -> SweepSettings {
         conditions: vec![Condition::Nominal, Condition::Push { impulse: 1.0 }],
         runs: 2,
         torque_limits: vec![None],
-        controllers: vec![true, false],
+        controllers: ControlMode::ALL.to_vec(),
         seed: 5,
         shard,
     }
@@ -84,7 +85,7 @@ fn a_reduced_sweep_draws_what_the_whole_sweep_draws() {
             Condition::ModelError { spread: 0.1 },
         ],
         torque_limits: vec![Some(30.0)],
-        controllers: vec![false],
+        controllers: vec![ControlMode::ClfQp],
         ..whole.clone()
     };
     let jobs = reduced.jobs();
@@ -95,7 +96,7 @@ fn a_reduced_sweep_draws_what_the_whole_sweep_draws() {
             .into_iter()
             .find(|j| {
                 j.condition == job.condition
-                    && j.barriers == job.barriers
+                    && j.mode == job.mode
                     && j.torque_limit == job.torque_limit
                     && j.run == job.run
             })
@@ -139,7 +140,7 @@ fn a_replayed_run_is_the_run_the_sweep_recorded() {
         ],
         runs: 2,
         torque_limits: vec![Some(30.0)],
-        controllers: vec![true, false],
+        controllers: ControlMode::ALL.to_vec(),
         seed,
         shard: (0, 1),
     };
@@ -149,14 +150,14 @@ fn a_replayed_run_is_the_run_the_sweep_recorded() {
     let records = read_records(&out.join(RUNS_FILE)).unwrap();
     let mut failures = 0;
     for (key, record) in &records {
-        let job = host_sim::cli::sweep_run(key).unwrap();
+        let job = sweep::Job::from_key(key).unwrap();
         assert_eq!(&job.key(), key);
         let (walk_settings, draws) = sweep::replay(&base, &job, seed);
         assert_eq!(draws, record.draws, "{key}");
-        let run = host_sim::runs::walk::run(&walk_settings).unwrap();
+        let run = experiments::runs::walk::run(&walk_settings).unwrap();
         assert_eq!(run.summary.steps_completed, record.steps_completed, "{key}");
         match &run.trajectory.outcome {
-            host_sim::sim::Outcome::Failed(failure) => {
+            plant::Outcome::Failed(failure) => {
                 failures += 1;
                 assert_eq!(
                     record.failure.as_deref(),
@@ -165,7 +166,7 @@ fn a_replayed_run_is_the_run_the_sweep_recorded() {
                 );
                 assert_eq!(record.failure_time, Some(failure.t), "{key}");
             }
-            host_sim::sim::Outcome::Completed => assert_eq!(record.failure, None, "{key}"),
+            plant::Outcome::Completed => assert_eq!(record.failure, None, "{key}"),
         }
         for (name, margin) in &record.min_cbf_margin {
             let replayed = run.summary.min_cbf_margin[name].as_f64().unwrap();

@@ -1,14 +1,14 @@
 //! The host-in-the-loop walk: the walk of [`super::walk`] with the torques computed by the
 //! firmware on the emulated Cortex-M7. The host integrates the plant with the project's one
-//! simulator ([`crate::sim::HybridSimulator`]); every control tick it sends the measured state
-//! to the firmware in QEMU as a frame ([`crate::hil::HilLink`]) and applies the torques of the
+//! simulator ([`plant::HybridSimulator`]); every control tick it sends the measured state
+//! to the firmware in QEMU as a frame ([`link::HilLink`]) and applies the torques of the
 //! reply. Beside it the host runs its own `WalkingController` on the same states, so each
 //! tick is compared with the host bit for bit, and each reply's per-part instruction counts
 //! (`controller::protocol::TickCost`, SysTick under `-icount shift=0`) are collected.
 //!
 //! Owns the exchange per tick, the comparison with the host, the cost statistics and the
 //! extra fields of `summary.json`. The summary, the CSV and the figures are the walk's own
-//! ([`super::walk::run_with`]): one copy. Does not own QEMU's process (`crate::hil`) or the
+//! ([`super::walk::run_with`]): one copy. Does not own QEMU's process ([`link`]) or the
 //! wire format (`controller::protocol`).
 //!
 //! # The firmware's configuration
@@ -27,11 +27,14 @@ use controller::protocol::{ControlStatus, Reply, State, TickCost};
 use controller::walking::WalkingParameters;
 use serde_json::{Value, json};
 
+use plant::ControlClock;
+
 use crate::config::Config;
 use crate::error::RunError;
-use crate::hil::{HilConfig, HilError, HilLink, QEMU_INSTRUCTIONS_PER_COUNT};
 use crate::runs::walk::{self, TickLog, WalkRun, WalkSettings};
-use crate::sim::ControlClock;
+pub use link::{HilConfig, HilError, HilLink, QEMU_INSTRUCTIONS_PER_COUNT};
+
+pub mod link;
 
 /// Torques of the firmware and of the host may differ by at most this, N·m, or the run
 /// fails (after writing its files). In practice they agree bit for bit (the README says why).
@@ -165,7 +168,7 @@ pub fn check_configuration(settings: &WalkSettings) -> Result<(), ConfigurationM
 
 /// Runs the walk with the firmware in the loop. QEMU is started here and is gone when this
 /// returns, whichever way (the link is dropped on every path, Ctrl-C included once
-/// [`crate::hil::install_interrupt_handler`] has run).
+/// [`link::install_interrupt_handler`] has run).
 pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
     check_configuration(&settings.walk).map_err(|e| RunError::Hil(e.to_string()))?;
     let link = HilLink::start(&settings.link).map_err(hil_error)?;

@@ -25,7 +25,7 @@ use serde_json::{Value, json};
 
 use super::walk::WalkSettings;
 use crate::error::RunError;
-use crate::sim::{HybridSimulator, Outcome, SimulationSettings, Trajectory};
+use plant::{HybridSimulator, Outcome, SimulationSettings, Trajectory};
 
 /// Dimension of the section's coordinates.
 pub const SECTION: usize = 1 + 2 * JOINTS;

@@ -1,4 +1,4 @@
-//! The `qp-check` command: qp-lite against Clarabel on a sequence of AMBER2-shaped problems,
+//! The `qp-check` tool: qp-lite against Clarabel on a sequence of AMBER2-shaped problems,
 //! as the controller would meet them tick after tick.
 
 use core::fmt;
@@ -6,10 +6,9 @@ use core::fmt;
 use qp_lite::{KktResiduals, Settings};
 
 use controller::walking::{WalkingActiveSet, WalkingSolver};
-use testkit::qp_fixtures::ProblemGenerator;
-use testkit::tolerances::relative_difference;
+use qp_oracle::{self as oracle, OracleStatus, relative_difference};
 
-use crate::oracle::{self, OracleStatus};
+use crate::qp_fixtures::ProblemGenerator;
 
 /// qp-lite and Clarabel agree when x differs by at most this (relative, ∞-norm).
 pub const AGREEMENT: f64 = 1e-5;

@@ -19,7 +19,7 @@ use controller::walking::{
 use controller::{ParameterError, SetupError};
 use serde::{Deserialize, Serialize};
 
-use crate::sim::ControlClock;
+use plant::ControlClock;
 
 /// The desired outputs (thesis (4.1)–(4.10)).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -343,10 +343,7 @@ impl Config {
                 min_normal_force: p.contact.min_normal_force,
                 torque_limit: p.torque_limit.unwrap_or(0.0),
                 actuation_delay: p.actuation_delay,
-                mode: match p.mode {
-                    ControlMode::ClfCbfQp => "clf-cbf-qp".into(),
-                    ControlMode::ClfQp => "clf-qp".into(),
-                },
+                mode: p.mode.name().into(),
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -363,10 +360,9 @@ impl Config {
         let g = &self.gait;
         let b = &self.boundaries;
         let c = &self.controller;
-        let mode = match c.mode.as_str() {
-            "clf-cbf-qp" => ControlMode::ClfCbfQp,
-            "clf-qp" => ControlMode::ClfQp,
-            _ => {
+        let mode = match ControlMode::from_name(&c.mode) {
+            Some(mode) => mode,
+            None => {
                 return Err(ParameterError {
                     name: "controller.mode",
                     value: f64::NAN,

@@ -17,10 +17,10 @@ use controller::example::{ExampleController, ExampleParameters, plant_derivative
 use controller::integrate::rk4_step;
 
 use crate::error::RunError;
-use crate::oracle::{self, OracleStatus};
 use crate::output::OutputDir;
 use crate::plot::{Series, colors, line_plot};
-use crate::sim::control_loop::{Advance, ControlClock, Plant, run_fixed_rate};
+use plant::control_loop::{Advance, ControlClock, Plant, run_fixed_rate};
+use qp_oracle::{self as oracle, OracleStatus};
 
 /// How to run the example.
 #[derive(Clone, Copy, Debug)]
@@ -151,7 +151,7 @@ pub struct CrossCheck {
     /// Ticks where Clarabel, at its 1e-13 reference tolerances, did not report a solution.
     pub clarabel_failures: usize,
     /// The first of them: its time and Clarabel's status.
-    pub first_failure: Option<(f64, clarabel::solver::SolverStatus)>,
+    pub first_failure: Option<(f64, qp_oracle::ClarabelStatus)>,
     /// On those ticks, Clarabel again at its own default tolerances (1e-8): how many it
     /// solved, and the largest |u_qp-lite − u_Clarabel| there.
     pub fallback: (usize, f64),

@@ -6,12 +6,12 @@
 use std::path::PathBuf;
 
 use controller::biped::BipedModel;
-use host_sim::config::Config;
-use host_sim::runs::fit_gait::constraints::{Limits, evaluate_at, evaluate_gait};
-use host_sim::runs::fit_gait::motion::Motion;
-use host_sim::runs::fit_gait::optimise::SearchSettings;
-use host_sim::runs::fit_gait::{FitGaitSettings, boundary, report, run, tuning};
-use host_sim::runs::walk::{self, WalkSettings};
+use experiments::config::Config;
+use experiments::runs::fit_gait::constraints::{Limits, evaluate_at, evaluate_gait};
+use experiments::runs::fit_gait::motion::Motion;
+use experiments::runs::fit_gait::optimise::SearchSettings;
+use experiments::runs::fit_gait::{FitGaitSettings, boundary, report, run, tuning};
+use experiments::runs::walk::{self, WalkSettings};
 
 fn committed_path() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../gaits/refit.toml")

@@ -17,6 +17,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use controller::biped::BipedParameters;
+use controller::walking::ControlMode;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
 use rand::{RngExt, SeedableRng};
@@ -28,7 +29,7 @@ use super::walk::{self, Perturbation, WalkSettings};
 use crate::error::RunError;
 use crate::output::OutputDir;
 use crate::plot::{BarGroup, bar_chart};
-use crate::sim::{GroundStep, Outcome, Push, Sensing};
+use plant::{GroundStep, Outcome, Push, Sensing};
 
 /// The record file inside a sweep directory, one JSON object per finished run.
 pub const RUNS_FILE: &str = "runs.jsonl";
@@ -273,30 +274,96 @@ pub struct Job {
     pub index: usize,
     /// The perturbation.
     pub condition: Condition,
-    /// With the CBFs (the CLF-CBF-QP) or without (the CLF-QP).
-    pub barriers: bool,
+    /// The CLF-CBF-QP, or the CLF-QP on the same draws.
+    pub mode: ControlMode,
     /// The torque bound, N·m, if any.
     pub torque_limit: Option<f64>,
     /// Which draw of the condition (the same for both controllers and both bounds).
     pub run: usize,
 }
 
+/// Why a text is not a sweep run's key: which part, and what it had to be.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{part} `{given}`: expected {expected}")]
+pub struct KeyError {
+    /// The part of `condition|controller|bound|run` that is wrong (or "key").
+    pub part: &'static str,
+    /// What was given for it.
+    pub given: String,
+    /// What it had to be.
+    pub expected: String,
+}
+
 impl Job {
+    /// The run that `key` names, as [`Job::key`] writes it: `condition|controller|bound|run`
+    /// (e.g. `push_4Ns|clf-cbf-qp|30Nm|7`; the bound `none` or in (0, 1000] N·m; the run
+    /// in 0..100000). Its `index` is 0: a key does not say where the job sits in a sweep.
+    pub fn from_key(key: &str) -> Result<Self, KeyError> {
+        let wrong = |part, given: &str, expected: String| KeyError {
+            part,
+            given: given.to_owned(),
+            expected,
+        };
+        let parts: Vec<&str> = key.trim().split('|').collect();
+        let [condition, controller, bound, run] = parts[..] else {
+            return Err(wrong(
+                "key",
+                key,
+                "condition|controller|bound|run, a key of runs.jsonl (e.g. push_4Ns|clf-cbf-qp|30Nm|7)"
+                    .into(),
+            ));
+        };
+        let condition = Condition::from_name(condition).ok_or_else(|| {
+            let names: Vec<String> = Condition::standard().iter().map(Condition::name).collect();
+            wrong(
+                "condition",
+                condition,
+                format!("one of {}", names.join(", ")),
+            )
+        })?;
+        let mode = ControlMode::from_name(controller)
+            .ok_or_else(|| wrong("controller", controller, "clf-cbf-qp or clf-qp".into()))?;
+        let torque_limit = match bound {
+            "none" => None,
+            _ => Some(
+                bound
+                    .strip_suffix("Nm")
+                    .and_then(|b| b.parse::<f64>().ok())
+                    .filter(|b| *b > 0.0 && *b <= 1000.0)
+                    .ok_or_else(|| {
+                        wrong(
+                            "bound",
+                            bound,
+                            "none or a bound in (0, 1000] N·m, e.g. 30Nm".into(),
+                        )
+                    })?,
+            ),
+        };
+        let run = run
+            .parse::<usize>()
+            .ok()
+            .filter(|r| *r < 100_000)
+            .ok_or_else(|| wrong("run", run, "a run number in 0..100000".into()))?;
+        Ok(Self {
+            index: 0,
+            condition,
+            mode,
+            torque_limit,
+            run,
+        })
+    }
+
     /// The record key: what identifies the run across resumptions and shards.
     #[must_use]
     pub fn key(&self) -> String {
         format!(
             "{}|{}|{}|{}",
             self.condition.name(),
-            controller_name(self.barriers),
+            self.mode.name(),
             bound_name(self.torque_limit),
             self.run
         )
     }
-}
-
-fn controller_name(barriers: bool) -> &'static str {
-    if barriers { "clf-cbf-qp" } else { "clf-qp" }
 }
 
 fn bound_name(limit: Option<f64>) -> String {
@@ -314,8 +381,8 @@ pub struct SweepSettings {
     pub runs: usize,
     /// The torque bounds to try (`None`: unbounded, as the thesis).
     pub torque_limits: Vec<Option<f64>>,
-    /// The controllers to run: `true` the CLF-CBF-QP, `false` the CLF-QP.
-    pub controllers: Vec<bool>,
+    /// The controllers to run.
+    pub controllers: Vec<ControlMode>,
     /// The seed of every draw.
     pub seed: u64,
     /// Run only jobs whose index is `shard.0` modulo `shard.1`.
@@ -329,12 +396,12 @@ impl SweepSettings {
         let mut jobs = Vec::new();
         for condition in &self.conditions {
             for &torque_limit in &self.torque_limits {
-                for &barriers in &self.controllers {
+                for &mode in &self.controllers {
                     for run in 0..self.runs {
                         jobs.push(Job {
                             index: jobs.len(),
                             condition: *condition,
-                            barriers,
+                            mode,
                             torque_limit,
                             run,
                         });
@@ -382,7 +449,7 @@ impl SweepSettings {
         settings.cross_check = false;
         settings.progress = false;
         settings.record_qps = false;
-        if !job.barriers {
+        if job.mode == ControlMode::ClfQp {
             settings = settings.without_barriers();
         }
         (settings, draws)
@@ -439,7 +506,7 @@ pub fn replay(base: &WalkSettings, job: &Job, seed: u64) -> (WalkSettings, Draws
         conditions: vec![job.condition],
         runs: job.run + 1,
         torque_limits: vec![job.torque_limit],
-        controllers: vec![job.barriers],
+        controllers: vec![job.mode],
         seed,
         shard: (0, 1),
     };
@@ -456,7 +523,7 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
     let mut record = RunRecord {
         key: job.key(),
         condition: job.condition.name(),
-        controller: controller_name(job.barriers).into(),
+        controller: job.mode.name().into(),
         torque_bound: bound_name(job.torque_limit),
         run: job.run,
         steps_requested: walk_settings.steps,

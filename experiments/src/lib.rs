@@ -1,0 +1,21 @@
+//! The AMBER2 runs as a library, each a function that takes its settings, returns its
+//! results and writes its files; the command line (`host-sim`) only parses and calls.
+//!
+//! - [`runs`]: the walk (the main job, every QP cross-checked against Clarabel), the gait
+//!   refit, the limit cycle, the robustness sweep, the host-in-the-loop run, the tuning
+//!   search and the section 2.5 example;
+//! - [`config`]: gaits, controller, model and simulation as TOML files;
+//! - [`urdf`]: the model as URDF, written and read;
+//! - [`plot`] and [`output`]: SVG figures, and files written atomically into an output
+//!   directory;
+//! - [`error`]: what can go wrong, by name.
+//!
+//! The controller and its model are the `no_std` crate `controller`; the plant that the runs
+//! simulate is `plant`; Clarabel's side of the cross-check is `qp-oracle`.
+
+pub mod config;
+pub mod error;
+pub mod output;
+pub mod plot;
+pub mod runs;
+pub mod urdf;

@@ -1,0 +1,20 @@
+//! The plant of every host run, our rigid-contact model of the robot: the fixed-rate control
+//! loop, the hybrid walking simulator built on it (with the pushes and ground steps a
+//! robustness sweep applies), the failure taxonomy that decides whether a run walked, and
+//! what the controller is told (sensor noise, quantisation, delay). The one integrator they
+//! use is [`controller::integrate::rk4_step`].
+//!
+//! No command line, plotting, serialisation or Clarabel here: a change to the plant rebuilds
+//! and retests without them.
+
+pub mod control_loop;
+pub mod failure;
+pub mod hybrid;
+pub mod sensing;
+
+pub use control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
+pub use failure::{Failure, FailureKind, Knee, Outcome};
+pub use hybrid::{
+    GroundStep, HybridSimulator, ImpactEvent, Push, Sample, SimulationSettings, Trajectory,
+};
+pub use sensing::{Sensed, Sensing};
