@@ -227,6 +227,51 @@ pub struct Config {
     pub simulation: SimulationSection,
 }
 
+/// Where a configuration came from: the compiled-in defaults, the files read over them in
+/// order (`--gait`, then `--config`), and a URDF that replaced the model.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Provenance {
+    /// The files read over the compiled-in configuration, in order.
+    pub files: Vec<PathBuf>,
+    /// The URDF the model was read from, if any.
+    pub urdf: Option<PathBuf>,
+}
+
+impl Provenance {
+    /// The compiled-in configuration, nothing over it.
+    #[must_use]
+    pub fn compiled_in() -> Self {
+        Self::default()
+    }
+
+    /// Where the model came from, in words: the URDF, the files, or the compiled-in data.
+    #[must_use]
+    pub fn model_source(&self, config: &Config) -> String {
+        if let Some(urdf) = &self.urdf {
+            return format!("URDF {}", urdf.display());
+        }
+        let compiled = Config::default();
+        if config.model == compiled.model {
+            "compiled-in: AMBER3 flat-foot data (KennethChao/Amber3_FlatFeet), a stand-in for AMBER2".into()
+        } else {
+            format!(
+                "compiled-in AMBER3 flat-foot data as modified by {}",
+                self.describe_files()
+            )
+        }
+    }
+
+    /// Where values that are not the compiled-in ones came from, in words.
+    #[must_use]
+    pub fn describe_files(&self) -> String {
+        if self.files.is_empty() {
+            return "no file".into();
+        }
+        let names: Vec<String> = self.files.iter().map(|f| f.display().to_string()).collect();
+        names.join(" then ")
+    }
+}
+
 /// Why a configuration file could not be used.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -577,6 +622,36 @@ impl Config {
             let _ = writeln!(out, "{line}");
         }
         out
+    }
+
+    /// Every field whose value differs between `self` and `other`, as `section.key (a against
+    /// b)` in the file's order.
+    #[must_use]
+    pub fn differences(&self, other: &Self) -> Vec<String> {
+        let (Ok(toml::Value::Table(ours)), Ok(toml::Value::Table(theirs))) =
+            (toml::Value::try_from(self), toml::Value::try_from(other))
+        else {
+            return vec!["(not comparable)".into()];
+        };
+        let mut fields = Vec::new();
+        for (section, values) in &ours {
+            match (values, theirs.get(section)) {
+                (toml::Value::Table(a), Some(toml::Value::Table(b))) => {
+                    for (key, value) in a {
+                        if b.get(key) != Some(value) {
+                            let other = b.get(key).map_or("-".into(), ToString::to_string);
+                            fields.push(format!("{section}.{key} ({value} against {other})"));
+                        }
+                    }
+                }
+                (value, other) if other != Some(value) => {
+                    let other = other.map_or("-".into(), ToString::to_string);
+                    fields.push(format!("{section} ({value} against {other})"));
+                }
+                _ => {}
+            }
+        }
+        fields
     }
 
     /// The controller, the model and the clock, validated.

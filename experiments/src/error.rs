@@ -1,10 +1,24 @@
-//! The errors of host-sim's runs and commands, each naming what it concerns (a parameter,
-//! a path, a figure) so the command line can print it as it is.
+//! What can stop a run before it finishes, by name and with its typed cause, so the command
+//! line can print it and map it to its exit code without reading text.
+//!
+//! Owns [`RunError`], the one error every run returns. Each run's own error (the fit's,
+//! the limit cycle's, the host-in-the-loop link's, the sweep's, a configuration file's, the
+//! output directory's) is a `#[from]` source kept whole, never flattened into a string.
 
 use std::io;
 use std::path::PathBuf;
 
+use controller::walking::initial::InitialConditionError;
 use controller::{ParameterError, SetupError};
+
+use crate::config::ConfigError;
+use crate::output::OutputError;
+use crate::plot::PlotError;
+use crate::runs::fit_gait::FitError;
+use crate::runs::hil::{ConfigurationMismatch, HilError};
+use crate::runs::poincare::PoincareError;
+use crate::runs::sweep::SweepError;
+use crate::urdf::UrdfError;
 
 /// Why a run or a command could not finish.
 #[derive(Debug, thiserror::Error)]
@@ -16,28 +30,18 @@ pub enum RunError {
     /// A controller could not be built.
     #[error(transparent)]
     Setup(#[from] SetupError),
-    /// The output path exists and is not a directory.
-    #[error("output directory {path}: it exists and is not a directory")]
-    NotADirectory {
-        /// The path given.
-        path: PathBuf,
-    },
-    /// A file or directory could not be created or written.
-    #[error("cannot write {path}: {source}")]
-    Write {
-        /// The file or directory.
-        path: PathBuf,
-        /// What the system said.
-        source: io::Error,
-    },
-    /// An analysis found no answer (a fixed point, a fit).
-    #[error("{what}: {message}")]
-    Analysis {
-        /// Which analysis.
-        what: &'static str,
-        /// Why.
-        message: String,
-    },
+    /// The gait has no initial condition by the thesis's procedure.
+    #[error("the gait's initial condition (thesis section 5): {0}")]
+    InitialCondition(#[from] InitialConditionError),
+    /// A configuration file could not be used.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// A URDF could not be used.
+    #[error(transparent)]
+    Urdf(#[from] UrdfError),
+    /// The output directory or file could not take the run's files.
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A file could not be read.
     #[error("cannot read {path}: {source}")]
     Read {
@@ -46,16 +50,49 @@ pub enum RunError {
         /// What the system said.
         source: io::Error,
     },
-    /// The host-in-the-loop run could not start or continue (QEMU, the firmware ELF, the
-    /// link, or a configuration the firmware does not run): the message says which.
-    #[error("{0}")]
-    Hil(String),
-    /// A figure could not be drawn.
-    #[error("figure \"{title}\": {message}")]
-    Plot {
-        /// Its title.
-        title: String,
-        /// What went wrong.
-        message: String,
+    /// A record could not be turned into JSON.
+    #[error("cannot write {what} as JSON: {source}")]
+    Serialise {
+        /// What was being written.
+        what: &'static str,
+        /// What serde said.
+        source: serde_json::Error,
     },
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+    /// The gait refit found no gait, or its result does not verify.
+    #[error("fit-gait: {0}")]
+    Fit(#[from] FitError),
+    /// The limit cycle's analysis found no fixed point.
+    #[error("poincare: {0}")]
+    Poincare(#[from] PoincareError),
+    /// The host-in-the-loop link (QEMU, the firmware ELF, the frames) failed.
+    #[error("hil: {0}")]
+    Hil(#[from] HilError),
+    /// A configuration the firmware does not run was given to the host-in-the-loop run.
+    #[error("hil: {0}")]
+    FirmwareConfiguration(#[from] ConfigurationMismatch),
+    /// A sweep's records or parts do not belong together.
+    #[error("sweep: {0}")]
+    Sweep(#[from] SweepError),
+}
+
+impl RunError {
+    /// Whether the error is about what the user asked for (a value, a file, a combination)
+    /// rather than about the run itself: the command line reports it as a usage error.
+    #[must_use]
+    pub fn is_usage(&self) -> bool {
+        match self {
+            Self::Parameter(_)
+            | Self::Setup(_)
+            | Self::InitialCondition(_)
+            | Self::Config(_)
+            | Self::Urdf(_)
+            | Self::FirmwareConfiguration(_) => true,
+            Self::Output(e) => e.is_usage(),
+            Self::Sweep(e) => e.is_usage(),
+            _ => false,
+        }
+    }
 }

@@ -9,7 +9,29 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::error::RunError;
+/// Why a figure could not be drawn.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlotError {
+    /// plotters' SVG backend failed.
+    #[error("figure \"{title}\": {source}")]
+    Backend {
+        /// The figure's title.
+        title: String,
+        /// What plotters said.
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
+    /// A figure that needs data (a step to tile, ticks to animate) has none.
+    #[error("figure \"{title}\": {what}")]
+    NoData {
+        /// The figure's title.
+        title: String,
+        /// What is missing.
+        what: String,
+    },
+}
+
+type Drawn = Result<(), Box<dyn std::error::Error + Send + Sync>>;
 
 /// One curve of a plot.
 pub struct Series<'a> {
@@ -87,13 +109,13 @@ pub fn line_plot(
     x_label: &str,
     y_label: &str,
     series: &[Series<'_>],
-) -> Result<String, RunError> {
+) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 420)).into_drawing_area();
-        let failed = |e: Box<dyn std::error::Error>| RunError::Plot {
+        let failed = |source| PlotError::Backend {
             title: title.to_owned(),
-            message: e.to_string(),
+            source,
         };
         draw_panel(&root, title, x_label, y_label, series, 20).map_err(failed)?;
         root.present().map_err(|e| failed(e.into()))?;
@@ -102,10 +124,10 @@ pub fn line_plot(
 }
 
 /// A grid of panels under one title, `columns` wide, each panel 600×300, as SVG text.
-pub fn panel_grid(title: &str, panels: &[Panel<'_>], columns: usize) -> Result<String, RunError> {
-    let failed = |e: Box<dyn std::error::Error>| RunError::Plot {
+pub fn panel_grid(title: &str, panels: &[Panel<'_>], columns: usize) -> Result<String, PlotError> {
+    let failed = |source| PlotError::Backend {
         title: title.to_owned(),
-        message: e.to_string(),
+        source,
     };
     let columns = columns.max(1);
     let rows = panels.len().div_ceil(columns).max(1);
@@ -141,7 +163,7 @@ fn draw_panel<DB: DrawingBackend>(
     y_label: &str,
     series: &[Series<'_>],
     font: u32,
-) -> Result<(), Box<dyn std::error::Error>>
+) -> Drawn
 where
     DB::ErrorType: 'static,
 {
@@ -163,13 +185,24 @@ where
             y_max = y_max.max(y);
         }
     }
-    if !x_min.is_finite() || x_min >= x_max {
-        return Err(format!("{title}: nothing to plot").into());
+    // A run that stopped on its first tick has one point or none: its panel is drawn with
+    // axes around what there is (or [0, 1]) and says so in its caption.
+    let empty = !x_min.is_finite();
+    if empty {
+        (x_min, x_max, y_min, y_max) = (0.0, 1.0, 0.0, 1.0);
     }
+    if x_min >= x_max {
+        (x_min, x_max) = (x_min - 0.5, x_max + 0.5);
+    }
+    let caption = if empty {
+        format!("{title} (no data)")
+    } else {
+        title.to_owned()
+    };
     let pad = 0.06 * (y_max - y_min).max(1e-9);
     area.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", font))
+        .caption(caption, ("sans-serif", font))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
@@ -233,13 +266,16 @@ pub fn bar_chart(
     categories: &[String],
     groups: &[BarGroup<'_>],
     x_max: f64,
-) -> Result<String, RunError> {
-    let failed = |e: Box<dyn std::error::Error>| RunError::Plot {
+) -> Result<String, PlotError> {
+    let failed = |source| PlotError::Backend {
         title: title.to_owned(),
-        message: e.to_string(),
+        source,
     };
     if categories.is_empty() || groups.is_empty() {
-        return Err(failed(format!("{title}: nothing to plot").into()));
+        return Err(PlotError::NoData {
+            title: title.to_owned(),
+            what: "no rows to draw".into(),
+        });
     }
     let rows = categories.len();
     let height = 90 + 22 * (groups.len() as u32 + 1) * rows as u32;
@@ -259,7 +295,7 @@ fn draw_bars<DB: DrawingBackend>(
     categories: &[String],
     groups: &[BarGroup<'_>],
     x_max: f64,
-) -> Result<(), Box<dyn std::error::Error>>
+) -> Drawn
 where
     DB::ErrorType: 'static,
 {

@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use controller::biped::BipedModel;
-use experiments::config::Config;
+use experiments::config::{Config, Provenance};
 use experiments::runs::fit_gait::constraints::{Limits, evaluate_at, evaluate_gait};
 use experiments::runs::fit_gait::motion::Motion;
 use experiments::runs::fit_gait::optimise::SearchSettings;
@@ -141,7 +141,7 @@ fn the_committed_refit_meets_its_margins_and_keeps_its_barriers_slack() {
 /// CLF-CBF-QP and with the CLF-QP, every physical check holding.
 #[test]
 fn the_committed_refit_walks_twenty_steps_with_and_without_cbfs() {
-    let settings = WalkSettings::from_config(&committed()).unwrap();
+    let settings = WalkSettings::from_config(&committed(), Provenance::compiled_in()).unwrap();
     for s in [settings.clone(), settings.without_barriers()] {
         let s = WalkSettings {
             cross_check: false,

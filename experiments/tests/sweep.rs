@@ -1,5 +1,6 @@
 //! The sweep's bookkeeping: a finished sweep resumed runs nothing again, a cut-off record
-//! line is run again, and shards merged give exactly the records of the whole sweep.
+//! line is run again, shards merged give exactly the records of the whole sweep, and
+//! records of different sweeps are never resumed or merged together.
 
 use std::path::PathBuf;
 
@@ -33,9 +34,13 @@ fn settings(shard: (usize, usize)) -> SweepSettings {
 fn a_sweep_resumes_where_it_stopped_and_shards_merge_to_the_whole() {
     let whole = scratch("whole");
     let dir = OutputDir::check(&whole).unwrap();
-    assert_eq!(sweep::run(&settings((0, 1)), &dir, false).unwrap(), (8, 8));
-    assert_eq!(sweep::run(&settings((0, 1)), &dir, false).unwrap(), (0, 8));
-    let records = read_records(&whole.join(RUNS_FILE)).unwrap();
+    let ran = |s: &SweepSettings, dir: &OutputDir| {
+        let report = sweep::run(s, dir, false).unwrap();
+        (report.ran, report.total)
+    };
+    assert_eq!(ran(&settings((0, 1)), &dir), (8, 8));
+    assert_eq!(ran(&settings((0, 1)), &dir), (0, 8));
+    let records = read_records(&whole.join(RUNS_FILE)).unwrap().by_key;
     assert_eq!(records.len(), 8);
     assert!(whole.join("table.csv").exists() && whole.join("table.svg").exists());
 
@@ -46,21 +51,28 @@ fn a_sweep_resumes_where_it_stopped_and_shards_merge_to_the_whole() {
     let last = lines.pop().unwrap();
     let cut = format!("{}\n{}", lines.join("\n"), &last[..last.len() / 2]);
     std::fs::write(&path, cut).unwrap();
-    assert_eq!(sweep::run(&settings((0, 1)), &dir, false).unwrap(), (1, 8));
-    assert_eq!(read_records(&path).unwrap(), records);
+    let report = sweep::run(&settings((0, 1)), &dir, false).unwrap();
+    assert_eq!((report.ran, report.total), (1, 8));
+    assert_eq!(report.skipped_lines, vec![8], "the cut line is named");
+    assert_eq!(read_records(&path).unwrap().by_key, records);
 
     let parts: Vec<PathBuf> = (0..3).map(|i| scratch(&format!("part{i}"))).collect();
     for (i, part) in parts.iter().enumerate() {
         let part_dir = OutputDir::check(part).unwrap();
-        let (ran, total) = sweep::run(&settings((i, 3)), &part_dir, false).unwrap();
+        let (ran, total) = ran(&settings((i, 3)), &part_dir);
         assert_eq!(ran, total);
     }
     let merged = scratch("merged");
     assert_eq!(
-        sweep::merge(&parts, &OutputDir::check(&merged).unwrap()).unwrap(),
+        sweep::merge(&parts, &OutputDir::check(&merged).unwrap())
+            .unwrap()
+            .runs,
         8
     );
-    assert_eq!(read_records(&merged.join(RUNS_FILE)).unwrap(), records);
+    assert_eq!(
+        read_records(&merged.join(RUNS_FILE)).unwrap().by_key,
+        records
+    );
     for dir in parts.iter().chain([&whole, &merged]) {
         let _ = std::fs::remove_dir_all(dir);
     }
@@ -146,14 +158,15 @@ fn a_replayed_run_is_the_run_the_sweep_recorded() {
     };
     let out = scratch("replay");
     let dir = OutputDir::check(&out).unwrap();
-    assert_eq!(sweep::run(&settings, &dir, false).unwrap(), (8, 8));
-    let records = read_records(&out.join(RUNS_FILE)).unwrap();
+    assert_eq!(sweep::run(&settings, &dir, false).unwrap().ran, 8);
+    let records = read_records(&out.join(RUNS_FILE)).unwrap().by_key;
     let mut failures = 0;
     for (key, record) in &records {
         let job = sweep::Job::from_key(key).unwrap();
         assert_eq!(&job.key(), key);
-        let (walk_settings, draws) = sweep::replay(&base, &job, seed);
-        assert_eq!(draws, record.draws, "{key}");
+        let walk_settings = sweep::replay(&base, &job, seed);
+        let replayed = walk_settings.sweep_run.as_ref().unwrap();
+        assert_eq!(replayed.draws, record.draws, "{key}");
         let run = experiments::runs::walk::run(&walk_settings).unwrap();
         assert_eq!(run.summary.steps_completed, record.steps_completed, "{key}");
         match &run.trajectory.outcome {
@@ -178,4 +191,80 @@ fn a_replayed_run_is_the_run_the_sweep_recorded() {
         "the case this test is for: runs that fail, at a time"
     );
     let _ = std::fs::remove_dir_all(&out);
+}
+
+/// A directory of one sweep's records is not resumed by another (a different seed, steps or
+/// configuration): refused before anything runs, naming what differs; nor are parts of
+/// different sweeps merged; and a part that is not a sweep is named.
+#[test]
+fn records_of_different_sweeps_are_never_mixed() {
+    let first = scratch("identity-a");
+    let dir = OutputDir::check(&first).unwrap();
+    let one = SweepSettings {
+        conditions: vec![Condition::Nominal],
+        runs: 1,
+        controllers: vec![ControlMode::ClfQp],
+        ..settings((0, 1))
+    };
+    assert_eq!(sweep::run(&one, &dir, false).unwrap().ran, 1);
+    let before = std::fs::read(first.join(RUNS_FILE)).unwrap();
+    let mut other_steps = one.clone();
+    other_steps.base.steps = 2;
+    let mut other_seed = one.clone();
+    other_seed.seed = 6;
+    let mut other_config = one.clone();
+    other_config.base.controller.contact.friction = 0.5;
+    for (changed, named) in [
+        (&other_steps, "steps (1 against 2)"),
+        (&other_seed, "seed (5 against 6)"),
+        (&other_config, "configuration controller.mu_k"),
+    ] {
+        let error = sweep::run(changed, &dir, false).unwrap_err();
+        let message = error.to_string();
+        assert!(error.is_usage(), "{message}");
+        assert!(message.contains(named), "{named}: {message}");
+    }
+    assert_eq!(
+        std::fs::read(first.join(RUNS_FILE)).unwrap(),
+        before,
+        "nothing appended"
+    );
+
+    let second = scratch("identity-b");
+    sweep::run(&other_seed, &OutputDir::check(&second).unwrap(), false).unwrap();
+    let merged = scratch("identity-merged");
+    let error = sweep::merge(
+        &[first.clone(), second.clone()],
+        &OutputDir::check(&merged).unwrap(),
+    )
+    .unwrap_err();
+    assert!(error.to_string().contains("seed (5 against 6)"), "{error}");
+    assert!(!merged.exists(), "nothing written");
+    let error = sweep::merge(
+        &[first.join("does-not-exist")],
+        &OutputDir::check(&merged).unwrap(),
+    )
+    .unwrap_err();
+    assert!(
+        error.is_usage() && error.to_string().contains("does-not-exist"),
+        "{error}"
+    );
+    assert!(!merged.exists(), "nothing written");
+    for dir in [&first, &second] {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
+
+/// A condition, controller or bound listed twice is one set of jobs.
+#[test]
+fn a_condition_listed_twice_runs_once() {
+    let doubled = SweepSettings {
+        conditions: vec![Condition::Nominal, Condition::Nominal],
+        controllers: vec![ControlMode::ClfQp, ControlMode::ClfQp],
+        torque_limits: vec![None, None],
+        runs: 1,
+        ..settings((0, 1))
+    };
+    let jobs = doubled.jobs();
+    assert_eq!(jobs.len(), 1, "{jobs:?}");
 }

@@ -281,7 +281,13 @@ fn walk_sweep_run_takes_a_record_key() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(output.status.success(), "{}", stderr(&output));
+    // A fall is exit code 3, with every file written.
+    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("the robot fell"),
+        "{}",
+        stderr(&output)
+    );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(

@@ -4,12 +4,14 @@
 //! controller and the host's plant simulation, so both use one model.
 
 pub mod domain;
+pub mod joints;
 pub mod model;
 pub mod outputs;
 pub mod parameters;
 pub mod state;
 
 pub use domain::{Domain, DomainViolation, Knee};
+pub use joints::{COORDINATE_KEYS, Joint};
 pub use model::{
     BipedModel, ConstrainedDynamics, ContactWrench, Coordinates, DOF, DynamicsError,
     EquationsOfMotion, FootPoints, Impact, JOINTS, Kinematics, Link, PointMotion, Skeleton,
@@ -19,6 +21,11 @@ pub use model::{
 pub use outputs::{OUTPUTS, OutputMotion, OutputVector, WalkingOutputs, output};
 pub use parameters::{BipedParameters, Foot, LegLink, Torso};
 pub use state::{BipedState, StepContext, TorqueController};
+
+/// The thesis's initial joint rates q̇0 (section 5), as printed, for θ_sa … θ_nsa: what a
+/// recomputed initial condition is compared with.
+pub const THESIS_INITIAL_RATES: [f64; JOINTS] =
+    [-0.7807, -0.1932, 0.2514, -0.2094, 0.2446, -1.3356];
 
 /// The thesis's initial configuration (section 5) for the joints (θ_sa, θ_sk, θ_sh,
 /// θ_nsh, θ_nsk, θ_nsa), with the stance foot flat at the origin and its ankle at

@@ -2,7 +2,6 @@
 //! results and writes its files through [`crate::output`].
 
 pub mod fit_gait;
-pub mod gait_figures;
 pub mod hil;
 pub mod poincare;
 pub mod section_2_5;

@@ -25,7 +25,7 @@ use serde_json::{Value, json};
 
 use super::walk::WalkSettings;
 use crate::error::RunError;
-use plant::{HybridSimulator, Outcome, SimulationSettings, Trajectory};
+use plant::{Failure, HybridSimulator, Outcome, SimulationSettings, Trajectory};
 
 /// Dimension of the section's coordinates.
 pub const SECTION: usize = 1 + 2 * JOINTS;
@@ -57,12 +57,12 @@ pub const NAMES: [&str; SECTION] = [
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PoincareError {
-    /// The settings or the controller are not valid.
-    #[error(transparent)]
-    Run(#[from] RunError),
-    /// A step from a section point did not end in an impact.
+    /// A step from a section point failed before its impact.
     #[error("no step from the section point: {0}")]
-    NoStep(String),
+    StepFailed(Failure),
+    /// A step from a section point ran its whole time without an impact.
+    #[error("no step from the section point: no impact")]
+    NoImpact,
     /// Newton's method did not reach the tolerance.
     #[error(
         "no fixed point: Newton stopped at residual {residual:e} after {iterations} iterations"
@@ -123,25 +123,21 @@ impl StepMap {
     }
 
     /// One step from `x`: the plant's record of it.
-    pub fn step(&self, x: &SectionPoint) -> Result<Trajectory, PoincareError> {
-        let mut controller =
-            WalkingController::new(self.model, self.settings.controller).map_err(RunError::from)?;
+    pub fn step(&self, x: &SectionPoint) -> Result<Trajectory, RunError> {
+        let mut controller = WalkingController::new(self.model, self.settings.controller)?;
         let start = state_at(x, self.model.parameters().foot.ankle_height);
         let run = self.simulator.run(&mut controller, start);
         match (&run.outcome, run.impacts.first()) {
             (Outcome::Completed, Some(_)) => Ok(run),
-            (Outcome::Failed(f), _) => Err(PoincareError::NoStep(f.to_string())),
-            (Outcome::Completed, None) => Err(PoincareError::NoStep("no impact".into())),
+            (Outcome::Failed(f), _) => Err(PoincareError::StepFailed(*f).into()),
+            (Outcome::Completed, None) => Err(PoincareError::NoImpact.into()),
         }
     }
 
     /// P(x).
-    pub fn apply(&self, x: &SectionPoint) -> Result<SectionPoint, PoincareError> {
+    pub fn apply(&self, x: &SectionPoint) -> Result<SectionPoint, RunError> {
         let run = self.step(x)?;
-        let impact = run
-            .impacts
-            .first()
-            .ok_or_else(|| PoincareError::NoStep("no impact".into()))?;
+        let impact = run.impacts.first().ok_or(PoincareError::NoImpact)?;
         Ok(section_point(&impact.after))
     }
 
@@ -150,7 +146,7 @@ impl StepMap {
         &self,
         x: &SectionPoint,
         h: f64,
-    ) -> Result<SMatrix<f64, SECTION, SECTION>, PoincareError> {
+    ) -> Result<SMatrix<f64, SECTION, SECTION>, RunError> {
         let mut j = SMatrix::<f64, SECTION, SECTION>::zeros();
         for c in 0..SECTION {
             let mut plus = *x;
@@ -244,14 +240,11 @@ pub fn eigenvalues(m: &SMatrix<f64, SECTION, SECTION>) -> Vec<[f64; 2]> {
     values
 }
 
-fn describe(map: &StepMap, x: &SectionPoint) -> Result<GaitDescription, PoincareError> {
+fn describe(map: &StepMap, x: &SectionPoint) -> Result<GaitDescription, RunError> {
     let run = map.step(x)?;
     let model = map.model();
     let p = model.parameters();
-    let impact = run
-        .impacts
-        .first()
-        .ok_or_else(|| PoincareError::NoStep("no impact".into()))?;
+    let impact = run.impacts.first().ok_or(PoincareError::NoImpact)?;
     let length = model
         .swing_foot_ahead(&Kinematics::new(&impact.before.q, &impact.before.qd))
         .value;
@@ -295,7 +288,7 @@ pub fn fixed_point(
     h: f64,
     tolerance: f64,
     max_iterations: usize,
-) -> Result<(SectionPoint, Vec<NewtonStep>), PoincareError> {
+) -> Result<(SectionPoint, Vec<NewtonStep>), RunError> {
     let mut x = *start;
     let mut path = Vec::new();
     for iteration in 0..=max_iterations {
@@ -316,20 +309,22 @@ pub fn fixed_point(
             return Err(PoincareError::NotConverged {
                 residual,
                 iterations: iteration,
-            });
+            }
+            .into());
         };
         x -= step;
     }
     Err(PoincareError::NotConverged {
         residual: path.last().map_or(f64::NAN, |s| s.residual),
         iterations: max_iterations,
-    })
+    }
+    .into())
 }
 
 /// The whole analysis: walk `settings.steps` steps to approach the orbit, Newton to the
 /// fixed point, then the eigenvalues at finite-difference steps halved from `h0` until the
 /// largest modulus moves by less than 1e-4 (or five halvings).
-pub fn analyse(settings: &WalkSettings, h0: f64) -> Result<PoincareSummary, PoincareError> {
+pub fn analyse(settings: &WalkSettings, h0: f64) -> Result<PoincareSummary, RunError> {
     let mut walk = settings.clone();
     walk.cross_check = false;
     walk.progress = false;
@@ -338,7 +333,7 @@ pub fn analyse(settings: &WalkSettings, h0: f64) -> Result<PoincareSummary, Poin
         .trajectory
         .impacts
         .last()
-        .ok_or_else(|| PoincareError::NoStep("the walk made no step".into()))?;
+        .ok_or(PoincareError::NoImpact)?;
     let map = StepMap::new(settings)?;
     let (x, newton) = fixed_point(&map, &section_point(&last.after), h0, 1e-10, 8)?;
     let mut study: Vec<StepStudy> = Vec::new();

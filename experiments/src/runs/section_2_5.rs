@@ -17,7 +17,7 @@ use controller::example::{ExampleController, ExampleParameters, plant_derivative
 use controller::integrate::rk4_step;
 
 use crate::error::RunError;
-use crate::output::OutputDir;
+use crate::output::RunFiles;
 use crate::plot::{Series, colors, line_plot};
 use plant::control_loop::{Advance, ControlClock, Plant, run_fixed_rate};
 use qp_oracle::{self as oracle, OracleStatus};
@@ -404,20 +404,16 @@ impl ExampleRun {
 
     /// Writes `{stem}_summary.txt`, the panels of the thesis's Fig. 2.1 as SVG — (a) x₁
     /// and y_d with the bounds, (b) u, (c) the barriers (with barriers only) — and, if
-    /// `with_csv`, `{stem}.csv` into `dir`. Returns the names written.
-    pub fn write(&self, dir: &OutputDir, with_csv: bool) -> Result<Vec<String>, RunError> {
+    /// `with_csv`, `{stem}.csv` into `files`. Returns the names written. Every file is made
+    /// before the first is written.
+    pub fn write(&self, files: &mut RunFiles, with_csv: bool) -> Result<Vec<String>, RunError> {
         let stem = self.stem();
-        let mut written = Vec::new();
         let name = |suffix: &str| format!("{stem}{suffix}");
+        let mut out = Vec::new();
         if with_csv {
-            dir.write(&name(".csv"), self.csv().as_bytes())?;
-            written.push(name(".csv"));
+            out.push((name(".csv"), self.csv()));
         }
-        dir.write(
-            &name("_summary.txt"),
-            format!("{}\n", self.summary).as_bytes(),
-        )?;
-        written.push(name("_summary.txt"));
+        out.push((name("_summary.txt"), format!("{}\n", self.summary)));
         // At most ~2,000 points per curve: finer than the figure's pixels, and the SVG stays
         // small enough to commit.
         let stride = (self.records.len() / 2000).max(1);
@@ -447,8 +443,7 @@ impl ExampleRun {
                 Series::dashed("", &lower, colors::BOUND),
             ],
         )?;
-        dir.write(&name("_outputs.svg"), svg.as_bytes())?;
-        written.push(name("_outputs.svg"));
+        out.push((name("_outputs.svg"), svg));
         let u = series(&|r| r.u);
         let svg = line_plot(
             &format!("(b) input u ({tag})"),
@@ -456,8 +451,7 @@ impl ExampleRun {
             "u",
             &[Series::solid("u", &u, colors::ACTUAL)],
         )?;
-        dir.write(&name("_input.svg"), svg.as_bytes())?;
-        written.push(name("_input.svg"));
+        out.push((name("_input.svg"), svg));
         if self.settings.parameters.barriers {
             let b_lower = series(&|r| r.barriers[0]);
             let b_upper = series(&|r| r.barriers[1]);
@@ -470,8 +464,12 @@ impl ExampleRun {
                     Series::solid("B_u", &b_upper, colors::SECOND),
                 ],
             )?;
-            dir.write(&name("_barriers.svg"), svg.as_bytes())?;
-            written.push(name("_barriers.svg"));
+            out.push((name("_barriers.svg"), svg));
+        }
+        let mut written = Vec::new();
+        for (name, text) in out {
+            files.write(&name, text.as_bytes())?;
+            written.push(name);
         }
         Ok(written)
     }

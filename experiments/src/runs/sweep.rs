@@ -26,9 +26,10 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::walk::{self, Perturbation, WalkSettings};
+use crate::config::Config;
 use crate::error::RunError;
-use crate::output::OutputDir;
-use crate::plot::{BarGroup, bar_chart};
+use crate::output::{OutputDir, OutputError, RunFiles};
+use crate::plot::{BarGroup, PlotError, bar_chart};
 use plant::{GroundStep, Outcome, Push, Sensing};
 
 /// The record file inside a sweep directory, one JSON object per finished run.
@@ -390,13 +391,34 @@ pub struct SweepSettings {
 }
 
 impl SweepSettings {
-    /// Every job of the sweep, in a fixed order, before sharding.
+    /// What the sweep's records depend on (see [`SweepIdentity`]).
+    #[must_use]
+    pub fn identity(&self) -> SweepIdentity {
+        SweepIdentity {
+            seed: self.seed,
+            steps: self.base.steps,
+            torque_limits: self.torque_limits.clone(),
+            configuration: self.base.config(),
+        }
+    }
+
+    /// Every job of the sweep, in a fixed order, before sharding. A condition, bound or
+    /// controller listed twice is run once.
     #[must_use]
     pub fn jobs(&self) -> Vec<Job> {
         let mut jobs = Vec::new();
-        for condition in &self.conditions {
-            for &torque_limit in &self.torque_limits {
-                for &mode in &self.controllers {
+        for (c, condition) in self.conditions.iter().enumerate() {
+            if self.conditions[..c].contains(condition) {
+                continue;
+            }
+            for (b, &torque_limit) in self.torque_limits.iter().enumerate() {
+                if self.torque_limits[..b].contains(&torque_limit) {
+                    continue;
+                }
+                for (m, &mode) in self.controllers.iter().enumerate() {
+                    if self.controllers[..m].contains(&mode) {
+                        continue;
+                    }
                     for run in 0..self.runs {
                         jobs.push(Job {
                             index: jobs.len(),
@@ -495,12 +517,25 @@ impl RunRecord {
     }
 }
 
+/// Which sweep run a walk repeats, as its summary records it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SweepRun {
+    /// [`Job::key`].
+    pub key: String,
+    /// The sweep's seed.
+    pub seed: u64,
+    /// [`Condition::description`].
+    pub condition: String,
+    /// What the run drew.
+    pub draws: Draws,
+}
+
 /// One run of the sweep over `base` from `seed`, alone, for a closer look than its record
 /// gives: the world and the controller that run met (drawn as the whole sweep draws them,
 /// so its record's key names it), with `base`'s own Clarabel cross-check, progress bar and
-/// QP recording.
+/// QP recording, and the run named in [`WalkSettings::sweep_run`].
 #[must_use]
-pub fn replay(base: &WalkSettings, job: &Job, seed: u64) -> (WalkSettings, Draws) {
+pub fn replay(base: &WalkSettings, job: &Job, seed: u64) -> WalkSettings {
     let sweep = SweepSettings {
         base: base.clone(),
         conditions: vec![job.condition],
@@ -515,7 +550,13 @@ pub fn replay(base: &WalkSettings, job: &Job, seed: u64) -> (WalkSettings, Draws
     settings.progress = base.progress;
     settings.record_qps = base.record_qps;
     settings.name = format!("{}, sweep run {} (seed {seed})", settings.name, job.key());
-    (settings, draws)
+    settings.sweep_run = Some(SweepRun {
+        key: job.key(),
+        seed,
+        condition: job.condition.description(),
+        draws,
+    });
+    settings
 }
 
 fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
@@ -566,17 +607,143 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
     record
 }
 
+/// The file that says which sweep a directory's records belong to.
+pub const IDENTITY_FILE: &str = "sweep.json";
+
+/// What makes two sweeps' records comparable: the same seed, steps, torque bound and
+/// configuration. A directory's `sweep.json`; records are resumed and merged only under one.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepIdentity {
+    /// The seed of every draw.
+    pub seed: u64,
+    /// Steps each run walks.
+    pub steps: usize,
+    /// The torque bounds compared, N·m (`None`: unbounded).
+    pub torque_limits: Vec<Option<f64>>,
+    /// The configuration every run starts from, as a configuration file writes it.
+    pub configuration: Config,
+}
+
+impl SweepIdentity {
+    /// Where `self` and `other` differ, by field (`seed`, `steps`, `torque_limits`, and each
+    /// configuration field as `section.key`).
+    #[must_use]
+    pub fn differences(&self, other: &Self) -> Vec<String> {
+        let mut fields = Vec::new();
+        if self.seed != other.seed {
+            fields.push(format!("seed ({} against {})", self.seed, other.seed));
+        }
+        if self.steps != other.steps {
+            fields.push(format!("steps ({} against {})", self.steps, other.steps));
+        }
+        if self.torque_limits != other.torque_limits {
+            fields.push(format!(
+                "torque_limits ({:?} against {:?})",
+                self.torque_limits, other.torque_limits
+            ));
+        }
+        fields.extend(
+            self.configuration
+                .differences(&other.configuration)
+                .into_iter()
+                .map(|d| format!("configuration {d}")),
+        );
+        fields
+    }
+
+    fn read(dir: &Path) -> Result<Option<Self>, RunError> {
+        let path = dir.join(IDENTITY_FILE);
+        let text = match fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(source) => return Err(RunError::Read { path, source }),
+        };
+        serde_json::from_str(&text)
+            .map(Some)
+            .map_err(|source| SweepError::UnreadableIdentity { path, source }.into())
+    }
+}
+
+/// Why a sweep's records cannot be resumed or merged.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SweepError {
+    /// The directory's records were made by another sweep.
+    #[error(
+        "{dir} holds another sweep's records (its {IDENTITY_FILE} differs in {}); give another --out, or the same settings",
+        fields.join(", ")
+    )]
+    Mismatch {
+        /// The directory.
+        dir: PathBuf,
+        /// What differs.
+        fields: Vec<String>,
+    },
+    /// Parts to merge were made by different sweeps.
+    #[error("{part} is another sweep than {first} (differs in {}); merge only parts of one sweep", fields.join(", "))]
+    PartsDiffer {
+        /// The first part.
+        first: PathBuf,
+        /// The part that differs.
+        part: PathBuf,
+        /// What differs.
+        fields: Vec<String>,
+    },
+    /// A directory has records but no identity (made by an older host-sim).
+    #[error(
+        "{dir} has {RUNS_FILE} but no {IDENTITY_FILE}, so its runs' seed, steps and configuration are unknown; start the sweep in a new directory"
+    )]
+    NoIdentity {
+        /// The directory.
+        dir: PathBuf,
+    },
+    /// A part to merge is not a sweep directory.
+    #[error("{part}: not a sweep directory (no {RUNS_FILE})")]
+    NotASweep {
+        /// The path given.
+        part: PathBuf,
+    },
+    /// `sweep.json` is not an identity.
+    #[error("{path}: not a sweep identity: {source}")]
+    UnreadableIdentity {
+        /// The file.
+        path: PathBuf,
+        /// What serde said.
+        source: serde_json::Error,
+    },
+    /// A parallel run panicked while holding the records' writer.
+    #[error("a run panicked while writing its record")]
+    WriterPoisoned,
+}
+
+impl SweepError {
+    /// Whether it is about the directories given rather than the run (nothing was written).
+    #[must_use]
+    pub fn is_usage(&self) -> bool {
+        !matches!(self, Self::WriterPoisoned)
+    }
+}
+
 fn encode(record: &RunRecord) -> Result<String, RunError> {
-    serde_json::to_string(record).map_err(|e| RunError::Analysis {
-        what: "sweep record",
-        message: e.to_string(),
+    serde_json::to_string(record).map_err(|source| RunError::Serialise {
+        what: "a sweep record",
+        source,
     })
 }
 
-/// The records in `path` (a `runs.jsonl`), keyed; a missing file is none. A line that does
-/// not parse (a run cut off mid-write) is skipped, and its job runs again.
-pub fn read_records(path: &Path) -> Result<BTreeMap<String, RunRecord>, RunError> {
-    let mut records = BTreeMap::new();
+/// The records of a `runs.jsonl`, keyed, and the lines that were not records.
+#[derive(Clone, Debug, Default)]
+pub struct Records {
+    /// By [`Job::key`].
+    pub by_key: BTreeMap<String, RunRecord>,
+    /// 1-based numbers of the lines that did not parse (a run cut off mid-write, or a
+    /// line that is not a record): skipped, and their jobs run again.
+    pub skipped_lines: Vec<usize>,
+}
+
+/// The records in `path` (a `runs.jsonl`); a missing file is none.
+pub fn read_records(path: &Path) -> Result<Records, RunError> {
+    let mut records = Records::default();
     let file = match fs::File::open(path) {
         Ok(file) => file,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(records),
@@ -587,28 +754,70 @@ pub fn read_records(path: &Path) -> Result<BTreeMap<String, RunRecord>, RunError
             });
         }
     };
-    for line in std::io::BufReader::new(file).lines() {
+    for (number, line) in std::io::BufReader::new(file).lines().enumerate() {
         let line = line.map_err(|source| RunError::Read {
             path: path.to_owned(),
             source,
         })?;
-        if let Ok(record) = serde_json::from_str::<RunRecord>(&line) {
-            records.insert(record.key.clone(), record);
+        if line.trim().is_empty() {
+            continue;
+        }
+        match serde_json::from_str::<RunRecord>(&line) {
+            Ok(record) => {
+                records.by_key.insert(record.key.clone(), record);
+            }
+            Err(_) => records.skipped_lines.push(number + 1),
         }
     }
     Ok(records)
 }
 
-/// Runs the sweep's pending jobs (its shard, minus what `dir` already holds), appending each
-/// record to `dir/runs.jsonl` as it finishes; then writes the table and figure of everything
-/// `dir` holds. Returns (jobs run now, jobs in the shard).
+/// What a sweep did.
+#[derive(Clone, Debug, Default)]
+pub struct SweepReport {
+    /// Jobs run now.
+    pub ran: usize,
+    /// Jobs in this shard.
+    pub total: usize,
+    /// Lines of `runs.jsonl` that were not records (see [`Records::skipped_lines`]).
+    pub skipped_lines: Vec<usize>,
+    /// Files written.
+    pub written: Vec<String>,
+}
+
+/// Runs the sweep's pending jobs (its shard, minus what `dir` already holds for the same
+/// sweep), appending each record to `dir/runs.jsonl` as it finishes; then writes the table
+/// and figure of everything `dir` holds. A directory that holds another sweep's records is
+/// refused, naming what differs, before anything runs or is written.
 pub fn run(
     settings: &SweepSettings,
     dir: &OutputDir,
     progress: bool,
-) -> Result<(usize, usize), RunError> {
-    let (shard, shards) = settings.shard;
+) -> Result<SweepReport, RunError> {
+    let identity = settings.identity();
     let path = dir.path().join(RUNS_FILE);
+    match SweepIdentity::read(dir.path())? {
+        Some(theirs) => {
+            let fields = theirs.differences(&identity);
+            if !fields.is_empty() {
+                return Err(SweepError::Mismatch {
+                    dir: dir.path().to_owned(),
+                    fields,
+                }
+                .into());
+            }
+        }
+        None if path.exists() => {
+            return Err(SweepError::NoIdentity {
+                dir: dir.path().to_owned(),
+            }
+            .into());
+        }
+        None => {}
+    }
+    let mut files = dir.open()?;
+    files.write(IDENTITY_FILE, &identity_json(&identity)?)?;
+    let (shard, shards) = settings.shard;
     let done = read_records(&path)?;
     let mine: Vec<Job> = settings
         .jobs()
@@ -617,80 +826,178 @@ pub fn run(
         .collect();
     let pending: Vec<Job> = mine
         .iter()
-        .filter(|job| !done.contains_key(&job.key()))
+        .filter(|job| !done.by_key.contains_key(&job.key()))
         .copied()
         .collect();
-    fs::create_dir_all(dir.path()).map_err(|source| RunError::Write {
-        path: dir.path().to_owned(),
-        source,
-    })?;
     let mut file = fs::OpenOptions::new()
         .create(true)
         .append(true)
         .open(&path)
-        .map_err(|source| RunError::Write {
+        .map_err(|source| OutputError::Write {
             path: path.clone(),
             source,
         })?;
+    files.note(RUNS_FILE);
     // A line cut off by an interruption is skipped when read; end it, so the next record
     // starts a line of its own.
     let ends_cleanly = fs::read(&path)
         .map(|bytes| bytes.last().is_none_or(|&b| b == b'\n'))
         .unwrap_or(true);
     if !ends_cleanly {
-        file.write_all(b"\n").map_err(|source| RunError::Write {
+        file.write_all(b"\n").map_err(|source| OutputError::Write {
             path: path.clone(),
             source,
         })?;
     }
     let writer = Mutex::new(file);
-    let bar = progress.then(|| {
-        let bar = ProgressBar::new(pending.len() as u64);
-        bar.set_style(
-            ProgressStyle::with_template(
-                "sweep [{bar:30}] {pos}/{len} runs ({elapsed}, ~{eta} left)",
-            )
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        bar
-    });
+    let progress = progress.then(|| Progress::new(pending.len()));
     let written: Result<(), RunError> = pending.par_iter().try_for_each(|job| {
         let record = run_job(settings, job);
         let mut line = encode(&record)?;
         line.push('\n');
         // One whole line per write, under the lock, so an interrupted sweep loses at most
         // the runs in flight.
-        let mut file = writer.lock().map_err(|_| RunError::Analysis {
-            what: "sweep record",
-            message: "a writer panicked".into(),
-        })?;
+        let mut file = writer.lock().map_err(|_| SweepError::WriterPoisoned)?;
         file.write_all(line.as_bytes())
             .and_then(|()| file.flush())
-            .map_err(|source| RunError::Write {
+            .map_err(|source| OutputError::Write {
                 path: path.clone(),
                 source,
             })?;
-        if let Some(bar) = &bar {
-            bar.inc(1);
+        if let Some(progress) = &progress {
+            progress.advance();
         }
         Ok(())
     });
-    if let Some(bar) = &bar {
-        bar.finish();
+    if let Some(progress) = progress {
+        progress.finish();
     }
     written?;
     let records = read_records(&path)?;
-    write_table(dir, &records, &settings.conditions)?;
-    Ok((pending.len(), mine.len()))
+    write_table(&mut files, &records.by_key, &settings.conditions)?;
+    Ok(SweepReport {
+        ran: pending.len(),
+        total: mine.len(),
+        skipped_lines: records.skipped_lines,
+        written: files.finish()?,
+    })
 }
 
-/// Combines the records of sweep directories `parts` (shards, or resumed pieces) into `dir`
-/// and writes its table and figure. A run in several parts is kept once. Returns the number
-/// of runs.
-pub fn merge(parts: &[PathBuf], dir: &OutputDir) -> Result<usize, RunError> {
-    let mut records = BTreeMap::new();
+fn identity_json(identity: &SweepIdentity) -> Result<Vec<u8>, RunError> {
+    let mut text =
+        serde_json::to_string_pretty(identity).map_err(|source| RunError::Serialise {
+            what: "the sweep's identity",
+            source,
+        })?;
+    text.push('\n');
+    Ok(text.into_bytes())
+}
+
+/// The progress of a sweep on stderr: a bar on a terminal; elsewhere (a CI log) a line at
+/// every tenth of the runs, so a long sweep is never silent.
+struct Progress {
+    bar: Option<ProgressBar>,
+    total: usize,
+    done: std::sync::atomic::AtomicUsize,
+    started: std::time::Instant,
+}
+
+impl Progress {
+    fn new(total: usize) -> Self {
+        use std::io::IsTerminal as _;
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let bar = ProgressBar::new(total as u64);
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "sweep [{bar:30}] {pos}/{len} runs ({elapsed}, ~{eta} left)",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            bar
+        });
+        Self {
+            bar,
+            total,
+            done: std::sync::atomic::AtomicUsize::new(0),
+            started: std::time::Instant::now(),
+        }
+    }
+
+    fn advance(&self) {
+        let done = self.done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        match &self.bar {
+            Some(bar) => bar.inc(1),
+            None => {
+                let tenth = self.total.div_ceil(10).max(1);
+                if done.is_multiple_of(tenth) || done == self.total {
+                    eprintln!(
+                        "sweep: {done}/{} runs ({:.0} s)",
+                        self.total,
+                        self.started.elapsed().as_secs_f64()
+                    );
+                }
+            }
+        }
+    }
+
+    fn finish(self) {
+        if let Some(bar) = self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+/// What a merge did.
+#[derive(Clone, Debug, Default)]
+pub struct MergeReport {
+    /// Runs in the merged directory.
+    pub runs: usize,
+    /// Per part, the lines of its `runs.jsonl` that were not records.
+    pub skipped_lines: Vec<(PathBuf, Vec<usize>)>,
+    /// Files written.
+    pub written: Vec<String>,
+}
+
+/// Combines the records of sweep directories `parts` (shards, or resumed pieces, all of one
+/// sweep: their `sweep.json` must agree) into `dir` and writes its table and figure. A run in
+/// several parts is kept once. Every part is checked before anything is written.
+pub fn merge(parts: &[PathBuf], dir: &OutputDir) -> Result<MergeReport, RunError> {
+    let mut identity: Option<(PathBuf, SweepIdentity)> = None;
     for part in parts {
-        records.extend(read_records(&part.join(RUNS_FILE))?);
+        if !part.join(RUNS_FILE).is_file() {
+            return Err(SweepError::NotASweep { part: part.clone() }.into());
+        }
+        let theirs = SweepIdentity::read(part)?
+            .ok_or_else(|| SweepError::NoIdentity { dir: part.clone() })?;
+        match &identity {
+            None => identity = Some((part.clone(), theirs)),
+            Some((first, ours)) => {
+                let fields = ours.differences(&theirs);
+                if !fields.is_empty() {
+                    return Err(SweepError::PartsDiffer {
+                        first: first.clone(),
+                        part: part.clone(),
+                        fields,
+                    }
+                    .into());
+                }
+            }
+        }
+    }
+    let Some((_, identity)) = identity else {
+        return Err(SweepError::NotASweep {
+            part: PathBuf::new(),
+        }
+        .into());
+    };
+    let mut records = BTreeMap::new();
+    let mut skipped_lines = Vec::new();
+    for part in parts {
+        let read = read_records(&part.join(RUNS_FILE))?;
+        if !read.skipped_lines.is_empty() {
+            skipped_lines.push((part.join(RUNS_FILE), read.skipped_lines));
+        }
+        records.extend(read.by_key);
     }
     let mut text = String::new();
     for record in records.values() {
@@ -698,9 +1005,15 @@ pub fn merge(parts: &[PathBuf], dir: &OutputDir) -> Result<usize, RunError> {
         text.push_str(&line);
         text.push('\n');
     }
-    dir.write(RUNS_FILE, text.as_bytes())?;
-    write_table(dir, &records, &Condition::standard())?;
-    Ok(records.len())
+    let mut files = dir.open()?;
+    files.write(IDENTITY_FILE, &identity_json(&identity)?)?;
+    files.write(RUNS_FILE, text.as_bytes())?;
+    write_table(&mut files, &records, &Condition::standard())?;
+    Ok(MergeReport {
+        runs: records.len(),
+        skipped_lines,
+        written: files.finish()?,
+    })
 }
 
 /// One row of the table: a condition, a controller, a bound.
@@ -783,7 +1096,7 @@ pub fn table(records: &BTreeMap<String, RunRecord>, order: &[Condition]) -> Vec<
 }
 
 fn write_table(
-    dir: &OutputDir,
+    files: &mut RunFiles,
     records: &BTreeMap<String, RunRecord>,
     order: &[Condition],
 ) -> Result<(), RunError> {
@@ -828,14 +1141,14 @@ fn write_table(
         }
         csv.push('\n');
     }
-    dir.write("table.csv", csv.as_bytes())?;
-    dir.write("table.svg", figure(&rows)?.as_bytes())?;
+    files.write("table.csv", csv.as_bytes())?;
+    files.write("table.svg", figure(&rows)?.as_bytes())?;
     Ok(())
 }
 
 /// Completion fraction per condition: one row per condition (named by its description),
 /// one bar per controller and torque bound.
-fn figure(rows: &[TableRow]) -> Result<String, RunError> {
+fn figure(rows: &[TableRow]) -> Result<String, PlotError> {
     let mut conditions: Vec<&str> = Vec::new();
     for row in rows {
         if !conditions.contains(&row.condition.as_str()) {

@@ -12,12 +12,13 @@ use controller::biped::{BipedModel, Kinematics};
 use controller::walking::initial::initial_condition;
 use controller::walking::{BoundaryFunctions, BoundaryShape};
 use indicatif::{ProgressBar, ProgressStyle};
+use plant::Outcome;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
 use super::walk::{self, WalkSettings};
-use crate::config::Config;
+use crate::config::{Config, Provenance};
 use crate::error::RunError;
 
 /// What the search varies, each drawn uniformly (log-uniformly for the scale-free ones)
@@ -202,7 +203,7 @@ pub fn run(
             let mut config = draw(base, space, start_x, seed.wrapping_add(index as u64));
             config.name = format!("{}-tune-{seed}-{index}", base.name);
             config.simulation.steps = steps;
-            let trial = match WalkSettings::from_config(&config) {
+            let trial = match WalkSettings::from_config(&config, Provenance::compiled_in()) {
                 Ok(mut settings) => {
                     settings.cross_check = false;
                     match walk::run(&settings) {
@@ -210,13 +211,10 @@ pub fn run(
                             index,
                             steps: run.summary.steps_completed,
                             time: run.summary.duration_s,
-                            failure: run
-                                .summary
-                                .failure
-                                .as_ref()
-                                .and_then(|f| f["kind"].as_str())
-                                .unwrap_or("none")
-                                .to_owned(),
+                            failure: match run.trajectory.outcome {
+                                Outcome::Failed(f) => f.kind.name().to_owned(),
+                                Outcome::Completed => "none".to_owned(),
+                            },
                             config,
                         },
                         Err(e) => Trial {
@@ -243,7 +241,7 @@ pub fn run(
         })
         .collect();
     if let Some(bar) = &bar {
-        bar.finish();
+        bar.finish_and_clear();
     }
     results.sort_by(|a, b| {
         b.steps

@@ -56,16 +56,16 @@ pub mod report;
 pub mod tuning;
 
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant as Clock;
 
 use controller::ParameterError;
 use controller::biped::BipedModel;
 use controller::walking::{CanonicalWalkingFunction, Gait};
 
-use crate::config::Config;
+use crate::config::{Config, Provenance};
 use crate::error::RunError;
-use crate::output::OutputDir;
+use crate::output;
 use crate::runs::walk::{self, WalkSettings};
 use boundary::{BoundaryChoice, BoundaryRule};
 use constraints::{Evaluation, Limits, Variables, evaluate_at, evaluate_gait};
@@ -293,11 +293,36 @@ pub struct FitGaitRun {
     pub seconds: f64,
 }
 
-fn fit_error(message: impl Into<String>) -> RunError {
-    RunError::Analysis {
-        what: "fit-gait",
-        message: message.into(),
-    }
+/// Why the fit found no gait, or why what it found does not verify.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum FitError {
+    /// The model's outputs cannot be solved for the joints.
+    #[error("the outputs' joint block is singular")]
+    SingularOutputs,
+    /// The optimiser's gait has no step to analyse.
+    #[error("the fitted gait (the optimiser's x = {variables:?}) has no step{}", cause.map_or_else(String::new, |e| format!(": {e}")))]
+    NoStep {
+        /// The optimiser's variables.
+        variables: Vec<f64>,
+        /// Why, when the step analysis says.
+        cause: Option<motion::StepError>,
+    },
+    /// f_l and f_u could not be chosen for the step.
+    #[error(transparent)]
+    Boundary(#[from] boundary::BoundaryError),
+    /// The barriers could not be tuned along the nominal step.
+    #[error("barriers along the nominal step: {0}")]
+    Barriers(#[from] controller::barrier::BarrierError),
+    /// The fit ran but its result fails a margin or its verifying walk; it was written
+    /// beside the target, which was left as it was.
+    #[error("the fit does not verify (see the header of {written}); {target} was not replaced")]
+    NotVerified {
+        /// The file the target would have been.
+        target: PathBuf,
+        /// Where the failed fit was written instead.
+        written: PathBuf,
+    },
 }
 
 /// Runs the fit, chooses the parameters, and (if asked) walks the result.
@@ -306,8 +331,8 @@ pub fn run(settings: &FitGaitSettings) -> Result<FitGaitRun, RunError> {
     settings.validate()?;
     let base = settings.base.walking_parameters()?;
     let model_parameters = settings.base.biped_parameters();
-    let motion = Motion::new(BipedModel::new(model_parameters)?)
-        .ok_or_else(|| fit_error("the outputs' joint block is singular"))?;
+    let motion =
+        Motion::new(BipedModel::new(model_parameters)?).ok_or(FitError::SingularOutputs)?;
     let search = optimise::search(&motion, &settings.limits, &settings.search, &base.gait);
     let limits = settings.final_limits();
     let variables = search.best.variables();
@@ -318,21 +343,20 @@ pub fn run(settings: &FitGaitSettings) -> Result<FitGaitRun, RunError> {
     };
     let nominal = evaluate_gait(&motion, &variables.gait, &dense);
     let Some(step) = &nominal.step else {
-        let why = motion
+        let cause = motion
             .step(&variables.gait, dense.samples, dense.horizon, dense.k_hip)
-            .err()
-            .map_or_else(String::new, |e| format!(": {e}"));
-        return Err(fit_error(format!(
-            "the fitted gait (the optimiser's x = {:?}) has no step{why}",
-            variables.to_vector()
-        )));
+            .err();
+        return Err(FitError::NoStep {
+            variables: variables.to_vector().to_vec(),
+            cause,
+        }
+        .into());
     };
     let gait = Gait {
         step_time: step.tau_duration,
         ..variables.gait
     };
-    let boundaries =
-        boundary::choose(step, &settings.boundary).map_err(|e| fit_error(e.to_string()))?;
+    let boundaries = boundary::choose(step, &settings.boundary).map_err(FitError::Boundary)?;
     let tuned = tuning::choose(
         &motion,
         &gait,
@@ -342,7 +366,7 @@ pub fn run(settings: &FitGaitSettings) -> Result<FitGaitRun, RunError> {
         &base.clf,
         &settings.tuning,
     )
-    .map_err(|e| fit_error(format!("barriers along the nominal step: {e}")))?;
+    .map_err(FitError::Barriers)?;
     let mut walking = base;
     walking.gait = gait;
     walking.boundaries = boundaries.functions;
@@ -357,7 +381,7 @@ pub fn run(settings: &FitGaitSettings) -> Result<FitGaitRun, RunError> {
     );
     let mut walks = Vec::new();
     if settings.walk {
-        let with_cbf = WalkSettings::from_config(&config)?;
+        let with_cbf = WalkSettings::from_config(&config, Provenance::compiled_in())?;
         for s in [with_cbf.clone(), with_cbf.without_barriers()] {
             let s = WalkSettings {
                 cross_check: false,
@@ -597,30 +621,20 @@ impl FitGaitRun {
     }
 }
 
-/// The command: checks `out`, runs, prints, writes `out` (also when the verification
-/// failed, so it can be examined) and fails if the verification did.
-pub fn command(settings: &FitGaitSettings, out: &Path) -> Result<FitGaitRun, RunError> {
-    let parent = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let dir = OutputDir::check(parent)?;
-    let name = out
-        .file_name()
-        .and_then(|n| n.to_str())
-        .filter(|_| !out.is_dir())
-        .ok_or_else(|| fit_error(format!("--out {}: not a file name", out.display())))?
-        .to_owned();
+/// Runs the fit for `out`: checks first that `out` could be written, runs, and writes the
+/// configuration there when it verifies. A fit that does not verify is written beside `out`
+/// as `out.failed` (to examine) and `out` is left as it was: a bad option never replaces a
+/// working gait. Returns the fit and the path written.
+pub fn fit_into(settings: &FitGaitSettings, out: &Path) -> Result<(FitGaitRun, PathBuf), RunError> {
+    output::check_file(out)?;
     let fit = run(settings)?;
-    println!("{}", fit.summary());
-    dir.write(&name, fit.file().as_bytes())?;
-    println!("wrote {}", out.display());
-    if fit.verified() {
-        Ok(fit)
+    let path = if fit.verified() {
+        out.to_owned()
     } else {
-        Err(fit_error(format!(
-            "{} does not verify (see its header)",
-            out.display()
-        )))
-    }
+        let mut failed = out.as_os_str().to_owned();
+        failed.push(".failed");
+        PathBuf::from(failed)
+    };
+    output::write_file(&path, fit.file().as_bytes())?;
+    Ok((fit, path))
 }

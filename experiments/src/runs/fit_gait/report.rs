@@ -11,8 +11,7 @@ use controller::walking::Gait;
 
 use super::constraints::curve_distance;
 use super::motion::StepAnalysis;
-use crate::error::RunError;
-use crate::plot::{Panel, Series, colors, panel_grid};
+use crate::plot::{Panel, PlotError, Series, colors, panel_grid};
 
 /// The four fitted outputs, in the controller's order, with their names and units.
 pub const OUTPUT_NAMES: [(&str, &str); 4] = [
@@ -90,7 +89,7 @@ pub fn comparison_table(refit: &Gait, step: &StepAnalysis) -> String {
 
 /// The human and the refit output curves over one step, phase-normalised (s = τ/τ_g for
 /// the refit, t/0.57 s for the human fit), one panel per fitted output, as SVG.
-pub fn output_figure(refit: &Gait, tau_end: f64) -> Result<String, RunError> {
+pub fn output_figure(refit: &Gait, tau_end: f64) -> Result<String, PlotError> {
     let human = Gait::HUMAN;
     let n = 200;
     let curve = |g: &Gait, i: usize, duration: f64| -> Vec<(f64, f64)> {

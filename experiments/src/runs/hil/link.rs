@@ -417,13 +417,13 @@ fn connect(
     timeout: Duration,
 ) -> Result<UnixStream, HilError> {
     loop {
-        if let Some(child) = guard.0.as_mut() {
-            if let Some(status) = child.try_wait()? {
-                return Err(HilError::QemuExited {
-                    status,
-                    stderr: read_stderr(child),
-                });
-            }
+        if let Some(child) = guard.0.as_mut()
+            && let Some(status) = child.try_wait()?
+        {
+            return Err(HilError::QemuExited {
+                status,
+                stderr: read_stderr(child),
+            });
         }
         if interrupted() {
             return Err(HilError::Interrupted);

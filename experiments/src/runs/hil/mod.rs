@@ -68,6 +68,8 @@ impl fmt::Display for ConfigurationMismatch {
     }
 }
 
+impl std::error::Error for ConfigurationMismatch {}
+
 /// The firmware against the host over a whole walk.
 #[derive(Clone, Debug, Default)]
 pub struct Comparison {
@@ -170,8 +172,8 @@ pub fn check_configuration(settings: &WalkSettings) -> Result<(), ConfigurationM
 /// returns, whichever way (the link is dropped on every path, Ctrl-C included once
 /// [`link::install_interrupt_handler`] has run).
 pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
-    check_configuration(&settings.walk).map_err(|e| RunError::Hil(e.to_string()))?;
-    let link = HilLink::start(&settings.link).map_err(hil_error)?;
+    check_configuration(&settings.walk)?;
+    let link = HilLink::start(&settings.link)?;
     let mut exchange = Exchange {
         link,
         error: None,
@@ -179,18 +181,14 @@ pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
     };
     let walk = walk::run_with(&settings.walk, |log| exchange.tick(log));
     if let Some(error) = exchange.error.take() {
-        return Err(hil_error(error));
+        return Err(error.into());
     }
     let mut walk = walk?;
     exchange.comparison.replies_rejected = exchange.link.replies_rejected();
-    exchange.link.shutdown().map_err(hil_error)?;
+    exchange.link.shutdown()?;
     let comparison = exchange.comparison;
     walk.summary.extra = summary_fields(&comparison, settings);
     Ok(HilRun { walk, comparison })
-}
-
-fn hil_error(e: HilError) -> RunError {
-    RunError::Hil(e.to_string())
 }
 
 /// The link and what it has seen.

@@ -4,29 +4,43 @@
 //! walk (an animated SVG a browser plays) with the ground, the swing foot's boundaries f_l
 //! and f_u, and the centre of pressure.
 //!
-//! Owns the drawing of the robot; the run it draws is [`WalkRun`]'s.
+//! Owns the drawing of the robot from the plant's record of a walk ([`Drawing`]); knows
+//! nothing of the controller or of how the walk was run.
 
 use std::fmt::Write as _;
 
 use controller::biped::{BipedModel, FootPoints, Kinematics, Skeleton, index};
 use controller::nalgebra::Vector2;
 use controller::walking::BoundaryFunctions;
+use plant::Sample;
 
-use super::walk::WalkRun;
-use crate::error::RunError;
-use crate::plot::{Panel, Series, panel_grid};
+use crate::plot::{Panel, PlotError, Series, panel_grid};
+
+/// What the figures draw: the model, the plant's samples (one per control tick, in order)
+/// and the walk's name and steps for the captions.
+#[derive(Clone, Copy)]
+pub struct Drawing<'a> {
+    /// The robot.
+    pub model: &'a BipedModel,
+    /// The plant's state at every tick.
+    pub samples: &'a [Sample],
+    /// The configuration's name.
+    pub name: &'a str,
+    /// Impacts reached.
+    pub steps_completed: usize,
+}
 
 /// Fig. 5.4: θ against θ̇ for each of the six joints, one curve per step, early steps pale
 /// and late ones dark, so the convergence to the limit cycle shows.
-pub fn phase_portraits(run: &WalkRun) -> Result<String, RunError> {
+pub fn phase_portraits(run: &Drawing<'_>) -> Result<String, PlotError> {
     let names = ["θ_sa", "θ_sk", "θ_sh", "θ_nsh", "θ_nsk", "θ_nsa"];
-    let steps = run.summary.steps_completed + 1;
+    let steps = run.steps_completed + 1;
     let mut traces: Vec<Vec<Vec<(f64, f64)>>> = vec![vec![Vec::new(); steps]; 6];
     // About 150 points a step: a step's curve is smooth at that and the SVG stays small.
-    let ticks_per_step = run.ticks.len() / steps.max(1);
+    let ticks_per_step = run.samples.len() / steps.max(1);
     let stride = ticks_per_step.div_ceil(150).max(1);
-    for tick in run.ticks.iter().step_by(stride) {
-        let step = (tick.step as usize).min(steps - 1);
+    for tick in run.samples.iter().step_by(stride) {
+        let step = tick.step.min(steps - 1);
         for (j, trace) in traces.iter_mut().enumerate() {
             let i = index::JOINT_START + j;
             trace[step].push((tick.state.q[i], tick.state.qd[i]));
@@ -53,7 +67,7 @@ pub fn phase_portraits(run: &WalkRun) -> Result<String, RunError> {
     panel_grid(
         &format!(
             "Fig. 5.4: phase portraits over {} steps from a start away from the fixed point — {} (pale: first steps, dark: last)",
-            run.summary.steps_completed, run.summary.name
+            run.steps_completed, run.name
         ),
         &panels,
         3,
@@ -156,14 +170,18 @@ fn figure_paths(
 /// intervals of time, side by side like a film strip, each on its own piece of ground with
 /// its stance ankle at the piece's centre (within one step the hip moves only a step length,
 /// so figures drawn where they were would lie on top of each other).
-pub fn gait_tiles(run: &WalkRun, step: Option<usize>, tiles: usize) -> Result<String, RunError> {
-    let completed = run.summary.steps_completed;
-    let step = step.unwrap_or(completed.saturating_sub(1)) as u32;
-    let ticks: Vec<_> = run.ticks.iter().filter(|t| t.step == step).collect();
+pub fn gait_tiles(
+    run: &Drawing<'_>,
+    step: Option<usize>,
+    tiles: usize,
+) -> Result<String, PlotError> {
+    let completed = run.steps_completed;
+    let step = step.unwrap_or(completed.saturating_sub(1));
+    let ticks: Vec<_> = run.samples.iter().filter(|t| t.step == step).collect();
     if ticks.len() < 2 {
-        return Err(RunError::Plot {
+        return Err(PlotError::NoData {
             title: "gait tiles".into(),
-            message: format!("step {step} has no ticks"),
+            what: format!("step {step} has no ticks"),
         });
     }
     let tiles = tiles.max(2);
@@ -178,13 +196,13 @@ pub fn gait_tiles(run: &WalkRun, step: Option<usize>, tiles: usize) -> Result<St
     );
     let mut svg = frame.open(&format!(
         "Fig. 5.5: step {step} of {} in {tiles} tiles over {:.3} s (blue: stance leg and torso, red: swing leg)",
-        run.summary.name,
+        run.name,
         chosen.last().map_or(0.0, |t| t.t) - chosen[0].t,
     ));
     for (k, tick) in chosen.iter().enumerate() {
         let mut q = tick.state.q;
         q[index::PX] = k as f64 * spacing;
-        let skeleton = skeleton_at(&run.model, &q);
+        let skeleton = skeleton_at(run.model, &q);
         let ground = frame.polyline([
             Vector2::new(k as f64 * spacing - 0.22, 0.0),
             Vector2::new(k as f64 * spacing + 0.22, 0.0),
@@ -210,15 +228,15 @@ pub fn gait_tiles(run: &WalkRun, step: Option<usize>, tiles: usize) -> Result<St
 /// for its interval, looping), with the ground, f_l and f_u drawn from each step's stance
 /// ankle, and the centre of pressure as a red mark on the ground.
 pub fn animation(
-    run: &WalkRun,
+    run: &Drawing<'_>,
     boundaries: &BoundaryFunctions,
     fps: f64,
-) -> Result<String, RunError> {
-    let ticks = &run.ticks;
+) -> Result<String, PlotError> {
+    let ticks = run.samples;
     let (Some(first), Some(last)) = (ticks.first(), ticks.last()) else {
-        return Err(RunError::Plot {
+        return Err(PlotError::NoData {
             title: "animation".into(),
-            message: "no ticks".into(),
+            what: "no ticks".into(),
         });
     };
     let duration = last.t - first.t;
@@ -233,7 +251,7 @@ pub fn animation(
     let frame = Frame::new([lo, hi], [-0.05, 1.2], 400.0);
     let mut svg = frame.open(&format!(
         "{} — {} steps in {duration:.2} s, played in real time; dashed: f_l (grey) and f_u (red) from the stance ankle; red dot: centre of pressure",
-        run.summary.name, run.summary.steps_completed,
+        run.name, run.steps_completed,
     ));
     let ground = frame.polyline([Vector2::new(lo, 0.0), Vector2::new(hi, 0.0)]);
     let _ = write!(
@@ -281,15 +299,10 @@ pub fn animation(
             k += 1;
         }
         let tick = &ticks[k];
-        let skeleton = skeleton_at(&run.model, &tick.state.q);
+        let skeleton = skeleton_at(run.model, &tick.state.q);
         svg.push_str(&shown(f as f64 / fps, (f + 1) as f64 / fps));
         svg.push_str(&figure_paths(&frame, &skeleton, "#1f4e9c", "#b0413e", 4.0));
-        if let Some(cop) = run
-            .trajectory
-            .samples
-            .get(k)
-            .and_then(|sample| sample.wrench.center_of_pressure(foot.ankle_height))
-        {
+        if let Some(cop) = tick.wrench.center_of_pressure(foot.ankle_height) {
             let (x, y) = frame.at(Vector2::new(tick.state.q[index::PX] + cop, 0.0));
             let _ = write!(
                 svg,

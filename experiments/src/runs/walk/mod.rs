@@ -1,0 +1,364 @@
+//! The walking run, the project's main job: the [`WalkingController`] on the hybrid
+//! simulator from the gait's initial condition, every QP also solved by Clarabel, and the
+//! run written out as `summary.json`, a per-tick CSV and the figures.
+//!
+//! Owns the run's settings and the run itself. The walk counts only if the plant's physical
+//! checks held on every tick and impact; the summary's `failure` says which did not.
+//!
+//! - [`cross_check`] solves every QP with Clarabel too;
+//! - [`record`] keeps each tick;
+//! - [`summary`] makes `summary.json`;
+//! - [`csv`] makes `walk.csv`;
+//! - [`figures`] draws the thesis's Fig. 5.1–5.3 and the centre of pressure;
+//! - [`robot`] draws the robot from the plant's record (Fig. 5.4, 5.5, the animation).
+
+pub mod cross_check;
+pub mod csv;
+pub mod figures;
+pub mod record;
+pub mod robot;
+pub mod summary;
+
+use controller::biped::{BipedModel, BipedParameters, BipedState, Torques};
+use controller::walking::initial::{InitialCondition, initial_condition};
+use controller::walking::{ControlMode, WalkingController, WalkingParameters, WalkingQp};
+use indicatif::{ProgressBar, ProgressStyle};
+use plant::{
+    ControlClock, GroundStep, HybridSimulator, Push, Sensed, Sensing, SimulationSettings,
+    Trajectory,
+};
+use serde_json::{Value, json};
+
+use crate::config::{Config, Provenance};
+use crate::error::RunError;
+use crate::output::{RunFiles, pretty_json};
+use crate::runs::sweep::SweepRun;
+use record::Recorder;
+
+pub use cross_check::{AGREEMENT, OracleCheck, QpException};
+pub use record::TickLog;
+pub use summary::{Change, StepSummary, WalkSummary, thesis_changes};
+
+/// How to run a walk.
+#[derive(Clone, Debug)]
+pub struct WalkSettings {
+    /// A name for the configuration (recorded in every output).
+    pub name: String,
+    /// Steps to walk.
+    pub steps: usize,
+    /// Control rate and integration sub-steps.
+    pub clock: ControlClock,
+    /// The model, for the plant and the controller alike.
+    pub model: BipedParameters,
+    /// The controller.
+    pub controller: WalkingParameters,
+    /// Solve every QP with Clarabel too.
+    pub cross_check: bool,
+    /// Show a progress bar on stderr.
+    pub progress: bool,
+    /// Keep every QP the controller solves (for benchmarks on real walking QPs).
+    pub record_qps: bool,
+    /// Sample the controller again at each touchdown.
+    pub resample_at_impact: bool,
+    /// What differs from the thesis, and why.
+    pub changed_from_thesis: Vec<Change>,
+    /// How the plant and the sensors differ from what the controller assumes (nothing, by
+    /// default; the robustness sweep sets it).
+    pub perturbation: Perturbation,
+    /// The state to start from instead of the gait's initial condition (stance foot flat at
+    /// the origin), e.g. one off the limit cycle.
+    pub start: Option<BipedState>,
+    /// Where the configuration came from (recorded in the summary).
+    pub provenance: Provenance,
+    /// The sweep run this walk repeats, if it is one ([`crate::runs::sweep::replay`]).
+    pub sweep_run: Option<SweepRun>,
+}
+
+/// Everything by which the simulated world departs from the controller's model of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Perturbation {
+    /// The plant's own parameters (model error); the controller keeps `WalkSettings::model`.
+    pub plant_model: Option<BipedParameters>,
+    /// Quantisation, noise and delay between plant and controller.
+    pub sensing: Sensing,
+    /// A push on the torso.
+    pub push: Option<Push>,
+    /// A step up or down of the ground.
+    pub ground_step: Option<GroundStep>,
+}
+
+impl Perturbation {
+    /// The world exactly as the controller assumes it.
+    pub const NONE: Self = Self {
+        plant_model: None,
+        sensing: Sensing::PERFECT,
+        push: None,
+        ground_step: None,
+    };
+}
+
+impl Default for Perturbation {
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+impl WalkSettings {
+    /// The thesis's controller exactly as far as it is specified (rung 1): the human gait,
+    /// Table 5.1, and the documented choices for what it leaves out.
+    #[must_use]
+    pub fn thesis() -> Self {
+        let controller = WalkingParameters::thesis();
+        Self {
+            name: "thesis".into(),
+            steps: 20,
+            clock: ControlClock::DEFAULT,
+            model: BipedParameters::amber3_flat_foot(),
+            controller,
+            cross_check: true,
+            progress: false,
+            record_qps: false,
+            resample_at_impact: true,
+            changed_from_thesis: thesis_changes(&controller),
+            perturbation: Perturbation::NONE,
+            start: None,
+            provenance: Provenance::compiled_in(),
+            sweep_run: None,
+        }
+    }
+
+    /// The settings a configuration describes (validated), with the cross-check on and the
+    /// changes from the thesis worked out by comparing it with the thesis's own file;
+    /// `provenance` says where it came from.
+    pub fn from_config(
+        config: &Config,
+        provenance: Provenance,
+    ) -> Result<Self, controller::SetupError> {
+        let (controller, model, clock) = config.build()?;
+        let mut changed_from_thesis = thesis_changes(&controller);
+        changed_from_thesis.extend(summary::differences(&Config::thesis(), config));
+        Ok(Self {
+            name: config.name.clone(),
+            steps: config.simulation.steps,
+            clock,
+            model,
+            controller,
+            cross_check: true,
+            progress: false,
+            record_qps: false,
+            resample_at_impact: config.simulation.resample_at_impact,
+            changed_from_thesis,
+            perturbation: Perturbation::NONE,
+            start: None,
+            provenance,
+            sweep_run: None,
+        })
+    }
+
+    /// The README's main job: the compiled-in default configuration.
+    #[must_use]
+    pub fn main_job() -> Self {
+        // The compiled-in configuration is validated by the config tests.
+        Self::from_config(&Config::default(), Provenance::compiled_in())
+            .unwrap_or_else(|_| Self::thesis())
+    }
+
+    /// The same settings with the CBFs dropped: the CLF-QP (4.33) from the same start.
+    #[must_use]
+    pub fn without_barriers(mut self) -> Self {
+        self.controller.mode = ControlMode::ClfQp;
+        self.name.push_str("-no-cbf");
+        self
+    }
+
+    /// These settings as a configuration file writes them: passed back with `--config`, the
+    /// file walks this walk (the perturbation and the start are not part of it).
+    #[must_use]
+    pub fn config(&self) -> Config {
+        let mut config = Config::from_parts(
+            &self.name,
+            &self.controller,
+            &self.model,
+            self.steps,
+            &self.clock,
+        );
+        config.simulation.resample_at_impact = self.resample_at_impact;
+        config
+    }
+
+    /// Checks that these settings can be walked: the controller can be built for them (its
+    /// parameters, the torque bound against the gait's first posture), the gait has an
+    /// initial condition, and the plant accepts its settings. What [`run`] would refuse at
+    /// its start, found without running.
+    pub fn check(&self) -> Result<(), RunError> {
+        let model = BipedModel::new(self.model)?;
+        WalkingController::new(model, self.controller)?;
+        initial_condition(&model, &self.controller.gait)?;
+        if let Some(plant) = self.perturbation.plant_model {
+            BipedModel::new(plant)?;
+        }
+        self.clock.ticks_in(self.duration())?;
+        Ok(())
+    }
+
+    /// Longest simulated time: three nominal steps per step asked for, and a second.
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.steps as f64 * 3.0 * self.controller.gait.step_time + 1.0
+    }
+}
+
+/// A finished walk.
+pub struct WalkRun {
+    /// The settings.
+    pub settings: WalkSettings,
+    /// The model.
+    pub model: BipedModel,
+    /// Where it started.
+    pub initial: InitialCondition,
+    /// The plant's record.
+    pub trajectory: Trajectory,
+    /// The controller's record, one per tick.
+    pub ticks: Vec<TickLog>,
+    /// Every QP solved, in order, when [`WalkSettings::record_qps`] was set.
+    pub qps: Vec<WalkingQp>,
+    /// The figures.
+    pub summary: WalkSummary,
+}
+
+/// Runs the walk.
+pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
+    run_with(settings, |log| log.report.torques)
+}
+
+/// Runs the walk with the plant's torques chosen by `apply` from each tick's record, as the
+/// host's controller made it (and `apply` may amend the record): [`run`] applies the host
+/// controller's own torques; the host-in-the-loop run (`runs::hil`) sends the tick to the
+/// firmware and applies the firmware's.
+pub fn run_with(
+    settings: &WalkSettings,
+    apply: impl FnMut(&mut TickLog) -> Torques,
+) -> Result<WalkRun, RunError> {
+    let model = BipedModel::new(settings.model)?;
+    let controller = WalkingController::new(model, settings.controller)?;
+    let initial = initial_condition(&model, &settings.controller.gait)?;
+    let perturbation = &settings.perturbation;
+    let plant = match perturbation.plant_model {
+        Some(parameters) => BipedModel::new(parameters)?,
+        None => model,
+    };
+    let mut simulation = SimulationSettings::for_model(&plant, settings.duration());
+    simulation.clock = settings.clock;
+    simulation.max_steps = Some(settings.steps);
+    simulation.resample_at_impact = settings.resample_at_impact;
+    simulation.push = perturbation.push;
+    simulation.ground_step = perturbation.ground_step;
+    let simulator = HybridSimulator::new(plant, simulation)?;
+    let progress = settings.progress.then(|| {
+        let bar = ProgressBar::new(settings.steps as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{msg} [{bar:30}] step {pos}/{len} ({elapsed})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar.set_message(settings.name.clone());
+        bar
+    });
+    let recorder = Recorder {
+        controller,
+        cross_check: settings.cross_check,
+        ticks: Vec::new(),
+        qps: settings.record_qps.then(Vec::new),
+        progress,
+        apply,
+    };
+    let mut sensed = Sensed::new(recorder, perturbation.sensing);
+    let start = settings.start.unwrap_or(BipedState {
+        q: initial.q,
+        qd: initial.qd,
+    });
+    let trajectory = simulator.run(&mut sensed, start);
+    let recorder = sensed.into_inner();
+    if let Some(bar) = &recorder.progress {
+        bar.set_position(trajectory.impacts.len() as u64);
+        bar.finish();
+    }
+    // The summary's q0 and q̇0 are where the walk started.
+    let started = InitialCondition {
+        q: start.q,
+        qd: start.qd,
+        ..initial
+    };
+    let summary = summary::summarise(settings, &model, &started, &trajectory, &recorder.ticks);
+    Ok(WalkRun {
+        settings: settings.clone(),
+        model,
+        initial,
+        trajectory,
+        ticks: recorder.ticks,
+        qps: recorder.qps.unwrap_or_default(),
+        summary,
+    })
+}
+
+impl WalkRun {
+    /// Writes `summary.json` and the figures into `files` and, if `full`, `walk.csv` and
+    /// (when there are any) `qp_exceptions.json`; returns the names. Everything is made
+    /// before the first file is written, so a run that cannot draw a figure writes nothing.
+    pub fn write(&self, files: &mut RunFiles, full: bool) -> Result<Vec<String>, RunError> {
+        let mut out: Vec<(String, String)> = vec![(
+            "summary.json".into(),
+            pretty_json("summary.json", &self.summary)?,
+        )];
+        if full {
+            out.push(("walk.csv".into(), self.csv()));
+            let exceptions = self.qp_exceptions();
+            if !exceptions.is_empty() {
+                out.push((
+                    "qp_exceptions.json".into(),
+                    pretty_json("qp_exceptions.json", &exceptions)?,
+                ));
+            }
+        }
+        out.extend(self.figures()?);
+        let mut written = Vec::new();
+        for (name, text) in out {
+            files.write(&name, text.as_bytes())?;
+            written.push(name);
+        }
+        Ok(written)
+    }
+
+    /// Every QP on which qp-lite and Clarabel disagreed, with the data to examine it.
+    #[must_use]
+    pub fn qp_exceptions(&self) -> Vec<Value> {
+        let mut out = Vec::new();
+        for tick in &self.ticks {
+            for check in &tick.checks {
+                let Some(e) = &check.exception else { continue };
+                let p = &e.problem;
+                out.push(json!({
+                    "t_s": tick.t,
+                    "step": tick.step,
+                    "deviation": check.deviation,
+                    "statuses_agree": check.statuses_agree,
+                    "qp_lite_status": format!("{:?}", e.qp_lite.0),
+                    "qp_lite_x": e.qp_lite.1,
+                    "qp_lite_kkt_residual": e.qp_lite_kkt,
+                    "qp_lite_objective": e.qp_lite_objective,
+                    "clarabel_status": e.clarabel.0,
+                    "clarabel_x": e.clarabel.1,
+                    "clarabel_objective": e.clarabel_objective,
+                    "problem": {
+                        "hessian": p.hessian.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                        "linear": p.linear.to_vec(),
+                        "eq_matrix": p.eq_matrix.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                        "eq_rhs": p.eq_rhs.to_vec(),
+                        "ineq_matrix": p.ineq_matrix.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+                        "ineq_rhs": p.ineq_rhs.to_vec(),
+                    },
+                }));
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,115 @@
+//! `figures`: every figure committed under docs/figures, each from the command a user would
+//! type for it.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use controller::biped::{BipedModel, BipedState, index};
+use controller::example::ExampleParameters;
+use controller::walking::Gait;
+use controller::walking::initial::initial_condition;
+use experiments::error::RunError;
+use experiments::output::OutputDir;
+use experiments::runs::fit_gait::report::output_figure;
+use experiments::runs::section_2_5::ExampleRunSettings;
+use experiments::runs::walk::{self, WalkSettings};
+
+use crate::args::{self, ConfigArgs};
+use crate::commands::{example, walk_settings, wrote};
+use crate::error::CliError;
+
+/// Where the figures go.
+#[derive(Args)]
+pub struct FiguresArgs {
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "docs/figures", value_parser = args::output_dir)]
+    out: PathBuf,
+}
+
+/// Writes every committed figure into `args.out`.
+pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
+    let out = &args.out;
+    // `example`, `example --no-cbf` (both into DIR), `example --gamma 10` (into gamma10/).
+    let base = ExampleRunSettings::default();
+    let no_cbf = ExampleRunSettings {
+        parameters: ExampleParameters {
+            barriers: false,
+            ..base.parameters
+        },
+        ..base
+    };
+    let gamma10 = ExampleRunSettings {
+        parameters: ExampleParameters {
+            gamma_lower: 10.0,
+            gamma_upper: 10.0,
+            ..base.parameters
+        },
+        ..base
+    };
+    let dir = OutputDir::check(out).map_err(RunError::from)?;
+    let mut files = dir.open().map_err(RunError::from)?;
+    example::write_into(&base, &mut files, false)?;
+    example::write_into(&no_cbf, &mut files, false)?;
+    wrote(&files.finish().map_err(RunError::from)?, dir.path());
+    example::write(&gamma10, &out.join("gamma10"), false)?;
+    // The walks, each from the command a user would type (`walk --config FILE [--no-cbf]`).
+    let walks: [(&str, Option<&str>); 4] = [
+        ("refit", None),
+        ("thesis", Some("gaits/thesis.toml")),
+        ("thesis_retuned", Some("configs/thesis_retuned.toml")),
+        (
+            "thesis_geometry_retuned",
+            Some("configs/thesis_geometry_retuned.toml"),
+        ),
+    ];
+    for (name, file) in walks {
+        let files = ConfigArgs {
+            config: file.map(PathBuf::from),
+            ..ConfigArgs::default()
+        };
+        for barriers in [true, false] {
+            let mut settings = walk_settings(&files)?;
+            if !barriers {
+                settings = settings.without_barriers();
+            }
+            let dir = out.join("walk").join(&settings.name);
+            print!("{name}: ");
+            write_walk(&settings, &dir)?;
+        }
+    }
+    // Fig. 5.4 wants a walk that starts away from the limit cycle: the main job's with the
+    // stance knee's initial rate 0.1 rad/s off (the limit-cycle test's perturbation).
+    let mut off_cycle = walk_settings(&ConfigArgs::default())?;
+    off_cycle.name = "refit-off-cycle".into();
+    let model = BipedModel::new(off_cycle.model).map_err(RunError::from)?;
+    let start = initial_condition(&model, &off_cycle.controller.gait).map_err(RunError::from)?;
+    let mut qd = start.qd;
+    qd[index::SK] += 0.1;
+    off_cycle.start = Some(BipedState { q: start.q, qd });
+    print!("refit, off the cycle: ");
+    write_walk(&off_cycle, &out.join("walk").join(&off_cycle.name))?;
+    // The refit's outputs beside the human curves it was fitted to.
+    let gait = Gait::REFIT;
+    let figure = output_figure(&gait, gait.step_time).map_err(RunError::from)?;
+    let dir = OutputDir::check(&out.join("fit")).map_err(RunError::from)?;
+    let mut files = dir.open().map_err(RunError::from)?;
+    files
+        .write("outputs_human_vs_refit.svg", figure.as_bytes())
+        .map_err(RunError::from)?;
+    wrote(&files.finish().map_err(RunError::from)?, dir.path());
+    Ok(())
+}
+
+/// A walk's summary and figures (no CSV) into `out`.
+fn write_walk(settings: &WalkSettings, out: &Path) -> Result<(), CliError> {
+    let dir = OutputDir::check(out).map_err(RunError::from)?;
+    let run = walk::run(settings)?;
+    let mut files = dir.open().map_err(RunError::from)?;
+    run.write(&mut files, false)?;
+    println!(
+        "{} of {} steps",
+        run.summary.steps_completed, run.summary.steps_requested
+    );
+    wrote(&files.finish().map_err(RunError::from)?, dir.path());
+    Ok(())
+}

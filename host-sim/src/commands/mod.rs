@@ -1,0 +1,149 @@
+//! One file per command: its arguments (a clap `Args` struct), its `run`, and what it
+//! prints. The runs themselves are the `experiments` library's.
+
+use clap::Subcommand;
+use experiments::runs::walk::WalkSettings;
+
+use crate::args::ConfigArgs;
+use crate::error::{CliError, UsageError};
+
+pub mod config;
+pub mod example;
+pub mod figures;
+pub mod fit_gait;
+pub mod hil;
+pub mod initial_condition;
+pub mod model;
+pub mod poincare;
+pub mod sweep;
+pub mod tune;
+pub mod walk;
+
+/// The commands.
+#[derive(Subcommand)]
+pub enum Command {
+    /// Simulate the thesis's section 2.5 example (CLF tracking 0.5 sin t, CBFs keeping
+    /// |x1| <= 0.4) at a fixed control rate; write the CSV, the panels of Fig. 2.1 as SVG
+    /// and a summary into DIR. Every QP is also solved by Clarabel.
+    Example(example::ExampleArgs),
+    /// Walk the AMBER2 stand-in with the CLF-CBF-QP (4.37) from the gait's initial
+    /// condition: write summary.json, walk.csv and the figures into DIR. Every QP is also
+    /// solved by Clarabel. Exit code 3 when the robot falls (the files are written).
+    Walk(walk::WalkArgs),
+    /// The walk as a limit cycle: the fixed point of the step-to-step map of the closed loop
+    /// `walk` runs (Newton's method on a finite-difference Jacobian), its eigenvalues (with
+    /// the halving study that chose the difference step) beside the thesis's 0.4432, and the
+    /// periodic gait's figures; writes DIR/summary.json.
+    Poincare(poincare::PoincareArgs),
+    /// The model as URDF: `--export-urdf FILE` writes the configuration's biped (stance foot
+    /// as the base link) for other tools (Pinocchio, RViz) to load and check.
+    Model(model::ModelArgs),
+    /// The walk with the firmware in the loop: the host integrates the plant, the firmware in
+    /// QEMU (mps2-an500, Cortex-M7, -icount shift=0) computes every tick's torques over the
+    /// serial link, and the host's own controller runs beside it on the same states. Writes
+    /// what `walk` writes, plus the comparison and the firmware's instructions per part;
+    /// exit code 1 if any torque differs from the host's by more than 1e-9 N·m. Needs
+    /// qemu-system-arm and the firmware ELF, built first from the repository root with
+    /// (cd firmware && scripts/cargo build --release). The firmware runs its compiled-in
+    /// configuration, so --gait/--config/--urdf may change only the simulation.
+    Hil(hil::HilArgs),
+    /// Rung 2 of the walk: keep a configuration's gait and search its barrier parameters and
+    /// boundary functions (seeded random search, parallel over the cores, each trial a full
+    /// walk); write DIR/best.toml (runnable with `walk --config`) and DIR/trials.csv.
+    Tune(tune::TuneArgs),
+    /// The robustness sweep: seeded Monte Carlo walks under model error, encoder
+    /// quantisation and noise, delay (unknown to the controller, and told to it), pushes on
+    /// the torso and ground steps, each with and without a torque bound, with the CLF-CBF-QP
+    /// and the CLF-QP on the same draws; parallel over the cores, appended to DIR/runs.jsonl
+    /// as runs finish (run it again with the same settings to resume), shardable; writes
+    /// DIR/table.csv and DIR/table.svg. `sweep merge` combines shards.
+    #[command(args_conflicts_with_subcommands = true)]
+    Sweep(sweep::SweepArgs),
+    /// Refit the gait (v_hip and the α of the four fitted outputs) to the model near the
+    /// human curves (SLSQP: periodic, centre of pressure, friction, clearance, knees, torque
+    /// bound), choose f_l, f_u, the CBF gains, V_max, ε and p for it, walk it with and
+    /// without CBFs, and write the configuration to FILE (its header says how it was made
+    /// and every final margin). A fit that does not verify is written to FILE.failed and
+    /// FILE is left as it was (exit code 1).
+    FitGait(fit_gait::FitGaitArgs),
+    /// The initial condition by the thesis's procedure (section 5): q0 with the
+    /// relative-degree-two outputs at their desired values at τ = 0 after the impact, the
+    /// swing foot flat on the ground, and q̇0 = Y⁻¹[v_hip; 0]; printed beside the thesis's.
+    InitialCondition(initial_condition::InitialConditionArgs),
+    /// Print the compiled-in configuration as a commented TOML file to edit and pass back
+    /// with `walk --config`.
+    Config(config::ConfigCommandArgs),
+    /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
+    /// γ = 1, without barriers, and with γ = 10; the walks of the refit gait, of the
+    /// thesis's configuration and of rung 2, each with and without CBFs), summaries
+    /// included, into DIR.
+    Figures(figures::FiguresArgs),
+}
+
+impl Command {
+    /// The command's name as typed.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Example(_) => "example",
+            Self::Walk(_) => "walk",
+            Self::Poincare(_) => "poincare",
+            Self::Model(_) => "model",
+            Self::Hil(_) => "hil",
+            Self::Tune(_) => "tune",
+            Self::Sweep(_) => "sweep",
+            Self::FitGait(_) => "fit-gait",
+            Self::InitialCondition(_) => "initial-condition",
+            Self::Config(_) => "config",
+            Self::Figures(_) => "figures",
+        }
+    }
+
+    /// Runs it.
+    pub fn run(self) -> Result<(), CliError> {
+        match self {
+            Self::Example(args) => example::run(&args),
+            Self::Walk(args) => walk::run(&args),
+            Self::Poincare(args) => poincare::run(&args),
+            Self::Model(args) => model::run(&args),
+            Self::Hil(args) => hil::run(&args),
+            Self::Tune(args) => tune::run(&args),
+            Self::Sweep(args) => sweep::run(&args),
+            Self::FitGait(args) => fit_gait::run(&args),
+            Self::InitialCondition(args) => initial_condition::run(&args),
+            Self::Config(args) => config::run(&args),
+            Self::Figures(args) => figures::run(&args),
+        }
+    }
+}
+
+/// The walk `files` describe, checked: a configuration the controller cannot be built for
+/// is a usage error, found before anything runs.
+pub fn walk_settings(files: &ConfigArgs) -> Result<WalkSettings, CliError> {
+    let (config, provenance) = files.load()?;
+    let settings = WalkSettings::from_config(&config, provenance).map_err(RunError::from)?;
+    settings.check().map_err(|e| {
+        CliError::Usage(UsageError::Option {
+            option: "--gait/--config/--urdf",
+            source: e,
+        })
+    })?;
+    Ok(settings)
+}
+
+/// "wrote a, b, c in DIR".
+pub fn wrote(files: &[String], dir: &std::path::Path) {
+    println!("wrote {} in {}", files.join(", "), dir.display());
+}
+
+/// `n thing` or `n things`.
+#[must_use]
+pub fn plural(n: usize, thing: &str) -> String {
+    if n == 1 {
+        format!("{n} {thing}")
+    } else {
+        format!("{n} {thing}s")
+    }
+}
+
+use experiments::error::RunError;
