@@ -69,11 +69,16 @@ impl ParameterError {
 
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "parameter `{}` = {} must be {}",
-            self.name, self.value, self.requirement
-        )
+        write!(f, "parameter `{}` = ", self.name)?;
+        // Plain when that is short, the exponent form for a huge or tiny value (1e308, not
+        // three hundred digits).
+        let size = self.value.abs();
+        if size != 0.0 && size.is_finite() && !(1e-4..1e9).contains(&size) {
+            write!(f, "{:e}", self.value)?;
+        } else {
+            write!(f, "{}", self.value)?;
+        }
+        write!(f, " must be {}", self.requirement)
     }
 }
 

@@ -21,6 +21,9 @@ use serde::{Deserialize, Serialize};
 
 use plant::ControlClock;
 
+/// The plant's ground: rubber sole on a hard floor.
+pub const GROUND_FRICTION: f64 = 0.8;
+
 /// The desired outputs (thesis (4.1)–(4.10)).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -116,8 +119,37 @@ pub struct ControllerSection {
     /// controller is told it (0: none). Across an impact the controller plans for the state
     /// after it (`WalkingParameters::actuation_delay`).
     pub actuation_delay: f64,
-    /// "clf-cbf-qp" (4.37) or "clf-qp" (4.33).
-    pub mode: String,
+    /// `clf-cbf-qp` (4.37) or `clf-qp` (4.33).
+    pub mode: ModeName,
+}
+
+/// The QP a configuration file names, as it spells it (serde refuses any other spelling,
+/// naming the line and the two accepted).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModeName {
+    /// The CLF-CBF-QP (4.37).
+    ClfCbfQp,
+    /// The CLF-QP (4.33).
+    ClfQp,
+}
+
+impl From<ModeName> for ControlMode {
+    fn from(mode: ModeName) -> Self {
+        match mode {
+            ModeName::ClfCbfQp => Self::ClfCbfQp,
+            ModeName::ClfQp => Self::ClfQp,
+        }
+    }
+}
+
+impl From<ControlMode> for ModeName {
+    fn from(mode: ControlMode) -> Self {
+        match mode {
+            ControlMode::ClfQp => Self::ClfQp,
+            ControlMode::ClfCbfQp => Self::ClfCbfQp,
+        }
+    }
 }
 
 /// The biped's parameters (`docs/conventions.md`, Default parameters).
@@ -203,6 +235,9 @@ pub struct SimulationSection {
     /// Sample the controller again at each touchdown (a contact switch) rather than hold
     /// the other stance's torques until the next tick.
     pub resample_at_impact: bool,
+    /// The friction coefficient of the plant's ground (the QP's own is
+    /// `controller.mu_k`).
+    pub ground_friction: f64,
 }
 
 /// A whole configuration file.
@@ -235,6 +270,10 @@ pub struct Provenance {
     pub files: Vec<PathBuf>,
     /// The URDF the model was read from, if any.
     pub urdf: Option<PathBuf>,
+    /// The file (or URDF) that last changed each field, by `section.key`; a field not here
+    /// has its compiled-in value.
+    #[serde(skip)]
+    pub set_by: std::collections::BTreeMap<String, PathBuf>,
 }
 
 impl Provenance {
@@ -242,6 +281,28 @@ impl Provenance {
     #[must_use]
     pub fn compiled_in() -> Self {
         Self::default()
+    }
+
+    /// Records that `file` turned `before` into `after`: each field it changed is now its.
+    pub fn layer(&mut self, file: &Path, before: &Config, after: &Config) {
+        for (key, _, _) in before.field_differences(after) {
+            self.set_by.insert(key, file.to_owned());
+        }
+    }
+
+    /// Where the value of `key` came from: the file that set it, or the compiled-in
+    /// configuration (the refit).
+    #[must_use]
+    pub fn source_of(&self, key: &str) -> String {
+        match self.set_by.get(key) {
+            Some(file) if Some(file) == self.urdf.as_ref() => format!("URDF {}", file.display()),
+            Some(file) => format!("file {}", file.display()),
+            None if key.starts_with("model.") => {
+                "compiled-in AMBER3 flat-foot data (BipedParameters::amber3_flat_foot)".into()
+            }
+            None if key.starts_with("simulation.") => "compiled-in default".into(),
+            None => "compiled-in refit (gaits/refit.toml)".into(),
+        }
     }
 
     /// Where the model came from, in words: the URDF, the files, or the compiled-in data.
@@ -291,6 +352,24 @@ pub enum ConfigError {
         path: PathBuf,
         /// toml's message, with the line and the key.
         message: String,
+    },
+    /// A value the file sets breaks a bound that another value (one it leaves out) sets.
+    #[error(
+        "{path}{line}: `{field}` = {value:e} is not below `{other}` = {other_value}, which the file leaves at its default; set both"
+    )]
+    Conflict {
+        /// The file.
+        path: PathBuf,
+        /// ", line N" where the field is set.
+        line: String,
+        /// The field the file sets.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// The field that bounds it.
+        other: &'static str,
+        /// That field's value.
+        other_value: f64,
     },
     /// A value out of range.
     #[error("{path}{line}: {source}")]
@@ -388,7 +467,7 @@ impl Config {
                 min_normal_force: p.contact.min_normal_force,
                 torque_limit: p.torque_limit.unwrap_or(0.0),
                 actuation_delay: p.actuation_delay,
-                mode: p.mode.name().into(),
+                mode: p.mode.into(),
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -396,6 +475,7 @@ impl Config {
                 control_rate: clock.rate,
                 substeps: clock.substeps,
                 resample_at_impact: true,
+                ground_friction: GROUND_FRICTION,
             },
         }
     }
@@ -405,16 +485,7 @@ impl Config {
         let g = &self.gait;
         let b = &self.boundaries;
         let c = &self.controller;
-        let mode = match ControlMode::from_name(&c.mode) {
-            Some(mode) => mode,
-            None => {
-                return Err(ParameterError {
-                    name: "controller.mode",
-                    value: f64::NAN,
-                    requirement: "\"clf-cbf-qp\" or \"clf-qp\"",
-                });
-            }
-        };
+        let mode = ControlMode::from(c.mode);
         let function = |alpha: [f64; 5]| CanonicalWalkingFunction { alpha };
         Ok(WalkingParameters {
             gait: Gait {
@@ -533,6 +604,20 @@ impl Config {
             self.simulation.steps as f64,
             (1..=1000).contains(&self.simulation.steps),
             "in 1..=1000",
+        )?;
+        ParameterError::require_positive(
+            "simulation.ground_friction",
+            self.simulation.ground_friction,
+        )?;
+        // A walk runs three nominal steps per step asked for, and a second: that many ticks
+        // must be a run the host can hold.
+        let duration = self.simulation.steps as f64 * 3.0 * self.gait.step_time + 1.0;
+        let ticks = (duration * self.simulation.control_rate).round();
+        ParameterError::require(
+            "simulation.control_rate",
+            self.simulation.control_rate,
+            (1.0..=plant::control_loop::MAX_TICKS).contains(&ticks),
+            "such that the walk (3 nominal steps per step asked for, and a second) is at least one and at most 2e7 ticks",
         )
     }
 
@@ -545,38 +630,76 @@ impl Config {
         Self::parse(&text, path, base)
     }
 
-    /// Parses `text` (read from `path`, for messages) over `base`.
+    /// Parses `text` (read from `path`, for messages) over `base`: TOML, or JSON when the
+    /// file's name ends in `.json` (a configuration's fields, or a run's `summary.json`,
+    /// whose `parameters` block is one).
     pub fn parse(text: &str, path: &Path, base: &Config) -> Result<Self, ConfigError> {
-        let overlay: toml::Table = toml::from_str(text).map_err(|e| ConfigError::Syntax {
+        let syntax = |message: String| ConfigError::Syntax {
             path: path.to_owned(),
-            message: e.to_string(),
-        })?;
-        // The base's values, with the file's over them; parsing the file on its own first
-        // (above) gives toml's line numbers for syntax errors, parsing it again as a Config
-        // gives them for unknown keys and wrong types.
-        let config: Config = {
-            let _strict: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {
-                path: path.to_owned(),
-                message: e.to_string(),
-            })?;
-            let mut merged = toml::Table::try_from(base).map_err(|e| ConfigError::Syntax {
-                path: path.to_owned(),
-                message: e.to_string(),
-            })?;
-            merge(&mut merged, overlay);
-            merged
-                .try_into()
-                .map_err(|e: toml::de::Error| ConfigError::Syntax {
-                    path: path.to_owned(),
-                    message: e.to_string(),
-                })?
+            message: shorten_lines(&message),
         };
-        config.validate().map_err(|source| ConfigError::Invalid {
-            path: path.to_owned(),
-            line: line_of(text, source.name)
+        let is_json = path.extension().is_some_and(|e| e == "json");
+        let overlay: toml::Table = if is_json {
+            let value: serde_json::Value =
+                serde_json::from_str(text).map_err(|e| syntax(e.to_string()))?;
+            let value = match value.get("parameters") {
+                Some(parameters) if value.get("schema").is_some() => parameters.clone(),
+                _ => value,
+            };
+            toml::Table::try_from(value).map_err(|e| syntax(e.to_string()))?
+        } else {
+            toml::from_str(text).map_err(|e| syntax(integer_too_large(text, &e.to_string())))?
+        };
+        // The base's values, with the file's over them; parsing the file on its own first
+        // gives toml's line numbers for unknown keys and wrong types.
+        if is_json {
+            let _strict: Config = overlay
+                .clone()
+                .try_into()
+                .map_err(|e: toml::de::Error| syntax(e.to_string()))?;
+        } else {
+            let _strict: Config = toml::from_str(text).map_err(|e| syntax(e.to_string()))?;
+        }
+        let mut merged = toml::Table::try_from(base).map_err(|e| syntax(e.to_string()))?;
+        merge(&mut merged, overlay.clone());
+        let config: Config = merged
+            .try_into()
+            .map_err(|e: toml::de::Error| syntax(e.to_string()))?;
+        config.validate().map_err(|source| {
+            let sets = |name: &str| {
+                let (section, key) = name.split_once('.').unwrap_or((name, ""));
+                overlay
+                    .get(section)
+                    .and_then(toml::Value::as_table)
+                    .is_some_and(|t| t.contains_key(key))
+            };
+            // A bound set by the compiled-in configuration and broken by a value the file
+            // sets is the file's value's fault: name that one.
+            let (field, conflict) = match source.name {
+                "barriers.v_max" if !sets("barriers.v_max") && sets("gait.v_hip") => (
+                    "gait.v_hip",
+                    Some(("barriers.v_max", config.barriers.v_max)),
+                ),
+                name => (name, None),
+            };
+            let line = line_of(text, field)
                 .map(|n| format!(", line {n}"))
-                .unwrap_or_default(),
-            source,
+                .unwrap_or_default();
+            match conflict {
+                Some((other, other_value)) => ConfigError::Conflict {
+                    path: path.to_owned(),
+                    line,
+                    field,
+                    value: config.gait.v_hip,
+                    other,
+                    other_value,
+                },
+                None => ConfigError::Invalid {
+                    path: path.to_owned(),
+                    line,
+                    source,
+                },
+            }
         })?;
         Ok(config)
     }
@@ -624,34 +747,48 @@ impl Config {
         out
     }
 
-    /// Every field whose value differs between `self` and `other`, as `section.key (a against
-    /// b)` in the file's order.
+    /// Every field as `(section.key, value)`, in the file's order (`name` as `name`).
     #[must_use]
-    pub fn differences(&self, other: &Self) -> Vec<String> {
-        let (Ok(toml::Value::Table(ours)), Ok(toml::Value::Table(theirs))) =
-            (toml::Value::try_from(self), toml::Value::try_from(other))
-        else {
-            return vec!["(not comparable)".into()];
+    pub fn field_values(&self) -> Vec<(String, toml::Value)> {
+        let Ok(toml::Value::Table(table)) = toml::Value::try_from(self) else {
+            return Vec::new();
         };
         let mut fields = Vec::new();
-        for (section, values) in &ours {
-            match (values, theirs.get(section)) {
-                (toml::Value::Table(a), Some(toml::Value::Table(b))) => {
-                    for (key, value) in a {
-                        if b.get(key) != Some(value) {
-                            let other = b.get(key).map_or("-".into(), ToString::to_string);
-                            fields.push(format!("{section}.{key} ({value} against {other})"));
-                        }
+        for (section, values) in table {
+            match values {
+                toml::Value::Table(values) => {
+                    for (key, value) in values {
+                        fields.push((format!("{section}.{key}"), value));
                     }
                 }
-                (value, other) if other != Some(value) => {
-                    let other = other.map_or("-".into(), ToString::to_string);
-                    fields.push(format!("{section} ({value} against {other})"));
-                }
-                _ => {}
+                value => fields.push((section, value)),
             }
         }
         fields
+    }
+
+    /// Every field whose value differs between `self` and `other`: its key, this value and
+    /// the other's.
+    #[must_use]
+    pub fn field_differences(&self, other: &Self) -> Vec<(String, toml::Value, toml::Value)> {
+        let theirs: std::collections::BTreeMap<String, toml::Value> =
+            other.field_values().into_iter().collect();
+        self.field_values()
+            .into_iter()
+            .filter_map(|(key, ours)| {
+                let other = theirs.get(&key)?;
+                (other != &ours).then(|| (key, ours, other.clone()))
+            })
+            .collect()
+    }
+
+    /// The same as `section.key (a against b)` lines, for messages.
+    #[must_use]
+    pub fn differences(&self, other: &Self) -> Vec<String> {
+        self.field_differences(other)
+            .into_iter()
+            .map(|(key, ours, theirs)| format!("{key} ({ours} against {theirs})"))
+            .collect()
     }
 
     /// The controller, the model and the clock, validated.
@@ -690,6 +827,42 @@ section_defaults!(
     ModelSection => model,
     SimulationSection => simulation
 );
+
+/// A message's lines cut to 200 characters, so a huge one-line file does not come back as a
+/// huge error.
+fn shorten_lines(message: &str) -> String {
+    message
+        .lines()
+        .map(|line| match line.char_indices().nth(200) {
+            Some((cut, _)) => format!("{}…", &line[..cut]),
+            None => line.to_owned(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// toml refuses an integer beyond 64 bits before any field sees it ("as i128"): say which
+/// field and that it is out of range, instead of toml's "invalid type".
+fn integer_too_large(text: &str, message: &str) -> String {
+    if !message.contains("as i128") {
+        return message.to_owned();
+    }
+    let line = message
+        .split("at line ")
+        .nth(1)
+        .and_then(|rest| rest.split(',').next())
+        .and_then(|n| n.trim().parse::<usize>().ok());
+    let key = line
+        .and_then(|n| text.lines().nth(n.saturating_sub(1)))
+        .and_then(|l| l.split('=').next())
+        .map(str::trim);
+    match (line, key) {
+        (Some(n), Some(key)) => format!(
+            "line {n}: `{key}` is an integer beyond 64 bits: out of its range (see `host-sim config --print-default` for the field's value)"
+        ),
+        _ => message.to_owned(),
+    }
+}
 
 /// Deep-merges `overlay` into `base`: tables merge key by key, anything else replaces.
 fn merge(base: &mut toml::Table, overlay: toml::Table) {

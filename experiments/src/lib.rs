@@ -6,6 +6,7 @@
 //!   search and the section 2.5 example;
 //! - [`config`]: gaits, controller, model and simulation as TOML files;
 //! - [`urdf`]: the model as URDF, written and read;
+//! - [`thesis`]: what the thesis gives for each parameter, and what it leaves out;
 //! - [`plot`] and [`output`]: SVG figures, and files written atomically into an output
 //!   directory;
 //! - [`error`]: what can go wrong, by name.
@@ -18,4 +19,5 @@ pub mod error;
 pub mod output;
 pub mod plot;
 pub mod runs;
+pub mod thesis;
 pub mod urdf;

@@ -181,9 +181,14 @@ fn a_replayed_run_is_the_run_the_sweep_recorded() {
             }
             plant::Outcome::Completed => assert_eq!(record.failure, None, "{key}"),
         }
-        for (name, margin) in &record.min_cbf_margin {
-            let replayed = run.summary.min_cbf_margin[name].as_f64().unwrap();
-            assert_eq!(replayed.to_bits(), margin.to_bits(), "{key}: {name}");
+        for (barrier, replayed) in run.summary.min_cbf_margin.by_barrier() {
+            let margin = record.min_cbf_margin[barrier.name()];
+            let replayed = replayed.unwrap_or(f64::NAN);
+            assert!(
+                replayed.to_bits() == margin.to_bits() || (replayed.is_nan() && margin.is_nan()),
+                "{key}: {}",
+                barrier.name()
+            );
         }
     }
     assert!(

@@ -37,8 +37,10 @@ impl ConfigArgs {
         let mut config = Config::default();
         let mut provenance = Provenance::compiled_in();
         for path in [&self.gait, &self.config].into_iter().flatten() {
-            config = Config::load(path, &config).map_err(UsageError::Config)?;
+            let loaded = Config::load(path, &config).map_err(UsageError::Config)?;
+            provenance.layer(path, &config, &loaded);
             provenance.files.push(path.clone());
+            config = loaded;
         }
         if let Some(path) = &self.urdf {
             let text = std::fs::read_to_string(path).map_err(|source| UsageError::UrdfRead {
@@ -51,8 +53,11 @@ impl ConfigArgs {
                     source,
                 }
             })?;
-            config.model = (&robot).into();
+            let mut with_robot = config.clone();
+            with_robot.model = (&robot).into();
+            provenance.layer(path, &config, &with_robot);
             provenance.urdf = Some(path.clone());
+            config = with_robot;
         }
         Ok((config, provenance))
     }

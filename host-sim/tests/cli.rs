@@ -148,12 +148,67 @@ fn a_configuration_file_that_changes_one_value_walks_with_it_and_keeps_the_rest(
     let default = controller::walking::WalkingParameters::default();
     assert_eq!(parameters["gait"]["v_hip"], default.gait.v_hip);
     assert_eq!(
-        parameters["contact"]["cop_margin"],
+        parameters["controller"]["cop_margin"],
         default.contact.cop_margin
     );
     assert_eq!(summary["steps_completed"], 2, "{summary}");
+    // The one value changed is one row of changed_from_thesis, named with its file.
+    let rows = summary["changed_from_thesis"].as_array().unwrap();
+    let epsilon: Vec<_> = rows.iter().filter(|r| r["name"] == "clf.epsilon").collect();
+    assert_eq!(epsilon.len(), 1, "{rows:?}");
+    assert_eq!(epsilon[0]["thesis"], "not given");
+    assert!(
+        epsilon[0]["source"].as_str().unwrap().contains("one-value"),
+        "{:?}",
+        epsilon[0]
+    );
     std::fs::remove_dir_all(&dir).unwrap();
     std::fs::remove_file(&file).unwrap();
+}
+
+/// A walk's summary.json, passed back as `--config`, walks the same walk: its `parameters`
+/// block is the configuration's own schema.
+#[test]
+fn a_summary_passed_back_as_the_configuration_walks_the_same_walk() {
+    let first = fresh_dir("round-trip-first");
+    let second = fresh_dir("round-trip-second");
+    let walk = |config: Option<&Path>, out: &Path| {
+        let mut args = vec!["walk", "--no-clarabel", "--out", out.to_str().unwrap()];
+        let config = config.map(|c| c.to_str().unwrap().to_owned());
+        if let Some(c) = &config {
+            args.extend(["--config", c.as_str()]);
+        }
+        let file = config_file(
+            "round-trip-change",
+            "[simulation]\nsteps = 3\n[clf]\nepsilon = 0.04\n",
+        );
+        let file = file.to_str().unwrap().to_owned();
+        if config.is_none() {
+            args.extend(["--gait", file.as_str()]);
+        }
+        let output = host_sim(&args);
+        assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    };
+    walk(None, &first);
+    walk(Some(&first.join("summary.json")), &second);
+    assert_eq!(read(&first, "walk.csv"), read(&second, "walk.csv"));
+    let summary = |dir: &Path| -> serde_json::Value {
+        serde_json::from_str(&read(dir, "summary.json")).unwrap()
+    };
+    let (a, b) = (summary(&first), summary(&second));
+    for field in [
+        "parameters",
+        "steps",
+        "min_cbf_margin",
+        "q0_rad",
+        "duration_s",
+    ] {
+        assert_eq!(a[field], b[field], "{field}");
+    }
+    assert_eq!(b["parameters"]["simulation"]["steps"], 3);
+    for dir in [&first, &second] {
+        std::fs::remove_dir_all(dir).unwrap();
+    }
 }
 
 #[test]

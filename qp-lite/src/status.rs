@@ -43,6 +43,20 @@ impl Status {
     pub const fn is_solved(&self) -> bool {
         matches!(self, Status::Solved)
     }
+
+    /// A stable snake_case name of the variant, for logs and tables (the facts are in
+    /// [`fmt::Display`]).
+    #[must_use]
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Status::Solved => "solved",
+            Status::Infeasible(_) => "infeasible",
+            Status::MaxIterations => "max_iterations",
+            Status::NotStrictlyConvex { .. } => "not_strictly_convex",
+            Status::NumericalError(_) => "numerical_error",
+            Status::InvalidInput(_) => "invalid_input",
+        }
+    }
 }
 
 /// Why a problem is infeasible.

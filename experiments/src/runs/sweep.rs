@@ -584,12 +584,10 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
                 record.failure = Some(failure.kind.name().into());
                 record.failure_time = Some(failure.t);
             }
-            if let Some(margins) = s.min_cbf_margin.as_object() {
-                for (name, value) in margins {
-                    record
-                        .min_cbf_margin
-                        .insert(name.clone(), value.as_f64().unwrap_or(f64::NAN));
-                }
+            for (barrier, margin) in s.min_cbf_margin.by_barrier() {
+                record
+                    .min_cbf_margin
+                    .insert(barrier.name().into(), margin.unwrap_or(f64::NAN));
             }
             record.infeasible_ticks = s.infeasible_ticks;
             record.held_ticks = run

@@ -394,16 +394,11 @@ pub fn run(settings: &FitGaitSettings) -> Result<FitGaitRun, RunError> {
                 steps_completed: summary.steps_completed,
                 steps_requested: summary.steps_requested,
                 duration_s: summary.duration_s,
-                failure: summary.failure.as_ref().map(|f| {
-                    f.get("description")
-                        .and_then(|d| d.as_str())
-                        .unwrap_or("failed")
-                        .to_owned()
-                }),
+                failure: summary.failure.as_ref().map(|f| f.description.clone()),
                 peak_torque: summary
                     .steps
                     .iter()
-                    .flat_map(|s| s.peak_torque_nm)
+                    .flat_map(|s| s.peak_torque_nm.values())
                     .fold(0.0, f64::max),
             });
         }

@@ -25,7 +25,7 @@ use std::path::PathBuf;
 use controller::biped::{BipedParameters, JOINTS, Torques};
 use controller::protocol::{ControlStatus, Reply, State, TickCost};
 use controller::walking::WalkingParameters;
-use serde_json::{Value, json};
+use serde::Serialize;
 
 use plant::ControlClock;
 
@@ -187,7 +187,7 @@ pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
     exchange.comparison.replies_rejected = exchange.link.replies_rejected();
     exchange.link.shutdown()?;
     let comparison = exchange.comparison;
-    walk.summary.extra = summary_fields(&comparison, settings);
+    walk.summary.hil = Some(summary_fields(&comparison, settings));
     Ok(HilRun { walk, comparison })
 }
 
@@ -286,40 +286,69 @@ fn amend(log: &mut TickLog, reply: &Reply) {
     r.qp_iterations = d.qp_iterations;
 }
 
-/// The fields `summary.json` gets beyond the walk's.
-fn summary_fields(c: &Comparison, settings: &HilSettings) -> serde_json::Map<String, Value> {
-    let mut fields = serde_json::Map::new();
-    fields.insert(
-        "max_torque_deviation_vs_host".into(),
-        json!(c.max_torque_deviation),
-    );
-    fields.insert("frames_rejected".into(), json!(c.frames_rejected));
-    let mut parts = serde_json::Map::new();
+/// Instructions of one part of the tick over the walk.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PartInstructions {
+    /// Median over the ticks.
+    pub median: u64,
+    /// Largest.
+    pub max: u64,
+    /// The median at 480 MHz and one instruction per cycle, µs (an estimate).
+    pub median_us_at_480mhz_estimate: f64,
+    /// The largest, likewise, µs.
+    pub max_us_at_480mhz_estimate: f64,
+}
+
+/// What `summary.json` records of the firmware against the host.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HilSummary {
+    /// The ELF run.
+    pub elf: String,
+    /// Where it ran.
+    pub machine: &'static str,
+    /// Ticks the firmware computed.
+    pub ticks: usize,
+    /// Ticks whose reply equals the host's bit for bit.
+    pub bit_identical_ticks: usize,
+    /// The largest |u_firmware − u_host|, N·m.
+    pub max_torque_deviation_vs_host_nm: f64,
+    /// Frames the firmware rejected.
+    pub frames_rejected_by_firmware: u32,
+    /// Replies the host rejected.
+    pub replies_rejected_by_host: u32,
+    /// Instructions per part of the tick, and for the whole tick (`tick`), by part name.
+    pub instructions: std::collections::BTreeMap<String, PartInstructions>,
+    /// How the instructions were counted.
+    pub instructions_note: &'static str,
+}
+
+fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
+    let mut instructions = std::collections::BTreeMap::new();
     if let Some(spreads) = c.instructions() {
         let names = TickCost::PARTS.iter().copied().chain(["tick"]);
         for (name, s) in names.zip(spreads) {
-            parts.insert(
-                name.into(),
-                json!({ "median": s.median, "max": s.max,
-                        "median_us_at_480mhz_estimate": s.median as f64 / 480.0,
-                        "max_us_at_480mhz_estimate": s.max as f64 / 480.0 }),
+            instructions.insert(
+                name.to_owned(),
+                PartInstructions {
+                    median: s.median,
+                    max: s.max,
+                    median_us_at_480mhz_estimate: s.median as f64 / 480.0,
+                    max_us_at_480mhz_estimate: s.max as f64 / 480.0,
+                },
             );
         }
     }
-    fields.insert(
-        "firmware".into(),
-        json!({
-            "elf": settings.link.elf.display().to_string(),
-            "machine": "QEMU mps2-an500 (Cortex-M7), -icount shift=0",
-            "ticks": c.ticks,
-            "bit_identical_ticks": c.bit_identical_ticks,
-            "replies_rejected_by_host": c.replies_rejected,
-            "instructions": Value::Object(parts),
-            "instructions_note": "SysTick counts x 40 under -icount shift=0 (resolution 40); \
-                µs at 480 MHz assume one instruction per cycle: an estimate",
-        }),
-    );
-    fields
+    HilSummary {
+        elf: settings.link.elf.display().to_string(),
+        machine: "QEMU mps2-an500 (Cortex-M7), -icount shift=0",
+        ticks: c.ticks,
+        bit_identical_ticks: c.bit_identical_ticks,
+        max_torque_deviation_vs_host_nm: c.max_torque_deviation,
+        frames_rejected_by_firmware: c.frames_rejected,
+        replies_rejected_by_host: c.replies_rejected,
+        instructions,
+        instructions_note: "SysTick counts x 40 under -icount shift=0 (resolution 40); µs at 480 MHz assume one instruction per cycle: an estimate",
+    }
 }
 
 /// The ELF the documented build command produces, from this checkout.

@@ -1,39 +1,69 @@
-//! The walk's per-tick CSV: one row per control tick, the state, torques, wrenches,
-//! barriers, relaxations and statuses, for plotting elsewhere.
+//! The walk's per-tick CSV (`walk.csv`, its columns in `docs/walk_csv.md`): one row per
+//! control tick with the state, torques, wrenches, barriers, relaxations and statuses, for
+//! plotting elsewhere. A plain CSV: one header row whose names carry their units, no
+//! comment lines; the run that made it is its directory's `summary.json`.
 
-use std::fmt::Write as _;
-
+use controller::biped::{COORDINATE_KEYS, Joint};
 use controller::walking::layout::Barrier;
 
 use super::WalkRun;
 
+/// The unit of a barrier's margin h − k, for its column's name.
+fn margin_unit(barrier: Barrier) -> &'static str {
+    match barrier {
+        Barrier::HipVelocity => "mps",
+        Barrier::FootAboveLower | Barrier::FootBelowUpper => "m",
+        Barrier::StanceKnee | Barrier::SwingSlope => "rad",
+    }
+}
+
+/// The unit of coordinate `i` of q, and of q̇.
+fn coordinate_units(i: usize) -> (&'static str, &'static str) {
+    if i < 2 {
+        ("m", "mps")
+    } else {
+        ("rad", "radps")
+    }
+}
+
+/// A value as the CSV writes it: shortest round-trip exponent form, empty when absent.
+fn cell(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| format!("{v:e}"))
+}
+
 impl WalkRun {
-    /// The per-tick CSV: a comment header naming the configuration, then one row per tick.
+    /// The per-tick CSV.
     #[must_use]
     pub fn csv(&self) -> String {
-        let mut out = String::new();
-        let _ = writeln!(out, "# host-sim walk, configuration {}", self.summary.name);
-        let _ = writeln!(
-            out,
-            "# parameters: {}",
-            serde_json::to_string(&self.summary.parameters).unwrap_or_default()
+        let mut header = vec!["t_s".to_owned(), "step".to_owned()];
+        for (i, key) in COORDINATE_KEYS.iter().enumerate() {
+            header.push(format!("q_{key}_{}", coordinate_units(i).0));
+        }
+        for (i, key) in COORDINATE_KEYS.iter().enumerate() {
+            header.push(format!("qd_{key}_{}", coordinate_units(i).1));
+        }
+        header.extend(Joint::ALL.map(|j| format!("u_{}_nm", j.key())));
+        header.extend(["qp_f_x_n", "qp_f_z_n", "qp_m_y_nm"].map(String::from));
+        header.extend(
+            ["plant_f_x_n", "plant_f_z_n", "plant_m_y_nm", "plant_cop_m"].map(String::from),
         );
-        let mut header = vec!["t".to_owned(), "step".to_owned()];
-        let names = ["px", "pz", "sf", "sa", "sk", "sh", "nsh", "nsk", "nsa"];
-        header.extend(names.iter().map(|n| format!("q_{n}")));
-        header.extend(names.iter().map(|n| format!("qd_{n}")));
-        header.extend(names[3..].iter().map(|n| format!("u_{n}")));
-        header.extend(["f_x", "f_z", "m_y"].map(String::from));
-        header.extend(["plant_f_x", "plant_f_z", "plant_m_y", "cop"].map(String::from));
         for b in Barrier::ALL {
-            header.push(format!("{}_h", b.name()));
+            header.push(format!("{}_margin_{}", b.name(), margin_unit(b)));
             header.push(format!("{}_b", b.name()));
         }
-        header.extend(["delta1", "delta2", "delta3", "v1", "v2", "v3", "tau"].map(String::from));
+        header.extend(["clf1_delta", "clf2_delta", "clf3_delta"].map(String::from));
+        header.extend(["clf1_v", "clf2_v", "clf3_v", "tau_s"].map(String::from));
         header.extend(
-            ["status", "qp_status", "qp_iterations", "clarabel_deviation"].map(String::from),
+            [
+                "status",
+                "qp_status",
+                "qp_iterations",
+                "clarabel_relative_difference",
+            ]
+            .map(String::from),
         );
-        let _ = writeln!(out, "{}", header.join(","));
+        let mut out = header.join(",");
+        out.push('\n');
         let foot = self.model.parameters().foot;
         for (i, tick) in self.ticks.iter().enumerate() {
             let r = &tick.report;
@@ -41,33 +71,34 @@ impl WalkRun {
             row.extend(tick.state.q.iter().map(|v| format!("{v:e}")));
             row.extend(tick.state.qd.iter().map(|v| format!("{v:e}")));
             row.extend(r.torques.iter().map(|v| format!("{v:e}")));
-            let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
             let wrench = r.wrench.map_or([None; 3], |w| w.map(Some));
-            row.extend(wrench.map(opt));
+            row.extend(wrench.map(cell));
             match self.trajectory.samples.get(i) {
                 Some(s) => {
                     row.extend(s.wrench.constraint_order().iter().map(|v| format!("{v:e}")));
-                    row.push(opt(s.wrench.center_of_pressure(foot.ankle_height)));
+                    row.push(cell(s.wrench.center_of_pressure(foot.ankle_height)));
                 }
                 None => row.extend(std::iter::repeat_n(String::new(), 4)),
             }
             for b in &r.barriers {
                 row.push(format!("{:e}", b.margin));
-                row.push(opt(b.value));
+                row.push(cell(b.value));
             }
             let relaxations = r.relaxations.map_or([None; 3], |d| d.map(Some));
-            row.extend(relaxations.map(opt));
+            row.extend(relaxations.map(cell));
             row.extend(r.clf_values.iter().map(|v| format!("{v:e}")));
             row.push(format!("{:e}", r.tau));
             row.push(r.status.name().to_owned());
-            row.push(format!("{:?}", r.qp_status).replace(',', ";"));
+            row.push(r.qp_status.name().to_owned());
             row.push(r.qp_iterations.to_string());
-            row.push(opt(tick
-                .checks
-                .iter()
-                .filter_map(|c| c.deviation)
-                .reduce(f64::max)));
-            let _ = writeln!(out, "{}", row.join(","));
+            row.push(cell(
+                tick.checks
+                    .iter()
+                    .filter_map(|c| c.deviation)
+                    .reduce(f64::max),
+            ));
+            out.push_str(&row.join(","));
+            out.push('\n');
         }
         out
     }

@@ -29,7 +29,7 @@ use plant::{
 };
 use serde_json::{Value, json};
 
-use crate::config::{Config, Provenance};
+use crate::config::{Config, GROUND_FRICTION, Provenance};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::runs::sweep::SweepRun;
@@ -37,7 +37,7 @@ use record::Recorder;
 
 pub use cross_check::{AGREEMENT, OracleCheck, QpException};
 pub use record::TickLog;
-pub use summary::{Change, StepSummary, WalkSummary, thesis_changes};
+pub use summary::{StepSummary, WalkSummary};
 
 /// How to run a walk.
 #[derive(Clone, Debug)]
@@ -60,8 +60,8 @@ pub struct WalkSettings {
     pub record_qps: bool,
     /// Sample the controller again at each touchdown.
     pub resample_at_impact: bool,
-    /// What differs from the thesis, and why.
-    pub changed_from_thesis: Vec<Change>,
+    /// The friction coefficient of the plant's ground (the controller's μ_k is its own).
+    pub ground_friction: f64,
     /// How the plant and the sensors differ from what the controller assumes (nothing, by
     /// default; the robustness sweep sets it).
     pub perturbation: Perturbation,
@@ -119,7 +119,7 @@ impl WalkSettings {
             progress: false,
             record_qps: false,
             resample_at_impact: true,
-            changed_from_thesis: thesis_changes(&controller),
+            ground_friction: GROUND_FRICTION,
             perturbation: Perturbation::NONE,
             start: None,
             provenance: Provenance::compiled_in(),
@@ -135,8 +135,6 @@ impl WalkSettings {
         provenance: Provenance,
     ) -> Result<Self, controller::SetupError> {
         let (controller, model, clock) = config.build()?;
-        let mut changed_from_thesis = thesis_changes(&controller);
-        changed_from_thesis.extend(summary::differences(&Config::thesis(), config));
         Ok(Self {
             name: config.name.clone(),
             steps: config.simulation.steps,
@@ -147,7 +145,7 @@ impl WalkSettings {
             progress: false,
             record_qps: false,
             resample_at_impact: config.simulation.resample_at_impact,
-            changed_from_thesis,
+            ground_friction: config.simulation.ground_friction,
             perturbation: Perturbation::NONE,
             start: None,
             provenance,
@@ -183,6 +181,7 @@ impl WalkSettings {
             &self.clock,
         );
         config.simulation.resample_at_impact = self.resample_at_impact;
+        config.simulation.ground_friction = self.ground_friction;
         config
     }
 
@@ -249,6 +248,7 @@ pub fn run_with(
     };
     let mut simulation = SimulationSettings::for_model(&plant, settings.duration());
     simulation.clock = settings.clock;
+    simulation.friction = settings.ground_friction;
     simulation.max_steps = Some(settings.steps);
     simulation.resample_at_impact = settings.resample_at_impact;
     simulation.push = perturbation.push;

@@ -1,118 +1,275 @@
-//! The walk's figures as `summary.json` writes them: per step (length, period, centre of
-//! pressure, forces, impact, clearance, peak torques) and over the run (barrier margins and
-//! activity, relaxations, the Clarabel comparison, tick statuses), with every parameter used
-//! and what differs from the thesis.
+//! The walk's figures as `summary.json` writes them (the schema is `docs/summary.md`): per
+//! step (length, period, centre of pressure, forces, impact, clearance, peak torques) and
+//! over the run (barrier margins and activity, relaxations, the Clarabel comparison, tick
+//! statuses), with every parameter used, where it came from, and what differs from the
+//! thesis.
 //!
 //! Owns the summary's schema and how it is computed from the plant's and the controller's
-//! records.
+//! records. Every field that has a unit says it in its name; every array of joints or
+//! barriers is an object keyed by name; no field changes type between runs.
 
-use controller::biped::{BipedModel, Coordinates, JOINTS, Kinematics, index};
+use controller::biped::{BipedModel, Coordinates, JOINTS, Joint, Kinematics};
 use controller::walking::initial::InitialCondition;
 use controller::walking::layout::Barrier;
-use controller::walking::{Fault, TickStatus, WalkingParameters};
-use plant::{Outcome, Trajectory};
+use controller::walking::{Fault, TickStatus};
+use plant::{Failure, Outcome, Trajectory};
 use serde::Serialize;
-use serde_json::{Value, json};
 
 use super::WalkSettings;
 use super::cross_check::{AGREEMENT, OracleCheck};
 use super::record::TickLog;
-use crate::config::Config;
+use crate::config::{Config, Provenance};
+use crate::runs::hil::HilSummary;
+use crate::runs::sweep::SweepRun;
+use crate::thesis::{self, Change};
 
-/// A parameter that differs from the thesis, and why.
-#[derive(Clone, Debug, Serialize)]
-pub struct Change {
-    /// Its name.
-    pub name: String,
-    /// The thesis's value (or "not given").
-    pub thesis: String,
-    /// The value used.
-    pub used: String,
-    /// Why.
-    pub why: String,
+/// The schema's name and version, the first field of every `summary.json`.
+pub const SCHEMA: &str = "host-sim walk summary, version 2 (docs/summary.md)";
+
+/// One value per joint, by the joints' keys.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct JointValues {
+    /// Stance ankle.
+    pub sa: f64,
+    /// Stance knee.
+    pub sk: f64,
+    /// Stance hip.
+    pub sh: f64,
+    /// Swing hip.
+    pub nsh: f64,
+    /// Swing knee.
+    pub nsk: f64,
+    /// Swing ankle.
+    pub nsa: f64,
 }
 
-/// Every field of `config` whose value differs from `thesis`, as "section.key".
-pub(super) fn differences(thesis: &Config, config: &Config) -> Vec<Change> {
-    let (Ok(toml::Value::Table(a)), Ok(toml::Value::Table(b))) =
-        (toml::Value::try_from(thesis), toml::Value::try_from(config))
-    else {
-        return Vec::new();
-    };
-    let mut changes = Vec::new();
-    for (section, values) in &b {
-        let (Some(toml::Value::Table(theirs)), toml::Value::Table(ours)) = (a.get(section), values)
-        else {
-            continue;
-        };
-        for (key, value) in ours {
-            if theirs.get(key) != Some(value) {
-                changes.push(Change {
-                    name: format!("{section}.{key}"),
-                    thesis: theirs.get(key).map_or("-".into(), ToString::to_string),
-                    used: value.to_string(),
-                    why: "set by the configuration file (see its header)".into(),
-                });
-            }
+impl JointValues {
+    /// From values in θ_sa … θ_nsa order.
+    #[must_use]
+    pub fn new(v: [f64; JOINTS]) -> Self {
+        let [sa, sk, sh, nsh, nsk, nsa] = v;
+        Self {
+            sa,
+            sk,
+            sh,
+            nsh,
+            nsk,
+            nsa,
         }
     }
-    changes
+
+    /// In θ_sa … θ_nsa order.
+    #[must_use]
+    pub fn values(&self) -> [f64; JOINTS] {
+        [self.sa, self.sk, self.sh, self.nsh, self.nsk, self.nsa]
+    }
+
+    /// The joints of the extended coordinates `q`.
+    #[must_use]
+    pub fn of(q: &Coordinates) -> Self {
+        Self::new(Joint::ALL.map(|j| q[j.coordinate()]))
+    }
 }
 
-/// What differs from the thesis in the thesis rung itself: the values it does not give and
-/// the two it gives but cannot be used as printed.
-#[must_use]
-pub fn thesis_changes(p: &WalkingParameters) -> Vec<Change> {
-    vec![
-        Change {
-            name: "model".into(),
-            thesis: "AMBER2 (masses, lengths, inertias not published)".into(),
-            used: "AMBER3 flat-foot data (KennethChao/Amber3_FlatFeet)".into(),
-            why: "AMBER2's numbers are not public; AMBER3 has its joint layout".into(),
-        },
-        Change {
-            name: "q0, qdot0".into(),
-            thesis: "(0.2707, 0.1569, -0.3525, 0.2056, 0.3370, -0.4675)".into(),
-            used: "recomputed by the thesis's procedure (section 5)".into(),
-            why: "the printed q0 leaves this model's swing foot 4.3 mm under the ground".into(),
-        },
-        Change {
-            name: "contact.friction (mu_k)".into(),
-            thesis: "1000".into(),
-            used: format!("{}", p.contact.friction),
-            why: "1000 switches friction off; 0.8 is the plant's ground".into(),
-        },
-        Change {
-            name: "barriers.v_max".into(),
-            thesis: "not given".into(),
-            used: format!("{} m/s (1.5 v_hip)", p.barriers.v_max),
-            why: "CBF1 needs a bound; half as fast again as the desired speed".into(),
-        },
-        Change {
-            name: "clf.epsilon, clf.state_weight (Q)".into(),
-            thesis: "not given".into(),
-            used: format!(
-                "epsilon = {}, Q = {:?} I",
-                p.clf.res_clf.epsilon, p.clf.state_weight
-            ),
-            why: "RES-CLF defaults of the CLF literature (Ames et al. 2014)".into(),
-        },
-        Change {
-            name: "contact.cop_margin".into(),
-            thesis: "strict inequality".into(),
-            used: format!("{} m", p.contact.cop_margin),
-            why: "strict inequalities become <= with a stated margin".into(),
-        },
-        Change {
-            name: "contact.min_normal_force".into(),
-            thesis: "not given (the friction rows allow F^fz = 0)".into(),
-            used: format!(
-                "{} N, checked on each solved QP",
-                p.contact.min_normal_force
-            ),
-            why: "F^fz = 0 is the stance foot lifting off: the tick holds instead".into(),
-        },
-    ]
+/// Each barrier's smallest margin h − k over the run, in its own unit (negative: its safe
+/// set was left; `null`: never evaluated).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct BarrierMargins {
+    /// CBF1: V_max − δṗ_hip, m/s.
+    pub cbf1_hip_velocity_mps: Option<f64>,
+    /// CBF2: h_R − f_l, m.
+    pub cbf2_foot_above_lower_m: Option<f64>,
+    /// CBF3: f_u − h_R, m.
+    pub cbf3_foot_below_upper_m: Option<f64>,
+    /// CBF4: θ_sk, rad.
+    pub cbf4_stance_knee_rad: Option<f64>,
+    /// CBF5: the swing slope's bound − δm_nsl, rad.
+    pub cbf5_swing_slope_rad: Option<f64>,
+}
+
+impl BarrierMargins {
+    /// Each barrier with its margin, in row order.
+    #[must_use]
+    pub fn by_barrier(&self) -> [(Barrier, Option<f64>); 5] {
+        [
+            (Barrier::HipVelocity, self.cbf1_hip_velocity_mps),
+            (Barrier::FootAboveLower, self.cbf2_foot_above_lower_m),
+            (Barrier::FootBelowUpper, self.cbf3_foot_below_upper_m),
+            (Barrier::StanceKnee, self.cbf4_stance_knee_rad),
+            (Barrier::SwingSlope, self.cbf5_swing_slope_rad),
+        ]
+    }
+}
+
+/// A count of ticks per barrier.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct BarrierTicks {
+    /// CBF1.
+    pub cbf1_hip_velocity: usize,
+    /// CBF2.
+    pub cbf2_foot_above_lower: usize,
+    /// CBF3.
+    pub cbf3_foot_below_upper: usize,
+    /// CBF4.
+    pub cbf4_stance_knee: usize,
+    /// CBF5.
+    pub cbf5_swing_slope: usize,
+}
+
+impl BarrierTicks {
+    fn count(
+        ticks: &[TickLog],
+        counted: impl Fn(&controller::walking::BarrierReading) -> bool,
+    ) -> Self {
+        let n = |b: Barrier| {
+            ticks
+                .iter()
+                .filter(|t| counted(&t.report.barriers[b as usize]))
+                .count()
+        };
+        Self {
+            cbf1_hip_velocity: n(Barrier::HipVelocity),
+            cbf2_foot_above_lower: n(Barrier::FootAboveLower),
+            cbf3_foot_below_upper: n(Barrier::FootBelowUpper),
+            cbf4_stance_knee: n(Barrier::StanceKnee),
+            cbf5_swing_slope: n(Barrier::SwingSlope),
+        }
+    }
+}
+
+/// The largest CLF relaxation of each CLF over the run (in the units of its V̇).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Relaxations {
+    /// δ₁, CLF1 (the hip velocity).
+    pub delta1_hip_velocity: f64,
+    /// δ₂, CLF2 (the four joint outputs).
+    pub delta2_joint_outputs: f64,
+    /// δ₃, CLF3 (the swing foot's angle).
+    pub delta3_swing_foot_angle: f64,
+}
+
+/// What the Clarabel comparison covered. Always an object: `checked` is false (and every
+/// count 0) with `--no-clarabel`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ClarabelCoverage {
+    /// Whether every QP was solved by Clarabel too.
+    pub checked: bool,
+    /// QPs solved by qp-lite and checked.
+    pub qps_checked: usize,
+    /// QPs both solved, so their ū were compared.
+    pub compared: usize,
+    /// QPs where one said solved and the other infeasible.
+    pub status_disagreements: usize,
+    /// QPs Clarabel reached no verdict on at either tolerance.
+    pub reference_unsolved_at_both_tolerances: usize,
+    /// QPs compared at Clarabel's default 1e-8 tolerances (its 1e-13 run did not certify).
+    pub reference_failed_compared_at_default_tolerance: usize,
+    /// QPs whose ū differ by more than the agreement threshold (1e-6, relative).
+    pub over_agreement_threshold: usize,
+    /// The largest ‖ū_qp-lite − ū_Clarabel‖∞/(1 + ‖ū_Clarabel‖∞) over the compared QPs.
+    pub max_relative_difference_in_inputs: Option<f64>,
+}
+
+/// Ticks held by their fault.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct HeldByFault {
+    /// q or q̇ not finite.
+    pub non_finite_state: usize,
+    /// The model's dynamics could not be evaluated.
+    pub dynamics: usize,
+    /// A CLF could not be evaluated.
+    pub clf: usize,
+    /// Neither the QP nor its fallback was solved.
+    pub qp_not_solved: usize,
+    /// The state outside the model's domain.
+    pub outside_domain: usize,
+    /// The QP's wrench is one the ground cannot give.
+    pub wrench: usize,
+    /// τ outside its range (a stale step latch).
+    pub phase_out_of_range: usize,
+    /// The controller was not set up.
+    pub not_set_up: usize,
+    /// A fault this summary does not know by name.
+    pub other: usize,
+}
+
+/// Ticks by how their torques were obtained.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct TickStatuses {
+    /// The QP of the controller's mode was solved.
+    pub solved: usize,
+    /// It was not, and the same QP without the barriers and torque bounds was.
+    pub solved_without_barriers: usize,
+    /// No torques were computed; the last ones were held.
+    pub held: usize,
+    /// The held ticks by fault.
+    pub held_by_fault: HeldByFault,
+    /// A status this summary does not know by name.
+    pub other: usize,
+}
+
+impl TickStatuses {
+    fn count(ticks: &[TickLog]) -> Self {
+        let mut counts = Self::default();
+        for tick in ticks {
+            match tick.report.status {
+                TickStatus::Solved => counts.solved += 1,
+                TickStatus::SolvedWithoutBarriers(_) => counts.solved_without_barriers += 1,
+                TickStatus::Held(fault) => {
+                    counts.held += 1;
+                    let f = &mut counts.held_by_fault;
+                    *match fault {
+                        Fault::NonFiniteState => &mut f.non_finite_state,
+                        Fault::Dynamics(_) => &mut f.dynamics,
+                        Fault::Clf(_) => &mut f.clf,
+                        Fault::Qp(_) => &mut f.qp_not_solved,
+                        Fault::OutsideDomain(_) => &mut f.outside_domain,
+                        Fault::Wrench(_) => &mut f.wrench,
+                        Fault::PhaseOutOfRange { .. } => &mut f.phase_out_of_range,
+                        Fault::NotSetUp => &mut f.not_set_up,
+                        _ => &mut f.other,
+                    } += 1;
+                }
+                _ => counts.other += 1,
+            }
+        }
+        counts
+    }
+}
+
+/// The physical check that failed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FailureRecord {
+    /// The failure's stable name (`slipping`, `tipping`, …).
+    pub kind: &'static str,
+    /// When, s.
+    pub t_s: f64,
+    /// Steps completed before it.
+    pub step: usize,
+    /// What happened, with the numbers.
+    pub description: String,
+}
+
+impl From<&Failure> for FailureRecord {
+    fn from(f: &Failure) -> Self {
+        Self {
+            kind: f.kind.name(),
+            t_s: f.t,
+            step: f.step,
+            description: f.kind.to_string(),
+        }
+    }
+}
+
+/// Where the configuration came from.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sources {
+    /// The files read over the compiled-in configuration, in order.
+    pub files: Vec<String>,
+    /// The URDF the model was read from, if any.
+    pub urdf: Option<String>,
+    /// The model, in words.
+    pub model: String,
 }
 
 /// One step's figures.
@@ -126,9 +283,9 @@ pub struct StepSummary {
     pub length_m: f64,
     /// length / duration, m/s.
     pub speed_mps: f64,
-    /// Smallest and largest centre of pressure, m ahead of the ankle.
+    /// Smallest centre of pressure, m ahead of the ankle.
     pub cop_min_m: f64,
-    /// See `cop_min_m`.
+    /// Largest centre of pressure, m ahead of the ankle.
     pub cop_max_m: f64,
     /// Smallest F^fz, N.
     pub min_normal_force_n: f64,
@@ -137,118 +294,74 @@ pub struct StepSummary {
     /// |Λx|/Λz of the impact impulse.
     pub impact_friction_ratio: f64,
     /// Λz, N·s.
-    pub impact_normal_impulse: f64,
+    pub impact_normal_impulse_ns: f64,
+    /// The impact impulse's centre of pressure on the new stance sole, m ahead of its ankle.
+    pub impact_cop_m: f64,
     /// Lowest point of the swing sole above the ground between 10 % and 90 % of the step, m.
     pub min_swing_clearance_m: f64,
-    /// Largest |u_j| per joint (θ_sa … θ_nsa), N·m.
-    pub peak_torque_nm: [f64; JOINTS],
+    /// Largest |u| per joint, N·m.
+    pub peak_torque_nm: JointValues,
 }
 
 /// The figures of a whole walk, as written to `summary.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct WalkSummary {
+    /// [`SCHEMA`].
+    pub schema: &'static str,
     /// The configuration's name.
     pub name: String,
     /// "CLF-CBF-QP" or "CLF-QP".
     pub controller: &'static str,
+    /// Every step asked for was walked and every physical check held.
+    pub walked: bool,
     /// Steps asked for.
     pub steps_requested: usize,
     /// Impacts reached.
     pub steps_completed: usize,
     /// Simulated time, s.
     pub duration_s: f64,
-    /// null, or the failure the physics named.
-    pub failure: Option<Value>,
-    /// Smallest h − k of each CBF over the run (negative: its safe set was left).
-    pub min_cbf_margin: Value,
-    /// Largest relative difference in ū between qp-lite and Clarabel over every QP.
-    pub max_qp_deviation_vs_clarabel: Option<f64>,
-    /// What the Clarabel comparison covered.
-    pub clarabel: Value,
+    /// null, or the physical check that failed.
+    pub failure: Option<FailureRecord>,
+    /// Smallest h − k of each CBF.
+    pub min_cbf_margin: BarrierMargins,
+    /// Ticks on which each barrier's row was in the QP that produced the torques (with the
+    /// barriers on, every tick whose barrier could be evaluated).
+    pub cbf_enforced_ticks: BarrierTicks,
+    /// Ticks on which each barrier's row was binding (in the solution's active set).
+    pub cbf_binding_ticks: BarrierTicks,
+    /// The Clarabel comparison.
+    pub clarabel: ClarabelCoverage,
     /// Most active-set changes in one tick.
     pub max_qp_iterations: u32,
     /// Ticks whose CLF-CBF-QP was not solved (the barriers then gave way, or neither QP
     /// solved and the torques were held).
     pub infeasible_ticks: usize,
     /// Ticks by status.
-    pub tick_statuses: Value,
-    /// Ticks on which each barrier's row was in the QP (enforced).
-    pub cbf_active_ticks: Value,
-    /// Ticks on which each barrier's row was binding (in the solution's active set).
-    pub cbf_binding_ticks: Value,
-    /// Largest relaxation δ₁, δ₂, δ₃.
-    pub max_relaxation: [f64; 3],
-    /// The six joint angles of q0, θ_sa … θ_nsa.
-    pub q0: [f64; JOINTS],
-    /// The six joint rates of q̇0.
-    pub qdot0: [f64; JOINTS],
-    /// Every value used.
-    pub parameters: Value,
-    /// What differs from the thesis, and why.
+    pub tick_statuses: TickStatuses,
+    /// Largest relaxation of each CLF.
+    pub max_relaxation: Relaxations,
+    /// The joint angles the walk started from, rad.
+    pub q0_rad: JointValues,
+    /// The joint rates it started with, rad/s.
+    pub qdot0_rad_per_s: JointValues,
+    /// Every value used, as a configuration file writes it: this block (or the whole
+    /// summary.json) passed as `walk --config` walks this walk again.
+    pub parameters: Config,
+    /// Where the configuration came from.
+    pub sources: Sources,
+    /// One row per parameter whose value is not the thesis's own.
     pub changed_from_thesis: Vec<Change>,
     /// One entry per completed step.
     pub steps: Vec<StepSummary>,
-    /// What a run adds to the walk's own figures (the host-in-the-loop run's comparison
-    /// with the host); empty for `walk`, and then absent from `summary.json`.
-    #[serde(flatten)]
-    pub extra: serde_json::Map<String, Value>,
+    /// The sweep run this walk repeats (`walk --sweep-run`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sweep_run: Option<SweepRun>,
+    /// The firmware against the host (`hil`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hil: Option<HilSummary>,
 }
 
-fn joints(q: &Coordinates) -> [f64; JOINTS] {
-    core::array::from_fn(|i| q[index::JOINT_START + i])
-}
-
-fn parameters_json(settings: &WalkSettings) -> Value {
-    let p = &settings.controller;
-    let m = &settings.model;
-    let gait = &p.gait;
-    let alpha = |i: usize| gait.outputs[i].alpha.to_vec();
-    json!({
-        "model": {
-            "name": "AMBER3 flat-foot data (stand-in for AMBER2)",
-            "foot": { "mass": m.foot.mass, "toe": m.foot.toe, "heel": m.foot.heel,
-                      "ankle_height": m.foot.ankle_height, "com_forward": m.foot.com_forward,
-                      "com_below_ankle": m.foot.com_below_ankle, "inertia": m.foot.inertia },
-            "calf": { "mass": m.calf.mass, "length": m.calf.length,
-                      "com_from_lower_joint": m.calf.com_from_lower_joint, "inertia": m.calf.inertia },
-            "thigh": { "mass": m.thigh.mass, "length": m.thigh.length,
-                       "com_from_lower_joint": m.thigh.com_from_lower_joint, "inertia": m.thigh.inertia },
-            "torso": { "mass": m.torso.mass, "com_above_hip": m.torso.com_above_hip,
-                       "inertia": m.torso.inertia },
-            "gravity": m.gravity,
-        },
-        "gait": {
-            "v_hip": gait.v_hip, "step_time": gait.step_time,
-            "alpha_sk": alpha(0), "alpha_nsk": alpha(1), "alpha_nsl": alpha(2),
-            "alpha_tor": alpha(3), "alpha_nsf": alpha(4),
-        },
-        "boundaries": { "lower_abcd": p.boundaries.lower.to_vec(),
-                        "upper_abc": p.boundaries.upper.to_vec() },
-        "barriers": { "v_max": p.barriers.v_max,
-                      "gamma_vmax_fl_fu_sk_nsl": p.barriers.gamma.to_vec(),
-                      "c_nsl": p.barriers.c_nsl, "k_nsl": p.barriers.k_nsl },
-        "clf": { "epsilon": p.clf.res_clf.epsilon, "rate": p.clf.res_clf.rate,
-                 "state_weight_q": p.clf.state_weight.to_vec(),
-                 "relaxation_weight_p": p.clf.relaxation_weight.to_vec() },
-        "contact": { "mu_k": p.contact.friction, "cop_margin": p.contact.cop_margin, "min_normal_force": p.contact.min_normal_force },
-        "torque_limit": p.torque_limit,
-        "actuation_delay": p.actuation_delay,
-        "mode": p.mode.label(),
-        "qp": { "max_iterations": p.qp.max_iterations,
-                "feasibility_tolerance": p.qp.feasibility_tolerance },
-        "simulation": { "control_rate_hz": settings.clock.rate, "rk4_substeps": settings.clock.substeps,
-                        "steps": settings.steps, "plant_friction": 0.8,
-                        "resample_at_impact": settings.resample_at_impact },
-    })
-}
-
-pub(super) fn summarise(
-    settings: &WalkSettings,
-    model: &BipedModel,
-    initial: &InitialCondition,
-    trajectory: &Trajectory,
-    ticks: &[TickLog],
-) -> WalkSummary {
+fn steps(model: &BipedModel, trajectory: &Trajectory) -> Vec<StepSummary> {
     let foot = model.parameters().foot;
     let mut steps = Vec::new();
     let mut step_start = 0.0;
@@ -272,7 +385,7 @@ pub(super) fn summarise(
                 sk.swing_foot.heel.y.min(sk.swing_foot.toe.y)
             })
             .fold(f64::INFINITY, f64::min);
-        let [lx, lz, _] = impact.impulse;
+        let [lx, lz, lm] = impact.impulse;
         steps.push(StepSummary {
             step: k,
             duration_s: duration,
@@ -289,96 +402,86 @@ pub(super) fn summarise(
                 .map(|s| s.wrench.horizontal.abs() / s.wrench.vertical)
                 .fold(0.0, f64::max),
             impact_friction_ratio: lx.abs() / lz,
-            impact_normal_impulse: lz,
+            impact_normal_impulse_ns: lz,
+            impact_cop_m: (lm - foot.ankle_height * lx) / lz,
             min_swing_clearance_m: clearance,
-            peak_torque_nm: core::array::from_fn(|j| {
+            peak_torque_nm: JointValues::new(core::array::from_fn(|j| {
                 samples
                     .iter()
                     .map(|s| s.torques[j].abs())
                     .fold(0.0, f64::max)
-            }),
+            })),
         });
         step_start = impact.t;
     }
-    let failure = match trajectory.outcome {
-        Outcome::Completed => None,
-        Outcome::Failed(f) => Some(json!({
-            "kind": f.kind.name(),
-            "t_s": f.t,
-            "step": f.step,
-            "description": f.kind.to_string(),
-        })),
-    };
-    let mut margins = serde_json::Map::new();
-    let mut active = serde_json::Map::new();
-    let mut binding = serde_json::Map::new();
-    for barrier in Barrier::ALL {
-        let i = barrier as usize;
-        let smallest = ticks
-            .iter()
-            .map(|t| t.report.barriers[i].margin)
-            .filter(|m| m.is_finite())
-            .fold(f64::INFINITY, f64::min);
-        margins.insert(barrier.name().into(), json!(smallest));
-        let count = ticks
-            .iter()
-            .filter(|t| t.report.barriers[i].enforced)
-            .count();
-        active.insert(barrier.name().into(), json!(count));
-        let binding_count = ticks
-            .iter()
-            .filter(|t| t.report.barriers[i].binding)
-            .count();
-        binding.insert(barrier.name().into(), json!(binding_count));
-    }
-    let checks: Vec<&OracleCheck> = ticks.iter().flat_map(|t| &t.checks).collect();
-    let max_deviation = settings.cross_check.then(|| {
-        checks
-            .iter()
-            .filter_map(|c| c.deviation)
-            .fold(0.0, f64::max)
-    });
-    let status_count = |name: &str| {
+    steps
+}
+
+fn margins(ticks: &[TickLog]) -> BarrierMargins {
+    let smallest = |b: Barrier| {
         ticks
             .iter()
-            .filter(|t| t.report.status.name() == name)
-            .count()
+            .map(|t| t.report.barriers[b as usize].margin)
+            .filter(|m| m.is_finite())
+            .reduce(f64::min)
     };
-    let mut held_by_fault = serde_json::Map::new();
-    for tick in ticks {
-        if let TickStatus::Held(fault) = tick.report.status {
-            let count = held_by_fault.entry(fault.name()).or_insert(json!(0));
-            *count = json!(count.as_u64().unwrap_or(0) + 1);
-        }
+    BarrierMargins {
+        cbf1_hip_velocity_mps: smallest(Barrier::HipVelocity),
+        cbf2_foot_above_lower_m: smallest(Barrier::FootAboveLower),
+        cbf3_foot_below_upper_m: smallest(Barrier::FootBelowUpper),
+        cbf4_stance_knee_rad: smallest(Barrier::StanceKnee),
+        cbf5_swing_slope_rad: smallest(Barrier::SwingSlope),
     }
-    let max_relaxation = core::array::from_fn(|i| {
+}
+
+fn coverage(checked: bool, ticks: &[TickLog]) -> ClarabelCoverage {
+    let checks: Vec<&OracleCheck> = ticks.iter().flat_map(|t| &t.checks).collect();
+    let count = |f: &dyn Fn(&OracleCheck) -> bool| checks.iter().filter(|c| f(c)).count();
+    ClarabelCoverage {
+        checked,
+        qps_checked: checks.len(),
+        compared: count(&|c| c.deviation.is_some()),
+        status_disagreements: count(&|c| c.statuses_agree == Some(false)),
+        reference_unsolved_at_both_tolerances: count(&|c| c.statuses_agree.is_none()),
+        reference_failed_compared_at_default_tolerance: count(&|c| c.reference_failed),
+        over_agreement_threshold: count(&|c| c.deviation.is_some_and(|d| d > AGREEMENT)),
+        max_relative_difference_in_inputs: checked
+            .then(|| checks.iter().filter_map(|c| c.deviation).reduce(f64::max))
+            .flatten(),
+    }
+}
+
+pub(super) fn summarise(
+    settings: &WalkSettings,
+    model: &BipedModel,
+    initial: &InitialCondition,
+    trajectory: &Trajectory,
+    ticks: &[TickLog],
+) -> WalkSummary {
+    let max_relaxation = |i: usize| {
         ticks
             .iter()
             .filter_map(|t| t.report.relaxations.map(|d| d[i]))
             .fold(0.0, f64::max)
-    });
+    };
+    let config = settings.config();
+    let failure = match &trajectory.outcome {
+        Outcome::Completed => None,
+        Outcome::Failed(f) => Some(FailureRecord::from(f)),
+    };
     WalkSummary {
+        schema: SCHEMA,
         name: settings.name.clone(),
         controller: settings.controller.mode.label(),
+        walked: failure.is_none() && trajectory.impacts.len() >= settings.steps,
         steps_requested: settings.steps,
         steps_completed: trajectory.impacts.len(),
         duration_s: trajectory.end_time,
         failure,
-        min_cbf_margin: Value::Object(margins),
-        max_qp_deviation_vs_clarabel: max_deviation,
-        clarabel: if settings.cross_check {
-            json!({
-                "qps_solved_by_qp_lite_and_checked": checks.len(),
-                "compared": checks.iter().filter(|c| c.deviation.is_some()).count(),
-                "status_disagreements": checks.iter().filter(|c| c.statuses_agree == Some(false)).count(),
-                "reference_unsolved_at_both_tolerances": checks.iter().filter(|c| c.statuses_agree.is_none()).count(),
-                "reference_failed_compared_at_default_tolerance":
-                    checks.iter().filter(|c| c.reference_failed).count(),
-                "over_1e-6": checks.iter().filter(|c| c.deviation.is_some_and(|d| d > AGREEMENT)).count(),
-            })
-        } else {
-            json!("not checked (--no-clarabel)")
-        },
+        min_cbf_margin: margins(ticks),
+        cbf_enforced_ticks: BarrierTicks::count(ticks, |b| b.enforced),
+        cbf_binding_ticks: BarrierTicks::count(ticks, |b| b.binding),
+        clarabel: coverage(settings.cross_check, ticks),
         max_qp_iterations: ticks
             .iter()
             .map(|t| t.report.qp_iterations)
@@ -393,25 +496,35 @@ pub(super) fn summarise(
                 )
             })
             .count(),
-        tick_statuses: json!({
-            "solved": status_count("solved"),
-            "solved_without_barriers": status_count("solved_without_barriers"),
-            "held": status_count("held"),
-            "held_by_fault": held_by_fault,
-        }),
-        cbf_active_ticks: Value::Object(active),
-        cbf_binding_ticks: Value::Object(binding),
-        max_relaxation,
-        q0: joints(&initial.q),
-        qdot0: joints(&initial.qd),
-        parameters: parameters_json(settings),
-        changed_from_thesis: settings.changed_from_thesis.clone(),
-        steps,
-        extra: settings
-            .sweep_run
-            .as_ref()
-            .and_then(|run| serde_json::to_value(run).ok())
-            .map(|run| serde_json::Map::from_iter([("sweep_run".to_owned(), run)]))
-            .unwrap_or_default(),
+        tick_statuses: TickStatuses::count(ticks),
+        max_relaxation: Relaxations {
+            delta1_hip_velocity: max_relaxation(0),
+            delta2_joint_outputs: max_relaxation(1),
+            delta3_swing_foot_angle: max_relaxation(2),
+        },
+        q0_rad: JointValues::of(&initial.q),
+        qdot0_rad_per_s: JointValues::of(&initial.qd),
+        sources: sources(&settings.provenance, &config),
+        changed_from_thesis: thesis::changes(
+            &config,
+            &settings.provenance,
+            settings.start.is_none(),
+        ),
+        parameters: config,
+        steps: steps(model, trajectory),
+        sweep_run: settings.sweep_run.clone(),
+        hil: None,
+    }
+}
+
+fn sources(provenance: &Provenance, config: &Config) -> Sources {
+    Sources {
+        files: provenance
+            .files
+            .iter()
+            .map(|f| f.display().to_string())
+            .collect(),
+        urdf: provenance.urdf.as_ref().map(|u| u.display().to_string()),
+        model: provenance.model_source(config),
     }
 }
