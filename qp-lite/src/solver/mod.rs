@@ -3,36 +3,44 @@
 //! This module owns the algorithm and its scratch memory. The data layout lives in
 //! [`problem`](crate::problem), the reported outcome in [`status`](crate::status).
 //!
+//! Its `mod.rs` holds the public [`Solver`] and [`Solution`], the layout of the scratch
+//! memory, and [`Solver::solve`], which runs the stages below in order. Each stage names the
+//! file of `src/solver/` that holds it, as a further `impl Solver` block.
+//!
 //! # How a solve goes
 //!
-//! 1. **Equilibrate.** Variables are scaled by `D = diag(1/√H_jj)` and each constraint row by
-//!    the inverse of its norm, so weights spanning 1e-5..1e10 become a unit diagonal.
-//! 2. **Make the Hessian definite, exactly.** H may be only semi-definite; it is the
-//!    equalities that make the problem strictly convex. On the set `A_eq x = b_eq` the cost
-//!    `½xᵀ(H + ρA_eqᵀA_eq)x + (f − ρA_eqᵀb_eq)ᵀx` differs from the original by a constant, so
-//!    both have the same minimiser and the same multipliers, and `H + ρA_eqᵀA_eq` is positive
-//!    definite exactly when H is positive definite on the null space of A_eq. This is an
-//!    augmented Lagrangian, not a regularisation: the answer does not move. H̄ = LLᵀ is not
-//!    factored by Cholesky: one Gaussian elimination on `[H̄ | I]` gives H̄ = L̂DL̂ᵀ and L̂⁻¹
-//!    together, so `L⁻ᵀ = L̂⁻ᵀD^{-1/2}` costs whole-row axpys and one division per pivot.
-//! 3. **Goldfarb–Idnani.** The equalities are imposed first (as the block of step 4) and
-//!    never dropped; then the most violated inequality is added, dropping active ones whose
+//! 1. **Equilibrate** (`equilibrate.rs`). Variables are scaled by `D = diag(1/√H_jj)` and
+//!    each constraint row by the inverse of its norm, so weights spanning 1e-5..1e10 become a
+//!    unit diagonal.
+//! 2. **Make the Hessian definite, exactly** (`hessian.rs`). H may be only semi-definite; it
+//!    is the equalities that make the problem strictly convex. On the set `A_eq x = b_eq` the
+//!    cost `½xᵀ(H + ρA_eqᵀA_eq)x + (f − ρA_eqᵀb_eq)ᵀx` differs from the original by a
+//!    constant, so both have the same minimiser and the same multipliers, and
+//!    `H + ρA_eqᵀA_eq` is positive definite exactly when H is positive definite on the null
+//!    space of A_eq. This is an augmented Lagrangian, not a regularisation: the answer does
+//!    not move. H̄ = LLᵀ is not factored by Cholesky: one Gaussian elimination on `[H̄ | I]`
+//!    gives H̄ = L̂DL̂ᵀ and L̂⁻¹ together, so `L⁻ᵀ = L̂⁻ᵀD^{-1/2}` costs whole-row axpys and
+//!    one division per pivot.
+//! 3. **Goldfarb–Idnani** (`iterate.rs`, with the violation scan; the factor updates in
+//!    `factors.rs`). The equalities are imposed first (as the block of step 4) and never
+//!    dropped; then the most violated inequality is added, dropping active ones whose
 //!    multiplier would turn negative. The factors `J = L⁻ᵀQ` and `R` are updated in O(N²)
 //!    per change: one Householder reflection per addition (a single square root on the
 //!    critical path), Givens rotations per removal. The dual objective rises strictly with
 //!    every non-zero step, so the method terminates; the iteration cap makes the worst case
 //!    explicit.
-//! 4. **Warm start.** The equalities and the previous active set are imposed as one block:
-//!    each independent row is appended to the factors, then x and the multipliers come from
-//!    `t = Jᵀf̄` and two triangular solves (no violation scans, no intermediate steps, and no
-//!    unconstrained minimiser for the answer to cancel against). Constraints whose
-//!    multiplier came out negative are released one by one along the exact parametric path,
-//!    and step 3 continues from there.
-//! 5. **Refine and check.** x and the multipliers are recomputed from the final active set
-//!    against the unfactored data (one Newton step on its optimality conditions), then
-//!    primal and dual feasibility are checked; a pass that fails the check continues.
-//!    Primal feasibility is the caller's: `a·x − b ≤ τ(‖a‖ + |b|)` in unscaled units, read
-//!    in the scaled ones through each row's scale (see `in_threshold`).
+//! 4. **Warm start** (`warm_start.rs`). The equalities and the previous active set are
+//!    imposed as one block: each independent row is appended to the factors, then x and the
+//!    multipliers come from `t = Jᵀf̄` and two triangular solves (no violation scans, no
+//!    intermediate steps, and no unconstrained minimiser for the answer to cancel against).
+//!    Constraints whose multiplier came out negative are released one by one along the exact
+//!    parametric path, and step 3 continues from there.
+//! 5. **Refine and check** (`refine.rs`, with the answer in the caller's units). x and the
+//!    multipliers are recomputed from the final active set against the unfactored data (one
+//!    Newton step on its optimality conditions), then primal and dual feasibility are
+//!    checked; a pass that fails the check continues. Primal feasibility is the caller's:
+//!    `a·x − b ≤ τ(‖a‖ + |b|)` in unscaled units, read in the scaled ones through each row's
+//!    scale (see `in_threshold`).
 //!
 //! The code is written for latency as much as for operation count: at N = 12 a solve is a
 //! chain of short reductions, so dot products keep four partial sums and divisions on the
