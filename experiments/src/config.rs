@@ -583,6 +583,13 @@ impl Config {
     /// Every range check of the controller, the model and the clock, with the field's name
     /// as the file writes it.
     pub fn validate(&self) -> Result<(), ParameterError> {
+        // The name goes into CSV headers, SVG captions and file headers: one printable line.
+        ParameterError::require(
+            "name",
+            self.name.chars().count() as f64,
+            !self.name.chars().any(char::is_control) && self.name.chars().count() <= 200,
+            "one line of at most 200 printable characters (no control characters)",
+        )?;
         let rename = |e: ParameterError, name: &'static str| ParameterError { name, ..e };
         let walking = self.walking_parameters()?;
         walking

@@ -62,19 +62,19 @@ pub enum RunError {
     #[error(transparent)]
     Plot(#[from] PlotError),
     /// The gait refit found no gait, or its result does not verify.
-    #[error("fit-gait: {0}")]
+    #[error(transparent)]
     Fit(#[from] FitError),
     /// The limit cycle's analysis found no fixed point.
-    #[error("poincare: {0}")]
+    #[error(transparent)]
     Poincare(#[from] PoincareError),
     /// The host-in-the-loop link (QEMU, the firmware ELF, the frames) failed.
-    #[error("hil: {0}")]
+    #[error(transparent)]
     Hil(#[from] HilError),
     /// A configuration the firmware does not run was given to the host-in-the-loop run.
-    #[error("hil: {0}")]
+    #[error(transparent)]
     FirmwareConfiguration(#[from] ConfigurationMismatch),
     /// A sweep's records or parts do not belong together.
-    #[error("sweep: {0}")]
+    #[error(transparent)]
     Sweep(#[from] SweepError),
 }
 

@@ -6,6 +6,7 @@
 //! through [`crate::output`]).
 
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -32,6 +33,25 @@ pub enum PlotError {
 }
 
 type Drawn = Result<(), Box<dyn std::error::Error + Send + Sync>>;
+
+/// `text` as SVG character data: `&`, `<`, `>` and quotes escaped, so a configuration's name
+/// cannot break the document (plotters escapes its own text; the hand-written SVGs call
+/// this).
+#[must_use]
+pub fn xml_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
 
 /// One curve of a plot.
 pub struct Series<'a> {
@@ -137,7 +157,7 @@ pub fn panel_grid(title: &str, panels: &[Panel<'_>], columns: usize) -> Result<S
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| failed(e.into()))?;
         let body = root
-            .titled(title, ("sans-serif", 24))
+            .titled(title, ("sans-serif", fitting_font(title, size.0, 24)))
             .map_err(|e| failed(e.into()))?;
         let cells = body.split_evenly((rows, columns));
         for (panel, cell) in panels.iter().zip(cells.iter()) {
@@ -200,13 +220,21 @@ where
         title.to_owned()
     };
     let pad = 0.06 * (y_max - y_min).max(1e-9);
+    let labelled = series.iter().any(|s| !s.label.is_empty());
+    let (legend_at, headroom) = if labelled {
+        legend_place(series, [x_min, x_max], [y_min - pad, y_max + pad])
+    } else {
+        (SeriesLabelPosition::UpperRight, 0.0)
+    };
+    let top = y_max + pad + headroom * (y_max - y_min + 2.0 * pad);
     area.fill(&WHITE)?;
+    let font = fitting_font(&caption, area.dim_in_pixel().0, font);
     let mut chart = ChartBuilder::on(area)
         .caption(caption, ("sans-serif", font))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
-        .build_cartesian_2d(x_min..x_max, (y_min - pad)..(y_max + pad))?;
+        .build_cartesian_2d(x_min..x_max, (y_min - pad)..top)?;
     chart
         .configure_mesh()
         .x_desc(x_label)
@@ -214,7 +242,6 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .max_light_lines(1)
         .draw()?;
-    let mut labelled = false;
     for s in series {
         let points = s
             .points
@@ -229,9 +256,16 @@ where
             chart.draw_series(LineSeries::new(points, style))?
         };
         if !s.label.is_empty() {
-            labelled = true;
+            // The legend's sample is drawn as the curve is: dashed for a dashed one.
+            let dashed = s.dashed;
             drawn.label(s.label).legend(move |(x, y)| {
-                PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2))
+                let sample = [(x, y), (x + 24, y)];
+                let style = color.stroke_width(if dashed { 1 } else { 2 });
+                if dashed {
+                    DashedPathElement::new(sample, 6, 4, style).into_dyn()
+                } else {
+                    PathElement::new(sample, style).into_dyn()
+                }
             });
         }
     }
@@ -240,10 +274,77 @@ where
             .configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend_at)
             .draw()?;
     }
     Ok(())
+}
+
+/// A font size, at most `largest`, at which `text` fits in `width` pixels (sans-serif
+/// averages about 0.55 of its size per character).
+fn fitting_font(text: &str, width: u32, largest: u32) -> u32 {
+    let chars = text.chars().count().max(1) as f64;
+    let fits = (f64::from(width) * 0.94 / (0.55 * chars)).floor() as u32;
+    fits.clamp(9, largest)
+}
+
+/// Where the legend goes: the corner of the plot whose region (a third of the width by a
+/// third of the height) the curves cross least, counted on a 12 × 12 grid with each curve's
+/// segments traced through it. When every corner is crossed, the plot gets headroom above
+/// its data (the second value: the fraction of the data's height to add on top) and the
+/// legend the upper right, above the data.
+fn legend_place(series: &[Series<'_>], x: [f64; 2], y: [f64; 2]) -> (SeriesLabelPosition, f64) {
+    const GRID: usize = 12;
+    let (width, height) = (x[1] - x[0], y[1] - y[0]);
+    let mut occupied = [[false; GRID]; GRID];
+    let cell = |px: f64, py: f64| {
+        let cx = (((px - x[0]) / width) * GRID as f64).clamp(0.0, GRID as f64 - 1.0) as usize;
+        let cy = (((py - y[0]) / height) * GRID as f64).clamp(0.0, GRID as f64 - 1.0) as usize;
+        (cx, cy)
+    };
+    for s in series {
+        let finite: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|(a, b)| a.is_finite() && b.is_finite())
+            .collect();
+        for pair in finite.windows(2) {
+            let [(x0, y0), (x1, y1)] = [pair[0], pair[1]];
+            for k in 0..=8 {
+                let f = f64::from(k) / 8.0;
+                let (cx, cy) = cell(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+                occupied[cx][cy] = true;
+            }
+        }
+        if let [(px, py)] = finite[..] {
+            let (cx, cy) = cell(px, py);
+            occupied[cx][cy] = true;
+        }
+    }
+    let third = GRID / 3;
+    let busy = |right: bool, top: bool| {
+        let xs = if right { GRID - third..GRID } else { 0..third };
+        let ys = if top { GRID - third..GRID } else { 0..third };
+        xs.flat_map(|cx| ys.clone().map(move |cy| (cx, cy)))
+            .filter(|&(cx, cy)| occupied[cx][cy])
+            .count()
+    };
+    let corners = [
+        (SeriesLabelPosition::UpperRight, busy(true, true)),
+        (SeriesLabelPosition::UpperLeft, busy(false, true)),
+        (SeriesLabelPosition::LowerRight, busy(true, false)),
+        (SeriesLabelPosition::LowerLeft, busy(false, false)),
+    ];
+    let (best, crossed) = corners
+        .into_iter()
+        .min_by_key(|(_, n)| *n)
+        .unwrap_or((SeriesLabelPosition::UpperRight, 0));
+    if crossed == 0 {
+        (best, 0.0)
+    } else {
+        (SeriesLabelPosition::UpperRight, 0.45)
+    }
 }
 
 /// One group of bars in a [`bar_chart`]: a legend entry and one value per category.
@@ -278,7 +379,9 @@ pub fn bar_chart(
         });
     }
     let rows = categories.len();
-    let height = 90 + 22 * (groups.len() as u32 + 1) * rows as u32;
+    // Below the bars, a strip for the legend: one entry per group, in two columns.
+    let legend = 20 * groups.len().div_ceil(2) as u32 + 16;
+    let height = 90 + 22 * (groups.len() as u32 + 1) * rows as u32 + legend;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (1000, height)).into_drawing_area();
@@ -301,6 +404,30 @@ where
 {
     area.fill(&WHITE)?;
     let rows = categories.len();
+    let legend_height = 20 * groups.len().div_ceil(2) as u32 + 16;
+    let (width, height) = area.dim_in_pixel();
+    let (area, legend) = area.split_vertically(height.saturating_sub(legend_height));
+    // The legend sits under the bars, never over them.
+    for (g, group) in groups.iter().enumerate() {
+        let column = (g % 2) as i32;
+        let x = 340 + column * ((width as i32 - 340) / 2);
+        let y = 6 + 20 * (g / 2) as i32;
+        let style = if group.outline {
+            group.color.stroke_width(2)
+        } else {
+            group.color.filled()
+        };
+        legend.draw(&Rectangle::new([(x, y), (x + 14, y + 10)], style))?;
+        legend.draw(&Text::new(
+            group.label.to_owned(),
+            (x + 20, y + 5),
+            ("sans-serif", 13)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+    }
+    let area = &area;
     // Row r spans [r, r + 1) on the y axis, drawn top-down; its bars share 80 % of it.
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 18))
@@ -339,10 +466,7 @@ where
             let top = r as f64 + 0.1 + g as f64 * band;
             Rectangle::new([(0.0, top), (v.clamp(0.0, x_max), top + band * 0.9)], style)
         });
-        chart
-            .draw_series(bars)?
-            .label(group.label)
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], style));
+        chart.draw_series(bars)?;
         let values = group.values.iter().enumerate().map(move |(r, &v)| {
             let centre = r as f64 + 0.1 + (g as f64 + 0.45) * band;
             Text::new(
@@ -356,11 +480,5 @@ where
         });
         chart.draw_series(values)?;
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()?;
     Ok(())
 }

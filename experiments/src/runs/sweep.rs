@@ -163,7 +163,8 @@ impl Condition {
                 format!("encoders {counts}/rev, σ_q = {angle_noise} rad, σ_q̇ = {rate_noise} rad/s")
             }
             Self::Delay { ticks, known } => format!(
-                "{ticks} tick(s) of delay, {}",
+                "{ticks} {} of delay, {}",
+                if *ticks == 1 { "tick" } else { "ticks" },
                 if *known {
                     "the controller told"
                 } else {
@@ -1201,7 +1202,10 @@ fn figure(rows: &[TableRow]) -> Result<String, PlotError> {
         })
         .collect();
     bar_chart(
-        &format!("Robustness sweep: fraction of {runs} runs per bar that walk every step"),
+        &format!(
+            "Robustness sweep: fraction of {runs} {} per bar that walk every step",
+            if runs == 1 { "run" } else { "runs" }
+        ),
         "fraction of runs walking every step",
         &labels,
         &bars,

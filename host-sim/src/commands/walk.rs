@@ -8,7 +8,7 @@ use experiments::runs::walk::{self, WalkRun, WalkSettings};
 use plant::Outcome;
 
 use crate::args::{self, ConfigArgs, OutArgs, StepsArgs};
-use crate::commands::{walk_settings, wrote};
+use crate::commands::{plural, walk_settings, wrote};
 use crate::error::{CliError, UsageError};
 
 /// The walk's options.
@@ -78,8 +78,12 @@ pub fn walk_into(settings: &WalkSettings, out: &std::path::Path) -> Result<WalkR
 pub fn report(run: &WalkRun, tail: &str) {
     let s = &run.summary;
     println!(
-        "{} ({}): {} of {} steps in {:.3} s simulated {tail}",
-        s.name, s.controller, s.steps_completed, s.steps_requested, s.duration_s
+        "{} ({}): {} of {} in {:.3} s simulated {tail}",
+        s.name,
+        s.controller,
+        s.steps_completed,
+        plural(s.steps_requested, "step"),
+        s.duration_s
     );
     match run.trajectory.outcome {
         Outcome::Failed(failure) => println!("failure: {failure}"),

@@ -20,7 +20,7 @@
 //! (steps, control rate, sub-steps) are the host's and may differ.
 
 use std::fmt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use controller::biped::{BipedParameters, JOINTS, Torques};
 use controller::protocol::{ControlStatus, Reply, State, TickCost};
@@ -351,11 +351,22 @@ fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
     }
 }
 
-/// The ELF the documented build command produces, from this checkout.
+/// Where the documented build command puts the firmware ELF, relative to a checkout.
+const ELF: &str = "firmware/target/thumbv7em-none-eabihf/release/firmware";
+
+/// The ELF the documented build command produces: in the checkout that holds the current
+/// directory (the nearest ancestor with `firmware/Cargo.toml`), else in the one this
+/// program was built from.
 #[must_use]
 pub fn default_elf() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../firmware/target/thumbv7em-none-eabihf/release/firmware")
+    let checkout = std::env::current_dir().ok().and_then(|dir| {
+        dir.ancestors()
+            .find(|d| d.join("firmware/Cargo.toml").is_file())
+            .map(Path::to_path_buf)
+    });
+    checkout
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."))
+        .join(ELF)
 }
 
 /// What the per-part figures look like on the terminal.

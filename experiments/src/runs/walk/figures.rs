@@ -200,7 +200,7 @@ impl WalkRun {
                 series: vec![
                     Series::solid("CoP", &cop, colors::ACTUAL),
                     Series::dashed("toe", &toe, colors::BOUND),
-                    Series::dashed("heel", &heel, colors::BOUND),
+                    Series::dashed("heel", &heel, colors::SECOND),
                 ],
             },
             Panel {

@@ -14,7 +14,7 @@ use controller::nalgebra::Vector2;
 use controller::walking::BoundaryFunctions;
 use plant::Sample;
 
-use crate::plot::{Panel, PlotError, Series, panel_grid};
+use crate::plot::{Panel, PlotError, Series, panel_grid, xml_text};
 
 /// What the figures draw: the model, the plant's samples (one per control tick, in order)
 /// and the walk's name and steps for the captions.
@@ -122,8 +122,9 @@ impl Frame {
         format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w:.0}\" height=\"{h:.0}\" viewBox=\"0 0 {w:.0} {h:.0}\">\
              <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\
-             <text x=\"10\" y=\"{:.0}\" font-family=\"sans-serif\" font-size=\"15\">{caption}</text>",
-            self.height + 28.0
+             <text x=\"10\" y=\"{:.0}\" font-family=\"sans-serif\" font-size=\"15\">{}</text>",
+            self.height + 28.0,
+            xml_text(caption)
         )
     }
 
@@ -189,13 +190,20 @@ pub fn gait_tiles(
         .map(|k| ticks[(k * (ticks.len() - 1)) / (tiles - 1)])
         .collect();
     let spacing = 0.5;
+    // A swing foot reaches a step length and a foot ahead of its tile's stance ankle: room
+    // for it beyond the last tile (and behind the first).
+    let reach = 0.2;
     let frame = Frame::new(
-        [-spacing / 2.0, spacing * (tiles as f64 - 0.5)],
+        [
+            -spacing / 2.0 - reach,
+            spacing * (tiles as f64 - 0.5) + reach,
+        ],
         [-0.05, 1.2],
         300.0,
     );
     let mut svg = frame.open(&format!(
-        "Fig. 5.5: step {step} of {} in {tiles} tiles over {:.3} s (blue: stance leg and torso, red: swing leg)",
+        "Fig. 5.5: the {} step of {} in {tiles} tiles over {:.3} s (blue: stance leg and torso, red: swing leg)",
+        ordinal(step + 1),
         run.name,
         chosen.last().map_or(0.0, |t| t.t) - chosen[0].t,
     ));
@@ -222,6 +230,18 @@ pub fn gait_tiles(
     }
     svg.push_str("</svg>\n");
     Ok(svg)
+}
+
+/// 1st, 2nd, 3rd, 4th, …, 11th, 12th, 13th, …, 21st.
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
 }
 
 /// An animated SVG of the walk at `fps` frames per second (SMIL: each frame a group shown
