@@ -5,7 +5,7 @@
 //! | 0 | done: the command did what it was asked (a walk walked every step asked of it) |
 //! | 1 | the run could not finish, or a check it makes failed (the files it wrote are named) |
 //! | 2 | a usage error: a bad option, value, file or combination; nothing was written |
-//! | 3 | a walk ran and wrote its files, but the robot fell: `summary.json`'s `failure` says how |
+//! | 3 | a walk ran and wrote its files, but did not walk every step: the robot fell or a physical check failed, and `summary.json`'s `failure` says which |
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -31,8 +31,8 @@ pub enum CliError {
     /// The run finished but a check it makes failed (exit code 1).
     #[error("{0}")]
     Check(CheckFailed),
-    /// The walk ran and wrote its files, but the robot fell (exit code 3).
-    #[error("the robot fell: {0}")]
+    /// The walk ran and wrote its files, but did not walk (exit code 3).
+    #[error("did not walk: {0}")]
     Fell(Failure),
 }
 
@@ -121,7 +121,7 @@ pub fn exit(command: &str, result: Result<(), CliError>) -> ExitCode {
             }
         }
         CliError::Fell(failure) => {
-            eprintln!("host-sim {command}: the robot fell: {failure}");
+            eprintln!("host-sim {command}: did not walk: {failure}");
         }
         _ => eprintln!("host-sim {command}: {error}"),
     }

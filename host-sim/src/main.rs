@@ -1,7 +1,7 @@
 //! `host-sim`: the command line of the AMBER2 host simulation. Every value is checked by
 //! its parser before anything runs; the runs are the `experiments` library's. How a command
 //! ends is one table of exit codes ([`error`]): 0 done, 1 the run failed, 2 a usage error
-//! (nothing written), 3 the robot fell (its files written).
+//! (nothing written), 3 the walk did not walk every step (its files written).
 
 mod args;
 mod commands;
@@ -17,7 +17,7 @@ use clap::Parser;
     name = "host-sim",
     version,
     about = "Host-side tools for the AMBER2 CLF-CBF-QP controller",
-    after_help = "Exit codes: 0 done (a walk walked every step); 1 the run could not finish or a check failed; 2 a usage error (nothing written); 3 a walk ran and wrote its files, but the robot fell."
+    after_help = "Exit codes: 0 done (a walk walked every step); 1 the run could not finish or a check failed; 2 a usage error (nothing written); 3 a walk ran and wrote its files but did not walk every step (the robot fell or a physical check failed; summary.json's failure says which)."
 )]
 pub struct Cli {
     #[command(subcommand)]

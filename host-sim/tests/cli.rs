@@ -339,7 +339,7 @@ fn walk_sweep_run_takes_a_record_key() {
     // A fall is exit code 3, with every file written.
     assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
     assert!(
-        stderr(&output).contains("the robot fell"),
+        stderr(&output).contains("did not walk"),
         "{}",
         stderr(&output)
     );

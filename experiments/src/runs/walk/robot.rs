@@ -254,10 +254,14 @@ pub fn animation(
 ) -> Result<String, PlotError> {
     let ticks = run.samples;
     let (Some(first), Some(last)) = (ticks.first(), ticks.last()) else {
-        return Err(PlotError::NoData {
-            title: "animation".into(),
-            what: "no ticks".into(),
-        });
+        // A walk that stopped before its first tick has nothing to animate: say so.
+        let frame = Frame::new([-0.5, 0.5], [-0.05, 1.2], 400.0);
+        let mut svg = frame.open(&format!(
+            "{}: no tick was simulated (the walk stopped at its start; see summary.json)",
+            run.name
+        ));
+        svg.push_str("</svg>\n");
+        return Ok(svg);
     };
     let duration = last.t - first.t;
     let frames = ((duration * fps).floor() as usize).max(1);
