@@ -575,3 +575,44 @@ fn a_torque_limit_that_cannot_hold_the_first_posture_is_rejected_at_set_up() {
         "{message}"
     );
 }
+
+/// The tick's predicted joint accelerations are the stance-foot-held dynamics' for the
+/// torques it returns (the QP's wrench is the one that holds the foot), and there are none
+/// when the torques are held.
+#[test]
+fn predicted_accelerations_are_the_models_for_the_returned_torques() {
+    let model = model();
+    let mut controller = WalkingController::new(model, WalkingParameters::thesis()).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(41);
+    let mut compared = 0;
+    for _ in 0..40 {
+        let state = random_state(&mut rng);
+        let step = StepContext {
+            step: 0,
+            started_at: 0.0,
+            start_configuration: start_behind(&state, &mut rng),
+        };
+        let report = controller.update(&state, &step);
+        match (report.status, report.predicted_accelerations) {
+            (TickStatus::Held(_), predicted) => assert_eq!(predicted, None),
+            (_, Some(predicted)) => {
+                let k = Kinematics::new(&state.q, &state.qd);
+                let plant = model.constrained_dynamics(&k, &report.torques).unwrap();
+                let expected = plant.acceleration.fixed_rows::<6>(index::JOINT_START);
+                let scale = 1.0 + expected.amax();
+                assert!(
+                    (predicted - expected).amax() < 1e-8 * scale,
+                    "{predicted} vs {expected}"
+                );
+                compared += 1;
+            }
+            (status, None) => panic!("{status:?} without predicted accelerations"),
+        }
+    }
+    assert!(compared > 10, "only {compared} ticks solved");
+    let mut bad = random_state(&mut rng);
+    bad.qd[index::SK] = f64::NAN;
+    let held = controller.update(&bad, &StepContext::first(&bad.q));
+    assert!(matches!(held.status, TickStatus::Held(_)));
+    assert_eq!(held.predicted_accelerations, None);
+}

@@ -274,6 +274,11 @@ pub struct TickReport {
     pub qp_status: Status,
     /// Active-set changes of the QP solves this tick, together.
     pub qp_iterations: u32,
+    /// The joint accelerations (θ̈_sa … θ̈_nsa, rad/s²) the tick's model predicts for the
+    /// torques it returns with the QP's wrench, `None` when the torques are held. After a
+    /// predicted impact ([`WalkingParameters::actuation_delay`]) they are the post-impact
+    /// state's, in the torques' labelling.
+    pub predicted_accelerations: Option<Torques>,
 }
 
 /// The parts of a tick, in order, for instrumentation (the firmware splits its
@@ -651,6 +656,7 @@ impl WalkingController {
                 _ => Status::Solved,
             },
             qp_iterations: 0,
+            predicted_accelerations: None,
         }
     }
 
@@ -825,6 +831,15 @@ impl WalkingController {
         };
         let relaxation_start = layout::variable::RELAXATIONS.start;
         let relaxations = [0, 1, 2].map(|i| pick(relaxation_start + i));
+        // q̈ is affine in ū = (u, F) (dynamics.rs): once, for the returned torques.
+        let inputs = dynamics::InputRow::from_fn(|i, _| pick(i));
+        let qdd = dynamics.gain.fixed_rows::<JOINTS>(index::JOINT_START) * inputs
+            + dynamics.drift.fixed_rows::<JOINTS>(index::JOINT_START);
+        let predicted_accelerations = match status {
+            TickStatus::Held(_) => None,
+            _ if after_impact => Some(relabel_torques(&qdd)),
+            _ => Some(qdd),
+        };
         TickReport {
             torques,
             status,
@@ -837,6 +852,7 @@ impl WalkingController {
             desired: errors.desired.value,
             qp_status: solution.status,
             qp_iterations: iterations,
+            predicted_accelerations,
         }
     }
 }
