@@ -11,7 +11,10 @@
 //! - the section 2.5 example controller: construction and one tick;
 //! - the walking controller's tick, which calls everything above it does per tick;
 //! - the walking controller's construction, by value and in place (validation, the three
-//!   CAREs, the solver's set-up): what the firmware runs at boot.
+//!   CAREs, the solver's set-up): what the firmware runs at boot;
+//! - the robot loop: its set-up in place, one tick (frame checks, angles, the rate
+//!   estimate, touchdown with the impact map, the walking tick, the supervisor, the limits),
+//!   its reset, and the motors ↔ coordinates map.
 //!
 //! Not exported: the thesis's initial condition. It runs on the host only (the plant's
 //! starting state), and its Newton steps call nalgebra's LU, whose row-pivot indexing keeps
@@ -31,6 +34,9 @@ use controller::biped::{
     SwingFootMotion, Torques, WalkingOutputs,
 };
 use controller::example::{ExampleController, ExampleOutput, ExampleParameters};
+use controller::robot::{
+    Leg, MotorTorques, RobotLoop, RobotOutput, RobotParameters, SensorFrame, to_joints, to_motors,
+};
 use controller::walking::{
     TickReport, WalkingActiveSet, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
     WalkingSolver,
@@ -156,6 +162,36 @@ pub fn walking_controller_update(
     step: &StepContext,
 ) -> TickReport {
     controller.update(state, step)
+}
+
+/// The robot loop's set-up in place (the firmware's boot).
+#[unsafe(no_mangle)]
+pub fn robot_loop_set_up(
+    robot_loop: &mut RobotLoop,
+    model: &BipedParameters,
+    walking: &WalkingParameters,
+    robot: &RobotParameters,
+) -> Result<(), SetupError> {
+    robot_loop.set_up(model, walking, robot)
+}
+
+/// One robot tick: a sensor frame (or none) in, motor torques, status and diagnostics out.
+#[unsafe(no_mangle)]
+pub fn robot_loop_tick(robot_loop: &mut RobotLoop, frame: Option<&SensorFrame>) -> RobotOutput {
+    robot_loop.tick(frame)
+}
+
+/// The robot loop's reset (out of SafeDamping or MotorsOff).
+#[unsafe(no_mangle)]
+pub fn robot_loop_reset(robot_loop: &mut RobotLoop) {
+    robot_loop.reset();
+}
+
+/// The motors ↔ coordinates map, both ways.
+#[unsafe(no_mangle)]
+pub fn robot_motor_map(values: &MotorTorques, stance: Leg) -> ([f64; 6], MotorTorques) {
+    let joints = to_joints(values, stance);
+    (joints, to_motors(&joints, stance))
 }
 
 #[panic_handler]

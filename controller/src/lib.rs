@@ -17,6 +17,7 @@ pub mod example;
 pub mod integrate;
 mod jet;
 pub mod protocol;
+pub mod robot;
 mod spectrum;
 pub mod walking;
 

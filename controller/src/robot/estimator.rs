@@ -1,0 +1,585 @@
+//! Joint rates from encoder angles: three estimators, one chosen by a parameter so that the
+//! integrator can measure them side by side.
+//!
+//! Owns each joint's estimate (angle and rate, per motor: the motors' labelling never
+//! changes, so an impact needs no relabelling here, only the rate jump the loop maps in with
+//! [`RateEstimator::set_rates`]) and the gains, computed once at set-up. Does not own the
+//! angles (the loop's [`super::sensors`] read them) nor the accelerations the model-based
+//! filter is told (the walking controller's [`TickReport::predicted_accelerations`]).
+//!
+//! # The estimators
+//!
+//! Every joint is a double integrator sampled every T: x = (θ, θ̇), θ measured with noise of
+//! variance σ_m² = Δ²/12 + σ_θ² (the encoder's quantum Δ = 2π/N, uniform rounding, plus any
+//! other angle noise σ_θ).
+//!
+//! - [`EstimatorKind::FiniteDifference`]: θ̇ = (θ_k − θ_{k−1})/T. No lag beyond T/2, no
+//!   tuning; its noise is √2 σ_m/T (0.63 rad/s at 4096 counts and 1 kHz).
+//! - [`EstimatorKind::AlphaBeta`]: the steady-state Kalman filter of the constant-velocity
+//!   model with white acceleration noise of σ_a per sample (the discrete white-noise
+//!   acceleration model, Q = GGᵀσ_a² with G = (T²/2, T)): predict θ⁻ = θ̂ + Tθ̇̂, θ̇⁻ = θ̇̂;
+//!   correct with r = θ_k − θ⁻: θ̂ = θ⁻ + αr, θ̇̂ = θ̇⁻ + (β/T)r. Its steady-state gains have
+//!   a closed form in the tracking index λ = σ_a T²/σ_m (Kalata 1984; Bar-Shalom, Li and
+//!   Kirubarajan, *Estimation with Applications to Tracking and Navigation*, 6.5):
+//!   α = −(λ² + 8λ − (λ + 4)√(λ² + 8λ))/8, β = (λ² + 4λ − λ√(λ² + 8λ))/4. The unit tests
+//!   check them against the Riccati recursion iterated to convergence.
+//! - [`EstimatorKind::ModelBased`]: the same filter whose prediction adds the acceleration
+//!   a the walking controller's model predicts for the torques it returned last tick,
+//!   θ⁻ = θ̂ + Tθ̇̂ + ½T²a, θ̇⁻ = θ̇̂ + Ta, with the same correction; σ_a is then the model's
+//!   error, not the motion's acceleration, so it is much smaller and so is the noise. A tick
+//!   with no prediction (held torques, limits that changed the torques, the supervisor's
+//!   damping, a missed frame) predicts with a = 0 and corrects with the α–β gains.
+//!
+//! A track starts from its first angle with zero rate and takes the finite difference of
+//! its first two angles as its rate (the classical two-point start), then filters. Each
+//! update is a few multiplications per joint: a few hundred floating-point operations a
+//! tick for the six.
+//!
+//! [`TickReport::predicted_accelerations`]: crate::walking::TickReport::predicted_accelerations
+
+use super::motors::{MOTORS, Motor, MotorTorques};
+use super::sensors::SensorConfig;
+use crate::ParameterError;
+
+/// Which estimator turns angles into rates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum EstimatorKind {
+    /// (θ_k − θ_{k−1})/T.
+    FiniteDifference,
+    /// The steady-state constant-velocity Kalman (α–β) filter.
+    AlphaBeta,
+    /// The same filter predicting with the walking controller's model accelerations.
+    #[default]
+    ModelBased,
+}
+
+impl EstimatorKind {
+    /// All three.
+    pub const ALL: [Self; 3] = [Self::FiniteDifference, Self::AlphaBeta, Self::ModelBased];
+
+    /// A stable name: `finite_difference`, `alpha_beta`, `model_based`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::FiniteDifference => "finite_difference",
+            Self::AlphaBeta => "alpha_beta",
+            Self::ModelBased => "model_based",
+        }
+    }
+}
+
+/// The estimators' noise parameters, from which their gains are computed at set-up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EstimatorParameters {
+    /// Which estimator.
+    pub kind: EstimatorKind,
+    /// σ_θ, angle noise beyond the encoder's quantisation, rad (the quantisation's Δ/√12 is
+    /// added from each encoder's counts per revolution).
+    pub angle_noise: f64,
+    /// σ_a of the α–β filter, rad/s²: the size of the joints' accelerations it does not
+    /// know.
+    pub acceleration_noise: f64,
+    /// σ_a of the model-based filter, rad/s²: the error of the model's predicted
+    /// accelerations.
+    pub model_acceleration_noise: f64,
+}
+
+impl EstimatorParameters {
+    /// All zero (not valid).
+    pub(crate) const UNSET: Self = Self {
+        kind: EstimatorKind::FiniteDifference,
+        angle_noise: 0.0,
+        acceleration_noise: 0.0,
+        model_acceleration_noise: 0.0,
+    };
+
+    /// σ_θ finite and not negative, both σ_a finite and positive.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::require_non_negative("estimator.angle_noise", self.angle_noise)?;
+        ParameterError::require_positive("estimator.acceleration_noise", self.acceleration_noise)?;
+        ParameterError::require_positive(
+            "estimator.model_acceleration_noise",
+            self.model_acceleration_noise,
+        )
+    }
+}
+
+/// The model-based filter; no angle noise beyond the encoders'; σ_a = 50 rad/s² for the
+/// α–β filter (the nominal walk's joint accelerations are tens of rad/s² between impacts:
+/// at 4096 counts and 1 kHz its RMS rate error on a joint-like sinusoid is then
+/// 0.09 rad/s, noise and lag together) and 2 rad/s² for the model's error (0.005 rad/s). `controller/tests/robot_loop.rs` measures all three on the closed-loop
+/// walk.
+impl Default for EstimatorParameters {
+    fn default() -> Self {
+        Self {
+            kind: EstimatorKind::ModelBased,
+            angle_noise: 0.0,
+            acceleration_noise: 50.0,
+            model_acceleration_noise: 2.0,
+        }
+    }
+}
+
+/// The steady-state gains of one joint's filter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FilterGains {
+    /// α, the angle's gain.
+    pub alpha: f64,
+    /// β, the rate's gain times T (the rate moves by β/T per radian of residual).
+    pub beta: f64,
+}
+
+impl FilterGains {
+    /// All zero.
+    const ZERO: Self = Self {
+        alpha: 0.0,
+        beta: 0.0,
+    };
+
+    /// The steady-state Kalman gains of the constant-velocity model with white acceleration
+    /// noise `sigma_a` per sample of length `period`, angle noise `sigma_m` (closed form).
+    #[must_use]
+    pub fn steady_state(sigma_a: f64, sigma_m: f64, period: f64) -> Self {
+        let lambda = sigma_a * period * period / sigma_m;
+        let root = libm::sqrt(lambda * lambda + 8.0 * lambda);
+        Self {
+            alpha: -(lambda * lambda + 8.0 * lambda - (lambda + 4.0) * root) / 8.0,
+            beta: (lambda * lambda + 4.0 * lambda - lambda * root) / 4.0,
+        }
+    }
+}
+
+/// σ_m of `motor`'s angle: its quantisation Δ/√12 and `angle_noise` together.
+#[must_use]
+pub fn angle_sigma(sensors: &SensorConfig, motor: Motor, angle_noise: f64) -> f64 {
+    let quantum = sensors.quantum(motor);
+    libm::sqrt(quantum * quantum / 12.0 + angle_noise * angle_noise)
+}
+
+/// The joints' rate estimator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RateEstimator {
+    kind: EstimatorKind,
+    period: f64,
+    /// The α–β gains, per motor (its counts per revolution set σ_m).
+    gains: [FilterGains; MOTORS],
+    /// The model-based filter's gains, per motor.
+    model_gains: [FilterGains; MOTORS],
+    angle: MotorTorques,
+    rate: MotorTorques,
+    /// Updates taken since the last reset: 0 (no track), 1 (an angle), 2 or more.
+    updates: u32,
+}
+
+impl RateEstimator {
+    /// All zero: the storage of a loop not yet set up.
+    pub(crate) const UNSET: Self = Self {
+        kind: EstimatorKind::FiniteDifference,
+        period: 0.0,
+        gains: [FilterGains::ZERO; MOTORS],
+        model_gains: [FilterGains::ZERO; MOTORS],
+        angle: [0.0; MOTORS],
+        rate: [0.0; MOTORS],
+        updates: 0,
+    };
+
+    /// The estimator for `parameters` on `sensors` sampled every `period` seconds, with no
+    /// track yet. The parameters are validated.
+    pub fn new(
+        parameters: &EstimatorParameters,
+        sensors: &SensorConfig,
+        period: f64,
+    ) -> Result<Self, ParameterError> {
+        parameters.validate()?;
+        sensors.validate()?;
+        ParameterError::require_positive("period", period)?;
+        let sigma = |motor| angle_sigma(sensors, motor, parameters.angle_noise);
+        Ok(Self {
+            kind: parameters.kind,
+            period,
+            gains: Motor::ALL.map(|m| {
+                FilterGains::steady_state(parameters.acceleration_noise, sigma(m), period)
+            }),
+            model_gains: Motor::ALL.map(|m| {
+                FilterGains::steady_state(parameters.model_acceleration_noise, sigma(m), period)
+            }),
+            ..Self::UNSET
+        })
+    }
+
+    /// Which estimator this is.
+    #[must_use]
+    pub fn kind(&self) -> EstimatorKind {
+        self.kind
+    }
+
+    /// The α–β gains of each motor.
+    #[must_use]
+    pub fn gains(&self) -> &[FilterGains; MOTORS] {
+        &self.gains
+    }
+
+    /// The model-based filter's gains of each motor.
+    #[must_use]
+    pub fn model_gains(&self) -> &[FilterGains; MOTORS] {
+        &self.model_gains
+    }
+
+    /// Forgets the track: the next update starts a new one.
+    pub fn reset(&mut self) {
+        self.updates = 0;
+        self.rate = [0.0; MOTORS];
+    }
+
+    /// Takes the angles measured `elapsed` periods after the last update (1 on every tick
+    /// with a frame) and, for the model-based filter, the accelerations predicted over that
+    /// period; returns the rates.
+    pub fn update(
+        &mut self,
+        angles: &MotorTorques,
+        elapsed: u32,
+        acceleration: Option<&MotorTorques>,
+    ) -> MotorTorques {
+        let t = self.period * f64::from(elapsed.max(1));
+        match self.updates {
+            0 => {
+                self.angle = *angles;
+                self.rate = [0.0; MOTORS];
+            }
+            1 => {
+                for ((rate, angle), measured) in
+                    self.rate.iter_mut().zip(self.angle.iter_mut()).zip(angles)
+                {
+                    *rate = (measured - *angle) / t;
+                    *angle = *measured;
+                }
+            }
+            _ => match self.kind {
+                EstimatorKind::FiniteDifference => {
+                    for ((rate, angle), measured) in
+                        self.rate.iter_mut().zip(self.angle.iter_mut()).zip(angles)
+                    {
+                        *rate = (measured - *angle) / t;
+                        *angle = *measured;
+                    }
+                }
+                EstimatorKind::AlphaBeta => self.filter(angles, t, None),
+                EstimatorKind::ModelBased => {
+                    // The prediction holds over one period only.
+                    self.filter(angles, t, acceleration.filter(|_| elapsed == 1));
+                }
+            },
+        }
+        self.updates = self.updates.saturating_add(1).min(2);
+        self.rate
+    }
+
+    /// One predict–correct step of every joint's filter.
+    fn filter(&mut self, angles: &MotorTorques, t: f64, acceleration: Option<&MotorTorques>) {
+        let (gains, acceleration) = match acceleration {
+            Some(a) => (&self.model_gains, *a),
+            None => (&self.gains, [0.0; MOTORS]),
+        };
+        for ((((angle, rate), measured), gain), a) in self
+            .angle
+            .iter_mut()
+            .zip(self.rate.iter_mut())
+            .zip(angles)
+            .zip(gains)
+            .zip(acceleration)
+        {
+            let predicted_angle = *angle + t * *rate + 0.5 * t * t * a;
+            let predicted_rate = *rate + t * a;
+            let residual = measured - predicted_angle;
+            *angle = predicted_angle + gain.alpha * residual;
+            // β/t: after a missed frame the residual is spread over the longer time.
+            *rate = predicted_rate + gain.beta / t * residual;
+        }
+    }
+
+    /// Replaces the rates (the impact map at a touchdown; the angles do not jump).
+    pub fn set_rates(&mut self, rates: &MotorTorques) {
+        self.rate = *rates;
+    }
+
+    /// The current rates, rad/s, per motor.
+    #[must_use]
+    pub fn rates(&self) -> &MotorTorques {
+        &self.rate
+    }
+
+    /// The current filtered angles, rad, per motor.
+    #[must_use]
+    pub fn angles(&self) -> &MotorTorques {
+        &self.angle
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const T: f64 = 1e-3;
+
+    /// The steady state of the Riccati recursion P⁻ = FPFᵀ + Q, K = P⁻Hᵀ/(HP⁻Hᵀ + R),
+    /// P = (I − KH)P⁻, iterated to convergence: (α, β) = (K₀, K₁T), and P.
+    fn riccati(sigma_a: f64, sigma_m: f64) -> (FilterGains, [[f64; 2]; 2]) {
+        let q = sigma_a * sigma_a;
+        let r = sigma_m * sigma_m;
+        let mut p = [[r, 0.0], [0.0, 1.0]];
+        let mut k = [0.0, 0.0];
+        for _ in 0..200_000 {
+            let p00 = p[0][0] + 2.0 * T * p[0][1] + T * T * p[1][1] + q * T.powi(4) / 4.0;
+            let p01 = p[0][1] + T * p[1][1] + q * T.powi(3) / 2.0;
+            let p11 = p[1][1] + q * T * T;
+            let s = p00 + r;
+            k = [p00 / s, p01 / s];
+            p = [
+                [(1.0 - k[0]) * p00, (1.0 - k[0]) * p01],
+                [(1.0 - k[0]) * p01, p11 - k[1] * p01],
+            ];
+        }
+        (
+            FilterGains {
+                alpha: k[0],
+                beta: k[1] * T,
+            },
+            p,
+        )
+    }
+
+    #[test]
+    fn the_closed_form_gains_are_the_riccati_recursions_steady_state() {
+        let sigma_m = (TAU_4096 / 12f64.sqrt()).max(1e-9);
+        for sigma_a in [0.5, 2.0, 10.0, 50.0, 300.0, 1e4] {
+            let closed = FilterGains::steady_state(sigma_a, sigma_m, T);
+            let (iterated, _) = riccati(sigma_a, sigma_m);
+            assert!(
+                (closed.alpha - iterated.alpha).abs() < 1e-9 * iterated.alpha
+                    && (closed.beta - iterated.beta).abs() < 1e-9 * iterated.beta,
+                "σ_a {sigma_a}: {closed:?} vs {iterated:?}"
+            );
+        }
+    }
+
+    const TAU_4096: f64 = core::f64::consts::TAU / 4096.0;
+
+    /// The predict–correct error of a filter with gains `g` and a known input: e_{k+1} =
+    /// A e_k − (I − KH) w_k + K v_{k+1}, A = (I − KH)F, w_k the part of the true motion the
+    /// prediction misses, v the angle noise. Returns the theory's RMS rate error for white
+    /// noise of σ_m (the discrete Lyapunov equation Σ = AΣAᵀ + σ_m²KKᵀ) and a sinusoid
+    /// A₀ sin Ωt whose `missed` complex amplitude per sample is given (its steady-state
+    /// response through (zI − A)⁻¹ at z = e^{jΩT}).
+    fn theory(g: FilterGains, sigma_m: f64, missed: [(f64, f64); 2], omega: f64) -> f64 {
+        let k = [g.alpha, g.beta / T];
+        let ikh = [[1.0 - k[0], 0.0], [-k[1], 1.0]];
+        let a = [
+            [ikh[0][0], ikh[0][0] * T + ikh[0][1]],
+            [ikh[1][0], ikh[1][0] * T + ikh[1][1]],
+        ];
+        let mut s = [[0.0; 2]; 2];
+        for _ in 0..200_000 {
+            let mut next = [[0.0; 2]; 2];
+            for i in 0..2 {
+                for j in 0..2 {
+                    let mut v = sigma_m * sigma_m * k[i] * k[j];
+                    for p in 0..2 {
+                        for q in 0..2 {
+                            v += a[i][p] * s[p][q] * a[j][q];
+                        }
+                    }
+                    next[i][j] = v;
+                }
+            }
+            s = next;
+        }
+        // Complex arithmetic on (re, im) pairs.
+        let mul = |x: (f64, f64), y: (f64, f64)| (x.0 * y.0 - x.1 * y.1, x.0 * y.1 + x.1 * y.0);
+        let sub = |x: (f64, f64), y: (f64, f64)| (x.0 - y.0, x.1 - y.1);
+        let real = |v: f64| (v, 0.0);
+        let rhs = [
+            (
+                -(ikh[0][0] * missed[0].0 + ikh[0][1] * missed[1].0),
+                -(ikh[0][0] * missed[0].1 + ikh[0][1] * missed[1].1),
+            ),
+            (
+                -(ikh[1][0] * missed[0].0 + ikh[1][1] * missed[1].0),
+                -(ikh[1][0] * missed[0].1 + ikh[1][1] * missed[1].1),
+            ),
+        ];
+        let z = ((omega * T).cos(), (omega * T).sin());
+        let m = [
+            [sub(z, real(a[0][0])), real(-a[0][1])],
+            [real(-a[1][0]), sub(z, real(a[1][1]))],
+        ];
+        let det = sub(mul(m[0][0], m[1][1]), mul(m[0][1], m[1][0]));
+        let num = sub(mul(m[0][0], rhs[1]), mul(m[1][0], rhs[0]));
+        let d2 = det.0 * det.0 + det.1 * det.1;
+        let e1 = (
+            (num.0 * det.0 + num.1 * det.1) / d2,
+            (num.1 * det.0 - num.0 * det.1) / d2,
+        );
+        let deterministic = (e1.0 * e1.0 + e1.1 * e1.1) / 2.0;
+        (s[1][1] + deterministic).sqrt()
+    }
+
+    /// A₀ sin Ωt sampled at 1 kHz for 20 s and quantised at 4096 counts per revolution, an
+    /// amplitude and period like a walking joint's (0.5 rad, 0.85 s: rates to 3.7 rad/s,
+    /// accelerations to 27 rad/s²). The RMS rate error of each estimator over the last
+    /// 19 s against the theory for white quantisation noise of Δ/√12 plus the filter's
+    /// steady-state response to the sinusoid (`theory`):
+    ///
+    /// | estimator | theory, rad/s | measured, rad/s | tolerance |
+    /// |---|---|---|---|
+    /// | finite difference | 0.626 | 0.641 | ±10 % |
+    /// | α–β, σ_a = 50 rad/s² | 0.0885 | 0.0882 | ±10 % |
+    /// | model-based, σ_a = 2 rad/s², exact accelerations | 0.0048 | 0.0041 | ±25 % |
+    ///
+    /// Rounding a smooth signal is white noise of Δ²/12 only to a first approximation: at
+    /// these rates the signal moves about a count per sample, and successive rounding errors
+    /// are slightly correlated, which the finite difference (two samples) sees a little and
+    /// the model-based filter (which averages over some twenty) sees most. Its figure is
+    /// that noise alone: with exact accelerations the prediction misses only the third-order
+    /// rest. It beats the α–β filter twentyfold.
+    #[test]
+    fn rate_errors_on_a_quantised_sinusoid_are_the_theorys() {
+        let sensors = SensorConfig::default();
+        let sigma_m = angle_sigma(&sensors, Motor::LeftHip, 0.0);
+        let (amplitude, omega) = (0.5, core::f64::consts::TAU / 0.85);
+        let truth = |t: f64| {
+            (
+                amplitude * (omega * t).sin() + 0.1,
+                amplitude * omega * (omega * t).cos(),
+                -amplitude * omega * omega * (omega * t).sin(),
+            )
+        };
+        let mut rms = [0.0; 3];
+        let parameters = EstimatorParameters::default();
+        for (kind, rms) in EstimatorKind::ALL.into_iter().zip(rms.iter_mut()) {
+            let mut estimator =
+                RateEstimator::new(&EstimatorParameters { kind, ..parameters }, &sensors, T)
+                    .unwrap();
+            let (mut sum, mut n) = (0.0, 0);
+            let mut acceleration = [0.0; MOTORS];
+            for k in 0..20_000 {
+                let t = k as f64 * T;
+                let (angle, rate, _) = truth(t);
+                let counts = sensors.counts(Motor::LeftHip, angle);
+                let measured = [sensors.angle(Motor::LeftHip, counts).unwrap(); MOTORS];
+                let estimate = estimator.update(&measured, 1, Some(&acceleration));
+                // The acceleration over the next period, as the controller would predict it
+                // (exact here, at the period's start).
+                acceleration = [truth(t).2; MOTORS];
+                if t >= 1.0 {
+                    sum += (estimate[0] - rate).powi(2);
+                    n += 1;
+                }
+            }
+            *rms = (sum / f64::from(n)).sqrt();
+        }
+        // What each prediction misses per sample, as complex amplitudes of A₀e^{jΩt}: the
+        // constant-velocity prediction misses (θ(t+T) − θ(t) − Tθ̇(t), θ̇(t+T) − θ̇(t)); with
+        // the acceleration at t it misses the rest, third order in T.
+        let z = ((omega * T).cos(), (omega * T).sin());
+        let wt = omega * T;
+        let constant_velocity = [
+            (amplitude * (z.0 - 1.0), amplitude * (z.1 - wt)),
+            (-amplitude * omega * z.1, amplitude * omega * (z.0 - 1.0)),
+        ];
+        let with_acceleration = [
+            (
+                constant_velocity[0].0 + amplitude * wt * wt / 2.0,
+                constant_velocity[0].1,
+            ),
+            (
+                constant_velocity[1].0 + amplitude * omega * wt,
+                constant_velocity[1].1,
+            ),
+        ];
+        let finite_difference = {
+            // (θ_k − θ_{k−1})/T − θ̇_k for the sinusoid, and 2σ_m²/T² of noise.
+            let d = ((1.0 - z.0) / T, z.1 / T - omega);
+            let deterministic = amplitude * amplitude * (d.0 * d.0 + d.1 * d.1) / 2.0;
+            (2.0 * sigma_m * sigma_m / (T * T) + deterministic).sqrt()
+        };
+        let alpha_beta = theory(
+            FilterGains::steady_state(parameters.acceleration_noise, sigma_m, T),
+            sigma_m,
+            constant_velocity,
+            omega,
+        );
+        let model_based = theory(
+            FilterGains::steady_state(parameters.model_acceleration_noise, sigma_m, T),
+            sigma_m,
+            with_acceleration,
+            omega,
+        );
+        let expected = [finite_difference, alpha_beta, model_based];
+        println!("RMS rate error, measured {rms:.4?} rad/s, theory {expected:.4?} rad/s");
+        for ((kind, measured), (theory, tolerance)) in EstimatorKind::ALL
+            .iter()
+            .zip(rms)
+            .zip(expected.into_iter().zip([0.10, 0.10, 0.25]))
+        {
+            assert!(
+                (measured - theory).abs() <= tolerance * theory,
+                "{}: {measured} rad/s against the theory's {theory}",
+                kind.name()
+            );
+        }
+        // The table's figures: the theory itself, so the table cannot go stale.
+        assert!(
+            (finite_difference - 0.626).abs() < 0.001,
+            "{finite_difference}"
+        );
+        assert!((alpha_beta - 0.0885).abs() < 0.0005, "{alpha_beta}");
+        assert!((model_based - 0.0048).abs() < 0.0001, "{model_based}");
+        assert!(
+            rms[2] < 0.2 * rms[1],
+            "model-based {} vs α–β {}",
+            rms[2],
+            rms[1]
+        );
+    }
+
+    #[test]
+    fn a_track_starts_from_two_angles_and_a_missed_frame_keeps_the_rate() {
+        let sensors = SensorConfig::default();
+        let parameters = EstimatorParameters {
+            kind: EstimatorKind::AlphaBeta,
+            ..EstimatorParameters::default()
+        };
+        let mut e = RateEstimator::new(&parameters, &sensors, T).unwrap();
+        assert_eq!(e.update(&[0.1; MOTORS], 1, None), [0.0; MOTORS]);
+        let rate = e.update(&[0.102; MOTORS], 1, None);
+        assert!((rate[3] - 2.0).abs() < 1e-9, "{rate:?}");
+        // A constant rate is tracked exactly, also across a gap of three periods.
+        let mut angle = 0.102;
+        for elapsed in [1, 1, 3, 1, 1] {
+            angle += 2.0 * T * f64::from(elapsed);
+            let rate = e.update(&[angle; MOTORS], elapsed, None);
+            assert!((rate[0] - 2.0).abs() < 1e-9, "{rate:?}");
+        }
+        e.reset();
+        assert_eq!(e.update(&[0.3; MOTORS], 1, None), [0.0; MOTORS]);
+    }
+
+    #[test]
+    fn impossible_noise_parameters_are_rejected_by_name() {
+        let sensors = SensorConfig::default();
+        let rejected = |change: fn(&mut EstimatorParameters)| {
+            let mut p = EstimatorParameters::default();
+            change(&mut p);
+            RateEstimator::new(&p, &sensors, T).unwrap_err().name
+        };
+        assert_eq!(
+            rejected(|p| p.acceleration_noise = 0.0),
+            "estimator.acceleration_noise"
+        );
+        assert_eq!(rejected(|p| p.angle_noise = -1.0), "estimator.angle_noise");
+        assert_eq!(
+            rejected(|p| p.model_acceleration_noise = f64::NAN),
+            "estimator.model_acceleration_noise"
+        );
+    }
+}

@@ -1,0 +1,761 @@
+//! The robot-facing loop: everything between the robot's sensors and its motors.
+//!
+//! Owns the tick a firmware runs at the control rate: a [`SensorFrame`] in (encoder counts,
+//! contact loads, optionally measured rates and the torso's pitch, in the motors' fixed
+//! labelling); six motor torques, a [`RobotStatus`] and [`RobotDiagnostics`] out. Inside:
+//! the frame's checks and angles ([`sensors`]), the joint rates ([`estimator`]), the stance
+//! leg, the step count, the step latch q⁺ and the stance foot's odometry (this module, with
+//! [`contact`]'s touchdown detection), the [`WalkingController`] on the state so built, and
+//! the safety supervisor and torque limits ([`supervisor`]). The motors ↔ coordinates map is
+//! [`motors`]'s.
+//!
+//! Does not own the walking controller's mathematics (the QP, the CLFs and CBFs are
+//! [`crate::walking`]'s), the model ([`crate::biped`]), the transport of frames (the
+//! firmware's), or the motors' drivers.
+//!
+//! # One tick
+//!
+//! [`RobotLoop::tick`] is called once per control period with the frame that arrived, or
+//! `None` when none did (a firmware timer calls it every period; a frame-driven server calls
+//! it per frame and with `None` on a timeout): frame → checks → angles → estimator → step
+//! logic (touchdown, relabelling, q⁺, odometry, the impact map on the rate estimate) →
+//! [`BipedState`] and [`StepContext`] → [`WalkingController::update`] → supervisor (fall and
+//! hold checks) → torque limits → motor torques. It never panics and never returns a
+//! non-finite torque.
+//!
+//! The state it builds: the stance foot flat (θ_sf = 0) with its ankle at the odometry's
+//! (p_x, p_z), which starts at x = 0 with the sole at z = 0 and at each touchdown moves to
+//! where the kinematics put the landing ankle; the joints from the encoders, mapped by the
+//! stance leg; their rates estimated (or measured), the stance foot's zero.
+//!
+//! # The supervisor
+//!
+//! | from | event | to | status |
+//! |---|---|---|---|
+//! | Starting | no valid frame | Starting | [`RobotStatus::Waiting`] |
+//! | Starting | a valid frame: stance leg, q⁺, step 0, estimator started | Walking | [`RobotStatus::Walking`] |
+//! | Walking | a fall: \|pitch\| > `pitch_limit`; hip < `min_hip_height` above the stance sole; \|stance foot roll\| > `roll_limit` (IMU) | SafeDamping{cause} | [`RobotStatus::SafeDamping`] |
+//! | Walking | `hold_time` of consecutive ticks held or without barriers | SafeDamping{SustainedHold} | [`RobotStatus::SafeDamping`] |
+//! | Walking | a frame missing or rejected | Walking | [`RobotStatus::Held`] |
+//! | Walking, SafeDamping | `watchdog_time` without a valid frame | MotorsOff{Watchdog} | [`RobotStatus::MotorsOff`] |
+//! | SafeDamping | `ramp_time` elapsed | MotorsOff{cause} | [`RobotStatus::MotorsOff`] |
+//! | any | [`RobotLoop::reset`] | Starting | — |
+//!
+//! The torso's pitch is the IMU's when the frame has one, else the joints' with the stance
+//! foot flat (φ_tor = θ_sa + θ_sk + θ_sh); the stance foot's roll, θ_sf = pitch − (θ_sa +
+//! θ_sk + θ_sh), needs the IMU. The watchdog does not run while starting (the torques are
+//! zero there, and a loop may wait for its first frame as long as it takes).
+//!
+//! # Faults and outputs
+//!
+//! | fault | status | torques |
+//! |---|---|---|
+//! | not set up | [`RobotStatus::NotSetUp`] | zero |
+//! | no valid frame yet | [`RobotStatus::Waiting`] | zero (rate-limited from the last output) |
+//! | — | [`RobotStatus::Walking`]`(`[`TickStatus::Solved`]`)` | the controller's, limited |
+//! | the controller's fallback QP | [`RobotStatus::Walking`]`(`[`TickStatus::SolvedWithoutBarriers`]`)` | the controller's, limited |
+//! | the controller holds | [`RobotStatus::Walking`]`(`[`TickStatus::Held`]`)` | the loop's last output (the torques the motors have) |
+//! | no frame this tick | [`RobotStatus::Held`]`(`[`FrameProblem::Missing`]`)` | the last output |
+//! | a frame not finite, a count out of range, rates missing, an old sequence | [`RobotStatus::Held`]`(`[`FrameProblem::Rejected`]`)` | the last output; the next valid frame recovers |
+//! | a fall or a sustained hold | [`RobotStatus::SafeDamping`] | −K_d q̇ ramped to zero, limited |
+//! | the ramp's end, the watchdog | [`RobotStatus::MotorsOff`] | zero, until [`RobotLoop::reset`] |
+//!
+//! Saturation (|u| ≤ `max_torque`) and the rate limit (|Δu| ≤ `max_rate` × period) apply to
+//! every torque that leaves the loop except the zero of MotorsOff (off is off: it is reached
+//! at the ramp's end, where the damping is already zero, or from the watchdog, where there
+//! is nothing left to control with); [`RobotDiagnostics::limits`] says which motors they
+//! acted on.
+//!
+//! # Touchdown
+//!
+//! On the tick a touchdown is detected ([`contact`]): the landing's height (the swing sole
+//! above the stance sole) is measured, the new stance ankle's odometry is the old one plus
+//! the kinematics' offset to the swing ankle, the estimated rates go through the model's
+//! impact map ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a D⁻¹-
+//! orthogonal projection onto the swing foot at rest, so a rate estimate that has already
+//! seen part of the impact is projected, not doubled), the legs are relabelled, q⁺ is the
+//! relabelled configuration at detection, and the step count rises. The same tick then runs
+//! the controller for the new stance: the new stance's torques start at the first sample
+//! that detects it. The impact map costs a 9×9 mass matrix, its Cholesky factor, a 9×3 solve
+//! and a 3×3 Cholesky, once per step (about the cost of one `InputDynamics`, a few thousand
+//! instructions on the Cortex-M7); an ordinary tick adds the rate estimate, one kinematics
+//! snapshot (seven sines and cosines), the swing foot's pose and the phase.
+
+pub mod contact;
+pub mod estimator;
+pub mod motors;
+pub mod sensors;
+pub mod supervisor;
+
+use core::fmt;
+
+use nalgebra::ArrayStorage;
+
+use crate::biped::{
+    BipedParameters, BipedState, Coordinates, DOF, Impact, JOINTS, Kinematics, StepContext,
+    WalkingOutputs, index,
+};
+use crate::walking::tracking::StateTime;
+use crate::walking::{TickReport, TickStatus, WalkingController, WalkingParameters};
+use crate::{ParameterError, SetupError};
+
+pub use contact::{
+    ContactMonitor, FootReading, SensorHealth, SwingFoot, Touchdown, TouchdownParameters,
+    TouchdownSource,
+};
+pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, RateEstimator};
+pub use motors::{Leg, LegJoint, MOTORS, Motor, MotorTorques, to_joints, to_motors};
+pub use sensors::{
+    ContactSensing, Direction, FootContact, FrameError, FrameField, Imu, RateSource, Reading,
+    SensorConfig, SensorFrame,
+};
+pub use supervisor::{
+    LimitActivity, Posture, SafetyCause, Supervisor, SupervisorParameters, SupervisorState,
+    TorqueLimits,
+};
+
+/// Every parameter of the robot loop (the walking controller's are
+/// [`WalkingParameters`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotParameters {
+    /// Control ticks per second, Hz: one [`RobotLoop::tick`] per period.
+    pub rate: f64,
+    /// The sensors.
+    pub sensors: SensorConfig,
+    /// The rate estimator.
+    pub estimator: EstimatorParameters,
+    /// Touchdown detection and the initial stance.
+    pub touchdown: TouchdownParameters,
+    /// The safety supervisor.
+    pub supervisor: SupervisorParameters,
+    /// Saturation and rate limit.
+    pub limits: TorqueLimits,
+}
+
+impl RobotParameters {
+    /// All zero (not valid).
+    const UNSET: Self = Self {
+        rate: 0.0,
+        sensors: SensorConfig::UNSET,
+        estimator: EstimatorParameters::UNSET,
+        touchdown: TouchdownParameters::UNSET,
+        supervisor: SupervisorParameters::UNSET,
+        limits: TorqueLimits::UNSET,
+    };
+
+    /// Checks every value's range; the error names the field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::require(
+            "rate",
+            self.rate,
+            self.rate.is_finite() && self.rate >= 1.0 && self.rate <= 1e6,
+            "in [1, 1e6] Hz",
+        )?;
+        self.sensors.validate()?;
+        self.estimator.validate()?;
+        self.touchdown.validate()?;
+        self.supervisor.validate()?;
+        self.limits.validate()
+    }
+}
+
+/// 1 kHz (the controller's rate, SPEC section 5) and each part's defaults: see
+/// [`SensorConfig`], [`EstimatorParameters`], [`TouchdownParameters`],
+/// [`SupervisorParameters`] and [`TorqueLimits`].
+impl Default for RobotParameters {
+    fn default() -> Self {
+        Self {
+            rate: 1000.0,
+            sensors: SensorConfig::default(),
+            estimator: EstimatorParameters::default(),
+            touchdown: TouchdownParameters::default(),
+            supervisor: SupervisorParameters::default(),
+            limits: TorqueLimits::default(),
+        }
+    }
+}
+
+/// Why a tick had no frame to act on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrameProblem {
+    /// None arrived.
+    Missing,
+    /// One arrived and was rejected.
+    Rejected(FrameError),
+}
+
+impl fmt::Display for FrameProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Missing => f.write_str("no frame"),
+            Self::Rejected(e) => write!(f, "frame rejected: {e}"),
+        }
+    }
+}
+
+/// What a tick did (the fault → status → output table of the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum RobotStatus {
+    /// The loop is not set up: zero torque.
+    NotSetUp,
+    /// No valid frame since set-up or reset: zero torque.
+    Waiting,
+    /// The walking controller ran; its status.
+    Walking(TickStatus),
+    /// Walking, but no frame to act on: the last torques held.
+    Held(FrameProblem),
+    /// Damping, and why.
+    SafeDamping(SafetyCause),
+    /// Motors off, and why.
+    MotorsOff(SafetyCause),
+}
+
+impl RobotStatus {
+    /// A stable name, for logs and tables.
+    #[must_use]
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Self::NotSetUp => "not_set_up",
+            Self::Waiting => "waiting",
+            Self::Walking(_) => "walking",
+            Self::Held(_) => "held",
+            Self::SafeDamping(_) => "safe_damping",
+            Self::MotorsOff(_) => "motors_off",
+        }
+    }
+}
+
+/// What the loop knew on one tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotDiagnostics {
+    /// The walking controller's report, when it ran.
+    pub report: Option<TickReport>,
+    /// The supervisor's state after the tick.
+    pub supervisor: SupervisorState,
+    /// Why the tick had no frame, if it had none.
+    pub frame: Option<FrameProblem>,
+    /// The stance leg.
+    pub stance: Leg,
+    /// Steps completed since the walk started (0 during the first).
+    pub step: u32,
+    /// τ of the step, s (NaN when the controller did not run).
+    pub tau: f64,
+    /// The joint angles, rad, per motor (the last valid frame's).
+    pub angles: MotorTorques,
+    /// The joint rates, rad/s, per motor: estimated (or measured).
+    pub rates: MotorTorques,
+    /// Each foot's contact (left, right).
+    pub contact: [FootReading; 2],
+    /// The touchdown detected on this tick, if any.
+    pub touchdown: Option<Touchdown>,
+    /// The last landing's height above the previous stance sole, m (none before the first
+    /// touchdown).
+    pub last_landing_height: Option<f64>,
+    /// The stance ankle's position (x, z), m, by odometry from the walk's start (x = 0, sole
+    /// at z = 0).
+    pub stance_ankle: [f64; 2],
+    /// The torso's pitch, rad (NaN when not computed this tick).
+    pub torso_pitch: f64,
+    /// The stance foot's roll, rad, with an IMU.
+    pub stance_foot_roll: Option<f64>,
+    /// The hip above the stance sole, m (NaN when not computed this tick).
+    pub hip_height: f64,
+    /// Which limits acted on which motors.
+    pub limits: LimitActivity,
+    /// Consecutive ticks held or without barriers.
+    pub hold_run: u32,
+    /// Consecutive ticks without a valid frame.
+    pub ticks_without_frame: u32,
+}
+
+/// One tick's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotOutput {
+    /// The motor torques, N·m, in [`Motor::ALL`]'s order. Always finite.
+    pub torques: MotorTorques,
+    /// What the tick did.
+    pub status: RobotStatus,
+    /// What it knew.
+    pub diagnostics: RobotDiagnostics,
+}
+
+const ZERO_COORDINATES: Coordinates =
+    Coordinates::from_array_storage(ArrayStorage([[0.0; DOF]; 1]));
+
+/// The robot loop: the walking controller and everything around it that a robot needs.
+///
+/// Built like [`WalkingController`]: [`RobotLoop::new`] returns one by value (about 20 KiB);
+/// [`RobotLoop::UNSET`] (all zero, so a `static` of it lies in `.bss`) and
+/// [`RobotLoop::set_up`] build it where it lies.
+#[derive(Clone, Debug)]
+pub struct RobotLoop {
+    controller: WalkingController,
+    outputs: WalkingOutputs,
+    parameters: RobotParameters,
+    period: f64,
+    estimator: RateEstimator,
+    contact: ContactMonitor,
+    supervisor: Supervisor,
+    stance: Leg,
+    step: u32,
+    start_configuration: Coordinates,
+    started_at: f64,
+    ankle: [f64; 2],
+    landing_height: f64,
+    landed: bool,
+    ticks: u64,
+    last_sequence: u32,
+    has_sequence: bool,
+    angles: MotorTorques,
+    rates: MotorTorques,
+    last_output: MotorTorques,
+    prediction: MotorTorques,
+    has_prediction: bool,
+    state: BipedState,
+    ready: bool,
+}
+
+impl RobotLoop {
+    /// Not set up: every field zero, every tick [`RobotStatus::NotSetUp`] with zero
+    /// torques.
+    pub const UNSET: Self = Self {
+        controller: WalkingController::UNSET,
+        outputs: WalkingOutputs::UNSET,
+        parameters: RobotParameters::UNSET,
+        period: 0.0,
+        estimator: RateEstimator::UNSET,
+        contact: ContactMonitor::UNSET,
+        supervisor: Supervisor::UNSET,
+        stance: Leg::Left,
+        step: 0,
+        start_configuration: ZERO_COORDINATES,
+        started_at: 0.0,
+        ankle: [0.0; 2],
+        landing_height: 0.0,
+        landed: false,
+        ticks: 0,
+        last_sequence: 0,
+        has_sequence: false,
+        angles: [0.0; MOTORS],
+        rates: [0.0; MOTORS],
+        last_output: [0.0; MOTORS],
+        prediction: [0.0; MOTORS],
+        has_prediction: false,
+        state: BipedState {
+            q: ZERO_COORDINATES,
+            qd: ZERO_COORDINATES,
+        },
+        ready: false,
+    };
+
+    /// The loop for the model `model`, the walking controller's `walking` and the robot's
+    /// `robot` parameters, by value.
+    pub fn new(
+        model: &BipedParameters,
+        walking: &WalkingParameters,
+        robot: &RobotParameters,
+    ) -> Result<Self, SetupError> {
+        let mut robot_loop = Self::UNSET;
+        robot_loop.set_up(model, walking, robot)?;
+        Ok(robot_loop)
+    }
+
+    /// Builds the loop where `self` lies (the walking controller in place, see
+    /// [`WalkingController::set_up`]), starting: the first valid frame starts the walk. On
+    /// an error `self` is left not set up.
+    pub fn set_up(
+        &mut self,
+        model: &BipedParameters,
+        walking: &WalkingParameters,
+        robot: &RobotParameters,
+    ) -> Result<(), SetupError> {
+        self.ready = false;
+        robot.validate()?;
+        let period = 1.0 / robot.rate;
+        self.estimator = RateEstimator::new(&robot.estimator, &robot.sensors, period)?;
+        self.contact = ContactMonitor::new(&robot.touchdown, robot.sensors.contact, robot.rate)?;
+        self.supervisor = Supervisor::new(&robot.supervisor, robot.rate)?;
+        self.controller.set_up(model, walking)?;
+        self.outputs = WalkingOutputs::new(self.controller.model());
+        self.parameters = *robot;
+        self.period = period;
+        self.ticks = 0;
+        self.has_sequence = false;
+        self.last_output = [0.0; MOTORS];
+        self.restart();
+        self.ready = true;
+        Ok(())
+    }
+
+    /// Back to starting: the step logic and the estimator start again at the next valid
+    /// frame (stance leg, q⁺, step 0, odometry at the origin). The way out of
+    /// [`SupervisorState::SafeDamping`] and [`SupervisorState::MotorsOff`].
+    pub fn reset(&mut self) {
+        self.restart();
+    }
+
+    fn restart(&mut self) {
+        self.supervisor.reset();
+        self.estimator.reset();
+        self.stance = self.parameters.touchdown.initial_stance;
+        self.step = 0;
+        self.started_at = 0.0;
+        self.ankle = [0.0; 2];
+        self.landed = false;
+        self.landing_height = 0.0;
+        self.has_prediction = false;
+        self.rates = [0.0; MOTORS];
+    }
+
+    /// The parameters in use.
+    #[must_use]
+    pub fn parameters(&self) -> &RobotParameters {
+        &self.parameters
+    }
+
+    /// The walking controller inside.
+    #[must_use]
+    pub fn controller(&self) -> &WalkingController {
+        &self.controller
+    }
+
+    /// The rate estimator.
+    #[must_use]
+    pub fn estimator(&self) -> &RateEstimator {
+        &self.estimator
+    }
+
+    /// The supervisor's state.
+    #[must_use]
+    pub fn supervisor_state(&self) -> SupervisorState {
+        self.supervisor.state()
+    }
+
+    /// The state the walking controller was last given.
+    #[must_use]
+    pub fn state(&self) -> &BipedState {
+        &self.state
+    }
+
+    /// The step context it was last given.
+    #[must_use]
+    pub fn step_context(&self) -> StepContext {
+        StepContext {
+            step: self.step,
+            started_at: self.started_at,
+            start_configuration: self.start_configuration,
+        }
+    }
+
+    /// One control tick with the frame that arrived in this period, if any.
+    pub fn tick(&mut self, frame: Option<&SensorFrame>) -> RobotOutput {
+        if !self.ready {
+            return RobotOutput {
+                torques: [0.0; MOTORS],
+                status: RobotStatus::NotSetUp,
+                diagnostics: self.diagnostics(None),
+            };
+        }
+        self.ticks = self.ticks.wrapping_add(1);
+        // Periods since the last valid frame, for the estimator.
+        let elapsed = self.supervisor.ticks_without_frame().saturating_add(1);
+        let last = self.has_sequence.then_some(self.last_sequence);
+        let reading = match frame {
+            None => Err(FrameProblem::Missing),
+            Some(frame) => self
+                .parameters
+                .sensors
+                .read(frame, last)
+                .map_err(FrameProblem::Rejected),
+        };
+        if let Ok(r) = &reading {
+            self.last_sequence = r.sequence;
+            self.has_sequence = true;
+            self.angles = r.angles;
+        }
+        self.supervisor.frame(reading.is_ok());
+        match (self.supervisor.state(), reading) {
+            (SupervisorState::MotorsOff { cause }, reading) => {
+                self.last_output = [0.0; MOTORS];
+                self.has_prediction = false;
+                let mut d = self.diagnostics(reading.err());
+                d.limits = LimitActivity::NONE;
+                RobotOutput {
+                    torques: [0.0; MOTORS],
+                    status: RobotStatus::MotorsOff(cause),
+                    diagnostics: d,
+                }
+            }
+            (SupervisorState::Starting, Err(problem)) => {
+                let (torques, limits) = self.limit(&[0.0; MOTORS]);
+                let mut d = self.diagnostics(Some(problem));
+                d.limits = limits;
+                RobotOutput {
+                    torques,
+                    status: RobotStatus::Waiting,
+                    diagnostics: d,
+                }
+            }
+            (SupervisorState::Starting, Ok(r)) => {
+                self.start(&r);
+                self.walk(&r, 1)
+            }
+            (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed),
+            (SupervisorState::Walking, Err(problem)) => {
+                let held = self.last_output;
+                let (torques, limits) = self.limit(&held);
+                self.has_prediction = false;
+                let mut d = self.diagnostics(Some(problem));
+                d.limits = limits;
+                RobotOutput {
+                    torques,
+                    status: RobotStatus::Held(problem),
+                    diagnostics: d,
+                }
+            }
+            (SupervisorState::SafeDamping { .. }, reading) => {
+                if let Ok(r) = &reading {
+                    self.rates = self.rates_from(r, elapsed, false);
+                }
+                self.damp(reading.err())
+            }
+        }
+    }
+
+    /// The walk's first frame: the stance leg from the contacts, step 0, the odometry at
+    /// the origin, q⁺ this configuration.
+    fn start(&mut self, r: &Reading) {
+        self.supervisor.start();
+        self.estimator.reset();
+        self.stance = self.contact.start(&r.contact);
+        self.step = 0;
+        self.started_at = self.time();
+        let ankle_height = self.controller.model().parameters().foot.ankle_height;
+        self.ankle = [0.0, ankle_height];
+        self.landed = false;
+        self.has_prediction = false;
+        self.start_configuration = self.configuration(&r.angles);
+    }
+
+    fn time(&self) -> f64 {
+        self.ticks as f64 * self.period
+    }
+
+    /// q for `angles` in the present stance, the stance foot flat at the odometry's ankle.
+    fn configuration(&self, angles: &MotorTorques) -> Coordinates {
+        let joints = to_joints(angles, self.stance);
+        let mut q = Coordinates::zeros();
+        q[index::PX] = self.ankle[0];
+        q[index::PZ] = self.ankle[1];
+        q[index::SF] = 0.0;
+        for (slot, value) in q.iter_mut().skip(index::JOINT_START).zip(joints) {
+            *slot = value;
+        }
+        q
+    }
+
+    /// q̇ for `rates` in the present stance, the stance foot still.
+    fn velocity(&self, rates: &MotorTorques) -> Coordinates {
+        let joints = to_joints(rates, self.stance);
+        let mut qd = Coordinates::zeros();
+        for (slot, value) in qd.iter_mut().skip(index::JOINT_START).zip(joints) {
+            *slot = value;
+        }
+        qd
+    }
+
+    /// The rates for reading `r`: measured, or the estimator's (told the controller's
+    /// predicted accelerations when `predict`).
+    fn rates_from(&mut self, r: &Reading, elapsed: u32, predict: bool) -> MotorTorques {
+        let prediction = (predict && self.has_prediction).then_some(&self.prediction);
+        let estimated = self.estimator.update(&r.angles, elapsed, prediction);
+        self.has_prediction = false;
+        r.measured_rates.unwrap_or(estimated)
+    }
+
+    /// A walking tick on a valid reading.
+    fn walk(&mut self, r: &Reading, elapsed: u32) -> RobotOutput {
+        self.rates = self.rates_from(r, elapsed, true);
+        let q = self.configuration(&r.angles);
+        let qd = self.velocity(&self.rates);
+        let k = Kinematics::new(&q, &qd);
+        let (swing, swing_ankle, hip_above_sole) = {
+            let model = self.controller.model();
+            let gait = &self.controller.parameters().gait;
+            let foot = model.swing_foot(&k);
+            let time = StateTime::new(&self.outputs, gait, &q, &qd, &self.start_configuration);
+            let swing = SwingFoot {
+                phase: time.tau / gait.step_time,
+                height: foot.pose.y - q[index::PZ],
+                rate: foot.jacobian.row(1).transpose().dot(&qd),
+            };
+            let ankle_height = model.parameters().foot.ankle_height;
+            let hip = model.hip_motion(&k).position.y - q[index::PZ] + ankle_height;
+            (swing, [foot.pose.x, foot.pose.y], hip)
+        };
+        let touchdown = self.contact.update(&r.contact, self.stance, &swing);
+        let mut hip_height = hip_above_sole;
+        if let Some(t) = &touchdown {
+            // The new stance sole is the landing's height above the old.
+            hip_height -= t.height;
+            let impact = if r.measured_rates.is_none() {
+                self.controller.model().impact(&k).ok()
+            } else {
+                None
+            };
+            self.land(t, swing_ankle, impact.as_ref(), r);
+        }
+        self.state = BipedState {
+            q: self.configuration(&r.angles),
+            qd: self.velocity(&self.rates),
+        };
+        let context = self.step_context();
+        let report = self.controller.update(&self.state, &context);
+
+        let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
+        let chain = sa + sk + sh;
+        let (pitch, roll) = match r.imu {
+            Some(imu) => (imu.pitch, Some(imu.pitch - chain)),
+            None => (chain, None),
+        };
+        let posture = Posture {
+            pitch,
+            hip_height,
+            roll,
+        };
+        let tripped = self.supervisor.check(&posture, &report.status).is_some();
+        let (torques, status, limits) = if tripped {
+            let out = self.damp(None);
+            (out.torques, out.status, out.diagnostics.limits)
+        } else {
+            let wanted = match report.status {
+                // Held: the torques the motors have, whatever the controller last returned
+                // (after a reset or a limit, those are not the same).
+                TickStatus::Held(_) => self.last_output,
+                _ => to_motors(&report.torques.into(), self.stance),
+            };
+            let (torques, limits) = self.limit(&wanted);
+            // The prediction is for the torques the controller returned: it holds only
+            // while the motors get exactly those.
+            match report.predicted_accelerations {
+                Some(a) if !limits.any() && !matches!(report.status, TickStatus::Held(_)) => {
+                    self.prediction = to_motors(&a.into(), self.stance);
+                    self.has_prediction = true;
+                }
+                _ => self.has_prediction = false,
+            }
+            (torques, RobotStatus::Walking(report.status), limits)
+        };
+        let mut d = self.diagnostics(None);
+        d.report = Some(report);
+        d.touchdown = touchdown;
+        d.tau = report.tau;
+        d.torso_pitch = pitch;
+        d.stance_foot_roll = roll;
+        d.hip_height = hip_height;
+        d.limits = limits;
+        RobotOutput {
+            torques,
+            status,
+            diagnostics: d,
+        }
+    }
+
+    /// A touchdown of `t.leg` with the swing ankle at `swing_ankle` and the model's
+    /// `impact` at the estimated pre-impact state (none with measured rates): odometry, the
+    /// rate estimate's jump, the relabelling, q⁺ and the step count.
+    fn land(&mut self, t: &Touchdown, swing_ankle: [f64; 2], impact: Option<&Impact>, r: &Reading) {
+        self.ankle = swing_ankle;
+        self.landing_height = t.height;
+        self.landed = true;
+        if let Some(impact) = impact {
+            let mut joints = [0.0; JOINTS];
+            for (slot, value) in joints
+                .iter_mut()
+                .zip(impact.qd.iter().skip(index::JOINT_START))
+            {
+                *slot = *value;
+            }
+            if joints.iter().all(|v| v.is_finite()) {
+                self.rates = to_motors(&joints, t.leg);
+                self.estimator.set_rates(&self.rates);
+            }
+        }
+        self.stance = t.leg;
+        self.step = self.step.wrapping_add(1);
+        self.started_at = self.time();
+        self.start_configuration = self.configuration(&r.angles);
+        self.contact.landed(t.leg);
+        // The prediction was for the old stance's torques.
+        self.has_prediction = false;
+    }
+
+    /// A SafeDamping tick (or its end).
+    fn damp(&mut self, problem: Option<FrameProblem>) -> RobotOutput {
+        self.has_prediction = false;
+        match self.supervisor.damping(&self.rates) {
+            Some(wanted) => {
+                let (torques, limits) = self.limit(&wanted);
+                let mut d = self.diagnostics(problem);
+                d.limits = limits;
+                let status = match self.supervisor.state() {
+                    SupervisorState::SafeDamping { cause } => RobotStatus::SafeDamping(cause),
+                    _ => RobotStatus::Waiting,
+                };
+                RobotOutput {
+                    torques,
+                    status,
+                    diagnostics: d,
+                }
+            }
+            None => {
+                self.last_output = [0.0; MOTORS];
+                let status = match self.supervisor.state() {
+                    SupervisorState::MotorsOff { cause } => RobotStatus::MotorsOff(cause),
+                    _ => RobotStatus::Waiting,
+                };
+                RobotOutput {
+                    torques: [0.0; MOTORS],
+                    status,
+                    diagnostics: self.diagnostics(problem),
+                }
+            }
+        }
+    }
+
+    /// `wanted` through the limits from the last output; the result becomes the last
+    /// output.
+    fn limit(&mut self, wanted: &MotorTorques) -> (MotorTorques, LimitActivity) {
+        let (out, activity) = self
+            .parameters
+            .limits
+            .apply(wanted, &self.last_output, self.period);
+        self.last_output = out;
+        (out, activity)
+    }
+
+    /// The diagnostics every tick reports; the walking tick fills in the rest.
+    fn diagnostics(&self, frame: Option<FrameProblem>) -> RobotDiagnostics {
+        RobotDiagnostics {
+            report: None,
+            supervisor: self.supervisor.state(),
+            frame,
+            stance: self.stance,
+            step: self.step,
+            tau: f64::NAN,
+            angles: self.angles,
+            rates: self.rates,
+            contact: self.contact.readings(),
+            touchdown: None,
+            last_landing_height: self.landed.then_some(self.landing_height),
+            stance_ankle: self.ankle,
+            torso_pitch: f64::NAN,
+            stance_foot_roll: None,
+            hip_height: f64::NAN,
+            limits: LimitActivity::NONE,
+            hold_run: self.supervisor.hold_run(),
+            ticks_without_frame: self.supervisor.ticks_without_frame(),
+        }
+    }
+}
