@@ -358,6 +358,20 @@ impl HybridSimulator {
         &self.settings
     }
 
+    /// The ground's wrench on the stance foot in state `x` with torques `u` held and the push
+    /// acting at `t`: what a load sensor under the stance foot bears.
+    pub fn wrench(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        t: f64,
+    ) -> Result<ContactWrench, DynamicsError> {
+        let push = self.push_at(t, self.settings.clock.period());
+        Ok(self
+            .dynamics(&Kinematics::new(&x.q, &x.qd), u, push)?
+            .wrench)
+    }
+
     /// The push's force during the tick starting at `t`, if one acts then.
     fn push_at(&self, t: f64, h: f64) -> Option<f64> {
         self.settings.push.and_then(|p| p.force_at(t, h))

@@ -10,6 +10,7 @@
 pub mod control_loop;
 pub mod failure;
 pub mod hybrid;
+pub mod robot;
 pub mod sensing;
 
 pub use control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
@@ -17,4 +18,5 @@ pub use failure::{Failure, FailureKind, Knee, Outcome};
 pub use hybrid::{
     GroundStep, HybridSimulator, ImpactEvent, Push, Sample, SimulationSettings, Trajectory,
 };
+pub use robot::{FootFault, ImuModel, MotorController, SensorModel, Wired};
 pub use sensing::{Sensed, Sensing};

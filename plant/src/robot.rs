@@ -1,0 +1,293 @@
+//! The plant as a robot's motor controller meets it: each tick the hardware's readings (the
+//! encoders' counts from the joint angles, the load under each heel and toe from the
+//! ground's wrench, optionally measured rates and the torso's pitch), in the motors' fixed
+//! labelling; back, six motor torques, applied to the motors (after a delay, if the model has
+//! one) whatever the legs' stance/swing labelling does at an impact.
+//!
+//! Owns the sensor model (quantisation, noise, faults, delay) and the wiring between a
+//! [`MotorController`] and the hybrid simulator, which stays the one plant: [`Wired`] is a
+//! [`TorqueController`] to it. The motors ↔ coordinates map is the controller's
+//! ([`controller::robot::to_joints`], [`controller::robot::to_motors`]): one copy, so the
+//! plant and the loop cannot disagree about which motor is which joint.
+//!
+//! The plant tells the controller nothing else: not the stance leg, the step, q⁺ or the
+//! stance foot's position. It knows which physical leg stands: the walk starts on
+//! `initial_stance`, and each impact swaps them.
+
+use std::collections::VecDeque;
+
+use controller::biped::{
+    BipedState, ContactWrench, JOINTS, Joint, StepContext, TorqueController, Torques, index,
+};
+use controller::robot::{
+    FootContact, Imu, Leg, MOTORS, Motor, MotorTorques, RateSource, SensorConfig, SensorFrame,
+    to_joints, to_motors,
+};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+use crate::hybrid::HybridSimulator;
+
+/// A motor controller: one sensor frame in, six motor torques out, once per tick. What a
+/// robot's firmware is to its hardware.
+pub trait MotorController {
+    /// The torques, N·m in [`Motor::ALL`]'s order, for the frame read at `t`.
+    fn motor_torques(&mut self, t: f64, frame: &SensorFrame) -> MotorTorques;
+}
+
+/// A fault of a foot's contact sensing.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FootFault {
+    /// Both sensors read what they bear.
+    #[default]
+    None,
+    /// The heel's sensor reads 0 whatever it bears.
+    DeadHeel,
+    /// The toe's sensor reads 0 whatever it bears.
+    DeadToe,
+    /// Both read 0.
+    Dead,
+    /// Both read loaded (a switch stuck closed, a load cell stuck at its full scale).
+    Stuck,
+}
+
+/// The IMU's noise, when the robot has one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImuModel {
+    /// Standard deviation of the pitch, rad.
+    pub pitch_noise: f64,
+    /// Standard deviation of the pitch rate, rad/s.
+    pub rate_noise: f64,
+}
+
+/// The robot's sensors and the delay to its motors, as the plant simulates them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorModel {
+    /// The encoders, the contact sensing and where the rates come from: the hardware the
+    /// controller's own [`SensorConfig`] describes.
+    pub config: SensorConfig,
+    /// Standard deviation of each joint angle before it is counted, rad.
+    pub angle_noise: f64,
+    /// Standard deviation of each measured joint rate, rad/s (with measured rates).
+    pub rate_noise: f64,
+    /// Standard deviation of each heel and toe load, N (load cells; a reading is never
+    /// negative).
+    pub load_noise: f64,
+    /// The torso's pitch, if the robot measures it.
+    pub imu: Option<ImuModel>,
+    /// Each foot's contact fault (left, right).
+    pub faults: [FootFault; 2],
+    /// Ticks between a frame and the application of its torques (0: the same tick).
+    pub delay_ticks: usize,
+    /// Seed of the noise.
+    pub seed: u64,
+}
+
+impl SensorModel {
+    /// The sensors exactly as `config` describes them: no noise, no fault, no IMU, no delay.
+    #[must_use]
+    pub fn exact(config: SensorConfig) -> Self {
+        Self {
+            config,
+            angle_noise: 0.0,
+            rate_noise: 0.0,
+            load_noise: 0.0,
+            imu: None,
+            faults: [FootFault::None; 2],
+            delay_ticks: 0,
+            seed: 0,
+        }
+    }
+}
+
+/// A switch under a heel or toe closes at this load, N.
+const SWITCH_LOAD: f64 = 5.0;
+
+/// The loads under the stance foot's heel and toe carrying `wrench` (F^fz split so that
+/// their centre of pressure is the wrench's), N; zero without contact force.
+#[must_use]
+pub fn heel_toe_loads(wrench: &ContactWrench, heel: f64, toe: f64, ankle_height: f64) -> [f64; 2] {
+    let Some(cop) = wrench.center_of_pressure(ankle_height) else {
+        return [0.0; 2];
+    };
+    let toe_share = ((cop + heel) / (heel + toe)).clamp(0.0, 1.0);
+    let vertical = wrench.vertical.max(0.0);
+    [vertical * (1.0 - toe_share), vertical * toe_share]
+}
+
+/// A [`MotorController`] wired to the hybrid simulator through `sensors`: a
+/// [`TorqueController`] the simulator runs like any other.
+pub struct Wired<'s, C> {
+    simulator: &'s HybridSimulator,
+    controller: C,
+    sensors: SensorModel,
+    initial_stance: Leg,
+    rng: ChaCha8Rng,
+    sequence: u32,
+    /// The torques on the motors now.
+    applied: MotorTorques,
+    /// Torques computed and not yet applied, oldest first.
+    pending: VecDeque<MotorTorques>,
+    /// The last frame, for the record.
+    last_frame: Option<SensorFrame>,
+}
+
+impl<'s, C: MotorController> Wired<'s, C> {
+    /// `controller` reading `sensors` on `simulator`'s robot, which stands on
+    /// `initial_stance` at the start.
+    pub fn new(
+        simulator: &'s HybridSimulator,
+        controller: C,
+        sensors: SensorModel,
+        initial_stance: Leg,
+    ) -> Self {
+        Self {
+            simulator,
+            rng: ChaCha8Rng::seed_from_u64(sensors.seed),
+            controller,
+            sensors,
+            initial_stance,
+            sequence: 0,
+            applied: [0.0; MOTORS],
+            pending: VecDeque::new(),
+            last_frame: None,
+        }
+    }
+
+    /// The wrapped controller.
+    pub fn controller(&self) -> &C {
+        &self.controller
+    }
+
+    /// The wrapped controller, to take its records.
+    pub fn into_controller(self) -> C {
+        self.controller
+    }
+
+    /// The frame of the last tick.
+    #[must_use]
+    pub fn last_frame(&self) -> Option<&SensorFrame> {
+        self.last_frame.as_ref()
+    }
+
+    /// The leg that stands during step `step`.
+    #[must_use]
+    pub fn stance(&self, step: u32) -> Leg {
+        if step % 2 == 0 {
+            self.initial_stance
+        } else {
+            self.initial_stance.other()
+        }
+    }
+
+    fn gaussian(&mut self, sigma: f64) -> f64 {
+        if sigma.is_finite() && sigma > 0.0 {
+            Normal::new(0.0, sigma).map_or(0.0, |n| n.sample(&mut self.rng))
+        } else {
+            0.0
+        }
+    }
+
+    /// What the hardware reads at `t` in state `x` during step `step`, with the motors
+    /// applying what they apply now.
+    fn read(&mut self, t: f64, x: &BipedState, step: u32) -> SensorFrame {
+        let stance = self.stance(step);
+        let joints = |v: &controller::biped::Coordinates| -> [f64; JOINTS] {
+            Joint::ALL.map(|j| v[j.coordinate()])
+        };
+        let angles = to_motors(&joints(&x.q), stance);
+        let rates = to_motors(&joints(&x.qd), stance);
+        let config = self.sensors.config;
+        let mut encoder_counts = [0i32; MOTORS];
+        for (i, motor) in Motor::ALL.into_iter().enumerate() {
+            let noisy = angles[i] + self.gaussian(self.sensors.angle_noise);
+            encoder_counts[i] = config.counts(motor, noisy);
+        }
+        let joint_rates = (config.rates == RateSource::Measured).then(|| {
+            let sigma = self.sensors.rate_noise;
+            rates.map(|r| r + self.gaussian(sigma))
+        });
+        // The ground bears the stance foot under the torques the motors apply now; the swing
+        // foot is in the air (this plant's contact is the stance foot's alone).
+        let foot = self.simulator.model().parameters().foot;
+        let torques = Torques::from(to_joints(&self.applied, stance));
+        let stance_loads = self.simulator.wrench(x, &torques, t).map_or([0.0; 2], |w| {
+            heel_toe_loads(&w, foot.heel, foot.toe, foot.ankle_height)
+        });
+        let mut contact = [FootContact::default(); 2];
+        for (leg, reading) in Leg::ALL.into_iter().zip(contact.iter_mut()) {
+            let [heel, toe] = if leg == stance {
+                stance_loads
+            } else {
+                [0.0; 2]
+            };
+            *reading = self.sensed_contact(leg, heel, toe);
+        }
+        let imu = self.sensors.imu.map(|m| {
+            // φ_tor = θ_sf + θ_sa + θ_sk + θ_sh, the stance chain's angles summed.
+            let chain = [index::SF, index::SA, index::SK, index::SH];
+            let pitch: f64 = chain.iter().map(|&i| x.q[i]).sum();
+            let pitch_rate: f64 = chain.iter().map(|&i| x.qd[i]).sum();
+            Imu {
+                pitch: pitch + self.gaussian(m.pitch_noise),
+                pitch_rate: pitch_rate + self.gaussian(m.rate_noise),
+            }
+        });
+        self.sequence = self.sequence.wrapping_add(1);
+        SensorFrame {
+            sequence: self.sequence,
+            encoder_counts,
+            joint_rates,
+            contact,
+            imu,
+        }
+    }
+
+    /// One foot's reading of heel and toe bearing `heel` and `toe` newtons.
+    fn sensed_contact(&mut self, leg: Leg, heel: f64, toe: f64) -> FootContact {
+        let fault = self.sensors.faults[leg as usize];
+        let switches = matches!(
+            self.sensors.config.contact,
+            controller::robot::ContactSensing::Switches
+        );
+        let full = if switches { 1.0 } else { 2000.0 };
+        let mut read = |load: f64, dead: bool| {
+            if fault == FootFault::Stuck {
+                full
+            } else if dead {
+                0.0
+            } else if switches {
+                if load > SWITCH_LOAD { 1.0 } else { 0.0 }
+            } else {
+                (load + self.gaussian(self.sensors.load_noise)).max(0.0)
+            }
+        };
+        let heel_dead = matches!(fault, FootFault::DeadHeel | FootFault::Dead);
+        let toe_dead = matches!(fault, FootFault::DeadToe | FootFault::Dead);
+        FootContact {
+            heel: read(heel, heel_dead),
+            toe: read(toe, toe_dead),
+        }
+    }
+}
+
+impl<C: MotorController> TorqueController for Wired<'_, C> {
+    fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
+        let frame = self.read(t, state, step.step);
+        let commanded = self.controller.motor_torques(t, &frame);
+        self.last_frame = Some(frame);
+        self.applied = if self.sensors.delay_ticks == 0 {
+            commanded
+        } else {
+            self.pending.push_back(commanded);
+            if self.pending.len() > self.sensors.delay_ticks {
+                self.pending.pop_front().unwrap_or(commanded)
+            } else {
+                // Nothing has arrived yet: the motors hold what they had.
+                self.applied
+            }
+        };
+        Torques::from(to_joints(&self.applied, self.stance(step.step)))
+    }
+}
