@@ -16,7 +16,6 @@ mod error;
 pub mod example;
 pub mod integrate;
 mod jet;
-pub mod protocol;
 mod spectrum;
 pub mod walking;
 

@@ -13,11 +13,11 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
 
-use control_tick::{NoProbe, TickController, TickOutput, Walking, sequence};
-use controller::protocol::{
+use control_tick::protocol::{
     ControlStatus, HEADER_LEN, MAX_RAW, Rejection, Reply, State, WireFrame, cobs_decode,
     cobs_encode, encode,
 };
+use control_tick::{NoProbe, TickController, TickOutput, Walking, sequence};
 use experiments::runs::hil::link::{self as hil, HilConfig, HilError, HilLink};
 
 const TICKS: u32 = 300;

@@ -28,7 +28,7 @@ fn main() -> ! {
 /// exists only after the controller is set up and never on top of the set-up's.
 ///
 /// Every byte gets a fresh SysTick probe: the byte that ends a frame runs the tick, and the
-/// reply carries what each part of it cost (`controller::protocol::TickCost`), so the plant
+/// reply carries what each part of it cost (`control_tick::protocol::TickCost`), so the plant
 /// sees the MCU's per-tick cost without a second channel; for the other bytes the probe's
 /// two timer reads are all it costs.
 #[inline(never)]

@@ -1,5 +1,5 @@
-//! Fuzz target for the serial protocol's receiving end (`controller::protocol::Decoder`), the
-//! code the firmware runs on every byte the plant sends and the host on every reply.
+//! Fuzz target for the serial protocol's receiving end (`control_tick::protocol::Decoder`),
+//! the code the firmware runs on every byte the plant sends and the host on every reply.
 //!
 //! The input is a stream of pieces: valid state or reply frames (every field drawn, NaN and
 //! infinities included, sequence numbers in or out of order), those frames with a bit
@@ -13,7 +13,7 @@
 //! frame (the decoder holds no more than `MAX_ENCODED` bytes, by its type).
 #![no_main]
 
-use controller::protocol::{
+use control_tick::protocol::{
     ControlStatus, DELIMITER, Decoder, Diagnostics, Event, Payload, QpStatus, Rejection, Reply,
     State, encode,
 };

@@ -1,11 +1,14 @@
-//! The per-tick controller interface that the firmware runs on the MCU and the host replays
-//! bit for bit, the walking controller behind it, and the probe API that splits a tick's
-//! cost into parts (and hands the parts' cost to the reply).
+//! The target-independent part of the AMBER2 firmware: the wire protocol both ends of the
+//! serial link compile, the frame server, the per-tick controller interface that the
+//! firmware runs on the MCU and the host replays bit for bit, the walking controller behind
+//! it, and the probe API that splits a tick's cost into parts (and hands the parts' cost to
+//! the reply).
 //!
-//! Owns: [`TickController`] (one call per control tick: measured state in → torques, status,
-//! diagnostics out), [`Probe`] and [`Part`], and [`Walking`], the walking controller behind
-//! that interface. Does not own: the wire format (`controller::protocol`), the UART or
-//! timers (the firmware), or the walking controller itself (`controller::walking`).
+//! Owns: the wire format ([`protocol`]), the reply policy ([`Server`]), [`TickController`]
+//! (one call per control tick: measured state in → torques, status, diagnostics out),
+//! [`Probe`] and [`Part`], and [`Walking`], the walking controller behind that interface.
+//! Does not own: the UART or timers (the firmware), or the walking controller itself
+//! (`controller::walking`).
 //!
 //! The crate is `no_std`, allocation-free and target-independent so that the very same code
 //! runs on the Cortex-M7 and on the host, which is how the HIL test can demand bit-identical
@@ -17,12 +20,13 @@
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod protocol;
 pub mod sequence;
 mod server;
 pub mod text;
 mod walking;
 
-pub use controller::protocol::{ControlStatus, Diagnostics, QpStatus, State, TickCost};
+pub use protocol::{ControlStatus, Diagnostics, QpStatus, State, TickCost};
 pub use server::Server;
 pub use walking::{Walking, control_status, diagnostics};
 

@@ -6,7 +6,7 @@
 //! and reason, and the last accepted tick's torques and diagnostics (the command still in
 //! force), so the plant stays in lockstep and is told. Does not own the bytes' transport.
 
-use controller::protocol::{Decoder, Event, Reply, WireFrame, encode};
+use crate::protocol::{Decoder, Event, Reply, WireFrame, encode};
 
 use crate::{ControlStatus, Diagnostics, Part, Probe, State, TickController, TickCost};
 
@@ -91,8 +91,8 @@ impl Server {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::protocol::{Rejection, encode};
     use crate::{NoProbe, TickOutput};
-    use controller::protocol::{Rejection, encode};
 
     /// Counts its ticks and answers with the state's time as every torque.
     struct Echo(u32);

@@ -5,7 +5,7 @@
 #![no_std]
 #![no_main]
 
-use controller::protocol::{Decoder, Event, Reply, encode};
+use control_tick::protocol::{Decoder, Event, Reply, encode};
 use cortex_m_rt::entry;
 use firmware::board::{self, Uart};
 use firmware::{controller, place};

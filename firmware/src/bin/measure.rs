@@ -9,7 +9,7 @@
 
 use core::hint::black_box;
 
-use controller::protocol::{Decoder, Event, Reply, encode};
+use control_tick::protocol::{Decoder, Event, Reply, encode};
 use cortex_m_rt::entry;
 use firmware::board::{self, Uart};
 use firmware::timing::{self, INSTRUCTIONS_PER_COUNT, StackUse, TickProbe, Timer};

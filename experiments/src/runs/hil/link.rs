@@ -37,7 +37,7 @@ use std::sync::OnceLock;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
-use controller::protocol::{Decoder, Event, Rejection, Reply, State, encode};
+use control_tick::protocol::{Decoder, Event, Rejection, Reply, State, encode};
 
 /// Instructions per SysTick count under `-icount shift=0` on mps2-an500: each instruction
 /// takes 1 ns of virtual time and SysTick counts at 25 MHz, so a count is 40 instructions
@@ -461,7 +461,7 @@ mod tests {
     //! The host side of the codec: CRC-32 against the `crc` crate, and round trips and
     //! corruption of arbitrary states and replies (proptest).
     use super::*;
-    use controller::protocol::{
+    use control_tick::protocol::{
         ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, TickCost, WireFrame, cobs_decode,
         cobs_encode, crc32,
     };

@@ -22,8 +22,8 @@
 use std::fmt;
 use std::path::PathBuf;
 
+use control_tick::protocol::{ControlStatus, Reply, State, TickCost};
 use controller::biped::{BipedParameters, JOINTS, Torques};
-use controller::protocol::{ControlStatus, Reply, State, TickCost};
 use controller::walking::WalkingParameters;
 use serde_json::{Value, json};
 
@@ -354,7 +354,7 @@ pub fn cost_table(c: &Comparison) -> String {
     out
 }
 
-const _: () = assert!(JOINTS == controller::protocol::JOINTS);
+const _: () = assert!(JOINTS == control_tick::protocol::JOINTS);
 
 #[cfg(test)]
 mod tests {
