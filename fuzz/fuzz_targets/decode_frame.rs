@@ -15,7 +15,7 @@
 
 use control_tick::protocol::{
     ControlStatus, DELIMITER, Decoder, Diagnostics, Event, Payload, QpStatus, Rejection, Reply,
-    State, encode,
+    State, TickCost, encode,
 };
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
@@ -91,6 +91,9 @@ fn reply(u: &mut Unstructured<'_>) -> Result<Reply> {
         },
         rejected: u.arbitrary()?,
         last_rejection: *u.choose(&rejections)?,
+        cost: TickCost {
+            counts: u.arbitrary()?,
+        },
     })
 }
 

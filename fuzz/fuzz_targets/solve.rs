@@ -29,10 +29,10 @@
 //! holds for the cold solve and both warm-started ones.
 #![no_main]
 
-use qp_oracle::{self as oracle, OracleStatus};
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use qp_lite::{ActiveSet, KktResiduals, Problem, Settings, Solution, Solver, Status};
+use qp_oracle::OracleStatus;
 use std::cell::RefCell;
 use std::sync::{Once, OnceLock};
 
