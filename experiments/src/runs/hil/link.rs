@@ -1,10 +1,10 @@
 //! Hardware-in-the-loop link to the firmware running in QEMU: starts
 //! `qemu-system-arm -machine mps2-an500 -cpu cortex-m7` on the firmware ELF as a child
-//! process, talks to the firmware's UART with `controller::protocol` frames, and makes sure
+//! process, talks to the firmware's UART with `control_tick::protocol` frames, and makes sure
 //! the child is gone on every way out.
 //!
 //! Owns the QEMU process, its UART and monitor connections and the host's end of the frame
-//! exchange. Does not own the frame format (`controller::protocol`) or what the firmware
+//! exchange. Does not own the frame format (`control_tick::protocol`) or what the firmware
 //! computes.
 //!
 //! # Why a Unix socket for the UART

@@ -4,12 +4,12 @@
 //! to the firmware in QEMU as a frame ([`link::HilLink`]) and applies the torques of the
 //! reply. Beside it the host runs its own `WalkingController` on the same states, so each
 //! tick is compared with the host bit for bit, and each reply's per-part instruction counts
-//! (`controller::protocol::TickCost`, SysTick under `-icount shift=0`) are collected.
+//! (`control_tick::protocol::TickCost`, SysTick under `-icount shift=0`) are collected.
 //!
 //! Owns the exchange per tick, the comparison with the host, the cost statistics and the
 //! extra fields of `summary.json`. The summary, the CSV and the figures are the walk's own
 //! ([`super::walk::run_with`]): one copy. Does not own QEMU's process ([`link`]) or the
-//! wire format (`controller::protocol`).
+//! wire format (`control_tick::protocol`).
 //!
 //! # The firmware's configuration
 //!
