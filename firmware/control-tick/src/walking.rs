@@ -48,15 +48,6 @@ impl Walking {
         })
     }
 
-    /// Builds it into `slot` and returns it there, so a firmware can keep it in a static.
-    pub fn new_in(
-        slot: &mut Option<Self>,
-        model: BipedModel,
-        parameters: WalkingParameters,
-    ) -> Result<&mut Self, SetupError> {
-        Ok(slot.insert(Self::new(model, parameters)?))
-    }
-
     /// The controller.
     #[must_use]
     pub fn controller(&self) -> &WalkingController {
