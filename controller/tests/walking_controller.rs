@@ -15,7 +15,8 @@ use controller::walking::initial::initial_condition;
 use controller::walking::layout::variable;
 use controller::walking::tracking::OutputErrors;
 use controller::walking::{
-    ControlMode, Fault, Gait, TickStatus, WalkingController, WalkingParameters, WrenchViolation,
+    ControlMode, Fault, Gait, Part, TickObserver, TickStatus, WalkingController, WalkingParameters,
+    WalkingQp, WalkingSolution, WrenchViolation,
 };
 use qp_lite::Status;
 use rand::{RngExt, SeedableRng};
@@ -246,6 +247,44 @@ fn a_tick_returns_finite_torques_that_meet_its_own_constraints() {
         assert!((wrench[i] - expected[i]).abs() < 1e-6 * (1.0 + expected[i].abs()));
     }
     println!("{report:?}");
+}
+
+/// Writes down what it is told.
+#[derive(Default)]
+struct Recorder {
+    parts: Vec<Part>,
+    solves: usize,
+}
+
+impl TickObserver for Recorder {
+    fn enter(&mut self, part: Part) {
+        self.parts.push(part);
+    }
+
+    fn qp_solved(&mut self, _: &WalkingQp, _: &WalkingSolution) {
+        self.solves += 1;
+    }
+}
+
+#[test]
+fn an_observer_is_told_each_part_as_it_begins_and_a_held_tick_stops_in_its_part() {
+    let model = model();
+    let mut controller = WalkingController::new(model, WalkingParameters::thesis()).unwrap();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let good = BipedState { q: ic.q, qd: ic.qd };
+    let step = StepContext::first(&ic.q);
+    let mut seen = Recorder::default();
+    let report = controller.update_observed(&good, &step, &mut seen);
+    assert_eq!(report.status, TickStatus::Solved);
+    assert_eq!(seen.parts, Part::ALL);
+    assert_eq!(seen.solves, 1);
+    let mut bad = good;
+    bad.q[index::SK] = f64::NAN;
+    let mut seen = Recorder::default();
+    let report = controller.update_observed(&bad, &step, &mut seen);
+    assert_eq!(report.status, TickStatus::Held(Fault::NonFiniteState));
+    assert_eq!(seen.parts, [Part::Model]);
+    assert_eq!(seen.solves, 0);
 }
 
 #[test]

@@ -1,5 +1,5 @@
-//! On-target measurement: instruction counts from SysTick, a [`Probe`] that splits a tick into
-//! [`Part`]s, the stack depth reached (cortex-m-rt paints the stack at reset), and the two
+//! On-target measurement: instruction counts from SysTick, a [`Probe`] that splits a frame's
+//! work into the tick's [`Part`]s and the frame codec's, the stack depth reached (cortex-m-rt paints the stack at reset), and the two
 //! square roots compared (libm's software routine and the FPU's VSQRT.F64).
 //!
 //! Counts are SysTick counts of the processor clock. Under QEMU's `-icount shift=0` one
@@ -8,7 +8,7 @@
 //! silicon the same counts are cycles (at 480 MHz on the STM32H743).
 #![allow(unsafe_code)]
 
-use control_tick::{Part, Probe, TickCost};
+use control_tick::{Part, Probe, TickCost, TickObserver};
 use cortex_m::peripheral::SYST;
 use cortex_m::peripheral::syst::SystClkSource;
 
@@ -44,23 +44,29 @@ impl Timer {
     }
 }
 
-/// Accumulates SysTick counts per [`Part`] over one frame.
+/// Slots a [`TickProbe`] counts in: one per [`Part`] (at `part as usize`), then [`FRAMING`].
+pub const SLOTS: usize = Part::COUNT + 1;
+/// The slot of the frame codec's work, outside the controller: decoding the state frame
+/// and encoding the reply.
+pub const FRAMING: usize = Part::COUNT;
+
+/// Accumulates SysTick counts per [`Part`], and the frame codec's, over one frame.
 pub struct TickProbe<'t> {
     timer: &'t Timer,
     last: u32,
     slot: usize,
-    counts: [u32; Part::COUNT],
+    counts: [u32; SLOTS],
 }
 
 impl<'t> TickProbe<'t> {
-    /// A probe that starts counting now, in [`Part::Framing`] (the state frame's decoding).
+    /// A probe that starts counting now, in [`FRAMING`] (the state frame's decoding).
     #[must_use]
     pub fn start(timer: &'t Timer) -> Self {
         Self {
             timer,
             last: timer.now(),
-            slot: Part::Framing as usize,
-            counts: [0; Part::COUNT],
+            slot: FRAMING,
+            counts: [0; SLOTS],
         }
     }
 
@@ -73,21 +79,28 @@ impl<'t> TickProbe<'t> {
         self.slot = next;
     }
 
-    /// Stops counting; returns the counts per part, indexed by `Part as usize`.
-    pub fn finish(mut self) -> [u32; Part::COUNT] {
-        self.charge(Part::Framing as usize);
+    /// Stops counting; returns the counts per slot (`part as usize`, then [`FRAMING`]).
+    pub fn finish(mut self) -> [u32; SLOTS] {
+        self.charge(FRAMING);
         self.counts
+    }
+}
+
+impl TickObserver for TickProbe<'_> {
+    #[inline(always)]
+    fn enter(&mut self, part: Part) {
+        self.charge(part as usize);
     }
 }
 
 impl Probe for TickProbe<'_> {
     #[inline(always)]
-    fn enter(&mut self, part: Part) {
-        self.charge(part as usize);
+    fn enter_framing(&mut self) {
+        self.charge(FRAMING);
     }
 
     /// The controller's parts as charged so far (the server asks once the tick has ended,
-    /// after entering [`Part::Framing`], which charges the last of them).
+    /// after [`Probe::enter_framing`], which charges the last of them).
     fn cost(&self) -> TickCost {
         let mut cost = TickCost::NONE;
         for (c, &n) in cost.counts.iter_mut().zip(&self.counts) {

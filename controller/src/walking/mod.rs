@@ -276,31 +276,81 @@ pub struct TickReport {
     pub qp_iterations: u32,
 }
 
-/// The parts of a tick, in order, for instrumentation (the firmware splits its
-/// instruction counts by them).
+/// The parts of a tick, in the order a tick runs them (thesis (4.37)'s pipeline): the one
+/// vocabulary of the tick's split. The controller tells its [`TickObserver`] as each begins;
+/// the firmware's probe counts instructions by them, and the serial reply's cost carries
+/// one count per part, in this order (the discriminant is the index).
+///
+/// A tick that holds early (a state that is not finite or outside the domain, an output
+/// error that is not finite) never enters the later parts: its work stays in the part it
+/// stopped in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Phase {
-    /// Kinematics snapshot, D, H and q̈ in ū.
-    Model,
+#[repr(u8)]
+pub enum Part {
+    /// From the tick's start: the step latch, the impact prediction, the kinematics
+    /// snapshot and the domain check, D, H and q̈ in ū.
+    Model = 0,
     /// Output errors and their accelerations.
-    Outputs,
+    Outputs = 1,
     /// The three CLF conditions.
-    Clfs,
+    Clfs = 2,
     /// The five barrier signals and rows.
-    Cbfs,
-    /// Cost and constraint rows.
-    Assembly,
-    /// qp-lite (and the fallback, if it ran).
-    Solve,
+    Cbfs = 3,
+    /// The QP's cost and rows: contact equalities, CLF, torque, ZMP, friction, barriers.
+    QpAssembly = 4,
+    /// qp-lite's solve, and the fallback's if it ran.
+    QpSolve = 5,
+    /// What follows the solve: the wrench check and the report.
+    Finish = 6,
 }
 
-/// Watches a tick from inside: told as each [`Phase`] ends and shown every QP solved (the
-/// main one and the fallback). The firmware counts instructions per phase with it; the
-/// host cross-checks every QP against Clarabel with it. Both methods default to nothing.
+impl Part {
+    /// Number of parts.
+    pub const COUNT: usize = 7;
+    /// Every part, in tick (and discriminant) order.
+    pub const ALL: [Part; Part::COUNT] = [
+        Part::Model,
+        Part::Outputs,
+        Part::Clfs,
+        Part::Cbfs,
+        Part::QpAssembly,
+        Part::QpSolve,
+        Part::Finish,
+    ];
+
+    /// A short name for reports: the key the firmware's measurement prints and the host's
+    /// cost report uses.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Part::Model => "model",
+            Part::Outputs => "outputs",
+            Part::Clfs => "clfs",
+            Part::Cbfs => "cbfs",
+            Part::QpAssembly => "qp_assembly",
+            Part::QpSolve => "qp_solve",
+            Part::Finish => "finish",
+        }
+    }
+}
+
+// Every part's discriminant is its index in `Part::ALL`: the probe's slot, the wire's place.
+const _: () = {
+    let mut i = 0;
+    while i < Part::COUNT {
+        assert!(Part::ALL[i] as usize == i);
+        i += 1;
+    }
+};
+
+/// Watches a tick from inside: told as each [`Part`] begins and shown every QP solved (the
+/// main one and the fallback). The firmware counts instructions per part with it; the host
+/// cross-checks every QP against Clarabel with it. Both methods default to nothing.
 pub trait TickObserver {
-    /// `phase` has just ended.
-    fn phase_done(&mut self, phase: Phase) {
-        let _ = phase;
+    /// The tick's work from here on, until the next `enter` or the tick's end, belongs to
+    /// `part`.
+    fn enter(&mut self, part: Part) {
+        let _ = part;
     }
 
     /// qp-lite has just solved `problem` (or failed to: see `solution.status`).
@@ -550,6 +600,7 @@ impl WalkingController {
         step: &StepContext,
         observer: &mut impl TickObserver,
     ) -> TickReport {
+        observer.enter(Part::Model);
         self.counters.ticks += 1;
         self.follow_step(step);
         let after_impact = self.impact_within_delay(state, step);
@@ -692,7 +743,7 @@ impl WalkingController {
             Ok(d) => d,
             Err(e) => return self.held(Fault::Dynamics(e)),
         };
-        observer.phase_done(Phase::Model);
+        observer.enter(Part::Outputs);
 
         let p = &self.parameters;
         let errors = OutputErrors::new(
@@ -708,13 +759,13 @@ impl WalkingController {
             return self.held(Fault::PhaseOutOfRange { tau });
         }
         let output_dynamics = OutputDynamics::new(&errors, &dynamics);
-        observer.phase_done(Phase::Outputs);
+        observer.enter(Part::Clfs);
 
         let conditions = match self.clfs.conditions(&errors) {
             Ok(c) => c,
             Err(e) => return self.held(Fault::Clf(e)),
         };
-        observer.phase_done(Phase::Clfs);
+        observer.enter(Part::Cbfs);
 
         let signals = self
             .barriers
@@ -741,7 +792,7 @@ impl WalkingController {
                 }
             }
         }
-        observer.phase_done(Phase::Cbfs);
+        observer.enter(Part::QpAssembly);
 
         let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
@@ -750,7 +801,7 @@ impl WalkingController {
         assemble::torque_rows(problem, p.torque_limit);
         assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);
         assemble::barrier_rows(problem, &rows);
-        observer.phase_done(Phase::Assembly);
+        observer.enter(Part::QpSolve);
 
         let warm_start = self.warm.then_some(&self.warm_start);
         let mut solution = self.solver.solve(&self.problem, warm_start);
@@ -777,7 +828,7 @@ impl WalkingController {
             iterations = iterations.saturating_add(solution.iterations);
             status = TickStatus::SolvedWithoutBarriers(cause);
         }
-        observer.phase_done(Phase::Solve);
+        observer.enter(Part::Finish);
         if !solution.status.is_solved() {
             match capped {
                 Some(set) => {

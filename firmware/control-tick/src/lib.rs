@@ -6,9 +6,10 @@
 //!
 //! Owns: the wire format ([`protocol`]), the reply policy ([`Server`]), [`TickController`]
 //! (one call per control tick: measured state in → torques, status, diagnostics out),
-//! [`Probe`] and [`Part`], and [`Walking`], the walking controller behind that interface.
-//! Does not own: the UART or timers (the firmware), or the walking controller itself
-//! (`controller::walking`).
+//! [`Probe`], and [`Walking`], the walking controller behind that interface. Does not own:
+//! the UART or timers (the firmware), the walking controller itself, or the parts a tick is
+//! split into ([`Part`], re-exported from `controller::walking` with [`TickObserver`]: the
+//! one vocabulary the controller's observer, the probe and the reply's cost share).
 //!
 //! The crate is `no_std`, allocation-free and target-independent so that the very same code
 //! runs on the Cortex-M7 and on the host, which is how the HIL test can demand bit-identical
@@ -26,6 +27,7 @@ mod server;
 pub mod text;
 mod walking;
 
+pub use controller::walking::{Part, TickObserver};
 pub use protocol::{ControlStatus, Diagnostics, QpStatus, State, TickCost};
 pub use server::Server;
 pub use walking::{Walking, control_status, diagnostics};
@@ -47,70 +49,19 @@ pub struct TickOutput {
 /// state holds (NaN included): a bad state is a [`ControlStatus`], not an error path.
 pub trait TickController {
     /// Computes this tick's torques from the measured `state`, telling `probe` which
-    /// [`Part`] of the work it is in as it goes.
+    /// [`Part`] of the work it is in as it goes ([`TickObserver::enter`]).
     fn tick<P: Probe>(&mut self, state: &State, probe: &mut P) -> TickOutput;
 }
 
-/// The parts a tick's cost is split into (thesis (4.37)'s pipeline).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum Part {
-    /// D(q), H(q, q̇), kinematics, their factorisations.
-    Model = 0,
-    /// Outputs y and their Lie derivatives.
-    Outputs = 1,
-    /// The CLF rows.
-    Clfs = 2,
-    /// The CBF rows.
-    Cbfs = 3,
-    /// Cost, contact equalities, torque, ZMP and friction rows.
-    QpAssembly = 4,
-    /// The QP solve.
-    QpSolve = 5,
-    /// Whatever follows the solve: fallback, diagnostics.
-    Finish = 6,
-    /// Outside the controller: decoding the state frame and encoding the reply.
-    Framing = 7,
-}
-
-impl Part {
-    /// Number of parts.
-    pub const COUNT: usize = 8;
-    /// Every part, in discriminant order.
-    pub const ALL: [Part; Part::COUNT] = [
-        Part::Model,
-        Part::Outputs,
-        Part::Clfs,
-        Part::Cbfs,
-        Part::QpAssembly,
-        Part::QpSolve,
-        Part::Finish,
-        Part::Framing,
-    ];
-
-    /// A short name for reports (for the controller's parts, the wire's name of the part:
-    /// [`TickCost::PARTS`], as a test checks).
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Part::Model => "model",
-            Part::Outputs => "outputs",
-            Part::Clfs => "clfs",
-            Part::Cbfs => "cbfs",
-            Part::QpAssembly => "qp_assembly",
-            Part::QpSolve => "qp_solve",
-            Part::Finish => "finish",
-            Part::Framing => "framing",
-        }
-    }
-}
-
-/// Where a controller reports its progress through a tick. `enter(part)` means "from now
-/// until the next `enter`, the work belongs to `part`"; the firmware's probe timestamps it,
-/// the host's ([`NoProbe`]) compiles to nothing.
-pub trait Probe {
-    /// The work from here on belongs to `part`.
-    fn enter(&mut self, part: Part);
+/// Where a frame's cost is counted. The controller reports its progress through a tick as a
+/// [`TickObserver`]: [`TickObserver::enter`] says "from now until the next `enter`, the work
+/// belongs to this [`Part`]"; the [`Server`] says when the work is the frame codec's again.
+/// The firmware's probe timestamps both, the host's ([`NoProbe`]) compiles to nothing.
+pub trait Probe: TickObserver {
+    /// The work from here on is the frame codec's, outside the controller: the reply's
+    /// encoding (a probe that starts before the state's last byte counts its decoding
+    /// there too).
+    fn enter_framing(&mut self);
 
     /// What the controller's parts have cost so far, for the reply ([`TickCost::NONE`] for
     /// a probe that does not measure).
@@ -123,23 +74,12 @@ pub trait Probe {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct NoProbe;
 
-impl Probe for NoProbe {
+impl TickObserver for NoProbe {
     #[inline(always)]
     fn enter(&mut self, _part: Part) {}
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The reply's cost carries the controller's parts in `Part` order, under the same names.
-    #[test]
-    fn the_controllers_parts_are_the_wires_parts() {
-        for (i, name) in TickCost::PARTS.iter().enumerate() {
-            assert_eq!(Part::ALL[i] as usize, i);
-            assert_eq!(Part::ALL[i].name(), *name);
-        }
-        assert_eq!(Part::ALL[TickCost::PART_COUNT], Part::Framing);
-        assert_eq!(Part::COUNT, TickCost::PART_COUNT + 1);
-    }
+impl Probe for NoProbe {
+    #[inline(always)]
+    fn enter_framing(&mut self) {}
 }

@@ -8,7 +8,7 @@
 
 use crate::protocol::{Decoder, Event, Reply, WireFrame, encode};
 
-use crate::{ControlStatus, Diagnostics, Part, Probe, State, TickController, TickCost};
+use crate::{ControlStatus, Diagnostics, Probe, State, TickController, TickCost};
 
 /// Decoder, reply sequence counter and the last accepted reply.
 pub struct Server {
@@ -50,9 +50,9 @@ impl Server {
     }
 
     /// Takes one received byte; when it ends a frame, the reply to send. `probe` sees the
-    /// controller's parts, then [`Part::Framing`] for the reply's encoding (a probe that
-    /// starts before this call counts the decoding in its initial part); the reply carries
-    /// the controller's parts' [`Probe::cost`].
+    /// controller's parts, then [`Probe::enter_framing`] for the reply's encoding (a probe
+    /// that starts before this call counts the decoding in its initial part); the reply
+    /// carries the controller's parts' [`Probe::cost`].
     pub fn on_byte<C: TickController, P: Probe>(
         &mut self,
         byte: u8,
@@ -62,7 +62,7 @@ impl Server {
         let reply = match self.decoder.push(byte)? {
             Event::Accepted { sequence, payload } => {
                 let out = controller.tick(&payload, probe);
-                probe.enter(Part::Framing);
+                probe.enter_framing();
                 self.last = Reply {
                     echo: sequence,
                     torques: out.torques,
@@ -92,7 +92,7 @@ impl Server {
 mod tests {
     use super::*;
     use crate::protocol::{Rejection, encode};
-    use crate::{NoProbe, TickOutput};
+    use crate::{NoProbe, Part, TickObserver, TickOutput};
 
     /// Counts its ticks and answers with the state's time as every torque.
     struct Echo(u32);
@@ -130,14 +130,21 @@ mod tests {
         }
     }
 
-    /// Counts the parts it is told about; its cost says how often each was entered.
-    struct Counting([u32; Part::COUNT]);
+    /// Counts the parts it is told about, the frame codec's last; its cost says how often
+    /// each of the controller's parts was entered.
+    struct Counting([u32; Part::COUNT + 1]);
 
-    impl Probe for Counting {
+    impl TickObserver for Counting {
         fn enter(&mut self, part: Part) {
             if let Some(c) = self.0.get_mut(part as usize) {
                 *c += 1;
             }
+        }
+    }
+
+    impl Probe for Counting {
+        fn enter_framing(&mut self) {
+            self.0[Part::COUNT] += 1;
         }
 
         fn cost(&self) -> TickCost {
@@ -152,7 +159,7 @@ mod tests {
     #[test]
     fn an_accepted_reply_carries_the_probes_cost_and_a_rejection_none() {
         let (mut server, mut c) = (Server::new(), Echo(0));
-        let mut probe = Counting([0; Part::COUNT]);
+        let mut probe = Counting([0; Part::COUNT + 1]);
         let mut replies = std::vec::Vec::new();
         let mut bad = encode(2, &state(9.0)).to_vec();
         bad[12] ^= 0x10;
@@ -168,8 +175,13 @@ mod tests {
                 }
             }
         }
-        // Echo enters no part; the server enters Framing once, before asking for the cost.
-        assert_eq!(replies[0].cost.counts, [10; TickCost::PART_COUNT]);
+        // Echo enters no part; the server enters framing once, before asking for the cost.
+        assert_eq!(replies[0].cost.counts, [10; Part::COUNT]);
+        assert_eq!(
+            probe.0[Part::COUNT],
+            1,
+            "framing, for the accepted frame only"
+        );
         assert_eq!(replies[1].status, ControlStatus::Rejected);
         assert_eq!(replies[1].cost, TickCost::NONE);
     }

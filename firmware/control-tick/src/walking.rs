@@ -1,17 +1,16 @@
 //! The walking controller behind the firmware's tick interface: the wire's [`State`] turned
-//! into the controller's measured state and step latch, its [`Phase`]s reported to the
-//! [`Probe`] as they end, and its report turned into the reply's status and diagnostics.
+//! into the controller's measured state and step latch, and its report turned into the
+//! reply's status and diagnostics. The [`Probe`] is the controller's observer itself: it is
+//! told each [`Part`](crate::Part) as the controller begins it.
 //!
 //! Owns only that translation; the controller is `controller::walking::WalkingController`,
 //! the same code the host simulation runs.
 
 use controller::SetupError;
 use controller::biped::{BipedModel, BipedParameters, BipedState, Coordinates, StepContext};
-use controller::walking::{
-    Fault, Phase, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
-};
+use controller::walking::{Fault, TickReport, TickStatus, WalkingController, WalkingParameters};
 
-use crate::{ControlStatus, Diagnostics, Part, Probe, QpStatus, State, TickController, TickOutput};
+use crate::{ControlStatus, Diagnostics, Probe, QpStatus, State, TickController, TickOutput};
 
 /// [`WalkingController`] as a [`TickController`].
 #[derive(Clone, Debug)]
@@ -55,22 +54,6 @@ impl Walking {
     }
 }
 
-/// Reports each phase's end as the next part's start.
-struct PhaseProbe<'a, P: Probe>(&'a mut P);
-
-impl<P: Probe> TickObserver for PhaseProbe<'_, P> {
-    fn phase_done(&mut self, phase: Phase) {
-        self.0.enter(match phase {
-            Phase::Model => Part::Outputs,
-            Phase::Outputs => Part::Clfs,
-            Phase::Clfs => Part::Cbfs,
-            Phase::Cbfs => Part::QpAssembly,
-            Phase::Assembly => Part::QpSolve,
-            Phase::Solve => Part::Finish,
-        });
-    }
-}
-
 /// The reply's status for a tick's.
 #[must_use]
 pub fn control_status(status: &TickStatus) -> ControlStatus {
@@ -107,7 +90,6 @@ pub fn diagnostics(report: &TickReport) -> Diagnostics {
 
 impl TickController for Walking {
     fn tick<P: Probe>(&mut self, state: &State, probe: &mut P) -> TickOutput {
-        probe.enter(Part::Model);
         let measured = BipedState {
             q: Coordinates::from(state.q),
             qd: Coordinates::from(state.qd),
@@ -117,9 +99,7 @@ impl TickController for Walking {
             started_at: 0.0,
             start_configuration: Coordinates::from(state.q_plus),
         };
-        let report = self
-            .controller
-            .update_observed(&measured, &step, &mut PhaseProbe(probe));
+        let report = self.controller.update_observed(&measured, &step, probe);
         TickOutput {
             torques: report.torques.into(),
             status: control_status(&report.status),

@@ -12,7 +12,7 @@ use core::hint::black_box;
 use control_tick::protocol::{Decoder, Event, Reply, encode};
 use cortex_m_rt::entry;
 use firmware::board::{self, Uart};
-use firmware::timing::{self, INSTRUCTIONS_PER_COUNT, StackUse, TickProbe, Timer};
+use firmware::timing::{self, FRAMING, INSTRUCTIONS_PER_COUNT, SLOTS, StackUse, TickProbe, Timer};
 use firmware::{Controller, controller, place};
 
 use control_tick::text::{Sink, decimal};
@@ -41,6 +41,16 @@ fn report(uart: &mut Uart, key: &str, counts: &mut [u32]) {
     uart.put(b'\n');
 }
 
+/// [`report`] for one probe slot's counts, left out if all zero (a part a controller never
+/// enters).
+fn report_slot(uart: &mut Uart, key: &str, counts: Option<&mut [u32; TICKS]>) {
+    if let Some(counts) = counts {
+        if counts.iter().any(|&c| c != 0) {
+            report(uart, key, counts);
+        }
+    }
+}
+
 /// SysTick counts of `SQRT_CALLS` calls of `f` on inputs spread over many binades.
 fn time_sqrt(timer: &Timer, f: impl Fn(f64) -> f64) -> (u32, f64) {
     let mut sum = 0.0;
@@ -64,7 +74,7 @@ fn main() -> ! {
     // themselves use (and this function's few scalars).
     let (Some(server), Some(slots), Some(records), Some(replies)) = (
         place!(Server = Server::new()),
-        place!([[u32; TICKS]; Part::COUNT] = [[0; TICKS]; Part::COUNT]),
+        place!([[u32; TICKS]; SLOTS] = [[0; TICKS]; SLOTS]),
         place!([[u32; TICKS]; 3] = [[0; TICKS]; 3]),
         place!(Decoder<Reply> = Decoder::new()),
     ) else {
@@ -82,13 +92,9 @@ fn main() -> ! {
     report(&mut uart, "controller_tick", controller_only);
     report(&mut uart, "frame_bytes_before_delimiter", receiving);
     for part in Part::ALL {
-        if let Some(s) = slots.get_mut(part as usize) {
-            // Parts a controller never enters would be all zero: left out.
-            if s.iter().any(|&c| c != 0) {
-                report(&mut uart, part.name(), s);
-            }
-        }
+        report_slot(&mut uart, part.name(), slots.get_mut(part as usize));
     }
+    report_slot(&mut uart, "framing", slots.get_mut(FRAMING));
     finish(&mut uart, &timer, boot, ticking)
 }
 
@@ -100,7 +106,7 @@ fn run_frames(
     timer: &Timer,
     server: &mut Server,
     controller: &mut Controller,
-    slots: &mut [[u32; TICKS]; Part::COUNT],
+    slots: &mut [[u32; TICKS]; SLOTS],
     records: &mut [[u32; TICKS]; 3],
     replies: &mut Decoder<Reply>,
 ) -> u64 {
@@ -134,7 +140,7 @@ fn run_frames(
             }
         }
         let total: u32 = counts.iter().sum();
-        let framing = counts.get(Part::Framing as usize).copied().unwrap_or(0);
+        let framing = counts.get(FRAMING).copied().unwrap_or(0);
         if let (Some(t), Some(c)) = (totals.get_mut(k), controller_only.get_mut(k)) {
             *t = total;
             *c = total - framing;

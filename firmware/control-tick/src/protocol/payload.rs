@@ -6,6 +6,8 @@
 //! enumerated fields. Does not own: the bytes' encoding (`bytes`), the header, CRC and COBS
 //! around a payload (`frame`), or the reasons a frame is rejected ([`Rejection`], `frame`).
 
+use controller::walking::Part;
+
 use super::bytes::{Reader, Writer};
 use super::frame::Rejection;
 use super::{COORDINATES, JOINTS};
@@ -233,30 +235,29 @@ impl Diagnostics {
 /// measure, and in the reply to a rejected frame (no tick ran).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TickCost {
-    /// Counts per part, in the order of [`TickCost::PARTS`].
-    pub counts: [u32; TickCost::PART_COUNT],
+    /// Counts per [`Part`], indexed by `part as usize` (the order of [`Part::ALL`]).
+    pub counts: [u32; Part::COUNT],
 }
 
 impl TickCost {
-    /// Number of parts.
-    pub const PART_COUNT: usize = 7;
-    /// The parts of a tick, in wire order: the model (D, H, q̈ in ū), the outputs and their
-    /// accelerations, the CLF rows, the CBF rows, the rest of the QP's assembly, its solve,
-    /// and what follows (fallback, report).
-    pub const PARTS: [&'static str; TickCost::PART_COUNT] = [
-        "model",
-        "outputs",
-        "clfs",
-        "cbfs",
-        "qp_assembly",
-        "qp_solve",
-        "finish",
-    ];
+    /// Number of parts: [`Part::COUNT`].
+    pub const PART_COUNT: usize = Part::COUNT;
+    /// The parts' names in wire order, [`Part::name`] of each of [`Part::ALL`] (for reports
+    /// that index by position).
+    pub const PARTS: [&'static str; Part::COUNT] = {
+        let mut names = [""; Part::COUNT];
+        let mut i = 0;
+        while i < Part::COUNT {
+            names[i] = Part::ALL[i].name();
+            i += 1;
+        }
+        names
+    };
     /// Length on the wire.
-    pub const LEN: usize = 4 * Self::PART_COUNT;
+    pub const LEN: usize = 4 * Part::COUNT;
     /// Nothing measured.
     pub const NONE: Self = Self {
-        counts: [0; Self::PART_COUNT],
+        counts: [0; Part::COUNT],
     };
 
     /// The whole tick: every part's counts, summed.
