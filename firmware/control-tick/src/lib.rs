@@ -28,7 +28,7 @@ pub mod text;
 mod walking;
 
 pub use controller::walking::{Part, TickObserver};
-pub use protocol::{ControlStatus, Diagnostics, QpStatus, State, TickCost};
+pub use protocol::{ControlStatus, Diagnostics, JOINTS, QpStatus, State, TickCost};
 pub use server::Server;
 pub use walking::{Walking, control_status, diagnostics};
 
@@ -36,7 +36,7 @@ pub use walking::{Walking, control_status, diagnostics};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TickOutput {
     /// Joint torques (θ_sa … θ_nsa), N·m.
-    pub torques: [f64; 6],
+    pub torques: [f64; JOINTS],
     /// What the controller made of the tick.
     pub status: ControlStatus,
     /// The tick's diagnostics, as the reply carries them.

@@ -8,7 +8,7 @@
 
 use crate::protocol::{Decoder, Event, Reply, WireFrame, encode};
 
-use crate::{ControlStatus, Diagnostics, Probe, State, TickController, TickCost};
+use crate::{ControlStatus, Diagnostics, JOINTS, Probe, State, TickController, TickCost};
 
 /// Decoder, reply sequence counter and the last accepted reply.
 pub struct Server {
@@ -33,7 +33,7 @@ impl Server {
             sequence: 0,
             last: Reply {
                 echo: 0,
-                torques: [0.0; 6],
+                torques: [0.0; JOINTS],
                 status: ControlStatus::Rejected,
                 diagnostics: Diagnostics::empty(),
                 rejected: 0,

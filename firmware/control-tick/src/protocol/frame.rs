@@ -108,7 +108,7 @@ pub fn encode<P: Payload>(sequence: u32, payload: &P) -> WireFrame {
 }
 
 /// Checks one decoded frame (header ‖ payload ‖ CRC) and reads its payload; the sequence
-/// order is the [`Decoder`]'s business.
+/// order is the [`Decoder`](super::Decoder)'s business.
 pub fn parse<P: Payload>(raw: &[u8]) -> Result<(u32, P), Rejection> {
     if raw.len() < HEADER_LEN + CRC_LEN {
         return Err(Rejection::Short);

@@ -69,7 +69,8 @@ pub const MAX_WIRE: usize = MAX_ENCODED + 1;
 /// The byte that ends every frame.
 pub const DELIMITER: u8 = 0x00;
 
-/// Joint-space coordinates on the wire: (p_x, p_z, θ_sf, θ_sa, θ_sk, θ_sh, θ_nsh, θ_nsk, θ_nsa).
-pub const COORDINATES: usize = 9;
-/// Actuated joints: one torque each.
-pub const JOINTS: usize = 6;
+/// Joint-space coordinates on the wire: (p_x, p_z, θ_sf, θ_sa, θ_sk, θ_sh, θ_nsh, θ_nsk, θ_nsa),
+/// the model's ([`controller::biped::DOF`]).
+pub const COORDINATES: usize = controller::biped::DOF;
+/// Actuated joints, one torque each on the wire: the model's.
+pub use controller::biped::JOINTS;
