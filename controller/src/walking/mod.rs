@@ -43,9 +43,9 @@ use qp_lite::{Settings, Status};
 
 use crate::SetupError;
 use crate::biped::{
-    BipedModel, BipedParameters, BipedState, Domain, DomainViolation, DynamicsError, Foot, JOINTS,
-    Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques, WalkingOutputs,
-    index, relabel_torques,
+    BipedModel, BipedParameters, BipedState, Coordinates, Domain, DomainViolation, DynamicsError,
+    Foot, JOINTS, Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques,
+    WalkingOutputs, index, relabel_torques,
 };
 use crate::care::CareSettings;
 use crate::clf::{ClfStateError, ResClfSettings};
@@ -385,7 +385,7 @@ fn check_torque_limit(model: &BipedModel, gait: &Gait, limit: f64) -> Result<(),
     let start = initial::initial_condition(model, gait).map_err(SetupError::InitialCondition)?;
     let gravity = model.bias_forces(&Kinematics::at_rest(&start.q));
     let (joint, needed) = (0..crate::biped::JOINTS)
-        .map(|j| (j, gravity[crate::biped::index::JOINT_START + j].abs()))
+        .map(|j| (j, gravity[index::JOINT_START + j].abs()))
         .fold(
             (0, 0.0),
             |best, next| if next.1 > best.1 { next } else { best },
@@ -661,8 +661,7 @@ impl WalkingController {
         }
         let k = Kinematics::new(&state.q, &state.qd);
         let sole = self.model.swing_height(&k);
-        let stance_sole = state.q[index::PZ] - self.model.parameters().foot.ankle_height;
-        let height = sole.value - stance_sole;
+        let height = sole.value - self.stance_sole(&state.q);
         let rate = sole.rate(&state.qd);
         if !(rate < 0.0 && height + rate * delay <= 0.0) {
             return None;
@@ -678,6 +677,14 @@ impl WalkingController {
             qd: impact.qd,
         };
         (impact.impulse.y > 0.0).then_some((after, next))
+    }
+
+    /// The stance sole's height in configuration `q`: the stance foot is flat on its ground
+    /// (the model's single support), its sole the ankle height below the ankle. The swing
+    /// sole is measured from it (the domain check, the impact prediction): the controller
+    /// cannot see the ground ahead.
+    fn stance_sole(&self, q: &Coordinates) -> f64 {
+        q[index::PZ] - self.model.parameters().foot.ankle_height
     }
 
     fn held(&self, fault: Fault) -> TickReport {
@@ -726,12 +733,7 @@ impl WalkingController {
         }
         let k = Kinematics::new(&state.q, &state.qd);
         let swing_sole = self.model.swing_sole(&k);
-        // The swing sole is measured from the stance sole: the controller cannot see the
-        // ground ahead.
-        // The stance foot is flat on its ground (the model's single support), its sole the
-        // ankle height below the ankle.
-        let stance_sole =
-            state.q[crate::biped::index::PZ] - self.model.parameters().foot.ankle_height;
+        let stance_sole = self.stance_sole(&state.q);
         if let Err(violation) = self
             .parameters
             .domain
