@@ -102,6 +102,7 @@ pub const PHASE_RANGE: [f64; 2] = [-1.0, 3.0];
 /// sole, the least normal force). The QP's rows enforce the first two, but qp-lite's
 /// tolerance is per unit row norm after equilibration, and F^fz = 0 satisfies them all.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum WrenchViolation {
     /// F^fz below `contact.min_normal_force` (or not finite).
     NormalForce {
