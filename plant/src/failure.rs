@@ -176,6 +176,12 @@ impl fmt::Display for FailureKind {
     }
 }
 
+impl From<DynamicsError> for FailureKind {
+    fn from(e: DynamicsError) -> Self {
+        Self::Dynamics(e)
+    }
+}
+
 /// A failure: what, when, during which step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Failure {

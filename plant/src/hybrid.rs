@@ -17,10 +17,13 @@
 //! boundary. The guard is located by re-taking the sub-step with a shorter length s and
 //! solving h_R(x(s)) = 0 for s by the Illinois method to 1e-12 s.
 
+use std::cell::Cell;
+
 use controller::ParameterError;
 use controller::biped::{
-    BipedModel, BipedState, ContactWrench, Coordinates, Domain, DomainViolation, DynamicsError,
-    Kinematics, StepContext, TorqueController, Torques, index, relabel_torques,
+    BipedModel, BipedState, ConstrainedDynamics, ContactWrench, Coordinates, Domain,
+    DomainViolation, DynamicsError, Kinematics, StepContext, TorqueController, Torques, index,
+    relabel_torques,
 };
 use controller::integrate::rk4_step;
 
@@ -236,26 +239,57 @@ pub struct HybridSimulator {
     settings: SimulationSettings,
 }
 
-/// Why the plant stopped: the physics, or the step limit.
+/// Why the plant stopped: the physics, at the time the failure was found (a tick, the end
+/// of a sub-step, the guard), or the step limit.
 enum Halt {
-    Failed(FailureKind),
+    Failed { t: f64, kind: FailureKind },
     StepLimit,
 }
 
-impl From<FailureKind> for Halt {
-    fn from(kind: FailureKind) -> Self {
-        Self::Failed(kind)
+impl Halt {
+    /// A failure found at time `t`.
+    fn failed(t: f64, kind: impl Into<FailureKind>) -> Self {
+        Self::Failed {
+            t,
+            kind: kind.into(),
+        }
     }
 }
 
-impl From<DynamicsError> for Halt {
-    fn from(e: DynamicsError) -> Self {
-        Self::Failed(FailureKind::Dynamics(e))
+/// A ground reaction on a flat foot (the stance foot's contact wrench, or the landing
+/// foot's impact impulse) that breaks one of the contact limits.
+enum ContactLimit {
+    /// Its normal component is not above the floor: the ground would have to pull.
+    Pulls,
+    /// Its centre of pressure, m ahead of the ankle, is off the sole.
+    OffSole(f64),
+    /// It lies outside the friction cone.
+    Slips,
+}
+
+/// The constrained dynamics a check evaluated at `state` with `torques` and `push` held.
+/// A sub-step's end check and a tick's start check evaluate exactly the rate that the next
+/// RK4 step starts from (same state, torques and push), so that step takes it as its first
+/// stage instead of evaluating it again: checking every sub-step costs no extra dynamics.
+#[derive(Clone, Copy)]
+struct Evaluated {
+    state: BipedState,
+    torques: Torques,
+    push: Option<f64>,
+    acceleration: Coordinates,
+}
+
+impl Evaluated {
+    /// The acceleration, if it was evaluated at exactly these inputs.
+    fn at(&self, x: &BipedState, u: &Torques, push: Option<f64>) -> Option<Coordinates> {
+        (self.state == *x && self.torques == *u && self.push == push).then_some(self.acceleration)
     }
 }
 
 /// The biped in single support as a [`Plant`]: it integrates, finds the guard, applies
-/// the impact, checks posture after every sub-step and keeps the step context.
+/// the impact, checks the contact and the posture after every sub-step (with the held
+/// torques and the push that acted over it) and the contact at the guard, and keeps the
+/// step context.
 ///
 /// The guard h_R = 0, ḣ_R < 0 is armed once the swing sole has risen the scuffing tolerance
 /// above the ground in the current step: a foot that has just lifted off sits at h_R = 0 to
@@ -267,6 +301,25 @@ struct SingleSupport<'a> {
     context: StepContext,
     impacts: Vec<ImpactEvent>,
     end_time: f64,
+    /// The last check's dynamics, for the next RK4 step's first stage.
+    evaluated: Cell<Option<Evaluated>>,
+}
+
+impl SingleSupport<'_> {
+    /// Keeps a check's dynamics at `x` with `u` and `push` for the next step from `x`.
+    fn keep(&self, x: &BipedState, u: &Torques, push: Option<f64>, dynamics: &ConstrainedDynamics) {
+        self.evaluated.set(Some(Evaluated {
+            state: *x,
+            torques: *u,
+            push,
+            acceleration: dynamics.acceleration,
+        }));
+    }
+
+    /// The kept acceleration at `x` with `u` and `push`, if the last check evaluated it.
+    fn known(&self, x: &BipedState, u: &Torques, push: Option<f64>) -> Option<Coordinates> {
+        self.evaluated.get().and_then(|e| e.at(x, u, push))
+    }
 }
 
 impl Plant for SingleSupport<'_> {
@@ -287,7 +340,11 @@ impl Plant for SingleSupport<'_> {
         let mut elapsed = 0.0;
         while elapsed < h {
             let remaining = h - elapsed;
-            let next = simulator.rk4(state, u, remaining, push)?;
+            let now = t + elapsed;
+            let known = self.known(state, u, push);
+            let next = simulator
+                .rk4(state, u, remaining, push, known)
+                .map_err(|e| Halt::failed(now, e))?;
             let (g0, g1) = (
                 simulator.guard(state, &ground),
                 simulator.guard(&next, &ground),
@@ -296,11 +353,21 @@ impl Plant for SingleSupport<'_> {
                 self.guard_armed = true;
             }
             if self.guard_armed && g0 >= 0.0 && g1 < 0.0 {
-                let (s, at_guard) =
-                    simulator.locate_guard(state, u, remaining, [g0, g1], push, &ground)?;
+                let (s, at_guard) = simulator
+                    .locate_guard(remaining, [g0, g1], next, &ground, |s| {
+                        simulator.rk4(state, u, s, push, known)
+                    })
+                    .map_err(|e| Halt::failed(now, e))?;
                 elapsed += s;
                 let t_impact = t + elapsed;
-                let event = simulator.impact(&at_guard, t_impact, &self.context)?;
+                let at_impact = |kind| Halt::failed(t_impact, kind);
+                // The stance foot carries the held torques up to the touchdown.
+                simulator
+                    .check_contact(&at_guard, u, push)
+                    .map_err(at_impact)?;
+                let event = simulator
+                    .impact(&at_guard, t_impact, &self.context)
+                    .map_err(at_impact)?;
                 *state = event.after;
                 // The motors keep their torques through the impact until the next tick; the
                 // relabelling moves each to the other leg's index.
@@ -320,7 +387,7 @@ impl Plant for SingleSupport<'_> {
                     self.end_time = t_impact;
                     simulator
                         .check_posture(state, self.context.step)
-                        .map_err(Halt::Failed)?;
+                        .map_err(at_impact)?;
                     return Ok(Advance {
                         elapsed,
                         resample: true,
@@ -332,9 +399,10 @@ impl Plant for SingleSupport<'_> {
             }
         }
         self.end_time = t + h;
-        simulator
-            .check_posture(state, self.context.step)
-            .map_err(Halt::Failed)?;
+        let dynamics = simulator
+            .check(state, u, push, self.context.step)
+            .map_err(|kind| Halt::failed(t + h, kind))?;
+        self.keep(state, u, push, &dynamics);
         Ok(Advance::full(h))
     }
 }
@@ -400,18 +468,28 @@ impl HybridSimulator {
         self.swing_height(x) - ground.ahead
     }
 
+    /// One RK4 step of length `h` from `x` with `u` and `push` held; `known`, if given, is
+    /// the acceleration at `x` (a check's), taken as the first stage.
     fn rk4(
         &self,
         x: &BipedState,
         u: &Torques,
         h: f64,
         push: Option<f64>,
+        known: Option<Coordinates>,
     ) -> Result<BipedState, DynamicsError> {
+        let mut known = known;
         let mut next = rk4_step(x, h, |s| {
-            let dynamics = self.dynamics(&Kinematics::new(&s.q, &s.qd), u, push)?;
+            let acceleration = match known.take() {
+                Some(acceleration) if s == x => acceleration,
+                _ => {
+                    self.dynamics(&Kinematics::new(&s.q, &s.qd), u, push)?
+                        .acceleration
+                }
+            };
             Ok(BipedState {
                 q: s.qd,
-                qd: dynamics.acceleration,
+                qd: acceleration,
             })
         })?;
         // The stance foot is held exactly (its accelerations are zero to rounding anyway).
@@ -427,23 +505,24 @@ impl HybridSimulator {
     }
 
     /// The sub-step length s in (0, h] at which h_R crosses zero, by Illinois (modified
-    /// regula falsi) on s ↦ h_R(RK4 step of length s), and the state there.
+    /// regula falsi) on s ↦ h_R(`step`(s)), and the state there. `step`(s) is the RK4 step of
+    /// length s from the sub-step's start, `end` = `step`(h) with guard values [g0, g1] at
+    /// its two ends.
     fn locate_guard(
         &self,
-        x: &BipedState,
-        u: &Torques,
         h: f64,
         [g0, g1]: [f64; 2],
-        push: Option<f64>,
+        end: BipedState,
         ground: &SwingGround,
+        step: impl Fn(f64) -> Result<BipedState, DynamicsError>,
     ) -> Result<(f64, BipedState), DynamicsError> {
         let (mut a, mut fa, mut b, mut fb) = (0.0, g0, h, g1);
         let mut side = 0;
-        let mut state_b = self.rk4(x, u, h, push)?;
+        let mut state_b = end;
         while b - a > 1e-12 {
             let s = (a * fb - b * fa) / (fb - fa);
             let s = if s > a && s < b { s } else { 0.5 * (a + b) };
-            let trial = self.rk4(x, u, s, push)?;
+            let trial = step(s)?;
             let fs = self.guard(&trial, ground);
             if fs == 0.0 {
                 return Ok((s, trial));
@@ -465,50 +544,85 @@ impl HybridSimulator {
         Ok((b, state_b))
     }
 
-    /// Checks the physical validity of the state with torques `u` (and the push acting in
-    /// this tick) during `step`; returns the wrench.
+    /// Checks the physical validity of the state `x` with torques `u` (and the push acting)
+    /// during `step`: the contact ([`Self::check_contact`]), then the posture. Called at
+    /// every tick's start with the new torques and at every sub-step's end with the held
+    /// ones; returns the dynamics.
     fn check(
         &self,
         x: &BipedState,
         u: &Torques,
         push: Option<f64>,
         step: u32,
-    ) -> Result<ContactWrench, FailureKind> {
+    ) -> Result<ConstrainedDynamics, FailureKind> {
+        let dynamics = self.check_contact(x, u, push)?;
+        self.check_posture(x, step)?;
+        Ok(dynamics)
+    }
+
+    /// The stance foot's contact limits in state `x` with torques `u` and the push acting: a
+    /// normal force above round-off of the weight, the centre of pressure on the sole and
+    /// the force inside the friction cone ([`Self::contact_limits`]). The one contact check
+    /// of single support, at ticks, sub-step ends and the guard; returns the dynamics.
+    fn check_contact(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        push: Option<f64>,
+    ) -> Result<ConstrainedDynamics, FailureKind> {
         let p = self.model.parameters();
-        let s = &self.settings;
-        let dynamics = self
-            .dynamics(&Kinematics::new(&x.q, &x.qd), u, push)
-            .map_err(FailureKind::Dynamics)?;
+        let dynamics = self.dynamics(&Kinematics::new(&x.q, &x.qd), u, push)?;
         let w = dynamics.wrench;
         // A normal force at round-off of the weight is contact lost, not a centre of
         // pressure: the ratio (F^my − a F^fx)/F^fz of two round-off values means nothing.
         let weight = p.total_mass() * p.gravity;
-        if w.vertical <= ROUND_OFF * weight {
-            return Err(FailureKind::PullingContact {
-                vertical: w.vertical,
-            });
+        self.contact_limits(&w, ROUND_OFF * weight)
+            .map_err(|limit| match limit {
+                ContactLimit::Pulls => FailureKind::PullingContact {
+                    vertical: w.vertical,
+                },
+                ContactLimit::OffSole(center_of_pressure) => FailureKind::Tipping {
+                    center_of_pressure,
+                    sole: self.sole(),
+                },
+                ContactLimit::Slips => FailureKind::Slipping {
+                    horizontal: w.horizontal,
+                    vertical: w.vertical,
+                    friction: self.settings.friction,
+                },
+            })?;
+        Ok(dynamics)
+    }
+
+    /// The sole's extent behind (negative) and ahead of the ankle, m.
+    fn sole(&self) -> [f64; 2] {
+        let foot = self.model.parameters().foot;
+        [-foot.heel, foot.toe]
+    }
+
+    /// The limits of a flat foot's contact, for a force and an impulse alike (both act at
+    /// the ankle as (x, z, moment)): the normal component above `floor`, the centre of
+    /// pressure ([`ContactWrench::center_of_pressure`]) on the sole, the tangential
+    /// component inside the friction cone, in that order; ties within [`ROUND_OFF`].
+    fn contact_limits(&self, reaction: &ContactWrench, floor: f64) -> Result<(), ContactLimit> {
+        let foot = self.model.parameters().foot;
+        if reaction.vertical <= floor {
+            return Err(ContactLimit::Pulls);
         }
-        let sole = [-p.foot.heel, p.foot.toe];
-        let slack = ROUND_OFF * (p.foot.heel + p.foot.toe);
-        let outside_sole = |cop: &f64| *cop < sole[0] - slack || *cop > sole[1] + slack;
-        if let Some(cop) = w
-            .center_of_pressure(p.foot.ankle_height)
-            .filter(outside_sole)
+        let sole = self.sole();
+        let slack = ROUND_OFF * (foot.heel + foot.toe);
+        if let Some(cop) = reaction
+            .center_of_pressure(foot.ankle_height)
+            .filter(|cop| *cop < sole[0] - slack || *cop > sole[1] + slack)
         {
-            return Err(FailureKind::Tipping {
-                center_of_pressure: cop,
-                sole,
-            });
+            return Err(ContactLimit::OffSole(cop));
         }
-        if w.horizontal.abs() > s.friction * w.vertical * (1.0 + ROUND_OFF) {
-            return Err(FailureKind::Slipping {
-                horizontal: w.horizontal,
-                vertical: w.vertical,
-                friction: s.friction,
-            });
+        if reaction.horizontal.abs()
+            > self.settings.friction * reaction.vertical * (1.0 + ROUND_OFF)
+        {
+            return Err(ContactLimit::Slips);
         }
-        self.check_posture(x, step)?;
-        Ok(w)
+        Ok(())
     }
 
     fn check_posture(&self, x: &BipedState, step: u32) -> Result<(), FailureKind> {
@@ -566,6 +680,7 @@ impl HybridSimulator {
             context: StepContext::first(&initial.q),
             impacts: Vec::new(),
             end_time: 0.0,
+            evaluated: Cell::new(None),
         };
         let mut samples = Vec::new();
         let mut state = initial;
@@ -583,10 +698,14 @@ impl HybridSimulator {
             |plant, tick, t, x| {
                 let u = controller.torques(t, x, &plant.context);
                 if !u.iter().all(|v| v.is_finite()) {
-                    return Err(Halt::Failed(FailureKind::NonFiniteTorque));
+                    return Err(Halt::failed(t, FailureKind::NonFiniteTorque));
                 }
                 let push = self.push_at(t, self.settings.clock.period());
-                let wrench = self.check(x, &u, push, plant.context.step)?;
+                let dynamics = self
+                    .check(x, &u, push, plant.context.step)
+                    .map_err(|kind| Halt::failed(t, kind))?;
+                plant.keep(x, &u, push, &dynamics);
+                let wrench = dynamics.wrench;
                 if tick % self.settings.record_every == 0 {
                     let k = Kinematics::new(&x.q, &x.qd);
                     samples.push(Sample {
@@ -608,8 +727,8 @@ impl HybridSimulator {
                 ..
             }) => (Outcome::Completed, plant.end_time),
             Err(Stopped {
-                t,
-                reason: Halt::Failed(kind),
+                reason: Halt::Failed { t, kind },
+                ..
             }) => {
                 let failure = Failure {
                     t,
@@ -648,7 +767,7 @@ impl HybridSimulator {
                 swing_foot_ahead: ahead.value,
             });
         }
-        let impact = self.model.impact(&k).map_err(FailureKind::Dynamics)?;
+        let impact = self.model.impact(&k)?;
         let [horizontal_impulse, vertical_impulse, _] =
             [impact.impulse.x, impact.impulse.y, impact.impulse.z];
         if vertical_impulse <= 0.0 {

@@ -1,6 +1,7 @@
 //! Every check by which the hybrid simulator decides that a run did not walk, each made to
 //! fail by a run (or, for the impact's checks, a touchdown) built to break it, and named
-//! with its numbers. The walking run's summary reports these names.
+//! with its numbers. The walking run's summary reports these names. The contact limits hold
+//! inside ticks too (the thesis gait slips between two ticks).
 
 use controller::biped::{
     BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext,
@@ -9,6 +10,8 @@ use controller::biped::{
 use controller::nalgebra::{SMatrix, Vector3};
 use controller::walking::Gait;
 use controller::walking::initial::initial_condition;
+use experiments::config::Config;
+use experiments::runs::walk::{self, WalkSettings};
 use plant::{FailureKind, HybridSimulator, Knee, Outcome, SimulationSettings};
 use testkit::controllers::{JointPd, Limp};
 use testkit::postures::{joint_angles, one_legged_stance};
@@ -229,4 +232,41 @@ fn a_swing_foot_behind_the_stance_foot_at_the_guard_is_scuffing() {
     assert!(
         matches!(land(&behind), Err(FailureKind::Scuffing { swing_foot_ahead, .. }) if swing_foot_ahead <= 0.0)
     );
+}
+
+#[test]
+fn the_thesis_gait_slips_inside_a_tick_where_its_start_was_inside_the_cone() {
+    // The controller holds the wrench on the cone (μ_k = μ = 0.8) at each tick's start; under
+    // the held torque the ratio |F^fx|/F^fz drifts past μ by the tick's end from 0.934 s on.
+    // The plant finds it at the end of a sub-step, not at a tick.
+    let mut settings = WalkSettings::from_config(&Config::thesis()).unwrap();
+    settings.cross_check = false;
+    let run = walk::run(&settings).unwrap();
+    let Outcome::Failed(failure) = run.trajectory.outcome else {
+        panic!("the thesis gait walked");
+    };
+    println!("thesis gait: {failure}");
+    match failure.kind {
+        FailureKind::Slipping {
+            horizontal,
+            vertical,
+            friction,
+        } => {
+            assert_eq!(friction, 0.8);
+            assert!(vertical > 0.0 && horizontal.abs() / vertical > friction);
+        }
+        other => panic!("{other}"),
+    }
+    assert_eq!(failure.step, 0);
+    assert!(failure.t > 0.934 && failure.t < 0.935, "{}", failure.t);
+    let ticks = failure.t * settings.clock.rate;
+    assert!(
+        (ticks - ticks.round()).abs() > 1e-6,
+        "at a tick: {}",
+        failure.t
+    );
+    // The last tick's start passed the same check with the torques it then held.
+    let last = run.trajectory.samples.last().unwrap();
+    assert!(last.t < failure.t && failure.t - last.t < settings.clock.period());
+    assert!(last.wrench.horizontal.abs() <= 0.8 * last.wrench.vertical * (1.0 + 1e-9));
 }
