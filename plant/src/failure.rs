@@ -70,6 +70,15 @@ pub enum FailureKind {
         /// Vertical impulse, N·s.
         vertical_impulse: f64,
     },
+    /// The impact impulse's centre of pressure on the landing foot, (Λφ − a Λx)/Λz for the
+    /// impulse (Λx, Λz, Λφ) at its ankle a above the sole, lies off that sole: the foot
+    /// would land rotating about its heel or toe, not flat.
+    ImpactOffSole {
+        /// Centre of pressure of the impulse ahead of the landing ankle, m.
+        center_of_pressure: f64,
+        /// Sole extent behind (negative) and ahead of the ankle, m.
+        sole: [f64; 2],
+    },
     /// The impact impulse lies outside the friction cone: the landing foot would slide.
     ImpactSlips {
         /// Horizontal impulse, N·s.
@@ -104,6 +113,7 @@ impl FailureKind {
             Self::TorsoTooLow { .. } => "torso_too_low",
             Self::KneeOutOfRange { .. } => "knee_out_of_range",
             Self::ImpactPulls { .. } => "impact_pulls",
+            Self::ImpactOffSole { .. } => "impact_off_sole",
             Self::ImpactSlips { .. } => "impact_slips",
             Self::TrailingFootIntoGround { .. } => "trailing_foot_into_ground",
             Self::NonFiniteTorque => "non_finite_torque",
@@ -154,6 +164,14 @@ impl fmt::Display for FailureKind {
             Self::ImpactPulls { vertical_impulse } => write!(
                 f,
                 "impact would pull the landing foot: vertical impulse {vertical_impulse:.4} N·s"
+            ),
+            Self::ImpactOffSole {
+                center_of_pressure,
+                sole,
+            } => write!(
+                f,
+                "impact off the sole: the impulse's centre of pressure {center_of_pressure:+.4} m outside the sole [{:+.4}, {:+.4}] m",
+                sole[0], sole[1]
             ),
             Self::ImpactSlips {
                 horizontal_impulse,

@@ -747,9 +747,10 @@ impl HybridSimulator {
     }
 
     /// What the simulator does at the guard: the plastic impact of the swing foot in state
-    /// `x` at time `t`, its checks (the swing foot ahead of the stance foot, a positive
-    /// normal impulse inside the friction cone, the trailing foot leaving the ground) and
-    /// the relabelling.
+    /// `x` at time `t`, its checks (the swing foot ahead of the stance foot; the impulse
+    /// (Λx, Λz, Λφ) on the landing foot at its ankle with a positive normal component, its
+    /// centre of pressure (Λφ − a Λx)/Λz on the new stance sole and inside the friction cone;
+    /// the trailing foot leaving the ground) and the relabelling.
     pub fn impact(
         &self,
         x: &BipedState,
@@ -768,19 +769,22 @@ impl HybridSimulator {
             });
         }
         let impact = self.model.impact(&k)?;
-        let [horizontal_impulse, vertical_impulse, _] =
-            [impact.impulse.x, impact.impulse.y, impact.impulse.z];
-        if vertical_impulse <= 0.0 {
-            return Err(FailureKind::ImpactPulls { vertical_impulse });
-        }
-        if horizontal_impulse.abs() > self.settings.friction * vertical_impulse * (1.0 + ROUND_OFF)
-        {
-            return Err(FailureKind::ImpactSlips {
-                horizontal_impulse,
-                vertical_impulse,
-                friction: self.settings.friction,
-            });
-        }
+        let impulse = ContactWrench::from_constraint_order(&impact.impulse);
+        self.contact_limits(&impulse, 0.0)
+            .map_err(|limit| match limit {
+                ContactLimit::Pulls => FailureKind::ImpactPulls {
+                    vertical_impulse: impulse.vertical,
+                },
+                ContactLimit::OffSole(center_of_pressure) => FailureKind::ImpactOffSole {
+                    center_of_pressure,
+                    sole: self.sole(),
+                },
+                ContactLimit::Slips => FailureKind::ImpactSlips {
+                    horizontal_impulse: impulse.horizontal,
+                    vertical_impulse: impulse.vertical,
+                    friction: self.settings.friction,
+                },
+            })?;
         let mut after = BipedState {
             q: impact.q,
             qd: impact.qd,

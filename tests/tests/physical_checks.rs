@@ -1,7 +1,8 @@
 //! Every check by which the hybrid simulator decides that a run did not walk, each made to
 //! fail by a run (or, for the impact's checks, a touchdown) built to break it, and named
 //! with its numbers. The walking run's summary reports these names. The contact limits hold
-//! inside ticks too (the thesis gait slips between two ticks).
+//! inside ticks too (the thesis gait slips between two ticks), and the impact impulse acts
+//! on the landing sole (the refit gait's does).
 
 use controller::biped::{
     BipedModel, BipedParameters, BipedState, Coordinates, Kinematics, StepContext,
@@ -162,14 +163,27 @@ fn a_plain_touchdown_lands() {
 
 #[test]
 fn a_foot_sliding_back_fast_as_it_lands_needs_more_friction_than_the_ground_has() {
-    match land(&touchdown(-2.0, -0.3, 0.0)) {
+    // Sliding back at 2 m/s: the impulse is outside the cone, and its horizontal part, at
+    // the ankle 5 cm above the sole, also puts its centre of pressure behind the heel; the
+    // sole is checked first.
+    assert!(matches!(
+        land(&touchdown(-2.0, -0.3, 0.0)),
+        Err(FailureKind::ImpactOffSole { center_of_pressure, .. }) if center_of_pressure < -0.0508
+    ));
+    // The same slide with the moment that keeps the centre of pressure mid-sole (0.05 m
+    // ahead of the ankle): Λx = 6 N·s > μ Λz = 4 N·s.
+    let ankle = model().parameters().foot.ankle_height;
+    let slide = landing_with_impulse(Vector3::new(6.0, 5.0, 5.0 * 0.05 + ankle * 6.0));
+    match land(&slide) {
         Err(FailureKind::ImpactSlips {
             horizontal_impulse,
             vertical_impulse,
             friction,
-        }) => assert!(
-            vertical_impulse > 0.0 && horizontal_impulse.abs() > friction * vertical_impulse
-        ),
+        }) => {
+            assert!((horizontal_impulse - 6.0).abs() < 1e-9);
+            assert!((vertical_impulse - 5.0).abs() < 1e-9);
+            assert!(horizontal_impulse.abs() > friction * vertical_impulse);
+        }
         other => panic!("{other:?}"),
     }
 }
@@ -232,6 +246,92 @@ fn a_swing_foot_behind_the_stance_foot_at_the_guard_is_scuffing() {
     assert!(
         matches!(land(&behind), Err(FailureKind::Scuffing { swing_foot_ahead, .. }) if swing_foot_ahead <= 0.0)
     );
+}
+
+/// The landing whose impulse on the swing foot is (Λx, Λz, Λφ) = `impulse`: the impulse is
+/// linear in the foot's velocity (Λ = −(J D⁻¹ Jᵀ)⁻¹ J q̇ with `touchdown`'s J q̇ = v), so
+/// three unit velocities give the map and its inverse the velocity.
+fn landing_with_impulse(impulse: Vector3<f64>) -> BipedState {
+    let model = model();
+    let of = |v: [f64; 3]| {
+        let state = touchdown(v[0], v[1], v[2]);
+        model
+            .impact(&Kinematics::new(&state.q, &state.qd))
+            .unwrap()
+            .impulse
+    };
+    let map = SMatrix::<f64, 3, 3>::from_columns(&[
+        of([1.0, 0.0, 0.0]),
+        of([0.0, 1.0, 0.0]),
+        of([0.0, 0.0, 1.0]),
+    ]);
+    let v = map.try_inverse().unwrap() * impulse;
+    touchdown(v.x, v.y, v.z)
+}
+
+#[test]
+fn a_landing_whose_impulse_acts_off_the_sole_tips_the_landing_foot() {
+    // A normal impulse of 5 N·s with no tangential part (inside any friction cone), its
+    // moment about the ankle putting the centre of pressure ahead of the toe (0.1524 m) or
+    // behind the heel (0.0508 m): the foot slapping down, rotating fast about its ankle.
+    let foot = model().parameters().foot;
+    for center in [0.25, -0.12] {
+        let state = landing_with_impulse(Vector3::new(0.0, 5.0, 5.0 * center));
+        let impulse = model()
+            .impact(&Kinematics::new(&state.q, &state.qd))
+            .unwrap()
+            .impulse;
+        assert!(impulse.x.abs() < 1e-9 && (impulse.y - 5.0).abs() < 1e-9);
+        let expected = (impulse.z - foot.ankle_height * impulse.x) / impulse.y;
+        let kind = land(&state).unwrap_err();
+        println!("{kind}");
+        match kind {
+            FailureKind::ImpactOffSole {
+                center_of_pressure,
+                sole,
+            } => {
+                assert_eq!(center_of_pressure, expected);
+                assert!((center_of_pressure - center).abs() < 1e-9);
+                assert_eq!(sole, [-foot.heel, foot.toe]);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(kind.name(), "impact_off_sole");
+        assert!(
+            kind.to_string().contains(&format!("{center:+.4} m")),
+            "{kind}"
+        );
+    }
+}
+
+/// The refit gait's (the main job's) first step, walked without the cross-check.
+fn refit_first_step() -> walk::WalkRun {
+    let mut settings = WalkSettings::main_job();
+    settings.cross_check = false;
+    settings.steps = 1;
+    walk::run(&settings).unwrap()
+}
+
+#[test]
+fn the_refit_gait_lands_with_its_impulse_on_the_sole() {
+    let run = refit_first_step();
+    assert_eq!(run.trajectory.outcome, Outcome::Completed);
+    let [impact] = run.trajectory.impacts.as_slice() else {
+        panic!("{} impacts", run.trajectory.impacts.len());
+    };
+    let foot = run.model.parameters().foot;
+    let [x, z, moment] = impact.impulse;
+    let center = (moment - foot.ankle_height * x) / z;
+    println!(
+        "refit impulse {:?}: centre of pressure {center:+.4} m",
+        impact.impulse
+    );
+    // Measured by an independent audit: +0.0375 m, between the heel and the toe.
+    assert!(
+        z > 0.0 && -foot.heel < center && center < foot.toe,
+        "{center}"
+    );
+    assert!((center - 0.0375).abs() < 5e-4, "{center}");
 }
 
 #[test]
