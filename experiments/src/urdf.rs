@@ -1,7 +1,7 @@
 //! The planar biped as URDF, the robotics ecosystem's robot description, so other tools
 //! (Pinocchio, RViz) can load and check the model and real AMBER2 numbers can arrive as a
-//! file: [`to_urdf`] writes [`BipedParameters`], [`from_urdf`] reads them back and says
-//! precisely what in a file does not fit the model.
+//! file: [`to_urdf`] writes [`BipedParameters`], [`from_urdf`] reads them back with the
+//! robot's name and says precisely what in a file does not fit the model.
 //!
 //! The description is the stance foot fixed to the world as the base link, then the chain
 //! stance calf, stance thigh, torso, swing thigh, swing calf, swing foot, joined by six
@@ -10,12 +10,35 @@
 //! model's joint angles are counter-clockwise seen with x to the right and z up, which is a
 //! rotation about −y: the stance chain's axes are (0, −1, 0) and the swing chain's, whose
 //! angles enter with a minus sign (`docs/conventions.md`), are (0, 1, 0). Only the inertia
-//! about y acts in the plane; ixx and izz are written equal to it. The sole is a box on each
-//! foot's collision geometry, from heel to toe, with its bottom face at the sole.
+//! about y acts in the plane; ixx and izz are written equal to it. The sole is two boxes on
+//! each foot's collision geometry, from the sole up to the ankle: one from the heel to below
+//! the ankle, one from there to the toe.
+//!
+//! # Reading
+//!
+//! Every inertial value of every link is read: the mass, the centre of mass (origin xyz),
+//! the inertial frame's rotation (origin rpy, which turns the tensor ixx..izz into the
+//! link's frame) and the tensor. What acts in the plane goes into the model (mass, the
+//! centre of mass's x and z, iyy in the link's frame). What cannot act in the plane (ixx,
+//! izz, ixz) is checked (finite, moments not negative) and compared between the legs. What
+//! would act on the robot but has no parameter in the model is refused when it is not zero
+//! (beyond 1e-9, the tolerance for round-off in files other tools write, as for the joints'
+//! axes): a centre of mass off the line between a calf's, thigh's or the torso's joints
+//! (x), out of the sagittal plane (y), or a lateral axis that is not a principal axis of
+//! the link's inertia (ixy, iyz). The two legs must be identical to 1e-9 (relative) in
+//! every value read. A refusal names the link or joint, the attribute and, where it can be
+//! found, the line.
+//!
+//! Floats are written by `urdf-rs` (quick-xml) with Rust's `{}`, the shortest text that
+//! parses back to the same f64, and every parameter is written as a value of its own (the
+//! sole's boxes are centred at half their sizes, which is exact in binary floating point),
+//! so export → import gives the same parameters bit for bit and export → import → export
+//! the same file.
 
 use std::fmt::Write as _;
 
 use controller::biped::{BipedParameters, Foot, LegLink, Torso};
+use controller::nalgebra::{Matrix3, Rotation3};
 use urdf_rs::{
     Axis, Collision, Geometry, Inertia, Inertial, Joint, JointLimit, JointType, Link, LinkName,
     Mass, Pose, Robot, Vec3,
@@ -25,12 +48,25 @@ use urdf_rs::{
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum UrdfError {
-    /// Not URDF at all.
+    /// Not URDF at all (with the line where the parser can tell).
     #[error("not a readable URDF: {0}")]
     Parse(String),
     /// URDF, but not a 7-link planar biped with this joint layout.
     #[error("does not match the 7-link planar biped: {0}")]
     Layout(String),
+    /// A value the model cannot take, or has no parameter for: the line (where found), the
+    /// link or joint, the attribute, the value and why.
+    #[error("{0}")]
+    Value(String),
+}
+
+/// A URDF read back: the robot's name and the model it describes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UrdfRobot {
+    /// `<robot name>`.
+    pub name: String,
+    /// The model (gravity as given to [`from_urdf`]).
+    pub parameters: BipedParameters,
 }
 
 /// Link names in chain order, base first.
@@ -54,14 +90,36 @@ pub const JOINTS: [&str; 6] = [
     "swing_ankle",
 ];
 
-/// Thickness of the sole box, m (only its bottom face carries information).
-const SOLE_THICKNESS: f64 = 0.01;
+/// Width of the sole boxes across the plane, m (it carries no information).
+const SOLE_WIDTH: f64 = 0.1;
+
+/// What the reader counts as zero in a value the model has no parameter for, and as equal
+/// (relative) between the legs: round-off in files written by other tools.
+const TOLERANCE: f64 = 1e-9;
 
 fn pose(x: f64, z: f64) -> Pose {
     Pose {
         xyz: Vec3([x, 0.0, z]),
         rpy: Vec3([0.0; 3]),
     }
+}
+
+/// The sole as two boxes from the sole up to the ankle's height: one from the heel to below
+/// the ankle, one from there to the toe. Each is centred at half its size from the ankle's
+/// vertical (and half the ankle height below it), so the reader recovers heel, toe and
+/// ankle height exactly (halving is exact in binary floating point).
+fn sole_boxes(name: &str, foot: &Foot) -> Vec<Collision> {
+    let height = foot.ankle_height;
+    [("heel", -foot.heel, foot.heel), ("toe", foot.toe, foot.toe)]
+        .into_iter()
+        .map(|(part, signed, length)| Collision {
+            name: Some(format!("{name}_sole_{part}")),
+            origin: pose(signed / 2.0, -height / 2.0),
+            geometry: Geometry::Box {
+                size: Vec3([length, SOLE_WIDTH, height]),
+            },
+        })
+        .collect()
 }
 
 fn link(name: &str, mass: f64, inertia: f64, com: (f64, f64), sole: Option<&Foot>) -> Link {
@@ -80,19 +138,7 @@ fn link(name: &str, mass: f64, inertia: f64, com: (f64, f64), sole: Option<&Foot
             },
         },
         visual: Vec::new(),
-        collision: sole
-            .map(|foot| Collision {
-                name: Some(format!("{name}_sole")),
-                origin: pose(
-                    (foot.toe - foot.heel) / 2.0,
-                    -foot.ankle_height + SOLE_THICKNESS / 2.0,
-                ),
-                geometry: Geometry::Box {
-                    size: Vec3([foot.heel + foot.toe, 0.1, SOLE_THICKNESS]),
-                },
-            })
-            .into_iter()
-            .collect(),
+        collision: sole.map(|foot| sole_boxes(name, foot)).unwrap_or_default(),
     }
 }
 
@@ -190,7 +236,7 @@ pub fn to_urdf(p: &BipedParameters, name: &str) -> String {
         "<!-- Planar 7-link biped written by the host-sim model command (its export-urdf option): the stance foot is \
          the base link (fixed to the world), x forward, z up, joints about the lateral axis \
          (the model's counter-clockwise angles are rotations about -y), gravity {} m/s^2 along -z. \
-         Only iyy acts in the plane. -->",
+         Only iyy acts in the plane; the sole is the union of each foot's two collision boxes. -->",
         p.gravity
     );
     out.push_str(
@@ -200,10 +246,484 @@ pub fn to_urdf(p: &BipedParameters, name: &str) -> String {
     out
 }
 
-/// The model's parameters from a URDF document (gravity is not in URDF: `gravity`).
-pub fn from_urdf(text: &str, gravity: f64) -> Result<BipedParameters, UrdfError> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse(e.to_string()))?;
+/// Where values sit in the file's text, to give a refusal its line.
+struct Source<'a>(&'a str);
+
+impl Source<'_> {
+    /// The line of the element `<kind name="name">` (a link or a joint), or of the element
+    /// reached from it by `path` (each the first of its tag inside the one before), if found.
+    fn line(&self, kind: &str, name: &str, path: &[&str]) -> Option<usize> {
+        let text = self.0;
+        let open = format!("<{kind}");
+        let named = [format!("name=\"{name}\""), format!("name='{name}'")];
+        let mut start = text.match_indices(&open).map(|(i, _)| i).find(|&i| {
+            let rest = &text[i + open.len()..];
+            let tag = &rest[..rest.find('>').unwrap_or(rest.len())];
+            rest.starts_with(char::is_whitespace) && named.iter().any(|n| tag.contains(n))
+        })?;
+        let tag_end = text[start..].find('>').map_or(text.len(), |e| start + e);
+        let end = if text[..tag_end].ends_with('/') {
+            tag_end
+        } else {
+            text[start..]
+                .find(&format!("</{kind}>"))
+                .map_or(text.len(), |e| start + e)
+        };
+        for child in path {
+            start += text[start..end].find(&format!("<{child}"))?;
+        }
+        Some(text[..start].matches('\n').count() + 1)
+    }
+
+    /// "line N: " for [`Self::line`], or nothing.
+    fn at(&self, kind: &str, name: &str, path: &[&str]) -> String {
+        self.line(kind, name, path)
+            .map(|line| format!("line {line}: "))
+            .unwrap_or_default()
+    }
+
+    /// A refusal of `value` of `attribute` (below `path` in element `kind` `name`): `why`,
+    /// or that NaN or an infinity is not a value.
+    fn refuse(
+        &self,
+        (kind, name): (&str, &str),
+        path: &[&str],
+        attribute: &str,
+        value: f64,
+        why: &str,
+    ) -> UrdfError {
+        let why = if value.is_nan() {
+            "NaN is not a valid value"
+        } else if value.is_infinite() {
+            "it must be finite"
+        } else {
+            why
+        };
+        UrdfError::Value(format!(
+            "{}{kind} `{name}`: {attribute} = {value}: {why}",
+            self.at(kind, name, path)
+        ))
+    }
+
+    /// `value` if `ok(value)` holds (never for NaN or an infinity), else [`Self::refuse`].
+    fn require(
+        &self,
+        element: (&str, &str),
+        path: &[&str],
+        attribute: &str,
+        value: f64,
+        ok: impl Fn(f64) -> bool,
+        why: &str,
+    ) -> Result<f64, UrdfError> {
+        if value.is_finite() && ok(value) {
+            Ok(value)
+        } else {
+            Err(self.refuse(element, path, attribute, value, why))
+        }
+    }
+}
+
+/// A link's `<inertial>` as the planar model reads it, checked.
+#[derive(Clone, Copy, Debug)]
+struct PlanarInertial {
+    mass: f64,
+    /// Centre of mass in the link's frame, x (forward) and z (up), m.
+    x: f64,
+    z: f64,
+    /// The inertia tensor in the link's frame (its rpy applied), kg·m².
+    tensor: Matrix3<f64>,
+}
+
+impl PlanarInertial {
+    /// Reads and checks every value of `link`'s inertial element.
+    fn read(source: &Source, link: &Link) -> Result<Self, UrdfError> {
+        let element = ("link", link.name.as_str());
+        let inertial = &link.inertial;
+        let origin = ["inertial", "origin"];
+        let mass = source.require(
+            element,
+            &["inertial", "mass"],
+            "inertial/mass@value",
+            inertial.mass.value,
+            |m| m > 0.0,
+            "a mass must be positive",
+        )?;
+        let [x, y, z] = inertial.origin.xyz.0;
+        let finite = |attribute: &str, value: f64| {
+            source.require(element, &origin, attribute, value, |_| true, "")
+        };
+        finite("inertial/origin@xyz x", x)?;
+        finite("inertial/origin@xyz z", z)?;
+        source.require(
+            element,
+            &origin,
+            "inertial/origin@xyz y",
+            y,
+            |y| y.abs() <= TOLERANCE,
+            "the model is planar: a centre of mass must lie in the sagittal plane of its \
+             link's frame (y = 0)",
+        )?;
+        let [roll, pitch, yaw] = inertial.origin.rpy.0;
+        for (angle, value) in [("roll", roll), ("pitch", pitch), ("yaw", yaw)] {
+            finite(&format!("inertial/origin@rpy {angle}"), value)?;
+        }
+        let i = &inertial.inertia;
+        let at_inertia = ["inertial", "inertia"];
+        for (name, value) in [
+            ("ixx", i.ixx),
+            ("ixy", i.ixy),
+            ("ixz", i.ixz),
+            ("iyy", i.iyy),
+            ("iyz", i.iyz),
+            ("izz", i.izz),
+        ] {
+            source.require(
+                element,
+                &at_inertia,
+                &format!("inertial/inertia@{name}"),
+                value,
+                |_| true,
+                "",
+            )?;
+        }
+        let principal = Matrix3::new(
+            i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+        );
+        // URDF's rpy: about x, then y, then z, all fixed axes (R = Rz Ry Rx), as nalgebra's.
+        let rotation = Rotation3::from_euler_angles(roll, pitch, yaw);
+        let tensor = if [roll, pitch, yaw] == [0.0; 3] {
+            principal
+        } else {
+            rotation.matrix() * principal * rotation.matrix().transpose()
+        };
+        let rotated = if [roll, pitch, yaw] == [0.0; 3] {
+            ""
+        } else {
+            " (in the link's frame, turned by inertial/origin@rpy)"
+        };
+        let entry = |name: &str| format!("inertial/inertia@{name}{rotated}");
+        source.require(
+            element,
+            &at_inertia,
+            &entry("iyy"),
+            tensor[(1, 1)],
+            |v| v > 0.0,
+            "the moment of inertia about the lateral axis must be positive",
+        )?;
+        for (name, value) in [("ixx", tensor[(0, 0)]), ("izz", tensor[(2, 2)])] {
+            source.require(
+                element,
+                &at_inertia,
+                &entry(name),
+                value,
+                |v| v >= 0.0,
+                "a moment of inertia cannot be negative",
+            )?;
+        }
+        for (name, value) in [("ixy", tensor[(0, 1)]), ("iyz", tensor[(1, 2)])] {
+            source.require(
+                element,
+                &at_inertia,
+                &entry(name),
+                value,
+                |v| v.abs() <= TOLERANCE * tensor[(1, 1)],
+                "the model is planar: the lateral axis (y) must be a principal axis of the \
+                 link's inertia",
+            )?;
+        }
+        Ok(Self { mass, x, z, tensor })
+    }
+
+    /// For a calf, thigh or torso, whose centre of mass the model puts on the line between
+    /// its joints: refuses an offset off it.
+    fn on_axis(&self, source: &Source, link: &Link, what: &str) -> Result<(), UrdfError> {
+        source
+            .require(
+                ("link", &link.name),
+                &["inertial", "origin"],
+                "inertial/origin@xyz x",
+                self.x,
+                |x| x.abs() <= TOLERANCE,
+                &format!(
+                    "the model's {what} has its centre of mass on the line between its joints \
+                 (x = 0) and no parameter for an offset off it"
+                ),
+            )
+            .map(|_| ())
+    }
+
+    /// Every value read, labelled, for comparing the legs (`com` the centre of mass along
+    /// the link as the model measures it).
+    fn values(&self, com: f64) -> [(&'static str, f64); 7] {
+        let t = &self.tensor;
+        [
+            ("inertial/mass@value", self.mass),
+            ("inertial/origin@xyz x", self.x),
+            ("centre of mass along the link (inertial/origin@xyz z)", com),
+            ("inertial/inertia@iyy", t[(1, 1)]),
+            ("inertial/inertia@ixx", t[(0, 0)]),
+            ("inertial/inertia@izz", t[(2, 2)]),
+            ("inertial/inertia@ixz", t[(0, 2)]),
+        ]
+    }
+}
+
+/// A foot's sole from its box collisions: the union of the boxes, whose bottoms must be at
+/// one height (a flat sole), not rotated. Returns (toe, heel, ankle height).
+fn sole(source: &Source, link: &Link) -> Result<(f64, f64, f64), UrdfError> {
+    let element = ("link", link.name.as_str());
+    let at = ["collision"];
+    let boxes: Vec<(&Collision, [f64; 3])> = link
+        .collision
+        .iter()
+        .filter_map(|c| match c.geometry {
+            Geometry::Box { size } => Some((c, size.0)),
+            _ => None,
+        })
+        .collect();
+    if boxes.is_empty() {
+        return Err(UrdfError::Layout(format!(
+            "{}foot `{}` has no box collision (the sole)",
+            source.at("link", &link.name, &[]),
+            link.name
+        )));
+    }
+    let (mut toe, mut heel, mut bottom) = (f64::NEG_INFINITY, f64::NEG_INFINITY, None);
+    for (collision, size) in boxes {
+        let [cx, _, cz] = collision.origin.xyz.0;
+        for (axis, value) in [("x", cx), ("z", cz)] {
+            source.require(
+                element,
+                &at,
+                &format!("collision/origin@xyz {axis}"),
+                value,
+                |_| true,
+                "",
+            )?;
+        }
+        for angle in collision.origin.rpy.0 {
+            source.require(
+                element,
+                &at,
+                "collision/origin@rpy",
+                angle,
+                |a| a.abs() <= TOLERANCE,
+                "a sole box must not be rotated (the sole is flat, along x)",
+            )?;
+        }
+        for (axis, value) in [("x", size[0]), ("z", size[2])] {
+            source.require(
+                element,
+                &at,
+                &format!("collision/geometry/box@size {axis}"),
+                value,
+                |v| v >= 0.0,
+                "a size cannot be negative",
+            )?;
+        }
+        toe = toe.max(cx + size[0] / 2.0);
+        heel = heel.max(size[0] / 2.0 - cx);
+        let low = cz - size[2] / 2.0;
+        match bottom {
+            None => bottom = Some(low),
+            Some(b) if (low - b).abs() <= TOLERANCE => {}
+            Some(b) => {
+                return Err(source.refuse(
+                    element,
+                    &at,
+                    "the bottom of a sole box (collision/origin@xyz z − size z / 2)",
+                    low,
+                    &format!("the sole is flat: every box's bottom must be at one height ({b})"),
+                ));
+            }
+        }
+    }
+    let ankle_height = -bottom.unwrap_or_default();
+    source.require(
+        element,
+        &at,
+        "the toe (the sole boxes' front)",
+        toe,
+        |t| t > 0.0,
+        "the toe must be ahead of the ankle",
+    )?;
+    source.require(
+        element,
+        &at,
+        "the heel (the sole boxes' back)",
+        heel,
+        |h| h >= 0.0,
+        "the heel cannot be ahead of the ankle",
+    )?;
+    source.require(
+        element,
+        &at,
+        "the ankle height (minus the sole boxes' bottom)",
+        ankle_height,
+        |a| a >= 0.0,
+        "the ankle cannot be below the sole",
+    )?;
+    Ok((toe, heel, ankle_height))
+}
+
+/// Where a document's tags stop nesting.
+enum Misnesting<'a> {
+    /// The closing tag `</closing>` at line `at` closes `<opened>` from line `opened_at`
+    /// (`opened` empty: no element is open).
+    Closed {
+        opened: &'a str,
+        opened_at: usize,
+        closing: &'a str,
+        at: usize,
+    },
+    /// `<opened>` from line `opened_at` is still open at the end.
+    Open { opened: &'a str, opened_at: usize },
+}
+
+/// The first element closed by another's tag, or the innermost left open at the end, by a
+/// scan of the tags (comments, declarations, CDATA and quoted attribute values skipped).
+/// `None` if the tags nest.
+fn misnested(text: &str) -> Option<Misnesting<'_>> {
+    let line = |at: usize| text[..at].matches('\n').count() + 1;
+    let mut open: Vec<(&str, usize)> = Vec::new();
+    let mut at = 0;
+    while let Some(offset) = text[at..].find('<') {
+        let start = at + offset;
+        let rest = &text[start..];
+        let skip = [
+            ("<!--", "-->"),
+            ("<![CDATA[", "]]>"),
+            ("<?", "?>"),
+            ("<!", ">"),
+        ]
+        .into_iter()
+        .find(|(opening, _)| rest.starts_with(opening));
+        if let Some((opening, closing)) = skip {
+            at = start
+                + opening.len()
+                + rest[opening.len()..]
+                    .find(closing)
+                    .map_or(rest.len() - opening.len(), |e| e + closing.len());
+            continue;
+        }
+        // The tag's end: the first '>' outside quotes.
+        let mut quote = None;
+        let end = rest
+            .char_indices()
+            .skip(1)
+            .find_map(|(i, c)| match (quote, c) {
+                (None, '"' | '\'') => {
+                    quote = Some(c);
+                    None
+                }
+                (Some(q), c) if c == q => {
+                    quote = None;
+                    None
+                }
+                (None, '>') => Some(i),
+                _ => None,
+            });
+        let Some(end) = end else { break };
+        let tag = &rest[1..end];
+        let name = tag
+            .trim_start_matches('/')
+            .split(|c: char| c.is_whitespace() || c == '/')
+            .next()
+            .unwrap_or_default();
+        if tag.starts_with('/') {
+            match open.pop() {
+                Some((opened, _)) if opened == name => {}
+                other => {
+                    let (opened, opened_at) = other.unwrap_or(("", line(start)));
+                    return Some(Misnesting::Closed {
+                        opened,
+                        opened_at,
+                        closing: name,
+                        at: line(start),
+                    });
+                }
+            }
+        } else if !tag.ends_with('/') {
+            open.push((name, line(start)));
+        }
+        at = start + end + 1;
+    }
+    open.pop()
+        .map(|(opened, opened_at)| Misnesting::Open { opened, opened_at })
+}
+
+/// A parse error as the reader tells it: a truncated file as such, a closing tag that does
+/// not match with both lines, the parser's line and column where it has them.
+fn parse_error(text: &str, e: &urdf_rs::UrdfError) -> UrdfError {
+    let message = e.to_string();
+    if message.contains("No elements found") || message.contains("not properly nested") {
+        if text.trim().is_empty() {
+            return UrdfError::Parse("the file is empty".into());
+        }
+        let last = text.lines().count();
+        return UrdfError::Parse(match misnested(text) {
+            Some(Misnesting::Closed {
+                opened: "",
+                closing,
+                at,
+                ..
+            }) => format!("line {at}: the closing tag `</{closing}>` closes no element"),
+            Some(Misnesting::Closed {
+                opened,
+                opened_at,
+                closing,
+                at,
+            }) => format!(
+                "line {at}: the closing tag `</{closing}>` does not match `<{opened}>` opened \
+                 at line {opened_at}"
+            ),
+            Some(Misnesting::Open { opened, opened_at }) => format!(
+                "unexpected end of file at line {last}: `<{opened}>` opened at line \
+                 {opened_at} is not closed (is the file truncated?)"
+            ),
+            None => format!(
+                "unexpected end of file at line {last}: the document ends before its root \
+                 element is closed (is the file truncated?)"
+            ),
+        });
+    }
+    // RustyXML's "Parse error; Line: 3, Column: 5, Reason: …".
+    let located = message
+        .strip_prefix("Parse error; Line: ")
+        .and_then(|rest| rest.split_once(", Column: "))
+        .and_then(|(line, rest)| {
+            rest.split_once(", Reason: ")
+                .map(|(column, reason)| format!("line {line}, column {column}: {reason}"))
+        });
+    UrdfError::Parse(located.unwrap_or(message))
+}
+
+/// The model's parameters, and the robot's name, from a URDF document (gravity is not in
+/// URDF: `gravity`). See the module's documentation for what is read and what refused.
+pub fn from_urdf(text: &str, gravity: f64) -> Result<UrdfRobot, UrdfError> {
+    let robot = urdf_rs::read_from_string(text).map_err(|e| parse_error(text, &e))?;
+    let source = Source(text);
     let layout = |message: String| UrdfError::Layout(message);
+    for (i, l) in robot.links.iter().enumerate() {
+        if robot.links[..i].iter().any(|other| other.name == l.name) {
+            return Err(layout(format!(
+                "{}link `{}` is defined twice",
+                source.at("link", &l.name, &[]),
+                l.name
+            )));
+        }
+    }
+    for joint in &robot.joints {
+        for (end, link) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
+            if !robot.links.iter().any(|l| l.name == *link) {
+                return Err(layout(format!(
+                    "{}joint `{}`: {end} link `{link}` does not exist",
+                    source.at("joint", &joint.name, &[end]),
+                    joint.name
+                )));
+            }
+        }
+    }
     if robot.links.len() != 7 {
         return Err(layout(format!(
             "{} links, expected 7 (two feet, two calves, two thighs, a torso)",
@@ -246,140 +766,142 @@ pub fn from_urdf(text: &str, gravity: f64) -> Result<BipedParameters, UrdfError>
             .collect();
         let [joint] = next.as_slice() else {
             return Err(layout(format!(
-                "link `{last}` has {} child joints; a serial chain has one",
+                "{}link `{last}` has {} child joints; a serial chain has one",
+                source.at("link", last, &[]),
                 next.len()
             )));
         };
         let Some(child) = robot.links.iter().find(|l| l.name == joint.child.link) else {
             return Err(layout(format!(
-                "joint `{}` names a missing child link",
-                joint.name
+                "joint `{}`: child link `{}` does not exist",
+                joint.name, joint.child.link
             )));
         };
         joints.push(joint);
         chain.push(child);
     }
+    let zero = |v: f64| v.abs() <= TOLERANCE;
     for (i, joint) in joints.iter().enumerate() {
+        let element = ("joint", joint.name.as_str());
         if !matches!(
             joint.joint_type,
             JointType::Revolute | JointType::Continuous
         ) {
-            return Err(layout(format!("joint `{}` is not revolute", joint.name)));
+            return Err(layout(format!(
+                "{}joint `{}` is not revolute",
+                source.at("joint", &joint.name, &[]),
+                joint.name
+            )));
         }
         let expected = if i < 3 { -1.0 } else { 1.0 };
         let [ax, ay, az] = joint.axis.xyz.0;
-        if ax.abs() > 1e-9 || az.abs() > 1e-9 || (ay - expected).abs() > 1e-9 {
+        if !(zero(ax) && zero(az) && zero(ay - expected)) {
             return Err(layout(format!(
-                "joint `{}` (chain position {}) has axis ({ax}, {ay}, {az}); the model needs (0, {expected}, 0)",
+                "{}joint `{}` (chain position {}) has axis ({ax}, {ay}, {az}); the model needs (0, {expected}, 0)",
+                source.at("joint", &joint.name, &["axis"]),
                 joint.name,
                 i + 1
             )));
         }
-        let [x, y, _] = joint.origin.xyz.0;
-        if x.abs() > 1e-9 || y.abs() > 1e-9 || joint.origin.rpy.0.iter().any(|r| r.abs() > 1e-9) {
+        let [x, y, z] = joint.origin.xyz.0;
+        source.require(element, &["origin"], "origin@xyz z", z, |_| true, "")?;
+        if !(zero(x) && zero(y) && joint.origin.rpy.0.iter().all(|r| zero(*r))) {
             return Err(layout(format!(
-                "joint `{}` is offset along x or y or rotated; the model's links are straight",
-                joint.name
+                "{}joint `{}` is offset along x or y or rotated (origin xyz ({x}, {y}, {z}), rpy {:?}); the model's links are straight",
+                source.at("joint", &joint.name, &["origin"]),
+                joint.name,
+                joint.origin.rpy.0
             )));
         }
     }
     let z = |i: usize| joints[i].origin.xyz.0[2];
-    let com = |i: usize| {
-        let [x, _, z] = chain[i].inertial.origin.xyz.0;
-        (x, z)
+    if !(zero(z(0)) && zero(z(3))) {
+        return Err(layout(
+            "the stance ankle sits at the foot's frame and both hips at the torso's (origin z = 0)"
+                .into(),
+        ));
+    }
+    // Lengths: the stance knee and hip joints sit above the calf's and thigh's lower joints,
+    // the swing knee and ankle below the hip and knee.
+    let length = |i: usize, sign: f64, what: &str| {
+        source
+            .require(
+                ("joint", &joints[i].name),
+                &["origin"],
+                "origin@xyz z",
+                z(i),
+                |z| sign * z > 0.0,
+                &format!(
+                    "the {what}'s length must be positive (the joint {} the one before it)",
+                    if sign > 0.0 { "above" } else { "below" }
+                ),
+            )
+            .map(|z| sign * z)
     };
-    let mass = |i: usize| chain[i].inertial.mass.value;
-    let inertia = |i: usize| chain[i].inertial.inertia.iyy;
-    let foot = |i: usize| -> Result<Foot, UrdfError> {
-        let sole = chain[i]
-            .collision
-            .iter()
-            .find_map(|c| match c.geometry {
-                Geometry::Box { size } => Some((c.origin.xyz.0, size.0)),
-                _ => None,
-            })
-            .ok_or_else(|| {
-                layout(format!(
-                    "foot `{}` has no box collision (the sole)",
-                    chain[i].name
-                ))
-            })?;
-        let ([cx, _, cz], [sx, _, sz]) = sole;
-        let (fx, fz) = com(i);
-        Ok(Foot {
-            mass: mass(i),
-            toe: cx + sx / 2.0,
-            heel: sx / 2.0 - cx,
-            ankle_height: -(cz - sz / 2.0),
-            com_forward: fx,
-            com_below_ankle: -fz,
-            inertia: inertia(i),
-        })
-    };
-    let (stance_foot, swing_foot) = (foot(0)?, foot(6)?);
-    let calf = LegLink {
-        mass: mass(1),
-        length: z(1),
-        com_from_lower_joint: com(1).1,
-        inertia: inertia(1),
-    };
-    let thigh = LegLink {
-        mass: mass(2),
-        length: z(2),
-        com_from_lower_joint: com(2).1,
-        inertia: inertia(2),
-    };
-    let swing_thigh = LegLink {
-        mass: mass(4),
-        length: -z(4),
-        com_from_lower_joint: -z(4) + com(4).1,
-        inertia: inertia(4),
-    };
-    let swing_calf = LegLink {
-        mass: mass(5),
-        length: -z(5),
-        com_from_lower_joint: -z(5) + com(5).1,
-        inertia: inertia(5),
-    };
-    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
+    let (calf_length, thigh_length) = (length(1, 1.0, "calf")?, length(2, 1.0, "thigh")?);
+    let (swing_thigh_length, swing_calf_length) =
+        (length(4, -1.0, "thigh")?, length(5, -1.0, "calf")?);
+
+    let inertial = chain
+        .iter()
+        .map(|l| PlanarInertial::read(&source, l))
+        .collect::<Result<Vec<_>, _>>()?;
+    for (i, what) in [
+        (1, "calf"),
+        (2, "thigh"),
+        (3, "torso"),
+        (4, "thigh"),
+        (5, "calf"),
+    ] {
+        inertial[i].on_axis(&source, chain[i], what)?;
+    }
+    let (stance_sole, swing_sole) = (sole(&source, chain[0])?, sole(&source, chain[6])?);
+
+    // Both legs, value by value, stance against swing.
     let mut differences = Vec::new();
-    let mut compare = |what: &str, a: f64, b: f64| {
-        if !same(a, b) {
-            differences.push(format!("{what}: {a} against {b}"));
+    let mut compare = |links: (usize, usize), what: &str, a: f64, b: f64| {
+        if (a - b).abs() > TOLERANCE * (1.0 + a.abs().max(b.abs())) {
+            differences.push(format!(
+                "`{}` and `{}`, {what}: {a} against {b}",
+                chain[links.0].name, chain[links.1].name
+            ));
         }
     };
-    compare("foot mass", stance_foot.mass, swing_foot.mass);
-    compare("foot inertia", stance_foot.inertia, swing_foot.inertia);
-    compare("toe", stance_foot.toe, swing_foot.toe);
-    compare("heel", stance_foot.heel, swing_foot.heel);
-    compare(
-        "ankle height",
-        stance_foot.ankle_height,
-        swing_foot.ankle_height,
-    );
-    compare(
-        "foot com x",
-        stance_foot.com_forward,
-        swing_foot.com_forward,
-    );
-    compare(
-        "foot com z",
-        stance_foot.com_below_ankle,
-        swing_foot.com_below_ankle,
-    );
-    for (name, a, b) in [("calf", calf, swing_calf), ("thigh", thigh, swing_thigh)] {
-        compare(&format!("{name} mass"), a.mass, b.mass);
-        compare(&format!("{name} length"), a.length, b.length);
-        compare(
-            &format!("{name} centre of mass"),
-            a.com_from_lower_joint,
-            b.com_from_lower_joint,
-        );
-        compare(&format!("{name} inertia"), a.inertia, b.inertia);
+    let foot_com = |i: usize| -inertial[i].z;
+    for ((what, a), (_, b)) in inertial[0]
+        .values(foot_com(0))
+        .into_iter()
+        .zip(inertial[6].values(foot_com(6)))
+    {
+        compare((0, 6), what, a, b);
     }
-    if z(0).abs() > 1e-9 || z(3).abs() > 1e-9 {
-        differences
-            .push("the stance ankle sits at the foot's frame and both hips at the torso's".into());
+    for (what, a, b) in [
+        ("toe", stance_sole.0, swing_sole.0),
+        ("heel", stance_sole.1, swing_sole.1),
+        ("ankle height", stance_sole.2, swing_sole.2),
+    ] {
+        compare((0, 6), what, a, b);
+    }
+    // The model measures a leg link's centre of mass from its lower joint: the stance link's
+    // frame is there, the swing link's is at its upper joint, the length above.
+    let swing_com = |i: usize, length: f64| length + inertial[i].z;
+    for ((stance, swing), (stance_length, swing_length)) in [
+        ((1, 5), (calf_length, swing_calf_length)),
+        ((2, 4), (thigh_length, swing_thigh_length)),
+    ] {
+        compare(
+            (stance, swing),
+            "length (joint origin@xyz z)",
+            stance_length,
+            swing_length,
+        );
+        for ((what, a), (_, b)) in inertial[stance]
+            .values(inertial[stance].z)
+            .into_iter()
+            .zip(inertial[swing].values(swing_com(swing, swing_length)))
+        {
+            compare((stance, swing), what, a, b);
+        }
     }
     if !differences.is_empty() {
         return Err(layout(format!(
@@ -387,16 +909,40 @@ pub fn from_urdf(text: &str, gravity: f64) -> Result<BipedParameters, UrdfError>
             differences.join("; ")
         )));
     }
-    Ok(BipedParameters {
-        foot: stance_foot,
-        calf,
-        thigh,
+    let leg_link = |i: usize, length: f64| LegLink {
+        mass: inertial[i].mass,
+        length,
+        com_from_lower_joint: inertial[i].z,
+        inertia: inertial[i].tensor[(1, 1)],
+    };
+    let (toe, heel, ankle_height) = stance_sole;
+    let parameters = BipedParameters {
+        foot: Foot {
+            mass: inertial[0].mass,
+            toe,
+            heel,
+            ankle_height,
+            com_forward: inertial[0].x,
+            com_below_ankle: -inertial[0].z,
+            inertia: inertial[0].tensor[(1, 1)],
+        },
+        calf: leg_link(1, calf_length),
+        thigh: leg_link(2, thigh_length),
         torso: Torso {
-            mass: mass(3),
-            com_above_hip: com(3).1,
-            inertia: inertia(3),
+            mass: inertial[3].mass,
+            com_above_hip: inertial[3].z,
+            inertia: inertial[3].tensor[(1, 1)],
         },
         gravity,
+    };
+    // Every value was checked above; what the model's own validation would still refuse
+    // (gravity) is named by it.
+    parameters
+        .validate()
+        .map_err(|e| UrdfError::Value(format!("{} = {}: {}", e.name, e.value, e.requirement)))?;
+    Ok(UrdfRobot {
+        name: robot.name,
+        parameters,
     })
 }
 
@@ -404,12 +950,110 @@ pub fn from_urdf(text: &str, gravity: f64) -> Result<BipedParameters, UrdfError>
 mod tests {
     use super::*;
     use controller::biped::{BipedModel, Coordinates, Kinematics};
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Every parameter, named.
+    fn fields(p: &BipedParameters) -> [(&'static str, f64); 16] {
+        [
+            ("foot.mass", p.foot.mass),
+            ("foot.toe", p.foot.toe),
+            ("foot.heel", p.foot.heel),
+            ("foot.ankle_height", p.foot.ankle_height),
+            ("foot.com_forward", p.foot.com_forward),
+            ("foot.com_below_ankle", p.foot.com_below_ankle),
+            ("foot.inertia", p.foot.inertia),
+            ("calf.mass", p.calf.mass),
+            ("calf.length", p.calf.length),
+            ("calf.com_from_lower_joint", p.calf.com_from_lower_joint),
+            ("calf.inertia", p.calf.inertia),
+            ("thigh.mass", p.thigh.mass),
+            ("thigh.length", p.thigh.length),
+            ("thigh.com_from_lower_joint", p.thigh.com_from_lower_joint),
+            ("thigh.inertia", p.thigh.inertia),
+            ("torso.mass", p.torso.mass),
+        ]
+    }
+
+    /// The thesis geometry's model, as `configs/thesis_geometry.toml` gives it.
+    fn thesis_geometry() -> BipedParameters {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../configs/thesis_geometry.toml");
+        crate::config::Config::load(&path, &crate::config::Config::default())
+            .unwrap()
+            .biped_parameters()
+    }
+
+    fn read(text: &str) -> Result<UrdfRobot, UrdfError> {
+        from_urdf(text, 9.81)
+    }
+
+    fn refusal(text: &str) -> String {
+        let e = read(text).unwrap_err().to_string();
+        println!("{e}");
+        e
+    }
+
+    #[test]
+    fn export_then_import_gives_every_parameter_and_the_name_back_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        let mut models = vec![
+            ("amber3_flat_foot", BipedParameters::amber3_flat_foot()),
+            ("thesis-geometry", thesis_geometry()),
+        ];
+        // Values with every digit used: each parameter scaled by a random factor.
+        for k in 0..50 {
+            let mut p = BipedParameters::amber3_flat_foot();
+            let mut scale = |v: &mut f64| *v *= rng.random_range(0.5..2.0);
+            for v in [
+                &mut p.foot.mass,
+                &mut p.foot.toe,
+                &mut p.foot.heel,
+                &mut p.foot.ankle_height,
+                &mut p.foot.com_forward,
+                &mut p.foot.com_below_ankle,
+                &mut p.foot.inertia,
+                &mut p.calf.mass,
+                &mut p.calf.length,
+                &mut p.calf.com_from_lower_joint,
+                &mut p.calf.inertia,
+                &mut p.thigh.mass,
+                &mut p.thigh.length,
+                &mut p.thigh.com_from_lower_joint,
+                &mut p.thigh.inertia,
+                &mut p.torso.mass,
+                &mut p.torso.com_above_hip,
+                &mut p.torso.inertia,
+            ] {
+                scale(v);
+            }
+            models.push((if k % 2 == 0 { "random" } else { "a&b <\"c\">" }, p));
+        }
+        for (name, p) in models {
+            let text = to_urdf(&p, name);
+            let back = read(&text).unwrap();
+            assert_eq!(back.name, name);
+            for ((field, a), (_, b)) in fields(&p).into_iter().zip(fields(&back.parameters)) {
+                assert_eq!(a.to_bits(), b.to_bits(), "{name} {field}: {a} -> {b}");
+            }
+            for (a, b) in [
+                (p.torso.com_above_hip, back.parameters.torso.com_above_hip),
+                (p.torso.inertia, back.parameters.torso.inertia),
+                (p.gravity, back.parameters.gravity),
+            ] {
+                assert_eq!(a.to_bits(), b.to_bits(), "{name}: {a} -> {b}");
+            }
+            assert_eq!(back.parameters, p);
+            // And the file written again is the same file.
+            assert_eq!(to_urdf(&back.parameters, &back.name), text);
+        }
+    }
 
     #[test]
     fn exported_and_reimported_the_model_has_the_same_dynamics() {
         let p = BipedParameters::amber3_flat_foot();
         let text = to_urdf(&p, "amber3_flat_foot");
-        let back = from_urdf(&text, p.gravity).unwrap();
+        let back = read(&text).unwrap().parameters;
         let (a, b) = (BipedModel::new(p).unwrap(), BipedModel::new(back).unwrap());
         for k in 0..20 {
             let x = f64::from(k);
@@ -469,24 +1113,326 @@ mod tests {
                 s.swing_foot.ankle.x,
                 s.swing_foot.ankle.y
             ));
-            // And the swing foot's toe, from the sole box of its collision geometry.
+            // And the swing foot's heel and toe, the back and front bottom corners of its
+            // sole boxes.
             let foot = robot.links.iter().find(|l| l.name == "swing_foot").unwrap();
-            let c = &foot.collision[0];
-            let Geometry::Box { size } = c.geometry else {
-                panic!()
+            let corner = |name: &str, front: f64| {
+                let c = foot
+                    .collision
+                    .iter()
+                    .find(|c| c.name.as_deref() == Some(name))
+                    .unwrap();
+                let Geometry::Box { size } = c.geometry else {
+                    panic!()
+                };
+                let [cx, _, cz] = c.origin.xyz.0;
+                frame
+                    * controller::nalgebra::Point3::new(
+                        cx + front * size.0[0] / 2.0,
+                        0.0,
+                        cz - size.0[2] / 2.0,
+                    )
             };
-            let [cx, _, cz] = c.origin.xyz.0;
-            let toe = frame
-                * controller::nalgebra::Point3::new(
-                    cx + size.0[0] / 2.0,
-                    0.0,
-                    cz - size.0[2] / 2.0,
+            for (point, model_point) in [
+                (corner("swing_foot_sole_toe", 1.0), s.swing_foot.toe),
+                (corner("swing_foot_sole_heel", -1.0), s.swing_foot.heel),
+            ] {
+                assert!(
+                    (point.x - model_point.x).abs() < 1e-12
+                        && (point.z - model_point.y).abs() < 1e-12
                 );
-            assert!(
-                (toe.x - s.swing_foot.toe.x).abs() < 1e-12
-                    && (toe.z - s.swing_foot.toe.y).abs() < 1e-12
+            }
+        }
+    }
+
+    /// The exported file with `link`'s `<inertial>` element replaced by `inertial`.
+    fn with_inertial(text: &str, link: &str, inertial: &str) -> String {
+        let start = text.find(&format!("<link name=\"{link}\">")).unwrap();
+        let open = start + text[start..].find("<inertial>").unwrap();
+        let close = open + text[open..].find("</inertial>").unwrap() + "</inertial>".len();
+        format!("{}{inertial}{}", &text[..open], &text[close..])
+    }
+
+    fn inertial(xyz: &str, rpy: &str, mass: &str, tensor: [&str; 6]) -> String {
+        let [ixx, ixy, ixz, iyy, iyz, izz] = tensor;
+        format!(
+            "<inertial><origin xyz=\"{xyz}\" rpy=\"{rpy}\"/><mass value=\"{mass}\"/>\
+             <inertia ixx=\"{ixx}\" ixy=\"{ixy}\" ixz=\"{ixz}\" iyy=\"{iyy}\" iyz=\"{iyz}\" izz=\"{izz}\"/></inertial>"
+        )
+    }
+
+    /// `text` with the first `from` at or after `<link name="link">` replaced by `to`.
+    fn in_link(text: &str, link: &str, from: &str, to: &str) -> String {
+        let start = text.find(&format!("<link name=\"{link}\">")).unwrap();
+        assert!(text[start..].contains(from), "{from} in {link}");
+        format!("{}{}", &text[..start], text[start..].replacen(from, to, 1))
+    }
+
+    /// The line on which `needle` first appears in `text`.
+    fn line_of(text: &str, needle: &str) -> usize {
+        text[..text.find(needle).unwrap()].matches('\n').count() + 1
+    }
+
+    #[test]
+    fn a_centre_of_mass_off_a_link_s_axis_is_refused_naming_link_and_attribute() {
+        let p = BipedParameters::amber3_flat_foot();
+        let text = to_urdf(&p, "x");
+        let tensor = ["0.0284252", "0", "0", "0.0284252", "0", "0.0284252"];
+        let calf = with_inertial(
+            &text,
+            "stance_calf",
+            &inertial("0.01 0 0.21968", "0 0 0", "3.86506", tensor),
+        );
+        let e = refusal(&calf);
+        let line = line_of(&calf, "<origin xyz=\"0.01 0 0.21968\"");
+        assert!(
+            e.starts_with(&format!(
+                "line {line}: link `stance_calf`: inertial/origin@xyz x = 0.01:"
+            )) && e.contains("no parameter for an offset"),
+            "{e}"
+        );
+        let torso = with_inertial(
+            &text,
+            "torso",
+            &inertial(
+                "-0.002 0 0.2511",
+                "0 0 0",
+                "10.41876",
+                ["0.1475426", "0", "0", "0.1475426", "0", "0.1475426"],
+            ),
+        );
+        let e = refusal(&torso);
+        assert!(
+            e.contains("link `torso`: inertial/origin@xyz x = -0.002") && e.contains("torso"),
+            "{e}"
+        );
+        // Out of the sagittal plane, and a lateral axis that is not a principal one.
+        let sideways = with_inertial(
+            &text,
+            "swing_thigh",
+            &inertial("0 0.03 -0.18672", "0 0 0", "3.86506", tensor),
+        );
+        let e = refusal(&sideways);
+        assert!(
+            e.contains("link `swing_thigh`: inertial/origin@xyz y = 0.03"),
+            "{e}"
+        );
+        let tilted = with_inertial(
+            &text,
+            "stance_thigh",
+            &inertial(
+                "0 0 0.21968",
+                "0 0 0",
+                "3.86506",
+                ["0.0284252", "0.001", "0", "0.0284252", "0", "0.0284252"],
+            ),
+        );
+        let e = refusal(&tilted);
+        assert!(
+            e.contains("link `stance_thigh`: inertial/inertia@ixy = 0.001")
+                && e.contains("principal axis"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_inertial_frame_s_rotation_is_read_into_the_model() {
+        // Turned by a quarter turn about x, the inertial frame's z axis is the link's −y:
+        // the model's inertia (about y) is the file's izz, for both calves.
+        let p = BipedParameters::amber3_flat_foot();
+        let mut text = to_urdf(&p, "x");
+        for (link, z) in [("stance_calf", "0.21968"), ("swing_calf", "-0.18672")] {
+            text = with_inertial(
+                &text,
+                link,
+                &inertial(
+                    &format!("0 0 {z}"),
+                    "1.5707963267948966 0 0",
+                    "3.86506",
+                    ["0.05", "0", "0", "0.04", "0", "0.03"],
+                ),
             );
         }
+        let back = read(&text).unwrap().parameters;
+        assert!(
+            (back.calf.inertia - 0.03).abs() < 1e-15,
+            "{}",
+            back.calf.inertia
+        );
+        assert_eq!(back.thigh, p.thigh);
+    }
+
+    #[test]
+    fn legs_that_differ_are_refused_naming_the_pair_and_the_attribute() {
+        let p = BipedParameters::amber3_flat_foot();
+        let text = to_urdf(&p, "x");
+        // The first link with the legs' mass is the stance calf.
+        let uneven = text.replacen(&format!("\"{}\"", p.calf.mass), "\"4.5\"", 1);
+        let e = refusal(&uneven);
+        assert!(
+            e.contains("legs must be identical")
+                && e.contains(
+                    "`stance_calf` and `swing_calf`, inertial/mass@value: 4.5 against 3.86506"
+                ),
+            "{e}"
+        );
+        // A value that does not act in the plane still has to be the same on both legs.
+        let swing = with_inertial(
+            &text,
+            "swing_thigh",
+            &inertial(
+                "0 0 -0.18672",
+                "0 0 0",
+                "3.86506",
+                ["0.03", "0", "0", "0.0284252", "0", "0.0284252"],
+            ),
+        );
+        let e = refusal(&swing);
+        assert!(
+            e.contains(
+                "`stance_thigh` and `swing_thigh`, inertial/inertia@ixx: 0.0284252 against 0.03"
+            ),
+            "{e}"
+        );
+        // A foot's sole.
+        let longer = in_link(
+            &text,
+            "swing_foot",
+            &format!("\"{} ", p.foot.toe),
+            "\"0.16 ",
+        );
+        let e = refusal(&longer);
+        assert!(
+            e.contains("`stance_foot` and `swing_foot`, toe: 0.1524 against"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn nan_and_negative_values_are_refused_naming_the_link_and_the_attribute() {
+        let p = BipedParameters::amber3_flat_foot();
+        let text = to_urdf(&p, "x");
+        let mass = format!("<mass value=\"{}\"/>", p.calf.mass);
+        let nan = in_link(&text, "stance_calf", &mass, "<mass value=\"NaN\"/>");
+        let nan = in_link(&nan, "swing_calf", &mass, "<mass value=\"NaN\"/>");
+        let e = refusal(&nan);
+        let line = line_of(&nan, "<mass value=\"NaN\"/>");
+        assert_eq!(
+            e,
+            format!(
+                "line {line}: link `stance_calf`: inertial/mass@value = NaN: NaN is not a valid value"
+            )
+        );
+        let negative = text.replacen(&mass, "<mass value=\"-3.86506\"/>", 1);
+        let e = refusal(&negative);
+        let line = line_of(&negative, "<mass value=\"-3.86506\"/>");
+        assert_eq!(
+            e,
+            format!(
+                "line {line}: link `stance_calf`: inertial/mass@value = -3.86506: a mass must be positive"
+            )
+        );
+        let inertia = text.replacen(&format!("iyy=\"{}\"", p.torso.inertia), "iyy=\"-0.1\"", 1);
+        let e = refusal(&inertia);
+        assert!(e.contains("link `torso`: inertial/inertia@iyy = -0.1: the moment of inertia about the lateral axis must be positive"), "{e}");
+        // A NaN in a joint's axis used to pass every comparison.
+        let axis = text.replacen("<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 NaN 0\"/>", 1);
+        let e = refusal(&axis);
+        assert!(
+            e.contains("joint `stance_ankle`") && e.contains("axis (0, NaN, 0)"),
+            "{e}"
+        );
+        let short = text.replacen(
+            &format!("<origin xyz=\"0 0 {}\" rpy=\"0 0 0\"/>", p.calf.length),
+            "<origin xyz=\"0 0 -0.4064\" rpy=\"0 0 0\"/>",
+            1,
+        );
+        let e = refusal(&short);
+        assert!(
+            e.contains(
+                "joint `stance_knee`: origin@xyz z = -0.4064: the calf's length must be positive"
+            ),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_joint_naming_a_missing_link_says_which() {
+        let text = to_urdf(&BipedParameters::amber3_flat_foot(), "x");
+        let ghost = text.replacen(
+            "<child link=\"stance_calf\"/>",
+            "<child link=\"ghost\"/>",
+            1,
+        );
+        let e = refusal(&ghost);
+        let line = line_of(&ghost, "<child link=\"ghost\"/>");
+        assert_eq!(
+            e,
+            format!(
+                "does not match the 7-link planar biped: line {line}: joint `stance_ankle`: child link `ghost` does not exist"
+            )
+        );
+    }
+
+    #[test]
+    fn a_truncated_file_is_an_unexpected_end_of_file() {
+        let text = to_urdf(&BipedParameters::amber3_flat_foot(), "x");
+        // Cut inside the first joint: the joint, and the robot, are left open.
+        let cut = &text[..text.find("<parent link=\"stance_foot\"/>").unwrap()];
+        let e = refusal(cut);
+        assert_eq!(
+            e,
+            format!(
+                "not a readable URDF: unexpected end of file at line {}: `<joint>` opened at line {} is not closed (is the file truncated?)",
+                cut.lines().count(),
+                line_of(cut, "<joint name=\"stance_ankle\"")
+            )
+        );
+        // Cut anywhere, it is the end of the file.
+        for len in (1..text.len() - 2).step_by(97) {
+            if let Some(cut) = text.get(..len) {
+                let e = refusal(cut);
+                assert!(e.contains("unexpected end of file at line"), "{len}: {e}");
+            }
+        }
+        let e = refusal("<robot name=\"r\">\n  <link name=\"a\">\n</robot>");
+        assert_eq!(
+            e,
+            "not a readable URDF: line 3: the closing tag `</robot>` does not match `<link>` opened at line 2"
+        );
+        let e = refusal("<robot name=\"r\">\n<link name=a/></robot>");
+        assert!(e.starts_with("not a readable URDF: line 2, column "), "{e}");
+        assert!(refusal("").contains("empty"));
+    }
+
+    #[test]
+    fn a_rotated_or_stepped_sole_is_refused() {
+        let text = to_urdf(&BipedParameters::amber3_flat_foot(), "x");
+        let start = text
+            .find("<collision name=\"stance_foot_sole_toe\">")
+            .unwrap();
+        let rotated = format!(
+            "{}{}",
+            &text[..start],
+            text[start..].replacen("rpy=\"0 0 0\"", "rpy=\"0 0.1 0\"", 1)
+        );
+        let e = refusal(&rotated);
+        assert!(
+            e.contains(
+                "link `stance_foot`: collision/origin@rpy = 0.1: a sole box must not be rotated"
+            ),
+            "{e}"
+        );
+        let stepped = format!(
+            "{}{}",
+            &text[..start],
+            text[start..].replacen("-0.0254\"", "-0.02\"", 1)
+        );
+        let e = refusal(&stepped);
+        assert!(
+            e.contains("link `stance_foot`") && e.contains("the sole is flat"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -494,18 +1440,9 @@ mod tests {
         let p = BipedParameters::amber3_flat_foot();
         let text = to_urdf(&p, "x");
         let tilted = text.replacen("0 -1 0", "1 0 0", 1);
-        let e = from_urdf(&tilted, 9.81).unwrap_err().to_string();
+        let e = refusal(&tilted);
         assert!(e.contains("stance_ankle") && e.contains("axis"), "{e}");
-        // The first link with the legs' mass is the stance calf.
-        let uneven = text.replacen(&format!("{}", p.calf.mass), "4.5", 1);
-        let e = from_urdf(&uneven, 9.81).unwrap_err().to_string();
-        assert!(
-            e.contains("legs must be identical") && e.contains("calf mass: 4.5"),
-            "{e}"
-        );
-        let e = from_urdf("<robot name=\"r\"><link name=\"a\"/></robot>", 9.81)
-            .unwrap_err()
-            .to_string();
+        let e = refusal("<robot name=\"r\"><link name=\"a\"/></robot>");
         assert!(e.contains("1 links, expected 7"), "{e}");
     }
 }

@@ -570,7 +570,7 @@ fn load_configs(gait: Option<PathBuf>, config: Option<PathBuf>) -> Config {
     file
 }
 
-/// `config` with its model replaced by the URDF at `path`; a bad file is a usage error.
+/// `config` with its model and name replaced by the URDF's at `path`; a bad file is a usage error.
 fn with_urdf(mut config: Config, path: Option<&Path>) -> Config {
     let Some(path) = path else { return config };
     let text = match std::fs::read_to_string(path) {
@@ -578,8 +578,9 @@ fn with_urdf(mut config: Config, path: Option<&Path>) -> Config {
         Err(e) => usage_error(format!("--urdf {}: {e}", path.display())),
     };
     match experiments::urdf::from_urdf(&text, config.model.gravity) {
-        Ok(parameters) => {
-            config.model = (&parameters).into();
+        Ok(robot) => {
+            config.model = (&robot.parameters).into();
+            config.name = robot.name;
             config
         }
         Err(e) => usage_error(format!("--urdf {}: {e}", path.display())),
