@@ -1,5 +1,5 @@
 //! `host-sim`: the command line of the host simulation. Every value is checked by
-//! [`experiments::cli`]'s parsers before anything runs; a bad one is a usage error (exit
+//! [`cli`]'s parsers before anything runs; a bad one is a usage error (exit
 //! code 2) and nothing is written. A run that fails afterwards exits with 1 and names what
 //! failed.
 
