@@ -25,7 +25,7 @@ pub struct ConfigArgs {
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
     /// The robot from a URDF (a 7-link planar biped, as `model --export-urdf` writes),
-    /// replacing the configuration's model.
+    /// replacing the configuration's model and name.
     #[arg(long, value_name = "FILE")]
     pub urdf: Option<PathBuf>,
 }
@@ -54,7 +54,8 @@ impl ConfigArgs {
                 }
             })?;
             let mut with_robot = config.clone();
-            with_robot.model = (&robot).into();
+            with_robot.model = (&robot.parameters).into();
+            with_robot.name = robot.name;
             provenance.layer(path, &config, &with_robot);
             provenance.urdf = Some(path.clone());
             config = with_robot;
