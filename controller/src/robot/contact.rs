@@ -15,8 +15,11 @@
 //! | only past the phase gate: τ ≥ `phase_gate` × the nominal step time | the old stance foot's chatter as it unloads, a bounce of the landing foot, a spike mid-swing |
 //! | only with the swing sole within ±`landing_tolerance` of the stance sole | a spike while the foot is in the air |
 //! | **stuck**: loaded while the swing sole is above `stuck_clearance` for `stuck_time` | a sensor that reads loaded in the air; it is healthy again once it reads unloaded |
-//! | **dead**: unloaded through its whole last stance, or unloaded while the swing foot rests at the stance sole's level (within `rest_band` for `rest_time`, past the gate) | a sensor that never reads a load; it is healthy again once it reads one |
-//! | an unhealthy sensor's touchdown is kinematic: past the gate, the swing sole at or below the stance sole's level plus `fallback_margin`, not rising | — |
+//! | **resting**: past the gate, the swing sole no more than `level_tolerance` above the stance sole's level and still (within `rest_band` for `rest_time`) | — |
+//! | a resting foot has landed: if it reads loaded, its edge came before the gate (a touchdown, late); if not, its sensor is **dead** | a landing the gate hid |
+//! | **dead** also: unloaded through its whole last stance | a sensor that never reads a load; it is healthy again once it reads one |
+//! | **weight transfer**: past the gate, the stance foot's sensor (healthy, and loaded earlier in the stance) reads unloaded for two ticks with the swing sole between −`landing_tolerance` and `level_tolerance` of the stance level: a touchdown, whatever the swing foot's sensor says | a swing sensor that misses the landing (dead from power-on) |
+//! | an unhealthy sensor's touchdown is kinematic: past the gate, the swing sole crossing the stance sole's level within the coming period (height + rate × period ≤ 0, not rising), or resting | — |
 //!
 //! After a touchdown the landing foot is the stance foot and its contact edges no longer
 //! count; the new swing foot's (the old stance foot, unloading) do not until the gate. So a
@@ -32,8 +35,15 @@
 //! - A landing before the gate (a step up, a very short step) is not counted; with a
 //!   healthy sensor it then reads loaded while the foot stands on the step, which looks
 //!   like a stuck sensor once the sole is above `stuck_clearance`.
-//! - A sensor dead from power-on on the first swing foot is found only when that foot
-//!   rests at the stance level: its first touchdown is late by `rest_time`.
+//! - A sensor dead from power-on on the first swing foot misses that foot's first landing:
+//!   the touchdown comes from the weight transfer, two ticks after the stance foot's
+//!   sensor unloads (or, with a stance foot that stays loaded, from the rest, `rest_time`
+//!   late); the sensor is found dead at the end of the stance that follows.
+//! - The kinematics carry the encoders' quantisation (a count of each joint moves the
+//!   swing sole by up to about a millimetre): a kinematic touchdown at the crossing is
+//!   early or late by that error over the landing speed, about 10 ms per millimetre. It is
+//!   declared on the tick whose period the crossing falls in, so up to a period before the
+//!   impact, where a contact sees it up to a period after.
 
 use super::motors::Leg;
 use super::sensors::{ContactSensing, FootContact};
@@ -68,8 +78,12 @@ impl SensorHealth {
 pub enum TouchdownSource {
     /// The swing foot's contact sensing: a rising edge of "loaded".
     Contact,
-    /// The kinematic fallback of an unhealthy sensor.
+    /// The kinematics: an unhealthy sensor's fallback, or a resting foot whose sensor
+    /// read nothing (found dead).
     Kinematic,
+    /// The stance foot's sensor unloaded for two ticks with the swing sole at the stance
+    /// level: the weight went to the swing foot, whatever its own sensor says.
+    WeightTransfer,
 }
 
 /// A touchdown, as detected on one tick.
@@ -98,13 +112,12 @@ pub struct TouchdownParameters {
     pub stuck_clearance: f64,
     /// For this long, s, before its sensor counts as stuck.
     pub stuck_time: f64,
-    /// The kinematic fallback fires with the swing sole this close above the stance sole's
-    /// level or below it, m (the kinematics' error: a count of each encoder moves the sole
-    /// by about a millimetre).
-    pub fallback_margin: f64,
-    /// A swing sole at the stance level that stays within this band, m, …
+    /// A swing sole still at most this far above the stance sole's level is resting on
+    /// it, m (the kinematics' error there: a few encoder counts).
+    pub level_tolerance: f64,
+    /// Still: within this band, m, …
     pub rest_band: f64,
-    /// … for this long, s, with no load read, is resting on the ground: its sensor is dead.
+    /// … for this long, s.
     pub rest_time: f64,
     /// The stance leg at the first frame when not exactly one foot reads loaded.
     pub initial_stance: Leg,
@@ -117,7 +130,7 @@ impl TouchdownParameters {
         landing_tolerance: 0.0,
         stuck_clearance: 0.0,
         stuck_time: 0.0,
-        fallback_margin: 0.0,
+        level_tolerance: 0.0,
         rest_band: 0.0,
         rest_time: 0.0,
         initial_stance: Leg::Left,
@@ -134,7 +147,7 @@ impl TouchdownParameters {
         ParameterError::require_positive("touchdown.landing_tolerance", self.landing_tolerance)?;
         ParameterError::require_positive("touchdown.stuck_clearance", self.stuck_clearance)?;
         ParameterError::require_non_negative("touchdown.stuck_time", self.stuck_time)?;
-        ParameterError::require_non_negative("touchdown.fallback_margin", self.fallback_margin)?;
+        ParameterError::require_non_negative("touchdown.level_tolerance", self.level_tolerance)?;
         ParameterError::require_positive("touchdown.rest_band", self.rest_band)?;
         ParameterError::require_positive("touchdown.rest_time", self.rest_time)
     }
@@ -143,9 +156,10 @@ impl TouchdownParameters {
 /// Half the nominal step; 4 cm of unseen ground either way (twice the controller's domain's
 /// 2 cm of swing sole below the stance sole, so every landing the controller can walk onto
 /// is seen); a foot 1 cm up is in the air (the nominal swing clears 9 cm), and 10 ms of load
-/// there is a stuck sensor, not a brush; 1 mm of kinematic margin; resting within 1 mm for
-/// 30 ms (under 0.033 m/s, a third of the nominal landing speed of 0.1 m/s); the left leg
-/// first.
+/// there is a stuck sensor, not a brush; resting within 5 mm of the level (a few counts of
+/// each encoder) and within 1 mm for 30 ms (under 0.033 m/s, a third of the nominal
+/// landing speed of 0.1 m/s, so a foot still descending a step down is not resting); the
+/// left leg first.
 impl Default for TouchdownParameters {
     fn default() -> Self {
         Self {
@@ -153,7 +167,7 @@ impl Default for TouchdownParameters {
             landing_tolerance: 0.04,
             stuck_clearance: 0.01,
             stuck_time: 0.01,
-            fallback_margin: 1e-3,
+            level_tolerance: 5e-3,
             rest_band: 1e-3,
             rest_time: 0.03,
             initial_stance: Leg::Left,
@@ -190,6 +204,8 @@ pub struct ContactMonitor {
     sensing: ContactSensing,
     stuck_ticks: u32,
     rest_ticks: u32,
+    /// s.
+    period: f64,
     loaded: [bool; 2],
     load: [f64; 2],
     health: [SensorHealth; 2],
@@ -198,7 +214,13 @@ pub struct ContactMonitor {
     stuck_run: [u32; 2],
     rest_run: u32,
     rest_anchor: f64,
+    /// Consecutive ticks the stance foot has read unloaded.
+    unloaded_run: u32,
 }
+
+/// Ticks of an unloaded stance foot that make a weight transfer: two, so that one sample
+/// of a load cell's glitch (or of a contact chattering at landing) is not one.
+const UNLOADED_TICKS: u32 = 2;
 
 impl ContactMonitor {
     /// All zero: the storage of a loop not yet set up.
@@ -207,6 +229,7 @@ impl ContactMonitor {
         sensing: ContactSensing::Switches,
         stuck_ticks: 0,
         rest_ticks: 0,
+        period: 0.0,
         loaded: [false; 2],
         load: [0.0; 2],
         health: [SensorHealth::Healthy; 2],
@@ -214,6 +237,7 @@ impl ContactMonitor {
         stuck_run: [0; 2],
         rest_run: 0,
         rest_anchor: 0.0,
+        unloaded_run: 0,
     };
 
     /// The monitor for `parameters` and `sensing` at `rate` ticks per second (times become
@@ -229,6 +253,7 @@ impl ContactMonitor {
             sensing,
             stuck_ticks: ticks(parameters.stuck_time, rate),
             rest_ticks: ticks(parameters.rest_time, rate),
+            period: 1.0 / rate,
             ..Self::UNSET
         })
     }
@@ -244,6 +269,7 @@ impl ContactMonitor {
         self.health = [SensorHealth::Healthy; 2];
         self.stuck_run = [0; 2];
         self.rest_run = 0;
+        self.unloaded_run = 0;
         let stance = match self.loaded {
             [true, false] => Leg::Left,
             [false, true] => Leg::Right,
@@ -288,6 +314,19 @@ impl ContactMonitor {
         }
         // Written so that a NaN phase or height never passes a test.
         let gated = swing.phase >= p.phase_gate;
+        let near_level = gated && swing.height <= p.level_tolerance;
+        let below_tolerance = swing.height >= -p.landing_tolerance;
+        let resting = self.rest(near_level, swing.height);
+        // The weight has gone to the swing foot: the stance foot's sensor, healthy and
+        // loaded earlier in this stance, reads unloaded, with the swing sole at the level.
+        let unloading =
+            self.health[s] == SensorHealth::Healthy && self.loaded_in_stance[s] && !self.loaded[s];
+        self.unloaded_run = if unloading {
+            self.unloaded_run.saturating_add(1)
+        } else {
+            0
+        };
+        let transferred = near_level && below_tolerance && self.unloaded_run >= UNLOADED_TICKS;
         let touchdown = |source| Touchdown {
             leg: stance.other(),
             source,
@@ -296,31 +335,50 @@ impl ContactMonitor {
         match self.health[w] {
             SensorHealth::Healthy => {
                 let edge = self.loaded[w] && !was[w];
-                if gated && edge && swing.height.abs() <= p.landing_tolerance {
-                    return Some(touchdown(TouchdownSource::Contact));
-                }
-                let at_level = swing.height <= p.fallback_margin;
-                if gated && at_level && !self.loaded[w] {
-                    if self.rest_run == 0 || (swing.height - self.rest_anchor).abs() > p.rest_band {
-                        self.rest_anchor = swing.height;
-                        self.rest_run = 1;
-                    } else {
-                        self.rest_run = self.rest_run.saturating_add(1);
-                    }
-                    if self.rest_run >= self.rest_ticks {
-                        self.health[w] = SensorHealth::Dead;
-                        return Some(touchdown(TouchdownSource::Kinematic));
-                    }
+                if gated && edge && swing.height.abs() <= self.parameters.landing_tolerance {
+                    Some(touchdown(TouchdownSource::Contact))
+                } else if transferred {
+                    Some(touchdown(TouchdownSource::WeightTransfer))
+                } else if resting && self.loaded[w] {
+                    // Loaded since before the gate: it landed early.
+                    Some(touchdown(TouchdownSource::Contact))
+                } else if resting {
+                    self.health[w] = SensorHealth::Dead;
+                    Some(touchdown(TouchdownSource::Kinematic))
                 } else {
-                    self.rest_run = 0;
+                    None
                 }
-                None
             }
             SensorHealth::Stuck | SensorHealth::Dead => {
-                let down = swing.height <= p.fallback_margin && swing.rate <= 0.0;
-                (gated && down).then(|| touchdown(TouchdownSource::Kinematic))
+                // The tick whose period the crossing falls in, by the sole's height and
+                // rate now: a sole resting a hair above the level (the encoders' rounding)
+                // would never reach it.
+                let crossing = swing.height + swing.rate * self.period <= 0.0;
+                let crossed = gated && swing.rate <= 0.0 && crossing;
+                if transferred {
+                    Some(touchdown(TouchdownSource::WeightTransfer))
+                } else {
+                    (crossed || resting).then(|| touchdown(TouchdownSource::Kinematic))
+                }
             }
         }
+    }
+
+    /// Whether the swing sole has rested `near` the stance level for `rest_time`, counting
+    /// this tick at `height`.
+    fn rest(&mut self, near: bool, height: f64) -> bool {
+        if !near {
+            self.rest_run = 0;
+            return false;
+        }
+        let still = (height - self.rest_anchor).abs() <= self.parameters.rest_band;
+        if self.rest_run == 0 || !still {
+            self.rest_anchor = height;
+            self.rest_run = 1;
+        } else {
+            self.rest_run = self.rest_run.saturating_add(1);
+        }
+        self.rest_run >= self.rest_ticks
     }
 
     /// After a touchdown of `leg`: the old stance foot's sensor is dead if it read no load
@@ -333,6 +391,7 @@ impl ContactMonitor {
         self.loaded_in_stance[new] = self.loaded[new];
         self.stuck_run = [0; 2];
         self.rest_run = 0;
+        self.unloaded_run = 0;
     }
 
     /// Each foot's reading (left, right).
@@ -466,7 +525,17 @@ mod tests {
             m.update(&load(270.0, 25.0), Leg::Left, &swing(0.9, 0.01, -0.1)),
             None
         );
-        let t = m.update(&load(270.0, 25.0), Leg::Left, &swing(0.9, 0.0005, -0.1));
+        assert_eq!(
+            m.update(&load(270.0, 25.0), Leg::Left, &swing(0.9, 0.0005, -0.1)),
+            None
+        );
+        // 0.2 mm up but rising: not yet.
+        assert_eq!(
+            m.update(&load(270.0, 25.0), Leg::Left, &swing(0.9, 0.0002, 0.05)),
+            None
+        );
+        // 0.05 mm up, falling at 0.1 m/s: it crosses within this period.
+        let t = m.update(&load(270.0, 25.0), Leg::Left, &swing(0.9, 0.00005, -0.1));
         assert_eq!(t.map(|t| t.source), Some(TouchdownSource::Kinematic));
         m.landed(Leg::Right);
         // Reading unloaded again makes it healthy.
@@ -522,6 +591,66 @@ mod tests {
         let t = m.update(&load(270.0, 0.0), Leg::Left, &swing(0.8, -0.0205, 0.0));
         assert_eq!(t.map(|t| t.source), Some(TouchdownSource::Kinematic));
         assert_eq!(m.readings()[1].health, SensorHealth::Dead);
+    }
+
+    /// The stance foot's sensor unloading for two ticks with the swing sole at the level is
+    /// a touchdown whatever the swing foot's sensor reads; one tick of it (a glitch) is not,
+    /// nor two with the swing sole still 1 cm up.
+    #[test]
+    fn the_weight_leaving_the_stance_foot_is_a_touchdown() {
+        let mut m = monitor();
+        m.start(&load(270.0, 0.0));
+        assert_eq!(
+            m.update(&load(0.0, 0.0), Leg::Left, &swing(0.9, 0.001, -0.1)),
+            None
+        );
+        assert_eq!(
+            m.update(&load(270.0, 0.0), Leg::Left, &swing(0.9, 0.001, -0.1)),
+            None
+        );
+        assert_eq!(
+            m.update(&load(0.0, 0.0), Leg::Left, &swing(0.9, 0.01, -0.1)),
+            None
+        );
+        assert_eq!(
+            m.update(&load(0.0, 0.0), Leg::Left, &swing(0.9, 0.01, -0.1)),
+            None
+        );
+        let t = m.update(&load(0.0, 0.0), Leg::Left, &swing(0.9, 0.002, -0.1));
+        assert_eq!(
+            t.map(|t| (t.leg, t.source)),
+            Some((Leg::Right, TouchdownSource::WeightTransfer))
+        );
+        // Before the gate it is not.
+        let mut m = monitor();
+        m.start(&load(270.0, 0.0));
+        for _ in 0..5 {
+            assert_eq!(
+                m.update(&load(0.0, 0.0), Leg::Left, &swing(0.3, 0.0, 0.0)),
+                None
+            );
+        }
+    }
+
+    /// A healthy foot that landed before the gate (its edge hidden) is counted once it
+    /// rests at the level past the gate.
+    #[test]
+    fn a_landing_before_the_gate_counts_once_the_foot_rests_past_it() {
+        let mut m = monitor();
+        m.start(&load(270.0, 0.0));
+        assert_eq!(
+            m.update(&load(150.0, 120.0), Leg::Left, &swing(0.45, 0.002, -0.1)),
+            None
+        );
+        for _ in 0..29 {
+            assert_eq!(
+                m.update(&load(150.0, 120.0), Leg::Left, &swing(0.55, 0.002, 0.0)),
+                None
+            );
+        }
+        let t = m.update(&load(150.0, 120.0), Leg::Left, &swing(0.55, 0.002, 0.0));
+        assert_eq!(t.map(|t| t.source), Some(TouchdownSource::Contact));
+        assert_eq!(m.readings()[1].health, SensorHealth::Healthy);
     }
 
     #[test]

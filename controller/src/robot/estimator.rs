@@ -30,6 +30,15 @@
 //!   with no prediction (held torques, limits that changed the torques, the supervisor's
 //!   damping, a missed frame) predicts with a = 0 and corrects with the α–β gains.
 //!
+//! At a touchdown the loop replaces the rates with the impact map's
+//! ([`RateEstimator::set_rates`]). The map cannot know when within the last period the
+//! impact came nor what the torques held since then did, so the model-based filter starts
+//! the step with an error of a few tenths of a rad/s on the new swing leg, which its small
+//! gains take some fifty periods to remove. Correcting with the α–β gains for the first
+//! milliseconds after the map lowers that error but, on the closed-loop walk of
+//! `controller/tests/robot_loop.rs`, makes the torques noisier, and from 5 ms on brings
+//! back the CLF-CBF-QP's torque spikes at touchdown: the loop does not do it.
+//!
 //! A track starts from its first angle with zero rate and takes the finite difference of
 //! its first two angles as its rate (the classical two-point start), then filters. Each
 //! update is a few multiplications per joint: a few hundred floating-point operations a
@@ -104,17 +113,22 @@ impl EstimatorParameters {
     }
 }
 
-/// The model-based filter; no angle noise beyond the encoders'; σ_a = 50 rad/s² for the
-/// α–β filter (the nominal walk's joint accelerations are tens of rad/s² between impacts:
-/// at 4096 counts and 1 kHz its RMS rate error on a joint-like sinusoid is then
-/// 0.09 rad/s, noise and lag together) and 2 rad/s² for the model's error (0.005 rad/s). `controller/tests/robot_loop.rs` measures all three on the closed-loop
-/// walk.
+/// The model-based filter; no angle noise beyond the encoders'; σ_a = 10 rad/s² for the
+/// α–β filter and 2 rad/s² for the model's error. Both were chosen on the closed-loop walk
+/// (`controller/tests/robot_loop.rs`, which measures all three): the CLF-CBF-QP turns rate
+/// noise into torque noise, and at touchdown into spikes of 10³ N·m, so the smoother
+/// estimate walks better even where its RMS error is larger. The α–β filter at 10 rad/s²
+/// lags a fast joint (0.17 rad/s RMS on the sinusoid of the unit test, against 0.09 rad/s
+/// at 50 rad/s²), but at 50 rad/s² its noise makes the walk's torques saturate after
+/// touchdowns, and at 100 rad/s² the walk falls. The model-based filter at 2 rad/s² gives
+/// the smoothest torques (at 10 rad/s² its RMS error is lower and the torques' change from
+/// tick to tick twice as large).
 impl Default for EstimatorParameters {
     fn default() -> Self {
         Self {
             kind: EstimatorKind::ModelBased,
             angle_noise: 0.0,
-            acceleration_noise: 50.0,
+            acceleration_noise: 10.0,
             model_acceleration_noise: 2.0,
         }
     }
@@ -432,7 +446,7 @@ mod tests {
     /// | estimator | theory, rad/s | measured, rad/s | tolerance |
     /// |---|---|---|---|
     /// | finite difference | 0.626 | 0.641 | ±10 % |
-    /// | α–β, σ_a = 50 rad/s² | 0.0885 | 0.0882 | ±10 % |
+    /// | α–β, σ_a = 10 rad/s² | 0.1732 | 0.1732 | ±10 % |
     /// | model-based, σ_a = 2 rad/s², exact accelerations | 0.0048 | 0.0041 | ±25 % |
     ///
     /// Rounding a smooth signal is white noise of Δ²/12 only to a first approximation: at
@@ -440,7 +454,8 @@ mod tests {
     /// are slightly correlated, which the finite difference (two samples) sees a little and
     /// the model-based filter (which averages over some twenty) sees most. Its figure is
     /// that noise alone: with exact accelerations the prediction misses only the third-order
-    /// rest. It beats the α–β filter twentyfold.
+    /// rest. The α–β filter's is almost all lag (its noise alone is 0.015 rad/s): the
+    /// model-based filter beats it fortyfold.
     #[test]
     fn rate_errors_on_a_quantised_sinusoid_are_the_theorys() {
         let sensors = SensorConfig::default();
@@ -532,7 +547,7 @@ mod tests {
             (finite_difference - 0.626).abs() < 0.001,
             "{finite_difference}"
         );
-        assert!((alpha_beta - 0.0885).abs() < 0.0005, "{alpha_beta}");
+        assert!((alpha_beta - 0.1732).abs() < 0.0005, "{alpha_beta}");
         assert!((model_based - 0.0048).abs() < 0.0001, "{model_based}");
         assert!(
             rms[2] < 0.2 * rms[1],

@@ -261,6 +261,9 @@ pub struct RobotDiagnostics {
     pub stance_foot_roll: Option<f64>,
     /// The hip above the stance sole, m (NaN when not computed this tick).
     pub hip_height: f64,
+    /// The swing sole above the stance sole, m, in the labelling before any touchdown on
+    /// this tick (NaN when not computed this tick).
+    pub swing_height: f64,
     /// Which limits acted on which motors.
     pub limits: LimitActivity,
     /// Consecutive ticks held or without barriers.
@@ -654,6 +657,7 @@ impl RobotLoop {
         d.torso_pitch = pitch;
         d.stance_foot_roll = roll;
         d.hip_height = hip_height;
+        d.swing_height = swing.height;
         d.limits = limits;
         RobotOutput {
             torques,
@@ -753,6 +757,7 @@ impl RobotLoop {
             torso_pitch: f64::NAN,
             stance_foot_roll: None,
             hip_height: f64::NAN,
+            swing_height: f64::NAN,
             limits: LimitActivity::NONE,
             hold_run: self.supervisor.hold_run(),
             ticks_without_frame: self.supervisor.ticks_without_frame(),
