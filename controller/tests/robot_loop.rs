@@ -443,9 +443,9 @@ fn torque_steps(run: &Run) -> (f64, f64) {
 ///
 /// | estimator | steps | RMS rate error, rad/s | largest torque step between / at touchdowns, N·m | ticks limited after the start |
 /// |---|---|---|---|---|
-/// | finite difference | falls at 0.35 s | 0.65 | — | — |
+/// | finite difference | falls at 0.35 s | 0.65 | (saturated) | 24 of 348 |
 /// | α–β, σ_a = 10 rad/s² | 10 | 0.060 | 15.5 / 38.4 | 0 |
-/// | model-based, σ_a = 2 rad/s² | 10 | 0.047 | 6.2 / 35.1 | 0 |
+/// | model-based, σ_a = 2 rad/s² | 10 | 0.042 | 6.3 / 35.0 | 0 |
 ///
 /// (With the plant's true rates the torque steps are 6.0 / 35.4 N·m: the jump at a
 /// touchdown is the gait's own, the new stance's torques.)

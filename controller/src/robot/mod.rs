@@ -68,18 +68,32 @@
 //!
 //! # Touchdown
 //!
-//! On the tick a touchdown is detected ([`contact`]): the landing's height (the swing sole
-//! above the stance sole) is measured, the new stance ankle's odometry is the old one plus
-//! the kinematics' offset to the swing ankle, the estimated rates go through the model's
-//! impact map ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a D⁻¹-
-//! orthogonal projection onto the swing foot at rest, so a rate estimate that has already
-//! seen part of the impact is projected, not doubled), the legs are relabelled, q⁺ is the
-//! relabelled configuration at detection, and the step count rises. The same tick then runs
-//! the controller for the new stance: the new stance's torques start at the first sample
-//! that detects it. The impact map costs a 9×9 mass matrix, its Cholesky factor, a 9×3 solve
-//! and a 3×3 Cholesky, once per step (about the cost of one `InputDynamics`, a few thousand
-//! instructions on the Cortex-M7); an ordinary tick adds the rate estimate, one kinematics
-//! snapshot (seven sines and cosines), the swing foot's pose and the phase.
+//! On the tick a touchdown is detected ([`contact`]: a rising edge of the swing foot's
+//! load, the weight leaving the stance foot, or the kinematics when a sensor is unhealthy):
+//! the landing's height (the swing sole above the stance sole) is measured; the new stance
+//! ankle's odometry is the old one plus the kinematics' offset to the swing ankle; the
+//! estimated rates go through the model's impact map
+//! ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a
+//! projection, orthogonal in the kinetic-energy metric, onto the velocities that hold the
+//! landing foot still, so a rate estimate that has already seen part of the impact is
+//! projected, not jumped twice); the legs are relabelled; q⁺ is the relabelled
+//! configuration at detection; the step count rises. The same tick then runs the
+//! controller for the new stance: the new stance's torques start at the first sample that
+//! detects it. Between the impact and that sample (a contact sees it up to a period late)
+//! the motors keep the old stance's torques.
+//!
+//! # Cost
+//!
+//! Measured with callgrind on the host (x86-64, the firmware's `opt-level = 2` and fat
+//! LTO) over 4000 ticks of the closed-loop walk: an ordinary tick adds about 3,200
+//! instructions to the walking controller's 61,000 (the kinematics snapshot, seven sines
+//! and cosines, is a quarter of it; the rate estimate 180; the swing foot's pose and rate,
+//! the hip, the phase, the contact logic, the supervisor, the limits and the diagnostics
+//! the rest); a touchdown adds the impact map, 10,600 (a 9×9 mass matrix and its Cholesky
+//! factor, a 9×3 solve, a 3×3 Cholesky), once per step. Scaled by the controller's own
+//! ratio of Cortex-M7 to host instructions (82,000 / 61,000), about 4,300 and 14,000 on
+//! the target. The impact map cannot reuse the tick's mass matrix: the tick's is the new
+//! stance's, in the other labelling.
 
 pub mod contact;
 pub mod estimator;
@@ -547,25 +561,15 @@ impl RobotLoop {
 
     /// q for `angles` in the present stance, the stance foot flat at the odometry's ankle.
     fn configuration(&self, angles: &MotorTorques) -> Coordinates {
-        let joints = to_joints(angles, self.stance);
-        let mut q = Coordinates::zeros();
-        q[index::PX] = self.ankle[0];
-        q[index::PZ] = self.ankle[1];
-        q[index::SF] = 0.0;
-        for (slot, value) in q.iter_mut().skip(index::JOINT_START).zip(joints) {
-            *slot = value;
-        }
-        q
+        let [sa, sk, sh, nsh, nsk, nsa] = to_joints(angles, self.stance);
+        let [px, pz] = self.ankle;
+        Coordinates::from([px, pz, 0.0, sa, sk, sh, nsh, nsk, nsa])
     }
 
     /// q̇ for `rates` in the present stance, the stance foot still.
     fn velocity(&self, rates: &MotorTorques) -> Coordinates {
-        let joints = to_joints(rates, self.stance);
-        let mut qd = Coordinates::zeros();
-        for (slot, value) in qd.iter_mut().skip(index::JOINT_START).zip(joints) {
-            *slot = value;
-        }
-        qd
+        let [sa, sk, sh, nsh, nsk, nsa] = to_joints(rates, self.stance);
+        Coordinates::from([0.0, 0.0, 0.0, sa, sk, sh, nsh, nsk, nsa])
     }
 
     /// The rates for reading `r`: measured, or the estimator's (told the controller's
@@ -609,9 +613,13 @@ impl RobotLoop {
             };
             self.land(t, swing_ankle, impact.as_ref(), r);
         }
-        self.state = BipedState {
-            q: self.configuration(&r.angles),
-            qd: self.velocity(&self.rates),
+        self.state = if touchdown.is_some() {
+            BipedState {
+                q: self.configuration(&r.angles),
+                qd: self.velocity(&self.rates),
+            }
+        } else {
+            BipedState { q, qd }
         };
         let context = self.step_context();
         let report = self.controller.update(&self.state, &context);
