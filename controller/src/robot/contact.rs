@@ -226,7 +226,7 @@ impl ContactMonitor {
     /// All zero: the storage of a loop not yet set up.
     pub(crate) const UNSET: Self = Self {
         parameters: TouchdownParameters::UNSET,
-        sensing: ContactSensing::Switches,
+        sensing: ContactSensing::ZERO,
         stuck_ticks: 0,
         rest_ticks: 0,
         period: 0.0,

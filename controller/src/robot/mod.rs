@@ -335,7 +335,9 @@ pub struct RobotLoop {
 
 impl RobotLoop {
     /// Not set up: every field zero, every tick [`RobotStatus::NotSetUp`] with zero
-    /// torques.
+    /// torques. All of its bytes are zero (every enum in it at a variant whose discriminant
+    /// and fields are zero), so a `static` initialised with it lies in `.bss`, and
+    /// [`RobotLoop::set_up`] then builds the loop in place.
     pub const UNSET: Self = Self {
         controller: WalkingController::UNSET,
         outputs: WalkingOutputs::UNSET,

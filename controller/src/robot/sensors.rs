@@ -95,6 +95,14 @@ pub enum ContactSensing {
 }
 
 impl ContactSensing {
+    /// Load cells with a zero threshold (not valid): the first variant with zero fields, so
+    /// that it is all-zero bytes (`Switches`' discriminant is not), for storage not yet set
+    /// up.
+    pub(crate) const ZERO: Self = Self::LoadCells {
+        threshold: 0.0,
+        hysteresis: 0.0,
+    };
+
     /// Whether a foot reading `contact` is loaded, given whether it was at the last reading
     /// (the hysteresis).
     #[must_use]
@@ -151,7 +159,7 @@ impl SensorConfig {
         counts_per_revolution: [0; MOTORS],
         zero_offset: [0; MOTORS],
         direction: [Direction::Positive; MOTORS],
-        contact: ContactSensing::Switches,
+        contact: ContactSensing::ZERO,
         rates: RateSource::Estimated,
     };
 
