@@ -930,6 +930,8 @@ fn a_fall_by_pitch_damps_over_the_ramp_then_turns_the_motors_off_until_reset() {
     }
     s.robot_loop.reset();
     assert_eq!(s.robot_loop.supervisor_state(), SupervisorState::Starting);
+    // After a reset the sensors may count from the start again.
+    s.sequence = 0;
     let again = s.tick(&q0, Some(upright));
     assert!(
         matches!(again.status, RobotStatus::Walking(_)),

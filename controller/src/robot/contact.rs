@@ -30,11 +30,15 @@
 //! - The kinematic fallback sees only the stance sole's level: on a step down it declares
 //!   the touchdown as the swing sole passes that level, early by the time the foot takes
 //!   to descend the step (about 100 ms per cm at the nominal landing speed, 0.1 m/s); on a
-//!   step up the foot stops above that level and the fallback never fires (the phase then
-//!   runs out of the controller's range and the supervisor stops the walk).
-//! - A landing before the gate (a step up, a very short step) is not counted; with a
-//!   healthy sensor it then reads loaded while the foot stands on the step, which looks
-//!   like a stuck sensor once the sole is above `stuck_clearance`.
+//!   step up the foot stops above that level, and the fallback fires only once it rests
+//!   (within `level_tolerance` of the level, `rest_time` late) or the stance foot unloads:
+//!   on a step higher than `level_tolerance` only the weight transfer can find it, and
+//!   without it the phase runs out of the controller's range, the controller holds and the
+//!   supervisor stops the walk.
+//! - A landing before the gate (a very short step) is counted once the foot rests past
+//!   the gate (`rest_time` late) if it stands within `level_tolerance` of the level; on a
+//!   higher step it is not, and its sensor, reading loaded there, looks stuck once the sole
+//!   is above `stuck_clearance`.
 //! - A sensor dead from power-on on the first swing foot misses that foot's first landing:
 //!   the touchdown comes from the weight transfer, two ticks after the stance foot's
 //!   sensor unloads (or, with a stance foot that stays loaded, from the rest, `rest_time`

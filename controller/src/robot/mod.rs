@@ -400,7 +400,6 @@ impl RobotLoop {
         self.parameters = *robot;
         self.period = period;
         self.ticks = 0;
-        self.has_sequence = false;
         self.last_output = [0.0; MOTORS];
         self.restart();
         self.ready = true;
@@ -408,7 +407,8 @@ impl RobotLoop {
     }
 
     /// Back to starting: the step logic and the estimator start again at the next valid
-    /// frame (stance leg, q⁺, step 0, odometry at the origin). The way out of
+    /// frame (stance leg, q⁺, step 0, odometry at the origin), which may carry any sequence
+    /// number (a sensor board that restarted counts from zero again). The way out of
     /// [`SupervisorState::SafeDamping`] and [`SupervisorState::MotorsOff`].
     pub fn reset(&mut self) {
         self.restart();
@@ -416,6 +416,7 @@ impl RobotLoop {
 
     fn restart(&mut self) {
         self.supervisor.reset();
+        self.has_sequence = false;
         self.estimator.reset();
         self.stance = self.parameters.touchdown.initial_stance;
         self.step = 0;
@@ -496,8 +497,11 @@ impl RobotLoop {
         self.supervisor.frame(reading.is_ok());
         match (self.supervisor.state(), reading) {
             (SupervisorState::MotorsOff { cause }, reading) => {
+                if let Ok(r) = &reading {
+                    // Only for the diagnostics: the rates stay current.
+                    self.rates = self.rates_from(r, elapsed, false);
+                }
                 self.last_output = [0.0; MOTORS];
-                self.has_prediction = false;
                 let mut d = self.diagnostics(reading.err());
                 d.limits = LimitActivity::NONE;
                 RobotOutput {
@@ -578,9 +582,12 @@ impl RobotLoop {
     /// predicted accelerations when `predict`).
     fn rates_from(&mut self, r: &Reading, elapsed: u32, predict: bool) -> MotorTorques {
         let prediction = (predict && self.has_prediction).then_some(&self.prediction);
-        let estimated = self.estimator.update(&r.angles, elapsed, prediction);
+        let rates = match r.measured_rates {
+            Some(measured) => measured,
+            None => self.estimator.update(&r.angles, elapsed, prediction),
+        };
         self.has_prediction = false;
-        r.measured_rates.unwrap_or(estimated)
+        rates
     }
 
     /// A walking tick on a valid reading.
