@@ -688,6 +688,13 @@ fn bad_frames_are_held_with_their_reason_and_the_next_valid_frame_recovers() {
     let status = |k: usize| run.ticks[k].output.status;
     let held = run.ticks[399].output.torques;
     assert_eq!(
+        status(401).to_string(),
+        format!(
+            "walking, torques held: frame rejected: right_knee encoder reads {bad_counts}, more \
+             than half a revolution from its zero"
+        )
+    );
+    assert_eq!(
         status(400),
         RobotStatus::Held(FrameProblem::Rejected(FrameError::NonFinite {
             field: FrameField::HeelLoad(Leg::Left)

@@ -240,6 +240,22 @@ impl RobotStatus {
     }
 }
 
+impl fmt::Display for RobotStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NotSetUp => f.write_str("not set up"),
+            Self::Waiting => f.write_str("waiting for the first valid frame"),
+            Self::Walking(TickStatus::Held(fault)) => {
+                write!(f, "walking, the controller holds: {fault}")
+            }
+            Self::Walking(status) => write!(f, "walking ({})", status.name()),
+            Self::Held(problem) => write!(f, "walking, torques held: {problem}"),
+            Self::SafeDamping(cause) => write!(f, "safe damping: {cause}"),
+            Self::MotorsOff(cause) => write!(f, "motors off: {cause}"),
+        }
+    }
+}
+
 /// What the loop knew on one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RobotDiagnostics {
