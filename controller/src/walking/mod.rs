@@ -43,9 +43,9 @@ use qp_lite::{Settings, Status};
 
 use crate::SetupError;
 use crate::biped::{
-    BipedModel, BipedParameters, BipedState, Domain, DomainViolation, DynamicsError, Foot, JOINTS,
-    Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques, WalkingOutputs,
-    index, relabel_torques,
+    BipedModel, BipedParameters, BipedState, Coordinates, Domain, DomainViolation, DynamicsError,
+    Foot, JOINTS, Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques,
+    WalkingOutputs, index, relabel_torques,
 };
 use crate::care::CareSettings;
 use crate::clf::{ClfStateError, ResClfSettings};
@@ -102,6 +102,7 @@ pub const PHASE_RANGE: [f64; 2] = [-1.0, 3.0];
 /// sole, the least normal force). The QP's rows enforce the first two, but qp-lite's
 /// tolerance is per unit row norm after equilibration, and F^fz = 0 satisfies them all.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum WrenchViolation {
     /// F^fz below `contact.min_normal_force` (or not finite).
     NormalForce {
@@ -281,31 +282,81 @@ pub struct TickReport {
     pub predicted_accelerations: Option<Torques>,
 }
 
-/// The parts of a tick, in order, for instrumentation (the firmware splits its
-/// instruction counts by them).
+/// The parts of a tick, in the order a tick runs them (thesis (4.37)'s pipeline): the one
+/// vocabulary of the tick's split. The controller tells its [`TickObserver`] as each begins;
+/// the firmware's probe counts instructions by them, and the serial reply's cost carries
+/// one count per part, in this order (the discriminant is the index).
+///
+/// A tick that holds early (a state that is not finite or outside the domain, an output
+/// error that is not finite) never enters the later parts: its work stays in the part it
+/// stopped in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Phase {
-    /// Kinematics snapshot, D, H and q̈ in ū.
-    Model,
+#[repr(u8)]
+pub enum Part {
+    /// From the tick's start: the step latch, the impact prediction, the kinematics
+    /// snapshot and the domain check, D, H and q̈ in ū.
+    Model = 0,
     /// Output errors and their accelerations.
-    Outputs,
+    Outputs = 1,
     /// The three CLF conditions.
-    Clfs,
+    Clfs = 2,
     /// The five barrier signals and rows.
-    Cbfs,
-    /// Cost and constraint rows.
-    Assembly,
-    /// qp-lite (and the fallback, if it ran).
-    Solve,
+    Cbfs = 3,
+    /// The QP's cost and rows: contact equalities, CLF, torque, ZMP, friction, barriers.
+    QpAssembly = 4,
+    /// qp-lite's solve, and the fallback's if it ran.
+    QpSolve = 5,
+    /// What follows the solve: the wrench check and the report.
+    Finish = 6,
 }
 
-/// Watches a tick from inside: told as each [`Phase`] ends and shown every QP solved (the
-/// main one and the fallback). The firmware counts instructions per phase with it; the
-/// host cross-checks every QP against Clarabel with it. Both methods default to nothing.
+impl Part {
+    /// Number of parts.
+    pub const COUNT: usize = 7;
+    /// Every part, in tick (and discriminant) order.
+    pub const ALL: [Part; Part::COUNT] = [
+        Part::Model,
+        Part::Outputs,
+        Part::Clfs,
+        Part::Cbfs,
+        Part::QpAssembly,
+        Part::QpSolve,
+        Part::Finish,
+    ];
+
+    /// A short name for reports: the key the firmware's measurement prints and the host's
+    /// cost report uses.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Part::Model => "model",
+            Part::Outputs => "outputs",
+            Part::Clfs => "clfs",
+            Part::Cbfs => "cbfs",
+            Part::QpAssembly => "qp_assembly",
+            Part::QpSolve => "qp_solve",
+            Part::Finish => "finish",
+        }
+    }
+}
+
+// Every part's discriminant is its index in `Part::ALL`: the probe's slot, the wire's place.
+const _: () = {
+    let mut i = 0;
+    while i < Part::COUNT {
+        assert!(Part::ALL[i] as usize == i);
+        i += 1;
+    }
+};
+
+/// Watches a tick from inside: told as each [`Part`] begins and shown every QP solved (the
+/// main one and the fallback). The firmware counts instructions per part with it; the host
+/// cross-checks every QP against Clarabel with it. Both methods default to nothing.
 pub trait TickObserver {
-    /// `phase` has just ended.
-    fn phase_done(&mut self, phase: Phase) {
-        let _ = phase;
+    /// The tick's work from here on, until the next `enter` or the tick's end, belongs to
+    /// `part`.
+    fn enter(&mut self, part: Part) {
+        let _ = part;
     }
 
     /// qp-lite has just solved `problem` (or failed to: see `solution.status`).
@@ -340,7 +391,7 @@ fn check_torque_limit(model: &BipedModel, gait: &Gait, limit: f64) -> Result<(),
     let start = initial::initial_condition(model, gait).map_err(SetupError::InitialCondition)?;
     let gravity = model.bias_forces(&Kinematics::at_rest(&start.q));
     let (joint, needed) = (0..crate::biped::JOINTS)
-        .map(|j| (j, gravity[crate::biped::index::JOINT_START + j].abs()))
+        .map(|j| (j, gravity[index::JOINT_START + j].abs()))
         .fold(
             (0, 0.0),
             |best, next| if next.1 > best.1 { next } else { best },
@@ -555,6 +606,7 @@ impl WalkingController {
         step: &StepContext,
         observer: &mut impl TickObserver,
     ) -> TickReport {
+        observer.enter(Part::Model);
         self.counters.ticks += 1;
         self.follow_step(step);
         let after_impact = self.impact_within_delay(state, step);
@@ -615,8 +667,7 @@ impl WalkingController {
         }
         let k = Kinematics::new(&state.q, &state.qd);
         let sole = self.model.swing_height(&k);
-        let stance_sole = state.q[index::PZ] - self.model.parameters().foot.ankle_height;
-        let height = sole.value - stance_sole;
+        let height = sole.value - self.stance_sole(&state.q);
         let rate = sole.rate(&state.qd);
         if !(rate < 0.0 && height + rate * delay <= 0.0) {
             return None;
@@ -632,6 +683,14 @@ impl WalkingController {
             qd: impact.qd,
         };
         (impact.impulse.y > 0.0).then_some((after, next))
+    }
+
+    /// The stance sole's height in configuration `q`: the stance foot is flat on its ground
+    /// (the model's single support), its sole the ankle height below the ankle. The swing
+    /// sole is measured from it (the domain check, the impact prediction): the controller
+    /// cannot see the ground ahead.
+    fn stance_sole(&self, q: &Coordinates) -> f64 {
+        q[index::PZ] - self.model.parameters().foot.ankle_height
     }
 
     fn held(&self, fault: Fault) -> TickReport {
@@ -681,12 +740,7 @@ impl WalkingController {
         }
         let k = Kinematics::new(&state.q, &state.qd);
         let swing_sole = self.model.swing_sole(&k);
-        // The swing sole is measured from the stance sole: the controller cannot see the
-        // ground ahead.
-        // The stance foot is flat on its ground (the model's single support), its sole the
-        // ankle height below the ankle.
-        let stance_sole =
-            state.q[crate::biped::index::PZ] - self.model.parameters().foot.ankle_height;
+        let stance_sole = self.stance_sole(&state.q);
         if let Err(violation) = self
             .parameters
             .domain
@@ -698,7 +752,7 @@ impl WalkingController {
             Ok(d) => d,
             Err(e) => return self.held(Fault::Dynamics(e)),
         };
-        observer.phase_done(Phase::Model);
+        observer.enter(Part::Outputs);
 
         let p = &self.parameters;
         let errors = OutputErrors::new(
@@ -714,13 +768,13 @@ impl WalkingController {
             return self.held(Fault::PhaseOutOfRange { tau });
         }
         let output_dynamics = OutputDynamics::new(&errors, &dynamics);
-        observer.phase_done(Phase::Outputs);
+        observer.enter(Part::Clfs);
 
         let conditions = match self.clfs.conditions(&errors) {
             Ok(c) => c,
             Err(e) => return self.held(Fault::Clf(e)),
         };
-        observer.phase_done(Phase::Clfs);
+        observer.enter(Part::Cbfs);
 
         let signals = self
             .barriers
@@ -747,7 +801,7 @@ impl WalkingController {
                 }
             }
         }
-        observer.phase_done(Phase::Cbfs);
+        observer.enter(Part::QpAssembly);
 
         let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
@@ -756,7 +810,7 @@ impl WalkingController {
         assemble::torque_rows(problem, p.torque_limit);
         assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);
         assemble::barrier_rows(problem, &rows);
-        observer.phase_done(Phase::Assembly);
+        observer.enter(Part::QpSolve);
 
         let warm_start = self.warm.then_some(&self.warm_start);
         let mut solution = self.solver.solve(&self.problem, warm_start);
@@ -783,7 +837,7 @@ impl WalkingController {
             iterations = iterations.saturating_add(solution.iterations);
             status = TickStatus::SolvedWithoutBarriers(cause);
         }
-        observer.phase_done(Phase::Solve);
+        observer.enter(Part::Finish);
         if !solution.status.is_solved() {
             match capped {
                 Some(set) => {

@@ -4,12 +4,12 @@
 //! to the firmware in QEMU as a frame ([`link::HilLink`]) and applies the torques of the
 //! reply. Beside it the host runs its own `WalkingController` on the same states, so each
 //! tick is compared with the host bit for bit, and each reply's per-part instruction counts
-//! (`controller::protocol::TickCost`, SysTick under `-icount shift=0`) are collected.
+//! (`control_tick::protocol::TickCost`, SysTick under `-icount shift=0`) are collected.
 //!
 //! Owns the exchange per tick, the comparison with the host, the cost statistics and the
 //! extra fields of `summary.json`. The summary, the CSV and the figures are the walk's own
 //! ([`super::walk::run_with`]): one copy. Does not own QEMU's process ([`link`]) or the
-//! wire format (`controller::protocol`).
+//! wire format (`control_tick::protocol`).
 //!
 //! # The firmware's configuration
 //!
@@ -20,10 +20,10 @@
 //! (steps, control rate, sub-steps) are the host's and may differ.
 
 use std::fmt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
+use control_tick::protocol::{ControlStatus, Reply, State, TickCost};
 use controller::biped::{BipedParameters, JOINTS, Torques};
-use controller::protocol::{ControlStatus, Reply, State, TickCost};
 use controller::walking::WalkingParameters;
 use serde::Serialize;
 
@@ -351,11 +351,22 @@ fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
     }
 }
 
-/// The ELF the documented build command produces, from this checkout.
+/// Where the documented build command puts the firmware ELF, relative to a checkout.
+const ELF: &str = "firmware/target/thumbv7em-none-eabihf/release/firmware";
+
+/// The ELF the documented build command produces: in the checkout that holds the current
+/// directory (the nearest ancestor with `firmware/Cargo.toml`), else in the one this
+/// program was built from.
 #[must_use]
 pub fn default_elf() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../firmware/target/thumbv7em-none-eabihf/release/firmware")
+    let checkout = std::env::current_dir().ok().and_then(|dir| {
+        dir.ancestors()
+            .find(|d| d.join("firmware/Cargo.toml").is_file())
+            .map(Path::to_path_buf)
+    });
+    checkout
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."))
+        .join(ELF)
 }
 
 /// What the per-part figures look like on the terminal.
@@ -381,7 +392,7 @@ pub fn cost_table(c: &Comparison) -> String {
     out
 }
 
-const _: () = assert!(JOINTS == controller::protocol::JOINTS);
+const _: () = assert!(JOINTS == control_tick::protocol::JOINTS);
 
 #[cfg(test)]
 mod tests {
