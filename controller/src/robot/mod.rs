@@ -68,18 +68,32 @@
 //!
 //! # Touchdown
 //!
-//! On the tick a touchdown is detected ([`contact`]): the landing's height (the swing sole
-//! above the stance sole) is measured, the new stance ankle's odometry is the old one plus
-//! the kinematics' offset to the swing ankle, the estimated rates go through the model's
-//! impact map ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a D⁻¹-
-//! orthogonal projection onto the swing foot at rest, so a rate estimate that has already
-//! seen part of the impact is projected, not doubled), the legs are relabelled, q⁺ is the
-//! relabelled configuration at detection, and the step count rises. The same tick then runs
-//! the controller for the new stance: the new stance's torques start at the first sample
-//! that detects it. The impact map costs a 9×9 mass matrix, its Cholesky factor, a 9×3 solve
-//! and a 3×3 Cholesky, once per step (about the cost of one `InputDynamics`, a few thousand
-//! instructions on the Cortex-M7); an ordinary tick adds the rate estimate, one kinematics
-//! snapshot (seven sines and cosines), the swing foot's pose and the phase.
+//! On the tick a touchdown is detected ([`contact`]: a rising edge of the swing foot's
+//! load, the weight leaving the stance foot, or the kinematics when a sensor is unhealthy):
+//! the landing's height (the swing sole above the stance sole) is measured; the new stance
+//! ankle's odometry is the old one plus the kinematics' offset to the swing ankle; the
+//! estimated rates go through the model's impact map
+//! ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a
+//! projection, orthogonal in the kinetic-energy metric, onto the velocities that hold the
+//! landing foot still, so a rate estimate that has already seen part of the impact is
+//! projected, not jumped twice); the legs are relabelled; q⁺ is the relabelled
+//! configuration at detection; the step count rises. The same tick then runs the
+//! controller for the new stance: the new stance's torques start at the first sample that
+//! detects it. Between the impact and that sample (a contact sees it up to a period late)
+//! the motors keep the old stance's torques.
+//!
+//! # Cost
+//!
+//! Measured with callgrind on the host (x86-64, the firmware's `opt-level = 2` and fat
+//! LTO) over 4000 ticks of the closed-loop walk: an ordinary tick adds about 3,200
+//! instructions to the walking controller's 61,000 (the kinematics snapshot, seven sines
+//! and cosines, is a quarter of it; the rate estimate 180; the swing foot's pose and rate,
+//! the hip, the phase, the contact logic, the supervisor, the limits and the diagnostics
+//! the rest); a touchdown adds the impact map, 10,600 (a 9×9 mass matrix and its Cholesky
+//! factor, a 9×3 solve, a 3×3 Cholesky), once per step. Scaled by the controller's own
+//! ratio of Cortex-M7 to host instructions (82,000 / 61,000), about 4,300 and 14,000 on
+//! the target. The impact map cannot reuse the tick's mass matrix: the tick's is the new
+//! stance's, in the other labelling.
 
 pub mod contact;
 pub mod estimator;
@@ -226,6 +240,22 @@ impl RobotStatus {
     }
 }
 
+impl fmt::Display for RobotStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NotSetUp => f.write_str("not set up"),
+            Self::Waiting => f.write_str("waiting for the first valid frame"),
+            Self::Walking(TickStatus::Held(fault)) => {
+                write!(f, "walking, the controller holds: {fault}")
+            }
+            Self::Walking(status) => write!(f, "walking ({})", status.name()),
+            Self::Held(problem) => write!(f, "walking, torques held: {problem}"),
+            Self::SafeDamping(cause) => write!(f, "safe damping: {cause}"),
+            Self::MotorsOff(cause) => write!(f, "motors off: {cause}"),
+        }
+    }
+}
+
 /// What the loop knew on one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RobotDiagnostics {
@@ -261,6 +291,9 @@ pub struct RobotDiagnostics {
     pub stance_foot_roll: Option<f64>,
     /// The hip above the stance sole, m (NaN when not computed this tick).
     pub hip_height: f64,
+    /// The swing sole above the stance sole, m, in the labelling before any touchdown on
+    /// this tick (NaN when not computed this tick).
+    pub swing_height: f64,
     /// Which limits acted on which motors.
     pub limits: LimitActivity,
     /// Consecutive ticks held or without barriers.
@@ -318,7 +351,9 @@ pub struct RobotLoop {
 
 impl RobotLoop {
     /// Not set up: every field zero, every tick [`RobotStatus::NotSetUp`] with zero
-    /// torques.
+    /// torques. All of its bytes are zero (every enum in it at a variant whose discriminant
+    /// and fields are zero), so a `static` initialised with it lies in `.bss`, and
+    /// [`RobotLoop::set_up`] then builds the loop in place.
     pub const UNSET: Self = Self {
         controller: WalkingController::UNSET,
         outputs: WalkingOutputs::UNSET,
@@ -381,7 +416,6 @@ impl RobotLoop {
         self.parameters = *robot;
         self.period = period;
         self.ticks = 0;
-        self.has_sequence = false;
         self.last_output = [0.0; MOTORS];
         self.restart();
         self.ready = true;
@@ -389,7 +423,8 @@ impl RobotLoop {
     }
 
     /// Back to starting: the step logic and the estimator start again at the next valid
-    /// frame (stance leg, q⁺, step 0, odometry at the origin). The way out of
+    /// frame (stance leg, q⁺, step 0, odometry at the origin), which may carry any sequence
+    /// number (a sensor board that restarted counts from zero again). The way out of
     /// [`SupervisorState::SafeDamping`] and [`SupervisorState::MotorsOff`].
     pub fn reset(&mut self) {
         self.restart();
@@ -397,6 +432,7 @@ impl RobotLoop {
 
     fn restart(&mut self) {
         self.supervisor.reset();
+        self.has_sequence = false;
         self.estimator.reset();
         self.stance = self.parameters.touchdown.initial_stance;
         self.step = 0;
@@ -477,8 +513,11 @@ impl RobotLoop {
         self.supervisor.frame(reading.is_ok());
         match (self.supervisor.state(), reading) {
             (SupervisorState::MotorsOff { cause }, reading) => {
+                if let Ok(r) = &reading {
+                    // Only for the diagnostics: the rates stay current.
+                    self.rates = self.rates_from(r, elapsed, false);
+                }
                 self.last_output = [0.0; MOTORS];
-                self.has_prediction = false;
                 let mut d = self.diagnostics(reading.err());
                 d.limits = LimitActivity::NONE;
                 RobotOutput {
@@ -544,34 +583,27 @@ impl RobotLoop {
 
     /// q for `angles` in the present stance, the stance foot flat at the odometry's ankle.
     fn configuration(&self, angles: &MotorTorques) -> Coordinates {
-        let joints = to_joints(angles, self.stance);
-        let mut q = Coordinates::zeros();
-        q[index::PX] = self.ankle[0];
-        q[index::PZ] = self.ankle[1];
-        q[index::SF] = 0.0;
-        for (slot, value) in q.iter_mut().skip(index::JOINT_START).zip(joints) {
-            *slot = value;
-        }
-        q
+        let [sa, sk, sh, nsh, nsk, nsa] = to_joints(angles, self.stance);
+        let [px, pz] = self.ankle;
+        Coordinates::from([px, pz, 0.0, sa, sk, sh, nsh, nsk, nsa])
     }
 
     /// q̇ for `rates` in the present stance, the stance foot still.
     fn velocity(&self, rates: &MotorTorques) -> Coordinates {
-        let joints = to_joints(rates, self.stance);
-        let mut qd = Coordinates::zeros();
-        for (slot, value) in qd.iter_mut().skip(index::JOINT_START).zip(joints) {
-            *slot = value;
-        }
-        qd
+        let [sa, sk, sh, nsh, nsk, nsa] = to_joints(rates, self.stance);
+        Coordinates::from([0.0, 0.0, 0.0, sa, sk, sh, nsh, nsk, nsa])
     }
 
     /// The rates for reading `r`: measured, or the estimator's (told the controller's
     /// predicted accelerations when `predict`).
     fn rates_from(&mut self, r: &Reading, elapsed: u32, predict: bool) -> MotorTorques {
         let prediction = (predict && self.has_prediction).then_some(&self.prediction);
-        let estimated = self.estimator.update(&r.angles, elapsed, prediction);
+        let rates = match r.measured_rates {
+            Some(measured) => measured,
+            None => self.estimator.update(&r.angles, elapsed, prediction),
+        };
         self.has_prediction = false;
-        r.measured_rates.unwrap_or(estimated)
+        rates
     }
 
     /// A walking tick on a valid reading.
@@ -606,9 +638,13 @@ impl RobotLoop {
             };
             self.land(t, swing_ankle, impact.as_ref(), r);
         }
-        self.state = BipedState {
-            q: self.configuration(&r.angles),
-            qd: self.velocity(&self.rates),
+        self.state = if touchdown.is_some() {
+            BipedState {
+                q: self.configuration(&r.angles),
+                qd: self.velocity(&self.rates),
+            }
+        } else {
+            BipedState { q, qd }
         };
         let context = self.step_context();
         let report = self.controller.update(&self.state, &context);
@@ -654,6 +690,7 @@ impl RobotLoop {
         d.torso_pitch = pitch;
         d.stance_foot_roll = roll;
         d.hip_height = hip_height;
+        d.swing_height = swing.height;
         d.limits = limits;
         RobotOutput {
             torques,
@@ -753,6 +790,7 @@ impl RobotLoop {
             torso_pitch: f64::NAN,
             stance_foot_roll: None,
             hip_height: f64::NAN,
+            swing_height: f64::NAN,
             limits: LimitActivity::NONE,
             hold_run: self.supervisor.hold_run(),
             ticks_without_frame: self.supervisor.ticks_without_frame(),
