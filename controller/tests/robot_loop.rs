@@ -225,6 +225,7 @@ impl Plant {
         let qd = &self.state.qd;
         SensorFrame {
             sequence,
+            time: f64::from(sequence) * DT,
             encoder_counts,
             joint_rates: Some(self.motor_rates()),
             contact,
@@ -329,7 +330,7 @@ fn run(
 }
 
 /// Ten steps of the refit gait: 8.6 s.
-const TEN_STEPS: usize = 8700;
+const TEN_STEPS: usize = 9200;
 
 /// Each impact's detection: the first tick at or after it with a touchdown, and how late.
 fn detection_delays(run: &Run) -> Vec<usize> {
@@ -854,6 +855,7 @@ impl Script {
         let angles = to_motors(joints, Leg::Left);
         SensorFrame {
             sequence: self.sequence,
+            time: f64::from(self.sequence) * 1e-3,
             encoder_counts: core::array::from_fn(|i| {
                 self.robot.sensors.counts(Motor::ALL[i], angles[i])
             }),

@@ -688,6 +688,20 @@ impl HybridSimulator {
 
     /// Runs `controller` from `initial` (whose stance foot must be flat on the ground).
     pub fn run<C: TorqueController>(&self, controller: &mut C, initial: BipedState) -> Trajectory {
+        self.run_controlled(initial, |t, x, context, _| {
+            controller.torques(t, x, context)
+        })
+    }
+
+    /// Runs the plant with `torques(t, state, step, impacts)` sampled at every tick (and at
+    /// each impact when the settings resample there); `impacts` are the impacts since the
+    /// last call, which a sensor model turns into the landing foot's load.
+    pub fn run_controlled(
+        &self,
+        initial: BipedState,
+        mut torques: impl FnMut(f64, &BipedState, &StepContext, &[ImpactEvent]) -> Torques,
+    ) -> Trajectory {
+        let mut seen_impacts = 0;
         let mut plant = SingleSupport {
             simulator: self,
             guard_armed: false,
@@ -710,7 +724,9 @@ impl HybridSimulator {
             ticks,
             &mut state,
             |plant, tick, t, x| {
-                let u = controller.torques(t, x, &plant.context);
+                let new_impacts = plant.impacts.get(seen_impacts..).unwrap_or_default();
+                seen_impacts = plant.impacts.len();
+                let u = torques(t, x, &plant.context, new_impacts);
                 if !u.iter().all(|v| v.is_finite()) {
                     return Err(Halt::failed(t, FailureKind::NonFiniteTorque));
                 }

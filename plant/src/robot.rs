@@ -5,8 +5,13 @@
 //! one) whatever the legs' stance/swing labelling does at an impact.
 //!
 //! Owns the sensor model (quantisation, noise, faults, delay) and the wiring between a
-//! [`MotorController`] and the hybrid simulator, which stays the one plant: [`Wired`] is a
-//! [`TorqueController`] to it. The motors ↔ coordinates map is the controller's
+//! [`MotorController`] and the hybrid simulator, which stays the one plant:
+//! [`Wired::run`] runs the simulator with the controller sampled at every tick and, as a
+//! robot's contact sensing interrupts its firmware, at every touchdown.
+//!
+//! A load cell reads the force averaged over its sample period: at a sample whose period
+//! held an impact, the landing foot's reading carries the impulse divided by the period
+//! (the rigid plant's impact is instantaneous; a real landing's spike lasts milliseconds). The motors ↔ coordinates map is the controller's
 //! ([`controller::robot::to_joints`], [`controller::robot::to_motors`]): one copy, so the
 //! plant and the loop cannot disagree about which motor is which joint.
 //!
@@ -16,9 +21,7 @@
 
 use std::collections::VecDeque;
 
-use controller::biped::{
-    BipedState, ContactWrench, JOINTS, Joint, StepContext, TorqueController, Torques, index,
-};
+use controller::biped::{BipedState, ContactWrench, JOINTS, Joint, StepContext, Torques, index};
 use controller::robot::{
     FootContact, Imu, Leg, MOTORS, Motor, MotorTorques, RateSource, SensorConfig, SensorFrame,
     to_joints, to_motors,
@@ -27,7 +30,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
-use crate::hybrid::HybridSimulator;
+use crate::hybrid::{HybridSimulator, ImpactEvent, Trajectory};
 
 /// A motor controller: one sensor frame in, six motor torques out, once per tick. What a
 /// robot's firmware is to its hardware.
@@ -116,8 +119,7 @@ pub fn heel_toe_loads(wrench: &ContactWrench, heel: f64, toe: f64, ankle_height:
     [vertical * (1.0 - toe_share), vertical * toe_share]
 }
 
-/// A [`MotorController`] wired to the hybrid simulator through `sensors`: a
-/// [`TorqueController`] the simulator runs like any other.
+/// A [`MotorController`] wired to the hybrid simulator through `sensors`.
 pub struct Wired<'s, C> {
     simulator: &'s HybridSimulator,
     controller: C,
@@ -174,7 +176,7 @@ impl<'s, C: MotorController> Wired<'s, C> {
     /// The leg that stands during step `step`.
     #[must_use]
     pub fn stance(&self, step: u32) -> Leg {
-        if step % 2 == 0 {
+        if step.is_multiple_of(2) {
             self.initial_stance
         } else {
             self.initial_stance.other()
@@ -189,9 +191,44 @@ impl<'s, C: MotorController> Wired<'s, C> {
         }
     }
 
+    /// Runs the simulator from `initial` with the controller on the sensors; returns the
+    /// plant's record and the wiring (with the controller's records).
+    pub fn run(mut self, initial: BipedState) -> (Trajectory, Self) {
+        let simulator = self.simulator;
+        let trajectory = simulator.run_controlled(initial, |t, x, step, impacts| {
+            self.sample(t, x, step, impacts)
+        });
+        (trajectory, self)
+    }
+
+    /// One sample: the frame at `t`, the controller's torques, the delay.
+    fn sample(
+        &mut self,
+        t: f64,
+        state: &BipedState,
+        step: &StepContext,
+        impacts: &[ImpactEvent],
+    ) -> Torques {
+        let frame = self.read(t, state, step.step, impacts);
+        let commanded = self.controller.motor_torques(t, &frame);
+        self.last_frame = Some(frame);
+        self.applied = if self.sensors.delay_ticks == 0 {
+            commanded
+        } else {
+            self.pending.push_back(commanded);
+            if self.pending.len() > self.sensors.delay_ticks {
+                self.pending.pop_front().unwrap_or(commanded)
+            } else {
+                // Nothing has arrived yet: the motors hold what they had.
+                self.applied
+            }
+        };
+        Torques::from(to_joints(&self.applied, self.stance(step.step)))
+    }
+
     /// What the hardware reads at `t` in state `x` during step `step`, with the motors
-    /// applying what they apply now.
-    fn read(&mut self, t: f64, x: &BipedState, step: u32) -> SensorFrame {
+    /// applying what they apply now and `impacts` inside the sample period.
+    fn read(&mut self, t: f64, x: &BipedState, step: u32, impacts: &[ImpactEvent]) -> SensorFrame {
         let stance = self.stance(step);
         let joints = |v: &controller::biped::Coordinates| -> [f64; JOINTS] {
             Joint::ALL.map(|j| v[j.coordinate()])
@@ -212,9 +249,23 @@ impl<'s, C: MotorController> Wired<'s, C> {
         // foot is in the air (this plant's contact is the stance foot's alone).
         let foot = self.simulator.model().parameters().foot;
         let torques = Torques::from(to_joints(&self.applied, stance));
-        let stance_loads = self.simulator.wrench(x, &torques, t).map_or([0.0; 2], |w| {
+        let mut stance_loads = self.simulator.wrench(x, &torques, t).map_or([0.0; 2], |w| {
             heel_toe_loads(&w, foot.heel, foot.toe, foot.ankle_height)
         });
+        // An impact in this sample's period: the landing foot, the stance foot now, bore its
+        // impulse too, averaged over the period.
+        let period = self.simulator.settings().clock.period();
+        for impact in impacts {
+            let [x_impulse, z_impulse, moment] = impact.impulse;
+            let averaged = ContactWrench {
+                horizontal: x_impulse / period,
+                vertical: z_impulse / period,
+                moment: moment / period,
+            };
+            let [heel, toe] = heel_toe_loads(&averaged, foot.heel, foot.toe, foot.ankle_height);
+            stance_loads[0] += heel;
+            stance_loads[1] += toe;
+        }
         let mut contact = [FootContact::default(); 2];
         for (leg, reading) in Leg::ALL.into_iter().zip(contact.iter_mut()) {
             let [heel, toe] = if leg == stance {
@@ -237,6 +288,7 @@ impl<'s, C: MotorController> Wired<'s, C> {
         self.sequence = self.sequence.wrapping_add(1);
         SensorFrame {
             sequence: self.sequence,
+            time: t,
             encoder_counts,
             joint_rates,
             contact,
@@ -269,25 +321,5 @@ impl<'s, C: MotorController> Wired<'s, C> {
             heel: read(heel, heel_dead),
             toe: read(toe, toe_dead),
         }
-    }
-}
-
-impl<C: MotorController> TorqueController for Wired<'_, C> {
-    fn torques(&mut self, t: f64, state: &BipedState, step: &StepContext) -> Torques {
-        let frame = self.read(t, state, step.step);
-        let commanded = self.controller.motor_torques(t, &frame);
-        self.last_frame = Some(frame);
-        self.applied = if self.sensors.delay_ticks == 0 {
-            commanded
-        } else {
-            self.pending.push_back(commanded);
-            if self.pending.len() > self.sensors.delay_ticks {
-                self.pending.pop_front().unwrap_or(commanded)
-            } else {
-                // Nothing has arrived yet: the motors hold what they had.
-                self.applied
-            }
-        };
-        Torques::from(to_joints(&self.applied, self.stance(step.step)))
     }
 }

@@ -5,7 +5,7 @@
 
 use controller::biped::{BipedModel, StepContext, relabel_torques};
 use controller::walking::{TickStatus, WalkingController, WalkingParameters};
-use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::walk::{self, Interface, WalkSettings};
 use plant::{FailureKind, Outcome, Sensing};
 
 /// The main job's first step, walked without a delay.
@@ -80,6 +80,8 @@ fn at_touchdown_a_controller_told_its_delay_plans_for_the_state_after_the_impact
 #[test]
 fn two_ticks_of_delay_slip_at_the_first_impact_unknown_and_walk_known() {
     let mut settings = WalkSettings::main_job();
+    // The controller's own prediction, on the plant's state: the oracle interface.
+    settings.interface = Interface::Privileged;
     settings.cross_check = false;
     settings.steps = 3;
     settings.perturbation.sensing = Sensing {

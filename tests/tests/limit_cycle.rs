@@ -5,7 +5,7 @@
 //! |λ| 0.064), until it reaches the floor of the map's own round-off jitter (2–5e-6).
 
 use experiments::runs::poincare::{self, SectionPoint, StepMap, section_point};
-use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::walk::{self, Interface, WalkSettings};
 
 /// Errors below this are at the jitter floor and say nothing about the rate.
 const FLOOR: f64 = 1e-5;
@@ -17,6 +17,8 @@ const NONLINEAR: f64 = 0.05;
 #[test]
 fn a_walk_started_off_the_limit_cycle_converges_as_its_linearisation_predicts() {
     let mut settings = WalkSettings::main_job();
+    // The plant's own state to the controller: the map the Poincaré analysis linearises.
+    settings.interface = Interface::Privileged;
     settings.cross_check = false;
     settings.steps = 12;
     // The fixed point, from the post-impact state after a walk of 12 steps.

@@ -12,7 +12,7 @@ use controller::nalgebra::{SMatrix, Vector3};
 use controller::walking::Gait;
 use controller::walking::initial::initial_condition;
 use experiments::config::{Config, Provenance};
-use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::walk::{self, Interface, WalkSettings};
 use plant::{FailureKind, HybridSimulator, Knee, Outcome, SimulationSettings};
 use testkit::controllers::{JointPd, Limp};
 use testkit::postures::{joint_angles, one_legged_stance};
@@ -307,6 +307,8 @@ fn a_landing_whose_impulse_acts_off_the_sole_tips_the_landing_foot() {
 /// The refit gait's (the main job's) first step, walked without the cross-check.
 fn refit_first_step() -> walk::WalkRun {
     let mut settings = WalkSettings::main_job();
+    // The plant under test, with the controller on its exact state (the oracle interface).
+    settings.interface = Interface::Privileged;
     settings.cross_check = false;
     settings.steps = 1;
     walk::run(&settings).unwrap()
@@ -341,6 +343,7 @@ fn the_thesis_gait_slips_inside_a_tick_where_its_start_was_inside_the_cone() {
     // The plant finds it at the end of a sub-step, not at a tick.
     let mut settings =
         WalkSettings::from_config(&Config::thesis(), Provenance::compiled_in()).unwrap();
+    settings.interface = Interface::Privileged;
     settings.cross_check = false;
     let run = walk::run(&settings).unwrap();
     let Outcome::Failed(failure) = run.trajectory.outcome else {

@@ -245,16 +245,21 @@ impl RateEstimator {
         self.rate = [0.0; MOTORS];
     }
 
-    /// Takes the angles measured `elapsed` periods after the last update (1 on every tick
-    /// with a frame) and, for the model-based filter, the accelerations predicted over that
-    /// period; returns the rates.
+    /// Takes the angles measured `elapsed` s after the last update (a period on every tick,
+    /// less at a contact interrupt, more after a missed frame; anything not positive and
+    /// finite counts as one period) and, for the model-based filter, the accelerations
+    /// predicted since it (the torques held over that time); returns the rates.
     pub fn update(
         &mut self,
         angles: &MotorTorques,
-        elapsed: u32,
+        elapsed: f64,
         acceleration: Option<&MotorTorques>,
     ) -> MotorTorques {
-        let t = self.period * f64::from(elapsed.max(1));
+        let t = if elapsed.is_finite() && elapsed > 0.0 {
+            elapsed
+        } else {
+            self.period
+        };
         match self.updates {
             0 => {
                 self.angle = *angles;
@@ -278,10 +283,7 @@ impl RateEstimator {
                     }
                 }
                 EstimatorKind::AlphaBeta => self.filter(angles, t, None),
-                EstimatorKind::ModelBased => {
-                    // The prediction holds over one period only.
-                    self.filter(angles, t, acceleration.filter(|_| elapsed == 1));
-                }
+                EstimatorKind::ModelBased => self.filter(angles, t, acceleration),
             },
         }
         self.updates = self.updates.saturating_add(1).min(2);
@@ -306,9 +308,20 @@ impl RateEstimator {
             let predicted_rate = *rate + t * a;
             let residual = measured - predicted_angle;
             *angle = predicted_angle + gain.alpha * residual;
-            // β/t: after a missed frame the residual is spread over the longer time.
-            *rate = predicted_rate + gain.beta / t * residual;
+            // β/t: after a missed frame the residual is spread over the longer time. Never
+            // over less than a period: a frame a few microseconds after the last (a contact
+            // interrupt just before a tick) tells the rate nothing its quantum does not, and
+            // the steady-state gain is the Kalman gain of an interval of at least a period.
+            *rate = predicted_rate + gain.beta / t.max(self.period) * residual;
         }
+    }
+
+    /// Starts a track at `angles` with `rates` already known (a loop that starts on its
+    /// gait): the next update filters from here, as after any other update.
+    pub fn start(&mut self, angles: &MotorTorques, rates: &MotorTorques) {
+        self.angle = *angles;
+        self.rate = *rates;
+        self.updates = 2;
     }
 
     /// Replaces the rates (the impact map at a touchdown; the angles do not jump).
@@ -481,7 +494,7 @@ mod tests {
                 let (angle, rate, _) = truth(t);
                 let counts = sensors.counts(Motor::LeftHip, angle);
                 let measured = [sensors.angle(Motor::LeftHip, counts).unwrap(); MOTORS];
-                let estimate = estimator.update(&measured, 1, Some(&acceleration));
+                let estimate = estimator.update(&measured, T, Some(&acceleration));
                 // The acceleration over the next period, as the controller would predict it
                 // (exact here, at the period's start).
                 acceleration = [truth(t).2; MOTORS];
@@ -565,18 +578,18 @@ mod tests {
             ..EstimatorParameters::default()
         };
         let mut e = RateEstimator::new(&parameters, &sensors, T).unwrap();
-        assert_eq!(e.update(&[0.1; MOTORS], 1, None), [0.0; MOTORS]);
-        let rate = e.update(&[0.102; MOTORS], 1, None);
+        assert_eq!(e.update(&[0.1; MOTORS], T, None), [0.0; MOTORS]);
+        let rate = e.update(&[0.102; MOTORS], T, None);
         assert!((rate[3] - 2.0).abs() < 1e-9, "{rate:?}");
         // A constant rate is tracked exactly, also across a gap of three periods.
         let mut angle = 0.102;
         for elapsed in [1, 1, 3, 1, 1] {
             angle += 2.0 * T * f64::from(elapsed);
-            let rate = e.update(&[angle; MOTORS], elapsed, None);
+            let rate = e.update(&[angle; MOTORS], T * f64::from(elapsed), None);
             assert!((rate[0] - 2.0).abs() < 1e-9, "{rate:?}");
         }
         e.reset();
-        assert_eq!(e.update(&[0.3; MOTORS], 1, None), [0.0; MOTORS]);
+        assert_eq!(e.update(&[0.3; MOTORS], T, None), [0.0; MOTORS]);
     }
 
     #[test]

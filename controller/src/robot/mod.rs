@@ -110,7 +110,7 @@ use crate::biped::{
     WalkingOutputs, index,
 };
 use crate::walking::tracking::StateTime;
-use crate::walking::{TickReport, TickStatus, WalkingController, WalkingParameters};
+use crate::walking::{TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters};
 use crate::{ParameterError, SetupError};
 
 pub use contact::{
@@ -144,6 +144,23 @@ pub struct RobotParameters {
     pub supervisor: SupervisorParameters,
     /// Saturation and rate limit.
     pub limits: TorqueLimits,
+    /// What the rate estimate starts from at the first frame.
+    pub start_rates: StartRates,
+}
+
+/// What the rate estimate starts from at the walk's first frame (and after a reset): an
+/// estimator cannot know rates from one frame, and a walking controller told the wrong ones
+/// asks the ground for torques it cannot give within a few ticks.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum StartRates {
+    /// At rest: a robot switched on standing still.
+    AtRest,
+    /// On the gait: the rates that put the hip at v_hip and every output on its desired
+    /// rate at the first frame's posture ([`crate::walking::initial::gait_rates`] at τ = 0),
+    /// for a loop switched on into a robot already walking its gait (every walk of this
+    /// project starts on the gait's cycle).
+    #[default]
+    OnGait,
 }
 
 impl RobotParameters {
@@ -155,6 +172,7 @@ impl RobotParameters {
         touchdown: TouchdownParameters::UNSET,
         supervisor: SupervisorParameters::UNSET,
         limits: TorqueLimits::UNSET,
+        start_rates: StartRates::AtRest,
     };
 
     /// Checks every value's range; the error names the field.
@@ -185,12 +203,13 @@ impl Default for RobotParameters {
             touchdown: TouchdownParameters::default(),
             supervisor: SupervisorParameters::default(),
             limits: TorqueLimits::default(),
+            start_rates: StartRates::OnGait,
         }
     }
 }
 
 /// Why a tick had no frame to act on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum FrameProblem {
     /// None arrived.
     Missing,
@@ -339,6 +358,7 @@ pub struct RobotLoop {
     landed: bool,
     ticks: u64,
     last_sequence: u32,
+    last_time: f64,
     has_sequence: bool,
     angles: MotorTorques,
     rates: MotorTorques,
@@ -346,6 +366,8 @@ pub struct RobotLoop {
     prediction: MotorTorques,
     has_prediction: bool,
     state: BipedState,
+    /// The rate estimate started on the gait at this frame (not yet updated by it).
+    started_on_gait: bool,
     ready: bool,
 }
 
@@ -371,6 +393,7 @@ impl RobotLoop {
         landed: false,
         ticks: 0,
         last_sequence: 0,
+        last_time: 0.0,
         has_sequence: false,
         angles: [0.0; MOTORS],
         rates: [0.0; MOTORS],
@@ -381,6 +404,7 @@ impl RobotLoop {
             q: ZERO_COORDINATES,
             qd: ZERO_COORDINATES,
         },
+        started_on_gait: false,
         ready: false,
     };
 
@@ -486,6 +510,16 @@ impl RobotLoop {
 
     /// One control tick with the frame that arrived in this period, if any.
     pub fn tick(&mut self, frame: Option<&SensorFrame>) -> RobotOutput {
+        self.tick_observed(frame, &mut ())
+    }
+
+    /// One control tick, its walking controller watched by `observer` (the host's Clarabel
+    /// cross-check, the firmware's per-part instruction counts).
+    pub fn tick_observed(
+        &mut self,
+        frame: Option<&SensorFrame>,
+        observer: &mut impl TickObserver,
+    ) -> RobotOutput {
         if !self.ready {
             return RobotOutput {
                 torques: [0.0; MOTORS],
@@ -494,19 +528,25 @@ impl RobotLoop {
             };
         }
         self.ticks = self.ticks.wrapping_add(1);
-        // Periods since the last valid frame, for the estimator.
-        let elapsed = self.supervisor.ticks_without_frame().saturating_add(1);
         let last = self.has_sequence.then_some(self.last_sequence);
+        let last_time = self.has_sequence.then_some(self.last_time);
         let reading = match frame {
             None => Err(FrameProblem::Missing),
             Some(frame) => self
                 .parameters
                 .sensors
-                .read(frame, last)
+                .read(frame, last, last_time)
                 .map_err(FrameProblem::Rejected),
+        };
+        // Time since the last valid frame, for the estimator: the frames' own clock (a
+        // contact interrupt comes less than a period after the last tick).
+        let elapsed = match (&reading, last_time) {
+            (Ok(r), Some(last)) => r.time - last,
+            _ => self.period,
         };
         if let Ok(r) = &reading {
             self.last_sequence = r.sequence;
+            self.last_time = r.time;
             self.has_sequence = true;
             self.angles = r.angles;
         }
@@ -538,9 +578,9 @@ impl RobotLoop {
             }
             (SupervisorState::Starting, Ok(r)) => {
                 self.start(&r);
-                self.walk(&r, 1)
+                self.walk(&r, self.period, observer)
             }
-            (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed),
+            (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed, observer),
             (SupervisorState::Walking, Err(problem)) => {
                 let held = self.last_output;
                 let (torques, limits) = self.limit(&held);
@@ -575,6 +615,19 @@ impl RobotLoop {
         self.landed = false;
         self.has_prediction = false;
         self.start_configuration = self.configuration(&r.angles);
+        if self.parameters.start_rates == StartRates::OnGait
+            && let Some(qd) = crate::walking::initial::gait_rates(
+                &self.outputs,
+                &self.controller.parameters().gait,
+                0.0,
+            )
+        {
+            let joints = crate::biped::Joint::ALL.map(|j| qd[j.coordinate()]);
+            let rates = to_motors(&joints, self.stance);
+            self.estimator.start(&r.angles, &rates);
+            self.rates = rates;
+            self.started_on_gait = true;
+        }
     }
 
     fn time(&self) -> f64 {
@@ -596,7 +649,11 @@ impl RobotLoop {
 
     /// The rates for reading `r`: measured, or the estimator's (told the controller's
     /// predicted accelerations when `predict`).
-    fn rates_from(&mut self, r: &Reading, elapsed: u32, predict: bool) -> MotorTorques {
+    fn rates_from(&mut self, r: &Reading, elapsed: f64, predict: bool) -> MotorTorques {
+        if core::mem::take(&mut self.started_on_gait) && r.measured_rates.is_none() {
+            // The frame the track started at: its rates are the gait's.
+            return self.rates;
+        }
         let prediction = (predict && self.has_prediction).then_some(&self.prediction);
         let rates = match r.measured_rates {
             Some(measured) => measured,
@@ -607,7 +664,7 @@ impl RobotLoop {
     }
 
     /// A walking tick on a valid reading.
-    fn walk(&mut self, r: &Reading, elapsed: u32) -> RobotOutput {
+    fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
         self.rates = self.rates_from(r, elapsed, true);
         let q = self.configuration(&r.angles);
         let qd = self.velocity(&self.rates);
@@ -647,7 +704,9 @@ impl RobotLoop {
             BipedState { q, qd }
         };
         let context = self.step_context();
-        let report = self.controller.update(&self.state, &context);
+        let report = self
+            .controller
+            .update_observed(&self.state, &context, observer);
 
         let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
         let chain = sa + sk + sh;

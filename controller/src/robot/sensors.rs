@@ -47,6 +47,10 @@ pub struct SensorFrame {
     /// The frame's number: each frame's is newer than the last (serial-number order, so
     /// the counter may wrap).
     pub sequence: u32,
+    /// When the sensors were sampled, s, on the sensor board's clock: each frame's is later
+    /// than the last. Frames come at the control rate, and also at a contact edge (an
+    /// interrupt), so the estimator needs the time between them.
+    pub time: f64,
     /// Encoder counts per motor, in [`Motor::ALL`]'s order.
     pub encoder_counts: [i32; MOTORS],
     /// Joint rates, rad/s, per motor, where the hardware measures them.
@@ -229,7 +233,21 @@ impl SensorConfig {
         &self,
         frame: &SensorFrame,
         last_sequence: Option<u32>,
+        last_time: Option<f64>,
     ) -> Result<Reading, FrameError> {
+        if !frame.time.is_finite() {
+            return Err(FrameError::NonFinite {
+                field: FrameField::Time,
+            });
+        }
+        if let Some(last) = last_time
+            && frame.time <= last
+        {
+            return Err(FrameError::TimeNotLater {
+                time: frame.time,
+                last,
+            });
+        }
         if let Some(last) = last_sequence {
             // Serial-number order: newer by less than half the counter's range.
             let ahead = frame.sequence.wrapping_sub(last);
@@ -287,6 +305,7 @@ impl SensorConfig {
         };
         Ok(Reading {
             sequence: frame.sequence,
+            time: frame.time,
             angles,
             measured_rates: rates,
             contact: frame.contact,
@@ -320,6 +339,8 @@ impl Default for SensorConfig {
 pub struct Reading {
     /// The frame's number.
     pub sequence: u32,
+    /// When it was sampled, s.
+    pub time: f64,
     /// Joint angles, rad, per motor.
     pub angles: MotorTorques,
     /// Measured joint rates, rad/s, per motor, when [`RateSource::Measured`].
@@ -333,6 +354,8 @@ pub struct Reading {
 /// The reading of a frame that is not finite.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrameField {
+    /// The sample's time.
+    Time,
     /// A measured joint rate.
     JointRate(Motor),
     /// A heel's load or switch.
@@ -348,6 +371,7 @@ pub enum FrameField {
 impl fmt::Display for FrameField {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Self::Time => f.write_str("time"),
             Self::JointRate(motor) => write!(f, "{motor} rate"),
             Self::HeelLoad(leg) => write!(f, "{leg} heel load"),
             Self::ToeLoad(leg) => write!(f, "{leg} toe load"),
@@ -359,7 +383,7 @@ impl fmt::Display for FrameField {
 
 /// Why a frame was rejected: the tick holds the last torques and the next valid frame
 /// recovers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum FrameError {
     /// A reading is NaN or infinite.
@@ -384,6 +408,13 @@ pub enum FrameError {
         /// The last accepted.
         last: u32,
     },
+    /// The frame's time is not later than the last accepted one's.
+    TimeNotLater {
+        /// The frame's, s.
+        time: f64,
+        /// The last accepted frame's, s.
+        last: f64,
+    },
 }
 
 impl FrameError {
@@ -395,6 +426,7 @@ impl FrameError {
             Self::CountOutOfRange { .. } => "count_out_of_range",
             Self::MissingRates => "missing_rates",
             Self::NotNewer { .. } => "not_newer",
+            Self::TimeNotLater { .. } => "time_not_later",
         }
     }
 }
@@ -408,6 +440,12 @@ impl fmt::Display for FrameError {
                 "{motor} encoder reads {counts}, more than half a revolution from its zero"
             ),
             Self::MissingRates => f.write_str("measured joint rates expected, none in the frame"),
+            Self::TimeNotLater { time, last } => {
+                write!(
+                    f,
+                    "frame time {time} s is not later than the last frame's {last} s"
+                )
+            }
             Self::NotNewer { sequence, last } => {
                 write!(f, "frame {sequence} is not newer than frame {last}")
             }
@@ -477,18 +515,38 @@ mod tests {
             sequence: 5,
             ..SensorFrame::default()
         };
-        assert!(c.read(&frame, Some(4)).is_ok());
+        assert!(c.read(&frame, Some(4), None).is_ok());
         assert_eq!(
-            c.read(&frame, Some(5)),
+            c.read(&frame, Some(5), None),
             Err(FrameError::NotNewer {
                 sequence: 5,
                 last: 5
             })
         );
-        assert!(c.read(&frame, Some(u32::MAX)).is_ok(), "the counter wraps");
+        assert!(
+            c.read(&frame, Some(u32::MAX), None).is_ok(),
+            "the counter wraps"
+        );
+        frame.time = 1.0;
+        assert!(c.read(&frame, Some(4), Some(0.999)).is_ok());
+        assert_eq!(
+            c.read(&frame, Some(4), Some(1.0)),
+            Err(FrameError::TimeNotLater {
+                time: 1.0,
+                last: 1.0
+            })
+        );
+        frame.time = f64::NAN;
+        assert_eq!(
+            c.read(&frame, None, None),
+            Err(FrameError::NonFinite {
+                field: FrameField::Time
+            })
+        );
+        frame.time = 1.0;
         frame.encoder_counts[Motor::RightKnee.index()] = 2049;
         assert_eq!(
-            c.read(&frame, None),
+            c.read(&frame, None, None),
             Err(FrameError::CountOutOfRange {
                 motor: Motor::RightKnee,
                 counts: 2049
@@ -497,7 +555,7 @@ mod tests {
         frame.encoder_counts = [0; MOTORS];
         frame.contact[Leg::Right.index()].toe = f64::NAN;
         assert_eq!(
-            c.read(&frame, None),
+            c.read(&frame, None, None),
             Err(FrameError::NonFinite {
                 field: FrameField::ToeLoad(Leg::Right)
             })
@@ -508,7 +566,7 @@ mod tests {
             pitch_rate: f64::INFINITY,
         });
         assert_eq!(
-            c.read(&frame, None),
+            c.read(&frame, None, None),
             Err(FrameError::NonFinite {
                 field: FrameField::ImuPitchRate
             })
@@ -518,10 +576,13 @@ mod tests {
             rates: RateSource::Measured,
             ..c
         };
-        assert_eq!(measured.read(&frame, None), Err(FrameError::MissingRates));
+        assert_eq!(
+            measured.read(&frame, None, None),
+            Err(FrameError::MissingRates)
+        );
         frame.joint_rates = Some([0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0]);
         assert_eq!(
-            measured.read(&frame, None),
+            measured.read(&frame, None, None),
             Err(FrameError::NonFinite {
                 field: FrameField::JointRate(Motor::LeftAnkle)
             })

@@ -137,7 +137,24 @@ pub fn initial_condition(
     q[index::PX] = 0.0;
     q[index::PZ] = ankle_height;
     q[index::SF] = 0.0;
-    // Y = [c_hip; C₂ − y_d′(0) c_hip / v] on the joints.
+    let qd = gait_rates(&outputs, gait, 0.0).ok_or(InitialConditionError::Singular)?;
+    Ok(InitialCondition {
+        q,
+        qd,
+        pre_impact: theta,
+        residual,
+        iterations,
+    })
+}
+
+/// The joint rates that put the hip at v_hip and every relative-degree-two output on its
+/// desired rate at phase `tau`, the stance foot at rest: q̇ = Y⁻¹[v_hip; 0] with
+/// Y = [c_hip; C₂ − y_d′(τ) c_hip / v] on the joints (thesis section 5). The rates of a
+/// robot that is on its gait; `None` when Y is singular. Panic-free (the dense inverse), so
+/// the robot loop can start its rate estimate from it.
+#[must_use]
+pub fn gait_rates(outputs: &WalkingOutputs, gait: &Gait, tau: f64) -> Option<Coordinates> {
+    let desired = gait.desired(tau);
     let c = outputs.matrix();
     let v = gait.v_hip;
     let hip_row = c.fixed_view::<1, JOINTS>(output::HIP_POSITION, index::JOINT_START);
@@ -152,18 +169,12 @@ pub fn initial_condition(
     let mut y_inverse = y_matrix;
     let mut work = [0.0; JOINTS * JOINTS];
     if !crate::dense::invert(y_inverse.as_mut_slice(), &mut work, JOINTS) {
-        return Err(InitialConditionError::Singular);
+        return None;
     }
     let joint_rates = y_inverse * target;
     let mut qd = Coordinates::zeros();
     for (i, rate) in joint_rates.iter().enumerate() {
         qd[index::JOINT_START + i] = *rate;
     }
-    Ok(InitialCondition {
-        q,
-        qd,
-        pre_impact: theta,
-        residual,
-        iterations,
-    })
+    Some(qd)
 }

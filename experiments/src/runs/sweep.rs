@@ -594,7 +594,11 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
             record.held_ticks = run
                 .ticks
                 .iter()
-                .filter(|t| matches!(t.report.status, controller::walking::TickStatus::Held(_)))
+                .filter(|t| {
+                    t.report.as_ref().is_some_and(|r| {
+                        matches!(r.status, controller::walking::TickStatus::Held(_))
+                    })
+                })
                 .count();
         }
         // A draw the controller refuses (e.g. a torque bound below the posture's need) is a

@@ -179,7 +179,7 @@ pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
         error: None,
         comparison: Comparison::default(),
     };
-    let walk = walk::run_with(&settings.walk, |log| exchange.tick(log));
+    let walk = walk::run_privileged_with(&settings.walk, |log| exchange.tick(log));
     if let Some(error) = exchange.error.take() {
         return Err(error.into());
     }
@@ -226,7 +226,9 @@ impl Exchange {
         if reply.status != ControlStatus::Rejected {
             c.costs.push(reply.cost);
         }
-        let host = &log.report;
+        let Some(host) = &log.report else {
+            return Torques::from_element(f64::NAN);
+        };
         for (u_fw, u_host) in reply.torques.iter().zip(host.torques.iter()) {
             c.max_torque_deviation = c.max_torque_deviation.max((u_fw - u_host).abs());
         }
@@ -257,11 +259,14 @@ fn bits(reply: &Reply) -> Vec<u64> {
 /// The same of the host's tick, built by the very functions the firmware builds its reply
 /// with (`control_tick::diagnostics`, `control_tick::control_status`).
 fn host_bits(log: &TickLog) -> Vec<u64> {
+    let Some(report) = &log.report else {
+        return Vec::new();
+    };
     bits(&Reply {
         echo: 0,
-        torques: log.report.torques.into(),
-        status: control_tick::control_status(&log.report.status),
-        diagnostics: control_tick::diagnostics(&log.report),
+        torques: report.torques.into(),
+        status: control_tick::control_status(&report.status),
+        diagnostics: control_tick::diagnostics(report),
         rejected: 0,
         last_rejection: None,
         cost: TickCost::NONE,
@@ -271,7 +276,9 @@ fn host_bits(log: &TickLog) -> Vec<u64> {
 /// A tick where the firmware differs from the host: the record takes the firmware's values
 /// wherever the reply carries them, so the summary describes the walk that happened.
 fn amend(log: &mut TickLog, reply: &Reply) {
-    let r = &mut log.report;
+    let Some(r) = &mut log.report else {
+        return;
+    };
     r.torques = Torques::from(reply.torques);
     let d = &reply.diagnostics;
     let computed = matches!(

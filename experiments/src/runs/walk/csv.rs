@@ -62,41 +62,83 @@ impl WalkRun {
             ]
             .map(String::from),
         );
+        header.extend(Joint::ALL.map(|j| format!("plant_qd_{}_radps", j.key())));
+        header.extend(
+            [
+                "robot_status",
+                "supervisor",
+                "stance_leg",
+                "touchdown",
+                "landing_height_m",
+            ]
+            .map(String::from),
+        );
         let mut out = header.join(",");
         out.push('\n');
         let foot = self.model.parameters().foot;
         for (i, tick) in self.ticks.iter().enumerate() {
-            let r = &tick.report;
+            let sample = self.trajectory.samples.get(i);
             let mut row: Vec<String> = vec![format!("{}", tick.t), tick.step.to_string()];
             row.extend(tick.state.q.iter().map(|v| format!("{v:e}")));
             row.extend(tick.state.qd.iter().map(|v| format!("{v:e}")));
-            row.extend(r.torques.iter().map(|v| format!("{v:e}")));
-            let wrench = r.wrench.map_or([None; 3], |w| w.map(Some));
+            match tick.torques() {
+                Some(u) => row.extend(u.iter().map(|v| format!("{v:e}"))),
+                None => row.extend(std::iter::repeat_n(String::new(), 6)),
+            }
+            let r = tick.report.as_ref();
+            let wrench = r.and_then(|r| r.wrench).map_or([None; 3], |w| w.map(Some));
             row.extend(wrench.map(cell));
-            match self.trajectory.samples.get(i) {
+            match sample {
                 Some(s) => {
                     row.extend(s.wrench.constraint_order().iter().map(|v| format!("{v:e}")));
                     row.push(cell(s.wrench.center_of_pressure(foot.ankle_height)));
                 }
                 None => row.extend(std::iter::repeat_n(String::new(), 4)),
             }
-            for b in &r.barriers {
-                row.push(format!("{:e}", b.margin));
-                row.push(cell(b.value));
+            for b in 0..5 {
+                let reading = r.map(|r| r.barriers[b]);
+                row.push(cell(reading.map(|b| b.margin)));
+                row.push(cell(reading.and_then(|b| b.value)));
             }
-            let relaxations = r.relaxations.map_or([None; 3], |d| d.map(Some));
+            let relaxations = r
+                .and_then(|r| r.relaxations)
+                .map_or([None; 3], |d| d.map(Some));
             row.extend(relaxations.map(cell));
-            row.extend(r.clf_values.iter().map(|v| format!("{v:e}")));
-            row.push(format!("{:e}", r.tau));
-            row.push(r.status.name().to_owned());
-            row.push(r.qp_status.name().to_owned());
-            row.push(r.qp_iterations.to_string());
+            match r {
+                Some(r) => {
+                    row.extend(r.clf_values.iter().map(|v| format!("{v:e}")));
+                    row.push(format!("{:e}", r.tau));
+                    row.push(r.status.name().to_owned());
+                    row.push(r.qp_status.name().to_owned());
+                    row.push(r.qp_iterations.to_string());
+                }
+                None => row.extend(std::iter::repeat_n(String::new(), 7)),
+            }
             row.push(cell(
                 tick.checks
                     .iter()
                     .filter_map(|c| c.deviation)
                     .reduce(f64::max),
             ));
+            match sample {
+                Some(s) => {
+                    row.extend(Joint::ALL.map(|j| format!("{:e}", s.state.qd[j.coordinate()])))
+                }
+                None => row.extend(std::iter::repeat_n(String::new(), 6)),
+            }
+            match &tick.robot {
+                Some(robot) => {
+                    let d = &robot.output.diagnostics;
+                    row.push(robot.output.status.name().to_owned());
+                    row.push(d.supervisor.name().to_owned());
+                    row.push(d.stance.name().to_owned());
+                    row.push(d.touchdown.map_or(String::new(), |t| {
+                        super::robot_summary::source_name(t.source).to_owned()
+                    }));
+                    row.push(cell(d.touchdown.map(|t| t.height)));
+                }
+                None => row.extend(std::iter::repeat_n(String::new(), 5)),
+            }
             out.push_str(&row.join(","));
             out.push('\n');
         }

@@ -5,6 +5,9 @@
 use controller::biped::{Kinematics, output};
 
 use super::WalkRun;
+use controller::walking::TickReport;
+use plant::Sample;
+
 use super::record::TickLog;
 use super::robot::{self, Drawing};
 use crate::plot::{Panel, PlotError, Series, colors, line_plot, panel_grid};
@@ -25,17 +28,27 @@ impl WalkRun {
         let series = |f: &dyn Fn(&TickLog) -> f64| -> Vec<(f64, f64)> {
             ticks.iter().map(|t| (t.t, f(t))).collect()
         };
+        // The controller's view where only it has one (desired outputs, τ); NaN on a tick it
+        // did not run.
+        let report =
+            |t: &TickLog, f: &dyn Fn(&TickReport) -> f64| t.report.as_ref().map_or(f64::NAN, f);
+        // The plant's own state, what the robot did, at the same ticks.
+        let samples: Vec<&Sample> = self.trajectory.samples.iter().step_by(stride).collect();
+        let plant = |f: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+            samples.iter().map(|s| (s.t, f(s))).collect()
+        };
+        let outputs = controller::biped::WalkingOutputs::new(&self.model);
         let mut figures = Vec::new();
 
         // Fig. 5.1: desired (dashed) and actual outputs.
         let names = ["θ_sk", "θ_nsk", "δm_nsl", "θ_tor", "θ_nsf"];
         let actual: Vec<Vec<(f64, f64)>> = (0..5)
-            .map(|i| series(&|t| t.report.outputs[output::STANCE_KNEE + i]))
+            .map(|i| plant(&|s| outputs.values(&s.state.q)[output::STANCE_KNEE + i]))
             .collect();
-        let desired: Vec<Vec<(f64, f64)>> =
-            (0..5).map(|i| series(&|t| t.report.desired[i])).collect();
-        let outputs = controller::biped::WalkingOutputs::new(&self.model);
-        let hip_velocity = series(&|t| outputs.rates(&t.state.qd)[output::HIP_POSITION]);
+        let desired: Vec<Vec<(f64, f64)>> = (0..5)
+            .map(|i| series(&|t| report(t, &|r| r.desired[i])))
+            .collect();
+        let hip_velocity = plant(&|s| outputs.rates(&s.state.qd)[output::HIP_POSITION]);
         let v_hip = self.settings.controller.gait.v_hip;
         let v_line = series(&|_| v_hip);
         let mut panels = vec![Panel {
@@ -69,8 +82,7 @@ impl WalkRun {
 
         // Fig. 5.2: torques.
         let joints = ["sa", "sk", "sh", "nsh", "nsk", "nsa"];
-        let torques: Vec<Vec<(f64, f64)>> =
-            (0..6).map(|j| series(&|t| t.report.torques[j])).collect();
+        let torques: Vec<Vec<(f64, f64)>> = (0..6).map(|j| plant(&|s| s.torques[j])).collect();
         let torque_series: Vec<Series> = torques
             .iter()
             .zip(joints)
@@ -90,10 +102,10 @@ impl WalkRun {
         // Fig. 5.3: the constrained outputs inside their boundaries.
         let boundaries = self.settings.controller.boundaries;
         let barrier = &self.settings.controller.barriers;
-        let foot_path: Vec<(f64, f64)> = ticks
+        let foot_path: Vec<(f64, f64)> = samples
             .iter()
-            .map(|t| {
-                let k = Kinematics::at_rest(&t.state.q);
+            .map(|s| {
+                let k = Kinematics::at_rest(&s.state.q);
                 (
                     self.model.swing_foot_ahead(&k).value,
                     self.model.swing_height(&k).value,
@@ -110,11 +122,13 @@ impl WalkRun {
             .collect();
         let lower: Vec<(f64, f64)> = xs.iter().map(|&x| (x, boundaries.lower(x)[0])).collect();
         let upper: Vec<(f64, f64)> = xs.iter().map(|&x| (x, boundaries.upper(x)[0])).collect();
-        let knee = series(&|t| t.report.outputs[output::STANCE_KNEE]);
+        let knee = plant(&|s| outputs.values(&s.state.q)[output::STANCE_KNEE]);
         let zero = series(&|_| 0.0);
-        let slope = series(&|t| t.report.outputs[output::SWING_SLOPE]);
+        let slope = plant(&|s| outputs.values(&s.state.q)[output::SWING_SLOPE]);
         let slope_bound = series(&|t| {
-            1.0 / (1.0 + barrier.c_nsl * t.report.tau) + barrier.k_nsl + t.report.desired[2]
+            report(t, &|r| {
+                1.0 / (1.0 + barrier.c_nsl * r.tau) + barrier.k_nsl + r.desired[2]
+            })
         });
         let v_max = series(&|_| barrier.v_max);
         let panels = vec![
@@ -187,7 +201,7 @@ impl WalkRun {
             .map(|i| {
                 series(&|t| {
                     t.report
-                        .relaxations
+                        .and_then(|r| r.relaxations)
                         .map_or(f64::NAN, |d| (d[i].abs() + 1e-12).log10())
                 })
             })

@@ -10,22 +10,25 @@
 //! - [`summary`] makes `summary.json`;
 //! - [`csv`] makes `walk.csv`;
 //! - [`figures`] draws the thesis's Fig. 5.1–5.3 and the centre of pressure;
-//! - [`robot`] draws the robot from the plant's record (Fig. 5.4, 5.5, the animation).
+//! - [`robot`] draws the robot from the plant's record (Fig. 5.4, 5.5, the animation);
+//! - [`robot_summary`] makes `summary.json`'s account of the robot loop.
 
 pub mod cross_check;
 pub mod csv;
 pub mod figures;
 pub mod record;
 pub mod robot;
+pub mod robot_summary;
 pub mod summary;
 
 use controller::biped::{BipedModel, BipedParameters, BipedState, Torques};
+use controller::robot::{Leg, MOTORS, MotorTorques, RobotLoop, RobotParameters};
 use controller::walking::initial::{InitialCondition, initial_condition};
 use controller::walking::{ControlMode, WalkingController, WalkingParameters, WalkingQp};
 use indicatif::{ProgressBar, ProgressStyle};
 use plant::{
-    ControlClock, GroundStep, HybridSimulator, Push, Sensed, Sensing, SimulationSettings,
-    Trajectory,
+    ControlClock, GroundStep, HybridSimulator, Push, Sensed, Sensing, SensorModel,
+    SimulationSettings, Trajectory, Wired,
 };
 use serde_json::{Value, json};
 
@@ -33,10 +36,10 @@ use crate::config::{Config, GROUND_FRICTION, Provenance};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::runs::sweep::SweepRun;
-use record::Recorder;
+use record::{Recorder, RobotRecorder};
 
 pub use cross_check::{AGREEMENT, OracleCheck, QpException};
-pub use record::TickLog;
+pub use record::{RobotTick, TickLog};
 pub use summary::{StepSummary, WalkSummary};
 
 /// How to run a walk.
@@ -72,6 +75,64 @@ pub struct WalkSettings {
     pub provenance: Provenance,
     /// The sweep run this walk repeats, if it is one ([`crate::runs::sweep::replay`]).
     pub sweep_run: Option<SweepRun>,
+    /// What the controller is given each tick.
+    pub interface: Interface,
+}
+
+/// What the controller is given each tick.
+// A setting, made once per walk: its size does not matter, and being `Copy` does.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Interface {
+    /// The robot loop ([`RobotLoop`]) on the plant's sensor readings, its torques to the
+    /// motors: what a robot runs.
+    Robot(RobotInterface),
+    /// The plant's own state, step and step latch handed to the walking controller: the
+    /// oracle the robot loop is checked against.
+    Privileged,
+}
+
+/// The robot loop's parameters and the sensors it reads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotInterface {
+    /// The loop.
+    pub parameters: RobotParameters,
+    /// The plant's sensors (their configuration the hardware the loop is told of, unless a
+    /// perturbation says otherwise).
+    pub sensors: SensorModel,
+}
+
+impl RobotInterface {
+    /// The same with a sensing perturbation's encoders, angle noise, delay and seed: the
+    /// robot's hardware is that, and the loop is configured for its encoders and noise (its
+    /// rates come from the counts, so a rate noise does not apply). The delay it is not told
+    /// of (a told delay is the controller's `actuation_delay`).
+    #[must_use]
+    pub fn perturbed(&self, sensing: &Sensing) -> Self {
+        let mut robot = *self;
+        if let Some(counts) = sensing.encoder_counts {
+            robot.parameters.sensors.counts_per_revolution = [counts; MOTORS];
+            robot.sensors.config.counts_per_revolution = [counts; MOTORS];
+        }
+        robot.sensors.angle_noise = sensing.angle_noise;
+        robot.parameters.estimator.angle_noise = sensing.angle_noise;
+        robot.sensors.delay_ticks = sensing.delay_ticks;
+        robot.sensors.seed = sensing.seed;
+        robot
+    }
+
+    /// The loop's defaults at `clock`'s rate, reading exact sensors of its own configuration.
+    #[must_use]
+    pub fn default_at(clock: &ControlClock) -> Self {
+        let parameters = RobotParameters {
+            rate: clock.rate,
+            ..RobotParameters::default()
+        };
+        Self {
+            parameters,
+            sensors: SensorModel::exact(parameters.sensors),
+        }
+    }
 }
 
 /// Everything by which the simulated world departs from the controller's model of it.
@@ -124,6 +185,7 @@ impl WalkSettings {
             start: None,
             provenance: Provenance::compiled_in(),
             sweep_run: None,
+            interface: Interface::Robot(RobotInterface::default_at(&ControlClock::DEFAULT)),
         }
     }
 
@@ -150,6 +212,7 @@ impl WalkSettings {
             start: None,
             provenance,
             sweep_run: None,
+            interface: Interface::Robot(RobotInterface::default_at(&clock)),
         })
     }
 
@@ -227,19 +290,46 @@ pub struct WalkRun {
 
 /// Runs the walk.
 pub fn run(settings: &WalkSettings) -> Result<WalkRun, RunError> {
-    run_with(settings, |log| log.report.torques)
+    run_with(settings, |log| {
+        log.robot
+            .as_ref()
+            .map_or([0.0; MOTORS], |r| r.output.torques)
+    })
 }
 
-/// Runs the walk with the plant's torques chosen by `apply` from each tick's record, as the
-/// host's controller made it (and `apply` may amend the record): [`run`] applies the host
-/// controller's own torques; the host-in-the-loop run (`runs::hil`) sends the tick to the
-/// firmware and applies the firmware's.
+/// Runs the walk with the motors' torques chosen by `apply` from each tick's record, as the
+/// host's robot loop made it (and `apply` may amend the record): [`run`] applies the host
+/// loop's own torques. On the privileged interface the walking controller's torques are
+/// applied and `apply` is not called.
 pub fn run_with(
+    settings: &WalkSettings,
+    apply: impl FnMut(&mut TickLog) -> MotorTorques,
+) -> Result<WalkRun, RunError> {
+    run_either(settings, apply, |log: &mut TickLog| {
+        log.report.map_or(Torques::zeros(), |r| r.torques)
+    })
+}
+
+/// Runs the walk on the privileged interface with the plant's torques chosen by `apply`
+/// from each tick's record (the host-in-the-loop run sends the plant's state to the
+/// firmware and applies the firmware's).
+pub fn run_privileged_with(
     settings: &WalkSettings,
     apply: impl FnMut(&mut TickLog) -> Torques,
 ) -> Result<WalkRun, RunError> {
+    let settings = WalkSettings {
+        interface: Interface::Privileged,
+        ..settings.clone()
+    };
+    run_either(&settings, |_: &mut TickLog| [0.0; MOTORS], apply)
+}
+
+fn run_either(
+    settings: &WalkSettings,
+    apply: impl FnMut(&mut TickLog) -> MotorTorques,
+    apply_privileged: impl FnMut(&mut TickLog) -> Torques,
+) -> Result<WalkRun, RunError> {
     let model = BipedModel::new(settings.model)?;
-    let controller = WalkingController::new(model, settings.controller)?;
     let initial = initial_condition(&model, &settings.controller.gait)?;
     let perturbation = &settings.perturbation;
     let plant = match perturbation.plant_model {
@@ -250,9 +340,11 @@ pub fn run_with(
     simulation.clock = settings.clock;
     simulation.friction = settings.ground_friction;
     simulation.max_steps = Some(settings.steps);
-    simulation.resample_at_impact = settings.resample_at_impact;
     simulation.push = perturbation.push;
     simulation.ground_step = perturbation.ground_step;
+    // On a robot, sampling again at the impact is the contact sensing's interrupt: the
+    // firmware reads a frame and runs a tick at the landing's edge as well as on its clock.
+    simulation.resample_at_impact = settings.resample_at_impact;
     let simulator = HybridSimulator::new(plant, simulation)?;
     let progress = settings.progress.then(|| {
         let bar = ProgressBar::new(settings.steps as u64);
@@ -263,24 +355,47 @@ pub fn run_with(
         bar.set_message(settings.name.clone());
         bar
     });
-    let recorder = Recorder {
-        controller,
-        cross_check: settings.cross_check,
-        ticks: Vec::new(),
-        qps: settings.record_qps.then(Vec::new),
-        progress,
-        apply,
-    };
-    let mut sensed = Sensed::new(recorder, perturbation.sensing);
     let start = settings.start.unwrap_or(BipedState {
         q: initial.q,
         qd: initial.qd,
     });
-    let trajectory = simulator.run(&mut sensed, start);
-    let recorder = sensed.into_inner();
-    if let Some(bar) = &recorder.progress {
+    let qps = settings.record_qps.then(Vec::new);
+    let (trajectory, ticks, qps, progress) = match settings.interface {
+        Interface::Robot(robot) => {
+            let robot = robot.perturbed(&perturbation.sensing);
+            let mut robot_loop = Box::new(RobotLoop::UNSET);
+            robot_loop.set_up(&settings.model, &settings.controller, &robot.parameters)?;
+            let recorder = RobotRecorder {
+                robot: robot_loop,
+                cross_check: settings.cross_check,
+                ticks: Vec::new(),
+                qps,
+                progress,
+                apply,
+            };
+            let wired = Wired::new(&simulator, recorder, robot.sensors, INITIAL_STANCE);
+            let (trajectory, wired) = wired.run(start);
+            let r = wired.into_controller();
+            (trajectory, r.ticks, r.qps, r.progress)
+        }
+        Interface::Privileged => {
+            let recorder = Recorder {
+                controller: WalkingController::new(model, settings.controller)?,
+                cross_check: settings.cross_check,
+                ticks: Vec::new(),
+                qps,
+                progress,
+                apply: apply_privileged,
+            };
+            let mut sensed = Sensed::new(recorder, perturbation.sensing);
+            let trajectory = simulator.run(&mut sensed, start);
+            let r = sensed.into_inner();
+            (trajectory, r.ticks, r.qps, r.progress)
+        }
+    };
+    if let Some(bar) = &progress {
         bar.set_position(trajectory.impacts.len() as u64);
-        bar.finish();
+        bar.finish_and_clear();
     }
     // The summary's q0 and q̇0 are where the walk started.
     let started = InitialCondition {
@@ -288,17 +403,21 @@ pub fn run_with(
         qd: start.qd,
         ..initial
     };
-    let summary = summary::summarise(settings, &model, &started, &trajectory, &recorder.ticks);
+    let summary = summary::summarise(settings, &model, &started, &trajectory, &ticks);
     Ok(WalkRun {
         settings: settings.clone(),
         model,
         initial,
         trajectory,
-        ticks: recorder.ticks,
-        qps: recorder.qps.unwrap_or_default(),
+        ticks,
+        qps: qps.unwrap_or_default(),
         summary,
     })
 }
+
+/// The leg the plant's walk starts on (the plant's stance/swing labelling says nothing of
+/// which leg is which; this names it).
+pub const INITIAL_STANCE: Leg = Leg::Left;
 
 impl WalkRun {
     /// Writes `summary.json` and the figures into `files` and, if `full`, `walk.csv` and

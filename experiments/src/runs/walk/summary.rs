@@ -15,9 +15,10 @@ use controller::walking::{Fault, TickStatus};
 use plant::{Failure, Outcome, Trajectory};
 use serde::Serialize;
 
-use super::WalkSettings;
 use super::cross_check::{AGREEMENT, OracleCheck};
 use super::record::TickLog;
+use super::robot_summary::{self, RobotSummary};
+use super::{Interface, WalkSettings};
 use crate::config::{Config, Provenance};
 use crate::runs::hil::HilSummary;
 use crate::runs::sweep::SweepRun;
@@ -124,7 +125,11 @@ impl BarrierTicks {
         let n = |b: Barrier| {
             ticks
                 .iter()
-                .filter(|t| counted(&t.report.barriers[b as usize]))
+                .filter(|t| {
+                    t.report
+                        .as_ref()
+                        .is_some_and(|r| counted(&r.barriers[b as usize]))
+                })
                 .count()
         };
         Self {
@@ -206,13 +211,20 @@ pub struct TickStatuses {
     pub held_by_fault: HeldByFault,
     /// A status this summary does not know by name.
     pub other: usize,
+    /// Ticks on which the walking controller did not run (the robot loop held a frame,
+    /// damped, or had its motors off: see `robot.statuses`).
+    pub controller_not_run: usize,
 }
 
 impl TickStatuses {
     fn count(ticks: &[TickLog]) -> Self {
         let mut counts = Self::default();
         for tick in ticks {
-            match tick.report.status {
+            let Some(report) = &tick.report else {
+                counts.controller_not_run += 1;
+                continue;
+            };
+            match report.status {
                 TickStatus::Solved => counts.solved += 1,
                 TickStatus::SolvedWithoutBarriers(_) => counts.solved_without_barriers += 1,
                 TickStatus::Held(fault) => {
@@ -356,6 +368,9 @@ pub struct WalkSummary {
     /// The sweep run this walk repeats (`walk --sweep-run`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sweep_run: Option<SweepRun>,
+    /// The robot loop: its statuses, rate estimate, touchdowns and supervisor (null on the
+    /// privileged interface, where the plant's own state is the controller's).
+    pub robot: Option<RobotSummary>,
     /// The firmware against the host (`hil`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hil: Option<HilSummary>,
@@ -421,7 +436,7 @@ fn margins(ticks: &[TickLog]) -> BarrierMargins {
     let smallest = |b: Barrier| {
         ticks
             .iter()
-            .map(|t| t.report.barriers[b as usize].margin)
+            .filter_map(|t| t.report.as_ref().map(|r| r.barriers[b as usize].margin))
             .filter(|m| m.is_finite())
             .reduce(f64::min)
     };
@@ -461,7 +476,7 @@ pub(super) fn summarise(
     let max_relaxation = |i: usize| {
         ticks
             .iter()
-            .filter_map(|t| t.report.relaxations.map(|d| d[i]))
+            .filter_map(|t| t.report.and_then(|r| r.relaxations).map(|d| d[i]))
             .fold(0.0, f64::max)
     };
     let config = settings.config();
@@ -484,16 +499,18 @@ pub(super) fn summarise(
         clarabel: coverage(settings.cross_check, ticks),
         max_qp_iterations: ticks
             .iter()
-            .map(|t| t.report.qp_iterations)
+            .filter_map(|t| t.report.as_ref().map(|r| r.qp_iterations))
             .max()
             .unwrap_or(0),
         infeasible_ticks: ticks
             .iter()
             .filter(|t| {
-                matches!(
-                    t.report.status,
-                    TickStatus::SolvedWithoutBarriers(_) | TickStatus::Held(Fault::Qp(_))
-                )
+                t.report.as_ref().is_some_and(|r| {
+                    matches!(
+                        r.status,
+                        TickStatus::SolvedWithoutBarriers(_) | TickStatus::Held(Fault::Qp(_))
+                    )
+                })
             })
             .count(),
         tick_statuses: TickStatuses::count(ticks),
@@ -513,6 +530,16 @@ pub(super) fn summarise(
         parameters: config,
         steps: steps(model, trajectory),
         sweep_run: settings.sweep_run.clone(),
+        robot: match &settings.interface {
+            Interface::Robot(robot) => Some(robot_summary::summarise(
+                robot,
+                model,
+                trajectory,
+                ticks,
+                settings.clock.rate,
+            )),
+            Interface::Privileged => None,
+        },
         hil: None,
     }
 }
