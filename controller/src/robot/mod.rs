@@ -663,10 +663,21 @@ impl RobotLoop {
         rates
     }
 
+    /// The joint angles the controller plans with: the estimator's track when it estimates
+    /// the rates (the counts filtered: at 1024 counts a quantum is 6 mrad, and the hip's
+    /// position and with it the phase τ would move in 5 mm stairs), the counts' own when the
+    /// rates are measured.
+    fn angles_for(&self, r: &Reading) -> MotorTorques {
+        match r.measured_rates {
+            Some(_) => r.angles,
+            None => *self.estimator.angles(),
+        }
+    }
+
     /// A walking tick on a valid reading.
     fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
         self.rates = self.rates_from(r, elapsed, true);
-        let q = self.configuration(&r.angles);
+        let q = self.configuration(&self.angles_for(r));
         let qd = self.velocity(&self.rates);
         let k = Kinematics::new(&q, &qd);
         let (swing, swing_ankle, hip_above_sole) = {
@@ -697,7 +708,7 @@ impl RobotLoop {
         }
         self.state = if touchdown.is_some() {
             BipedState {
-                q: self.configuration(&r.angles),
+                q: self.configuration(&self.angles_for(r)),
                 qd: self.velocity(&self.rates),
             }
         } else {
@@ -781,7 +792,7 @@ impl RobotLoop {
         self.stance = t.leg;
         self.step = self.step.wrapping_add(1);
         self.started_at = self.time();
-        self.start_configuration = self.configuration(&r.angles);
+        self.start_configuration = self.configuration(&self.angles_for(r));
         self.contact.landed(t.leg);
         // The prediction was for the old stance's torques.
         self.has_prediction = false;

@@ -32,7 +32,7 @@ use plant::{
 };
 use serde_json::{Value, json};
 
-use crate::config::{Config, GROUND_FRICTION, Provenance};
+use crate::config::{Config, GROUND_FRICTION, Provenance, RobotSection, SensorsSection};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::runs::sweep::SweepRun;
@@ -212,7 +212,7 @@ impl WalkSettings {
             start: None,
             provenance,
             sweep_run: None,
-            interface: Interface::Robot(RobotInterface::default_at(&clock)),
+            interface: config.interface(),
         })
     }
 
@@ -245,6 +245,15 @@ impl WalkSettings {
         );
         config.simulation.resample_at_impact = self.resample_at_impact;
         config.simulation.ground_friction = self.ground_friction;
+        match &self.interface {
+            Interface::Robot(robot) => {
+                config.robot = RobotSection::of(&robot.parameters, true);
+                config.sensors = SensorsSection::of(&robot.sensors);
+            }
+            Interface::Privileged => {
+                config.robot.interface = crate::config::robot::InterfaceName::Privileged;
+            }
+        }
         config
     }
 

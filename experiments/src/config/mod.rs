@@ -21,6 +21,12 @@ use serde::{Deserialize, Serialize};
 
 use plant::ControlClock;
 
+use crate::runs::walk::Interface;
+
+pub mod robot;
+
+pub use robot::{RobotSection, SensorsSection};
+
 /// The plant's ground: rubber sole on a hard floor.
 pub const GROUND_FRICTION: f64 = 0.8;
 
@@ -260,6 +266,10 @@ pub struct Config {
     pub model: ModelSection,
     /// The simulation.
     pub simulation: SimulationSection,
+    /// How the controller meets the robot.
+    pub robot: RobotSection,
+    /// The robot's sensors.
+    pub sensors: SensorsSection,
 }
 
 /// Where a configuration came from: the compiled-in defaults, the files read over them in
@@ -477,6 +487,8 @@ impl Config {
                 resample_at_impact: true,
                 ground_friction: GROUND_FRICTION,
             },
+            robot: RobotSection::default(),
+            sensors: SensorsSection::default(),
         }
     }
 
@@ -571,6 +583,12 @@ impl Config {
         }
     }
 
+    /// How the controller meets the robot, at the simulation's control rate.
+    #[must_use]
+    pub fn interface(&self) -> Interface {
+        robot::interface(&self.robot, &self.sensors, self.simulation.control_rate)
+    }
+
     /// The control clock.
     #[must_use]
     pub fn clock(&self) -> ControlClock {
@@ -616,6 +634,26 @@ impl Config {
             "simulation.ground_friction",
             self.simulation.ground_friction,
         )?;
+        if let Interface::Robot(robot) = self.interface() {
+            robot
+                .parameters
+                .validate()
+                .map_err(|e| rename(e, robot_name(e.name)))?;
+            for (name, sigma) in [
+                ("sensors.rate_noise", self.sensors.rate_noise),
+                ("sensors.load_noise", self.sensors.load_noise),
+                ("sensors.imu_pitch_noise", self.sensors.imu_pitch_noise),
+                ("sensors.imu_rate_noise", self.sensors.imu_rate_noise),
+            ] {
+                ParameterError::require_non_negative(name, sigma)?;
+            }
+            ParameterError::require(
+                "sensors.delay_ticks",
+                self.sensors.delay_ticks as f64,
+                self.sensors.delay_ticks <= 100,
+                "at most 100",
+            )?;
+        }
         // A walk runs three nominal steps per step asked for, and a second: that many ticks
         // must be a run the host can hold.
         let duration = self.simulation.steps as f64 * 3.0 * self.gait.step_time + 1.0;
@@ -739,7 +777,13 @@ impl Config {
                 }
                 "[model]" => "the biped (default: AMBER3's published flat-foot data)",
                 "[simulation]" => {
-                    "steps to walk, control rate (Hz), RK4 sub-steps per tick, the controller sampled again at each touchdown"
+                    "steps to walk, control rate (Hz), RK4 sub-steps per tick, the controller sampled again at each touchdown (a robot's contact interrupt), the plant's ground friction"
+                }
+                "[robot]" => {
+                    "the robot loop (interface robot-loop) or the plant's own state (privileged): rate estimator, touchdown gate, safety supervisor, torque limits"
+                }
+                "[sensors]" => {
+                    "the robot's sensors: encoder counts per revolution, noise, rates estimated or measured, contact load cells or switches, IMU, faults, delay to the motors"
                 }
                 _ => return None,
             })
@@ -933,6 +977,30 @@ fn model_name(name: &'static str) -> &'static str {
         "torso.inertia" => "model.torso_inertia",
         "torso.com_above_hip" => "model.torso_com",
         "gravity" => "model.gravity",
+        other => other,
+    }
+}
+
+/// The robot loop's field names as the file spells them.
+fn robot_name(name: &'static str) -> &'static str {
+    match name {
+        "rate" => "simulation.control_rate",
+        "sensors.counts_per_revolution" => "sensors.encoder_counts",
+        "sensors.contact.threshold" => "sensors.contact_threshold",
+        "sensors.contact.hysteresis" => "sensors.contact_hysteresis",
+        "estimator.angle_noise" => "sensors.angle_noise",
+        "estimator.acceleration_noise" => "robot.acceleration_noise",
+        "estimator.model_acceleration_noise" => "robot.model_acceleration_noise",
+        "touchdown.phase_gate" => "robot.phase_gate",
+        "touchdown.landing_tolerance" => "robot.landing_tolerance",
+        "supervisor.pitch_limit" => "robot.pitch_limit",
+        "supervisor.min_hip_height" => "robot.min_hip_height",
+        "supervisor.hold_time" => "robot.hold_time",
+        "supervisor.watchdog_time" => "robot.watchdog_time",
+        "supervisor.damping" => "robot.damping",
+        "supervisor.ramp_time" => "robot.ramp_time",
+        "limits.max_torque" => "robot.max_torque",
+        "limits.max_rate" => "robot.max_torque_rate",
         other => other,
     }
 }
