@@ -134,6 +134,15 @@ impl Default for EstimatorParameters {
     }
 }
 
+/// How many σ of the angle measurement the filtered angle may stray from the counts before
+/// the track is taken back to them: 50σ is 14 quanta of a noiseless encoder (21 mrad at 4096
+/// counts). Within it the track follows the prediction's errors back as the filter does
+/// (after an impact inside a period the track strays several quanta for a few ticks);
+/// beyond it the prediction has no bearing on the joint (a model far off, a joint moved by
+/// hand or a scripted jump), and a track that far off would plan with a posture the robot
+/// is not in.
+const TRACK_GATE: f64 = 50.0;
+
 /// The steady-state gains of one joint's filter.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FilterGains {
@@ -181,6 +190,9 @@ pub struct RateEstimator {
     model_gains: [FilterGains; MOTORS],
     angle: MotorTorques,
     rate: MotorTorques,
+    /// Per motor, how far the track may stray from the counts before it is taken back to
+    /// them, rad.
+    gate: MotorTorques,
     /// Updates taken since the last reset: 0 (no track), 1 (an angle), 2 or more.
     updates: u32,
 }
@@ -194,6 +206,7 @@ impl RateEstimator {
         model_gains: [FilterGains::ZERO; MOTORS],
         angle: [0.0; MOTORS],
         rate: [0.0; MOTORS],
+        gate: [0.0; MOTORS],
         updates: 0,
     };
 
@@ -217,6 +230,7 @@ impl RateEstimator {
             model_gains: Motor::ALL.map(|m| {
                 FilterGains::steady_state(parameters.model_acceleration_noise, sigma(m), period)
             }),
+            gate: Motor::ALL.map(|m| TRACK_GATE * sigma(m)),
             ..Self::UNSET
         })
     }
@@ -296,18 +310,22 @@ impl RateEstimator {
             Some(a) => (&self.model_gains, *a),
             None => (&self.gains, [0.0; MOTORS]),
         };
-        for ((((angle, rate), measured), gain), a) in self
+        for (((((angle, rate), measured), gain), a), gate) in self
             .angle
             .iter_mut()
             .zip(self.rate.iter_mut())
             .zip(angles)
             .zip(gains)
             .zip(acceleration)
+            .zip(self.gate)
         {
             let predicted_angle = *angle + t * *rate + 0.5 * t * t * a;
             let predicted_rate = *rate + t * a;
             let residual = measured - predicted_angle;
             *angle = predicted_angle + gain.alpha * residual;
+            if !((*angle - measured).abs() <= gate) {
+                *angle = *measured;
+            }
             // β/t: after a missed frame the residual is spread over the longer time. Never
             // over less than a period: a frame a few microseconds after the last (a contact
             // interrupt just before a tick) tells the rate nothing its quantum does not, and

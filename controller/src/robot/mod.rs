@@ -663,14 +663,16 @@ impl RobotLoop {
         rates
     }
 
-    /// The joint angles the controller plans with: the estimator's track when it estimates
-    /// the rates (the counts filtered: at 1024 counts a quantum is 6 mrad, and the hip's
-    /// position and with it the phase τ would move in 5 mm stairs), the counts' own when the
-    /// rates are measured.
+    /// The joint angles the controller plans with: the model-based estimator's track (the
+    /// counts filtered with the model's accelerations, without lag: at 1024 counts a quantum
+    /// is 6 mrad, and the hip's position and with it the phase τ would move in 5 mm stairs),
+    /// else the counts' own (the α–β track lags by its unmodelled accelerations; measured
+    /// rates come with no track). The fall checks read the counts' own angles.
     fn angles_for(&self, r: &Reading) -> MotorTorques {
-        match r.measured_rates {
-            Some(_) => r.angles,
-            None => *self.estimator.angles(),
+        if r.measured_rates.is_none() && self.estimator.kind() == EstimatorKind::ModelBased {
+            *self.estimator.angles()
+        } else {
+            r.angles
         }
     }
 
@@ -680,7 +682,7 @@ impl RobotLoop {
         let q = self.configuration(&self.angles_for(r));
         let qd = self.velocity(&self.rates);
         let k = Kinematics::new(&q, &qd);
-        let (swing, swing_ankle, hip_above_sole) = {
+        let (swing, swing_ankle) = {
             let model = self.controller.model();
             let gait = &self.controller.parameters().gait;
             let foot = model.swing_foot(&k);
@@ -690,9 +692,17 @@ impl RobotLoop {
                 height: foot.pose.y - q[index::PZ],
                 rate: foot.jacobian.row(1).transpose().dot(&qd),
             };
-            let ankle_height = model.parameters().foot.ankle_height;
-            let hip = model.hip_motion(&k).position.y - q[index::PZ] + ankle_height;
-            (swing, [foot.pose.x, foot.pose.y], hip)
+            (swing, [foot.pose.x, foot.pose.y])
+        };
+        // The fall checks on the counts' own angles, unfiltered: the hip above the stance
+        // sole with the stance foot flat, through the calf (φ = θ_sa) and the thigh
+        // (φ = θ_sa + θ_sk).
+        let hip_above_sole = {
+            let p = self.controller.model().parameters();
+            let [sa, sk, ..] = to_joints(&r.angles, self.stance);
+            p.foot.ankle_height
+                + p.calf.length * libm::cos(sa)
+                + p.thigh.length * libm::cos(sa + sk)
         };
         let touchdown = self.contact.update(&r.contact, self.stance, &swing);
         let mut hip_height = hip_above_sole;
