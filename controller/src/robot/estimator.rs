@@ -323,7 +323,9 @@ impl RateEstimator {
             let predicted_rate = *rate + t * a;
             let residual = measured - predicted_angle;
             *angle = predicted_angle + gain.alpha * residual;
-            if !((*angle - measured).abs() <= gate) {
+            // A NaN track is taken back too.
+            let within = (*angle - measured).abs() <= gate;
+            if !within {
                 *angle = *measured;
             }
             // β/t: after a missed frame the residual is spread over the longer time. Never
