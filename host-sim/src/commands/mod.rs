@@ -8,6 +8,7 @@ use crate::args::ConfigArgs;
 use crate::error::{CliError, UsageError};
 
 pub mod config;
+pub mod estimators;
 pub mod example;
 pub mod figures;
 pub mod fit_gait;
@@ -73,6 +74,10 @@ pub enum Command {
     /// Print the compiled-in configuration as a commented TOML file to edit and pass back
     /// with `walk --config`.
     Config(config::ConfigCommandArgs),
+    /// The robot loop's rate estimators (finite difference, α–β, model-based) on the main
+    /// job's walk with 1024-, 4096- and 16384-count encoders and 0 or 1 mrad of angle noise:
+    /// each walk's rate error against the plant and its outcome, into DIR/table.csv.
+    Estimators(estimators::EstimatorsArgs),
     /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
     /// γ = 1, without barriers, and with γ = 10; the walks of the refit gait, of the
     /// thesis's configuration and of rung 2, each with and without CBFs), summaries
@@ -95,6 +100,7 @@ impl Command {
             Self::FitGait(_) => "fit-gait",
             Self::InitialCondition(_) => "initial-condition",
             Self::Config(_) => "config",
+            Self::Estimators(_) => "estimators",
             Self::Figures(_) => "figures",
         }
     }
@@ -112,6 +118,7 @@ impl Command {
             Self::FitGait(args) => fit_gait::run(&args),
             Self::InitialCondition(args) => initial_condition::run(&args),
             Self::Config(args) => config::run(&args),
+            Self::Estimators(args) => estimators::run(&args),
             Self::Figures(args) => figures::run(&args),
         }
     }

@@ -110,6 +110,9 @@ impl RobotInterface {
     #[must_use]
     pub fn perturbed(&self, sensing: &Sensing) -> Self {
         let mut robot = *self;
+        if sensing.is_perfect() {
+            return robot;
+        }
         if let Some(counts) = sensing.encoder_counts {
             robot.parameters.sensors.counts_per_revolution = [counts; MOTORS];
             robot.sensors.config.counts_per_revolution = [counts; MOTORS];
