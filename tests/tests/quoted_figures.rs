@@ -13,9 +13,19 @@
 //! ```
 //!
 //! The file is a JSON document (the value at a `/`-separated path; `*` takes every element
-//! of an array, reduced by `min`, `max` or `sum`) or a CSV table (the column of the row whose
-//! named columns have the given values). `×S` scales the value. The quoted number must equal
-//! the file's value rounded to as many decimals as the quote shows.
+//! of an array, reduced by `min`, `max` or `sum`), a CSV table (the column of the row whose
+//! named columns have the given values) or plain text (anything else: one or more quoted
+//! anchors, each searched for after the one before, then the N-th number on the rest of the
+//! last anchor's line):
+//!
+//! ```text
+//! 119.5<!-- fig firmware/firmware.size "flash (" 2 --> KiB
+//! 8.9e-13<!-- fig docs/figures/example_summary.txt "largest |u - u_Clarabel|" 1 -->
+//! ```
+//!
+//! `×S` scales the value. The quoted number must equal the file's value rounded to as many
+//! decimals as the quote shows; a quote in exponent form (`1.2e-3`) to as many significant
+//! digits. Thousands separators in a quote (`17,151`) are ignored.
 
 use std::path::{Path, PathBuf};
 
@@ -66,14 +76,16 @@ fn quotes(document: &Path) -> Vec<Quote> {
             let quoted: String = before
                 .chars()
                 .rev()
-                .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == '-' || *c == '−')
+                .take_while(|c| c.is_ascii_digit() || ".,-−+e".contains(*c))
                 .collect::<Vec<_>>()
                 .into_iter()
                 .rev()
                 .collect();
+            // What the scan took from the word before the number ("size 5" is not "e5").
+            let quoted = quoted.trim_start_matches([',', 'e']).to_owned();
             let after = &rest[start + "<!-- fig ".len()..];
             let end = after.find("-->").unwrap_or(after.len());
-            let mut words = after[..end].split_whitespace().map(str::to_owned);
+            let mut words = selector_words(&after[..end]).into_iter();
             let file = words.next().unwrap_or_default();
             found.push(Quote {
                 document: document.to_owned(),
@@ -88,6 +100,40 @@ fn quotes(document: &Path) -> Vec<Quote> {
         }
     }
     found
+}
+
+/// A marker's words: split at white space, except inside double quotes (a text anchor, kept
+/// with its quotes so that it is not read as a JSON path).
+fn selector_words(marker: &str) -> Vec<String> {
+    let mut words = Vec::new();
+    let mut rest = marker.trim_start();
+    while !rest.is_empty() {
+        let end = if let Some(quoted) = rest.strip_prefix('"') {
+            quoted.find('"').map_or(rest.len(), |i| i + 2)
+        } else {
+            rest.find(char::is_whitespace).unwrap_or(rest.len())
+        };
+        words.push(rest[..end].to_owned());
+        rest = rest[end..].trim_start();
+    }
+    words
+}
+
+/// The numbers on the rest of the line after the last anchor, each anchor searched for after
+/// the one before it (a full stop after a number ends its sentence).
+fn text_numbers(text: &str, anchors: &[&str]) -> Result<Vec<f64>, String> {
+    let mut position = 0;
+    for anchor in anchors {
+        let found = text[position..]
+            .find(anchor)
+            .ok_or(format!("no \"{anchor}\" there"))?;
+        position += found + anchor.len();
+    }
+    let line = text[position..].lines().next().unwrap_or("");
+    Ok(line
+        .split(|c: char| !(c.is_ascii_digit() || ".+-eE".contains(c)))
+        .filter_map(|word| word.trim_end_matches('.').parse::<f64>().ok())
+        .collect())
 }
 
 /// The value the quote names in its file.
@@ -106,7 +152,29 @@ fn value(quote: &Quote) -> Result<f64, String> {
             select.push(word.clone());
         }
     }
-    let values: Vec<f64> = if quote.file.ends_with(".csv") {
+    let is_json = quote.file.ends_with(".json");
+    let values: Vec<f64> = if !is_json && !quote.file.ends_with(".csv") {
+        let anchors: Vec<&str> = select
+            .iter()
+            .filter_map(|w| w.strip_prefix('"').and_then(|w| w.strip_suffix('"')))
+            .collect();
+        let [index] = &select[anchors.len()..] else {
+            return Err("a text figure needs `\"anchor\"… N`, anchors first".into());
+        };
+        let index: usize = index
+            .parse()
+            .ok()
+            .filter(|i| *i > 0)
+            .ok_or(format!("`{index}` is not a number's place (1, 2, …)"))?;
+        if anchors.is_empty() {
+            return Err("a text figure needs an anchor".into());
+        }
+        let numbers = text_numbers(&text, &anchors)?;
+        let Some(v) = numbers.get(index - 1) else {
+            return Err(format!("only {} numbers after the anchor", numbers.len()));
+        };
+        vec![*v]
+    } else if quote.file.ends_with(".csv") {
         let [row, column] = &select[..] else {
             return Err("a CSV figure needs `col=value,… column`".into());
         };
@@ -166,6 +234,19 @@ fn value(quote: &Quote) -> Result<f64, String> {
     Ok(reduced * scale)
 }
 
+/// The file's value `v` and the quote's `q`, both rounded as the quote `shown` is written:
+/// to its decimals, or in exponent form to its significant digits.
+fn rounded_as_quoted(v: f64, q: f64, shown: &str) -> (String, String) {
+    let (mantissa, exponent) = shown
+        .split_once('e')
+        .map_or((shown, None), |(m, e)| (m, Some(e)));
+    let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len());
+    match exponent {
+        Some(_) => (format!("{v:.decimals$e}"), format!("{q:.decimals$e}")),
+        None => (format!("{v:.decimals$}"), format!("{q:.decimals$}")),
+    }
+}
+
 #[test]
 fn every_quoted_figure_is_what_its_summary_says() {
     let mut checked = 0;
@@ -173,12 +254,10 @@ fn every_quoted_figure_is_what_its_summary_says() {
     for document in documents() {
         for quote in quotes(&document) {
             checked += 1;
-            let shown = quote.quoted.replace('−', "-");
-            let decimals = shown.split_once('.').map_or(0, |(_, d)| d.len());
+            let shown = quote.quoted.replace('−', "-").replace(',', "");
             let verdict = match (value(&quote), shown.parse::<f64>()) {
                 (Ok(v), Ok(q)) => {
-                    let rounded = format!("{v:.decimals$}");
-                    let quoted = format!("{q:.decimals$}");
+                    let (rounded, quoted) = rounded_as_quoted(v, q, &shown);
                     (rounded != quoted).then(|| format!("quoted {shown}, the file says {rounded}"))
                 }
                 (Err(e), _) => Some(e),
@@ -216,4 +295,47 @@ fn a_stale_figure_is_caught() {
     assert_eq!(quotes[0].quoted, "21");
     assert_eq!(value(&quotes[0]).unwrap(), 20.0, "the refit walks 20 steps");
     std::fs::remove_file(&scratch).unwrap();
+}
+
+#[test]
+fn plain_text_exponents_and_thousands_are_read() {
+    let dir = std::env::temp_dir();
+    let id = std::process::id();
+    let summary = dir.join(format!("quoted-{id}.txt"));
+    std::fs::write(
+        &summary,
+        "flash   122412 bytes   119.5 KiB\nram  19404 bytes\n  largest |u|  8.851e-13 over 20000.\n",
+    )
+    .unwrap();
+    let s = summary.display();
+    let scratch = dir.join(format!("quoted-{id}.md"));
+    std::fs::write(
+        &scratch,
+        format!(
+            "122,412<!-- fig {s} \"flash\" 1 --> B, 119.5<!-- fig {s} \"flash\" 2 --> KiB, \
+             size 19,404<!-- fig {s} \"ram\" 1 -->, 8.9e-13<!-- fig {s} \"ram\" \"|u|\" 1 -->, \
+             20,000<!-- fig {s} \"|u|\" 2 -->, 9.9e-13<!-- fig {s} \"|u|\" 1 -->\n"
+        ),
+    )
+    .unwrap();
+    let quotes = quotes(&scratch);
+    let shown: Vec<&str> = quotes.iter().map(|q| q.quoted.as_str()).collect();
+    assert_eq!(
+        shown,
+        ["122,412", "119.5", "19,404", "8.9e-13", "20,000", "9.9e-13"]
+    );
+    let values: Vec<f64> = quotes.iter().map(|q| value(q).unwrap()).collect();
+    assert_eq!(
+        values,
+        [122412.0, 119.5, 19404.0, 8.851e-13, 20000.0, 8.851e-13]
+    );
+    let agree = |i: usize| {
+        let shown = quotes[i].quoted.replace(',', "");
+        let (a, b) = rounded_as_quoted(values[i], shown.parse().unwrap(), &shown);
+        a == b
+    };
+    assert!((0..5).all(agree), "the first five quotes are right");
+    assert!(!agree(5), "8.851e-13 is not 9.9e-13");
+    std::fs::remove_file(&scratch).unwrap();
+    std::fs::remove_file(&summary).unwrap();
 }
