@@ -24,11 +24,18 @@
 //!   α = −(λ² + 8λ − (λ + 4)√(λ² + 8λ))/8, β = (λ² + 4λ − λ√(λ² + 8λ))/4. The unit tests
 //!   check them against the Riccati recursion iterated to convergence.
 //! - [`EstimatorKind::ModelBased`]: the same filter whose prediction adds the acceleration
-//!   a the walking controller's model predicts for the torques it returned last tick,
-//!   θ⁻ = θ̂ + Tθ̇̂ + ½T²a, θ̇⁻ = θ̇̂ + Ta, with the same correction; σ_a is then the model's
-//!   error, not the motion's acceleration, so it is much smaller and so is the noise. A tick
-//!   with no prediction (held torques, limits that changed the torques, the supervisor's
-//!   damping, a missed frame) predicts with a = 0 and corrects with the α–β gains.
+//!   a the walking controller's model predicts for the torques it returned last tick, and
+//!   a third state, the model's acceleration error d (a random walk of σ_j per √s):
+//!   θ⁻ = θ̂ + Tθ̇̂ + ½T²(a + d̂), θ̇⁻ = θ̇̂ + T(a + d̂), d⁻ = d̂, corrected by the residual
+//!   with the steady-state Kalman gains (α, β/T, γ/T²) of that three-state model (the
+//!   Riccati recursion iterated at set-up). σ_a is then the model's fast error, not the
+//!   motion's acceleration, so it is much smaller and so is the noise; d̂ takes up what a
+//!   model with the wrong masses gets wrong for a whole step (with d fixed at zero, σ_j = 0,
+//!   a 10 % mass error biased the swing knee's rate by 0.07 rad/s, and the swing foot landed
+//!   heel first). The default leaves d out (σ_j = 0, the closed-form gains): the measured
+//!   trade is in the default's own documentation. A tick with no prediction (held torques, limits that changed the torques,
+//!   the supervisor's damping, a missed frame) predicts with a = 0 and corrects with the
+//!   α–β gains, d̂ kept.
 //!
 //! At a touchdown the loop replaces the rates with the impact map's
 //! ([`RateEstimator::set_rates`]). The map cannot know when within the last period the
@@ -88,9 +95,12 @@ pub struct EstimatorParameters {
     /// σ_a of the α–β filter, rad/s²: the size of the joints' accelerations it does not
     /// know.
     pub acceleration_noise: f64,
-    /// σ_a of the model-based filter, rad/s²: the error of the model's predicted
-    /// accelerations.
+    /// σ_a of the model-based filter, rad/s²: the white part of the error of the model's
+    /// predicted accelerations.
     pub model_acceleration_noise: f64,
+    /// σ_j of the model-based filter, rad/s³ (per √s): how fast the model's acceleration
+    /// error drifts; 0 leaves it out (a two-state filter).
+    pub model_error_drift: f64,
 }
 
 impl EstimatorParameters {
@@ -100,16 +110,18 @@ impl EstimatorParameters {
         angle_noise: 0.0,
         acceleration_noise: 0.0,
         model_acceleration_noise: 0.0,
+        model_error_drift: 0.0,
     };
 
-    /// σ_θ finite and not negative, both σ_a finite and positive.
+    /// σ_θ and σ_j finite and not negative, both σ_a finite and positive.
     pub fn validate(&self) -> Result<(), ParameterError> {
         ParameterError::require_non_negative("estimator.angle_noise", self.angle_noise)?;
         ParameterError::require_positive("estimator.acceleration_noise", self.acceleration_noise)?;
         ParameterError::require_positive(
             "estimator.model_acceleration_noise",
             self.model_acceleration_noise,
-        )
+        )?;
+        ParameterError::require_non_negative("estimator.model_error_drift", self.model_error_drift)
     }
 }
 
@@ -130,9 +142,19 @@ impl Default for EstimatorParameters {
             angle_noise: 0.0,
             acceleration_noise: 10.0,
             model_acceleration_noise: 2.0,
+            model_error_drift: MODEL_ERROR_DRIFT,
         }
     }
 }
+
+/// σ_j of the default model-based filter, rad/s³.
+///
+/// Zero: the two-state filter. Measured on the main job's walk (4096 counts): σ_j = 10 took
+/// the swing knee's rate bias under a 10 % mass error from 0.065 to about 0.01 rad/s but the
+/// walk still fell at its first step, and σ_j = 50 let the rate noise through (the nominal
+/// walk with no torque bound fell in its fifth step). The option stays for models known to
+/// be wrong by a slowly varying acceleration.
+const MODEL_ERROR_DRIFT: f64 = 0.0;
 
 /// How many σ of the angle measurement the filtered angle may stray from the counts before
 /// the track is taken back to them: 50σ is 14 quanta of a noiseless encoder (21 mrad at 4096
@@ -172,6 +194,102 @@ impl FilterGains {
     }
 }
 
+/// The steady-state gains of one joint's model-based filter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelGains {
+    /// α, the angle's gain.
+    pub alpha: f64,
+    /// β, the rate's gain times T.
+    pub beta: f64,
+    /// γ, the acceleration error's gain times T² (0 without drift).
+    pub gamma: f64,
+}
+
+impl ModelGains {
+    /// All zero.
+    const ZERO: Self = Self {
+        alpha: 0.0,
+        beta: 0.0,
+        gamma: 0.0,
+    };
+
+    /// The most Riccati steps [`Self::steady_state`] takes: the gains converge in a few
+    /// thousand at the defaults (2,000 at σ_j = 10 rad/s³, 600 at 50); a cap keeps set-up
+    /// bounded whatever the parameters, and the recursion's gains are stabilising from its
+    /// first steps on.
+    const MAX_RICCATI_STEPS: u32 = 100_000;
+
+    /// The steady-state Kalman gains of (θ, θ̇, d) with white acceleration noise `sigma_a`
+    /// per sample, d a random walk of `sigma_j` per √s, angle noise `sigma_m`, sampled every
+    /// `period`. Without drift the two-state closed form ([`FilterGains::steady_state`]);
+    /// with it the Riccati recursion, iterated until the gains stop changing.
+    #[must_use]
+    pub fn steady_state(sigma_a: f64, sigma_j: f64, sigma_m: f64, period: f64) -> Self {
+        if sigma_j <= 0.0 {
+            let FilterGains { alpha, beta } = FilterGains::steady_state(sigma_a, sigma_m, period);
+            return Self {
+                alpha,
+                beta,
+                gamma: 0.0,
+            };
+        }
+        let t = period;
+        let f = [[1.0, t, 0.5 * t * t], [0.0, 1.0, t], [0.0, 0.0, 1.0]];
+        let g = [0.5 * t * t, t, 0.0];
+        let r = sigma_m * sigma_m;
+        let mut q = [[0.0; 3]; 3];
+        for (i, row) in q.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = g[i] * g[j] * sigma_a * sigma_a;
+            }
+        }
+        q[2][2] += sigma_j * sigma_j * t;
+        let mut p = [[0.0; 3]; 3];
+        p[0][0] = r;
+        let mut k = [0.0; 3];
+        for _ in 0..Self::MAX_RICCATI_STEPS {
+            // P⁻ = F P Fᵀ + Q.
+            let mut fp = [[0.0; 3]; 3];
+            for (i, row) in fp.iter_mut().enumerate() {
+                for (j, v) in row.iter_mut().enumerate() {
+                    *v = (0..3).map(|m| f[i][m] * p[m][j]).sum();
+                }
+            }
+            let mut predicted = q;
+            for (i, row) in predicted.iter_mut().enumerate() {
+                for (j, v) in row.iter_mut().enumerate() {
+                    *v += (0..3).map(|m| fp[i][m] * f[j][m]).sum::<f64>();
+                }
+            }
+            // K = P⁻Hᵀ/(HP⁻Hᵀ + R), H = (1, 0, 0); P = (I − KH)P⁻.
+            let s = predicted[0][0] + r;
+            let next = [
+                predicted[0][0] / s,
+                predicted[1][0] / s,
+                predicted[2][0] / s,
+            ];
+            for (i, row) in p.iter_mut().enumerate() {
+                for (j, v) in row.iter_mut().enumerate() {
+                    *v = predicted[i][j] - next[i] * predicted[0][j];
+                }
+            }
+            let settled = next
+                .iter()
+                .zip(k)
+                .all(|(now, before)| (now - before).abs() <= 1e-13 * now.abs());
+            k = next;
+            if settled {
+                break;
+            }
+        }
+        Self {
+            alpha: k[0],
+            beta: k[1] * t,
+            gamma: k[2] * t * t,
+        }
+    }
+}
+
 /// σ_m of `motor`'s angle: its quantisation Δ/√12 and `angle_noise` together.
 #[must_use]
 pub fn angle_sigma(sensors: &SensorConfig, motor: Motor, angle_noise: f64) -> f64 {
@@ -187,9 +305,11 @@ pub struct RateEstimator {
     /// The α–β gains, per motor (its counts per revolution set σ_m).
     gains: [FilterGains; MOTORS],
     /// The model-based filter's gains, per motor.
-    model_gains: [FilterGains; MOTORS],
+    model_gains: [ModelGains; MOTORS],
     angle: MotorTorques,
     rate: MotorTorques,
+    /// The model-based filter's estimate of the model's acceleration error, rad/s².
+    model_error: MotorTorques,
     /// Per motor, how far the track may stray from the counts before it is taken back to
     /// them, rad.
     gate: MotorTorques,
@@ -203,9 +323,10 @@ impl RateEstimator {
         kind: EstimatorKind::FiniteDifference,
         period: 0.0,
         gains: [FilterGains::ZERO; MOTORS],
-        model_gains: [FilterGains::ZERO; MOTORS],
+        model_gains: [ModelGains::ZERO; MOTORS],
         angle: [0.0; MOTORS],
         rate: [0.0; MOTORS],
+        model_error: [0.0; MOTORS],
         gate: [0.0; MOTORS],
         updates: 0,
     };
@@ -228,7 +349,12 @@ impl RateEstimator {
                 FilterGains::steady_state(parameters.acceleration_noise, sigma(m), period)
             }),
             model_gains: Motor::ALL.map(|m| {
-                FilterGains::steady_state(parameters.model_acceleration_noise, sigma(m), period)
+                ModelGains::steady_state(
+                    parameters.model_acceleration_noise,
+                    parameters.model_error_drift,
+                    sigma(m),
+                    period,
+                )
             }),
             gate: Motor::ALL.map(|m| TRACK_GATE * sigma(m)),
             ..Self::UNSET
@@ -249,7 +375,7 @@ impl RateEstimator {
 
     /// The model-based filter's gains of each motor.
     #[must_use]
-    pub fn model_gains(&self) -> &[FilterGains; MOTORS] {
+    pub fn model_gains(&self) -> &[ModelGains; MOTORS] {
         &self.model_gains
     }
 
@@ -257,6 +383,7 @@ impl RateEstimator {
     pub fn reset(&mut self) {
         self.updates = 0;
         self.rate = [0.0; MOTORS];
+        self.model_error = [0.0; MOTORS];
     }
 
     /// Takes the angles measured `elapsed` s after the last update (a period on every tick,
@@ -306,33 +433,40 @@ impl RateEstimator {
 
     /// One predict–correct step of every joint's filter.
     fn filter(&mut self, angles: &MotorTorques, t: f64, acceleration: Option<&MotorTorques>) {
-        let (gains, acceleration) = match acceleration {
-            Some(a) => (&self.model_gains, *a),
-            None => (&self.gains, [0.0; MOTORS]),
-        };
-        for (((((angle, rate), measured), gain), a), gate) in self
-            .angle
-            .iter_mut()
-            .zip(self.rate.iter_mut())
-            .zip(angles)
-            .zip(gains)
-            .zip(acceleration)
-            .zip(self.gate)
-        {
-            let predicted_angle = *angle + t * *rate + 0.5 * t * t * a;
-            let predicted_rate = *rate + t * a;
+        // β/t: after a missed frame the residual is spread over the longer time. Never over
+        // less than a period: a frame a few microseconds after the last (a contact interrupt
+        // just before a tick) tells the rate nothing its quantum does not, and the
+        // steady-state gain is the Kalman gain of an interval of at least a period.
+        let spread = t.max(self.period);
+        for motor in 0..MOTORS {
+            let (gains, a) = match acceleration {
+                Some(a) => (self.model_gains[motor], a[motor] + self.model_error[motor]),
+                None => {
+                    let FilterGains { alpha, beta } = self.gains[motor];
+                    let gains = ModelGains {
+                        alpha,
+                        beta,
+                        gamma: 0.0,
+                    };
+                    (gains, 0.0)
+                }
+            };
+            let (angle, rate) = (self.angle[motor], self.rate[motor]);
+            let measured = angles[motor];
+            let predicted_angle = angle + t * rate + 0.5 * t * t * a;
             let residual = measured - predicted_angle;
-            *angle = predicted_angle + gain.alpha * residual;
-            // A NaN track is taken back too.
-            let within = (*angle - measured).abs() <= gate;
+            let mut filtered = predicted_angle + gains.alpha * residual;
+            let mut model_error =
+                self.model_error[motor] + gains.gamma / (spread * spread) * residual;
+            // A NaN track is taken back too, and its error estimate with it.
+            let within = (filtered - measured).abs() <= self.gate[motor];
             if !within {
-                *angle = *measured;
+                filtered = measured;
+                model_error = 0.0;
             }
-            // β/t: after a missed frame the residual is spread over the longer time. Never
-            // over less than a period: a frame a few microseconds after the last (a contact
-            // interrupt just before a tick) tells the rate nothing its quantum does not, and
-            // the steady-state gain is the Kalman gain of an interval of at least a period.
-            *rate = predicted_rate + gain.beta / t.max(self.period) * residual;
+            self.angle[motor] = filtered;
+            self.rate[motor] = rate + t * a + gains.beta / spread * residual;
+            self.model_error[motor] = model_error;
         }
     }
 
@@ -341,12 +475,16 @@ impl RateEstimator {
     pub fn start(&mut self, angles: &MotorTorques, rates: &MotorTorques) {
         self.angle = *angles;
         self.rate = *rates;
+        self.model_error = [0.0; MOTORS];
         self.updates = 2;
     }
 
-    /// Replaces the rates (the impact map at a touchdown; the angles do not jump).
+    /// Replaces the rates (the impact map at a touchdown; the angles do not jump) and
+    /// forgets the model's error: the legs have swapped roles, and a joint's error in one
+    /// step says little about the next.
     pub fn set_rates(&mut self, rates: &MotorTorques) {
         self.rate = *rates;
+        self.model_error = [0.0; MOTORS];
     }
 
     /// The current rates, rad/s, per motor.
@@ -359,6 +497,13 @@ impl RateEstimator {
     #[must_use]
     pub fn angles(&self) -> &MotorTorques {
         &self.angle
+    }
+
+    /// The model-based filter's estimate of the model's acceleration error, rad/s², per
+    /// motor (zero for the other estimators).
+    #[must_use]
+    pub fn model_error(&self) -> &MotorTorques {
+        &self.model_error
     }
 }
 
@@ -612,6 +757,58 @@ mod tests {
         assert_eq!(e.update(&[0.3; MOTORS], T, None), [0.0; MOTORS]);
     }
 
+    /// A joint whose true acceleration is the model's plus a constant error `d`, sampled
+    /// without noise: returns the final rate error and the filter's estimate of `d`.
+    fn track_a_constant_model_error(drift: f64, d: f64) -> (f64, f64) {
+        let parameters = EstimatorParameters {
+            kind: EstimatorKind::ModelBased,
+            model_error_drift: drift,
+            ..EstimatorParameters::default()
+        };
+        let mut e = RateEstimator::new(&parameters, &SensorConfig::default(), T).unwrap();
+        let model = [1.5; MOTORS];
+        let (mut angle, mut rate) = (0.2, 0.5);
+        e.start(&[angle; MOTORS], &[rate; MOTORS]);
+        for _ in 0..20_000 {
+            let a = model[0] + d;
+            angle += T * rate + 0.5 * T * T * a;
+            rate += T * a;
+            e.update(&[angle; MOTORS], T, Some(&model));
+        }
+        (e.rates()[0] - rate, e.model_error()[0])
+    }
+
+    #[test]
+    fn the_model_error_state_takes_up_a_constant_acceleration_error_the_two_state_filter_cannot() {
+        let d = 3.0;
+        let (two_state, none) = track_a_constant_model_error(0.0, d);
+        assert_eq!(none, 0.0);
+        assert!(two_state.abs() > 1e-3, "{two_state}");
+        let (three_state, estimated) = track_a_constant_model_error(10.0, d);
+        assert!(three_state.abs() < 1e-9, "{three_state}");
+        assert!((estimated - d).abs() < 1e-6, "{estimated}");
+    }
+
+    #[test]
+    fn the_three_state_gains_tend_to_the_two_state_closed_form_as_the_drift_vanishes() {
+        let sigma_m = TAU_4096 / 12f64.sqrt();
+        for sigma_a in [0.5, 2.0, 10.0] {
+            let closed = FilterGains::steady_state(sigma_a, sigma_m, T);
+            let exact = ModelGains::steady_state(sigma_a, 0.0, sigma_m, T);
+            assert_eq!(
+                (exact.alpha, exact.beta, exact.gamma),
+                (closed.alpha, closed.beta, 0.0)
+            );
+            let iterated = ModelGains::steady_state(sigma_a, 1e-6, sigma_m, T);
+            assert!(
+                (iterated.alpha - closed.alpha).abs() < 1e-3 * closed.alpha
+                    && (iterated.beta - closed.beta).abs() < 1e-3 * closed.beta
+                    && iterated.gamma > 0.0,
+                "σ_a {sigma_a}: {iterated:?} vs {closed:?}"
+            );
+        }
+    }
+
     #[test]
     fn impossible_noise_parameters_are_rejected_by_name() {
         let sensors = SensorConfig::default();
@@ -628,6 +825,10 @@ mod tests {
         assert_eq!(
             rejected(|p| p.model_acceleration_noise = f64::NAN),
             "estimator.model_acceleration_noise"
+        );
+        assert_eq!(
+            rejected(|p| p.model_error_drift = -1.0),
+            "estimator.model_error_drift"
         );
     }
 }

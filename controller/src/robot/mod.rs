@@ -117,7 +117,7 @@ pub use contact::{
     ContactMonitor, FootReading, SensorHealth, SwingFoot, Touchdown, TouchdownParameters,
     TouchdownSource,
 };
-pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, RateEstimator};
+pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, ModelGains, RateEstimator};
 pub use motors::{Leg, LegJoint, MOTORS, Motor, MotorTorques, to_joints, to_motors};
 pub use sensors::{
     ContactSensing, Direction, FootContact, FrameError, FrameField, Imu, RateSource, Reading,

@@ -63,9 +63,9 @@ impl SafetyCause {
 impl fmt::Display for SafetyCause {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::TorsoPitch { pitch } => write!(f, "torso pitch {pitch} rad beyond its limit"),
-            Self::HipHeight { height } => write!(f, "hip {height} m above the stance sole"),
-            Self::FootRoll { roll } => write!(f, "stance foot rolled {roll} rad"),
+            Self::TorsoPitch { pitch } => write!(f, "torso pitch {pitch:.4} rad beyond its limit"),
+            Self::HipHeight { height } => write!(f, "hip {height:.4} m above the stance sole"),
+            Self::FootRoll { roll } => write!(f, "stance foot rolled {roll:.4} rad"),
             Self::SustainedHold { ticks } => {
                 write!(f, "no solved CLF-CBF-QP for {ticks} consecutive ticks")
             }

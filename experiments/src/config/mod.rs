@@ -991,6 +991,7 @@ fn robot_name(name: &'static str) -> &'static str {
         "estimator.angle_noise" => "sensors.angle_noise",
         "estimator.acceleration_noise" => "robot.acceleration_noise",
         "estimator.model_acceleration_noise" => "robot.model_acceleration_noise",
+        "estimator.model_error_drift" => "robot.model_error_drift",
         "touchdown.phase_gate" => "robot.phase_gate",
         "touchdown.landing_tolerance" => "robot.landing_tolerance",
         "supervisor.pitch_limit" => "robot.pitch_limit",

@@ -59,6 +59,8 @@ pub struct RobotSection {
     pub acceleration_noise: f64,
     /// σ_a of the model-based filter, rad/s².
     pub model_acceleration_noise: f64,
+    /// σ_j of the model-based filter's model error, rad/s³ (0: no model error state).
+    pub model_error_drift: f64,
     /// `on-gait` or `at-rest`.
     pub start_rates: StartName,
     /// Touchdowns count from this fraction of the nominal step time on.
@@ -200,6 +202,7 @@ impl RobotSection {
             },
             acceleration_noise: p.estimator.acceleration_noise,
             model_acceleration_noise: p.estimator.model_acceleration_noise,
+            model_error_drift: p.estimator.model_error_drift,
             start_rates: match p.start_rates {
                 StartRates::AtRest => StartName::AtRest,
                 StartRates::OnGait => StartName::OnGait,
@@ -280,6 +283,7 @@ pub fn interface(robot: &RobotSection, sensors: &SensorsSection, rate: f64) -> I
     };
     p.estimator.acceleration_noise = robot.acceleration_noise;
     p.estimator.model_acceleration_noise = robot.model_acceleration_noise;
+    p.estimator.model_error_drift = robot.model_error_drift;
     p.estimator.angle_noise = sensors.angle_noise;
     p.start_rates = match robot.start_rates {
         StartName::AtRest => StartRates::AtRest,

@@ -52,22 +52,43 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     example::write_into(&no_cbf, &mut files, false)?;
     wrote(&files.finish().map_err(RunError::from)?, dir.path());
     example::write(&gamma10, &out.join("gamma10"), false)?;
-    // The walks, each from the command a user would type (`walk --config FILE [--no-cbf]`).
-    let walks: [(&str, Option<&str>); 4] = [
-        ("refit", None),
-        ("thesis", Some("gaits/thesis.toml")),
-        ("thesis_retuned", Some("configs/thesis_retuned.toml")),
+    // The walks, each from the command a user would type (`walk --config FILE [--no-cbf]`);
+    // the sensing variants of the main job only with their barriers.
+    let walks: [(&str, Option<&str>, &[bool]); 7] = [
+        ("refit", None, &[true, false]),
+        (
+            "refit, 1024-count encoders",
+            Some("configs/encoders_1024.toml"),
+            &[true],
+        ),
+        (
+            "refit, the left heel's sensor dead",
+            Some("configs/dead_heel.toml"),
+            &[true],
+        ),
+        (
+            "refit, the plant's own state",
+            Some("configs/privileged.toml"),
+            &[true],
+        ),
+        ("thesis", Some("gaits/thesis.toml"), &[true, false]),
+        (
+            "thesis_retuned",
+            Some("configs/thesis_retuned.toml"),
+            &[true, false],
+        ),
         (
             "thesis_geometry_retuned",
             Some("configs/thesis_geometry_retuned.toml"),
+            &[true, false],
         ),
     ];
-    for (name, file) in walks {
+    for (name, file, barrier_settings) in walks {
         let files = ConfigArgs {
             config: file.map(PathBuf::from),
             ..ConfigArgs::default()
         };
-        for barriers in [true, false] {
+        for &barriers in barrier_settings {
             let mut settings = walk_settings(&files)?;
             if !barriers {
                 settings = settings.without_barriers();

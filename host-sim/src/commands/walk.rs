@@ -85,6 +85,12 @@ pub fn report(run: &WalkRun, tail: &str) {
         plural(s.steps_requested, "step"),
         s.duration_s
     );
+    if let Some(stop) = s.robot.as_ref().and_then(|r| r.safety_stop.as_ref()) {
+        println!(
+            "the supervisor stopped the walk at {:.3} s: {}",
+            stop.t_s, stop.description
+        );
+    }
     match run.trajectory.outcome {
         Outcome::Failed(failure) => println!("failure: {failure}"),
         Outcome::Completed => {

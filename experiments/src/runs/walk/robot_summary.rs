@@ -133,10 +133,24 @@ pub struct RobotSummary {
     pub spurious_touchdowns: usize,
     /// The supervisor's state at the end (`walking`, `safe_damping`, `motors_off`, …).
     pub supervisor_at_end: &'static str,
+    /// The first time the supervisor stopped the walk, and why (null if it never did).
+    pub safety_stop: Option<SafetyStop>,
     /// Ticks on which the saturation acted on some motor.
     pub saturated_ticks: usize,
     /// Ticks on which the rate limit acted on some motor.
     pub rate_limited_ticks: usize,
+}
+
+/// The tick on which the supervisor left walking for safe damping.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SafetyStop {
+    /// s.
+    pub t_s: f64,
+    /// The cause's stable name (`torso_pitch`, `hip_height`, `foot_roll`, `sustained_hold`,
+    /// `watchdog`).
+    pub cause: &'static str,
+    /// The cause with its measured value.
+    pub description: String,
 }
 
 /// The touchdown source's stable name.
@@ -194,6 +208,16 @@ pub(super) fn summarise(
         .find_map(|t| t.robot.map(|r| r.output.diagnostics.supervisor))
         .unwrap_or(SupervisorState::Starting)
         .name();
+    let safety_stop = ticks
+        .iter()
+        .find_map(|t| match t.robot?.output.diagnostics.supervisor {
+            SupervisorState::SafeDamping { cause } => Some(SafetyStop {
+                t_s: t.t,
+                cause: cause.name(),
+                description: cause.to_string(),
+            }),
+            _ => None,
+        });
     let (touchdowns, missed, spurious) = touchdowns(model, trajectory, ticks, rate);
     RobotSummary {
         encoder_counts_per_revolution: robot.parameters.sensors.counts_per_revolution[0],
@@ -205,6 +229,7 @@ pub(super) fn summarise(
         missed_touchdowns: missed,
         spurious_touchdowns: spurious,
         supervisor_at_end,
+        safety_stop,
         saturated_ticks,
         rate_limited_ticks,
     }

@@ -25,7 +25,7 @@ use crate::runs::sweep::SweepRun;
 use crate::thesis::{self, Change};
 
 /// The schema's name and version, the first field of every `summary.json`.
-pub const SCHEMA: &str = "host-sim walk summary, version 2 (docs/summary.md)";
+pub const SCHEMA: &str = "host-sim walk summary, version 3 (docs/summary.md)";
 
 /// One value per joint, by the joints' keys.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
