@@ -335,13 +335,10 @@ fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     let spreads = c.instructions().unwrap();
     assert!(spreads.iter().all(|s| s.median > 0), "{spreads:?}");
     let summary = serde_json::to_value(&run.walk.summary).unwrap();
-    assert_eq!(summary["max_torque_deviation_vs_host"], 0.0);
-    assert_eq!(summary["frames_rejected"], 0);
-    assert!(
-        summary["firmware"]["instructions"]["tick"]["max"]
-            .as_u64()
-            .unwrap()
-            > 0
-    );
+    let hil = &summary["hil"];
+    assert_eq!(hil["max_torque_deviation_vs_host_nm"], 0.0);
+    assert_eq!(hil["frames_rejected_by_firmware"], 0);
+    assert_eq!(hil["replies_rejected_by_host"], 0);
+    assert!(hil["instructions"]["tick"]["max"].as_u64().unwrap() > 0);
     println!("{}", experiments::runs::hil::cost_table(c));
 }
