@@ -37,6 +37,8 @@ pub struct EstimatorRow {
     pub steps_completed: usize,
     /// The failure's kind, if it fell.
     pub failure: Option<&'static str>,
+    /// Ticks the rate error was compared on (the loop walking): few when it fell early.
+    pub ticks_compared: usize,
     /// Root-mean-square rate error over every motor and tick the loop walked, rad/s.
     pub rate_rms: f64,
     /// The same leaving out each impact's first 20 ms, rad/s.
@@ -93,6 +95,7 @@ pub fn run(base: &WalkSettings) -> Result<Vec<EstimatorRow>, RunError> {
                     Outcome::Failed(f) => Some(f.kind.name()),
                     Outcome::Completed => None,
                 },
+                ticks_compared: errors.ticks_compared,
                 rate_rms: errors.rms_all_rad_per_s,
                 rate_rms_between_impacts: errors.rms_between_impacts_rad_per_s,
                 rate_max: errors.max_all_rad_per_s,
@@ -105,18 +108,19 @@ pub fn run(base: &WalkSettings) -> Result<Vec<EstimatorRow>, RunError> {
 #[must_use]
 pub fn csv(rows: &[EstimatorRow]) -> String {
     let mut out = String::from(
-        "estimator,counts,angle_noise_rad,steps_requested,steps_completed,failure,rate_rms_radps,rate_rms_between_impacts_radps,rate_max_radps\n",
+        "estimator,counts,angle_noise_rad,steps_requested,steps_completed,failure,ticks_compared,rate_rms_radps,rate_rms_between_impacts_radps,rate_max_radps\n",
     );
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{:.6},{:.6},{:.6}",
+            "{},{},{},{},{},{},{},{:.6},{:.6},{:.6}",
             r.estimator,
             r.counts,
             r.angle_noise,
             r.steps_requested,
             r.steps_completed,
             r.failure.unwrap_or(""),
+            r.ticks_compared,
             r.rate_rms,
             r.rate_rms_between_impacts,
             r.rate_max

@@ -54,7 +54,7 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     example::write(&gamma10, &out.join("gamma10"), false)?;
     // The walks, each from the command a user would type (`walk --config FILE [--no-cbf]`);
     // the sensing variants of the main job only with their barriers.
-    let walks: [(&str, Option<&str>, &[bool]); 7] = [
+    let walks: [(&str, Option<&str>, &[bool]); 8] = [
         ("refit", None, &[true, false]),
         (
             "refit, 1024-count encoders",
@@ -64,6 +64,11 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
         (
             "refit, the left heel's sensor dead",
             Some("configs/dead_heel.toml"),
+            &[true],
+        ),
+        (
+            "refit, the left foot's sensors dead",
+            Some("configs/dead_foot.toml"),
             &[true],
         ),
         (

@@ -77,6 +77,9 @@ pub struct LoopStatuses {
 pub struct RateErrors {
     /// The estimator (`model_based`, `alpha_beta`, `finite_difference`, or `measured`).
     pub estimator: &'static str,
+    /// The ticks compared (the loop walking, with a plant sample to compare with): the
+    /// figures below are over these, so a walk that fell early has few.
+    pub ticks_compared: usize,
     /// Root-mean-square error per motor, rad/s.
     pub rms_rad_per_s: MotorValues,
     /// Largest error per motor, rad/s.
@@ -100,7 +103,9 @@ pub struct TouchdownRecord {
     /// The tick the loop detected it, s.
     pub detected_s: f64,
     /// Detection after the impact, in control periods (the first tick after an impact
-    /// inside a period is less than one).
+    /// inside a period is less than one; negative: declared before it, as a kinematic
+    /// touchdown may be). The detection nearest the impact (within half the time to the
+    /// impacts either side) is its.
     pub delay_ticks: f64,
     /// How the loop saw it: `contact`, `kinematic`, `weight_transfer`.
     pub source: &'static str,
@@ -125,7 +130,7 @@ pub struct RobotSummary {
     /// One per plant impact, with the loop's detection (impacts it did not detect before the
     /// next one, or the end, are in `missed_touchdowns`).
     pub touchdowns: Vec<TouchdownRecord>,
-    /// The largest delay of a detected touchdown, control periods (null with none).
+    /// The largest |delay| of a detected touchdown, control periods (null with none).
     pub max_touchdown_delay_ticks: Option<f64>,
     /// Impacts the loop did not detect.
     pub missed_touchdowns: usize,
@@ -224,7 +229,10 @@ pub(super) fn summarise(
         statuses,
         frames_rejected,
         rate_error: rate_errors(robot, trajectory, ticks, rate),
-        max_touchdown_delay_ticks: touchdowns.iter().map(|t| t.delay_ticks).reduce(f64::max),
+        max_touchdown_delay_ticks: touchdowns
+            .iter()
+            .map(|t| t.delay_ticks.abs())
+            .reduce(f64::max),
         touchdowns,
         missed_touchdowns: missed,
         spurious_touchdowns: spurious,
@@ -282,6 +290,7 @@ fn rate_errors(
     };
     RateErrors {
         estimator,
+        ticks_compared: n,
         rms_rad_per_s: MotorValues::new(sum.map(|s| rms(s, n))),
         max_rad_per_s: MotorValues::new(max),
         rms_all_rad_per_s: rms(sum.iter().sum(), n * MOTORS),
@@ -310,12 +319,28 @@ fn touchdowns(
     let mut used = vec![false; detections.len()];
     let mut records = Vec::new();
     let mut missed = 0;
+    // A detection belongs to the impact nearest it: a contact sees an impact after it, a
+    // kinematic touchdown (the sole's crossing predicted within the coming period) may be
+    // declared before it.
+    let midpoint = |k: usize| {
+        let (a, b) = (&trajectory.impacts[k - 1], &trajectory.impacts[k]);
+        0.5 * (a.t + b.t)
+    };
     for (k, impact) in trajectory.impacts.iter().enumerate() {
-        let next = trajectory.impacts.get(k + 1).map_or(f64::INFINITY, |i| i.t);
+        let from = if k == 0 {
+            f64::NEG_INFINITY
+        } else {
+            midpoint(k)
+        };
+        let until = if k + 1 < trajectory.impacts.len() {
+            midpoint(k + 1)
+        } else {
+            f64::INFINITY
+        };
         let found = detections
             .iter()
             .enumerate()
-            .find(|(i, (t, _))| !used[*i] && *t >= impact.t - 1e-12 && *t < next);
+            .find(|(i, (t, _))| !used[*i] && *t >= from && *t < until);
         let Some((i, (t, detection))) = found else {
             // A walk that stops at its last step's impact ends before the loop's next frame.
             let ended_there = k + 1 == trajectory.impacts.len() && trajectory.end_time <= impact.t;
