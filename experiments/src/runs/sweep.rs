@@ -3,14 +3,13 @@
 //! torso, a step in the ground) and a torque bound, each run with the CLF-CBF-QP and the
 //! CLF-QP from the same draws, so the two columns differ only by the barriers.
 //!
-//! Owns the conditions, the jobs, the record of one run and the table. A run is one
+//! Owns the conditions, the jobs and the record of one run; the table is `sweep/table.rs`'s. A run is one
 //! [`super::walk::run`] with a [`Perturbation`]. Runs are independent: they go in parallel
 //! over the cores, each appended to `runs.jsonl` as it finishes, so a sweep that stops can
 //! be resumed (finished jobs are skipped), split with `--shard i/n` across machines, and its
 //! parts combined by [`merge`].
 
-use std::collections::{BTreeMap, BTreeSet};
-use std::fmt::Write as _;
+use std::collections::BTreeMap;
 use std::fs;
 use std::io::{BufRead, Write as _};
 use std::path::{Path, PathBuf};
@@ -19,7 +18,6 @@ use std::sync::Mutex;
 use controller::biped::BipedParameters;
 use controller::walking::ControlMode;
 use indicatif::{ProgressBar, ProgressStyle};
-use plotters::style::RGBColor;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -28,9 +26,13 @@ use serde::{Deserialize, Serialize};
 use super::walk::{self, Perturbation, WalkSettings};
 use crate::config::Config;
 use crate::error::RunError;
-use crate::output::{OutputDir, OutputError, RunFiles};
-use crate::plot::{BarGroup, PlotError, bar_chart};
+use crate::output::{OutputDir, OutputError};
 use plant::{GroundStep, Outcome, Push, Sensing};
+
+mod table;
+
+use table::write_table;
+pub use table::{TableRow, table};
 
 /// The record file inside a sweep directory, one JSON object per finished run.
 pub const RUNS_FILE: &str = "runs.jsonl";
@@ -1017,202 +1019,4 @@ pub fn merge(parts: &[PathBuf], dir: &OutputDir) -> Result<MergeReport, RunError
         skipped_lines,
         written: files.finish()?,
     })
-}
-
-/// One row of the table: a condition, a controller, a bound.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
-pub struct TableRow {
-    /// Condition name.
-    pub condition: String,
-    /// "clf-cbf-qp" or "clf-qp".
-    pub controller: String,
-    /// Torque bound.
-    pub torque_bound: String,
-    /// Runs.
-    pub runs: usize,
-    /// Runs that walked every step.
-    pub completed: usize,
-    /// Failures by kind.
-    pub failures: BTreeMap<String, usize>,
-    /// Smallest margin of each CBF over all runs.
-    pub min_cbf_margin: BTreeMap<String, f64>,
-    /// Mean infeasible ticks per run.
-    pub mean_infeasible_ticks: f64,
-    /// Most infeasible ticks in one run.
-    pub max_infeasible_ticks: usize,
-}
-
-/// Groups `records` into table rows, in the order of `order` (then any other condition).
-#[must_use]
-pub fn table(records: &BTreeMap<String, RunRecord>, order: &[Condition]) -> Vec<TableRow> {
-    let mut rows: BTreeMap<(usize, String, String, String), TableRow> = BTreeMap::new();
-    let rank = |name: &str| {
-        order
-            .iter()
-            .position(|c| c.name() == name)
-            .unwrap_or(order.len())
-    };
-    for r in records.values() {
-        let key = (
-            rank(&r.condition),
-            r.condition.clone(),
-            r.torque_bound.clone(),
-            // CLF-CBF-QP first.
-            if r.controller == "clf-cbf-qp" {
-                "0".into()
-            } else {
-                "1".into()
-            },
-        );
-        let row = rows.entry(key).or_insert_with(|| TableRow {
-            condition: r.condition.clone(),
-            controller: r.controller.clone(),
-            torque_bound: r.torque_bound.clone(),
-            ..TableRow::default()
-        });
-        row.runs += 1;
-        if r.completed() {
-            row.completed += 1;
-        } else {
-            let kind = r
-                .failure
-                .clone()
-                .unwrap_or_else(|| "steps_not_reached".into());
-            let kind = kind.split(':').next().unwrap_or("").to_owned();
-            *row.failures.entry(kind).or_insert(0) += 1;
-        }
-        for (name, &margin) in &r.min_cbf_margin {
-            if margin.is_finite() {
-                let entry = row.min_cbf_margin.entry(name.clone()).or_insert(margin);
-                *entry = entry.min(margin);
-            }
-        }
-        row.mean_infeasible_ticks += r.infeasible_ticks as f64;
-        row.max_infeasible_ticks = row.max_infeasible_ticks.max(r.infeasible_ticks);
-    }
-    rows.into_values()
-        .map(|mut row| {
-            row.mean_infeasible_ticks /= row.runs.max(1) as f64;
-            row
-        })
-        .collect()
-}
-
-fn write_table(
-    files: &mut RunFiles,
-    records: &BTreeMap<String, RunRecord>,
-    order: &[Condition],
-) -> Result<(), RunError> {
-    let rows = table(records, order);
-    let barriers: BTreeSet<String> = rows
-        .iter()
-        .flat_map(|r| r.min_cbf_margin.keys().cloned())
-        .collect();
-    let mut csv = String::from(
-        "condition,controller,torque_bound,runs,completed,completed_fraction,failures,mean_infeasible_ticks,max_infeasible_ticks",
-    );
-    for b in &barriers {
-        let _ = write!(csv, ",min_margin_{b}");
-    }
-    csv.push('\n');
-    for row in &rows {
-        let failures: Vec<String> = row
-            .failures
-            .iter()
-            .map(|(kind, n)| format!("{kind}:{n}"))
-            .collect();
-        let _ = write!(
-            csv,
-            "{},{},{},{},{},{:.3},{},{:.2},{}",
-            row.condition,
-            row.controller,
-            row.torque_bound,
-            row.runs,
-            row.completed,
-            row.completed as f64 / row.runs.max(1) as f64,
-            failures.join(";"),
-            row.mean_infeasible_ticks,
-            row.max_infeasible_ticks
-        );
-        for b in &barriers {
-            match row.min_cbf_margin.get(b) {
-                Some(m) => {
-                    let _ = write!(csv, ",{m:.6}");
-                }
-                None => csv.push(','),
-            }
-        }
-        csv.push('\n');
-    }
-    files.write("table.csv", csv.as_bytes())?;
-    files.write("table.svg", figure(&rows)?.as_bytes())?;
-    Ok(())
-}
-
-/// Completion fraction per condition: one row per condition (named by its description),
-/// one bar per controller and torque bound.
-fn figure(rows: &[TableRow]) -> Result<String, PlotError> {
-    let mut conditions: Vec<&str> = Vec::new();
-    for row in rows {
-        if !conditions.contains(&row.condition.as_str()) {
-            conditions.push(&row.condition);
-        }
-    }
-    let labels: Vec<String> = conditions
-        .iter()
-        .map(|name| {
-            Condition::standard()
-                .iter()
-                .find(|c| c.name() == *name)
-                .map_or_else(|| (*name).to_owned(), Condition::description)
-        })
-        .collect();
-    let bounds: BTreeSet<&str> = rows.iter().map(|r| r.torque_bound.as_str()).collect();
-    let mut groups: Vec<(String, Vec<f64>, RGBColor, bool)> = Vec::new();
-    for (controller, name, color) in [
-        ("clf-cbf-qp", "CLF-CBF-QP", RGBColor(31, 78, 156)),
-        ("clf-qp", "CLF-QP", RGBColor(176, 65, 62)),
-    ] {
-        for bound in &bounds {
-            let values = conditions
-                .iter()
-                .map(|condition| {
-                    rows.iter()
-                        .find(|r| {
-                            r.condition == *condition
-                                && r.controller == controller
-                                && r.torque_bound == *bound
-                        })
-                        .map_or(f64::NAN, |r| r.completed as f64 / r.runs.max(1) as f64)
-                })
-                .collect();
-            let limited = *bound != "none";
-            let label = if limited {
-                format!("{name}, |u| ≤ {bound}")
-            } else {
-                format!("{name}, no torque bound")
-            };
-            groups.push((label, values, color, limited));
-        }
-    }
-    let runs = rows.iter().map(|r| r.runs).max().unwrap_or(0);
-    let bars: Vec<BarGroup<'_>> = groups
-        .iter()
-        .map(|(label, values, color, outline)| BarGroup {
-            label,
-            values,
-            color: *color,
-            outline: *outline,
-        })
-        .collect();
-    bar_chart(
-        &format!(
-            "Robustness sweep: fraction of {runs} {} per bar that walk every step",
-            if runs == 1 { "run" } else { "runs" }
-        ),
-        "fraction of runs walking every step",
-        &labels,
-        &bars,
-        1.0,
-    )
 }
