@@ -276,7 +276,7 @@ fn an_observer_is_told_each_part_as_it_begins_and_a_held_tick_stops_in_its_part(
     let mut seen = Recorder::default();
     let report = controller.update_observed(&good, &step, &mut seen);
     assert_eq!(report.status, TickStatus::Solved);
-    assert_eq!(seen.parts, Part::ALL);
+    assert_eq!(seen.parts, Part::WALKING);
     assert_eq!(seen.solves, 1);
     let mut bad = good;
     bad.q[index::SK] = f64::NAN;

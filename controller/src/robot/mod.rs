@@ -110,7 +110,9 @@ use crate::biped::{
     WalkingOutputs, index,
 };
 use crate::walking::tracking::StateTime;
-use crate::walking::{TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters};
+use crate::walking::{
+    Part, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
+};
 use crate::{ParameterError, SetupError};
 
 pub use contact::{
@@ -514,12 +516,14 @@ impl RobotLoop {
     }
 
     /// One control tick, its walking controller watched by `observer` (the host's Clarabel
-    /// cross-check, the firmware's per-part instruction counts).
+    /// cross-check, the firmware's per-part instruction counts). The loop's own work is
+    /// [`Part::Robot`]: entered at the start and again when the walking controller returns.
     pub fn tick_observed(
         &mut self,
         frame: Option<&SensorFrame>,
         observer: &mut impl TickObserver,
     ) -> RobotOutput {
+        observer.enter(Part::Robot);
         if !self.ready {
             return RobotOutput {
                 torques: [0.0; MOTORS],
@@ -707,6 +711,7 @@ impl RobotLoop {
         let report = self
             .controller
             .update_observed(&self.state, &context, observer);
+        observer.enter(Part::Robot);
 
         let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
         let chain = sa + sk + sh;

@@ -282,10 +282,11 @@ pub struct TickReport {
     pub predicted_accelerations: Option<Torques>,
 }
 
-/// The parts of a tick, in the order a tick runs them (thesis (4.37)'s pipeline): the one
-/// vocabulary of the tick's split. The controller tells its [`TickObserver`] as each begins;
-/// the firmware's probe counts instructions by them, and the serial reply's cost carries
-/// one count per part, in this order (the discriminant is the index).
+/// The parts of a tick, the walking controller's in the order it runs them (thesis (4.37)'s
+/// pipeline), then the robot loop's around them: the one vocabulary of the tick's split. The
+/// controller (and the robot loop) tell their [`TickObserver`] as each begins; the
+/// firmware's probe counts instructions by them, and the serial reply's cost carries one
+/// count per part, in this order (the discriminant is the index).
 ///
 /// A tick that holds early (a state that is not finite or outside the domain, an output
 /// error that is not finite) never enters the later parts: its work stays in the part it
@@ -308,13 +309,31 @@ pub enum Part {
     QpSolve = 5,
     /// What follows the solve: the wrench check and the report.
     Finish = 6,
+    /// The robot loop's own work around the walking controller
+    /// ([`crate::robot::RobotLoop::tick_observed`]): before it, the frame's checks, the
+    /// angles, the rate estimate, the kinematics, the touchdown logic and, at a touchdown,
+    /// the impact map; after it, the supervisor, the torque limits and the diagnostics. A
+    /// walking controller on its own never enters it.
+    Robot = 7,
 }
 
 impl Part {
     /// Number of parts.
-    pub const COUNT: usize = 7;
-    /// Every part, in tick (and discriminant) order.
+    pub const COUNT: usize = 8;
+    /// Every part, in discriminant order: the walking controller's in tick order, then the
+    /// robot loop's.
     pub const ALL: [Part; Part::COUNT] = [
+        Part::Model,
+        Part::Outputs,
+        Part::Clfs,
+        Part::Cbfs,
+        Part::QpAssembly,
+        Part::QpSolve,
+        Part::Finish,
+        Part::Robot,
+    ];
+    /// The walking controller's parts, in the order a tick of it runs them.
+    pub const WALKING: [Part; 7] = [
         Part::Model,
         Part::Outputs,
         Part::Clfs,
@@ -336,6 +355,7 @@ impl Part {
             Part::QpAssembly => "qp_assembly",
             Part::QpSolve => "qp_solve",
             Part::Finish => "finish",
+            Part::Robot => "robot",
         }
     }
 }
