@@ -1,8 +1,10 @@
 //! Hardware-in-the-loop: the release firmware in QEMU (mps2-an500, Cortex-M7) against the
-//! same controller run on the host. Every reply's torques and diagnostics must equal the
-//! host's bit for bit; corrupted, short, oversized, mis-typed and out-of-order frames must be
-//! rejected, counted and not acted on; the firmware's stack must stay inside its region; and
-//! no QEMU process may outlive the test.
+//! same frame server and robot loop run on the host, fed the same bytes. Every reply's
+//! motor torques, status and diagnostics must equal the host's bit for bit; corrupted,
+//! short, oversized, mis-typed, out-of-order and other-version frames must be rejected,
+//! counted and not acted on; the firmware's deadline must tick its loop without a frame
+//! when none comes; the firmware's stack must stay inside its region; and no QEMU process
+//! may outlive the test.
 //!
 //! `#[ignore]`d because it needs `qemu-system-arm`, `nm` and the firmware ELF, which
 //! `cargo test --workspace` does not build. `.ci/firmware` builds the ELF and runs it with
@@ -12,15 +14,18 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
+use std::time::Duration;
 
 use control_tick::protocol::{
-    ControlStatus, HEADER_LEN, MAX_RAW, Rejection, Reply, State, WireFrame, cobs_decode,
-    cobs_encode, encode,
+    Answer, Decoder, Event, LoopStatus, MAX_RAW, Rejection, Reply, WireFrame,
+    cobs_decode, cobs_encode, crc32, encode,
 };
-use control_tick::{NoProbe, TickController, TickOutput, Walking, sequence};
+use control_tick::sequence::{self, GOLDEN_EVENTS, Sequence};
+use control_tick::{Configuration, NoProbe, RobotLoop, Server};
 use experiments::runs::hil::link::{self as hil, HilConfig, HilError, HilLink};
 
-const TICKS: u32 = 300;
+/// Events of the test sequence sent to the firmware.
+const EVENTS: u32 = 300;
 
 fn elf() -> PathBuf {
     std::env::var_os("AMBER2_FIRMWARE_ELF").map_or_else(
@@ -36,44 +41,67 @@ fn start() -> HilLink {
     HilLink::start(&HilConfig::new(elf())).unwrap_or_else(|e| panic!("HIL start: {e}"))
 }
 
-fn host_controller() -> Walking {
-    Walking::firmware().unwrap()
+/// The firmware's server and loop, on the host: fed the bytes the firmware is fed, it must
+/// reply what the firmware replies.
+struct Host {
+    server: Server,
+    robot: Box<RobotLoop>,
+    replies: Decoder<Reply>,
 }
 
-/// The test sequence with one non-finite state in it, so the safe-value path is compared too.
-fn state(k: u32) -> State {
-    let mut s = sequence::state(k);
-    if k == 150 {
-        s.qd[5] = f64::NAN;
+impl Host {
+    fn new() -> Self {
+        let mut robot = Box::new(RobotLoop::UNSET);
+        Configuration::firmware().set_up(&mut robot).unwrap();
+        Self {
+            server: Server::new(),
+            robot,
+            replies: Decoder::new(),
+        }
     }
-    s
+
+    fn decode(&mut self, frame: &WireFrame) -> Reply {
+        let reply = frame.iter().find_map(|&b| match self.replies.push(b) {
+            Some(Event::Accepted { payload, .. }) => Some(payload),
+            _ => None,
+        });
+        reply.expect("the host's own reply decodes")
+    }
+
+    /// The replies to `bytes`, one per frame they end.
+    fn send(&mut self, bytes: &[u8]) -> Vec<Reply> {
+        let mut frames = Vec::new();
+        for &b in bytes {
+            if let Some(frame) = self.server.on_byte(b, &mut *self.robot, &mut NoProbe) {
+                frames.push(frame);
+            }
+        }
+        frames.iter().map(|f| self.decode(f)).collect()
+    }
+
+    /// The reply to a deadline without a frame.
+    fn missing(&mut self) -> Reply {
+        let frame = self.server.on_missing(&mut *self.robot, &mut NoProbe);
+        self.decode(&frame)
+    }
 }
 
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
-
-/// Everything a reply carries from the controller, as bits.
-fn controller_bits(
-    torques: &[f64; 6],
-    status: ControlStatus,
-    d: &control_tick::Diagnostics,
-) -> Vec<u64> {
-    let mut v = bits(torques);
-    v.extend(bits(&d.wrench));
-    v.extend(bits(&d.barriers));
-    v.extend(bits(&d.clf_relaxations));
-    v.extend([
-        u64::from(d.qp_iterations),
-        d.qp_status as u64,
-        status as u64,
-    ]);
-    v
-}
-
-fn same(reply: &Reply, host: &TickOutput) -> bool {
-    controller_bits(&reply.torques, reply.status, &reply.diagnostics)
-        == controller_bits(&host.torques, host.status, &host.diagnostics)
+/// Everything but the cost (which only the firmware measures) is the host's, bit for bit.
+fn assert_same(firmware: &Reply, host: &Reply, what: &str) {
+    assert!(
+        firmware.output.bits_eq(&host.output),
+        "{what}: firmware {firmware:?}\nhost {host:?}"
+    );
+    assert_eq!(
+        (
+            firmware.echo,
+            firmware.answers,
+            firmware.rejected,
+            firmware.last_rejection
+        ),
+        (host.echo, host.answers, host.rejected, host.last_rejection),
+        "{what}"
+    );
 }
 
 fn symbol(elf: &Path, name: &str) -> u32 {
@@ -91,25 +119,13 @@ fn symbol(elf: &Path, name: &str) -> u32 {
         .unwrap_or_else(|| panic!("{name} not in {}", elf.display()))
 }
 
-/// Asserts a rejected frame's reply: status, count, reason, and the command still in force.
-fn assert_rejected(reply: &Reply, held: &Reply, count: u32, why: Rejection) {
-    assert_eq!(reply.status, ControlStatus::Rejected, "{why:?}: {reply:?}");
-    assert_eq!((reply.rejected, reply.last_rejection), (count, Some(why)));
-    assert_eq!(reply.echo, held.echo, "echoes the last accepted frame");
-    assert_eq!(
-        bits(&reply.torques),
-        bits(&held.torques),
-        "holds its torques"
-    );
-}
-
-/// A frame with one payload bit flipped after its CRC was computed, COBS-encoded properly,
-/// so that only the CRC can tell.
-fn corrupted(sequence: u32, state: &State) -> Vec<u8> {
-    let frame = encode(sequence, state);
+/// `frame` with byte `at` of its raw form set to `value`, the CRC made right again.
+fn patched(frame: &WireFrame, at: usize, value: u8) -> Vec<u8> {
     let mut raw = [0u8; MAX_RAW];
     let n = cobs_decode(&frame[..frame.len() - 1], &mut raw).unwrap();
-    raw[HEADER_LEN + 20] ^= 0x08;
+    raw[at] = value;
+    let crc = crc32(&raw[..n - 4]);
+    raw[n - 4..n].copy_from_slice(&crc.to_le_bytes());
     let mut out = WireFrame::new();
     assert!(cobs_encode(&raw[..n], &mut out));
     let mut bytes = out.to_vec();
@@ -117,7 +133,7 @@ fn corrupted(sequence: u32, state: &State) -> Vec<u8> {
     bytes
 }
 
-/// The two tests share the process-wide Ctrl-C flag, so they take turns.
+/// The tests share the process-wide Ctrl-C flag, so they take turns.
 static SERIAL: Mutex<()> = Mutex::new(());
 
 fn pid_gone(pid: u32) -> bool {
@@ -134,8 +150,9 @@ impl control_tick::text::Sink for Text {
 }
 
 /// The committed golden file (what the firmware printed in QEMU, compared byte for byte by
-/// `.ci/firmware`) is also exactly what the host computes: one more bit-for-bit check of
-/// target against host, and it needs no QEMU, so it runs with every `cargo test`.
+/// `.ci/firmware`) is also exactly what the host computes through the same server: one more
+/// bit-for-bit check of target against host, and it needs no QEMU, so it runs with every
+/// `cargo test`.
 #[test]
 fn the_golden_file_is_what_the_host_computes() {
     let golden = std::fs::read_to_string(
@@ -143,18 +160,43 @@ fn the_golden_file_is_what_the_host_computes() {
     )
     .unwrap();
     let lines: Vec<&str> = golden.lines().collect();
-    let ticks = &lines[1..lines.len() - 1];
-    assert_eq!(ticks.len(), 200);
-    let mut host = host_controller();
-    for (k, line) in ticks.iter().enumerate() {
-        let out = host.tick(&sequence::state(k as u32), &mut NoProbe);
+    assert_eq!(lines[0], control_tick::text::GOLDEN_HEADER.trim_end());
+    assert_eq!(
+        lines.last(),
+        Some(&"end: every event answered by one reply")
+    );
+    let events = &lines[1..lines.len() - 1];
+    assert_eq!(events.len(), GOLDEN_EVENTS as usize);
+    let sequence = Sequence::new().unwrap();
+    let mut host = Host::new();
+    for (k, line) in (0..).zip(events) {
+        let reply = match sequence.event(k).wire(k + 1) {
+            Some(bytes) => host.send(&bytes).pop().unwrap(),
+            None => host.missing(),
+        };
         let mut text = Text(Vec::new());
-        control_tick::text::golden_line(&mut text, k as u32, &out);
+        control_tick::text::golden_line(&mut text, k, &reply);
         assert_eq!(
             String::from_utf8(text.0).unwrap().trim_end(),
             *line,
-            "tick {k}"
+            "event {k}"
         );
+    }
+}
+
+/// The firmware's next reply to anything but a deadline; each deadline's reply before it
+/// (the firmware's deadline passing while the host was busy) is mirrored on the host and
+/// compared, in the order the firmware sent them.
+fn receive(link: &mut HilLink, host: &mut Host, missing: &mut u32, what: &str) -> Reply {
+    loop {
+        let reply = link
+            .receive()
+            .unwrap_or_else(|e| panic!("{what}: {e}"));
+        if reply.answers != Answer::Missing {
+            return reply;
+        }
+        assert_same(&reply, &host.missing(), &format!("{what}: a deadline"));
+        *missing += 1;
     }
 }
 
@@ -164,73 +206,93 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
     let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let mut link = start();
     let pid = link.pid();
-    let mut host = host_controller();
-    let mut compared = 0;
-    let mut last_good: Option<Reply> = None;
-    let mut rejected = 0;
-    let mut statuses = [0u32; 7];
+    let sequence = Sequence::new().unwrap();
+    let mut host = Host::new();
+    let (mut compared, mut missing, mut bad) = (0, 0, 0);
+    let mut statuses = std::collections::BTreeMap::<&str, u32>::new();
+    let mut count = |reply: &Reply| {
+        let name = match reply.output.status {
+            LoopStatus::Walking => "walking",
+            LoopStatus::Held => "held",
+            LoopStatus::SafeDamping => "safe damping",
+            LoopStatus::MotorsOff => "motors off",
+            _ => "other",
+        };
+        *statuses.entry(name).or_default() += 1;
+    };
 
-    for k in 0..TICKS {
-        let s = state(k);
-        let (sequence, reply) = link
-            .exchange(&s)
-            .unwrap_or_else(|e| panic!("tick {k}: {e}"));
-        let expect = host.tick(&s, &mut NoProbe);
-        assert_eq!(reply.echo, sequence);
-        assert!(
-            same(&reply, &expect),
-            "tick {k}: firmware {reply:?}\nhost {expect:?}"
-        );
-        assert_eq!(reply.rejected, rejected);
+    for k in 0..EVENTS {
+        let what = format!("event {k}");
+        let Some(bytes) = sequence.event(k).wire(link.take_sequence()) else {
+            // No frame: the firmware's deadline passes and it ticks without one.
+            let reply = link
+                .receive()
+                .unwrap_or_else(|e| panic!("{what}, waiting for the deadline: {e}"));
+            assert_eq!(reply.answers, Answer::Missing, "{what}");
+            assert_same(&reply, &host.missing(), &what);
+            count(&reply);
+            missing += 1;
+            continue;
+        };
+        link.send_raw(&bytes).unwrap();
+        let reply = receive(&mut link, &mut host, &mut missing, &what);
+        let expect = host.send(&bytes);
+        assert_eq!(expect.len(), 1, "{what}");
+        assert_same(&reply, &expect[0], &what);
+        count(&reply);
         compared += 1;
-        statuses[reply.status as usize] += 1;
-        last_good = Some(reply);
 
-        // Every 50 ticks, one kind of bad frame; none may change what the next good
-        // frame computes (the host controller does not see them either).
-        let Some(held) = last_good else { continue };
-        let next = link.next_sequence();
-        let bad: Option<(Vec<u8>, Rejection)> = match k % 50 {
-            10 => Some((corrupted(next, &state(k + 1)), Rejection::Crc)),
-            20 => Some((vec![0x03, 0x53, 0x01, 0x00], Rejection::Short)),
-            30 => {
+        // Every 50 events, bad frames of each kind; each is answered by a tick without a
+        // frame, on both sides.
+        let bad_frame: Option<(Vec<u8>, Rejection)> = match k % 50 {
+            10 => Some((
+                sequence::corrupted(&encode(link.take_sequence(), &sequence.frame(k + 1)))
+                    .to_vec(),
+                Rejection::Crc,
+            )),
+            20 => Some((vec![0x03, 0x53, 0x02, 0x00], Rejection::Short)),
+            25 => {
                 let mut f = vec![0x42u8; 600];
                 f.push(0);
                 Some((f, Rejection::Oversized))
             }
-            40 => Some((encode(sequence, &state(k)).to_vec(), Rejection::OutOfOrder)),
-            45 => Some((encode(next, &held).to_vec(), Rejection::Kind)),
+            30 => Some((
+                encode(reply.echo, &sequence.frame(k)).to_vec(),
+                Rejection::OutOfOrder,
+            )),
+            35 => Some((encode(link.take_sequence(), &reply).to_vec(), Rejection::Kind)),
+            45 => Some((
+                patched(&encode(link.take_sequence(), &sequence.frame(k + 1)), 1, 1),
+                Rejection::Version,
+            )),
             _ => None,
         };
-        if let Some((bytes, why)) = bad {
+        if let Some((bytes, why)) = bad_frame {
+            let what = format!("{why:?} after event {k}");
             link.send_raw(&bytes).unwrap();
-            rejected += 1;
-            let reply = link
-                .receive()
-                .unwrap_or_else(|e| panic!("after {why:?}: {e}"));
-            assert_rejected(&reply, &held, rejected, why);
+            let reply = receive(&mut link, &mut host, &mut missing, &what);
+            let expect = host.send(&bytes);
+            assert_eq!(reply.answers, Answer::Rejected, "{what}");
+            assert_eq!(reply.last_rejection, Some(why), "{what}");
+            assert_same(&reply, &expect[0], &what);
+            bad += 1;
         }
     }
 
     // Garbage with no delimiter glues onto the next frame, which is lost with it (one
     // rejection); the frame after that is back in step.
-    let held = last_good.unwrap();
-    link.send_raw(&[0x17, 0x99, 0x42, 0xFE]).unwrap();
-    let lost = encode(link.next_sequence(), &state(TICKS));
-    link.send_raw(&lost).unwrap();
-    rejected += 1;
-    let reply = link.receive().unwrap();
-    assert_eq!(reply.status, ControlStatus::Rejected);
-    assert_eq!(reply.rejected, rejected);
-    assert_eq!(bits(&reply.torques), bits(&held.torques));
-    let s = state(TICKS + 1);
-    let (sequence, reply) = link.exchange(&s).unwrap();
-    let expect = host.tick(&s, &mut NoProbe);
-    assert_eq!(reply.echo, sequence);
-    assert!(
-        same(&reply, &expect),
-        "after resync: {reply:?} vs {expect:?}"
-    );
+    let mut bytes = vec![0x17, 0x99, 0x42, 0xFE];
+    bytes.extend_from_slice(&encode(link.take_sequence(), &sequence.frame(EVENTS)));
+    link.send_raw(&bytes).unwrap();
+    let reply = receive(&mut link, &mut host, &mut missing, "the lost frame");
+    assert_eq!(reply.answers, Answer::Rejected);
+    assert_same(&reply, &host.send(&bytes)[0], "the lost frame");
+    bad += 1;
+    let bytes = encode(link.take_sequence(), &sequence.frame(EVENTS + 1));
+    link.send_raw(&bytes).unwrap();
+    let reply = receive(&mut link, &mut host, &mut missing, "after resync");
+    assert_eq!(reply.answers, Answer::Frame);
+    assert_same(&reply, &host.send(&bytes)[0], "after resync");
     compared += 1;
     assert_eq!(
         link.replies_rejected(),
@@ -249,15 +311,14 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
     let used = (top - bottom) as usize - 4 * deepest;
     assert!(deepest > 0, "the stack reached the end of .bss: overflow");
     println!(
-        "hil: {compared} ticks bit-identical to the host ({} solved, {} fallback, {} invalid \
-         state), {rejected} bad frames rejected and counted, firmware stack {used} of {} bytes",
-        statuses[0],
-        statuses[1],
-        statuses[2],
+        "hil: {compared} frames and {missing} deadlines bit-identical to the host \
+         ({statuses:?}), {bad} bad frames rejected and counted, firmware stack {used} of {} \
+         bytes",
         top - bottom
     );
-    assert!(statuses[0] > 250, "most ticks solve their QP: {statuses:?}");
-    assert_eq!(statuses[2], 1, "the one non-finite state");
+    assert!(statuses["walking"] > 200, "most ticks walk: {statuses:?}");
+    assert!(statuses["motors off"] > 0, "the watchdog turned the motors off");
+    assert!(missing >= 21, "the silence's deadlines");
 
     drop(link);
     assert!(pid_gone(pid), "QEMU (pid {pid}) outlived its link");
@@ -267,9 +328,10 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
 #[ignore = "needs qemu-system-arm and the firmware ELF: run by .ci/firmware"]
 fn qemu_is_cleaned_up_after_a_timeout_an_error_and_ctrl_c() {
     let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    // A timeout: nothing was sent, so no reply comes.
+    // A timeout: nothing was sent, so no reply comes (the loop waits for its first frame
+    // without a deadline).
     let mut config = HilConfig::new(elf());
-    config.reply_timeout = std::time::Duration::from_millis(300);
+    config.reply_timeout = Duration::from_millis(300);
     let mut link = HilLink::start(&config).unwrap();
     let pid = link.pid();
     assert!(matches!(link.receive(), Err(HilError::Timeout(_))));
@@ -280,8 +342,9 @@ fn qemu_is_cleaned_up_after_a_timeout_an_error_and_ctrl_c() {
     fn fails_midway(pid: &mut u32) -> Result<(), HilError> {
         let mut link = start();
         *pid = link.pid();
-        link.exchange(&state(0))?;
-        Err(HilError::Timeout(std::time::Duration::ZERO))
+        let sequence = Sequence::new().unwrap();
+        link.exchange(&sequence.frame(0))?;
+        Err(HilError::Timeout(Duration::ZERO))
     }
     let mut pid = 0;
     assert!(fails_midway(&mut pid).is_err());
@@ -297,9 +360,9 @@ fn qemu_is_cleaned_up_after_a_timeout_an_error_and_ctrl_c() {
         .status()
         .unwrap();
     assert!(status.success());
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    let deadline = std::time::Instant::now() + Duration::from_secs(5);
     while !hil::interrupted() && std::time::Instant::now() < deadline {
-        std::thread::sleep(std::time::Duration::from_millis(10));
+        std::thread::sleep(Duration::from_millis(10));
     }
     assert!(matches!(link.receive(), Err(HilError::Interrupted)));
     drop(link);
@@ -307,15 +370,39 @@ fn qemu_is_cleaned_up_after_a_timeout_an_error_and_ctrl_c() {
     assert!(pid_gone(pid), "after Ctrl-C");
 }
 
-/// The HIL walk (`host-sim hil`) closes the loop through the firmware: every tick the host's
-/// plant applies the firmware's torques, which equal the host controller's bit for bit, and
-/// every reply carries what each part of its tick cost on the target.
+/// The reset command: carried out and answered with the command in force; the firmware's
+/// loop is then starting again (no deadline runs, so nothing comes unasked), and the next
+/// frame starts a new walk.
+#[test]
+#[ignore = "needs qemu-system-arm and the firmware ELF: run by .ci/firmware"]
+fn the_reset_command_restarts_the_firmwares_loop() {
+    let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let mut link = start();
+    let sequence = Sequence::new().unwrap();
+    let (_, first) = link.exchange(&sequence.frame(0)).unwrap();
+    assert_eq!(first.output.status, LoopStatus::Walking);
+    let (echo, reply) = link.command(control_tick::Command::Reset).unwrap();
+    assert_eq!((reply.answers, reply.echo), (Answer::Command, echo));
+    assert!(reply.output.bits_eq(&first.output), "the command in force");
+    link.set_reply_timeout(Duration::from_millis(500));
+    assert!(matches!(link.receive(), Err(HilError::Timeout(_))));
+    link.set_reply_timeout(Duration::from_secs(10));
+    let (_, again) = link.exchange(&sequence.frame(1)).unwrap();
+    assert_eq!(again.output.status, LoopStatus::Walking);
+    assert_eq!(again.output.robot.step, 0);
+    assert_eq!(again.answers, Answer::Frame);
+}
+
+/// The HIL walk (`host-sim hil`) closes the loop through the firmware: every sample the
+/// host's plant applies the firmware's motor torques, computed from the plant's sensor
+/// frames (the touchdown interrupts' included), which equal the host loop's bit for bit,
+/// and every reply carries what each part of its tick cost on the target.
 #[test]
 #[ignore = "needs qemu-system-arm and the firmware ELF: run by .ci/firmware"]
 fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     let _turn = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let mut walk = experiments::runs::walk::WalkSettings::main_job();
-    walk.steps = 1;
+    walk.steps = 2;
     walk.cross_check = false;
     let settings = experiments::runs::hil::HilSettings {
         walk,
@@ -323,25 +410,24 @@ fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     };
     let run = experiments::runs::hil::run(&settings).unwrap_or_else(|e| panic!("{e}"));
     let c = &run.comparison;
-    assert_eq!(c.ticks, run.walk.ticks.len(), "one exchange per tick");
+    assert_eq!(c.ticks, run.walk.ticks.len(), "one exchange per sample");
     assert!(c.ticks > 100, "{} ticks", c.ticks);
     assert_eq!(c.bit_identical_ticks, c.ticks);
     assert_eq!(c.max_torque_deviation, 0.0);
     assert_eq!((c.frames_rejected, c.replies_rejected), (0, 0));
     assert_eq!(c.costs.len(), c.ticks);
-    // Every tick starts with the model; a tick that held would skip the later parts, so
-    // those are asked of the typical (median) tick.
-    assert!(c.costs.iter().all(|cost| cost.counts[0] > 0));
+    assert_eq!(c.touchdown_costs.len(), 2, "one touchdown per step");
+    // Every tick starts in the loop's part; a tick that held would skip the walking
+    // controller's later parts, so those are asked of the typical (median) tick.
+    assert!(c.costs.iter().all(|cost| cost.counts[7] > 0));
     let spreads = c.instructions().unwrap();
     assert!(spreads.iter().all(|s| s.median > 0), "{spreads:?}");
     let summary = serde_json::to_value(&run.walk.summary).unwrap();
-    assert_eq!(summary["max_torque_deviation_vs_host"], 0.0);
-    assert_eq!(summary["frames_rejected"], 0);
-    assert!(
-        summary["firmware"]["instructions"]["tick"]["max"]
-            .as_u64()
-            .unwrap()
-            > 0
-    );
+    let hil = &summary["hil"];
+    assert_eq!(hil["max_torque_deviation_vs_host_nm"], 0.0);
+    assert_eq!(hil["frames_rejected_by_firmware"], 0);
+    assert_eq!(hil["touchdown_ticks"], 2);
+    assert!(hil["instructions"]["tick"]["max"].as_u64().unwrap() > 0);
+    assert!(hil["touchdown_instructions"]["robot"]["max"].as_u64().unwrap() > 0);
     println!("{}", experiments::runs::hil::cost_table(c));
 }

@@ -64,8 +64,8 @@ const LAYOUT: Layout = Layout {
     enable: [(0x00, 0), (0x00, (1 << 0) | (1 << 2) | (1 << 3))],
 };
 
-/// The serial port to the plant (blocking, polled: the control loop has nothing else to do
-/// while it waits for a state).
+/// The serial port to the plant (polled: the control loop has nothing else to do while it
+/// waits for a frame).
 pub struct Uart(());
 
 impl Uart {
@@ -94,10 +94,13 @@ impl Uart {
         unsafe { core::ptr::write_volatile((LAYOUT.base + offset) as *mut u32, value) }
     }
 
-    /// Waits for and returns the next received byte.
-    pub fn read(&mut self) -> u8 {
-        while self.read_register(LAYOUT.status) & LAYOUT.rx_ready == 0 {}
-        (self.read_register(LAYOUT.rx_data) & 0xFF) as u8
+    /// The next received byte, if one is waiting (never blocks: the frame loop waits with a
+    /// deadline, `firmware::deadline`).
+    pub fn try_read(&mut self) -> Option<u8> {
+        if self.read_register(LAYOUT.status) & LAYOUT.rx_ready == 0 {
+            return None;
+        }
+        Some((self.read_register(LAYOUT.rx_data) & 0xFF) as u8)
     }
 
     /// Sends one byte, waiting until the transmitter can take it.

@@ -1,9 +1,9 @@
 //! The AMBER2 controller's Cortex-M7 image: board support for the QEMU mps2-an500 and the
 //! STM32H743 memory layouts (serial port, instruction timer, run exit), the one place that
-//! chooses the per-tick controller, and the measurement helpers (tick probe, stack paint,
-//! square roots). The binaries are thin entry points on it: `firmware` (src/main.rs) serves
-//! the plant over the UART, `golden` prints the fixed test sequence, `measure` and
-//! `tick_once` count instructions.
+//! chooses the per-tick controller (the robot loop) and the frame deadline, and the
+//! measurement helpers (tick probe, stopwatch, stack paint, square roots). The binaries are
+//! thin entry points on it: `firmware` (src/main.rs) serves the plant over the UART, `golden`
+//! prints the fixed test sequence, `measure` and `tick_once` count instructions.
 //!
 //! No heap and no allocator: every buffer is a fixed-size array or a `heapless` vector, and
 //! the controller and link state live in statics.
@@ -31,23 +31,43 @@ compile_error!(
 pub mod board;
 pub mod timing;
 
-use control_tick::Walking;
+use control_tick::{Configuration, RobotLoop};
 
-/// The per-tick controller this image runs: the walking controller with the project's
-/// default configuration ([`Walking::firmware`]), the one the host's main job walks.
-pub type Controller = Walking;
+/// The per-tick controller this image runs: the robot loop, with the walking controller
+/// inside, on the project's default configuration ([`Configuration::firmware`]), the one the
+/// host's main job walks.
+pub type Controller = RobotLoop;
 
-/// Builds the controller (validating its parameters, solving its CAREs) in its static,
-/// once, at boot; `None` if a parameter is invalid or this was already called.
+/// Builds the loop (validating its parameters, solving its CAREs) in its static, once, at
+/// boot; `None` if a parameter is invalid or this was already called.
 ///
-/// The static starts as [`Walking::UNSET`] (all zero, in `.bss`) and is set up where it
-/// lies: the controller is never on the stack, only one of its fields at a time.
+/// The static starts as [`RobotLoop::UNSET`] (all zero, in `.bss`) and is set up where it
+/// lies: the loop is never on the stack, only one of its fields at a time.
 #[inline(never)]
 pub fn controller() -> Option<&'static mut Controller> {
-    let slot = place!(Controller = Walking::UNSET)?;
-    slot.set_up_firmware().ok()?;
+    let slot = place!(Controller = RobotLoop::UNSET)?;
+    Configuration::firmware().set_up(slot).ok()?;
     Some(slot)
 }
+
+/// How long the frame loop waits for the next frame, once the loop has one to walk on, before
+/// it ticks the loop without one ([`control_tick::Server::on_missing`], which the loop's
+/// watchdog counts): SysTick counts of the core clock.
+///
+/// `qemu`: 20 ms of QEMU's virtual time (25 MHz). The HIL host is the plant, integrated far
+/// slower than real time, and the emulated core runs its polling loop at whatever speed the
+/// host gives it; virtual time passes only as the core executes, so a period-long deadline
+/// would fire between the host's frames. 20 ms is the loop's own `watchdog_time`: a host that
+/// stops sending is caught (the loop holds, then turns the motors off 20 deadlines later),
+/// and a host that is merely slow is not, for any pause shorter than the polling loop's
+/// 20 ms of virtual time (measured: README, *Protocol and HIL*).
+#[cfg(feature = "qemu")]
+pub const FRAME_DEADLINE: u32 = 500_000;
+/// `stm32h743`: one and a half control periods (1.5 ms at 480 MHz): a frame is due every
+/// period, and the half tolerates its jitter. (The part's clock tree is not set up yet, see
+/// the README; at its 64 MHz reset clock this is 11 ms.)
+#[cfg(not(feature = "qemu"))]
+pub const FRAME_DEADLINE: u32 = 720_000;
 
 /// Puts `value` in a static and hands out the only reference to it; `None` if this call site
 /// already ran. Keeps the controller and the link state (tens of KiB) out of the stack, where
@@ -55,7 +75,7 @@ pub fn controller() -> Option<&'static mut Controller> {
 ///
 /// Like `cortex_m::singleton!`, except that `value` must be a constant and is the static's
 /// initialiser: singleton! evaluates its value at run time on the stack and copies it in,
-/// which for the controller would be an 18 KiB stack temporary. A constant whose bytes are
+/// which for the robot loop would be a 20 KiB stack temporary. A constant whose bytes are
 /// all zero puts the static in `.bss`, costing no flash (`firmware.size` shows `.data`).
 #[macro_export]
 macro_rules! place {

@@ -44,10 +44,46 @@ impl Timer {
     }
 }
 
-/// Slots a [`TickProbe`] counts in: one per [`Part`] (at `part as usize`), then [`FRAMING`].
+/// Time since a start, in SysTick counts, across the 24-bit counter's wraps: correct as long
+/// as it is polled ([`Stopwatch::elapsed`]) at least once per wrap (2²⁴ counts: 0.67 s at
+/// QEMU's 25 MHz, 35 ms at 480 MHz), which the frame loop does every few instructions.
+pub struct Stopwatch<'t> {
+    timer: &'t Timer,
+    last: u32,
+    elapsed: u32,
+}
+
+impl<'t> Stopwatch<'t> {
+    /// A stopwatch started now.
+    #[must_use]
+    pub fn start(timer: &'t Timer) -> Self {
+        Self {
+            timer,
+            last: timer.now(),
+            elapsed: 0,
+        }
+    }
+
+    /// From zero again, now.
+    pub fn restart(&mut self) {
+        self.last = self.timer.now();
+        self.elapsed = 0;
+    }
+
+    /// Counts since the start (saturating).
+    pub fn elapsed(&mut self) -> u32 {
+        let now = self.timer.now();
+        self.elapsed = self.elapsed.saturating_add(Timer::counts(self.last, now));
+        self.last = now;
+        self.elapsed
+    }
+}
+
+/// Slots a [`TickProbe`] counts in: one per [`Part`] (at `part as usize`, the robot loop's own
+/// work in [`Part::Robot`]), then [`FRAMING`].
 pub const SLOTS: usize = Part::COUNT + 1;
-/// The slot of the frame codec's work, outside the controller: decoding the state frame
-/// and encoding the reply.
+/// The slot of the frame codec's work, outside the loop: decoding the frame and encoding the
+/// reply.
 pub const FRAMING: usize = Part::COUNT;
 
 /// Accumulates SysTick counts per [`Part`], and the frame codec's, over one frame.
@@ -59,7 +95,7 @@ pub struct TickProbe<'t> {
 }
 
 impl<'t> TickProbe<'t> {
-    /// A probe that starts counting now, in [`FRAMING`] (the state frame's decoding).
+    /// A probe that starts counting now, in [`FRAMING`] (the frame's decoding).
     #[must_use]
     pub fn start(timer: &'t Timer) -> Self {
         Self {

@@ -2,9 +2,10 @@
 //! formatting machinery brings panicking paths into the image, which the firmware's link-time
 //! panic check would then find.
 //!
-//! Owns the golden line format ([`golden_line`]); the golden file is a list of these.
+//! Owns the golden line format ([`golden_line`]); the golden file is [`GOLDEN_HEADER`], a
+//! list of these, and a last line that says whether every reply came.
 
-use crate::TickOutput;
+use crate::protocol::{Reply, crc32};
 
 /// Where text goes: a UART, or a `Vec` on the host.
 pub trait Sink {
@@ -54,21 +55,43 @@ pub fn decimal<S: Sink>(sink: &mut S, v: u64) {
     }
 }
 
-/// One line of the golden run: `k status qp_status iterations` in decimal, then the bits of
-/// the six torques and the three CLF relaxations in hexadecimal, then a newline. Bits, not
-/// rounded decimals, so that a one-ulp change shows.
-pub fn golden_line<S: Sink>(sink: &mut S, k: u32, out: &TickOutput) {
-    decimal(sink, u64::from(k));
-    sink.put(b' ');
-    decimal(sink, out.status as u64);
-    sink.put(b' ');
-    decimal(sink, out.diagnostics.qp_status as u64);
-    sink.put(b' ');
-    decimal(sink, u64::from(out.diagnostics.qp_iterations));
-    for v in out.torques.iter().chain(&out.diagnostics.clf_relaxations) {
+/// The golden file's header line: what each column of [`golden_line`] is.
+pub const GOLDEN_HEADER: &str = "amber2 firmware golden run: k answers status tick qp_status \
+qp_iterations stance step supervisor frame touchdown u[6] crc32(output)\n";
+
+/// One line of the golden run, for the reply to event `k`: `k`, then in decimal the codes of
+/// what the reply answers, the loop's status, the walking tick's status, the QP's status, its
+/// iterations, the stance leg, the step, the supervisor's state, the frame check and the
+/// touchdown; then the bits of the six motor torques in hexadecimal, then the CRC-32 of the
+/// whole output's wire bytes (every torque and diagnostic, bit for bit), then a newline. Bits,
+/// not rounded decimals, so that a one-ulp change shows.
+pub fn golden_line<S: Sink>(sink: &mut S, k: u32, reply: &Reply) {
+    let out = &reply.output;
+    let fields = [
+        u64::from(k),
+        reply.answers as u64,
+        out.status as u64,
+        out.walking.tick as u64,
+        out.walking.qp_status as u64,
+        u64::from(out.walking.qp_iterations),
+        out.robot.stance as u64,
+        u64::from(out.robot.step),
+        u64::from(out.robot.supervisor_code()),
+        out.robot.frame as u64,
+        u64::from(out.robot.touchdown_code()),
+    ];
+    for (i, v) in fields.into_iter().enumerate() {
+        if i > 0 {
+            sink.put(b' ');
+        }
+        decimal(sink, v);
+    }
+    for v in &out.torques {
         sink.put(b' ');
         hex(sink, v.to_bits(), 16);
     }
+    sink.put(b' ');
+    hex(sink, u64::from(crc32(&out.to_bytes())), 8);
     sink.put(b'\n');
 }
 

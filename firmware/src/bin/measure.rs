@@ -1,22 +1,24 @@
 //! Instruction counts on the emulated Cortex-M7 (run it under `-icount shift=0`; see the
-//! README): every frame of the test sequence through the server as the firmware handles it,
-//! split into the controller's parts and the frame codec around them (`frame_total` is the
-//! work at a frame's delimiter: decode, tick, encode; the bytes before it are reported apart); one libm `sqrt`
-//! against one VSQRT.F64; and the deepest stack reached. Prints `key value` lines, counts in
-//! instructions (SysTick counts × 40).
+//! README): every event of the test sequence through the server as the firmware handles it,
+//! split into the robot loop's parts and the frame codec around them (`frame_total` is the
+//! work at a frame's delimiter, or at a deadline without one: decode, tick, encode; the bytes
+//! before it are reported apart; `touchdown_tick` the ticks that detected a touchdown); one
+//! libm `sqrt` against one VSQRT.F64; and the deepest stack reached. Prints `key value`
+//! lines, counts in instructions (SysTick counts × 40).
 #![no_std]
 #![no_main]
 
 use core::hint::black_box;
 
-use control_tick::protocol::{Decoder, Event, Reply, encode};
+use control_tick::protocol::{Decoder, Event, Reply};
+use control_tick::sequence::Sequence;
 use cortex_m_rt::entry;
 use firmware::board::{self, Uart};
 use firmware::timing::{self, FRAMING, INSTRUCTIONS_PER_COUNT, SLOTS, StackUse, TickProbe, Timer};
 use firmware::{Controller, controller, place};
 
 use control_tick::text::{Sink, decimal};
-use control_tick::{ControlStatus, NoProbe, Part, Server, sequence};
+use control_tick::{ControlStatus, NoProbe, Part, Server};
 
 const TICKS: usize = 400;
 const SQRT_CALLS: u32 = 2000;
@@ -64,32 +66,39 @@ fn time_sqrt(timer: &Timer, f: impl Fn(f64) -> f64) -> (u32, f64) {
 
 #[entry]
 fn main() -> ! {
-    let (Some(mut uart), Some(peripherals), Some(controller)) =
-        (Uart::take(), cortex_m::Peripherals::take(), controller())
-    else {
+    let (Some(mut uart), Some(peripherals), Some(controller), Some(sequence)) = (
+        Uart::take(),
+        cortex_m::Peripherals::take(),
+        controller(),
+        Sequence::new(),
+    ) else {
         board::exit(false)
     };
     let timer = Timer::start(peripherals.SYST);
     // Every record in a static, so that the stack painted below holds only what the frames
     // themselves use (and this function's few scalars).
-    let (Some(server), Some(slots), Some(records), Some(replies)) = (
+    let (Some(server), Some(slots), Some(records), Some(replies), Some(touchdowns)) = (
         place!(Server = Server::new()),
         place!([[u32; TICKS]; SLOTS] = [[0; TICKS]; SLOTS]),
         place!([[u32; TICKS]; 3] = [[0; TICKS]; 3]),
         place!(Decoder<Reply> = Decoder::new()),
+        place!([u32; TICKS] = [0; TICKS]),
     ) else {
         board::exit(false)
     };
     let boot = timing::stack_use();
     timing::repaint_stack(256);
-    let frames = run_frames(&timer, server, controller, slots, records, replies);
+    let (solved, landed) = run_frames(
+        &timer, &sequence, server, controller, slots, records, replies, touchdowns,
+    );
     let ticking = timing::stack_use();
     let [totals, controller_only, receiving] = records;
-    let solved = frames;
     line(&mut uart, "ticks", TICKS as u64);
     line(&mut uart, "ticks_solved", solved);
+    line(&mut uart, "touchdowns", landed as u64);
     report(&mut uart, "frame_total", totals);
-    report(&mut uart, "controller_tick", controller_only);
+    report(&mut uart, "loop_tick", controller_only);
+    report(&mut uart, "touchdown_tick", touchdowns.get_mut(..landed).unwrap_or(&mut []));
     report(&mut uart, "frame_bytes_before_delimiter", receiving);
     for part in Part::ALL {
         report_slot(&mut uart, part.name(), slots.get_mut(part as usize));
@@ -98,38 +107,49 @@ fn main() -> ! {
     finish(&mut uart, &timer, boot, ticking)
 }
 
-/// Every frame of the test sequence through the server, counted per part; returns how many
-/// ticks solved their QP. Out of line, so that its frame is the only one the per-tick
+/// Every event of the test sequence through the server, counted per part; returns how many
+/// ticks solved their QP and how many detected a touchdown (their totals, without the
+/// framing, in `touchdowns`). Out of line, so that its frame is the only one the per-tick
 /// stack figure adds to the server's own path.
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 fn run_frames(
     timer: &Timer,
+    sequence: &Sequence,
     server: &mut Server,
     controller: &mut Controller,
     slots: &mut [[u32; TICKS]; SLOTS],
     records: &mut [[u32; TICKS]; 3],
     replies: &mut Decoder<Reply>,
-) -> u64 {
+    touchdowns: &mut [u32; TICKS],
+) -> (u64, usize) {
     let mut solved = 0;
+    let mut landed = 0;
     let [totals, controller_only, receiving] = records;
     for k in 0..TICKS {
-        let frame = encode(k as u32 + 1, &sequence::state(k as u32));
-        let Some((&delimiter, body)) = frame.split_last() else {
-            board::exit(false)
-        };
-        // Bytes before the delimiter only accumulate; timed as one interval.
-        let start = timer.now();
-        for &byte in body {
-            if server.on_byte(byte, controller, &mut NoProbe).is_some() {
-                board::exit(false);
-            }
-        }
-        if let Some(r) = receiving.get_mut(k) {
-            *r = Timer::counts(start, timer.now());
-        }
-        // The delimiter is where the work happens: decode, tick, encode the reply.
+        let frame = sequence.event(k as u32).wire(k as u32 + 1);
         let mut probe = TickProbe::start(timer);
-        let reply = server.on_byte(delimiter, controller, &mut probe);
+        let reply = match &frame {
+            Some(frame) => {
+                let Some((&delimiter, body)) = frame.split_last() else {
+                    board::exit(false)
+                };
+                // Bytes before the delimiter only accumulate; timed as one interval.
+                let start = timer.now();
+                for &byte in body {
+                    if server.on_byte(byte, controller, &mut NoProbe).is_some() {
+                        board::exit(false);
+                    }
+                }
+                if let Some(r) = receiving.get_mut(k) {
+                    *r = Timer::counts(start, timer.now());
+                }
+                // The delimiter is where the work happens: decode, tick, encode the reply.
+                probe = TickProbe::start(timer);
+                server.on_byte(delimiter, controller, &mut probe)
+            }
+            None => Some(server.on_missing(controller, &mut probe)),
+        };
         let counts = probe.finish();
         let Some(reply) = reply else {
             board::exit(false)
@@ -147,13 +167,19 @@ fn run_frames(
         }
         for &byte in reply.iter() {
             if let Some(Event::Accepted { payload, .. }) = replies.push(byte) {
-                if payload.status == ControlStatus::Solved {
+                if payload.output.walking.tick == ControlStatus::Solved {
                     solved += 1;
+                }
+                if payload.output.robot.touchdown.is_some() {
+                    if let Some(t) = touchdowns.get_mut(landed) {
+                        *t = total - framing;
+                    }
+                    landed += 1;
                 }
             }
         }
     }
-    solved
+    (solved, landed)
 }
 
 /// The square-root figures, the stack figures and the sizes; ends the run.
@@ -208,11 +234,7 @@ fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> 
     line(uart, "stack_used_bytes_boot", u64::from(boot.used));
     line(uart, "stack_used_bytes_frames", u64::from(ticking.used));
     line(uart, "stack_available_bytes", u64::from(ticking.size));
-    line(
-        uart,
-        "controller_bytes",
-        core::mem::size_of::<Controller>() as u64,
-    );
+    line(uart, "loop_bytes", core::mem::size_of::<Controller>() as u64);
     line(uart, "server_bytes", core::mem::size_of::<Server>() as u64);
     board::exit(true)
 }

@@ -37,7 +37,8 @@ use std::sync::OnceLock;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
-use control_tick::protocol::{Decoder, Event, Rejection, Reply, State, encode};
+use control_tick::SensorFrame;
+use control_tick::protocol::{self, Answer, Decoder, Event, Rejection, Reply, encode};
 
 /// Instructions per SysTick count under `-icount shift=0` on mps2-an500: each instruction
 /// takes 1 ns of virtual time and SysTick counts at 25 MHz, so a count is 40 instructions
@@ -119,6 +120,18 @@ pub enum HilError {
     /// A reply frame failed the host's checks.
     #[error("reply frame rejected by the host: {0}")]
     BadReply(Rejection),
+    /// The firmware's frame deadline passed before the host's frame arrived: its loop ticked
+    /// without a frame (the watchdog's tick), which the host's loop did not, so the two are
+    /// no longer in lockstep.
+    #[error(
+        "the firmware's frame deadline passed before the host's frame (the host paused longer \
+         than the deadline, in the emulated core's time): its loop ticked without a frame, \
+         after frame {echo}"
+    )]
+    MissedDeadline {
+        /// The last frame the firmware had accepted.
+        echo: u32,
+    },
     /// The QEMU monitor did not answer as expected.
     #[error("QEMU monitor: {0}")]
     Monitor(String),
@@ -273,19 +286,43 @@ impl HilLink {
         self.next_sequence
     }
 
+    /// Takes the next sequence number for a frame the caller encodes and sends itself
+    /// ([`HilLink::send_raw`]), so that the link's own frames stay in order after it.
+    pub fn take_sequence(&mut self) -> u32 {
+        let sequence = self.next_sequence;
+        self.next_sequence = sequence.wrapping_add(1);
+        sequence
+    }
+
+    /// How long [`HilLink::receive`] waits from now on.
+    pub fn set_reply_timeout(&mut self, timeout: Duration) {
+        self.reply_timeout = timeout;
+    }
+
     /// Reply frames this side rejected so far.
     #[must_use]
     pub fn replies_rejected(&self) -> u32 {
         self.decoder.rejected()
     }
 
-    /// Sends `state` with the next sequence number and waits for the reply. Returns the
-    /// sequence number used and the reply (check its status: the firmware may have rejected
-    /// the frame).
-    pub fn exchange(&mut self, state: &State) -> Result<(u32, Reply), HilError> {
-        let sequence = self.next_sequence;
-        self.next_sequence = sequence.wrapping_add(1);
-        self.send_raw(&encode(sequence, state))?;
+    /// Sends the sensor frame `frame` with the next sequence number and waits for the reply
+    /// to it. Returns the sequence number used and the reply (check what it answers: the
+    /// firmware may have rejected the frame). A reply to a missed deadline before it is an
+    /// error ([`HilError::MissedDeadline`]).
+    pub fn exchange(&mut self, frame: &SensorFrame) -> Result<(u32, Reply), HilError> {
+        let sequence = self.take_sequence();
+        self.send_raw(&encode(sequence, frame))?;
+        let reply = self.receive()?;
+        if reply.answers == Answer::Missing {
+            return Err(HilError::MissedDeadline { echo: reply.echo });
+        }
+        Ok((sequence, reply))
+    }
+
+    /// Sends `command` with the next sequence number and waits for the reply.
+    pub fn command(&mut self, command: protocol::Command) -> Result<(u32, Reply), HilError> {
+        let sequence = self.take_sequence();
+        self.send_raw(&encode(sequence, &command))?;
         Ok((sequence, self.receive()?))
     }
 
@@ -297,7 +334,7 @@ impl HilLink {
         Ok(())
     }
 
-    /// Waits for the next reply frame.
+    /// Waits for the next reply frame, whatever it answers.
     pub fn receive(&mut self) -> Result<Reply, HilError> {
         let deadline = Instant::now() + self.reply_timeout;
         loop {
@@ -459,11 +496,16 @@ fn would_block(e: &io::Error) -> bool {
 #[cfg(test)]
 mod tests {
     //! The host side of the codec: CRC-32 against the `crc` crate, and round trips and
-    //! corruption of arbitrary states and replies (proptest).
+    //! corruption of arbitrary sensor frames, commands and replies (proptest).
     use super::*;
     use control_tick::protocol::{
-        ControlStatus, Diagnostics, MAX_WIRE, Payload, QpStatus, TickCost, WireFrame, cobs_decode,
+        ControlStatus, Diagnostics, FootState, FrameCheck, LoopDiagnostics, LoopStatus,
+        MAX_WIRE, Message, QpStatus, TickCost, TickOutput, Uplink, WireFrame, cobs_decode,
         cobs_encode, crc32,
+    };
+    use controller::robot::{
+        FootContact, Imu, Leg, LimitActivity, SafetyCause, SensorHealth, SupervisorState,
+        TouchdownSource,
     };
     use proptest::prelude::*;
 
@@ -472,44 +514,110 @@ mod tests {
         any::<u64>().prop_map(f64::from_bits)
     }
 
-    fn any_state() -> impl Strategy<Value = State> {
+    fn any_frame() -> impl Strategy<Value = SensorFrame> {
         (
-            any_f64(),
-            prop::array::uniform9(any_f64()),
-            prop::array::uniform9(any_f64()),
             any::<u32>(),
-            prop::array::uniform9(any_f64()),
+            any_f64(),
+            prop::array::uniform6(any::<i32>()),
+            prop::option::of(prop::array::uniform6(any_f64())),
+            prop::array::uniform4(any_f64()),
+            prop::option::of((any_f64(), any_f64())),
         )
-            .prop_map(|(time, q, qd, step, q_plus)| State {
-                time,
-                q,
-                qd,
-                step,
-                q_plus,
+            .prop_map(|(sequence, time, encoder_counts, joint_rates, loads, imu)| {
+                SensorFrame {
+                    sequence,
+                    time,
+                    encoder_counts,
+                    joint_rates,
+                    contact: [
+                        FootContact {
+                            heel: loads[0],
+                            toe: loads[1],
+                        },
+                        FootContact {
+                            heel: loads[2],
+                            toe: loads[3],
+                        },
+                    ],
+                    imu: imu.map(|(pitch, pitch_rate)| Imu { pitch, pitch_rate }),
+                }
             })
+    }
+
+    fn any_supervisor() -> impl Strategy<Value = SupervisorState> {
+        let cause = prop_oneof![
+            any_f64().prop_map(|pitch| SafetyCause::TorsoPitch { pitch }),
+            any_f64().prop_map(|height| SafetyCause::HipHeight { height }),
+            any_f64().prop_map(|roll| SafetyCause::FootRoll { roll }),
+            any::<u32>().prop_map(|ticks| SafetyCause::SustainedHold { ticks }),
+            any::<u32>().prop_map(|ticks| SafetyCause::Watchdog { ticks }),
+        ];
+        prop_oneof![
+            Just(SupervisorState::Starting),
+            Just(SupervisorState::Walking),
+            cause.clone().prop_map(|cause| SupervisorState::SafeDamping { cause }),
+            cause.prop_map(|cause| SupervisorState::MotorsOff { cause }),
+        ]
+    }
+
+    fn any_robot() -> impl Strategy<Value = LoopDiagnostics> {
+        (
+            (any::<bool>(), any::<u32>(), any_f64(), any_supervisor()),
+            (0u8..=6, 0usize..4, prop::array::uniform2((any::<bool>(), 0usize..3))),
+            (0u8..64, 0u8..64, prop::array::uniform6(any_f64())),
+        )
+            .prop_map(
+                |((right, step, tau, supervisor), (frame, touchdown, feet), (sat, rate, rates))| {
+                    let healths = [SensorHealth::Healthy, SensorHealth::Stuck, SensorHealth::Dead];
+                    LoopDiagnostics {
+                        stance: if right { Leg::Right } else { Leg::Left },
+                        step,
+                        tau,
+                        supervisor,
+                        frame: FrameCheck::from_code(frame).unwrap(),
+                        touchdown: [
+                            None,
+                            Some(TouchdownSource::Contact),
+                            Some(TouchdownSource::Kinematic),
+                            Some(TouchdownSource::WeightTransfer),
+                        ][touchdown],
+                        feet: feet.map(|(loaded, h)| FootState {
+                            loaded,
+                            health: healths[h],
+                        }),
+                        limits: LimitActivity {
+                            saturated: sat,
+                            rate_limited: rate,
+                        },
+                        rates,
+                    }
+                },
+            )
     }
 
     fn any_reply() -> impl Strategy<Value = Reply> {
         (
-            any::<u32>(),
-            prop::array::uniform6(any_f64()),
-            prop::array::uniform11(any_f64()),
-            any::<u32>(),
-            any::<u32>(),
-            0u8..=8,
-            prop::array::uniform7(any::<u32>()),
+            (any::<u32>(), 0u8..=3, prop::array::uniform6(any_f64()), 0u8..=5),
+            (prop::array::uniform11(any_f64()), any::<u32>(), 0u8..=6),
+            any_robot(),
+            (any::<u32>(), 0u8..=9, prop::array::uniform8(any::<u32>())),
         )
             .prop_map(
-                |(echo, torques, d, iterations, rejected, why, counts)| Reply {
+                |((echo, answers, torques, status), (d, iterations, tick), robot, (rejected, why, counts))| Reply {
                     echo,
-                    torques,
-                    status: ControlStatus::Fallback,
-                    diagnostics: Diagnostics {
-                        wrench: [d[0], d[1], d[2]],
-                        barriers: [d[3], d[4], d[5], d[6], d[7]],
-                        clf_relaxations: [d[8], d[9], d[10]],
-                        qp_iterations: iterations,
-                        qp_status: QpStatus::Infeasible,
+                    answers: Answer::from_code(answers).unwrap(),
+                    output: TickOutput {
+                        torques,
+                        status: LoopStatus::from_code(status).unwrap(),
+                        walking: Diagnostics {
+                            tick: ControlStatus::from_code(tick).unwrap_or(ControlStatus::NotRun),
+                            wrench: [d[0], d[1], d[2]],
+                            barriers: [d[3], d[4], d[5], d[6], d[7]],
+                            clf_relaxations: [d[8], d[9], d[10]],
+                            qp_iterations: iterations,
+                            qp_status: QpStatus::Infeasible,
+                        },
+                        robot,
                     },
                     rejected,
                     last_rejection: Rejection::from_code(why),
@@ -518,7 +626,7 @@ mod tests {
             )
     }
 
-    fn decode_all<P: Payload>(bytes: &[u8]) -> (Vec<Event<P>>, Decoder<P>) {
+    fn decode_all<P: Message>(bytes: &[u8]) -> (Vec<Event<P>>, Decoder<P>) {
         let mut d = Decoder::<P>::new();
         let events = bytes.iter().filter_map(|&b| d.push(b)).collect();
         (events, d)
@@ -545,20 +653,23 @@ mod tests {
 
     proptest! {
         #[test]
-        fn states_round_trip_bit_for_bit(seq in any::<u32>(), s in any_state()) {
-            let frame = encode(seq, &s);
+        fn sensor_frames_round_trip_bit_for_bit(seq in any::<u32>(), f in any_frame()) {
+            let frame = encode(seq, &f);
             prop_assert!(frame.len() <= MAX_WIRE);
-            let (events, d) = decode_all::<State>(&frame);
+            let (events, d) = decode_all::<Uplink>(&frame);
             prop_assert_eq!(events.len(), 1);
-            let Event::Accepted { sequence, payload } = events[0] else {
+            let Event::Accepted { sequence, payload: Uplink::Sensor(payload) } = events[0] else {
                 return Err(TestCaseError::fail(format!("{events:?}")));
             };
             prop_assert_eq!(sequence, seq);
-            prop_assert_eq!(payload.time.to_bits(), s.time.to_bits());
-            prop_assert_eq!(bits(&payload.q), bits(&s.q));
-            prop_assert_eq!(bits(&payload.qd), bits(&s.qd));
-            prop_assert_eq!(bits(&payload.q_plus), bits(&s.q_plus));
-            prop_assert_eq!(payload.step, s.step);
+            prop_assert_eq!(payload.sequence, f.sequence);
+            prop_assert_eq!(payload.time.to_bits(), f.time.to_bits());
+            prop_assert_eq!(payload.encoder_counts, f.encoder_counts);
+            prop_assert_eq!(payload.joint_rates.map(|r| bits(&r)), f.joint_rates.map(|r| bits(&r)));
+            let loads = |c: &[FootContact; 2]| [c[0].heel, c[0].toe, c[1].heel, c[1].toe];
+            prop_assert_eq!(bits(&loads(&payload.contact)), bits(&loads(&f.contact)));
+            let imu = |i: Option<Imu>| i.map(|i| bits(&[i.pitch, i.pitch_rate]));
+            prop_assert_eq!(imu(payload.imu), imu(f.imu));
             prop_assert_eq!(d.rejected(), 0);
         }
 
@@ -568,31 +679,47 @@ mod tests {
             let [Event::Accepted { payload, .. }] = events[..] else {
                 return Err(TestCaseError::fail(format!("{events:?}")));
             };
-            prop_assert_eq!(bits(&payload.torques), bits(&r.torques));
-            prop_assert_eq!(bits(&payload.diagnostics.wrench), bits(&r.diagnostics.wrench));
-            prop_assert_eq!(bits(&payload.diagnostics.barriers), bits(&r.diagnostics.barriers));
-            prop_assert_eq!(
-                bits(&payload.diagnostics.clf_relaxations),
-                bits(&r.diagnostics.clf_relaxations)
-            );
+            prop_assert!(payload.output.bits_eq(&r.output));
             prop_assert_eq!(payload.echo, r.echo);
+            prop_assert_eq!(payload.answers, r.answers);
             prop_assert_eq!(payload.cost, r.cost);
             prop_assert_eq!(payload.rejected, r.rejected);
             prop_assert_eq!(payload.last_rejection, r.last_rejection);
+            prop_assert_eq!(payload.output.robot.supervisor.name(), r.output.robot.supervisor.name());
         }
 
         #[test]
         fn a_corrupted_frame_is_never_accepted(
-            s in any_state(),
+            f in any_frame(),
             at in any::<prop::sample::Index>(),
             mask in 1u8..=255,
         ) {
-            let mut frame = encode(5, &s).to_vec();
+            let mut frame = encode(5, &f).to_vec();
             let i = at.index(frame.len());
             frame[i] ^= mask;
-            let (events, d) = decode_all::<State>(&frame);
+            let (events, d) = decode_all::<Uplink>(&frame);
             prop_assert!(events.iter().all(|e| matches!(e, Event::Rejected(_))), "{:?}", events);
             prop_assert_eq!(d.last_sequence(), None);
+        }
+
+        #[test]
+        fn a_frame_of_another_version_is_refused_as_such(
+            f in any_frame(),
+            version in any::<u8>().prop_filter("another version", |&v| v != control_tick::protocol::VERSION),
+        ) {
+            let frame = encode(5, &f);
+            let mut raw = [0u8; 512];
+            let n = cobs_decode(&frame[..frame.len() - 1], &mut raw).unwrap();
+            raw[1] = version;
+            let crc = crc32(&raw[..n - 4]);
+            raw[n - 4..n].copy_from_slice(&crc.to_le_bytes());
+            let mut out = WireFrame::new();
+            prop_assert!(cobs_encode(&raw[..n], &mut out));
+            let mut bytes = out.to_vec();
+            bytes.push(0);
+            let (events, d) = decode_all::<Uplink>(&bytes);
+            prop_assert_eq!(events, vec![Event::Rejected(Rejection::Version)]);
+            prop_assert_eq!(d.rejected(), 1);
         }
 
         #[test]
@@ -604,6 +731,19 @@ mod tests {
             let n = cobs_decode(&out, &mut back).unwrap();
             prop_assert_eq!(&back[..n], &raw[..]);
         }
+    }
+
+    #[test]
+    fn a_command_round_trips() {
+        let reset = protocol::Command::Reset;
+        let (events, _) = decode_all::<Uplink>(&encode(3, &reset));
+        assert_eq!(
+            events,
+            [Event::Accepted {
+                sequence: 3,
+                payload: Uplink::Command(reset)
+            }]
+        );
     }
 
     #[test]

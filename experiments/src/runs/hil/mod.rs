@@ -1,10 +1,13 @@
-//! The host-in-the-loop walk: the walk of [`super::walk`] with the torques computed by the
-//! firmware on the emulated Cortex-M7. The host integrates the plant with the project's one
-//! simulator ([`plant::HybridSimulator`]); every control tick it sends the measured state
-//! to the firmware in QEMU as a frame ([`link::HilLink`]) and applies the torques of the
-//! reply. Beside it the host runs its own `WalkingController` on the same states, so each
-//! tick is compared with the host bit for bit, and each reply's per-part instruction counts
-//! (`control_tick::protocol::TickCost`, SysTick under `-icount shift=0`) are collected.
+//! The host-in-the-loop walk: the walk of [`super::walk`] through the robot loop, with the
+//! loop's every tick computed by the firmware on the emulated Cortex-M7. The host integrates
+//! the plant with the project's one simulator ([`plant::HybridSimulator`], wired to the
+//! robot's sensors by [`plant::Wired`]); every sample (each control tick, and each touchdown,
+//! as a contact interrupt samples a robot's firmware) it sends the plant's sensor frame to
+//! the firmware in QEMU ([`link::HilLink`]) and the motors get the torques of the reply.
+//! Beside it the host runs its own `RobotLoop` on the same frames, so each tick's reply
+//! (motor torques, status, both diagnostics) is compared with the host's bit for bit, and
+//! each reply's per-part instruction counts (`control_tick::protocol::TickCost`, SysTick
+//! under `-icount shift=0`) are collected, the touchdown ticks' apart.
 //!
 //! Owns the exchange per tick, the comparison with the host, the cost statistics and the
 //! extra fields of `summary.json`. The summary, the CSV and the figures are the walk's own
@@ -13,17 +16,20 @@
 //!
 //! # The firmware's configuration
 //!
-//! The image runs the configuration compiled into it (`control_tick::Walking::firmware`:
-//! `WalkingParameters::default()` on `BipedParameters::default()`). A configuration that
-//! differs from it in the controller or the model would compare two different controllers,
-//! so it is refused before QEMU starts, naming the fields; the simulation's own settings
-//! (steps, control rate, sub-steps) are the host's and may differ.
+//! The image runs the configuration compiled into it (`control_tick::Configuration::firmware`:
+//! `BipedParameters::default()`, `WalkingParameters::default()`, `RobotParameters::default()`).
+//! A walk whose model, controller or robot loop differs from it would compare two different
+//! loops, so it is refused before QEMU starts, naming the fields (the loop's rate is the
+//! walk's control rate); the simulation's other settings (steps, sub-steps, the plant's own
+//! sensors) are the host's and may differ.
 
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use control_tick::protocol::{ControlStatus, Reply, State, TickCost};
-use controller::biped::{BipedParameters, JOINTS, Torques};
+use control_tick::protocol::{Answer, Reply, TickCost};
+use control_tick::Configuration;
+use controller::biped::BipedParameters;
+use controller::robot::{MotorTorques, RobotParameters};
 use controller::walking::WalkingParameters;
 use serde::Serialize;
 
@@ -31,7 +37,7 @@ use plant::ControlClock;
 
 use crate::config::Config;
 use crate::error::RunError;
-use crate::runs::walk::{self, TickLog, WalkRun, WalkSettings};
+use crate::runs::walk::{self, Interface, TickLog, WalkRun, WalkSettings};
 pub use link::{HilConfig, HilError, HilLink, QEMU_INSTRUCTIONS_PER_COUNT};
 
 pub mod link;
@@ -52,7 +58,8 @@ pub struct HilSettings {
 /// Where the walk's configuration differs from the firmware's compiled-in one.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ConfigurationMismatch {
-    /// The fields, as the configuration file names them.
+    /// The fields, as the configuration file names them (`robot.…` for the robot loop's,
+    /// which the file does not carry).
     pub fields: Vec<String>,
 }
 
@@ -60,9 +67,10 @@ impl fmt::Display for ConfigurationMismatch {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "the firmware runs its compiled-in configuration (WalkingParameters::default() on \
-             BipedParameters::default()); this one differs in {}. Walk it with `host-sim walk`, \
-             or make it the default and rebuild the firmware",
+            "the firmware runs its compiled-in configuration (BipedParameters::default(), \
+             WalkingParameters::default(), RobotParameters::default() at 1 kHz); this walk \
+             differs in {}. Walk it with `host-sim walk`, or make it the default and rebuild \
+             the firmware",
             self.fields.join(", ")
         )
     }
@@ -73,12 +81,12 @@ impl std::error::Error for ConfigurationMismatch {}
 /// The firmware against the host over a whole walk.
 #[derive(Clone, Debug, Default)]
 pub struct Comparison {
-    /// Ticks exchanged with the firmware.
+    /// Ticks exchanged with the firmware (control ticks and touchdown samples).
     pub ticks: usize,
-    /// Ticks whose reply (torques, status, wrench, barrier margins, relaxations, iterations,
-    /// QP status) equals, bit for bit, what the host's controller computed for the same state.
+    /// Ticks whose reply (motor torques, loop status, walking and loop diagnostics) equals,
+    /// bit for bit, what the host's loop computed for the same frame.
     pub bit_identical_ticks: usize,
-    /// The largest |u_firmware − u_host| over every joint and tick, N·m.
+    /// The largest |u_firmware − u_host| over every motor and tick, N·m.
     pub max_torque_deviation: f64,
     /// Frames the firmware rejected (its own count, from the last reply).
     pub frames_rejected: u32,
@@ -86,6 +94,9 @@ pub struct Comparison {
     pub replies_rejected: u32,
     /// The cost of every tick the firmware computed, in reply order.
     pub costs: Vec<TickCost>,
+    /// The cost of each tick on which the loop detected a touchdown (the impact map and the
+    /// new stance's first tick), in order.
+    pub touchdown_costs: Vec<TickCost>,
 }
 
 /// Median and maximum of one quantity over the walk.
@@ -97,29 +108,42 @@ pub struct Spread {
     pub max: u64,
 }
 
+/// Median and maximum of each part (in [`TickCost::PARTS`] order) and of the whole tick
+/// (the last entry), in instructions: SysTick counts × [`QEMU_INSTRUCTIONS_PER_COUNT`].
+/// `None` without ticks.
+#[must_use]
+pub fn spreads(costs: &[TickCost]) -> Option<[Spread; TickCost::PART_COUNT + 1]> {
+    let per_tick = |f: &dyn Fn(&TickCost) -> u64| -> Option<Spread> {
+        let mut v: Vec<u64> = costs.iter().map(f).collect();
+        v.sort_unstable();
+        let to_instructions = |c: u64| c * u64::from(QEMU_INSTRUCTIONS_PER_COUNT);
+        Some(Spread {
+            median: to_instructions(*v.get(v.len() / 2)?),
+            max: to_instructions(*v.last()?),
+        })
+    };
+    let mut out = [Spread { median: 0, max: 0 }; TickCost::PART_COUNT + 1];
+    for (i, slot) in out.iter_mut().enumerate() {
+        *slot = if i < TickCost::PART_COUNT {
+            per_tick(&|c| u64::from(c.counts.get(i).copied().unwrap_or(0)))?
+        } else {
+            per_tick(&TickCost::total)?
+        };
+    }
+    Some(out)
+}
+
 impl Comparison {
-    /// Instructions per part (in [`TickCost::PARTS`] order) and for the whole tick (the last
-    /// entry): SysTick counts × [`QEMU_INSTRUCTIONS_PER_COUNT`]. `None` without ticks.
+    /// [`spreads`] of every tick.
     #[must_use]
     pub fn instructions(&self) -> Option<[Spread; TickCost::PART_COUNT + 1]> {
-        let per_tick = |f: &dyn Fn(&TickCost) -> u64| -> Option<Spread> {
-            let mut v: Vec<u64> = self.costs.iter().map(f).collect();
-            v.sort_unstable();
-            let to_instructions = |c: u64| c * u64::from(QEMU_INSTRUCTIONS_PER_COUNT);
-            Some(Spread {
-                median: to_instructions(*v.get(v.len() / 2)?),
-                max: to_instructions(*v.last()?),
-            })
-        };
-        let mut out = [Spread { median: 0, max: 0 }; TickCost::PART_COUNT + 1];
-        for (i, slot) in out.iter_mut().enumerate() {
-            *slot = if i < TickCost::PART_COUNT {
-                per_tick(&|c| u64::from(c.counts.get(i).copied().unwrap_or(0)))?
-            } else {
-                per_tick(&TickCost::total)?
-            };
-        }
-        Some(out)
+        spreads(&self.costs)
+    }
+
+    /// [`spreads`] of the touchdown ticks.
+    #[must_use]
+    pub fn touchdown_instructions(&self) -> Option<[Spread; TickCost::PART_COUNT + 1]> {
+        spreads(&self.touchdown_costs)
     }
 }
 
@@ -132,40 +156,102 @@ pub struct HilRun {
     pub comparison: Comparison,
 }
 
-/// Refuses a configuration whose controller or model is not the firmware's.
-pub fn check_configuration(settings: &WalkSettings) -> Result<(), ConfigurationMismatch> {
-    let firmware = (WalkingParameters::default(), BipedParameters::default());
-    if (settings.controller, settings.model) == firmware {
-        return Ok(());
+/// Pushes `name` onto `fields` when `ours` and `theirs` differ.
+fn differ<T: PartialEq>(fields: &mut Vec<String>, name: &str, ours: &T, theirs: &T) {
+    if ours != theirs {
+        fields.push(name.to_owned());
     }
-    // Compare the file forms, which name every field; the simulation section is the host's.
-    let file = |p: &WalkingParameters, m: &BipedParameters| {
-        toml::Value::try_from(Config::from_parts("", p, m, 1, &ControlClock::DEFAULT)).ok()
-    };
+}
+
+/// The robot loop's fields by which `ours` differs from `theirs`, as `robot.part.field`.
+fn robot_fields(ours: &RobotParameters, theirs: &RobotParameters) -> Vec<String> {
+    let mut f = Vec::new();
+    differ(&mut f, "robot.rate", &ours.rate, &theirs.rate);
+    let (a, b) = (&ours.sensors, &theirs.sensors);
+    differ(&mut f, "robot.sensors.counts_per_revolution", &a.counts_per_revolution, &b.counts_per_revolution);
+    differ(&mut f, "robot.sensors.zero_offset", &a.zero_offset, &b.zero_offset);
+    differ(&mut f, "robot.sensors.direction", &a.direction, &b.direction);
+    differ(&mut f, "robot.sensors.contact", &a.contact, &b.contact);
+    differ(&mut f, "robot.sensors.rates", &a.rates, &b.rates);
+    let (a, b) = (&ours.estimator, &theirs.estimator);
+    differ(&mut f, "robot.estimator.kind", &a.kind, &b.kind);
+    differ(&mut f, "robot.estimator.angle_noise", &a.angle_noise, &b.angle_noise);
+    differ(&mut f, "robot.estimator.acceleration_noise", &a.acceleration_noise, &b.acceleration_noise);
+    differ(&mut f, "robot.estimator.model_acceleration_noise", &a.model_acceleration_noise, &b.model_acceleration_noise);
+    let (a, b) = (&ours.touchdown, &theirs.touchdown);
+    differ(&mut f, "robot.touchdown.phase_gate", &a.phase_gate, &b.phase_gate);
+    differ(&mut f, "robot.touchdown.landing_tolerance", &a.landing_tolerance, &b.landing_tolerance);
+    differ(&mut f, "robot.touchdown.stuck_clearance", &a.stuck_clearance, &b.stuck_clearance);
+    differ(&mut f, "robot.touchdown.stuck_time", &a.stuck_time, &b.stuck_time);
+    differ(&mut f, "robot.touchdown.level_tolerance", &a.level_tolerance, &b.level_tolerance);
+    differ(&mut f, "robot.touchdown.rest_band", &a.rest_band, &b.rest_band);
+    differ(&mut f, "robot.touchdown.rest_time", &a.rest_time, &b.rest_time);
+    differ(&mut f, "robot.touchdown.initial_stance", &a.initial_stance, &b.initial_stance);
+    let (a, b) = (&ours.supervisor, &theirs.supervisor);
+    differ(&mut f, "robot.supervisor.pitch_limit", &a.pitch_limit, &b.pitch_limit);
+    differ(&mut f, "robot.supervisor.min_hip_height", &a.min_hip_height, &b.min_hip_height);
+    differ(&mut f, "robot.supervisor.roll_limit", &a.roll_limit, &b.roll_limit);
+    differ(&mut f, "robot.supervisor.hold_time", &a.hold_time, &b.hold_time);
+    differ(&mut f, "robot.supervisor.watchdog_time", &a.watchdog_time, &b.watchdog_time);
+    differ(&mut f, "robot.supervisor.damping", &a.damping, &b.damping);
+    differ(&mut f, "robot.supervisor.ramp_time", &a.ramp_time, &b.ramp_time);
+    differ(&mut f, "robot.limits.max_torque", &ours.limits.max_torque, &theirs.limits.max_torque);
+    differ(&mut f, "robot.limits.max_rate", &ours.limits.max_rate, &theirs.limits.max_rate);
+    differ(&mut f, "robot.start_rates", &ours.start_rates, &theirs.start_rates);
+    if f.is_empty() && ours != theirs {
+        // A field added to RobotParameters and not to this list: say so rather than
+        // name nothing.
+        f.push("robot (a field this check does not name)".into());
+    }
+    f
+}
+
+/// Refuses a walk whose model, controller or robot loop is not the firmware's.
+pub fn check_configuration(settings: &WalkSettings) -> Result<(), ConfigurationMismatch> {
+    let firmware = Configuration::firmware();
     let mut fields = Vec::new();
-    if let (Some(toml::Value::Table(ours)), Some(toml::Value::Table(theirs))) = (
-        file(&settings.controller, &settings.model),
-        file(&firmware.0, &firmware.1),
-    ) {
-        for (section, values) in &ours {
-            let (toml::Value::Table(values), Some(toml::Value::Table(other))) =
-                (values, theirs.get(section))
-            else {
-                continue;
-            };
-            for (key, value) in values {
-                if other.get(key) != Some(value) {
-                    fields.push(format!("{section}.{key}"));
+    if (settings.controller, settings.model) != (firmware.walking, firmware.model) {
+        // Compare the file forms, which name every field; the simulation section is the
+        // host's.
+        let file = |p: &WalkingParameters, m: &BipedParameters| {
+            toml::Value::try_from(Config::from_parts("", p, m, 1, &ControlClock::DEFAULT)).ok()
+        };
+        if let (Some(toml::Value::Table(ours)), Some(toml::Value::Table(theirs))) = (
+            file(&settings.controller, &settings.model),
+            file(&firmware.walking, &firmware.model),
+        ) {
+            for (section, values) in &ours {
+                let (toml::Value::Table(values), Some(toml::Value::Table(other))) =
+                    (values, theirs.get(section))
+                else {
+                    continue;
+                };
+                for (key, value) in values {
+                    if other.get(key) != Some(value) {
+                        fields.push(format!("{section}.{key}"));
+                    }
                 }
             }
         }
+        if fields.is_empty() {
+            // Differences the file form cannot show (its values round-trip, so only a
+            // field the file does not carry): say so rather than name nothing.
+            fields.push("a value the configuration file does not carry".into());
+        }
+    }
+    match settings.interface {
+        // The loop the host runs: its parameters as the walk's sensing makes them.
+        Interface::Robot(robot) => fields.extend(robot_fields(
+            &robot.perturbed(&settings.perturbation.sensing).parameters,
+            &firmware.robot,
+        )),
+        Interface::Privileged => fields.push("interface (privileged: the firmware runs the robot loop)".into()),
     }
     if fields.is_empty() {
-        // Differences the file form cannot show (its values round-trip, so only a field the
-        // file does not carry): say so rather than name nothing.
-        fields.push("a value the configuration file does not carry".into());
+        Ok(())
+    } else {
+        Err(ConfigurationMismatch { fields })
     }
-    Err(ConfigurationMismatch { fields })
 }
 
 /// Runs the walk with the firmware in the loop. QEMU is started here and is gone when this
@@ -179,7 +265,7 @@ pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
         error: None,
         comparison: Comparison::default(),
     };
-    let walk = walk::run_privileged_with(&settings.walk, |log| exchange.tick(log));
+    let walk = walk::run_with(&settings.walk, |log| exchange.tick(log));
     if let Some(error) = exchange.error.take() {
         return Err(error.into());
     }
@@ -199,98 +285,52 @@ struct Exchange {
 }
 
 impl Exchange {
-    /// Sends the tick's state, compares the reply with the host's record, and returns the
-    /// firmware's torques (NaN after a link failure: the simulator then stops, naming a
-    /// non-finite torque, and [`run`] reports the link's error instead).
-    fn tick(&mut self, log: &mut TickLog) -> Torques {
+    /// Sends the tick's sensor frame, compares the reply with the host loop's output, and
+    /// returns the firmware's motor torques (NaN after a link failure: the simulator then
+    /// stops, naming a non-finite torque, and [`run`] reports the link's error instead).
+    fn tick(&mut self, log: &mut TickLog) -> MotorTorques {
+        let failed = [f64::NAN; controller::robot::MOTORS];
         if self.error.is_some() {
-            return Torques::from_element(f64::NAN);
+            return failed;
         }
-        let state = State {
-            time: log.t,
-            q: log.state.q.into(),
-            qd: log.state.qd.into(),
-            step: log.context.step,
-            q_plus: log.context.start_configuration.into(),
+        let Some(host) = log.robot else {
+            return failed;
         };
-        let reply = match self.link.exchange(&state) {
+        let reply = match self.link.exchange(&host.frame) {
             Ok((_, reply)) => reply,
             Err(e) => {
                 self.error = Some(e);
-                return Torques::from_element(f64::NAN);
+                return failed;
             }
         };
         let c = &mut self.comparison;
         c.ticks += 1;
         c.frames_rejected = reply.rejected;
-        if reply.status != ControlStatus::Rejected {
+        if reply.answers == Answer::Frame {
             c.costs.push(reply.cost);
+            if host.output.diagnostics.touchdown.is_some() {
+                c.touchdown_costs.push(reply.cost);
+            }
         }
-        let Some(host) = &log.report else {
-            return Torques::from_element(f64::NAN);
-        };
-        for (u_fw, u_host) in reply.torques.iter().zip(host.torques.iter()) {
+        for (u_fw, u_host) in reply.output.torques.iter().zip(&host.output.torques) {
             c.max_torque_deviation = c.max_torque_deviation.max((u_fw - u_host).abs());
         }
-        if bits(&reply) == host_bits(log) {
+        let expected = control_tick::tick_output(&host.output);
+        if reply.answers == Answer::Frame && reply.output.bits_eq(&expected) {
             c.bit_identical_ticks += 1;
         } else {
             amend(log, &reply);
         }
-        Torques::from(reply.torques)
+        reply.output.torques
     }
 }
 
-/// Everything a reply carries from the controller, as bits.
-fn bits(reply: &Reply) -> Vec<u64> {
-    let d = &reply.diagnostics;
-    let mut v: Vec<u64> = reply.torques.iter().map(|x| x.to_bits()).collect();
-    for x in d.wrench.iter().chain(&d.barriers).chain(&d.clf_relaxations) {
-        v.push(x.to_bits());
-    }
-    v.extend([
-        u64::from(d.qp_iterations),
-        d.qp_status as u64,
-        reply.status as u64,
-    ]);
-    v
-}
-
-/// The same of the host's tick, built by the very functions the firmware builds its reply
-/// with (`control_tick::diagnostics`, `control_tick::control_status`).
-fn host_bits(log: &TickLog) -> Vec<u64> {
-    let Some(report) = &log.report else {
-        return Vec::new();
-    };
-    bits(&Reply {
-        echo: 0,
-        torques: report.torques.into(),
-        status: control_tick::control_status(&report.status),
-        diagnostics: control_tick::diagnostics(report),
-        rejected: 0,
-        last_rejection: None,
-        cost: TickCost::NONE,
-    })
-}
-
-/// A tick where the firmware differs from the host: the record takes the firmware's values
-/// wherever the reply carries them, so the summary describes the walk that happened.
+/// A tick where the firmware differs from the host: the record takes the torques the motors
+/// got, the firmware's, so that the summary describes the walk that happened.
 fn amend(log: &mut TickLog, reply: &Reply) {
-    let Some(r) = &mut log.report else {
-        return;
-    };
-    r.torques = Torques::from(reply.torques);
-    let d = &reply.diagnostics;
-    let computed = matches!(
-        reply.status,
-        ControlStatus::Solved | ControlStatus::Fallback
-    );
-    r.wrench = computed.then_some(d.wrench);
-    r.relaxations = computed.then_some(d.clf_relaxations);
-    for (reading, &margin) in r.barriers.iter_mut().zip(&d.barriers) {
-        reading.margin = margin;
+    if let Some(robot) = &mut log.robot {
+        robot.output.torques = reply.output.torques;
     }
-    r.qp_iterations = d.qp_iterations;
 }
 
 /// Instructions of one part of the tick over the walk.
@@ -325,16 +365,23 @@ pub struct HilSummary {
     pub replies_rejected_by_host: u32,
     /// Instructions per part of the tick, and for the whole tick (`tick`), by part name.
     pub instructions: std::collections::BTreeMap<String, PartInstructions>,
+    /// Ticks on which the loop detected a touchdown.
+    pub touchdown_ticks: usize,
+    /// The same as `instructions`, over the touchdown ticks alone.
+    pub touchdown_instructions: std::collections::BTreeMap<String, PartInstructions>,
     /// How the instructions were counted.
     pub instructions_note: &'static str,
 }
 
-fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
-    let mut instructions = std::collections::BTreeMap::new();
-    if let Some(spreads) = c.instructions() {
-        let names = TickCost::PARTS.iter().copied().chain(["tick"]);
-        for (name, s) in names.zip(spreads) {
-            instructions.insert(
+/// Each part's spread (and the whole tick's, as `tick`), by name, in instructions and µs.
+fn by_part(
+    spreads: Option<[Spread; TickCost::PART_COUNT + 1]>,
+) -> std::collections::BTreeMap<String, PartInstructions> {
+    let names = TickCost::PARTS.iter().copied().chain(["tick"]);
+    names
+        .zip(spreads.into_iter().flatten())
+        .map(|(name, s)| {
+            (
                 name.to_owned(),
                 PartInstructions {
                     median: s.median,
@@ -342,9 +389,12 @@ fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
                     median_us_at_480mhz_estimate: s.median as f64 / 480.0,
                     max_us_at_480mhz_estimate: s.max as f64 / 480.0,
                 },
-            );
-        }
-    }
+            )
+        })
+        .collect()
+}
+
+fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
     HilSummary {
         elf: settings.link.elf.display().to_string(),
         machine: "QEMU mps2-an500 (Cortex-M7), -icount shift=0",
@@ -353,7 +403,9 @@ fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
         max_torque_deviation_vs_host_nm: c.max_torque_deviation,
         frames_rejected_by_firmware: c.frames_rejected,
         replies_rejected_by_host: c.replies_rejected,
-        instructions,
+        instructions: by_part(c.instructions()),
+        touchdown_ticks: c.touchdown_costs.len(),
+        touchdown_instructions: by_part(c.touchdown_instructions()),
         instructions_note: "SysTick counts x 40 under -icount shift=0 (resolution 40); µs at 480 MHz assume one instruction per cycle: an estimate",
     }
 }
@@ -376,7 +428,8 @@ pub fn default_elf() -> PathBuf {
         .join(ELF)
 }
 
-/// What the per-part figures look like on the terminal.
+/// What the per-part figures look like on the terminal: every tick's, and the touchdown
+/// ticks'.
 #[must_use]
 pub fn cost_table(c: &Comparison) -> String {
     let Some(spreads) = c.instructions() else {
@@ -386,8 +439,7 @@ pub fn cost_table(c: &Comparison) -> String {
         "instructions per tick on the emulated Cortex-M7 (SysTick x 40, -icount shift=0; \
          µs at 480 MHz, one instruction per cycle, an estimate):\n",
     );
-    let names = TickCost::PARTS.iter().copied().chain(["whole tick"]);
-    for (name, s) in names.zip(spreads) {
+    let row = |out: &mut String, name: &str, s: &Spread| {
         out.push_str(&format!(
             "  {name:<12} median {:>7} ({:>6.1} µs)   max {:>7} ({:>6.1} µs)\n",
             s.median,
@@ -395,30 +447,71 @@ pub fn cost_table(c: &Comparison) -> String {
             s.max,
             s.max as f64 / 480.0
         ));
+    };
+    let names = TickCost::PARTS.iter().copied().chain(["whole tick"]);
+    for (name, s) in names.zip(&spreads) {
+        row(&mut out, name, s);
+    }
+    if let Some(touchdowns) = c.touchdown_instructions() {
+        out.push_str(&format!(
+            "the {} touchdown ticks (the impact map and the new stance's first tick):\n",
+            c.touchdown_costs.len()
+        ));
+        let names = TickCost::PARTS.iter().copied().chain(["whole tick"]);
+        for (name, s) in names.zip(&touchdowns) {
+            row(&mut out, name, s);
+        }
     }
     out
 }
-
-const _: () = assert!(JOINTS == control_tick::protocol::JOINTS);
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The main job is what the firmware runs: the comparison is of one controller.
+    /// The main job is what the firmware runs: the comparison is of one loop.
     #[test]
     fn the_main_job_is_the_firmwares_configuration() {
         assert_eq!(check_configuration(&WalkSettings::main_job()), Ok(()));
     }
 
     #[test]
-    fn another_controller_or_model_is_refused_by_field() {
+    fn another_controller_model_or_robot_loop_is_refused_by_field() {
         let mut settings = WalkSettings::main_job();
         settings.controller.barriers.gamma[1] += 1.0;
         settings.model.torso.mass *= 1.1;
         let e = check_configuration(&settings).unwrap_err();
         assert_eq!(e.fields, ["barriers.gamma_fl", "model.torso_mass"], "{e}");
-        // The simulation is the host's own.
+        // The robot loop: its parameters, and those the walk's sensing gives it.
+        let mut settings = WalkSettings::main_job();
+        let Interface::Robot(robot) = &mut settings.interface else {
+            panic!("the main job walks through the robot loop")
+        };
+        robot.parameters.supervisor.watchdog_time = 0.05;
+        robot.parameters.limits.max_torque[2] = 50.0;
+        settings.perturbation.sensing.encoder_counts = Some(1024);
+        let e = check_configuration(&settings).unwrap_err();
+        assert_eq!(
+            e.fields,
+            [
+                "robot.sensors.counts_per_revolution",
+                "robot.supervisor.watchdog_time",
+                "robot.limits.max_torque"
+            ],
+            "{e}"
+        );
+        assert!(e.to_string().contains("RobotParameters::default()"), "{e}");
+        // The control rate is the loop's.
+        let mut settings = WalkSettings::main_job();
+        settings.clock.rate = 500.0;
+        settings.interface = Interface::Robot(walk::RobotInterface::default_at(&settings.clock));
+        let e = check_configuration(&settings).unwrap_err();
+        assert_eq!(e.fields, ["robot.rate"]);
+        // The privileged interface is not what the firmware runs.
+        let mut settings = WalkSettings::main_job();
+        settings.interface = Interface::Privileged;
+        assert!(check_configuration(&settings).is_err());
+        // The rest of the simulation is the host's own.
         let mut settings = WalkSettings::main_job();
         settings.steps = 2;
         settings.clock.substeps += 5;
@@ -426,12 +519,22 @@ mod tests {
     }
 
     #[test]
+    fn the_firmwares_robot_parameters_are_the_main_jobs() {
+        let Interface::Robot(robot) = WalkSettings::main_job().interface else {
+            panic!("the main job walks through the robot loop")
+        };
+        assert_eq!(robot.parameters, Configuration::firmware().robot);
+        assert!(robot_fields(&robot.parameters, &Configuration::firmware().robot).is_empty());
+    }
+
+    #[test]
     fn medians_and_maxima_are_in_instructions() {
         let tick = |model: u32| TickCost {
-            counts: [model, 1, 1, 1, 1, 10, 0],
+            counts: [model, 1, 1, 1, 1, 10, 0, 2],
         };
         let c = Comparison {
             costs: vec![tick(5), tick(7), tick(6)],
+            touchdown_costs: vec![tick(9)],
             ..Comparison::default()
         };
         let s = c.instructions().unwrap();
@@ -449,14 +552,16 @@ mod tests {
                 max: 400
             }
         );
-        // Whole ticks: 19, 21 and 20 counts.
+        // Whole ticks: 21, 23 and 22 counts.
         assert_eq!(
-            s[7],
+            s[TickCost::PART_COUNT],
             Spread {
-                median: 800,
-                max: 840
+                median: 880,
+                max: 920
             }
         );
+        assert_eq!(c.touchdown_instructions().unwrap()[0].max, 360);
         assert!(Comparison::default().instructions().is_none());
+        assert!(cost_table(&c).contains("the 1 touchdown ticks"));
     }
 }

@@ -72,6 +72,11 @@ impl<'a> Writer<'a> {
         self.bytes(&v.to_le_bytes());
     }
 
+    /// Appends an `i32`, two's complement, little-endian.
+    pub fn i32(&mut self, v: i32) {
+        self.bytes(&v.to_le_bytes());
+    }
+
     /// Appends an `f64`'s bits, little-endian.
     pub fn f64(&mut self, v: f64) {
         self.bytes(&v.to_le_bytes());
@@ -148,6 +153,11 @@ impl<'a> Reader<'a> {
     /// The next `u32`, little-endian.
     pub fn u32(&mut self) -> u32 {
         u32::from_le_bytes(self.array())
+    }
+
+    /// The next `i32`, two's complement, little-endian.
+    pub fn i32(&mut self) -> i32 {
+        i32::from_le_bytes(self.array())
     }
 
     /// The next `f64`, from its little-endian bits.

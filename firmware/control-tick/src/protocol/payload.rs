@@ -1,21 +1,23 @@
-//! What each frame carries: the [`Payload`] trait, the host's [`State`], the MCU's [`Reply`]
-//! and its parts ([`ControlStatus`], [`QpStatus`], [`Diagnostics`], [`TickCost`]), each with
-//! its wire codes and its field order.
+//! What the host's frames carry: the [`Payload`] and [`Message`] traits, the sensor frame
+//! (the robot loop's [`SensorFrame`], one tick's readings), the [`Command`] frame, and
+//! [`Uplink`], the choice of the two that the MCU receives.
 //!
-//! Owns: every payload's fields, their order on the wire, their lengths and the codes of its
-//! enumerated fields. Does not own: the bytes' encoding (`bytes`), the header, CRC and COBS
-//! around a payload (`frame`), or the reasons a frame is rejected ([`Rejection`], `frame`).
+//! Owns: the host's payloads' fields, their order on the wire, their lengths and codes, and
+//! which bytes must be zero. Does not own: the bytes' encoding (`bytes`), the header, CRC and
+//! COBS around a payload (`frame`), the reply (`reply`), or the reasons a frame is rejected
+//! ([`Rejection`](super::Rejection), `frame`).
 
-use controller::walking::Part;
+use controller::robot::{FootContact, Imu, MOTORS, SensorFrame};
 
 use super::bytes::{Reader, Writer};
-use super::frame::Rejection;
-use super::{COORDINATES, JOINTS};
 
-/// A frame's payload: its kind byte, its exact length, and how it is written and read.
+/// A frame's payload of one kind: its kind byte, its exact length, and how it is written and
+/// read.
 ///
 /// `write` must write exactly `LEN` bytes and `read` must consume exactly `LEN` (the codec's
-/// tests check both for every payload).
+/// tests check both for every payload). `read` returns `None` for bytes its layout does not
+/// allow (an unknown code, a reserved bit set, an absent reading's bytes not zero), so that
+/// every accepted payload has exactly one encoding.
 pub trait Payload: Sized {
     /// The kind byte that opens a frame of this payload.
     const KIND: u8;
@@ -23,354 +25,327 @@ pub trait Payload: Sized {
     const LEN: usize;
     /// Appends the payload's fields in wire order.
     fn write(&self, w: &mut Writer<'_>);
-    /// Reads the payload's fields in wire order; `None` if an enumerated field holds an
-    /// unknown code.
+    /// Reads the payload's fields in wire order.
     fn read(r: &mut Reader<'_>) -> Option<Self>;
 }
 
-/// Host → MCU: the measured state of one control tick.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct State {
-    /// Plant time, s.
-    pub time: f64,
-    /// q, in the coordinate order of [`COORDINATES`].
-    pub q: [f64; COORDINATES],
-    /// q̇, same order.
-    pub qd: [f64; COORDINATES],
-    /// Index of the current step (0 for the first).
-    pub step: u32,
-    /// q⁺: the configuration latched at the start of the current step.
-    pub q_plus: [f64; COORDINATES],
+/// What a frame carries as a sender writes it and a receiver reads it: one [`Payload`] (each
+/// is a message of its one kind) or a choice of payloads by kind ([`Uplink`]).
+pub trait Message: Sized {
+    /// The longest payload among the message's kinds.
+    const MAX_LEN: usize;
+    /// The kind of frame `self` goes in.
+    fn frame_kind(&self) -> u8;
+    /// The exact payload length of a frame of `kind`; `None` if the message has no such kind.
+    fn payload_length(kind: u8) -> Option<usize>;
+    /// Appends the payload in wire order.
+    fn write_payload(&self, w: &mut Writer<'_>);
+    /// Reads the payload of a frame of `kind` (whose length has been checked).
+    fn read_payload(kind: u8, r: &mut Reader<'_>) -> Option<Self>;
 }
 
-impl State {
-    /// A state with every field zero.
-    #[must_use]
-    pub const fn zeroed() -> Self {
-        Self {
-            time: 0.0,
-            q: [0.0; COORDINATES],
-            qd: [0.0; COORDINATES],
-            step: 0,
-            q_plus: [0.0; COORDINATES],
-        }
+impl<P: Payload> Message for P {
+    const MAX_LEN: usize = P::LEN;
+
+    fn frame_kind(&self) -> u8 {
+        P::KIND
+    }
+
+    fn payload_length(kind: u8) -> Option<usize> {
+        (kind == P::KIND).then_some(P::LEN)
+    }
+
+    fn write_payload(&self, w: &mut Writer<'_>) {
+        self.write(w);
+    }
+
+    fn read_payload(kind: u8, r: &mut Reader<'_>) -> Option<Self> {
+        if kind == P::KIND { P::read(r) } else { None }
     }
 }
 
-impl Payload for State {
-    const KIND: u8 = 0x53;
-    const LEN: usize = 8 + 3 * 8 * COORDINATES + 4;
-
-    fn write(&self, w: &mut Writer<'_>) {
-        w.f64(self.time);
-        w.f64s(&self.q);
-        w.f64s(&self.qd);
-        w.u32(self.step);
-        w.f64s(&self.q_plus);
-    }
-
-    fn read(r: &mut Reader<'_>) -> Option<Self> {
-        Some(Self {
-            time: r.f64(),
-            q: r.f64s(),
-            qd: r.f64s(),
-            step: r.u32(),
-            q_plus: r.f64s(),
-        })
-    }
+/// The sensor frame's flags byte: bit 0, joint rates present; bit 1, an IMU reading present;
+/// the other bits are reserved (zero).
+mod flags {
+    pub const RATES: u8 = 1 << 0;
+    pub const IMU: u8 = 1 << 1;
+    pub const KNOWN: u8 = RATES | IMU;
 }
 
-/// What the controller made of a tick, as the reply reports it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-#[non_exhaustive]
-pub enum ControlStatus {
-    /// Torques from a solved QP.
-    Solved = 0,
-    /// The QP did not solve; the torques are the controller's documented fallback.
-    Fallback = 1,
-    /// The state was not finite; the torques are the controller's documented safe value.
-    InvalidState = 2,
-    /// This reply answers a rejected frame: nothing was computed, and the torques and
-    /// diagnostics are those of the last accepted frame (the command still in force).
-    Rejected = 3,
-    /// The controller could compute no torques (neither its QP nor its fallback solved);
-    /// the torques are its last ones, held.
-    Held = 4,
-    /// The state was outside the model's domain (swing sole in the ground, a knee past its
-    /// range) or its step latch was not this step's; the torques are the last ones, held.
-    OutsideDomain = 5,
-    /// The QP asked the ground for a wrench it cannot give (too little normal force, past
-    /// the friction cone, the centre of pressure off the sole); the last torques, held.
-    UngroundedWrench = 6,
-}
-
-impl ControlStatus {
-    /// The status for a wire code, if it is one.
-    #[must_use]
-    pub const fn from_code(code: u8) -> Option<Self> {
-        match code {
-            0 => Some(Self::Solved),
-            1 => Some(Self::Fallback),
-            2 => Some(Self::InvalidState),
-            3 => Some(Self::Rejected),
-            4 => Some(Self::Held),
-            5 => Some(Self::OutsideDomain),
-            6 => Some(Self::UngroundedWrench),
-            _ => None,
-        }
-    }
-}
-
-/// The QP's outcome as a wire code: qp-lite's [`Status`](qp_lite::Status) without its facts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-#[non_exhaustive]
-pub enum QpStatus {
-    /// Solved.
-    Solved = 0,
-    /// Infeasible.
-    Infeasible = 1,
-    /// The iteration cap was reached.
-    MaxIterations = 2,
-    /// Not strictly convex on the equalities' null space.
-    NotStrictlyConvex = 3,
-    /// Round-off broke an invariant.
-    NumericalError = 4,
-    /// NaN/Inf or asymmetric data.
-    InvalidInput = 5,
-    /// No QP was solved this tick.
-    NotRun = 255,
-}
-
-impl QpStatus {
-    /// The status for a wire code, if it is one.
-    #[must_use]
-    pub const fn from_code(code: u8) -> Option<Self> {
-        match code {
-            0 => Some(Self::Solved),
-            1 => Some(Self::Infeasible),
-            2 => Some(Self::MaxIterations),
-            3 => Some(Self::NotStrictlyConvex),
-            4 => Some(Self::NumericalError),
-            5 => Some(Self::InvalidInput),
-            255 => Some(Self::NotRun),
-            _ => None,
-        }
-    }
-}
-
-impl From<qp_lite::Status> for QpStatus {
-    fn from(status: qp_lite::Status) -> Self {
-        match status {
-            qp_lite::Status::Solved => Self::Solved,
-            qp_lite::Status::Infeasible(_) => Self::Infeasible,
-            qp_lite::Status::MaxIterations => Self::MaxIterations,
-            qp_lite::Status::NotStrictlyConvex { .. } => Self::NotStrictlyConvex,
-            qp_lite::Status::NumericalError(_) => Self::NumericalError,
-            // InvalidInput and any status qp-lite adds later.
-            _ => Self::InvalidInput,
-        }
-    }
-}
-
-/// The tick's diagnostics. This struct, its `write` and its `read` are the one place its
-/// fields are defined: add a field in all three and [`Diagnostics::LEN`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Diagnostics {
-    /// Contact wrench on the stance foot (F^fx, F^fz, F^my), N and N·m.
-    pub wrench: [f64; 3],
-    /// The five barriers' margins h − k (CBF1 … CBF5; negative: outside the safe set).
-    pub barriers: [f64; 5],
-    /// The three CLF relaxations δ.
-    pub clf_relaxations: [f64; 3],
-    /// Active-set changes of the QP solve.
-    pub qp_iterations: u32,
-    /// The QP's outcome.
-    pub qp_status: QpStatus,
-}
-
-impl Diagnostics {
-    /// Length of the diagnostics on the wire.
-    pub const LEN: usize = 8 * (3 + 5 + 3) + 4 + 1;
-
-    /// Zero values, QP not run.
-    #[must_use]
-    pub const fn empty() -> Self {
-        Self {
-            wrench: [0.0; 3],
-            barriers: [0.0; 5],
-            clf_relaxations: [0.0; 3],
-            qp_iterations: 0,
-            qp_status: QpStatus::NotRun,
-        }
-    }
-
-    fn write(&self, w: &mut Writer<'_>) {
-        w.f64s(&self.wrench);
-        w.f64s(&self.barriers);
-        w.f64s(&self.clf_relaxations);
-        w.u32(self.qp_iterations);
-        w.u8(self.qp_status as u8);
-    }
-
-    fn read(r: &mut Reader<'_>) -> Option<Self> {
-        Some(Self {
-            wrench: r.f64s(),
-            barriers: r.f64s(),
-            clf_relaxations: r.f64s(),
-            qp_iterations: r.u32(),
-            qp_status: QpStatus::from_code(r.u8())?,
-        })
-    }
-}
-
-/// What the tick a reply answers cost on the MCU, part by part, as the firmware's SysTick
-/// probe counted it. This struct, its `write` and its `read` are the one place its layout is
-/// defined.
+/// Host → MCU: one tick's sensor readings, the robot loop's own [`SensorFrame`], in the
+/// motors' fixed labelling (`controller::robot::Motor::ALL`'s order, feet left then right).
 ///
-/// Counts are SysTick counts of the core clock: cycles on silicon; under QEMU's
-/// `-icount shift=0` on mps2-an500, where SysTick counts at 25 MHz of virtual time and each
-/// instruction takes 1 ns, one count is 40 instructions. All zero when the image does not
-/// measure, and in the reply to a rejected frame (no tick ran).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct TickCost {
-    /// Counts per [`Part`], indexed by `part as usize` (the order of [`Part::ALL`]).
-    pub counts: [u32; Part::COUNT],
-}
-
-impl TickCost {
-    /// Number of parts: [`Part::COUNT`].
-    pub const PART_COUNT: usize = Part::COUNT;
-    /// The parts' names in wire order, [`Part::name`] of each of [`Part::ALL`] (for reports
-    /// that index by position).
-    pub const PARTS: [&'static str; Part::COUNT] = {
-        let mut names = [""; Part::COUNT];
-        let mut i = 0;
-        while i < Part::COUNT {
-            names[i] = Part::ALL[i].name();
-            i += 1;
-        }
-        names
-    };
-    /// Length on the wire.
-    pub const LEN: usize = 4 * Part::COUNT;
-    /// Nothing measured.
-    pub const NONE: Self = Self {
-        counts: [0; Part::COUNT],
-    };
-
-    /// The whole tick: every part's counts, summed.
-    #[must_use]
-    pub fn total(&self) -> u64 {
-        self.counts.iter().map(|&c| u64::from(c)).sum()
-    }
+/// | offset | bytes | field |
+/// |---|---|---|
+/// | 0 | 4 | `sequence`, `u32` (the sensor board's frame number, which the loop checks) |
+/// | 4 | 8 | `time`, s |
+/// | 12 | 24 | `encoder_counts`, 6 × `i32` |
+/// | 36 | 1 | flags: bit 0 `joint_rates` present, bit 1 `imu` present, bits 2–7 zero |
+/// | 37 | 48 | `joint_rates`, 6 × `f64`, rad/s (all +0.0 when absent) |
+/// | 85 | 32 | `contact`: left heel, left toe, right heel, right toe, N (or 0/1 switches) |
+/// | 117 | 16 | `imu`: pitch, rad; pitch rate, rad/s (both +0.0 when absent) |
+///
+/// 133 bytes. An absent reading's bytes must be +0.0 and the reserved flag bits zero, or the
+/// frame is rejected ([`Rejection::Field`](super::Rejection::Field)): each frame has one
+/// encoding.
+impl Payload for SensorFrame {
+    const KIND: u8 = 0x53;
+    const LEN: usize = 4 + 8 + 4 * MOTORS + 1 + 8 * MOTORS + 8 * 4 + 8 * 2;
 
     fn write(&self, w: &mut Writer<'_>) {
-        for &c in &self.counts {
-            w.u32(c);
+        w.u32(self.sequence);
+        w.f64(self.time);
+        for &c in &self.encoder_counts {
+            w.i32(c);
         }
-    }
-
-    fn read(r: &mut Reader<'_>) -> Self {
-        Self {
-            counts: core::array::from_fn(|_| r.u32()),
+        let mut bits = 0;
+        if self.joint_rates.is_some() {
+            bits |= flags::RATES;
         }
-    }
-}
-
-/// MCU → host: the answer to one received frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reply {
-    /// Sequence number of the state frame these torques answer (for a rejected frame: of
-    /// the last accepted one; 0 before any).
-    pub echo: u32,
-    /// Joint torques (θ_sa … θ_nsa order), N·m.
-    pub torques: [f64; JOINTS],
-    /// What the controller made of the tick, or [`ControlStatus::Rejected`].
-    pub status: ControlStatus,
-    /// The tick's diagnostics.
-    pub diagnostics: Diagnostics,
-    /// Frames the MCU has rejected since it started.
-    pub rejected: u32,
-    /// Why the most recent rejected frame was rejected (`None` if none was).
-    pub last_rejection: Option<Rejection>,
-    /// What computing these torques cost on the MCU ([`TickCost::NONE`] for a rejected
-    /// frame, or an image that does not measure).
-    pub cost: TickCost,
-}
-
-impl Payload for Reply {
-    const KIND: u8 = 0x52;
-    const LEN: usize = 4 + 8 * JOINTS + 1 + Diagnostics::LEN + 4 + 1 + TickCost::LEN;
-
-    fn write(&self, w: &mut Writer<'_>) {
-        w.u32(self.echo);
-        w.f64s(&self.torques);
-        w.u8(self.status as u8);
-        self.diagnostics.write(w);
-        w.u32(self.rejected);
-        w.u8(self.last_rejection.map_or(0, |r| r as u8));
-        self.cost.write(w);
+        if self.imu.is_some() {
+            bits |= flags::IMU;
+        }
+        w.u8(bits);
+        w.f64s(&self.joint_rates.unwrap_or([0.0; MOTORS]));
+        for foot in &self.contact {
+            w.f64(foot.heel);
+            w.f64(foot.toe);
+        }
+        let imu = self.imu.unwrap_or_default();
+        w.f64(imu.pitch);
+        w.f64(imu.pitch_rate);
     }
 
     fn read(r: &mut Reader<'_>) -> Option<Self> {
-        let echo = r.u32();
-        let torques = r.f64s();
-        let status = ControlStatus::from_code(r.u8())?;
-        let diagnostics = Diagnostics::read(r)?;
-        let rejected = r.u32();
-        let last_rejection = match r.u8() {
-            0 => None,
-            code => Some(Rejection::from_code(code)?),
+        let sequence = r.u32();
+        let time = r.f64();
+        let encoder_counts = core::array::from_fn(|_| r.i32());
+        let bits = r.u8();
+        let rates: [f64; MOTORS] = r.f64s();
+        let contact = core::array::from_fn(|_| FootContact {
+            heel: r.f64(),
+            toe: r.f64(),
+        });
+        let imu = Imu {
+            pitch: r.f64(),
+            pitch_rate: r.f64(),
         };
-        let cost = TickCost::read(r);
+        if bits & !flags::KNOWN != 0 {
+            return None;
+        }
+        let zero = |v: f64| v.to_bits() == 0;
+        let joint_rates = if bits & flags::RATES != 0 {
+            Some(rates)
+        } else if rates.iter().all(|&v| zero(v)) {
+            None
+        } else {
+            return None;
+        };
+        let imu = if bits & flags::IMU != 0 {
+            Some(imu)
+        } else if zero(imu.pitch) && zero(imu.pitch_rate) {
+            None
+        } else {
+            return None;
+        };
         Some(Self {
-            echo,
-            torques,
-            status,
-            diagnostics,
-            rejected,
-            last_rejection,
-            cost,
+            sequence,
+            time,
+            encoder_counts,
+            joint_rates,
+            contact,
+            imu,
         })
+    }
+}
+
+/// Host → MCU: a command to the robot loop, outside the tick. Answered by one reply that
+/// carries the last tick's output (the command in force) and [`Answer::Command`].
+///
+/// One byte, the command's code; any other code is rejected
+/// ([`Rejection::Field`](super::Rejection::Field)).
+///
+/// [`Answer::Command`]: super::Answer::Command
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+#[non_exhaustive]
+pub enum Command {
+    /// `RobotLoop::reset`: back to starting; the next valid sensor frame starts the walk
+    /// (stance leg, q⁺, step 0, odometry at the origin), whatever its sequence number. The
+    /// way out of safe damping and motors off.
+    Reset = 1,
+}
+
+impl Command {
+    /// The command for a wire code, if it is one.
+    #[must_use]
+    pub const fn from_code(code: u8) -> Option<Self> {
+        match code {
+            1 => Some(Self::Reset),
+            _ => None,
+        }
+    }
+}
+
+impl Payload for Command {
+    const KIND: u8 = 0x43;
+    const LEN: usize = 1;
+
+    fn write(&self, w: &mut Writer<'_>) {
+        w.u8(*self as u8);
+    }
+
+    fn read(r: &mut Reader<'_>) -> Option<Self> {
+        Self::from_code(r.u8())
+    }
+}
+
+/// What the host sends the MCU: a sensor frame or a command, told apart by the frame's kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Uplink {
+    /// One tick's readings.
+    Sensor(SensorFrame),
+    /// A command.
+    Command(Command),
+}
+
+impl Message for Uplink {
+    const MAX_LEN: usize = if SensorFrame::LEN > Command::LEN {
+        SensorFrame::LEN
+    } else {
+        Command::LEN
+    };
+
+    fn frame_kind(&self) -> u8 {
+        match self {
+            Self::Sensor(_) => SensorFrame::KIND,
+            Self::Command(_) => Command::KIND,
+        }
+    }
+
+    fn payload_length(kind: u8) -> Option<usize> {
+        match kind {
+            SensorFrame::KIND => Some(SensorFrame::LEN),
+            Command::KIND => Some(Command::LEN),
+            _ => None,
+        }
+    }
+
+    fn write_payload(&self, w: &mut Writer<'_>) {
+        match self {
+            Self::Sensor(frame) => frame.write(w),
+            Self::Command(command) => command.write(w),
+        }
+    }
+
+    fn read_payload(kind: u8, r: &mut Reader<'_>) -> Option<Self> {
+        match kind {
+            SensorFrame::KIND => SensorFrame::read(r).map(Self::Sensor),
+            Command::KIND => Command::read(r).map(Self::Command),
+            _ => None,
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::samples::{payload_bytes, reply, state};
+    use super::super::samples::{payload_bytes, sensor_frame};
     use super::*;
 
     #[test]
-    fn payloads_write_and_read_exactly_their_length() {
-        assert_eq!(payload_bytes(&state(3)).len(), State::LEN);
-        assert_eq!(payload_bytes(&reply()).len(), Reply::LEN);
-        let mut buf = [0u8; 256];
-        let mut w = Writer::new(&mut buf);
-        Diagnostics::empty().write(&mut w);
-        assert_eq!(w.len(), Diagnostics::LEN);
-        let bytes = payload_bytes(&reply());
+    fn the_sensor_frame_writes_and_reads_exactly_its_length_in_the_documented_order() {
+        let frame = sensor_frame(3);
+        let bytes = payload_bytes(&frame);
+        assert_eq!(bytes.len(), SensorFrame::LEN);
+        assert_eq!(SensorFrame::LEN, 133);
+        assert_eq!(&bytes[0..4], &frame.sequence.to_le_bytes());
+        assert_eq!(&bytes[4..12], &frame.time.to_le_bytes());
+        assert_eq!(&bytes[12..16], &frame.encoder_counts[0].to_le_bytes());
+        assert_eq!(&bytes[32..36], &frame.encoder_counts[5].to_le_bytes());
+        assert_eq!(bytes[36], flags::RATES | flags::IMU);
+        let rates = frame.joint_rates.unwrap();
+        assert_eq!(&bytes[37..45], &rates[0].to_le_bytes());
+        assert_eq!(&bytes[85..93], &frame.contact[0].heel.to_le_bytes());
+        assert_eq!(&bytes[109..117], &frame.contact[1].toe.to_le_bytes());
+        let imu = frame.imu.unwrap();
+        assert_eq!(&bytes[117..125], &imu.pitch.to_le_bytes());
+        assert_eq!(&bytes[125..133], &imu.pitch_rate.to_le_bytes());
         let mut r = Reader::new(&bytes);
-        assert_eq!(Reply::read(&mut r), Some(reply()));
-        assert_eq!(r.position(), Reply::LEN);
+        assert_eq!(SensorFrame::read(&mut r), Some(frame));
+        assert_eq!(r.position(), SensorFrame::LEN);
     }
 
     #[test]
-    fn every_control_status_has_its_own_code() {
-        let all = [
-            ControlStatus::Solved,
-            ControlStatus::Fallback,
-            ControlStatus::InvalidState,
-            ControlStatus::Rejected,
-            ControlStatus::Held,
-            ControlStatus::OutsideDomain,
-            ControlStatus::UngroundedWrench,
-        ];
-        for (code, status) in all.into_iter().enumerate() {
-            assert_eq!(status as usize, code);
-            assert_eq!(ControlStatus::from_code(code as u8), Some(status));
+    fn absent_rates_and_imu_are_zero_bytes_and_read_back_absent() {
+        let frame = SensorFrame {
+            joint_rates: None,
+            imu: None,
+            ..sensor_frame(4)
+        };
+        let bytes = payload_bytes(&frame);
+        assert_eq!(bytes[36], 0);
+        assert!(bytes[37..85].iter().all(|&b| b == 0));
+        assert!(bytes[117..133].iter().all(|&b| b == 0));
+        assert_eq!(SensorFrame::read(&mut Reader::new(&bytes)), Some(frame));
+        // Rates present but all zero is a different frame, and reads back as such.
+        let zero_rates = SensorFrame {
+            joint_rates: Some([0.0; MOTORS]),
+            ..frame
+        };
+        let bytes = payload_bytes(&zero_rates);
+        assert_eq!(bytes[36], flags::RATES);
+        assert_eq!(SensorFrame::read(&mut Reader::new(&bytes)), Some(zero_rates));
+    }
+
+    #[test]
+    fn reserved_flags_and_bytes_of_absent_readings_are_refused() {
+        let frame = SensorFrame {
+            joint_rates: None,
+            imu: None,
+            ..sensor_frame(5)
+        };
+        let good = payload_bytes(&frame);
+        for bit in 2..8 {
+            let mut bad = good.clone();
+            bad[36] |= 1 << bit;
+            assert_eq!(SensorFrame::read(&mut Reader::new(&bad)), None, "bit {bit}");
         }
-        assert_eq!(ControlStatus::from_code(all.len() as u8), None);
+        // -0.0 is not +0.0: one encoding per frame.
+        let mut bad = good.clone();
+        bad[37 + 7] = 0x80;
+        assert_eq!(SensorFrame::read(&mut Reader::new(&bad)), None);
+        let mut bad = good.clone();
+        bad[130] = 1;
+        assert_eq!(SensorFrame::read(&mut Reader::new(&bad)), None);
+    }
+
+    #[test]
+    fn a_command_is_its_code_and_unknown_codes_are_refused() {
+        assert_eq!(payload_bytes(&Command::Reset), [1]);
+        assert_eq!(Command::from_code(1), Some(Command::Reset));
+        for code in [0u8, 2, 0x53, 255] {
+            assert_eq!(Command::read(&mut Reader::new(&[code])), None, "{code}");
+        }
+    }
+
+    #[test]
+    fn the_uplink_tells_its_payloads_apart_by_kind() {
+        assert_eq!(Uplink::MAX_LEN, SensorFrame::LEN);
+        assert_eq!(Uplink::payload_length(0x53), Some(SensorFrame::LEN));
+        assert_eq!(Uplink::payload_length(0x43), Some(1));
+        assert_eq!(Uplink::payload_length(0x52), None);
+        let frame = sensor_frame(6);
+        let bytes = payload_bytes(&frame);
+        assert_eq!(
+            Uplink::read_payload(0x53, &mut Reader::new(&bytes)),
+            Some(Uplink::Sensor(frame))
+        );
+        assert_eq!(
+            Uplink::read_payload(0x43, &mut Reader::new(&[1])),
+            Some(Uplink::Command(Command::Reset))
+        );
+        assert_eq!(Uplink::read_payload(0x52, &mut Reader::new(&bytes)), None);
+        assert_eq!(Uplink::Sensor(frame).frame_kind(), 0x53);
+        assert_eq!(Uplink::Command(Command::Reset).frame_kind(), 0x43);
     }
 }
