@@ -426,6 +426,7 @@ fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     let hil = &summary["hil"];
     assert_eq!(hil["max_torque_deviation_vs_host_nm"], 0.0);
     assert_eq!(hil["frames_rejected_by_firmware"], 0);
+    assert_eq!(hil["replies_rejected_by_host"], 0);
     assert_eq!(hil["touchdown_ticks"], 2);
     assert!(hil["instructions"]["tick"]["max"].as_u64().unwrap() > 0);
     assert!(hil["touchdown_instructions"]["robot"]["max"].as_u64().unwrap() > 0);

@@ -119,7 +119,7 @@ pub use contact::{
     ContactMonitor, FootReading, SensorHealth, SwingFoot, Touchdown, TouchdownParameters,
     TouchdownSource,
 };
-pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, RateEstimator};
+pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, ModelGains, RateEstimator};
 pub use motors::{Leg, LegJoint, MOTORS, Motor, MotorTorques, to_joints, to_motors};
 pub use sensors::{
     ContactSensing, Direction, FootContact, FrameError, FrameField, Imu, RateSource, Reading,
@@ -667,13 +667,26 @@ impl RobotLoop {
         rates
     }
 
+    /// The joint angles the controller plans with: the model-based estimator's track (the
+    /// counts filtered with the model's accelerations, without lag: at 1024 counts a quantum
+    /// is 6 mrad, and the hip's position and with it the phase τ would move in 5 mm stairs),
+    /// else the counts' own (the α–β track lags by its unmodelled accelerations; measured
+    /// rates come with no track). The fall checks read the counts' own angles.
+    fn angles_for(&self, r: &Reading) -> MotorTorques {
+        if r.measured_rates.is_none() && self.estimator.kind() == EstimatorKind::ModelBased {
+            *self.estimator.angles()
+        } else {
+            r.angles
+        }
+    }
+
     /// A walking tick on a valid reading.
     fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
         self.rates = self.rates_from(r, elapsed, true);
-        let q = self.configuration(&r.angles);
+        let q = self.configuration(&self.angles_for(r));
         let qd = self.velocity(&self.rates);
         let k = Kinematics::new(&q, &qd);
-        let (swing, swing_ankle, hip_above_sole) = {
+        let (swing, swing_ankle) = {
             let model = self.controller.model();
             let gait = &self.controller.parameters().gait;
             let foot = model.swing_foot(&k);
@@ -683,9 +696,17 @@ impl RobotLoop {
                 height: foot.pose.y - q[index::PZ],
                 rate: foot.jacobian.row(1).transpose().dot(&qd),
             };
-            let ankle_height = model.parameters().foot.ankle_height;
-            let hip = model.hip_motion(&k).position.y - q[index::PZ] + ankle_height;
-            (swing, [foot.pose.x, foot.pose.y], hip)
+            (swing, [foot.pose.x, foot.pose.y])
+        };
+        // The fall checks on the counts' own angles, unfiltered: the hip above the stance
+        // sole with the stance foot flat, through the calf (φ = θ_sa) and the thigh
+        // (φ = θ_sa + θ_sk).
+        let hip_above_sole = {
+            let p = self.controller.model().parameters();
+            let [sa, sk, ..] = to_joints(&r.angles, self.stance);
+            p.foot.ankle_height
+                + p.calf.length * libm::cos(sa)
+                + p.thigh.length * libm::cos(sa + sk)
         };
         let touchdown = self.contact.update(&r.contact, self.stance, &swing);
         let mut hip_height = hip_above_sole;
@@ -701,7 +722,7 @@ impl RobotLoop {
         }
         self.state = if touchdown.is_some() {
             BipedState {
-                q: self.configuration(&r.angles),
+                q: self.configuration(&self.angles_for(r)),
                 qd: self.velocity(&self.rates),
             }
         } else {
@@ -786,7 +807,7 @@ impl RobotLoop {
         self.stance = t.leg;
         self.step = self.step.wrapping_add(1);
         self.started_at = self.time();
-        self.start_configuration = self.configuration(&r.angles);
+        self.start_configuration = self.configuration(&self.angles_for(r));
         self.contact.landed(t.leg);
         // The prediction was for the old stance's torques.
         self.has_prediction = false;

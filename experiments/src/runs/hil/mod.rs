@@ -178,6 +178,7 @@ fn robot_fields(ours: &RobotParameters, theirs: &RobotParameters) -> Vec<String>
     differ(&mut f, "robot.estimator.angle_noise", &a.angle_noise, &b.angle_noise);
     differ(&mut f, "robot.estimator.acceleration_noise", &a.acceleration_noise, &b.acceleration_noise);
     differ(&mut f, "robot.estimator.model_acceleration_noise", &a.model_acceleration_noise, &b.model_acceleration_noise);
+    differ(&mut f, "robot.estimator.model_error_drift", &a.model_error_drift, &b.model_error_drift);
     let (a, b) = (&ours.touchdown, &theirs.touchdown);
     differ(&mut f, "robot.touchdown.phase_gate", &a.phase_gate, &b.phase_gate);
     differ(&mut f, "robot.touchdown.landing_tolerance", &a.landing_tolerance, &b.landing_tolerance);

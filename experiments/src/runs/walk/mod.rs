@@ -32,7 +32,7 @@ use plant::{
 };
 use serde_json::{Value, json};
 
-use crate::config::{Config, GROUND_FRICTION, Provenance};
+use crate::config::{Config, GROUND_FRICTION, Provenance, RobotSection, SensorsSection};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::runs::sweep::SweepRun;
@@ -110,6 +110,9 @@ impl RobotInterface {
     #[must_use]
     pub fn perturbed(&self, sensing: &Sensing) -> Self {
         let mut robot = *self;
+        if sensing.is_perfect() {
+            return robot;
+        }
         if let Some(counts) = sensing.encoder_counts {
             robot.parameters.sensors.counts_per_revolution = [counts; MOTORS];
             robot.sensors.config.counts_per_revolution = [counts; MOTORS];
@@ -212,7 +215,7 @@ impl WalkSettings {
             start: None,
             provenance,
             sweep_run: None,
-            interface: Interface::Robot(RobotInterface::default_at(&clock)),
+            interface: config.interface(),
         })
     }
 
@@ -245,6 +248,15 @@ impl WalkSettings {
         );
         config.simulation.resample_at_impact = self.resample_at_impact;
         config.simulation.ground_friction = self.ground_friction;
+        match &self.interface {
+            Interface::Robot(robot) => {
+                config.robot = RobotSection::of(&robot.parameters, true);
+                config.sensors = SensorsSection::of(&robot.sensors);
+            }
+            Interface::Privileged => {
+                config.robot.interface = crate::config::robot::InterfaceName::Privileged;
+            }
+        }
         config
     }
 
