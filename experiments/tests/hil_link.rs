@@ -17,7 +17,7 @@ use std::sync::Mutex;
 use std::time::Duration;
 
 use control_tick::protocol::{
-    Answer, Decoder, Event, LoopStatus, MAX_RAW, Rejection, Reply, WireFrame,
+    Answer, Decoder, Event, FrameCheck, LoopStatus, MAX_RAW, Rejection, Reply, WireFrame,
     cobs_decode, cobs_encode, crc32, encode,
 };
 use control_tick::sequence::{self, GOLDEN_EVENTS, Sequence};
@@ -189,9 +189,7 @@ fn the_golden_file_is_what_the_host_computes() {
 /// compared, in the order the firmware sent them.
 fn receive(link: &mut HilLink, host: &mut Host, missing: &mut u32, what: &str) -> Reply {
     loop {
-        let reply = link
-            .receive()
-            .unwrap_or_else(|e| panic!("{what}: {e}"));
+        let reply = link.receive().unwrap_or_else(|e| panic!("{what}: {e}"));
         if reply.answers != Answer::Missing {
             return reply;
         }
@@ -210,6 +208,8 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
     let mut host = Host::new();
     let (mut compared, mut missing, mut bad) = (0, 0, 0);
     let mut statuses = std::collections::BTreeMap::<&str, u32>::new();
+    // The reply to each event of the sequence (not to the bad frames between them).
+    let mut replies = Vec::new();
     let mut count = |reply: &Reply| {
         let name = match reply.output.status {
             LoopStatus::Walking => "walking",
@@ -231,6 +231,7 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
             assert_eq!(reply.answers, Answer::Missing, "{what}");
             assert_same(&reply, &host.missing(), &what);
             count(&reply);
+            replies.push(reply);
             missing += 1;
             continue;
         };
@@ -240,14 +241,14 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
         assert_eq!(expect.len(), 1, "{what}");
         assert_same(&reply, &expect[0], &what);
         count(&reply);
+        replies.push(reply);
         compared += 1;
 
         // Every 50 events, bad frames of each kind; each is answered by a tick without a
         // frame, on both sides.
         let bad_frame: Option<(Vec<u8>, Rejection)> = match k % 50 {
             10 => Some((
-                sequence::corrupted(&encode(link.take_sequence(), &sequence.frame(k + 1)))
-                    .to_vec(),
+                sequence::corrupted(&encode(link.take_sequence(), &sequence.frame(k + 1))).to_vec(),
                 Rejection::Crc,
             )),
             20 => Some((vec![0x03, 0x53, 0x02, 0x00], Rejection::Short)),
@@ -260,7 +261,10 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
                 encode(reply.echo, &sequence.frame(k)).to_vec(),
                 Rejection::OutOfOrder,
             )),
-            35 => Some((encode(link.take_sequence(), &reply).to_vec(), Rejection::Kind)),
+            35 => Some((
+                encode(link.take_sequence(), &reply).to_vec(),
+                Rejection::Kind,
+            )),
             45 => Some((
                 patched(&encode(link.take_sequence(), &sequence.frame(k + 1)), 1, 1),
                 Rejection::Version,
@@ -316,8 +320,40 @@ fn firmware_in_qemu_matches_the_host_bit_for_bit_and_rejects_bad_frames() {
          bytes",
         top - bottom
     );
+    // A count out of range and a NaN load: held by the loop (the last torques), and the
+    // next frame walks on.
+    for (k, check) in [
+        (sequence::COUNT_GLITCH, FrameCheck::CountOutOfRange),
+        (sequence::NON_FINITE, FrameCheck::NonFinite),
+    ] {
+        let (before, held, after) = (
+            &replies[k as usize - 1],
+            &replies[k as usize],
+            &replies[k as usize + 1],
+        );
+        assert_eq!(
+            (held.answers, held.output.status),
+            (Answer::Frame, LoopStatus::Held),
+            "event {k}"
+        );
+        assert_eq!(held.output.robot.frame, check, "event {k}");
+        assert_eq!(
+            held.output.torques, before.output.torques,
+            "event {k}: the last torques"
+        );
+        assert_eq!(after.output.status, LoopStatus::Walking, "event {}", k + 1);
+        assert_eq!(
+            after.output.robot.frame,
+            FrameCheck::Accepted,
+            "event {}",
+            k + 1
+        );
+    }
     assert!(statuses["walking"] > 200, "most ticks walk: {statuses:?}");
-    assert!(statuses["motors off"] > 0, "the watchdog turned the motors off");
+    assert!(
+        statuses["motors off"] > 0,
+        "the watchdog turned the motors off"
+    );
     assert!(missing >= 21, "the silence's deadlines");
 
     drop(link);
@@ -416,7 +452,8 @@ fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     assert_eq!(c.max_torque_deviation, 0.0);
     assert_eq!((c.frames_rejected, c.replies_rejected), (0, 0));
     assert_eq!(c.costs.len(), c.ticks);
-    assert_eq!(c.touchdown_costs.len(), 2, "one touchdown per step");
+    // The walk stops at its second impact, before a sample reads it: one touchdown.
+    assert_eq!(c.touchdown_costs.len(), 1, "the first step's touchdown");
     // Every tick starts in the loop's part; a tick that held would skip the walking
     // controller's later parts, so those are asked of the typical (median) tick.
     assert!(c.costs.iter().all(|cost| cost.counts[7] > 0));
@@ -427,8 +464,13 @@ fn the_hil_walk_applies_the_firmwares_torques_bit_identical_to_the_hosts() {
     assert_eq!(hil["max_torque_deviation_vs_host_nm"], 0.0);
     assert_eq!(hil["frames_rejected_by_firmware"], 0);
     assert_eq!(hil["replies_rejected_by_host"], 0);
-    assert_eq!(hil["touchdown_ticks"], 2);
+    assert_eq!(hil["touchdown_ticks"], 1);
     assert!(hil["instructions"]["tick"]["max"].as_u64().unwrap() > 0);
-    assert!(hil["touchdown_instructions"]["robot"]["max"].as_u64().unwrap() > 0);
+    assert!(
+        hil["touchdown_instructions"]["robot"]["max"]
+            .as_u64()
+            .unwrap()
+            > 0
+    );
     println!("{}", experiments::runs::hil::cost_table(c));
 }

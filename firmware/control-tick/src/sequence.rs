@@ -19,7 +19,8 @@
 //! | event | what | the loop |
 //! |---|---|---|
 //! | 0 | the first frame | starts the walk: stance left, q⁺, rates on the gait |
-//! | [`COUNT_GLITCH`] | the left knee's encoder a revolution off | rejects the frame, holds |
+//! | [`COUNT_GLITCH`] | the left knee's encoder a revolution off | rejects the frame, holds; the next frame walks on |
+//! | [`NON_FINITE`] | the swing foot's toe load NaN | rejects the frame, holds; the next frame walks on |
 //! | [`CORRUPTED`] | a frame with one bit flipped after its CRC | the wire rejects it; the loop ticks without a frame |
 //! | 100 | both feet loaded | a touchdown (contact): the impact map, step 1 on the right leg |
 //! | [`FALL`] | an IMU reading with the torso pitched 0.6 rad | safe damping (torso pitch) |
@@ -29,14 +30,14 @@
 
 use controller::biped::{BipedModel, JOINTS, WalkingOutputs, index, output};
 use controller::nalgebra::{SMatrix, SVector};
-use controller::robot::{FootContact, Imu, Leg, MOTORS, Motor, SensorConfig, SensorFrame, to_motors};
+use controller::robot::{
+    FootContact, Imu, Leg, MOTORS, Motor, SensorConfig, SensorFrame, to_motors,
+};
 use controller::walking::Gait;
 use controller::walking::initial::initial_condition;
 
 use crate::Configuration;
-use crate::protocol::{
-    Command, HEADER_LEN, MAX_RAW, WireFrame, cobs_decode, cobs_encode, encode,
-};
+use crate::protocol::{Command, HEADER_LEN, MAX_RAW, WireFrame, cobs_decode, cobs_encode, encode};
 
 /// Frames per step of the walk.
 pub const FRAMES_PER_STEP: u32 = 100;
@@ -44,6 +45,8 @@ pub const FRAMES_PER_STEP: u32 = 100;
 pub const GOLDEN_EVENTS: u32 = 200;
 /// The event whose left-knee count is a revolution off.
 pub const COUNT_GLITCH: u32 = 40;
+/// The event whose right toe load (the swing foot's, on the first step) is NaN.
+pub const NON_FINITE: u32 = 55;
 /// The event sent corrupted.
 pub const CORRUPTED: u32 = 70;
 /// The event with the IMU reading of a falling torso.
@@ -166,6 +169,12 @@ impl Sequence {
                 }
                 Event::Frame(frame)
             }
+            NON_FINITE => {
+                if let Some(foot) = frame.contact.get_mut(Leg::Right.index()) {
+                    foot.toe = f64::NAN;
+                }
+                Event::Frame(frame)
+            }
             CORRUPTED => Event::Corrupted(frame),
             FALL => {
                 frame.imu = Some(Imu {
@@ -275,17 +284,28 @@ mod tests {
                 && at(k).output.walking.tick == ControlStatus::Solved
         };
         // The walk itself: every tick solves its QP.
-        for k in (0..COUNT_GLITCH).chain(COUNT_GLITCH + 1..CORRUPTED).chain(CORRUPTED + 1..FALL) {
+        for k in (0..COUNT_GLITCH)
+            .chain(COUNT_GLITCH + 1..NON_FINITE)
+            .chain(NON_FINITE + 1..CORRUPTED)
+            .chain(CORRUPTED + 1..FALL)
+        {
             assert!(walking_solved(k), "event {k}: {:?}", at(k).output);
         }
         for k in RESTART..400 {
             assert!(walking_solved(k), "event {k}: {:?}", at(k).output);
         }
-        // The glitch: rejected by the loop, torques held.
-        let glitch = at(COUNT_GLITCH);
-        assert_eq!(glitch.answers, Answer::Frame);
-        assert_eq!(glitch.output.status, LoopStatus::Held);
-        assert_eq!(glitch.output.robot.frame, FrameCheck::CountOutOfRange);
+        // The glitch and the NaN load: rejected by the loop, the last torques held; the next
+        // frame walks on (the loop above).
+        for (k, check) in [
+            (COUNT_GLITCH, FrameCheck::CountOutOfRange),
+            (NON_FINITE, FrameCheck::NonFinite),
+        ] {
+            let held = at(k);
+            assert_eq!(held.answers, Answer::Frame, "event {k}");
+            assert_eq!(held.output.status, LoopStatus::Held, "event {k}");
+            assert_eq!(held.output.robot.frame, check, "event {k}");
+            assert_eq!(held.output.torques, at(k - 1).output.torques, "event {k}");
+        }
         // The corrupted frame: rejected by the wire, the loop ticked without it.
         let lost = at(CORRUPTED);
         assert_eq!(
@@ -293,13 +313,19 @@ mod tests {
             (Answer::Rejected, Some(Rejection::Crc), 1)
         );
         assert_eq!(lost.output.robot.frame, FrameCheck::Missing);
-        assert_eq!(lost.echo, CORRUPTED, "the last accepted frame's sequence number");
+        assert_eq!(
+            lost.echo, CORRUPTED,
+            "the last accepted frame's sequence number"
+        );
         // Touchdowns: at 100 (contact), and every step of the walk after the restart.
         let touchdowns: std::vec::Vec<u32> = (0..400)
             .filter(|&k| at(k).output.robot.touchdown.is_some())
             .collect();
         assert_eq!(touchdowns, [100, RESTART + 100, RESTART + 200]);
-        assert_eq!(at(100).output.robot.touchdown, Some(TouchdownSource::Contact));
+        assert_eq!(
+            at(100).output.robot.touchdown,
+            Some(TouchdownSource::Contact)
+        );
         assert_eq!(
             (at(99).output.robot.step, at(100).output.robot.step),
             (0, 1)
@@ -330,8 +356,14 @@ mod tests {
         assert!(at(*SILENCE.end()).output.bits_eq(&off.output));
         // The reset, and the walk again.
         assert_eq!(at(RESET).answers, Answer::Command);
-        assert!(at(RESET).output.bits_eq(&off.output), "the command in force");
-        assert_eq!(at(RESTART).output.robot.supervisor, SupervisorState::Walking);
+        assert!(
+            at(RESET).output.bits_eq(&off.output),
+            "the command in force"
+        );
+        assert_eq!(
+            at(RESTART).output.robot.supervisor,
+            SupervisorState::Walking
+        );
         assert_eq!(at(RESTART).output.robot.step, 0);
         assert_eq!(r.last().unwrap().rejected, 1);
     }

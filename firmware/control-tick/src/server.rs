@@ -226,7 +226,11 @@ mod tests {
         // Echo enters no part; the server enters framing once per tick, before the cost.
         assert_eq!(replies[0].cost.counts, [10; Part::COUNT]);
         assert_eq!(replies[1].answers, Answer::Rejected);
-        assert_eq!(replies[1].cost.counts, [10; Part::COUNT], "a rejection ticks");
+        assert_eq!(
+            replies[1].cost.counts,
+            [10; Part::COUNT],
+            "a rejection ticks"
+        );
         assert_eq!(probe.0[Part::COUNT], 2, "framing, once for each tick");
         assert_eq!(replies[2].answers, Answer::Command);
         assert_eq!(replies[2].cost, TickCost::NONE);
@@ -246,7 +250,10 @@ mod tests {
         assert_eq!(r.len(), 1);
         assert_eq!(r[0].answers, Answer::Rejected);
         assert_eq!(r[0].output.status, LoopStatus::Held);
-        assert!(r[0].output.torques[0].is_nan(), "the loop ticked without it");
+        assert!(
+            r[0].output.torques[0].is_nan(),
+            "the loop ticked without it"
+        );
         assert_eq!(r[0].echo, 1, "the last accepted frame");
         assert_eq!(
             (r[0].rejected, r[0].last_rejection),
@@ -258,7 +265,10 @@ mod tests {
             (Answer::Rejected, Some(Rejection::OutOfOrder))
         );
         let r = send(&mut server, &mut c, &encode(3, &frame(3, 0.75)));
-        assert_eq!((r[0].echo, r[0].output.torques[0], r[0].rejected), (3, 0.75, 2));
+        assert_eq!(
+            (r[0].echo, r[0].output.torques[0], r[0].rejected),
+            (3, 0.75, 2)
+        );
         // The reset: carried out, answered with the last tick's output, not a tick.
         let r = send(&mut server, &mut c, &encode(4, &Command::Reset));
         assert_eq!((r[0].echo, r[0].answers), (4, Answer::Command));

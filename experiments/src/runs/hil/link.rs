@@ -499,9 +499,9 @@ mod tests {
     //! corruption of arbitrary sensor frames, commands and replies (proptest).
     use super::*;
     use control_tick::protocol::{
-        ControlStatus, Diagnostics, FootState, FrameCheck, LoopDiagnostics, LoopStatus,
-        MAX_WIRE, Message, QpStatus, TickCost, TickOutput, Uplink, WireFrame, cobs_decode,
-        cobs_encode, crc32,
+        ControlStatus, Diagnostics, FootState, FrameCheck, LoopDiagnostics, LoopStatus, MAX_WIRE,
+        Message, QpStatus, TickCost, TickOutput, Uplink, WireFrame, cobs_decode, cobs_encode,
+        crc32,
     };
     use controller::robot::{
         FootContact, Imu, Leg, LimitActivity, SafetyCause, SensorHealth, SupervisorState,
@@ -523,8 +523,8 @@ mod tests {
             prop::array::uniform4(any_f64()),
             prop::option::of((any_f64(), any_f64())),
         )
-            .prop_map(|(sequence, time, encoder_counts, joint_rates, loads, imu)| {
-                SensorFrame {
+            .prop_map(
+                |(sequence, time, encoder_counts, joint_rates, loads, imu)| SensorFrame {
                     sequence,
                     time,
                     encoder_counts,
@@ -540,8 +540,8 @@ mod tests {
                         },
                     ],
                     imu: imu.map(|(pitch, pitch_rate)| Imu { pitch, pitch_rate }),
-                }
-            })
+                },
+            )
     }
 
     fn any_supervisor() -> impl Strategy<Value = SupervisorState> {
@@ -555,7 +555,9 @@ mod tests {
         prop_oneof![
             Just(SupervisorState::Starting),
             Just(SupervisorState::Walking),
-            cause.clone().prop_map(|cause| SupervisorState::SafeDamping { cause }),
+            cause
+                .clone()
+                .prop_map(|cause| SupervisorState::SafeDamping { cause }),
             cause.prop_map(|cause| SupervisorState::MotorsOff { cause }),
         ]
     }
@@ -563,12 +565,20 @@ mod tests {
     fn any_robot() -> impl Strategy<Value = LoopDiagnostics> {
         (
             (any::<bool>(), any::<u32>(), any_f64(), any_supervisor()),
-            (0u8..=6, 0usize..4, prop::array::uniform2((any::<bool>(), 0usize..3))),
+            (
+                0u8..=6,
+                0usize..4,
+                prop::array::uniform2((any::<bool>(), 0usize..3)),
+            ),
             (0u8..64, 0u8..64, prop::array::uniform6(any_f64())),
         )
             .prop_map(
                 |((right, step, tau, supervisor), (frame, touchdown, feet), (sat, rate, rates))| {
-                    let healths = [SensorHealth::Healthy, SensorHealth::Stuck, SensorHealth::Dead];
+                    let healths = [
+                        SensorHealth::Healthy,
+                        SensorHealth::Stuck,
+                        SensorHealth::Dead,
+                    ];
                     LoopDiagnostics {
                         stance: if right { Leg::Right } else { Leg::Left },
                         step,
@@ -597,13 +607,23 @@ mod tests {
 
     fn any_reply() -> impl Strategy<Value = Reply> {
         (
-            (any::<u32>(), 0u8..=3, prop::array::uniform6(any_f64()), 0u8..=5),
+            (
+                any::<u32>(),
+                0u8..=3,
+                prop::array::uniform6(any_f64()),
+                0u8..=5,
+            ),
             (prop::array::uniform11(any_f64()), any::<u32>(), 0u8..=6),
             any_robot(),
             (any::<u32>(), 0u8..=9, prop::array::uniform8(any::<u32>())),
         )
             .prop_map(
-                |((echo, answers, torques, status), (d, iterations, tick), robot, (rejected, why, counts))| Reply {
+                |(
+                    (echo, answers, torques, status),
+                    (d, iterations, tick),
+                    robot,
+                    (rejected, why, counts),
+                )| Reply {
                     echo,
                     answers: Answer::from_code(answers).unwrap(),
                     output: TickOutput {

@@ -26,8 +26,8 @@
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use control_tick::protocol::{Answer, Reply, TickCost};
 use control_tick::Configuration;
+use control_tick::protocol::{Answer, Reply, TickCost};
 use controller::biped::BipedParameters;
 use controller::robot::{MotorTorques, RobotParameters};
 use controller::walking::WalkingParameters;
@@ -168,37 +168,157 @@ fn robot_fields(ours: &RobotParameters, theirs: &RobotParameters) -> Vec<String>
     let mut f = Vec::new();
     differ(&mut f, "robot.rate", &ours.rate, &theirs.rate);
     let (a, b) = (&ours.sensors, &theirs.sensors);
-    differ(&mut f, "robot.sensors.counts_per_revolution", &a.counts_per_revolution, &b.counts_per_revolution);
-    differ(&mut f, "robot.sensors.zero_offset", &a.zero_offset, &b.zero_offset);
-    differ(&mut f, "robot.sensors.direction", &a.direction, &b.direction);
+    differ(
+        &mut f,
+        "robot.sensors.counts_per_revolution",
+        &a.counts_per_revolution,
+        &b.counts_per_revolution,
+    );
+    differ(
+        &mut f,
+        "robot.sensors.zero_offset",
+        &a.zero_offset,
+        &b.zero_offset,
+    );
+    differ(
+        &mut f,
+        "robot.sensors.direction",
+        &a.direction,
+        &b.direction,
+    );
     differ(&mut f, "robot.sensors.contact", &a.contact, &b.contact);
     differ(&mut f, "robot.sensors.rates", &a.rates, &b.rates);
     let (a, b) = (&ours.estimator, &theirs.estimator);
     differ(&mut f, "robot.estimator.kind", &a.kind, &b.kind);
-    differ(&mut f, "robot.estimator.angle_noise", &a.angle_noise, &b.angle_noise);
-    differ(&mut f, "robot.estimator.acceleration_noise", &a.acceleration_noise, &b.acceleration_noise);
-    differ(&mut f, "robot.estimator.model_acceleration_noise", &a.model_acceleration_noise, &b.model_acceleration_noise);
-    differ(&mut f, "robot.estimator.model_error_drift", &a.model_error_drift, &b.model_error_drift);
+    differ(
+        &mut f,
+        "robot.estimator.angle_noise",
+        &a.angle_noise,
+        &b.angle_noise,
+    );
+    differ(
+        &mut f,
+        "robot.estimator.acceleration_noise",
+        &a.acceleration_noise,
+        &b.acceleration_noise,
+    );
+    differ(
+        &mut f,
+        "robot.estimator.model_acceleration_noise",
+        &a.model_acceleration_noise,
+        &b.model_acceleration_noise,
+    );
+    differ(
+        &mut f,
+        "robot.estimator.model_error_drift",
+        &a.model_error_drift,
+        &b.model_error_drift,
+    );
     let (a, b) = (&ours.touchdown, &theirs.touchdown);
-    differ(&mut f, "robot.touchdown.phase_gate", &a.phase_gate, &b.phase_gate);
-    differ(&mut f, "robot.touchdown.landing_tolerance", &a.landing_tolerance, &b.landing_tolerance);
-    differ(&mut f, "robot.touchdown.stuck_clearance", &a.stuck_clearance, &b.stuck_clearance);
-    differ(&mut f, "robot.touchdown.stuck_time", &a.stuck_time, &b.stuck_time);
-    differ(&mut f, "robot.touchdown.level_tolerance", &a.level_tolerance, &b.level_tolerance);
-    differ(&mut f, "robot.touchdown.rest_band", &a.rest_band, &b.rest_band);
-    differ(&mut f, "robot.touchdown.rest_time", &a.rest_time, &b.rest_time);
-    differ(&mut f, "robot.touchdown.initial_stance", &a.initial_stance, &b.initial_stance);
+    differ(
+        &mut f,
+        "robot.touchdown.phase_gate",
+        &a.phase_gate,
+        &b.phase_gate,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.landing_tolerance",
+        &a.landing_tolerance,
+        &b.landing_tolerance,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.stuck_clearance",
+        &a.stuck_clearance,
+        &b.stuck_clearance,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.stuck_time",
+        &a.stuck_time,
+        &b.stuck_time,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.level_tolerance",
+        &a.level_tolerance,
+        &b.level_tolerance,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.rest_band",
+        &a.rest_band,
+        &b.rest_band,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.rest_time",
+        &a.rest_time,
+        &b.rest_time,
+    );
+    differ(
+        &mut f,
+        "robot.touchdown.initial_stance",
+        &a.initial_stance,
+        &b.initial_stance,
+    );
     let (a, b) = (&ours.supervisor, &theirs.supervisor);
-    differ(&mut f, "robot.supervisor.pitch_limit", &a.pitch_limit, &b.pitch_limit);
-    differ(&mut f, "robot.supervisor.min_hip_height", &a.min_hip_height, &b.min_hip_height);
-    differ(&mut f, "robot.supervisor.roll_limit", &a.roll_limit, &b.roll_limit);
-    differ(&mut f, "robot.supervisor.hold_time", &a.hold_time, &b.hold_time);
-    differ(&mut f, "robot.supervisor.watchdog_time", &a.watchdog_time, &b.watchdog_time);
+    differ(
+        &mut f,
+        "robot.supervisor.pitch_limit",
+        &a.pitch_limit,
+        &b.pitch_limit,
+    );
+    differ(
+        &mut f,
+        "robot.supervisor.min_hip_height",
+        &a.min_hip_height,
+        &b.min_hip_height,
+    );
+    differ(
+        &mut f,
+        "robot.supervisor.roll_limit",
+        &a.roll_limit,
+        &b.roll_limit,
+    );
+    differ(
+        &mut f,
+        "robot.supervisor.hold_time",
+        &a.hold_time,
+        &b.hold_time,
+    );
+    differ(
+        &mut f,
+        "robot.supervisor.watchdog_time",
+        &a.watchdog_time,
+        &b.watchdog_time,
+    );
     differ(&mut f, "robot.supervisor.damping", &a.damping, &b.damping);
-    differ(&mut f, "robot.supervisor.ramp_time", &a.ramp_time, &b.ramp_time);
-    differ(&mut f, "robot.limits.max_torque", &ours.limits.max_torque, &theirs.limits.max_torque);
-    differ(&mut f, "robot.limits.max_rate", &ours.limits.max_rate, &theirs.limits.max_rate);
-    differ(&mut f, "robot.start_rates", &ours.start_rates, &theirs.start_rates);
+    differ(
+        &mut f,
+        "robot.supervisor.ramp_time",
+        &a.ramp_time,
+        &b.ramp_time,
+    );
+    differ(
+        &mut f,
+        "robot.limits.max_torque",
+        &ours.limits.max_torque,
+        &theirs.limits.max_torque,
+    );
+    differ(
+        &mut f,
+        "robot.limits.max_rate",
+        &ours.limits.max_rate,
+        &theirs.limits.max_rate,
+    );
+    differ(
+        &mut f,
+        "robot.start_rates",
+        &ours.start_rates,
+        &theirs.start_rates,
+    );
     if f.is_empty() && ours != theirs {
         // A field added to RobotParameters and not to this list: say so rather than
         // name nothing.
@@ -246,7 +366,9 @@ pub fn check_configuration(settings: &WalkSettings) -> Result<(), ConfigurationM
             &robot.perturbed(&settings.perturbation.sensing).parameters,
             &firmware.robot,
         )),
-        Interface::Privileged => fields.push("interface (privileged: the firmware runs the robot loop)".into()),
+        Interface::Privileged => {
+            fields.push("interface (privileged: the firmware runs the robot loop)".into())
+        }
     }
     if fields.is_empty() {
         Ok(())

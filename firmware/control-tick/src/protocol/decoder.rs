@@ -241,8 +241,18 @@ mod tests {
         // Accept 10, then a repeat of 10 and a late 9 are out of order; 11 is fine.
         let ok = feed(&mut d, &encode(10, &sensor_frame(10)));
         assert!(matches!(ok[..], [Event::Accepted { sequence: 10, .. }]));
-        expect(&mut d, &encode(10, &sensor_frame(10)), Rejection::OutOfOrder, 11);
-        expect(&mut d, &encode(9, &Command::Reset), Rejection::OutOfOrder, 12);
+        expect(
+            &mut d,
+            &encode(10, &sensor_frame(10)),
+            Rejection::OutOfOrder,
+            11,
+        );
+        expect(
+            &mut d,
+            &encode(9, &Command::Reset),
+            Rejection::OutOfOrder,
+            12,
+        );
         let ok = feed(&mut d, &encode(11, &Command::Reset));
         assert!(matches!(ok[..], [Event::Accepted { sequence: 11, .. }]));
         assert_eq!(d.rejected(), 12);
@@ -296,10 +306,7 @@ mod tests {
 
     #[test]
     fn every_single_bit_flip_is_rejected() {
-        for frame in [
-            encode(7, &sensor_frame(7)),
-            encode(7, &Command::Reset),
-        ] {
+        for frame in [encode(7, &sensor_frame(7)), encode(7, &Command::Reset)] {
             for byte in 0..frame.len() {
                 for bit in 0..8 {
                     let mut bad = frame.to_vec();

@@ -176,9 +176,15 @@ mod tests {
         assert_eq!(raw[0], 0x53);
         assert_eq!(raw[1], VERSION);
         assert_eq!(VERSION, 2);
-        assert_eq!(u16::from_le_bytes([raw[2], raw[3]]) as usize, SensorFrame::LEN);
+        assert_eq!(
+            u16::from_le_bytes([raw[2], raw[3]]) as usize,
+            SensorFrame::LEN
+        );
         assert_eq!(&raw[4..8], &[4, 3, 2, 1]);
-        assert_eq!(&raw[8..8 + SensorFrame::LEN], &payload_bytes(&sensor_frame(5))[..]);
+        assert_eq!(
+            &raw[8..8 + SensorFrame::LEN],
+            &payload_bytes(&sensor_frame(5))[..]
+        );
         let crc = u32::from_le_bytes(raw[n - 4..n].try_into().unwrap());
         assert_eq!(crc, crc32(&raw[..n - 4]));
     }
@@ -193,7 +199,10 @@ mod tests {
         );
         let raw = raw_of(&encode(8, &Command::Reset));
         assert_eq!(raw[..9], [0x43, VERSION, 1, 0, 8, 0, 0, 0, 1]);
-        assert_eq!(parse::<Uplink>(&raw), Ok((8, Uplink::Command(Command::Reset))));
+        assert_eq!(
+            parse::<Uplink>(&raw),
+            Ok((8, Uplink::Command(Command::Reset)))
+        );
         assert_eq!(parse::<SensorFrame>(&raw), Err(Rejection::Kind));
     }
 
@@ -230,7 +239,10 @@ mod tests {
         v1.extend_from_slice(&crc.to_le_bytes());
         assert_eq!(parse::<Uplink>(&v1), Err(Rejection::Version));
         // And a version-1 receiver reads this version's length as [2, 133]: 0x8502 bytes.
-        assert_ne!(u16::from_le_bytes([raw[1], raw[2]]) as usize, SensorFrame::LEN);
+        assert_ne!(
+            u16::from_le_bytes([raw[1], raw[2]]) as usize,
+            SensorFrame::LEN
+        );
     }
 
     #[test]

@@ -294,7 +294,10 @@ mod tests {
         };
         let bytes = payload_bytes(&zero_rates);
         assert_eq!(bytes[36], flags::RATES);
-        assert_eq!(SensorFrame::read(&mut Reader::new(&bytes)), Some(zero_rates));
+        assert_eq!(
+            SensorFrame::read(&mut Reader::new(&bytes)),
+            Some(zero_rates)
+        );
     }
 
     #[test]

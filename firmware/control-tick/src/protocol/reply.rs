@@ -8,10 +8,10 @@
 //! crate's `robot` module), the bytes' encoding (`bytes`) or the frame around them
 //! (`frame`).
 
+use controller::robot::Leg;
 use controller::robot::{
     LimitActivity, MOTORS, SafetyCause, SensorHealth, SupervisorState, TouchdownSource,
 };
-use controller::robot::Leg;
 use controller::walking::Part;
 
 use super::bytes::{Reader, Writer};
@@ -727,7 +727,10 @@ mod tests {
         assert_eq!(b[54], reply.output.walking.tick as u8);
         let loop_at = 54 + Diagnostics::LEN;
         assert_eq!(b[loop_at], reply.output.robot.stance as u8);
-        assert_eq!(&b[loop_at + 1..loop_at + 5], &reply.output.robot.step.to_le_bytes());
+        assert_eq!(
+            &b[loop_at + 1..loop_at + 5],
+            &reply.output.robot.step.to_le_bytes()
+        );
         let rates_at = loop_at + LoopDiagnostics::LEN - 48;
         assert_eq!(
             &b[rates_at..rates_at + 8],
@@ -736,7 +739,10 @@ mod tests {
         let after = 5 + TickOutput::LEN;
         assert_eq!(&b[after..after + 4], &reply.rejected.to_le_bytes());
         assert_eq!(b[after + 4], Rejection::OutOfOrder as u8);
-        assert_eq!(&b[after + 5..after + 9], &reply.cost.counts[0].to_le_bytes());
+        assert_eq!(
+            &b[after + 5..after + 9],
+            &reply.cost.counts[0].to_le_bytes()
+        );
     }
 
     /// The reply's output with `robot` as its loop diagnostics, written and read back.
@@ -777,7 +783,11 @@ mod tests {
             Some(TouchdownSource::Kinematic),
             Some(TouchdownSource::WeightTransfer),
         ];
-        let healths = [SensorHealth::Healthy, SensorHealth::Stuck, SensorHealth::Dead];
+        let healths = [
+            SensorHealth::Healthy,
+            SensorHealth::Stuck,
+            SensorHealth::Dead,
+        ];
         for (i, touchdown) in sources.into_iter().enumerate() {
             for (j, health) in healths.into_iter().enumerate() {
                 for code in 0..=6 {

@@ -1,8 +1,8 @@
 //! Test material shared by the protocol's unit tests: sample payloads and raw frames.
 
 use controller::robot::{
-    FootContact, Imu, Leg, LimitActivity, SafetyCause, SensorFrame, SensorHealth,
-    SupervisorState, TouchdownSource,
+    FootContact, Imu, Leg, LimitActivity, SafetyCause, SensorFrame, SensorHealth, SupervisorState,
+    TouchdownSource,
 };
 use heapless::Vec;
 
