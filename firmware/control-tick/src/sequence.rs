@@ -125,8 +125,11 @@ pub struct Sequence {
 
 impl Sequence {
     /// Builds it (solving the gait's initial condition); `None` if the configuration has no
-    /// initial condition or its outputs cannot be inverted.
+    /// initial condition or its outputs cannot be inverted. Out of line, so that the solve's
+    /// temporaries are on the stack only while it runs, not under the caller's frame for
+    /// the rest of the run (the measurement binary's stack figures).
     #[must_use]
+    #[inline(never)]
     pub fn new() -> Option<Self> {
         let config = Configuration::firmware();
         let model = BipedModel::new(config.model).ok()?;

@@ -106,6 +106,10 @@ impl<P: Message> Decoder<P> {
         Some(event)
     }
 
+    /// Out of line, so that the decoded frame's buffer (`MAX_RAW` bytes) is on the stack only
+    /// while the frame is parsed, not under the tick a server runs on the payload next (the
+    /// firmware's deepest stack).
+    #[inline(never)]
     fn finish(&mut self) -> Result<(u32, P), Rejection> {
         if self.overflowed {
             return Err(Rejection::Oversized);
