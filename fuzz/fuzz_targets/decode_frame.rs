@@ -1,21 +1,27 @@
 //! Fuzz target for the serial protocol's receiving end (`control_tick::protocol::Decoder`),
 //! the code the firmware runs on every byte the plant sends and the host on every reply.
 //!
-//! The input is a stream of pieces: valid state or reply frames (every field drawn, NaN and
-//! infinities included, sequence numbers in or out of order), those frames with a bit
-//! flipped, cut short, doubled or run together without a delimiter, and raw bytes. It is fed
-//! to a state decoder and a reply decoder byte by byte.
+//! The input is a stream of pieces: valid sensor, command or reply frames (every field drawn,
+//! NaN and infinities included, every code of every enumerated field, sequence numbers in or
+//! out of order), those frames with a bit flipped, cut short, doubled or run together without
+//! a delimiter, and raw bytes. It is fed to the MCU's decoder (`Uplink`: sensor frames and
+//! commands) and to the host's (`Reply`) byte by byte.
 //!
 //! Checked on every input: no panic; every accepted frame is exactly a valid frame: encoding
 //! its payload again with its sequence number gives back, byte for byte, what was received
-//! up to its delimiter (so nothing corrupt is ever acted on); accepted sequence numbers rise
-//! in serial-number order; `rejected()` counts every rejection reported; memory stays one
-//! frame (the decoder holds no more than `MAX_ENCODED` bytes, by its type).
+//! up to its delimiter (so nothing corrupt is ever acted on, and each accepted payload has
+//! one encoding); accepted sequence numbers rise in serial-number order; `rejected()` counts
+//! every rejection reported; memory stays one frame (the decoder holds no more than
+//! `MAX_ENCODED` bytes, by its type).
 #![no_main]
 
 use control_tick::protocol::{
-    ControlStatus, DELIMITER, Decoder, Diagnostics, Event, Payload, QpStatus, Rejection, Reply,
-    State, TickCost, encode,
+    Answer, Command, ControlStatus, DELIMITER, Decoder, Diagnostics, Event, FootState, FrameCheck,
+    LoopDiagnostics, LoopStatus, Message, QpStatus, Rejection, Reply, TickCost, TickOutput, encode,
+};
+use control_tick::{SensorFrame, SupervisorState};
+use controller::robot::{
+    FootContact, Imu, Leg, LimitActivity, SafetyCause, SensorHealth, TouchdownSource,
 };
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
@@ -38,26 +44,91 @@ fn values<const N: usize>(u: &mut Unstructured<'_>) -> Result<[f64; N]> {
     Ok(out)
 }
 
-fn state(u: &mut Unstructured<'_>) -> Result<State> {
-    Ok(State {
+fn foot(u: &mut Unstructured<'_>) -> Result<FootContact> {
+    Ok(FootContact {
+        heel: value(u)?,
+        toe: value(u)?,
+    })
+}
+
+fn sensor_frame(u: &mut Unstructured<'_>) -> Result<SensorFrame> {
+    Ok(SensorFrame {
+        sequence: u.arbitrary()?,
         time: value(u)?,
-        q: values(u)?,
-        qd: values(u)?,
+        encoder_counts: u.arbitrary()?,
+        joint_rates: if u.arbitrary()? {
+            Some(values(u)?)
+        } else {
+            None
+        },
+        contact: [foot(u)?, foot(u)?],
+        imu: if u.arbitrary()? {
+            Some(Imu {
+                pitch: value(u)?,
+                pitch_rate: value(u)?,
+            })
+        } else {
+            None
+        },
+    })
+}
+
+fn supervisor(u: &mut Unstructured<'_>) -> Result<SupervisorState> {
+    let cause = match u.int_in_range(0..=4u8)? {
+        0 => SafetyCause::TorsoPitch { pitch: value(u)? },
+        1 => SafetyCause::HipHeight { height: value(u)? },
+        2 => SafetyCause::FootRoll { roll: value(u)? },
+        3 => SafetyCause::SustainedHold {
+            ticks: u.arbitrary()?,
+        },
+        _ => SafetyCause::Watchdog {
+            ticks: u.arbitrary()?,
+        },
+    };
+    Ok(match u.int_in_range(0..=3u8)? {
+        0 => SupervisorState::Starting,
+        1 => SupervisorState::Walking,
+        2 => SupervisorState::SafeDamping { cause },
+        _ => SupervisorState::MotorsOff { cause },
+    })
+}
+
+fn loop_diagnostics(u: &mut Unstructured<'_>) -> Result<LoopDiagnostics> {
+    let touchdowns = [
+        None,
+        Some(TouchdownSource::Contact),
+        Some(TouchdownSource::Kinematic),
+        Some(TouchdownSource::WeightTransfer),
+    ];
+    let healths = [
+        SensorHealth::Healthy,
+        SensorHealth::Stuck,
+        SensorHealth::Dead,
+    ];
+    let mut feet = [FootState::default(); 2];
+    for f in &mut feet {
+        *f = FootState {
+            loaded: u.arbitrary()?,
+            health: *u.choose(&healths)?,
+        };
+    }
+    Ok(LoopDiagnostics {
+        stance: *u.choose(&Leg::ALL)?,
         step: u.arbitrary()?,
-        q_plus: values(u)?,
+        tau: value(u)?,
+        supervisor: supervisor(u)?,
+        frame: FrameCheck::from_code(u.int_in_range(0..=6)?).unwrap_or(FrameCheck::Accepted),
+        touchdown: *u.choose(&touchdowns)?,
+        feet,
+        limits: LimitActivity {
+            saturated: u.int_in_range(0..=63)?,
+            rate_limited: u.int_in_range(0..=63)?,
+        },
+        rates: values(u)?,
     })
 }
 
 fn reply(u: &mut Unstructured<'_>) -> Result<Reply> {
-    let statuses = [
-        ControlStatus::Solved,
-        ControlStatus::Fallback,
-        ControlStatus::InvalidState,
-        ControlStatus::Rejected,
-        ControlStatus::Held,
-        ControlStatus::OutsideDomain,
-        ControlStatus::UngroundedWrench,
-    ];
     let rejections = [
         None,
         Some(Rejection::Short),
@@ -68,26 +139,24 @@ fn reply(u: &mut Unstructured<'_>) -> Result<Reply> {
         Some(Rejection::Encoding),
         Some(Rejection::Oversized),
         Some(Rejection::OutOfOrder),
+        Some(Rejection::Version),
     ];
-    let qp = [
-        QpStatus::Solved,
-        QpStatus::Infeasible,
-        QpStatus::MaxIterations,
-        QpStatus::NotStrictlyConvex,
-        QpStatus::NumericalError,
-        QpStatus::InvalidInput,
-        QpStatus::NotRun,
-    ];
+    let code = |u: &mut Unstructured<'_>, top: u8| u.int_in_range(0..=top);
     Ok(Reply {
         echo: u.arbitrary()?,
-        torques: values(u)?,
-        status: *u.choose(&statuses)?,
-        diagnostics: Diagnostics {
-            wrench: values(u)?,
-            barriers: values(u)?,
-            clf_relaxations: values(u)?,
-            qp_iterations: u.arbitrary()?,
-            qp_status: *u.choose(&qp)?,
+        answers: Answer::from_code(code(u, 3)?).unwrap_or(Answer::Frame),
+        output: TickOutput {
+            torques: values(u)?,
+            status: LoopStatus::from_code(code(u, 5)?).unwrap_or(LoopStatus::Walking),
+            walking: Diagnostics {
+                tick: ControlStatus::from_code(code(u, 5)?).unwrap_or(ControlStatus::NotRun),
+                wrench: values(u)?,
+                barriers: values(u)?,
+                clf_relaxations: values(u)?,
+                qp_iterations: u.arbitrary()?,
+                qp_status: QpStatus::from_code(code(u, 5)?).unwrap_or(QpStatus::NotRun),
+            },
+            robot: loop_diagnostics(u)?,
         },
         rejected: u.arbitrary()?,
         last_rejection: *u.choose(&rejections)?,
@@ -104,10 +173,10 @@ fn piece(u: &mut Unstructured<'_>, stream: &mut Vec<u8>, sequence: &mut u32) -> 
         1 => u.arbitrary()?,
         _ => sequence.wrapping_add(1),
     };
-    let mut frame: Vec<u8> = if u.arbitrary()? {
-        encode(*sequence, &state(u)?).to_vec()
-    } else {
-        encode(*sequence, &reply(u)?).to_vec()
+    let mut frame: Vec<u8> = match u.int_in_range(0..=4u8)? {
+        0 | 1 => encode(*sequence, &sensor_frame(u)?).to_vec(),
+        2 => encode(*sequence, &Command::Reset).to_vec(),
+        _ => encode(*sequence, &reply(u)?).to_vec(),
     };
     match u.int_in_range(0..=9u8)? {
         // Valid.
@@ -143,7 +212,7 @@ fn piece(u: &mut Unstructured<'_>, stream: &mut Vec<u8>, sequence: &mut u32) -> 
 }
 
 /// Feeds `stream` to a decoder of `P` and checks its events.
-fn check<P: Payload + Copy>(stream: &[u8]) {
+fn check<P: Message + Copy>(stream: &[u8]) {
     let mut decoder = Decoder::<P>::new();
     let mut start = 0;
     let mut rejected = 0u32;
@@ -192,6 +261,6 @@ fuzz_target!(|data: &[u8]| {
             break;
         }
     }
-    check::<State>(&stream);
+    check::<control_tick::protocol::Uplink>(&stream);
     check::<Reply>(&stream);
 });
