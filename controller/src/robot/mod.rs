@@ -635,7 +635,7 @@ impl RobotLoop {
     }
 
     fn time(&self) -> f64 {
-        self.ticks as f64 * self.period
+        sensors::u64_to_f64(self.ticks) * self.period
     }
 
     /// q for `angles` in the present stance, the stance foot flat at the odometry's ankle.

@@ -211,7 +211,7 @@ impl SensorConfig {
         if 2 * from_zero.abs() > n {
             return None;
         }
-        Some(self.direction[i].sign() * TAU * (from_zero as f64) / (n as f64))
+        Some(self.direction[i].sign() * TAU * i64_to_f64(from_zero) / i64_to_f64(n))
     }
 
     /// The counts `motor` reads at `angle`, rad, rounded to the nearest count (saturating
@@ -312,6 +312,23 @@ impl SensorConfig {
             imu: frame.imu,
         })
     }
+}
+
+/// `v as f64` (to nearest, ties to even) through 32-bit conversions: the Cortex-M7's FPU
+/// converts 32-bit integers only, and `as f64` on an `i64` would call a software routine
+/// there (`__aeabi_l2d`). v = high·2³² + low with both halves converted exactly, and their
+/// sum rounded once: the same bits as `v as f64`, for every `i64`.
+pub(crate) fn i64_to_f64(v: i64) -> f64 {
+    let high = (v >> 32) as i32;
+    let low = v as u32;
+    f64::from(high) * 4_294_967_296.0 + f64::from(low)
+}
+
+/// [`i64_to_f64`] for a `u64` (`__aeabi_ul2d`).
+pub(crate) fn u64_to_f64(v: u64) -> f64 {
+    let high = (v >> 32) as u32;
+    let low = v as u32;
+    f64::from(high) * 4_294_967_296.0 + f64::from(low)
 }
 
 /// The defaults SPEC section 8 calls typical of robots of this class: 4096 counts per
@@ -458,6 +475,37 @@ impl core::error::Error for FrameError {}
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_32_bit_conversions_give_the_bits_of_as_f64() {
+        let mut signed = std::vec![
+            0,
+            1,
+            -1,
+            i64::MIN,
+            i64::MAX,
+            1 << 53,
+            (1 << 53) + 1,
+            -(1 << 53) - 3
+        ];
+        let mut unsigned = std::vec![0, 1, u64::MAX, 1 << 53, (1 << 53) + 1, (1 << 63) + 1025];
+        // Every binade, odd low bits included (ties and roundings beyond 2⁵³).
+        let mut seed = 0x2545_F491_4F6C_DD1Du64;
+        for _ in 0..20_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let shift = seed % 64;
+            unsigned.push(seed >> shift);
+            signed.push((seed as i64) >> shift);
+        }
+        for v in signed {
+            assert_eq!(i64_to_f64(v).to_bits(), (v as f64).to_bits(), "{v}");
+        }
+        for v in unsigned {
+            assert_eq!(u64_to_f64(v).to_bits(), (v as f64).to_bits(), "{v}");
+        }
+    }
 
     fn config() -> SensorConfig {
         SensorConfig {
