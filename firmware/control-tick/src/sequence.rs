@@ -203,7 +203,7 @@ impl Sequence {
     fn walk(&self, j: u32, k: u32) -> SensorFrame {
         let step = j / FRAMES_PER_STEP;
         let phase = j % FRAMES_PER_STEP;
-        let stance = if step % 2 == 0 {
+        let stance = if step.is_multiple_of(2) {
             self.first_stance
         } else {
             self.first_stance.other()
