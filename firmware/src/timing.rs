@@ -1,5 +1,6 @@
 //! On-target measurement: instruction counts from SysTick, a [`Probe`] that splits a frame's
-//! work into the tick's [`Part`]s and the frame codec's, the stack depth reached (cortex-m-rt paints the stack at reset).
+//! work into the tick's [`Part`]s and the frame codec's, the stack depth reached (cortex-m-rt paints the stack at reset), and the two
+//! square roots compared (libm's software routine and the FPU's VSQRT.F64).
 //!
 //! Counts are SysTick counts of the processor clock. Under QEMU's `-icount shift=0` one
 //! instruction takes 1 ns of virtual time and the mps2's SysTick runs at 25 MHz, so a count is
@@ -143,6 +144,25 @@ impl Probe for TickProbe<'_> {
         }
         cost
     }
+}
+
+/// The FPU's square root, VSQRT.F64: IEEE-754 correctly rounded, like libm's `sqrt`.
+#[must_use]
+#[inline(always)]
+pub fn vsqrt(x: f64) -> f64 {
+    let root: f64;
+    // SAFETY: VSQRT.F64 reads one D register and writes one; it touches no memory and no
+    // flags but the FPSCR's cumulative exception bits. The image is built for cortex-m7,
+    // whose FPU has double precision (the soft-float check in .ci/firmware confirms it).
+    unsafe {
+        core::arch::asm!(
+            "vsqrt.f64 {root}, {x}",
+            root = lateout(dreg_low16) root,
+            x = in(dreg_low16) x,
+            options(pure, nomem, nostack, preserves_flags)
+        );
+    }
+    root
 }
 
 /// What the stack paint says.

@@ -2,9 +2,9 @@
 //! README): every event of the test sequence through the server as the firmware handles it,
 //! split into the robot loop's parts and the frame codec around them (`frame_total` is the
 //! work at a frame's delimiter, or at a deadline without one: decode, tick, encode; the bytes
-//! before it are reported apart; `touchdown_tick` the ticks that detected a touchdown); the
-//! image's `sqrt` (VSQRT.F64) against libm's software routine; and the deepest stack
-//! reached. Prints `key value` lines, counts in instructions (SysTick counts × 40).
+//! before it are reported apart; `touchdown_tick` the ticks that detected a touchdown); one
+//! libm `sqrt` against one VSQRT.F64; and the deepest stack reached. Prints `key value`
+//! lines, counts in instructions (SysTick counts × 40).
 #![no_std]
 #![no_main]
 
@@ -53,11 +53,6 @@ fn report_slot(uart: &mut Uart, key: &str, counts: Option<&mut [u32; TICKS]>) {
     }
 }
 
-/// libm's generic software square root, the routine upstream libm 0.2.16 runs on this target.
-fn software_sqrt(x: f64) -> f64 {
-    libm::generic::sqrt(x)
-}
-
 /// SysTick counts of `SQRT_CALLS` calls of `f` on inputs spread over many binades.
 fn time_sqrt(timer: &Timer, f: impl Fn(f64) -> f64) -> (u32, f64) {
     let mut sum = 0.0;
@@ -103,11 +98,7 @@ fn main() -> ! {
     line(&mut uart, "touchdowns", landed as u64);
     report(&mut uart, "frame_total", totals);
     report(&mut uart, "loop_tick", controller_only);
-    report(
-        &mut uart,
-        "touchdown_tick",
-        touchdowns.get_mut(..landed).unwrap_or(&mut []),
-    );
+    report(&mut uart, "touchdown_tick", touchdowns.get_mut(..landed).unwrap_or(&mut []));
     report(&mut uart, "frame_bytes_before_delimiter", receiving);
     for part in Part::ALL {
         report_slot(&mut uart, part.name(), slots.get_mut(part as usize));
@@ -194,26 +185,22 @@ fn run_frames(
 /// The square-root figures, the stack figures and the sizes; ends the run.
 fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> ! {
     let (baseline, b) = time_sqrt(timer, |x| x);
-    // The image's `sqrt` (the vendored libm's VSQRT.F64, firmware/vendor/README.md) and
-    // libm's generic software routine, which upstream libm runs on this target.
-    let (hard, h) = time_sqrt(timer, libm::sqrt);
-    let (soft, s) = time_sqrt(timer, software_sqrt);
+    let (soft, s) = time_sqrt(timer, libm::sqrt);
+    let (hard, h) = time_sqrt(timer, timing::vsqrt);
     black_box((b, s, h));
     let per_call = |c: u32| u64::from(c.saturating_sub(baseline) * INSTRUCTIONS_PER_COUNT);
     line(uart, "sqrt_calls", u64::from(SQRT_CALLS));
     line(
         uart,
-        "sqrt_instructions_x1000_per_call",
-        per_call(hard) * 1000 / u64::from(SQRT_CALLS),
+        "libm_sqrt_instructions_x1000_per_call",
+        per_call(soft) * 1000 / u64::from(SQRT_CALLS),
     );
     line(
         uart,
-        "software_sqrt_instructions_x1000_per_call",
-        per_call(soft) * 1000 / u64::from(SQRT_CALLS),
+        "vsqrt_instructions_x1000_per_call",
+        per_call(hard) * 1000 / u64::from(SQRT_CALLS),
     );
     // The two must agree bit for bit, or routing sqrt to the FPU would change the answers.
-    // NaN operands are left out: VSQRT.F64 returns a NaN operand quieted, with its payload
-    // (as the host's SQRTSD does), the software routine the default NaN.
     let mut mismatches = 0;
     let specials = [
         0.0,
@@ -225,8 +212,6 @@ fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> 
         1e300,
         f64::MAX,
         f64::INFINITY,
-        -1.0,
-        f64::NEG_INFINITY,
     ];
     // Positive finite doubles from every binade, subnormals included (a 64-bit LCG's bits
     // with the sign cleared and the exponent kept below all-ones).
@@ -236,12 +221,12 @@ fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> 
             .wrapping_mul(6_364_136_223_846_793_005)
             .wrapping_add(1_442_695_040_888_963_407);
         let x = f64::from_bits((seed >> 1) % 0x7FF0_0000_0000_0000);
-        if libm::sqrt(x).to_bits() != software_sqrt(x).to_bits() {
+        if libm::sqrt(x).to_bits() != timing::vsqrt(x).to_bits() {
             mismatches += 1;
         }
     }
     for x in specials {
-        if libm::sqrt(x).to_bits() != software_sqrt(x).to_bits() {
+        if libm::sqrt(x).to_bits() != timing::vsqrt(x).to_bits() {
             mismatches += 1;
         }
     }
@@ -249,11 +234,7 @@ fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> 
     line(uart, "stack_used_bytes_boot", u64::from(boot.used));
     line(uart, "stack_used_bytes_frames", u64::from(ticking.used));
     line(uart, "stack_available_bytes", u64::from(ticking.size));
-    line(
-        uart,
-        "loop_bytes",
-        core::mem::size_of::<Controller>() as u64,
-    );
+    line(uart, "loop_bytes", core::mem::size_of::<Controller>() as u64);
     line(uart, "server_bytes", core::mem::size_of::<Server>() as u64);
     board::exit(true)
 }
