@@ -98,7 +98,11 @@ fn main() -> ! {
     line(&mut uart, "touchdowns", landed as u64);
     report(&mut uart, "frame_total", totals);
     report(&mut uart, "loop_tick", controller_only);
-    report(&mut uart, "touchdown_tick", touchdowns.get_mut(..landed).unwrap_or(&mut []));
+    report(
+        &mut uart,
+        "touchdown_tick",
+        touchdowns.get_mut(..landed).unwrap_or(&mut []),
+    );
     report(&mut uart, "frame_bytes_before_delimiter", receiving);
     for part in Part::ALL {
         report_slot(&mut uart, part.name(), slots.get_mut(part as usize));
@@ -234,7 +238,11 @@ fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> 
     line(uart, "stack_used_bytes_boot", u64::from(boot.used));
     line(uart, "stack_used_bytes_frames", u64::from(ticking.used));
     line(uart, "stack_available_bytes", u64::from(ticking.size));
-    line(uart, "loop_bytes", core::mem::size_of::<Controller>() as u64);
+    line(
+        uart,
+        "loop_bytes",
+        core::mem::size_of::<Controller>() as u64,
+    );
     line(uart, "server_bytes", core::mem::size_of::<Server>() as u64);
     board::exit(true)
 }

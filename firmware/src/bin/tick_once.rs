@@ -64,7 +64,11 @@ fn main() -> ! {
         _ => None,
     };
     for k in 0..MEASURED {
-        black_box(TickController::tick(controller, frame(k).as_ref(), &mut NoProbe));
+        black_box(TickController::tick(
+            controller,
+            frame(k).as_ref(),
+            &mut NoProbe,
+        ));
     }
     let Some(measured) = frame(MEASURED) else {
         board::exit(false)
