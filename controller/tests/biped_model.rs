@@ -364,6 +364,33 @@ fn impact_stops_the_swing_foot_without_creating_energy() {
 }
 
 #[test]
+fn impact_with_the_inverse_inertia_given_is_the_impact_map() {
+    let (model, _) = model();
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for _ in 0..200 {
+        let (q, qd) = random_state(&mut rng);
+        let k = Kinematics::new(&q, &qd);
+        let full = model.impact(&k).unwrap();
+        let inverse = model.mass_matrix(&k).try_inverse().unwrap();
+        let given = model.impact_with_inverse_inertia(&k, &inverse).unwrap();
+        let scale = qd.norm().max(1.0);
+        assert!((given.velocity_after - full.velocity_after).norm() < 1e-9 * scale);
+        assert!((given.qd - full.qd).norm() < 1e-9 * scale);
+        assert_eq!(given.q, full.q);
+        // The landing foot still: the map is a projection whichever way D⁻¹ came.
+        let foot = model.swing_foot(&k);
+        assert!((foot.jacobian * given.velocity_after).norm() < 1e-10 * scale);
+    }
+    let mut bad = model.mass_matrix(&Kinematics::new(
+        &Coordinates::zeros(),
+        &Coordinates::zeros(),
+    ));
+    bad[(0, 0)] = f64::NAN;
+    let k = Kinematics::new(&Coordinates::zeros(), &Coordinates::zeros());
+    assert!(model.impact_with_inverse_inertia(&k, &bad).is_err());
+}
+
+#[test]
 fn relabelling_twice_returns_the_joint_angles() {
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     let (q, _) = random_state(&mut rng);

@@ -800,6 +800,34 @@ impl BipedModel {
         let foot = self.swing_foot(k);
         let jt = foot.jacobian.transpose();
         let d_inv_jt = cholesky.solve(&jt);
+        Self::impact_through(k, &foot, &d_inv_jt)
+    }
+
+    /// [`Self::impact`] with D⁻¹ given (`inverse`, in `k`'s labelling) instead of built from
+    /// `k`: D⁻¹J_swᵀ is one product, and no mass matrix is built or factored. With the D⁻¹
+    /// of a nearby configuration (the last tick's) it is the impact map to first order in
+    /// the difference.
+    pub fn impact_with_inverse_inertia(
+        &self,
+        k: &Kinematics,
+        inverse: &SMatrix<f64, DOF, DOF>,
+    ) -> Result<Impact, DynamicsError> {
+        check_finite(k, &Torques::zeros())?;
+        if !inverse.iter().all(|v| v.is_finite()) {
+            return Err(DynamicsError::NonFinite);
+        }
+        let foot = self.swing_foot(k);
+        let d_inv_jt = inverse * foot.jacobian.transpose();
+        Self::impact_through(k, &foot, &d_inv_jt)
+    }
+
+    /// The impulse, the velocity after it and the relabelling, from D⁻¹J_swᵀ.
+    fn impact_through(
+        k: &Kinematics,
+        foot: &SwingFootMotion,
+        d_inv_jt: &SMatrix<f64, DOF, 3>,
+    ) -> Result<Impact, DynamicsError> {
+        let d_inv_jt = *d_inv_jt;
         let schur = foot.jacobian * d_inv_jt;
         let schur = Cholesky::new(schur).ok_or(DynamicsError::SingularInertia)?;
         let impulse = schur.solve(&(-(foot.jacobian * k.qd)));

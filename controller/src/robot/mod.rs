@@ -73,7 +73,8 @@
 //! the landing's height (the swing sole above the stance sole) is measured; the new stance
 //! ankle's odometry is the old one plus the kinematics' offset to the swing ankle; the
 //! estimated rates go through the model's impact map
-//! ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a
+//! ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, with the last
+//! tick's D⁻¹ when it has one: *Cost* below; relabelled: a
 //! projection, orthogonal in the kinetic-energy metric, onto the velocities that hold the
 //! landing foot still, so a rate estimate that has already seen part of the impact is
 //! projected, not jumped twice); the legs are relabelled; q⁺ is the relabelled
@@ -92,8 +93,16 @@
 //! the rest); a touchdown adds the impact map, 10,600 (a 9×9 mass matrix and its Cholesky
 //! factor, a 9×3 solve, a 3×3 Cholesky), once per step. Scaled by the controller's own
 //! ratio of Cortex-M7 to host instructions (82,000 / 61,000), about 4,300 and 14,000 on
-//! the target. The impact map cannot reuse the tick's mass matrix: the tick's is the new
-//! stance's, in the other labelling.
+//! the target. The impact map cannot reuse the same tick's mass matrix (the tick's is the
+//! new stance's, in the other labelling), but it reuses the previous tick's: when the
+//! previous tick ran the walking controller on the old stance, its D⁻¹
+//! ([`WalkingController::modelled_inverse_inertia`]) is that of a configuration one
+//! period's motion from the one at detection, and the impact is one 9×9 by 9×3 product and
+//! the 3×3 impulse ([`crate::biped::BipedModel::impact_with_inverse_inertia`]): on the
+//! Cortex-M7 the touchdown's own part went from about 14,300 instructions above an ordinary
+//! tick's to 9,000 (`firmware/scripts/measure`), and the 20-step walk stays within its
+//! physical checks. Otherwise (the first walking tick, after a held or damped tick, after
+//! a predicted impact) the full impact map runs.
 
 pub mod contact;
 pub mod estimator;
@@ -370,6 +379,10 @@ pub struct RobotLoop {
     state: BipedState,
     /// The rate estimate started on the gait at this frame (not yet updated by it).
     started_on_gait: bool,
+    /// The tick (`ticks`) that last ran the walking controller, if any since the restart:
+    /// a touchdown on the next tick reuses that tick's D⁻¹ for the impact map.
+    modelled_at: u64,
+    has_model: bool,
     ready: bool,
 }
 
@@ -394,6 +407,8 @@ impl RobotLoop {
         landing_height: 0.0,
         landed: false,
         ticks: 0,
+        modelled_at: 0,
+        has_model: false,
         last_sequence: 0,
         last_time: 0.0,
         has_sequence: false,
@@ -467,6 +482,7 @@ impl RobotLoop {
         self.landed = false;
         self.landing_height = 0.0;
         self.has_prediction = false;
+        self.has_model = false;
         self.rates = [0.0; MOTORS];
     }
 
@@ -714,7 +730,7 @@ impl RobotLoop {
             // The new stance sole is the landing's height above the old.
             hip_height -= t.height;
             let impact = if r.measured_rates.is_none() {
-                self.controller.model().impact(&k).ok()
+                self.impact(&k)
             } else {
                 None
             };
@@ -732,6 +748,8 @@ impl RobotLoop {
         let report = self
             .controller
             .update_observed(&self.state, &context, observer);
+        self.modelled_at = self.ticks;
+        self.has_model = true;
         observer.enter(Part::Robot);
 
         let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
@@ -781,6 +799,24 @@ impl RobotLoop {
             torques,
             status,
             diagnostics: d,
+        }
+    }
+
+    /// The impact map at the touchdown's kinematics `k` (the old stance's labelling). When
+    /// the last tick ran the walking controller on this step, its D⁻¹ is the one of a
+    /// configuration a period's motion away, and the impact reuses it (one 9×9 by 9×3
+    /// product instead of building D, its 9×9 Cholesky factor and a 9×3 solve); else the
+    /// model's full impact map.
+    fn impact(&self, k: &Kinematics) -> Option<Impact> {
+        let model = self.controller.model();
+        let previous = self.has_model && self.modelled_at == self.ticks.wrapping_sub(1);
+        match self
+            .controller
+            .modelled_inverse_inertia(self.step)
+            .filter(|_| previous)
+        {
+            Some(inverse) => model.impact_with_inverse_inertia(k, inverse).ok(),
+            None => model.impact(k).ok(),
         }
     }
 

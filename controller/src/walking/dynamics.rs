@@ -57,6 +57,17 @@ impl InputDynamics {
         })
     }
 
+    /// Writes D⁻¹ into `inverse`: the gain's columns put back in the coordinates' order
+    /// (each column the same bits as the inverse the gain was built from).
+    pub fn write_inverse_inertia(&self, inverse: &mut SMatrix<f64, DOF, DOF>) {
+        for (j, column) in variable::TORQUES.enumerate() {
+            inverse.set_column(index::JOINT_START + j, &self.gain.column(column));
+        }
+        for (i, column) in variable::WRENCH.enumerate() {
+            inverse.set_column(i, &self.gain.column(column));
+        }
+    }
+
     /// g·q̈ + b as an affine function of ū.
     #[must_use]
     pub fn affine(&self, g: &Coordinates, b: f64) -> Affine {

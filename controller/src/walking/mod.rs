@@ -38,14 +38,14 @@ pub mod tracking;
 
 use core::fmt;
 
-use nalgebra::ArrayStorage;
+use nalgebra::{ArrayStorage, SMatrix};
 use qp_lite::{Settings, Status};
 
 use crate::SetupError;
 use crate::biped::{
-    BipedModel, BipedParameters, BipedState, Coordinates, Domain, DomainViolation, DynamicsError,
-    Foot, JOINTS, Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques,
-    WalkingOutputs, index, relabel_torques,
+    BipedModel, BipedParameters, BipedState, Coordinates, DOF, Domain, DomainViolation,
+    DynamicsError, Foot, JOINTS, Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController,
+    Torques, WalkingOutputs, index, relabel_torques,
 };
 use crate::care::CareSettings;
 use crate::clf::{ClfStateError, ResClfSettings};
@@ -452,8 +452,20 @@ pub struct WalkingController {
     /// are in.
     last_step: u32,
     counters: TickCounters,
+    /// D⁻¹ of the last tick's model, for [`WalkingController::modelled_inverse_inertia`].
+    inertia: ModelledInertia,
     /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
     ready: bool,
+}
+
+/// The inverse inertia matrix D⁻¹(q) the last tick's model computed, and for which step
+/// (whose parity is the labelling it is in). `valid` is false when the last tick did not
+/// reach the model (it held before it, or failed there).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ModelledInertia {
+    inverse: SMatrix<f64, DOF, DOF>,
+    step: u32,
+    valid: bool,
 }
 
 /// Every parameter zero (not valid): the placeholder of [`WalkingController::UNSET`].
@@ -532,6 +544,11 @@ impl WalkingController {
             held: 0,
             after_impact: 0,
         },
+        inertia: ModelledInertia {
+            inverse: SMatrix::from_array_storage(ArrayStorage([[0.0; DOF]; DOF])),
+            step: 0,
+            valid: false,
+        },
         ready: false,
     };
 
@@ -577,6 +594,7 @@ impl WalkingController {
         self.last_torques = Torques::zeros();
         self.last_step = 0;
         self.counters = TickCounters::default();
+        self.inertia.valid = false;
         self.ready = true;
         Ok(())
     }
@@ -606,6 +624,16 @@ impl WalkingController {
     #[must_use]
     pub fn last_problem(&self) -> &WalkingQp {
         &self.problem
+    }
+
+    /// D⁻¹(q) of the configuration the last tick modelled, if that tick reached its model
+    /// and modelled step `step` (the state as the loop gave it: not a predicted impact's,
+    /// which is the next step's). The robot loop's impact map at a touchdown uses it: the
+    /// configuration at detection is, to a period's motion, the one the last tick modelled
+    /// in the old stance's labelling, so the impact need not build and factor D again.
+    #[must_use]
+    pub fn modelled_inverse_inertia(&self, step: u32) -> Option<&SMatrix<f64, DOF, DOF>> {
+        (self.inertia.valid && self.inertia.step == step).then_some(&self.inertia.inverse)
     }
 
     /// Tick counts by status.
@@ -752,6 +780,7 @@ impl WalkingController {
         after_impact: bool,
         observer: &mut impl TickObserver,
     ) -> TickReport {
+        self.inertia.valid = false;
         if !self.ready {
             return self.held(Fault::NotSetUp);
         }
@@ -772,6 +801,11 @@ impl WalkingController {
             Ok(d) => d,
             Err(e) => return self.held(Fault::Dynamics(e)),
         };
+        if !after_impact {
+            dynamics.write_inverse_inertia(&mut self.inertia.inverse);
+            self.inertia.step = step.step;
+            self.inertia.valid = true;
+        }
         observer.enter(Part::Outputs);
 
         let p = &self.parameters;
