@@ -346,6 +346,14 @@ pub struct RobotOutput {
 const ZERO_COORDINATES: Coordinates =
     Coordinates::from_array_storage(ArrayStorage([[0.0; DOF]; 1]));
 
+/// What the walking tick's step logic hands to the part after the controller.
+#[derive(Clone, Copy, Debug)]
+struct StepLogic {
+    swing: SwingFoot,
+    touchdown: Option<Touchdown>,
+    hip_height: f64,
+}
+
 /// The robot loop: the walking controller and everything around it that a robot needs.
 ///
 /// Built like [`WalkingController`]: [`RobotLoop::new`] returns one by value (about 20 KiB);
@@ -534,6 +542,9 @@ impl RobotLoop {
     /// One control tick, its walking controller watched by `observer` (the host's Clarabel
     /// cross-check, the firmware's per-part instruction counts). The loop's own work is
     /// [`Part::Robot`]: entered at the start and again when the walking controller returns.
+    // Out of line: a caller that converts the output (the firmware's reply) then keeps only
+    // the output on the stack beside this tick's frame.
+    #[inline(never)]
     pub fn tick_observed(
         &mut self,
         frame: Option<&SensorFrame>,
@@ -573,53 +584,85 @@ impl RobotLoop {
         self.supervisor.frame(reading.is_ok());
         match (self.supervisor.state(), reading) {
             (SupervisorState::MotorsOff { cause }, reading) => {
-                if let Ok(r) = &reading {
-                    // Only for the diagnostics: the rates stay current.
-                    self.rates = self.rates_from(r, elapsed, false);
-                }
-                self.last_output = [0.0; MOTORS];
-                let mut d = self.diagnostics(reading.err());
-                d.limits = LimitActivity::NONE;
-                RobotOutput {
-                    torques: [0.0; MOTORS],
-                    status: RobotStatus::MotorsOff(cause),
-                    diagnostics: d,
-                }
+                self.motors_off(cause, reading.as_ref(), elapsed)
             }
-            (SupervisorState::Starting, Err(problem)) => {
-                let (torques, limits) = self.limit(&[0.0; MOTORS]);
-                let mut d = self.diagnostics(Some(problem));
-                d.limits = limits;
-                RobotOutput {
-                    torques,
-                    status: RobotStatus::Waiting,
-                    diagnostics: d,
-                }
-            }
+            (SupervisorState::Starting, Err(problem)) => self.waiting(problem),
             (SupervisorState::Starting, Ok(r)) => {
                 self.start(&r);
                 self.walk(&r, self.period, observer)
             }
             (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed, observer),
-            (SupervisorState::Walking, Err(problem)) => {
-                let held = self.last_output;
-                let (torques, limits) = self.limit(&held);
-                self.has_prediction = false;
-                let mut d = self.diagnostics(Some(problem));
-                d.limits = limits;
-                RobotOutput {
-                    torques,
-                    status: RobotStatus::Held(problem),
-                    diagnostics: d,
-                }
-            }
+            (SupervisorState::Walking, Err(problem)) => self.held_tick(problem),
             (SupervisorState::SafeDamping { .. }, reading) => {
-                if let Ok(r) = &reading {
-                    self.rates = self.rates_from(r, elapsed, false);
-                }
-                self.damp(reading.err())
+                self.safe_damping(reading.as_ref(), elapsed)
             }
         }
+    }
+
+    // The ticks on which the robot does not walk, each out of line, so that the walking
+    // tick's frame (on the stack's deepest chain) holds none of their outputs.
+
+    /// A MotorsOff tick.
+    #[inline(never)]
+    fn motors_off(
+        &mut self,
+        cause: SafetyCause,
+        reading: Result<&Reading, &FrameProblem>,
+        elapsed: f64,
+    ) -> RobotOutput {
+        if let Ok(r) = reading {
+            // Only for the diagnostics: the rates stay current.
+            self.rates = self.rates_from(r, elapsed, false);
+        }
+        self.last_output = [0.0; MOTORS];
+        let mut d = self.diagnostics(reading.err().copied());
+        d.limits = LimitActivity::NONE;
+        RobotOutput {
+            torques: [0.0; MOTORS],
+            status: RobotStatus::MotorsOff(cause),
+            diagnostics: d,
+        }
+    }
+
+    /// Starting, without a valid frame.
+    #[inline(never)]
+    fn waiting(&mut self, problem: FrameProblem) -> RobotOutput {
+        let (torques, limits) = self.limit(&[0.0; MOTORS]);
+        let mut d = self.diagnostics(Some(problem));
+        d.limits = limits;
+        RobotOutput {
+            torques,
+            status: RobotStatus::Waiting,
+            diagnostics: d,
+        }
+    }
+
+    /// Walking, without a valid frame: the last output held.
+    #[inline(never)]
+    fn held_tick(&mut self, problem: FrameProblem) -> RobotOutput {
+        let held = self.last_output;
+        let (torques, limits) = self.limit(&held);
+        self.has_prediction = false;
+        let mut d = self.diagnostics(Some(problem));
+        d.limits = limits;
+        RobotOutput {
+            torques,
+            status: RobotStatus::Held(problem),
+            diagnostics: d,
+        }
+    }
+
+    /// A SafeDamping tick.
+    #[inline(never)]
+    fn safe_damping(
+        &mut self,
+        reading: Result<&Reading, &FrameProblem>,
+        elapsed: f64,
+    ) -> RobotOutput {
+        if let Ok(r) = reading {
+            self.rates = self.rates_from(r, elapsed, false);
+        }
+        self.damp(reading.err().copied())
     }
 
     /// The walk's first frame: the stance leg from the contacts, step 0, the odometry at
@@ -696,8 +739,26 @@ impl RobotLoop {
         }
     }
 
-    /// A walking tick on a valid reading.
+    /// A walking tick on a valid reading: the step logic, the walking controller, then the
+    /// supervisor and the limits. The parts before and after the controller are out of
+    /// line, so that while the controller runs, this frame holds little more than its
+    /// report (the stack's deepest chain passes through here).
     fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
+        let step = self.step_logic(r, elapsed);
+        let context = self.step_context();
+        let report = self
+            .controller
+            .update_observed(&self.state, &context, observer);
+        self.modelled_at = self.ticks;
+        self.has_model = true;
+        observer.enter(Part::Robot);
+        self.after_controller(r, &step, &report)
+    }
+
+    /// The walking tick's step logic before the controller: rates, kinematics, the swing
+    /// foot, touchdown (the impact map, the relabelling), and the state the controller gets.
+    #[inline(never)]
+    fn step_logic(&mut self, r: &Reading, elapsed: f64) -> StepLogic {
         self.rates = self.rates_from(r, elapsed, true);
         let q = self.configuration(&self.angles_for(r));
         let qd = self.velocity(&self.rates);
@@ -744,14 +805,26 @@ impl RobotLoop {
         } else {
             BipedState { q, qd }
         };
-        let context = self.step_context();
-        let report = self
-            .controller
-            .update_observed(&self.state, &context, observer);
-        self.modelled_at = self.ticks;
-        self.has_model = true;
-        observer.enter(Part::Robot);
+        StepLogic {
+            swing,
+            touchdown,
+            hip_height,
+        }
+    }
 
+    /// The walking tick after the controller: the supervisor, the limits, the diagnostics.
+    #[inline(never)]
+    fn after_controller(
+        &mut self,
+        r: &Reading,
+        step: &StepLogic,
+        report: &TickReport,
+    ) -> RobotOutput {
+        let StepLogic {
+            swing,
+            touchdown,
+            hip_height,
+        } = *step;
         let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
         let chain = sa + sk + sh;
         let (pitch, roll) = match r.imu {
@@ -787,7 +860,7 @@ impl RobotLoop {
             (torques, RobotStatus::Walking(report.status), limits)
         };
         let mut d = self.diagnostics(None);
-        d.report = Some(report);
+        d.report = Some(*report);
         d.touchdown = touchdown;
         d.tau = report.tau;
         d.torso_pitch = pitch;
@@ -807,6 +880,7 @@ impl RobotLoop {
     /// configuration a period's motion away, and the impact reuses it (one 9×9 by 9×3
     /// product instead of building D, its 9×9 Cholesky factor and a 9×3 solve); else the
     /// model's full impact map.
+    #[inline(never)]
     fn impact(&self, k: &Kinematics) -> Option<Impact> {
         let model = self.controller.model();
         let previous = self.has_model && self.modelled_at == self.ticks.wrapping_sub(1);
@@ -815,7 +889,7 @@ impl RobotLoop {
             .modelled_inverse_inertia(self.step)
             .filter(|_| previous)
         {
-            Some(inverse) => model.impact_with_inverse_inertia(k, inverse).ok(),
+            Some(inverse) => model.impact_with_inverse_inertia(k, &inverse).ok(),
             None => model.impact(k).ok(),
         }
     }

@@ -5,7 +5,7 @@
 //! affine function of ū through [`InputDynamics::affine`], which is how every CLF and CBF
 //! row and the contact equalities are built.
 
-use nalgebra::{Cholesky, SMatrix, SVector};
+use nalgebra::{ArrayStorage, Cholesky, SMatrix, SVector};
 
 use super::layout::variable;
 use crate::biped::{BipedModel, Coordinates, DOF, DynamicsError, Kinematics, index};
@@ -35,26 +35,38 @@ pub struct Affine {
 }
 
 impl InputDynamics {
+    /// All zero (not a model's): a placeholder, for a `const` of a struct that holds one.
+    pub const ZERO: Self = Self {
+        gain: SMatrix::from_array_storage(ArrayStorage([[0.0; DOF]; INPUTS])),
+        drift: Coordinates::from_array_storage(ArrayStorage([[0.0; DOF]; 1])),
+    };
+
     /// From the model at the tick's kinematics. B̄ = [B J_hᵀ] only places u on the joint
     /// rows and F on the stance-foot rows, so D⁻¹B̄ is D⁻¹ with its columns reordered.
     pub fn new(model: &BipedModel, k: &Kinematics) -> Result<Self, DynamicsError> {
+        let mut dynamics = Self::ZERO;
+        dynamics.update(model, k)?;
+        Ok(dynamics)
+    }
+
+    /// [`Self::new`] where `self` lies (the walking controller keeps its tick's in its
+    /// state, off the stack); on an error `self` is unchanged.
+    pub fn update(&mut self, model: &BipedModel, k: &Kinematics) -> Result<(), DynamicsError> {
         if !k.is_finite() {
             return Err(DynamicsError::NonFinite);
         }
         let eom = model.equations_of_motion(k);
         let cholesky = Cholesky::new(eom.mass_matrix).ok_or(DynamicsError::SingularInertia)?;
         let inverse = cholesky.inverse();
-        let mut gain = SMatrix::<f64, DOF, INPUTS>::zeros();
         for (j, column) in variable::TORQUES.enumerate() {
-            gain.set_column(column, &inverse.column(index::JOINT_START + j));
+            self.gain
+                .set_column(column, &inverse.column(index::JOINT_START + j));
         }
         for (i, column) in variable::WRENCH.enumerate() {
-            gain.set_column(column, &inverse.column(i));
+            self.gain.set_column(column, &inverse.column(i));
         }
-        Ok(Self {
-            gain,
-            drift: -(inverse * eom.bias_forces),
-        })
+        self.drift = -(inverse * eom.bias_forces);
+        Ok(())
     }
 
     /// Writes D⁻¹ into `inverse`: the gain's columns put back in the coordinates' order

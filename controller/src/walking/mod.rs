@@ -452,18 +452,19 @@ pub struct WalkingController {
     /// are in.
     last_step: u32,
     counters: TickCounters,
-    /// D⁻¹ of the last tick's model, for [`WalkingController::modelled_inverse_inertia`].
+    /// The last tick's q̈ in ū (its gain is D⁻¹, columns reordered), and for
+    /// [`WalkingController::modelled_inverse_inertia`] which step it modelled.
+    dynamics: InputDynamics,
     inertia: ModelledInertia,
     /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
     ready: bool,
 }
 
-/// The inverse inertia matrix D⁻¹(q) the last tick's model computed, and for which step
-/// (whose parity is the labelling it is in). `valid` is false when the last tick did not
-/// reach the model (it held before it, or failed there).
+/// For which step (whose parity is the labelling it is in) the last tick's model, the
+/// controller's `dynamics`, was computed. `valid` is false when the last tick did not reach
+/// the model (it held before it, or failed there) or modelled a predicted impact's state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ModelledInertia {
-    inverse: SMatrix<f64, DOF, DOF>,
     step: u32,
     valid: bool,
 }
@@ -544,8 +545,8 @@ impl WalkingController {
             held: 0,
             after_impact: 0,
         },
+        dynamics: InputDynamics::ZERO,
         inertia: ModelledInertia {
-            inverse: SMatrix::from_array_storage(ArrayStorage([[0.0; DOF]; DOF])),
             step: 0,
             valid: false,
         },
@@ -632,8 +633,12 @@ impl WalkingController {
     /// configuration at detection is, to a period's motion, the one the last tick modelled
     /// in the old stance's labelling, so the impact need not build and factor D again.
     #[must_use]
-    pub fn modelled_inverse_inertia(&self, step: u32) -> Option<&SMatrix<f64, DOF, DOF>> {
-        (self.inertia.valid && self.inertia.step == step).then_some(&self.inertia.inverse)
+    pub fn modelled_inverse_inertia(&self, step: u32) -> Option<SMatrix<f64, DOF, DOF>> {
+        (self.inertia.valid && self.inertia.step == step).then(|| {
+            let mut inverse = SMatrix::zeros();
+            self.dynamics.write_inverse_inertia(&mut inverse);
+            inverse
+        })
     }
 
     /// Tick counts by status.
@@ -797,16 +802,30 @@ impl WalkingController {
         {
             return self.held(Fault::OutsideDomain(violation));
         }
-        let dynamics = match InputDynamics::new(&self.model, &k) {
-            Ok(d) => d,
-            Err(e) => return self.held(Fault::Dynamics(e)),
-        };
+        if let Err(e) = self.dynamics.update(&self.model, &k) {
+            return self.held(Fault::Dynamics(e));
+        }
         if !after_impact {
-            dynamics.write_inverse_inertia(&mut self.inertia.inverse);
             self.inertia.step = step.step;
             self.inertia.valid = true;
         }
+        self.compute_with(state, step, after_impact, &k, observer)
+    }
+
+    /// The tick after the model: outputs, CLFs, CBFs, the QP and the report. Out of line,
+    /// so that the model's temporaries (`InputDynamics::update`'s 9×9 matrices) and the QP
+    /// solve's are never on the stack together.
+    #[inline(never)]
+    fn compute_with(
+        &mut self,
+        state: &BipedState,
+        step: &StepContext,
+        after_impact: bool,
+        k: &Kinematics,
+        observer: &mut impl TickObserver,
+    ) -> TickReport {
         observer.enter(Part::Outputs);
+        let dynamics = &self.dynamics;
 
         let p = &self.parameters;
         let errors = OutputErrors::new(
@@ -821,7 +840,7 @@ impl WalkingController {
         if !(tau >= phase_range[0] && tau <= phase_range[1]) {
             return self.held(Fault::PhaseOutOfRange { tau });
         }
-        let output_dynamics = OutputDynamics::new(&errors, &dynamics);
+        let output_dynamics = OutputDynamics::new(&errors, dynamics);
         observer.enter(Part::Clfs);
 
         let conditions = match self.clfs.conditions(&errors) {
@@ -832,7 +851,7 @@ impl WalkingController {
 
         let signals = self
             .barriers
-            .signals(&self.model, &self.outputs, &p.gait, &k, &errors);
+            .signals(&self.model, &self.outputs, &p.gait, k, &errors);
         let with_barriers = p.mode == ControlMode::ClfCbfQp;
         let mut rows: [Option<BarrierRow>; 5] = [None; 5];
         let mut readings = [BarrierReading {
@@ -847,7 +866,7 @@ impl WalkingController {
             .zip(rows.iter_mut().zip(readings.iter_mut()))
         {
             reading.margin = signal.margin;
-            if let Ok(built) = self.barriers.row(*barrier, signal, &dynamics) {
+            if let Ok(built) = self.barriers.row(*barrier, signal, dynamics) {
                 reading.value = Some(built.value);
                 if with_barriers {
                     *row = Some(built);
@@ -859,7 +878,7 @@ impl WalkingController {
 
         let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
-        assemble::contact_equalities(problem, &dynamics);
+        assemble::contact_equalities(problem, dynamics);
         assemble::clf_rows(problem, &conditions, &output_dynamics);
         assemble::torque_rows(problem, p.torque_limit);
         assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);
