@@ -94,15 +94,18 @@
 //! factor, a 9×3 solve, a 3×3 Cholesky), once per step. Scaled by the controller's own
 //! ratio of Cortex-M7 to host instructions (82,000 / 61,000), about 4,300 and 14,000 on
 //! the target. The impact map cannot reuse the same tick's mass matrix (the tick's is the
-//! new stance's, in the other labelling), but it reuses the previous tick's: when the
-//! previous tick ran the walking controller on the old stance, its D⁻¹
+//! new stance's, in the other labelling), but it reuses the previous tick's: on a contact
+//! edge (sampled at the impact) when the previous tick ran the walking controller on the
+//! old stance, its D⁻¹
 //! ([`WalkingController::modelled_inverse_inertia`]) is that of a configuration one
 //! period's motion from the one at detection, and the impact is one 9×9 by 9×3 product and
 //! the 3×3 impulse ([`crate::biped::BipedModel::impact_with_inverse_inertia`]): on the
-//! Cortex-M7 the touchdown's own part went from about 14,300 instructions above an ordinary
-//! tick's to 9,000 (`firmware/scripts/measure`), and the 20-step walk stays within its
-//! physical checks. Otherwise (the first walking tick, after a held or damped tick, after
-//! a predicted impact) the full impact map runs.
+//! Cortex-M7, along the 20-step HIL walk, the loop's part of a touchdown sample went from
+//! 18,000 instructions to 8,600 (an ordinary tick's: 4,280), and the walk stays within its
+//! physical checks. Otherwise (a kinematic or weight-transfer detection, which may come
+//! after the impact; the first walking tick; after a held or damped tick or a predicted
+//! impact) the full impact map runs. (Reused on the kinematic detections too, the walk
+//! with the left foot's sensors dead slipped at step 18; limited so, it walks 20 of 20.)
 
 pub mod contact;
 pub mod estimator;
@@ -791,7 +794,7 @@ impl RobotLoop {
             // The new stance sole is the landing's height above the old.
             hip_height -= t.height;
             let impact = if r.measured_rates.is_none() {
-                self.impact(&k)
+                self.impact(&k, t.source)
             } else {
                 None
             };
@@ -876,14 +879,17 @@ impl RobotLoop {
     }
 
     /// The impact map at the touchdown's kinematics `k` (the old stance's labelling). When
-    /// the last tick ran the walking controller on this step, its D⁻¹ is the one of a
+    /// the touchdown is a contact edge (sampled at the impact) and the last tick ran the
+    /// walking controller on this step, its D⁻¹ is the one of a
     /// configuration a period's motion away, and the impact reuses it (one 9×9 by 9×3
     /// product instead of building D, its 9×9 Cholesky factor and a 9×3 solve); else the
     /// model's full impact map.
     #[inline(never)]
-    fn impact(&self, k: &Kinematics) -> Option<Impact> {
+    fn impact(&self, k: &Kinematics, source: TouchdownSource) -> Option<Impact> {
         let model = self.controller.model();
-        let previous = self.has_model && self.modelled_at == self.ticks.wrapping_sub(1);
+        let previous = source == TouchdownSource::Contact
+            && self.has_model
+            && self.modelled_at == self.ticks.wrapping_sub(1);
         match self
             .controller
             .modelled_inverse_inertia(self.step)
