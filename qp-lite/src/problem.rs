@@ -71,60 +71,70 @@ impl<const N: usize, const ME: usize, const MI: usize> Problem<N, ME, MI> {
         if !self.all_finite() {
             self.find_non_finite()?;
         }
-        for row in 0..N {
-            for col in (row + 1)..N {
-                let upper = self.hessian[row][col];
-                let lower = self.hessian[col][row];
-                if !symmetric_within(upper, lower, symmetry_tolerance) {
-                    return Err(InvalidInput::AsymmetricHessian { row, col });
-                }
-            }
+        match first_asymmetry(self.hessian.as_flattened(), N, symmetry_tolerance) {
+            Some((row, col)) => Err(InvalidInput::AsymmetricHessian { row, col }),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     fn all_finite(&self) -> bool {
-        let rows = self
-            .hessian
-            .iter()
-            .chain(&self.eq_matrix)
-            .chain(&self.ineq_matrix);
-        let mut sum = 0.0;
-        for row in rows {
-            sum += row.iter().map(|v| v * 0.0).sum::<f64>();
-        }
-        let vectors = self.linear.iter().chain(&self.eq_rhs).chain(&self.ineq_rhs);
-        sum += vectors.map(|v| v * 0.0).sum::<f64>();
+        let sum = zero_weighted_sum(self.hessian.as_flattened())
+            + zero_weighted_sum(self.eq_matrix.as_flattened())
+            + zero_weighted_sum(self.ineq_matrix.as_flattened())
+            + zero_weighted_sum(&self.linear)
+            + zero_weighted_sum(&self.eq_rhs)
+            + zero_weighted_sum(&self.ineq_rhs);
         sum == 0.0
     }
 
     fn find_non_finite(&self) -> Result<(), InvalidInput> {
-        check_matrix(&self.hessian, Field::Hessian)?;
-        check_vector(&self.linear, Field::Linear)?;
-        check_matrix(&self.eq_matrix, Field::EqMatrix)?;
-        check_vector(&self.eq_rhs, Field::EqRhs)?;
-        check_matrix(&self.ineq_matrix, Field::IneqMatrix)?;
-        check_vector(&self.ineq_rhs, Field::IneqRhs)
+        check(self.hessian.as_flattened(), N, Field::Hessian)?;
+        check(&self.linear, 1, Field::Linear)?;
+        check(self.eq_matrix.as_flattened(), N, Field::EqMatrix)?;
+        check(&self.eq_rhs, 1, Field::EqRhs)?;
+        check(self.ineq_matrix.as_flattened(), N, Field::IneqMatrix)?;
+        check(&self.ineq_rhs, 1, Field::IneqRhs)
     }
 }
 
-fn check_vector<const M: usize>(values: &[f64; M], field: Field) -> Result<(), InvalidInput> {
-    match values.iter().position(|v| !v.is_finite()) {
-        Some(row) => Err(InvalidInput::NonFinite { field, row, col: 0 }),
-        None => Ok(()),
-    }
+// The checks below run over the data as flat slices, out of line: the same loops for every
+// problem size, and, on the firmware, loops rather than the ~300 unrolled comparisons the
+// fixed-size arrays invite (7 KiB of flash for a check that runs once a tick).
+
+/// Σ 0·v: 0 for finite entries, NaN if any entry is NaN or infinite.
+#[inline(never)]
+fn zero_weighted_sum(values: &[f64]) -> f64 {
+    values.iter().map(|v| v * 0.0).sum()
 }
 
-fn check_matrix<const R: usize, const C: usize>(
-    values: &[[f64; C]; R],
-    field: Field,
-) -> Result<(), InvalidInput> {
-    for (row, entries) in values.iter().enumerate() {
-        if let Some(col) = entries.iter().position(|v| !v.is_finite()) {
-            return Err(InvalidInput::NonFinite { field, row, col });
+/// The first non-finite entry of a row-major `values` with `columns` entries a row, by row
+/// and column.
+#[inline(never)]
+fn check(values: &[f64], columns: usize, field: Field) -> Result<(), InvalidInput> {
+    let Some(index) = values.iter().position(|v| !v.is_finite()) else {
+        return Ok(());
+    };
+    let (row, col) = (
+        index.checked_div(columns).unwrap_or(0),
+        index.checked_rem(columns).unwrap_or(0),
+    );
+    Err(InvalidInput::NonFinite { field, row, col })
+}
+
+/// The first pair above the diagonal of the row-major `n × n` `hessian` that is not
+/// symmetric to `tolerance`, by row and column.
+#[inline(never)]
+fn first_asymmetry(hessian: &[f64], n: usize, tolerance: f64) -> Option<(usize, usize)> {
+    for row in 0..n {
+        for col in (row + 1)..n {
+            let upper = hessian.get(row * n + col)?;
+            let lower = hessian.get(col * n + row)?;
+            if !symmetric_within(*upper, *lower, tolerance) {
+                return Some((row, col));
+            }
         }
     }
-    Ok(())
+    None
 }
 
 /// The symmetry rule for a pair `H[i][j]`, `H[j][i]`: equal to `tolerance` relative (false for
