@@ -23,7 +23,10 @@ pub struct ParameterError {
 }
 
 impl ParameterError {
+    // The checks are out of line: a validation is a run of them (about 150 in the
+    // firmware's set-up), and inlined, their tests and errors took 2.8 KiB more of the image.
     /// `Ok` if `value` is finite and strictly positive.
+    #[inline(never)]
     pub fn require_positive(name: &'static str, value: f64) -> Result<(), Self> {
         Self::require(
             name,
@@ -34,6 +37,7 @@ impl ParameterError {
     }
 
     /// `Ok` if `value` is finite and not negative.
+    #[inline(never)]
     pub fn require_non_negative(name: &'static str, value: f64) -> Result<(), Self> {
         Self::require(
             name,
@@ -44,11 +48,13 @@ impl ParameterError {
     }
 
     /// `Ok` if `value` is finite.
+    #[inline(never)]
     pub fn require_finite(name: &'static str, value: f64) -> Result<(), Self> {
         Self::require(name, value, value.is_finite(), "finite")
     }
 
     /// `Ok` if `holds`, else the error with `requirement`.
+    #[inline(never)]
     pub fn require(
         name: &'static str,
         value: f64,
