@@ -1,9 +1,26 @@
-//! Puts the selected board's memory layout where cortex-m-rt's link.x finds it (`memory.x`
-//! in a link search directory). An invalid board selection is reported by the
-//! `compile_error!`s in src/lib.rs; here it only means no layout is copied.
+//! Two things the image needs from the host, before it is compiled:
+//!
+//! - the selected board's memory layout where cortex-m-rt's link.x finds it (`memory.x` in a
+//!   link search directory). An invalid board selection is reported by the `compile_error!`s
+//!   in src/lib.rs; here it only means no layout is copied;
+//! - the walking controller's three CARE solutions for the configuration the image compiles
+//!   in (`control_tick::Configuration::firmware`), solved here by the same code the host
+//!   runs and written as their bit patterns to `solved_clfs.rs` (src/lib.rs includes it), so
+//!   that the image sets its CLFs up without a CARE solver (12 KiB of code that would run
+//!   once, at boot). A configuration whose CAREs have no solution fails the build.
+use std::fmt::Write as _;
 use std::{env, fs, path::PathBuf};
 
+use control_tick::Configuration;
+
 fn main() {
+    let out = PathBuf::from(env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
+    copy_memory_layout(&out);
+    write_solved_clfs(&out);
+    println!("cargo:rerun-if-changed=build.rs");
+}
+
+fn copy_memory_layout(out: &std::path::Path) {
     let qemu = env::var_os("CARGO_FEATURE_QEMU").is_some();
     let stm32 = env::var_os("CARGO_FEATURE_STM32H743").is_some();
     let layout = match (qemu, stm32) {
@@ -11,9 +28,29 @@ fn main() {
         (false, true) => "memory/stm32h743.x",
         _ => return,
     };
-    let out = PathBuf::from(env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
     fs::copy(layout, out.join("memory.x")).expect("copy the board's memory layout");
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed={layout}");
-    println!("cargo:rerun-if-changed=build.rs");
+}
+
+/// `solved_clfs.rs`: one array expression of `f64::from_bits` words, the exact bits
+/// (`SolvedClfs::from_words` of it is the solution the host computes).
+fn write_solved_clfs(out: &std::path::Path) {
+    let solved = match Configuration::firmware().solve_clfs() {
+        Ok(solved) => solved,
+        Err(e) => panic!("the firmware's configuration has no CLFs: {e}"),
+    };
+    let mut text = String::from(
+        "// Written by build.rs: SolvedClfs::words of the firmware's configuration.\n[\n",
+    );
+    for word in solved.words() {
+        writeln!(
+            text,
+            "    f64::from_bits({:#018x}), // {word:e}",
+            word.to_bits()
+        )
+        .expect("write to a String");
+    }
+    text.push_str("]\n");
+    fs::write(out.join("solved_clfs.rs"), text).expect("write solved_clfs.rs");
 }

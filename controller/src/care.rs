@@ -34,15 +34,19 @@ pub struct CareSettings {
 
 impl Default for CareSettings {
     fn default() -> Self {
-        Self {
-            shift: None,
-            tolerance: 1e-14,
-            max_iterations: 60,
-        }
+        Self::DEFAULT
     }
 }
 
 impl CareSettings {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        shift: None,
+        tolerance: 1e-14,
+        max_iterations: 60,
+    };
+
     /// Checks every field: the shift (if given) and the tolerance finite and positive, at
     /// least one iteration.
     pub fn validate(&self) -> Result<(), ParameterError> {

@@ -29,6 +29,9 @@ pub enum ClfError {
     Parameter(ParameterError),
     /// The CARE has no usable solution.
     Care(CareError),
+    /// The solutions handed to the set-up ([`SolvedClfs`](crate::walking::tracking::SolvedClfs))
+    /// were solved for other settings than the controller's.
+    SolvedForOtherSettings,
 }
 
 impl fmt::Display for ClfError {
@@ -36,6 +39,9 @@ impl fmt::Display for ClfError {
         match self {
             Self::Parameter(e) => write!(f, "{e}"),
             Self::Care(e) => write!(f, "CARE: {e}"),
+            Self::SolvedForOtherSettings => {
+                write!(f, "the CAREs were solved for other settings than these")
+            }
         }
     }
 }
@@ -45,6 +51,7 @@ impl core::error::Error for ClfError {
         match self {
             Self::Parameter(e) => Some(e),
             Self::Care(e) => Some(e),
+            Self::SolvedForOtherSettings => None,
         }
     }
 }
@@ -138,12 +145,18 @@ impl ResClfSettings {
 
 impl Default for ResClfSettings {
     fn default() -> Self {
-        Self {
-            epsilon: 0.1,
-            rate: None,
-            care: CareSettings::default(),
-        }
+        Self::DEFAULT
     }
+}
+
+impl ResClfSettings {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        epsilon: 0.1,
+        rate: None,
+        care: CareSettings::DEFAULT,
+    };
 }
 
 /// The CLF condition at one state: ψ₀ + ψ₁ᵀμ ≤ δ.
@@ -246,6 +259,56 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         self.decay = c3 / epsilon;
         self.care_residual = care.relative_residual;
         Ok(())
+    }
+
+    /// How many numbers a solution takes ([`ResClf::write_solution`]): P, P_ε and
+    /// FᵀP_ε + P_εF (N × N each, column-major), c₃/ε and the CARE's relative residual.
+    pub const SOLUTION_WORDS: usize = 3 * N * N + 2;
+
+    /// Writes what [`ResClf::set_up`] solved into the first [`Self::SOLUTION_WORDS`] of
+    /// `out`; false, writing nothing, if `out` is shorter.
+    pub(crate) fn write_solution(&self, out: &mut [f64]) -> bool {
+        let Some(out) = out.get_mut(..Self::SOLUTION_WORDS) else {
+            return false;
+        };
+        let matrices = [&self.p, &self.p_epsilon, &self.drift_form];
+        let words = matrices.iter().flat_map(|m| m.as_slice().iter().copied());
+        let scalars = [self.decay, self.care_residual];
+        for (o, w) in out.iter_mut().zip(words.chain(scalars)) {
+            *o = w;
+        }
+        true
+    }
+
+    /// The CLF for (F, G) from a solution [`ResClf::write_solution`] wrote (the firmware's,
+    /// solved when its image was built) where `self` lies: none of the CARE's work. False,
+    /// leaving `self` not usable, if `words` is shorter than [`Self::SOLUTION_WORDS`].
+    pub(crate) fn read_solution(
+        &mut self,
+        f: &SMatrix<f64, N, N>,
+        g: &SMatrix<f64, N, M>,
+        words: &[f64],
+    ) -> bool {
+        let Some(words) = words.get(..Self::SOLUTION_WORDS) else {
+            return false;
+        };
+        let Some((matrices, scalars)) = words.split_at_checked(3 * N * N) else {
+            return false;
+        };
+        let targets = [&mut self.p, &mut self.p_epsilon, &mut self.drift_form];
+        let entries = targets
+            .into_iter()
+            .flat_map(|m| m.as_mut_slice().iter_mut());
+        for (o, w) in entries.zip(matrices) {
+            *o = *w;
+        }
+        if let [decay, residual] = scalars {
+            self.decay = *decay;
+            self.care_residual = *residual;
+        }
+        self.f = *f;
+        self.g = *g;
+        true
     }
 
     /// The CARE solution P (before ε-scaling).

@@ -31,7 +31,7 @@ compile_error!(
 pub mod board;
 pub mod timing;
 
-use control_tick::{Configuration, RobotLoop};
+use control_tick::{Configuration, RobotLoop, SolvedClfs};
 
 /// The per-tick controller this image runs: the robot loop, with the walking controller
 /// inside, on the project's default configuration ([`Configuration::firmware`]), the one the
@@ -46,9 +46,20 @@ pub type Controller = RobotLoop;
 #[inline(never)]
 pub fn controller() -> Option<&'static mut Controller> {
     let slot = place!(Controller = RobotLoop::UNSET)?;
-    Configuration::firmware().set_up(slot).ok()?;
+    CONFIGURATION.set_up_solved(slot, &SOLVED_CLFS).ok()?;
     Some(slot)
 }
+
+/// The configuration compiled in, in flash: built at compile time, so neither the code that
+/// would build it nor its 1.7 KiB are on the boot's stack.
+static CONFIGURATION: Configuration = Configuration::firmware();
+
+/// [`CONFIGURATION`]'s three CARE solutions, solved on the host when the image was built
+/// (build.rs, with the same code as the host's loop): the boot installs them instead of
+/// solving, and refuses them (`controller()` is `None`) if they were solved for other
+/// settings.
+static SOLVED_CLFS: SolvedClfs =
+    SolvedClfs::from_words(include!(concat!(env!("OUT_DIR"), "/solved_clfs.rs")));
 
 /// How long the frame loop waits for the next frame, once the loop has one to walk on, before
 /// it ticks the loop without one ([`control_tick::Server::on_missing`], which the loop's

@@ -48,17 +48,21 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Self {
-            max_iterations: 100,
-            feasibility_tolerance: 1e-9,
-            dependency_tolerance: 1e-10,
-            symmetry_tolerance: 1e-9,
-            equilibrate: true,
-        }
+        Self::DEFAULT
     }
 }
 
 impl Settings {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        max_iterations: 100,
+        feasibility_tolerance: 1e-9,
+        dependency_tolerance: 1e-10,
+        symmetry_tolerance: 1e-9,
+        equilibrate: true,
+    };
+
     /// Every field zero: not valid (see [`Solver::zeroed`](crate::Solver::zeroed), whose
     /// storage holds it until set up).
     pub(crate) const ZEROED: Self = Self {

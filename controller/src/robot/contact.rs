@@ -166,17 +166,23 @@ impl TouchdownParameters {
 /// left leg first.
 impl Default for TouchdownParameters {
     fn default() -> Self {
-        Self {
-            phase_gate: 0.5,
-            landing_tolerance: 0.04,
-            stuck_clearance: 0.01,
-            stuck_time: 0.01,
-            level_tolerance: 5e-3,
-            rest_band: 1e-3,
-            rest_time: 0.03,
-            initial_stance: Leg::Left,
-        }
+        Self::DEFAULT
     }
+}
+
+impl TouchdownParameters {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        phase_gate: 0.5,
+        landing_tolerance: 0.04,
+        stuck_clearance: 0.01,
+        stuck_time: 0.01,
+        level_tolerance: 5e-3,
+        rest_band: 1e-3,
+        rest_time: 0.03,
+        initial_stance: Leg::Left,
+    };
 }
 
 /// What the step logic knows of the swing foot on this tick.

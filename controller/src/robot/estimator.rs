@@ -137,14 +137,20 @@ impl EstimatorParameters {
 /// tick to tick twice as large).
 impl Default for EstimatorParameters {
     fn default() -> Self {
-        Self {
-            kind: EstimatorKind::ModelBased,
-            angle_noise: 0.0,
-            acceleration_noise: 10.0,
-            model_acceleration_noise: 2.0,
-            model_error_drift: MODEL_ERROR_DRIFT,
-        }
+        Self::DEFAULT
     }
+}
+
+impl EstimatorParameters {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        kind: EstimatorKind::ModelBased,
+        angle_noise: 0.0,
+        acceleration_noise: 10.0,
+        model_acceleration_noise: 2.0,
+        model_error_drift: MODEL_ERROR_DRIFT,
+    };
 }
 
 /// σ_j of the default model-based filter, rad/s³.

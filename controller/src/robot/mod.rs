@@ -123,7 +123,7 @@ use crate::biped::{
 };
 use crate::walking::tracking::StateTime;
 use crate::walking::{
-    Part, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
+    Part, SolvedClfs, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
 };
 use crate::{ParameterError, SetupError};
 
@@ -210,16 +210,22 @@ impl RobotParameters {
 /// [`SupervisorParameters`] and [`TorqueLimits`].
 impl Default for RobotParameters {
     fn default() -> Self {
-        Self {
-            rate: 1000.0,
-            sensors: SensorConfig::default(),
-            estimator: EstimatorParameters::default(),
-            touchdown: TouchdownParameters::default(),
-            supervisor: SupervisorParameters::default(),
-            limits: TorqueLimits::default(),
-            start_rates: StartRates::OnGait,
-        }
+        Self::DEFAULT
     }
+}
+
+impl RobotParameters {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        rate: 1000.0,
+        sensors: SensorConfig::DEFAULT,
+        estimator: EstimatorParameters::DEFAULT,
+        touchdown: TouchdownParameters::DEFAULT,
+        supervisor: SupervisorParameters::DEFAULT,
+        limits: TorqueLimits::DEFAULT,
+        start_rates: StartRates::OnGait,
+    };
 }
 
 /// Why a tick had no frame to act on.
@@ -457,13 +463,36 @@ impl RobotLoop {
         walking: &WalkingParameters,
         robot: &RobotParameters,
     ) -> Result<(), SetupError> {
+        self.set_up_with(robot, |controller| controller.set_up(model, walking))
+    }
+
+    /// [`RobotLoop::set_up`] with the walking controller's CAREs solved ahead of time
+    /// ([`WalkingController::set_up_solved`]): how the firmware, whose build solved them,
+    /// fills its static at boot.
+    pub fn set_up_solved(
+        &mut self,
+        model: &BipedParameters,
+        walking: &WalkingParameters,
+        robot: &RobotParameters,
+        solved: &SolvedClfs,
+    ) -> Result<(), SetupError> {
+        self.set_up_with(robot, |controller| {
+            controller.set_up_solved(model, walking, solved)
+        })
+    }
+
+    fn set_up_with(
+        &mut self,
+        robot: &RobotParameters,
+        set_up_controller: impl FnOnce(&mut WalkingController) -> Result<(), SetupError>,
+    ) -> Result<(), SetupError> {
         self.ready = false;
         robot.validate()?;
         let period = 1.0 / robot.rate;
         self.estimator = RateEstimator::new(&robot.estimator, &robot.sensors, period)?;
         self.contact = ContactMonitor::new(&robot.touchdown, robot.sensors.contact, robot.rate)?;
         self.supervisor = Supervisor::new(&robot.supervisor, robot.rate)?;
-        self.controller.set_up(model, walking)?;
+        set_up_controller(&mut self.controller)?;
         self.outputs = WalkingOutputs::new(self.controller.model());
         self.parameters = *robot;
         self.period = period;
@@ -974,6 +1003,8 @@ impl RobotLoop {
     }
 
     /// The diagnostics every tick reports; the walking tick fills in the rest.
+    // Out of line: each kind of tick calls it, and inlined it took 1 KiB of the image.
+    #[inline(never)]
     fn diagnostics(&self, frame: Option<FrameProblem>) -> RobotDiagnostics {
         RobotDiagnostics {
             report: None,

@@ -338,17 +338,23 @@ pub(crate) fn u64_to_f64(v: u64) -> f64 {
 /// 10 N of hysteresis; rates estimated from the counts.
 impl Default for SensorConfig {
     fn default() -> Self {
-        Self {
-            counts_per_revolution: [4096; MOTORS],
-            zero_offset: [0; MOTORS],
-            direction: [Direction::Positive; MOTORS],
-            contact: ContactSensing::LoadCells {
-                threshold: 20.0,
-                hysteresis: 10.0,
-            },
-            rates: RateSource::Estimated,
-        }
+        Self::DEFAULT
     }
+}
+
+impl SensorConfig {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        counts_per_revolution: [4096; MOTORS],
+        zero_offset: [0; MOTORS],
+        direction: [Direction::Positive; MOTORS],
+        contact: ContactSensing::LoadCells {
+            threshold: 20.0,
+            hysteresis: 10.0,
+        },
+        rates: RateSource::Estimated,
+    };
 }
 
 /// A frame's readings once checked: angles in radians, per motor.

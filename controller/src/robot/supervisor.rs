@@ -175,16 +175,22 @@ impl SupervisorParameters {
 /// joint's 3 rad/s), ramped to zero over 1 s.
 impl Default for SupervisorParameters {
     fn default() -> Self {
-        Self {
-            pitch_limit: 0.5,
-            min_hip_height: 0.65,
-            roll_limit: 0.2,
-            hold_time: 0.05,
-            watchdog_time: 0.02,
-            damping: [2.0; MOTORS],
-            ramp_time: 1.0,
-        }
+        Self::DEFAULT
     }
+}
+
+impl SupervisorParameters {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        pitch_limit: 0.5,
+        min_hip_height: 0.65,
+        roll_limit: 0.2,
+        hold_time: 0.05,
+        watchdog_time: 0.02,
+        damping: [2.0; MOTORS],
+        ramp_time: 1.0,
+    };
 }
 
 /// What the loop measured of the posture this tick, for the fall checks.
@@ -432,11 +438,17 @@ impl TorqueLimits {
 /// jump by about 35 N·m at an impact, which the loop must pass in one tick).
 impl Default for TorqueLimits {
     fn default() -> Self {
-        Self {
-            max_torque: [71.5; MOTORS],
-            max_rate: [50_000.0; MOTORS],
-        }
+        Self::DEFAULT
     }
+}
+
+impl TorqueLimits {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        max_torque: [71.5; MOTORS],
+        max_rate: [50_000.0; MOTORS],
+    };
 }
 
 /// Which motors a limit acted on this tick: bit i for [`super::motors::Motor::ALL`]`[i]`.

@@ -64,6 +64,7 @@ pub use layout::{
 pub use parameters::{
     BarrierParameters, ClfParameters, ContactParameters, ControlMode, WalkingParameters,
 };
+pub use tracking::SolvedClfs;
 
 /// Why a tick could not produce fresh torques.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -585,6 +586,33 @@ impl WalkingController {
         parameters.validate()?;
         self.clfs
             .set_up(&parameters.clf.res_clf, parameters.clf.state_weight)?;
+        self.set_up_around_clfs(model, parameters)
+    }
+
+    /// [`WalkingController::set_up`] with the CAREs solved ahead of time: the same
+    /// controller, bit for bit, if `solved` is [`SolvedClfs::solve`] of `parameters.clf`
+    /// (else [`ClfError::SolvedForOtherSettings`](crate::clf::ClfError)). The firmware's
+    /// build solves them for the configuration it compiles in, so that the image carries no
+    /// CARE solver.
+    pub fn set_up_solved(
+        &mut self,
+        model: &BipedParameters,
+        parameters: &WalkingParameters,
+        solved: &SolvedClfs,
+    ) -> Result<(), SetupError> {
+        self.ready = false;
+        parameters.validate()?;
+        let clf = &parameters.clf;
+        self.clfs.install(solved, &clf.res_clf, clf.state_weight)?;
+        self.set_up_around_clfs(model, parameters)
+    }
+
+    /// Everything of the set-up but the CLFs.
+    fn set_up_around_clfs(
+        &mut self,
+        model: &BipedParameters,
+        parameters: &WalkingParameters,
+    ) -> Result<(), SetupError> {
         self.barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
         self.solver.set_up(parameters.qp)?;
         self.set_up_model(model)?;
@@ -746,6 +774,8 @@ impl WalkingController {
         q[index::PZ] - self.model.parameters().foot.ankle_height
     }
 
+    // Out of line: six call sites, each of which would inline its 200 bytes.
+    #[inline(never)]
     fn held(&self, fault: Fault) -> TickReport {
         let reading = BarrierReading {
             margin: f64::NAN,

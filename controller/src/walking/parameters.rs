@@ -131,7 +131,7 @@ impl WalkingParameters {
     /// friction off), the centre of pressure 1 mm inside the sole, at least 1 N on the
     /// ground (0.3 % of the default robot's weight), the controller's domain, no torque bound.
     #[must_use]
-    pub fn thesis() -> Self {
+    pub const fn thesis() -> Self {
         let gait = Gait::HUMAN;
         Self {
             gait,
@@ -145,7 +145,7 @@ impl WalkingParameters {
             clf: ClfParameters {
                 res_clf: ResClfSettings {
                     epsilon: 0.1,
-                    ..ResClfSettings::default()
+                    ..ResClfSettings::DEFAULT
                 },
                 state_weight: [1.0; 3],
                 relaxation_weight: [1.0, 1e-5, 1e10],
@@ -159,7 +159,7 @@ impl WalkingParameters {
             torque_limit: None,
             actuation_delay: 0.0,
             mode: ControlMode::ClfCbfQp,
-            qp: Settings::default(),
+            qp: Settings::DEFAULT,
         }
     }
 
@@ -171,7 +171,7 @@ impl WalkingParameters {
     /// domain and solver as [`Self::thesis`]; no torque bound in the QP (the gait's own
     /// torques stay within 30 N·m).
     #[must_use]
-    pub fn refit() -> Self {
+    pub const fn refit() -> Self {
         Self {
             gait: Gait::REFIT,
             boundaries: BoundaryFunctions::REFIT,
@@ -190,7 +190,7 @@ impl WalkingParameters {
             clf: ClfParameters {
                 res_clf: ResClfSettings {
                     epsilon: 0.03333333333333333,
-                    ..ResClfSettings::default()
+                    ..ResClfSettings::DEFAULT
                 },
                 state_weight: [1.0, 1.0, 1.0],
                 relaxation_weight: [1000000.0, 1000000.0, 10000000000.0],

@@ -160,6 +160,69 @@ impl ClfConditions {
     }
 }
 
+/// The three RES-CLFs' CARE solutions ([`WalkingClfs::solved`]) as plain numbers, headed by
+/// the settings and state weights they were solved for. The firmware's build solves them on
+/// the host for the configuration it compiles in and the image sets its CLFs up from them
+/// ([`WalkingController::set_up_solved`](super::WalkingController::set_up_solved)): the
+/// same CLFs, bit for bit, without the CARE solver, its eigenvalue bounds and their
+/// kernels in the image.
+#[derive(Clone, Copy, Debug)]
+pub struct SolvedClfs {
+    words: [f64; SolvedClfs::WORDS],
+}
+
+/// Equal when every number is, bit for bit (the header's NaN for `None` included).
+impl PartialEq for SolvedClfs {
+    fn eq(&self, other: &Self) -> bool {
+        let bits = |s: &Self| s.words.map(f64::to_bits);
+        bits(self) == bits(other)
+    }
+}
+
+impl SolvedClfs {
+    /// The header: ε, c₃ (NaN for `None`), the CARE's shift (NaN for `None`), tolerance
+    /// and iteration cap, and the three state weights.
+    const INPUT_WORDS: usize = 8;
+
+    /// How many numbers the solutions take, header included.
+    pub const WORDS: usize = Self::INPUT_WORDS
+        + ResClf::<1, 1>::SOLUTION_WORDS
+        + ResClf::<8, 4>::SOLUTION_WORDS
+        + ResClf::<2, 1>::SOLUTION_WORDS;
+
+    /// Solves the three CAREs for `settings` and `state_weight`.
+    pub fn solve(settings: &ResClfSettings, state_weight: [f64; 3]) -> Result<Self, ClfError> {
+        Ok(WalkingClfs::new(settings, state_weight)?.solved(settings, state_weight))
+    }
+
+    /// The solutions from the numbers [`SolvedClfs::words`] gave (a build script's output).
+    #[must_use]
+    pub const fn from_words(words: [f64; Self::WORDS]) -> Self {
+        Self { words }
+    }
+
+    /// The solutions as numbers, header first.
+    #[must_use]
+    pub fn words(&self) -> &[f64; Self::WORDS] {
+        &self.words
+    }
+
+    #[allow(clippy::cast_precision_loss)] // an iteration cap, far below 2⁵³
+    fn inputs(settings: &ResClfSettings, state_weight: [f64; 3]) -> [f64; Self::INPUT_WORDS] {
+        let [q1, q2, q3] = state_weight;
+        [
+            settings.epsilon,
+            settings.rate.unwrap_or(f64::NAN),
+            settings.care.shift.unwrap_or(f64::NAN),
+            settings.care.tolerance,
+            settings.care.max_iterations as f64,
+            q1,
+            q2,
+            q3,
+        ]
+    }
+}
+
 /// The three RES-CLFs of the walking controller, built once from the CARE.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WalkingClfs {
@@ -204,6 +267,59 @@ impl WalkingClfs {
         Ok(())
     }
 
+    /// The CAREs' solutions of these CLFs, marked with the settings and state weights
+    /// they were solved for.
+    #[must_use]
+    pub fn solved(&self, settings: &ResClfSettings, state_weight: [f64; 3]) -> SolvedClfs {
+        let mut words = [0.0; SolvedClfs::WORDS];
+        let (inputs, rest) = words.split_at_mut(SolvedClfs::INPUT_WORDS);
+        inputs.copy_from_slice(&SolvedClfs::inputs(settings, state_weight));
+        let (hip, rest) = rest.split_at_mut(ResClf::<1, 1>::SOLUTION_WORDS);
+        let (joints, foot) = rest.split_at_mut(ResClf::<8, 4>::SOLUTION_WORDS);
+        self.hip.write_solution(hip);
+        self.joints.write_solution(joints);
+        self.swing_foot.write_solution(foot);
+        SolvedClfs { words }
+    }
+
+    /// [`WalkingClfs::set_up`] from solutions solved ahead of time (the firmware's, solved
+    /// when its image was built, so that the CARE's code is not in it): the same CLFs, or
+    /// [`ClfError::SolvedForOtherSettings`] if `solved` was not solved for `settings` and
+    /// `state_weight`.
+    pub(crate) fn install(
+        &mut self,
+        solved: &SolvedClfs,
+        settings: &ResClfSettings,
+        state_weight: [f64; 3],
+    ) -> Result<(), ClfError> {
+        let mismatch = ClfError::SolvedForOtherSettings;
+        let (inputs, rest) = solved
+            .words
+            .split_at_checked(SolvedClfs::INPUT_WORDS)
+            .ok_or(mismatch)?;
+        let expected = SolvedClfs::inputs(settings, state_weight);
+        if !inputs
+            .iter()
+            .zip(&expected)
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+        {
+            return Err(mismatch);
+        }
+        let (hip, rest) = rest
+            .split_at_checked(ResClf::<1, 1>::SOLUTION_WORDS)
+            .ok_or(mismatch)?;
+        let (joints, foot) = rest
+            .split_at_checked(ResClf::<8, 4>::SOLUTION_WORDS)
+            .ok_or(mismatch)?;
+        let (f1, g1, _) = output_dynamics::<1, 1>();
+        let (f2, g2, _) = output_dynamics::<8, 4>();
+        let (f3, g3, _) = output_dynamics::<2, 1>();
+        let read = self.hip.read_solution(&f1, &g1, hip)
+            && self.joints.read_solution(&f2, &g2, joints)
+            && self.swing_foot.read_solution(&f3, &g3, foot);
+        if read { Ok(()) } else { Err(mismatch) }
+    }
+
     /// V, ψ₀, ψ₁ of each CLF at the outputs' errors.
     pub fn conditions(&self, errors: &OutputErrors) -> Result<ClfConditions, ClfStateError> {
         let hip = self.hip.condition(&SVector::from([errors.y1]))?;
@@ -220,5 +336,57 @@ impl WalkingClfs {
             joints,
             swing_foot: foot,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::walking::WalkingParameters;
+
+    #[test]
+    fn solved_clfs_install_the_clfs_they_were_solved_from() {
+        let clf = WalkingParameters::refit().clf;
+        let clfs = WalkingClfs::new(&clf.res_clf, clf.state_weight).unwrap();
+        let solved = clfs.solved(&clf.res_clf, clf.state_weight);
+        assert_eq!(
+            solved,
+            SolvedClfs::solve(&clf.res_clf, clf.state_weight).unwrap()
+        );
+        let mut installed = WalkingClfs::UNSET;
+        installed
+            .install(
+                &SolvedClfs::from_words(*solved.words()),
+                &clf.res_clf,
+                clf.state_weight,
+            )
+            .unwrap();
+        assert_eq!(installed, clfs);
+    }
+
+    #[test]
+    fn solutions_for_other_settings_are_refused() {
+        let clf = WalkingParameters::refit().clf;
+        let solved = SolvedClfs::solve(&clf.res_clf, clf.state_weight).unwrap();
+        let mut other_epsilon = clf.res_clf;
+        other_epsilon.epsilon *= 2.0;
+        let mut given_rate = clf.res_clf;
+        given_rate.rate = Some(1.0);
+        let mut other_cap = clf.res_clf;
+        other_cap.care.max_iterations += 1;
+        let heavier = [clf.state_weight[0], 2.0, clf.state_weight[2]];
+        let cases = [
+            (other_epsilon, clf.state_weight),
+            (given_rate, clf.state_weight),
+            (other_cap, clf.state_weight),
+            (clf.res_clf, heavier),
+        ];
+        for (settings, weight) in cases {
+            let mut clfs = WalkingClfs::UNSET;
+            assert_eq!(
+                clfs.install(&solved, &settings, weight),
+                Err(ClfError::SolvedForOtherSettings)
+            );
+        }
     }
 }

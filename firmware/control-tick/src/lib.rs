@@ -30,7 +30,7 @@ mod server;
 pub mod text;
 
 pub use controller::robot::{RobotLoop, SensorFrame, SupervisorState};
-pub use controller::walking::{Part, TickObserver};
+pub use controller::walking::{Part, SolvedClfs, TickObserver};
 pub use protocol::{
     Answer, Command, ControlStatus, Diagnostics, LoopDiagnostics, LoopStatus, QpStatus, Reply,
     TickCost, TickOutput,

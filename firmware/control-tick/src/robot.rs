@@ -8,10 +8,11 @@
 
 use controller::SetupError;
 use controller::biped::BipedParameters;
+use controller::clf::ClfError;
 use controller::robot::{
     FrameError, FrameProblem, RobotLoop, RobotOutput, RobotParameters, RobotStatus, SensorFrame,
 };
-use controller::walking::{Fault, TickReport, TickStatus, WalkingParameters};
+use controller::walking::{Fault, SolvedClfs, TickReport, TickStatus, WalkingParameters};
 
 use crate::protocol::{
     ControlStatus, Diagnostics, FootState, FrameCheck, LoopDiagnostics, LoopStatus, QpStatus,
@@ -34,13 +35,14 @@ pub struct Configuration {
 impl Configuration {
     /// The firmware's: every part's default (`BipedParameters::default()`,
     /// `WalkingParameters::default()`, `RobotParameters::default()`), the host's main job's
-    /// too.
+    /// too. A `const fn`, so that the firmware keeps it in a `static` (flash) rather than
+    /// building it on the boot's stack.
     #[must_use]
-    pub fn firmware() -> Self {
+    pub const fn firmware() -> Self {
         Self {
-            model: BipedParameters::default(),
-            walking: WalkingParameters::default(),
-            robot: RobotParameters::default(),
+            model: BipedParameters::amber3_flat_foot(),
+            walking: WalkingParameters::refit(),
+            robot: RobotParameters::DEFAULT,
         }
     }
 
@@ -49,6 +51,23 @@ impl Configuration {
     /// its static at boot.
     pub fn set_up(&self, robot: &mut RobotLoop) -> Result<(), SetupError> {
         robot.set_up(&self.model, &self.walking, &self.robot)
+    }
+
+    /// The walking controller's three CARE solutions for this configuration: what the
+    /// firmware's build script solves on the host, so that the image needs no CARE solver.
+    pub fn solve_clfs(&self) -> Result<SolvedClfs, ClfError> {
+        let clf = &self.walking.clf;
+        SolvedClfs::solve(&clf.res_clf, clf.state_weight)
+    }
+
+    /// [`Configuration::set_up`] with the CAREs already solved ([`Configuration::solve_clfs`]),
+    /// the same loop bit for bit: how the firmware fills its static at boot.
+    pub fn set_up_solved(
+        &self,
+        robot: &mut RobotLoop,
+        solved: &SolvedClfs,
+    ) -> Result<(), SetupError> {
+        robot.set_up_solved(&self.model, &self.walking, &self.robot, solved)
     }
 }
 
@@ -167,6 +186,18 @@ mod tests {
         let mut robot = std::boxed::Box::new(RobotLoop::UNSET);
         Configuration::firmware().set_up(&mut robot).unwrap();
         robot
+    }
+
+    #[test]
+    fn the_loop_set_up_from_solved_clfs_is_the_loop_set_up() {
+        let configuration = Configuration::firmware();
+        let solved = configuration.solve_clfs().unwrap();
+        let mut from_solved = std::boxed::Box::new(RobotLoop::UNSET);
+        configuration
+            .set_up_solved(&mut from_solved, &solved)
+            .unwrap();
+        // Debug prints every f64 to the digits that round-trip: equal text, equal state.
+        assert_eq!(format!("{:?}", *from_solved), format!("{:?}", *firmware()));
     }
 
     #[test]

@@ -161,6 +161,8 @@ impl<'a> Reader<'a> {
     }
 
     /// The next `f64`, from its little-endian bits.
+    // Out of line: the sensor frame reads its numbers from several places.
+    #[inline(never)]
     pub fn f64(&mut self) -> f64 {
         f64::from_le_bytes(self.array())
     }
