@@ -73,7 +73,8 @@
 //! the landing's height (the swing sole above the stance sole) is measured; the new stance
 //! ankle's odometry is the old one plus the kinematics' offset to the swing ankle; the
 //! estimated rates go through the model's impact map
-//! ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, relabelled: a
+//! ([`crate::biped::BipedModel::impact`] on the estimated pre-impact state, with the last
+//! tick's D⁻¹ when it has one: *Cost* below; relabelled: a
 //! projection, orthogonal in the kinetic-energy metric, onto the velocities that hold the
 //! landing foot still, so a rate estimate that has already seen part of the impact is
 //! projected, not jumped twice); the legs are relabelled; q⁺ is the relabelled
@@ -92,8 +93,19 @@
 //! the rest); a touchdown adds the impact map, 10,600 (a 9×9 mass matrix and its Cholesky
 //! factor, a 9×3 solve, a 3×3 Cholesky), once per step. Scaled by the controller's own
 //! ratio of Cortex-M7 to host instructions (82,000 / 61,000), about 4,300 and 14,000 on
-//! the target. The impact map cannot reuse the tick's mass matrix: the tick's is the new
-//! stance's, in the other labelling.
+//! the target. The impact map cannot reuse the same tick's mass matrix (the tick's is the
+//! new stance's, in the other labelling), but it reuses the previous tick's: on a contact
+//! edge (sampled at the impact) when the previous tick ran the walking controller on the
+//! old stance, its D⁻¹
+//! ([`WalkingController::modelled_inverse_inertia`]) is that of a configuration one
+//! period's motion from the one at detection, and the impact is one 9×9 by 9×3 product and
+//! the 3×3 impulse ([`crate::biped::BipedModel::impact_with_inverse_inertia`]): on the
+//! Cortex-M7, along the 20-step HIL walk, the loop's part of a touchdown sample went from
+//! 18,000 instructions to 8,600 (an ordinary tick's: 4,280), and the walk stays within its
+//! physical checks. Otherwise (a kinematic or weight-transfer detection, which may come
+//! after the impact; the first walking tick; after a held or damped tick or a predicted
+//! impact) the full impact map runs. (Reused on the kinematic detections too, the walk
+//! with the left foot's sensors dead slipped at step 18; limited so, it walks 20 of 20.)
 
 pub mod contact;
 pub mod estimator;
@@ -110,7 +122,9 @@ use crate::biped::{
     WalkingOutputs, index,
 };
 use crate::walking::tracking::StateTime;
-use crate::walking::{TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters};
+use crate::walking::{
+    Part, SolvedClfs, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
+};
 use crate::{ParameterError, SetupError};
 
 pub use contact::{
@@ -196,16 +210,22 @@ impl RobotParameters {
 /// [`SupervisorParameters`] and [`TorqueLimits`].
 impl Default for RobotParameters {
     fn default() -> Self {
-        Self {
-            rate: 1000.0,
-            sensors: SensorConfig::default(),
-            estimator: EstimatorParameters::default(),
-            touchdown: TouchdownParameters::default(),
-            supervisor: SupervisorParameters::default(),
-            limits: TorqueLimits::default(),
-            start_rates: StartRates::OnGait,
-        }
+        Self::DEFAULT
     }
+}
+
+impl RobotParameters {
+    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
+    /// lies in flash, not on the stack at boot).
+    pub const DEFAULT: Self = Self {
+        rate: 1000.0,
+        sensors: SensorConfig::DEFAULT,
+        estimator: EstimatorParameters::DEFAULT,
+        touchdown: TouchdownParameters::DEFAULT,
+        supervisor: SupervisorParameters::DEFAULT,
+        limits: TorqueLimits::DEFAULT,
+        start_rates: StartRates::OnGait,
+    };
 }
 
 /// Why a tick had no frame to act on.
@@ -335,6 +355,14 @@ pub struct RobotOutput {
 const ZERO_COORDINATES: Coordinates =
     Coordinates::from_array_storage(ArrayStorage([[0.0; DOF]; 1]));
 
+/// What the walking tick's step logic hands to the part after the controller.
+#[derive(Clone, Copy, Debug)]
+struct StepLogic {
+    swing: SwingFoot,
+    touchdown: Option<Touchdown>,
+    hip_height: f64,
+}
+
 /// The robot loop: the walking controller and everything around it that a robot needs.
 ///
 /// Built like [`WalkingController`]: [`RobotLoop::new`] returns one by value (about 20 KiB);
@@ -368,6 +396,10 @@ pub struct RobotLoop {
     state: BipedState,
     /// The rate estimate started on the gait at this frame (not yet updated by it).
     started_on_gait: bool,
+    /// The tick (`ticks`) that last ran the walking controller, if any since the restart:
+    /// a touchdown on the next tick reuses that tick's D⁻¹ for the impact map.
+    modelled_at: u64,
+    has_model: bool,
     ready: bool,
 }
 
@@ -392,6 +424,8 @@ impl RobotLoop {
         landing_height: 0.0,
         landed: false,
         ticks: 0,
+        modelled_at: 0,
+        has_model: false,
         last_sequence: 0,
         last_time: 0.0,
         has_sequence: false,
@@ -429,13 +463,36 @@ impl RobotLoop {
         walking: &WalkingParameters,
         robot: &RobotParameters,
     ) -> Result<(), SetupError> {
+        self.set_up_with(robot, |controller| controller.set_up(model, walking))
+    }
+
+    /// [`RobotLoop::set_up`] with the walking controller's CAREs solved ahead of time
+    /// ([`WalkingController::set_up_solved`]): how the firmware, whose build solved them,
+    /// fills its static at boot.
+    pub fn set_up_solved(
+        &mut self,
+        model: &BipedParameters,
+        walking: &WalkingParameters,
+        robot: &RobotParameters,
+        solved: &SolvedClfs,
+    ) -> Result<(), SetupError> {
+        self.set_up_with(robot, |controller| {
+            controller.set_up_solved(model, walking, solved)
+        })
+    }
+
+    fn set_up_with(
+        &mut self,
+        robot: &RobotParameters,
+        set_up_controller: impl FnOnce(&mut WalkingController) -> Result<(), SetupError>,
+    ) -> Result<(), SetupError> {
         self.ready = false;
         robot.validate()?;
         let period = 1.0 / robot.rate;
         self.estimator = RateEstimator::new(&robot.estimator, &robot.sensors, period)?;
         self.contact = ContactMonitor::new(&robot.touchdown, robot.sensors.contact, robot.rate)?;
         self.supervisor = Supervisor::new(&robot.supervisor, robot.rate)?;
-        self.controller.set_up(model, walking)?;
+        set_up_controller(&mut self.controller)?;
         self.outputs = WalkingOutputs::new(self.controller.model());
         self.parameters = *robot;
         self.period = period;
@@ -465,6 +522,7 @@ impl RobotLoop {
         self.landed = false;
         self.landing_height = 0.0;
         self.has_prediction = false;
+        self.has_model = false;
         self.rates = [0.0; MOTORS];
     }
 
@@ -514,12 +572,17 @@ impl RobotLoop {
     }
 
     /// One control tick, its walking controller watched by `observer` (the host's Clarabel
-    /// cross-check, the firmware's per-part instruction counts).
+    /// cross-check, the firmware's per-part instruction counts). The loop's own work is
+    /// [`Part::Robot`]: entered at the start and again when the walking controller returns.
+    // Out of line: a caller that converts the output (the firmware's reply) then keeps only
+    // the output on the stack beside this tick's frame.
+    #[inline(never)]
     pub fn tick_observed(
         &mut self,
         frame: Option<&SensorFrame>,
         observer: &mut impl TickObserver,
     ) -> RobotOutput {
+        observer.enter(Part::Robot);
         if !self.ready {
             return RobotOutput {
                 torques: [0.0; MOTORS],
@@ -553,53 +616,85 @@ impl RobotLoop {
         self.supervisor.frame(reading.is_ok());
         match (self.supervisor.state(), reading) {
             (SupervisorState::MotorsOff { cause }, reading) => {
-                if let Ok(r) = &reading {
-                    // Only for the diagnostics: the rates stay current.
-                    self.rates = self.rates_from(r, elapsed, false);
-                }
-                self.last_output = [0.0; MOTORS];
-                let mut d = self.diagnostics(reading.err());
-                d.limits = LimitActivity::NONE;
-                RobotOutput {
-                    torques: [0.0; MOTORS],
-                    status: RobotStatus::MotorsOff(cause),
-                    diagnostics: d,
-                }
+                self.motors_off(cause, reading.as_ref(), elapsed)
             }
-            (SupervisorState::Starting, Err(problem)) => {
-                let (torques, limits) = self.limit(&[0.0; MOTORS]);
-                let mut d = self.diagnostics(Some(problem));
-                d.limits = limits;
-                RobotOutput {
-                    torques,
-                    status: RobotStatus::Waiting,
-                    diagnostics: d,
-                }
-            }
+            (SupervisorState::Starting, Err(problem)) => self.waiting(problem),
             (SupervisorState::Starting, Ok(r)) => {
                 self.start(&r);
                 self.walk(&r, self.period, observer)
             }
             (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed, observer),
-            (SupervisorState::Walking, Err(problem)) => {
-                let held = self.last_output;
-                let (torques, limits) = self.limit(&held);
-                self.has_prediction = false;
-                let mut d = self.diagnostics(Some(problem));
-                d.limits = limits;
-                RobotOutput {
-                    torques,
-                    status: RobotStatus::Held(problem),
-                    diagnostics: d,
-                }
-            }
+            (SupervisorState::Walking, Err(problem)) => self.held_tick(problem),
             (SupervisorState::SafeDamping { .. }, reading) => {
-                if let Ok(r) = &reading {
-                    self.rates = self.rates_from(r, elapsed, false);
-                }
-                self.damp(reading.err())
+                self.safe_damping(reading.as_ref(), elapsed)
             }
         }
+    }
+
+    // The ticks on which the robot does not walk, each out of line, so that the walking
+    // tick's frame (on the stack's deepest chain) holds none of their outputs.
+
+    /// A MotorsOff tick.
+    #[inline(never)]
+    fn motors_off(
+        &mut self,
+        cause: SafetyCause,
+        reading: Result<&Reading, &FrameProblem>,
+        elapsed: f64,
+    ) -> RobotOutput {
+        if let Ok(r) = reading {
+            // Only for the diagnostics: the rates stay current.
+            self.rates = self.rates_from(r, elapsed, false);
+        }
+        self.last_output = [0.0; MOTORS];
+        let mut d = self.diagnostics(reading.err().copied());
+        d.limits = LimitActivity::NONE;
+        RobotOutput {
+            torques: [0.0; MOTORS],
+            status: RobotStatus::MotorsOff(cause),
+            diagnostics: d,
+        }
+    }
+
+    /// Starting, without a valid frame.
+    #[inline(never)]
+    fn waiting(&mut self, problem: FrameProblem) -> RobotOutput {
+        let (torques, limits) = self.limit(&[0.0; MOTORS]);
+        let mut d = self.diagnostics(Some(problem));
+        d.limits = limits;
+        RobotOutput {
+            torques,
+            status: RobotStatus::Waiting,
+            diagnostics: d,
+        }
+    }
+
+    /// Walking, without a valid frame: the last output held.
+    #[inline(never)]
+    fn held_tick(&mut self, problem: FrameProblem) -> RobotOutput {
+        let held = self.last_output;
+        let (torques, limits) = self.limit(&held);
+        self.has_prediction = false;
+        let mut d = self.diagnostics(Some(problem));
+        d.limits = limits;
+        RobotOutput {
+            torques,
+            status: RobotStatus::Held(problem),
+            diagnostics: d,
+        }
+    }
+
+    /// A SafeDamping tick.
+    #[inline(never)]
+    fn safe_damping(
+        &mut self,
+        reading: Result<&Reading, &FrameProblem>,
+        elapsed: f64,
+    ) -> RobotOutput {
+        if let Ok(r) = reading {
+            self.rates = self.rates_from(r, elapsed, false);
+        }
+        self.damp(reading.err().copied())
     }
 
     /// The walk's first frame: the stance leg from the contacts, step 0, the odometry at
@@ -631,7 +726,7 @@ impl RobotLoop {
     }
 
     fn time(&self) -> f64 {
-        self.ticks as f64 * self.period
+        sensors::u64_to_f64(self.ticks) * self.period
     }
 
     /// q for `angles` in the present stance, the stance foot flat at the odometry's ankle.
@@ -676,8 +771,26 @@ impl RobotLoop {
         }
     }
 
-    /// A walking tick on a valid reading.
+    /// A walking tick on a valid reading: the step logic, the walking controller, then the
+    /// supervisor and the limits. The parts before and after the controller are out of
+    /// line, so that while the controller runs, this frame holds little more than its
+    /// report (the stack's deepest chain passes through here).
     fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
+        let step = self.step_logic(r, elapsed);
+        let context = self.step_context();
+        let report = self
+            .controller
+            .update_observed(&self.state, &context, observer);
+        self.modelled_at = self.ticks;
+        self.has_model = true;
+        observer.enter(Part::Robot);
+        self.after_controller(r, &step, &report)
+    }
+
+    /// The walking tick's step logic before the controller: rates, kinematics, the swing
+    /// foot, touchdown (the impact map, the relabelling), and the state the controller gets.
+    #[inline(never)]
+    fn step_logic(&mut self, r: &Reading, elapsed: f64) -> StepLogic {
         self.rates = self.rates_from(r, elapsed, true);
         let q = self.configuration(&self.angles_for(r));
         let qd = self.velocity(&self.rates);
@@ -710,7 +823,7 @@ impl RobotLoop {
             // The new stance sole is the landing's height above the old.
             hip_height -= t.height;
             let impact = if r.measured_rates.is_none() {
-                self.controller.model().impact(&k).ok()
+                self.impact(&k, t.source)
             } else {
                 None
             };
@@ -724,11 +837,26 @@ impl RobotLoop {
         } else {
             BipedState { q, qd }
         };
-        let context = self.step_context();
-        let report = self
-            .controller
-            .update_observed(&self.state, &context, observer);
+        StepLogic {
+            swing,
+            touchdown,
+            hip_height,
+        }
+    }
 
+    /// The walking tick after the controller: the supervisor, the limits, the diagnostics.
+    #[inline(never)]
+    fn after_controller(
+        &mut self,
+        r: &Reading,
+        step: &StepLogic,
+        report: &TickReport,
+    ) -> RobotOutput {
+        let StepLogic {
+            swing,
+            touchdown,
+            hip_height,
+        } = *step;
         let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
         let chain = sa + sk + sh;
         let (pitch, roll) = match r.imu {
@@ -764,7 +892,7 @@ impl RobotLoop {
             (torques, RobotStatus::Walking(report.status), limits)
         };
         let mut d = self.diagnostics(None);
-        d.report = Some(report);
+        d.report = Some(*report);
         d.touchdown = touchdown;
         d.tau = report.tau;
         d.torso_pitch = pitch;
@@ -776,6 +904,28 @@ impl RobotLoop {
             torques,
             status,
             diagnostics: d,
+        }
+    }
+
+    /// The impact map at the touchdown's kinematics `k` (the old stance's labelling). When
+    /// the touchdown is a contact edge (sampled at the impact) and the last tick ran the
+    /// walking controller on this step, its D⁻¹ is the one of a
+    /// configuration a period's motion away, and the impact reuses it (one 9×9 by 9×3
+    /// product instead of building D, its 9×9 Cholesky factor and a 9×3 solve); else the
+    /// model's full impact map.
+    #[inline(never)]
+    fn impact(&self, k: &Kinematics, source: TouchdownSource) -> Option<Impact> {
+        let model = self.controller.model();
+        let previous = source == TouchdownSource::Contact
+            && self.has_model
+            && self.modelled_at == self.ticks.wrapping_sub(1);
+        match self
+            .controller
+            .modelled_inverse_inertia(self.step)
+            .filter(|_| previous)
+        {
+            Some(inverse) => model.impact_with_inverse_inertia(k, &inverse).ok(),
+            None => model.impact(k).ok(),
         }
     }
 
@@ -853,6 +1003,8 @@ impl RobotLoop {
     }
 
     /// The diagnostics every tick reports; the walking tick fills in the rest.
+    // Out of line: each kind of tick calls it, and inlined it took 1 KiB of the image.
+    #[inline(never)]
     fn diagnostics(&self, frame: Option<FrameProblem>) -> RobotDiagnostics {
         RobotDiagnostics {
             report: None,

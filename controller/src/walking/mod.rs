@@ -38,14 +38,14 @@ pub mod tracking;
 
 use core::fmt;
 
-use nalgebra::ArrayStorage;
+use nalgebra::{ArrayStorage, SMatrix};
 use qp_lite::{Settings, Status};
 
 use crate::SetupError;
 use crate::biped::{
-    BipedModel, BipedParameters, BipedState, Coordinates, Domain, DomainViolation, DynamicsError,
-    Foot, JOINTS, Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController, Torques,
-    WalkingOutputs, index, relabel_torques,
+    BipedModel, BipedParameters, BipedState, Coordinates, DOF, Domain, DomainViolation,
+    DynamicsError, Foot, JOINTS, Kinematics, OUTPUTS, OutputVector, StepContext, TorqueController,
+    Torques, WalkingOutputs, index, relabel_torques,
 };
 use crate::care::CareSettings;
 use crate::clf::{ClfStateError, ResClfSettings};
@@ -64,6 +64,7 @@ pub use layout::{
 pub use parameters::{
     BarrierParameters, ClfParameters, ContactParameters, ControlMode, WalkingParameters,
 };
+pub use tracking::SolvedClfs;
 
 /// Why a tick could not produce fresh torques.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -282,10 +283,11 @@ pub struct TickReport {
     pub predicted_accelerations: Option<Torques>,
 }
 
-/// The parts of a tick, in the order a tick runs them (thesis (4.37)'s pipeline): the one
-/// vocabulary of the tick's split. The controller tells its [`TickObserver`] as each begins;
-/// the firmware's probe counts instructions by them, and the serial reply's cost carries
-/// one count per part, in this order (the discriminant is the index).
+/// The parts of a tick, the walking controller's in the order it runs them (thesis (4.37)'s
+/// pipeline), then the robot loop's around them: the one vocabulary of the tick's split. The
+/// controller (and the robot loop) tell their [`TickObserver`] as each begins; the
+/// firmware's probe counts instructions by them, and the serial reply's cost carries one
+/// count per part, in this order (the discriminant is the index).
 ///
 /// A tick that holds early (a state that is not finite or outside the domain, an output
 /// error that is not finite) never enters the later parts: its work stays in the part it
@@ -308,13 +310,31 @@ pub enum Part {
     QpSolve = 5,
     /// What follows the solve: the wrench check and the report.
     Finish = 6,
+    /// The robot loop's own work around the walking controller
+    /// ([`crate::robot::RobotLoop::tick_observed`]): before it, the frame's checks, the
+    /// angles, the rate estimate, the kinematics, the touchdown logic and, at a touchdown,
+    /// the impact map; after it, the supervisor, the torque limits and the diagnostics. A
+    /// walking controller on its own never enters it.
+    Robot = 7,
 }
 
 impl Part {
     /// Number of parts.
-    pub const COUNT: usize = 7;
-    /// Every part, in tick (and discriminant) order.
+    pub const COUNT: usize = 8;
+    /// Every part, in discriminant order: the walking controller's in tick order, then the
+    /// robot loop's.
     pub const ALL: [Part; Part::COUNT] = [
+        Part::Model,
+        Part::Outputs,
+        Part::Clfs,
+        Part::Cbfs,
+        Part::QpAssembly,
+        Part::QpSolve,
+        Part::Finish,
+        Part::Robot,
+    ];
+    /// The walking controller's parts, in the order a tick of it runs them.
+    pub const WALKING: [Part; 7] = [
         Part::Model,
         Part::Outputs,
         Part::Clfs,
@@ -336,6 +356,7 @@ impl Part {
             Part::QpAssembly => "qp_assembly",
             Part::QpSolve => "qp_solve",
             Part::Finish => "finish",
+            Part::Robot => "robot",
         }
     }
 }
@@ -432,8 +453,21 @@ pub struct WalkingController {
     /// are in.
     last_step: u32,
     counters: TickCounters,
+    /// The last tick's q̈ in ū (its gain is D⁻¹, columns reordered), and for
+    /// [`WalkingController::modelled_inverse_inertia`] which step it modelled.
+    dynamics: InputDynamics,
+    inertia: ModelledInertia,
     /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
     ready: bool,
+}
+
+/// For which step (whose parity is the labelling it is in) the last tick's model, the
+/// controller's `dynamics`, was computed. `valid` is false when the last tick did not reach
+/// the model (it held before it, or failed there) or modelled a predicted impact's state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ModelledInertia {
+    step: u32,
+    valid: bool,
 }
 
 /// Every parameter zero (not valid): the placeholder of [`WalkingController::UNSET`].
@@ -512,6 +546,11 @@ impl WalkingController {
             held: 0,
             after_impact: 0,
         },
+        dynamics: InputDynamics::ZERO,
+        inertia: ModelledInertia {
+            step: 0,
+            valid: false,
+        },
         ready: false,
     };
 
@@ -547,6 +586,33 @@ impl WalkingController {
         parameters.validate()?;
         self.clfs
             .set_up(&parameters.clf.res_clf, parameters.clf.state_weight)?;
+        self.set_up_around_clfs(model, parameters)
+    }
+
+    /// [`WalkingController::set_up`] with the CAREs solved ahead of time: the same
+    /// controller, bit for bit, if `solved` is [`SolvedClfs::solve`] of `parameters.clf`
+    /// (else [`ClfError::SolvedForOtherSettings`](crate::clf::ClfError)). The firmware's
+    /// build solves them for the configuration it compiles in, so that the image carries no
+    /// CARE solver.
+    pub fn set_up_solved(
+        &mut self,
+        model: &BipedParameters,
+        parameters: &WalkingParameters,
+        solved: &SolvedClfs,
+    ) -> Result<(), SetupError> {
+        self.ready = false;
+        parameters.validate()?;
+        let clf = &parameters.clf;
+        self.clfs.install(solved, &clf.res_clf, clf.state_weight)?;
+        self.set_up_around_clfs(model, parameters)
+    }
+
+    /// Everything of the set-up but the CLFs.
+    fn set_up_around_clfs(
+        &mut self,
+        model: &BipedParameters,
+        parameters: &WalkingParameters,
+    ) -> Result<(), SetupError> {
         self.barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
         self.solver.set_up(parameters.qp)?;
         self.set_up_model(model)?;
@@ -557,6 +623,7 @@ impl WalkingController {
         self.last_torques = Torques::zeros();
         self.last_step = 0;
         self.counters = TickCounters::default();
+        self.inertia.valid = false;
         self.ready = true;
         Ok(())
     }
@@ -586,6 +653,20 @@ impl WalkingController {
     #[must_use]
     pub fn last_problem(&self) -> &WalkingQp {
         &self.problem
+    }
+
+    /// D⁻¹(q) of the configuration the last tick modelled, if that tick reached its model
+    /// and modelled step `step` (the state as the loop gave it: not a predicted impact's,
+    /// which is the next step's). The robot loop's impact map at a touchdown uses it: the
+    /// configuration at detection is, to a period's motion, the one the last tick modelled
+    /// in the old stance's labelling, so the impact need not build and factor D again.
+    #[must_use]
+    pub fn modelled_inverse_inertia(&self, step: u32) -> Option<SMatrix<f64, DOF, DOF>> {
+        (self.inertia.valid && self.inertia.step == step).then(|| {
+            let mut inverse = SMatrix::zeros();
+            self.dynamics.write_inverse_inertia(&mut inverse);
+            inverse
+        })
     }
 
     /// Tick counts by status.
@@ -693,6 +774,8 @@ impl WalkingController {
         q[index::PZ] - self.model.parameters().foot.ankle_height
     }
 
+    // Out of line: six call sites, each of which would inline its 200 bytes.
+    #[inline(never)]
     fn held(&self, fault: Fault) -> TickReport {
         let reading = BarrierReading {
             margin: f64::NAN,
@@ -732,6 +815,7 @@ impl WalkingController {
         after_impact: bool,
         observer: &mut impl TickObserver,
     ) -> TickReport {
+        self.inertia.valid = false;
         if !self.ready {
             return self.held(Fault::NotSetUp);
         }
@@ -748,11 +832,30 @@ impl WalkingController {
         {
             return self.held(Fault::OutsideDomain(violation));
         }
-        let dynamics = match InputDynamics::new(&self.model, &k) {
-            Ok(d) => d,
-            Err(e) => return self.held(Fault::Dynamics(e)),
-        };
+        if let Err(e) = self.dynamics.update(&self.model, &k) {
+            return self.held(Fault::Dynamics(e));
+        }
+        if !after_impact {
+            self.inertia.step = step.step;
+            self.inertia.valid = true;
+        }
+        self.compute_with(state, step, after_impact, &k, observer)
+    }
+
+    /// The tick after the model: outputs, CLFs, CBFs, the QP and the report. Out of line,
+    /// so that the model's temporaries (`InputDynamics::update`'s 9×9 matrices) and the QP
+    /// solve's are never on the stack together.
+    #[inline(never)]
+    fn compute_with(
+        &mut self,
+        state: &BipedState,
+        step: &StepContext,
+        after_impact: bool,
+        k: &Kinematics,
+        observer: &mut impl TickObserver,
+    ) -> TickReport {
         observer.enter(Part::Outputs);
+        let dynamics = &self.dynamics;
 
         let p = &self.parameters;
         let errors = OutputErrors::new(
@@ -767,7 +870,7 @@ impl WalkingController {
         if !(tau >= phase_range[0] && tau <= phase_range[1]) {
             return self.held(Fault::PhaseOutOfRange { tau });
         }
-        let output_dynamics = OutputDynamics::new(&errors, &dynamics);
+        let output_dynamics = OutputDynamics::new(&errors, dynamics);
         observer.enter(Part::Clfs);
 
         let conditions = match self.clfs.conditions(&errors) {
@@ -778,7 +881,7 @@ impl WalkingController {
 
         let signals = self
             .barriers
-            .signals(&self.model, &self.outputs, &p.gait, &k, &errors);
+            .signals(&self.model, &self.outputs, &p.gait, k, &errors);
         let with_barriers = p.mode == ControlMode::ClfCbfQp;
         let mut rows: [Option<BarrierRow>; 5] = [None; 5];
         let mut readings = [BarrierReading {
@@ -793,7 +896,7 @@ impl WalkingController {
             .zip(rows.iter_mut().zip(readings.iter_mut()))
         {
             reading.margin = signal.margin;
-            if let Ok(built) = self.barriers.row(*barrier, signal, &dynamics) {
+            if let Ok(built) = self.barriers.row(*barrier, signal, dynamics) {
                 reading.value = Some(built.value);
                 if with_barriers {
                     *row = Some(built);
@@ -805,7 +908,7 @@ impl WalkingController {
 
         let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
-        assemble::contact_equalities(problem, &dynamics);
+        assemble::contact_equalities(problem, dynamics);
         assemble::clf_rows(problem, &conditions, &output_dynamics);
         assemble::torque_rows(problem, p.torque_limit);
         assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);

@@ -72,6 +72,11 @@ impl<'a> Writer<'a> {
         self.bytes(&v.to_le_bytes());
     }
 
+    /// Appends an `i32`, two's complement, little-endian.
+    pub fn i32(&mut self, v: i32) {
+        self.bytes(&v.to_le_bytes());
+    }
+
     /// Appends an `f64`'s bits, little-endian.
     pub fn f64(&mut self, v: f64) {
         self.bytes(&v.to_le_bytes());
@@ -150,7 +155,14 @@ impl<'a> Reader<'a> {
         u32::from_le_bytes(self.array())
     }
 
+    /// The next `i32`, two's complement, little-endian.
+    pub fn i32(&mut self) -> i32 {
+        i32::from_le_bytes(self.array())
+    }
+
     /// The next `f64`, from its little-endian bits.
+    // Out of line: the sensor frame reads its numbers from several places.
+    #[inline(never)]
     pub fn f64(&mut self) -> f64 {
         f64::from_le_bytes(self.array())
     }
