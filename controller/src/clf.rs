@@ -261,7 +261,7 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         Ok(())
     }
 
-    /// How many numbers a solution takes ([`ResClf::write_solution`]): P, P_ε and
+    /// How many numbers a solution takes (`ResClf::write_solution`): P, P_ε and
     /// FᵀP_ε + P_εF (N × N each, column-major), c₃/ε and the CARE's relative residual.
     pub const SOLUTION_WORDS: usize = 3 * N * N + 2;
 
