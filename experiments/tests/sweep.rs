@@ -273,3 +273,93 @@ fn a_condition_listed_twice_runs_once() {
     let jobs = doubled.jobs();
     assert_eq!(jobs.len(), 1, "{jobs:?}");
 }
+
+/// The robustness issue's rows: each named condition parses back from its name and sets
+/// up the world its description says (the plant's geometry within its spread with the soles
+/// kept, rough ground from the third landing, the floor's μ, the motors' lag, the delay the
+/// controller is told).
+#[test]
+fn the_new_conditions_perturb_what_they_name() {
+    use plant::Ground;
+    let base = WalkSettings::main_job();
+    let conditions = vec![
+        Condition::Ground { height: 0.02 },
+        Condition::UnevenGround { amplitude: 0.01 },
+        Condition::MisjudgedDelay { ticks: 2, told: 1 },
+        Condition::Geometry { spread: 0.05 },
+        Condition::Friction { coefficient: 0.5 },
+        Condition::MotorLag {
+            time_constant: 0.005,
+        },
+    ];
+    for c in &conditions {
+        assert_eq!(Condition::from_name(&c.name()), Some(*c), "{}", c.name());
+    }
+    let sweep = SweepSettings {
+        base: base.clone(),
+        conditions,
+        runs: 2,
+        torque_limits: vec![Some(30.0)],
+        controllers: vec![ControlMode::ClfCbfQp],
+        seed: 1,
+        shard: (0, 1),
+    };
+    let nominal = base.model;
+    for job in sweep.jobs() {
+        let (walk, draws) = sweep.walk_settings(&job);
+        let p = &walk.perturbation;
+        match job.condition {
+            Condition::Ground { height } => {
+                assert!(
+                    matches!(p.ground, Some(Ground::Step { height: h, step }) if h == height && (2..18).contains(&step))
+                );
+            }
+            Condition::UnevenGround { amplitude } => {
+                let Some(ground) = p.ground else {
+                    panic!("no ground")
+                };
+                assert_eq!(ground.tile(3 - 1), 0.0, "the first two landings are flat");
+                let heights: Vec<f64> = (3..23).map(|j| ground.tile(j)).collect();
+                assert!(heights.iter().all(|h| h.abs() <= amplitude && *h != 0.0));
+            }
+            Condition::MisjudgedDelay { ticks, told } => {
+                assert_eq!(p.sensing.delay_ticks, ticks);
+                assert_eq!(
+                    walk.controller.actuation_delay,
+                    told as f64 / walk.clock.rate
+                );
+            }
+            Condition::Geometry { spread } => {
+                let plant = p.plant_model.unwrap();
+                let factors = draws.geometry_factors.unwrap();
+                assert!(factors.iter().all(|f| (f - 1.0).abs() <= spread));
+                assert_eq!(plant.calf.length, nominal.calf.length * factors[0]);
+                assert_eq!(plant.thigh.length, nominal.thigh.length * factors[1]);
+                assert_eq!(
+                    plant.torso.com_above_hip,
+                    nominal.torso.com_above_hip * factors[4]
+                );
+                assert_eq!(plant.calf.mass, nominal.calf.mass);
+                assert_eq!(
+                    (plant.foot.heel, plant.foot.toe, plant.foot.ankle_height),
+                    (
+                        nominal.foot.heel,
+                        nominal.foot.toe,
+                        nominal.foot.ankle_height
+                    )
+                );
+            }
+            Condition::Friction { coefficient } => {
+                assert_eq!(p.ground_friction, Some(coefficient));
+                assert_eq!(
+                    walk.controller.contact.friction,
+                    base.controller.contact.friction
+                );
+            }
+            Condition::MotorLag { time_constant } => {
+                assert_eq!(p.motor_time_constant, time_constant);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}

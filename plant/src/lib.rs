@@ -16,7 +16,7 @@ pub mod sensing;
 pub use control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
 pub use failure::{Failure, FailureKind, Knee, Outcome};
 pub use hybrid::{
-    GroundStep, HybridSimulator, ImpactEvent, Push, Sample, SimulationSettings, Trajectory,
+    Ground, HybridSimulator, ImpactEvent, Push, Sample, SimulationSettings, Trajectory,
 };
-pub use robot::{FootFault, ImuModel, MotorController, SensorModel, Wired};
+pub use robot::{FootFault, ImuModel, MotorController, MotorLag, SensorModel, Wired};
 pub use sensing::{Sensed, Sensing};

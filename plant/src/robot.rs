@@ -83,6 +83,9 @@ pub struct SensorModel {
     pub faults: [FootFault; 2],
     /// Ticks between a frame and the application of its torques (0: the same tick).
     pub delay_ticks: usize,
+    /// Time constant of the motors' torque, s: each follows its command as a first-order
+    /// lag (a current loop's or a drive's bandwidth; 0: at once).
+    pub motor_time_constant: f64,
     /// Seed of the noise.
     pub seed: u64,
 }
@@ -99,6 +102,7 @@ impl SensorModel {
             imu: None,
             faults: [FootFault::None; 2],
             delay_ticks: 0,
+            motor_time_constant: 0.0,
             seed: 0,
         }
     }
@@ -129,6 +133,10 @@ pub struct Wired<'s, C> {
     sequence: u32,
     /// The torques on the motors now.
     applied: MotorTorques,
+    /// The command the motors follow now (the delay's output).
+    delivered: MotorTorques,
+    /// The motors' lag, if they have one.
+    lag: Option<MotorLag>,
     /// Torques computed and not yet applied, oldest first.
     pending: VecDeque<MotorTorques>,
     /// The last frame, for the record.
@@ -152,6 +160,13 @@ impl<'s, C: MotorController> Wired<'s, C> {
             initial_stance,
             sequence: 0,
             applied: [0.0; MOTORS],
+            delivered: [0.0; MOTORS],
+            lag: (sensors.motor_time_constant > 0.0).then(|| {
+                MotorLag::new(
+                    sensors.motor_time_constant,
+                    simulator.settings().clock.period(),
+                )
+            }),
             pending: VecDeque::new(),
             last_frame: None,
         }
@@ -212,7 +227,7 @@ impl<'s, C: MotorController> Wired<'s, C> {
         let frame = self.read(t, state, step.step, impacts);
         let commanded = self.controller.motor_torques(t, &frame);
         self.last_frame = Some(frame);
-        self.applied = if self.sensors.delay_ticks == 0 {
+        self.delivered = if self.sensors.delay_ticks == 0 {
             commanded
         } else {
             self.pending.push_back(commanded);
@@ -220,8 +235,12 @@ impl<'s, C: MotorController> Wired<'s, C> {
                 self.pending.pop_front().unwrap_or(commanded)
             } else {
                 // Nothing has arrived yet: the motors hold what they had.
-                self.applied
+                self.delivered
             }
+        };
+        self.applied = match &mut self.lag {
+            Some(lag) => lag.follow(t, &self.delivered),
+            None => self.delivered,
         };
         Torques::from(to_joints(&self.applied, self.stance(step.step)))
     }
@@ -320,6 +339,89 @@ impl<'s, C: MotorController> Wired<'s, C> {
         FootContact {
             heel: read(heel, heel_dead),
             toe: read(toe, toe_dead),
+        }
+    }
+}
+
+/// Six motors whose torques follow their commands as first-order lags with one time
+/// constant τ: u̇ = (c − u)/τ. The plant holds one torque over each sample's interval, so a
+/// sample gets the lag's mean over the coming control period, (c − u)·τ/h·(1 − e^(−h/τ))
+/// from the command (exact for a whole period; an interval cut short by an impact's
+/// resample gets the same mean), and the lag's state advances by the time that actually
+/// passed since the last sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotorLag {
+    time_constant: f64,
+    period: f64,
+    /// The torques at `at`, and the command they were following since.
+    torque: MotorTorques,
+    command: MotorTorques,
+    at: Option<f64>,
+}
+
+impl MotorLag {
+    /// Motors at rest, lagging with `time_constant` (s, > 0) at the control `period` (s).
+    #[must_use]
+    pub fn new(time_constant: f64, period: f64) -> Self {
+        Self {
+            time_constant,
+            period,
+            torque: [0.0; MOTORS],
+            command: [0.0; MOTORS],
+            at: None,
+        }
+    }
+
+    /// The torques to hold from `t`, with `command` the motors' new command.
+    pub fn follow(&mut self, t: f64, command: &MotorTorques) -> MotorTorques {
+        let elapsed = self.at.map_or(0.0, |at| (t - at).max(0.0));
+        let decay = (-elapsed / self.time_constant).exp();
+        for (u, c) in self.torque.iter_mut().zip(&self.command) {
+            *u = c + (*u - c) * decay;
+        }
+        self.command = *command;
+        self.at = Some(t);
+        let mean =
+            self.time_constant / self.period * (1.0 - (-self.period / self.time_constant).exp());
+        let mut held = [0.0; MOTORS];
+        for ((h, u), c) in held.iter_mut().zip(&self.torque).zip(command) {
+            *h = c + (u - c) * mean;
+        }
+        held
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_lagged_motor_delivers_the_first_order_responses_impulse() {
+        // From rest under a constant command c, ∫₀ᵗ u = c (t − τ (1 − e^(−t/τ))).
+        let (tau, h, c) = (0.005, 0.001, 10.0);
+        let mut lag = MotorLag::new(tau, h);
+        let mut impulse = 0.0;
+        for k in 0..40 {
+            let held = lag.follow(f64::from(k) * h, &[c; MOTORS]);
+            impulse += held[0] * h;
+            let t = f64::from(k + 1) * h;
+            let exact = c * (t - tau * (1.0 - (-t / tau).exp()));
+            assert!(
+                (impulse - exact).abs() < 1e-12 * c,
+                "{k}: {impulse} vs {exact}"
+            );
+        }
+        assert!((lag.follow(40.0 * h, &[c; MOTORS])[0] - c).abs() < 0.01 * c);
+    }
+
+    #[test]
+    fn a_fast_motor_follows_its_command() {
+        let mut lag = MotorLag::new(1e-9, 0.001);
+        let command = [1.0, -2.0, 3.0, -4.0, 5.0, -6.0];
+        lag.follow(0.0, &[0.0; MOTORS]);
+        let held = lag.follow(0.001, &command);
+        for (h, c) in held.iter().zip(&command) {
+            assert!((h - c).abs() < 1e-5, "{h} vs {c}");
         }
     }
 }

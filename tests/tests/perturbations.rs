@@ -6,7 +6,7 @@
 
 use controller::biped::{BipedModel, BipedParameters, BipedState, Coordinates, Kinematics};
 use experiments::runs::walk::{self, Perturbation, WalkSettings};
-use plant::{GroundStep, HybridSimulator, Push, Sensing, SimulationSettings};
+use plant::{Ground, HybridSimulator, Push, Sensing, SimulationSettings};
 use testkit::controllers::JointPd;
 use testkit::postures::{joint_angles, one_legged_stance};
 
@@ -84,10 +84,12 @@ fn perturbations_of_size_zero_change_nothing() {
                 duration: 0.1,
                 force: 0.0,
             }),
-            ground_step: Some(GroundStep {
+            ground: Some(Ground::Step {
                 step: 0,
                 height: 0.0,
             }),
+            ground_friction: None,
+            motor_time_constant: 0.0,
         },
         ..base.clone()
     };
@@ -140,7 +142,7 @@ fn after_a_step_up_the_trailing_foot_stands_on_its_own_tile() {
     let mut settings = WalkSettings::main_job();
     settings.cross_check = false;
     settings.steps = 6;
-    settings.perturbation.ground_step = Some(GroundStep {
+    settings.perturbation.ground = Some(Ground::Step {
         step: 2,
         height: 0.002,
     });

@@ -333,6 +333,8 @@ pub fn interface(robot: &RobotSection, sensors: &SensorsSection, rate: f64) -> I
         }),
         faults: [fault(sensors.fault_left), fault(sensors.fault_right)],
         delay_ticks: sensors.delay_ticks,
+        // The motors follow their commands at once; the sweep's lag row sets its own.
+        motor_time_constant: 0.0,
         seed: sensors.seed,
     };
     Interface::Robot(RobotInterface {

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 use super::walk::{self, Perturbation, WalkSettings};
 use crate::error::RunError;
 use crate::output::{OutputDir, OutputError};
-use plant::{GroundStep, Outcome, Push, Sensing};
+use plant::{Ground, Outcome, Push, Sensing};
 
 mod records;
 mod table;
@@ -81,6 +81,36 @@ pub enum Condition {
         /// Height change, m.
         height: f64,
     },
+    /// Rough ground: from the third landing on, every landing's height uniform in
+    /// ±`amplitude`, independent landing to landing.
+    UnevenGround {
+        /// m.
+        amplitude: f64,
+    },
+    /// The torques arrive `ticks` after their state, and the controller is told `told`.
+    MisjudgedDelay {
+        /// The actual delay, ticks.
+        ticks: usize,
+        /// The controller's `actuation_delay`, ticks.
+        told: usize,
+    },
+    /// Each of the plant's link lengths (calf, thigh) and centre-of-mass positions (calf,
+    /// thigh, torso; the foot's forward and below the ankle) scaled by its own factor drawn
+    /// from [1 − spread, 1 + spread]; the soles' geometry is the model's.
+    Geometry {
+        /// e.g. 0.05 for ±5 %.
+        spread: f64,
+    },
+    /// The floor's friction coefficient is not the one the controller's μ_k assumes.
+    Friction {
+        /// The floor's μ.
+        coefficient: f64,
+    },
+    /// The motors follow their torque commands as first-order lags.
+    MotorLag {
+        /// Time constant, s.
+        time_constant: f64,
+    },
 }
 
 impl Condition {
@@ -123,6 +153,16 @@ impl Condition {
                 ticks: 2,
                 known: true,
             },
+            // The robustness issue's rows, after those (same reason).
+            Self::Ground { height: 0.02 },
+            Self::Ground { height: -0.02 },
+            Self::UnevenGround { amplitude: 0.01 },
+            Self::MisjudgedDelay { ticks: 2, told: 1 },
+            Self::Geometry { spread: 0.05 },
+            Self::Friction { coefficient: 0.5 },
+            Self::MotorLag {
+                time_constant: 0.005,
+            },
         ]
     }
 
@@ -148,6 +188,15 @@ impl Condition {
             }
             Self::Push { impulse } => format!("push_{impulse}Ns"),
             Self::Ground { height } => format!("ground_{:+.0}mm", height * 1000.0),
+            Self::UnevenGround { amplitude } => {
+                format!("uneven_ground_pm{:.0}mm", amplitude * 1000.0)
+            }
+            Self::MisjudgedDelay { ticks, told } => format!("delay_{ticks}_tick_told_{told}"),
+            Self::Geometry { spread } => format!("lengths_com_pm{:.0}pct", spread * 100.0),
+            Self::Friction { coefficient } => format!("floor_mu_{coefficient}"),
+            Self::MotorLag { time_constant } => {
+                format!("motor_lag_{:.0}ms", time_constant * 1000.0)
+            }
         }
     }
 
@@ -177,6 +226,24 @@ impl Condition {
             ),
             Self::Push { impulse } => format!("±{impulse} N·s on the torso over 0.1 s"),
             Self::Ground { height } => format!("ground {:+.0} mm at a step", height * 1000.0),
+            Self::UnevenGround { amplitude } => format!(
+                "every landing's height uniform in ±{:.0} mm",
+                amplitude * 1000.0
+            ),
+            Self::MisjudgedDelay { ticks, told } => {
+                format!("{ticks} ticks of delay, the controller told {told}")
+            }
+            Self::Geometry { spread } => format!(
+                "plant link lengths and centre-of-mass positions ±{:.0} %",
+                spread * 100.0
+            ),
+            Self::Friction { coefficient } => {
+                format!("floor μ = {coefficient} (the controller assumes 0.8)")
+            }
+            Self::MotorLag { time_constant } => format!(
+                "motors a first-order lag, τ = {:.0} ms",
+                time_constant * 1000.0
+            ),
         }
     }
 
@@ -251,9 +318,46 @@ impl Condition {
             }
             Self::Ground { height } => {
                 let step = rng.random_range(2..18u32);
-                perturbation.ground_step = Some(GroundStep { step, height });
+                perturbation.ground = Some(Ground::Step { step, height });
                 draws.event_step = Some(step);
             }
+            Self::UnevenGround { amplitude } => {
+                perturbation.ground = Some(Ground::Uneven {
+                    from_step: 2,
+                    amplitude,
+                    seed,
+                });
+            }
+            Self::MisjudgedDelay { ticks, .. } => {
+                perturbation.sensing = Sensing {
+                    delay_ticks: ticks,
+                    ..Sensing::PERFECT
+                };
+            }
+            Self::Geometry { spread } => {
+                let mut plant = *nominal;
+                let mut factor = || 1.0 + spread * (2.0 * rng.random::<f64>() - 1.0);
+                let factors = [
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                    factor(),
+                ];
+                plant.calf.length *= factors[0];
+                plant.thigh.length *= factors[1];
+                plant.calf.com_from_lower_joint *= factors[2];
+                plant.thigh.com_from_lower_joint *= factors[3];
+                plant.torso.com_above_hip *= factors[4];
+                plant.foot.com_forward *= factors[5];
+                plant.foot.com_below_ankle *= factors[6];
+                draws.geometry_factors = Some(factors);
+                perturbation.plant_model = Some(plant);
+            }
+            Self::Friction { coefficient } => perturbation.ground_friction = Some(coefficient),
+            Self::MotorLag { time_constant } => perturbation.motor_time_constant = time_constant,
         }
         (perturbation, draws)
     }
@@ -265,6 +369,9 @@ pub struct Draws {
     /// Plant factors: foot mass, foot inertia, calf mass, calf inertia, thigh mass, thigh
     /// inertia, torso mass, torso inertia.
     pub mass_inertia_factors: Option<[f64; 8]>,
+    /// Plant factors: calf length, thigh length, the calf's, the thigh's and the torso's
+    /// centre-of-mass positions, the foot's centre of mass forward of and below the ankle.
+    pub geometry_factors: Option<[f64; 7]>,
     /// The step of the push or the ground change.
     pub event_step: Option<u32>,
     /// When the push starts, s.
@@ -469,8 +576,13 @@ impl SweepSettings {
             run_seed,
         );
         settings.perturbation = perturbation;
-        if let Condition::Delay { ticks, known: true } = job.condition {
-            settings.controller.actuation_delay = ticks as f64 / settings.clock.rate;
+        let told = match job.condition {
+            Condition::Delay { ticks, known: true } => Some(ticks),
+            Condition::MisjudgedDelay { told, .. } => Some(told),
+            _ => None,
+        };
+        if let Some(told) = told {
+            settings.controller.actuation_delay = told as f64 / settings.clock.rate;
         }
         settings.controller.torque_limit = job.torque_limit;
         settings.cross_check = false;

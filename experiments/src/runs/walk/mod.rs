@@ -21,14 +21,15 @@ pub mod robot;
 pub mod robot_summary;
 pub mod summary;
 
+use controller::ParameterError;
 use controller::biped::{BipedModel, BipedParameters, BipedState, Torques};
 use controller::robot::{Leg, MOTORS, MotorTorques, RobotLoop, RobotParameters};
 use controller::walking::initial::{InitialCondition, initial_condition};
 use controller::walking::{ControlMode, WalkingController, WalkingParameters, WalkingQp};
 use indicatif::{ProgressBar, ProgressStyle};
 use plant::{
-    ControlClock, GroundStep, HybridSimulator, Push, Sensed, Sensing, SensorModel,
-    SimulationSettings, Trajectory, Wired,
+    ControlClock, Ground, HybridSimulator, Push, Sensed, Sensing, SensorModel, SimulationSettings,
+    Trajectory, Wired,
 };
 use serde_json::{Value, json};
 
@@ -147,8 +148,14 @@ pub struct Perturbation {
     pub sensing: Sensing,
     /// A push on the torso.
     pub push: Option<Push>,
-    /// A step up or down of the ground.
-    pub ground_step: Option<GroundStep>,
+    /// A step up or down of the ground, or rough ground.
+    pub ground: Option<Ground>,
+    /// The floor's friction coefficient, if not the walk's `ground_friction` (which the
+    /// controller's μ_k was chosen for).
+    pub ground_friction: Option<f64>,
+    /// Time constant of the motors' torque, s (0: they follow their commands at once). The
+    /// robot interface's motors only: a walk on the privileged interface refuses it.
+    pub motor_time_constant: f64,
 }
 
 impl Perturbation {
@@ -157,7 +164,9 @@ impl Perturbation {
         plant_model: None,
         sensing: Sensing::PERFECT,
         push: None,
-        ground_step: None,
+        ground: None,
+        ground_friction: None,
+        motor_time_constant: 0.0,
     };
 }
 
@@ -350,10 +359,12 @@ fn run_either(
     };
     let mut simulation = SimulationSettings::for_model(&plant, settings.duration());
     simulation.clock = settings.clock;
-    simulation.friction = settings.ground_friction;
+    simulation.friction = perturbation
+        .ground_friction
+        .unwrap_or(settings.ground_friction);
     simulation.max_steps = Some(settings.steps);
     simulation.push = perturbation.push;
-    simulation.ground_step = perturbation.ground_step;
+    simulation.ground = perturbation.ground;
     // On a robot, sampling again at the impact is the contact sensing's interrupt: the
     // firmware reads a frame and runs a tick at the landing's edge as well as on its clock.
     simulation.resample_at_impact = settings.resample_at_impact;
@@ -374,7 +385,8 @@ fn run_either(
     let qps = settings.record_qps.then(Vec::new);
     let (trajectory, ticks, qps, progress) = match settings.interface {
         Interface::Robot(robot) => {
-            let robot = robot.perturbed(&perturbation.sensing);
+            let mut robot = robot.perturbed(&perturbation.sensing);
+            robot.sensors.motor_time_constant = perturbation.motor_time_constant;
             let mut robot_loop = Box::new(RobotLoop::UNSET);
             robot_loop.set_up(&settings.model, &settings.controller, &robot.parameters)?;
             let recorder = RobotRecorder {
@@ -391,6 +403,15 @@ fn run_either(
             (trajectory, r.ticks, r.qps, r.progress)
         }
         Interface::Privileged => {
+            if perturbation.motor_time_constant != 0.0 {
+                return Err(ParameterError {
+                    name: "perturbation.motor_time_constant",
+                    value: perturbation.motor_time_constant,
+                    requirement: "0 on the privileged interface (the motors' lag is the robot \
+                                  interface's wiring)",
+                }
+                .into());
+            }
             let recorder = Recorder {
                 controller: WalkingController::new(model, settings.controller)?,
                 cross_check: settings.cross_check,
