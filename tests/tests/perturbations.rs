@@ -2,7 +2,8 @@
 //! the torso changes the robot's horizontal momentum by its impulse (Newton's second law
 //! for the whole robot, with the ground's force from the plant's own wrench); perturbations
 //! of size zero change nothing, bit for bit; model error reaches the plant only; after a
-//! step up, the trailing foot stands on its own (lower) tile.
+//! step up, the trailing foot stands on its own (lower) tile; a plant of other link lengths
+//! starts with both feet on its ground.
 
 use controller::biped::{BipedModel, BipedParameters, BipedState, Coordinates, Kinematics};
 use experiments::runs::walk::{self, Perturbation, WalkSettings};
@@ -167,5 +168,41 @@ fn after_a_step_up_the_trailing_foot_stands_on_its_own_tile() {
         trajectory.impacts.len(),
         settings.steps,
         trajectory.outcome
+    );
+}
+
+/// With other link lengths the plant starts from the gait's initial condition on its own
+/// model: both feet on its ground (the nominal start would put the trailing foot into it or
+/// above it), while the controller keeps the nominal model.
+#[test]
+fn a_plant_with_other_lengths_starts_with_both_feet_on_its_ground() {
+    let base = WalkSettings {
+        steps: 1,
+        cross_check: false,
+        ..WalkSettings::main_job()
+    };
+    let mut longer = base.model;
+    longer.calf.length *= 1.05;
+    let run = walk::run(&WalkSettings {
+        perturbation: Perturbation {
+            plant_model: Some(longer),
+            ..Perturbation::NONE
+        },
+        ..base.clone()
+    })
+    .unwrap();
+    assert_eq!(run.model.parameters(), &base.model);
+    let start = run.trajectory.samples[0].state;
+    let plant = BipedModel::new(longer).unwrap();
+    let [heel, toe] = plant.swing_sole(&Kinematics::at_rest(&start.q));
+    assert!(
+        heel.y.abs() < 1e-9 && toe.y.abs() < 1e-9,
+        "heel {heel:?}, toe {toe:?}"
+    );
+    let nominal = walk::run(&base).unwrap();
+    let [heel, _] = plant.swing_sole(&Kinematics::at_rest(&nominal.trajectory.samples[0].state.q));
+    assert!(
+        heel.y.abs() > 1e-4,
+        "the nominal start on the longer plant: heel {heel:?}"
     );
 }

@@ -378,9 +378,16 @@ fn run_either(
         bar.set_message(settings.name.clone());
         bar
     });
+    // The robot starts where its own dynamics put it after an impact on the gait: with the
+    // plant's model when it differs (with other link lengths the nominal start would have
+    // the trailing foot in or above the ground), which the controller does not know.
+    let on_plant = match perturbation.plant_model {
+        Some(_) => initial_condition(&plant, &settings.controller.gait)?,
+        None => initial,
+    };
     let start = settings.start.unwrap_or(BipedState {
-        q: initial.q,
-        qd: initial.qd,
+        q: on_plant.q,
+        qd: on_plant.qd,
     });
     let qps = settings.record_qps.then(Vec::new);
     let (trajectory, ticks, qps, progress) = match settings.interface {
