@@ -618,6 +618,10 @@ pub struct RunRecord {
     pub failure_time: Option<f64>,
     /// The smallest margin of each CBF over the run (NaN when never evaluated), m or rad.
     pub min_cbf_margin: BTreeMap<String, f64>,
+    /// Ticks on which each CBF's row was binding in the QP's solution (records written
+    /// before the count existed read as none).
+    #[serde(default)]
+    pub cbf_binding_ticks: BTreeMap<String, usize>,
     /// Ticks whose CLF-CBF-QP was not solved.
     pub infeasible_ticks: usize,
     /// Ticks that held the last torques.
@@ -689,6 +693,7 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
         failure: None,
         failure_time: None,
         min_cbf_margin: BTreeMap::new(),
+        cbf_binding_ticks: BTreeMap::new(),
         infeasible_ticks: 0,
         held_ticks: 0,
         draws,
@@ -705,6 +710,11 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
                 record
                     .min_cbf_margin
                     .insert(barrier.name().into(), margin.unwrap_or(f64::NAN));
+            }
+            for (barrier, ticks) in s.cbf_binding_ticks.by_barrier() {
+                record
+                    .cbf_binding_ticks
+                    .insert(barrier.name().into(), ticks);
             }
             record.infeasible_ticks = s.infeasible_ticks;
             record.held_ticks = run

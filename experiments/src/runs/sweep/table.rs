@@ -29,6 +29,8 @@ pub struct TableRow {
     pub failures: BTreeMap<String, usize>,
     /// Smallest margin of each CBF over all runs.
     pub min_cbf_margin: BTreeMap<String, f64>,
+    /// Runs in which each CBF's row was binding on at least one tick.
+    pub binding_runs: BTreeMap<String, usize>,
     /// Mean infeasible ticks per run.
     pub mean_infeasible_ticks: f64,
     /// Most infeasible ticks in one run.
@@ -80,6 +82,9 @@ pub fn table(records: &BTreeMap<String, RunRecord>, order: &[Condition]) -> Vec<
                 *entry = entry.min(margin);
             }
         }
+        for (name, &ticks) in &r.cbf_binding_ticks {
+            *row.binding_runs.entry(name.clone()).or_insert(0) += usize::from(ticks > 0);
+        }
         row.mean_infeasible_ticks += r.infeasible_ticks as f64;
         row.max_infeasible_ticks = row.max_infeasible_ticks.max(r.infeasible_ticks);
     }
@@ -106,6 +111,9 @@ pub(super) fn write_table(
     );
     for b in &barriers {
         let _ = write!(csv, ",min_margin_{b}");
+    }
+    for b in &barriers {
+        let _ = write!(csv, ",binding_runs_{b}");
     }
     csv.push('\n');
     for row in &rows {
@@ -134,6 +142,9 @@ pub(super) fn write_table(
                 }
                 None => csv.push(','),
             }
+        }
+        for b in &barriers {
+            let _ = write!(csv, ",{}", row.binding_runs.get(b).copied().unwrap_or(0));
         }
         csv.push('\n');
     }
@@ -208,4 +219,61 @@ fn figure(rows: &[TableRow]) -> Result<String, PlotError> {
         &bars,
         1.0,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::runs::sweep::Draws;
+
+    fn record(run: usize, completed: bool, binding: &[(&str, usize)]) -> RunRecord {
+        RunRecord {
+            key: format!("nominal|clf-cbf-qp|none|{run}"),
+            condition: "nominal".into(),
+            controller: "clf-cbf-qp".into(),
+            torque_bound: "none".into(),
+            run,
+            steps_requested: 20,
+            steps_completed: if completed { 20 } else { 3 },
+            failure: (!completed).then(|| "tipping".into()),
+            failure_time: None,
+            min_cbf_margin: BTreeMap::from([("cbf2_foot_above_lower".into(), 0.004)]),
+            cbf_binding_ticks: binding.iter().map(|&(b, n)| (b.into(), n)).collect(),
+            infeasible_ticks: 0,
+            held_ticks: 0,
+            draws: Draws::default(),
+        }
+    }
+
+    #[test]
+    fn a_cell_counts_the_runs_in_which_each_barrier_bound() {
+        let records: BTreeMap<String, RunRecord> = [
+            record(
+                0,
+                true,
+                &[("cbf2_foot_above_lower", 12), ("cbf4_stance_knee", 0)],
+            ),
+            record(
+                1,
+                false,
+                &[("cbf2_foot_above_lower", 1), ("cbf4_stance_knee", 3)],
+            ),
+            record(
+                2,
+                true,
+                &[("cbf2_foot_above_lower", 0), ("cbf4_stance_knee", 0)],
+            ),
+            // A record from before the count: none.
+            record(3, true, &[]),
+        ]
+        .into_iter()
+        .map(|r| (r.key.clone(), r))
+        .collect();
+        let rows = table(&records, &[Condition::Nominal]);
+        assert_eq!(rows.len(), 1);
+        let row = &rows[0];
+        assert_eq!((row.runs, row.completed), (4, 3));
+        assert_eq!(row.binding_runs["cbf2_foot_above_lower"], 2);
+        assert_eq!(row.binding_runs["cbf4_stance_knee"], 1);
+    }
 }

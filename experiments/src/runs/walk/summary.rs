@@ -140,6 +140,18 @@ impl BarrierTicks {
             cbf5_swing_slope: n(Barrier::SwingSlope),
         }
     }
+
+    /// Each barrier with its count, in row order.
+    #[must_use]
+    pub fn by_barrier(&self) -> [(Barrier, usize); 5] {
+        [
+            (Barrier::HipVelocity, self.cbf1_hip_velocity),
+            (Barrier::FootAboveLower, self.cbf2_foot_above_lower),
+            (Barrier::FootBelowUpper, self.cbf3_foot_below_upper),
+            (Barrier::StanceKnee, self.cbf4_stance_knee),
+            (Barrier::SwingSlope, self.cbf5_swing_slope),
+        ]
+    }
 }
 
 /// The largest CLF relaxation of each CLF over the run (in the units of its V̇).
