@@ -352,7 +352,9 @@ impl<'s, C: MotorController> Wired<'s, C> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MotorLag {
     time_constant: f64,
-    period: f64,
+    /// τ/h·(1 − e^(−h/τ)): the share of the lag's distance to its command that a whole
+    /// period's mean still has.
+    period_mean: f64,
     /// The torques at `at`, and the command they were following since.
     torque: MotorTorques,
     command: MotorTorques,
@@ -365,7 +367,7 @@ impl MotorLag {
     pub fn new(time_constant: f64, period: f64) -> Self {
         Self {
             time_constant,
-            period,
+            period_mean: time_constant / period * (1.0 - (-period / time_constant).exp()),
             torque: [0.0; MOTORS],
             command: [0.0; MOTORS],
             at: None,
@@ -381,11 +383,9 @@ impl MotorLag {
         }
         self.command = *command;
         self.at = Some(t);
-        let mean =
-            self.time_constant / self.period * (1.0 - (-self.period / self.time_constant).exp());
         let mut held = [0.0; MOTORS];
         for ((h, u), c) in held.iter_mut().zip(&self.torque).zip(command) {
-            *h = c + (u - c) * mean;
+            *h = c + (u - c) * self.period_mean;
         }
         held
     }

@@ -261,17 +261,7 @@ impl Condition {
             Self::Nominal => {}
             Self::ModelError { spread } => {
                 let mut plant = *nominal;
-                let mut factor = || 1.0 + spread * (2.0 * rng.random::<f64>() - 1.0);
-                let factors = [
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                ];
+                let factors: [f64; 8] = scale_factors(spread, rng);
                 plant.foot.mass *= factors[0];
                 plant.foot.inertia *= factors[1];
                 plant.calf.mass *= factors[2];
@@ -296,7 +286,7 @@ impl Condition {
                     seed,
                 };
             }
-            Self::Delay { ticks, .. } => {
+            Self::Delay { ticks, .. } | Self::MisjudgedDelay { ticks, .. } => {
                 perturbation.sensing = Sensing {
                     delay_ticks: ticks,
                     ..Sensing::PERFECT
@@ -328,24 +318,9 @@ impl Condition {
                     seed,
                 });
             }
-            Self::MisjudgedDelay { ticks, .. } => {
-                perturbation.sensing = Sensing {
-                    delay_ticks: ticks,
-                    ..Sensing::PERFECT
-                };
-            }
             Self::Geometry { spread } => {
                 let mut plant = *nominal;
-                let mut factor = || 1.0 + spread * (2.0 * rng.random::<f64>() - 1.0);
-                let factors = [
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                    factor(),
-                ];
+                let factors: [f64; 7] = scale_factors(spread, rng);
                 plant.calf.length *= factors[0];
                 plant.thigh.length *= factors[1];
                 plant.calf.com_from_lower_joint *= factors[2];
@@ -361,6 +336,12 @@ impl Condition {
         }
         (perturbation, draws)
     }
+}
+
+/// `N` factors drawn uniformly from [1 − spread, 1 + spread], in order (the model-error
+/// rows' scalings of the plant's parameters).
+fn scale_factors<const N: usize>(spread: f64, rng: &mut ChaCha8Rng) -> [f64; N] {
+    core::array::from_fn(|_| 1.0 + spread * (2.0 * rng.random::<f64>() - 1.0))
 }
 
 /// What a run drew, kept in its record so any run can be repeated and read.
