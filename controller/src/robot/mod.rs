@@ -7,7 +7,7 @@
 //! leg, the step count, the step latch q⁺ and the stance foot's odometry (this module, with
 //! [`contact`]'s touchdown detection), the [`WalkingController`] on the state so built, and
 //! the safety supervisor and torque limits ([`supervisor`]). The motors ↔ coordinates map is
-//! [`motors`]'s.
+//! [`motors`]'s, every parameter of the loop [`parameters`]'s.
 //!
 //! Does not own the walking controller's mathematics (the QP, the CLFs and CBFs are
 //! [`crate::walking`]'s), the model ([`crate::biped`]), the transport of frames (the
@@ -110,6 +110,7 @@
 pub mod contact;
 pub mod estimator;
 pub mod motors;
+pub mod parameters;
 pub mod sensors;
 pub mod supervisor;
 
@@ -117,6 +118,7 @@ use core::fmt;
 
 use nalgebra::ArrayStorage;
 
+use crate::SetupError;
 use crate::biped::{
     BipedParameters, BipedState, Coordinates, DOF, Impact, JOINTS, Kinematics, StepContext,
     WalkingOutputs, index,
@@ -125,7 +127,6 @@ use crate::walking::tracking::StateTime;
 use crate::walking::{
     Part, SolvedClfs, TickObserver, TickReport, TickStatus, WalkingController, WalkingParameters,
 };
-use crate::{ParameterError, SetupError};
 
 pub use contact::{
     ContactMonitor, FootReading, SensorHealth, SwingFoot, Touchdown, TouchdownParameters,
@@ -133,6 +134,7 @@ pub use contact::{
 };
 pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, ModelGains, RateEstimator};
 pub use motors::{Leg, LegJoint, MOTORS, Motor, MotorTorques, to_joints, to_motors};
+pub use parameters::{RobotParameters, StartRates};
 pub use sensors::{
     ContactSensing, Direction, FootContact, FrameError, FrameField, Imu, RateSource, Reading,
     SensorConfig, SensorFrame,
@@ -141,92 +143,6 @@ pub use supervisor::{
     LimitActivity, Posture, SafetyCause, Supervisor, SupervisorParameters, SupervisorState,
     TorqueLimits,
 };
-
-/// Every parameter of the robot loop (the walking controller's are
-/// [`WalkingParameters`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RobotParameters {
-    /// Control ticks per second, Hz: one [`RobotLoop::tick`] per period.
-    pub rate: f64,
-    /// The sensors.
-    pub sensors: SensorConfig,
-    /// The rate estimator.
-    pub estimator: EstimatorParameters,
-    /// Touchdown detection and the initial stance.
-    pub touchdown: TouchdownParameters,
-    /// The safety supervisor.
-    pub supervisor: SupervisorParameters,
-    /// Saturation and rate limit.
-    pub limits: TorqueLimits,
-    /// What the rate estimate starts from at the first frame.
-    pub start_rates: StartRates,
-}
-
-/// What the rate estimate starts from at the walk's first frame (and after a reset): an
-/// estimator cannot know rates from one frame, and a walking controller told the wrong ones
-/// asks the ground for torques it cannot give within a few ticks.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum StartRates {
-    /// At rest: a robot switched on standing still.
-    AtRest,
-    /// On the gait: the rates that put the hip at v_hip and every output on its desired
-    /// rate at the first frame's posture ([`crate::walking::initial::gait_rates`] at τ = 0),
-    /// for a loop switched on into a robot already walking its gait (every walk of this
-    /// project starts on the gait's cycle).
-    #[default]
-    OnGait,
-}
-
-impl RobotParameters {
-    /// All zero (not valid).
-    const UNSET: Self = Self {
-        rate: 0.0,
-        sensors: SensorConfig::UNSET,
-        estimator: EstimatorParameters::UNSET,
-        touchdown: TouchdownParameters::UNSET,
-        supervisor: SupervisorParameters::UNSET,
-        limits: TorqueLimits::UNSET,
-        start_rates: StartRates::AtRest,
-    };
-
-    /// Checks every value's range; the error names the field.
-    pub fn validate(&self) -> Result<(), ParameterError> {
-        ParameterError::require(
-            "rate",
-            self.rate,
-            self.rate.is_finite() && self.rate >= 1.0 && self.rate <= 1e6,
-            "in [1, 1e6] Hz",
-        )?;
-        self.sensors.validate()?;
-        self.estimator.validate()?;
-        self.touchdown.validate()?;
-        self.supervisor.validate()?;
-        self.limits.validate()
-    }
-}
-
-/// 1 kHz (the controller's rate, SPEC section 5) and each part's defaults: see
-/// [`SensorConfig`], [`EstimatorParameters`], [`TouchdownParameters`],
-/// [`SupervisorParameters`] and [`TorqueLimits`].
-impl Default for RobotParameters {
-    fn default() -> Self {
-        Self::DEFAULT
-    }
-}
-
-impl RobotParameters {
-    /// [`Default::default`] as a constant, for a `static` (the firmware's configuration
-    /// lies in flash, not on the stack at boot).
-    pub const DEFAULT: Self = Self {
-        rate: 1000.0,
-        sensors: SensorConfig::DEFAULT,
-        estimator: EstimatorParameters::DEFAULT,
-        touchdown: TouchdownParameters::DEFAULT,
-        supervisor: SupervisorParameters::DEFAULT,
-        limits: TorqueLimits::DEFAULT,
-        start_rates: StartRates::OnGait,
-    };
-}
 
 /// Why a tick had no frame to act on.
 #[derive(Clone, Copy, Debug, PartialEq)]
