@@ -88,11 +88,31 @@ pub enum FailureKind {
         /// μ used.
         friction: f64,
     },
-    /// After the impact the old stance foot (now the swing foot) moves into the ground: the
-    /// robot would stay in double support, which this model does not have.
+    /// The impact sends the old stance foot (now the trailing foot) into the ground, and
+    /// holding it there too would need the ground to pull it: neither a lift-off nor double
+    /// support is consistent.
     TrailingFootIntoGround {
         /// Vertical velocity of its heel and toe just after the impact, m/s.
         heel_toe_velocity: [f64; 2],
+    },
+    /// In double support, the ground's wrench (or, at the impact, impulse) on the trailing
+    /// foot has its centre of pressure off that foot's sole: it would roll about its heel or
+    /// toe, which this flat-foot model does not have.
+    TrailingFootTipping {
+        /// Centre of pressure ahead of the trailing ankle, m.
+        center_of_pressure: f64,
+        /// Sole extent behind (negative) and ahead of the ankle, m.
+        sole: [f64; 2],
+    },
+    /// In double support, the ground's wrench (or impulse) on the trailing foot lies outside
+    /// the friction cone: the trailing foot would slide.
+    TrailingFootSlipping {
+        /// Horizontal force (or impulse), N (N·s).
+        horizontal: f64,
+        /// Vertical force (or impulse), N (N·s).
+        vertical: f64,
+        /// μ used.
+        friction: f64,
     },
     /// The controller returned NaN or infinite torques.
     NonFiniteTorque,
@@ -116,6 +136,8 @@ impl FailureKind {
             Self::ImpactOffSole { .. } => "impact_off_sole",
             Self::ImpactSlips { .. } => "impact_slips",
             Self::TrailingFootIntoGround { .. } => "trailing_foot_into_ground",
+            Self::TrailingFootTipping { .. } => "trailing_foot_tipping",
+            Self::TrailingFootSlipping { .. } => "trailing_foot_slipping",
             Self::NonFiniteTorque => "non_finite_torque",
             Self::Dynamics(_) => "dynamics",
         }
@@ -187,6 +209,24 @@ impl fmt::Display for FailureKind {
                 f,
                 "after the impact the trailing foot moves into the ground: heel {:+.4} m/s, toe {:+.4} m/s",
                 heel_toe_velocity[0], heel_toe_velocity[1]
+            ),
+            Self::TrailingFootTipping {
+                center_of_pressure,
+                sole,
+            } => write!(
+                f,
+                "trailing foot tipping in double support: centre of pressure {center_of_pressure:+.4} m outside the sole [{:+.4}, {:+.4}] m",
+                sole[0], sole[1]
+            ),
+            Self::TrailingFootSlipping {
+                horizontal,
+                vertical,
+                friction,
+            } => write!(
+                f,
+                "trailing foot slipping in double support: |F^x| = {:.4} > μ F^z = {:.4} (μ = {friction})",
+                horizontal.abs(),
+                friction * vertical
             ),
             Self::NonFiniteTorque => write!(f, "controller returned non-finite torques"),
             Self::Dynamics(e) => write!(f, "dynamics: {e}"),

@@ -19,18 +19,18 @@
 
 use std::cell::Cell;
 
+use super::control_loop::{Advance, ControlClock, Plant, Stopped, run_fixed_rate};
+use super::double_support::TrailingHold;
+use super::failure::{Failure, FailureKind, Outcome};
+use super::world::{Ground, Push};
+
+mod contact;
 use controller::ParameterError;
 use controller::biped::{
-    BipedModel, BipedState, ConstrainedDynamics, ContactWrench, Coordinates, Domain,
-    DomainViolation, DynamicsError, Kinematics, StepContext, TorqueController, Torques, index,
-    relabel_torques,
+    BipedModel, BipedState, ContactWrench, Coordinates, Domain, DomainViolation, DynamicsError,
+    Kinematics, StepContext, TorqueController, Torques, index, relabel_torques,
 };
 use controller::integrate::rk4_step;
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-
-use super::control_loop::{Advance, ControlClock, Plant, Stopped, run_fixed_rate};
-use super::failure::{Failure, FailureKind, Outcome};
 
 /// Relative slack of the contact checks for round-off: a controller that puts the wrench
 /// exactly on the friction cone or the centre of pressure exactly on the sole's edge (as a
@@ -70,85 +70,6 @@ pub struct SimulationSettings {
     pub push: Option<Push>,
     /// The ground's steps or roughness, if any (otherwise it is flat at z = 0).
     pub ground: Option<Ground>,
-}
-
-/// A horizontal force on the torso's centre of mass, held over whole control ticks.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Push {
-    /// When it starts, s (it acts from the first tick at or after this).
-    pub start: f64,
-    /// How long it lasts, s.
-    pub duration: f64,
-    /// The force, N (positive forward); the impulse is force × duration.
-    pub force: f64,
-}
-
-impl Push {
-    /// The force during the tick that starts at `t` (ticks of length `h`).
-    fn force_at(&self, t: f64, h: f64) -> Option<f64> {
-        // Half a tick of slack so that the window is whole ticks despite round-off in t.
-        (t >= self.start - 0.5 * h && t < self.start + self.duration - 0.5 * h)
-            .then_some(self.force)
-    }
-}
-
-/// The ground under the walk where it is not flat at z = 0: tiles, one a landing, that the
-/// controller does not know of. In the sagittal plane the feet overlap, so each foot has its
-/// own lane: the swing foot is over the tile it lifted from while behind the middle of the
-/// stance sole and over the tile it lands on once ahead of it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Ground {
-    /// A step up or down: `height` from the landing that ends step `step` on (0: the first
-    /// step), and there for the rest of the walk.
-    Step {
-        /// The step whose landing is the first on the new height.
-        step: u32,
-        /// The new height, m.
-        height: f64,
-    },
-    /// Rough ground: from the landing that ends step `from_step` on, every landing on its own
-    /// height, uniform in ±`amplitude` about z = 0 and independent tile to tile (drawn from
-    /// `seed`), so that one landing may be 2 · `amplitude` above or below the last.
-    Uneven {
-        /// The step whose landing is the first on a drawn height.
-        from_step: u32,
-        /// Half the range of the heights, m.
-        amplitude: f64,
-        /// Seed of the heights.
-        seed: u64,
-    },
-}
-
-impl Ground {
-    /// Height of tile `j`: tile 0 is where the walk starts, tile j + 1 is where step j lands.
-    #[must_use]
-    pub fn tile(&self, j: i64) -> f64 {
-        match *self {
-            Self::Step { step, height } => {
-                if j > i64::from(step) {
-                    height
-                } else {
-                    0.0
-                }
-            }
-            Self::Uneven {
-                from_step,
-                amplitude,
-                seed,
-            } => {
-                if j > i64::from(from_step) {
-                    // Its own generator for each tile, so a tile's height does not depend on
-                    // which tiles were asked for before it.
-                    let tile_seed =
-                        seed.wrapping_add((j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-                    let u: f64 = ChaCha8Rng::seed_from_u64(tile_seed).random();
-                    amplitude * (2.0 * u - 1.0)
-                } else {
-                    0.0
-                }
-            }
-        }
-    }
 }
 
 impl SimulationSettings {
@@ -224,8 +145,11 @@ pub struct Sample {
     pub state: BipedState,
     /// Torques applied from t to the next tick.
     pub torques: Torques,
-    /// Contact wrench at t with those torques.
+    /// The ground's wrench on the stance foot at t with those torques.
     pub wrench: ContactWrench,
+    /// The ground's wrench on the trailing foot at t, while it is still on the ground after
+    /// a landing (double support).
+    pub trailing_wrench: Option<ContactWrench>,
     /// Kinetic plus potential energy, J.
     pub energy: f64,
 }
@@ -248,8 +172,34 @@ pub struct ImpactEvent {
     /// Kinetic energy before and after, J.
     pub kinetic_energy: [f64; 2],
     /// Vertical velocity of the trailing foot's heel and toe just after the impact, m/s
-    /// (non-negative: it leaves the ground).
+    /// (non-negative: it leaves the ground; zero when it stays on it).
     pub trailing_foot_velocity: [f64; 2],
+    /// The ground's impulse on the trailing foot (x, z, moment), N·s, when the impact
+    /// would have driven it into the ground and so left both feet down.
+    pub trailing_impulse: Option<[f64; 3]>,
+    /// When the trailing foot left the ground, s: the impact's time, or the end of the
+    /// double support that followed; `None` if the run ended with it still down.
+    pub lift_off: Option<f64>,
+}
+
+impl ImpactEvent {
+    /// How long both feet were on the ground after this landing, s (0 if the trailing foot
+    /// left at the impact).
+    #[must_use]
+    pub fn double_support_time(&self) -> Option<f64> {
+        self.lift_off.map(|t| t - self.t)
+    }
+}
+
+/// Which feet the ground holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Support {
+    /// The stance foot only.
+    Single,
+    /// The stance foot and the trailing foot, from a landing that would drive the trailing
+    /// foot into the ground until its normal force falls to zero, flat and then, once its
+    /// centre of pressure reaches the toe, rolling on it ([`crate::double_support`]).
+    Double(TrailingHold),
 }
 
 /// Everything a run produced.
@@ -308,36 +258,57 @@ enum ContactLimit {
     Slips,
 }
 
-/// The constrained dynamics a check evaluated at `state` with `torques` and `push` held.
+/// The contact in a state with the torques held: which feet the ground holds (a trailing
+/// foot still down but no longer pressed is lifting off, so single support), the
+/// accelerations, and the ground's wrench on each foot it holds.
+#[derive(Clone, Copy, Debug)]
+struct Contact {
+    support: Support,
+    acceleration: Coordinates,
+    stance: ContactWrench,
+    trailing: Option<ContactWrench>,
+}
+
+/// The dynamics a check evaluated at `state` with `torques` and `push` held, in `support`.
 /// A sub-step's end check and a tick's start check evaluate exactly the rate that the next
-/// RK4 step starts from (same state, torques and push), so that step takes it as its first
-/// stage instead of evaluating it again: checking every sub-step costs no extra dynamics.
+/// RK4 step starts from (same state, torques, push and support), so that step takes it as
+/// its first stage instead of evaluating it again: checking every sub-step costs no extra
+/// dynamics.
 #[derive(Clone, Copy)]
 struct Evaluated {
     state: BipedState,
     torques: Torques,
     push: Option<f64>,
+    support: Support,
     acceleration: Coordinates,
 }
 
 impl Evaluated {
     /// The acceleration, if it was evaluated at exactly these inputs.
-    fn at(&self, x: &BipedState, u: &Torques, push: Option<f64>) -> Option<Coordinates> {
-        (self.state == *x && self.torques == *u && self.push == push).then_some(self.acceleration)
+    fn at(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        push: Option<f64>,
+        support: Support,
+    ) -> Option<Coordinates> {
+        (self.state == *x && self.torques == *u && self.push == push && self.support == support)
+            .then_some(self.acceleration)
     }
 }
 
-/// The biped in single support as a [`Plant`]: it integrates, finds the guard, applies
-/// the impact, checks the contact and the posture after every sub-step (with the held
-/// torques and the push that acted over it) and the contact at the guard, and keeps the
-/// step context.
+/// The walking biped as a [`Plant`]: it integrates, finds the guard, applies the impact,
+/// holds the trailing foot while the ground presses it and finds its lift-off, checks the
+/// contact and the posture after every sub-step (with the held torques and the push that
+/// acted over it) and the contact at the guard, and keeps the step context.
 ///
 /// The guard h_R = 0, ḣ_R < 0 is armed once the swing sole has risen the scuffing tolerance
 /// above the ground in the current step: a foot that has just lifted off sits at h_R = 0 to
 /// round-off, and a dip of 1e-12 m there is not a touchdown (a real one, deeper than the
 /// tolerance, is scuffing).
-struct SingleSupport<'a> {
+struct Walker<'a> {
     simulator: &'a HybridSimulator,
+    support: Support,
     guard_armed: bool,
     context: StepContext,
     impacts: Vec<ImpactEvent>,
@@ -346,29 +317,125 @@ struct SingleSupport<'a> {
     evaluated: Cell<Option<Evaluated>>,
 }
 
-impl SingleSupport<'_> {
+impl Walker<'_> {
     /// Keeps a check's dynamics at `x` with `u` and `push` for the next step from `x`.
-    fn keep(&self, x: &BipedState, u: &Torques, push: Option<f64>, dynamics: &ConstrainedDynamics) {
+    fn keep(&self, x: &BipedState, u: &Torques, push: Option<f64>, contact: &Contact) {
         self.evaluated.set(Some(Evaluated {
             state: *x,
             torques: *u,
             push,
-            acceleration: dynamics.acceleration,
+            support: contact.support,
+            acceleration: contact.acceleration,
         }));
     }
 
-    /// The kept acceleration at `x` with `u` and `push`, if the last check evaluated it.
-    fn known(&self, x: &BipedState, u: &Torques, push: Option<f64>) -> Option<Coordinates> {
-        self.evaluated.get().and_then(|e| e.at(x, u, push))
+    /// The kept acceleration at `x` with `u` and `push` in `support`, if the last check
+    /// evaluated it.
+    fn known(
+        &self,
+        x: &BipedState,
+        u: &Torques,
+        push: Option<f64>,
+        support: Support,
+    ) -> Option<Coordinates> {
+        self.evaluated.get().and_then(|e| e.at(x, u, push, support))
+    }
+
+    /// The trailing foot is held as `support` says from `t` on: on its toe, or (single
+    /// support) it has left the ground.
+    fn change_support(&mut self, support: Support, t: f64) {
+        self.support = support;
+        if support == Support::Single
+            && let Some(landing) = self.impacts.last_mut()
+        {
+            landing.lift_off = Some(t);
+        }
+    }
+
+    /// Integrates double support from `t` for up to `h`: to the end, or to the next change
+    /// of the trailing foot's contact ([`HybridSimulator::trailing_event`]: it rolls onto
+    /// its toe, or its normal force falls to the round-off floor and it lifts off), located
+    /// in time like the guard. Returns the time integrated.
+    fn advance_both_feet(
+        &mut self,
+        t: f64,
+        state: &mut BipedState,
+        u: &Torques,
+        h: f64,
+    ) -> Result<f64, Halt> {
+        let simulator = self.simulator;
+        let push = simulator.push_at(t, h);
+        let now = simulator
+            .contact(state, u, push, self.support)
+            .map_err(|e| Halt::failed(t, e))?;
+        if now.support != self.support {
+            self.change_support(now.support, t);
+            return Ok(0.0);
+        }
+        let Support::Double(hold) = self.support else {
+            return Ok(0.0);
+        };
+        let event = |x: &BipedState| simulator.trailing_event(x, u, push, hold);
+        let f0 = event(state).map_err(|e| Halt::failed(t, e))?;
+        let known = self.known(state, u, push, self.support);
+        let support = self.support;
+        let step = |s: f64| simulator.rk4(state, u, s, push, known, support);
+        let next = step(h).map_err(|e| Halt::failed(t, e))?;
+        let f1 = event(&next).map_err(|e| Halt::failed(t, e))?;
+        if f1 > 0.0 || f0 <= 0.0 {
+            *state = next;
+            self.end_time = t + h;
+            let contact = simulator
+                .check(state, u, push, self.context.step, support)
+                .map_err(|kind| Halt::failed(t + h, kind))?;
+            self.keep(state, u, push, &contact);
+            return Ok(h);
+        }
+        let (s, at) =
+            locate_crossing(h, [f0, f1], next, step, event).map_err(|e| Halt::failed(t, e))?;
+        *state = at;
+        let after = simulator
+            .contact(state, u, push, support)
+            .map_err(|e| Halt::failed(t + s, e))?;
+        self.change_support(after.support, t + s);
+        Ok(s)
     }
 }
 
-impl Plant for SingleSupport<'_> {
+impl Plant for Walker<'_> {
     type State = BipedState;
     type Input = Torques;
     type Stop = Halt;
 
     fn advance(
+        &mut self,
+        t: f64,
+        state: &mut BipedState,
+        u: &mut Torques,
+        h: f64,
+    ) -> Result<Advance, Halt> {
+        let mut elapsed = 0.0;
+        while self.support != Support::Single {
+            if elapsed >= h {
+                return Ok(Advance::full(h));
+            }
+            elapsed += self.advance_both_feet(t + elapsed, state, u, h - elapsed)?;
+        }
+        if elapsed >= h {
+            return Ok(Advance::full(h));
+        }
+        let rest = self.advance_single(t + elapsed, state, u, h - elapsed)?;
+        Ok(Advance {
+            elapsed: elapsed + rest.elapsed,
+            resample: rest.resample,
+        })
+    }
+}
+
+impl Walker<'_> {
+    /// Integrates single support from `t` for `h`, to the end or to the guard (where the
+    /// impact is applied and, if the settings say so, the controller sampled again).
+    fn advance_single(
         &mut self,
         t: f64,
         state: &mut BipedState,
@@ -382,10 +449,9 @@ impl Plant for SingleSupport<'_> {
         while elapsed < h {
             let remaining = h - elapsed;
             let now = t + elapsed;
-            let known = self.known(state, u, push);
-            let next = simulator
-                .rk4(state, u, remaining, push, known)
-                .map_err(|e| Halt::failed(now, e))?;
+            let known = self.known(state, u, push, Support::Single);
+            let step = |s: f64| simulator.rk4(state, u, s, push, known, Support::Single);
+            let next = step(remaining).map_err(|e| Halt::failed(now, e))?;
             let (g0, g1) = (
                 simulator.guard(state, &ground),
                 simulator.guard(&next, &ground),
@@ -394,22 +460,24 @@ impl Plant for SingleSupport<'_> {
                 self.guard_armed = true;
             }
             if self.guard_armed && g0 >= 0.0 && g1 < 0.0 {
-                let (s, at_guard) = simulator
-                    .locate_guard(remaining, [g0, g1], next, &ground, |s| {
-                        simulator.rk4(state, u, s, push, known)
-                    })
-                    .map_err(|e| Halt::failed(now, e))?;
+                let (s, at_guard) = locate_crossing(remaining, [g0, g1], next, step, |x| {
+                    Ok(simulator.guard(x, &ground))
+                })
+                .map_err(|e| Halt::failed(now, e))?;
                 elapsed += s;
                 let t_impact = t + elapsed;
                 let at_impact = |kind| Halt::failed(t_impact, kind);
                 // The stance foot carries the held torques up to the touchdown.
                 simulator
-                    .check_contact(&at_guard, u, push)
+                    .check_contact(&at_guard, u, push, Support::Single)
                     .map_err(at_impact)?;
                 let event = simulator
                     .impact(&at_guard, t_impact, &self.context)
                     .map_err(at_impact)?;
                 *state = event.after;
+                if event.trailing_impulse.is_some() {
+                    self.support = Support::Double(TrailingHold::Flat);
+                }
                 // The motors keep their torques through the impact until the next tick; the
                 // relabelling moves each to the other leg's index.
                 *u = relabel_torques(u);
@@ -420,32 +488,72 @@ impl Plant for SingleSupport<'_> {
                     start_configuration: state.q,
                 };
                 self.impacts.push(event);
+                self.end_time = t_impact;
                 if simulator.settings.max_steps == Some(self.context.step as usize) {
-                    self.end_time = t_impact;
                     return Err(Halt::StepLimit);
                 }
-                if simulator.settings.resample_at_impact {
-                    self.end_time = t_impact;
-                    simulator
-                        .check_posture(state, self.context.step)
-                        .map_err(at_impact)?;
-                    return Ok(Advance {
-                        elapsed,
-                        resample: true,
-                    });
-                }
+                simulator
+                    .check_posture(state, self.context.step)
+                    .map_err(at_impact)?;
+                // The rest of the sub-step is the next phase's (double support, if the
+                // trailing foot stays down), after the controller is sampled again if the
+                // settings say so.
+                return Ok(Advance {
+                    elapsed,
+                    resample: simulator.settings.resample_at_impact,
+                });
             } else {
                 *state = next;
                 elapsed = h;
             }
         }
         self.end_time = t + h;
-        let dynamics = simulator
-            .check(state, u, push, self.context.step)
+        let contact = simulator
+            .check(state, u, push, self.context.step, Support::Single)
             .map_err(|kind| Halt::failed(t + h, kind))?;
-        self.keep(state, u, push, &dynamics);
+        self.keep(state, u, push, &contact);
         Ok(Advance::full(h))
     }
+}
+
+/// The sub-step length s in (0, h] at which `value` crosses zero from above, by Illinois
+/// (modified regula falsi) on s ↦ `value`(`step`(s)), and the state there: the guard h_R,
+/// and the trailing foot's normal force at its lift-off. `step`(s) is the RK4 step of
+/// length s from the sub-step's start, `end` = `step`(h) with values [f0, f1] at its two
+/// ends (f0 ≥ 0 > f1).
+fn locate_crossing(
+    h: f64,
+    [f0, f1]: [f64; 2],
+    end: BipedState,
+    step: impl Fn(f64) -> Result<BipedState, DynamicsError>,
+    value: impl Fn(&BipedState) -> Result<f64, DynamicsError>,
+) -> Result<(f64, BipedState), DynamicsError> {
+    let (mut a, mut fa, mut b, mut fb) = (0.0, f0, h, f1);
+    let mut side = 0;
+    let mut state_b = end;
+    while b - a > 1e-12 {
+        let s = (a * fb - b * fa) / (fb - fa);
+        let s = if s > a && s < b { s } else { 0.5 * (a + b) };
+        let trial = step(s)?;
+        let fs = value(&trial)?;
+        if fs == 0.0 {
+            return Ok((s, trial));
+        }
+        if fs < 0.0 {
+            (b, fb, state_b) = (s, fs, trial);
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, fa) = (s, fs);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok((b, state_b))
 }
 
 impl HybridSimulator {
@@ -467,18 +575,19 @@ impl HybridSimulator {
         &self.settings
     }
 
-    /// The ground's wrench on the stance foot in state `x` with torques `u` held and the push
-    /// acting at `t`: what a load sensor under the stance foot bears.
-    pub fn wrench(
+    /// The ground's wrench on the stance foot and, in double support while the ground still
+    /// presses it, on the trailing foot, in state `x` with torques `u` held and the push
+    /// acting at `t`: what load sensors under the feet bear.
+    pub fn wrenches(
         &self,
         x: &BipedState,
         u: &Torques,
         t: f64,
-    ) -> Result<ContactWrench, DynamicsError> {
+        support: Support,
+    ) -> Result<(ContactWrench, Option<ContactWrench>), DynamicsError> {
         let push = self.push_at(t, self.settings.clock.period());
-        Ok(self
-            .dynamics(&Kinematics::new(&x.q, &x.qd), u, push)?
-            .wrench)
+        let contact = self.contact(x, u, push, support)?;
+        Ok((contact.stance, contact.trailing))
     }
 
     /// The push's force during the tick starting at `t`, if one acts then.
@@ -523,8 +632,8 @@ impl HybridSimulator {
         self.swing_height(x) - ground.ahead
     }
 
-    /// One RK4 step of length `h` from `x` with `u` and `push` held; `known`, if given, is
-    /// the acceleration at `x` (a check's), taken as the first stage.
+    /// One RK4 step of length `h` from `x` with `u` and `push` held, in `support`; `known`,
+    /// if given, is the acceleration at `x` (a check's), taken as the first stage.
     fn rk4(
         &self,
         x: &BipedState,
@@ -532,15 +641,17 @@ impl HybridSimulator {
         h: f64,
         push: Option<f64>,
         known: Option<Coordinates>,
+        support: Support,
     ) -> Result<BipedState, DynamicsError> {
         let mut known = known;
         let mut next = rk4_step(x, h, |s| {
-            let acceleration = match known.take() {
-                Some(acceleration) if s == x => acceleration,
-                _ => {
+            let acceleration = match (known.take(), support) {
+                (Some(acceleration), _) if s == x => acceleration,
+                (_, Support::Single) => {
                     self.dynamics(&Kinematics::new(&s.q, &s.qd), u, push)?
                         .acceleration
                 }
+                (_, Support::Double(hold)) => self.both_feet(s, u, push, hold)?.acceleration,
             };
             Ok(BipedState {
                 q: s.qd,
@@ -557,127 +668,6 @@ impl HybridSimulator {
 
     fn swing_height(&self, x: &BipedState) -> f64 {
         self.model.swing_height(&Kinematics::at_rest(&x.q)).value
-    }
-
-    /// The sub-step length s in (0, h] at which h_R crosses zero, by Illinois (modified
-    /// regula falsi) on s ↦ h_R(`step`(s)), and the state there. `step`(s) is the RK4 step of
-    /// length s from the sub-step's start, `end` = `step`(h) with guard values [g0, g1] at
-    /// its two ends.
-    fn locate_guard(
-        &self,
-        h: f64,
-        [g0, g1]: [f64; 2],
-        end: BipedState,
-        ground: &SwingGround,
-        step: impl Fn(f64) -> Result<BipedState, DynamicsError>,
-    ) -> Result<(f64, BipedState), DynamicsError> {
-        let (mut a, mut fa, mut b, mut fb) = (0.0, g0, h, g1);
-        let mut side = 0;
-        let mut state_b = end;
-        while b - a > 1e-12 {
-            let s = (a * fb - b * fa) / (fb - fa);
-            let s = if s > a && s < b { s } else { 0.5 * (a + b) };
-            let trial = step(s)?;
-            let fs = self.guard(&trial, ground);
-            if fs == 0.0 {
-                return Ok((s, trial));
-            }
-            if fs < 0.0 {
-                (b, fb, state_b) = (s, fs, trial);
-                if side == -1 {
-                    fa *= 0.5;
-                }
-                side = -1;
-            } else {
-                (a, fa) = (s, fs);
-                if side == 1 {
-                    fb *= 0.5;
-                }
-                side = 1;
-            }
-        }
-        Ok((b, state_b))
-    }
-
-    /// Checks the physical validity of the state `x` with torques `u` (and the push acting)
-    /// during `step`: the contact ([`Self::check_contact`]), then the posture. Called at
-    /// every tick's start with the new torques and at every sub-step's end with the held
-    /// ones; returns the dynamics.
-    fn check(
-        &self,
-        x: &BipedState,
-        u: &Torques,
-        push: Option<f64>,
-        step: u32,
-    ) -> Result<ConstrainedDynamics, FailureKind> {
-        let dynamics = self.check_contact(x, u, push)?;
-        self.check_posture(x, step)?;
-        Ok(dynamics)
-    }
-
-    /// The stance foot's contact limits in state `x` with torques `u` and the push acting: a
-    /// normal force above round-off of the weight, the centre of pressure on the sole and
-    /// the force inside the friction cone ([`Self::contact_limits`]). The one contact check
-    /// of single support, at ticks, sub-step ends and the guard; returns the dynamics.
-    fn check_contact(
-        &self,
-        x: &BipedState,
-        u: &Torques,
-        push: Option<f64>,
-    ) -> Result<ConstrainedDynamics, FailureKind> {
-        let p = self.model.parameters();
-        let dynamics = self.dynamics(&Kinematics::new(&x.q, &x.qd), u, push)?;
-        let w = dynamics.wrench;
-        // A normal force at round-off of the weight is contact lost, not a centre of
-        // pressure: the ratio (F^my − a F^fx)/F^fz of two round-off values means nothing.
-        let weight = p.total_mass() * p.gravity;
-        self.contact_limits(&w, ROUND_OFF * weight)
-            .map_err(|limit| match limit {
-                ContactLimit::Pulls => FailureKind::PullingContact {
-                    vertical: w.vertical,
-                },
-                ContactLimit::OffSole(center_of_pressure) => FailureKind::Tipping {
-                    center_of_pressure,
-                    sole: self.sole(),
-                },
-                ContactLimit::Slips => FailureKind::Slipping {
-                    horizontal: w.horizontal,
-                    vertical: w.vertical,
-                    friction: self.settings.friction,
-                },
-            })?;
-        Ok(dynamics)
-    }
-
-    /// The sole's extent behind (negative) and ahead of the ankle, m.
-    fn sole(&self) -> [f64; 2] {
-        let foot = self.model.parameters().foot;
-        [-foot.heel, foot.toe]
-    }
-
-    /// The limits of a flat foot's contact, for a force and an impulse alike (both act at
-    /// the ankle as (x, z, moment)): the normal component above `floor`, the centre of
-    /// pressure ([`ContactWrench::center_of_pressure`]) on the sole, the tangential
-    /// component inside the friction cone, in that order; ties within [`ROUND_OFF`].
-    fn contact_limits(&self, reaction: &ContactWrench, floor: f64) -> Result<(), ContactLimit> {
-        let foot = self.model.parameters().foot;
-        if reaction.vertical <= floor {
-            return Err(ContactLimit::Pulls);
-        }
-        let sole = self.sole();
-        let slack = ROUND_OFF * (foot.heel + foot.toe);
-        if let Some(cop) = reaction
-            .center_of_pressure(foot.ankle_height)
-            .filter(|cop| *cop < sole[0] - slack || *cop > sole[1] + slack)
-        {
-            return Err(ContactLimit::OffSole(cop));
-        }
-        if reaction.horizontal.abs()
-            > self.settings.friction * reaction.vertical * (1.0 + ROUND_OFF)
-        {
-            return Err(ContactLimit::Slips);
-        }
-        Ok(())
     }
 
     fn check_posture(&self, x: &BipedState, step: u32) -> Result<(), FailureKind> {
@@ -729,22 +719,24 @@ impl HybridSimulator {
 
     /// Runs `controller` from `initial` (whose stance foot must be flat on the ground).
     pub fn run<C: TorqueController>(&self, controller: &mut C, initial: BipedState) -> Trajectory {
-        self.run_controlled(initial, |t, x, context, _| {
+        self.run_controlled(initial, |t, x, context, _, _| {
             controller.torques(t, x, context)
         })
     }
 
-    /// Runs the plant with `torques(t, state, step, impacts)` sampled at every tick (and at
-    /// each impact when the settings resample there); `impacts` are the impacts since the
-    /// last call, which a sensor model turns into the landing foot's load.
+    /// Runs the plant with `torques(t, state, step, support, impacts)` sampled at every tick
+    /// (and at each impact when the settings resample there); `support` is which feet the
+    /// ground holds, `impacts` the impacts since the last call, which a sensor model turns
+    /// into the feet's loads.
     pub fn run_controlled(
         &self,
         initial: BipedState,
-        mut torques: impl FnMut(f64, &BipedState, &StepContext, &[ImpactEvent]) -> Torques,
+        mut torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
         let mut seen_impacts = 0;
-        let mut plant = SingleSupport {
+        let mut plant = Walker {
             simulator: self,
+            support: Support::Single,
             guard_armed: false,
             context: StepContext::first(&initial.q),
             impacts: Vec::new(),
@@ -767,16 +759,15 @@ impl HybridSimulator {
             |plant, tick, t, x| {
                 let new_impacts = plant.impacts.get(seen_impacts..).unwrap_or_default();
                 seen_impacts = plant.impacts.len();
-                let u = torques(t, x, &plant.context, new_impacts);
+                let u = torques(t, x, &plant.context, plant.support, new_impacts);
                 if !u.iter().all(|v| v.is_finite()) {
                     return Err(Halt::failed(t, FailureKind::NonFiniteTorque));
                 }
                 let push = self.push_at(t, self.settings.clock.period());
-                let dynamics = self
-                    .check(x, &u, push, plant.context.step)
+                let contact = self
+                    .check(x, &u, push, plant.context.step, plant.support)
                     .map_err(|kind| Halt::failed(t, kind))?;
-                plant.keep(x, &u, push, &dynamics);
-                let wrench = dynamics.wrench;
+                plant.keep(x, &u, push, &contact);
                 if tick % self.settings.record_every == 0 {
                     let k = Kinematics::new(&x.q, &x.qd);
                     samples.push(Sample {
@@ -784,7 +775,8 @@ impl HybridSimulator {
                         step: plant.context.step as usize,
                         state: *x,
                         torques: u,
-                        wrench,
+                        wrench: contact.stance,
+                        trailing_wrench: contact.trailing,
                         energy: self.model.kinetic_energy(&k) + self.model.potential_energy(&k),
                     });
                 }
@@ -816,126 +808,7 @@ impl HybridSimulator {
             end_time,
         }
     }
-
-    /// What the simulator does at the guard: the plastic impact of the swing foot in state
-    /// `x` at time `t`, its checks (the swing foot ahead of the stance foot; the impulse
-    /// (Λx, Λz, Λφ) on the landing foot at its ankle with a positive normal component, its
-    /// centre of pressure (Λφ − a Λx)/Λz on the new stance sole and inside the friction cone;
-    /// the trailing foot leaving the ground) and the relabelling.
-    pub fn impact(
-        &self,
-        x: &BipedState,
-        t: f64,
-        context: &StepContext,
-    ) -> Result<ImpactEvent, FailureKind> {
-        let k = Kinematics::new(&x.q, &x.qd);
-        let ahead = self.model.swing_foot_ahead(&k);
-        let height = self.model.swing_height(&k);
-        if ahead.value <= 0.0 {
-            let skeleton = self.model.skeleton(&k);
-            return Err(FailureKind::Scuffing {
-                heel_height: skeleton.swing_foot.heel.y,
-                toe_height: skeleton.swing_foot.toe.y,
-                swing_foot_ahead: ahead.value,
-            });
-        }
-        let impact = self.model.impact(&k)?;
-        let impulse = ContactWrench::from_constraint_order(&impact.impulse);
-        self.contact_limits(&impulse, 0.0)
-            .map_err(|limit| match limit {
-                ContactLimit::Pulls => FailureKind::ImpactPulls {
-                    vertical_impulse: impulse.vertical,
-                },
-                ContactLimit::OffSole(center_of_pressure) => FailureKind::ImpactOffSole {
-                    center_of_pressure,
-                    sole: self.sole(),
-                },
-                ContactLimit::Slips => FailureKind::ImpactSlips {
-                    horizontal_impulse: impulse.horizontal,
-                    vertical_impulse: impulse.vertical,
-                    friction: self.settings.friction,
-                },
-            })?;
-        let mut after = BipedState {
-            q: impact.q,
-            qd: impact.qd,
-        };
-        // The new stance foot is at rest by construction (to rounding); hold it exactly.
-        for i in [index::PX, index::PZ, index::SF] {
-            after.qd[i] = 0.0;
-        }
-        // The old stance foot is the new swing foot, on the ground: it must leave it.
-        let after_kinematics = Kinematics::new(&after.q, &after.qd);
-        let trailing = self
-            .model
-            .swing_heel_toe(&after_kinematics)
-            .map(|point| point.velocity(&after.qd).y);
-        if trailing
-            .iter()
-            .any(|v| *v < -self.settings.lift_off_tolerance)
-        {
-            return Err(FailureKind::TrailingFootIntoGround {
-                heel_toe_velocity: trailing,
-            });
-        }
-        Ok(ImpactEvent {
-            t,
-            step: context.step as usize,
-            before: *x,
-            after,
-            impulse: [impact.impulse.x, impact.impulse.y, impact.impulse.z],
-            height_rate: height.rate(&x.qd),
-            kinetic_energy: [
-                self.model.kinetic_energy(&k),
-                self.model
-                    .kinetic_energy(&Kinematics::new(&x.q, &impact.velocity_after)),
-            ],
-            trailing_foot_velocity: trailing,
-        })
-    }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn uneven_ground_is_flat_until_its_step_then_drawn_within_its_amplitude() {
-        let ground = Ground::Uneven {
-            from_step: 2,
-            amplitude: 0.01,
-            seed: 7,
-        };
-        for j in -3..=2 {
-            assert_eq!(ground.tile(j), 0.0);
-        }
-        let tiles: Vec<f64> = (3..2003).map(|j| ground.tile(j)).collect();
-        assert!(tiles.iter().all(|h| h.abs() <= 0.01));
-        let mean = tiles.iter().sum::<f64>() / tiles.len() as f64;
-        assert!(mean.abs() < 5e-4, "mean {mean}");
-        let (lo, hi) = tiles
-            .iter()
-            .fold((0.0_f64, 0.0_f64), |(lo, hi), &h| (lo.min(h), hi.max(h)));
-        assert!(lo < -0.0099 && hi > 0.0099, "range {lo}..{hi}");
-        // A tile is its own draw: asked again, or after others, the same height.
-        assert_eq!(ground.tile(10), tiles[7]);
-        let other = Ground::Uneven {
-            from_step: 2,
-            amplitude: 0.01,
-            seed: 8,
-        };
-        assert_ne!(other.tile(10), ground.tile(10));
-    }
-
-    #[test]
-    fn a_ground_step_is_the_new_height_from_its_landing_on() {
-        let ground = Ground::Step {
-            step: 4,
-            height: -0.02,
-        };
-        // Step 4 lands on tile 5.
-        assert_eq!(ground.tile(4), 0.0);
-        assert_eq!(ground.tile(5), -0.02);
-        assert_eq!(ground.tile(60), -0.02);
-    }
-}
+mod tests;

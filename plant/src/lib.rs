@@ -8,15 +8,17 @@
 //! and retests without them.
 
 pub mod control_loop;
+pub mod double_support;
 pub mod failure;
 pub mod hybrid;
 pub mod robot;
 pub mod sensing;
+pub mod world;
 
 pub use control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
+pub use double_support::TrailingHold;
 pub use failure::{Failure, FailureKind, Knee, Outcome};
-pub use hybrid::{
-    Ground, HybridSimulator, ImpactEvent, Push, Sample, SimulationSettings, Trajectory,
-};
+pub use hybrid::{HybridSimulator, ImpactEvent, Sample, SimulationSettings, Support, Trajectory};
 pub use robot::{FootFault, ImuModel, MotorController, MotorLag, SensorModel, Wired};
 pub use sensing::{Sensed, Sensing};
+pub use world::{Ground, Push};

@@ -30,7 +30,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
-use crate::hybrid::{HybridSimulator, ImpactEvent, Trajectory};
+use crate::hybrid::{HybridSimulator, ImpactEvent, Support, Trajectory};
 
 /// A motor controller: one sensor frame in, six motor torques out, once per tick. What a
 /// robot's firmware is to its hardware.
@@ -210,8 +210,8 @@ impl<'s, C: MotorController> Wired<'s, C> {
     /// plant's record and the wiring (with the controller's records).
     pub fn run(mut self, initial: BipedState) -> (Trajectory, Self) {
         let simulator = self.simulator;
-        let trajectory = simulator.run_controlled(initial, |t, x, step, impacts| {
-            self.sample(t, x, step, impacts)
+        let trajectory = simulator.run_controlled(initial, |t, x, step, support, impacts| {
+            self.sample(t, x, step, support, impacts)
         });
         (trajectory, self)
     }
@@ -222,9 +222,10 @@ impl<'s, C: MotorController> Wired<'s, C> {
         t: f64,
         state: &BipedState,
         step: &StepContext,
+        support: Support,
         impacts: &[ImpactEvent],
     ) -> Torques {
-        let frame = self.read(t, state, step.step, impacts);
+        let frame = self.read(t, state, step.step, support, impacts);
         let commanded = self.controller.motor_torques(t, &frame);
         self.last_frame = Some(frame);
         self.delivered = if self.sensors.delay_ticks == 0 {
@@ -245,9 +246,16 @@ impl<'s, C: MotorController> Wired<'s, C> {
         Torques::from(to_joints(&self.applied, self.stance(step.step)))
     }
 
-    /// What the hardware reads at `t` in state `x` during step `step`, with the motors
-    /// applying what they apply now and `impacts` inside the sample period.
-    fn read(&mut self, t: f64, x: &BipedState, step: u32, impacts: &[ImpactEvent]) -> SensorFrame {
+    /// What the hardware reads at `t` in state `x` during step `step` in `support`, with the
+    /// motors applying what they apply now and `impacts` inside the sample period.
+    fn read(
+        &mut self,
+        t: f64,
+        x: &BipedState,
+        step: u32,
+        support: Support,
+        impacts: &[ImpactEvent],
+    ) -> SensorFrame {
         let stance = self.stance(step);
         let joints = |v: &controller::biped::Coordinates| -> [f64; JOINTS] {
             Joint::ALL.map(|j| v[j.coordinate()])
@@ -264,33 +272,44 @@ impl<'s, C: MotorController> Wired<'s, C> {
             let sigma = self.sensors.rate_noise;
             rates.map(|r| r + self.gaussian(sigma))
         });
-        // The ground bears the stance foot under the torques the motors apply now; the swing
-        // foot is in the air (this plant's contact is the stance foot's alone).
+        // The ground bears the stance foot, and a trailing foot still down after a landing,
+        // under the torques the motors apply now; a swing foot in the air bears nothing.
         let foot = self.simulator.model().parameters().foot;
+        let loads = |w: &ContactWrench| heel_toe_loads(w, foot.heel, foot.toe, foot.ankle_height);
         let torques = Torques::from(to_joints(&self.applied, stance));
-        let mut stance_loads = self.simulator.wrench(x, &torques, t).map_or([0.0; 2], |w| {
-            heel_toe_loads(&w, foot.heel, foot.toe, foot.ankle_height)
-        });
+        let (mut stance_loads, mut swing_loads) = self
+            .simulator
+            .wrenches(x, &torques, t, support)
+            .map_or(([0.0; 2], [0.0; 2]), |(on_stance, on_trailing)| {
+                (
+                    loads(&on_stance),
+                    on_trailing.as_ref().map_or([0.0; 2], loads),
+                )
+            });
         // An impact in this sample's period: the landing foot, the stance foot now, bore its
-        // impulse too, averaged over the period.
+        // impulse too, averaged over the period, and so did a trailing foot the impact held.
         let period = self.simulator.settings().clock.period();
+        let averaged = |[x_impulse, z_impulse, moment]: [f64; 3]| ContactWrench {
+            horizontal: x_impulse / period,
+            vertical: z_impulse / period,
+            moment: moment / period,
+        };
         for impact in impacts {
-            let [x_impulse, z_impulse, moment] = impact.impulse;
-            let averaged = ContactWrench {
-                horizontal: x_impulse / period,
-                vertical: z_impulse / period,
-                moment: moment / period,
-            };
-            let [heel, toe] = heel_toe_loads(&averaged, foot.heel, foot.toe, foot.ankle_height);
+            let [heel, toe] = loads(&averaged(impact.impulse));
             stance_loads[0] += heel;
             stance_loads[1] += toe;
+            if let Some(trailing) = impact.trailing_impulse {
+                let [heel, toe] = loads(&averaged(trailing));
+                swing_loads[0] += heel;
+                swing_loads[1] += toe;
+            }
         }
         let mut contact = [FootContact::default(); 2];
         for (leg, reading) in Leg::ALL.into_iter().zip(contact.iter_mut()) {
             let [heel, toe] = if leg == stance {
                 stance_loads
             } else {
-                [0.0; 2]
+                swing_loads
             };
             *reading = self.sensed_contact(leg, heel, toe);
         }

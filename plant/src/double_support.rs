@@ -1,0 +1,413 @@
+//! Both feet flat on the ground: the dynamics with the stance foot and the trailing foot
+//! held, and the plastic impact that leaves both feet down.
+//!
+//! Owns the two-foot mechanics only; when the robot is in double support, when it leaves it
+//! and what is checked there are the hybrid simulator's ([`super::hybrid`]).
+//!
+//! # Why the plant needs it
+//!
+//! After a touchdown the old stance foot is still on the ground. If the impact would drive
+//! it into the ground, or if the torques in force just after the impact (the last tick's,
+//! when the motors lag or the link delays) press it down, the ground holds it: the robot
+//! stands on both feet until that foot's normal force falls to zero, and then it lifts off.
+//! A single-support model has to call that a failure; a robot does not fall from it.
+//!
+//! # Equations
+//!
+//! With the stance foot as the base (J_s = [I₃ 0], J̇_s = 0) and the trailing foot's pose
+//! (x, z, φ) held (J_w, J̇_w q̇ = b_w, [`BipedModel::swing_foot`]),
+//!
+//! D q̈ + H = B u + J_sᵀ F_s + J_wᵀ F_w,   J_s q̈ = 0,   J_w q̈ + b_w = 0.
+//!
+//! On the joint rows, with J_w = [J_w1 J_w2] split at the joints, θ̈ = D₂₂⁻¹(u − H₂ + J_w2ᵀF_w)
+//! and J_w2 θ̈ = −b_w give F_w from the 3×3 system (J_w2 D₂₂⁻¹ J_w2ᵀ) F_w =
+//! −b_w − J_w2 D₂₂⁻¹(u − H₂); the base rows then give F_s = D₁₂ θ̈ + H₁ − J_w1ᵀ F_w. The
+//! impact is the same with impulses: q̇⁺ = q̇⁻ + D⁻¹Jᵀ Λ with J = [J_sw; J_s] (the landing
+//! foot and the old stance foot) and J q̇⁺ = 0.
+
+use controller::biped::{
+    BipedModel, ContactWrench, Coordinates, DOF, DynamicsError, EquationsOfMotion, JOINTS,
+    Kinematics, Torques, index, relabel_joints,
+};
+use controller::nalgebra::{Cholesky, Const, SMatrix, SVector, Vector2, Vector3};
+
+/// How the ground holds the trailing foot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrailingHold {
+    /// Flat: its pose (x, z, φ) held, three constraints.
+    Flat,
+    /// On its toe: the toe point held, the foot free to roll about it (push-off), two
+    /// constraints.
+    Toe,
+}
+
+/// The accelerations and the two ground wrenches with both feet held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BothFeetDynamics {
+    /// q̈, zero on the stance foot's rows.
+    pub acceleration: Coordinates,
+    /// The ground's wrench on the stance foot (at its ankle).
+    pub stance: ContactWrench,
+    /// The ground's wrench on the trailing foot, at its ankle as on the stance foot (on its
+    /// toe: the toe's force, its moment about the ankle, so its centre of pressure is the
+    /// toe).
+    pub trailing: ContactWrench,
+}
+
+/// The trailing foot's constraint rows: Jacobian and J̇q̇.
+struct Held<const M: usize> {
+    jacobian: SMatrix<f64, M, DOF>,
+    bias: SVector<f64, M>,
+}
+
+/// The flat trailing foot's pose rows.
+fn flat(model: &BipedModel, k: &Kinematics) -> Held<3> {
+    let foot = model.swing_foot(k);
+    Held {
+        jacobian: foot.jacobian,
+        bias: foot.bias,
+    }
+}
+
+/// The trailing toe's point rows, and the toe's offset from the ankle.
+fn toe(model: &BipedModel, k: &Kinematics) -> (Held<2>, Vector2<f64>) {
+    let [_, toe] = model.swing_heel_toe(k);
+    let ankle = model.swing_foot(k).pose;
+    let offset = toe.position - Vector2::new(ankle.x, ankle.y);
+    (
+        Held {
+            jacobian: toe.jacobian,
+            bias: toe.bias,
+        },
+        offset,
+    )
+}
+
+/// The ankle wrench of a force `f` at `offset` from the ankle: the force, and its moment
+/// about the ankle (counter-clockwise), which is the foot angle's generalised force.
+fn at_ankle(f: &Vector2<f64>, offset: &Vector2<f64>) -> ContactWrench {
+    ContactWrench {
+        horizontal: f.x,
+        vertical: f.y,
+        moment: offset.x * f.y - offset.y * f.x,
+    }
+}
+
+/// The dynamics of `model` at `k` with `torques` and the generalised force `external` (a
+/// push), the stance foot held and the trailing foot ([`BipedModel::swing_foot`]) held as
+/// `hold` says.
+pub fn both_feet_dynamics(
+    model: &BipedModel,
+    k: &Kinematics,
+    torques: &Torques,
+    external: Option<&Coordinates>,
+    hold: TrailingHold,
+) -> Result<BothFeetDynamics, DynamicsError> {
+    if !k.is_finite() || !torques.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::NonFinite);
+    }
+    let EquationsOfMotion {
+        mass_matrix: d,
+        bias_forces: mut h,
+    } = model.equations_of_motion(k);
+    if let Some(external) = external {
+        if !external.iter().all(|v| v.is_finite()) {
+            return Err(DynamicsError::NonFinite);
+        }
+        h -= external;
+    }
+    Ok(match hold {
+        TrailingHold::Flat => {
+            let (acceleration, stance, trailing) = held_dynamics(&d, &h, torques, &flat(model, k))?;
+            BothFeetDynamics {
+                acceleration,
+                stance,
+                trailing: ContactWrench::from_constraint_order(&trailing),
+            }
+        }
+        TrailingHold::Toe => {
+            let (rows, offset) = toe(model, k);
+            let (acceleration, stance, force) = held_dynamics(&d, &h, torques, &rows)?;
+            BothFeetDynamics {
+                acceleration,
+                stance,
+                trailing: at_ankle(&force, &offset),
+            }
+        }
+    })
+}
+
+/// D q̈ + H = B u + J_sᵀF_s + J_wᵀF_w with J_s q̈ = 0 and J_w q̈ + b_w = 0, on the joint rows
+/// (the module's equations): q̈, F_s and F_w.
+fn held_dynamics<const M: usize>(
+    d: &SMatrix<f64, DOF, DOF>,
+    h: &Coordinates,
+    torques: &Torques,
+    held: &Held<M>,
+) -> Result<(Coordinates, ContactWrench, SVector<f64, M>), DynamicsError> {
+    let j_base = held.jacobian.fixed_columns::<3>(0);
+    let j_joints = held.jacobian.fixed_columns::<JOINTS>(index::JOINT_START);
+    let d22 = d.fixed_view::<JOINTS, JOINTS>(index::JOINT_START, index::JOINT_START);
+    let h2 = h.fixed_rows::<JOINTS>(index::JOINT_START);
+    let d22 = Cholesky::<f64, Const<JOINTS>>::new(d22.into_owned())
+        .ok_or(DynamicsError::SingularInertia)?;
+    let free = d22.solve(&(torques - h2));
+    let response = d22.solve(&j_joints.transpose());
+    let schur = Cholesky::new(j_joints * response).ok_or(DynamicsError::SingularInertia)?;
+    let trailing = schur.solve(&(-held.bias - j_joints * free));
+    let joint_acceleration = free + response * trailing;
+    let d12 = d.fixed_view::<3, JOINTS>(0, index::JOINT_START);
+    let stance = d12 * joint_acceleration + h.fixed_rows::<3>(0) - j_base.transpose() * trailing;
+    let mut acceleration = Coordinates::zeros();
+    acceleration
+        .fixed_rows_mut::<JOINTS>(index::JOINT_START)
+        .copy_from(&joint_acceleration);
+    Ok((
+        acceleration,
+        ContactWrench::from_constraint_order(&stance),
+        trailing,
+    ))
+}
+
+/// The plastic impact q̇⁺ = q̇⁻ + D⁻¹JᵀΛ, J q̇⁺ = 0 of the constraints `j` at `k`: q̇⁺ and Λ.
+fn plastic<const M: usize>(
+    model: &BipedModel,
+    k: &Kinematics,
+    j: &SMatrix<f64, M, DOF>,
+) -> Result<(Coordinates, SVector<f64, M>), DynamicsError> {
+    if !k.is_finite() {
+        return Err(DynamicsError::NonFinite);
+    }
+    let d = Cholesky::new(model.mass_matrix(k)).ok_or(DynamicsError::SingularInertia)?;
+    let d_inv_jt = d.solve(&j.transpose());
+    let schur = Cholesky::new(j * d_inv_jt).ok_or(DynamicsError::SingularInertia)?;
+    let impulse = schur.solve(&(-(j * k.qd())));
+    Ok((k.qd() + d_inv_jt * impulse, impulse))
+}
+
+/// A plastic impact of the swing foot that keeps the stance foot on the ground too.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BothFeetImpact {
+    /// Velocity just after, old labelling (both feet at rest).
+    pub velocity_after: Coordinates,
+    /// The ground's impulse on the landing (swing) foot, (Λx, Λz, Λφ) at its ankle.
+    pub landing: Vector3<f64>,
+    /// The ground's impulse on the old stance foot, the trailing foot after relabelling.
+    pub trailing: Vector3<f64>,
+    /// Configuration relabelled: the landing foot is the new stance foot.
+    pub q: Coordinates,
+    /// Velocity relabelled (zero on both feet).
+    pub qd: Coordinates,
+}
+
+/// The impact at `k` with both feet held after it, and the relabelling of
+/// `docs/conventions.md` (as [`BipedModel::impact`]).
+pub fn both_feet_impact(
+    model: &BipedModel,
+    k: &Kinematics,
+) -> Result<BothFeetImpact, DynamicsError> {
+    let foot = model.swing_foot(k);
+    let mut j = SMatrix::<f64, 6, DOF>::zeros();
+    j.fixed_rows_mut::<3>(0).copy_from(&foot.jacobian);
+    for (row, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
+        j[(3 + row, coordinate)] = 1.0;
+    }
+    let (velocity_after, impulse) = plastic(model, k, &j)?;
+    let mut q = relabel_joints(k.q());
+    q[index::PX] = foot.pose.x;
+    q[index::PZ] = foot.pose.y;
+    q[index::SF] = foot.pose.z;
+    let mut qd = relabel_joints(&velocity_after);
+    for i in [index::PX, index::PZ, index::SF] {
+        qd[i] = 0.0;
+    }
+    Ok(BothFeetImpact {
+        velocity_after,
+        landing: Vector3::new(impulse[0], impulse[1], impulse[2]),
+        trailing: Vector3::new(impulse[3], impulse[4], impulse[5]),
+        q,
+        qd,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use controller::biped::{BipedParameters, thesis_initial_configuration};
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+
+    fn model() -> BipedModel {
+        BipedModel::new(BipedParameters::default()).unwrap()
+    }
+
+    /// A configuration near the thesis's start, both soles near the ground, and a random
+    /// velocity with the stance foot at rest.
+    fn random_state(rng: &mut ChaCha8Rng) -> (Coordinates, Coordinates) {
+        let model = model();
+        let mut q = thesis_initial_configuration(model.parameters().foot.ankle_height);
+        for i in index::JOINT_START..DOF {
+            q[i] += 0.1 * (rng.random::<f64>() - 0.5);
+        }
+        let mut qd = Coordinates::zeros();
+        for i in index::JOINT_START..DOF {
+            qd[i] = 2.0 * (rng.random::<f64>() - 0.5);
+        }
+        (q, qd)
+    }
+
+    /// The two-foot solution is the single-support dynamics with the trailing foot's wrench
+    /// applied as an external force J_wᵀF_w, and it keeps that foot's acceleration at zero.
+    #[test]
+    fn both_feet_dynamics_is_single_support_with_the_trailing_wrench_applied() {
+        let model = model();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..20 {
+            let (q, qd) = random_state(&mut rng);
+            let k = Kinematics::new(&q, &qd);
+            let u = Torques::from_fn(|_, _| 20.0 * (rng.random::<f64>() - 0.5));
+            let both = both_feet_dynamics(&model, &k, &u, None, TrailingHold::Flat).unwrap();
+            let foot = model.swing_foot(&k);
+            let wrench = both.trailing;
+            let applied = foot.jacobian.transpose()
+                * Vector3::new(wrench.horizontal, wrench.vertical, wrench.moment);
+            let single = model
+                .constrained_dynamics_pushed(&k, &u, Some(&applied))
+                .unwrap();
+            let scale = 1.0 + single.acceleration.amax();
+            assert!((single.acceleration - both.acceleration).amax() < 1e-10 * scale);
+            assert!((single.wrench.vertical - both.stance.vertical).abs() < 1e-9);
+            assert!((single.wrench.horizontal - both.stance.horizontal).abs() < 1e-9);
+            assert!((single.wrench.moment - both.stance.moment).abs() < 1e-9);
+            let foot_acceleration = foot.jacobian * both.acceleration + foot.bias;
+            assert!(foot_acceleration.amax() < 1e-9, "{foot_acceleration}");
+        }
+    }
+
+    /// The contact forces do no work: with the motors off, integrating the two-foot
+    /// dynamics conserves the energy.
+    #[test]
+    fn both_feet_dynamics_conserve_the_unactuated_energy() {
+        let model = model();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let (q, _) = random_state(&mut rng);
+        // A velocity the trailing foot's constraint allows: project a random one.
+        let k = Kinematics::at_rest(&q);
+        let foot = model.swing_foot(&k);
+        let j = foot
+            .jacobian
+            .fixed_columns::<JOINTS>(index::JOINT_START)
+            .into_owned();
+        let raw = Torques::from_fn(|_, _| rng.random::<f64>() - 0.5);
+        let jjt = Cholesky::new(j * j.transpose()).unwrap();
+        let allowed = raw - j.transpose() * jjt.solve(&(j * raw));
+        let mut x = controller::biped::BipedState {
+            q,
+            qd: Coordinates::zeros(),
+        };
+        x.qd.fixed_rows_mut::<JOINTS>(index::JOINT_START)
+            .copy_from(&allowed);
+        let energy = |x: &controller::biped::BipedState| {
+            let k = Kinematics::new(&x.q, &x.qd);
+            model.kinetic_energy(&k) + model.potential_energy(&k)
+        };
+        let start = energy(&x);
+        for _ in 0..2000 {
+            x = controller::integrate::rk4_step(&x, 1e-4, |s| {
+                let k = Kinematics::new(&s.q, &s.qd);
+                Ok::<_, DynamicsError>(controller::biped::BipedState {
+                    q: s.qd,
+                    qd: both_feet_dynamics(
+                        &model,
+                        &k,
+                        &Torques::zeros(),
+                        None,
+                        TrailingHold::Flat,
+                    )?
+                    .acceleration,
+                })
+            })
+            .unwrap();
+        }
+        assert!((energy(&x) - start).abs() < 1e-8, "{} {start}", energy(&x));
+        let drift = model.swing_foot(&Kinematics::at_rest(&x.q)).pose - foot.pose;
+        assert!(drift.amax() < 1e-8, "{drift}");
+    }
+
+    /// After the two-foot impact both feet are at rest, the impulses are the momentum
+    /// change, and kinetic energy is lost, not gained.
+    #[test]
+    fn both_feet_impact_stops_both_feet_and_loses_energy() {
+        let model = model();
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        for _ in 0..20 {
+            let (q, qd) = random_state(&mut rng);
+            let k = Kinematics::new(&q, &qd);
+            let impact = both_feet_impact(&model, &k).unwrap();
+            let after = Kinematics::new(&q, &impact.velocity_after);
+            let foot = model.swing_foot(&after);
+            assert!((foot.jacobian * impact.velocity_after).amax() < 1e-12);
+            for i in [index::PX, index::PZ, index::SF] {
+                assert!(impact.velocity_after[i].abs() < 1e-12);
+            }
+            let mut applied = foot.jacobian.transpose() * impact.landing;
+            for (row, i) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
+                applied[i] += impact.trailing[row];
+            }
+            let momentum = model.mass_matrix(&k) * (impact.velocity_after - qd);
+            assert!((momentum - applied).amax() < 1e-10);
+            assert!(model.kinetic_energy(&after) <= model.kinetic_energy(&k) + 1e-12);
+            // Relabelled: the landing foot is the base, the old stance foot is where the
+            // swing foot now is.
+            let relabelled = model.swing_foot(&Kinematics::at_rest(&impact.q)).pose;
+            assert!(
+                (relabelled - Vector3::new(q[index::PX], q[index::PZ], q[index::SF])).amax()
+                    < 1e-12
+            );
+        }
+    }
+
+    /// On its toe: the single-support dynamics with the toe's force applied there, the toe
+    /// not accelerating, and the wrench's centre of pressure at the toe.
+    #[test]
+    fn toe_dynamics_is_single_support_with_the_toe_force_applied() {
+        let model = model();
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for _ in 0..20 {
+            let (q, qd) = random_state(&mut rng);
+            let k = Kinematics::new(&q, &qd);
+            let u = Torques::from_fn(|_, _| 20.0 * (rng.random::<f64>() - 0.5));
+            let both = both_feet_dynamics(&model, &k, &u, None, TrailingHold::Toe).unwrap();
+            let [_, toe] = model.swing_heel_toe(&k);
+            let force = Vector2::new(both.trailing.horizontal, both.trailing.vertical);
+            let applied = toe.jacobian.transpose() * force;
+            let single = model
+                .constrained_dynamics_pushed(&k, &u, Some(&applied))
+                .unwrap();
+            let scale = 1.0 + single.acceleration.amax();
+            assert!((single.acceleration - both.acceleration).amax() < 1e-10 * scale);
+            assert!((single.wrench.vertical - both.stance.vertical).abs() < 1e-9);
+            assert!((single.wrench.moment - both.stance.moment).abs() < 1e-9);
+            let toe_acceleration = toe.jacobian * both.acceleration + toe.bias;
+            assert!(toe_acceleration.amax() < 1e-9, "{toe_acceleration}");
+            // The moment is the toe force's about the ankle: the foot angle's generalised
+            // force, as the flat foot's Jacobian maps it.
+            let foot = model.swing_foot(&k);
+            let generalised = foot.jacobian.transpose()
+                * Vector3::new(
+                    both.trailing.horizontal,
+                    both.trailing.vertical,
+                    both.trailing.moment,
+                );
+            assert!((generalised - applied).amax() < 1e-9);
+            if both.trailing.vertical.abs() > 1e-6 && foot.pose.z.abs() < 1e-3 {
+                let foot_size = model.parameters().foot;
+                let cop = both.trailing.center_of_pressure(foot_size.ankle_height);
+                if let Some(cop) = cop {
+                    assert!((cop - foot_size.toe).abs() < 1e-3, "{cop}");
+                }
+            }
+        }
+    }
+}
