@@ -31,11 +31,15 @@ use controller::biped::{
 };
 use controller::nalgebra::{Cholesky, Const, SMatrix, SVector, Vector2, Vector3};
 
-/// How the ground holds the trailing foot.
+/// How the ground holds the foot that is not the stance foot (the swing foot of the
+/// coordinates): a trailing foot still down after a landing, or a landing foot that struck
+/// on one corner.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TrailingHold {
+pub enum FootHold {
     /// Flat: its pose (x, z, φ) held, three constraints.
     Flat,
+    /// On its heel: the heel point held, the foot free to turn about it, two constraints.
+    Heel,
     /// On its toe: the toe point held, the foot free to roll about it (push-off), two
     /// constraints.
     Toe,
@@ -69,15 +73,17 @@ fn flat(model: &BipedModel, k: &Kinematics) -> Held<3> {
     }
 }
 
-/// The trailing toe's point rows, and the toe's offset from the ankle.
-fn toe(model: &BipedModel, k: &Kinematics) -> (Held<2>, Vector2<f64>) {
-    let [_, toe] = model.swing_heel_toe(k);
+/// The point rows of the swing foot's heel (`toe` false) or toe, and the point's offset
+/// from the ankle.
+fn corner(model: &BipedModel, k: &Kinematics, toe: bool) -> (Held<2>, Vector2<f64>) {
+    let [heel_point, toe_point] = model.swing_heel_toe(k);
+    let point = if toe { toe_point } else { heel_point };
     let ankle = model.swing_foot(k).pose;
-    let offset = toe.position - Vector2::new(ankle.x, ankle.y);
+    let offset = point.position - Vector2::new(ankle.x, ankle.y);
     (
         Held {
-            jacobian: toe.jacobian,
-            bias: toe.bias,
+            jacobian: point.jacobian,
+            bias: point.bias,
         },
         offset,
     )
@@ -101,7 +107,7 @@ pub fn both_feet_dynamics(
     k: &Kinematics,
     torques: &Torques,
     external: Option<&Coordinates>,
-    hold: TrailingHold,
+    hold: FootHold,
 ) -> Result<BothFeetDynamics, DynamicsError> {
     if !k.is_finite() || !torques.iter().all(|v| v.is_finite()) {
         return Err(DynamicsError::NonFinite);
@@ -117,7 +123,7 @@ pub fn both_feet_dynamics(
         h -= external;
     }
     Ok(match hold {
-        TrailingHold::Flat => {
+        FootHold::Flat => {
             let (acceleration, stance, trailing) = held_dynamics(&d, &h, torques, &flat(model, k))?;
             BothFeetDynamics {
                 acceleration,
@@ -125,8 +131,8 @@ pub fn both_feet_dynamics(
                 trailing: ContactWrench::from_constraint_order(&trailing),
             }
         }
-        TrailingHold::Toe => {
-            let (rows, offset) = toe(model, k);
+        FootHold::Heel | FootHold::Toe => {
+            let (rows, offset) = corner(model, k, hold == FootHold::Toe);
             let (acceleration, stance, force) = held_dynamics(&d, &h, torques, &rows)?;
             BothFeetDynamics {
                 acceleration,
@@ -192,7 +198,8 @@ pub struct BothFeetImpact {
     pub velocity_after: Coordinates,
     /// The ground's impulse on the landing (swing) foot, (Λx, Λz, Λφ) at its ankle.
     pub landing: Vector3<f64>,
-    /// The ground's impulse on the old stance foot, the trailing foot after relabelling.
+    /// The ground's impulse on the old stance foot, the trailing foot after relabelling, at
+    /// its ankle (on a corner: the corner's impulse and its moment about the ankle).
     pub trailing: Vector3<f64>,
     /// Configuration relabelled: the landing foot is the new stance foot.
     pub q: Coordinates,
@@ -200,19 +207,51 @@ pub struct BothFeetImpact {
     pub qd: Coordinates,
 }
 
-/// The impact at `k` with both feet held after it, and the relabelling of
-/// `docs/conventions.md` (as [`BipedModel::impact`]).
+/// The impact at `k` with both feet held after it, the old stance foot as `hold` says
+/// (flat, or on its heel or toe), and the relabelling of `docs/conventions.md` (as
+/// [`BipedModel::impact`]).
 pub fn both_feet_impact(
     model: &BipedModel,
     k: &Kinematics,
+    hold: FootHold,
 ) -> Result<BothFeetImpact, DynamicsError> {
     let foot = model.swing_foot(k);
-    let mut j = SMatrix::<f64, 6, DOF>::zeros();
-    j.fixed_rows_mut::<3>(0).copy_from(&foot.jacobian);
-    for (row, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
-        j[(3 + row, coordinate)] = 1.0;
-    }
-    let (velocity_after, impulse) = plastic(model, k, &j)?;
+    let (velocity_after, landing, trailing) = if hold == FootHold::Flat {
+        let mut j = SMatrix::<f64, 6, DOF>::zeros();
+        j.fixed_rows_mut::<3>(0).copy_from(&foot.jacobian);
+        for (row, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
+            j[(3 + row, coordinate)] = 1.0;
+        }
+        let (velocity_after, impulse) = plastic(model, k, &j)?;
+        (
+            velocity_after,
+            Vector3::new(impulse[0], impulse[1], impulse[2]),
+            Vector3::new(impulse[3], impulse[4], impulse[5]),
+        )
+    } else {
+        // The old stance foot's corner: the base's ankle plus r, turned with the base's angle
+        // (∂(R v)/∂φ = (−r_z, r_x)).
+        let skeleton = model.skeleton(k);
+        let corner = if hold == FootHold::Toe {
+            skeleton.stance_foot.toe
+        } else {
+            skeleton.stance_foot.heel
+        };
+        let r = Vector2::new(corner.x - k.q()[index::PX], corner.y - k.q()[index::PZ]);
+        let mut j = SMatrix::<f64, 5, DOF>::zeros();
+        j.fixed_rows_mut::<3>(0).copy_from(&foot.jacobian);
+        j[(3, index::PX)] = 1.0;
+        j[(3, index::SF)] = -r.y;
+        j[(4, index::PZ)] = 1.0;
+        j[(4, index::SF)] = r.x;
+        let (velocity_after, impulse) = plastic(model, k, &j)?;
+        let on_corner = at_ankle(&Vector2::new(impulse[3], impulse[4]), &r);
+        (
+            velocity_after,
+            Vector3::new(impulse[0], impulse[1], impulse[2]),
+            on_corner.constraint_order(),
+        )
+    };
     let mut q = relabel_joints(k.q());
     q[index::PX] = foot.pose.x;
     q[index::PZ] = foot.pose.y;
@@ -223,11 +262,30 @@ pub fn both_feet_impact(
     }
     Ok(BothFeetImpact {
         velocity_after,
-        landing: Vector3::new(impulse[0], impulse[1], impulse[2]),
-        trailing: Vector3::new(impulse[3], impulse[4], impulse[5]),
+        landing,
+        trailing,
         q,
         qd,
     })
+}
+
+/// The swing foot striking the ground on its heel (`toe` false) or toe in `k`, the stance
+/// foot held: the velocity after (that corner and the stance foot at rest, the foot free to
+/// turn about the corner) and the corner's impulse as an ankle wrench.
+pub fn corner_strike(
+    model: &BipedModel,
+    k: &Kinematics,
+    toe: bool,
+) -> Result<(Coordinates, ContactWrench), DynamicsError> {
+    let (rows, offset) = corner(model, k, toe);
+    let mut j = SMatrix::<f64, 5, DOF>::zeros();
+    for (row, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
+        j[(row, coordinate)] = 1.0;
+    }
+    j.fixed_rows_mut::<2>(3).copy_from(&rows.jacobian);
+    let (velocity_after, impulse) = plastic(model, k, &j)?;
+    let on_corner = Vector2::new(impulse[3], impulse[4]);
+    Ok((velocity_after, at_ankle(&on_corner, &offset)))
 }
 
 #[cfg(test)]
@@ -267,7 +325,7 @@ mod tests {
             let (q, qd) = random_state(&mut rng);
             let k = Kinematics::new(&q, &qd);
             let u = Torques::from_fn(|_, _| 20.0 * (rng.random::<f64>() - 0.5));
-            let both = both_feet_dynamics(&model, &k, &u, None, TrailingHold::Flat).unwrap();
+            let both = both_feet_dynamics(&model, &k, &u, None, FootHold::Flat).unwrap();
             let foot = model.swing_foot(&k);
             let wrench = both.trailing;
             let applied = foot.jacobian.transpose()
@@ -318,14 +376,8 @@ mod tests {
                 let k = Kinematics::new(&s.q, &s.qd);
                 Ok::<_, DynamicsError>(controller::biped::BipedState {
                     q: s.qd,
-                    qd: both_feet_dynamics(
-                        &model,
-                        &k,
-                        &Torques::zeros(),
-                        None,
-                        TrailingHold::Flat,
-                    )?
-                    .acceleration,
+                    qd: both_feet_dynamics(&model, &k, &Torques::zeros(), None, FootHold::Flat)?
+                        .acceleration,
                 })
             })
             .unwrap();
@@ -344,7 +396,7 @@ mod tests {
         for _ in 0..20 {
             let (q, qd) = random_state(&mut rng);
             let k = Kinematics::new(&q, &qd);
-            let impact = both_feet_impact(&model, &k).unwrap();
+            let impact = both_feet_impact(&model, &k, FootHold::Flat).unwrap();
             let after = Kinematics::new(&q, &impact.velocity_after);
             let foot = model.swing_foot(&after);
             assert!((foot.jacobian * impact.velocity_after).amax() < 1e-12);
@@ -371,15 +423,21 @@ mod tests {
     /// On its toe: the single-support dynamics with the toe's force applied there, the toe
     /// not accelerating, and the wrench's centre of pressure at the toe.
     #[test]
-    fn toe_dynamics_is_single_support_with_the_toe_force_applied() {
+    fn corner_dynamics_is_single_support_with_the_corner_force_applied() {
         let model = model();
         let mut rng = ChaCha8Rng::seed_from_u64(4);
-        for _ in 0..20 {
+        for n in 0..40 {
             let (q, qd) = random_state(&mut rng);
             let k = Kinematics::new(&q, &qd);
             let u = Torques::from_fn(|_, _| 20.0 * (rng.random::<f64>() - 0.5));
-            let both = both_feet_dynamics(&model, &k, &u, None, TrailingHold::Toe).unwrap();
-            let [_, toe] = model.swing_heel_toe(&k);
+            let hold = if n % 2 == 0 {
+                FootHold::Toe
+            } else {
+                FootHold::Heel
+            };
+            let both = both_feet_dynamics(&model, &k, &u, None, hold).unwrap();
+            let [heel, toe] = model.swing_heel_toe(&k);
+            let toe = if hold == FootHold::Toe { toe } else { heel };
             let force = Vector2::new(both.trailing.horizontal, both.trailing.vertical);
             let applied = toe.jacobian.transpose() * force;
             let single = model
@@ -404,10 +462,43 @@ mod tests {
             if both.trailing.vertical.abs() > 1e-6 && foot.pose.z.abs() < 1e-3 {
                 let foot_size = model.parameters().foot;
                 let cop = both.trailing.center_of_pressure(foot_size.ankle_height);
+                let corner = if hold == FootHold::Toe {
+                    foot_size.toe
+                } else {
+                    -foot_size.heel
+                };
                 if let Some(cop) = cop {
-                    assert!((cop - foot_size.toe).abs() < 1e-3, "{cop}");
+                    assert!((cop - corner).abs() < 1e-3, "{cop}");
                 }
             }
+        }
+    }
+
+    /// A corner strike stops that corner and keeps the stance foot still; its impulse is the
+    /// joints' momentum change; energy is lost.
+    #[test]
+    fn a_corner_strike_stops_the_corner() {
+        let model = model();
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for n in 0..40 {
+            let (q, qd) = random_state(&mut rng);
+            let k = Kinematics::new(&q, &qd);
+            let toe = n % 2 == 0;
+            let (after, impulse) = corner_strike(&model, &k, toe).unwrap();
+            let [heel_point, toe_point] = model.swing_heel_toe(&Kinematics::new(&q, &after));
+            let point = if toe { toe_point } else { heel_point };
+            assert!(point.velocity(&after).amax() < 1e-12);
+            for i in [index::PX, index::PZ, index::SF] {
+                assert!(after[i].abs() < 1e-12);
+            }
+            let foot = model.swing_foot(&k);
+            let generalised = foot.jacobian.transpose()
+                * Vector3::new(impulse.horizontal, impulse.vertical, impulse.moment);
+            let momentum = model.mass_matrix(&k) * (after - qd);
+            let joints = |v: &Coordinates| v.fixed_rows::<JOINTS>(index::JOINT_START).into_owned();
+            assert!((joints(&momentum) - joints(&generalised)).amax() < 1e-10);
+            let after_energy = model.kinetic_energy(&Kinematics::new(&q, &after));
+            assert!(after_energy <= model.kinetic_energy(&k) + 1e-12);
         }
     }
 }

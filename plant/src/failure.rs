@@ -114,6 +114,16 @@ pub enum FailureKind {
         /// μ used.
         friction: f64,
     },
+    /// A landing foot turning about the corner it struck would need more than friction from
+    /// that corner: it would slide.
+    LandingCornerSlipping {
+        /// Horizontal force, N.
+        horizontal: f64,
+        /// Vertical force, N.
+        vertical: f64,
+        /// μ used.
+        friction: f64,
+    },
     /// The controller returned NaN or infinite torques.
     NonFiniteTorque,
     /// The dynamics could not be evaluated.
@@ -138,6 +148,7 @@ impl FailureKind {
             Self::TrailingFootIntoGround { .. } => "trailing_foot_into_ground",
             Self::TrailingFootTipping { .. } => "trailing_foot_tipping",
             Self::TrailingFootSlipping { .. } => "trailing_foot_slipping",
+            Self::LandingCornerSlipping { .. } => "landing_corner_slipping",
             Self::NonFiniteTorque => "non_finite_torque",
             Self::Dynamics(_) => "dynamics",
         }
@@ -225,6 +236,16 @@ impl fmt::Display for FailureKind {
             } => write!(
                 f,
                 "trailing foot slipping in double support: |F^x| = {:.4} > μ F^z = {:.4} (μ = {friction})",
+                horizontal.abs(),
+                friction * vertical
+            ),
+            Self::LandingCornerSlipping {
+                horizontal,
+                vertical,
+                friction,
+            } => write!(
+                f,
+                "landing foot slipping on the corner it struck: |F^x| = {:.4} N > μ F^z = {:.4} N (μ = {friction})",
                 horizontal.abs(),
                 friction * vertical
             ),

@@ -20,7 +20,7 @@
 use std::cell::Cell;
 
 use super::control_loop::{Advance, ControlClock, Plant, Stopped, run_fixed_rate};
-use super::double_support::TrailingHold;
+use super::double_support::FootHold;
 use super::failure::{Failure, FailureKind, Outcome};
 use super::world::{Ground, Push};
 
@@ -174,12 +174,32 @@ pub struct ImpactEvent {
     /// Vertical velocity of the trailing foot's heel and toe just after the impact, m/s
     /// (non-negative: it leaves the ground; zero when it stays on it).
     pub trailing_foot_velocity: [f64; 2],
-    /// The ground's impulse on the trailing foot (x, z, moment), N·s, when the impact
-    /// would have driven it into the ground and so left both feet down.
+    /// The ground's impulse on the trailing foot (x, z, moment, at its ankle), N·s, when the
+    /// impact left it on the ground: driven into it (held flat), or left at rest on a corner
+    /// ([`Self::trailing_hold`]).
     pub trailing_impulse: Option<[f64; 3]>,
+    /// How the ground holds the trailing foot after the impact, if it does.
+    pub trailing_hold: Option<FootHold>,
     /// When the trailing foot left the ground, s: the impact's time, or the end of the
     /// double support that followed; `None` if the run ended with it still down.
     pub lift_off: Option<f64>,
+    /// The corner strike the landing began with, if the swing foot came down pitched (then
+    /// `t` is when it turned flat).
+    pub strike: Option<CornerStrike>,
+}
+
+/// A landing foot striking the ground on one corner, the foot pitched: the corner stops and
+/// the foot turns about it until it is flat, which is the landing's impact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CornerStrike {
+    /// When, s.
+    pub t: f64,
+    /// The toe (otherwise the heel).
+    pub toe: bool,
+    /// The ground's impulse on the corner as an ankle wrench (x, z, moment), N·s.
+    pub impulse: [f64; 3],
+    /// The foot's angle to the ground at the strike, rad.
+    pub pitch: f64,
 }
 
 impl ImpactEvent {
@@ -199,7 +219,7 @@ pub enum Support {
     /// The stance foot and the trailing foot, from a landing that would drive the trailing
     /// foot into the ground until its normal force falls to zero, flat and then, once its
     /// centre of pressure reaches the toe, rolling on it ([`crate::double_support`]).
-    Double(TrailingHold),
+    Double(FootHold),
 }
 
 /// Everything a run produced.
@@ -309,6 +329,8 @@ impl Evaluated {
 struct Walker<'a> {
     simulator: &'a HybridSimulator,
     support: Support,
+    /// The corner strike that began the landing under way, for its impact's record.
+    strike: Option<CornerStrike>,
     guard_armed: bool,
     context: StepContext,
     impacts: Vec<ImpactEvent>,
@@ -341,28 +363,29 @@ impl Walker<'_> {
         self.evaluated.get().and_then(|e| e.at(x, u, push, support))
     }
 
-    /// The trailing foot is held as `support` says from `t` on: on its toe, or (single
-    /// support) it has left the ground.
+    /// The other foot is held as `support` says from `t` on; single support: it has left
+    /// the ground.
     fn change_support(&mut self, support: Support, t: f64) {
         self.support = support;
         if support == Support::Single
             && let Some(landing) = self.impacts.last_mut()
+            && landing.lift_off.is_none()
         {
             landing.lift_off = Some(t);
         }
     }
 
     /// Integrates double support from `t` for up to `h`: to the end, or to the next change
-    /// of the trailing foot's contact ([`HybridSimulator::trailing_event`]: it rolls onto
-    /// its toe, or its normal force falls to the round-off floor and it lifts off), located
-    /// in time like the guard. Returns the time integrated.
+    /// of the other foot's contact ([`HybridSimulator::hold_event`]: a trailing foot rolls
+    /// onto its toe or lifts off, a landing foot turning about a corner comes down flat or
+    /// bounces off), located in time like the guard.
     fn advance_both_feet(
         &mut self,
         t: f64,
         state: &mut BipedState,
-        u: &Torques,
+        u: &mut Torques,
         h: f64,
-    ) -> Result<f64, Halt> {
+    ) -> Result<Advance, Halt> {
         let simulator = self.simulator;
         let push = simulator.push_at(t, h);
         let now = simulator
@@ -370,16 +393,20 @@ impl Walker<'_> {
             .map_err(|e| Halt::failed(t, e))?;
         if now.support != self.support {
             self.change_support(now.support, t);
-            return Ok(0.0);
+            return Ok(Advance {
+                elapsed: 0.0,
+                resample: false,
+            });
         }
         let Support::Double(hold) = self.support else {
-            return Ok(0.0);
+            return Ok(Advance::full(0.0));
         };
-        let event = |x: &BipedState| simulator.trailing_event(x, u, push, hold);
+        let held = *u;
+        let event = |x: &BipedState| simulator.hold_event(x, &held, push, hold);
         let f0 = event(state).map_err(|e| Halt::failed(t, e))?;
         let known = self.known(state, u, push, self.support);
         let support = self.support;
-        let step = |s: f64| simulator.rk4(state, u, s, push, known, support);
+        let step = |s: f64| simulator.rk4(state, &held, s, push, known, support);
         let next = step(h).map_err(|e| Halt::failed(t, e))?;
         let f1 = event(&next).map_err(|e| Halt::failed(t, e))?;
         if f1 > 0.0 || f0 <= 0.0 {
@@ -389,16 +416,72 @@ impl Walker<'_> {
                 .check(state, u, push, self.context.step, support)
                 .map_err(|kind| Halt::failed(t + h, kind))?;
             self.keep(state, u, push, &contact);
-            return Ok(h);
+            return Ok(Advance::full(h));
         }
         let (s, at) =
             locate_crossing(h, [f0, f1], next, step, event).map_err(|e| Halt::failed(t, e))?;
+        if simulator.comes_down_flat(&at, hold) {
+            // The landing foot turned about its corner until flat: the landing's impact.
+            let landed = self.land(&at, t + s, u, push, false)?;
+            *state = landed.0;
+            return Ok(Advance {
+                elapsed: s,
+                resample: landed.1,
+            });
+        }
         *state = at;
         let after = simulator
             .contact(state, u, push, support)
             .map_err(|e| Halt::failed(t + s, e))?;
         self.change_support(after.support, t + s);
-        Ok(s)
+        Ok(Advance {
+            elapsed: s,
+            resample: false,
+        })
+    }
+
+    /// The landing at `at_guard` at `t_impact`, the swing foot flat: the impact with its
+    /// checks, the relabelling (state, held torques, step context), the record, the step
+    /// limit and the posture after it. Returns the state after and whether to sample the
+    /// controller again (`resample`, and the settings'; not when a corner strike already did).
+    fn land(
+        &mut self,
+        at_guard: &BipedState,
+        t_impact: f64,
+        u: &mut Torques,
+        push: Option<f64>,
+        resample: bool,
+    ) -> Result<(BipedState, bool), Halt> {
+        let simulator = self.simulator;
+        let at_impact = |kind| Halt::failed(t_impact, kind);
+        // The stance foot carries the held torques up to the touchdown.
+        simulator
+            .check_contact(at_guard, u, push, self.support)
+            .map_err(at_impact)?;
+        let mut event = simulator
+            .impact(at_guard, t_impact, &self.context)
+            .map_err(at_impact)?;
+        event.strike = self.strike.take();
+        let state = event.after;
+        self.support = event.trailing_hold.map_or(Support::Single, Support::Double);
+        // The motors keep their torques through the impact until the next tick; the
+        // relabelling moves each to the other leg's index.
+        *u = relabel_torques(u);
+        self.guard_armed = false;
+        self.context = StepContext {
+            step: self.context.step + 1,
+            started_at: t_impact,
+            start_configuration: state.q,
+        };
+        self.impacts.push(event);
+        self.end_time = t_impact;
+        if simulator.settings.max_steps == Some(self.context.step as usize) {
+            return Err(Halt::StepLimit);
+        }
+        simulator
+            .check_posture(&state, self.context.step, self.support)
+            .map_err(at_impact)?;
+        Ok((state, resample && simulator.settings.resample_at_impact))
     }
 }
 
@@ -419,7 +502,14 @@ impl Plant for Walker<'_> {
             if elapsed >= h {
                 return Ok(Advance::full(h));
             }
-            elapsed += self.advance_both_feet(t + elapsed, state, u, h - elapsed)?;
+            let both = self.advance_both_feet(t + elapsed, state, u, h - elapsed)?;
+            elapsed += both.elapsed;
+            if both.resample {
+                return Ok(Advance {
+                    elapsed,
+                    resample: true,
+                });
+            }
         }
         if elapsed >= h {
             return Ok(Advance::full(h));
@@ -433,8 +523,10 @@ impl Plant for Walker<'_> {
 }
 
 impl Walker<'_> {
-    /// Integrates single support from `t` for `h`, to the end or to the guard (where the
-    /// impact is applied and, if the settings say so, the controller sampled again).
+    /// Integrates single support from `t` for `h`, to the end or to the landing: the swing
+    /// sole reaching the ground flat (the impact) or on one corner first (a corner strike,
+    /// then double support on that corner), after which the controller is sampled again if
+    /// the settings say so.
     fn advance_single(
         &mut self,
         t: f64,
@@ -452,60 +544,66 @@ impl Walker<'_> {
             let known = self.known(state, u, push, Support::Single);
             let step = |s: f64| simulator.rk4(state, u, s, push, known, Support::Single);
             let next = step(remaining).map_err(|e| Halt::failed(now, e))?;
-            let (g0, g1) = (
-                simulator.guard(state, &ground),
-                simulator.guard(&next, &ground),
-            );
-            if !self.guard_armed && g1 >= simulator.settings.domain.penetration_tolerance {
+            if !self.guard_armed
+                && simulator.guard(&next, &ground)
+                    >= simulator.settings.domain.penetration_tolerance
+            {
                 self.guard_armed = true;
             }
-            if self.guard_armed && g0 >= 0.0 && g1 < 0.0 {
-                let (s, at_guard) = locate_crossing(remaining, [g0, g1], next, step, |x| {
-                    Ok(simulator.guard(x, &ground))
-                })
-                .map_err(|e| Halt::failed(now, e))?;
-                elapsed += s;
-                let t_impact = t + elapsed;
-                let at_impact = |kind| Halt::failed(t_impact, kind);
-                // The stance foot carries the held torques up to the touchdown.
-                simulator
-                    .check_contact(&at_guard, u, push, Support::Single)
-                    .map_err(at_impact)?;
-                let event = simulator
-                    .impact(&at_guard, t_impact, &self.context)
-                    .map_err(at_impact)?;
-                *state = event.after;
-                if event.trailing_impulse.is_some() {
-                    self.support = Support::Double(TrailingHold::Flat);
+            if !self.guard_armed {
+                let trailing = |x: &BipedState| Ok(simulator.trailing_corner(x, &ground));
+                let (c0, c1) = (
+                    simulator.trailing_corner(state, &ground),
+                    simulator.trailing_corner(&next, &ground),
+                );
+                if c0 >= 0.0 && c1 < 0.0 {
+                    let (s, at) = locate_crossing(remaining, [c0, c1], next, step, trailing)
+                        .map_err(|e| Halt::failed(now, e))?;
+                    let t_strike = now + s;
+                    let toe = simulator.toe_is_lower(&at);
+                    let (after, _) = simulator
+                        .corner_strike(&at, toe, t_strike, false)
+                        .map_err(|kind| Halt::failed(t_strike, kind))?;
+                    *state = after;
+                    self.support =
+                        Support::Double(if toe { FootHold::Toe } else { FootHold::Heel });
+                    self.end_time = t_strike;
+                    return Ok(Advance {
+                        elapsed: elapsed + s,
+                        resample: false,
+                    });
                 }
-                // The motors keep their torques through the impact until the next tick; the
-                // relabelling moves each to the other leg's index.
-                *u = relabel_torques(u);
-                self.guard_armed = false;
-                self.context = StepContext {
-                    step: self.context.step + 1,
-                    started_at: t_impact,
-                    start_configuration: state.q,
-                };
-                self.impacts.push(event);
-                self.end_time = t_impact;
-                if simulator.settings.max_steps == Some(self.context.step as usize) {
-                    return Err(Halt::StepLimit);
-                }
-                simulator
-                    .check_posture(state, self.context.step)
-                    .map_err(at_impact)?;
-                // The rest of the sub-step is the next phase's (double support, if the
-                // trailing foot stays down), after the controller is sampled again if the
-                // settings say so.
-                return Ok(Advance {
-                    elapsed,
-                    resample: simulator.settings.resample_at_impact,
-                });
-            } else {
-                *state = next;
-                elapsed = h;
             }
+            let landing = |x: &BipedState| Ok(simulator.landing(x, &ground));
+            let (g0, g1) = (
+                simulator.landing(state, &ground),
+                simulator.landing(&next, &ground),
+            );
+            if self.guard_armed && g0 >= 0.0 && g1 < 0.0 {
+                let (s, at_guard) = locate_crossing(remaining, [g0, g1], next, step, landing)
+                    .map_err(|e| Halt::failed(now, e))?;
+                elapsed += s;
+                let t_landing = t + elapsed;
+                let resample = simulator.settings.resample_at_impact;
+                let Some(toe) = simulator.struck_corner(&at_guard, &ground) else {
+                    let landed = self.land(&at_guard, t_landing, u, push, true)?;
+                    *state = landed.0;
+                    return Ok(Advance {
+                        elapsed,
+                        resample: landed.1,
+                    });
+                };
+                let (after, strike) = simulator
+                    .corner_strike(&at_guard, toe, t_landing, true)
+                    .map_err(|kind| Halt::failed(t_landing, kind))?;
+                *state = after;
+                self.strike = Some(strike);
+                self.support = Support::Double(if toe { FootHold::Toe } else { FootHold::Heel });
+                self.end_time = t_landing;
+                return Ok(Advance { elapsed, resample });
+            }
+            *state = next;
+            elapsed = h;
         }
         self.end_time = t + h;
         let contact = simulator
@@ -670,7 +768,12 @@ impl HybridSimulator {
         self.model.swing_height(&Kinematics::at_rest(&x.q)).value
     }
 
-    fn check_posture(&self, x: &BipedState, step: u32) -> Result<(), FailureKind> {
+    fn check_posture(
+        &self,
+        x: &BipedState,
+        step: u32,
+        support: Support,
+    ) -> Result<(), FailureKind> {
         let s = &self.settings;
         let skeleton = self.model.skeleton(&Kinematics::at_rest(&x.q));
         if skeleton.hip.y < s.min_hip_height {
@@ -697,7 +800,17 @@ impl HybridSimulator {
                 ground.behind
             }
         };
-        let swing_sole = [skeleton.swing_foot.heel, skeleton.swing_foot.toe];
+        let mut swing_sole = [skeleton.swing_foot.heel, skeleton.swing_foot.toe];
+        // A corner the ground holds is on it (held where it struck, within the depth).
+        let held: &[usize] = match support {
+            Support::Single => &[],
+            Support::Double(FootHold::Flat) => &[0, 1],
+            Support::Double(FootHold::Heel) => &[0],
+            Support::Double(FootHold::Toe) => &[1],
+        };
+        for &corner in held {
+            swing_sole[corner].y = under(swing_sole[corner].x);
+        }
         match s.domain.check(&x.q, &swing_sole, under) {
             Ok(()) => {}
             Err(DomainViolation::KneeOutOfRange { knee, angle, range }) => {
@@ -737,6 +850,7 @@ impl HybridSimulator {
         let mut plant = Walker {
             simulator: self,
             support: Support::Single,
+            strike: None,
             guard_armed: false,
             context: StepContext::first(&initial.q),
             impacts: Vec::new(),

@@ -16,7 +16,7 @@ pub mod sensing;
 pub mod world;
 
 pub use control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
-pub use double_support::TrailingHold;
+pub use double_support::FootHold;
 pub use failure::{Failure, FailureKind, Knee, Outcome};
 pub use hybrid::{HybridSimulator, ImpactEvent, Sample, SimulationSettings, Support, Trajectory};
 pub use robot::{FootFault, ImuModel, MotorController, MotorLag, SensorModel, Wired};

@@ -13,7 +13,8 @@ use controller::walking::Gait;
 use controller::walking::initial::initial_condition;
 use experiments::config::{Config, Provenance};
 use experiments::runs::walk::{self, Interface, WalkSettings};
-use plant::{FailureKind, HybridSimulator, Knee, Outcome, SimulationSettings};
+use plant::double_support::both_feet_impact;
+use plant::{FailureKind, FootHold, HybridSimulator, Knee, Outcome, SimulationSettings};
 use testkit::controllers::{JointPd, Limp};
 use testkit::postures::{joint_angles, one_legged_stance};
 
@@ -199,9 +200,10 @@ fn a_grazing_touchdown_with_a_fast_backward_foot_would_need_the_ground_to_pull()
 }
 
 #[test]
-fn a_landing_that_drives_the_trailing_toe_into_the_ground_is_not_single_support() {
+fn a_landing_that_drives_the_trailing_toe_into_the_ground_holds_it_there() {
     // Found by a seeded search over postures and rates near the pre-impact state: the
-    // impulse turns the old stance foot heel-up, toe-down.
+    // impulse turns the old stance foot heel-up, toe-down. The ground stops the toe (the
+    // foot on its toe, double support) — and here the toe's impulse is outside the cone.
     let q = Coordinates::from([
         0.0,
         0.0508,
@@ -224,12 +226,29 @@ fn a_landing_that_drives_the_trailing_toe_into_the_ground_is_not_single_support(
         -1.9545411478437522,
         -1.1539543633773706,
     ]);
-    match land(&BipedState { q, qd }) {
-        Err(FailureKind::TrailingFootIntoGround { heel_toe_velocity }) => {
-            assert!(
-                heel_toe_velocity.iter().any(|v| *v < -1e-3),
-                "{heel_toe_velocity:?}"
-            )
+    let state = BipedState { q, qd };
+    let model = model();
+    let k = Kinematics::new(&state.q, &state.qd);
+    let single = model.impact(&k).unwrap();
+    let after = Kinematics::new(&single.q, &single.qd);
+    let [heel, toe] = model
+        .swing_heel_toe(&after)
+        .map(|point| point.velocity(&single.qd).y);
+    assert!(toe < -1e-3 && heel > 1e-3, "heel {heel}, toe {toe}");
+    let held = both_feet_impact(&model, &k, FootHold::Toe).unwrap();
+    let (horizontal, vertical) = (held.trailing.x, held.trailing.y);
+    assert!(vertical > 0.0);
+    match land(&state) {
+        Err(FailureKind::TrailingFootSlipping {
+            horizontal: reported_horizontal,
+            vertical: reported_vertical,
+            friction,
+        }) => {
+            assert_eq!(
+                (reported_horizontal, reported_vertical),
+                (horizontal, vertical)
+            );
+            assert!(horizontal.abs() > friction * vertical);
         }
         other => panic!("{other:?}"),
     }
@@ -282,25 +301,49 @@ fn a_landing_whose_impulse_acts_off_the_sole_tips_the_landing_foot() {
             .unwrap()
             .impulse;
         assert!(impulse.x.abs() < 1e-9 && (impulse.y - 5.0).abs() < 1e-9);
-        let expected = (impulse.z - foot.ankle_height * impulse.x) / impulse.y;
+        // The impulse the plant applies: the single-foot impact's, or, if that would drive
+        // the trailing foot into the ground, the one that holds that foot down too.
+        let k = Kinematics::new(&state.q, &state.qd);
+        let single = model().impact(&k).unwrap();
+        let after = Kinematics::new(&single.q, &single.qd);
+        let trailing_down = model()
+            .swing_heel_toe(&after)
+            .iter()
+            .any(|point| point.velocity(&single.qd).y < -1e-3);
+        let applied = if trailing_down {
+            both_feet_impact(&model(), &k, FootHold::Flat)
+                .unwrap()
+                .landing
+        } else {
+            impulse
+        };
+        let expected = (applied.z - foot.ankle_height * applied.x) / applied.y;
         let kind = land(&state).unwrap_err();
-        println!("{kind}");
+        println!("{kind} (trailing foot held: {trailing_down})");
         match kind {
             FailureKind::ImpactOffSole {
                 center_of_pressure,
                 sole,
             } => {
                 assert_eq!(center_of_pressure, expected);
-                assert!((center_of_pressure - center).abs() < 1e-9);
+                if center > 0.0 {
+                    assert!(center_of_pressure > foot.toe);
+                } else {
+                    assert!(center_of_pressure < -foot.heel);
+                }
+                if !trailing_down {
+                    assert!((center_of_pressure - center).abs() < 1e-9);
+                }
                 assert_eq!(sole, [-foot.heel, foot.toe]);
+                assert!(
+                    kind.to_string()
+                        .contains(&format!("{center_of_pressure:+.4} m")),
+                    "{kind}"
+                );
             }
             other => panic!("{other:?}"),
         }
         assert_eq!(kind.name(), "impact_off_sole");
-        assert!(
-            kind.to_string().contains(&format!("{center:+.4} m")),
-            "{kind}"
-        );
     }
 }
 

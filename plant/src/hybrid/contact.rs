@@ -8,9 +8,22 @@ use controller::biped::{
     BipedState, ContactWrench, DynamicsError, Kinematics, StepContext, Torques, index,
 };
 
-use super::{Contact, ContactLimit, HybridSimulator, ImpactEvent, ROUND_OFF, Support};
-use crate::double_support::{BothFeetDynamics, TrailingHold, both_feet_dynamics, both_feet_impact};
+use super::{
+    Contact, ContactLimit, CornerStrike, HybridSimulator, ImpactEvent, ROUND_OFF, Support,
+    SwingGround,
+};
+use crate::double_support::{
+    BothFeetDynamics, BothFeetImpact, FootHold, both_feet_dynamics, both_feet_impact, corner_strike,
+};
 use crate::failure::FailureKind;
+
+/// What a landing does to the trailing foot ([`HybridSimulator::trailing_after_landing`]):
+/// the impact that holds it, if the ground does, and whether that hold is within the
+/// contact limits (judged after the landing foot's impulse).
+pub(super) struct TrailingAfterLanding {
+    held: Option<(FootHold, BothFeetImpact)>,
+    verdict: Result<(), FailureKind>,
+}
 
 impl HybridSimulator {
     /// F^z (x_toe − x_cop) of a flat trailing foot's wrench: positive while its centre of
@@ -23,21 +36,210 @@ impl HybridSimulator {
     }
 
     /// The event function of double support in `hold`, crossing zero from above when the
-    /// trailing foot's contact changes: on the flat foot the smaller of its normal force over
-    /// the floor and [`Self::rolling_margin`]; on the toe, the normal force over the floor.
-    pub(super) fn trailing_event(
+    /// other foot's contact changes: its normal force over the floor (it lifts off), and on
+    /// a flat trailing foot [`Self::rolling_margin`] (it rolls onto its toe), on a landing
+    /// foot turning about a corner [`Self::flat_gap`] (it comes down flat).
+    pub(super) fn hold_event(
         &self,
         x: &BipedState,
         u: &Torques,
         push: Option<f64>,
-        hold: TrailingHold,
+        hold: FootHold,
     ) -> Result<f64, DynamicsError> {
         let both = self.both_feet(x, u, push, hold)?;
         let pressed = both.trailing.vertical - self.contact_floor();
         Ok(match hold {
-            TrailingHold::Flat => pressed.min(self.rolling_margin(&both)),
-            TrailingHold::Toe => pressed,
+            FootHold::Flat => pressed.min(self.rolling_margin(&both)),
+            FootHold::Heel | FootHold::Toe if self.is_landing(x) => {
+                pressed.min(self.flat_gap(x, hold))
+            }
+            FootHold::Heel | FootHold::Toe => pressed,
         })
+    }
+
+    /// Whether the swing foot is ahead of the stance foot: a foot down there is landing, one
+    /// behind is trailing.
+    pub(super) fn is_landing(&self, x: &BipedState) -> bool {
+        self.model
+            .swing_foot_ahead(&Kinematics::at_rest(&x.q))
+            .value
+            > 0.0
+    }
+
+    /// How far the free corner of a foot turning about its held corner (`hold` Heel or Toe)
+    /// is above the held one, m: zero when the foot is flat.
+    pub(super) fn flat_gap(&self, x: &BipedState, hold: FootHold) -> f64 {
+        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
+        match hold {
+            FootHold::Toe => heel.position.y - toe.position.y,
+            _ => toe.position.y - heel.position.y,
+        }
+    }
+
+    /// Whether, at an event of double support in `hold`, a landing foot turning about a
+    /// corner has come down flat (rather than lifted off).
+    pub(super) fn comes_down_flat(&self, x: &BipedState, hold: FootHold) -> bool {
+        hold != FootHold::Flat && self.is_landing(x) && self.flat_gap(x, hold) <= 0.0
+    }
+
+    /// The landing's event function, crossing zero from above when the swing foot meets the
+    /// tile it lands on: the smaller of the guard h_R (the flat sole) and the lower corner's
+    /// height over the scuffing depth (a pitched foot strikes that corner first, once the
+    /// sole's give, the depth, is used up). For a foot that lands flat the two differ by the
+    /// depth, and the landing is the guard's.
+    pub(super) fn landing(&self, x: &BipedState, ground: &SwingGround) -> f64 {
+        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
+        let corner = heel.position.y.min(toe.position.y) - ground.ahead
+            + self.settings.domain.penetration_tolerance;
+        self.guard(x, ground).min(corner)
+    }
+
+    /// The trailing foot's event function just after a landing, crossing zero from above when
+    /// its lower corner reaches the scuffing depth under the tile it lifted from: the torques
+    /// in force bring it back down on that corner (a strike, then double support on it), as
+    /// a landing foot's pitched corner strikes.
+    pub(super) fn trailing_corner(&self, x: &BipedState, ground: &SwingGround) -> f64 {
+        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
+        heel.position.y.min(toe.position.y) - ground.behind
+            + self.settings.domain.penetration_tolerance
+    }
+
+    /// What the ground does to the old stance foot at a landing in `k`, given how fast the
+    /// single-foot impact would send its heel and toe up (`velocities`, m/s): `None` if
+    /// neither goes down faster than the lift-off tolerance (it leaves the ground);
+    /// otherwise the impact that holds it too ([`both_feet_impact`]) — flat if neither
+    /// corner rises faster than the tolerance and that impulse presses, on its sole, inside
+    /// the cone; else on the corner driven down, whose impulse must press, inside the cone.
+    pub(super) fn trailing_after_landing(
+        &self,
+        k: &Kinematics,
+        velocities: [f64; 2],
+    ) -> Result<TrailingAfterLanding, DynamicsError> {
+        let tolerance = self.settings.lift_off_tolerance;
+        let [heel, toe] = velocities;
+        if heel.min(toe) >= -tolerance {
+            return Ok(TrailingAfterLanding {
+                held: None,
+                verdict: Ok(()),
+            });
+        }
+        let reaction =
+            |v: &controller::nalgebra::Vector3<f64>| ContactWrench::from_constraint_order(v);
+        if heel.max(toe) < tolerance {
+            let flat = both_feet_impact(&self.model, k, FootHold::Flat)?;
+            let w = reaction(&flat.trailing);
+            match self.contact_limits(&w, 0.0) {
+                Ok(()) => {
+                    return Ok(TrailingAfterLanding {
+                        held: Some((FootHold::Flat, flat)),
+                        verdict: Ok(()),
+                    });
+                }
+                Err(ContactLimit::Slips) => {
+                    let verdict = Err(FailureKind::TrailingFootSlipping {
+                        horizontal: w.horizontal,
+                        vertical: w.vertical,
+                        friction: self.settings.friction,
+                    });
+                    return Ok(TrailingAfterLanding {
+                        held: Some((FootHold::Flat, flat)),
+                        verdict,
+                    });
+                }
+                // Pressing off its sole, or pulled: not flat; on a corner, then.
+                Err(ContactLimit::OffSole(_) | ContactLimit::Pulls) => {}
+            }
+        }
+        let hold = if toe < heel {
+            FootHold::Toe
+        } else {
+            FootHold::Heel
+        };
+        let on_corner = both_feet_impact(&self.model, k, hold)?;
+        let w = reaction(&on_corner.trailing);
+        let verdict = if w.vertical <= 0.0 {
+            Err(FailureKind::TrailingFootIntoGround {
+                heel_toe_velocity: velocities,
+            })
+        } else {
+            self.corner_limits(&w, false)
+        };
+        Ok(TrailingAfterLanding {
+            held: Some((hold, on_corner)),
+            verdict,
+        })
+    }
+
+    /// Whether the swing foot's toe is lower than its heel.
+    pub(super) fn toe_is_lower(&self, x: &BipedState) -> bool {
+        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
+        toe.position.y < heel.position.y
+    }
+
+    /// At a landing ([`Self::landing`]), the corner the swing foot struck first: `Some(true)`
+    /// the toe, `Some(false)` the heel, `None` if it came down flat (the guard's).
+    pub(super) fn struck_corner(&self, x: &BipedState, ground: &SwingGround) -> Option<bool> {
+        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
+        let corner = heel.position.y.min(toe.position.y) - ground.ahead
+            + self.settings.domain.penetration_tolerance;
+        (corner < self.guard(x, ground)).then_some(self.toe_is_lower(x))
+    }
+
+    /// The swing foot striking on its toe (`toe`) or heel in state `x` at `t`
+    /// ([`corner_strike`]), landing (ahead of the stance foot) or trailing (just after a
+    /// landing, behind it): the state after and the strike, once its impulse is checked (a
+    /// landing foot ahead of the stance foot; pressing; inside the friction cone).
+    pub(super) fn corner_strike(
+        &self,
+        x: &BipedState,
+        toe: bool,
+        t: f64,
+        landing: bool,
+    ) -> Result<(BipedState, CornerStrike), FailureKind> {
+        let k = Kinematics::new(&x.q, &x.qd);
+        let ahead = self.model.swing_foot_ahead(&k);
+        if landing && ahead.value <= 0.0 {
+            let skeleton = self.model.skeleton(&k);
+            return Err(FailureKind::Scuffing {
+                heel_height: skeleton.swing_foot.heel.y,
+                toe_height: skeleton.swing_foot.toe.y,
+                swing_foot_ahead: ahead.value,
+            });
+        }
+        let (qd, impulse) = corner_strike(&self.model, &k, toe)?;
+        if impulse.vertical <= 0.0 {
+            return Err(FailureKind::ImpactPulls {
+                vertical_impulse: impulse.vertical,
+            });
+        }
+        if impulse.horizontal.abs() > self.settings.friction * impulse.vertical * (1.0 + ROUND_OFF)
+        {
+            let friction = self.settings.friction;
+            return Err(if landing {
+                FailureKind::ImpactSlips {
+                    horizontal_impulse: impulse.horizontal,
+                    vertical_impulse: impulse.vertical,
+                    friction,
+                }
+            } else {
+                FailureKind::TrailingFootSlipping {
+                    horizontal: impulse.horizontal,
+                    vertical: impulse.vertical,
+                    friction,
+                }
+            });
+        }
+        let mut after = BipedState { q: x.q, qd };
+        for i in [index::PX, index::PZ, index::SF] {
+            after.qd[i] = 0.0;
+        }
+        let strike = CornerStrike {
+            t,
+            toe,
+            impulse: [impulse.horizontal, impulse.vertical, impulse.moment],
+            pitch: self.model.swing_foot(&k).pose.z,
+        };
+        Ok((after, strike))
     }
 
     /// Below this normal force (round-off of the weight) a foot bears nothing: the stance
@@ -53,7 +255,7 @@ impl HybridSimulator {
         x: &BipedState,
         u: &Torques,
         push: Option<f64>,
-        hold: TrailingHold,
+        hold: FootHold,
     ) -> Result<BothFeetDynamics, DynamicsError> {
         let k = Kinematics::new(&x.q, &x.qd);
         let external = push.map(|f| self.push_force(&k, f));
@@ -75,8 +277,8 @@ impl HybridSimulator {
             Support::Single => None,
             Support::Double(hold) => Some(hold),
         };
-        if hold == Some(TrailingHold::Flat) {
-            let both = self.both_feet(x, u, push, TrailingHold::Flat)?;
+        if hold == Some(FootHold::Flat) {
+            let both = self.both_feet(x, u, push, FootHold::Flat)?;
             if both.trailing.vertical > self.contact_floor() && self.rolling_margin(&both) > 0.0 {
                 return Ok(Contact {
                     support,
@@ -85,13 +287,13 @@ impl HybridSimulator {
                     trailing: Some(both.trailing),
                 });
             }
-            hold = (both.trailing.vertical > self.contact_floor()).then_some(TrailingHold::Toe);
+            hold = (both.trailing.vertical > self.contact_floor()).then_some(FootHold::Toe);
         }
-        if hold == Some(TrailingHold::Toe) {
-            let both = self.both_feet(x, u, push, TrailingHold::Toe)?;
+        if let Some(corner @ (FootHold::Heel | FootHold::Toe)) = hold {
+            let both = self.both_feet(x, u, push, corner)?;
             if both.trailing.vertical > self.contact_floor() {
                 return Ok(Contact {
-                    support: Support::Double(TrailingHold::Toe),
+                    support: Support::Double(corner),
                     acceleration: both.acceleration,
                     stance: both.stance,
                     trailing: Some(both.trailing),
@@ -107,14 +309,28 @@ impl HybridSimulator {
         })
     }
 
-    /// A trailing toe's force: inside the friction cone (it presses: it is double support
-    /// only while it does).
-    pub(super) fn toe_limits(&self, w: &ContactWrench) -> Result<(), FailureKind> {
+    /// A corner's force (a trailing toe, a landing heel or toe): inside the friction cone
+    /// (it presses: it is double support only while it does).
+    pub(super) fn corner_limits(
+        &self,
+        w: &ContactWrench,
+        landing: bool,
+    ) -> Result<(), FailureKind> {
         if w.horizontal.abs() > self.settings.friction * w.vertical * (1.0 + ROUND_OFF) {
-            return Err(FailureKind::TrailingFootSlipping {
-                horizontal: w.horizontal,
-                vertical: w.vertical,
-                friction: self.settings.friction,
+            let (horizontal, vertical, friction) =
+                (w.horizontal, w.vertical, self.settings.friction);
+            return Err(if landing {
+                FailureKind::LandingCornerSlipping {
+                    horizontal,
+                    vertical,
+                    friction,
+                }
+            } else {
+                FailureKind::TrailingFootSlipping {
+                    horizontal,
+                    vertical,
+                    friction,
+                }
             });
         }
         Ok(())
@@ -133,7 +349,7 @@ impl HybridSimulator {
         support: Support,
     ) -> Result<Contact, FailureKind> {
         let contact = self.check_contact(x, u, push, support)?;
-        self.check_posture(x, step)?;
+        self.check_posture(x, step, contact.support)?;
         Ok(contact)
     }
 
@@ -151,8 +367,10 @@ impl HybridSimulator {
         support: Support,
     ) -> Result<Contact, FailureKind> {
         let contact = self.contact(x, u, push, support)?;
-        if let (Support::Double(TrailingHold::Toe), Some(w)) = (contact.support, contact.trailing) {
-            self.toe_limits(&w)?;
+        if let (Support::Double(FootHold::Heel | FootHold::Toe), Some(w)) =
+            (contact.support, contact.trailing)
+        {
+            self.corner_limits(&w, self.is_landing(x))?;
         } else if let Some(w) = contact.trailing {
             self.contact_limits(&w, 0.0).map_err(|limit| match limit {
                 // Not reached: the contact is double support only while the ground presses.
@@ -258,28 +476,30 @@ impl HybridSimulator {
             .model
             .swing_heel_toe(&after_kinematics)
             .map(|point| point.velocity(&single.qd).y);
-        let lifts = single_trailing
-            .iter()
-            .all(|v| *v >= -self.settings.lift_off_tolerance);
-        let (q, qd, landing, velocity_after, trailing_impulse, trailing_velocity) = if lifts {
-            (
+        let trailing = self.trailing_after_landing(&k, single_trailing)?;
+        let (q, qd, landing, velocity_after, trailing_impulse, trailing_hold) = match trailing.held
+        {
+            None => (
                 single.q,
                 single.qd,
                 single.impulse,
                 single.velocity_after,
                 None,
-                single_trailing,
-            )
-        } else {
-            let both = both_feet_impact(&self.model, &k)?;
-            (
+                None,
+            ),
+            Some((hold, both)) => (
                 both.q,
                 both.qd,
                 both.landing,
                 both.velocity_after,
                 Some(both.trailing),
-                [0.0; 2],
-            )
+                Some(hold),
+            ),
+        };
+        let trailing_velocity = if trailing_hold.is_some() {
+            [0.0; 2]
+        } else {
+            single_trailing
         };
         let impulse = ContactWrench::from_constraint_order(&landing);
         self.contact_limits(&impulse, 0.0)
@@ -297,26 +517,8 @@ impl HybridSimulator {
                     friction: self.settings.friction,
                 },
             })?;
-        if let Some(trailing) = &trailing_impulse {
-            let reaction = ContactWrench::from_constraint_order(trailing);
-            self.contact_limits(&reaction, 0.0)
-                .map_err(|limit| match limit {
-                    // Sent down by the single-foot impact and pulled back by the two-foot one:
-                    // neither holds.
-                    ContactLimit::Pulls => FailureKind::TrailingFootIntoGround {
-                        heel_toe_velocity: single_trailing,
-                    },
-                    ContactLimit::OffSole(center_of_pressure) => FailureKind::TrailingFootTipping {
-                        center_of_pressure,
-                        sole: self.sole(),
-                    },
-                    ContactLimit::Slips => FailureKind::TrailingFootSlipping {
-                        horizontal: reaction.horizontal,
-                        vertical: reaction.vertical,
-                        friction: self.settings.friction,
-                    },
-                })?;
-        }
+        // The landing foot's impulse first, then what the ground does to the trailing foot.
+        trailing.verdict?;
         let mut after = BipedState { q, qd };
         // The new stance foot is at rest by construction (to rounding); hold it exactly.
         for i in [index::PX, index::PZ, index::SF] {
@@ -336,7 +538,9 @@ impl HybridSimulator {
             ],
             trailing_foot_velocity: trailing_velocity,
             trailing_impulse: trailing_impulse.map(|v| [v.x, v.y, v.z]),
-            lift_off: trailing_impulse.is_none().then_some(t),
+            trailing_hold,
+            lift_off: trailing_hold.is_none().then_some(t),
+            strike: None,
         })
     }
 }

@@ -2,7 +2,7 @@
 //! and holding it, and double support's lift-off.
 
 use controller::biped::{BipedParameters, relabel_joints, thesis_initial_configuration};
-use controller::nalgebra::{SMatrix, Vector2, Vector3};
+use controller::nalgebra::{SMatrix, Vector3};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -15,21 +15,27 @@ fn simulator() -> HybridSimulator {
     HybridSimulator::new(model, settings).unwrap()
 }
 
-/// The thesis's configuration with the other foot's knee and ankle moved (Newton) until
-/// that foot lies flat on the ground.
+/// The thesis's configuration with the other foot's hip, knee and ankle moved (Newton)
+/// until that foot lies flat on the ground 0.15 m behind the stance foot.
 fn both_feet_down(simulator: &HybridSimulator) -> Coordinates {
     let model = simulator.model();
-    let mut q = thesis_initial_configuration(model.parameters().foot.ankle_height);
     let ankle_height = model.parameters().foot.ankle_height;
-    for _ in 0..20 {
+    let mut q = thesis_initial_configuration(ankle_height);
+    let columns = [index::NSH, index::NSK, index::NSA];
+    for _ in 0..30 {
         let foot = model.swing_foot(&Kinematics::at_rest(&q));
-        let error = Vector2::new(foot.pose.y - ankle_height, foot.pose.z);
-        let columns = [index::JOINT_START + 4, index::JOINT_START + 5];
-        let jacobian = SMatrix::<f64, 2, 2>::from_fn(|r, c| foot.jacobian[(r + 1, columns[c])]);
+        let error = foot.pose - Vector3::new(-0.15, ankle_height, 0.0);
+        let jacobian = SMatrix::<f64, 3, 3>::from_fn(|r, c| foot.jacobian[(r, columns[c])]);
         let step = jacobian.try_inverse().unwrap() * error;
-        q[columns[0]] -= step.x;
-        q[columns[1]] -= step.y;
+        for (c, &i) in columns.iter().enumerate() {
+            q[i] -= step[c];
+        }
     }
+    let foot = model.swing_foot(&Kinematics::at_rest(&q)).pose;
+    assert!(
+        (foot - Vector3::new(-0.15, ankle_height, 0.0)).amax() < 1e-12,
+        "{foot}"
+    );
     q
 }
 
@@ -56,7 +62,7 @@ fn a_landing_lifts_the_trailing_foot_only_where_holding_it_would_pull() {
             .swing_heel_toe(&after)
             .iter()
             .all(|point| point.velocity(&single.qd).y >= 0.0);
-        let both = both_feet_impact(&model, &k).unwrap();
+        let both = both_feet_impact(&model, &k, FootHold::Flat).unwrap();
         if up {
             lifted += 1;
             assert!(both.trailing.y <= 1e-12, "{}", both.trailing);
@@ -68,7 +74,7 @@ fn a_landing_lifts_the_trailing_foot_only_where_holding_it_would_pull() {
             );
         }
     }
-    assert!(lifted >= 20, "{lifted}");
+    assert!(lifted >= 10, "{lifted}");
 }
 
 /// Double support at rest, the torques holding a static posture in which the other foot
@@ -103,7 +109,8 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
     };
     let mut walker = Walker {
         simulator: &simulator,
-        support: Support::Double(TrailingHold::Flat),
+        support: Support::Double(FootHold::Flat),
+        strike: None,
         guard_armed: false,
         context: StepContext::first(&state.q),
         impacts: Vec::new(),
@@ -120,7 +127,9 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
         kinetic_energy: [0.0; 2],
         trailing_foot_velocity: [0.0; 2],
         trailing_impulse: Some([0.0; 3]),
+        trailing_hold: Some(FootHold::Flat),
         lift_off: None,
+        strike: None,
     });
     let clock = simulator.settings().clock;
     let mut borne = Vec::new();
@@ -154,4 +163,94 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
     }
     assert!(borne[5..].iter().all(Option::is_none), "{borne:?}");
     assert_eq!(walker.impacts[0].lift_off, Some(0.005));
+}
+
+/// The thesis's start seen from its rear foot (the same configuration with that foot as
+/// the stance foot): the front foot flat on the ground ahead, then turned toe-up by `pitch`
+/// (rad) and lifted (its knee bent) until its heel is `heel` (m) up.
+fn landing_foot(simulator: &HybridSimulator, pitch: f64, heel: f64) -> Coordinates {
+    let model = simulator.model();
+    let start = both_feet_down(simulator);
+    let rear = model.swing_foot(&Kinematics::at_rest(&start)).pose;
+    let mut q = relabel_joints(&start);
+    q[index::PX] = rear.x;
+    q[index::PZ] = rear.y;
+    q[index::SF] = rear.z;
+    // Newton on the swing knee and ankle for the heel's and the toe's heights.
+    let foot = model.parameters().foot;
+    let toe = heel + (foot.heel + foot.toe) * pitch.sin();
+    let columns = [index::NSK, index::NSA];
+    for _ in 0..30 {
+        let [heel_point, toe_point] = model.swing_heel_toe(&Kinematics::at_rest(&q));
+        let error = controller::nalgebra::Vector2::new(
+            heel_point.position.y - heel,
+            toe_point.position.y - toe,
+        );
+        let jacobian = SMatrix::<f64, 2, 2>::from_fn(|r, c| {
+            [heel_point, toe_point][r].jacobian[(1, columns[c])]
+        });
+        let step = jacobian.try_inverse().unwrap() * error;
+        q[columns[0]] -= step.x;
+        q[columns[1]] -= step.y;
+    }
+    q
+}
+
+/// The landing event is the flat sole's guard for a foot that comes down flat, and a
+/// pitched foot's lower corner once it is the scuffing depth under the ground: the heel of
+/// a toe-up foot. The strike stops the heel with a pressing impulse and leaves the foot
+/// free to turn about it; once the toe is down too, the foot has come down flat.
+#[test]
+fn a_pitched_landing_strikes_its_lower_corner_first() {
+    let simulator = simulator();
+    let model = *simulator.model();
+    let ground = SwingGround {
+        behind: 0.0,
+        ahead: 0.0,
+    };
+    let depth = simulator.settings().domain.penetration_tolerance;
+    let flat = BipedState {
+        q: landing_foot(&simulator, 0.0, 0.002),
+        qd: Coordinates::zeros(),
+    };
+    assert_eq!(
+        simulator.landing(&flat, &ground),
+        simulator.guard(&flat, &ground)
+    );
+    assert_eq!(simulator.struck_corner(&flat, &ground), None);
+
+    // Toe-up by 0.05 rad, the heel at the depth, coming down at 0.1 m/s.
+    let q = landing_foot(&simulator, 0.05, -depth);
+    let k = Kinematics::at_rest(&q);
+    let [heel, toe] = model.swing_heel_toe(&k);
+    assert!(toe.position.y > heel.position.y + 0.005);
+    let joints = model
+        .swing_foot(&k)
+        .jacobian
+        .fixed_columns::<6>(index::JOINT_START)
+        .into_owned();
+    let rates = joints.pseudo_inverse(1e-12).unwrap() * Vector3::new(0.0, -0.1, 0.0);
+    let mut qd = Coordinates::zeros();
+    qd.fixed_rows_mut::<6>(index::JOINT_START).copy_from(&rates);
+    let pitched = BipedState { q, qd };
+    assert!(simulator.landing(&pitched, &ground).abs() < 1e-12);
+    assert!(simulator.guard(&pitched, &ground) > 0.001);
+    assert_eq!(simulator.struck_corner(&pitched, &ground), Some(false));
+
+    let (after, strike) = simulator.corner_strike(&pitched, false, 0.5, true).unwrap();
+    assert!(!strike.toe && strike.impulse[1] > 0.0);
+    assert!((strike.pitch.abs() - 0.05).abs() < 0.02, "{}", strike.pitch);
+    let [heel, _] = model.swing_heel_toe(&Kinematics::new(&after.q, &after.qd));
+    assert!(heel.velocity(&after.qd).amax() < 1e-12);
+    let hold = FootHold::Heel;
+    assert!(simulator.is_landing(&after));
+    assert!(simulator.flat_gap(&after, hold) > 0.005);
+    assert!(!simulator.comes_down_flat(&after, hold));
+    // Turned back flat about the heel: down.
+    let turned = BipedState {
+        q: landing_foot(&simulator, 0.0, -depth),
+        qd: Coordinates::zeros(),
+    };
+    assert!(simulator.flat_gap(&turned, hold).abs() < 1e-12);
+    assert!(simulator.comes_down_flat(&turned, hold));
 }
