@@ -95,9 +95,9 @@ pub enum FailureKind {
         /// Vertical velocity of its heel and toe just after the impact, m/s.
         heel_toe_velocity: [f64; 2],
     },
-    /// In double support, the ground's wrench (or, at the impact, impulse) on the trailing
-    /// foot has its centre of pressure off that foot's sole: it would roll about its heel or
-    /// toe, which this flat-foot model does not have.
+    /// In double support, the ground's wrench on the flat trailing foot has its centre of
+    /// pressure behind that foot's heel: it would roll back on its heel, which this model
+    /// does not have (a centre of pressure reaching the toe rolls the foot onto its toe).
     TrailingFootTipping {
         /// Centre of pressure ahead of the trailing ankle, m.
         center_of_pressure: f64,

@@ -12,11 +12,24 @@ use experiments::error::RunError;
 use experiments::output::OutputDir;
 use experiments::runs::fit_gait::report::output_figure;
 use experiments::runs::section_2_5::ExampleRunSettings;
+use experiments::runs::sweep::{self, Job};
 use experiments::runs::walk::{self, WalkSettings};
 
 use crate::args::{self, ConfigArgs};
 use crate::commands::{example, walk_settings, wrote};
-use crate::error::CliError;
+use crate::error::{CliError, UsageError};
+
+/// The sweep's rows whose first run (CLF-CBF-QP, 30 N·m bound) `figures` replays into
+/// DIR/replays/CONDITION.
+const REPLAYED_CONDITIONS: [&str; 7] = [
+    "ground_+20mm",
+    "ground_-20mm",
+    "uneven_ground_pm10mm",
+    "delay_2_tick_told_1",
+    "lengths_com_pm5pct",
+    "floor_mu_0.5",
+    "motor_lag_5ms",
+];
 
 /// Where the figures go.
 #[derive(Args)]
@@ -114,6 +127,18 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     off_cycle.start = Some(BipedState { q: start.q, qd });
     print!("refit, off the cycle: ");
     write_walk(&off_cycle, &out.join("walk").join(&off_cycle.name))?;
+    // One run of each robustness row the sweep added for the robustness issue, replayed as
+    // `walk --sweep-run 'CONDITION|clf-cbf-qp|30Nm|0'` (seed 1): how each one fails.
+    for condition in REPLAYED_CONDITIONS {
+        let key = format!("{condition}|clf-cbf-qp|30Nm|0");
+        let job = Job::from_key(&key).map_err(|e| UsageError::Combination {
+            options: format!("figures' replay {key}"),
+            reason: e.to_string(),
+        })?;
+        let settings = sweep::replay(&walk_settings(&ConfigArgs::default())?, &job, 1);
+        print!("sweep run {key}: ");
+        write_walk(&settings, &out.join("replays").join(condition))?;
+    }
     // The refit's outputs beside the human curves it was fitted to.
     let gait = Gait::REFIT;
     let figure = output_figure(&gait, gait.step_time).map_err(RunError::from)?;
