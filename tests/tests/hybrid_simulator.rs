@@ -77,17 +77,22 @@ fn limp_robot_falls_conserving_energy_until_contact_changes() {
         panic!("a limp robot cannot stand: {:?}", run.outcome);
     };
     println!("limp robot: {failure}");
-    assert!(failure.t > 0.01 && failure.t < 3.0);
-    assert_eq!(failure.step, 0);
+    // The first change of contact: the swing foot reaching the ground (on a corner, or flat
+    // at the guard), or the failure if it comes first.
+    let changed = run.impacts.first().map_or(failure.t, |landing| {
+        landing.strike.map_or(landing.t, |s| s.t)
+    });
+    println!("first contact change at {changed:.4} s");
+    assert!(changed > 0.01 && changed < 3.0);
+    let samples: Vec<_> = run.samples.iter().filter(|s| s.t < changed).collect();
+    assert!(samples.len() > 10);
     // Until then only the stance foot's contact acts, and it does no work.
-    let e0 = run.samples[0].energy;
-    let exchanged = run
-        .samples
+    let e0 = samples[0].energy;
+    let exchanged = samples
         .iter()
         .map(|s| model.kinetic_energy(&Kinematics::new(&s.state.q, &s.state.qd)))
         .fold(0.0, f64::max);
-    let drift = run
-        .samples
+    let drift = samples
         .iter()
         .map(|s| (s.energy - e0).abs())
         .fold(0.0, f64::max);
@@ -100,16 +105,16 @@ fn limp_robot_falls_conserving_energy_until_contact_changes() {
     // The hip went down, and Newton's law holds for the centre of mass:
     // M·a_com = (F^fx, F^fz − M g), a_com by central differences of the recorded COM.
     let hip_height = |q: &Coordinates| model.skeleton(&Kinematics::at_rest(q)).hip.y;
-    let first_hip = hip_height(&run.samples[0].state.q);
-    let last_hip = hip_height(&run.samples.last().unwrap().state.q);
+    let first_hip = hip_height(&samples[0].state.q);
+    let last_hip = hip_height(&samples.last().unwrap().state.q);
     assert!(last_hip < first_hip);
     let p = model.parameters();
     let (m, g) = (p.total_mass(), p.gravity);
-    let com = |k: usize| model.center_of_mass(&Kinematics::at_rest(&run.samples[k].state.q));
-    let dt = run.samples[1].t - run.samples[0].t;
-    for k in (1..run.samples.len() - 1).step_by(7) {
+    let com = |k: usize| model.center_of_mass(&Kinematics::at_rest(&samples[k].state.q));
+    let dt = samples[1].t - samples[0].t;
+    for k in (1..samples.len() - 1).step_by(7) {
         let accel = (com(k + 1) - com(k) * 2.0 + com(k - 1)) / (dt * dt);
-        let w = run.samples[k].wrench;
+        let w = samples[k].wrench;
         let scale = m * g;
         assert!(
             (m * accel.x - w.horizontal).abs() < 1e-3 * scale,
