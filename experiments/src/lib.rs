@@ -5,7 +5,9 @@
 //!   refit, the limit cycle, the robustness sweep, the host-in-the-loop run, the tuning
 //!   search and the section 2.5 example;
 //! - [`config`]: gaits, controller, model and simulation as TOML files;
-//! - [`urdf`]: the model as URDF, written and read;
+//! - [`urdf`]: the model as URDF, written and read; [`mjcf`]: the model as MJCF, for MuJoCo;
+//!   [`mujoco`]: what the MuJoCo harness asks of the project (D, H, counts, the start; the
+//!   frame server over a byte stream);
 //! - [`thesis`]: what the thesis gives for each parameter, and what it leaves out;
 //! - [`plot`] and [`output`]: SVG figures, and files written atomically into an output
 //!   directory;
@@ -16,6 +18,8 @@
 
 pub mod config;
 pub mod error;
+pub mod mjcf;
+pub mod mujoco;
 pub mod output;
 pub mod plot;
 pub mod runs;

@@ -88,6 +88,12 @@ pub enum CheckFailed {
         /// What is allowed, N·m.
         limit: f64,
     },
+    /// Requests to `model --query` that were answered with an error.
+    #[error("{errors} request(s) answered with an error (each error is on its answer's line)")]
+    BadQueries {
+        /// How many.
+        errors: usize,
+    },
 }
 
 impl CliError {

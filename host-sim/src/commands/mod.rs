@@ -16,6 +16,7 @@ pub mod hil;
 pub mod initial_condition;
 pub mod model;
 pub mod poincare;
+pub mod serve;
 pub mod sweep;
 pub mod tune;
 pub mod walk;
@@ -36,9 +37,16 @@ pub enum Command {
     /// the halving study that chose the difference step) beside the thesis's 0.4432, and the
     /// periodic gait's figures; writes DIR/summary.json.
     Poincare(poincare::PoincareArgs),
-    /// The model as URDF: `--export-urdf FILE` writes the configuration's biped (stance foot
-    /// as the base link) for other tools (Pinocchio, RViz) to load and check.
+    /// The model for other tools: `--export-urdf FILE` writes the configuration's biped as
+    /// URDF (stance foot as the base link; Pinocchio, RViz), `--export-mjcf FILE` as MJCF
+    /// for MuJoCo (torso as the root), and `--query` answers the MuJoCo harness's JSON
+    /// requests (D and H at a state, encoder counts, the walk's start) line by line.
     Model(model::ModelArgs),
+    /// The robot loop behind the firmware's frame server on standard input and output: the
+    /// same COBS sensor frames in and reply frames out as the firmware's UART, computed by
+    /// the host's build of the same code (mujoco/walk.py drives MuJoCo's robot through it).
+    /// Ends when standard input does.
+    Serve(serve::ServeArgs),
     /// The walk with the firmware in the loop: the host integrates the plant, the firmware in
     /// QEMU (mps2-an500, Cortex-M7, -icount shift=0) computes every tick's torques over the
     /// serial link, and the host's own controller runs beside it on the same states. Writes
@@ -94,6 +102,7 @@ impl Command {
             Self::Walk(_) => "walk",
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
+            Self::Serve(_) => "serve",
             Self::Hil(_) => "hil",
             Self::Tune(_) => "tune",
             Self::Sweep(_) => "sweep",
@@ -112,6 +121,7 @@ impl Command {
             Self::Walk(args) => walk::run(&args),
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
+            Self::Serve(args) => serve::run(&args),
             Self::Hil(args) => hil::run(&args),
             Self::Tune(args) => tune::run(&args),
             Self::Sweep(args) => sweep::run(&args),

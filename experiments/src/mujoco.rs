@@ -1,0 +1,320 @@
+//! The Rust side of the MuJoCo plant (`mujoco/`, Python): what the harness asks of the
+//! project's own code, so that nothing it needs is written twice.
+//!
+//! - [`Queries`] answers one JSON request per line: the model's D(q) and H(q, q̇) at a state
+//!   (the oracle of the model test), the encoder counts the configuration's encoders read at
+//!   given joint angles (the harness's quantisation is tested against this one), and what a
+//!   walk needs: the state `walk` starts from (which the harness maps into MuJoCo's
+//!   coordinates), the control rate, the steps and the sensors' configuration.
+//! - [`serve`] runs the firmware's frame server (`control_tick::Server`) with the host's build
+//!   of the robot loop over a byte stream: the same COBS frames as the firmware's UART, so the
+//!   harness that drives the host's loop over stdin and stdout could drive the firmware in QEMU
+//!   over its serial port with no change.
+//!
+//! Does not own MuJoCo's model (the [`crate::mjcf`] writer), the map between MuJoCo's
+//! coordinates and the controller's, or the MuJoCo walk's figures (the harness's).
+
+use std::io::{self, BufRead, Read, Write};
+
+use control_tick::{NoProbe, Server};
+use controller::biped::{BipedModel, Coordinates, DOF, Kinematics};
+use controller::robot::{ContactSensing, Leg, MOTORS, Motor, RobotLoop, SensorConfig};
+use serde_json::{Value, json};
+
+/// What the queries answer from: the configuration's model, its encoders and the walk's
+/// start.
+pub struct Queries {
+    /// The model.
+    pub model: BipedModel,
+    /// The encoders and contact sensing the plant reads (the configuration's `[sensors]`).
+    pub sensors: SensorConfig,
+    /// The walk's initial state, stance foot flat at the origin.
+    pub initial: (Coordinates, Coordinates),
+    /// The leg it stands on.
+    pub initial_stance: Leg,
+    /// Control ticks per second.
+    pub control_rate: f64,
+    /// Steps the configuration asks for.
+    pub steps: usize,
+    /// The gait's nominal step time, s.
+    pub step_time: f64,
+}
+
+impl Queries {
+    /// The answer to one request line: `{"dynamics": {"q": [9], "qd": [9]}}` →
+    /// `{"mass_matrix": [[9] × 9], "bias_forces": [9]}`; `{"counts": [6]}` (joint angles,
+    /// rad, per motor) → `{"counts": [6]}`; `{"walk": {}}` → what the harness needs to walk as
+    /// `walk` does: `{"q": [9], "qd": [9], "stance": "left", "control_rate": Hz, "steps": n,
+    /// "step_time": s, "counts_per_revolution": [6], "zero_offset": [6], "direction": [±1; 6],
+    /// "contact": {"load_cells": {"threshold": N, "hysteresis": N}} or "switches"}`. A request that is not one of these, or holds a number that is
+    /// not finite, is answered `{"error": "..."}` saying what is wrong.
+    #[must_use]
+    pub fn answer(&self, line: &str) -> Value {
+        match self.try_answer(line) {
+            Ok(v) => v,
+            Err(e) => json!({ "error": e }),
+        }
+    }
+
+    fn try_answer(&self, line: &str) -> Result<Value, String> {
+        let request: Value =
+            serde_json::from_str(line).map_err(|e| format!("not a JSON request: {e}"))?;
+        let object = request
+            .as_object()
+            .filter(|o| o.len() == 1)
+            .ok_or("a request is an object with one key: dynamics, counts or walk")?;
+        let (key, body) = object.iter().next().ok_or("empty request")?;
+        match key.as_str() {
+            "dynamics" => {
+                let q = finite_array::<DOF>(body.get("q"), "dynamics.q")?;
+                let qd = finite_array::<DOF>(body.get("qd"), "dynamics.qd")?;
+                let k = Kinematics::new(&Coordinates::from(q), &Coordinates::from(qd));
+                let d = self.model.mass_matrix(&k);
+                let h = self.model.bias_forces(&k);
+                let rows: Vec<Vec<f64>> = (0..DOF)
+                    .map(|r| (0..DOF).map(|c| d[(r, c)]).collect())
+                    .collect();
+                Ok(json!({ "mass_matrix": rows, "bias_forces": h.as_slice() }))
+            }
+            "counts" => {
+                let angles = finite_array::<MOTORS>(Some(body), "counts")?;
+                let counts: Vec<i32> = Motor::ALL
+                    .iter()
+                    .zip(angles)
+                    .map(|(&m, a)| self.sensors.counts(m, a))
+                    .collect();
+                Ok(json!({ "counts": counts }))
+            }
+            "walk" => {
+                let (q, qd) = &self.initial;
+                let s = &self.sensors;
+                let contact = match s.contact {
+                    ContactSensing::LoadCells {
+                        threshold,
+                        hysteresis,
+                    } => json!({"load_cells": {"threshold": threshold, "hysteresis": hysteresis}}),
+                    ContactSensing::Switches => json!("switches"),
+                };
+                Ok(json!({
+                    "q": q.as_slice(),
+                    "qd": qd.as_slice(),
+                    "stance": self.initial_stance.name(),
+                    "control_rate": self.control_rate,
+                    "steps": self.steps,
+                    "step_time": self.step_time,
+                    "counts_per_revolution": s.counts_per_revolution,
+                    "zero_offset": s.zero_offset,
+                    "direction": s.direction.map(|d| d.sign()),
+                    "contact": contact,
+                }))
+            }
+            other => Err(format!(
+                "unknown request {other:?}: dynamics, counts or walk"
+            )),
+        }
+    }
+
+    /// Answers every line of `input` on `output`, one line each, flushed, until `input`
+    /// ends. Returns the number of requests answered with an error.
+    pub fn run(&self, input: impl BufRead, mut output: impl Write) -> io::Result<usize> {
+        let mut errors = 0;
+        for line in input.lines() {
+            let line = line?;
+            if line.trim().is_empty() {
+                continue;
+            }
+            let answer = self.answer(&line);
+            errors += usize::from(answer.get("error").is_some());
+            writeln!(output, "{answer}")?;
+            output.flush()?;
+        }
+        Ok(errors)
+    }
+}
+
+/// `n` finite numbers from `value`, or what is wrong with it, named `what`.
+fn finite_array<const N: usize>(value: Option<&Value>, what: &str) -> Result<[f64; N], String> {
+    let items = value
+        .and_then(Value::as_array)
+        .filter(|a| a.len() == N)
+        .ok_or_else(|| format!("{what}: expected an array of {N} numbers"))?;
+    let mut out = [0.0; N];
+    for (i, (o, v)) in out.iter_mut().zip(items).enumerate() {
+        *o = v
+            .as_f64()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("{what}[{i}]: {v} is not a finite number"))?;
+    }
+    Ok(out)
+}
+
+/// What a [`serve`] session did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Served {
+    /// Replies written.
+    pub replies: u64,
+    /// Frames the server rejected.
+    pub rejected: u32,
+}
+
+/// The firmware's frame server on `robot` (set up) over a byte stream: each byte of `input`
+/// to [`Server::on_byte`], each reply frame written to `output` and flushed at once (the
+/// peer waits for it), until `input` ends.
+pub fn serve(
+    mut input: impl Read,
+    mut output: impl Write,
+    robot: &mut RobotLoop,
+) -> io::Result<Served> {
+    let mut server = Server::new();
+    let mut served = Served::default();
+    let mut buffer = [0u8; 4096];
+    loop {
+        let n = match input.read(&mut buffer) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        let mut wrote = false;
+        for &byte in buffer.get(..n).unwrap_or(&[]) {
+            if let Some(frame) = server.on_byte(byte, robot, &mut NoProbe) {
+                output.write_all(&frame)?;
+                served.replies += 1;
+                wrote = true;
+            }
+        }
+        if wrote {
+            output.flush()?;
+        }
+    }
+    served.rejected = server.rejected();
+    Ok(served)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use control_tick::protocol::{Answer, Decoder, Event, LoopStatus, Reply, encode};
+    use control_tick::{Configuration, SensorFrame, TickController};
+    use controller::biped::BipedParameters;
+    use controller::walking::WalkingParameters;
+    use controller::walking::initial::initial_condition;
+
+    fn queries() -> Queries {
+        let model = BipedModel::new(BipedParameters::amber3_flat_foot()).unwrap();
+        let ic = initial_condition(&model, &WalkingParameters::refit().gait).unwrap();
+        Queries {
+            model,
+            sensors: SensorConfig::DEFAULT,
+            initial: (ic.q, ic.qd),
+            initial_stance: Leg::Left,
+            control_rate: 1000.0,
+            steps: 20,
+            step_time: 0.57,
+        }
+    }
+
+    #[test]
+    fn dynamics_answers_the_models_own_matrices() {
+        let q = queries();
+        let state: Vec<f64> = (0..DOF).map(|i| 0.1 * i as f64 - 0.3).collect();
+        let rates: Vec<f64> = (0..DOF).map(|i| 0.5 - 0.07 * i as f64).collect();
+        let a = q.answer(&json!({"dynamics": {"q": state, "qd": rates}}).to_string());
+        let k = Kinematics::new(
+            &Coordinates::from_column_slice(&state),
+            &Coordinates::from_column_slice(&rates),
+        );
+        let d = q.model.mass_matrix(&k);
+        let h = q.model.bias_forces(&k);
+        for r in 0..DOF {
+            assert_eq!(a["bias_forces"][r].as_f64(), Some(h[r]));
+            for c in 0..DOF {
+                assert_eq!(a["mass_matrix"][r][c].as_f64(), Some(d[(r, c)]));
+            }
+        }
+    }
+
+    #[test]
+    fn counts_are_the_encoders_and_bad_requests_say_what_is_wrong() {
+        let q = queries();
+        let a = q.answer(r#"{"counts": [0.0, 0.001, -0.001, 1.0, -3.0, 0.0007669903939428206]}"#);
+        let expected: Vec<i32> = [0.0, 0.001, -0.001, 1.0, -3.0, 0.0007669903939428206]
+            .iter()
+            .zip(Motor::ALL)
+            .map(|(&x, m)| SensorConfig::DEFAULT.counts(m, x))
+            .collect();
+        assert_eq!(a["counts"], json!(expected));
+        for (bad, says) in [
+            (r#"{"counts": [1, 2]}"#, "array of 6"),
+            (r#"{"dynamics": {"q": [0,0,0,0,0,0,0,0,0]}}"#, "dynamics.qd"),
+            (r#"{"counts": [0, 0, "x", 0, 0, 0]}"#, "counts[2]"),
+            (r#"{"fly": {}}"#, "unknown request"),
+            ("nan", "not a JSON request"),
+        ] {
+            let error = q.answer(bad)["error"].as_str().unwrap().to_owned();
+            assert!(error.contains(says), "{bad}: {error}");
+        }
+        let walk = q.answer(r#"{"walk": {}}"#);
+        assert_eq!(walk["stance"], "left");
+        assert_eq!(walk["q"][1].as_f64(), Some(q.initial.0[1]));
+        assert_eq!(
+            walk["counts_per_revolution"],
+            json!([4096, 4096, 4096, 4096, 4096, 4096])
+        );
+        assert_eq!(walk["contact"]["load_cells"]["threshold"], 20.0);
+    }
+
+    #[test]
+    fn serve_answers_each_frame_as_the_loop_does() {
+        let configuration = Configuration::firmware();
+        let mut served_loop = Box::new(RobotLoop::UNSET);
+        let mut own_loop = Box::new(RobotLoop::UNSET);
+        configuration.set_up(&mut served_loop).unwrap();
+        configuration.set_up(&mut own_loop).unwrap();
+        let frames: Vec<SensorFrame> = (1..=3)
+            .map(|i| SensorFrame {
+                sequence: i,
+                time: f64::from(i) * 0.001,
+                encoder_counts: [120, 400, -250, -180, 40, 30],
+                contact: [
+                    controller::robot::FootContact {
+                        heel: 150.0,
+                        toe: 120.0,
+                    },
+                    controller::robot::FootContact::default(),
+                ],
+                ..SensorFrame::default()
+            })
+            .collect();
+        let mut input = Vec::new();
+        for f in &frames {
+            input.extend_from_slice(&encode(f.sequence, f));
+        }
+        input.extend_from_slice(&[0x11, 0x22, 0x00]); // garbage: a rejected frame
+        let mut output = Vec::new();
+        let served = serve(&input[..], &mut output, &mut served_loop).unwrap();
+        assert_eq!(
+            served,
+            Served {
+                replies: 4,
+                rejected: 1
+            }
+        );
+        let mut decoder = Decoder::<Reply>::new();
+        let replies: Vec<Reply> = output
+            .iter()
+            .filter_map(|&b| match decoder.push(b) {
+                Some(Event::Accepted { payload, .. }) => Some(payload),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(replies.len(), 4);
+        for (reply, frame) in replies.iter().zip(&frames) {
+            let own = TickController::tick(&mut *own_loop, Some(frame), &mut NoProbe);
+            assert_eq!(reply.answers, Answer::Frame);
+            assert!(reply.output.bits_eq(&own), "{:?}", reply.output);
+        }
+        assert_eq!(replies[0].output.status, LoopStatus::Walking);
+        assert_eq!(replies[3].answers, Answer::Rejected);
+    }
+}
