@@ -1,0 +1,90 @@
+"""MuJoCo's robot as the robot loop's hardware: the model, its sensors, its motors.
+
+Owns loading the MJCF (written by `host-sim model --export-mjcf` from the configuration's
+model, so a URDF given with --urdf arrives here too), setting the contact and the timestep a
+run asks for, and reading the sensors the robot loop takes: the six encoders quantised as
+the configuration's encoders count (`quantise`, checked against the Rust `SensorConfig::counts`
+by the model test) and the normal load under each heel and toe (MuJoCo's touch sensors at
+the sole's ends). Does not own the link to the loop (`wire`) or the run (`walk.py`).
+"""
+
+import math
+import tempfile
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+import hostsim
+
+MOTORS = ["left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"]
+TOUCH = ["left_heel", "left_toe", "right_heel", "right_toe"]
+
+
+def load(config=None, urdf=None, mjcf_text=None):
+    """MuJoCo's model of the configuration (or of `mjcf_text`, an MJCF document) and its
+    MJCF text."""
+    if mjcf_text is None:
+        with tempfile.TemporaryDirectory() as d:
+            path = Path(d) / "robot.xml"
+            hostsim.export_mjcf(path, config, urdf)
+            mjcf_text = path.read_text()
+    return mujoco.MjModel.from_xml_string(mjcf_text), mjcf_text
+
+
+def round_half_away(x):
+    """libm's round: to the nearest integer, halves away from zero."""
+    t = math.trunc(x)
+    if abs(x - t) >= 0.5:
+        t += math.copysign(1.0, x)
+    return t
+
+
+def quantise(angles, counts_per_revolution, zero_offset, direction):
+    """The counts each encoder reads at `angles` (rad, per motor): c₀ + round(d·θ·N/2π), as
+    controller::robot::SensorConfig::counts computes it, operation for operation."""
+    counts = []
+    for angle, n, c0, d in zip(angles, counts_per_revolution, zero_offset, direction):
+        c = float(c0) + round_half_away(float(d) * float(angle) * float(n) / math.tau)
+        counts.append(int(max(min(c, 2**31 - 1), -(2**31))))
+    return counts
+
+
+class Robot:
+    """MuJoCo's model and data with the ids the harness reads."""
+
+    def __init__(self, model):
+        self.model = model
+        self.data = mujoco.MjData(model)
+        ids = lambda kind, names: [mujoco.mj_name2id(model, kind, n) for n in names]
+        self.touch = ids(mujoco.mjtObj.mjOBJ_SENSOR, TOUCH)
+        self.touch_adr = [int(model.sensor_adr[i]) for i in self.touch]
+        self.joint_qpos = [int(model.jnt_qposadr[j]) for j in ids(mujoco.mjtObj.mjOBJ_JOINT, MOTORS)]
+        self.joint_dof = [int(model.jnt_dofadr[j]) for j in ids(mujoco.mjtObj.mjOBJ_JOINT, MOTORS)]
+        self.actuators = ids(mujoco.mjtObj.mjOBJ_ACTUATOR, MOTORS)
+        self.feet = dict(zip(["left", "right"], ids(mujoco.mjtObj.mjOBJ_BODY, ["left_foot", "right_foot"])))
+        self.soles = dict(zip(["left", "right"], ids(mujoco.mjtObj.mjOBJ_GEOM, ["left_sole", "right_sole"])))
+        self.torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        if -1 in self.touch + self.actuators or -1 in self.feet.values():
+            raise ValueError("the MJCF is not host-sim's: a motor, touch sensor or foot is missing")
+
+    def set_contact(self, solref=None, solimp=None, friction=None):
+        """Every geom's contact parameters (only the soles and the floor collide)."""
+        for g in range(self.model.ngeom):
+            if solref is not None:
+                self.model.geom_solref[g] = solref
+            if solimp is not None:
+                self.model.geom_solimp[g] = solimp
+            if friction is not None:
+                self.model.geom_friction[g][0] = friction
+
+    def joint_angles(self):
+        return [float(self.data.qpos[i]) for i in self.joint_qpos]
+
+    def loads(self):
+        """Left heel, left toe, right heel, right toe, N (the touch sensors)."""
+        return [float(self.data.sensordata[a]) for a in self.touch_adr]
+
+    def apply(self, torques):
+        for a, u in zip(self.actuators, torques):
+            self.data.ctrl[a] = u

@@ -1,0 +1,192 @@
+"""The robot loop's serial protocol as the harness speaks it, and the link to `host-sim serve`.
+
+Owns the harness's side of the wire: a sensor frame encoded (header, payload, CRC-32, COBS,
+the 0x00 delimiter) and a reply decoded, exactly as firmware/control-tick/src/protocol/
+lays them out (that module's documentation is the specification; the model test checks this
+codec against the Rust one by sending frames to `host-sim serve` and reading its replies),
+and `ServeLink`, which runs `host-sim serve` and exchanges one frame for one reply.
+
+The same bytes go to the firmware's UART, so a link to QEMU's serial port in place of the
+process's pipes would put the firmware in the loop with nothing else changed.
+"""
+
+import struct
+import subprocess
+import zlib
+from dataclasses import dataclass
+
+from hostsim import binary, config_args
+
+VERSION = 2
+SENSOR_KIND, COMMAND_KIND, REPLY_KIND = 0x53, 0x43, 0x52
+HEADER = struct.Struct("<BBHI")
+SENSOR = struct.Struct("<Id6iB6d4d2d")  # 133 bytes
+REPLY = struct.Struct(
+    "<IB"  # echo, answer
+    "6dB"  # torques, loop status
+    "B3d5d3dIB"  # walking diagnostics: tick, wrench, barriers, relaxations, iterations, QP
+    "BIdBBdBBBBB6d"  # loop: stance, step, τ, supervisor (state, cause, value), frame, touchdown, feet, limits, rates
+    "IB8I"  # rejected, last rejection, cost
+)
+assert SENSOR.size == 133 and REPLY.size == 261
+
+FLAG_RATES, FLAG_IMU = 1, 2
+ANSWERS = {0: "frame", 1: "rejected", 2: "command", 3: "missing"}
+LOOP_STATUS = {0: "not_set_up", 1: "waiting", 2: "walking", 3: "held", 4: "safe_damping", 5: "motors_off"}
+CONTROL_STATUS = {0: "solved", 1: "fallback", 2: "invalid_state", 3: "held", 4: "outside_domain",
+                  5: "ungrounded_wrench", 255: "not_run"}
+SUPERVISOR = {0: "starting", 1: "walking", 2: "safe_damping", 3: "motors_off"}
+CAUSE = {0: None, 1: "torso_pitch", 2: "hip_height", 3: "foot_roll", 4: "sustained_hold", 5: "watchdog"}
+TOUCHDOWN = {0: None, 1: "contact", 2: "kinematic", 3: "weight_transfer"}
+REJECTION = {0: None, 1: "encoding", 2: "short", 3: "oversized", 4: "crc", 5: "kind", 6: "length",
+             7: "field", 8: "out_of_order", 9: "version"}
+
+
+def crc32(data):
+    """CRC-32/ISO-HDLC, the frame's check (zlib's CRC)."""
+    return zlib.crc32(data) & 0xFFFFFFFF
+
+
+def cobs_encode(raw):
+    out = bytearray([0])
+    code_at, code = 0, 1
+    for b in raw:
+        if b != 0:
+            out.append(b)
+            code += 1
+        if b == 0 or code == 0xFF:
+            out[code_at] = code
+            code_at = len(out)
+            out.append(0)
+            code = 1
+    out[code_at] = code
+    return bytes(out)
+
+
+def cobs_decode(encoded):
+    out, i = bytearray(), 0
+    while i < len(encoded):
+        code = encoded[i]
+        block = encoded[i + 1:i + code]
+        if code == 0 or len(block) != code - 1 or 0 in block:
+            raise ValueError("invalid COBS")
+        out += block
+        i += code
+        if code != 0xFF and i < len(encoded):
+            out.append(0)
+    return bytes(out)
+
+
+def frame(kind, sequence, payload):
+    """One frame on the wire: COBS(header ‖ payload ‖ CRC) ‖ 0x00."""
+    body = HEADER.pack(kind, VERSION, len(payload), sequence) + payload
+    return cobs_encode(body + struct.pack("<I", crc32(body))) + b"\x00"
+
+
+def sensor_frame(sequence, time, counts, contact, rates=None, imu=None):
+    """A sensor frame's bytes: `counts` six ints (per motor), `contact` the four loads (left
+    heel, left toe, right heel, right toe, N), `rates` and `imu` (pitch, rate) optional."""
+    flags = (FLAG_RATES if rates is not None else 0) | (FLAG_IMU if imu is not None else 0)
+    payload = SENSOR.pack(
+        sequence, time, *[int(c) for c in counts], flags,
+        *(rates if rates is not None else [0.0] * 6),
+        *[float(c) for c in contact],
+        *(imu if imu is not None else (0.0, 0.0)),
+    )
+    return frame(SENSOR_KIND, sequence, payload)
+
+
+def reset_frame(sequence):
+    return frame(COMMAND_KIND, sequence, b"\x01")
+
+
+@dataclass
+class Reply:
+    """The fields of a reply the harness uses (the rest are in `raw`)."""
+    echo: int
+    answer: str
+    torques: tuple
+    status: str
+    tick: str
+    wrench: tuple
+    barriers: tuple
+    relaxations: tuple
+    qp_iterations: int
+    stance: str
+    step: int
+    tau: float
+    supervisor: str
+    cause: object
+    cause_value: float
+    frame_check: int
+    touchdown: object
+    feet: int
+    rates: tuple
+    rejected: int
+    last_rejection: object
+
+
+def decode_reply(encoded):
+    """A reply frame (COBS, without its delimiter) read, checked as the Rust decoder checks it."""
+    raw = cobs_decode(encoded)
+    if len(raw) < HEADER.size + 4:
+        raise ValueError("short reply")
+    body, crc = raw[:-4], struct.unpack("<I", raw[-4:])[0]
+    if crc32(body) != crc:
+        raise ValueError("reply CRC mismatch")
+    kind, version, length, _sequence = HEADER.unpack_from(body)
+    if version != VERSION or kind != REPLY_KIND or length != REPLY.size or len(body) != HEADER.size + length:
+        raise ValueError(f"not a version-{VERSION} reply (kind {kind:#x}, version {version}, length {length})")
+    v = REPLY.unpack_from(body, HEADER.size)
+    return Reply(
+        echo=v[0], answer=ANSWERS[v[1]], torques=v[2:8], status=LOOP_STATUS[v[8]],
+        tick=CONTROL_STATUS[v[9]], wrench=v[10:13], barriers=v[13:18], relaxations=v[18:21],
+        qp_iterations=v[21], stance="left" if v[23] == 0 else "right", step=v[24], tau=v[25],
+        supervisor=SUPERVISOR[v[26]], cause=CAUSE[v[27]], cause_value=v[28], frame_check=v[29],
+        touchdown=TOUCHDOWN[v[30]], feet=v[31], rates=v[34:40], rejected=v[40],
+        last_rejection=REJECTION[v[41]],
+    )
+
+
+class ServeLink:
+    """A running `host-sim serve`: exchange() sends one frame and returns its reply."""
+
+    def __init__(self, config=None, urdf=None):
+        self.process = subprocess.Popen(
+            [binary(), "serve", *config_args(config, urdf)],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        )
+        self.buffer = bytearray()
+
+    def exchange(self, frame_bytes):
+        self.process.stdin.write(frame_bytes)
+        self.process.stdin.flush()
+        return self.receive()
+
+    def receive(self):
+        while True:
+            end = self.buffer.find(0)
+            if end >= 0:
+                encoded = bytes(self.buffer[:end])
+                del self.buffer[:end + 1]
+                if encoded:
+                    return decode_reply(encoded)
+                continue
+            chunk = self.process.stdout.read1(4096)
+            if not chunk:
+                err = self.process.stderr.read().decode(errors="replace")
+                raise RuntimeError(f"host-sim serve ended (code {self.process.poll()}): {err}")
+            self.buffer += chunk
+
+    def close(self):
+        if self.process.poll() is None:
+            self.process.stdin.close()
+            self.process.wait(timeout=30)
+        self.process.stdout.close()
+        self.process.stderr.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
