@@ -60,10 +60,11 @@ pub const DEFAULT_SOLREF: [f64; 2] = [0.02, 1.0];
 /// MuJoCo's default solimp (d₀, d_width, width m).
 pub const DEFAULT_SOLIMP: [f64; 3] = [0.9, 0.95, 0.001];
 
-/// The integration step written into the model, s: a fortieth of MuJoCo's default 2 ms, so a
-/// landing on the default contact (time constant 20 ms) spans 40 steps and a stiff one
-/// (2 ms) four. The harness may set another.
-pub const TIMESTEP: f64 = 0.0005;
+/// The integration step written into the model, s: a twentieth of MuJoCo's default 2 ms, ten
+/// to a control period, as our plant's RK4 takes. A landing on MuJoCo's default contact lasts
+/// about 2.5 ms, 25 of these steps; at 0.5 ms the first step's touchdown time moves by 2 ms
+/// (`docs/mujoco.md` has the study). The harness may set another.
+pub const TIMESTEP: f64 = 0.0001;
 
 /// Half the sole's width across the plane, m (it carries no information: the contacts at
 /// ±this balance each other, and nothing rolls).
