@@ -21,15 +21,49 @@ MOTORS = ["left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "rig
 TOUCH = ["left_heel", "left_toe", "right_heel", "right_toe"]
 
 
-def load(config=None, urdf=None, mjcf_text=None):
+def load(config=None, urdf=None, mjcf_text=None, ground_step=None):
     """MuJoCo's model of the configuration (or of `mjcf_text`, an MJCF document) and its
-    MJCF text."""
+    MJCF text; with a ground step of `ground_step` m if given."""
     if mjcf_text is None:
         with tempfile.TemporaryDirectory() as d:
             path = Path(d) / "robot.xml"
             hostsim.export_mjcf(path, config, urdf)
             mjcf_text = path.read_text()
+    if ground_step is not None:
+        mjcf_text = with_ground_step(mjcf_text, ground_step)
     return mujoco.MjModel.from_xml_string(mjcf_text), mjcf_text
+
+
+LANE_BITS = {"left": 2, "right": 4}
+# Lane boxes: 10 m, longer than any walk here (20 steps are 2.4 m) and short enough for
+# MuJoCo's box-box test (at 1 km it misses contacts); thick enough that no foot reaches under.
+LANE_HALF_LENGTH, LANE_HALF_THICKNESS = 5.0, 0.05
+
+
+def with_ground_step(mjcf_text, height):
+    """The MJCF with a ground step of `height` (m, ±): a lane box for each foot on a mocap body
+    (`Robot.set_ground_edge` moves it), each sole colliding with the floor and its own lane,
+    and for a step down the floor at the lower level. What collides is set here, before
+    compiling: MuJoCo filters body pairs by the contact bits their geoms had then, and does not
+    look again at a world geom moved after."""
+    boxes = "".join(
+        f'\n    <body name="lane_{leg}" mocap="true" pos="0 0 -10"><geom name="lane_{leg}" type="box" '
+        f'size="{LANE_HALF_LENGTH} 0.1 {LANE_HALF_THICKNESS}" conaffinity="{bit}" rgba="0.5 0.7 0.5 1"/></body>'
+        for leg, bit in LANE_BITS.items()
+    )
+    anchor = '<geom name="floor"'
+    at = mjcf_text.index(anchor)
+    end = mjcf_text.index("/>", at) + 2
+    floor = mjcf_text[at:end]
+    if height < 0:
+        floor = floor.replace(anchor, f'{anchor} pos="0 0 {height!r}"')
+    text = mjcf_text[:at] + floor + boxes + mjcf_text[end:]
+    for leg, bit in LANE_BITS.items():
+        sole = f'<geom name="{leg}_sole"'
+        at = text.index(sole)
+        end = text.index("/>", at)
+        text = text[:at] + text[at:end].replace('contype="1"', f'contype="{1 | bit}"') + text[end:]
+    return text
 
 
 def round_half_away(x):
@@ -77,6 +111,28 @@ class Robot:
                 self.model.geom_solimp[g] = solimp
             if friction is not None:
                 self.model.geom_friction[g][0] = friction
+
+    def set_ground_step(self, height):
+        """Each foot on its own lane (the feet overlap in the plane, so one lane's edge can lie
+        under the other foot): the ground `height` higher from each lane's edge on (the model
+        loaded with `with_ground_step` of the same height), the edges beyond reach until
+        `set_ground_edge` places them."""
+        m = mujoco
+        self.lanes = {leg: m.mj_name2id(self.model, m.mjtObj.mjOBJ_GEOM, f"lane_{leg}") for leg in LANE_BITS}
+        if -1 in self.lanes.values():
+            raise ValueError("the MJCF has no lanes: load it through with_ground_step")
+        self.ground_height = height
+        for leg in LANE_BITS:
+            self.set_ground_edge(leg, LANE_HALF_LENGTH if height < 0 else 1e3)
+
+    def set_ground_edge(self, leg, x):
+        """Where `leg`'s lane changes height, m along x."""
+        body = self.model.geom_bodyid[self.lanes[leg]]
+        mocap = self.model.body_mocapid[body]
+        if self.ground_height >= 0:
+            self.data.mocap_pos[mocap] = [x + LANE_HALF_LENGTH, 0.0, self.ground_height - LANE_HALF_THICKNESS]
+        else:
+            self.data.mocap_pos[mocap] = [x - LANE_HALF_LENGTH, 0.0, -LANE_HALF_THICKNESS]
 
     def joint_angles(self):
         return [float(self.data.qpos[i]) for i in self.joint_qpos]

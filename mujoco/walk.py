@@ -109,8 +109,10 @@ class Run:
         self.walk = self.queries.walk()
         if self.walk["contact"] == "switches":
             raise SystemExit("the harness reads load cells; a configuration with contact switches is not supported")
-        model, self.mjcf = plant.load(args.config, args.urdf)
+        model, self.mjcf = plant.load(args.config, args.urdf, ground_step=args.ground_step)
         self.robot = plant.Robot(model)
+        if args.ground_step is not None:
+            self.robot.set_ground_step(args.ground_step)
         if args.timestep is not None:
             model.opt.timestep = args.timestep
         model.opt.integrator = getattr(mujoco.mjtIntegrator, f"mjINT_{args.integrator.upper()}")
@@ -223,6 +225,7 @@ class Run:
         limit = self.steps * 3.0 * step_time + 1.0
         threshold = self.walk["contact"]["load_cells"]["threshold"]
         push = None
+        edges = {}
         started = time.monotonic()
         with wire.ServeLink(self.args.config, self.args.urdf) as link:
             k = 0
@@ -245,6 +248,15 @@ class Run:
                 if t > limit:
                     ended = {"reason": "time limit", "t_s": t}
                     break
+                # The ground step: as our plant's (plant::Ground::Step), the landing that ends
+                # step `ground_step_at` is the first on the new height, and a swing foot is over
+                # the new level once ahead of the middle of the stance sole. So at the start of
+                # that step and of the next, the swing foot's lane gets its edge there.
+                if self.args.ground_step is not None and reply.step in (self.args.ground_step_at,
+                                                                        self.args.ground_step_at + 1) \
+                        and reply.step not in edges:
+                    edges[reply.step] = sum(self.sole_ends_x(reply.stance)) / 2
+                    self.robot.set_ground_edge(coordinates.other(reply.stance), edges[reply.step])
                 # The push: its impulse over its duration, from mid-step `push_at`.
                 if self.args.push is not None and push is None and reply.step == self.args.push_at \
                         and reply.tau == reply.tau and reply.tau >= 0.5 * step_time:
@@ -266,6 +278,7 @@ class Run:
                         self.sample(link, t + (i + 1) * m.opt.timestep, ticks, landings, interrupt=True)
                 k += 1
         self.queries.close()
+        self.edges = {str(k): v for k, v in edges.items()}
         return ticks, substeps, landings, ended, q0, time.monotonic() - started
 
 
@@ -394,7 +407,8 @@ def summarise(run, ticks, substeps, landings, ended, wall):
             "condim": int(m.geom_condim[0]),
             "noslip_iterations": int(m.opt.noslip_iterations),
             "ground_step": None if run.args.ground_step is None else
-            {"height_m": run.args.ground_step, "at_step": run.args.ground_step_at},
+            {"height_m": run.args.ground_step, "at_step": run.args.ground_step_at,
+             "edges_x_m": run.edges},
             "push": None if run.args.push is None else
             {"impulse_ns": run.args.push, "at_step": run.args.push_at, "duration_s": run.args.push_duration},
         },
