@@ -414,7 +414,6 @@ def summarise(run, ticks, substeps, landings, ended, wall):
         },
         "q0": run.walk["q"],
         "qdot0": run.walk["qd"],
-        "wall_s": wall,
         "steps": steps,
     }
 
