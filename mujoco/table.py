@@ -3,8 +3,9 @@ plant's walk (host-sim walk's summary.json), as Markdown.
 
     python3 mujoco/table.py docs/figures/walk/refit/summary.json out/mujoco/*/summary.json
 
-Means are over the steps each walk completed; the percentages compare each MuJoCo walk's mean
-with our plant's.
+Means and extremes are over the steps each walk completed while its controller was still
+solving every tick (a falling walk's last touchdowns are the fall's, not steps); the percentages
+compare each MuJoCo walk's mean with our plant's.
 """
 
 import json
@@ -19,8 +20,12 @@ def mean(values):
 
 def figures(summary):
     steps = summary["steps"]
+    failed = summary.get("first_tick_not_solved")
+    if failed is not None:
+        steps = [s for s in steps if s["touchdown_s"] < failed["t_s"]]
     return {
         "steps": summary["steps_completed"],
+        "regular": len(steps),
         "asked": summary["steps_requested"],
         "length": mean([s["length_m"] for s in steps]),
         "period": mean([s["duration_s"] for s in steps]),
@@ -41,7 +46,8 @@ def pct(v, ref):
 
 
 def row(name, f, ref, extra):
-    return (f"| {name} | {f['steps']} of {f['asked']} | {fmt(f['length'], 4)}{pct(f['length'], ref['length'])} | "
+    regular = "" if f["regular"] == f["steps"] else f" ({f['regular']} before the first tick not solved)"
+    return (f"| {name} | {f['steps']} of {f['asked']}{regular} | {fmt(f['length'], 4)}{pct(f['length'], ref['length'])} | "
             f"{fmt(f['period'], 4)}{pct(f['period'], ref['period'])} | {fmt(f['speed'], 4)}{pct(f['speed'], ref['speed'])} | "
             f"{fmt(f['cop'][0], 4)} … {fmt(f['cop'][1], 4)} | {fmt(f['friction'], 2)} | {fmt(f['clearance'], 1, 1000)} | {extra} |")
 
@@ -49,23 +55,34 @@ def row(name, f, ref, extra):
 def main(paths):
     ours = json.loads(Path(paths[0]).read_text())
     ref = figures(ours)
-    print("| walk | steps | step length, m | period, s | speed, m/s | CoP, m | friction ratio, max | "
-          "swing clearance, min, mm | MuJoCo: slip max, mm; double support per landing, ms; how it ended |")
+    print("| walk | steps | step length, m (mean) | period, s (mean) | speed, m/s (mean) | CoP, m | "
+          "friction ratio, max | swing clearance, min, mm | slip max, mm; double support per landing, ms; how it ended |")
     print("|---|---|---|---|---|---|---|---|---|")
     print(row(f"our plant (`{paths[0]}`)", ref, ref, "rigid: no slip, instantaneous impacts"))
     for p in paths[1:]:
         s = json.loads(Path(p).read_text())
         f = figures(s)
         o = s["options"]
-        slips = [st["stance_foot_slip_m"] for st in s["steps"] if st["stance_foot_slip_m"] is not None]
-        ds = [st["double_support_s"] for st in s["steps"] if st["double_support_s"] is not None]
+        kept = s["steps"][:f["regular"]]
+        slips = [st["stance_foot_slip_m"] for st in kept if st["stance_foot_slip_m"] is not None]
+        ds = [st["double_support_s"] for st in kept if st["double_support_s"] is not None]
         ended = s["ended"]
-        how = "walked" if s["walked"] else f"{ended['reason']} at {ended['t_s']:.3f} s" + (
-            f" ({ended.get('status')}, {ended.get('cause') or ended.get('tick')})" if ended.get("status") else "")
+        failed = s.get("first_tick_not_solved")
+        how = "walked" if s["walked"] else (
+            (f"first tick not solved at {failed['t_s']:.3f} s ({failed['tick_status']}); " if failed else "")
+            + f"{ended['reason']} at {ended['t_s']:.3f} s"
+            + (f" ({ended.get('status')}, {ended.get('cause') or ended.get('tick')})" if ended.get("status") else ""))
         extra = (f"{fmt(max(slips) if slips else None, 1, 1000)}; "
                  f"{fmt(min(ds) if ds else None, 1, 1000)}–{fmt(max(ds) if ds else None, 1, 1000)}; {how}")
-        name = (f"MuJoCo `{Path(p).parent.name}` (solref {o['solref'][0]:g} {o['solref'][1]:g}, μ {o['friction']:g}, "
-                f"dt {o['timestep_s'] * 1000:g} ms)")
+        extras = []
+        if o.get("ground_step"):
+            extras.append(f"ground {o['ground_step']['height_m'] * 100:+g} cm at step {o['ground_step']['at_step']}")
+        if o.get("push"):
+            extras.append(f"push {o['push']['impulse_ns']:g} N·s at mid-step {o['push']['at_step']}")
+        if not o.get("contact_interrupt", True):
+            extras.append("no contact interrupt")
+        name = (f"MuJoCo `{Path(p).parent.name}`: solref {o['solref'][0]:g} {o['solref'][1]:g}, μ {o['friction']:g}, "
+                f"dt {o['timestep_s'] * 1000:g} ms" + "".join(f", {e}" for e in extras))
         print(row(name, f, ref, extra))
 
 

@@ -357,3 +357,37 @@ fn walk_sweep_run_takes_a_record_key() {
     );
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// `model` needs something to do, and `model --query` answers each line, a bad one with an
+/// error naming what is wrong and exit code 1.
+#[test]
+fn model_asks_for_an_export_or_queries_and_a_bad_query_says_what_is_wrong() {
+    rejected(&["model"], &["--export-urdf", "--export-mjcf", "--query"]);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_host-sim"))
+        .args(["model", "--query"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        stdin
+            .write_all(
+                b"{\"counts\": [0, 0, 0, 0, 0, 0.0015339807878856412]}\n{\"counts\": [0, 1]}\n",
+            )
+            .unwrap();
+    }
+    let output = child.wait_with_output().unwrap();
+    let answers = String::from_utf8_lossy(&output.stdout);
+    let lines: Vec<&str> = answers.lines().collect();
+    assert_eq!(lines.len(), 2, "{answers}");
+    // 2π/4096 rad is one count of the default 4096-count encoders.
+    assert_eq!(lines[0], r#"{"counts":[0,0,0,0,0,1]}"#);
+    assert!(
+        lines[1].contains("counts: expected an array of 6 numbers"),
+        "{answers}"
+    );
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+}

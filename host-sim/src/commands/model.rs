@@ -29,10 +29,10 @@ pub struct ModelArgs {
     #[arg(long, value_name = "FILE", group = "what")]
     export_mjcf: Option<PathBuf>,
     /// Answer one JSON request per line of standard input on standard output, until it ends:
-    /// {"dynamics": {"q": [9], "qd": [9]}} (D(q) and H(q, q̇)), {"counts": [6]} (the
-    /// encoders' counts at six joint angles, rad, per motor) or {"walk": {}} (the state
-    /// `walk` starts from, the control rate, the steps, the sensors' configuration). A bad request is answered {"error": "..."}, and the
-    /// exit code is then 1.
+    /// `{"dynamics": {"q": [9], "qd": [9]}}` (D(q) and H(q, q̇)), `{"counts": [6]}` (the
+    /// encoders' counts at six joint angles, rad, per motor) or `{"walk": {}}` (the state
+    /// `walk` starts from, the control rate, the steps, the sensors' configuration). A bad
+    /// request is answered `{"error": "..."}`, and the exit code is then 1.
     #[arg(long, group = "what")]
     query: bool,
     #[command(flatten)]
