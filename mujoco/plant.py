@@ -79,8 +79,11 @@ def quantise(angles, counts_per_revolution, zero_offset, direction):
     controller::robot::SensorConfig::counts computes it, operation for operation."""
     counts = []
     for angle, n, c0, d in zip(angles, counts_per_revolution, zero_offset, direction):
-        c = float(c0) + round_half_away(float(d) * float(angle) * float(n) / math.tau)
-        counts.append(int(max(min(c, 2**31 - 1), -(2**31))))
+        x = float(d) * float(angle) * float(n) / math.tau
+        c = float(c0) + (round_half_away(x) if math.isfinite(x) else x)
+        # Rust's `as i32`: saturating, NaN to 0 (a diverged state still makes a frame, which
+        # the loop rejects as out of range).
+        counts.append(0 if c != c else int(max(min(c, 2**31 - 1), -(2**31))))
     return counts
 
 

@@ -137,12 +137,17 @@ class ModelTest(unittest.TestCase):
         for k in (0.5, 1.5, -0.5, -2.5, 1000.5):
             cases.append([k * quantum, np.nextafter(k * quantum, 0), np.nextafter(k * quantum, 9),
                           -k * quantum, 0.0, -0.0])
+        # Far past the i32 range: saturated, as Rust's `as` does.
+        cases.append([1e12, -1e12, 1e300, -1e300, 4e6, -4e6])
         for angles in cases:
             self.assertEqual(
                 plant.quantise(angles, n, walk["zero_offset"], walk["direction"]),
                 self.queries.counts(angles), f"{list(angles)}")
         # With other encoders too: a zero offset and a reversed direction.
         self.assertEqual(plant.quantise([0.1] * 6, [1000] * 6, [7] * 6, [-1.0] * 6), [7 - 16] * 6)
+        # Non-finite angles (a diverged state) count as Rust's `as i32` has them.
+        self.assertEqual(plant.quantise([math.nan, math.inf, -math.inf, 0, 0, 0], n, [0] * 6, [1] * 6),
+                         [0, 2**31 - 1, -(2**31), 0, 0, 0])
 
     def test_the_frames_are_the_rust_servers(self):
         walk = self.queries.walk()

@@ -58,6 +58,20 @@ def finite(text):
     return v
 
 
+class UsageError(Exception):
+    """A value the run cannot take, found once the configuration is known (exit code 2)."""
+
+
+def step_index(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, not {text}") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, not {text}")
+    return v
+
+
 def steps_count(text):
     try:
         v = int(text)
@@ -87,10 +101,10 @@ def arguments(argv):
     p.add_argument("--friction", type=positive, help="ground friction coefficient (default the configuration's, 0.8)")
     p.add_argument("--ground-step", type=finite, metavar="HEIGHT_M",
                    help="a step of the ground, m (±), under the landing that ends step --ground-step-at")
-    p.add_argument("--ground-step-at", type=int, default=10, metavar="STEP")
+    p.add_argument("--ground-step-at", type=step_index, default=10, metavar="STEP")
     p.add_argument("--push", type=finite, metavar="IMPULSE_NS",
                    help="a forward push on the torso, N·s, over --push-duration at mid-step --push-at")
-    p.add_argument("--push-at", type=int, default=10, metavar="STEP")
+    p.add_argument("--push-at", type=step_index, default=10, metavar="STEP")
     p.add_argument("--push-duration", type=positive, default=0.1, metavar="S")
     a = p.parse_args(argv)
     if a.solref is not None and a.solref[0] <= 0:
@@ -108,7 +122,7 @@ class Run:
         self.queries = hostsim.Queries(args.config, args.urdf)
         self.walk = self.queries.walk()
         if self.walk["contact"] == "switches":
-            raise SystemExit("the harness reads load cells; a configuration with contact switches is not supported")
+            raise UsageError("--config: the harness reads load cells; sensors.contact = switches is not supported")
         model, self.mjcf = plant.load(args.config, args.urdf, ground_step=args.ground_step)
         self.robot = plant.Robot(model)
         if args.ground_step is not None:
@@ -121,7 +135,7 @@ class Run:
         ratio = self.period / model.opt.timestep
         self.substeps = round(ratio)
         if self.substeps < 1 or abs(ratio - self.substeps) > 1e-9:
-            raise SystemExit(f"--timestep: the control period {self.period} s is not a whole number of "
+            raise UsageError(f"--timestep: the control period {self.period} s is not a whole number of "
                              f"{model.opt.timestep} s steps")
         self.cmap = coordinates.CoordinateMap(*coordinates.lengths(model))
         self.steps = args.steps or self.walk["steps"]
@@ -443,6 +457,9 @@ def main(argv=None):
     try:
         run = Run(args)
         ticks, substeps, landings, ended, _, wall = run.run()
+    except UsageError as e:
+        print(f"mujoco/walk.py: {e}", file=sys.stderr)
+        return 2
     except (FileNotFoundError, RuntimeError, hostsim.QueryError) as e:
         print(f"mujoco/walk.py: {e}", file=sys.stderr)
         return 1
