@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every MuJoCo walk docs/mujoco.md tabulates, into out/mujoco/NAME/, then the table (about 9
+# Every MuJoCo walk docs/mujoco.md tabulates, into out/mujoco/NAME/, then the table (about 10
 # minutes on 2 cores). Needs the requirements installed and host-sim built (see docs/mujoco.md).
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -22,7 +22,9 @@ walk default-dt0.25ms --timestep 0.00025
 walk default-dt0.5ms --timestep 0.0005
 walk default-no-interrupt --no-contact-interrupt
 walk stiff-dt0.05ms --solref 0.002 1 --timestep 0.00005
+walk default-measured-rates --config configs/measured_rates.toml
+walk stiff-measured-rates --solref 0.002 1 --config configs/measured_rates.toml
 names="default stiff soft-0.05 soft-0.1 mu-0.5 mu-0.3 ground-up ground-down push-4 stiff-mu-0.5
   stiff-ground-up stiff-ground-down stiff-push-4 default-dt0.05ms default-dt0.25ms default-dt0.5ms
-  default-no-interrupt stiff-dt0.05ms"
+  default-no-interrupt stiff-dt0.05ms default-measured-rates stiff-measured-rates"
 python3 mujoco/table.py docs/figures/walk/refit/summary.json $(for n in $names; do echo "out/mujoco/$n/summary.json"; done)

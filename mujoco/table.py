@@ -79,6 +79,8 @@ def main(paths):
             extras.append(f"ground {o['ground_step']['height_m'] * 100:+g} cm at step {o['ground_step']['at_step']}")
         if o.get("push"):
             extras.append(f"push {o['push']['impulse_ns']:g} N·s at mid-step {o['push']['at_step']}")
+        if o.get("rates") == "measured":
+            extras.append("rates measured (MuJoCo's, in every frame)")
         if not o.get("contact_interrupt", True):
             extras.append("no contact interrupt")
         name = (f"MuJoCo `{Path(p).parent.name}`: solref {o['solref'][0]:g} {o['solref'][1]:g}, μ {o['friction']:g}, "

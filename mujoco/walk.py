@@ -195,8 +195,11 @@ class Run:
         counts = plant.quantise(angles, self.walk["counts_per_revolution"],
                                 self.walk["zero_offset"], self.walk["direction"])
         loads = self.robot.loads()
+        # Rates go in the frame only where the configuration's hardware measures them.
+        rates = ([float(d.qvel[i]) for i in self.robot.joint_dof]
+                 if self.walk["rates"] == "measured" else None)
         self.sequence += 1
-        reply = link.exchange(wire.sensor_frame(self.sequence, t, counts, loads))
+        reply = link.exchange(wire.sensor_frame(self.sequence, t, counts, loads, rates=rates))
         if reply.answer != "frame":
             raise RuntimeError(f"t = {t} s: the loop answered {reply.answer} ({reply.last_rejection})")
         forces = self.ground_forces()
@@ -414,6 +417,7 @@ def summarise(run, ticks, substeps, landings, ended, wall):
             "integrator": run.args.integrator,
             "substeps_per_tick": run.substeps,
             "contact_interrupt": run.args.contact_interrupt,
+            "rates": run.walk["rates"],
             "solref": [float(v) for v in m.geom_solref[0]],
             "solimp": [float(v) for v in m.geom_solimp[0]],
             "friction": float(m.geom_friction[0][0]),

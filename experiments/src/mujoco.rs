@@ -18,7 +18,7 @@ use std::io::{self, BufRead, Read, Write};
 
 use control_tick::{NoProbe, Server};
 use controller::biped::{BipedModel, Coordinates, DOF, Kinematics};
-use controller::robot::{ContactSensing, Leg, MOTORS, Motor, RobotLoop, SensorConfig};
+use controller::robot::{ContactSensing, Leg, MOTORS, Motor, RateSource, RobotLoop, SensorConfig};
 use serde_json::{Value, json};
 
 /// What the queries answer from: the configuration's model, its encoders and the walk's
@@ -46,7 +46,8 @@ impl Queries {
     /// rad, per motor) → `{"counts": [6]}`; `{"walk": {}}` → what the harness needs to walk as
     /// `walk` does: `{"q": [9], "qd": [9], "stance": "left", "control_rate": Hz, "steps": n,
     /// "step_time": s, "counts_per_revolution": [6], "zero_offset": [6], "direction": [±1; 6],
-    /// "contact": {"load_cells": {"threshold": N, "hysteresis": N}} or "switches"}`. A request that is not one of these, or holds a number that is
+    /// "contact": {"load_cells": {"threshold": N, "hysteresis": N}} or "switches", "rates":
+    /// "estimated" or "measured"}`. A request that is not one of these, or holds a number that is
     /// not finite, is answered `{"error": "..."}` saying what is wrong.
     #[must_use]
     pub fn answer(&self, line: &str) -> Value {
@@ -106,6 +107,10 @@ impl Queries {
                     "zero_offset": s.zero_offset,
                     "direction": s.direction.map(|d| d.sign()),
                     "contact": contact,
+                    "rates": match s.rates {
+                        RateSource::Estimated => "estimated",
+                        RateSource::Measured => "measured",
+                    },
                 }))
             }
             other => Err(format!(
@@ -262,6 +267,7 @@ mod tests {
             json!([4096, 4096, 4096, 4096, 4096, 4096])
         );
         assert_eq!(walk["contact"]["load_cells"]["threshold"], 20.0);
+        assert_eq!(walk["rates"], "estimated");
     }
 
     #[test]
