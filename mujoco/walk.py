@@ -93,6 +93,11 @@ def arguments(argv):
                    help="MuJoCo's step, s (default: the MJCF's, 0.1 ms); the control period must be a whole number of them")
     p.add_argument("--no-contact-interrupt", dest="contact_interrupt", action="store_false",
                    help="sample only on the control clock, not also when a foot's load rises through the contact threshold")
+    p.add_argument("--firmware", type=Path, metavar="ELF",
+                   help="the firmware image in QEMU computes every tick instead of host-sim serve, which answers the same "
+                        "frames beside it and is compared bit for bit (build the image with "
+                        "(cd firmware && scripts/cargo build --release --locked)); only the compiled-in configuration")
+    p.add_argument("--qemu", default="qemu-system-arm", help="the QEMU binary for --firmware")
     p.add_argument("--integrator", choices=["Euler", "implicitfast", "RK4"], default="Euler")
     p.add_argument("--solref", type=finite, nargs=2, metavar=("TIMECONST", "DAMPRATIO"),
                    help="contact solref (default MuJoCo's 0.02 1)")
@@ -109,6 +114,8 @@ def arguments(argv):
     a = p.parse_args(argv)
     if a.solref is not None and a.solref[0] <= 0:
         p.error("--solref: the time constant must be > 0")
+    if a.firmware is not None and (a.config is not None or a.urdf is not None):
+        p.error("--firmware: the image runs its compiled-in configuration; --config and --urdf cannot change it")
     if a.ground_step is not None and abs(a.ground_step) > 0.1:
         p.error("--ground-step: at most 0.1 m either way")
     return a
@@ -244,7 +251,12 @@ class Run:
         push = None
         edges = {}
         started = time.monotonic()
-        with wire.ServeLink(self.args.config, self.args.urdf) as link:
+        if self.args.firmware is not None:
+            link_context = wire.ComparedLink(wire.QemuLink(self.args.firmware, self.args.qemu), wire.ServeLink())
+        else:
+            link_context = wire.ServeLink(self.args.config, self.args.urdf)
+        self.link = link_context
+        with link_context as link:
             k = 0
             previous = {leg: 0.0 for leg in ("left", "right")}
             while True:
@@ -430,6 +442,12 @@ def summarise(run, ticks, substeps, landings, ended, wall):
             "push": None if run.args.push is None else
             {"impulse_ns": run.args.push, "at_step": run.args.push_at, "duration_s": run.args.push_duration},
         },
+        "firmware": None if run.args.firmware is None else {
+            "elf": str(run.args.firmware),
+            "ticks": run.link.ticks,
+            "bit_identical_ticks": run.link.identical,
+            "max_torque_deviation_vs_host_nm": run.link.max_torque_deviation,
+        },
         "q0": run.walk["q"],
         "qdot0": run.walk["qd"],
         "steps": steps,
@@ -479,7 +497,14 @@ def main(argv=None):
           f"{s['duration_s']:.3f} s simulated ({wall:.1f} s wall); ended: {ended['reason']}")
     if not s["walked"]:
         print(f"  {json.dumps(ended)}")
+    if s["firmware"] is not None:
+        f = s["firmware"]
+        print(f"  the firmware in QEMU computed {f['ticks']} ticks, {f['bit_identical_ticks']} bit-identical to "
+              f"host-sim serve's; largest torque difference {f['max_torque_deviation_vs_host_nm']:g} N·m")
     print(f"wrote summary.json, walk.csv, robot.xml in {args.out}")
+    if s["firmware"] is not None and s["firmware"]["bit_identical_ticks"] != s["firmware"]["ticks"]:
+        print("mujoco/walk.py: the firmware's replies differ from the host's", file=sys.stderr)
+        return 1
     return 0 if s["walked"] else 3
 
 

@@ -10,8 +10,13 @@ The same bytes go to the firmware's UART, so a link to QEMU's serial port in pla
 process's pipes would put the firmware in the loop with nothing else changed.
 """
 
+import os
+import shutil
+import socket
 import struct
 import subprocess
+import tempfile
+import time
 import zlib
 from dataclasses import dataclass
 
@@ -124,6 +129,11 @@ class Reply:
     rates: tuple
     rejected: int
     last_rejection: object
+    output_bytes: bytes  # the tick's output on the wire (torques, status, both diagnostics)
+
+
+# The tick's output within a reply's payload: after echo (4) and answer (1), 219 bytes.
+OUTPUT_BYTES = slice(5, 5 + 219)
 
 
 def decode_reply(encoded):
@@ -145,6 +155,7 @@ def decode_reply(encoded):
         supervisor=SUPERVISOR[v[26]], cause=CAUSE[v[27]], cause_value=v[28], frame_check=v[29],
         touchdown=TOUCHDOWN[v[30]], feet=v[31], rates=v[34:40], rejected=v[40],
         last_rejection=REJECTION[v[41]],
+        output_bytes=bytes(body[HEADER.size:][OUTPUT_BYTES]),
     )
 
 
@@ -190,3 +201,102 @@ class ServeLink:
 
     def __exit__(self, *exc):
         self.close()
+
+
+class QemuLink:
+    """The firmware image in QEMU (mps2-an500, Cortex-M7, -icount shift=0, as `host-sim hil`
+    runs it), its UART on a Unix socket: exchange() as ServeLink's, the same frames."""
+
+    def __init__(self, elf, qemu="qemu-system-arm", start_timeout=30.0, reply_timeout=10.0):
+        if not os.path.isfile(elf):
+            raise FileNotFoundError(f"{elf}: no firmware image; build it with "
+                                    "(cd firmware && scripts/cargo build --release --locked)")
+        self.scratch = tempfile.mkdtemp(prefix="mujoco-qemu-")
+        path = os.path.join(self.scratch, "uart.sock")
+        self.process = subprocess.Popen(
+            [qemu, "-machine", "mps2-an500", "-cpu", "cortex-m7", "-nographic",
+             "-chardev", f"socket,id=uart0,path={path},server=on,wait=on", "-serial", "chardev:uart0",
+             "-monitor", "none", "-semihosting-config", "enable=on,target=native",
+             "-icount", "shift=0", "-kernel", str(elf)],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+        )
+        self.sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        deadline = time.monotonic() + start_timeout
+        while True:
+            try:
+                self.sock.connect(path)
+                break
+            except (FileNotFoundError, ConnectionRefusedError):
+                if self.process.poll() is not None or time.monotonic() > deadline:
+                    self.close()
+                    raise RuntimeError(f"QEMU did not open its UART (code {self.process.poll()})") from None
+                time.sleep(0.05)
+        self.sock.settimeout(reply_timeout)
+        self.buffer = bytearray()
+
+    def exchange(self, frame_bytes):
+        self.sock.sendall(frame_bytes)
+        return self.receive()
+
+    def receive(self):
+        while True:
+            end = self.buffer.find(0)
+            if end >= 0:
+                encoded = bytes(self.buffer[:end])
+                del self.buffer[:end + 1]
+                if encoded:
+                    return decode_reply(encoded)
+                continue
+            try:
+                chunk = self.sock.recv(4096)
+            except socket.timeout:
+                raise RuntimeError("the firmware did not reply in time") from None
+            if not chunk:
+                raise RuntimeError(f"QEMU closed the UART (code {self.process.poll()})")
+            self.buffer += chunk
+
+    def close(self):
+        self.sock.close()
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+        if self.process.stderr:
+            self.process.stderr.close()
+        shutil.rmtree(self.scratch, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+class ComparedLink:
+    """The firmware in QEMU driving the walk, `host-sim serve` answering the same frames beside
+    it: exchange() returns the firmware's reply and counts the ticks whose outputs (torques,
+    status, both diagnostics) are the host's bit for bit."""
+
+    def __init__(self, firmware, host):
+        self.firmware, self.host = firmware, host
+        self.ticks = self.identical = 0
+        self.max_torque_deviation = 0.0
+
+    def exchange(self, frame_bytes):
+        ours, theirs = self.firmware.exchange(frame_bytes), self.host.exchange(frame_bytes)
+        self.ticks += 1
+        self.identical += ours.output_bytes == theirs.output_bytes
+        for a, b in zip(ours.torques, theirs.torques):
+            deviation = abs(a - b) if a == a and b == b else (0.0 if (a != a) == (b != b) else float("inf"))
+            self.max_torque_deviation = max(self.max_torque_deviation, deviation)
+        return ours
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.firmware.close()
+        self.host.close()
