@@ -24,7 +24,15 @@ walk default-no-interrupt --no-contact-interrupt
 walk stiff-dt0.05ms --solref 0.002 1 --timestep 0.00005
 walk default-measured-rates --config configs/measured_rates.toml
 walk stiff-measured-rates --solref 0.002 1 --config configs/measured_rates.toml
+# The firmware in QEMU driving MuJoCo, where its image is built (about 8 minutes more).
+elf=firmware/target/thumbv7em-none-eabihf/release/firmware
+firmware_runs=""
+if [ -f "$elf" ]; then
+  walk stiff-firmware --solref 0.002 1 --firmware "$elf"
+  walk default-firmware --firmware "$elf"
+  firmware_runs="stiff-firmware default-firmware"
+fi
 names="default stiff soft-0.05 soft-0.1 mu-0.5 mu-0.3 ground-up ground-down push-4 stiff-mu-0.5
   stiff-ground-up stiff-ground-down stiff-push-4 default-dt0.05ms default-dt0.25ms default-dt0.5ms
-  default-no-interrupt stiff-dt0.05ms default-measured-rates stiff-measured-rates"
+  default-no-interrupt stiff-dt0.05ms default-measured-rates stiff-measured-rates $firmware_runs"
 python3 mujoco/table.py docs/figures/walk/refit/summary.json $(for n in $names; do echo "out/mujoco/$n/summary.json"; done)

@@ -81,6 +81,10 @@ def main(paths):
             extras.append(f"push {o['push']['impulse_ns']:g} N·s at mid-step {o['push']['at_step']}")
         if o.get("rates") == "measured":
             extras.append("rates measured (MuJoCo's, in every frame)")
+        if s.get("firmware"):
+            fw = s["firmware"]
+            extras.append(f"the firmware in QEMU computing every tick ({fw['bit_identical_ticks']:,} of "
+                          f"{fw['ticks']:,} bit-identical to the host's)")
         if not o.get("contact_interrupt", True):
             extras.append("no contact interrupt")
         name = (f"MuJoCo `{Path(p).parent.name}`: solref {o['solref'][0]:g} {o['solref'][1]:g}, μ {o['friction']:g}, "
