@@ -63,6 +63,8 @@ pub struct Series<'a> {
     pub color: RGBColor,
     /// Dashed (for references and bounds) or solid.
     pub dashed: bool,
+    /// Drawn as unjoined points (one value per step or landing) instead of a line.
+    pub markers: bool,
 }
 
 impl<'a> Series<'a> {
@@ -74,6 +76,7 @@ impl<'a> Series<'a> {
             points,
             color,
             dashed: false,
+            markers: false,
         }
     }
 
@@ -85,6 +88,19 @@ impl<'a> Series<'a> {
             points,
             color,
             dashed: true,
+            markers: false,
+        }
+    }
+
+    /// Unjoined points (a value per step or per landing).
+    #[must_use]
+    pub fn points(label: &'a str, points: &'a [(f64, f64)], color: RGBColor) -> Self {
+        Self {
+            label,
+            points,
+            color,
+            dashed: false,
+            markers: true,
         }
     }
 }
@@ -250,18 +266,23 @@ where
             .filter(|(x, y)| x.is_finite() && y.is_finite());
         let color = s.color;
         let style = color.stroke_width(if s.dashed { 1 } else { 2 });
-        let drawn = if s.dashed {
+        let drawn = if s.markers {
+            chart.draw_series(points.map(|p| Circle::new(p, 4, color.filled())))?
+        } else if s.dashed {
             chart.draw_series(DashedLineSeries::new(points, 6, 4, style))?
         } else {
             chart.draw_series(LineSeries::new(points, style))?
         };
         if !s.label.is_empty() {
-            // The legend's sample is drawn as the curve is: dashed for a dashed one.
-            let dashed = s.dashed;
+            // The legend's sample is drawn as the curve is: dashed for a dashed one, a point
+            // for points.
+            let (dashed, markers) = (s.dashed, s.markers);
             drawn.label(s.label).legend(move |(x, y)| {
                 let sample = [(x, y), (x + 24, y)];
                 let style = color.stroke_width(if dashed { 1 } else { 2 });
-                if dashed {
+                if markers {
+                    Circle::new((x + 12, y), 4, color.filled()).into_dyn()
+                } else if dashed {
                     DashedPathElement::new(sample, 6, 4, style).into_dyn()
                 } else {
                     PathElement::new(sample, style).into_dyn()
