@@ -12,6 +12,7 @@ use controller::walking::initial::InitialConditionError;
 use controller::{ParameterError, SetupError};
 
 use crate::config::ConfigError;
+use crate::mujoco::figures::RunFilesError;
 use crate::output::OutputError;
 use crate::plot::PlotError;
 use crate::runs::fit_gait::FitError;
@@ -61,6 +62,9 @@ pub enum RunError {
     /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),
+    /// A MuJoCo run's walk.csv or summary.json that cannot be read (a usage error).
+    #[error(transparent)]
+    MujocoRun(#[from] RunFilesError),
     /// The gait refit found no gait, or its result does not verify.
     #[error(transparent)]
     Fit(#[from] FitError),
@@ -89,7 +93,8 @@ impl RunError {
             | Self::InitialCondition(_)
             | Self::Config(_)
             | Self::Urdf(_)
-            | Self::FirmwareConfiguration(_) => true,
+            | Self::FirmwareConfiguration(_)
+            | Self::MujocoRun(_) => true,
             Self::Output(e) => e.is_usage(),
             Self::Sweep(e) => e.is_usage(),
             _ => false,

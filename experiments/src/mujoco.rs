@@ -11,8 +11,13 @@
 //!   harness that drives the host's loop over stdin and stdout could drive the firmware in QEMU
 //!   over its serial port with no change.
 //!
+//! - [`figures`] draws the MuJoCo walk's figures from the files the harness writes (walk.csv,
+//!   summary.json) with the project's plotting code.
+//!
 //! Does not own MuJoCo's model (the [`crate::mjcf`] writer), the map between MuJoCo's
-//! coordinates and the controller's, or the MuJoCo walk's figures (the harness's).
+//! coordinates and the controller's, or the MuJoCo walk's measurements (the harness's).
+
+pub mod figures;
 
 use std::io::{self, BufRead, Read, Write};
 

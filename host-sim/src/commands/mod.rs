@@ -15,6 +15,7 @@ pub mod fit_gait;
 pub mod hil;
 pub mod initial_condition;
 pub mod model;
+pub mod mujoco_figures;
 pub mod poincare;
 pub mod serve;
 pub mod sweep;
@@ -47,6 +48,12 @@ pub enum Command {
     /// the host's build of the same code (mujoco/walk.py drives MuJoCo's robot through it).
     /// Ends when standard input does.
     Serve(serve::ServeArgs),
+    /// The MuJoCo walk's figures from the directory `mujoco/walk.py` wrote (its walk.csv and
+    /// summary.json), written beside them: the joint angles, the motor torques, the contact
+    /// (each sole's normal force, the centre of pressure against the sole's ends, the ground's
+    /// force beside the QP's) and the steps (swing clearance, foot slip, double support per
+    /// landing). walk.py runs it at the end of every run.
+    MujocoFigures(mujoco_figures::MujocoFiguresArgs),
     /// The walk with the firmware in the loop: the host integrates the plant, the firmware in
     /// QEMU (mps2-an500, Cortex-M7, -icount shift=0) computes every tick's torques over the
     /// serial link, and the host's own controller runs beside it on the same states. Writes
@@ -103,6 +110,7 @@ impl Command {
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
+            Self::MujocoFigures(_) => "mujoco-figures",
             Self::Hil(_) => "hil",
             Self::Tune(_) => "tune",
             Self::Sweep(_) => "sweep",
@@ -122,6 +130,7 @@ impl Command {
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),
+            Self::MujocoFigures(args) => mujoco_figures::run(&args),
             Self::Hil(args) => hil::run(&args),
             Self::Tune(args) => tune::run(&args),
             Self::Sweep(args) => sweep::run(&args),
