@@ -1,8 +1,9 @@
 """The project's own code as the harness reaches it: `host-sim` processes.
 
 Owns starting them and talking to them: `Queries` (`host-sim model --query`, one JSON
-request and answer per line: D(q) and H(q, q̇), encoder counts, what a walk needs) and
-`export_mjcf` (`host-sim model --export-mjcf`). The robot loop's link (`host-sim serve`) is
+request and answer per line: D(q) and H(q, q̇), encoder counts, what a walk needs),
+`export_mjcf` (`host-sim model --export-mjcf`) and `write_figures` (`host-sim
+mujoco-figures`, a run's figures from its walk.csv and summary.json). The robot loop's link (`host-sim serve`) is
 `wire.ServeLink`. Does not own what the answers mean (experiments/src/mujoco.rs).
 
 The binary is $HOST_SIM if set, else target/release/host-sim of this checkout (build it with
@@ -46,6 +47,22 @@ def export_mjcf(path, config=None, urdf=None):
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
     )
+
+
+def write_figures(run_dir, config=None, urdf=None):
+    """Draws the run's figures into `run_dir` from its walk.csv and summary.json
+    (host-sim mujoco-figures); returns the files' names. A failure raises RuntimeError with
+    host-sim's message."""
+    done = subprocess.run(
+        [binary(), "mujoco-figures", "--run", str(run_dir), *config_args(config, urdf)],
+        capture_output=True,
+        text=True,
+    )
+    if done.returncode != 0:
+        raise RuntimeError(f"host-sim mujoco-figures: {done.stderr.strip()}")
+    # "wrote a.svg, b.svg in DIR"
+    line = done.stdout.strip()
+    return line.removeprefix("wrote ").rsplit(" in ", 1)[0].split(", ") if line.startswith("wrote ") else []
 
 
 class QueryError(RuntimeError):

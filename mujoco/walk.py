@@ -7,8 +7,9 @@ coordinates), the clock (MuJoCo steps at its timestep; every control period the 
 reads the sensors, sends the frame, and holds the reply's six torques for the period), the
 conditions (contact, friction, a ground step, a push), when a run ends, and what it writes:
 summary.json (steps, step length, period, speed, each landing's double support, foot slip,
-swing clearance, contact wrench and centre of pressure, the loop's statuses) and walk.csv
-(one row per tick). The physical figures are MuJoCo's own (its contact forces, its bodies'
+swing clearance, contact wrench and centre of pressure, the loop's statuses), walk.csv
+(one row per tick) and the figures (mujoco_*.svg, drawn by `host-sim mujoco-figures` from
+those two files). The physical figures are MuJoCo's own (its contact forces, its bodies'
 positions), not our plant's checks.
 
     python3 mujoco/walk.py --out out/mujoco-walk            # the main job's gait, 20 steps
@@ -492,6 +493,12 @@ def main(argv=None):
     os.replace(tmp, args.out / "summary.json")
     write_csv(args.out / "walk.csv", ticks)
     (args.out / "robot.xml").write_text(run.mjcf)
+    # The figures, drawn by host-sim from the two files just written (as `walk` draws its own).
+    try:
+        figures = hostsim.write_figures(args.out, args.config, args.urdf)
+    except (FileNotFoundError, RuntimeError) as e:
+        print(f"mujoco/walk.py: {e}", file=sys.stderr)
+        return 1
     s = summary
     print(f"MuJoCo {mujoco.__version__}: {s['steps_completed']} of {s['steps_requested']} steps in "
           f"{s['duration_s']:.3f} s simulated ({wall:.1f} s wall); ended: {ended['reason']}")
@@ -501,7 +508,7 @@ def main(argv=None):
         f = s["firmware"]
         print(f"  the firmware in QEMU computed {f['ticks']} ticks, {f['bit_identical_ticks']} bit-identical to "
               f"host-sim serve's; largest torque difference {f['max_torque_deviation_vs_host_nm']:g} N·m")
-    print(f"wrote summary.json, walk.csv, robot.xml in {args.out}")
+    print(f"wrote summary.json, walk.csv, robot.xml, {', '.join(figures)} in {args.out}")
     if s["firmware"] is not None and s["firmware"]["bit_identical_ticks"] != s["firmware"]["ticks"]:
         print("mujoco/walk.py: the firmware's replies differ from the host's", file=sys.stderr)
         return 1
