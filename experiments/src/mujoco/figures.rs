@@ -7,7 +7,7 @@
 //! `mujoco_joints.svg` (the hip's height, the torso's pitch and the six joint angles),
 //! `mujoco_torques.svg` (the six motors' torques), `mujoco_contact.svg` (each sole's normal
 //! force from its heel and toe load cells, the stance sole's centre of pressure against the
-//! sole's ends, MuJoCo's contact force on it beside the QP's) and `mujoco_steps.svg` (the
+//! sole's ends, MuJoCo's contact force on it, and its F_z beside the QP's) and `mujoco_steps.svg` (the
 //! swing sole's height, and per step or landing the swing clearance, the stance sole's slip
 //! and the double support). Does not own what the numbers are (the harness measures them:
 //! docs/mujoco.md) or the run.
@@ -118,9 +118,15 @@ pub enum RunFilesError {
     },
 }
 
+/// walk.csv's text column the figures read: the controller's tick status ("solved" on a tick
+/// whose QP it solved).
+pub const TICK_STATUS: &str = "tick_status";
+
 /// walk.csv's columns the figures read, one vector per column.
 pub struct Frames {
     columns: HashMap<&'static str, Vec<f64>>,
+    /// Per frame: the controller solved its QP (its wrench means something).
+    solved: Vec<bool>,
 }
 
 impl Frames {
@@ -131,17 +137,21 @@ impl Frames {
             .next()
             .map(|(_, h)| h.split(',').collect())
             .unwrap_or_default();
-        let mut at = Vec::with_capacity(COLUMNS.len());
-        for column in COLUMNS {
-            let i = header
+        let find = |column: &'static str| {
+            header
                 .iter()
                 .position(|h| h.trim() == column)
                 .ok_or_else(|| RunFilesError::MissingColumn {
                     path: path.to_owned(),
                     column,
-                })?;
-            at.push((column, i));
+                })
+        };
+        let mut at = Vec::with_capacity(COLUMNS.len());
+        for column in COLUMNS {
+            at.push((column, find(column)?));
         }
+        let status_at = find(TICK_STATUS)?;
+        let mut solved = Vec::new();
         let mut columns: HashMap<&'static str, Vec<f64>> =
             COLUMNS.iter().map(|&c| (c, Vec::new())).collect();
         for (n, line) in lines {
@@ -171,13 +181,14 @@ impl Frames {
                     v.push(value);
                 }
             }
+            solved.push(fields.get(status_at).is_some_and(|f| f.trim() == "solved"));
         }
         if columns.get("t_s").is_none_or(Vec::is_empty) {
             return Err(RunFilesError::NoRows {
                 path: path.to_owned(),
             });
         }
-        Ok(Self { columns })
+        Ok(Self { columns, solved })
     }
 
     /// How many frames.
@@ -381,7 +392,15 @@ pub fn figures(
     let heel = over_time(&|_| -foot.heel);
     let fx = col("stance_fx_n", 1.0);
     let fz = col("stance_fz_n", 1.0);
-    let qp_fz = col("qp_fz_n", 1.0);
+    // The QP's force only where the controller solved it (a tick it did not solve holds a
+    // wrench that means nothing).
+    let qp_fz = {
+        let c = frames.column("qp_fz_n");
+        over_time(&|i| match (c.get(i), frames.solved.get(i)) {
+            (Some(&v), Some(true)) => v,
+            _ => f64::NAN,
+        })
+    };
     let panels = vec![
         Panel {
             title: "normal force on each sole, heel + toe load cells (N)".into(),
@@ -404,12 +423,21 @@ pub fn figures(
             ],
         },
         Panel {
-            title: "ground's force on the stance sole (MuJoCo) and the QP's F_z (N)".into(),
+            title: "ground's force on the stance sole, MuJoCo's contacts (N)".into(),
             x_label: "t (s)",
             y_label: "N",
             series: vec![
                 Series::solid("F_z", &fz, colors::ACTUAL),
                 Series::solid("F_x", &fx, colors::SECOND),
+            ],
+        },
+        // Apart, so that a falling run's QP wrench (tens of kN) leaves MuJoCo's readable.
+        Panel {
+            title: "the QP's F_z on ticks it solved, beside MuJoCo's (N)".into(),
+            x_label: "t (s)",
+            y_label: "N",
+            series: vec![
+                Series::solid("MuJoCo F_z", &fz, colors::ACTUAL),
                 Series::dashed("QP F_z", &qp_fz, colors::DESIRED),
             ],
         },
