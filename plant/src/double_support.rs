@@ -1,5 +1,6 @@
-//! Both feet flat on the ground: the dynamics with the stance foot and the trailing foot
-//! held, and the plastic impact that leaves both feet down.
+//! Both feet on the ground: the dynamics with the stance foot and the swing foot held (flat,
+//! or at its heel or toe), and the plastic impacts that leave both feet down (a landing that
+//! holds the trailing foot, a corner strike).
 //!
 //! Owns the two-foot mechanics only; when the robot is in double support, when it leaves it
 //! and what is checked there are the hybrid simulator's ([`super::hybrid`]).
@@ -10,20 +11,24 @@
 //! it into the ground, or if the torques in force just after the impact (the last tick's,
 //! when the motors lag or the link delays) press it down, the ground holds it: the robot
 //! stands on both feet until that foot's normal force falls to zero, and then it lifts off.
-//! A single-support model has to call that a failure; a robot does not fall from it.
+//! A single-support model has to call that a failure; a robot does not fall from it. The
+//! same holds for a swing foot that comes down pitched: it lands on one corner and turns
+//! about it until flat.
 //!
 //! # Equations
 //!
-//! With the stance foot as the base (J_s = [I₃ 0], J̇_s = 0) and the trailing foot's pose
-//! (x, z, φ) held (J_w, J̇_w q̇ = b_w, [`BipedModel::swing_foot`]),
+//! With the stance foot as the base (J_s = [I₃ 0], J̇_s = 0) and the swing foot's pose
+//! (x, z, φ) held (J_w, J̇_w q̇ = b_w, [`BipedModel::swing_foot`]; on a corner, that
+//! point's (x, z), two rows, and F_w the corner's force),
 //!
 //! D q̈ + H = B u + J_sᵀ F_s + J_wᵀ F_w,   J_s q̈ = 0,   J_w q̈ + b_w = 0.
 //!
 //! On the joint rows, with J_w = [J_w1 J_w2] split at the joints, θ̈ = D₂₂⁻¹(u − H₂ + J_w2ᵀF_w)
-//! and J_w2 θ̈ = −b_w give F_w from the 3×3 system (J_w2 D₂₂⁻¹ J_w2ᵀ) F_w =
+//! and J_w2 θ̈ = −b_w give F_w from the 3×3 (2×2) system (J_w2 D₂₂⁻¹ J_w2ᵀ) F_w =
 //! −b_w − J_w2 D₂₂⁻¹(u − H₂); the base rows then give F_s = D₁₂ θ̈ + H₁ − J_w1ᵀ F_w. The
 //! impact is the same with impulses: q̇⁺ = q̇⁻ + D⁻¹Jᵀ Λ with J = [J_sw; J_s] (the landing
-//! foot and the old stance foot) and J q̇⁺ = 0.
+//! foot and the old stance foot, flat or on a corner) and J q̇⁺ = 0; a corner strike holds
+//! the stance foot and the struck corner.
 
 use controller::biped::{
     BipedModel, ContactWrench, Coordinates, DOF, DynamicsError, EquationsOfMotion, JOINTS,
@@ -52,19 +57,19 @@ pub struct BothFeetDynamics {
     pub acceleration: Coordinates,
     /// The ground's wrench on the stance foot (at its ankle).
     pub stance: ContactWrench,
-    /// The ground's wrench on the trailing foot, at its ankle as on the stance foot (on its
-    /// toe: the toe's force, its moment about the ankle, so its centre of pressure is the
-    /// toe).
-    pub trailing: ContactWrench,
+    /// The ground's wrench on the held foot (a trailing foot, or a landing foot turning
+    /// about a corner), at its ankle as on the stance foot (on a corner: the corner's force
+    /// and its moment about the ankle, so its centre of pressure is the corner).
+    pub held: ContactWrench,
 }
 
-/// The trailing foot's constraint rows: Jacobian and J̇q̇.
+/// The held swing foot's constraint rows: Jacobian and J̇q̇.
 struct Held<const M: usize> {
     jacobian: SMatrix<f64, M, DOF>,
     bias: SVector<f64, M>,
 }
 
-/// The flat trailing foot's pose rows.
+/// The flat swing foot's pose rows.
 fn flat(model: &BipedModel, k: &Kinematics) -> Held<3> {
     let foot = model.swing_foot(k);
     Held {
@@ -100,8 +105,8 @@ fn at_ankle(f: &Vector2<f64>, offset: &Vector2<f64>) -> ContactWrench {
 }
 
 /// The dynamics of `model` at `k` with `torques` and the generalised force `external` (a
-/// push), the stance foot held and the trailing foot ([`BipedModel::swing_foot`]) held as
-/// `hold` says.
+/// push), the stance foot held and the swing foot ([`BipedModel::swing_foot`]) held as `hold`
+/// says.
 pub fn both_feet_dynamics(
     model: &BipedModel,
     k: &Kinematics,
@@ -124,11 +129,11 @@ pub fn both_feet_dynamics(
     }
     Ok(match hold {
         FootHold::Flat => {
-            let (acceleration, stance, trailing) = held_dynamics(&d, &h, torques, &flat(model, k))?;
+            let (acceleration, stance, held) = held_dynamics(&d, &h, torques, &flat(model, k))?;
             BothFeetDynamics {
                 acceleration,
                 stance,
-                trailing: ContactWrench::from_constraint_order(&trailing),
+                held: ContactWrench::from_constraint_order(&held),
             }
         }
         FootHold::Heel | FootHold::Toe => {
@@ -137,7 +142,7 @@ pub fn both_feet_dynamics(
             BothFeetDynamics {
                 acceleration,
                 stance,
-                trailing: at_ankle(&force, &offset),
+                held: at_ankle(&force, &offset),
             }
         }
     })
@@ -160,10 +165,10 @@ fn held_dynamics<const M: usize>(
     let free = d22.solve(&(torques - h2));
     let response = d22.solve(&j_joints.transpose());
     let schur = Cholesky::new(j_joints * response).ok_or(DynamicsError::SingularInertia)?;
-    let trailing = schur.solve(&(-held.bias - j_joints * free));
-    let joint_acceleration = free + response * trailing;
+    let force = schur.solve(&(-held.bias - j_joints * free));
+    let joint_acceleration = free + response * force;
     let d12 = d.fixed_view::<3, JOINTS>(0, index::JOINT_START);
-    let stance = d12 * joint_acceleration + h.fixed_rows::<3>(0) - j_base.transpose() * trailing;
+    let stance = d12 * joint_acceleration + h.fixed_rows::<3>(0) - j_base.transpose() * force;
     let mut acceleration = Coordinates::zeros();
     acceleration
         .fixed_rows_mut::<JOINTS>(index::JOINT_START)
@@ -171,7 +176,7 @@ fn held_dynamics<const M: usize>(
     Ok((
         acceleration,
         ContactWrench::from_constraint_order(&stance),
-        trailing,
+        force,
     ))
 }
 
@@ -315,21 +320,26 @@ mod tests {
         (q, qd)
     }
 
-    /// The two-foot solution is the single-support dynamics with the trailing foot's wrench
-    /// applied as an external force J_wᵀF_w, and it keeps that foot's acceleration at zero.
+    /// Each hold (flat, heel, toe): the two-foot solution is the single-support dynamics with
+    /// the held foot's wrench applied as an external force through the foot's Jacobian, the
+    /// held foot or corner does not accelerate, and a corner's wrench is that corner's force
+    /// (the same generalised force through the corner's Jacobian, its centre of pressure at
+    /// the corner).
     #[test]
-    fn both_feet_dynamics_is_single_support_with_the_trailing_wrench_applied() {
+    fn both_feet_dynamics_is_single_support_with_the_held_wrench_applied() {
         let model = model();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        for _ in 0..20 {
+        let foot_size = model.parameters().foot;
+        for n in 0..60 {
             let (q, qd) = random_state(&mut rng);
             let k = Kinematics::new(&q, &qd);
             let u = Torques::from_fn(|_, _| 20.0 * (rng.random::<f64>() - 0.5));
-            let both = both_feet_dynamics(&model, &k, &u, None, FootHold::Flat).unwrap();
+            let hold = [FootHold::Flat, FootHold::Heel, FootHold::Toe][n % 3];
+            let both = both_feet_dynamics(&model, &k, &u, None, hold).unwrap();
             let foot = model.swing_foot(&k);
-            let wrench = both.trailing;
-            let applied = foot.jacobian.transpose()
-                * Vector3::new(wrench.horizontal, wrench.vertical, wrench.moment);
+            let w = both.held;
+            let applied =
+                foot.jacobian.transpose() * Vector3::new(w.horizontal, w.vertical, w.moment);
             let single = model
                 .constrained_dynamics_pushed(&k, &u, Some(&applied))
                 .unwrap();
@@ -338,8 +348,29 @@ mod tests {
             assert!((single.wrench.vertical - both.stance.vertical).abs() < 1e-9);
             assert!((single.wrench.horizontal - both.stance.horizontal).abs() < 1e-9);
             assert!((single.wrench.moment - both.stance.moment).abs() < 1e-9);
-            let foot_acceleration = foot.jacobian * both.acceleration + foot.bias;
-            assert!(foot_acceleration.amax() < 1e-9, "{foot_acceleration}");
+            let [heel, toe] = model.swing_heel_toe(&k);
+            let (held_acceleration, corner) = match hold {
+                FootHold::Flat => ((foot.jacobian * both.acceleration + foot.bias).amax(), None),
+                FootHold::Heel => (
+                    (heel.jacobian * both.acceleration + heel.bias).amax(),
+                    Some((heel, -foot_size.heel)),
+                ),
+                FootHold::Toe => (
+                    (toe.jacobian * both.acceleration + toe.bias).amax(),
+                    Some((toe, foot_size.toe)),
+                ),
+            };
+            assert!(held_acceleration < 1e-9, "{hold:?}: {held_acceleration}");
+            if let Some((point, at)) = corner {
+                let on_point = point.jacobian.transpose() * Vector2::new(w.horizontal, w.vertical);
+                assert!((on_point - applied).amax() < 1e-9);
+                if let Some(cop) = w
+                    .center_of_pressure(foot_size.ankle_height)
+                    .filter(|_| w.vertical.abs() > 1e-6 && foot.pose.z.abs() < 1e-3)
+                {
+                    assert!((cop - at).abs() < 1e-3, "{cop}");
+                }
+            }
         }
     }
 
@@ -417,60 +448,6 @@ mod tests {
                 (relabelled - Vector3::new(q[index::PX], q[index::PZ], q[index::SF])).amax()
                     < 1e-12
             );
-        }
-    }
-
-    /// On its toe: the single-support dynamics with the toe's force applied there, the toe
-    /// not accelerating, and the wrench's centre of pressure at the toe.
-    #[test]
-    fn corner_dynamics_is_single_support_with_the_corner_force_applied() {
-        let model = model();
-        let mut rng = ChaCha8Rng::seed_from_u64(4);
-        for n in 0..40 {
-            let (q, qd) = random_state(&mut rng);
-            let k = Kinematics::new(&q, &qd);
-            let u = Torques::from_fn(|_, _| 20.0 * (rng.random::<f64>() - 0.5));
-            let hold = if n % 2 == 0 {
-                FootHold::Toe
-            } else {
-                FootHold::Heel
-            };
-            let both = both_feet_dynamics(&model, &k, &u, None, hold).unwrap();
-            let [heel, toe] = model.swing_heel_toe(&k);
-            let toe = if hold == FootHold::Toe { toe } else { heel };
-            let force = Vector2::new(both.trailing.horizontal, both.trailing.vertical);
-            let applied = toe.jacobian.transpose() * force;
-            let single = model
-                .constrained_dynamics_pushed(&k, &u, Some(&applied))
-                .unwrap();
-            let scale = 1.0 + single.acceleration.amax();
-            assert!((single.acceleration - both.acceleration).amax() < 1e-10 * scale);
-            assert!((single.wrench.vertical - both.stance.vertical).abs() < 1e-9);
-            assert!((single.wrench.moment - both.stance.moment).abs() < 1e-9);
-            let toe_acceleration = toe.jacobian * both.acceleration + toe.bias;
-            assert!(toe_acceleration.amax() < 1e-9, "{toe_acceleration}");
-            // The moment is the toe force's about the ankle: the foot angle's generalised
-            // force, as the flat foot's Jacobian maps it.
-            let foot = model.swing_foot(&k);
-            let generalised = foot.jacobian.transpose()
-                * Vector3::new(
-                    both.trailing.horizontal,
-                    both.trailing.vertical,
-                    both.trailing.moment,
-                );
-            assert!((generalised - applied).amax() < 1e-9);
-            if both.trailing.vertical.abs() > 1e-6 && foot.pose.z.abs() < 1e-3 {
-                let foot_size = model.parameters().foot;
-                let cop = both.trailing.center_of_pressure(foot_size.ankle_height);
-                let corner = if hold == FootHold::Toe {
-                    foot_size.toe
-                } else {
-                    -foot_size.heel
-                };
-                if let Some(cop) = cop {
-                    assert!((cop - corner).abs() < 1e-3, "{cop}");
-                }
-            }
         }
     }
 

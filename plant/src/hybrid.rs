@@ -147,9 +147,10 @@ pub struct Sample {
     pub torques: Torques,
     /// The ground's wrench on the stance foot at t with those torques.
     pub wrench: ContactWrench,
-    /// The ground's wrench on the trailing foot at t, while it is still on the ground after
-    /// a landing (double support).
-    pub trailing_wrench: Option<ContactWrench>,
+    /// The ground's wrench on the swing foot at t while the ground holds it too (double
+    /// support: a trailing foot still down after a landing, a landing foot turning about the
+    /// corner it struck).
+    pub held_foot_wrench: Option<ContactWrench>,
     /// Kinetic plus potential energy, J.
     pub energy: f64,
 }
@@ -202,23 +203,15 @@ pub struct CornerStrike {
     pub pitch: f64,
 }
 
-impl ImpactEvent {
-    /// How long both feet were on the ground after this landing, s (0 if the trailing foot
-    /// left at the impact).
-    #[must_use]
-    pub fn double_support_time(&self) -> Option<f64> {
-        self.lift_off.map(|t| t - self.t)
-    }
-}
-
 /// Which feet the ground holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Support {
     /// The stance foot only.
     Single,
-    /// The stance foot and the trailing foot, from a landing that would drive the trailing
-    /// foot into the ground until its normal force falls to zero, flat and then, once its
-    /// centre of pressure reaches the toe, rolling on it ([`crate::double_support`]).
+    /// The stance foot and the swing foot, held as the [`FootHold`] says: a trailing foot
+    /// still down after a landing (flat, then rolling on its toe) until its normal force
+    /// falls to zero, or a landing foot turning about the corner it struck until it is flat
+    /// ([`crate::double_support`]).
     Double(FootHold),
 }
 
@@ -278,15 +271,15 @@ enum ContactLimit {
     Slips,
 }
 
-/// The contact in a state with the torques held: which feet the ground holds (a trailing
-/// foot still down but no longer pressed is lifting off, so single support), the
-/// accelerations, and the ground's wrench on each foot it holds.
+/// The contact in a state with the torques held: which feet the ground holds (a held foot
+/// no longer pressed is lifting off, so single support), the accelerations, and the
+/// ground's wrench on each foot it holds.
 #[derive(Clone, Copy, Debug)]
 struct Contact {
     support: Support,
     acceleration: Coordinates,
     stance: ContactWrench,
-    trailing: Option<ContactWrench>,
+    held: Option<ContactWrench>,
 }
 
 /// The dynamics a check evaluated at `state` with `torques` and `push` held, in `support`.
@@ -674,7 +667,7 @@ impl HybridSimulator {
     }
 
     /// The ground's wrench on the stance foot and, in double support while the ground still
-    /// presses it, on the trailing foot, in state `x` with torques `u` held and the push
+    /// presses it, on the swing foot it holds, in state `x` with torques `u` held and the push
     /// acting at `t`: what load sensors under the feet bear.
     pub fn wrenches(
         &self,
@@ -685,7 +678,7 @@ impl HybridSimulator {
     ) -> Result<(ContactWrench, Option<ContactWrench>), DynamicsError> {
         let push = self.push_at(t, self.settings.clock.period());
         let contact = self.contact(x, u, push, support)?;
-        Ok((contact.stance, contact.trailing))
+        Ok((contact.stance, contact.held))
     }
 
     /// The push's force during the tick starting at `t`, if one acts then.
@@ -890,7 +883,7 @@ impl HybridSimulator {
                         state: *x,
                         torques: u,
                         wrench: contact.stance,
-                        trailing_wrench: contact.trailing,
+                        held_foot_wrench: contact.held,
                         energy: self.model.kinetic_energy(&k) + self.model.potential_energy(&k),
                     });
                 }

@@ -31,7 +31,7 @@ impl HybridSimulator {
     /// state, unlike the centre of pressure itself.
     pub(super) fn rolling_margin(&self, both: &BothFeetDynamics) -> f64 {
         let foot = self.model.parameters().foot;
-        let w = both.trailing;
+        let w = both.held;
         w.vertical * foot.toe - (w.moment - foot.ankle_height * w.horizontal)
     }
 
@@ -47,7 +47,7 @@ impl HybridSimulator {
         hold: FootHold,
     ) -> Result<f64, DynamicsError> {
         let both = self.both_feet(x, u, push, hold)?;
-        let pressed = both.trailing.vertical - self.contact_floor();
+        let pressed = both.held.vertical - self.contact_floor();
         Ok(match hold {
             FootHold::Flat => pressed.min(self.rolling_margin(&both)),
             FootHold::Heel | FootHold::Toe if self.is_landing(x) => {
@@ -88,10 +88,15 @@ impl HybridSimulator {
     /// sole's give, the depth, is used up). For a foot that lands flat the two differ by the
     /// depth, and the landing is the guard's.
     pub(super) fn landing(&self, x: &BipedState, ground: &SwingGround) -> f64 {
+        self.guard(x, ground)
+            .min(self.lower_corner_over_depth(x, ground.ahead))
+    }
+
+    /// The swing foot's lower corner's height over the scuffing depth under a tile at
+    /// `tile` m: zero when that corner is the depth into it.
+    fn lower_corner_over_depth(&self, x: &BipedState, tile: f64) -> f64 {
         let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
-        let corner = heel.position.y.min(toe.position.y) - ground.ahead
-            + self.settings.domain.penetration_tolerance;
-        self.guard(x, ground).min(corner)
+        heel.position.y.min(toe.position.y) - tile + self.settings.domain.penetration_tolerance
     }
 
     /// The trailing foot's event function just after a landing, crossing zero from above when
@@ -99,9 +104,7 @@ impl HybridSimulator {
     /// in force bring it back down on that corner (a strike, then double support on it), as
     /// a landing foot's pitched corner strikes.
     pub(super) fn trailing_corner(&self, x: &BipedState, ground: &SwingGround) -> f64 {
-        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
-        heel.position.y.min(toe.position.y) - ground.behind
-            + self.settings.domain.penetration_tolerance
+        self.lower_corner_over_depth(x, ground.behind)
     }
 
     /// What the ground does to the old stance foot at a landing in `k`, given how fast the
@@ -123,11 +126,9 @@ impl HybridSimulator {
                 verdict: Ok(()),
             });
         }
-        let reaction =
-            |v: &controller::nalgebra::Vector3<f64>| ContactWrench::from_constraint_order(v);
         if heel.max(toe) < tolerance {
             let flat = both_feet_impact(&self.model, k, FootHold::Flat)?;
-            let w = reaction(&flat.trailing);
+            let w = ContactWrench::from_constraint_order(&flat.trailing);
             match self.contact_limits(&w, 0.0) {
                 Ok(()) => {
                     return Ok(TrailingAfterLanding {
@@ -156,7 +157,7 @@ impl HybridSimulator {
             FootHold::Heel
         };
         let on_corner = both_feet_impact(&self.model, k, hold)?;
-        let w = reaction(&on_corner.trailing);
+        let w = ContactWrench::from_constraint_order(&on_corner.trailing);
         let verdict = if w.vertical <= 0.0 {
             Err(FailureKind::TrailingFootIntoGround {
                 heel_toe_velocity: velocities,
@@ -179,10 +180,8 @@ impl HybridSimulator {
     /// At a landing ([`Self::landing`]), the corner the swing foot struck first: `Some(true)`
     /// the toe, `Some(false)` the heel, `None` if it came down flat (the guard's).
     pub(super) fn struck_corner(&self, x: &BipedState, ground: &SwingGround) -> Option<bool> {
-        let [heel, toe] = self.model.swing_heel_toe(&Kinematics::at_rest(&x.q));
-        let corner = heel.position.y.min(toe.position.y) - ground.ahead
-            + self.settings.domain.penetration_tolerance;
-        (corner < self.guard(x, ground)).then_some(self.toe_is_lower(x))
+        (self.lower_corner_over_depth(x, ground.ahead) < self.guard(x, ground))
+            .then_some(self.toe_is_lower(x))
     }
 
     /// The swing foot striking on its toe (`toe`) or heel in state `x` at `t`
@@ -279,24 +278,24 @@ impl HybridSimulator {
         };
         if hold == Some(FootHold::Flat) {
             let both = self.both_feet(x, u, push, FootHold::Flat)?;
-            if both.trailing.vertical > self.contact_floor() && self.rolling_margin(&both) > 0.0 {
+            if both.held.vertical > self.contact_floor() && self.rolling_margin(&both) > 0.0 {
                 return Ok(Contact {
                     support,
                     acceleration: both.acceleration,
                     stance: both.stance,
-                    trailing: Some(both.trailing),
+                    held: Some(both.held),
                 });
             }
-            hold = (both.trailing.vertical > self.contact_floor()).then_some(FootHold::Toe);
+            hold = (both.held.vertical > self.contact_floor()).then_some(FootHold::Toe);
         }
         if let Some(corner @ (FootHold::Heel | FootHold::Toe)) = hold {
             let both = self.both_feet(x, u, push, corner)?;
-            if both.trailing.vertical > self.contact_floor() {
+            if both.held.vertical > self.contact_floor() {
                 return Ok(Contact {
                     support: Support::Double(corner),
                     acceleration: both.acceleration,
                     stance: both.stance,
-                    trailing: Some(both.trailing),
+                    held: Some(both.held),
                 });
             }
         }
@@ -305,7 +304,7 @@ impl HybridSimulator {
             support: Support::Single,
             acceleration: single.acceleration,
             stance: single.wrench,
-            trailing: None,
+            held: None,
         })
     }
 
@@ -368,10 +367,10 @@ impl HybridSimulator {
     ) -> Result<Contact, FailureKind> {
         let contact = self.contact(x, u, push, support)?;
         if let (Support::Double(FootHold::Heel | FootHold::Toe), Some(w)) =
-            (contact.support, contact.trailing)
+            (contact.support, contact.held)
         {
             self.corner_limits(&w, self.is_landing(x))?;
-        } else if let Some(w) = contact.trailing {
+        } else if let Some(w) = contact.held {
             self.contact_limits(&w, 0.0).map_err(|limit| match limit {
                 // Not reached: the contact is double support only while the ground presses.
                 ContactLimit::Pulls => FailureKind::PullingContact {

@@ -138,7 +138,7 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
         let contact = simulator
             .contact(x, &u, None, walker.support)
             .map_err(|e| Halt::failed(0.0, e))?;
-        borne.push(contact.trailing.map(|w| w.vertical));
+        borne.push(contact.held.map(|w| w.vertical));
         Ok(u)
     });
     if let Err(Stopped {
