@@ -159,19 +159,16 @@ def decode_reply(encoded):
     )
 
 
-class ServeLink:
-    """A running `host-sim serve`: exchange() sends one frame and returns its reply."""
+class FramedLink:
+    """A byte stream to the tick's server: exchange() sends one frame and returns its reply,
+    read up to the frame's zero delimiter. A link supplies send() and read() (one chunk, or
+    an error naming why nothing came) and close()."""
 
-    def __init__(self, config=None, urdf=None):
-        self.process = subprocess.Popen(
-            [binary(), "serve", *config_args(config, urdf)],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-        )
+    def __init__(self):
         self.buffer = bytearray()
 
     def exchange(self, frame_bytes):
-        self.process.stdin.write(frame_bytes)
-        self.process.stdin.flush()
+        self.send(frame_bytes)
         return self.receive()
 
     def receive(self):
@@ -183,18 +180,7 @@ class ServeLink:
                 if encoded:
                     return decode_reply(encoded)
                 continue
-            chunk = self.process.stdout.read1(4096)
-            if not chunk:
-                err = self.process.stderr.read().decode(errors="replace")
-                raise RuntimeError(f"host-sim serve ended (code {self.process.poll()}): {err}")
-            self.buffer += chunk
-
-    def close(self):
-        if self.process.poll() is None:
-            self.process.stdin.close()
-            self.process.wait(timeout=30)
-        self.process.stdout.close()
-        self.process.stderr.close()
+            self.buffer += self.read()
 
     def __enter__(self):
         return self
@@ -203,11 +189,41 @@ class ServeLink:
         self.close()
 
 
-class QemuLink:
+class ServeLink(FramedLink):
+    """A running `host-sim serve` on stdin/stdout."""
+
+    def __init__(self, config=None, urdf=None):
+        super().__init__()
+        self.process = subprocess.Popen(
+            [binary(), "serve", *config_args(config, urdf)],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        )
+
+    def send(self, frame_bytes):
+        self.process.stdin.write(frame_bytes)
+        self.process.stdin.flush()
+
+    def read(self):
+        chunk = self.process.stdout.read1(4096)
+        if not chunk:
+            err = self.process.stderr.read().decode(errors="replace")
+            raise RuntimeError(f"host-sim serve ended (code {self.process.poll()}): {err}")
+        return chunk
+
+    def close(self):
+        if self.process.poll() is None:
+            self.process.stdin.close()
+            self.process.wait(timeout=30)
+        self.process.stdout.close()
+        self.process.stderr.close()
+
+
+class QemuLink(FramedLink):
     """The firmware image in QEMU (mps2-an500, Cortex-M7, -icount shift=0, as `host-sim hil`
     runs it), its UART on a Unix socket: exchange() as ServeLink's, the same frames."""
 
     def __init__(self, elf, qemu="qemu-system-arm", start_timeout=30.0, reply_timeout=10.0):
+        super().__init__()
         if not os.path.isfile(elf):
             raise FileNotFoundError(f"{elf}: no firmware image; build it with "
                                     "(cd firmware && scripts/cargo build --release --locked)")
@@ -232,28 +248,18 @@ class QemuLink:
                     raise RuntimeError(f"QEMU did not open its UART (code {self.process.poll()})") from None
                 time.sleep(0.05)
         self.sock.settimeout(reply_timeout)
-        self.buffer = bytearray()
 
-    def exchange(self, frame_bytes):
+    def send(self, frame_bytes):
         self.sock.sendall(frame_bytes)
-        return self.receive()
 
-    def receive(self):
-        while True:
-            end = self.buffer.find(0)
-            if end >= 0:
-                encoded = bytes(self.buffer[:end])
-                del self.buffer[:end + 1]
-                if encoded:
-                    return decode_reply(encoded)
-                continue
-            try:
-                chunk = self.sock.recv(4096)
-            except socket.timeout:
-                raise RuntimeError("the firmware did not reply in time") from None
-            if not chunk:
-                raise RuntimeError(f"QEMU closed the UART (code {self.process.poll()})")
-            self.buffer += chunk
+    def read(self):
+        try:
+            chunk = self.sock.recv(4096)
+        except socket.timeout:
+            raise RuntimeError("the firmware did not reply in time") from None
+        if not chunk:
+            raise RuntimeError(f"QEMU closed the UART (code {self.process.poll()})")
+        return chunk
 
     def close(self):
         self.sock.close()
@@ -267,12 +273,6 @@ class QemuLink:
         if self.process.stderr:
             self.process.stderr.close()
         shutil.rmtree(self.scratch, ignore_errors=True)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
 
 class ComparedLink:
