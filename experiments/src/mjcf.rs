@@ -148,51 +148,35 @@ pub fn to_mjcf(p: &BipedParameters, name: &str, friction: f64) -> String {
     );
     line(3, r#"<site name="imu" pos="0 0 0"/>"#);
     for leg in ["left", "right"] {
-        line(3, &format!(r#"<body name="{leg}_thigh">"#));
-        line(
-            4,
-            &format!(r#"<joint name="{leg}_hip" type="hinge" axis="0 1 0"/>"#),
-        );
-        line(
-            4,
-            &inertial(
-                0.0,
-                -(thigh.length - thigh.com_from_lower_joint),
-                thigh.mass,
-                thigh.inertia,
-            ),
-        );
-        line(
-            4,
-            &format!(
-                r#"<geom type="capsule" fromto="0 0 0 0 0 {}" size="0.02"/>"#,
-                -thigh.length
-            ),
-        );
-        line(
-            4,
-            &format!(r#"<body name="{leg}_calf" pos="0 0 {}">"#, -thigh.length),
-        );
-        line(
-            5,
-            &format!(r#"<joint name="{leg}_knee" type="hinge" axis="0 1 0"/>"#),
-        );
-        line(
-            5,
-            &inertial(
-                0.0,
-                -(calf.length - calf.com_from_lower_joint),
-                calf.mass,
-                calf.inertia,
-            ),
-        );
-        line(
-            5,
-            &format!(
-                r#"<geom type="capsule" fromto="0 0 0 0 0 {}" size="0.02"/>"#,
-                -calf.length
-            ),
-        );
+        // Thigh and calf alike: the body (hanging from the parent's lower joint), its hinge,
+        // its inertia and a capsule down its length; the foot hangs from the calf.
+        let segments = [("thigh", "hip", &thigh), ("calf", "knee", &calf)];
+        let mut parent_length = None;
+        for (depth, (body, joint, link)) in (3..).zip(segments) {
+            let pos = parent_length.map_or(String::new(), |l: f64| format!(r#" pos="0 0 {}""#, -l));
+            line(depth, &format!(r#"<body name="{leg}_{body}"{pos}>"#));
+            line(
+                depth + 1,
+                &format!(r#"<joint name="{leg}_{joint}" type="hinge" axis="0 1 0"/>"#),
+            );
+            line(
+                depth + 1,
+                &inertial(
+                    0.0,
+                    -(link.length - link.com_from_lower_joint),
+                    link.mass,
+                    link.inertia,
+                ),
+            );
+            line(
+                depth + 1,
+                &format!(
+                    r#"<geom type="capsule" fromto="0 0 0 0 0 {}" size="0.02"/>"#,
+                    -link.length
+                ),
+            );
+            parent_length = Some(link.length);
+        }
         line(
             5,
             &format!(r#"<body name="{leg}_foot" pos="0 0 {}">"#, -calf.length),
