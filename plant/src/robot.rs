@@ -272,19 +272,17 @@ impl<'s, C: MotorController> Wired<'s, C> {
             let sigma = self.sensors.rate_noise;
             rates.map(|r| r + self.gaussian(sigma))
         });
-        // The ground bears the stance foot, and a trailing foot still down after a landing,
-        // under the torques the motors apply now; a swing foot in the air bears nothing.
+        // The ground bears the stance foot, and a swing foot it holds too (a trailing foot still
+        // down, a landing foot on the corner it struck), under the torques the motors apply
+        // now; a swing foot in the air bears nothing.
         let foot = self.simulator.model().parameters().foot;
         let loads = |w: &ContactWrench| heel_toe_loads(w, foot.heel, foot.toe, foot.ankle_height);
         let torques = Torques::from(to_joints(&self.applied, stance));
         let (mut stance_loads, mut swing_loads) = self
             .simulator
             .wrenches(x, &torques, t, support)
-            .map_or(([0.0; 2], [0.0; 2]), |(on_stance, on_trailing)| {
-                (
-                    loads(&on_stance),
-                    on_trailing.as_ref().map_or([0.0; 2], loads),
-                )
+            .map_or(([0.0; 2], [0.0; 2]), |(on_stance, on_held)| {
+                (loads(&on_stance), on_held.as_ref().map_or([0.0; 2], loads))
             });
         // An impact in this sample's period: the landing foot, the stance foot now, bore its
         // impulse too, averaged over the period, and so did a trailing foot the impact held.
