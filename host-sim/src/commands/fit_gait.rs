@@ -51,6 +51,11 @@ pub struct FitGaitArgs {
     /// [0, 0.2].
     #[arg(long, value_name = "S", default_value_t = Limits::DEFAULT.early_window, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 0.2, " s"))]
     pub early_window: f64,
+    /// The touchdown limits hold for a landing anywhere within this height above or below
+    /// the nominal ground (the sole descending through it, or carrying on past the guard
+    /// with the stance foot's limits holding), m, in [0, 0.05].
+    #[arg(long, value_name = "M", default_value_t = Limits::DEFAULT.landing_band, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 0.05, " m"))]
+    pub landing_band: f64,
     /// The old stance heel and toe rise at least this fast just after the impact, m/s, in
     /// [−5, 5].
     #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.liftoff_rate, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, -5.0, 5.0, " m/s"))]
@@ -118,6 +123,7 @@ impl FitGaitArgs {
         let l = &mut settings.limits;
         l.touchdown_rate = self.touchdown_rate;
         l.early_window = self.early_window;
+        l.landing_band = self.landing_band;
         l.liftoff_rate = self.liftoff_rate;
         l.stale_time = self.stale_time;
         l.stale_liftoff_rate = self.stale_liftoff_rate;

@@ -17,7 +17,7 @@ use controller::ParameterError;
 use controller::walking::desired::RELATIVE_DEGREE_TWO;
 use controller::walking::{CanonicalWalkingFunction, Gait};
 
-use super::motion::{Motion, StepAnalysis};
+use super::motion::{Instant, Motion, StepAnalysis};
 
 /// Number of decision variables.
 pub const VARIABLES: usize = 23;
@@ -73,6 +73,11 @@ pub struct Limits {
     /// ahead of the nominal step), s: checked at [`EARLY_POINTS`] instants of the last
     /// `early_window` of the step, as if the ground were under the swing sole there.
     pub early_window: f64,
+    /// The touchdown limits hold for a landing anywhere within this height of the nominal
+    /// ground, above it (a step up: the sole meets it while descending) or below (a step
+    /// down: the sole carries on past the guard, the stance foot's limits holding until it
+    /// gets there), m: checked at [`BAND_POINTS`] levels each side.
+    pub landing_band: f64,
     /// The old stance heel and toe rise at least this fast after the impact, m/s.
     pub liftoff_rate: f64,
     /// How long the pre-impact torques (relabelled) act after the impact before the
@@ -161,6 +166,7 @@ impl Limits {
         clearance_accel: 0.5,
         touchdown_rate: 0.1,
         early_window: 0.0,
+        landing_band: 0.0,
         liftoff_rate: 0.0,
         stale_time: 0.001,
         stale_liftoff_rate: -1.0,
@@ -202,6 +208,7 @@ impl Limits {
         clearance_rate: 0.03,
         touchdown_rate: 0.03,
         early_window: 0.0,
+        landing_band: 0.0,
         liftoff_rate: 0.0,
         stale_liftoff_rate: -1.0,
         stale_cop_margin: -0.1,
@@ -227,6 +234,7 @@ impl Limits {
             clearance_rate: mix(self.clearance_rate, target.clearance_rate),
             touchdown_rate: mix(self.touchdown_rate, target.touchdown_rate),
             early_window: mix(self.early_window, target.early_window),
+            landing_band: mix(self.landing_band, target.landing_band),
             liftoff_rate: mix(self.liftoff_rate, target.liftoff_rate),
             stale_liftoff_rate: mix(self.stale_liftoff_rate, target.stale_liftoff_rate),
             stale_cop_margin: mix(self.stale_cop_margin, target.stale_cop_margin),
@@ -247,6 +255,7 @@ impl Limits {
             ("clearance_lift", self.clearance_lift),
             ("stale_time", self.stale_time),
             ("early_window", self.early_window),
+            ("landing_band", self.landing_band),
             ("stale_friction", self.stale_friction),
             ("safety", self.safety),
             ("min_length", self.min_length),
@@ -350,6 +359,20 @@ pub struct Constraints {
 /// Instants of the early-touchdown window ([`Limits::early_window`]) at which the
 /// touchdown limits are checked besides the guard.
 pub const EARLY_POINTS: usize = 4;
+
+/// Levels of the landing band ([`Limits::landing_band`]) checked on each side of the
+/// nominal ground.
+pub const BAND_POINTS: usize = 4;
+
+/// Longest search for a level of the landing band from the guard, s.
+pub const BAND_HORIZON: f64 = 0.3;
+
+/// How far the swing heel and toe keep from a step up the landing band's height, m.
+pub const BAND_CLEARANCE: f64 = 0.005;
+
+/// Instants past the guard, down to the band's lowest level, at which the stance foot's
+/// limits are checked.
+pub const LATE_SAMPLES: usize = 6;
 
 /// Value pushed for a constraint that could not be evaluated (no step, non-finite).
 const FAILED: f64 = -100.0;
@@ -745,6 +768,7 @@ pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> 
             })
             .collect::<Vec<_>>(),
     );
+    landing_band(&mut c, motion, gait, step, s);
     let first_rate = xs.first().map_or(f64::NAN, |x| x.h_r_rate);
     c.push(
         format!("ḣ_R at lift-off ≥ {} m/s", s.ankle_liftoff_rate),
@@ -914,6 +938,204 @@ pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> 
     c
 }
 
+/// The landing band's groups ([`Limits::landing_band`]): the sole descends through every
+/// level of ±band at the touchdown rate, a landing at each level is an impact inside the
+/// friction cone, and past the guard, down to the lowest level, the stance foot's centre
+/// of pressure, friction, normal force and torques stay within their limits. A band of 0
+/// asks nothing: every value is a constant 1 (a step that did not form: NaN), so the
+/// vector's length and the optimiser's problem keep their shape.
+fn landing_band(
+    c: &mut Constraints,
+    motion: &Motion,
+    gait: &Gait,
+    step: &StepAnalysis,
+    s: &Limits,
+) {
+    let tg = step.duration;
+    let cm = 0.01;
+    let friction_unit =
+        0.1 * motion.model.parameters().total_mass() * motion.model.parameters().gravity;
+    let names = [
+        format!(
+            "swing heel and toe clear a {} m step up at the stance sole's middle by min({} m, {} (T₊ − t))",
+            s.landing_band, BAND_CLEARANCE, s.clearance_rate
+        ),
+        format!(
+            "h_R falls ≥ {} m/s through every level of ±{} m",
+            s.touchdown_rate, s.landing_band
+        ),
+        format!(
+            "a landing in ±{} m: Λz ≥ {} N·s, |Λx| ≤ {} Λz",
+            s.landing_band, s.min_normal_impulse, s.impact_friction
+        ),
+        format!(
+            "past the guard to −{} m: CoP ≥ heel + {} m, ≤ toe − {} m",
+            s.landing_band, s.cop_margin_heel, s.cop_margin_toe
+        ),
+        format!(
+            "past the guard to −{} m: |F^fx| ≤ {} F^fz, F^fz ≥ {} N",
+            s.landing_band, s.friction, s.min_normal
+        ),
+        format!(
+            "past the guard to −{} m: |u_j| ≤ {} N·m",
+            s.landing_band, s.torque
+        ),
+    ];
+    let units = [
+        (0.005, "m"),
+        (0.03, "m/s"),
+        (0.1, "N·s"),
+        (cm, "m"),
+        (friction_unit, "N"),
+        (10.0, "N·m"),
+    ];
+    let interior = step.samples.len().saturating_sub(2);
+    let lengths = [
+        2 * interior + 2,
+        2 * BAND_POINTS,
+        6 * BAND_POINTS,
+        2 * LATE_SAMPLES,
+        3 * LATE_SAMPLES,
+        2 * controller::biped::JOINTS * LATE_SAMPLES,
+    ];
+    if s.landing_band <= 0.0 || !tg.is_finite() {
+        let value = if tg.is_finite() { 1.0 } else { f64::NAN };
+        for ((name, (unit, unit_name)), n) in names.into_iter().zip(units).zip(lengths) {
+            c.push(name, unit, unit_name, &vec![value; n]);
+        }
+        return;
+    }
+    // Half a step, but never more than the band takes to cross at a crawl (a trial step of
+    // the search can be seconds long).
+    let horizon = (0.5 * tg).min(BAND_HORIZON);
+    let levels = (1..=BAND_POINTS).flat_map(|k| {
+        let h = s.landing_band * k as f64 / BAND_POINTS as f64;
+        [h, -h]
+    });
+    let mut rates = Vec::new();
+    let mut impulses = Vec::new();
+    let mut deepest = tg;
+    let mut top = tg;
+    for level in levels {
+        let at = motion.level_crossing(gait, step.start, &step.timing, tg, level, horizon);
+        if level < 0.0 {
+            deepest = deepest.max(at.t);
+        }
+        let x = motion.instant(gait, step.start, at.t, &step.timing);
+        if level > 0.0 {
+            top = top.min(at.t);
+        }
+        rates.push((-x.h_r_rate - s.touchdown_rate) / 0.03 - at.miss / 0.005);
+        let [lx, lz, _] = motion
+            .impact(gait, &x.q, &x.qd, &x.torques)
+            .map_or([f64::NAN; 3], |i| i.impulse);
+        impulses.extend([
+            (lz - s.min_normal_impulse) / 0.1,
+            (s.impact_friction * lz - lx) / 0.1,
+            (s.impact_friction * lz + lx) / 0.1,
+        ]);
+    }
+    // A step up's edge lies under the middle of the stance sole (the plant's tiles): each
+    // swing corner keeps out of the quadrant ahead of it and below its top, by its distance
+    // to that quadrant, until the sole comes down onto the step at T₊.
+    let edge = 0.5 * (motion.toe - motion.heel);
+    let outside = |x: f64, z: f64| {
+        let (ahead, below) = (x - edge, s.landing_band - z);
+        match (ahead >= 0.0, below >= 0.0) {
+            (true, true) => -ahead.min(below),
+            (false, true) => -ahead,
+            (true, false) => -below,
+            (false, false) => ahead.hypot(below),
+        }
+    };
+    let mut step_up: Vec<f64> = step.samples[1..step.samples.len() - 1]
+        .iter()
+        .flat_map(|x| {
+            let needed = BAND_CLEARANCE.min(s.clearance_rate * (top - x.t));
+            [(x.heel_ahead, x.heel_height), (x.toe_ahead, x.toe_height)].map(|(a, z)| {
+                if x.t < top {
+                    (outside(a, z) - needed) / 0.005
+                } else {
+                    1.0
+                }
+            })
+        })
+        .collect();
+    // Between samples the corner that passes over the edge is checked where it passes: the
+    // first sample ahead of the edge, bisected back to it on the kinematics.
+    for corner in [0, 1] {
+        let ahead = |x: &Instant| {
+            if corner == 0 {
+                x.heel_ahead
+            } else {
+                x.toe_ahead
+            }
+        };
+        let passes = step
+            .samples
+            .windows(2)
+            .find(|w| ahead(&w[0]) < edge && ahead(&w[1]) >= edge && w[1].t < top);
+        let value = passes.map_or(1.0, |w| {
+            let (mut behind, mut over) = (w[0].t, w[1].t);
+            for _ in 0..50 {
+                let mid = 0.5 * (behind + over);
+                let c = motion.swing_corners(gait, step.start, &step.timing, mid)[corner];
+                if c[0] >= edge {
+                    over = mid;
+                } else {
+                    behind = mid;
+                }
+            }
+            let [x, z] = motion.swing_corners(gait, step.start, &step.timing, over)[corner];
+            let needed = BAND_CLEARANCE.min(s.clearance_rate * (top - over));
+            (outside(x, z) - needed) / 0.005
+        });
+        step_up.push(value);
+    }
+    let late: Vec<Instant> = (1..=LATE_SAMPLES)
+        .map(|k| {
+            let t = tg + (deepest - tg) * k as f64 / LATE_SAMPLES as f64;
+            motion.instant(gait, step.start, t, &step.timing)
+        })
+        .collect();
+    let cop: Vec<f64> = late
+        .iter()
+        .flat_map(|x| {
+            [
+                (x.cop + motion.heel - s.cop_margin_heel) / cm,
+                (motion.toe - s.cop_margin_toe - x.cop) / cm,
+            ]
+        })
+        .collect();
+    let force: Vec<f64> = late
+        .iter()
+        .flat_map(|x| {
+            let (fx, fz) = (x.wrench.horizontal, x.wrench.vertical);
+            [
+                (s.friction * fz - fx) / friction_unit,
+                (s.friction * fz + fx) / friction_unit,
+                (fz - s.min_normal) / friction_unit,
+            ]
+        })
+        .collect();
+    let torque: Vec<f64> = late
+        .iter()
+        .flat_map(|x| {
+            x.torques
+                .iter()
+                .flat_map(|u| [(s.torque - u) / 10.0, (s.torque + u) / 10.0])
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    for ((name, (unit, unit_name)), values) in names
+        .into_iter()
+        .zip(units)
+        .zip([step_up, rates, impulses, cop, force, torque])
+    {
+        c.push(name, unit, unit_name, &values);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -962,6 +1184,53 @@ mod tests {
             assert!(b.name.starts_with(&a.name) && a.safety == b.safety);
             assert!(b.values.iter().all(|&v| v == FAILED));
         }
+    }
+
+    fn band_groups(c: &Constraints) -> Vec<&Group> {
+        let band = [
+            "swing heel and toe clear",
+            "h_R falls",
+            "a landing in",
+            "past the guard",
+        ];
+        c.groups
+            .iter()
+            .filter(|g| band.iter().any(|b| g.name.starts_with(b)))
+            .collect()
+    }
+
+    /// A band of 0 asks nothing (constant values) and keeps the problem's shape; on the
+    /// shipped gait a 1 cm band fails where the sweep's ground steps do: a landing 1 cm
+    /// early slides (|Λx| > 0.55 Λz), and its sole, which bottoms out 4 mm under the
+    /// ground, never reaches a floor 1 cm lower.
+    #[test]
+    fn the_landing_band_finds_the_shipped_gaits_ground_step_failures() {
+        use controller::biped::{BipedModel, BipedParameters};
+        let m = Motion::new(BipedModel::new(BipedParameters::amber3_flat_foot()).unwrap()).unwrap();
+        let off = Limits {
+            samples: 40,
+            ..Limits::default()
+        };
+        let on = Limits {
+            landing_band: 0.01,
+            ..off
+        };
+        let (a, b) = (
+            evaluate_gait(&m, &Gait::REFIT, &off),
+            evaluate_gait(&m, &Gait::REFIT, &on),
+        );
+        assert_eq!(a.constraints.flat().len(), b.constraints.flat().len());
+        let (a, b) = (band_groups(&a.constraints), band_groups(&b.constraints));
+        assert_eq!(a.len(), 6);
+        assert!(a.iter().all(|g| g.values.iter().all(|&v| v == 1.0)));
+        let margin = |name: &str| {
+            b.iter()
+                .find(|g| g.name.starts_with(name))
+                .unwrap()
+                .margin()
+        };
+        assert!(margin("a landing in") < -1.0, "{}", margin("a landing in"));
+        assert!(margin("h_R falls") < -1.0, "{}", margin("h_R falls"));
     }
 
     #[test]

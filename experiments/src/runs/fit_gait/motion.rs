@@ -71,6 +71,10 @@ pub struct Instant {
     pub heel_height: f64,
     /// See `heel_height`.
     pub toe_height: f64,
+    /// Swing heel and toe ahead of the stance ankle, m.
+    pub heel_ahead: f64,
+    /// See `heel_ahead`.
+    pub toe_ahead: f64,
     /// h_R, m.
     pub h_r: f64,
     /// ḣ_R, m/s.
@@ -166,6 +170,8 @@ impl StepAnalysis {
             cop: nan,
             heel_height: nan,
             toe_height: nan,
+            heel_ahead: nan,
+            toe_ahead: nan,
             h_r: nan,
             h_r_rate: nan,
             x_foot: nan,
@@ -276,6 +282,18 @@ impl Timing {
 /// Guard search: scan step, s.
 const GUARD_SCAN: f64 = 0.002;
 
+/// How far the swing sole may turn back from its extreme before a level search gives up, m.
+const TURNED_BACK: f64 = 0.002;
+
+/// The instant a level search found ([`Motion::level_crossing`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LevelCrossing {
+    /// When h_R reaches the level, or (not reached) when it came nearest, s.
+    pub t: f64,
+    /// 0 when reached; otherwise by how much the sole missed the level, m.
+    pub miss: f64,
+}
+
 impl Motion {
     /// The motion of `model`'s outputs. `None` if the outputs' joint block is singular
     /// (it is not for any valid model: the outputs are independent).
@@ -374,6 +392,74 @@ impl Motion {
         Err(StepError::NoGuard)
     }
 
+    /// The swing heel's and toe's (x, z) from the stance ankle at time `t` of a step from
+    /// `p0` timed by `timing` (kinematics only).
+    #[must_use]
+    pub fn swing_corners(&self, gait: &Gait, p0: f64, timing: &Timing, t: f64) -> [[f64; 2]; 2] {
+        let (q, _, _) = self.path(gait, p0, timing.tau(t).0);
+        self.model
+            .swing_heel_toe(&Kinematics::at_rest(&q))
+            .map(|c| [c.position.x, c.position.y])
+    }
+
+    /// Where h_R first reaches `level` going from time `from` of a step from `p0` (timed
+    /// by `timing`) away from the guard: backwards (before it, the ground higher) for a
+    /// level above 0, forwards (after it, past the nominal touchdown, the ground lower)
+    /// for one below, at most `horizon` s; scanned every 2 ms and bisected to 1e-12 s (or
+    /// 60 halvings).
+    /// A sole that turns back before reaching the level (its apex lower, or it bottoms out
+    /// above a lower ground) gives the instant of its extreme and by how much it missed.
+    #[must_use]
+    pub fn level_crossing(
+        &self,
+        gait: &Gait,
+        p0: f64,
+        timing: &Timing,
+        from: f64,
+        level: f64,
+        horizon: f64,
+    ) -> LevelCrossing {
+        let direction = if level > 0.0 { -1.0 } else { 1.0 };
+        // ≥ 0 once the level is reached, from either side.
+        let beyond = |t: f64| (self.swing_height(gait, p0, timing.tau(t).0) - level) * -direction;
+        let (mut previous, mut best) = (from, (from, beyond(from)));
+        let n = (horizon / GUARD_SCAN).ceil() as usize;
+        for k in 1..=n {
+            let t = from + direction * k as f64 * GUARD_SCAN;
+            let b = beyond(t);
+            if b >= 0.0 {
+                let (mut inside, mut outside) = (previous, t);
+                // At most 60 halvings: a trial step of the search may be long enough that
+                // 1e-12 s is below its times' resolution.
+                for _ in 0..60 {
+                    if (outside - inside).abs() <= 1e-12 {
+                        break;
+                    }
+                    let mid = 0.5 * (inside + outside);
+                    if beyond(mid) >= 0.0 {
+                        outside = mid;
+                    } else {
+                        inside = mid;
+                    }
+                }
+                return LevelCrossing {
+                    t: outside,
+                    miss: 0.0,
+                };
+            }
+            if b > best.1 {
+                best = (t, b);
+            } else if best.1 - b > TURNED_BACK {
+                break;
+            }
+            previous = t;
+        }
+        LevelCrossing {
+            t: best.0,
+            miss: -best.1,
+        }
+    }
+
     /// Inverse dynamics and the physics at (q, q̇, q̈) with the stance foot held, at time
     /// `t` and path parameter `tau`.
     #[must_use]
@@ -419,6 +505,8 @@ impl Motion {
             cop,
             heel_height: heel.position.y,
             toe_height: toe.position.y,
+            heel_ahead: heel.position.x,
+            toe_ahead: toe.position.x,
             h_r: height.value,
             h_r_rate: height.rate(&qd),
             x_foot: self.model.swing_foot_ahead(&k).value,
@@ -646,6 +734,38 @@ mod tests {
         let (q, _, _) = m.path(&gait, p0, 0.0);
         assert!((q - ic.q).amax() < 1e-10, "{q} vs {}", ic.q);
         assert!(m.swing_height(&gait, p0, 0.0).abs() < 1e-10);
+    }
+
+    /// On the shipped gait (`Gait::REFIT`), whose sole bottoms out 4.2 mm under the ground
+    /// past the guard and turns back up: each level it reaches is found where h_R equals
+    /// it, descending, on the right side of the guard; a level under the bottom is missed
+    /// by the distance between them, at the bottom.
+    #[test]
+    fn level_crossings_lie_on_their_level_or_say_by_how_much_they_missed() {
+        let m = motion();
+        let gait = Gait::REFIT;
+        let step = m.step(&gait, 40, 2.0, 15.0).unwrap();
+        let (p0, timing, tg) = (step.start, step.timing, step.duration);
+        let height = |t: f64| m.swing_height(&gait, p0, timing.tau(t).0);
+        for level in [0.02, 0.01, 0.001, -0.001, -0.004] {
+            let at = m.level_crossing(&gait, p0, &timing, tg, level, 0.3);
+            assert_eq!(at.miss, 0.0, "level {level}");
+            assert!((height(at.t) - level).abs() < 1e-9, "level {level}");
+            assert!(
+                height(at.t + 1e-4) < height(at.t - 1e-4),
+                "level {level}: descending"
+            );
+            assert!(
+                (at.t < tg) == (level > 0.0),
+                "level {level}: t {} guard {tg}",
+                at.t
+            );
+        }
+        let below = m.level_crossing(&gait, p0, &timing, tg, -0.01, 0.3);
+        let bottom = height(below.t);
+        assert!((-0.0045..-0.004).contains(&bottom), "bottom {bottom}");
+        assert!((below.miss - (bottom + 0.01)).abs() < 1e-12);
+        assert!(height(below.t - 0.003) > bottom && height(below.t + 0.003) > bottom);
     }
 
     #[test]
