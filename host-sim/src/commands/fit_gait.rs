@@ -56,6 +56,10 @@ pub struct FitGaitArgs {
     /// with the stance foot's limits holding), m, in [0, 0.05].
     #[arg(long, value_name = "M", default_value_t = Limits::DEFAULT.landing_band, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 0.05, " m"))]
     pub landing_band: f64,
+    /// With --landing-band: check the step up's edge also where the step after the
+    /// earliest landing puts it (that step shorter, the trailing toe nearer the edge).
+    #[arg(long)]
+    pub band_after_early_landing: bool,
     /// The old stance heel and toe rise at least this fast just after the impact, m/s, in
     /// [−5, 5].
     #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.liftoff_rate, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, -5.0, 5.0, " m/s"))]
@@ -124,6 +128,7 @@ impl FitGaitArgs {
         l.touchdown_rate = self.touchdown_rate;
         l.early_window = self.early_window;
         l.landing_band = self.landing_band;
+        l.band_after_early_landing = self.band_after_early_landing;
         l.liftoff_rate = self.liftoff_rate;
         l.stale_time = self.stale_time;
         l.stale_liftoff_rate = self.stale_liftoff_rate;

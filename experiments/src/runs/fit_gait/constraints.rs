@@ -78,6 +78,10 @@ pub struct Limits {
     /// down: the sole carries on past the guard, the stance foot's limits holding until it
     /// gets there), m: checked at [`BAND_POINTS`] levels each side.
     pub landing_band: f64,
+    /// Check the step-up edge also where the step after the earliest landing of the band
+    /// puts it: that step is shorter by the distance the sole had still to travel, and the
+    /// trailing toe, lifting from the lower tile, starts nearer the edge by as much.
+    pub band_after_early_landing: bool,
     /// The old stance heel and toe rise at least this fast after the impact, m/s.
     pub liftoff_rate: f64,
     /// How long the pre-impact torques (relabelled) act after the impact before the
@@ -167,6 +171,7 @@ impl Limits {
         touchdown_rate: 0.1,
         early_window: 0.0,
         landing_band: 0.0,
+        band_after_early_landing: false,
         liftoff_rate: 0.0,
         stale_time: 0.001,
         stale_liftoff_rate: -1.0,
@@ -209,6 +214,7 @@ impl Limits {
         touchdown_rate: 0.03,
         early_window: 0.0,
         landing_band: 0.0,
+        band_after_early_landing: false,
         liftoff_rate: 0.0,
         stale_liftoff_rate: -1.0,
         stale_cop_margin: -0.1,
@@ -366,6 +372,9 @@ pub const BAND_POINTS: usize = 4;
 
 /// Longest search for a level of the landing band from the guard, s.
 pub const BAND_HORIZON: f64 = 0.3;
+
+/// The step-up clearance's grid, in instants per interval of the samples.
+pub const STEP_UP_DENSITY: usize = 4;
 
 /// How far the swing heel and toe keep from a step up the landing band's height, m.
 pub const BAND_CLEARANCE: f64 = 0.005;
@@ -957,8 +966,15 @@ fn landing_band(
         0.1 * motion.model.parameters().total_mass() * motion.model.parameters().gravity;
     let names = [
         format!(
-            "swing heel and toe clear a {} m step up at the stance sole's middle by min({} m, {} (T₊ − t))",
-            s.landing_band, BAND_CLEARANCE, s.clearance_rate
+            "swing heel and toe clear a {} m step up at the stance sole's middle{} by min({} m, {} (T₊ − t))",
+            s.landing_band,
+            if s.band_after_early_landing {
+                " and after an early landing"
+            } else {
+                ""
+            },
+            BAND_CLEARANCE,
+            s.clearance_rate
         ),
         format!(
             "h_R falls ≥ {} m/s through every level of ±{} m",
@@ -989,9 +1005,9 @@ fn landing_band(
         (friction_unit, "N"),
         (10.0, "N·m"),
     ];
-    let interior = step.samples.len().saturating_sub(2);
+    let grid = (STEP_UP_DENSITY * step.samples.len().saturating_sub(1)).saturating_sub(1);
     let lengths = [
-        2 * interior + 2,
+        2 * grid + 2,
         2 * BAND_POINTS,
         6 * BAND_POINTS,
         2 * LATE_SAMPLES,
@@ -1016,14 +1032,15 @@ fn landing_band(
     let mut impulses = Vec::new();
     let mut deepest = tg;
     let mut top = tg;
+    let mut shortest = step.length;
     for level in levels {
         let at = motion.level_crossing(gait, step.start, &step.timing, tg, level, horizon);
         if level < 0.0 {
             deepest = deepest.max(at.t);
         }
         let x = motion.instant(gait, step.start, at.t, &step.timing);
-        if level > 0.0 {
-            top = top.min(at.t);
+        if level > 0.0 && at.t < top {
+            (top, shortest) = (at.t, x.x_foot);
         }
         rates.push((-x.h_r_rate - s.touchdown_rate) / 0.03 - at.miss / 0.005);
         let [lx, lz, _] = motion
@@ -1037,8 +1054,14 @@ fn landing_band(
     }
     // A step up's edge lies under the middle of the stance sole (the plant's tiles): each
     // swing corner keeps out of the quadrant ahead of it and below its top, by its distance
-    // to that quadrant, until the sole comes down onto the step at T₊.
-    let edge = 0.5 * (motion.toe - motion.heel);
+    // to that quadrant, until the sole comes down onto the step at T₊. Asked, the edge is
+    // moved back by how much shorter the step after the earliest landing is.
+    let shortening = if s.band_after_early_landing {
+        (step.length - shortest).max(0.0)
+    } else {
+        0.0
+    };
+    let edge = 0.5 * (motion.toe - motion.heel) - shortening;
     let outside = |x: f64, z: f64| {
         let (ahead, below) = (x - edge, s.landing_band - z);
         match (ahead >= 0.0, below >= 0.0) {
@@ -1048,49 +1071,47 @@ fn landing_band(
             (false, false) => ahead.hypot(below),
         }
     };
-    let mut step_up: Vec<f64> = step.samples[1..step.samples.len() - 1]
-        .iter()
-        .flat_map(|x| {
-            let needed = BAND_CLEARANCE.min(s.clearance_rate * (top - x.t));
-            [(x.heel_ahead, x.heel_height), (x.toe_ahead, x.toe_height)].map(|(a, z)| {
-                if x.t < top {
-                    (outside(a, z) - needed) / 0.005
-                } else {
-                    1.0
-                }
-            })
+    // On the kinematics alone, so on a grid STEP_UP_DENSITY times the samples' (a corner
+    // dips between samples as it lifts off and lands); the corner that passes over the
+    // edge is also checked where it passes, bisected between the grid's instants.
+    let n = STEP_UP_DENSITY * (step.samples.len() - 1);
+    let grid: Vec<(f64, [[f64; 2]; 2])> = (1..n)
+        .map(|k| {
+            let t = tg * k as f64 / n as f64;
+            (t, motion.swing_corners(gait, step.start, &step.timing, t))
         })
         .collect();
-    // Between samples the corner that passes over the edge is checked where it passes: the
-    // first sample ahead of the edge, bisected back to it on the kinematics.
+    let clear = |t: f64, [x, z]: [f64; 2]| {
+        let needed = BAND_CLEARANCE.min(s.clearance_rate * (top - t));
+        if t < top {
+            (outside(x, z) - needed) / 0.005
+        } else {
+            1.0
+        }
+    };
+    let mut step_up: Vec<f64> = grid
+        .iter()
+        .flat_map(|&(t, corners)| corners.map(|c| clear(t, c)))
+        .collect();
     for corner in [0, 1] {
-        let ahead = |x: &Instant| {
-            if corner == 0 {
-                x.heel_ahead
-            } else {
-                x.toe_ahead
-            }
-        };
-        let passes = step
-            .samples
+        let passes = grid
             .windows(2)
-            .find(|w| ahead(&w[0]) < edge && ahead(&w[1]) >= edge && w[1].t < top);
-        let value = passes.map_or(1.0, |w| {
-            let (mut behind, mut over) = (w[0].t, w[1].t);
+            .find(|w| w[0].1[corner][0] < edge && w[1].1[corner][0] >= edge && w[1].0 < top);
+        step_up.push(passes.map_or(1.0, |w| {
+            let (mut behind, mut over) = (w[0].0, w[1].0);
             for _ in 0..50 {
                 let mid = 0.5 * (behind + over);
-                let c = motion.swing_corners(gait, step.start, &step.timing, mid)[corner];
-                if c[0] >= edge {
+                if motion.swing_corners(gait, step.start, &step.timing, mid)[corner][0] >= edge {
                     over = mid;
                 } else {
                     behind = mid;
                 }
             }
-            let [x, z] = motion.swing_corners(gait, step.start, &step.timing, over)[corner];
-            let needed = BAND_CLEARANCE.min(s.clearance_rate * (top - over));
-            (outside(x, z) - needed) / 0.005
-        });
-        step_up.push(value);
+            clear(
+                over,
+                motion.swing_corners(gait, step.start, &step.timing, over)[corner],
+            )
+        }));
     }
     let late: Vec<Instant> = (1..=LATE_SAMPLES)
         .map(|k| {

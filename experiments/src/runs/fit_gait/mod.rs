@@ -203,7 +203,7 @@ impl FitGaitSettings {
             .collect();
         let l = &self.limits;
         format!(
-            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --landing-band {} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
+            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --landing-band {}{} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
             out.display(),
             base.map(|b| format!(" --base {}", b.display()))
                 .unwrap_or_default(),
@@ -216,6 +216,11 @@ impl FitGaitSettings {
             l.touchdown_rate,
             l.early_window,
             l.landing_band,
+            if l.band_after_early_landing {
+                " --band-after-early-landing"
+            } else {
+                ""
+            },
             l.liftoff_rate,
             l.stale_time,
             l.stale_liftoff_rate,
