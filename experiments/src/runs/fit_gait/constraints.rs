@@ -625,62 +625,14 @@ fn failed(motion: &Motion, gait: &Gait, limits: &Limits) -> Constraints {
 #[must_use]
 pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> Constraints {
     let mut c = Constraints { groups: Vec::new() };
-    let p = motion.model.parameters();
-    let mg = p.total_mass() * p.gravity;
     let xs = &step.samples;
     let per =
         |f: &dyn Fn(&super::motion::Instant) -> f64| -> Vec<f64> { xs.iter().map(f).collect() };
     let cm = 0.01;
-    c.push(
-        format!("CoP ≥ heel + {} m", s.cop_margin_heel),
-        cm,
-        "m",
-        &per(&|x| (x.cop + motion.heel - s.cop_margin_heel) / cm),
-    );
-    c.push(
-        format!("CoP ≤ toe − {} m", s.cop_margin_toe),
-        cm,
-        "m",
-        &per(&|x| (motion.toe - s.cop_margin_toe - x.cop) / cm),
-    );
+    let p = motion.model.parameters();
+    let mg = p.total_mass() * p.gravity;
     let friction_unit = 0.1 * mg;
-    let friction: Vec<f64> = xs
-        .iter()
-        .flat_map(|x| {
-            let (fx, fz) = (x.wrench.horizontal, x.wrench.vertical);
-            [
-                (s.friction * fz - fx) / friction_unit,
-                (s.friction * fz + fx) / friction_unit,
-            ]
-        })
-        .collect();
-    c.push(
-        format!("|F^fx| ≤ {} F^fz (single support)", s.friction),
-        friction_unit,
-        "N",
-        &friction,
-    );
-    c.push(
-        format!("F^fz ≥ {} N", s.min_normal),
-        mg,
-        "N",
-        &per(&|x| (x.wrench.vertical - s.min_normal) / mg),
-    );
-    let torque: Vec<f64> = xs
-        .iter()
-        .flat_map(|x| {
-            x.torques
-                .iter()
-                .flat_map(|u| [(s.torque - u) / 10.0, (s.torque + u) / 10.0])
-                .collect::<Vec<_>>()
-        })
-        .collect();
-    c.push(
-        format!("|u_j| ≤ {} N·m, every joint", s.torque),
-        10.0,
-        "N·m",
-        &torque,
-    );
+    stance_limits(&mut c, motion, s, xs, "", " (single support)");
     let [lo, hi] = s.knee_range;
     for (name, i) in [
         ("θ_sk", controller::biped::index::SK),
@@ -947,12 +899,72 @@ pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> 
     c
 }
 
-/// The landing band's groups ([`Limits::landing_band`]): the sole descends through every
-/// level of ±band at the touchdown rate, a landing at each level is an impact inside the
-/// friction cone, and past the guard, down to the lowest level, the stance foot's centre
-/// of pressure, friction, normal force and torques stay within their limits. A band of 0
-/// asks nothing: every value is a constant 1 (a step that did not form: NaN), so the
-/// vector's length and the optimiser's problem keep their shape.
+/// The stance foot's limits at each of `xs`, five groups each ≥ 0 where it holds: the
+/// centre of pressure from the heel and from the toe (1 cm units), |F^fx| ≤ friction · F^fz both ways
+/// (0.1 mg), F^fz over its floor (mg), every torque within the bound both ways (10 N·m).
+/// `prefix` and `suffix` go around each group's name.
+fn stance_limits(
+    c: &mut Constraints,
+    motion: &Motion,
+    s: &Limits,
+    xs: &[Instant],
+    prefix: &str,
+    suffix: &str,
+) {
+    let p = motion.model.parameters();
+    let mg = p.total_mass() * p.gravity;
+    let cm = 0.01;
+    let each = |f: &dyn Fn(&Instant) -> Vec<f64>| -> Vec<f64> { xs.iter().flat_map(f).collect() };
+    c.push(
+        format!("{prefix}CoP ≥ heel + {} m", s.cop_margin_heel),
+        cm,
+        "m",
+        &each(&|x| vec![(x.cop + motion.heel - s.cop_margin_heel) / cm]),
+    );
+    c.push(
+        format!("{prefix}CoP ≤ toe − {} m", s.cop_margin_toe),
+        cm,
+        "m",
+        &each(&|x| vec![(motion.toe - s.cop_margin_toe - x.cop) / cm]),
+    );
+    let friction_unit = 0.1 * mg;
+    c.push(
+        format!("{prefix}|F^fx| ≤ {} F^fz{suffix}", s.friction),
+        friction_unit,
+        "N",
+        &each(&|x| {
+            let (fx, fz) = (x.wrench.horizontal, x.wrench.vertical);
+            vec![
+                (s.friction * fz - fx) / friction_unit,
+                (s.friction * fz + fx) / friction_unit,
+            ]
+        }),
+    );
+    c.push(
+        format!("{prefix}F^fz ≥ {} N", s.min_normal),
+        mg,
+        "N",
+        &each(&|x| vec![(x.wrench.vertical - s.min_normal) / mg]),
+    );
+    c.push(
+        format!("{prefix}|u_j| ≤ {} N·m, every joint", s.torque),
+        10.0,
+        "N·m",
+        &each(&|x| {
+            x.torques
+                .iter()
+                .flat_map(|u| [(s.torque - u) / 10.0, (s.torque + u) / 10.0])
+                .collect()
+        }),
+    );
+}
+
+/// The landing band's groups ([`Limits::landing_band`]): the swing heel and toe clear a
+/// step up as high as the band, the sole descends through every level of ±band at the
+/// touchdown rate, a landing at each level is an impact inside the friction cone, and past
+/// the guard, down to the lowest level, the stance foot keeps its limits
+/// ([`stance_limits`]). A band of 0 asks nothing: every value is a constant 1 (a step that
+/// did not form: failed), so the vector's length and the optimiser's problem keep their shape.
 fn landing_band(
     c: &mut Constraints,
     motion: &Motion,
@@ -961,63 +973,28 @@ fn landing_band(
     s: &Limits,
 ) {
     let tg = step.duration;
-    let cm = 0.01;
-    let friction_unit =
-        0.1 * motion.model.parameters().total_mass() * motion.model.parameters().gravity;
-    let names = [
-        format!(
-            "swing heel and toe clear a {} m step up at the stance sole's middle{} by min({} m, {} (T₊ − t))",
-            s.landing_band,
-            if s.band_after_early_landing {
-                " and after an early landing"
-            } else {
-                ""
-            },
-            BAND_CLEARANCE,
-            s.clearance_rate
-        ),
-        format!(
-            "h_R falls ≥ {} m/s through every level of ±{} m",
-            s.touchdown_rate, s.landing_band
-        ),
-        format!(
-            "a landing in ±{} m: Λz ≥ {} N·s, |Λx| ≤ {} Λz",
-            s.landing_band, s.min_normal_impulse, s.impact_friction
-        ),
-        format!(
-            "past the guard to −{} m: CoP ≥ heel + {} m, ≤ toe − {} m",
-            s.landing_band, s.cop_margin_heel, s.cop_margin_toe
-        ),
-        format!(
-            "past the guard to −{} m: |F^fx| ≤ {} F^fz, F^fz ≥ {} N",
-            s.landing_band, s.friction, s.min_normal
-        ),
-        format!(
-            "past the guard to −{} m: |u_j| ≤ {} N·m",
-            s.landing_band, s.torque
-        ),
-    ];
-    let units = [
-        (0.005, "m"),
-        (0.03, "m/s"),
-        (0.1, "N·s"),
-        (cm, "m"),
-        (friction_unit, "N"),
-        (10.0, "N·m"),
-    ];
+    let first = c.groups.len();
     let grid = (STEP_UP_DENSITY * step.samples.len().saturating_sub(1)).saturating_sub(1);
-    let lengths = [
-        2 * grid + 2,
-        2 * BAND_POINTS,
-        6 * BAND_POINTS,
-        2 * LATE_SAMPLES,
-        3 * LATE_SAMPLES,
-        2 * controller::biped::JOINTS * LATE_SAMPLES,
-    ];
+    let past_guard = format!("past the guard to −{} m: ", s.landing_band);
     if s.landing_band <= 0.0 || !tg.is_finite() {
-        let value = if tg.is_finite() { 1.0 } else { f64::NAN };
-        for ((name, (unit, unit_name)), n) in names.into_iter().zip(units).zip(lengths) {
-            c.push(name, unit, unit_name, &vec![value; n]);
+        let value = if tg.is_finite() { 1.0 } else { FAILED };
+        landing_groups(
+            c,
+            s,
+            &vec![value; 2 * grid + 2],
+            &[value; 2 * BAND_POINTS],
+            &[value; 6 * BAND_POINTS],
+        );
+        stance_limits(
+            c,
+            motion,
+            s,
+            &vec![step.touchdown; LATE_SAMPLES],
+            &past_guard,
+            "",
+        );
+        for g in &mut c.groups[first..] {
+            g.values.fill(value);
         }
         return;
     }
@@ -1119,42 +1096,52 @@ fn landing_band(
             motion.instant(gait, step.start, t, &step.timing)
         })
         .collect();
-    let cop: Vec<f64> = late
-        .iter()
-        .flat_map(|x| {
-            [
-                (x.cop + motion.heel - s.cop_margin_heel) / cm,
-                (motion.toe - s.cop_margin_toe - x.cop) / cm,
-            ]
-        })
-        .collect();
-    let force: Vec<f64> = late
-        .iter()
-        .flat_map(|x| {
-            let (fx, fz) = (x.wrench.horizontal, x.wrench.vertical);
-            [
-                (s.friction * fz - fx) / friction_unit,
-                (s.friction * fz + fx) / friction_unit,
-                (fz - s.min_normal) / friction_unit,
-            ]
-        })
-        .collect();
-    let torque: Vec<f64> = late
-        .iter()
-        .flat_map(|x| {
-            x.torques
-                .iter()
-                .flat_map(|u| [(s.torque - u) / 10.0, (s.torque + u) / 10.0])
-                .collect::<Vec<_>>()
-        })
-        .collect();
-    for ((name, (unit, unit_name)), values) in names
-        .into_iter()
-        .zip(units)
-        .zip([step_up, rates, impulses, cop, force, torque])
-    {
-        c.push(name, unit, unit_name, &values);
-    }
+    landing_groups(c, s, &step_up, &rates, &impulses);
+    stance_limits(c, motion, s, &late, &past_guard, "");
+}
+
+/// The landing band's own three groups, named and scaled.
+fn landing_groups(
+    c: &mut Constraints,
+    s: &Limits,
+    step_up: &[f64],
+    rates: &[f64],
+    impulses: &[f64],
+) {
+    c.push(
+        format!(
+            "swing heel and toe clear a {} m step up at the stance sole's middle{} by min({} m, {} (T₊ − t))",
+            s.landing_band,
+            if s.band_after_early_landing {
+                " and after an early landing"
+            } else {
+                ""
+            },
+            BAND_CLEARANCE,
+            s.clearance_rate
+        ),
+        0.005,
+        "m",
+        step_up,
+    );
+    c.push(
+        format!(
+            "h_R falls ≥ {} m/s through every level of ±{} m",
+            s.touchdown_rate, s.landing_band
+        ),
+        0.03,
+        "m/s",
+        rates,
+    );
+    c.push(
+        format!(
+            "a landing in ±{} m: Λz ≥ {} N·s, |Λx| ≤ {} Λz",
+            s.landing_band, s.min_normal_impulse, s.impact_friction
+        ),
+        0.1,
+        "N·s",
+        impulses,
+    );
 }
 
 #[cfg(test)]
@@ -1242,7 +1229,7 @@ mod tests {
         );
         assert_eq!(a.constraints.flat().len(), b.constraints.flat().len());
         let (a, b) = (band_groups(&a.constraints), band_groups(&b.constraints));
-        assert_eq!(a.len(), 6);
+        assert_eq!(a.len(), 8);
         assert!(a.iter().all(|g| g.values.iter().all(|&v| v == 1.0)));
         let margin = |name: &str| {
             b.iter()
