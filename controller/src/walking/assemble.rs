@@ -118,23 +118,19 @@ pub fn torque_rows(problem: &mut WalkingQp, limit: Option<f64>) {
 /// |F^fx| ≤ μ_k F^fz (thesis (4.29), (4.30), with the exact centre of pressure of
 /// `docs/conventions.md`).
 pub fn contact_rows(problem: &mut WalkingQp, contact: &ContactParameters, foot: &Foot) {
-    let (fx, fz, my) = (variable::FORCE_X, variable::FORCE_Z, variable::MOMENT);
-    let a = foot.ankle_height;
-    let toe = foot.toe - contact.cop_margin;
-    let heel = foot.heel - contact.cop_margin;
-    let mu = contact.friction;
-    let rows: [(usize, [(usize, f64); 3]); 4] = [
-        (row::COP_TOE, [(my, 1.0), (fx, -a), (fz, -toe)]),
-        (row::COP_HEEL, [(my, -1.0), (fx, a), (fz, -heel)]),
-        (row::FRICTION_FORWARD, [(fx, 1.0), (fz, -mu), (my, 0.0)]),
-        (row::FRICTION_BACKWARD, [(fx, -1.0), (fz, -mu), (my, 0.0)]),
+    let columns = [variable::FORCE_X, variable::FORCE_Z, variable::MOMENT];
+    let rows = [
+        row::COP_TOE,
+        row::COP_HEEL,
+        row::FRICTION_FORWARD,
+        row::FRICTION_BACKWARD,
     ];
-    for (r, entries) in rows {
+    for (r, entries) in rows.into_iter().zip(sole_rows(contact, foot)) {
         if let (Some(coefficients), Some(b)) =
             (problem.ineq_matrix.get_mut(r), problem.ineq_rhs.get_mut(r))
         {
             coefficients.fill(0.0);
-            for (column, value) in entries {
+            for (column, value) in columns.into_iter().zip(entries) {
                 if let Some(entry) = coefficients.get_mut(column) {
                     *entry = value;
                 }
@@ -142,6 +138,25 @@ pub fn contact_rows(problem: &mut WalkingQp, contact: &ContactParameters, foot: 
             *b = 0.0;
         }
     }
+}
+
+/// One flat foot's centre-of-pressure and friction rows, each `coefficients · (F^fx, F^fz,
+/// F^my) ≤ 0`, in the order toe, heel, friction forward, friction backward: the moment
+/// form of −l_h + m ≤ (F^my − a F^fx)/F^fz ≤ l_t − m, and ±F^fx ≤ μ_k F^fz. The walking
+/// QP's stance foot and the standing QP's two feet take their rows from here.
+#[inline(always)]
+#[must_use]
+pub(crate) fn sole_rows(contact: &ContactParameters, foot: &Foot) -> [[f64; 3]; 4] {
+    let a = foot.ankle_height;
+    let toe = foot.toe - contact.cop_margin;
+    let heel = foot.heel - contact.cop_margin;
+    let mu = contact.friction;
+    [
+        [-a, -toe, 1.0],
+        [a, -heel, -1.0],
+        [1.0, -mu, 0.0],
+        [-1.0, -mu, 0.0],
+    ]
 }
 
 /// CBF1–CBF5 in their rows; a barrier without a row (`None`: off in this mode, or outside

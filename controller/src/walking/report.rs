@@ -93,7 +93,7 @@ const WRENCH_SLACK: f64 = 1e-6;
 
 impl WrenchViolation {
     /// Checks `wrench` = (F^fx, F^fz, F^my) against `contact` and `foot`.
-    pub(super) fn check(
+    pub(crate) fn check(
         wrench: [f64; 3],
         contact: &ContactParameters,
         foot: &Foot,
