@@ -18,6 +18,7 @@ pub mod integrate;
 mod jet;
 pub mod robot;
 mod spectrum;
+pub mod standing;
 pub mod walking;
 
 pub use error::{ParameterError, SetupError};

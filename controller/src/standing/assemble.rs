@@ -1,0 +1,137 @@
+//! Stacks the tick's pieces into the standing QP on the layout of [`super::layout`]. Each
+//! function fills its own rows and nothing else, so the assembler is only the list of them.
+//!
+//! The cost |Aū + L_f|² + w|u|² + pδ² (up to a constant): the smallest posture acceleration
+//! μ = ÿ that meets the CLF condition (the min-norm controller, as the walking QP's), with
+//! the least torque choosing among the internal forces μ does not see; as ½xᵀHx + fᵀx,
+//! H = 2 blkdiag(AᵀA + w I₆ on u, p), f = (2AᵀL_f, 0).
+
+use nalgebra::{SMatrix, Vector3};
+
+use super::dynamics::{INPUTS, StandingDynamics};
+use super::layout::{self, FootRows, StandingQp, equality, row, variable};
+use super::posture::{POSTURE_OUTPUTS, PostureMotion};
+use crate::biped::Foot;
+use crate::clf::ClfCondition;
+use crate::walking::ContactParameters;
+use crate::walking::assemble::sole_rows;
+
+/// μ = Aū + L_f: the posture outputs' accelerations in ū.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PostureDynamics {
+    /// A = J_y · ∂q̈/∂ū.
+    pub gain: SMatrix<f64, POSTURE_OUTPUTS, INPUTS>,
+    /// L_f = J_y q̈(0) + J̇_y q̇.
+    pub drift: Vector3<f64>,
+}
+
+impl PostureDynamics {
+    /// From the outputs' motion and the dynamics at the same state.
+    #[must_use]
+    pub fn new(posture: &PostureMotion, dynamics: &StandingDynamics) -> Self {
+        Self {
+            gain: posture.jacobian * dynamics.gain,
+            drift: posture.jacobian * dynamics.drift + posture.bias,
+        }
+    }
+}
+
+/// H = 2 blkdiag(AᵀA + w I on u, p) and f = (2AᵀL_f, 0).
+pub fn cost(
+    problem: &mut StandingQp,
+    outputs: &PostureDynamics,
+    torque_weight: f64,
+    relaxation_weight: f64,
+) {
+    let gram = outputs.gain.tr_mul(&outputs.gain) * 2.0;
+    let linear = outputs.gain.tr_mul(&outputs.drift) * 2.0;
+    for (i, h_row) in problem.hessian.iter_mut().enumerate() {
+        h_row.fill(0.0);
+        if i < INPUTS {
+            for (j, entry) in h_row.iter_mut().take(INPUTS).enumerate() {
+                *entry = gram[(i, j)];
+            }
+        }
+    }
+    for u in variable::TORQUES {
+        if let Some(entry) = problem.hessian.get_mut(u).and_then(|r| r.get_mut(u)) {
+            *entry += 2.0 * torque_weight;
+        }
+    }
+    let d = variable::RELAXATION;
+    if let Some(entry) = problem.hessian.get_mut(d).and_then(|r| r.get_mut(d)) {
+        *entry = 2.0 * relaxation_weight;
+    }
+    for (i, f) in problem.linear.iter_mut().enumerate() {
+        *f = if i < INPUTS { linear[i] } else { 0.0 };
+    }
+}
+
+/// J_s q̈ = 0 and J_w q̈ + J̇_w q̇ = 0: neither foot accelerates.
+pub fn contact_equalities(problem: &mut StandingQp, dynamics: &StandingDynamics) {
+    let (rows, rhs) = dynamics.constraint_rows();
+    for (e, (a, b)) in problem
+        .eq_matrix
+        .iter_mut()
+        .zip(problem.eq_rhs.iter_mut())
+        .enumerate()
+        .take(equality::HELD.end)
+    {
+        a.fill(0.0);
+        for (j, entry) in a.iter_mut().take(INPUTS).enumerate() {
+            *entry = rows[(e, j)];
+        }
+        *b = rhs[e];
+    }
+}
+
+/// ψ₀ + ψ₁ᵀ(Aū + L_f) ≤ δ.
+pub fn clf_row(problem: &mut StandingQp, condition: &ClfCondition<3>, outputs: &PostureDynamics) {
+    let coefficients = outputs.gain.tr_mul(&condition.psi1);
+    let rhs = -condition.psi0 - condition.psi1.dot(&outputs.drift);
+    if let (Some(a), Some(b)) = (
+        problem.ineq_matrix.get_mut(row::CLF),
+        problem.ineq_rhs.get_mut(row::CLF),
+    ) {
+        a.fill(0.0);
+        for (entry, c) in a.iter_mut().zip(coefficients.iter()) {
+            *entry = *c;
+        }
+        if let Some(entry) = a.get_mut(variable::RELAXATION) {
+            *entry = -1.0;
+        }
+        *b = rhs;
+    }
+}
+
+/// |u_j| ≤ u_max, or the inert rows 0 ≤ 1 when there is no bound.
+pub fn torque_rows(problem: &mut StandingQp, limit: Option<f64>) {
+    for (r, joint, sign) in layout::torque_bound_rows() {
+        match limit {
+            Some(u_max) => layout::set_row(problem, r, &[(joint, sign)], u_max),
+            None => layout::set_row(problem, r, &[], 1.0),
+        }
+    }
+}
+
+/// One foot's rows: its centre of pressure inside the sole with the margin and its force
+/// inside the friction pyramid (the walking QP's rows, [`sole_rows`]), and F^fz ≥ F_min.
+pub fn foot_rows(
+    problem: &mut StandingQp,
+    rows: &FootRows,
+    contact: &ContactParameters,
+    foot: &Foot,
+) {
+    let columns = [rows.column(0), rows.column(1), rows.column(2)];
+    for (offset, coefficients) in sole_rows(contact, foot).into_iter().enumerate() {
+        let [c0, c1, c2] = coefficients;
+        let entries = [(columns[0], c0), (columns[1], c1), (columns[2], c2)];
+        layout::set_row(problem, rows.first + offset, &entries, 0.0);
+    }
+    layout::set_row(
+        problem,
+        rows.first + FootRows::NORMAL,
+        &[(rows.column(1), -1.0)],
+        -contact.min_normal_force,
+    );
+}

@@ -1,0 +1,270 @@
+//! The standing controller: both feet flat on the ground, a posture held against gravity
+//! and pushes by a CLF-QP on the double-support dynamics (torques and both feet's ground
+//! wrenches), solved by qp-lite once per control tick, warm-started from the previous
+//! tick's active set.
+//!
+//! One call per tick, [`StandingController::update`]: measured state in (the coordinates'
+//! stance foot is one foot, their swing foot the other, both flat on the ground); torques,
+//! a status and the tick's diagnostics out. It never panics and never returns a non-finite
+//! torque:
+//!
+//! | fault | status | output |
+//! |---|---|---|
+//! | — | [`StandingStatus::Solved`] | the QP's torques |
+//! | the QP not solved with torque bounds (infeasible, iteration cap, numerical) | [`StandingStatus::SolvedWithoutTorqueBounds`] | the torques of the same QP without them: the contact rows, which are physics, outrank the motors' bound |
+//! | that not solved either (or no bound to drop), a state that is not finite, dynamics that cannot be evaluated, a wrench the ground cannot give | [`StandingStatus::Held`] | the last torques applied (zero before the first) |
+//!
+//! # The QP
+//!
+//! Variables ū = (u, F_s, F_w) and one relaxation δ ([`layout`]): 13 variables, 6
+//! equalities (both feet's constrained dynamics, [`dynamics`]), 23 inequalities (the CLF,
+//! the torque bounds, and per foot the centre of pressure inside the sole with a margin,
+//! the friction pyramid and a least normal force). The outputs are the hip's position
+//! relative to the feet and the torso's angle ([`posture`]), on one RES-CLF (the crate's
+//! [`ResClf`], its CARE solved at set-up) of their errors and rates.
+//!
+//! No barrier: what standing must keep safe is each foot's contact, and its conditions
+//! (centre of pressure, friction, normal force) are already linear in the QP's variables:
+//! relative degree zero, rows of their own, with nothing a CBF's look-ahead would add. The
+//! push the QP cannot see is the plant's to judge.
+//!
+//! Modules: [`layout`], [`dynamics`], [`posture`] (outputs, the configuration of a posture,
+//! the default posture's procedure), [`assemble`], [`parameters`], [`report`].
+
+pub mod assemble;
+pub mod dynamics;
+pub mod layout;
+pub mod parameters;
+pub mod posture;
+pub mod report;
+
+use nalgebra::{SMatrix, SVector, Vector3};
+use qp_lite::Status;
+
+use crate::SetupError;
+use crate::biped::{
+    BipedModel, BipedState, JOINTS, Kinematics, StepContext, TorqueController, Torques,
+};
+use crate::clf::{ResClf, output_dynamics};
+use crate::walking::WrenchViolation;
+use assemble::PostureDynamics;
+use dynamics::{InputRow, StandingDynamics};
+use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
+
+pub use layout::{EQUALITIES, INEQUALITIES, VARIABLES};
+pub use parameters::StandingParameters;
+pub use posture::{BalancedPosture, Posture, PostureError, PostureMotion};
+pub use report::{Foot, StandingCounters, StandingFault, StandingReport, StandingStatus};
+
+/// The standing controller: model, the posture's CLF, the solver, and what it carries
+/// between ticks (warm start, last torques, counters).
+#[derive(Clone, Debug)]
+pub struct StandingController {
+    model: BipedModel,
+    parameters: StandingParameters,
+    clf: ResClf<6, 3>,
+    solver: StandingSolver,
+    problem: StandingQp,
+    warm_start: Option<StandingActiveSet>,
+    last_torques: Torques,
+    counters: StandingCounters,
+}
+
+impl StandingController {
+    /// Validates `parameters`, solves the CLF's CARE and builds the solver.
+    pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
+        parameters.validate(&model)?;
+        let (f, g, positions) = output_dynamics::<6, 3>();
+        let q = SMatrix::identity() * parameters.state_weight;
+        let clf = ResClf::new(f, g, q, positions, &parameters.res_clf)?;
+        let solver = StandingSolver::new(parameters.qp)?;
+        Ok(Self {
+            model,
+            parameters,
+            clf,
+            solver,
+            problem: StandingQp::zeroed(),
+            warm_start: None,
+            last_torques: Torques::zeros(),
+            counters: StandingCounters::default(),
+        })
+    }
+
+    /// The parameters in use.
+    #[must_use]
+    pub fn parameters(&self) -> &StandingParameters {
+        &self.parameters
+    }
+
+    /// The model the controller plans with.
+    #[must_use]
+    pub fn model(&self) -> &BipedModel {
+        &self.model
+    }
+
+    /// The posture's RES-CLF.
+    #[must_use]
+    pub fn clf(&self) -> &ResClf<6, 3> {
+        &self.clf
+    }
+
+    /// The QP of the last tick (the fallback's, if it ran), for cross-checking.
+    #[must_use]
+    pub fn last_problem(&self) -> &StandingQp {
+        &self.problem
+    }
+
+    /// Tick counts by status.
+    #[must_use]
+    pub fn counters(&self) -> &StandingCounters {
+        &self.counters
+    }
+
+    /// Changes the posture to hold from the next tick on (the CLF's CARE does not depend on
+    /// it).
+    pub fn set_posture(&mut self, posture: Posture) -> Result<(), SetupError> {
+        let mut parameters = self.parameters;
+        parameters.posture = posture;
+        parameters.validate(&self.model)?;
+        self.parameters = parameters;
+        Ok(())
+    }
+
+    /// One control tick.
+    pub fn update(&mut self, state: &BipedState) -> StandingReport {
+        self.counters.ticks += 1;
+        let report = self.compute(state);
+        match report.status {
+            StandingStatus::Solved => self.counters.solved += 1,
+            StandingStatus::SolvedWithoutTorqueBounds(_) => {
+                self.counters.without_torque_bounds += 1;
+            }
+            StandingStatus::Held(_) => self.counters.held += 1,
+        }
+        self.last_torques = report.torques;
+        report
+    }
+
+    fn held(&self, fault: StandingFault) -> StandingReport {
+        StandingReport {
+            torques: self.last_torques,
+            status: StandingStatus::Held(fault),
+            stance_wrench: None,
+            held_wrench: None,
+            relaxation: None,
+            clf_value: f64::NAN,
+            outputs: [f64::NAN; 3],
+            posture_error: [f64::NAN; 3],
+            qp_status: match fault {
+                StandingFault::Qp(status) => status,
+                _ => Status::Solved,
+            },
+            qp_iterations: 0,
+            predicted_accelerations: None,
+        }
+    }
+
+    fn compute(&mut self, state: &BipedState) -> StandingReport {
+        if !state.is_finite() {
+            return self.held(StandingFault::NonFiniteState);
+        }
+        let k = Kinematics::new(&state.q, &state.qd);
+        let dynamics = match StandingDynamics::new(&self.model, &k) {
+            Ok(d) => d,
+            Err(e) => return self.held(StandingFault::Dynamics(e)),
+        };
+        let posture = PostureMotion::new(&self.model, &k);
+        let desired = Vector3::from(self.parameters.posture.outputs());
+        let error = posture.value - desired;
+        let rate = posture.rate(&state.qd);
+        let eta = SVector::<f64, 6>::from([error.x, error.y, error.z, rate.x, rate.y, rate.z]);
+        let condition = match self.clf.condition(&eta) {
+            Ok(c) => c,
+            Err(e) => return self.held(StandingFault::Clf(e)),
+        };
+        let outputs = PostureDynamics::new(&posture, &dynamics);
+
+        let p = &self.parameters;
+        let foot = self.model.parameters().foot;
+        let problem = &mut self.problem;
+        assemble::cost(problem, &outputs, p.torque_weight, p.relaxation_weight);
+        assemble::contact_equalities(problem, &dynamics);
+        assemble::clf_row(problem, &condition, &outputs);
+        assemble::torque_rows(problem, p.torque_limit);
+        assemble::foot_rows(problem, &row::STANCE_FOOT, &p.contact, &foot);
+        assemble::foot_rows(problem, &row::HELD_FOOT, &p.contact, &foot);
+
+        let mut solution = self.solver.solve(&self.problem, self.warm_start.as_ref());
+        let mut iterations = solution.iterations;
+        let mut status = StandingStatus::Solved;
+        if !solution.status.is_solved() && p.torque_limit.is_some() {
+            status = StandingStatus::SolvedWithoutTorqueBounds(solution.status);
+            assemble::torque_rows(&mut self.problem, None);
+            solution = self.solver.solve(&self.problem, None);
+            iterations = iterations.saturating_add(solution.iterations);
+        }
+        if !solution.status.is_solved() {
+            self.warm_start = None;
+            let mut report = self.held(StandingFault::Qp(solution.status));
+            report.qp_iterations = iterations;
+            return report;
+        }
+        self.warm_start = Some(solution.active_set);
+
+        let x = &solution.x;
+        let pick = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
+        let torques = Torques::from_fn(|j, _| pick(variable::TORQUES.start + j));
+        let wrench = |first: usize| [first, first + 1, first + 2].map(pick);
+        let stance = wrench(variable::STANCE_WRENCH.start);
+        let held = wrench(variable::HELD_WRENCH.start);
+        let checked = [(Foot::Stance, stance), (Foot::Held, held)]
+            .into_iter()
+            .find_map(|(foot_name, w)| {
+                WrenchViolation::check(w, &p.contact, &foot)
+                    .err()
+                    .map(|violation| StandingFault::Wrench {
+                        foot: foot_name,
+                        violation,
+                    })
+            });
+        let (torques, status) = match checked {
+            _ if !torques.iter().all(|u| u.is_finite()) => (
+                self.last_torques,
+                StandingStatus::Held(StandingFault::Qp(solution.status)),
+            ),
+            // A wrench the ground cannot give keeps the whole report (what the QP asked for
+            // is the diagnosis) but holds the last torques.
+            Some(fault) => (self.last_torques, StandingStatus::Held(fault)),
+            None => (torques, status),
+        };
+        let inputs = InputRow::from_fn(|i, _| pick(i));
+        let predicted_accelerations = match status {
+            StandingStatus::Held(_) => None,
+            _ => Some(dynamics.gain * inputs + dynamics.drift),
+        };
+        StandingReport {
+            torques,
+            status,
+            stance_wrench: Some(stance),
+            held_wrench: Some(held),
+            relaxation: Some(pick(variable::RELAXATION)),
+            clf_value: condition.value,
+            outputs: posture.value.into(),
+            posture_error: error.into(),
+            qp_status: solution.status,
+            qp_iterations: iterations,
+            predicted_accelerations,
+        }
+    }
+}
+
+impl TorqueController for StandingController {
+    fn torques(&mut self, _t: f64, state: &BipedState, _step: &StepContext) -> Torques {
+        self.update(state).torques
+    }
+}
+
+const _: () = assert!(variable::TORQUES.end == JOINTS);
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,268 @@
+//! The standing controller on its own: the default posture's procedure, the outputs that
+//! fix the posture, the QP's solution against its own equalities, and every fault's status.
+
+use nalgebra::Vector3;
+use qp_lite::Status;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::posture::{balanced_posture, configuration, support_middle};
+use super::*;
+use crate::biped::{BipedParameters, Coordinates, DOF, index};
+use crate::walking::WalkingParameters;
+use crate::walking::initial::initial_condition;
+
+fn model() -> BipedModel {
+    BipedModel::new(BipedParameters::default()).unwrap()
+}
+
+fn balanced(model: &BipedModel) -> BalancedPosture {
+    balanced_posture(model, &WalkingParameters::refit().gait).unwrap()
+}
+
+fn at_rest(q: Coordinates) -> BipedState {
+    BipedState {
+        q,
+        qd: Coordinates::zeros(),
+    }
+}
+
+/// The default posture keeps the gait's q₀ feet (both flat on the ground), hip height and
+/// torso angle, and puts the centre of mass over the middle of the support polygon.
+#[test]
+fn the_default_posture_centres_the_mass_over_the_gaits_double_support() {
+    let model = model();
+    let gait = WalkingParameters::refit().gait;
+    let q0 = initial_condition(&model, &gait).unwrap().q;
+    let b = balanced(&model);
+    let k = Kinematics::at_rest(&b.q);
+    let held = model.swing_foot(&k).pose;
+    let held0 = model.swing_foot(&Kinematics::at_rest(&q0)).pose;
+    assert!((held - held0).amax() < 1e-10, "{held} {held0}");
+    let ankle_height = model.parameters().foot.ankle_height;
+    assert!((held.y - ankle_height).abs() < 1e-10 && held.z.abs() < 1e-10);
+    for i in [index::PX, index::PZ, index::SF] {
+        assert_eq!(b.q[i], q0[i]);
+    }
+    let com = model.center_of_mass(&k).x;
+    assert!((com - support_middle(&model, &b.q)).abs() < 1e-9, "{com}");
+    let y = PostureMotion::new(&model, &k).value;
+    let y0 = PostureMotion::new(&model, &Kinematics::at_rest(&q0)).value;
+    assert!((y - Vector3::from(b.posture.outputs())).amax() < 1e-10);
+    assert!((y.y - y0.y).abs() < 1e-12 && (y.z - y0.z).abs() < 1e-12);
+    // The centre of mass moved: q₀'s is not over the middle.
+    let com0 = model.center_of_mass(&Kinematics::at_rest(&q0)).x;
+    assert!((com0 - com).abs() > 1e-3, "{com0} {com}");
+}
+
+/// The three outputs fix the configuration: from guesses around it, Newton on the posture
+/// and the held foot's pose finds the same joint angles, and the 6 × 6 Jacobian it inverts
+/// (outputs and held-foot pose on the joints) is well conditioned there.
+#[test]
+fn the_three_outputs_determine_the_double_support_configuration() {
+    let model = model();
+    let b = balanced(&model);
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    for _ in 0..20 {
+        let mut guess = b.q;
+        for i in index::JOINT_START..DOF {
+            guess[i] += 0.1 * (rng.random::<f64>() - 0.5);
+        }
+        let held = model.swing_foot(&Kinematics::at_rest(&b.q)).pose;
+        let q = configuration(&model, &b.posture, &held, &guess).unwrap();
+        assert!((q - b.q).amax() < 1e-10, "{}", (q - b.q).amax());
+        let k = Kinematics::at_rest(&guess);
+        let y = PostureMotion::new(&model, &k);
+        // The posture Jacobian restricted to motions that keep both feet still has full rank
+        // 3: its smallest singular value on that null space is far from zero.
+        let foot = model.swing_foot(&k);
+        let mut constraints = nalgebra::SMatrix::<f64, 3, 6>::zeros();
+        let mut outputs = nalgebra::SMatrix::<f64, 3, 6>::zeros();
+        for r in 0..3 {
+            for c in 0..6 {
+                constraints[(r, c)] = foot.jacobian[(r, index::JOINT_START + c)];
+                outputs[(r, c)] = y.jacobian[(r, index::JOINT_START + c)];
+            }
+        }
+        let stacked = nalgebra::SMatrix::<f64, 6, 6>::from_fn(|r, c| {
+            if r < 3 {
+                outputs[(r, c)]
+            } else {
+                constraints[(r - 3, c)]
+            }
+        });
+        let singular = stacked.singular_values();
+        assert!(singular.min() > 1e-2 * singular.max(), "{singular}");
+    }
+}
+
+/// Rows 0–5 of the equalities hold at the solution, and the q̈ it predicts keeps both feet
+/// still (J_s q̈ = 0, J_w q̈ + J̇_w q̇ = 0), at random states near the posture.
+#[test]
+fn the_qp_solution_satisfies_its_own_double_support_dynamics() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let mut controller = StandingController::new(model, parameters).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    for _ in 0..50 {
+        let mut q = b.q;
+        let mut qd = Coordinates::zeros();
+        for i in index::JOINT_START..DOF {
+            q[i] += 0.02 * (rng.random::<f64>() - 0.5);
+            qd[i] = 0.2 * (rng.random::<f64>() - 0.5);
+        }
+        let report = controller.update(&BipedState { q, qd });
+        assert_eq!(report.status, StandingStatus::Solved);
+        let qdd = report.predicted_accelerations.unwrap();
+        let foot = model.swing_foot(&Kinematics::new(&q, &qd));
+        let held = foot.jacobian * qdd + foot.bias;
+        let scale = 1.0 + qdd.amax();
+        assert!(held.amax() < 1e-9 * scale, "{held}");
+        for i in [index::PX, index::PZ, index::SF] {
+            assert!(qdd[i].abs() < 1e-9 * scale, "{qdd}");
+        }
+        let problem = controller.last_problem();
+        let mut x = [0.0; VARIABLES];
+        x[..6].copy_from_slice(report.torques.as_slice());
+        x[6..9].copy_from_slice(&report.stance_wrench.unwrap());
+        x[9..12].copy_from_slice(&report.held_wrench.unwrap());
+        x[12] = report.relaxation.unwrap();
+        for (a, b) in problem.eq_matrix.iter().zip(&problem.eq_rhs) {
+            let lhs: f64 = a.iter().zip(&x).map(|(a, x)| a * x).sum();
+            assert!((lhs - b).abs() < 1e-9 * (1.0 + b.abs()), "{lhs} {b}");
+        }
+    }
+}
+
+/// Every fault has its status and a finite, safe output: a NaN state holds the last
+/// torques; torque bounds the contact rows cannot live with are dropped (the contact rows
+/// kept); a QP stopped by the iteration cap, with no bound to drop, holds.
+#[test]
+fn each_fault_returns_its_status_and_the_last_torques() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let mut controller = StandingController::new(model, parameters).unwrap();
+    let good = controller.update(&at_rest(b.q));
+    assert_eq!(good.status, StandingStatus::Solved);
+    let mut q = b.q;
+    q[index::SK] = f64::NAN;
+    let report = controller.update(&at_rest(q));
+    assert_eq!(
+        report.status,
+        StandingStatus::Held(StandingFault::NonFiniteState)
+    );
+    assert_eq!(report.torques, good.torques);
+
+    // Torques of at most 1 mN·m cannot put both centres of pressure within 1 mm of their
+    // soles' middles (a bound alone cannot: the QP may let the robot fall, its CLF relaxed,
+    // wherever the zero-torque wrenches are on the soles).
+    let foot = model.parameters().foot;
+    let mut bounded = parameters;
+    bounded.torque_limit = Some(1e-3);
+    bounded.contact.cop_margin = 0.5 * (foot.heel + foot.toe) - 1e-3;
+    let mut controller = StandingController::new(model, bounded).unwrap();
+    let report = controller.update(&at_rest(b.q));
+    assert!(
+        matches!(
+            report.status,
+            StandingStatus::SolvedWithoutTorqueBounds(Status::Infeasible(_))
+        ),
+        "{:?}",
+        report.status
+    );
+    let unbounded = StandingController::new(
+        model,
+        StandingParameters {
+            torque_limit: None,
+            ..bounded
+        },
+    )
+    .unwrap()
+    .update(&at_rest(b.q));
+    assert_eq!(unbounded.status, StandingStatus::Solved);
+    assert!((report.torques - unbounded.torques).amax() < 1e-9);
+
+    // With every change of active set capped at the six equalities, a tick whose CLF row
+    // must enter (a set-point away from the state) cannot be solved: without a torque bound
+    // there is no fallback, and the tick holds.
+    let mut capped = parameters;
+    capped.qp.max_iterations = EQUALITIES as u32;
+    capped.posture.hip_height -= 0.01;
+    let mut controller = StandingController::new(model, capped).unwrap();
+    let report = controller.update(&at_rest(b.q));
+    assert_eq!(
+        report.status,
+        StandingStatus::Held(StandingFault::Qp(Status::MaxIterations))
+    );
+    assert_eq!(report.torques, Torques::zeros());
+    assert_eq!(controller.counters().held, 1);
+}
+
+/// A posture set-point 20 % off in any output, or in all three, still gives a solved QP
+/// at the default posture (the CLF's relaxation keeps it feasible while the contact rows
+/// hold).
+#[test]
+fn a_set_point_twenty_percent_off_still_solves() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let p = parameters.posture;
+    let mut cases = Vec::new();
+    for scale in [0.8, 1.2] {
+        cases.push(Posture {
+            hip_ahead: scale * p.hip_ahead,
+            ..p
+        });
+        cases.push(Posture {
+            hip_height: scale * p.hip_height,
+            ..p
+        });
+        cases.push(Posture {
+            torso: scale * p.torso,
+            ..p
+        });
+        cases.push(Posture {
+            hip_ahead: scale * p.hip_ahead,
+            hip_height: scale * p.hip_height,
+            torso: scale * p.torso,
+        });
+    }
+    for posture in cases {
+        let mut controller = StandingController::new(model, parameters).unwrap();
+        controller.set_posture(posture).unwrap();
+        let report = controller.update(&at_rest(b.q));
+        assert_eq!(report.status, StandingStatus::Solved, "{posture:?}");
+        assert!(report.clf_value > 0.0);
+    }
+}
+
+/// Each parameter out of its range is refused with its name.
+#[test]
+fn parameters_out_of_range_are_named() {
+    let model = model();
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    type Spoil = fn(&mut StandingParameters);
+    let cases: [(&str, Spoil); 8] = [
+        ("posture.hip_height", |p| p.posture.hip_height = -0.1),
+        ("posture.hip_ahead", |p| p.posture.hip_ahead = f64::NAN),
+        ("posture.torso", |p| p.posture.torso = 2.0),
+        ("epsilon", |p| p.res_clf.epsilon = 1.5),
+        ("torque_weight", |p| p.torque_weight = 0.0),
+        ("contact.cop_margin", |p| p.contact.cop_margin = 0.2),
+        ("contact.min_normal_force", |p| {
+            p.contact.min_normal_force = 0.0
+        }),
+        ("torque_limit", |p| p.torque_limit = Some(-1.0)),
+    ];
+    for (name, spoil) in cases {
+        let mut p = parameters;
+        spoil(&mut p);
+        match StandingController::new(model, p) {
+            Err(SetupError::Parameter(e)) => assert_eq!(e.name, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    assert!(StandingController::new(model, parameters).is_ok());
+}
