@@ -124,6 +124,14 @@ pub enum FailureKind {
         /// μ used.
         friction: f64,
     },
+    /// Standing ([`HybridSimulator::run_standing`](crate::HybridSimulator::run_standing)),
+    /// the ground no longer holds the second foot flat: its normal force fell to zero (it
+    /// lifts off) or its centre of pressure reached its toe (it begins to roll onto it).
+    /// A standing robot does neither, whatever it could do next.
+    StandingFootLeftFlat {
+        /// It lifted off (otherwise it rolled onto its toe).
+        lifted_off: bool,
+    },
     /// The controller returned NaN or infinite torques.
     NonFiniteTorque,
     /// The dynamics could not be evaluated.
@@ -149,6 +157,7 @@ impl FailureKind {
             Self::TrailingFootTipping { .. } => "trailing_foot_tipping",
             Self::TrailingFootSlipping { .. } => "trailing_foot_slipping",
             Self::LandingCornerSlipping { .. } => "landing_corner_slipping",
+            Self::StandingFootLeftFlat { .. } => "standing_foot_left_flat",
             Self::NonFiniteTorque => "non_finite_torque",
             Self::Dynamics(_) => "dynamics",
         }
@@ -248,6 +257,15 @@ impl fmt::Display for FailureKind {
                 "landing foot slipping on the corner it struck: |F^x| = {:.4} N > μ F^z = {:.4} N (μ = {friction})",
                 horizontal.abs(),
                 friction * vertical
+            ),
+            Self::StandingFootLeftFlat { lifted_off } => write!(
+                f,
+                "standing, the second foot {}",
+                if lifted_off {
+                    "lifted off (its normal force reached zero)"
+                } else {
+                    "rolled onto its toe (its centre of pressure reached it)"
+                }
             ),
             Self::NonFiniteTorque => write!(f, "controller returned non-finite torques"),
             Self::Dynamics(e) => write!(f, "dynamics: {e}"),

@@ -330,6 +330,9 @@ struct Walker<'a> {
     end_time: f64,
     /// The last check's dynamics, for the next RK4 step's first stage.
     evaluated: Cell<Option<Evaluated>>,
+    /// Standing: both feet must stay flat on the ground, and a change of support is a
+    /// failure ([`FailureKind::StandingFootLeftFlat`]), not a lift-off.
+    standing: bool,
 }
 
 impl Walker<'_> {
@@ -357,8 +360,16 @@ impl Walker<'_> {
     }
 
     /// The other foot is held as `support` says from `t` on; single support: it has left
-    /// the ground.
-    fn change_support(&mut self, support: Support, t: f64) {
+    /// the ground. Standing, any change is the failure.
+    fn change_support(&mut self, support: Support, t: f64) -> Result<(), Halt> {
+        if self.standing && support != self.support {
+            return Err(Halt::failed(
+                t,
+                FailureKind::StandingFootLeftFlat {
+                    lifted_off: support == Support::Single,
+                },
+            ));
+        }
         self.support = support;
         if support == Support::Single
             && let Some(landing) = self.impacts.last_mut()
@@ -366,6 +377,7 @@ impl Walker<'_> {
         {
             landing.lift_off = Some(t);
         }
+        Ok(())
     }
 
     /// Integrates double support from `t` for up to `h`: to the end, or to the next change
@@ -385,7 +397,7 @@ impl Walker<'_> {
             .contact(state, u, push, self.support)
             .map_err(|e| Halt::failed(t, e))?;
         if now.support != self.support {
-            self.change_support(now.support, t);
+            self.change_support(now.support, t)?;
             return Ok(Advance {
                 elapsed: 0.0,
                 resample: false,
@@ -426,7 +438,7 @@ impl Walker<'_> {
         let after = simulator
             .contact(state, u, push, support)
             .map_err(|e| Halt::failed(t + s, e))?;
-        self.change_support(after.support, t + s);
+        self.change_support(after.support, t + s)?;
         Ok(Advance {
             elapsed: s,
             resample: false,
@@ -837,18 +849,60 @@ impl HybridSimulator {
     pub fn run_controlled(
         &self,
         initial: BipedState,
+        torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
+    ) -> Trajectory {
+        self.run_from(initial, false, torques)
+    }
+
+    /// Runs `controller` standing from `initial`, whose two feet must be flat on the ground
+    /// and at rest: the plant starts in double support with the swing foot of the
+    /// coordinates held flat ([`Support::Double`]`(`[`FootHold::Flat`]`)`), checks both feet
+    /// after every sub-step as in a walk's double support (each one's normal force, centre
+    /// of pressure on its sole, friction cone), and fails as soon as the second foot would
+    /// leave the ground or roll onto its toe ([`FailureKind::StandingFootLeftFlat`]); the
+    /// stance foot's are the walk's failures ([`FailureKind::PullingContact`],
+    /// [`FailureKind::Tipping`], [`FailureKind::Slipping`]).
+    pub fn run_standing<C: TorqueController>(
+        &self,
+        controller: &mut C,
+        initial: BipedState,
+    ) -> Trajectory {
+        self.run_standing_controlled(initial, |t, x, context, _, _| {
+            controller.torques(t, x, context)
+        })
+    }
+
+    /// [`Self::run_standing`] with the torques of `torques`, as [`Self::run_controlled`].
+    pub fn run_standing_controlled(
+        &self,
+        initial: BipedState,
+        torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
+    ) -> Trajectory {
+        self.run_from(initial, true, torques)
+    }
+
+    /// The run: walking from single support, or `standing` in double support.
+    fn run_from(
+        &self,
+        initial: BipedState,
+        standing: bool,
         mut torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
         let mut seen_impacts = 0;
         let mut plant = Walker {
             simulator: self,
-            support: Support::Single,
+            support: if standing {
+                Support::Double(FootHold::Flat)
+            } else {
+                Support::Single
+            },
             strike: None,
             guard_armed: false,
             context: StepContext::first(&initial.q),
             impacts: Vec::new(),
             end_time: 0.0,
             evaluated: Cell::new(None),
+            standing,
         };
         let mut samples = Vec::new();
         let mut state = initial;

@@ -116,6 +116,7 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
         impacts: Vec::new(),
         end_time: 0.0,
         evaluated: Cell::new(None),
+        standing: false,
     };
     walker.impacts.push(ImpactEvent {
         t: 0.0,
@@ -163,6 +164,52 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
     }
     assert!(borne[5..].iter().all(Option::is_none), "{borne:?}");
     assert_eq!(walker.impacts[0].lift_off, Some(0.005));
+}
+
+/// Standing, the same unloading of the other foot is a failure, not a lift-off: the run
+/// stops with [`FailureKind::StandingFootLeftFlat`] at the tick where its load reaches
+/// zero, and while it is loaded both feet's wrenches are recorded, the stance foot's
+/// bearing the rest of the weight.
+#[test]
+fn standing_fails_where_the_other_foot_lifts_off() {
+    let simulator = simulator();
+    let model = *simulator.model();
+    let mut q = Coordinates::zeros();
+    q[index::PZ] = model.parameters().foot.ankle_height;
+    q[index::SK] = 0.05;
+    q[index::NSK] = 0.05;
+    let at_rest = Kinematics::at_rest(&q);
+    let gravity = model.bias_forces(&at_rest);
+    let foot = model.swing_foot(&at_rest);
+    let p = model.parameters();
+    let weight = p.total_mass() * p.gravity;
+    let share = 0.5 * weight;
+    let load = |t: f64| share * (1.0 - t / 0.005);
+    let run = simulator.run_standing_controlled(
+        BipedState {
+            q,
+            qd: Coordinates::zeros(),
+        },
+        |t, _, _, _, _| {
+            let f = Vector3::new(0.0, load(t), 0.0);
+            let generalised = gravity - foot.jacobian.transpose() * f;
+            Torques::from_fn(|i, _| generalised[index::JOINT_START + i])
+        },
+    );
+    let Outcome::Failed(failure) = run.outcome else {
+        panic!("standing went on: {:?}", run.outcome);
+    };
+    assert_eq!(
+        failure.kind,
+        FailureKind::StandingFootLeftFlat { lifted_off: true },
+        "{failure}"
+    );
+    assert!((failure.t - 0.005).abs() < 1e-9, "{failure}");
+    let first = run.samples[0];
+    let held = first.held_foot_wrench.expect("both feet held");
+    assert!((held.vertical - share).abs() < 1e-9 * weight);
+    assert!((first.wrench.vertical + held.vertical - weight).abs() < 1e-6 * weight);
+    assert!(run.impacts.is_empty());
 }
 
 /// The thesis's start seen from its rear foot (the same configuration with that foot as
