@@ -18,6 +18,7 @@ pub mod integrate;
 mod jet;
 pub mod robot;
 mod spectrum;
+#[cfg(any(test, feature = "standing"))]
 pub mod standing;
 pub mod walking;
 

@@ -115,18 +115,27 @@ pub fn torque_rows(problem: &mut StandingQp, limit: Option<f64>) {
 }
 
 /// One foot's rows: its centre of pressure inside the sole with the margin and its force
-/// inside the friction pyramid (the walking QP's rows, [`sole_rows`]), and F^fz ≥ F_min.
+/// inside the friction pyramid (the walking QP's rows, `walking::assemble::sole_rows`),
+/// and F^fz ≥ F_min.
 pub fn foot_rows(
     problem: &mut StandingQp,
     rows: &FootRows,
     contact: &ContactParameters,
     foot: &Foot,
 ) {
-    let columns = [rows.column(0), rows.column(1), rows.column(2)];
-    for (offset, coefficients) in sole_rows(contact, foot).into_iter().enumerate() {
-        let [c0, c1, c2] = coefficients;
-        let entries = [(columns[0], c0), (columns[1], c1), (columns[2], c2)];
-        layout::set_row(problem, rows.first + offset, &entries, 0.0);
+    let sole = sole_rows(
+        contact,
+        foot,
+        [
+            rows.first + FootRows::COP_TOE,
+            rows.first + FootRows::COP_HEEL,
+            rows.first + FootRows::FRICTION_FORWARD,
+            rows.first + FootRows::FRICTION_BACKWARD,
+        ],
+        [rows.column(0), rows.column(1), rows.column(2)],
+    );
+    for (r, entries) in sole {
+        layout::set_row(problem, r, &entries, 0.0);
     }
     layout::set_row(
         problem,

@@ -118,19 +118,23 @@ pub fn torque_rows(problem: &mut WalkingQp, limit: Option<f64>) {
 /// |F^fx| ≤ μ_k F^fz (thesis (4.29), (4.30), with the exact centre of pressure of
 /// `docs/conventions.md`).
 pub fn contact_rows(problem: &mut WalkingQp, contact: &ContactParameters, foot: &Foot) {
-    let columns = [variable::FORCE_X, variable::FORCE_Z, variable::MOMENT];
-    let rows = [
-        row::COP_TOE,
-        row::COP_HEEL,
-        row::FRICTION_FORWARD,
-        row::FRICTION_BACKWARD,
-    ];
-    for (r, entries) in rows.into_iter().zip(sole_rows(contact, foot)) {
+    let rows = sole_rows(
+        contact,
+        foot,
+        [
+            row::COP_TOE,
+            row::COP_HEEL,
+            row::FRICTION_FORWARD,
+            row::FRICTION_BACKWARD,
+        ],
+        [variable::FORCE_X, variable::FORCE_Z, variable::MOMENT],
+    );
+    for (r, entries) in rows {
         if let (Some(coefficients), Some(b)) =
             (problem.ineq_matrix.get_mut(r), problem.ineq_rhs.get_mut(r))
         {
             coefficients.fill(0.0);
-            for (column, value) in columns.into_iter().zip(entries) {
+            for (column, value) in entries {
                 if let Some(entry) = coefficients.get_mut(column) {
                     *entry = value;
                 }
@@ -140,22 +144,32 @@ pub fn contact_rows(problem: &mut WalkingQp, contact: &ContactParameters, foot: 
     }
 }
 
-/// One flat foot's centre-of-pressure and friction rows, each `coefficients · (F^fx, F^fz,
-/// F^my) ≤ 0`, in the order toe, heel, friction forward, friction backward: the moment
-/// form of −l_h + m ≤ (F^my − a F^fx)/F^fz ≤ l_t − m, and ±F^fx ≤ μ_k F^fz. The walking
-/// QP's stance foot and the standing QP's two feet take their rows from here.
+/// One flat foot's centre-of-pressure and friction rows, each Σ value · x_column ≤ 0:
+/// the moment form of −l_h + m ≤ (F^my − a F^fx)/F^fz ≤ l_t − m, and ±F^fx ≤ μ_k F^fz, in
+/// `rows` (toe, heel, friction forward, friction backward) of a QP whose foot wrench
+/// (F^fx, F^fz, F^my) is in `columns`. The walking QP's stance foot and the standing QP's
+/// two feet take their rows from here.
+// Always inlined: the walking tick's rows are then the constants they were before this
+// function existed, and the firmware's image is unchanged.
 #[inline(always)]
 #[must_use]
-pub(crate) fn sole_rows(contact: &ContactParameters, foot: &Foot) -> [[f64; 3]; 4] {
+pub(crate) fn sole_rows(
+    contact: &ContactParameters,
+    foot: &Foot,
+    rows: [usize; 4],
+    columns: [usize; 3],
+) -> [(usize, [(usize, f64); 3]); 4] {
+    let [fx, fz, my] = columns;
+    let [toe_row, heel_row, forward_row, backward_row] = rows;
     let a = foot.ankle_height;
     let toe = foot.toe - contact.cop_margin;
     let heel = foot.heel - contact.cop_margin;
     let mu = contact.friction;
     [
-        [-a, -toe, 1.0],
-        [a, -heel, -1.0],
-        [1.0, -mu, 0.0],
-        [-1.0, -mu, 0.0],
+        (toe_row, [(my, 1.0), (fx, -a), (fz, -toe)]),
+        (heel_row, [(my, -1.0), (fx, a), (fz, -heel)]),
+        (forward_row, [(fx, 1.0), (fz, -mu), (my, 0.0)]),
+        (backward_row, [(fx, -1.0), (fz, -mu), (my, 0.0)]),
     ]
 }
 
