@@ -8,6 +8,7 @@
 use std::io;
 use std::path::PathBuf;
 
+use controller::standing::PostureError;
 use controller::walking::initial::InitialConditionError;
 use controller::{ParameterError, SetupError};
 
@@ -80,6 +81,9 @@ pub enum RunError {
     /// A sweep's records or parts do not belong together.
     #[error(transparent)]
     Sweep(#[from] SweepError),
+    /// The standing controller's posture could not be found (its default, from the gait).
+    #[error("the standing posture: {0}")]
+    Standing(#[from] PostureError),
 }
 
 impl RunError {

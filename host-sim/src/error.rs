@@ -34,6 +34,9 @@ pub enum CliError {
     /// The walk ran and wrote its files, but did not walk (exit code 3).
     #[error("did not walk: {0}")]
     Fell(Failure),
+    /// The standing run ran and wrote its files, but the robot did not stand (exit code 3).
+    #[error("did not stand: {0}")]
+    DidNotStand(Failure),
 }
 
 /// A value, file or combination a command cannot run with, found after clap's own parsing.
@@ -104,7 +107,7 @@ impl CliError {
             Self::Usage(_) => 2,
             Self::Run(e) if e.is_usage() => 2,
             Self::Run(_) | Self::Check(_) => 1,
-            Self::Fell(_) => 3,
+            Self::Fell(_) | Self::DidNotStand(_) => 3,
         }
     }
 }
@@ -128,6 +131,9 @@ pub fn exit(command: &str, result: Result<(), CliError>) -> ExitCode {
         }
         CliError::Fell(failure) => {
             eprintln!("host-sim {command}: did not walk: {failure}");
+        }
+        CliError::DidNotStand(failure) => {
+            eprintln!("host-sim {command}: did not stand: {failure}");
         }
         _ => eprintln!("host-sim {command}: {error}"),
     }

@@ -6,6 +6,7 @@ pub mod fit_gait;
 pub mod hil;
 pub mod poincare;
 pub mod section_2_5;
+pub mod stand;
 pub mod sweep;
 pub mod tune;
 pub mod walk;

@@ -18,6 +18,7 @@ pub mod model;
 pub mod mujoco_figures;
 pub mod poincare;
 pub mod serve;
+pub mod stand;
 pub mod sweep;
 pub mod tune;
 pub mod walk;
@@ -29,6 +30,12 @@ pub enum Command {
     /// |x1| <= 0.4) at a fixed control rate; write the CSV, the panels of Fig. 2.1 as SVG
     /// and a summary into DIR. Every QP is also solved by Clarabel.
     Example(example::ExampleArgs),
+    /// Stand: the standing CLF-QP (both feet's wrenches, the posture's RES-CLF) holds the
+    /// default posture (the gait's double support, the centre of mass over the middle of the
+    /// feet) in the plant from rest, optionally pushed on the torso; every QP is also solved
+    /// by Clarabel. Writes summary.json and standing_cop.svg into DIR. Exit code 3 when the
+    /// robot does not stand (a foot lifts off, rolls, tips or slips; the files are written).
+    Stand(stand::StandArgs),
     /// Walk the AMBER2 stand-in with the CLF-CBF-QP (4.37) from the gait's initial
     /// condition: write summary.json, walk.csv and the figures into DIR. Every QP is also
     /// solved by Clarabel. Exit code 3 when the robot falls (the files are written).
@@ -107,6 +114,7 @@ impl Command {
         match self {
             Self::Example(_) => "example",
             Self::Walk(_) => "walk",
+            Self::Stand(_) => "stand",
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
@@ -127,6 +135,7 @@ impl Command {
         match self {
             Self::Example(args) => example::run(&args),
             Self::Walk(args) => walk::run(&args),
+            Self::Stand(args) => stand::run(&args),
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),
