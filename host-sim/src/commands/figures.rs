@@ -4,19 +4,21 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use controller::biped::{BipedModel, BipedState, index};
+use controller::biped::{BipedModel, BipedParameters, BipedState, index};
 use controller::example::ExampleParameters;
+use controller::standing::StandingParameters;
 use controller::walking::Gait;
 use controller::walking::initial::initial_condition;
 use experiments::error::RunError;
 use experiments::output::OutputDir;
 use experiments::runs::fit_gait::report::output_figure;
 use experiments::runs::section_2_5::ExampleRunSettings;
+use experiments::runs::stand::StandSettings;
 use experiments::runs::sweep::{self, Job};
 use experiments::runs::walk::{self, WalkSettings};
 
 use crate::args::{self, ConfigArgs};
-use crate::commands::{example, walk_settings, wrote};
+use crate::commands::{example, stand, walk_settings, wrote};
 use crate::error::{CliError, UsageError};
 
 /// The sweep's rows whose first run (CLF-CBF-QP, 30 N·m bound) `figures` replays into
@@ -148,6 +150,27 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
         .write("outputs_human_vs_refit.svg", figure.as_bytes())
         .map_err(RunError::from)?;
     wrote(&files.finish().map_err(RunError::from)?, dir.path());
+    // Standing (`stand`, `stand --push ±4 [--torque-limit 30]`) into stand/NAME.
+    let model = BipedModel::new(BipedParameters::default()).map_err(RunError::from)?;
+    let standing = StandSettings::for_model(&model)?;
+    let bounded = StandSettings {
+        parameters: StandingParameters {
+            torque_limit: Some(30.0),
+            ..standing.parameters
+        },
+        ..standing
+    };
+    let stands = [
+        ("nominal", standing),
+        ("push_forward_4Ns", standing.with_push(4.0)),
+        ("push_backward_4Ns", standing.with_push(-4.0)),
+        ("push_forward_4Ns_30Nm", bounded.with_push(4.0)),
+        ("push_backward_4Ns_30Nm", bounded.with_push(-4.0)),
+    ];
+    for (name, settings) in stands {
+        print!("standing, {name}: ");
+        stand::write(&model, &settings, &out.join("stand").join(name))?;
+    }
     Ok(())
 }
 

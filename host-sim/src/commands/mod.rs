@@ -102,8 +102,9 @@ pub enum Command {
     Estimators(estimators::EstimatorsArgs),
     /// Regenerate every figure committed under docs/figures (the section 2.5 runs with
     /// γ = 1, without barriers, and with γ = 10; the walks of the refit gait, of the
-    /// thesis's configuration and of rung 2, each with and without CBFs), summaries
-    /// included, into DIR.
+    /// thesis's configuration and of rung 2, each with and without CBFs; the standing runs,
+    /// at rest and pushed ±4 N·s, with and without a 30 N·m bound), summaries included, into
+    /// DIR.
     Figures(figures::FiguresArgs),
 }
 

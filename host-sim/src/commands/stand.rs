@@ -1,10 +1,12 @@
 //! `stand`: the standing controller in the plant.
 
+use std::path::Path;
+
 use clap::Args;
 use controller::biped::{BipedModel, BipedParameters};
 use experiments::error::RunError;
 use experiments::output::OutputDir;
-use experiments::runs::stand::{self, StandSettings};
+use experiments::runs::stand::{self, StandRun, StandSettings};
 use plant::Outcome;
 
 use crate::args::{self, OutArgs};
@@ -47,11 +49,24 @@ pub fn run(args: &StandArgs) -> Result<(), CliError> {
     if let Some(impulse) = args.push {
         settings = settings.with_push(impulse);
     }
-    let out = args.out.or_default("stand");
-    let dir = OutputDir::check(&out).map_err(RunError::from)?;
-    let run = stand::run(&model, &settings)?;
+    let run = write(&model, &settings, &args.out.or_default("stand"))?;
+    match run.trajectory.outcome {
+        Outcome::Failed(failure) => Err(CliError::DidNotStand(failure)),
+        Outcome::Completed => Ok(()),
+    }
+}
+
+/// Stands `model` as `settings` say, writes the run's files into `out` and prints what it
+/// measured.
+pub fn write(
+    model: &BipedModel,
+    settings: &StandSettings,
+    out: &Path,
+) -> Result<StandRun, CliError> {
+    let dir = OutputDir::check(out).map_err(RunError::from)?;
+    let run = stand::run(model, settings)?;
     let mut files = dir.open().map_err(RunError::from)?;
-    run.write(&model, &mut files)?;
+    run.write(model, &mut files)?;
     let written = files.finish().map_err(RunError::from)?;
     let s = &run.summary;
     println!(
@@ -81,8 +96,5 @@ pub fn run(args: &StandArgs) -> Result<(), CliError> {
         );
     }
     wrote(&written, dir.path());
-    match run.trajectory.outcome {
-        Outcome::Failed(failure) => Err(CliError::DidNotStand(failure)),
-        Outcome::Completed => Ok(()),
-    }
+    Ok(run)
 }
