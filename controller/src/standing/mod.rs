@@ -54,7 +54,7 @@ use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
 pub use layout::{EQUALITIES, INEQUALITIES, VARIABLES};
 pub use parameters::StandingParameters;
 pub use posture::{BalancedPosture, Posture, PostureError, PostureMotion};
-pub use report::{Foot, StandingCounters, StandingFault, StandingReport, StandingStatus};
+pub use report::{StandingCounters, StandingFault, StandingReport, StandingStatus, WhichFoot};
 
 /// The standing controller: model, the posture's CLF, the solver, and what it carries
 /// between ticks (warm start, last torques, counters).
@@ -217,7 +217,7 @@ impl StandingController {
         let wrench = |first: usize| [first, first + 1, first + 2].map(pick);
         let stance = wrench(variable::STANCE_WRENCH.start);
         let held = wrench(variable::HELD_WRENCH.start);
-        let checked = [(Foot::Stance, stance), (Foot::Held, held)]
+        let checked = [(WhichFoot::Stance, stance), (WhichFoot::Held, held)]
             .into_iter()
             .find_map(|(foot_name, w)| {
                 WrenchViolation::check(w, &p.contact, &foot)

@@ -12,14 +12,14 @@ use crate::walking::WrenchViolation;
 
 /// Which of the two feet.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Foot {
+pub enum WhichFoot {
     /// The stance foot of the coordinates (the base).
     Stance,
     /// The second foot, held flat.
     Held,
 }
 
-impl Foot {
+impl WhichFoot {
     /// A stable name, for logs and tables.
     #[must_use]
     pub const fn name(self) -> &'static str {
@@ -45,7 +45,7 @@ pub enum StandingFault {
     /// The solved QP asks of the ground, on `foot`, a wrench it cannot give.
     Wrench {
         /// The foot.
-        foot: Foot,
+        foot: WhichFoot,
         /// How.
         violation: WrenchViolation,
     },
