@@ -14,7 +14,9 @@
 //!   CAREs, the solver's set-up): what the firmware runs at boot;
 //! - the robot loop: its set-up in place, one tick (frame checks, angles, the rate
 //!   estimate, touchdown with the impact map, the walking tick, the supervisor, the limits),
-//!   its reset, and the motors ↔ coordinates map.
+//!   its reset, and the motors ↔ coordinates map;
+//! - with the feature `standing` (the controller's, which the firmware leaves off), the
+//!   standing controller: its construction (validation, its CARE, the solver) and one tick.
 //!
 //! Not exported: the thesis's initial condition. It runs on the host only (the plant's
 //! starting state), and its Newton steps call nalgebra's LU, whose row-pivot indexing keeps
@@ -37,6 +39,8 @@ use controller::example::{ExampleController, ExampleOutput, ExampleParameters};
 use controller::robot::{
     Leg, MotorTorques, RobotLoop, RobotOutput, RobotParameters, SensorFrame, to_joints, to_motors,
 };
+#[cfg(feature = "standing")]
+use controller::standing::{StandingController, StandingParameters, StandingReport};
 use controller::walking::{
     TickReport, WalkingActiveSet, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
     WalkingSolver,
@@ -192,6 +196,27 @@ pub fn robot_loop_reset(robot_loop: &mut RobotLoop) {
 pub fn robot_motor_map(values: &MotorTorques, stance: Leg) -> ([f64; 6], MotorTorques) {
     let joints = to_joints(values, stance);
     (joints, to_motors(&joints, stance))
+}
+
+/// The standing controller's construction, which validates the parameters and solves its
+/// CARE.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_new(
+    model: BipedModel,
+    parameters: StandingParameters,
+) -> Result<StandingController, SetupError> {
+    StandingController::new(model, parameters)
+}
+
+/// One standing tick: measured state in, torques, status and diagnostics out.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_update(
+    controller: &mut StandingController,
+    state: &BipedState,
+) -> StandingReport {
+    controller.update(state)
 }
 
 #[panic_handler]
