@@ -18,6 +18,8 @@ pub mod integrate;
 mod jet;
 pub mod robot;
 mod spectrum;
+#[cfg(any(test, feature = "standing"))]
+pub mod standing;
 pub mod walking;
 
 pub use error::{ParameterError, SetupError};

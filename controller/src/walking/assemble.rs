@@ -118,17 +118,17 @@ pub fn torque_rows(problem: &mut WalkingQp, limit: Option<f64>) {
 /// |F^fx| ≤ μ_k F^fz (thesis (4.29), (4.30), with the exact centre of pressure of
 /// `docs/conventions.md`).
 pub fn contact_rows(problem: &mut WalkingQp, contact: &ContactParameters, foot: &Foot) {
-    let (fx, fz, my) = (variable::FORCE_X, variable::FORCE_Z, variable::MOMENT);
-    let a = foot.ankle_height;
-    let toe = foot.toe - contact.cop_margin;
-    let heel = foot.heel - contact.cop_margin;
-    let mu = contact.friction;
-    let rows: [(usize, [(usize, f64); 3]); 4] = [
-        (row::COP_TOE, [(my, 1.0), (fx, -a), (fz, -toe)]),
-        (row::COP_HEEL, [(my, -1.0), (fx, a), (fz, -heel)]),
-        (row::FRICTION_FORWARD, [(fx, 1.0), (fz, -mu), (my, 0.0)]),
-        (row::FRICTION_BACKWARD, [(fx, -1.0), (fz, -mu), (my, 0.0)]),
-    ];
+    let rows = sole_rows(
+        contact,
+        foot,
+        [
+            row::COP_TOE,
+            row::COP_HEEL,
+            row::FRICTION_FORWARD,
+            row::FRICTION_BACKWARD,
+        ],
+        [variable::FORCE_X, variable::FORCE_Z, variable::MOMENT],
+    );
     for (r, entries) in rows {
         if let (Some(coefficients), Some(b)) =
             (problem.ineq_matrix.get_mut(r), problem.ineq_rhs.get_mut(r))
@@ -142,6 +142,35 @@ pub fn contact_rows(problem: &mut WalkingQp, contact: &ContactParameters, foot: 
             *b = 0.0;
         }
     }
+}
+
+/// One flat foot's centre-of-pressure and friction rows, each Σ value · x_column ≤ 0:
+/// the moment form of −l_h + m ≤ (F^my − a F^fx)/F^fz ≤ l_t − m, and ±F^fx ≤ μ_k F^fz, in
+/// `rows` (toe, heel, friction forward, friction backward) of a QP whose foot wrench
+/// (F^fx, F^fz, F^my) is in `columns`. The walking QP's stance foot and the standing QP's
+/// two feet take their rows from here.
+// Always inlined: the walking tick's rows are then the constants they were before this
+// function existed, and the firmware's image is unchanged.
+#[inline(always)]
+#[must_use]
+pub(crate) fn sole_rows(
+    contact: &ContactParameters,
+    foot: &Foot,
+    rows: [usize; 4],
+    columns: [usize; 3],
+) -> [(usize, [(usize, f64); 3]); 4] {
+    let [fx, fz, my] = columns;
+    let [toe_row, heel_row, forward_row, backward_row] = rows;
+    let a = foot.ankle_height;
+    let toe = foot.toe - contact.cop_margin;
+    let heel = foot.heel - contact.cop_margin;
+    let mu = contact.friction;
+    [
+        (toe_row, [(my, 1.0), (fx, -a), (fz, -toe)]),
+        (heel_row, [(my, -1.0), (fx, a), (fz, -heel)]),
+        (forward_row, [(fx, 1.0), (fz, -mu), (my, 0.0)]),
+        (backward_row, [(fx, -1.0), (fz, -mu), (my, 0.0)]),
+    ]
 }
 
 /// CBF1–CBF5 in their rows; a barrier without a row (`None`: off in this mode, or outside
