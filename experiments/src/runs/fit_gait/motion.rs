@@ -282,6 +282,30 @@ impl Timing {
 /// Guard search: scan step, s.
 const GUARD_SCAN: f64 = 0.002;
 
+/// Halves the interval from `inside` (a condition not yet reached) to `outside` (reached)
+/// until its ends are within `tolerance` or after 60 halvings (a long trial step of the
+/// search can put 1e-12 s below its times' resolution); returns the end where it is
+/// reached.
+pub fn bisect(
+    mut inside: f64,
+    mut outside: f64,
+    tolerance: f64,
+    reached: impl Fn(f64) -> bool,
+) -> f64 {
+    for _ in 0..60 {
+        if (outside - inside).abs() <= tolerance {
+            break;
+        }
+        let mid = 0.5 * (inside + outside);
+        if reached(mid) {
+            outside = mid;
+        } else {
+            inside = mid;
+        }
+    }
+    outside
+}
+
 /// How far the swing sole may turn back from its extreme before a level search gives up, m.
 const TURNED_BACK: f64 = 0.002;
 
@@ -376,16 +400,11 @@ impl Motion {
             if !lifted {
                 lifted = h > 1e-4;
             } else if h < 0.0 {
-                let (mut lo, mut hi) = (previous, tau);
-                while hi - lo > 1e-13 {
-                    let mid = 0.5 * (lo + hi);
-                    if self.swing_height(gait, p0, mid) >= 0.0 {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                return Ok(hi);
+                // Below the ground, or not a number: the guard's side.
+                return Ok(bisect(previous, tau, 1e-13, |mid| {
+                    let h = self.swing_height(gait, p0, mid);
+                    h < 0.0 || h.is_nan()
+                }));
             }
             previous = tau;
         }
@@ -428,22 +447,8 @@ impl Motion {
             let t = from + direction * k as f64 * GUARD_SCAN;
             let b = beyond(t);
             if b >= 0.0 {
-                let (mut inside, mut outside) = (previous, t);
-                // At most 60 halvings: a trial step of the search may be long enough that
-                // 1e-12 s is below its times' resolution.
-                for _ in 0..60 {
-                    if (outside - inside).abs() <= 1e-12 {
-                        break;
-                    }
-                    let mid = 0.5 * (inside + outside);
-                    if beyond(mid) >= 0.0 {
-                        outside = mid;
-                    } else {
-                        inside = mid;
-                    }
-                }
                 return LevelCrossing {
-                    t: outside,
+                    t: bisect(previous, t, 1e-12, |mid| beyond(mid) >= 0.0),
                     miss: 0.0,
                 };
             }
