@@ -418,7 +418,7 @@ impl Walker<'_> {
             *state = next;
             self.end_time = t + h;
             let contact = simulator
-                .check(state, u, push, self.context.step, support)
+                .check(state, u, push, &self.context, support)
                 .map_err(|kind| Halt::failed(t + h, kind))?;
             self.keep(state, u, push, &contact);
             return Ok(Advance::full(h));
@@ -484,7 +484,7 @@ impl Walker<'_> {
             return Err(Halt::StepLimit);
         }
         simulator
-            .check_posture(&state, self.context.step, self.support)
+            .check_posture(&state, &self.context, self.support)
             .map_err(at_impact)?;
         Ok((state, resample && simulator.settings.resample_at_impact))
     }
@@ -612,7 +612,7 @@ impl Walker<'_> {
         }
         self.end_time = t + h;
         let contact = simulator
-            .check(state, u, push, self.context.step, Support::Single)
+            .check(state, u, push, &self.context, Support::Single)
             .map_err(|kind| Halt::failed(t + h, kind))?;
         self.keep(state, u, push, &contact);
         Ok(Advance::full(h))
@@ -776,7 +776,7 @@ impl HybridSimulator {
     fn check_posture(
         &self,
         x: &BipedState,
-        step: u32,
+        context: &StepContext,
         support: Support,
     ) -> Result<(), FailureKind> {
         let s = &self.settings;
@@ -791,15 +791,24 @@ impl HybridSimulator {
                 height: skeleton.torso_com.y,
             });
         }
-        let ground = self.ground(step);
+        let ground = self.ground(context.step);
         // The swing lane's tile edge lies under the middle of the stance sole: the sole the
         // swing foot lifted from ends before it, and the one it lands on starts after it, for
         // any step longer than half a foot (0.10 m here). An edge at the stance ankle would
         // put the trailing toe, which reaches past the ankle after a short step, over the
-        // next tile at the impact.
-        let edge = 0.5 * (skeleton.stance_foot.heel.x + skeleton.stance_foot.toe.x);
+        // next tile at the impact. After a step shorter than half a foot the swing toe began
+        // this step past that middle, standing on the tile it lifted from: the edge lies at
+        // that toe instead, since a lane's edge is ahead of the sole that stood behind it.
+        let lifted_toe = self
+            .model
+            .skeleton(&Kinematics::at_rest(&context.start_configuration))
+            .swing_foot
+            .toe
+            .x;
+        let edge =
+            (0.5 * (skeleton.stance_foot.heel.x + skeleton.stance_foot.toe.x)).max(lifted_toe);
         let under = |at: f64| {
-            if at >= edge {
+            if at > edge {
                 ground.ahead
             } else {
                 ground.behind
@@ -926,7 +935,7 @@ impl HybridSimulator {
                 }
                 let push = self.push_at(t, self.settings.clock.period());
                 let contact = self
-                    .check(x, &u, push, plant.context.step, plant.support)
+                    .check(x, &u, push, &plant.context, plant.support)
                     .map_err(|kind| Halt::failed(t, kind))?;
                 plant.keep(x, &u, push, &contact);
                 if tick % self.settings.record_every == 0 {

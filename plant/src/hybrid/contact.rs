@@ -336,7 +336,7 @@ impl HybridSimulator {
     }
 
     /// Checks the physical validity of the state `x` with torques `u` (and the push acting)
-    /// during `step`: the contact ([`Self::check_contact`]), then the posture. Called at
+    /// during the step of `context`: the contact ([`Self::check_contact`]), then the posture. Called at
     /// every tick's start with the new torques and at every sub-step's end with the held
     /// ones; returns the contact.
     pub(super) fn check(
@@ -344,11 +344,11 @@ impl HybridSimulator {
         x: &BipedState,
         u: &Torques,
         push: Option<f64>,
-        step: u32,
+        context: &StepContext,
         support: Support,
     ) -> Result<Contact, FailureKind> {
         let contact = self.check_contact(x, u, push, support)?;
-        self.check_posture(x, step, contact.support)?;
+        self.check_posture(x, context, contact.support)?;
         Ok(contact)
     }
 

@@ -18,13 +18,18 @@ fn simulator() -> HybridSimulator {
 /// The thesis's configuration with the other foot's hip, knee and ankle moved (Newton)
 /// until that foot lies flat on the ground 0.15 m behind the stance foot.
 fn both_feet_down(simulator: &HybridSimulator) -> Coordinates {
+    both_feet_down_at(simulator, 0.15)
+}
+
+/// The same with the other foot `behind` m behind the stance foot.
+fn both_feet_down_at(simulator: &HybridSimulator, behind: f64) -> Coordinates {
     let model = simulator.model();
     let ankle_height = model.parameters().foot.ankle_height;
     let mut q = thesis_initial_configuration(ankle_height);
     let columns = [index::NSH, index::NSK, index::NSA];
     for _ in 0..30 {
         let foot = model.swing_foot(&Kinematics::at_rest(&q));
-        let error = foot.pose - Vector3::new(-0.15, ankle_height, 0.0);
+        let error = foot.pose - Vector3::new(-behind, ankle_height, 0.0);
         let jacobian = SMatrix::<f64, 3, 3>::from_fn(|r, c| foot.jacobian[(r, columns[c])]);
         let step = jacobian.try_inverse().unwrap() * error;
         for (c, &i) in columns.iter().enumerate() {
@@ -33,7 +38,7 @@ fn both_feet_down(simulator: &HybridSimulator) -> Coordinates {
     }
     let foot = model.swing_foot(&Kinematics::at_rest(&q)).pose;
     assert!(
-        (foot - Vector3::new(-0.15, ankle_height, 0.0)).amax() < 1e-12,
+        (foot - Vector3::new(-behind, ankle_height, 0.0)).amax() < 1e-12,
         "{foot}"
     );
     q
@@ -300,4 +305,50 @@ fn a_pitched_landing_strikes_its_lower_corner_first() {
     };
     assert!(simulator.flat_gap(&turned, hold).abs() < 1e-12);
     assert!(simulator.comes_down_flat(&turned, hold));
+}
+
+/// After a step shorter than half a foot the trailing toe begins the next step past the
+/// middle of the stance sole, on the tile it stands on: with a step up ahead, that toe is
+/// not inside the step (the lane's edge is at the toe), while the same foot at the same
+/// place, had the step begun with it farther back, would be over the step and scuffing.
+#[test]
+fn a_lanes_edge_stays_ahead_of_the_toe_that_stood_behind_it() {
+    let base = simulator();
+    let mut settings = base.settings.clone();
+    // Step 0 lands on the new height, so during step 1 the swing foot lifts from tile 0 at
+    // the old height and lands 1 cm up.
+    settings.ground = Some(Ground::Step {
+        step: 0,
+        height: 0.01,
+    });
+    let simulator = HybridSimulator::new(base.model().clone(), settings).unwrap();
+    let short = both_feet_down_at(&simulator, 0.09);
+    let [_, toe] = simulator
+        .model()
+        .swing_heel_toe(&Kinematics::at_rest(&short));
+    assert!(
+        toe.position.x > 0.06,
+        "the toe past the stance sole's middle: {toe:?}"
+    );
+    let x = BipedState {
+        q: short,
+        qd: Coordinates::zeros(),
+    };
+    let began_here = StepContext {
+        step: 1,
+        started_at: 0.0,
+        start_configuration: short,
+    };
+    assert_eq!(
+        simulator.check_posture(&x, &began_here, Support::Single),
+        Ok(())
+    );
+    let began_behind = StepContext {
+        start_configuration: both_feet_down(&simulator),
+        ..began_here
+    };
+    assert!(matches!(
+        simulator.check_posture(&x, &began_behind, Support::Single),
+        Err(FailureKind::Scuffing { .. })
+    ));
 }
