@@ -314,14 +314,14 @@ fn a_pitched_landing_strikes_its_lower_corner_first() {
 #[test]
 fn a_lanes_edge_stays_ahead_of_the_toe_that_stood_behind_it() {
     let base = simulator();
-    let mut settings = base.settings.clone();
+    let mut settings = base.settings;
     // Step 0 lands on the new height, so during step 1 the swing foot lifts from tile 0 at
     // the old height and lands 1 cm up.
     settings.ground = Some(Ground::Step {
         step: 0,
         height: 0.01,
     });
-    let simulator = HybridSimulator::new(base.model().clone(), settings).unwrap();
+    let simulator = HybridSimulator::new(*base.model(), settings).unwrap();
     let short = both_feet_down_at(&simulator, 0.09);
     let [_, toe] = simulator
         .model()
