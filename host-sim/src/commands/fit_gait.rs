@@ -79,6 +79,14 @@ pub struct FitGaitArgs {
     /// … and its |F^fx| ≤ this · F^fz, in [0, 10].
     #[arg(long, value_name = "RATIO", default_value_t = Limits::DEFAULT.stale_friction, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 10.0, ""))]
     pub stale_friction: f64,
+    /// The stance ankle's |u| ≤ --unload-ankle over this last part of the step before the
+    /// guard, s, in [0, 0.2] (0: not asked). With a tick of delay or motors that lag, the
+    /// pre-impact ankle torque acts on the trailing foot after the impact.
+    #[arg(long, value_name = "S", default_value_t = Limits::DEFAULT.unload_window, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 0.2, " s"))]
+    pub unload_window: f64,
+    /// See --unload-window, N·m, in [0, 1000].
+    #[arg(long, value_name = "N·M", default_value_t = Limits::DEFAULT.unload_torque, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 1000.0, " N·m"))]
+    pub unload_ankle: f64,
     /// Smallest normal impulse of the impact, N·s, in [0, 100].
     #[arg(long, value_name = "N·S", default_value_t = Limits::DEFAULT.min_normal_impulse, allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.0, 100.0, " N·s"))]
     pub min_normal_impulse: f64,
@@ -134,6 +142,8 @@ impl FitGaitArgs {
         l.stale_liftoff_rate = self.stale_liftoff_rate;
         l.stale_cop_margin = self.stale_cop_margin;
         l.stale_friction = self.stale_friction;
+        l.unload_window = self.unload_window;
+        l.unload_torque = self.unload_ankle;
         l.min_normal_impulse = self.min_normal_impulse;
         l.impact_friction = self.impact_friction;
         l.cop_margin_heel = self.cop_margin_heel;

@@ -71,6 +71,11 @@ pub struct Constraints {
 /// touchdown limits are checked besides the guard.
 pub const EARLY_POINTS: usize = 4;
 
+/// Instants of the unloading window ([`Limits::unload_window`]), the guard included, at
+/// which the stance ankle's torque is bounded: 2 ms apart in a 30 ms window, denser than
+/// the step's samples (about 11 ms).
+pub const UNLOAD_POINTS: usize = 16;
+
 /// Value pushed for a constraint that could not be evaluated (no step, non-finite).
 const FAILED: f64 = -100.0;
 
@@ -407,6 +412,26 @@ pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> 
             .flat_map(|(_, values)| *values)
             .collect::<Vec<_>>(),
     );
+    if s.unload_window > 0.0 {
+        // The stance ankle unloaded before the guard, at UNLOAD_POINTS instants of the last
+        // `unload_window` s, the guard included.
+        let torques: Vec<f64> = (0..UNLOAD_POINTS)
+            .flat_map(|k| {
+                let t = tg - s.unload_window * k as f64 / (UNLOAD_POINTS - 1) as f64;
+                let u = motion.instant(gait, step.start, t, &step.timing).torques[0];
+                [(s.unload_torque - u) / 10.0, (s.unload_torque + u) / 10.0]
+            })
+            .collect();
+        c.push(
+            format!(
+                "stance ankle |u| ≤ {} N·m over the last {} s",
+                s.unload_torque, s.unload_window
+            ),
+            10.0,
+            "N·m",
+            &torques,
+        );
+    }
     landing_band(&mut c, motion, gait, step, s);
     let first_rate = xs.first().map_or(f64::NAN, |x| x.h_r_rate);
     c.push(
@@ -698,6 +723,36 @@ mod tests {
             assert!(b.name.starts_with(&a.name) && a.safety == b.safety);
             assert!(b.values.iter().all(|&v| v == FAILED));
         }
+    }
+
+    #[test]
+    fn the_shipped_gait_loads_its_stance_ankle_up_to_the_guard() {
+        use controller::biped::{BipedModel, BipedParameters};
+        let m = Motion::new(BipedModel::new(BipedParameters::amber3_flat_foot()).unwrap()).unwrap();
+        let off = Limits {
+            samples: 40,
+            ..Limits::default()
+        };
+        let unloading = |torque: f64| Limits {
+            unload_window: 0.03,
+            unload_torque: torque,
+            ..off
+        };
+        let group = |limits: &Limits| {
+            evaluate_gait(&m, &Gait::REFIT, limits)
+                .constraints
+                .groups
+                .into_iter()
+                .find(|g| g.name.starts_with("stance ankle |u|"))
+        };
+        assert!(group(&off).is_none());
+        // The fit's perfect tracking ends the step with the stance ankle at about 30 N·m:
+        // 10 N·m is violated by about 2 units of 10 N·m, 35 N·m holds.
+        let tight = group(&unloading(10.0)).unwrap();
+        assert_eq!(tight.values.len(), 2 * UNLOAD_POINTS);
+        assert!(tight.margin() < -1.5, "{}", tight.margin());
+        let loose = group(&unloading(35.0)).unwrap();
+        assert!(loose.margin() > 0.0, "{}", loose.margin());
     }
 
     #[test]

@@ -203,7 +203,7 @@ impl FitGaitSettings {
             .collect();
         let l = &self.limits;
         format!(
-            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --landing-band {}{} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
+            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --landing-band {}{} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {}{} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
             out.display(),
             base.map(|b| format!(" --base {}", b.display()))
                 .unwrap_or_default(),
@@ -226,6 +226,14 @@ impl FitGaitSettings {
             l.stale_liftoff_rate,
             l.stale_cop_margin,
             l.stale_friction,
+            if l.unload_window > 0.0 {
+                format!(
+                    " --unload-window {} --unload-ankle {}",
+                    l.unload_window, l.unload_torque
+                )
+            } else {
+                String::new()
+            },
             l.min_normal_impulse,
             l.impact_friction,
             l.cop_margin_heel,

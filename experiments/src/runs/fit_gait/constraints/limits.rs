@@ -69,6 +69,12 @@ pub struct Limits {
     pub stale_cop_margin: f64,
     /// … and its |F^fx| ≤ this · F^fz.
     pub stale_friction: f64,
+    /// The stance ankle's |u| ≤ `unload_torque` over the last `unload_window` s before the
+    /// guard (0: not asked): with a tick of delay, or motors that lag, the pre-impact
+    /// ankle torque goes on acting after the impact, on what is then the trailing foot.
+    pub unload_window: f64,
+    /// See `unload_window`, N·m.
+    pub unload_torque: f64,
     /// ḣ_R of the new swing ankle at τ = 0 at least this, m/s.
     pub ankle_liftoff_rate: f64,
     /// |y₂(q⁺) − y_d(0)| ≤ this, rad (partial hybrid zero dynamics: nearly invariant).
@@ -151,6 +157,8 @@ impl Limits {
         stale_liftoff_rate: -1.0,
         stale_cop_margin: -0.1,
         stale_friction: 2.0,
+        unload_window: 0.0,
+        unload_torque: 30.0,
         ankle_liftoff_rate: 0.0,
         position_tol: 2e-4,
         rate_tol: 3e-3,
@@ -219,6 +227,7 @@ impl Limits {
             stale_liftoff_rate: mix(self.stale_liftoff_rate, target.stale_liftoff_rate),
             stale_cop_margin: mix(self.stale_cop_margin, target.stale_cop_margin),
             stale_friction: mix(self.stale_friction, target.stale_friction),
+            unload_torque: mix(self.unload_torque, target.unload_torque),
             ..*target
         }
     }
@@ -237,6 +246,8 @@ impl Limits {
             ("early_window", self.early_window),
             ("landing_band", self.landing_band),
             ("stale_friction", self.stale_friction),
+            ("unload_window", self.unload_window),
+            ("unload_torque", self.unload_torque),
             ("safety", self.safety),
             ("min_length", self.min_length),
         ] {
