@@ -70,6 +70,18 @@ fn bad_values_are_usage_errors_that_name_the_option_and_its_range() {
     rejected(&["example", "--gamma", "0"], &["--gamma", "(0, 1000000]"]);
     rejected(&["example", "--gamma", "ten"], &["--gamma", "(0, 1000000]"]);
     rejected(&["example", "--no-such-option"], &["--no-such-option"]);
+    let fit_out = fresh_dir("fit_gait_speed").join("x.toml");
+    let fit_out = fit_out.to_string_lossy().into_owned();
+    for bad in ["0.01", "0.6", "-0.1", "NaN", "fast"] {
+        rejected(
+            &["fit-gait", "--out", &fit_out, "--speed", bad],
+            &["--speed", "[0.05, 0.5] m/s"],
+        );
+    }
+    assert!(
+        !Path::new(&fit_out).exists(),
+        "a rejected fit wrote {fit_out}"
+    );
 }
 
 #[test]

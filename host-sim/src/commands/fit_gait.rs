@@ -105,6 +105,11 @@ pub struct FitGaitArgs {
     /// The envelope's r, m/s, in (0, 5].
     #[arg(long, value_name = "M/S", default_value_t = Limits::DEFAULT.clearance_rate, allow_negative_numbers = true, value_parser = |v: &str| number_in(v, 0.0, 5.0, " m/s"))]
     pub clearance_rate: f64,
+    /// Hold the step's mean forward speed (step length / step duration) within 1 mm/s of
+    /// this, m/s, in [0.05, 0.5] (default: no speed asked). The gait is named after the
+    /// output file's stem.
+    #[arg(long, value_name = "M/S", allow_negative_numbers = true, value_parser = |v: &str| number_within(v, 0.05, 0.5, " m/s"))]
+    pub speed: Option<f64>,
 }
 
 impl FitGaitArgs {
@@ -142,6 +147,13 @@ impl FitGaitArgs {
         l.clearance_lift = self.clearance_lift;
         l.clearance_accel = self.clearance_accel;
         l.clearance_rate = self.clearance_rate;
+        if let Some(v) = self.speed {
+            l.speed = Some(v);
+            settings.search.speed = [v, 1.1 * v];
+            if let Some(stem) = self.out.file_stem() {
+                settings.name = stem.to_string_lossy().into_owned();
+            }
+        }
         settings.validate().map_err(RunError::from)?;
         settings.command = settings.command_line(&self.out, self.base.as_deref());
         Ok(settings)

@@ -421,6 +421,14 @@ pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> 
         "m",
         &[(step.length - s.min_length) / cm],
     );
+    if let Some(v) = s.speed {
+        c.push(
+            format!("|L/T − {v} m/s| ≤ {} m/s (the speed asked)", s.speed_tol),
+            s.speed_tol,
+            "m/s",
+            &speed_band(step, v, s.speed_tol),
+        );
+    }
     let im = &step.impact;
     let [lx, lz, _] = im.impulse;
     c.push(
@@ -577,6 +585,13 @@ pub fn assess(motion: &Motion, gait: &Gait, step: &StepAnalysis, s: &Limits) -> 
     c
 }
 
+/// The speed band's two values, each ≥ 0 when the step's mean forward speed L/T is within
+/// `tol` of `v` (units of `tol`).
+fn speed_band(step: &StepAnalysis, v: f64, tol: f64) -> [f64; 2] {
+    let e = step.length / step.duration - v;
+    [(tol - e) / tol, (tol + e) / tol]
+}
+
 /// A landing at `x` as if the ground were under the swing sole there: its impulse's
 /// Λz ≥ the least normal impulse and |Λx| ≤ impact friction · Λz both ways (0.1 N·s units).
 fn landing_impulse(motion: &Motion, gait: &Gait, x: &Instant, s: &Limits) -> [f64; 3] {
@@ -700,6 +715,56 @@ mod tests {
         }
     }
 
+    /// The speed band holds at the step's own L/T and fails 2 mm/s either side of it (the
+    /// band is 1 mm/s); without a speed asked the group is absent and every other group is
+    /// the same.
+    #[test]
+    fn the_speed_band_holds_at_the_speed_asked_and_fails_away_from_it() {
+        use controller::biped::{BipedModel, BipedParameters};
+        let m = Motion::new(BipedModel::new(BipedParameters::amber3_flat_foot()).unwrap()).unwrap();
+        let gait = super::super::TEMPLATE;
+        let limits = Limits {
+            samples: 40,
+            ..Limits::default()
+        };
+        let free = evaluate_gait(&m, &gait, &limits);
+        let step = free.step.as_ref().unwrap();
+        let speed = step.length / step.duration;
+        assert!(speed > 0.05 && speed < 0.5, "{speed}");
+        let band = |v: f64| {
+            let e = evaluate_gait(
+                &m,
+                &gait,
+                &Limits {
+                    speed: Some(v),
+                    ..limits
+                },
+            );
+            let mut groups = e.constraints.groups;
+            let i = groups
+                .iter()
+                .position(|g| g.name.contains("speed asked"))
+                .expect("a speed group");
+            let g = groups.remove(i);
+            assert_eq!(groups, free.constraints.groups, "the other groups");
+            g.margin()
+        };
+        assert!(
+            !free
+                .constraints
+                .groups
+                .iter()
+                .any(|g| g.name.contains("speed"))
+        );
+        let at = band(speed);
+        assert!(at > 0.99 && at <= 1.0, "at the step's own speed: {at}");
+        assert!(band(speed + 0.0005) > 0.0, "0.5 mm/s off is inside");
+        for off in [-0.002, 0.002, -0.05, 0.05] {
+            let m = band(speed + off);
+            assert!(m < -0.9, "{off} m/s off: margin {m}");
+        }
+    }
+
     #[test]
     fn default_limits_are_valid() {
         Limits::default().validate().unwrap();
@@ -708,5 +773,12 @@ mod tests {
             ..Limits::default()
         };
         assert_eq!(bad.validate().unwrap_err().name, "knee_range");
+        for v in [0.0, -0.1, f64::NAN, 0.6] {
+            let bad = Limits {
+                speed: Some(v),
+                ..Limits::default()
+            };
+            assert_eq!(bad.validate().unwrap_err().name, "speed", "{v}");
+        }
     }
 }

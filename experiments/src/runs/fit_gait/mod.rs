@@ -34,6 +34,26 @@
 //! The robustness thresholds' defaults were chosen by the search of docs/robust_refit.md
 //! (`scripts/robust-refit-search`), against the robustness sweep.
 //!
+//! # A commanded speed (`--speed V`)
+//!
+//! With `--speed V` the fit also holds the step's mean forward speed, step length L over
+//! step duration T, within ±1 mm/s of V ([`Limits::speed`], one more constraint group
+//! after the step length's, 1 mm/s units, with the safety margin like the others). Without
+//! it (the default) that group is not there and every other value is unchanged, bit for
+//! bit: every fit made before the option is the same fit.
+//!
+//! Why L/T and not v_hip: L/T is how far the robot gets per second, what a command to
+//! walk at a speed asks for, what `walk`'s summary reports for each step (`speed_mps`) and
+//! what the gait file's header already calls "speed". v_hip is a parameter of the desired
+//! hip velocity: after each impact the hip is slower (the fit allows 0.85–1.02 v_hip) and
+//! returns to v_hip at CLF1's rate, so the step's mean speed is below v_hip by an amount
+//! that depends on the gait (0.1372 m/s against v_hip 0.1434 m/s for `gaits/refit.toml`);
+//! asking v_hip would leave the speed walked to the fit. The cost's 0.01 (v_hip − 0.9337)²
+//! term stays as it is (with the speed held, it only trades v_hip against the post-impact
+//! transient). With `--speed` the draws of the first stage's starts 1… take v_hip from
+//! [V, 1.1 V] instead of [0.14, 0.2] m/s, and the configuration's name is the output
+//! file's stem (`speed-0.10` for `speed-0.10.toml`); the header says the speed asked.
+//!
 //! Every value is evaluated on the controller's model (`controller::biped`), outputs
 //! (`WalkingOutputs`), desired outputs (`CanonicalWalkingFunction`) and initial-condition
 //! procedure; nothing of the dynamics is copied here. The search is SLSQP from the crate
@@ -203,9 +223,13 @@ impl FitGaitSettings {
             .collect();
         let l = &self.limits;
         format!(
-            "cargo run --release -p host-sim -- fit-gait --out {}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --landing-band {}{} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
+            "cargo run --release -p host-sim -- fit-gait --out {}{}{} --seed {} --starts {} --max-evals {} --spread {} --torque-path {} --robust-path {} --touchdown-rate {} --early-window {} --landing-band {}{} --liftoff-rate {} --stale-time {} --stale-liftoff-rate {} --stale-cop-margin {} --stale-friction {} --min-normal-impulse {} --impact-friction {} --cop-margin-heel {} --cop-margin-toe {} --clearance {} --clearance-lift {} --clearance-accel {} --clearance-rate {}",
             out.display(),
             base.map(|b| format!(" --base {}", b.display()))
+                .unwrap_or_default(),
+            self.limits
+                .speed
+                .map(|v| format!(" --speed {v}"))
                 .unwrap_or_default(),
             self.search.seed,
             self.search.starts,
@@ -473,6 +497,13 @@ impl FitGaitRun {
             "Cost: mean squared distance to the human output curves (the human-fit α of docs/conventions.md, phase-normalised) + {} (v_hip - 0.9337)^2 = {:.6e}.",
             limits.w_speed, self.nominal.cost
         );
+        if let Some(v) = limits.speed {
+            let _ = writeln!(
+                h,
+                "Speed asked: {v} m/s, the step's mean forward speed (step length / step duration), held within {} m/s.",
+                limits.speed_tol
+            );
+        }
         if let Some(step) = self.step() {
             let rms = report::rms_distance(&self.config_gait(), step.tau_duration, 200);
             let _ = writeln!(

@@ -91,6 +91,12 @@ pub struct Limits {
     pub slope: f64,
     /// Smallest step length, m.
     pub min_length: f64,
+    /// The speed asked (`fit-gait --speed`): the step's mean forward speed, step length /
+    /// step duration, held within `speed_tol` of this, m/s. `None` (the default): no speed
+    /// is asked, and the fit has exactly the constraints it had before the option.
+    pub speed: Option<f64>,
+    /// Half-width of the speed band, m/s.
+    pub speed_tol: f64,
     /// Hip height floor, m.
     pub min_hip: f64,
     /// Torso centre-of-mass height floor, m.
@@ -161,6 +167,8 @@ impl Limits {
         ground_tol: 1e-8,
         slope: 0.5,
         min_length: 0.03,
+        speed: None,
+        speed_tol: 1e-3,
         min_hip: 0.55,
         min_torso: 0.64,
         w_speed: 0.01,
@@ -253,6 +261,7 @@ impl Limits {
             ("rate_tol_nsf", self.rate_tol_nsf),
             ("start_tol", self.start_tol),
             ("ground_tol", self.ground_tol),
+            ("speed_tol", self.speed_tol),
             ("slope", self.slope),
             ("w_speed", self.w_speed),
             ("horizon", self.horizon),
@@ -290,6 +299,14 @@ impl Limits {
             ordered(self.v_bounds) && self.v_bounds[0] > 0.0,
             "finite with 0 < lower < upper",
         )?;
+        if let Some(v) = self.speed {
+            ParameterError::require(
+                "speed",
+                v,
+                v.is_finite() && v > 0.0 && v <= self.v_bounds[1],
+                "finite, > 0 and at most the largest v_hip",
+            )?;
+        }
         ParameterError::require(
             "max_start",
             self.max_start,
