@@ -132,6 +132,17 @@ pub enum FailureKind {
         /// It lifted off (otherwise it rolled onto its toe).
         lifted_off: bool,
     },
+    /// The stopping landing ([`SimulationSettings::stop_at_landing`](crate::SimulationSettings::stop_at_landing)),
+    /// both feet held by the impact (six constraints), would need the ground to pull the old
+    /// stance foot down: its normal impulse is negative, so that foot would lift instead and
+    /// the robot does not come down in double support.
+    StopTrailingFootLifts {
+        /// The six-constraint impact's normal impulse on the old stance foot, N·s.
+        vertical_impulse: f64,
+        /// How fast the landing alone (the walking impact, the old stance foot free) sends
+        /// its heel and toe up, m/s.
+        heel_toe_velocity: [f64; 2],
+    },
     /// The controller returned NaN or infinite torques.
     NonFiniteTorque,
     /// The dynamics could not be evaluated.
@@ -158,6 +169,7 @@ impl FailureKind {
             Self::TrailingFootSlipping { .. } => "trailing_foot_slipping",
             Self::LandingCornerSlipping { .. } => "landing_corner_slipping",
             Self::StandingFootLeftFlat { .. } => "standing_foot_left_flat",
+            Self::StopTrailingFootLifts { .. } => "stop_trailing_foot_lifts",
             Self::NonFiniteTorque => "non_finite_torque",
             Self::Dynamics(_) => "dynamics",
         }
@@ -266,6 +278,16 @@ impl fmt::Display for FailureKind {
                 } else {
                     "rolled onto its toe (its centre of pressure reached it)"
                 }
+            ),
+            Self::StopTrailingFootLifts {
+                vertical_impulse,
+                heel_toe_velocity,
+            } => write!(
+                f,
+                "the stopping landing would pull the old stance foot down: its normal impulse \
+                 with both feet held is {vertical_impulse:+.4} N·s (the landing alone lifts its \
+                 heel at {:+.4} m/s, its toe at {:+.4} m/s)",
+                heel_toe_velocity[0], heel_toe_velocity[1]
             ),
             Self::NonFiniteTorque => write!(f, "controller returned non-finite torques"),
             Self::Dynamics(e) => write!(f, "dynamics: {e}"),

@@ -61,6 +61,13 @@ pub struct SimulationSettings {
     pub min_torso_height: f64,
     /// Stop after this many steps (impacts), if set.
     pub max_steps: Option<usize>,
+    /// The stop, if set: the landing that completes this many steps (1: the first landing)
+    /// holds both feet ([`HybridSimulator::stop_impact`]: the plastic impact with the landing
+    /// foot and the old stance foot both held flat, six constraints, both impulses checked),
+    /// and the plant goes on in double support as a standing run does
+    /// ([`HybridSimulator::run_standing`]): either foot leaving flat contact is then a
+    /// failure, not a lift-off.
+    pub stop_at_landing: Option<usize>,
     /// Sample the controller again at each impact (a touchdown switch), instead of holding
     /// the pre-impact torques, which belong to the other stance, until the next tick.
     pub resample_at_impact: bool,
@@ -82,6 +89,9 @@ impl SimulationSettings {
         positive("friction", self.friction)?;
         self.domain.validate()?;
         positive("lift_off_tolerance", self.lift_off_tolerance)?;
+        if let Some(n) = self.stop_at_landing {
+            ParameterError::require("stop_at_landing", n as f64, n >= 1, ">= 1")?;
+        }
         ParameterError::require(
             "record_every",
             self.record_every as f64,
@@ -126,6 +136,7 @@ impl SimulationSettings {
             min_hip_height: 0.6 * leg,
             min_torso_height: 0.7 * leg,
             max_steps: None,
+            stop_at_landing: None,
             resample_at_impact: true,
             record_every: 1,
             push: None,
@@ -463,12 +474,18 @@ impl Walker<'_> {
         simulator
             .check_contact(at_guard, u, push, self.support)
             .map_err(at_impact)?;
-        let mut event = simulator
-            .impact(at_guard, t_impact, &self.context)
-            .map_err(at_impact)?;
+        let stop = simulator.settings.stop_at_landing == Some(self.context.step as usize + 1);
+        let mut event = if stop {
+            simulator.stop_impact(at_guard, t_impact, &self.context)
+        } else {
+            simulator.impact(at_guard, t_impact, &self.context)
+        }
+        .map_err(at_impact)?;
         event.strike = self.strike.take();
         let state = event.after;
         self.support = event.trailing_hold.map_or(Support::Single, Support::Double);
+        // From the stop on, both feet stay down: a change of support is a failure.
+        self.standing |= stop;
         // The motors keep their torques through the impact until the next tick; the
         // relabelling moves each to the other leg's index.
         *u = relabel_torques(u);

@@ -500,22 +500,7 @@ impl HybridSimulator {
         } else {
             single_trailing
         };
-        let impulse = ContactWrench::from_constraint_order(&landing);
-        self.contact_limits(&impulse, 0.0)
-            .map_err(|limit| match limit {
-                ContactLimit::Pulls => FailureKind::ImpactPulls {
-                    vertical_impulse: impulse.vertical,
-                },
-                ContactLimit::OffSole(center_of_pressure) => FailureKind::ImpactOffSole {
-                    center_of_pressure,
-                    sole: self.sole(),
-                },
-                ContactLimit::Slips => FailureKind::ImpactSlips {
-                    horizontal_impulse: impulse.horizontal,
-                    vertical_impulse: impulse.vertical,
-                    friction: self.settings.friction,
-                },
-            })?;
+        self.landing_limits(&ContactWrench::from_constraint_order(&landing))?;
         // The landing foot's impulse first, then what the ground does to the trailing foot.
         trailing.verdict?;
         let mut after = BipedState { q, qd };
@@ -539,6 +524,112 @@ impl HybridSimulator {
             trailing_impulse: trailing_impulse.map(|v| [v.x, v.y, v.z]),
             trailing_hold,
             lift_off: trailing_hold.is_none().then_some(t),
+            strike: None,
+        })
+    }
+
+    /// The landing foot's impulse (Λx, Λz, Λφ) at its ankle: a positive normal component,
+    /// its centre of pressure on the sole, inside the friction cone.
+    fn landing_limits(&self, impulse: &ContactWrench) -> Result<(), FailureKind> {
+        self.contact_limits(impulse, 0.0)
+            .map_err(|limit| match limit {
+                ContactLimit::Pulls => FailureKind::ImpactPulls {
+                    vertical_impulse: impulse.vertical,
+                },
+                ContactLimit::OffSole(center_of_pressure) => FailureKind::ImpactOffSole {
+                    center_of_pressure,
+                    sole: self.sole(),
+                },
+                ContactLimit::Slips => FailureKind::ImpactSlips {
+                    horizontal_impulse: impulse.horizontal,
+                    vertical_impulse: impulse.vertical,
+                    friction: self.settings.friction,
+                },
+            })
+    }
+
+    /// The stopping landing ([`SimulationSettings::stop_at_landing`](super::SimulationSettings::stop_at_landing)):
+    /// the swing foot in state `x` lands flat at `t` and the old stance foot is held flat
+    /// too, the plastic impact with six constraints ([`both_feet_impact`] with
+    /// [`FootHold::Flat`]), then the relabelling. Both feet are at rest after it. The checks:
+    /// the swing foot ahead of the stance foot; the landing foot's impulse as at every
+    /// landing (pressing, its centre of pressure on the sole, inside the cone); the old
+    /// stance foot's impulse pressing (a negative normal impulse means that foot would lift:
+    /// [`FailureKind::StopTrailingFootLifts`]), its centre of pressure on its sole
+    /// ([`FailureKind::TrailingFootTipping`]) and inside the cone
+    /// ([`FailureKind::TrailingFootSlipping`]). A zero impulse (a landing at rest) presses
+    /// nothing and passes.
+    pub fn stop_impact(
+        &self,
+        x: &BipedState,
+        t: f64,
+        context: &StepContext,
+    ) -> Result<ImpactEvent, FailureKind> {
+        let k = Kinematics::new(&x.q, &x.qd);
+        let ahead = self.model.swing_foot_ahead(&k);
+        if ahead.value <= 0.0 {
+            let skeleton = self.model.skeleton(&k);
+            return Err(FailureKind::Scuffing {
+                heel_height: skeleton.swing_foot.heel.y,
+                toe_height: skeleton.swing_foot.toe.y,
+                swing_foot_ahead: ahead.value,
+            });
+        }
+        let both = both_feet_impact(&self.model, &k, FootHold::Flat)?;
+        self.landing_limits(&ContactWrench::from_constraint_order(&both.landing))?;
+        let trailing = ContactWrench::from_constraint_order(&both.trailing);
+        if trailing.vertical < 0.0 {
+            // What the landing alone would do to that foot, for the record.
+            let single = self.model.impact(&k)?;
+            let heel_toe_velocity = self
+                .model
+                .swing_heel_toe(&Kinematics::new(&single.q, &single.qd))
+                .map(|point| point.velocity(&single.qd).y);
+            return Err(FailureKind::StopTrailingFootLifts {
+                vertical_impulse: trailing.vertical,
+                heel_toe_velocity,
+            });
+        }
+        if trailing.vertical > 0.0 || trailing.horizontal != 0.0 {
+            self.contact_limits(&trailing, 0.0)
+                .map_err(|limit| match limit {
+                    ContactLimit::OffSole(center_of_pressure) => FailureKind::TrailingFootTipping {
+                        center_of_pressure,
+                        sole: self.sole(),
+                    },
+                    ContactLimit::Pulls | ContactLimit::Slips => {
+                        FailureKind::TrailingFootSlipping {
+                            horizontal: trailing.horizontal,
+                            vertical: trailing.vertical,
+                            friction: self.settings.friction,
+                        }
+                    }
+                })?;
+        }
+        let mut after = BipedState {
+            q: both.q,
+            qd: both.qd,
+        };
+        for i in [index::PX, index::PZ, index::SF] {
+            after.qd[i] = 0.0;
+        }
+        let height = self.model.swing_height(&k);
+        Ok(ImpactEvent {
+            t,
+            step: context.step as usize,
+            before: *x,
+            after,
+            impulse: [both.landing.x, both.landing.y, both.landing.z],
+            height_rate: height.rate(&x.qd),
+            kinetic_energy: [
+                self.model.kinetic_energy(&k),
+                self.model
+                    .kinetic_energy(&Kinematics::new(&x.q, &both.velocity_after)),
+            ],
+            trailing_foot_velocity: [0.0; 2],
+            trailing_impulse: Some([both.trailing.x, both.trailing.y, both.trailing.z]),
+            trailing_hold: Some(FootHold::Flat),
+            lift_off: None,
             strike: None,
         })
     }

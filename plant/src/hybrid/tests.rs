@@ -352,3 +352,65 @@ fn a_lanes_edge_stays_ahead_of_the_toe_that_stood_behind_it() {
         Err(FailureKind::Scuffing { .. })
     ));
 }
+
+/// The stopping landing holds both feet with the six-constraint impact: where that impact
+/// would pull the old stance foot (the landing alone lifts it), the stop fails, named, with
+/// that impulse; where it presses (on a ground with enough friction), the event holds both
+/// feet flat and at rest, its impulses are the impact's, and kinetic energy is not gained.
+#[test]
+fn a_stopping_landing_holds_both_feet_or_names_the_foot_that_would_lift() {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let q = relabel_joints(&both_feet_down(&simulator()));
+    let context = StepContext::first(&q);
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let (mut lifted, mut held) = (0, 0);
+    for (n, friction) in [0.8, 5.0].into_iter().cycle().take(400).enumerate() {
+        let mut settings = SimulationSettings::for_model(&model, 1.0);
+        settings.friction = friction;
+        let simulator = HybridSimulator::new(model, settings).unwrap();
+        let mut qd = Coordinates::zeros();
+        for i in index::JOINT_START..controller::biped::DOF {
+            qd[i] = rng.random::<f64>() - 0.5;
+        }
+        let x = BipedState { q, qd };
+        let k = Kinematics::new(&x.q, &x.qd);
+        let both = both_feet_impact(&model, &k, FootHold::Flat).unwrap();
+        let landing = ContactWrench::from_constraint_order(&both.landing);
+        let landing_holds = simulator.contact_limits(&landing, 0.0).is_ok();
+        match simulator.stop_impact(&x, 0.25, &context) {
+            Err(FailureKind::StopTrailingFootLifts {
+                vertical_impulse, ..
+            }) => {
+                assert!(landing_holds, "{n}");
+                assert_eq!(vertical_impulse, both.trailing.y);
+                assert!(vertical_impulse < 0.0);
+                lifted += 1;
+            }
+            Err(other) => {
+                // Only the landing foot's own checks, or the old stance foot's cone and
+                // centre of pressure once it presses, come before.
+                assert!(!landing_holds || both.trailing.y >= 0.0, "{n}: {other}");
+            }
+            Ok(event) => {
+                held += 1;
+                assert!(landing_holds && both.trailing.y >= 0.0);
+                assert_eq!(event.trailing_hold, Some(FootHold::Flat));
+                assert_eq!(
+                    event.trailing_impulse,
+                    Some([both.trailing.x, both.trailing.y, both.trailing.z])
+                );
+                assert_eq!(
+                    event.impulse,
+                    [both.landing.x, both.landing.y, both.landing.z]
+                );
+                assert_eq!(event.lift_off, None);
+                let after = Kinematics::new(&event.after.q, &event.after.qd);
+                assert!((model.swing_foot(&after).jacobian * event.after.qd).amax() < 1e-12);
+                let [before, after] = event.kinetic_energy;
+                assert!(after <= before + 1e-12, "{before} -> {after}");
+            }
+        }
+    }
+    println!("{lifted} stops would lift the old stance foot, {held} held both feet");
+    assert!(lifted > 0 && held > 0, "{lifted} {held}");
+}
