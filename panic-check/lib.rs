@@ -16,7 +16,8 @@
 //!   estimate, touchdown with the impact map, the walking tick, the supervisor, the limits),
 //!   its reset, and the motors ↔ coordinates map;
 //! - with the feature `standing` (the controller's, which the firmware leaves off), the
-//!   standing controller: its construction (validation, its CARE, the solver) and one tick.
+//!   standing controller: its construction (validation, its CARE, the solver), one tick,
+//!   and the moving set-point a stop gives it each tick.
 //!
 //! Not exported: the thesis's initial condition. It runs on the host only (the plant's
 //! starting state), and its Newton steps call nalgebra's LU, whose row-pivot indexing keeps
@@ -40,7 +41,9 @@ use controller::robot::{
     Leg, MotorTorques, RobotLoop, RobotOutput, RobotParameters, SensorFrame, to_joints, to_motors,
 };
 #[cfg(feature = "standing")]
-use controller::standing::{StandingController, StandingParameters, StandingReport};
+use controller::standing::{
+    PostureReference, StandingController, StandingParameters, StandingReport,
+};
 use controller::walking::{
     TickReport, WalkingActiveSet, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
     WalkingSolver,
@@ -222,4 +225,15 @@ pub fn standing_controller_update(
 #[panic_handler]
 fn panic(_: &PanicInfo) -> ! {
     loop {}
+}
+
+/// The standing controller's set-point moved for the next tick (a stop's posture
+/// trajectory), validated.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_set_reference(
+    controller: &mut StandingController,
+    reference: &PostureReference,
+) -> Result<(), SetupError> {
+    controller.set_reference(reference)
 }

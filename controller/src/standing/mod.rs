@@ -53,7 +53,7 @@ use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
 
 pub use layout::{EQUALITIES, INEQUALITIES, VARIABLES};
 pub use parameters::StandingParameters;
-pub use posture::{BalancedPosture, Posture, PostureError, PostureMotion};
+pub use posture::{BalancedPosture, Posture, PostureError, PostureMotion, PostureReference};
 pub use report::{StandingCounters, StandingFault, StandingReport, StandingStatus, WhichFoot};
 
 /// The standing controller: model, the posture's CLF, the solver, and what it carries
@@ -68,6 +68,9 @@ pub struct StandingController {
     warm_start: Option<StandingActiveSet>,
     last_torques: Torques,
     counters: StandingCounters,
+    /// The set-point's rate and acceleration ([`Self::set_reference`]); zero for a fixed
+    /// posture.
+    reference_motion: [Vector3<f64>; 2],
 }
 
 impl StandingController {
@@ -87,6 +90,7 @@ impl StandingController {
             warm_start: None,
             last_torques: Torques::zeros(),
             counters: StandingCounters::default(),
+            reference_motion: [Vector3::zeros(); 2],
         })
     }
 
@@ -127,6 +131,28 @@ impl StandingController {
         parameters.posture = posture;
         parameters.validate(&self.model)?;
         self.parameters = parameters;
+        self.reference_motion = [Vector3::zeros(); 2];
+        Ok(())
+    }
+
+    /// Tracks a moving set-point from the next tick on: the posture `reference.value` with
+    /// its rate and acceleration, so that the CLF acts on (y − y_d, ẏ − ẏ_d) and the QP's
+    /// output accelerations are ÿ − ÿ_d (a fixed posture is the reference at rest,
+    /// [`Self::set_posture`]).
+    pub fn set_reference(&mut self, reference: &PostureReference) -> Result<(), SetupError> {
+        for (name, values) in [
+            ("reference.rate", reference.rate),
+            ("reference.acceleration", reference.acceleration),
+        ] {
+            for v in values {
+                crate::ParameterError::require_finite(name, v)?;
+            }
+        }
+        self.set_posture(reference.value)?;
+        self.reference_motion = [
+            Vector3::from(reference.rate),
+            Vector3::from(reference.acceleration),
+        ];
         Ok(())
     }
 
@@ -176,13 +202,16 @@ impl StandingController {
         let posture = PostureMotion::new(&self.model, &k);
         let desired = Vector3::from(self.parameters.posture.outputs());
         let error = posture.value - desired;
-        let rate = posture.rate(&state.qd);
+        let [desired_rate, desired_acceleration] = self.reference_motion;
+        let rate = posture.rate(&state.qd) - desired_rate;
         let eta = SVector::<f64, 6>::from([error.x, error.y, error.z, rate.x, rate.y, rate.z]);
         let condition = match self.clf.condition(&eta) {
             Ok(c) => c,
             Err(e) => return self.held(StandingFault::Clf(e)),
         };
-        let outputs = PostureDynamics::new(&posture, &dynamics);
+        let mut outputs = PostureDynamics::new(&posture, &dynamics);
+        // The CLF's input is the error's acceleration ÿ − ÿ_d.
+        outputs.drift -= desired_acceleration;
 
         let p = &self.parameters;
         let foot = self.model.parameters().foot;

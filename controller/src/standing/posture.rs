@@ -60,6 +60,18 @@ impl Posture {
     }
 }
 
+/// A moving posture set-point: the outputs' desired values, rates and accelerations (a
+/// trajectory sampled at one tick).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PostureReference {
+    /// y_d.
+    pub value: Posture,
+    /// ẏ_d, in the outputs' order.
+    pub rate: [f64; POSTURE_OUTPUTS],
+    /// ÿ_d.
+    pub acceleration: [f64; POSTURE_OUTPUTS],
+}
+
 /// The posture outputs at one state: y, ∂y/∂q and J̇q̇, so ÿ = J q̈ + J̇q̇.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PostureMotion {
@@ -216,14 +228,28 @@ pub struct BalancedPosture {
 pub fn balanced_posture(model: &BipedModel, gait: &Gait) -> Result<BalancedPosture, PostureError> {
     let start = initial_condition(model, gait).map_err(PostureError::InitialCondition)?;
     let outputs = PostureMotion::new(model, &Kinematics::at_rest(&start.q)).value;
-    let middle = support_middle(model, &start.q);
-    let mut posture = Posture {
+    let posture = Posture {
         hip_ahead: outputs[0],
         hip_height: outputs[1],
         torso: outputs[2],
     };
-    let mut q = start.q;
-    let held_pose = model.swing_foot(&Kinematics::at_rest(&q)).pose;
+    balanced_on_feet(model, posture, &start.q)
+}
+
+/// The posture with `posture`'s hip height and torso angle on the feet of `q` (both flat on
+/// the ground; `q` is also Newton's first guess, which chooses the knees' bend), the hip
+/// moved horizontally from `posture.hip_ahead` until the centre of mass is over the middle of
+/// the support polygon: [`balanced_posture`]'s procedure on any feet (a stop's, for one).
+pub fn balanced_on_feet(
+    model: &BipedModel,
+    posture: Posture,
+    q: &Coordinates,
+) -> Result<BalancedPosture, PostureError> {
+    let middle = support_middle(model, q);
+    let mut posture = posture;
+    let held_pose = model.swing_foot(&Kinematics::at_rest(q)).pose;
+    // The configuration of the starting posture (`q` itself when it has that posture).
+    let mut q = configuration(model, &posture, &held_pose, q)?;
     // g(y₀) = x_com − middle, nearly linear in y₀ (the legs' and torso's mass moves with the
     // hip): the secant from y₀ and y₀ + 1 cm.
     let offset = |q: &Coordinates| model.center_of_mass(&Kinematics::at_rest(q)).x - middle;

@@ -266,3 +266,57 @@ fn parameters_out_of_range_are_named() {
     }
     assert!(StandingController::new(model, parameters).is_ok());
 }
+
+/// The balanced posture on other feet: from the default posture's own configuration it is
+/// the default posture; from a configuration whose hip is 3 cm off, the same feet, height
+/// and lean, the centre of mass back over the middle.
+#[test]
+fn a_posture_balanced_on_given_feet_centres_the_mass_over_them() {
+    let model = model();
+    let b = balanced(&model);
+    let same = super::posture::balanced_on_feet(&model, b.posture, &b.q).unwrap();
+    assert!((same.posture.hip_ahead - b.posture.hip_ahead).abs() < 1e-9);
+    let held = model.swing_foot(&Kinematics::at_rest(&b.q)).pose;
+    let off = Posture {
+        hip_ahead: b.posture.hip_ahead + 0.03,
+        ..b.posture
+    };
+    let q_off = configuration(&model, &off, &held, &b.q).unwrap();
+    let again = super::posture::balanced_on_feet(&model, off, &q_off).unwrap();
+    let com = model.center_of_mass(&Kinematics::at_rest(&again.q)).x;
+    assert!((com - support_middle(&model, &again.q)).abs() < 1e-9);
+    assert!((again.posture.hip_ahead - b.posture.hip_ahead).abs() < 1e-9);
+    assert_eq!(again.posture.hip_height, off.hip_height);
+}
+
+/// A moving set-point: the CLF acts on the rate error. At the default posture at rest, a
+/// reference at that posture moving at 5 cm/s gives V > 0 and asks for an acceleration, the
+/// same reference at rest V = 0; a reference that is not finite is refused and the last one
+/// kept; `set_posture` brings the reference to rest again.
+#[test]
+fn a_moving_set_point_is_tracked_in_its_rate_and_acceleration() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let mut controller = StandingController::new(model, parameters).unwrap();
+    let still = controller.update(&at_rest(b.q));
+    assert!(still.clf_value < 1e-12, "{}", still.clf_value);
+    let moving = PostureReference {
+        value: b.posture,
+        rate: [0.05, 0.0, 0.0],
+        acceleration: [0.0; 3],
+    };
+    controller.set_reference(&moving).unwrap();
+    let behind = controller.update(&at_rest(b.q));
+    assert!(behind.clf_value > 1e-6, "{}", behind.clf_value);
+    assert_eq!(behind.status, StandingStatus::Solved);
+    let bad = PostureReference {
+        rate: [f64::NAN, 0.0, 0.0],
+        ..moving
+    };
+    assert!(controller.set_reference(&bad).is_err());
+    let again = controller.update(&at_rest(b.q));
+    assert!((again.clf_value - behind.clf_value).abs() < 1e-9 * behind.clf_value);
+    controller.set_posture(b.posture).unwrap();
+    assert!(controller.update(&at_rest(b.q)).clf_value < 1e-12);
+}
