@@ -84,6 +84,9 @@ pub enum RunError {
     /// The standing controller's posture could not be found (its default, from the gait).
     #[error("the standing posture: {0}")]
     Standing(#[from] PostureError),
+    /// The model's dynamics could not be evaluated (a stop's landing impact).
+    #[error("the model's dynamics: {0}")]
+    Dynamics(#[from] controller::biped::DynamicsError),
 }
 
 impl RunError {

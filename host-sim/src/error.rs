@@ -37,6 +37,10 @@ pub enum CliError {
     /// The standing run ran and wrote its files, but the robot did not stand (exit code 3).
     #[error("did not stand: {0}")]
     DidNotStand(Failure),
+    /// The stopping run ran and wrote its files, but a check failed: the walk, the stopping
+    /// landing or the standing after it (exit code 3).
+    #[error("did not stop: {0}")]
+    DidNotStop(Failure),
 }
 
 /// A value, file or combination a command cannot run with, found after clap's own parsing.
@@ -107,7 +111,7 @@ impl CliError {
             Self::Usage(_) => 2,
             Self::Run(e) if e.is_usage() => 2,
             Self::Run(_) | Self::Check(_) => 1,
-            Self::Fell(_) | Self::DidNotStand(_) => 3,
+            Self::Fell(_) | Self::DidNotStand(_) | Self::DidNotStop(_) => 3,
         }
     }
 }
@@ -134,6 +138,9 @@ pub fn exit(command: &str, result: Result<(), CliError>) -> ExitCode {
         }
         CliError::DidNotStand(failure) => {
             eprintln!("host-sim {command}: did not stand: {failure}");
+        }
+        CliError::DidNotStop(failure) => {
+            eprintln!("host-sim {command}: did not stop: {failure}");
         }
         _ => eprintln!("host-sim {command}: {error}"),
     }

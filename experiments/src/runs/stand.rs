@@ -83,7 +83,9 @@ pub struct PostureValues {
 }
 
 impl PostureValues {
-    fn from_array([hip_ahead_m, hip_height_m, torso_rad]: [f64; 3]) -> Self {
+    /// From (hip ahead, hip height, torso).
+    #[must_use]
+    pub fn from_array([hip_ahead_m, hip_height_m, torso_rad]: [f64; 3]) -> Self {
         Self {
             hip_ahead_m,
             hip_height_m,

@@ -14,11 +14,12 @@ use experiments::output::OutputDir;
 use experiments::runs::fit_gait::report::output_figure;
 use experiments::runs::section_2_5::ExampleRunSettings;
 use experiments::runs::stand::StandSettings;
+use experiments::runs::stop::StopSettings;
 use experiments::runs::sweep::{self, Job};
 use experiments::runs::walk::{self, WalkSettings};
 
 use crate::args::{self, ConfigArgs};
-use crate::commands::{example, stand, walk_settings, wrote};
+use crate::commands::{example, stand, stop, walk_settings, wrote};
 use crate::error::{CliError, UsageError};
 
 /// The sweep's rows whose first run (CLF-CBF-QP, 30 N·m bound) `figures` replays into
@@ -171,6 +172,11 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
         print!("standing, {name}: ");
         stand::write(&model, &settings, &out.join("stand").join(name))?;
     }
+    // Stopping (`stop`: three steps, the stop, 2 s standing) into stop/, written whether or
+    // not the stop is physical (its summary says which).
+    let stopping = StopSettings::for_model(&model)?;
+    print!("stopping: ");
+    stop::write(&model, &stopping, &out.join("stop"))?;
     Ok(())
 }
 

@@ -19,6 +19,7 @@ pub mod mujoco_figures;
 pub mod poincare;
 pub mod serve;
 pub mod stand;
+pub mod stop;
 pub mod sweep;
 pub mod tune;
 pub mod walk;
@@ -36,6 +37,14 @@ pub enum Command {
     /// by Clarabel. Writes summary.json and standing_cop.svg into DIR. Exit code 3 when the
     /// robot does not stand (a foot lifts off, rolls, tips or slips; the files are written).
     Stand(stand::StandArgs),
+    /// Stop: walk N steps of the shipped gait on the plant's state, land the last in double
+    /// support (the plant's six-constraint landing, both impulses checked), hand over to the
+    /// standing CLF-QP tracking a minimum-jerk posture trajectory to the balanced posture on
+    /// those feet, and stand. Every QP is also solved by Clarabel. Writes summary.json,
+    /// stop_cop.svg and stop_hip.svg into DIR. Exit code 3 when a check fails (the files are
+    /// written; if the landing is the failure, the summary also measures the standing half
+    /// from the state that landing would leave).
+    Stop(stop::StopArgs),
     /// Walk the AMBER2 stand-in with the CLF-CBF-QP (4.37) from the gait's initial
     /// condition: write summary.json, walk.csv and the figures into DIR. Every QP is also
     /// solved by Clarabel. Exit code 3 when the robot falls (the files are written).
@@ -116,6 +125,7 @@ impl Command {
             Self::Example(_) => "example",
             Self::Walk(_) => "walk",
             Self::Stand(_) => "stand",
+            Self::Stop(_) => "stop",
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
@@ -137,6 +147,7 @@ impl Command {
             Self::Example(args) => example::run(&args),
             Self::Walk(args) => walk::run(&args),
             Self::Stand(args) => stand::run(&args),
+            Self::Stop(args) => stop::run(&args),
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),

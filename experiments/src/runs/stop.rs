@@ -1,0 +1,828 @@
+//! `stop`: from walking to standing. The shipped gait walks a given number of steps on the
+//! plant's state (the walking CLF-CBF-QP), the landing that ends the last of them is the
+//! plant's stopping landing ([`SimulationSettings::stop_at_landing`]: both feet held by the
+//! impact, six constraints, both impulses checked), and from that landing on the standing
+//! controller holds both feet, its posture set-point a minimum-jerk trajectory
+//! ([`MinimumJerk`]) from the outputs and rates the landing left to the balanced posture on
+//! the feet where they landed ([`balanced_on_feet`]), for the settling time, then held; the
+//! run goes on for the standing time once the hip is at rest. Every QP, walking and standing,
+//! is also solved by Clarabel.
+//!
+//! If the stopping landing is not physical (the plant names why: on the shipped gait, the old
+//! stance foot's impulse is negative, [`FailureKind::StopTrailingFootLifts`]), the run says so
+//! and, separately, measures what the standing controller would do from the state that landing
+//! would have left ([`StopSummary::if_the_landing_held`]): the same takeover and trajectory in
+//! [`HybridSimulator::run_standing`] from the six-constraint impact's state, so the second
+//! half of the stop is measured even where its first half is not physical.
+//!
+//! Owns the run, what it measures and its files (`summary.json`, `stop_cop.svg`: both centres
+//! of pressure against their soles; `stop_hip.svg`: the hip's speed and the posture's outputs
+//! against their reference).
+
+use controller::biped::{BipedModel, BipedState, ContactWrench, Foot, Kinematics, Torques};
+use controller::standing::posture::balanced_on_feet;
+use controller::standing::{
+    Posture, PostureMotion, PostureReference, StandingController, StandingParameters,
+    StandingReport, StandingStatus,
+};
+use controller::walking::initial::initial_condition;
+use controller::walking::layout::variable;
+use controller::walking::{
+    TickObserver, TickStatus, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
+};
+use plant::double_support::both_feet_impact;
+use plant::{FootHold, HybridSimulator, Outcome, SimulationSettings, Trajectory};
+use qp_oracle::{self as oracle, OracleStatus};
+use serde::Serialize;
+
+use super::stand::{ClarabelAgreement, PerFoot, PostureValues, solution_of};
+use crate::error::RunError;
+use crate::output::{RunFiles, pretty_json};
+use crate::plot::{Panel, Series, colors, panel_grid};
+
+/// The hip speed below which the robot counts as at rest, m/s.
+pub const REST_SPEED: f64 = 1e-3;
+
+/// What a stopping run does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StopSettings {
+    /// Steps walked; the landing that ends the last is the stop.
+    pub steps: usize,
+    /// The posture trajectory's duration from the landing to the balanced posture, s.
+    pub settling_time: f64,
+    /// How long to stand once the hip is at rest, s.
+    pub stand_time: f64,
+    /// The walking controller.
+    pub walking: WalkingParameters,
+    /// The standing controller (its posture is replaced at the landing).
+    pub standing: StandingParameters,
+    /// Solve every QP with Clarabel too.
+    pub cross_check: bool,
+}
+
+impl StopSettings {
+    /// Three steps of the shipped gait, the third's landing the stop: 0.5 s to settle (the
+    /// shortest of `scripts/stop-settling-search`'s grid at which neither centre of pressure
+    /// comes within twice the QP's margin of its sole's end), 2 s standing, every QP
+    /// cross-checked.
+    pub fn for_model(model: &BipedModel) -> Result<Self, RunError> {
+        Ok(Self {
+            steps: 3,
+            settling_time: 0.5,
+            stand_time: 2.0,
+            walking: WalkingParameters::refit(),
+            standing: StandingParameters::for_model(model)?,
+            cross_check: true,
+        })
+    }
+}
+
+/// A quintic from (y₀, ẏ₀, 0) at t = 0 to (y_T, 0, 0) at t = T, then y_T: the minimum-jerk
+/// trajectory with the start's rate (acceleration continuous at both ends, the rate at the
+/// start the robot's own).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MinimumJerk {
+    start: f64,
+    rate: f64,
+    target: f64,
+    duration: f64,
+}
+
+impl MinimumJerk {
+    /// From `start` at `rate` to `target` at rest over `duration` s.
+    #[must_use]
+    pub fn new(start: f64, rate: f64, target: f64, duration: f64) -> Self {
+        Self {
+            start,
+            rate,
+            target,
+            duration,
+        }
+    }
+
+    /// (y, ẏ, ÿ) at `t` s from the start.
+    #[must_use]
+    pub fn at(&self, t: f64) -> [f64; 3] {
+        let big_t = self.duration;
+        if t >= big_t {
+            return [self.target, 0.0, 0.0];
+        }
+        let s = t.max(0.0) / big_t;
+        let v = self.rate * big_t;
+        let e = self.target - self.start - v;
+        let (c3, c4, c5) = (10.0 * e + 4.0 * v, -15.0 * e - 7.0 * v, 6.0 * e + 3.0 * v);
+        let y = self.start + v * s + s.powi(3) * (c3 + s * (c4 + s * c5));
+        let rate = (v + s * s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5))) / big_t;
+        let acceleration = s * (6.0 * c3 + s * (12.0 * c4 + s * 20.0 * c5)) / (big_t * big_t);
+        [y, rate, acceleration]
+    }
+}
+
+/// The standing half of a stop: the controller, the trajectory from the takeover, and what
+/// each tick did.
+struct Standing {
+    controller: StandingController,
+    parameters: StandingParameters,
+    settling_time: f64,
+    cross_check: bool,
+    /// The takeover's time and the three outputs' trajectories.
+    trajectory: Option<(f64, [MinimumJerk; 3], Posture)>,
+    reports: Vec<(f64, StandingReport, PostureReference)>,
+    clarabel: ClarabelAgreement,
+}
+
+impl Standing {
+    fn new(model: &BipedModel, settings: &StopSettings) -> Result<Self, RunError> {
+        Ok(Self {
+            controller: StandingController::new(*model, settings.standing)?,
+            parameters: settings.standing,
+            settling_time: settings.settling_time,
+            cross_check: settings.cross_check,
+            trajectory: None,
+            reports: Vec::new(),
+            clarabel: ClarabelAgreement::default(),
+        })
+    }
+
+    /// One tick at `t` in `x` (both feet down): at the first, the trajectory from the
+    /// outputs and rates of `x` to the balanced posture on its feet.
+    fn tick(&mut self, model: &BipedModel, t: f64, x: &BipedState) -> Torques {
+        if self.trajectory.is_none() {
+            let k = Kinematics::new(&x.q, &x.qd);
+            let motion = PostureMotion::new(model, &k);
+            let rate = motion.rate(&x.qd);
+            let held = self.parameters.posture;
+            let from = Posture {
+                hip_ahead: motion.value.x,
+                hip_height: held.hip_height,
+                torso: held.torso,
+            };
+            // The default posture's height and lean, its hip over the middle of these feet;
+            // the landing's own posture if no balanced one is found (the run then says how
+            // it went).
+            let target = balanced_on_feet(model, from, &x.q).map_or(from, |b| b.posture);
+            let outputs = target.outputs();
+            let jerk = core::array::from_fn(|i| {
+                MinimumJerk::new(motion.value[i], rate[i], outputs[i], self.settling_time)
+            });
+            self.trajectory = Some((t, jerk, target));
+        }
+        let Some((t0, jerk, _)) = self.trajectory else {
+            return Torques::zeros();
+        };
+        let samples = jerk.map(|j| j.at(t - t0));
+        let reference = PostureReference {
+            value: Posture {
+                hip_ahead: samples[0][0],
+                hip_height: samples[1][0],
+                torso: samples[2][0],
+            },
+            rate: samples.map(|s| s[1]),
+            acceleration: samples.map(|s| s[2]),
+        };
+        let report = match self.controller.set_reference(&reference) {
+            Ok(()) => self.controller.update(x),
+            // A reference the controller refuses (not finite): the last torques, held.
+            Err(_) => {
+                let mut held = self.controller.update(x);
+                held.status = StandingStatus::Held(controller::standing::StandingFault::NotSetUp);
+                held
+            }
+        };
+        if self.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
+            let reference =
+                oracle::solve(self.controller.last_problem(), oracle::reference_settings());
+            self.clarabel.compared += 1;
+            if reference.status == OracleStatus::Solved {
+                self.clarabel.worst_x = self.clarabel.worst_x.max(oracle::relative_difference(
+                    &solution_of(&report),
+                    &reference.x,
+                ));
+            } else {
+                self.clarabel.status_disagreements += 1;
+            }
+        }
+        self.reports.push((t, report, reference));
+        report.torques
+    }
+}
+
+/// qp-lite against Clarabel on the walking QPs, as the walk counts it
+/// ([`crate::runs::walk`]'s cross-check: Clarabel at its reference tolerances, at its
+/// default ones where those do not certify).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct WalkingAgreement {
+    /// QPs qp-lite solved and Clarabel was given.
+    pub compared: usize,
+    /// Of those, QPs Clarabel called infeasible.
+    pub status_disagreements: usize,
+    /// Of those, QPs Clarabel reached no verdict on at either tolerance.
+    pub no_verdict: usize,
+    /// QPs whose ū differ by more than the walk's agreement threshold (1e-6, relative).
+    pub over_agreement_threshold: usize,
+    /// The largest relative difference of ū.
+    pub worst_x: f64,
+}
+
+/// Every walking QP solved again by Clarabel.
+#[derive(Default)]
+struct WalkingOracle {
+    enabled: bool,
+    agreement: WalkingAgreement,
+}
+
+impl TickObserver for WalkingOracle {
+    fn qp_solved(&mut self, problem: &WalkingQp, solution: &WalkingSolution) {
+        if !self.enabled || !solution.status.is_solved() {
+            return;
+        }
+        let mut reference = oracle::solve(problem, oracle::reference_settings());
+        if reference.status == OracleStatus::Failed {
+            reference = oracle::solve(problem, oracle::default_settings());
+        }
+        let a = &mut self.agreement;
+        a.compared += 1;
+        match reference.status {
+            OracleStatus::Solved => {
+                let inputs = variable::INPUTS;
+                let d =
+                    oracle::relative_difference(&solution.x[inputs.clone()], &reference.x[inputs]);
+                a.worst_x = a.worst_x.max(d);
+                if d > crate::runs::walk::cross_check::AGREEMENT {
+                    a.over_agreement_threshold += 1;
+                }
+            }
+            OracleStatus::Infeasible => a.status_disagreements += 1,
+            OracleStatus::Failed => a.no_verdict += 1,
+        }
+    }
+}
+
+/// The stopping landing as the plant computed it (or would have).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LandingRecord {
+    /// When, s.
+    pub t_s: f64,
+    /// The landing foot's impulse (x, z, moment at its ankle), N·s.
+    pub landing_impulse_ns: [f64; 3],
+    /// The old stance foot's impulse, N·s.
+    pub trailing_impulse_ns: [f64; 3],
+    /// Each impulse's centre of pressure ahead of its ankle, m (landing, old stance).
+    pub impulse_cop_m: [f64; 2],
+    /// Each impulse's |Λx|/Λz (landing, old stance).
+    pub impulse_friction_ratio: [f64; 2],
+    /// Kinetic energy just before and just after, J.
+    pub kinetic_energy_j: [f64; 2],
+    /// The hip's speed just before and just after, m/s.
+    pub hip_speed_mps: [f64; 2],
+    /// The swing foot's velocity at touchdown (x, z at its ankle, m/s; angle, rad/s).
+    pub touchdown_velocity: [f64; 3],
+}
+
+/// The standing half's figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StandingPhase {
+    /// `completed`, or the failure's name.
+    pub outcome: String,
+    /// The failure, in words.
+    pub failure: Option<String>,
+    /// The posture the trajectory ends in.
+    pub posture: PostureValues,
+    /// The trajectory's duration, s.
+    pub settling_time_s: f64,
+    /// From the landing to the first tick after which the hip's speed stays below 1 mm/s,
+    /// s (`None`: not reached).
+    pub time_to_rest_s: Option<f64>,
+    /// Standing time after that, s.
+    pub stood_at_rest_s: Option<f64>,
+    /// The hip's largest speed after rest, m/s.
+    pub hip_speed_after_rest_mps: Option<f64>,
+    /// The plant's centres of pressure: the smallest distance from their sole's nearer end,
+    /// m, per foot (the coordinates' stance foot, the other).
+    pub worst_cop_margin_m: PerFoot,
+    /// The largest |F^fx|/F^fz per foot.
+    pub max_friction_ratio: PerFoot,
+    /// The smallest F^fz per foot, N.
+    pub min_normal_force_n: PerFoot,
+    /// The largest |y − y_d| of the posture over the run and at its end.
+    pub tracking_error_max: PostureValues,
+    /// At the end.
+    pub tracking_error_end: PostureValues,
+    /// The largest |u_j|, N·m.
+    pub max_torque_nm: f64,
+    /// Ticks by status and the most QP iterations.
+    pub qp: super::stand::QpCounts,
+    /// qp-lite against Clarabel.
+    pub clarabel: Option<ClarabelAgreement>,
+}
+
+/// The walking half's figures.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WalkingPhase {
+    /// Steps completed before the stop's landing (which ends the next one).
+    pub steps: usize,
+    /// From the start to the stopping landing (or the failure), s.
+    pub duration_s: f64,
+    /// The stance foot's centre of pressure, smallest distance from the sole's ends, m.
+    pub worst_cop_margin_m: f64,
+    /// The largest |F^fx|/F^fz in single support.
+    pub max_friction_ratio: f64,
+    /// The smallest F^fz, N.
+    pub min_normal_force_n: f64,
+    /// The walking landings (before the stop): largest |Λx|/Λz, smallest impulse CoP margin
+    /// (m).
+    pub impact_friction_ratio: f64,
+    /// m.
+    pub impact_cop_margin_m: f64,
+    /// Ticks solved, solved without barriers, held; the most QP iterations.
+    pub ticks: [usize; 3],
+    /// The most iterations of a tick.
+    pub max_iterations: u32,
+    /// qp-lite against Clarabel.
+    pub clarabel: Option<WalkingAgreement>,
+}
+
+/// What a stopping run measured.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StopSummary {
+    /// `completed`, or the failure's name.
+    pub outcome: String,
+    /// The failure, in words.
+    pub failure: Option<String>,
+    /// The sole, m ahead of the ankle.
+    pub sole_m: [f64; 2],
+    /// The walking half.
+    pub walking: WalkingPhase,
+    /// The stopping landing, when the plant made it.
+    pub stop_landing: Option<LandingRecord>,
+    /// The standing half, when the landing held.
+    pub standing: Option<StandingPhase>,
+    /// When the stopping landing was not physical: the landing the six-constraint impact
+    /// would have made, and the standing half from the state it would have left, run
+    /// standing on its own.
+    pub if_the_landing_held: Option<(LandingRecord, StandingPhase)>,
+}
+
+/// A stopping run.
+pub struct StopRun {
+    /// What it ran.
+    pub settings: StopSettings,
+    /// The plant's record (walk, landing and, if it held, standing).
+    pub trajectory: Trajectory,
+    /// The standing run from the six-constraint state, when the landing was not physical.
+    pub counterfactual: Option<Trajectory>,
+    /// The standing ticks (time, report, reference) of whichever ran.
+    pub standing_ticks: Vec<(f64, StandingReport, PostureReference)>,
+    /// What it measured.
+    pub summary: StopSummary,
+}
+
+fn cop_margin(w: &ContactWrench, foot: &Foot) -> f64 {
+    w.center_of_pressure(foot.ankle_height)
+        .map_or(f64::NAN, |cop| (foot.toe - cop).min(cop + foot.heel))
+}
+
+fn hip_speed(model: &BipedModel, x: &BipedState) -> f64 {
+    let hip = model.hip_motion(&Kinematics::new(&x.q, &x.qd));
+    (hip.jacobian * x.qd).norm()
+}
+
+/// The six-constraint landing at `before` (the swing foot at the guard).
+fn landing_record(
+    model: &BipedModel,
+    t: f64,
+    before: &BipedState,
+) -> Result<(LandingRecord, BipedState), RunError> {
+    let k = Kinematics::new(&before.q, &before.qd);
+    let both = both_feet_impact(model, &k, FootHold::Flat)?;
+    let foot = model.parameters().foot;
+    let landing = ContactWrench::from_constraint_order(&both.landing);
+    let trailing = ContactWrench::from_constraint_order(&both.trailing);
+    let after = BipedState {
+        q: both.q,
+        qd: both.qd,
+    };
+    let cop = |w: &ContactWrench| w.center_of_pressure(foot.ankle_height).unwrap_or(f64::NAN);
+    let ratio = |w: &ContactWrench| w.horizontal.abs() / w.vertical;
+    let velocity = model.swing_foot(&k).jacobian * before.qd;
+    Ok((
+        LandingRecord {
+            t_s: t,
+            landing_impulse_ns: [both.landing.x, both.landing.y, both.landing.z],
+            trailing_impulse_ns: [both.trailing.x, both.trailing.y, both.trailing.z],
+            impulse_cop_m: [cop(&landing), cop(&trailing)],
+            impulse_friction_ratio: [ratio(&landing), ratio(&trailing)],
+            kinetic_energy_j: [
+                model.kinetic_energy(&k),
+                model.kinetic_energy(&Kinematics::new(&before.q, &both.velocity_after)),
+            ],
+            hip_speed_mps: [hip_speed(model, before), hip_speed(model, &after)],
+            touchdown_velocity: [velocity.x, velocity.y, velocity.z],
+        },
+        after,
+    ))
+}
+
+/// Walks, stops and stands `model` as `settings` say.
+pub fn run(model: &BipedModel, settings: &StopSettings) -> Result<StopRun, RunError> {
+    controller::ParameterError::require(
+        "steps",
+        settings.steps as f64,
+        settings.steps >= 1,
+        ">= 1",
+    )?;
+    controller::ParameterError::require_positive("settling_time", settings.settling_time)?;
+    controller::ParameterError::require_positive("stand_time", settings.stand_time)?;
+    let gait = &settings.walking.gait;
+    let start = initial_condition(model, gait)?;
+    let walk_time = settings.steps as f64 * 2.0 * gait.step_time + 0.5;
+    let duration = walk_time + settings.settling_time + settings.stand_time + 0.5;
+    let mut plant_settings = SimulationSettings::for_model(model, duration);
+    plant_settings.stop_at_landing = Some(settings.steps);
+    let simulator = HybridSimulator::new(*model, plant_settings)?;
+    let mut walking = WalkingController::new(*model, settings.walking)?;
+    let mut oracle = WalkingOracle {
+        enabled: settings.cross_check,
+        ..WalkingOracle::default()
+    };
+    let mut walking_ticks = [0_usize; 3];
+    let mut walking_iterations = 0_u32;
+    let mut standing = Standing::new(model, settings)?;
+    let initial = BipedState {
+        q: start.q,
+        qd: start.qd,
+    };
+    let steps = settings.steps as u32;
+    let trajectory = simulator.run_controlled(initial, |t, x, context, _, _| {
+        if context.step >= steps {
+            return standing.tick(model, t, x);
+        }
+        let report = walking.update_observed(x, context, &mut oracle);
+        walking_ticks[match report.status {
+            TickStatus::Solved => 0,
+            TickStatus::SolvedWithoutBarriers(_) => 1,
+            _ => 2,
+        }] += 1;
+        walking_iterations = walking_iterations.max(report.qp_iterations);
+        report.torques
+    });
+    let foot = model.parameters().foot;
+    let stop_impact = trajectory.impacts.get(settings.steps - 1).copied();
+    let walk_end = stop_impact.map_or(trajectory.end_time, |i| i.t);
+    let walking_phase = walking_phase(
+        model,
+        settings,
+        &trajectory,
+        walk_end,
+        walking_ticks,
+        walking_iterations,
+        oracle.agreement,
+    );
+    let (outcome, failure) = match &trajectory.outcome {
+        Outcome::Completed => ("completed".to_owned(), None),
+        Outcome::Failed(f) => (f.kind.name().to_owned(), Some(f.to_string())),
+    };
+    let mut summary = StopSummary {
+        outcome,
+        failure,
+        sole_m: [-foot.heel, foot.toe],
+        walking: walking_phase,
+        stop_landing: None,
+        standing: None,
+        if_the_landing_held: None,
+    };
+    let mut counterfactual = None;
+    if let Some(impact) = stop_impact {
+        summary.stop_landing = Some(landing_record(model, impact.t, &impact.before)?.0);
+        summary.standing = Some(standing_phase(
+            model,
+            settings,
+            &trajectory,
+            impact.t,
+            &standing,
+        ));
+    } else if let Outcome::Failed(f) = trajectory.outcome
+        && f.step + 1 == settings.steps
+    {
+        // The stop's landing failed: find the state at its guard (the same walk to its
+        // last step, the landing the regular one) and stand from the six-constraint state.
+        let mut regular = SimulationSettings::for_model(model, walk_time);
+        regular.max_steps = Some(settings.steps);
+        let regular = HybridSimulator::new(*model, regular)?;
+        let mut walking = WalkingController::new(*model, settings.walking)?;
+        let walked = regular.run_controlled(initial, |_, x, context, _, _| {
+            walking.update(x, context).torques
+        });
+        if let Some(impact) = walked.impacts.get(settings.steps - 1) {
+            let (record, after) = landing_record(model, impact.t, &impact.before)?;
+            let mut alone = SimulationSettings::for_model(
+                model,
+                settings.settling_time + settings.stand_time + 0.5,
+            );
+            alone.max_steps = None;
+            let alone = HybridSimulator::new(*model, alone)?;
+            let mut standing_alone = Standing::new(model, settings)?;
+            let shifted = impact.t;
+            let stood = alone.run_standing_controlled(after, |t, x, _, _, _| {
+                standing_alone.tick(model, shifted + t, x)
+            });
+            let shifted_trajectory = shift(stood, shifted);
+            let phase = standing_phase(
+                model,
+                settings,
+                &shifted_trajectory,
+                shifted,
+                &standing_alone,
+            );
+            summary.if_the_landing_held = Some((record, phase));
+            standing = standing_alone;
+            counterfactual = Some(shifted_trajectory);
+        }
+    }
+    Ok(StopRun {
+        settings: *settings,
+        trajectory,
+        counterfactual,
+        standing_ticks: standing.reports,
+        summary,
+    })
+}
+
+/// `trajectory` with its times moved by `by` s.
+fn shift(mut trajectory: Trajectory, by: f64) -> Trajectory {
+    for s in &mut trajectory.samples {
+        s.t += by;
+    }
+    trajectory.end_time += by;
+    if let Outcome::Failed(f) = &mut trajectory.outcome {
+        f.t += by;
+    }
+    trajectory
+}
+
+fn walking_phase(
+    model: &BipedModel,
+    settings: &StopSettings,
+    trajectory: &Trajectory,
+    end: f64,
+    ticks: [usize; 3],
+    max_iterations: u32,
+    clarabel: WalkingAgreement,
+) -> WalkingPhase {
+    let foot = model.parameters().foot;
+    let mut phase = WalkingPhase {
+        steps: trajectory.impacts.len().min(settings.steps - 1),
+        duration_s: end,
+        worst_cop_margin_m: f64::INFINITY,
+        max_friction_ratio: 0.0,
+        min_normal_force_n: f64::INFINITY,
+        impact_friction_ratio: 0.0,
+        impact_cop_margin_m: f64::INFINITY,
+        ticks,
+        max_iterations,
+        clarabel: settings.cross_check.then_some(clarabel),
+    };
+    for s in trajectory.samples.iter().filter(|s| s.t < end) {
+        phase.worst_cop_margin_m = phase.worst_cop_margin_m.min(cop_margin(&s.wrench, &foot));
+        phase.max_friction_ratio = phase
+            .max_friction_ratio
+            .max(s.wrench.horizontal.abs() / s.wrench.vertical);
+        phase.min_normal_force_n = phase.min_normal_force_n.min(s.wrench.vertical);
+    }
+    for i in trajectory
+        .impacts
+        .iter()
+        .take(settings.steps.saturating_sub(1))
+    {
+        let w = ContactWrench {
+            horizontal: i.impulse[0],
+            vertical: i.impulse[1],
+            moment: i.impulse[2],
+        };
+        phase.impact_friction_ratio = phase
+            .impact_friction_ratio
+            .max(w.horizontal.abs() / w.vertical);
+        phase.impact_cop_margin_m = phase.impact_cop_margin_m.min(cop_margin(&w, &foot));
+    }
+    phase
+}
+
+fn standing_phase(
+    model: &BipedModel,
+    settings: &StopSettings,
+    trajectory: &Trajectory,
+    landing: f64,
+    standing: &Standing,
+) -> StandingPhase {
+    let foot = model.parameters().foot;
+    let samples: Vec<_> = trajectory
+        .samples
+        .iter()
+        .filter(|s| s.t >= landing)
+        .collect();
+    let mut worst = PerFoot {
+        stance: f64::INFINITY,
+        held: f64::INFINITY,
+    };
+    let mut friction = PerFoot::default();
+    let mut normal = PerFoot {
+        stance: f64::INFINITY,
+        held: f64::INFINITY,
+    };
+    let mut max_torque = 0.0_f64;
+    for s in &samples {
+        let held = s.held_foot_wrench.unwrap_or(ContactWrench {
+            horizontal: f64::NAN,
+            vertical: f64::NAN,
+            moment: f64::NAN,
+        });
+        for (w, c, r, n) in [
+            (
+                &s.wrench,
+                &mut worst.stance,
+                &mut friction.stance,
+                &mut normal.stance,
+            ),
+            (&held, &mut worst.held, &mut friction.held, &mut normal.held),
+        ] {
+            let m = cop_margin(w, &foot);
+            *c = if m.is_nan() { m } else { c.min(m) };
+            *r = r.max(w.horizontal.abs() / w.vertical);
+            *n = if w.vertical.is_nan() {
+                f64::NAN
+            } else {
+                n.min(w.vertical)
+            };
+        }
+        max_torque = max_torque.max(s.torques.amax());
+    }
+    // The first sample after which the hip's speed stays below the rest speed.
+    let rest = samples
+        .iter()
+        .rposition(|s| hip_speed(model, &s.state) >= REST_SPEED)
+        .map_or(Some(0), |i| (i + 1 < samples.len()).then_some(i + 1))
+        .and_then(|i| samples.get(i))
+        .map(|s| s.t);
+    let after_rest = rest.map(|t0| {
+        samples
+            .iter()
+            .filter(|s| s.t >= t0)
+            .map(|s| hip_speed(model, &s.state))
+            .fold(0.0_f64, f64::max)
+    });
+    let mut qp = super::stand::QpCounts::default();
+    let mut error_max = [0.0_f64; 3];
+    for (_, report, _) in &standing.reports {
+        match report.status {
+            StandingStatus::Solved => qp.solved += 1,
+            StandingStatus::SolvedWithoutTorqueBounds(_) => qp.without_torque_bounds += 1,
+            _ => qp.held += 1,
+        }
+        qp.max_iterations = qp.max_iterations.max(report.qp_iterations);
+        for (w, e) in error_max.iter_mut().zip(report.posture_error) {
+            *w = w.max(e.abs());
+        }
+    }
+    let end_error = standing
+        .reports
+        .last()
+        .map_or([f64::NAN; 3], |(_, r, _)| r.posture_error.map(f64::abs));
+    let (outcome, failure) = match &trajectory.outcome {
+        Outcome::Completed => ("completed".to_owned(), None),
+        Outcome::Failed(f) => (f.kind.name().to_owned(), Some(f.to_string())),
+    };
+    let posture = standing
+        .trajectory
+        .map_or([f64::NAN; 3], |(_, _, p)| p.outputs());
+    StandingPhase {
+        outcome,
+        failure,
+        posture: PostureValues::from_array(posture),
+        settling_time_s: settings.settling_time,
+        time_to_rest_s: rest.map(|t| t - landing),
+        stood_at_rest_s: rest.map(|t| trajectory.end_time - t),
+        hip_speed_after_rest_mps: after_rest,
+        worst_cop_margin_m: worst,
+        max_friction_ratio: friction,
+        min_normal_force_n: normal,
+        tracking_error_max: PostureValues::from_array(error_max),
+        tracking_error_end: PostureValues::from_array(end_error),
+        max_torque_nm: max_torque,
+        qp,
+        clarabel: settings.cross_check.then_some(standing.clarabel),
+    }
+}
+
+impl StopRun {
+    /// Writes `summary.json`, `stop_cop.svg` and `stop_hip.svg` into `files`; returns their
+    /// names.
+    pub fn write(&self, model: &BipedModel, files: &mut RunFiles) -> Result<Vec<String>, RunError> {
+        let foot = model.parameters().foot;
+        let samples: Vec<_> = self
+            .trajectory
+            .samples
+            .iter()
+            .chain(self.counterfactual.iter().flat_map(|c| c.samples.iter()))
+            .collect();
+        let end = samples.last().map_or(0.0, |s| s.t);
+        let cop = |held: bool| -> Vec<(f64, f64)> {
+            samples
+                .iter()
+                .map(|s| {
+                    let w = if held {
+                        s.held_foot_wrench
+                    } else {
+                        Some(s.wrench)
+                    };
+                    let x = w
+                        .and_then(|w| w.center_of_pressure(foot.ankle_height))
+                        .unwrap_or(f64::NAN);
+                    (s.t, x)
+                })
+                .collect()
+        };
+        let line = |y: f64| [(0.0, y), (end, y)];
+        let (toe, heel) = (line(foot.toe), line(-foot.heel));
+        let (stance, held) = (cop(false), cop(true));
+        let panel = |title: &str, points| Panel {
+            title: title.to_owned(),
+            x_label: "t (s)",
+            y_label: "centre of pressure ahead of the ankle (m)",
+            series: vec![
+                Series::solid("centre of pressure", points, colors::ACTUAL),
+                Series::solid("sole (heel, toe)", &toe, colors::BOUND),
+                Series::solid("", &heel, colors::BOUND),
+            ],
+        };
+        let counterfactual = if self.counterfactual.is_some() {
+            " (after the landing: from the state the six-constraint landing would leave)"
+        } else {
+            ""
+        };
+        let cop_svg = panel_grid(
+            &format!("Stopping: the centres of pressure on their soles{counterfactual}"),
+            &[
+                panel("stance foot of the coordinates", &stance),
+                panel("the other foot, while the ground holds it", &held),
+            ],
+            1,
+        )?;
+        let speed: Vec<(f64, f64)> = samples
+            .iter()
+            .map(|s| (s.t, hip_speed(model, &s.state)))
+            .collect();
+        let rest = line(REST_SPEED);
+        let ahead: Vec<(f64, f64)> = self
+            .standing_ticks
+            .iter()
+            .map(|(t, r, _)| (*t, r.outputs[0]))
+            .collect();
+        let ahead_reference: Vec<(f64, f64)> = self
+            .standing_ticks
+            .iter()
+            .map(|(t, _, r)| (*t, r.value.hip_ahead))
+            .collect();
+        let hip_svg = panel_grid(
+            &format!("Stopping: the hip comes to rest{counterfactual}"),
+            &[
+                Panel {
+                    title: "hip speed".to_owned(),
+                    x_label: "t (s)",
+                    y_label: "|v_hip| (m/s)",
+                    series: vec![
+                        Series::solid("hip speed", &speed, colors::ACTUAL),
+                        Series::dashed("1 mm/s", &rest, colors::BOUND),
+                    ],
+                },
+                Panel {
+                    title: "hip ahead of the ankles' midpoint, standing".to_owned(),
+                    x_label: "t (s)",
+                    y_label: "m",
+                    series: vec![
+                        Series::solid("the plant's", &ahead, colors::ACTUAL),
+                        Series::dashed(
+                            "the minimum-jerk reference",
+                            &ahead_reference,
+                            colors::DESIRED,
+                        ),
+                    ],
+                },
+            ],
+            1,
+        )?;
+        let out = [
+            (
+                "summary.json".to_owned(),
+                pretty_json("the summary", &self.summary)?,
+            ),
+            ("stop_cop.svg".to_owned(), cop_svg),
+            ("stop_hip.svg".to_owned(), hip_svg),
+        ];
+        let mut written = Vec::new();
+        for (name, text) in out {
+            files.write(&name, text.as_bytes())?;
+            written.push(name);
+        }
+        Ok(written)
+    }
+}
