@@ -175,10 +175,10 @@ fn the_shipped_gaits_own_landing_cannot_be_the_stop() {
     assert_eq!(record.trailing_impulse_ns[1], vertical_impulse);
 }
 
-/// The touchdown velocities v = (ẋ, ż, ℓφ̇) of the landing foot (ℓ = 0.1 m; the old stance
-/// foot at rest) at configuration `q` that a stopping landing can have: the sole flat and
-/// coming down (neither heel nor toe rising), and both impulses of the six-constraint
-/// impact pressing, inside the cone μ and on their soles. Sampled on the unit sphere of v.
+/// The touchdown velocities (ẋ, ż, φ̇) of the landing foot (the old stance foot at rest) at
+/// configuration `q` that a stopping landing can have: the sole flat and coming down (neither
+/// heel nor toe rising), and both impulses of the six-constraint impact pressing, inside the
+/// cone μ and on their soles. Sampled on the unit sphere of (ẋ, ż, ℓφ̇), ℓ = 0.1 m.
 fn admissible_touchdowns(model: &BipedModel, q: &Coordinates, mu: f64) -> Vec<Vector3<f64>> {
     let k = Kinematics::at_rest(q);
     let j = six_rows(model, q);
@@ -253,7 +253,7 @@ fn the_landings_that_hold_both_feet_are_a_toe_slap() {
     let shipped = Vector3::new(gait.x, gait.y, gait.z * 0.1).normalize();
     let nearest = wedge
         .iter()
-        .map(|v| (v.normalize() - shipped).norm())
+        .map(|v| (Vector3::new(v.x, v.y, 0.1 * v.z).normalize() - shipped).norm())
         .fold(f64::INFINITY, f64::min);
     println!("the nearest admissible direction is {nearest:.3} away (unit vectors)");
     assert!(nearest > 0.3);

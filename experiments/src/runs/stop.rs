@@ -277,6 +277,9 @@ pub struct LandingRecord {
     pub hip_speed_mps: [f64; 2],
     /// The swing foot's velocity at touchdown (x, z at its ankle, m/s; angle, rad/s).
     pub touchdown_velocity: [f64; 3],
+    /// The vertical velocity of the old stance foot's heel and toe after the walking impact
+    /// at the same touchdown (that foot free), m/s: positive, it lifts.
+    pub walking_impact_heel_toe_velocity_mps: [f64; 2],
 }
 
 /// The standing half's figures.
@@ -286,6 +289,8 @@ pub struct StandingPhase {
     pub outcome: String,
     /// The failure, in words.
     pub failure: Option<String>,
+    /// The posture outputs at the takeover (the first standing tick).
+    pub takeover_posture: PostureValues,
     /// The posture the trajectory ends in.
     pub posture: PostureValues,
     /// The trajectory's duration, s.
@@ -329,6 +334,9 @@ pub struct WalkingPhase {
     pub max_friction_ratio: f64,
     /// The smallest F^fz, N.
     pub min_normal_force_n: f64,
+    /// F^fz at the last tick before the stopping landing (or the end), N: the load the old
+    /// stance foot carries into it.
+    pub last_normal_force_n: f64,
     /// The walking landings (before the stop): largest |Λx|/Λz, smallest impulse CoP margin
     /// (m).
     pub impact_friction_ratio: f64,
@@ -405,6 +413,10 @@ fn landing_record(
     let cop = |w: &ContactWrench| w.center_of_pressure(foot.ankle_height).unwrap_or(f64::NAN);
     let ratio = |w: &ContactWrench| w.horizontal.abs() / w.vertical;
     let velocity = model.swing_foot(&k).jacobian * before.qd;
+    let single = model.impact(&k)?;
+    let walking_impact_heel_toe_velocity_mps = model
+        .swing_heel_toe(&Kinematics::new(&single.q, &single.qd))
+        .map(|point| point.velocity(&single.qd).y);
     Ok((
         LandingRecord {
             t_s: t,
@@ -418,6 +430,7 @@ fn landing_record(
             ],
             hip_speed_mps: [hip_speed(model, before), hip_speed(model, &after)],
             touchdown_velocity: [velocity.x, velocity.y, velocity.z],
+            walking_impact_heel_toe_velocity_mps,
         },
         after,
     ))
@@ -576,6 +589,7 @@ fn walking_phase(
         worst_cop_margin_m: f64::INFINITY,
         max_friction_ratio: 0.0,
         min_normal_force_n: f64::INFINITY,
+        last_normal_force_n: f64::NAN,
         impact_friction_ratio: 0.0,
         impact_cop_margin_m: f64::INFINITY,
         ticks,
@@ -588,6 +602,7 @@ fn walking_phase(
             .max_friction_ratio
             .max(s.wrench.horizontal.abs() / s.wrench.vertical);
         phase.min_normal_force_n = phase.min_normal_force_n.min(s.wrench.vertical);
+        phase.last_normal_force_n = s.wrench.vertical;
     }
     for i in trajectory
         .impacts
@@ -694,9 +709,14 @@ fn standing_phase(
     let posture = standing
         .trajectory
         .map_or([f64::NAN; 3], |(_, _, p)| p.outputs());
+    let takeover = standing
+        .reports
+        .first()
+        .map_or([f64::NAN; 3], |(_, r, _)| r.outputs);
     StandingPhase {
         outcome,
         failure,
+        takeover_posture: PostureValues::from_array(takeover),
         posture: PostureValues::from_array(posture),
         settling_time_s: settings.settling_time,
         time_to_rest_s: rest.map(|t| t - landing),
