@@ -254,6 +254,17 @@ pub struct HybridSimulator {
     settings: SimulationSettings,
 }
 
+/// How a run starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Start {
+    /// In single support (a walk).
+    Walking,
+    /// In double support, the other foot flat, free to lift off (gait initiation).
+    DoubleSupport,
+    /// Standing: in double support, a change of support a failure.
+    Standing,
+}
+
 /// Why the plant stopped: the physics, at the time the failure was found (a tick, the end
 /// of a sub-step, the guard), or the step limit.
 enum Halt {
@@ -877,7 +888,7 @@ impl HybridSimulator {
         initial: BipedState,
         torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
-        self.run_from(initial, false, torques)
+        self.run_from(initial, Start::Walking, torques)
     }
 
     /// Runs `controller` standing from `initial`, whose two feet must be flat on the ground
@@ -904,23 +915,39 @@ impl HybridSimulator {
         initial: BipedState,
         torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
-        self.run_from(initial, true, torques)
+        self.run_from(initial, Start::Standing, torques)
     }
 
-    /// The run: walking from single support, or `standing` in double support.
+    /// Gait initiation: runs the plant from `initial`, whose two feet must be flat on the
+    /// ground and at rest, in double support with the swing foot of the coordinates held flat,
+    /// with a walk's rules: that foot's contact is checked as a trailing foot's (pressing, its
+    /// centre of pressure on its sole, inside the cone), it rolls onto its toe when its centre
+    /// of pressure reaches the toe, and it lifts off when its normal force falls to zero (both
+    /// located in time, [`HybridSimulator::hold_event`]); from then on the run is a walk
+    /// ([`Self::run_controlled`]), the first step's context latched at the start.
+    pub fn run_from_double_support_controlled(
+        &self,
+        initial: BipedState,
+        torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
+    ) -> Trajectory {
+        self.run_from(initial, Start::DoubleSupport, torques)
+    }
+
+    /// The run: walking from single support, from double support, or standing.
     fn run_from(
         &self,
         initial: BipedState,
-        standing: bool,
+        start: Start,
         mut torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
         let mut seen_impacts = 0;
+        let standing = start == Start::Standing;
         let mut plant = Walker {
             simulator: self,
-            support: if standing {
-                Support::Double(FootHold::Flat)
-            } else {
+            support: if start == Start::Walking {
                 Support::Single
+            } else {
+                Support::Double(FootHold::Flat)
             },
             strike: None,
             guard_armed: false,

@@ -414,3 +414,49 @@ fn a_stopping_landing_holds_both_feet_or_names_the_foot_that_would_lift() {
     println!("{lifted} stops would lift the old stance foot, {held} held both feet");
     assert!(lifted > 0 && held > 0, "{lifted} {held}");
 }
+
+/// Gait initiation, the same unloading of the other foot from rest: the plant holds it while
+/// it is loaded and lets it lift off at the tick its load reaches zero, the run going on in
+/// single support instead of failing.
+#[test]
+fn from_double_support_the_other_foot_lifts_off_when_unloaded() {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let settings = SimulationSettings::for_model(&model, 0.02);
+    let simulator = HybridSimulator::new(model, settings).unwrap();
+    let mut q = Coordinates::zeros();
+    q[index::PZ] = model.parameters().foot.ankle_height;
+    q[index::SK] = 0.05;
+    q[index::NSK] = 0.05;
+    let at_rest = Kinematics::at_rest(&q);
+    let gravity = model.bias_forces(&at_rest);
+    let foot = model.swing_foot(&at_rest);
+    let p = model.parameters();
+    let weight = p.total_mass() * p.gravity;
+    let share = 0.5 * weight;
+    let load = |t: f64| share * (1.0 - t / 0.005).max(0.0);
+    let run = simulator.run_from_double_support_controlled(
+        BipedState {
+            q,
+            qd: Coordinates::zeros(),
+        },
+        |t, _, _, _, _| {
+            let f = Vector3::new(0.0, load(t), 0.0);
+            let generalised = gravity - foot.jacobian.transpose() * f;
+            Torques::from_fn(|i, _| generalised[index::JOINT_START + i])
+        },
+    );
+    // The feet set apart at zero width balance only while both bear weight: after the
+    // lift-off the robot may tip, but not before, and not by a standing failure.
+    if let Outcome::Failed(failure) = run.outcome {
+        assert!(failure.t > 0.005, "{failure}");
+        assert!(!matches!(
+            failure.kind,
+            FailureKind::StandingFootLeftFlat { .. }
+        ));
+    }
+    let borne: Vec<_> = run.samples.iter().map(|s| s.held_foot_wrench).collect();
+    assert!(borne[..5].iter().all(Option::is_some), "{borne:?}");
+    assert!(borne[5..].iter().all(Option::is_none), "{borne:?}");
+    let held = borne[0].unwrap();
+    assert!((held.vertical - share).abs() < 1e-9 * weight);
+}
