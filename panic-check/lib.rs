@@ -17,7 +17,8 @@
 //!   its reset, and the motors ↔ coordinates map;
 //! - with the feature `standing` (the controller's, which the firmware leaves off), the
 //!   standing controller: its construction (validation, its CARE, the solver), one tick,
-//!   and the moving set-point a stop gives it each tick.
+//!   the moving set-point a stop gives it each tick, and the held foot's load limit that gait
+//!   initiation lowers each tick.
 //!
 //! Not exported: the thesis's initial condition. It runs on the host only (the plant's
 //! starting state), and its Newton steps call nalgebra's LU, whose row-pivot indexing keeps
@@ -236,4 +237,15 @@ pub fn standing_controller_set_reference(
     reference: &PostureReference,
 ) -> Result<(), SetupError> {
     controller.set_reference(reference)
+}
+
+/// The standing controller's held-foot load limit for the next tick (gait initiation's
+/// unloading), validated.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_set_held_foot_limit(
+    controller: &mut StandingController,
+    limit: Option<f64>,
+) -> Result<(), SetupError> {
+    controller.set_held_foot_limit(limit)
 }

@@ -144,3 +144,15 @@ pub fn foot_rows(
         -contact.min_normal_force,
     );
 }
+
+/// The held foot being unloaded: its normal-force row F^fz ≥ F_min becomes F^fz ≤ `limit`
+/// (its friction rows keep F^fz ≥ 0).
+pub fn held_load_limit(problem: &mut StandingQp, limit: f64) {
+    let rows = row::HELD_FOOT;
+    layout::set_row(
+        problem,
+        rows.first + FootRows::NORMAL,
+        &[(rows.column(1), 1.0)],
+        limit,
+    );
+}

@@ -46,7 +46,7 @@ use crate::biped::{
     BipedModel, BipedState, JOINTS, Kinematics, StepContext, TorqueController, Torques,
 };
 use crate::clf::{ResClf, output_dynamics};
-use crate::walking::WrenchViolation;
+use crate::walking::{ContactParameters, WrenchViolation};
 use assemble::PostureDynamics;
 use dynamics::{InputRow, StandingDynamics};
 use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
@@ -71,6 +71,9 @@ pub struct StandingController {
     /// The set-point's rate and acceleration ([`Self::set_reference`]); zero for a fixed
     /// posture.
     reference_motion: [Vector3<f64>; 2],
+    /// The held foot's most normal force, when it is being unloaded
+    /// ([`Self::set_held_foot_limit`]).
+    held_load_limit: Option<f64>,
 }
 
 impl StandingController {
@@ -91,6 +94,7 @@ impl StandingController {
             last_torques: Torques::zeros(),
             counters: StandingCounters::default(),
             reference_motion: [Vector3::zeros(); 2],
+            held_load_limit: None,
         })
     }
 
@@ -153,6 +157,24 @@ impl StandingController {
             Vector3::from(reference.rate),
             Vector3::from(reference.acceleration),
         ];
+        Ok(())
+    }
+
+    /// Unloads the held foot from the next tick on: with `Some(limit)` its normal force may be
+    /// at most `limit` N (≥ 0) instead of at least the least normal force (its friction rows
+    /// keep it at least zero), so that a falling limit moves the weight onto the stance foot
+    /// until the held foot bears nothing and can lift off (gait initiation); `None` holds it
+    /// pressed again.
+    pub fn set_held_foot_limit(&mut self, limit: Option<f64>) -> Result<(), SetupError> {
+        if let Some(limit) = limit {
+            crate::ParameterError::require(
+                "held_foot_limit",
+                limit,
+                limit.is_finite() && limit >= 0.0,
+                "finite and >= 0 N",
+            )?;
+        }
+        self.held_load_limit = limit;
         Ok(())
     }
 
@@ -222,6 +244,9 @@ impl StandingController {
         assemble::torque_rows(problem, p.torque_limit);
         assemble::foot_rows(problem, &row::STANCE_FOOT, &p.contact, &foot);
         assemble::foot_rows(problem, &row::HELD_FOOT, &p.contact, &foot);
+        if let Some(limit) = self.held_load_limit {
+            assemble::held_load_limit(problem, limit);
+        }
 
         let mut solution = self.solver.solve(&self.problem, self.warm_start.as_ref());
         let mut iterations = solution.iterations;
@@ -246,16 +271,36 @@ impl StandingController {
         let wrench = |first: usize| [first, first + 1, first + 2].map(pick);
         let stance = wrench(variable::STANCE_WRENCH.start);
         let held = wrench(variable::HELD_WRENCH.start);
-        let checked = [(WhichFoot::Stance, stance), (WhichFoot::Held, held)]
-            .into_iter()
-            .find_map(|(foot_name, w)| {
-                WrenchViolation::check(w, &p.contact, &foot)
-                    .err()
-                    .map(|violation| StandingFault::Wrench {
-                        foot: foot_name,
-                        violation,
-                    })
-            });
+        // An unloaded held foot may bear nothing.
+        let held_contact = ContactParameters {
+            min_normal_force: if self.held_load_limit.is_some() {
+                0.0
+            } else {
+                p.contact.min_normal_force
+            },
+            ..p.contact
+        };
+        let checked = [
+            (WhichFoot::Stance, stance, &p.contact),
+            (WhichFoot::Held, held, &held_contact),
+        ]
+        .into_iter()
+        .find_map(|(foot_name, w, contact)| {
+            // A held foot unloaded to nothing bears nothing (its wrench zero to round-off,
+            // 1 nN), which no sign test should judge.
+            if self.held_load_limit.is_some()
+                && foot_name == WhichFoot::Held
+                && w.iter().all(|c| c.abs() <= UNLOADED)
+            {
+                return None;
+            }
+            WrenchViolation::check(w, contact, &foot)
+                .err()
+                .map(|violation| StandingFault::Wrench {
+                    foot: foot_name,
+                    violation,
+                })
+        });
         let (torques, status) = match checked {
             _ if !torques.iter().all(|u| u.is_finite()) => (
                 self.last_torques,
@@ -294,6 +339,9 @@ impl TorqueController for StandingController {
 }
 
 const _: () = assert!(variable::TORQUES.end == JOINTS);
+
+/// A wrench component of an unloaded held foot this small (N, N·m) is zero.
+const UNLOADED: f64 = 1e-9;
 
 #[cfg(test)]
 mod tests;

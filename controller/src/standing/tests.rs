@@ -320,3 +320,32 @@ fn a_moving_set_point_is_tracked_in_its_rate_and_acceleration() {
     controller.set_posture(b.posture).unwrap();
     assert!(controller.update(&at_rest(b.q)).clf_value < 1e-12);
 }
+
+/// Unloading the held foot: at the default posture at rest, a limit of 20 N and then of 0 N
+/// keeps the held foot's normal force at most the limit (the stance foot bearing the rest,
+/// its centre of pressure on its sole), the tick solved; no limit presses it again; a limit
+/// below zero is refused.
+#[test]
+fn the_held_foot_is_unloaded_to_its_limit() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let mut controller = StandingController::new(model, parameters).unwrap();
+    let free = controller.update(&at_rest(b.q)).held_wrench.unwrap()[1];
+    assert!(free > 20.0, "{free}");
+    for limit in [20.0, 0.0] {
+        controller.set_held_foot_limit(Some(limit)).unwrap();
+        let report = controller.update(&at_rest(b.q));
+        assert_eq!(report.status, StandingStatus::Solved, "{limit}");
+        let held = report.held_wrench.unwrap()[1];
+        assert!(held <= limit + 1e-9 && held >= -1e-9, "{limit}: {held}");
+        let stance = report.stance_wrench.unwrap();
+        let weight = model.parameters().total_mass() * model.parameters().gravity;
+        // The weight, up to the small vertical acceleration the torque weight trades.
+        assert!((stance[1] + held - weight).abs() < 1e-3 * weight);
+    }
+    controller.set_held_foot_limit(None).unwrap();
+    let pressed = controller.update(&at_rest(b.q)).held_wrench.unwrap()[1];
+    assert!((pressed - free).abs() < 1e-6 * free, "{pressed} {free}");
+    assert!(controller.set_held_foot_limit(Some(-1.0)).is_err());
+}
