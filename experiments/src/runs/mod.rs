@@ -7,6 +7,7 @@ pub mod hil;
 pub mod poincare;
 pub mod section_2_5;
 pub mod stand;
+pub mod start;
 pub mod stop;
 pub mod sweep;
 pub mod tune;

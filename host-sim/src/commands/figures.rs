@@ -14,12 +14,13 @@ use experiments::output::OutputDir;
 use experiments::runs::fit_gait::report::output_figure;
 use experiments::runs::section_2_5::ExampleRunSettings;
 use experiments::runs::stand::StandSettings;
+use experiments::runs::start::StartSettings;
 use experiments::runs::stop::StopSettings;
 use experiments::runs::sweep::{self, Job};
 use experiments::runs::walk::{self, WalkSettings};
 
 use crate::args::{self, ConfigArgs};
-use crate::commands::{example, stand, stop, walk_settings, wrote};
+use crate::commands::{example, stand, start, stop, walk_settings, wrote};
 use crate::error::{CliError, UsageError};
 
 /// The sweep's rows whose first run (CLF-CBF-QP, 30 N·m bound) `figures` replays into
@@ -177,6 +178,10 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     let stopping = StopSettings::for_model(&model)?;
     print!("stopping: ");
     stop::write(&model, &stopping, &out.join("stop"))?;
+    // Gait initiation (`start`: standing, the start, six steps) into start/.
+    let starting = StartSettings::for_model(&model)?;
+    print!("starting: ");
+    start::write(&model, &starting, &out.join("start"))?;
     Ok(())
 }
 

@@ -19,6 +19,7 @@ pub mod mujoco_figures;
 pub mod poincare;
 pub mod serve;
 pub mod stand;
+pub mod start;
 pub mod stop;
 pub mod sweep;
 pub mod tune;
@@ -45,6 +46,13 @@ pub enum Command {
     /// written; if the landing is the failure, the summary also measures the standing half
     /// from the state that landing would leave).
     Stop(stop::StopArgs),
+    /// Start: gait initiation. Stand at rest in the default posture, then move the posture
+    /// along a minimum-jerk trajectory to the gait's first configuration and rates while the
+    /// rear foot is unloaded to zero; once the plant lets it lift off, the walking CLF-CBF-QP
+    /// walks N steps. Every QP is also solved by Clarabel. Writes summary.json,
+    /// start_cop.svg and start_steps.svg into DIR. Exit code 3 when a check fails (the files
+    /// are written).
+    Start(start::StartArgs),
     /// Walk the AMBER2 stand-in with the CLF-CBF-QP (4.37) from the gait's initial
     /// condition: write summary.json, walk.csv and the figures into DIR. Every QP is also
     /// solved by Clarabel. Exit code 3 when the robot falls (the files are written).
@@ -126,6 +134,7 @@ impl Command {
             Self::Walk(_) => "walk",
             Self::Stand(_) => "stand",
             Self::Stop(_) => "stop",
+            Self::Start(_) => "start",
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
@@ -148,6 +157,7 @@ impl Command {
             Self::Walk(args) => walk::run(&args),
             Self::Stand(args) => stand::run(&args),
             Self::Stop(args) => stop::run(&args),
+            Self::Start(args) => start::run(&args),
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),

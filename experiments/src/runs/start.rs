@@ -1,0 +1,552 @@
+//! `start`: gait initiation, from standing to the shipped gait. The robot stands at rest in
+//! the default posture (both feet flat, the centre of mass over the middle of the support
+//! polygon; [`HybridSimulator::run_from_double_support_controlled`]: both feet checked, the
+//! rear foot free to lift off once unloaded), stands for a while, then the standing controller
+//! moves its posture along a minimum-jerk trajectory from rest to the posture and rates of the
+//! gait's first configuration q₀ (its initial condition, the double support the gait begins
+//! each step in) while the rear foot's load limit falls to zero
+//! ([`StandingController::set_held_foot_limit`]), so that the rear foot is unloaded as the
+//! hip reaches the gait's speed. When the plant lets that foot lift off, the walking
+//! controller takes over, its first step latched at the lift-off, and walks. Every QP is also
+//! solved by Clarabel.
+//!
+//! Owns the run, what it measures (each phase's checks, when the rear foot lifted off, and
+//! each step's distance from the gait's periodic start) and its files: `summary.json`,
+//! `start_cop.svg` (both centres of pressure against their soles) and `start_steps.svg` (the
+//! hip's speed, the rear foot's load).
+
+use controller::biped::{
+    BipedModel, BipedState, ContactWrench, Coordinates, Kinematics, StepContext, index,
+};
+use controller::standing::posture::balanced_posture;
+use controller::standing::{
+    Posture, PostureMotion, PostureReference, StandingController, StandingParameters,
+    StandingStatus,
+};
+use controller::walking::initial::initial_condition;
+use controller::walking::{TickStatus, WalkingController, WalkingParameters};
+use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
+use qp_oracle::{self as oracle, OracleStatus};
+use serde::Serialize;
+
+use super::stand::{ClarabelAgreement, PerFoot, PostureValues, solution_of};
+use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, cop_margin, hip_speed};
+use crate::error::RunError;
+use crate::output::{RunFiles, pretty_json};
+use crate::plot::{Panel, Series, colors, panel_grid};
+
+/// What a gait-initiation run does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StartSettings {
+    /// Standing at rest before the start, s.
+    pub stand_time: f64,
+    /// The trajectory from rest to the gait's start, and the rear foot's unloading, s.
+    pub initiation_time: f64,
+    /// Steps to walk after the lift-off.
+    pub steps: usize,
+    /// The walking controller.
+    pub walking: WalkingParameters,
+    /// The standing controller.
+    pub standing: StandingParameters,
+    /// Solve every QP with Clarabel too.
+    pub cross_check: bool,
+}
+
+impl StartSettings {
+    /// 0.5 s standing, 0.8 s to the gait's start, six steps, every QP cross-checked; the
+    /// standing QP's μ_k 0.7 rather than the plant's 0.8. Both from `scripts/start-search`
+    /// (its output is `docs/start/search.txt`): with μ_k at the plant's μ the QP keeps the rear
+    /// foot on the edge of its friction pyramid as its load falls, and within a tick the
+    /// plant's wrench leaves the cone (by 1e-5 of the force) at every initiation time of the
+    /// grid; with 0.7, 0.8 s is the shortest time at which every step is walked and the front
+    /// foot, which carries the walk, is off its friction rows (at 0.7 s it rides them too).
+    pub fn for_model(model: &BipedModel) -> Result<Self, RunError> {
+        let mut standing = StandingParameters::for_model(model)?;
+        standing.contact.friction = 0.7;
+        Ok(Self {
+            stand_time: 0.5,
+            initiation_time: 0.8,
+            steps: 6,
+            walking: WalkingParameters::refit(),
+            standing,
+            cross_check: true,
+        })
+    }
+}
+
+/// The double-support phases' figures.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct DoubleSupportPhase {
+    /// Its duration, s (standing and initiation, to the lift-off).
+    pub duration_s: f64,
+    /// The worst centre-of-pressure margin of each foot, m (front: the stance foot of the
+    /// coordinates; rear: the foot that lifts).
+    pub worst_cop_margin_m: PerFoot,
+    /// The largest |F^fx|/F^fz of each foot.
+    pub max_friction_ratio: PerFoot,
+    /// The smallest F^fz of the front foot, N, and the rear foot's load at the start of the
+    /// unloading, N.
+    pub normal_force_n: PerFoot,
+    /// Ticks solved, solved without torque bounds, held; the most QP iterations.
+    pub ticks: [usize; 3],
+    /// The most QP iterations of a tick.
+    pub max_iterations: u32,
+    /// qp-lite against Clarabel.
+    pub clarabel: Option<ClarabelAgreement>,
+}
+
+/// One walking step after the lift-off.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StartStep {
+    /// Its duration, s.
+    pub duration_s: f64,
+    /// Its length (the landing ankle ahead of the stance ankle), m.
+    pub length_m: f64,
+    /// The largest |q⁺ − q⁺*| over the joints after its landing, rad: the distance from the
+    /// gait's limit cycle, q⁺* the shipped walk's state after its tenth landing from q₀.
+    pub joint_error_rad: f64,
+    /// The largest |q̇⁺ − q̇⁺*| over the joints after its landing, rad/s.
+    pub rate_error_radps: f64,
+    /// The stance foot's worst centre-of-pressure margin, m.
+    pub worst_cop_margin_m: f64,
+    /// The largest |F^fx|/F^fz.
+    pub max_friction_ratio: f64,
+    /// The landing impulse's |Λx|/Λz and centre-of-pressure margin (m).
+    pub impact_friction_ratio: f64,
+    /// m.
+    pub impact_cop_margin_m: f64,
+}
+
+/// What a gait-initiation run measured.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StartSummary {
+    /// `completed`, or the failure's name.
+    pub outcome: String,
+    /// The failure, in words.
+    pub failure: Option<String>,
+    /// When the rear foot lifted off, s (`None`: it did not).
+    pub lift_off_s: Option<f64>,
+    /// The hip's speed at the lift-off, m/s, and the gait's at q₀.
+    pub hip_speed_mps: [f64; 2],
+    /// The posture the robot stood in, and the gait's start's.
+    pub postures: [PostureValues; 2],
+    /// Standing and initiation.
+    pub double_support: DoubleSupportPhase,
+    /// The steps walked after the lift-off.
+    pub steps: Vec<StartStep>,
+    /// For comparison, the shipped walk's own distance from the limit cycle after each of its
+    /// landings from the gait's initial condition: [rad, rad/s] per step.
+    pub shipped_walk_errors: Vec<[f64; 2]>,
+    /// The walking ticks: solved, solved without barriers, held; the most iterations.
+    pub walking_ticks: [usize; 3],
+    /// The most QP iterations of a walking tick.
+    pub walking_max_iterations: u32,
+    /// qp-lite against Clarabel on the walking QPs.
+    pub walking_clarabel: Option<WalkingAgreement>,
+}
+
+/// A gait-initiation run.
+pub struct StartRun {
+    /// What it ran.
+    pub settings: StartSettings,
+    /// The plant's record.
+    pub trajectory: Trajectory,
+    /// What it measured.
+    pub summary: StartSummary,
+}
+
+/// The posture rates of a state, the feet's own motion left out (as in double support).
+fn posture_rates(model: &BipedModel, x: &BipedState) -> [f64; 3] {
+    let k = Kinematics::new(&x.q, &x.qd);
+    let motion = PostureMotion::new(model, &k);
+    let mut rate = motion.rate(&x.qd);
+    let held = model.swing_foot(&k);
+    rate.x += 0.5 * (held.jacobian.row(0) * x.qd)[0];
+    rate.into()
+}
+
+/// Stands, starts and walks `model` as `settings` say.
+pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, RunError> {
+    controller::ParameterError::require_positive("initiation_time", settings.initiation_time)?;
+    controller::ParameterError::require_non_negative("stand_time", settings.stand_time)?;
+    let gait = &settings.walking.gait;
+    let q0 = initial_condition(model, gait)?;
+    let balanced = balanced_posture(model, gait)?;
+    let start_state = BipedState { q: q0.q, qd: q0.qd };
+    let (cycle, shipped_errors) = periodic_start(model, settings)?;
+    let target_value = PostureMotion::new(model, &Kinematics::at_rest(&q0.q)).value;
+    let target_rate = posture_rates(model, &start_state);
+    let from = balanced.posture.outputs();
+    let jerk: [MinimumJerk; 3] = core::array::from_fn(|i| {
+        MinimumJerk::between(
+            from[i],
+            0.0,
+            target_value[i],
+            target_rate[i],
+            settings.initiation_time,
+        )
+    });
+    let duration = settings.stand_time
+        + settings.initiation_time
+        + settings.steps as f64 * 2.0 * gait.step_time
+        + 0.5;
+    let mut plant_settings = SimulationSettings::for_model(model, duration);
+    plant_settings.max_steps = Some(settings.steps);
+    let simulator = HybridSimulator::new(*model, plant_settings)?;
+    let mut standing = StandingController::new(*model, settings.standing)?;
+    let mut walking = WalkingController::new(*model, settings.walking)?;
+    let mut oracle = WalkingOracle {
+        enabled: settings.cross_check,
+        ..WalkingOracle::default()
+    };
+    let mut standing_clarabel = ClarabelAgreement::default();
+    let mut standing_ticks = [0_usize; 3];
+    let mut standing_iterations = 0_u32;
+    let mut walking_ticks = [0_usize; 3];
+    let mut walking_iterations = 0_u32;
+    let mut unloading_from: Option<f64> = None;
+    let mut last_held_load = f64::NAN;
+    let mut first_step: Option<StepContext> = None;
+    let t_start = settings.stand_time;
+    let initial = BipedState {
+        q: balanced.q,
+        qd: Coordinates::zeros(),
+    };
+    let trajectory =
+        simulator.run_from_double_support_controlled(initial, |t, x, context, support, _| {
+            if support == Support::Single || first_step.is_some() {
+                // Walking: the first step latched at the lift-off, then the plant's steps.
+                let step = if context.step == 0 {
+                    *first_step.get_or_insert(StepContext {
+                        step: 0,
+                        started_at: t,
+                        start_configuration: x.q,
+                    })
+                } else {
+                    *context
+                };
+                let report = walking.update_observed(x, &step, &mut oracle);
+                walking_ticks[match report.status {
+                    TickStatus::Solved => 0,
+                    TickStatus::SolvedWithoutBarriers(_) => 1,
+                    _ => 2,
+                }] += 1;
+                walking_iterations = walking_iterations.max(report.qp_iterations);
+                return report.torques;
+            }
+            let elapsed = t - t_start;
+            let ok = if elapsed < 0.0 {
+                standing.set_posture(balanced.posture)
+            } else {
+                let from_load = *unloading_from.get_or_insert(last_held_load.max(0.0));
+                let samples = jerk.map(|j| j.at(elapsed));
+                let reference = PostureReference {
+                    value: Posture {
+                        hip_ahead: samples[0][0],
+                        hip_height: samples[1][0],
+                        torso: samples[2][0],
+                    },
+                    rate: samples.map(|s| s[1]),
+                    acceleration: samples.map(|s| s[2]),
+                };
+                let fraction = MinimumJerk::new(1.0, 0.0, 0.0, settings.initiation_time)
+                    .at(elapsed)[0]
+                    .max(0.0);
+                standing
+                    .set_reference(&reference)
+                    .and_then(|()| standing.set_held_foot_limit(Some(from_load * fraction)))
+            };
+            let report = standing.update(x);
+            let status = if ok.is_err() {
+                2
+            } else {
+                match report.status {
+                    StandingStatus::Solved => 0,
+                    StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
+                    _ => 2,
+                }
+            };
+            standing_ticks[status] += 1;
+            standing_iterations = standing_iterations.max(report.qp_iterations);
+            if let Some(w) = report.held_wrench {
+                last_held_load = w[1];
+            }
+            if settings.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
+                let reference =
+                    oracle::solve(standing.last_problem(), oracle::reference_settings());
+                standing_clarabel.compared += 1;
+                if reference.status == OracleStatus::Solved {
+                    standing_clarabel.worst_x = standing_clarabel.worst_x.max(
+                        oracle::relative_difference(&solution_of(&report), &reference.x),
+                    );
+                } else {
+                    standing_clarabel.status_disagreements += 1;
+                }
+            }
+            report.torques
+        });
+    let lift_off = first_step.map(|s| s.started_at);
+    let summary = summarise(
+        model,
+        settings,
+        &trajectory,
+        lift_off,
+        &start_state,
+        &cycle,
+        &balanced.posture,
+        target_value.into(),
+        DoubleSupportCounts {
+            ticks: standing_ticks,
+            max_iterations: standing_iterations,
+            clarabel: standing_clarabel,
+            unloading_from: unloading_from.unwrap_or(f64::NAN),
+        },
+        shipped_errors,
+        (walking_ticks, walking_iterations, oracle.agreement),
+    );
+    Ok(StartRun {
+        settings: *settings,
+        trajectory,
+        summary,
+    })
+}
+
+/// The limit cycle's state just after a landing: the shipped walk's (the walking controller
+/// on the plant's state from the gait's initial condition) after its tenth.
+fn periodic_start(
+    model: &BipedModel,
+    settings: &StartSettings,
+) -> Result<(BipedState, Vec<[f64; 2]>), RunError> {
+    let q0 = initial_condition(model, &settings.walking.gait)?;
+    let mut plant =
+        SimulationSettings::for_model(model, 10.0 * 2.0 * settings.walking.gait.step_time);
+    plant.max_steps = Some(10);
+    let simulator = HybridSimulator::new(*model, plant)?;
+    let mut walking = WalkingController::new(*model, settings.walking)?;
+    let walked = simulator
+        .run_controlled(BipedState { q: q0.q, qd: q0.qd }, |_, x, context, _, _| {
+            walking.update(x, context).torques
+        });
+    let cycle = walked
+        .impacts
+        .last()
+        .map_or(BipedState { q: q0.q, qd: q0.qd }, |i| i.after);
+    let errors = walked
+        .impacts
+        .iter()
+        .take(settings.steps)
+        .map(|i| distance(&i.after, &cycle))
+        .collect();
+    Ok((cycle, errors))
+}
+
+/// The largest joint-angle and joint-rate differences of two states, rad and rad/s.
+fn distance(a: &BipedState, b: &BipedState) -> [f64; 2] {
+    let joints = index::JOINT_START..controller::biped::DOF;
+    [
+        joints
+            .clone()
+            .map(|i| (a.q[i] - b.q[i]).abs())
+            .fold(0.0, f64::max),
+        joints
+            .map(|i| (a.qd[i] - b.qd[i]).abs())
+            .fold(0.0, f64::max),
+    ]
+}
+
+struct DoubleSupportCounts {
+    ticks: [usize; 3],
+    max_iterations: u32,
+    clarabel: ClarabelAgreement,
+    unloading_from: f64,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn summarise(
+    model: &BipedModel,
+    settings: &StartSettings,
+    trajectory: &Trajectory,
+    lift_off: Option<f64>,
+    start: &BipedState,
+    cycle: &BipedState,
+    stood: &Posture,
+    gait_posture: [f64; 3],
+    double: DoubleSupportCounts,
+    shipped_walk_errors: Vec<[f64; 2]>,
+    (walking_ticks, walking_max_iterations, walking_clarabel): ([usize; 3], u32, WalkingAgreement),
+) -> StartSummary {
+    let foot = model.parameters().foot;
+    let end_double = lift_off.unwrap_or(trajectory.end_time);
+    let mut worst = PerFoot {
+        stance: f64::INFINITY,
+        held: f64::INFINITY,
+    };
+    let mut friction = PerFoot::default();
+    let mut front_normal = f64::INFINITY;
+    for s in trajectory.samples.iter().filter(|s| s.t < end_double) {
+        worst.stance = worst.stance.min(cop_margin(&s.wrench, &foot));
+        friction.stance = friction
+            .stance
+            .max(s.wrench.horizontal.abs() / s.wrench.vertical);
+        front_normal = front_normal.min(s.wrench.vertical);
+        // The rear foot's centre of pressure means something only while it bears weight.
+        if let Some(w) = s.held_foot_wrench.filter(|w| w.vertical > 1.0) {
+            worst.held = worst.held.min(cop_margin(&w, &foot));
+            friction.held = friction.held.max(w.horizontal.abs() / w.vertical);
+        }
+    }
+    let mut steps = Vec::new();
+    let mut begun = lift_off.unwrap_or(f64::NAN);
+    for impact in &trajectory.impacts {
+        let samples = trajectory
+            .samples
+            .iter()
+            .filter(|s| s.t >= begun && s.t < impact.t);
+        let mut step = StartStep {
+            duration_s: impact.t - begun,
+            length_m: impact.after.q[index::PX] - impact.before.q[index::PX],
+            joint_error_rad: distance(&impact.after, cycle)[0],
+            rate_error_radps: distance(&impact.after, cycle)[1],
+            worst_cop_margin_m: f64::INFINITY,
+            max_friction_ratio: 0.0,
+            impact_friction_ratio: impact.impulse[0].abs() / impact.impulse[1],
+            impact_cop_margin_m: cop_margin(
+                &ContactWrench {
+                    horizontal: impact.impulse[0],
+                    vertical: impact.impulse[1],
+                    moment: impact.impulse[2],
+                },
+                &foot,
+            ),
+        };
+        for s in samples {
+            step.worst_cop_margin_m = step.worst_cop_margin_m.min(cop_margin(&s.wrench, &foot));
+            step.max_friction_ratio = step
+                .max_friction_ratio
+                .max(s.wrench.horizontal.abs() / s.wrench.vertical);
+        }
+        steps.push(step);
+        begun = impact.t;
+    }
+    let (outcome, failure) = match &trajectory.outcome {
+        Outcome::Completed => ("completed".to_owned(), None),
+        Outcome::Failed(f) => (f.kind.name().to_owned(), Some(f.to_string())),
+    };
+    let at_lift_off = lift_off
+        .and_then(|t| trajectory.samples.iter().find(|s| s.t >= t))
+        .map_or(f64::NAN, |s| hip_speed(model, &s.state));
+    StartSummary {
+        outcome,
+        failure,
+        lift_off_s: lift_off,
+        hip_speed_mps: [at_lift_off, hip_speed(model, start)],
+        postures: [
+            PostureValues::from_array(stood.outputs()),
+            PostureValues::from_array(gait_posture),
+        ],
+        double_support: DoubleSupportPhase {
+            duration_s: end_double,
+            worst_cop_margin_m: worst,
+            max_friction_ratio: friction,
+            normal_force_n: PerFoot {
+                stance: front_normal,
+                held: double.unloading_from,
+            },
+            ticks: double.ticks,
+            max_iterations: double.max_iterations,
+            clarabel: settings.cross_check.then_some(double.clarabel),
+        },
+        steps,
+        shipped_walk_errors,
+        walking_ticks,
+        walking_max_iterations,
+        walking_clarabel: settings.cross_check.then_some(walking_clarabel),
+    }
+}
+
+impl StartRun {
+    /// Writes `summary.json`, `start_cop.svg` and `start_steps.svg` into `files`; returns
+    /// their names.
+    pub fn write(&self, model: &BipedModel, files: &mut RunFiles) -> Result<Vec<String>, RunError> {
+        let foot = model.parameters().foot;
+        let samples = &self.trajectory.samples;
+        let end = samples.last().map_or(0.0, |s| s.t);
+        let cop = |held: bool| -> Vec<(f64, f64)> {
+            samples
+                .iter()
+                .map(|s| {
+                    let w = if held {
+                        s.held_foot_wrench.filter(|w| w.vertical > 1.0)
+                    } else {
+                        Some(s.wrench)
+                    };
+                    let x = w
+                        .and_then(|w| w.center_of_pressure(foot.ankle_height))
+                        .unwrap_or(f64::NAN);
+                    (s.t, x)
+                })
+                .collect()
+        };
+        let line = |y: f64| [(0.0, y), (end, y)];
+        let (toe, heel) = (line(foot.toe), line(-foot.heel));
+        let (stance, held) = (cop(false), cop(true));
+        let panel = |title: &str, points| Panel {
+            title: title.to_owned(),
+            x_label: "t (s)",
+            y_label: "centre of pressure ahead of the ankle (m)",
+            series: vec![
+                Series::solid("centre of pressure", points, colors::ACTUAL),
+                Series::solid("sole (heel, toe)", &toe, colors::BOUND),
+                Series::solid("", &heel, colors::BOUND),
+            ],
+        };
+        let cop_svg = panel_grid(
+            "Gait initiation: the centres of pressure on their soles",
+            &[
+                panel("stance foot", &stance),
+                panel("the other foot, while it bears weight (> 1 N)", &held),
+            ],
+            1,
+        )?;
+        let speed: Vec<(f64, f64)> = samples
+            .iter()
+            .map(|s| (s.t, hip_speed(model, &s.state)))
+            .collect();
+        let load: Vec<(f64, f64)> = samples
+            .iter()
+            .map(|s| (s.t, s.held_foot_wrench.map_or(0.0, |w| w.vertical)))
+            .collect();
+        let steps_svg = panel_grid(
+            "Gait initiation: the hip's speed and the rear foot's load",
+            &[
+                Panel {
+                    title: "hip speed".to_owned(),
+                    x_label: "t (s)",
+                    y_label: "|v_hip| (m/s)",
+                    series: vec![Series::solid("hip speed", &speed, colors::ACTUAL)],
+                },
+                Panel {
+                    title: "the other foot's normal force".to_owned(),
+                    x_label: "t (s)",
+                    y_label: "F^fz (N)",
+                    series: vec![Series::solid("normal force", &load, colors::ACTUAL)],
+                },
+            ],
+            1,
+        )?;
+        let out = [
+            (
+                "summary.json".to_owned(),
+                pretty_json("the summary", &self.summary)?,
+            ),
+            ("start_cop.svg".to_owned(), cop_svg),
+            ("start_steps.svg".to_owned(), steps_svg),
+        ];
+        let mut written = Vec::new();
+        for (name, text) in out {
+            files.write(&name, text.as_bytes())?;
+            written.push(name);
+        }
+        Ok(written)
+    }
+}

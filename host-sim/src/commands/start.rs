@@ -1,0 +1,100 @@
+//! `start`: gait initiation, from standing to the shipped gait.
+
+use std::path::Path;
+
+use clap::Args;
+use controller::biped::{BipedModel, BipedParameters};
+use experiments::error::RunError;
+use experiments::output::OutputDir;
+use experiments::runs::start::{self, StartRun, StartSettings};
+use plant::Outcome;
+
+use crate::args::{self, OutArgs};
+use crate::commands::wrote;
+use crate::error::CliError;
+
+/// The gait-initiation run's options.
+#[derive(Args)]
+pub struct StartArgs {
+    #[command(flatten)]
+    out: OutArgs,
+    /// Steps to walk after the lift-off, in [1, 100].
+    #[arg(long, value_name = "N", default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=100))]
+    steps: u32,
+    /// The trajectory from rest to the gait's start, s in (0, 10].
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.8, value_parser = seconds, allow_negative_numbers = true)]
+    initiation_time: f64,
+    /// Standing at rest before the start, s in (0, 10].
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.5, value_parser = seconds, allow_negative_numbers = true)]
+    stand_time: f64,
+    /// The standing QP's friction coefficient μ_k, in (0, 0.8] (the plant's ground is 0.8).
+    #[arg(long, value_name = "MU", default_value_t = 0.7, value_parser = friction)]
+    standing_friction: f64,
+    /// Skip the per-QP Clarabel cross-check.
+    #[arg(long)]
+    no_clarabel: bool,
+}
+
+/// A phase's duration: (0, 10] s.
+fn seconds(value: &str) -> Result<f64, args::ValueError> {
+    args::number_in(value, 0.0, 10.0, " s")
+}
+
+/// A friction coefficient: (0, 0.8].
+fn friction(value: &str) -> Result<f64, args::ValueError> {
+    args::number_in(value, 0.0, 0.8, "")
+}
+
+/// Runs the start and writes its files.
+pub fn run(args: &StartArgs) -> Result<(), CliError> {
+    let model = BipedModel::new(BipedParameters::default()).map_err(RunError::from)?;
+    let mut settings = StartSettings::for_model(&model)?;
+    settings.steps = args.steps as usize;
+    settings.initiation_time = args.initiation_time;
+    settings.stand_time = args.stand_time;
+    settings.standing.contact.friction = args.standing_friction;
+    settings.cross_check = !args.no_clarabel;
+    let run = write(&model, &settings, &args.out.or_default("start"))?;
+    match run.trajectory.outcome {
+        Outcome::Failed(failure) => Err(CliError::Fell(failure)),
+        Outcome::Completed => Ok(()),
+    }
+}
+
+/// Runs the start as `settings` say, writes its files into `out` and prints what it measured.
+pub fn write(
+    model: &BipedModel,
+    settings: &StartSettings,
+    out: &Path,
+) -> Result<StartRun, CliError> {
+    let dir = OutputDir::check(out).map_err(RunError::from)?;
+    let run = start::run(model, settings)?;
+    let mut files = dir.open().map_err(RunError::from)?;
+    run.write(model, &mut files)?;
+    let written = files.finish().map_err(RunError::from)?;
+    let s = &run.summary;
+    println!(
+        "{}; rear foot lifted off at {}, hip at {:.4} m/s (the gait's start {:.4} m/s); {} steps walked",
+        s.failure.as_deref().unwrap_or("completed"),
+        s.lift_off_s
+            .map_or("never".to_owned(), |t| format!("{t:.3} s")),
+        s.hip_speed_mps[0],
+        s.hip_speed_mps[1],
+        s.steps.len()
+    );
+    for (i, step) in s.steps.iter().enumerate() {
+        println!(
+            "  step {}: {:.3} s, {:.4} m, from the limit cycle {:.2e} rad, {:.2e} rad/s (the \
+             shipped walk's from q0: {:.2e} rad, {:.2e} rad/s)",
+            i + 1,
+            step.duration_s,
+            step.length_m,
+            step.joint_error_rad,
+            step.rate_error_radps,
+            s.shipped_walk_errors.get(i).map_or(f64::NAN, |e| e[0]),
+            s.shipped_walk_errors.get(i).map_or(f64::NAN, |e| e[1]),
+        );
+    }
+    wrote(&written, dir.path());
+    Ok(run)
+}
