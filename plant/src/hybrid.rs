@@ -923,7 +923,7 @@ impl HybridSimulator {
     /// with a walk's rules: that foot's contact is checked as a trailing foot's (pressing, its
     /// centre of pressure on its sole, inside the cone), it rolls onto its toe when its centre
     /// of pressure reaches the toe, and it lifts off when its normal force falls to zero (both
-    /// located in time, [`HybridSimulator::hold_event`]); from then on the run is a walk
+    /// located in time as the guard is); from then on the run is a walk
     /// ([`Self::run_controlled`]), the first step's context latched at the start.
     pub fn run_from_double_support_controlled(
         &self,

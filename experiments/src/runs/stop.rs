@@ -9,7 +9,7 @@
 //! is also solved by Clarabel.
 //!
 //! If the stopping landing is not physical (the plant names why: on the shipped gait, the old
-//! stance foot's impulse is negative, [`FailureKind::StopTrailingFootLifts`]), the run says so
+//! stance foot's impulse is negative, [`plant::FailureKind::StopTrailingFootLifts`]), the run says so
 //! and, separately, measures what the standing controller would do from the state that landing
 //! would have left ([`StopSummary::if_the_landing_held`]): the same takeover and trajectory in
 //! [`HybridSimulator::run_standing`] from the six-constraint impact's state, so the second
