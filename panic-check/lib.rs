@@ -16,7 +16,9 @@
 //!   estimate, touchdown with the impact map, the walking tick, the supervisor, the limits),
 //!   its reset, and the motors ↔ coordinates map;
 //! - with the feature `standing` (the controller's, which the firmware leaves off), the
-//!   standing controller: its construction (validation, its CARE, the solver) and one tick.
+//!   standing controller: its construction (validation, its CARE, the solver), one tick,
+//!   the moving set-point a stop gives it each tick, and the held foot's load limit that gait
+//!   initiation lowers each tick.
 //!
 //! Not exported: the thesis's initial condition. It runs on the host only (the plant's
 //! starting state), and its Newton steps call nalgebra's LU, whose row-pivot indexing keeps
@@ -40,7 +42,9 @@ use controller::robot::{
     Leg, MotorTorques, RobotLoop, RobotOutput, RobotParameters, SensorFrame, to_joints, to_motors,
 };
 #[cfg(feature = "standing")]
-use controller::standing::{StandingController, StandingParameters, StandingReport};
+use controller::standing::{
+    PostureReference, StandingController, StandingParameters, StandingReport,
+};
 use controller::walking::{
     TickReport, WalkingActiveSet, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
     WalkingSolver,
@@ -222,4 +226,26 @@ pub fn standing_controller_update(
 #[panic_handler]
 fn panic(_: &PanicInfo) -> ! {
     loop {}
+}
+
+/// The standing controller's set-point moved for the next tick (a stop's posture
+/// trajectory), validated.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_set_reference(
+    controller: &mut StandingController,
+    reference: &PostureReference,
+) -> Result<(), SetupError> {
+    controller.set_reference(reference)
+}
+
+/// The standing controller's held-foot load limit for the next tick (gait initiation's
+/// unloading), validated.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_set_held_foot_limit(
+    controller: &mut StandingController,
+    limit: Option<f64>,
+) -> Result<(), SetupError> {
+    controller.set_held_foot_limit(limit)
 }

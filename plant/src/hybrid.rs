@@ -61,6 +61,13 @@ pub struct SimulationSettings {
     pub min_torso_height: f64,
     /// Stop after this many steps (impacts), if set.
     pub max_steps: Option<usize>,
+    /// The stop, if set: the landing that completes this many steps (1: the first landing)
+    /// holds both feet ([`HybridSimulator::stop_impact`]: the plastic impact with the landing
+    /// foot and the old stance foot both held flat, six constraints, both impulses checked),
+    /// and the plant goes on in double support as a standing run does
+    /// ([`HybridSimulator::run_standing`]): either foot leaving flat contact is then a
+    /// failure, not a lift-off.
+    pub stop_at_landing: Option<usize>,
     /// Sample the controller again at each impact (a touchdown switch), instead of holding
     /// the pre-impact torques, which belong to the other stance, until the next tick.
     pub resample_at_impact: bool,
@@ -82,6 +89,9 @@ impl SimulationSettings {
         positive("friction", self.friction)?;
         self.domain.validate()?;
         positive("lift_off_tolerance", self.lift_off_tolerance)?;
+        if let Some(n) = self.stop_at_landing {
+            ParameterError::require("stop_at_landing", n as f64, n >= 1, ">= 1")?;
+        }
         ParameterError::require(
             "record_every",
             self.record_every as f64,
@@ -126,6 +136,7 @@ impl SimulationSettings {
             min_hip_height: 0.6 * leg,
             min_torso_height: 0.7 * leg,
             max_steps: None,
+            stop_at_landing: None,
             resample_at_impact: true,
             record_every: 1,
             push: None,
@@ -241,6 +252,17 @@ struct SwingGround {
 pub struct HybridSimulator {
     model: BipedModel,
     settings: SimulationSettings,
+}
+
+/// How a run starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Start {
+    /// In single support (a walk).
+    Walking,
+    /// In double support, the other foot flat, free to lift off (gait initiation).
+    DoubleSupport,
+    /// Standing: in double support, a change of support a failure.
+    Standing,
 }
 
 /// Why the plant stopped: the physics, at the time the failure was found (a tick, the end
@@ -463,12 +485,18 @@ impl Walker<'_> {
         simulator
             .check_contact(at_guard, u, push, self.support)
             .map_err(at_impact)?;
-        let mut event = simulator
-            .impact(at_guard, t_impact, &self.context)
-            .map_err(at_impact)?;
+        let stop = simulator.settings.stop_at_landing == Some(self.context.step as usize + 1);
+        let mut event = if stop {
+            simulator.stop_impact(at_guard, t_impact, &self.context)
+        } else {
+            simulator.impact(at_guard, t_impact, &self.context)
+        }
+        .map_err(at_impact)?;
         event.strike = self.strike.take();
         let state = event.after;
         self.support = event.trailing_hold.map_or(Support::Single, Support::Double);
+        // From the stop on, both feet stay down: a change of support is a failure.
+        self.standing |= stop;
         // The motors keep their torques through the impact until the next tick; the
         // relabelling moves each to the other leg's index.
         *u = relabel_torques(u);
@@ -860,7 +888,7 @@ impl HybridSimulator {
         initial: BipedState,
         torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
-        self.run_from(initial, false, torques)
+        self.run_from(initial, Start::Walking, torques)
     }
 
     /// Runs `controller` standing from `initial`, whose two feet must be flat on the ground
@@ -887,23 +915,39 @@ impl HybridSimulator {
         initial: BipedState,
         torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
-        self.run_from(initial, true, torques)
+        self.run_from(initial, Start::Standing, torques)
     }
 
-    /// The run: walking from single support, or `standing` in double support.
+    /// Gait initiation: runs the plant from `initial`, whose two feet must be flat on the
+    /// ground and at rest, in double support with the swing foot of the coordinates held flat,
+    /// with a walk's rules: that foot's contact is checked as a trailing foot's (pressing, its
+    /// centre of pressure on its sole, inside the cone), it rolls onto its toe when its centre
+    /// of pressure reaches the toe, and it lifts off when its normal force falls to zero (both
+    /// located in time as the guard is); from then on the run is a walk
+    /// ([`Self::run_controlled`]), the first step's context latched at the start.
+    pub fn run_from_double_support_controlled(
+        &self,
+        initial: BipedState,
+        torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
+    ) -> Trajectory {
+        self.run_from(initial, Start::DoubleSupport, torques)
+    }
+
+    /// The run: walking from single support, from double support, or standing.
     fn run_from(
         &self,
         initial: BipedState,
-        standing: bool,
+        start: Start,
         mut torques: impl FnMut(f64, &BipedState, &StepContext, Support, &[ImpactEvent]) -> Torques,
     ) -> Trajectory {
         let mut seen_impacts = 0;
+        let standing = start == Start::Standing;
         let mut plant = Walker {
             simulator: self,
-            support: if standing {
-                Support::Double(FootHold::Flat)
-            } else {
+            support: if start == Start::Walking {
                 Support::Single
+            } else {
+                Support::Double(FootHold::Flat)
             },
             strike: None,
             guard_armed: false,

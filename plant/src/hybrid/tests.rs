@@ -352,3 +352,111 @@ fn a_lanes_edge_stays_ahead_of_the_toe_that_stood_behind_it() {
         Err(FailureKind::Scuffing { .. })
     ));
 }
+
+/// The stopping landing holds both feet with the six-constraint impact: where that impact
+/// would pull the old stance foot (the landing alone lifts it), the stop fails, named, with
+/// that impulse; where it presses (on a ground with enough friction), the event holds both
+/// feet flat and at rest, its impulses are the impact's, and kinetic energy is not gained.
+#[test]
+fn a_stopping_landing_holds_both_feet_or_names_the_foot_that_would_lift() {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let q = relabel_joints(&both_feet_down(&simulator()));
+    let context = StepContext::first(&q);
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let (mut lifted, mut held) = (0, 0);
+    for (n, friction) in [0.8, 5.0].into_iter().cycle().take(400).enumerate() {
+        let mut settings = SimulationSettings::for_model(&model, 1.0);
+        settings.friction = friction;
+        let simulator = HybridSimulator::new(model, settings).unwrap();
+        let mut qd = Coordinates::zeros();
+        for i in index::JOINT_START..controller::biped::DOF {
+            qd[i] = rng.random::<f64>() - 0.5;
+        }
+        let x = BipedState { q, qd };
+        let k = Kinematics::new(&x.q, &x.qd);
+        let both = both_feet_impact(&model, &k, FootHold::Flat).unwrap();
+        let landing = ContactWrench::from_constraint_order(&both.landing);
+        let landing_holds = simulator.contact_limits(&landing, 0.0).is_ok();
+        match simulator.stop_impact(&x, 0.25, &context) {
+            Err(FailureKind::StopTrailingFootLifts {
+                vertical_impulse, ..
+            }) => {
+                assert!(landing_holds, "{n}");
+                assert_eq!(vertical_impulse, both.trailing.y);
+                assert!(vertical_impulse < 0.0);
+                lifted += 1;
+            }
+            Err(other) => {
+                // Only the landing foot's own checks, or the old stance foot's cone and
+                // centre of pressure once it presses, come before.
+                assert!(!landing_holds || both.trailing.y >= 0.0, "{n}: {other}");
+            }
+            Ok(event) => {
+                held += 1;
+                assert!(landing_holds && both.trailing.y >= 0.0);
+                assert_eq!(event.trailing_hold, Some(FootHold::Flat));
+                assert_eq!(
+                    event.trailing_impulse,
+                    Some([both.trailing.x, both.trailing.y, both.trailing.z])
+                );
+                assert_eq!(
+                    event.impulse,
+                    [both.landing.x, both.landing.y, both.landing.z]
+                );
+                assert_eq!(event.lift_off, None);
+                let after = Kinematics::new(&event.after.q, &event.after.qd);
+                assert!((model.swing_foot(&after).jacobian * event.after.qd).amax() < 1e-12);
+                let [before, after] = event.kinetic_energy;
+                assert!(after <= before + 1e-12, "{before} -> {after}");
+            }
+        }
+    }
+    println!("{lifted} stops would lift the old stance foot, {held} held both feet");
+    assert!(lifted > 0 && held > 0, "{lifted} {held}");
+}
+
+/// Gait initiation, the same unloading of the other foot from rest: the plant holds it while
+/// it is loaded and lets it lift off at the tick its load reaches zero, the run going on in
+/// single support instead of failing.
+#[test]
+fn from_double_support_the_other_foot_lifts_off_when_unloaded() {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let settings = SimulationSettings::for_model(&model, 0.02);
+    let simulator = HybridSimulator::new(model, settings).unwrap();
+    let mut q = Coordinates::zeros();
+    q[index::PZ] = model.parameters().foot.ankle_height;
+    q[index::SK] = 0.05;
+    q[index::NSK] = 0.05;
+    let at_rest = Kinematics::at_rest(&q);
+    let gravity = model.bias_forces(&at_rest);
+    let foot = model.swing_foot(&at_rest);
+    let p = model.parameters();
+    let weight = p.total_mass() * p.gravity;
+    let share = 0.5 * weight;
+    let load = |t: f64| share * (1.0 - t / 0.005).max(0.0);
+    let run = simulator.run_from_double_support_controlled(
+        BipedState {
+            q,
+            qd: Coordinates::zeros(),
+        },
+        |t, _, _, _, _| {
+            let f = Vector3::new(0.0, load(t), 0.0);
+            let generalised = gravity - foot.jacobian.transpose() * f;
+            Torques::from_fn(|i, _| generalised[index::JOINT_START + i])
+        },
+    );
+    // The feet set apart at zero width balance only while both bear weight: after the
+    // lift-off the robot may tip, but not before, and not by a standing failure.
+    if let Outcome::Failed(failure) = run.outcome {
+        assert!(failure.t > 0.005, "{failure}");
+        assert!(!matches!(
+            failure.kind,
+            FailureKind::StandingFootLeftFlat { .. }
+        ));
+    }
+    let borne: Vec<_> = run.samples.iter().map(|s| s.held_foot_wrench).collect();
+    assert!(borne[..5].iter().all(Option::is_some), "{borne:?}");
+    assert!(borne[5..].iter().all(Option::is_none), "{borne:?}");
+    let held = borne[0].unwrap();
+    assert!((held.vertical - share).abs() < 1e-9 * weight);
+}
