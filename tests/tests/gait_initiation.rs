@@ -14,7 +14,7 @@ fn model() -> BipedModel {
 }
 
 /// The start at its defaults: every step walked; the rear foot lifts off once, at the end of
-/// the unloading; the hip then at the gait's speed within 10 %; the third step's landing
+/// the unloading; the hip then at the gait's speed within 1 %; the third step's landing
 /// closer to the limit cycle than the shipped walk's own first landing (from the gait's
 /// initial condition), in angles and in rates; both feet's centres of pressure at least the
 /// QP's margin (to 1e-9 m) inside their soles while both are down; every friction ratio
@@ -34,14 +34,15 @@ fn from_standing_the_robot_enters_the_gait_within_three_steps() {
     );
     assert_eq!(s.steps.len(), settings.steps);
     let lift_off = s.lift_off_s.unwrap();
-    let unloaded = settings.stand_time + settings.initiation_time;
+    let started = settings.stand_time + settings.ready_time;
+    let unloaded = started + settings.initiation_time;
     assert!(
-        lift_off > settings.stand_time && lift_off <= unloaded + 2e-3,
+        lift_off > started && lift_off <= unloaded + 2e-3,
         "{lift_off}"
     );
     let [at_lift_off, gait] = s.hip_speed_mps;
     assert!(
-        (at_lift_off - gait).abs() < 0.1 * gait,
+        (at_lift_off - gait).abs() < 0.01 * gait,
         "{at_lift_off} {gait}"
     );
     let third = &s.steps[2];

@@ -40,6 +40,10 @@ use crate::plot::{Panel, Series, colors, panel_grid};
 pub struct StartSettings {
     /// Standing at rest before the start, s.
     pub stand_time: f64,
+    /// Then moving the hip back, rest to rest, to the ready posture, s: the hip
+    /// 0.4 v T behind the gait's start (v the gait's hip speed there, T the initiation
+    /// time), where a quintic to the gait's start and speed moves the hip only forward.
+    pub ready_time: f64,
     /// The trajectory from rest to the gait's start, and the rear foot's unloading, s.
     pub initiation_time: f64,
     /// Steps to walk after the lift-off.
@@ -53,19 +57,21 @@ pub struct StartSettings {
 }
 
 impl StartSettings {
-    /// 0.5 s standing, 0.8 s to the gait's start, six steps, every QP cross-checked; the
-    /// standing QP's μ_k 0.7 rather than the plant's 0.8. Both from `scripts/start-search`
-    /// (its output is `docs/start/search.txt`): with μ_k at the plant's μ the QP keeps the rear
-    /// foot on the edge of its friction pyramid as its load falls, and within a tick the
-    /// plant's wrench leaves the cone (by 1e-5 of the force) at every initiation time of the
-    /// grid; with 0.7, 0.8 s is the shortest time at which every step is walked and the front
-    /// foot, which carries the walk, is off its friction rows (at 0.7 s it rides them too).
+    /// 0.5 s standing, 0.5 s to the ready posture, 0.7 s to the gait's start, six steps,
+    /// every QP cross-checked; the standing QP's μ_k 0.7 rather than the plant's 0.8. Both
+    /// from `scripts/start-search` (its output is `docs/start/search.txt`): the QP keeps the
+    /// rear foot on the edge of its friction pyramid as its load falls, and with μ_k at the
+    /// plant's μ the plant's wrench leaves the cone within a tick (by 1e-5 of the force) at
+    /// three of the grid's seven initiation times; with 0.7 every time of the grid walks, and
+    /// 0.7 s gives the front foot, which carries the walk, its largest centre-of-pressure
+    /// margin.
     pub fn for_model(model: &BipedModel) -> Result<Self, RunError> {
         let mut standing = StandingParameters::for_model(model)?;
         standing.contact.friction = 0.7;
         Ok(Self {
             stand_time: 0.5,
-            initiation_time: 0.8,
+            ready_time: 0.5,
+            initiation_time: 0.7,
             steps: 6,
             walking: WalkingParameters::refit(),
             standing,
@@ -128,8 +134,8 @@ pub struct StartSummary {
     pub lift_off_s: Option<f64>,
     /// The hip's speed at the lift-off, m/s, and the gait's at q₀.
     pub hip_speed_mps: [f64; 2],
-    /// The posture the robot stood in, and the gait's start's.
-    pub postures: [PostureValues; 2],
+    /// The posture the robot stood in, the ready posture, and the gait's start's.
+    pub postures: [PostureValues; 3],
     /// Standing and initiation.
     pub double_support: DoubleSupportPhase,
     /// The steps walked after the lift-off.
@@ -169,6 +175,7 @@ fn posture_rates(model: &BipedModel, x: &BipedState) -> [f64; 3] {
 pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, RunError> {
     controller::ParameterError::require_positive("initiation_time", settings.initiation_time)?;
     controller::ParameterError::require_non_negative("stand_time", settings.stand_time)?;
+    controller::ParameterError::require_positive("ready_time", settings.ready_time)?;
     let gait = &settings.walking.gait;
     let q0 = initial_condition(model, gait)?;
     let balanced = balanced_posture(model, gait)?;
@@ -176,7 +183,19 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
     let (cycle, shipped_errors) = periodic_start(model, settings)?;
     let target_value = PostureMotion::new(model, &Kinematics::at_rest(&q0.q)).value;
     let target_rate = posture_rates(model, &start_state);
-    let from = balanced.posture.outputs();
+    // The ready posture: the hip back to where a quintic ending at the gait's speed starts
+    // with a zero third-order coefficient, so that its rate never changes sign.
+    let ready = Posture {
+        hip_ahead: target_value[0] - 0.4 * target_rate[0] * settings.initiation_time,
+        ..balanced.posture
+    };
+    let from = ready.outputs();
+    let prepare = MinimumJerk::new(
+        balanced.posture.hip_ahead,
+        0.0,
+        ready.hip_ahead,
+        settings.ready_time,
+    );
     let jerk: [MinimumJerk; 3] = core::array::from_fn(|i| {
         MinimumJerk::between(
             from[i],
@@ -187,6 +206,7 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
         )
     });
     let duration = settings.stand_time
+        + settings.ready_time
         + settings.initiation_time
         + settings.steps as f64 * 2.0 * gait.step_time
         + 0.5;
@@ -207,7 +227,8 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
     let mut unloading_from: Option<f64> = None;
     let mut last_held_load = f64::NAN;
     let mut first_step: Option<StepContext> = None;
-    let t_start = settings.stand_time;
+    let t_ready = settings.stand_time;
+    let t_start = settings.stand_time + settings.ready_time;
     let initial = BipedState {
         q: balanced.q,
         qd: Coordinates::zeros(),
@@ -235,8 +256,18 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
                 return report.torques;
             }
             let elapsed = t - t_start;
-            let ok = if elapsed < 0.0 {
+            let ok = if t < t_ready {
                 standing.set_posture(balanced.posture)
+            } else if elapsed < 0.0 {
+                let [y, v, a] = prepare.at(t - t_ready);
+                standing.set_reference(&PostureReference {
+                    value: Posture {
+                        hip_ahead: y,
+                        ..balanced.posture
+                    },
+                    rate: [v, 0.0, 0.0],
+                    acceleration: [a, 0.0, 0.0],
+                })
             } else {
                 let from_load = *unloading_from.get_or_insert(last_held_load.max(0.0));
                 let samples = jerk.map(|j| j.at(elapsed));
@@ -293,7 +324,7 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
         lift_off,
         &start_state,
         &cycle,
-        &balanced.posture,
+        [&balanced.posture, &ready],
         target_value.into(),
         DoubleSupportCounts {
             ticks: standing_ticks,
@@ -369,7 +400,7 @@ fn summarise(
     lift_off: Option<f64>,
     start: &BipedState,
     cycle: &BipedState,
-    stood: &Posture,
+    [stood, ready]: [&Posture; 2],
     gait_posture: [f64; 3],
     double: DoubleSupportCounts,
     shipped_walk_errors: Vec<[f64; 2]>,
@@ -442,6 +473,7 @@ fn summarise(
         hip_speed_mps: [at_lift_off, hip_speed(model, start)],
         postures: [
             PostureValues::from_array(stood.outputs()),
+            PostureValues::from_array(ready.outputs()),
             PostureValues::from_array(gait_posture),
         ],
         double_support: DoubleSupportPhase {

@@ -22,8 +22,11 @@ pub struct StartArgs {
     #[arg(long, value_name = "N", default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=100))]
     steps: u32,
     /// The trajectory from rest to the gait's start, s in (0, 10].
-    #[arg(long, value_name = "SECONDS", default_value_t = 0.8, value_parser = seconds, allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.7, value_parser = seconds, allow_negative_numbers = true)]
     initiation_time: f64,
+    /// Moving the hip back to the ready posture after standing, s in (0, 10].
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.5, value_parser = seconds, allow_negative_numbers = true)]
+    ready_time: f64,
     /// Standing at rest before the start, s in (0, 10].
     #[arg(long, value_name = "SECONDS", default_value_t = 0.5, value_parser = seconds, allow_negative_numbers = true)]
     stand_time: f64,
@@ -52,6 +55,7 @@ pub fn run(args: &StartArgs) -> Result<(), CliError> {
     settings.steps = args.steps as usize;
     settings.initiation_time = args.initiation_time;
     settings.stand_time = args.stand_time;
+    settings.ready_time = args.ready_time;
     settings.standing.contact.friction = args.standing_friction;
     settings.cross_check = !args.no_clarabel;
     let run = write(&model, &settings, &args.out.or_default("start"))?;
