@@ -3,8 +3,9 @@
 //! step, solved afresh as the fit's final check solves it (the thesis's initial-condition
 //! procedure, the guard search, 1,000 samples), has the mean forward speed (step length /
 //! step duration) its header asks, within the fit's band, and the one its header reports,
-//! and meets every limit of the fit. One step per gait: no walks here (the script walks
-//! them; the page quotes those walks).
+//! and meets every limit of the default fit (`fit-gait`'s defaults; a gait fitted with a
+//! tighter limit, such as 0.18 m/s's 3 cm heel margin, meets the default too). One step per
+//! gait: no walks here (the script walks them; the page quotes those walks).
 
 use std::path::{Path, PathBuf};
 
