@@ -15,7 +15,7 @@ use controller::standing::posture::balanced_posture;
 use controller::standing::{
     StandingController, StandingParameters, StandingReport, StandingStatus,
 };
-use plant::{HybridSimulator, Outcome, Push, SimulationSettings, Trajectory};
+use plant::{HybridSimulator, Outcome, Push, Sample, SimulationSettings, Trajectory};
 use qp_oracle::{self as oracle, OracleStatus};
 use serde::Serialize;
 
@@ -175,7 +175,7 @@ pub struct StandRun {
 
 /// Distance of a wrench's centre of pressure from the nearer end of `foot`'s sole, m (NaN
 /// without a normal force).
-fn cop_margin(w: &ContactWrench, foot: &Foot) -> f64 {
+pub(crate) fn cop_margin(w: &ContactWrench, foot: &Foot) -> f64 {
     w.center_of_pressure(foot.ankle_height)
         .map_or(f64::NAN, |cop| (foot.toe - cop).min(cop + foot.heel))
 }
@@ -336,48 +336,20 @@ fn summarise(
 impl StandRun {
     /// Writes `summary.json` and `standing_cop.svg` into `files`; returns their names.
     pub fn write(&self, model: &BipedModel, files: &mut RunFiles) -> Result<Vec<String>, RunError> {
-        let foot = model.parameters().foot;
-        let cop = |held: bool| -> Vec<(f64, f64)> {
-            self.trajectory
-                .samples
-                .iter()
-                .map(|s| {
-                    let w = if held {
-                        s.held_foot_wrench
-                    } else {
-                        Some(s.wrench)
-                    };
-                    let x = w
-                        .and_then(|w| w.center_of_pressure(foot.ankle_height))
-                        .unwrap_or(f64::NAN);
-                    (s.t, x)
-                })
-                .collect()
-        };
-        let end = self.trajectory.end_time;
-        let line = |y: f64| [(0.0, y), (end, y)];
         let margin = self.settings.parameters.contact.cop_margin;
-        let (toe, heel) = (line(foot.toe), line(-foot.heel));
-        let (toe_margin, heel_margin) = (line(foot.toe - margin), line(-foot.heel + margin));
-        let (stance, held) = (cop(false), cop(true));
-        let panel = |title: &str, points| Panel {
-            title: title.to_owned(),
-            x_label: "t (s)",
-            y_label: "centre of pressure ahead of the ankle (m)",
-            series: vec![
-                Series::solid("centre of pressure", points, colors::ACTUAL),
-                Series::solid("sole (heel, toe)", &toe, colors::BOUND),
-                Series::solid("", &heel, colors::BOUND),
-                Series::dashed("the QP's margin", &toe_margin, colors::DESIRED),
-                Series::dashed("", &heel_margin, colors::DESIRED),
-            ],
-        };
+        let cop = BothFeetCop::new(
+            &self.trajectory.samples,
+            &model.parameters().foot,
+            self.trajectory.end_time,
+            None,
+            Some(margin),
+        );
         let push = self.settings.push.map_or(String::new(), |p| {
             format!(", pushed {:+} N·s", p.force * p.duration)
         });
         let svg = panel_grid(
             &format!("Standing: both centres of pressure on their soles{push}"),
-            &[panel("stance foot", &stance), panel("held foot", &held)],
+            &cop.panels(["stance foot", "held foot"]),
             1,
         )?;
         let out = [
@@ -393,5 +365,73 @@ impl StandRun {
             written.push(name);
         }
         Ok(written)
+    }
+}
+
+/// Both feet's centres of pressure over a double-support run against their soles (and the
+/// QP's margin inside them, if given): the figure `stand`, `start` and `stop` draw.
+pub(crate) struct BothFeetCop {
+    stance: Vec<(f64, f64)>,
+    held: Vec<(f64, f64)>,
+    sole: [[(f64, f64); 2]; 2],
+    margin: Option<[[(f64, f64); 2]; 2]>,
+}
+
+impl BothFeetCop {
+    /// From `samples` up to `end`, s; the held foot's only where it bears more than
+    /// `held_min_load`, N, if given.
+    pub(crate) fn new<'a>(
+        samples: impl IntoIterator<Item = &'a Sample>,
+        foot: &Foot,
+        end: f64,
+        held_min_load: Option<f64>,
+        qp_margin: Option<f64>,
+    ) -> Self {
+        let at = |w: Option<ContactWrench>| {
+            w.and_then(|w| w.center_of_pressure(foot.ankle_height))
+                .unwrap_or(f64::NAN)
+        };
+        let (mut stance, mut held) = (Vec::new(), Vec::new());
+        for s in samples {
+            let held_wrench = s
+                .held_foot_wrench
+                .filter(|w| held_min_load.is_none_or(|least| w.vertical > least));
+            stance.push((s.t, at(Some(s.wrench))));
+            held.push((s.t, at(held_wrench)));
+        }
+        let line = |y: f64| [(0.0, y), (end, y)];
+        Self {
+            stance,
+            held,
+            sole: [line(foot.toe), line(-foot.heel)],
+            margin: qp_margin.map(|m| [line(foot.toe - m), line(-foot.heel + m)]),
+        }
+    }
+
+    /// The two panels, the stance foot's first, titled `titles`.
+    pub(crate) fn panels(&self, titles: [&str; 2]) -> [Panel<'_>; 2] {
+        [
+            self.panel(titles[0], &self.stance),
+            self.panel(titles[1], &self.held),
+        ]
+    }
+
+    fn panel<'a>(&'a self, title: &str, points: &'a [(f64, f64)]) -> Panel<'a> {
+        let [toe, heel] = &self.sole;
+        let mut series = vec![
+            Series::solid("centre of pressure", points, colors::ACTUAL),
+            Series::solid("sole (heel, toe)", toe, colors::BOUND),
+            Series::solid("", heel, colors::BOUND),
+        ];
+        if let Some([toe, heel]) = &self.margin {
+            series.push(Series::dashed("the QP's margin", toe, colors::DESIRED));
+            series.push(Series::dashed("", heel, colors::DESIRED));
+        }
+        Panel {
+            title: title.to_owned(),
+            x_label: "t (s)",
+            y_label: "centre of pressure ahead of the ankle (m)",
+            series,
+        }
     }
 }

@@ -29,8 +29,10 @@ use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
 use qp_oracle::{self as oracle, OracleStatus};
 use serde::Serialize;
 
-use super::stand::{ClarabelAgreement, PerFoot, PostureValues, solution_of};
-use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, cop_margin, hip_speed};
+use super::stand::{
+    BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin, solution_of,
+};
+use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::plot::{Panel, Series, colors, panel_grid};
@@ -503,41 +505,13 @@ impl StartRun {
         let foot = model.parameters().foot;
         let samples = &self.trajectory.samples;
         let end = samples.last().map_or(0.0, |s| s.t);
-        let cop = |held: bool| -> Vec<(f64, f64)> {
-            samples
-                .iter()
-                .map(|s| {
-                    let w = if held {
-                        s.held_foot_wrench.filter(|w| w.vertical > 1.0)
-                    } else {
-                        Some(s.wrench)
-                    };
-                    let x = w
-                        .and_then(|w| w.center_of_pressure(foot.ankle_height))
-                        .unwrap_or(f64::NAN);
-                    (s.t, x)
-                })
-                .collect()
-        };
-        let line = |y: f64| [(0.0, y), (end, y)];
-        let (toe, heel) = (line(foot.toe), line(-foot.heel));
-        let (stance, held) = (cop(false), cop(true));
-        let panel = |title: &str, points| Panel {
-            title: title.to_owned(),
-            x_label: "t (s)",
-            y_label: "centre of pressure ahead of the ankle (m)",
-            series: vec![
-                Series::solid("centre of pressure", points, colors::ACTUAL),
-                Series::solid("sole (heel, toe)", &toe, colors::BOUND),
-                Series::solid("", &heel, colors::BOUND),
-            ],
-        };
+        let cop = BothFeetCop::new(samples, &foot, end, Some(1.0), None);
         let cop_svg = panel_grid(
             "Gait initiation: the centres of pressure on their soles",
-            &[
-                panel("stance foot", &stance),
-                panel("the other foot, while it bears weight (> 1 N)", &held),
-            ],
+            &cop.panels([
+                "stance foot",
+                "the other foot, while it bears weight (> 1 N)",
+            ]),
             1,
         )?;
         let speed: Vec<(f64, f64)> = samples

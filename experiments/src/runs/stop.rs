@@ -19,7 +19,7 @@
 //! of pressure against their soles; `stop_hip.svg`: the hip's speed and the posture's outputs
 //! against their reference).
 
-use controller::biped::{BipedModel, BipedState, ContactWrench, Foot, Kinematics, Torques};
+use controller::biped::{BipedModel, BipedState, ContactWrench, Kinematics, Torques};
 use controller::standing::posture::balanced_on_feet;
 use controller::standing::{
     Posture, PostureMotion, PostureReference, StandingController, StandingParameters,
@@ -35,7 +35,9 @@ use plant::{FootHold, HybridSimulator, Outcome, SimulationSettings, Trajectory};
 use qp_oracle::{self as oracle, OracleStatus};
 use serde::Serialize;
 
-use super::stand::{ClarabelAgreement, PerFoot, PostureValues, solution_of};
+use super::stand::{
+    BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin, solution_of,
+};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::plot::{Panel, Series, colors, panel_grid};
@@ -398,11 +400,6 @@ pub struct StopRun {
     pub summary: StopSummary,
 }
 
-pub(crate) fn cop_margin(w: &ContactWrench, foot: &Foot) -> f64 {
-    w.center_of_pressure(foot.ankle_height)
-        .map_or(f64::NAN, |cop| (foot.toe - cop).min(cop + foot.heel))
-}
-
 pub(crate) fn hip_speed(model: &BipedModel, x: &BipedState) -> f64 {
     let hip = model.hip_motion(&Kinematics::new(&x.q, &x.qd));
     (hip.jacobian * x.qd).norm()
@@ -758,35 +755,8 @@ impl StopRun {
             .chain(self.counterfactual.iter().flat_map(|c| c.samples.iter()))
             .collect();
         let end = samples.last().map_or(0.0, |s| s.t);
-        let cop = |held: bool| -> Vec<(f64, f64)> {
-            samples
-                .iter()
-                .map(|s| {
-                    let w = if held {
-                        s.held_foot_wrench
-                    } else {
-                        Some(s.wrench)
-                    };
-                    let x = w
-                        .and_then(|w| w.center_of_pressure(foot.ankle_height))
-                        .unwrap_or(f64::NAN);
-                    (s.t, x)
-                })
-                .collect()
-        };
+        let cop = BothFeetCop::new(samples.iter().copied(), &foot, end, None, None);
         let line = |y: f64| [(0.0, y), (end, y)];
-        let (toe, heel) = (line(foot.toe), line(-foot.heel));
-        let (stance, held) = (cop(false), cop(true));
-        let panel = |title: &str, points| Panel {
-            title: title.to_owned(),
-            x_label: "t (s)",
-            y_label: "centre of pressure ahead of the ankle (m)",
-            series: vec![
-                Series::solid("centre of pressure", points, colors::ACTUAL),
-                Series::solid("sole (heel, toe)", &toe, colors::BOUND),
-                Series::solid("", &heel, colors::BOUND),
-            ],
-        };
         let counterfactual = if self.counterfactual.is_some() {
             " (after the landing: from the state the six-constraint landing would leave)"
         } else {
@@ -794,10 +764,10 @@ impl StopRun {
         };
         let cop_svg = panel_grid(
             &format!("Stopping: the centres of pressure on their soles{counterfactual}"),
-            &[
-                panel("stance foot of the coordinates", &stance),
-                panel("the other foot, while the ground holds it", &held),
-            ],
+            &cop.panels([
+                "stance foot of the coordinates",
+                "the other foot, while the ground holds it",
+            ]),
             1,
         )?;
         let speed: Vec<(f64, f64)> = samples
