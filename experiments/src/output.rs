@@ -164,6 +164,20 @@ impl RunFiles {
         Ok(destination)
     }
 
+    /// Writes each (name, text) of `files` as [`Self::write`] does, in order; returns the
+    /// names.
+    pub fn write_texts(
+        &mut self,
+        files: impl IntoIterator<Item = (String, String)>,
+    ) -> Result<Vec<String>, OutputError> {
+        let mut written = Vec::new();
+        for (name, text) in files {
+            self.write(&name, text.as_bytes())?;
+            written.push(name);
+        }
+        Ok(written)
+    }
+
     /// Records that the run wrote `name` in some other way (a file it appends to).
     pub fn note(&mut self, name: &str) {
         if !self.written.iter().any(|w| w == name) {

@@ -466,12 +466,7 @@ impl ExampleRun {
             )?;
             out.push((name("_barriers.svg"), svg));
         }
-        let mut written = Vec::new();
-        for (name, text) in out {
-            files.write(&name, text.as_bytes())?;
-            written.push(name);
-        }
-        Ok(written)
+        Ok(files.write_texts(out)?)
     }
 }
 

@@ -239,52 +239,12 @@ fn summarise(
     clarabel: ClarabelAgreement,
 ) -> StandSummary {
     let foot = model.parameters().foot;
-    let mut worst_cop = PerFoot {
-        stance: f64::INFINITY,
-        held: f64::INFINITY,
-    };
-    let mut friction = PerFoot::default();
-    let mut normal = PerFoot {
-        stance: f64::INFINITY,
-        held: f64::INFINITY,
-    };
-    let mut max_torque = 0.0_f64;
-    for sample in &trajectory.samples {
-        let held = sample.held_foot_wrench.unwrap_or(ContactWrench {
-            horizontal: f64::NAN,
-            vertical: f64::NAN,
-            moment: f64::NAN,
-        });
-        for (w, cop, ratio, force) in [
-            (
-                &sample.wrench,
-                &mut worst_cop.stance,
-                &mut friction.stance,
-                &mut normal.stance,
-            ),
-            (
-                &held,
-                &mut worst_cop.held,
-                &mut friction.held,
-                &mut normal.held,
-            ),
-        ] {
-            // NaN (no wrench) wins each comparison, so a foot not held shows as NaN.
-            let margin = cop_margin(w, &foot);
-            *cop = if margin.is_nan() {
-                margin
-            } else {
-                cop.min(margin)
-            };
-            *ratio = ratio.max(w.horizontal.abs() / w.vertical);
-            *force = if w.vertical.is_nan() {
-                f64::NAN
-            } else {
-                force.min(w.vertical)
-            };
-        }
-        max_torque = max_torque.max(sample.torques.amax());
-    }
+    let DoubleSupportExtremes {
+        cop: worst_cop,
+        friction,
+        normal,
+        max_torque,
+    } = DoubleSupportExtremes::over(&trajectory.samples, &foot);
     let worst_error = |reports: &[StandingReport]| {
         let mut worst = [0.0_f64; 3];
         for report in reports {
@@ -359,12 +319,70 @@ impl StandRun {
             ),
             ("standing_cop.svg".to_owned(), svg),
         ];
-        let mut written = Vec::new();
-        for (name, text) in out {
-            files.write(&name, text.as_bytes())?;
-            written.push(name);
+        Ok(files.write_texts(out)?)
+    }
+}
+
+/// Over double-support samples: each foot's worst centre-of-pressure margin, largest
+/// friction ratio and least normal force, and the largest |u_j|. A foot the ground does
+/// not hold at some sample shows NaN (NaN wins each comparison).
+pub(crate) struct DoubleSupportExtremes {
+    pub cop: PerFoot,
+    pub friction: PerFoot,
+    pub normal: PerFoot,
+    pub max_torque: f64,
+}
+
+impl DoubleSupportExtremes {
+    pub(crate) fn over<'a>(samples: impl IntoIterator<Item = &'a Sample>, foot: &Foot) -> Self {
+        let mut worst = Self {
+            cop: PerFoot {
+                stance: f64::INFINITY,
+                held: f64::INFINITY,
+            },
+            friction: PerFoot::default(),
+            normal: PerFoot {
+                stance: f64::INFINITY,
+                held: f64::INFINITY,
+            },
+            max_torque: 0.0,
+        };
+        for sample in samples {
+            let held = sample.held_foot_wrench.unwrap_or(ContactWrench {
+                horizontal: f64::NAN,
+                vertical: f64::NAN,
+                moment: f64::NAN,
+            });
+            for (w, cop, ratio, force) in [
+                (
+                    &sample.wrench,
+                    &mut worst.cop.stance,
+                    &mut worst.friction.stance,
+                    &mut worst.normal.stance,
+                ),
+                (
+                    &held,
+                    &mut worst.cop.held,
+                    &mut worst.friction.held,
+                    &mut worst.normal.held,
+                ),
+            ] {
+                let margin = cop_margin(w, foot);
+                *cop = if margin.is_nan() {
+                    margin
+                } else {
+                    cop.min(margin)
+                };
+                *ratio = ratio.max(w.horizontal.abs() / w.vertical);
+                *force = if w.vertical.is_nan() {
+                    f64::NAN
+                } else {
+                    force.min(w.vertical)
+                };
+            }
+            worst.max_torque = worst.max_torque.max(sample.torques.amax());
         }
-        Ok(written)
+        worst
     }
 }
 

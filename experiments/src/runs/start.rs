@@ -548,11 +548,6 @@ impl StartRun {
             ("start_cop.svg".to_owned(), cop_svg),
             ("start_steps.svg".to_owned(), steps_svg),
         ];
-        let mut written = Vec::new();
-        for (name, text) in out {
-            files.write(&name, text.as_bytes())?;
-            written.push(name);
-        }
-        Ok(written)
+        Ok(files.write_texts(out)?)
     }
 }

@@ -36,7 +36,8 @@ use qp_oracle::{self as oracle, OracleStatus};
 use serde::Serialize;
 
 use super::stand::{
-    BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin, solution_of,
+    BothFeetCop, ClarabelAgreement, DoubleSupportExtremes, PerFoot, PostureValues, cop_margin,
+    solution_of,
 };
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
@@ -645,42 +646,12 @@ fn standing_phase(
         .iter()
         .filter(|s| s.t >= landing)
         .collect();
-    let mut worst = PerFoot {
-        stance: f64::INFINITY,
-        held: f64::INFINITY,
-    };
-    let mut friction = PerFoot::default();
-    let mut normal = PerFoot {
-        stance: f64::INFINITY,
-        held: f64::INFINITY,
-    };
-    let mut max_torque = 0.0_f64;
-    for s in &samples {
-        let held = s.held_foot_wrench.unwrap_or(ContactWrench {
-            horizontal: f64::NAN,
-            vertical: f64::NAN,
-            moment: f64::NAN,
-        });
-        for (w, c, r, n) in [
-            (
-                &s.wrench,
-                &mut worst.stance,
-                &mut friction.stance,
-                &mut normal.stance,
-            ),
-            (&held, &mut worst.held, &mut friction.held, &mut normal.held),
-        ] {
-            let m = cop_margin(w, &foot);
-            *c = if m.is_nan() { m } else { c.min(m) };
-            *r = r.max(w.horizontal.abs() / w.vertical);
-            *n = if w.vertical.is_nan() {
-                f64::NAN
-            } else {
-                n.min(w.vertical)
-            };
-        }
-        max_torque = max_torque.max(s.torques.amax());
-    }
+    let DoubleSupportExtremes {
+        cop: worst,
+        friction,
+        normal,
+        max_torque,
+    } = DoubleSupportExtremes::over(samples.iter().copied(), &foot);
     // The first sample after which the hip's speed stays below the rest speed.
     let rest = samples
         .iter()
@@ -821,12 +792,7 @@ impl StopRun {
             ("stop_cop.svg".to_owned(), cop_svg),
             ("stop_hip.svg".to_owned(), hip_svg),
         ];
-        let mut written = Vec::new();
-        for (name, text) in out {
-            files.write(&name, text.as_bytes())?;
-            written.push(name);
-        }
-        Ok(written)
+        Ok(files.write_texts(out)?)
     }
 }
 

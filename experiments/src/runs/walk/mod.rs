@@ -479,12 +479,7 @@ impl WalkRun {
             }
         }
         out.extend(self.figures()?);
-        let mut written = Vec::new();
-        for (name, text) in out {
-            files.write(&name, text.as_bytes())?;
-            written.push(name);
-        }
-        Ok(written)
+        Ok(files.write_texts(out)?)
     }
 
     /// Every QP on which qp-lite and Clarabel disagreed, with the data to examine it.
