@@ -454,6 +454,14 @@ impl RobotLoop {
         &self.controller
     }
 
+    /// The walking controller inside, to schedule a gait switch
+    /// ([`WalkingController::switch_gait_at`]; the host's commanded speed, feature
+    /// `gait-switch`).
+    #[cfg(feature = "gait-switch")]
+    pub fn controller_mut(&mut self) -> &mut WalkingController {
+        &mut self.controller
+    }
+
     /// The rate estimator.
     #[must_use]
     pub fn estimator(&self) -> &RateEstimator {

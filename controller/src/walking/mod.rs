@@ -123,6 +123,22 @@ pub struct WalkingController {
     inertia: ModelledInertia,
     /// Set by a successful [`WalkingController::set_up`]; until then every tick holds.
     ready: bool,
+    /// A gait to switch to at a step ([`WalkingController::switch_gait_at`]).
+    #[cfg(feature = "gait-switch")]
+    switch: Option<GaitSwitch>,
+}
+
+/// A gait the controller switches to on the first tick of step `from_step` or later: the
+/// parts of [`WalkingParameters`] a gait file carries that differ between gaits (the desired
+/// outputs, f_l and f_u, the barriers' V_max and γ), with the barriers built from them.
+#[cfg(feature = "gait-switch")]
+#[derive(Clone, Copy, Debug)]
+struct GaitSwitch {
+    from_step: u32,
+    gait: Gait,
+    boundaries: BoundaryFunctions,
+    barrier_parameters: BarrierParameters,
+    barriers: WalkingBarriers,
 }
 
 /// For which step (whose parity is the labelling it is in) the last tick's model, the
@@ -216,6 +232,8 @@ impl WalkingController {
             valid: false,
         },
         ready: false,
+        #[cfg(feature = "gait-switch")]
+        switch: None,
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -288,8 +306,50 @@ impl WalkingController {
         self.last_step = 0;
         self.counters = TickCounters::default();
         self.inertia.valid = false;
+        #[cfg(feature = "gait-switch")]
+        {
+            self.switch = None;
+        }
         self.ready = true;
         Ok(())
+    }
+
+    /// Switches the gait (the desired outputs `gait`, f_l and f_u `boundaries`, V_max and the
+    /// γ of `barriers`) on the first tick whose step count is `from_step` or more: at the
+    /// impact that starts that step, the tick that first sees it. Every other parameter, the
+    /// CLFs, the warm start and the counters stay. Validated now (the parameters the
+    /// controller would then have, and the barriers built from them); on an error nothing
+    /// changes. A second call replaces a switch not yet made. The host's commanded speed
+    /// (feature `gait-switch`), not the firmware's.
+    #[cfg(feature = "gait-switch")]
+    pub fn switch_gait_at(
+        &mut self,
+        from_step: u32,
+        gait: &Gait,
+        boundaries: &BoundaryFunctions,
+        barriers: &BarrierParameters,
+    ) -> Result<(), SetupError> {
+        let mut next = self.parameters;
+        next.gait = *gait;
+        next.boundaries = *boundaries;
+        next.barriers = *barriers;
+        next.validate()?;
+        let built = WalkingBarriers::new(barriers, boundaries)?;
+        self.switch = Some(GaitSwitch {
+            from_step,
+            gait: *gait,
+            boundaries: *boundaries,
+            barrier_parameters: *barriers,
+            barriers: built,
+        });
+        Ok(())
+    }
+
+    /// The step from which a switch not yet made takes effect, if one is pending.
+    #[cfg(feature = "gait-switch")]
+    #[must_use]
+    pub fn pending_switch(&self) -> Option<u32> {
+        self.switch.as_ref().map(|s| s.from_step)
     }
 
     /// The model and its outputs, in a call of its own so that the model's temporary
@@ -379,6 +439,16 @@ impl WalkingController {
             self.last_torques = relabel_torques(&self.last_torques);
         }
         self.last_step = step.step;
+        #[cfg(feature = "gait-switch")]
+        if let Some(switch) = self.switch
+            && step.step >= switch.from_step
+        {
+            self.parameters.gait = switch.gait;
+            self.parameters.boundaries = switch.boundaries;
+            self.parameters.barriers = switch.barrier_parameters;
+            self.barriers = switch.barriers;
+            self.switch = None;
+        }
     }
 
     /// With an actuation delay, the state just after the impact if the swing sole, at its

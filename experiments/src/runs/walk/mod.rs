@@ -11,7 +11,8 @@
 //! - [`csv`] makes `walk.csv`;
 //! - [`figures`] draws the thesis's Fig. 5.1–5.3 and the centre of pressure;
 //! - [`robot`] draws the robot from the plant's record (Fig. 5.4, 5.5, the animation);
-//! - [`robot_summary`] makes `summary.json`'s account of the robot loop.
+//! - [`robot_summary`] makes `summary.json`'s account of the robot loop;
+//! - [`speed`] switches the gait as a speed command says, and measures it.
 
 pub mod cross_check;
 pub mod csv;
@@ -19,6 +20,7 @@ pub mod figures;
 pub mod record;
 pub mod robot;
 pub mod robot_summary;
+pub mod speed;
 pub mod summary;
 
 use controller::ParameterError;
@@ -78,6 +80,9 @@ pub struct WalkSettings {
     pub sweep_run: Option<SweepRun>,
     /// What the controller is given each tick.
     pub interface: Interface,
+    /// A speed schedule to follow by switching between gaits ([`speed`]); `controller` is
+    /// then the first commanded gait's.
+    pub speed_command: Option<speed::SpeedCommand>,
 }
 
 /// What the controller is given each tick.
@@ -198,6 +203,7 @@ impl WalkSettings {
             provenance: Provenance::compiled_in(),
             sweep_run: None,
             interface: Interface::Robot(RobotInterface::default_at(&ControlClock::DEFAULT)),
+            speed_command: None,
         }
     }
 
@@ -225,6 +231,7 @@ impl WalkSettings {
             provenance,
             sweep_run: None,
             interface: config.interface(),
+            speed_command: None,
         })
     }
 
@@ -287,7 +294,12 @@ impl WalkSettings {
     /// Longest simulated time: three nominal steps per step asked for, and a second.
     #[must_use]
     pub fn duration(&self) -> f64 {
-        self.steps as f64 * 3.0 * self.controller.gait.step_time + 1.0
+        let step_time = self
+            .speed_command
+            .as_ref()
+            .map_or(0.0, speed::SpeedCommand::longest_step)
+            .max(self.controller.gait.step_time);
+        self.steps as f64 * 3.0 * step_time + 1.0
     }
 }
 
@@ -397,6 +409,10 @@ fn run_either(
             let mut robot_loop = Box::new(RobotLoop::UNSET);
             robot_loop.set_up(&settings.model, &settings.controller, &robot.parameters)?;
             let recorder = RobotRecorder {
+                switcher: settings
+                    .speed_command
+                    .as_ref()
+                    .map(|c| speed::Switcher::new(c, settings.steps)),
                 robot: robot_loop,
                 cross_check: settings.cross_check,
                 ticks: Vec::new(),
@@ -420,6 +436,10 @@ fn run_either(
                 .into());
             }
             let recorder = Recorder {
+                switcher: settings
+                    .speed_command
+                    .as_ref()
+                    .map(|c| speed::Switcher::new(c, settings.steps)),
                 controller: WalkingController::new(model, settings.controller)?,
                 cross_check: settings.cross_check,
                 ticks: Vec::new(),
@@ -479,6 +499,13 @@ impl WalkRun {
             }
         }
         out.extend(self.figures()?);
+        if let Some(command) = self.command_summary() {
+            out.push((
+                "speed_command.json".into(),
+                pretty_json("speed_command.json", &command)?,
+            ));
+            out.push(("speed_command.svg".into(), Self::command_figure(&command)?));
+        }
         let mut written = Vec::new();
         for (name, text) in out {
             files.write(&name, text.as_bytes())?;

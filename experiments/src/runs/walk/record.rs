@@ -12,6 +12,7 @@ use indicatif::ProgressBar;
 use plant::MotorController;
 
 use super::cross_check::{ClarabelObserver, OracleCheck};
+use super::speed::Switcher;
 
 /// One control tick of the walk.
 #[derive(Clone, Debug)]
@@ -60,6 +61,7 @@ impl TickLog {
 /// The controller, recording every tick; `apply` turns each tick's record into the torques
 /// the plant gets.
 pub(super) struct Recorder<A> {
+    pub(super) switcher: Option<Switcher>,
     pub(super) controller: WalkingController,
     pub(super) cross_check: bool,
     pub(super) ticks: Vec<TickLog>,
@@ -76,6 +78,9 @@ impl<A: FnMut(&mut TickLog) -> Torques> TorqueController for Recorder<A> {
             recorded: self.qps.take(),
         };
         let report = self.controller.update_observed(state, step, &mut observer);
+        if let Some(switcher) = &mut self.switcher {
+            switcher.after_tick(step.step, &mut self.controller);
+        }
         self.qps = observer.recorded;
         if let Some(bar) = &self.progress {
             bar.set_position(u64::from(step.step));
@@ -99,6 +104,7 @@ impl<A: FnMut(&mut TickLog) -> Torques> TorqueController for Recorder<A> {
 /// The robot loop, recording every tick; `apply` turns each tick's record into the torques
 /// the motors get (the loop's own, or the firmware's in the host-in-the-loop run).
 pub(super) struct RobotRecorder<A> {
+    pub(super) switcher: Option<Switcher>,
     pub(super) robot: Box<RobotLoop>,
     pub(super) cross_check: bool,
     pub(super) ticks: Vec<TickLog>,
@@ -115,6 +121,9 @@ impl<A: FnMut(&mut TickLog) -> MotorTorques> MotorController for RobotRecorder<A
             recorded: self.qps.take(),
         };
         let output = self.robot.tick_observed(Some(frame), &mut observer);
+        if let Some(switcher) = &mut self.switcher {
+            switcher.after_tick(output.diagnostics.step, self.robot.controller_mut());
+        }
         self.qps = observer.recorded;
         let d = &output.diagnostics;
         if let Some(bar) = &self.progress {
