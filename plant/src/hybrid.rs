@@ -23,8 +23,10 @@ use super::control_loop::{Advance, ControlClock, Plant, Stopped, run_fixed_rate}
 use super::double_support::FootHold;
 use super::failure::{Failure, FailureKind, Outcome};
 use super::world::{Ground, Push};
+use crossing::locate_crossing;
 
 mod contact;
+mod crossing;
 use controller::ParameterError;
 use controller::biped::{
     BipedModel, BipedState, ContactWrench, Coordinates, Domain, DomainViolation, DynamicsError,
@@ -645,46 +647,6 @@ impl Walker<'_> {
         self.keep(state, u, push, &contact);
         Ok(Advance::full(h))
     }
-}
-
-/// The sub-step length s in (0, h] at which `value` crosses zero from above, by Illinois
-/// (modified regula falsi) on s ↦ `value`(`step`(s)), and the state there: the guard h_R,
-/// and the trailing foot's normal force at its lift-off. `step`(s) is the RK4 step of
-/// length s from the sub-step's start, `end` = `step`(h) with values [f0, f1] at its two
-/// ends (f0 ≥ 0 > f1).
-fn locate_crossing(
-    h: f64,
-    [f0, f1]: [f64; 2],
-    end: BipedState,
-    step: impl Fn(f64) -> Result<BipedState, DynamicsError>,
-    value: impl Fn(&BipedState) -> Result<f64, DynamicsError>,
-) -> Result<(f64, BipedState), DynamicsError> {
-    let (mut a, mut fa, mut b, mut fb) = (0.0, f0, h, f1);
-    let mut side = 0;
-    let mut state_b = end;
-    while b - a > 1e-12 {
-        let s = (a * fb - b * fa) / (fb - fa);
-        let s = if s > a && s < b { s } else { 0.5 * (a + b) };
-        let trial = step(s)?;
-        let fs = value(&trial)?;
-        if fs == 0.0 {
-            return Ok((s, trial));
-        }
-        if fs < 0.0 {
-            (b, fb, state_b) = (s, fs, trial);
-            if side == -1 {
-                fa *= 0.5;
-            }
-            side = -1;
-        } else {
-            (a, fa) = (s, fs);
-            if side == 1 {
-                fb *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    Ok((b, state_b))
 }
 
 impl HybridSimulator {

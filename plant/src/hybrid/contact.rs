@@ -443,6 +443,21 @@ impl HybridSimulator {
         Ok(())
     }
 
+    /// A landing must be ahead of the stance foot: a swing foot that meets the ground
+    /// behind it has scuffed (every landing, the stopping one too).
+    fn landing_ahead(&self, k: &Kinematics) -> Result<(), FailureKind> {
+        let ahead = self.model.swing_foot_ahead(k);
+        if ahead.value <= 0.0 {
+            let skeleton = self.model.skeleton(k);
+            return Err(FailureKind::Scuffing {
+                heel_height: skeleton.swing_foot.heel.y,
+                toe_height: skeleton.swing_foot.toe.y,
+                swing_foot_ahead: ahead.value,
+            });
+        }
+        Ok(())
+    }
+
     /// What the simulator does at the guard: the plastic impact of the swing foot in state
     /// `x` at time `t`, its checks and the relabelling. The trailing foot leaves the ground
     /// at the impact if the single-foot impact sends it up; if it would send it into the
@@ -458,16 +473,8 @@ impl HybridSimulator {
         context: &StepContext,
     ) -> Result<ImpactEvent, FailureKind> {
         let k = Kinematics::new(&x.q, &x.qd);
-        let ahead = self.model.swing_foot_ahead(&k);
+        self.landing_ahead(&k)?;
         let height = self.model.swing_height(&k);
-        if ahead.value <= 0.0 {
-            let skeleton = self.model.skeleton(&k);
-            return Err(FailureKind::Scuffing {
-                heel_height: skeleton.swing_foot.heel.y,
-                toe_height: skeleton.swing_foot.toe.y,
-                swing_foot_ahead: ahead.value,
-            });
-        }
         let single = self.model.impact(&k)?;
         // The old stance foot is the new swing foot, on the ground: does the impact lift it?
         let after_kinematics = Kinematics::new(&single.q, &single.qd);
@@ -566,15 +573,7 @@ impl HybridSimulator {
         context: &StepContext,
     ) -> Result<ImpactEvent, FailureKind> {
         let k = Kinematics::new(&x.q, &x.qd);
-        let ahead = self.model.swing_foot_ahead(&k);
-        if ahead.value <= 0.0 {
-            let skeleton = self.model.skeleton(&k);
-            return Err(FailureKind::Scuffing {
-                heel_height: skeleton.swing_foot.heel.y,
-                toe_height: skeleton.swing_foot.toe.y,
-                swing_foot_ahead: ahead.value,
-            });
-        }
+        self.landing_ahead(&k)?;
         let both = both_feet_impact(&self.model, &k, FootHold::Flat)?;
         self.landing_limits(&ContactWrench::from_constraint_order(&both.landing))?;
         let trailing = ContactWrench::from_constraint_order(&both.trailing);
