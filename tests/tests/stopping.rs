@@ -9,6 +9,11 @@
 //!   that would hold both feet at that configuration form a thin wedge of touchdown
 //!   velocities (the toe slapping down about a heel that barely descends), which the gait's
 //!   touchdown, at any speed, is not in.
+//! - Nor can a closing step's: the rear foot brought just ahead of the front foot and set down
+//!   slowly, straight down, the plant's stopping landing pulls the old stance foot at any
+//!   speed (the impulse scales with it), and at those configurations no touchdown direction
+//!   holds both feet inside the cone μ = 0.6 (`scripts/closing-step-landings` measures the
+//!   whole grid).
 //! - A touchdown in that wedge is a stopping landing that holds. From the state the shipped
 //!   landing would leave if it held, the standing half of `host-sim stop` brings the hip to
 //!   rest within its settling time and stands, every check holding.
@@ -18,6 +23,8 @@ use controller::biped::{
     StepContext, index,
 };
 use controller::nalgebra::{SMatrix, SVector, Vector3};
+use controller::standing::StandingParameters;
+use controller::standing::posture::{Posture, configuration};
 use experiments::runs::stop::{self, REST_SPEED, StandingPhase, StopSettings};
 use plant::double_support::both_feet_impact;
 use plant::{FailureKind, FootHold, HybridSimulator, Outcome, SimulationSettings};
@@ -284,6 +291,78 @@ fn the_landings_that_hold_both_feet_are_a_toe_slap() {
     );
     assert!(trailing[1] > 0.0 && event.impulse[1] > 0.0);
     assert!(event.kinetic_energy[1] < event.kinetic_energy[0]);
+}
+
+/// A closing step's landing: in single support on the front foot, the rear foot brought
+/// forward to land just ahead of it (the plant's landing must be ahead of the stance foot)
+/// and set down straight, slowly. At each of these configurations (the default posture's hip
+/// height and lean, the hip over the feet) the plant's stopping landing pulls the old stance
+/// foot, at 1 cm/s and at 1 mm/s alike, its impulse ten times smaller at the slower
+/// touchdown (linear in the velocity: no speed changes its sign), and no sampled touchdown
+/// direction holds both feet inside the cone μ = 0.6.
+#[test]
+fn a_closing_steps_slow_landing_cannot_be_the_stop() {
+    let model = model();
+    let default = StandingParameters::for_model(&model).unwrap().posture;
+    let start = controller::walking::initial::initial_condition(
+        &model,
+        &controller::walking::WalkingParameters::refit().gait,
+    )
+    .unwrap();
+    let held_z = model.swing_foot(&Kinematics::at_rest(&start.q)).pose.y;
+    let simulator =
+        HybridSimulator::new(model, SimulationSettings::for_model(&model, 3.5)).unwrap();
+    // (landing ankle ahead of the stance ankle, hip ahead of the stance ankle), m.
+    for (ahead, hip) in [(0.02, 0.0), (0.02, 0.03), (0.05, 0.03)] {
+        let posture = Posture {
+            hip_ahead: hip - 0.5 * ahead,
+            ..default
+        };
+        let held = Vector3::new(start.q[index::PX] + ahead, held_z, 0.0);
+        let q = configuration(&model, &posture, &held, &start.q).unwrap();
+        let foot = model.swing_foot(&Kinematics::at_rest(&q));
+        let jj = foot
+            .jacobian
+            .fixed_columns::<JOINTS>(index::JOINT_START)
+            .into_owned();
+        let pinv = jj.transpose() * (jj * jj.transpose()).try_inverse().unwrap();
+        let mut impulses = Vec::new();
+        for speed in [0.01, 0.001] {
+            let rates = pinv * Vector3::new(0.0, -speed, 0.0);
+            let mut x = BipedState {
+                q,
+                qd: Coordinates::zeros(),
+            };
+            for i in 0..JOINTS {
+                x.qd[index::JOINT_START + i] = rates[i];
+            }
+            let touchdown = model.swing_foot(&Kinematics::new(&x.q, &x.qd)).jacobian * x.qd;
+            assert!((touchdown - Vector3::new(0.0, -speed, 0.0)).amax() < 1e-12);
+            let verdict = simulator.stop_impact(&x, 0.0, &StepContext::first(&x.q));
+            let Err(FailureKind::StopTrailingFootLifts {
+                vertical_impulse, ..
+            }) = verdict
+            else {
+                panic!("{ahead} {hip} {speed}: {verdict:?}");
+            };
+            impulses.push(vertical_impulse);
+        }
+        let admissible = admissible_touchdowns(&model, &q, 0.6);
+        println!(
+            "feet {ahead} m apart, hip {hip} m: old stance foot's impulse {impulses:?} N·s; \
+             directions holding both feet of 400 × 400: {} at μ = 0.8, {} at μ = 0.6, {} at \
+             μ = 1.2",
+            admissible_touchdowns(&model, &q, 0.8).len(),
+            admissible.len(),
+            admissible_touchdowns(&model, &q, 1.2).len(),
+        );
+        assert!(impulses[0] < 0.0);
+        assert!(
+            (impulses[1] / impulses[0] - 0.1).abs() < 1e-9,
+            "{impulses:?}"
+        );
+        assert!(admissible.is_empty(), "{ahead} {hip}: {admissible:?}");
+    }
 }
 
 /// Checks one standing half of a stop: standing to the end, at rest (< 1 mm/s) within the
