@@ -655,3 +655,62 @@ fn predicted_accelerations_are_the_models_for_the_returned_torques() {
     assert!(matches!(held.status, TickStatus::Held(_)));
     assert_eq!(held.predicted_accelerations, None);
 }
+
+/// A gait switch's transition: on the switch step's first tick the desired outputs are the
+/// outputs the step began with (no error for the CLFs to see), without one they are the new
+/// gait's own; a transition that is negative or not finite is refused by name.
+#[cfg(feature = "gait-switch")]
+#[test]
+fn a_switch_with_a_transition_starts_its_step_on_the_outputs() {
+    let model = model();
+    let parameters = WalkingParameters::thesis();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let state = BipedState { q: ic.q, qd: ic.qd };
+    let new_gait = Gait::REFIT;
+    let (b, c) = (parameters.boundaries, parameters.barriers);
+    let first_tick_error = |transition: f64| {
+        let mut controller = WalkingController::new(model, parameters).unwrap();
+        controller.update(&state, &StepContext::first(&ic.q));
+        controller
+            .switch_gait_at(1, &new_gait, &b, &c, transition)
+            .unwrap();
+        let mut step = StepContext::first(&ic.q);
+        step.step = 1;
+        let report = controller.update(&state, &step);
+        assert!(
+            matches!(
+                report.status,
+                TickStatus::Solved | TickStatus::SolvedWithoutBarriers(_)
+            ),
+            "{:?}",
+            report.status
+        );
+        let plain = new_gait.desired(report.tau).value;
+        let errors: Vec<(f64, f64)> = (0..5)
+            .map(|i| {
+                let y = report.outputs[output::STANCE_KNEE + i];
+                (y - report.desired[i], y - plain[i])
+            })
+            .collect();
+        errors
+    };
+    let jumped = first_tick_error(0.0);
+    assert!(jumped.iter().all(|(e, plain)| e == plain));
+    assert!(
+        jumped.iter().any(|(e, _)| e.abs() > 0.05),
+        "the case this test is for: the gaits differ at τ = 0"
+    );
+    let blended = first_tick_error(0.5);
+    for ((e, plain), (_, jumped_plain)) in blended.iter().zip(&jumped) {
+        assert!(e.abs() < 1e-12, "{e}");
+        assert_eq!(plain, jumped_plain);
+    }
+    let mut controller = WalkingController::new(model, parameters).unwrap();
+    for bad in [-0.1, f64::NAN, f64::INFINITY] {
+        let error = controller
+            .switch_gait_at(1, &new_gait, &b, &c, bad)
+            .unwrap_err();
+        assert!(error.to_string().contains("switch.transition"), "{error}");
+        assert_eq!(controller.pending_switch(), None);
+    }
+}

@@ -3,14 +3,17 @@
 //! shipped gait at a time. A switch between two neighbours that walks (0.10 → 0.12 m/s, from
 //! `scripts/speed-switch-pairs`) walks every step with every physical check holding, through
 //! the robot loop with every QP cross-checked by Clarabel, and its step speeds are within
-//! [`SETTLED`] of the new command from the switch's step on; the plan moves one neighbour
-//! per `steps_per_change` steps; a bad schedule is a clear error.
+//! [`SETTLED`] of the new command from the switch's step on. A switch whose post-impact state
+//! is far from the new gait's outputs (0.12 → 0.14 m/s) tips when the desired outputs jump and
+//! walks with the default transition. The plan moves one neighbour per `steps_per_change`
+//! steps; a bad schedule is a clear error.
 
 use std::path::{Path, PathBuf};
 
 use experiments::config::{Config, Provenance};
 use experiments::runs::walk::speed::{
-    SETTLED, SHIPPED_SPEEDS, ScheduleError, SpeedCommand, SpeedSchedule, gait_file_name,
+    DEFAULT_TRANSITION, SETTLED, SHIPPED_SPEEDS, ScheduleError, SpeedCommand, SpeedSchedule,
+    gait_file_name,
 };
 use experiments::runs::walk::{self, WalkSettings};
 use plant::Outcome;
@@ -84,6 +87,45 @@ fn a_switch_between_neighbouring_gaits_walks_and_its_speed_converges() {
         change.steps_taken.is_some_and(|n| n <= CLAIMED),
         "{change:?}"
     );
+}
+
+#[test]
+fn a_switch_that_tips_when_the_outputs_jump_walks_with_the_transition() {
+    let (switch_at, steps) = (3, 8);
+    let walk_with = |transition: f64| {
+        let mut s = commanded(&format!("0.12@0,0.14@{switch_at}"), &[0.12, 0.14], 1, steps);
+        if let Some(command) = s.speed_command.as_mut() {
+            command.transition = transition;
+        }
+        walk::run(&s).unwrap()
+    };
+    let jumped = walk_with(0.0);
+    assert_ne!(jumped.trajectory.outcome, Outcome::Completed);
+    assert_eq!(
+        jumped.summary.steps_completed, switch_at,
+        "it fails in the switch's step"
+    );
+    let blended = walk_with(DEFAULT_TRANSITION);
+    let s = &blended.summary;
+    assert_eq!(
+        blended.trajectory.outcome,
+        Outcome::Completed,
+        "{:?}",
+        s.failure
+    );
+    assert_eq!(s.steps_completed, steps);
+    assert_eq!(s.clarabel.status_disagreements, 0);
+    assert_eq!(s.tick_statuses.held, 0);
+    let c = blended.command_summary().unwrap();
+    assert_eq!(c.transition, DEFAULT_TRANSITION);
+    // The case the transition is for: the new gait's own outputs are far from the state.
+    assert!(c.switches[0].output_error_rad > 0.04, "{:?}", c.switches[0]);
+    // With it, the switch's first tick starts on the outputs.
+    let first = &c.steps[switch_at];
+    assert!(first.output_error_first_tick_rad < 1e-9, "{first:?}");
+    for step in c.steps.iter().skip(switch_at + CLAIMED - 1) {
+        assert!((step.speed_mps - 0.14).abs() <= SETTLED, "{step:?}");
+    }
 }
 
 #[test]

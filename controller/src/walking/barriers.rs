@@ -146,7 +146,13 @@ impl WalkingBarriers {
         let (cn, time) = (self.parameters.c_nsl, errors.time);
         let s = 1.0 + cn * time.tau;
         let slope_index = output::SWING_SLOPE - output::STANCE_KNEE;
-        let [yh, yh1, yh2] = gait.outputs[slope_index].evaluate(time.tau);
+        // y_H of the slope as the CLFs track it (the gait's, with any transition's correction).
+        let desired = &errors.desired;
+        let (yh, yh1, yh2) = (
+            desired.value[slope_index],
+            desired.rate[slope_index],
+            desired.acceleration[slope_index],
+        );
         let slope_row: Coordinates = c.row(output::SWING_SLOPE).transpose();
         let tau_acceleration_coefficient = yh1 - cn / (s * s);
         let slope = ConstrainedSignal {

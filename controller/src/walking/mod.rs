@@ -55,7 +55,7 @@ use dynamics::InputDynamics;
 use tracking::{OutputErrors, StateTime, WalkingClfs};
 
 pub use boundary::{BoundaryFunctions, BoundaryShape};
-pub use desired::{CanonicalWalkingFunction, Gait};
+pub use desired::{CanonicalWalkingFunction, Gait, OutputTransition};
 pub use layout::{
     Barrier, EQUALITIES, INEQUALITIES, VARIABLES, WalkingActiveSet, WalkingQp, WalkingSolution,
     WalkingSolver,
@@ -126,6 +126,28 @@ pub struct WalkingController {
     /// A gait to switch to at a step ([`WalkingController::switch_gait_at`]).
     #[cfg(feature = "gait-switch")]
     switch: Option<GaitSwitch>,
+    /// The desired outputs' correction on the step a switch started.
+    #[cfg(feature = "gait-switch")]
+    transition: SwitchTransition,
+}
+
+/// The correction of a switch's step: `pending` (its duration in τ) until the step's first
+/// solved state is seen, then `active` for the rest of step `step`.
+#[cfg(feature = "gait-switch")]
+#[derive(Clone, Copy, Debug)]
+struct SwitchTransition {
+    step: u32,
+    pending: Option<f64>,
+    active: Option<desired::OutputTransition>,
+}
+
+#[cfg(feature = "gait-switch")]
+impl SwitchTransition {
+    const NONE: Self = Self {
+        step: 0,
+        pending: None,
+        active: None,
+    };
 }
 
 /// A gait the controller switches to on the first tick of step `from_step` or later: the
@@ -135,6 +157,8 @@ pub struct WalkingController {
 #[derive(Clone, Copy, Debug)]
 struct GaitSwitch {
     from_step: u32,
+    /// The transition's duration as a fraction of `gait`'s step time (0: none).
+    transition: f64,
     gait: Gait,
     boundaries: BoundaryFunctions,
     barrier_parameters: BarrierParameters,
@@ -234,6 +258,8 @@ impl WalkingController {
         ready: false,
         #[cfg(feature = "gait-switch")]
         switch: None,
+        #[cfg(feature = "gait-switch")]
+        transition: SwitchTransition::NONE,
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -309,6 +335,7 @@ impl WalkingController {
         #[cfg(feature = "gait-switch")]
         {
             self.switch = None;
+            self.transition = SwitchTransition::NONE;
         }
         self.ready = true;
         Ok(())
@@ -321,6 +348,11 @@ impl WalkingController {
     /// controller would then have, and the barriers built from them); on an error nothing
     /// changes. A second call replaces a switch not yet made. The host's commanded speed
     /// (feature `gait-switch`), not the firmware's.
+    ///
+    /// `transition`, a fraction of the new gait's step time (0 for none; not negative, and
+    /// finite): for that long in τ, the new step's desired outputs carry an
+    /// [`OutputTransition`] matching the outputs and their rates at the step's first tick
+    /// (`SetupError::Parameter` for another value).
     #[cfg(feature = "gait-switch")]
     pub fn switch_gait_at(
         &mut self,
@@ -328,7 +360,9 @@ impl WalkingController {
         gait: &Gait,
         boundaries: &BoundaryFunctions,
         barriers: &BarrierParameters,
+        transition: f64,
     ) -> Result<(), SetupError> {
+        crate::ParameterError::require_non_negative("switch.transition", transition)?;
         let mut next = self.parameters;
         next.gait = *gait;
         next.boundaries = *boundaries;
@@ -337,6 +371,7 @@ impl WalkingController {
         let built = WalkingBarriers::new(barriers, boundaries)?;
         self.switch = Some(GaitSwitch {
             from_step,
+            transition,
             gait: *gait,
             boundaries: *boundaries,
             barrier_parameters: *barriers,
@@ -448,7 +483,42 @@ impl WalkingController {
             self.parameters.barriers = switch.barrier_parameters;
             self.barriers = switch.barriers;
             self.switch = None;
+            self.transition = SwitchTransition {
+                step: step.step,
+                pending: Some(switch.transition * switch.gait.step_time),
+                active: None,
+            };
         }
+    }
+
+    /// The correction of the desired outputs on step `step`, given the uncorrected errors
+    /// of this tick: made from them on the switch step's first tick that models its own
+    /// state (not a predicted impact's), then kept for that step.
+    #[cfg(feature = "gait-switch")]
+    fn switch_transition(
+        &mut self,
+        step: u32,
+        after_impact: bool,
+        plain: &OutputErrors,
+    ) -> Option<desired::OutputTransition> {
+        let t = &mut self.transition;
+        if t.step != step {
+            return None;
+        }
+        if let Some(duration) = t.pending
+            && !after_impact
+        {
+            t.pending = None;
+            t.active = Some(desired::OutputTransition::matching(
+                plain.time.tau,
+                duration,
+                plain.time.rate,
+                &plain.y2,
+                &plain.y2_rate,
+                plain.y1,
+            ));
+        }
+        t.active
     }
 
     /// With an actuation delay, the state just after the impact if the swing sole, at its
@@ -589,16 +659,27 @@ impl WalkingController {
         observer: &mut impl TickObserver,
     ) -> TickReport {
         observer.enter(Part::Outputs);
-        let dynamics = &self.dynamics;
-
-        let p = &self.parameters;
-        let errors = OutputErrors::new(
+        #[cfg_attr(not(feature = "gait-switch"), expect(unused_mut))]
+        let mut errors = OutputErrors::new(
             &self.outputs,
-            &p.gait,
+            &self.parameters.gait,
             &state.q,
             &state.qd,
             &step.start_configuration,
         );
+        #[cfg(feature = "gait-switch")]
+        if let Some(transition) = self.switch_transition(step.step, after_impact, &errors) {
+            errors = OutputErrors::with_transition(
+                &self.outputs,
+                &self.parameters.gait,
+                &transition,
+                &state.q,
+                &state.qd,
+                &step.start_configuration,
+            );
+        }
+        let dynamics = &self.dynamics;
+        let p = &self.parameters;
         let tau = errors.time.tau;
         let phase_range = PHASE_RANGE.map(|n| n * p.gait.step_time);
         if !(tau >= phase_range[0] && tau <= phase_range[1]) {

@@ -7,7 +7,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::desired::{DesiredOutputs, Gait, RELATIVE_DEGREE_TWO};
+use super::desired::{DesiredOutputs, Gait, OutputTransition, RELATIVE_DEGREE_TWO};
 use crate::biped::{Coordinates, DOF, OUTPUTS, OutputVector, WalkingOutputs, output};
 use crate::clf::{ClfCondition, ClfError, ClfStateError, ResClf, ResClfSettings, output_dynamics};
 
@@ -82,6 +82,19 @@ impl OutputErrors {
         qd: &Coordinates,
         start: &Coordinates,
     ) -> Self {
+        Self::with_transition(outputs, gait, &OutputTransition::NONE, q, qd, start)
+    }
+
+    /// The errors with the desired outputs corrected by `transition`.
+    #[must_use]
+    pub fn with_transition(
+        outputs: &WalkingOutputs,
+        gait: &Gait,
+        transition: &OutputTransition,
+        q: &Coordinates,
+        qd: &Coordinates,
+        start: &Coordinates,
+    ) -> Self {
         let actual = outputs.values(q);
         let actual_rate = outputs.rates(qd);
         let v = gait.v_hip;
@@ -91,7 +104,8 @@ impl OutputErrors {
             outputs.values(start)[output::HIP_POSITION],
             gait,
         );
-        let desired = gait.desired(time.tau);
+        let mut desired = gait.desired(time.tau);
+        transition.apply(time.tau, &mut desired);
         let c = outputs.matrix();
         let hip_row = c.row(output::HIP_POSITION);
         let mut acceleration_map = *c;
@@ -108,12 +122,18 @@ impl OutputErrors {
             acceleration_map.set_row(row, &corrected);
             acceleration_drift[row] = -yd_acceleration * time.rate * time.rate;
         }
+        // The hip's desired speed v_hip + c(τ): ẏ₁ = C_hip q̈ − c′(τ) τ̇.
+        let mut hip_speed = v;
+        if let Some((correction, correction_rate)) = transition.hip_speed(time.tau) {
+            hip_speed += correction;
+            acceleration_drift[output::HIP_POSITION] = -correction_rate * time.rate;
+        }
         Self {
             actual,
             actual_rate,
             desired,
             time,
-            y1: actual_rate[output::HIP_POSITION] - v,
+            y1: actual_rate[output::HIP_POSITION] - hip_speed,
             y2,
             y2_rate,
             acceleration_map,

@@ -55,6 +55,11 @@ pub struct WalkArgs {
     /// With --speed-schedule: steps on a gait before the next change, in 1..=10.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_STEPS_PER_CHANGE, value_parser = clap::value_parser!(u32).range(1..=10), requires = "speed_schedule")]
     steps_per_change: u32,
+    /// With --speed-schedule: how long, as a fraction of the new gait's step time, the
+    /// desired outputs blend from where the old gait's impact left them into the new gait's
+    /// at a switch (0: they jump), in 0..=1.
+    #[arg(long, value_name = "F", default_value_t = speed::DEFAULT_TRANSITION, value_parser = args::fraction, requires = "speed_schedule")]
+    switch_transition: f64,
     /// The sweep's seed, for --sweep-run, in 0..=18446744073709551615.
     #[arg(long, default_value_t = 1, value_parser = args::seed, requires = "sweep_run", allow_negative_numbers = true)]
     seed: u64,
@@ -152,6 +157,9 @@ pub fn run(args: &WalkArgs) -> Result<(), CliError> {
         )?,
         None => walk_settings(&args.files)?,
     };
+    if let Some(command) = &mut settings.speed_command {
+        command.transition = args.switch_transition;
+    }
     if args.no_cbf {
         settings = settings.without_barriers();
     }

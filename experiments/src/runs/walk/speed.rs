@@ -294,7 +294,19 @@ pub struct SpeedCommand {
     pub schedule: SpeedSchedule,
     /// At least this many steps on a gait before the next change (1: a neighbour per step).
     pub steps_per_change: u32,
+    /// How long the desired outputs blend from where the old gait's impact left them into
+    /// the new gait's, as a fraction of the new gait's step time (0: they jump;
+    /// `WalkingController::switch_gait_at`). [`SpeedCommand::new`] sets
+    /// [`DEFAULT_TRANSITION`].
+    pub transition: f64,
 }
+
+/// The default of [`SpeedCommand::transition`]: 0.6 of the new gait's step.
+/// `scripts/switch-transition-search` (docs/speed_gaits/command/transition_search.txt) walked
+/// every neighbouring switch and the schedule 0.10 → 0.32 → 0.08 m/s at 0, 0.25, 0.4, 0.5,
+/// 0.6, 0.75 and 1: all of them walk at 0.5 and 0.6 only; of the two, 0.6 left the schedule
+/// fewer steps on the QP's centre-of-pressure row and smaller CLF relaxations.
+pub const DEFAULT_TRANSITION: f64 = 0.6;
 
 impl SpeedCommand {
     /// The command for `schedule` over the gaits `gaits` (speed, walking parameters), checked:
@@ -348,6 +360,7 @@ impl SpeedCommand {
             gaits: gaits.iter().map(|(_, p)| GaitParts::of(p)).collect(),
             schedule,
             steps_per_change,
+            transition: DEFAULT_TRANSITION,
         })
     }
 
@@ -400,6 +413,7 @@ impl SpeedCommand {
 pub(super) struct Switcher {
     plan: Vec<usize>,
     gaits: Vec<GaitParts>,
+    transition: f64,
     scheduled: Option<u32>,
 }
 
@@ -408,6 +422,7 @@ impl Switcher {
         Self {
             plan: command.plan(steps + 1),
             gaits: command.gaits.clone(),
+            transition: command.transition,
             scheduled: None,
         }
     }
@@ -426,7 +441,7 @@ impl Switcher {
         if let Some(g) = self.gaits.get(then) {
             // Every gait was validated by `SpeedCommand::new`, so the switch is accepted.
             if controller
-                .switch_gait_at(next, &g.gait, &g.boundaries, &g.barriers)
+                .switch_gait_at(next, &g.gait, &g.boundaries, &g.barriers, self.transition)
                 .is_ok()
             {
                 self.scheduled = Some(next);
@@ -469,8 +484,8 @@ pub struct Switch {
     pub from_mps: f64,
     /// To this one, m/s.
     pub to_mps: f64,
-    /// The largest |y₂ − y_{d,2}| of the five outputs on the step's first tick (the new
-    /// gait's desired outputs), rad.
+    /// The largest |y₂ − y_{d,2}| of the five outputs on the step's first tick, y_{d,2} the
+    /// new gait's own (without the transition's correction), rad.
     pub output_error_rad: f64,
     /// V of CLF1–CLF3 on that tick.
     pub clf_values: [f64; 3],
@@ -507,6 +522,8 @@ pub struct CommandSummary {
     pub schedule: String,
     /// Steps on a gait before the next change.
     pub steps_per_change: u32,
+    /// The switches' transition, a fraction of the new gait's step time.
+    pub transition: f64,
     /// The gaits' speeds, m/s.
     pub speeds_mps: Vec<f64>,
     /// Each completed step.
@@ -587,13 +604,16 @@ impl WalkRun {
                     .iter()
                     .filter(|t| t.step as usize == k)
                     .find_map(|t| t.report.as_ref());
+                let to = full_plan.get(k).copied().unwrap_or(0);
+                let new_gait = command.gaits.get(to).map(|g| g.gait);
                 Switch {
                     step: k,
                     from_mps: gait_speed(full_plan.get(k - 1).copied().unwrap_or(0)),
-                    to_mps: gait_speed(full_plan.get(k).copied().unwrap_or(0)),
-                    output_error_rad: first.map_or(f64::NAN, |r| {
+                    to_mps: gait_speed(to),
+                    output_error_rad: first.zip(new_gait).map_or(f64::NAN, |(r, gait)| {
+                        let desired = gait.desired(r.tau).value;
                         (0..5)
-                            .map(|i| (r.outputs[output::STANCE_KNEE + i] - r.desired[i]).abs())
+                            .map(|i| (r.outputs[output::STANCE_KNEE + i] - desired[i]).abs())
                             .fold(0.0, f64::max)
                     }),
                     clf_values: first.map_or([f64::NAN; 3], |r| r.clf_values),
@@ -646,6 +666,7 @@ impl WalkRun {
         Some(CommandSummary {
             schedule: command.schedule.text(),
             steps_per_change: command.steps_per_change,
+            transition: command.transition,
             speeds_mps: command.speeds.clone(),
             steps,
             switches,
