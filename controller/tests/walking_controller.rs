@@ -714,3 +714,39 @@ fn a_switch_with_a_transition_starts_its_step_on_the_outputs() {
         assert_eq!(controller.pending_switch(), None);
     }
 }
+
+/// With a step transition every step after the first begins on the outputs the impact left;
+/// the first step, and every step without one, tracks the gait's own outputs.
+#[cfg(feature = "gait-switch")]
+#[test]
+fn a_step_transition_starts_every_later_step_on_the_outputs() {
+    let model = model();
+    let parameters = WalkingParameters::thesis();
+    let ic = initial_condition(&model, &Gait::HUMAN).unwrap();
+    let mut off = BipedState { q: ic.q, qd: ic.qd };
+    off.q[index::SK] += 0.05;
+    let largest_error = |report: &controller::walking::TickReport| {
+        (0..5)
+            .map(|i| (report.outputs[output::STANCE_KNEE + i] - report.desired[i]).abs())
+            .fold(0.0, f64::max)
+    };
+    let mut step = StepContext::first(&ic.q);
+    for (fraction, expect_matched) in [(0.0, false), (0.6, true)] {
+        let mut controller = WalkingController::new(model, parameters).unwrap();
+        controller.set_step_transition(fraction).unwrap();
+        step.step = 0;
+        let first = controller.update(&off, &step);
+        assert!(
+            largest_error(&first) > 0.04,
+            "the first step is the gait's own"
+        );
+        step.step = 1;
+        let next = controller.update(&off, &step);
+        assert_eq!(largest_error(&next) < 1e-12, expect_matched, "{fraction}");
+    }
+    let mut controller = WalkingController::new(model, parameters).unwrap();
+    for bad in [-0.5, f64::NAN] {
+        let e = controller.set_step_transition(bad).unwrap_err();
+        assert!(e.to_string().contains("step_transition"), "{e}");
+    }
+}

@@ -126,9 +126,13 @@ pub struct WalkingController {
     /// A gait to switch to at a step ([`WalkingController::switch_gait_at`]).
     #[cfg(feature = "gait-switch")]
     switch: Option<GaitSwitch>,
-    /// The desired outputs' correction on the step a switch started.
+    /// The desired outputs' correction on the step a switch started (or every step, with
+    /// `step_transition`).
     #[cfg(feature = "gait-switch")]
     transition: SwitchTransition,
+    /// [`WalkingController::set_step_transition`]'s fraction (0: none).
+    #[cfg(feature = "gait-switch")]
+    step_transition: f64,
 }
 
 /// The correction of a switch's step: `pending` (its duration in τ) until the step's first
@@ -260,6 +264,8 @@ impl WalkingController {
         switch: None,
         #[cfg(feature = "gait-switch")]
         transition: SwitchTransition::NONE,
+        #[cfg(feature = "gait-switch")]
+        step_transition: 0.0,
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -336,6 +342,7 @@ impl WalkingController {
         {
             self.switch = None;
             self.transition = SwitchTransition::NONE;
+            self.step_transition = 0.0;
         }
         self.ready = true;
         Ok(())
@@ -377,6 +384,18 @@ impl WalkingController {
             barrier_parameters: *barriers,
             barriers: built,
         });
+        Ok(())
+    }
+
+    /// Starts every step after the first with an [`OutputTransition`] of `fraction` of the
+    /// gait's step time (0 for none, the default; not negative, and finite): the desired
+    /// outputs begin each step on the outputs and rates the impact left, as a switch's step
+    /// does. A switch's own transition takes precedence on its step. Host only (feature
+    /// `gait-switch`): a robustness experiment, not the firmware's.
+    #[cfg(feature = "gait-switch")]
+    pub fn set_step_transition(&mut self, fraction: f64) -> Result<(), SetupError> {
+        crate::ParameterError::require_non_negative("step_transition", fraction)?;
+        self.step_transition = fraction;
         Ok(())
     }
 
@@ -472,6 +491,14 @@ impl WalkingController {
     fn follow_step(&mut self, step: &StepContext) {
         if (step.step ^ self.last_step) & 1 == 1 {
             self.last_torques = relabel_torques(&self.last_torques);
+        }
+        #[cfg(feature = "gait-switch")]
+        if step.step != self.last_step && self.step_transition > 0.0 {
+            self.transition = SwitchTransition {
+                step: step.step,
+                pending: Some(self.step_transition * self.parameters.gait.step_time),
+                active: None,
+            };
         }
         self.last_step = step.step;
         #[cfg(feature = "gait-switch")]

@@ -492,6 +492,7 @@ impl SweepSettings {
             steps: self.base.steps,
             torque_limits: self.torque_limits.clone(),
             configuration: self.base.config(),
+            step_transition: self.base.step_transition,
         }
     }
 

@@ -45,6 +45,11 @@ pub struct SweepArgs {
     /// Only without the torque bound.
     #[arg(long)]
     unbounded_only: bool,
+    /// Start every step after the first with the desired outputs on the outputs the impact
+    /// left, blending into the gait's over this fraction of its step time (0: none, the
+    /// default), in 0..=1 (`walk --step-transition`).
+    #[arg(long, value_name = "F", default_value_t = 0.0, value_parser = args::fraction)]
+    step_transition: f64,
 }
 
 #[derive(Subcommand)]
@@ -82,6 +87,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     if let Some(steps) = args.steps.steps {
         base.steps = steps;
     }
+    base.step_transition = args.step_transition;
     let settings = SweepSettings {
         base,
         conditions: if args.conditions.is_empty() {

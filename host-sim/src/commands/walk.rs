@@ -60,6 +60,11 @@ pub struct WalkArgs {
     /// at a switch (0: they jump), in 0..=1.
     #[arg(long, value_name = "F", default_value_t = speed::DEFAULT_TRANSITION, value_parser = args::fraction, requires = "speed_schedule")]
     switch_transition: f64,
+    /// Start every step after the first with the desired outputs on the outputs the impact
+    /// left, blending into the gait's over this fraction of its step time (0: none, the
+    /// default), in 0..=1: a robustness experiment (docs/robustness.md).
+    #[arg(long, value_name = "F", default_value_t = 0.0, value_parser = args::fraction)]
+    step_transition: f64,
     /// The sweep's seed, for --sweep-run, in 0..=18446744073709551615.
     #[arg(long, default_value_t = 1, value_parser = args::seed, requires = "sweep_run", allow_negative_numbers = true)]
     seed: u64,
@@ -160,6 +165,7 @@ pub fn run(args: &WalkArgs) -> Result<(), CliError> {
     if let Some(command) = &mut settings.speed_command {
         command.transition = args.switch_transition;
     }
+    settings.step_transition = args.step_transition;
     if args.no_cbf {
         settings = settings.without_barriers();
     }

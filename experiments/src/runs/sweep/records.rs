@@ -25,6 +25,14 @@ pub struct SweepIdentity {
     pub torque_limits: Vec<Option<f64>>,
     /// The configuration every run starts from, as a configuration file writes it.
     pub configuration: Config,
+    /// `sweep --step-transition` (left out of the file when 0, as every sweep before it).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub step_transition: f64,
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_zero(value: &f64) -> bool {
+    *value == 0.0
 }
 
 impl SweepIdentity {
@@ -43,6 +51,12 @@ impl SweepIdentity {
             fields.push(format!(
                 "torque_limits ({:?} against {:?})",
                 self.torque_limits, other.torque_limits
+            ));
+        }
+        if self.step_transition.to_bits() != other.step_transition.to_bits() {
+            fields.push(format!(
+                "step_transition ({} against {})",
+                self.step_transition, other.step_transition
             ));
         }
         fields.extend(

@@ -83,6 +83,10 @@ pub struct WalkSettings {
     /// A speed schedule to follow by switching between gaits ([`speed`]); `controller` is
     /// then the first commanded gait's.
     pub speed_command: Option<speed::SpeedCommand>,
+    /// Every step after the first starts with the desired outputs on the outputs the impact
+    /// left, blending into the gait's over this fraction of its step time (0: none;
+    /// `WalkingController::set_step_transition`, host only).
+    pub step_transition: f64,
 }
 
 /// What the controller is given each tick.
@@ -204,6 +208,7 @@ impl WalkSettings {
             sweep_run: None,
             interface: Interface::Robot(RobotInterface::default_at(&ControlClock::DEFAULT)),
             speed_command: None,
+            step_transition: 0.0,
         }
     }
 
@@ -232,6 +237,7 @@ impl WalkSettings {
             sweep_run: None,
             interface: config.interface(),
             speed_command: None,
+            step_transition: 0.0,
         })
     }
 
@@ -408,6 +414,9 @@ fn run_either(
             robot.sensors.motor_time_constant = perturbation.motor_time_constant;
             let mut robot_loop = Box::new(RobotLoop::UNSET);
             robot_loop.set_up(&settings.model, &settings.controller, &robot.parameters)?;
+            robot_loop
+                .controller_mut()
+                .set_step_transition(settings.step_transition)?;
             let recorder = RobotRecorder {
                 switcher: settings
                     .speed_command
@@ -440,7 +449,11 @@ fn run_either(
                     .speed_command
                     .as_ref()
                     .map(|c| speed::Switcher::new(c, settings.steps)),
-                controller: WalkingController::new(model, settings.controller)?,
+                controller: {
+                    let mut c = WalkingController::new(model, settings.controller)?;
+                    c.set_step_transition(settings.step_transition)?;
+                    c
+                },
                 cross_check: settings.cross_check,
                 ticks: Vec::new(),
                 qps,
