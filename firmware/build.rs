@@ -17,6 +17,8 @@ fn main() {
     let out = PathBuf::from(env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
     copy_memory_layout(&out);
     write_solved_clfs(&out);
+    #[cfg(feature = "standing")]
+    write_solved_standing_clf(&out);
     println!("cargo:rerun-if-changed=build.rs");
 }
 
@@ -40,10 +42,37 @@ fn write_solved_clfs(out: &std::path::Path) {
         Ok(solved) => solved,
         Err(e) => panic!("the firmware's configuration has no CLFs: {e}"),
     };
-    let mut text = String::from(
-        "// Written by build.rs: SolvedClfs::words of the firmware's configuration.\n[\n",
+    write_words(
+        &out.join("solved_clfs.rs"),
+        "SolvedClfs::words of the firmware's configuration",
+        solved.words(),
     );
-    for word in solved.words() {
+}
+
+/// With the feature `standing`: `solved_standing_clf.rs`, the standing controller's CLF
+/// solved for its parameters on the firmware's model (`StandingParameters::for_model`), as
+/// `SolvedStandingClf::words`.
+#[cfg(feature = "standing")]
+fn write_solved_standing_clf(out: &std::path::Path) {
+    use control_tick::BipedModel;
+    use control_tick::standing::{SolvedStandingClf, StandingParameters};
+    let model = BipedModel::new(Configuration::firmware().model)
+        .unwrap_or_else(|e| panic!("the firmware's model: {e}"));
+    let parameters = StandingParameters::for_model(&model)
+        .unwrap_or_else(|e| panic!("the standing parameters for the firmware's model: {e}"));
+    let solved = SolvedStandingClf::solve(&parameters)
+        .unwrap_or_else(|e| panic!("the standing controller's CLF: {e}"));
+    write_words(
+        &out.join("solved_standing_clf.rs"),
+        "SolvedStandingClf::words for the firmware's model",
+        solved.words(),
+    );
+}
+
+/// One array expression of `f64::from_bits` words, the exact bits.
+fn write_words(path: &std::path::Path, what: &str, words: &[f64]) {
+    let mut text = format!("// Written by build.rs: {what}.\n[\n");
+    for word in words {
         writeln!(
             text,
             "    f64::from_bits({:#018x}), // {word:e}",
@@ -52,5 +81,5 @@ fn write_solved_clfs(out: &std::path::Path) {
         .expect("write to a String");
     }
     text.push_str("]\n");
-    fs::write(out.join("solved_clfs.rs"), text).expect("write solved_clfs.rs");
+    fs::write(path, text).expect("write the solved words");
 }

@@ -43,7 +43,7 @@ use controller::robot::{
 };
 #[cfg(feature = "standing")]
 use controller::standing::{
-    PostureReference, StandingController, StandingParameters, StandingReport,
+    PostureReference, SolvedStandingClf, StandingController, StandingParameters, StandingReport,
 };
 use controller::walking::{
     TickReport, WalkingActiveSet, WalkingController, WalkingParameters, WalkingQp, WalkingSolution,
@@ -211,6 +211,18 @@ pub fn standing_controller_new(
     parameters: StandingParameters,
 ) -> Result<StandingController, SetupError> {
     StandingController::new(model, parameters)
+}
+
+/// The standing controller's construction from its CLF solved beforehand (the firmware's
+/// way: no CARE solver), which validates the parameters and the solution's header.
+#[cfg(feature = "standing")]
+#[unsafe(no_mangle)]
+pub fn standing_controller_new_solved(
+    model: BipedModel,
+    parameters: StandingParameters,
+    solved: &SolvedStandingClf,
+) -> Result<StandingController, SetupError> {
+    StandingController::new_solved(model, parameters, solved)
 }
 
 /// One standing tick: measured state in, torques, status and diagnostics out.

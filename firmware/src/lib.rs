@@ -47,7 +47,26 @@ pub type Controller = RobotLoop;
 pub fn controller() -> Option<&'static mut Controller> {
     let slot = place!(Controller = RobotLoop::UNSET)?;
     CONFIGURATION.set_up_solved(slot, &SOLVED_CLFS).ok()?;
+    #[cfg(feature = "standing")]
+    link_standing();
     Some(slot)
+}
+
+/// With the feature `standing` (not shipped): the standing controller's set-up and tick,
+/// referenced, not called, so that every binary carries them — for measuring the footprint
+/// of an image with both controllers (`scripts/flash-breakdown`) and the walking tick's
+/// instructions and golden run beside them.
+#[cfg(feature = "standing")]
+#[inline(never)]
+fn link_standing() {
+    use control_tick::standing::{StandingController, StandingParameters, StandingReport};
+    use control_tick::{BipedModel, BipedState, SetupError};
+    type New = fn(BipedModel, StandingParameters) -> Result<StandingController, SetupError>;
+    type Update = fn(&mut StandingController, &BipedState) -> StandingReport;
+    let new: New =
+        |model, parameters| StandingController::new_solved(model, parameters, &SOLVED_STANDING_CLF);
+    let update: Update = StandingController::update;
+    core::hint::black_box((new, update));
 }
 
 /// The configuration compiled in, in flash: built at compile time, so neither the code that
@@ -60,6 +79,15 @@ static CONFIGURATION: Configuration = Configuration::firmware();
 /// settings.
 static SOLVED_CLFS: SolvedClfs =
     SolvedClfs::from_words(include!(concat!(env!("OUT_DIR"), "/solved_clfs.rs")));
+
+/// With the feature `standing`: the standing controller's CLF, solved on the host when the
+/// image was built (build.rs), for its parameters on the firmware's model.
+#[cfg(feature = "standing")]
+static SOLVED_STANDING_CLF: control_tick::standing::SolvedStandingClf =
+    control_tick::standing::SolvedStandingClf::from_words(include!(concat!(
+        env!("OUT_DIR"),
+        "/solved_standing_clf.rs"
+    )));
 
 /// How long the frame loop waits for the next frame, once the loop has one to walk on, before
 /// it ticks the loop without one ([`control_tick::Server::on_missing`], which the loop's

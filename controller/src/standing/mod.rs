@@ -45,7 +45,7 @@ use crate::SetupError;
 use crate::biped::{
     BipedModel, BipedState, JOINTS, Kinematics, StepContext, TorqueController, Torques,
 };
-use crate::clf::{ResClf, output_dynamics};
+use crate::clf::{ClfError, ResClf, output_dynamics};
 use crate::walking::{ContactParameters, WrenchViolation};
 use assemble::PostureDynamics;
 use dynamics::{InputRow, StandingDynamics};
@@ -80,9 +80,43 @@ impl StandingController {
     /// Validates `parameters`, solves the CLF's CARE and builds the solver.
     pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
         parameters.validate(&model)?;
-        let (f, g, positions) = output_dynamics::<6, 3>();
-        let q = SMatrix::identity() * parameters.state_weight;
-        let clf = ResClf::new(f, g, q, positions, &parameters.res_clf)?;
+        Self::with_clf(model, parameters, posture_clf(&parameters)?)
+    }
+
+    /// [`Self::new`] with the CLF's CARE already solved ([`SolvedStandingClf::solve`], for
+    /// these parameters): the same controller bit for bit, without the CARE solver, its
+    /// eigenvalue bounds and their kernels in the image (the firmware's build solves it on
+    /// the host). Refused ([`ClfError::SolvedForOtherSettings`](crate::clf::ClfError)) if
+    /// `solved` was solved for another CLF setting or state weight.
+    pub fn new_solved(
+        model: BipedModel,
+        parameters: StandingParameters,
+        solved: &SolvedStandingClf,
+    ) -> Result<Self, SetupError> {
+        parameters.validate(&model)?;
+        let (header, words) = solved.words.split_at(SolvedStandingClf::INPUT_WORDS);
+        let inputs = SolvedStandingClf::inputs(&parameters);
+        let other = || SetupError::from(ClfError::SolvedForOtherSettings);
+        if header
+            .iter()
+            .map(|w| w.to_bits())
+            .ne(inputs.map(f64::to_bits))
+        {
+            return Err(other());
+        }
+        let (f, g, _) = output_dynamics::<6, 3>();
+        let mut clf = ResClf::UNSET;
+        if !clf.read_solution(&f, &g, words) {
+            return Err(other());
+        }
+        Self::with_clf(model, parameters, clf)
+    }
+
+    fn with_clf(
+        model: BipedModel,
+        parameters: StandingParameters,
+        clf: ResClf<6, 3>,
+    ) -> Result<Self, SetupError> {
         let solver = StandingSolver::new(parameters.qp)?;
         Ok(Self {
             model,
@@ -329,6 +363,77 @@ impl StandingController {
             qp_iterations: iterations,
             predicted_accelerations,
         }
+    }
+}
+
+/// The posture's RES-CLF for `parameters` (its CARE solved here).
+fn posture_clf(parameters: &StandingParameters) -> Result<ResClf<6, 3>, ClfError> {
+    let (f, g, positions) = output_dynamics::<6, 3>();
+    let q = SMatrix::identity() * parameters.state_weight;
+    ResClf::new(f, g, q, positions, &parameters.res_clf)
+}
+
+/// The standing CLF's CARE solution as plain numbers, headed by the CLF settings and state
+/// weight it was solved for (as the walking controller's
+/// [`SolvedClfs`](crate::walking::SolvedClfs)): the firmware's build solves it on the host
+/// and the image sets the controller up from it ([`StandingController::new_solved`]).
+#[derive(Clone, Copy, Debug)]
+pub struct SolvedStandingClf {
+    words: [f64; SolvedStandingClf::WORDS],
+}
+
+/// Equal when every number is, bit for bit (the header's NaN for `None` included).
+impl PartialEq for SolvedStandingClf {
+    fn eq(&self, other: &Self) -> bool {
+        let bits = |s: &Self| s.words.map(f64::to_bits);
+        bits(self) == bits(other)
+    }
+}
+
+impl SolvedStandingClf {
+    /// The header: ε, c₃ (NaN for `None`), the CARE's shift (NaN for `None`), tolerance and
+    /// iteration cap, and the state weight.
+    const INPUT_WORDS: usize = 6;
+
+    /// How many numbers the solution takes, header included.
+    pub const WORDS: usize = Self::INPUT_WORDS + ResClf::<6, 3>::SOLUTION_WORDS;
+
+    /// Solves the posture CLF's CARE for `parameters` (its CLF settings and state weight).
+    pub fn solve(parameters: &StandingParameters) -> Result<Self, ClfError> {
+        let clf = posture_clf(parameters)?;
+        let mut words = [0.0; Self::WORDS];
+        let (header, solution) = words.split_at_mut(Self::INPUT_WORDS);
+        for (w, input) in header.iter_mut().zip(Self::inputs(parameters)) {
+            *w = input;
+        }
+        clf.write_solution(solution);
+        Ok(Self { words })
+    }
+
+    /// The solution from the numbers [`SolvedStandingClf::words`] gave (a build script's
+    /// output).
+    #[must_use]
+    pub const fn from_words(words: [f64; Self::WORDS]) -> Self {
+        Self { words }
+    }
+
+    /// The solution as numbers, header first.
+    #[must_use]
+    pub fn words(&self) -> &[f64; Self::WORDS] {
+        &self.words
+    }
+
+    #[allow(clippy::cast_precision_loss)] // an iteration cap, far below 2⁵³
+    fn inputs(parameters: &StandingParameters) -> [f64; Self::INPUT_WORDS] {
+        let settings = &parameters.res_clf;
+        [
+            settings.epsilon,
+            settings.rate.unwrap_or(f64::NAN),
+            settings.care.shift.unwrap_or(f64::NAN),
+            settings.care.tolerance,
+            settings.care.max_iterations as f64,
+            parameters.state_weight,
+        ]
     }
 }
 

@@ -9,6 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use super::posture::{balanced_posture, configuration, support_middle};
 use super::*;
 use crate::biped::{BipedParameters, Coordinates, DOF, index};
+use crate::clf::ResClfSettings;
 use crate::walking::WalkingParameters;
 use crate::walking::initial::initial_condition;
 
@@ -348,4 +349,49 @@ fn the_held_foot_is_unloaded_to_its_limit() {
     let pressed = controller.update(&at_rest(b.q)).held_wrench.unwrap()[1];
     assert!((pressed - free).abs() < 1e-6 * free, "{pressed} {free}");
     assert!(controller.set_held_foot_limit(Some(-1.0)).is_err());
+}
+
+/// Set up from its CARE solved beforehand (the firmware's way), the controller is the one
+/// `new` builds: the same CLF bit for bit and the same reports tick by tick; a solution
+/// solved for another CLF setting or state weight is refused.
+#[test]
+fn a_controller_from_its_solved_clf_is_the_one_new_builds() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let solved = SolvedStandingClf::solve(&parameters).unwrap();
+    assert_eq!(SolvedStandingClf::from_words(*solved.words()), solved);
+    let mut fresh = StandingController::new(model, parameters).unwrap();
+    let mut from_solved = StandingController::new_solved(model, parameters, &solved).unwrap();
+    assert_eq!(fresh.clf(), from_solved.clf());
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    for _ in 0..20 {
+        let mut q = b.q;
+        let mut qd = Coordinates::zeros();
+        for i in index::JOINT_START..DOF {
+            q[i] += 0.02 * (rng.random::<f64>() - 0.5);
+            qd[i] = 0.2 * (rng.random::<f64>() - 0.5);
+        }
+        let state = BipedState { q, qd };
+        let (a, b) = (fresh.update(&state), from_solved.update(&state));
+        assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    }
+    for other in [
+        StandingParameters {
+            state_weight: 2.0,
+            ..parameters
+        },
+        StandingParameters {
+            res_clf: ResClfSettings {
+                epsilon: 0.2,
+                ..parameters.res_clf
+            },
+            ..parameters
+        },
+    ] {
+        assert_eq!(
+            StandingController::new_solved(model, other, &solved).err(),
+            Some(SetupError::Clf(ClfError::SolvedForOtherSettings))
+        );
+    }
 }

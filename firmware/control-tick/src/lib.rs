@@ -31,6 +31,14 @@ pub mod text;
 
 pub use controller::robot::{RobotLoop, SensorFrame, SupervisorState};
 pub use controller::walking::{Part, SolvedClfs, TickObserver};
+/// The standing controller and the types its set-up and tick take, with the feature
+/// `standing` (for measuring the image's footprint with it linked).
+#[cfg(feature = "standing")]
+pub use controller::{
+    SetupError,
+    biped::{BipedModel, BipedState},
+    standing,
+};
 pub use protocol::{
     Answer, Command, ControlStatus, Diagnostics, LoopDiagnostics, LoopStatus, QpStatus, Reply,
     TickCost, TickOutput,
