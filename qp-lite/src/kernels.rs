@@ -46,3 +46,22 @@ pub(crate) fn abs_sum<const N: usize>(v: &[f64; N]) -> f64 {
     }
     (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
 }
+
+/// [`dot`] over slices, for the size-free core (read to the shorter slice's end); the same
+/// arithmetic in the same order.
+#[inline(always)]
+pub(crate) fn dot_slice(a: &[f64], b: &[f64]) -> f64 {
+    let mut partial = [0.0; 4];
+    let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
+    for (ca, cb) in a_chunks.zip(b_chunks) {
+        for i in 0..4 {
+            partial[i] += ca[i] * cb[i];
+        }
+    }
+    let mut tail = 0.0;
+    for (x, y) in a_rest.iter().zip(b_rest) {
+        tail += x * y;
+    }
+    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
+}

@@ -8,7 +8,7 @@
 //! x and the multipliers from the factors (`warm_start.rs`, `refine.rs`).
 
 use super::{Row, Solver};
-use crate::kernels::{axpy, dot};
+use crate::kernels::{axpy, dot_slice};
 use crate::status::{NumericalFault, Status};
 
 /// The smallest dependency tolerance in effect: the relative component an exactly dependent
@@ -80,7 +80,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
     /// d = Jᵀn, with ‖d₁‖² and ‖d₂‖² (split at the active count).
     fn project(&mut self, normal: &[f64; N]) {
         (self.d_inside_squared, self.d_outside_squared) =
-            project_onto(&self.j, normal, self.n_active, &mut self.d);
+            project_onto(self.j.as_flattened(), N, normal, self.n_active, &mut self.d);
     }
 
     /// Appends `row` (whose d is in `self.d`, and whose z too when `direction_is_current`) to
@@ -209,15 +209,24 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
 /// is written (reading d back as vectors right after its scalar stores would stall on
 /// store-to-load forwarding). A free function so that `normal` may borrow the solver's rows
 /// while `d` is written.
-pub(super) fn project_onto<const N: usize>(
-    j: &[[f64; N]; N],
-    normal: &[f64; N],
+///
+/// `j` holds n columns of n (J by columns): written once for every size, in the fixed-size
+/// version's order. Out of line, as the fixed-size version was left: inlined into its two
+/// callers it is a copy in each.
+#[inline(never)]
+pub(super) fn project_onto(
+    j: &[f64],
+    n: usize,
+    normal: &[f64],
     active: usize,
-    d: &mut [f64; N],
+    d: &mut [f64],
 ) -> (f64, f64) {
     let (mut inside, mut outside) = (0.0, 0.0);
-    for (c, (d, column)) in d.iter_mut().zip(j).enumerate() {
-        let value = dot(column, normal);
+    if n == 0 {
+        return (inside, outside);
+    }
+    for (c, (d, column)) in d.iter_mut().zip(j.chunks_exact(n)).enumerate() {
+        let value = dot_slice(column, normal);
         *d = value;
         if c < active {
             inside += value * value;

@@ -137,7 +137,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             return Ok(false);
         };
         (self.d_inside_squared, self.d_outside_squared) =
-            project_onto(&self.j, normal, self.n_active, &mut self.d);
+            project_onto(self.j.as_flattened(), N, normal, self.n_active, &mut self.d);
         if self.is_dependent(dependency_tolerance) {
             return Ok(false);
         }
