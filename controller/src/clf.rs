@@ -356,3 +356,9 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         })
     }
 }
+
+/// Whether two runs of CARE-solution words are the same bit for bit (a NaN header word, a
+/// setting's `None`, equal to itself): how the solved CLFs compare.
+pub(crate) fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}

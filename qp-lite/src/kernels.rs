@@ -3,21 +3,10 @@
 
 /// a·b with four partial sums in an array, a shape LLVM turns into packed SSE2/NEON
 /// multiply-adds (two 2-wide accumulators) without a horizontal add per element.
+/// The fixed size is known where it is inlined, so the slice's loops unroll as an array's.
 #[inline(always)]
 pub(crate) fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    let mut partial = [0.0; 4];
-    let (a_chunks, b_chunks) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (a_rest, b_rest) = (a_chunks.remainder(), b_chunks.remainder());
-    for (ca, cb) in a_chunks.zip(b_chunks) {
-        for i in 0..4 {
-            partial[i] += ca[i] * cb[i];
-        }
-    }
-    let mut tail = 0.0;
-    for (x, y) in a_rest.iter().zip(b_rest) {
-        tail += x * y;
-    }
-    (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
+    dot_slice(a, b)
 }
 
 /// y ← y + αx.

@@ -385,8 +385,7 @@ pub struct SolvedStandingClf {
 /// Equal when every number is, bit for bit (the header's NaN for `None` included).
 impl PartialEq for SolvedStandingClf {
     fn eq(&self, other: &Self) -> bool {
-        let bits = |s: &Self| s.words.map(f64::to_bits);
-        bits(self) == bits(other)
+        crate::clf::same_bits(&self.words, &other.words)
     }
 }
 

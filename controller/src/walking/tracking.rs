@@ -194,8 +194,7 @@ pub struct SolvedClfs {
 /// Equal when every number is, bit for bit (the header's NaN for `None` included).
 impl PartialEq for SolvedClfs {
     fn eq(&self, other: &Self) -> bool {
-        let bits = |s: &Self| s.words.map(f64::to_bits);
-        bits(self) == bits(other)
+        crate::clf::same_bits(&self.words, &other.words)
     }
 }
 
