@@ -56,6 +56,17 @@ def joint_permutation(stance):
     return perm
 
 
+def torques_to_motors(u, stance):
+    """The six motors' torques (MuJoCo's joint order, left hip, knee, ankle, right hip, knee,
+    ankle) for the controller's joint torques u = (u_sa, u_sk, u_sh, u_nsh, u_nsk, u_nsa)
+    with `stance` standing: the generalised forces map by Jᵀ, and J's joint rows are the
+    permutation (the hip, knee and ankle joints are each a motor's coordinate)."""
+    motors = [0.0] * 6
+    for i, j in joint_permutation(stance).items():
+        motors[i - LEG_OFFSET["left"]] = float(u[j - SA])
+    return motors
+
+
 class CoordinateMap:
     """The change of coordinates for a model with thigh `thigh` and calf `calf` long."""
 

@@ -149,6 +149,20 @@ class ModelTest(unittest.TestCase):
         self.assertEqual(plant.quantise([math.nan, math.inf, -math.inf, 0, 0, 0], n, [0] * 6, [1] * 6),
                          [0, 2**31 - 1, -(2**31), 0, 0, 0])
 
+    def test_joint_torques_map_to_the_motors_by_the_jacobians_transpose(self):
+        # The controller's generalised forces of motor torques τ_mj (on MuJoCo's joint dofs,
+        # none on the root's) are Jᵀ τ_mj: torques_to_motors must invert that for the joints.
+        rng = np.random.default_rng(5)
+        for stance in ("left", "right"):
+            for _ in range(20):
+                q, _ = random_state(rng)
+                u = rng.uniform(-30.0, 30.0, 6)
+                tau_mj = np.zeros(coordinates.DOF)
+                tau_mj[3:] = coordinates.torques_to_motors(u, stance)
+                generalised = self.cmap.jacobian(q, stance).T @ tau_mj
+                np.testing.assert_allclose(generalised[:3], 0.0, atol=1e-12)
+                np.testing.assert_allclose(generalised[3:], u, rtol=0, atol=1e-12)
+
     def test_the_frames_are_the_rust_servers(self):
         walk = self.queries.walk()
         q, qd = np.array(walk["q"]), np.array(walk["qd"])

@@ -11,6 +11,11 @@
 //!   harness that drives the host's loop over stdin and stdout could drive the firmware in QEMU
 //!   over its serial port with no change.
 //!
+//! - [`serve_standing`] runs the stop's standing half (`host-sim stop`'s takeover, posture
+//!   trajectory and standing CLF-QP, [`crate::runs::stop::Standing`]) on states the harness
+//!   sends, one JSON line each: `mujoco/stop.py` hands MuJoCo's robot to it at the stopping
+//!   landing.
+//!
 //! - [`figures`] draws the MuJoCo walk's figures from the files the harness writes (walk.csv,
 //!   summary.json) with the project's plotting code.
 //!
@@ -22,7 +27,7 @@ pub mod figures;
 use std::io::{self, BufRead, Read, Write};
 
 use control_tick::{NoProbe, Server};
-use controller::biped::{BipedModel, Coordinates, DOF, Kinematics};
+use controller::biped::{BipedModel, BipedState, Coordinates, DOF, Kinematics};
 use controller::robot::{ContactSensing, Leg, MOTORS, Motor, RateSource, RobotLoop, SensorConfig};
 use serde_json::{Value, json};
 
@@ -156,6 +161,69 @@ fn finite_array<const N: usize>(value: Option<&Value>, what: &str) -> Result<[f6
             .ok_or_else(|| format!("{what}[{i}]: {v} is not a finite number"))?;
     }
     Ok(out)
+}
+
+/// The stop's standing half on the states of `input`, one JSON request per line,
+/// `{"t": s, "q": [9], "qd": [9]}` (the controller's coordinates, the landing foot the stance
+/// foot, as after the plant's stopping landing), each answered on `output` with one line,
+/// `{"torques": [6], "status": name, "stance_wrench": [3] or null, "held_wrench": [3] or
+/// null, "posture_error": [3]}`, flushed; a request that is not one is answered
+/// `{"error": "..."}`. The first state is the takeover (the trajectory starts from it).
+/// Returns the number of requests answered with an error.
+pub fn serve_standing(
+    input: impl BufRead,
+    mut output: impl Write,
+    model: &BipedModel,
+    standing: &mut crate::runs::stop::Standing,
+) -> io::Result<usize> {
+    let mut errors = 0;
+    for line in input.lines() {
+        let line = line?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let answer = match standing_request(&line) {
+            Ok((t, x)) => {
+                let torques = standing.tick(model, t, &x);
+                let last = standing.last().map(|(_, report, _)| *report);
+                json!({
+                    "torques": torques.as_slice(),
+                    "status": last.map_or("not_run", |r| r.status.name()),
+                    "stance_wrench": last.and_then(|r| r.stance_wrench),
+                    "held_wrench": last.and_then(|r| r.held_wrench),
+                    "posture_error": last.map(|r| r.posture_error),
+                })
+            }
+            Err(e) => {
+                errors += 1;
+                json!({ "error": e })
+            }
+        };
+        // NaN (a tick that did not reach the posture) is not JSON: written as null.
+        writeln!(output, "{answer}")?;
+        output.flush()?;
+    }
+    Ok(errors)
+}
+
+/// `(t, state)` of one standing request line.
+fn standing_request(line: &str) -> Result<(f64, BipedState), String> {
+    let request: Value =
+        serde_json::from_str(line).map_err(|e| format!("not a JSON request: {e}"))?;
+    let t = request
+        .get("t")
+        .and_then(Value::as_f64)
+        .filter(|t| t.is_finite())
+        .ok_or("t: expected a finite number")?;
+    let q = finite_array::<DOF>(request.get("q"), "q")?;
+    let qd = finite_array::<DOF>(request.get("qd"), "qd")?;
+    Ok((
+        t,
+        BipedState {
+            q: Coordinates::from(q),
+            qd: Coordinates::from(qd),
+        },
+    ))
 }
 
 /// What a [`serve`] session did.
@@ -327,5 +395,39 @@ mod tests {
         }
         assert_eq!(replies[0].output.status, LoopStatus::Walking);
         assert_eq!(replies[3].answers, Answer::Rejected);
+    }
+
+    /// `serve_standing`: a state answered with the standing half's torques (the same as its
+    /// last report's) and its status, a request without `q` answered with an error naming it.
+    #[test]
+    fn serve_standing_answers_each_state_with_torques_and_names_a_bad_request() {
+        let model = BipedModel::new(BipedParameters::default()).unwrap();
+        let settings = crate::runs::stop::StopSettings::for_model(&model).unwrap();
+        let mut standing = crate::runs::stop::Standing::new(&model, &settings).unwrap();
+        // The walk's start: both feet flat on the ground, here at rest.
+        let q = initial_condition(&model, &settings.walking.gait).unwrap().q;
+        let state = json!({"t": 0.0, "q": q.as_slice(), "qd": vec![0.0; DOF]}).to_string();
+        let input = format!("{state}\n{{\"t\": 0.001}}\n");
+        let mut output = Vec::new();
+        let errors = serve_standing(input.as_bytes(), &mut output, &model, &mut standing).unwrap();
+        assert_eq!(errors, 1);
+        let lines: Vec<Value> = String::from_utf8(output)
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        assert_eq!(lines.len(), 2);
+        assert_eq!(lines[0]["status"], "solved", "{}", lines[0]);
+        let torques = lines[0]["torques"].as_array().unwrap();
+        assert_eq!(torques.len(), 6);
+        let expected = standing.last().unwrap().1.torques;
+        for (a, b) in torques.iter().zip(expected.iter()) {
+            assert_eq!(a.as_f64().unwrap(), *b);
+        }
+        assert!(
+            lines[1]["error"].as_str().unwrap().contains("q"),
+            "{}",
+            lines[1]
+        );
     }
 }

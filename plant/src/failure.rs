@@ -134,11 +134,16 @@ pub enum FailureKind {
     },
     /// The stopping landing ([`SimulationSettings::stop_at_landing`](crate::SimulationSettings::stop_at_landing)),
     /// both feet held by the impact (six constraints), would need the ground to pull the old
-    /// stance foot down: its normal impulse is negative, so that foot would lift instead and
-    /// the robot does not come down in double support.
+    /// stance foot down by more than the load it carries gives over the impact's duration
+    /// ([`SimulationSettings::impact_duration`](crate::SimulationSettings::impact_duration)):
+    /// Λ_z + F_z·t_impact < 0, so that foot would lift instead and the robot does not come
+    /// down in double support.
     StopTrailingFootLifts {
         /// The six-constraint impact's normal impulse on the old stance foot, N·s.
         vertical_impulse: f64,
+        /// What its load gives over the impact's duration, F_z·t_impact, N·s (less than
+        /// −`vertical_impulse`).
+        load_impulse: f64,
         /// How fast the landing alone (the walking impact, the old stance foot free) sends
         /// its heel and toe up, m/s.
         heel_toe_velocity: [f64; 2],
@@ -281,12 +286,14 @@ impl fmt::Display for FailureKind {
             ),
             Self::StopTrailingFootLifts {
                 vertical_impulse,
+                load_impulse,
                 heel_toe_velocity,
             } => write!(
                 f,
                 "the stopping landing would pull the old stance foot down: its normal impulse \
-                 with both feet held is {vertical_impulse:+.4} N·s (the landing alone lifts its \
-                 heel at {:+.4} m/s, its toe at {:+.4} m/s)",
+                 with both feet held is {vertical_impulse:+.4} N·s, its load over the impact \
+                 gives {load_impulse:+.4} N·s (the landing alone lifts its heel at {:+.4} m/s, \
+                 its toe at {:+.4} m/s)",
                 heel_toe_velocity[0], heel_toe_velocity[1]
             ),
             Self::NonFiniteTorque => write!(f, "controller returned non-finite torques"),

@@ -40,6 +40,14 @@ use controller::integrate::rk4_step;
 /// plant, so ties differ by a few ulps; 1e-9 of the force is far below anything physical.
 const ROUND_OFF: f64 = 1e-9;
 
+/// A landing's impact duration on the default ground, s: MuJoCo's stiff contact (solref
+/// 0.002 1, the contact on which MuJoCo's walk matches our plant's to 0.4 %), the shipped
+/// gait's ordinary walking landings: the landing foot's normal force rises to its peak in
+/// 0.1–0.3 ms and has settled within 10 % of its level 2.8 and 3.0 ms after first contact
+/// (`mujoco/stop.py`, docs/mujoco.md "The stop in MuJoCo"); the shorter is taken. MuJoCo's
+/// default contact (solref 0.02 1) lasts longer, 22–24 ms.
+pub const IMPACT_DURATION: f64 = 2.8e-3;
+
 /// Limits that decide whether the robot is still walking, and how to integrate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimulationSettings {
@@ -50,6 +58,13 @@ pub struct SimulationSettings {
     /// Physical friction coefficient between foot and ground, for the stance foot and the
     /// impact impulse (not the QP's μ_k). 0.8: rubber sole on a hard floor.
     pub friction: f64,
+    /// How long a landing's impact lasts on this ground, s: the time over which a real
+    /// (compliant) contact delivers what the plastic impact gives at once. A ground property
+    /// like `friction`, used by the stopping landing only ([`HybridSimulator::stop_impact`]):
+    /// the old stance foot stays down when the load it carries covers its impulse deficit
+    /// over this time, Λ + F·t_impact. [`IMPACT_DURATION`] by default (MuJoCo's measured
+    /// landing transient); 0 is the rigid limit, in which any pull lifts the foot.
+    pub impact_duration: f64,
     /// The model's domain: how far heel or toe may be under the ground away from the guard
     /// before it counts as scuffing, and the knees' range. The controller holds its torques
     /// outside the same domain.
@@ -89,6 +104,12 @@ impl SimulationSettings {
         self.clock.ticks_in(self.duration)?;
         let positive = ParameterError::require_positive;
         positive("friction", self.friction)?;
+        ParameterError::require(
+            "impact_duration",
+            self.impact_duration,
+            self.impact_duration.is_finite() && (0.0..=0.1).contains(&self.impact_duration),
+            "finite, in [0, 0.1] s",
+        )?;
         self.domain.validate()?;
         positive("lift_off_tolerance", self.lift_off_tolerance)?;
         if let Some(n) = self.stop_at_landing {
@@ -121,7 +142,8 @@ impl SimulationSettings {
         Ok(())
     }
 
-    /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, the default domain (1 mm
+    /// Defaults for `model`: 1 kHz, 10 sub-steps, μ = 0.8, an impact lasting
+    /// [`IMPACT_DURATION`], the default domain (1 mm
     /// penetration, knees in [−0.01, 2.4] rad), 1 mm/s of lift-off slack, hip above 60 % of
     /// the leg length, torso centre of mass above 70 % of it, the controller sampled again
     /// at each impact.
@@ -133,6 +155,7 @@ impl SimulationSettings {
             duration,
             clock: ControlClock::DEFAULT,
             friction: 0.8,
+            impact_duration: IMPACT_DURATION,
             domain: Domain::PHYSICAL,
             lift_off_tolerance: 1e-3,
             min_hip_height: 0.6 * leg,
@@ -194,6 +217,10 @@ pub struct ImpactEvent {
     pub trailing_impulse: Option<[f64; 3]>,
     /// How the ground holds the trailing foot after the impact, if it does.
     pub trailing_hold: Option<FootHold>,
+    /// The stopping landing only: the ground's wrench on the old stance foot just before
+    /// it, (F^fx, F^fz, F^my) at its ankle, N and N·m: the load its impulse deficit is
+    /// measured against over [`SimulationSettings::impact_duration`].
+    pub trailing_load: Option<[f64; 3]>,
     /// When the trailing foot left the ground, s: the impact's time, or the end of the
     /// double support that followed; `None` if the run ended with it still down.
     pub lift_off: Option<f64>,
@@ -484,12 +511,12 @@ impl Walker<'_> {
         let simulator = self.simulator;
         let at_impact = |kind| Halt::failed(t_impact, kind);
         // The stance foot carries the held torques up to the touchdown.
-        simulator
+        let contact = simulator
             .check_contact(at_guard, u, push, self.support)
             .map_err(at_impact)?;
         let stop = simulator.settings.stop_at_landing == Some(self.context.step as usize + 1);
         let mut event = if stop {
-            simulator.stop_impact(at_guard, t_impact, &self.context)
+            simulator.stop_impact(at_guard, t_impact, &self.context, &contact.stance)
         } else {
             simulator.impact(at_guard, t_impact, &self.context)
         }

@@ -18,7 +18,9 @@ pub mod world;
 pub use control_loop::{ControlClock, Plant, Stopped, run_fixed_rate};
 pub use double_support::FootHold;
 pub use failure::{Failure, FailureKind, Knee, Outcome};
-pub use hybrid::{HybridSimulator, ImpactEvent, Sample, SimulationSettings, Support, Trajectory};
+pub use hybrid::{
+    HybridSimulator, IMPACT_DURATION, ImpactEvent, Sample, SimulationSettings, Support, Trajectory,
+};
 pub use robot::{FootFault, ImuModel, MotorController, MotorLag, SensorModel, Wired};
 pub use sensing::{Sensed, Sensing};
 pub use world::{Ground, Push};

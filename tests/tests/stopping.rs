@@ -4,16 +4,20 @@
 //!   independent computation: the plastic impact solved as one KKT system by nalgebra's LU,
 //!   from D and the six-row Jacobian, at the shipped gait's touchdown and at random states;
 //!   kinetic energy is never gained.
-//! - The shipped gait's own landing cannot be the stop: the plant names the failure (the old
-//!   stance foot's impulse is negative) and the oracle agrees on that impulse; the landings
-//!   that would hold both feet at that configuration form a thin wedge of touchdown
-//!   velocities (the toe slapping down about a heel that barely descends), which the gait's
-//!   touchdown, at any speed, is not in.
-//! - Nor can a closing step's: the rear foot brought just ahead of the front foot and set down
-//!   slowly, straight down, the plant's stopping landing pulls the old stance foot at any
-//!   speed (the impulse scales with it), and at those configurations no touchdown direction
-//!   holds both feet inside the cone μ = 0.6 (`scripts/closing-step-landings` measures the
-//!   whole grid).
+//! - On a rigid ground (t_impact = 0) the shipped gait's own landing cannot be the stop: the
+//!   plant names the failure (the old stance foot's impulse is negative) and the oracle
+//!   agrees on that impulse; the landings whose impulses alone would hold both feet at that
+//!   configuration form a thin wedge of touchdown velocities (the toe slapping down about a
+//!   heel that barely descends), which the gait's touchdown, at any speed, is not in.
+//! - On the default ground (t_impact = `plant::IMPACT_DURATION`, MuJoCo's measured landing
+//!   transient) the load the old stance foot carries covers that impulse over the impact:
+//!   `host-sim stop` completes and stands; 1 % short of the duration at which the load just
+//!   covers the deficit the old failure returns, 1 % over it the foot no longer lifts.
+//! - Nor can a closing step's impulse alone hold: the rear foot brought just ahead of the
+//!   front foot and set down slowly, straight down, the plant's six-constraint impact pulls
+//!   the old stance foot at any speed (the impulse scales with it), and at those
+//!   configurations no touchdown direction holds both feet inside the cone μ = 0.6
+//!   (`scripts/closing-step-landings` measures the whole grid).
 //! - A touchdown in that wedge is a stopping landing that holds. From the state the shipped
 //!   landing would leave if it held, the standing half of `host-sim stop` brings the hip to
 //!   rest within its settling time and stands, every check holding.
@@ -88,6 +92,14 @@ fn settings(cross_check: bool) -> StopSettings {
     }
 }
 
+/// An old stance foot that carries no load into the landing: the rigid impulse alone decides
+/// (the closing-step and wedge tests measure the plastic impact itself).
+const UNLOADED: ContactWrench = ContactWrench {
+    horizontal: 0.0,
+    vertical: 0.0,
+    moment: 0.0,
+};
+
 /// The shipped gait's touchdown that would be the stop (the third landing).
 fn shipped_touchdown() -> BipedState {
     let model = model();
@@ -153,25 +165,32 @@ fn a_double_support_impact_is_the_kkt_solution_and_gains_no_energy() {
     assert!(worst < 1e-10, "{worst}");
 }
 
-/// The shipped walk's third landing made the stop: the plant names the failure, at that
-/// landing, with the old stance foot's impulse that the KKT solve computes too; the same
-/// landing in the walk lifts that foot.
+/// The shipped walk's third landing made the stop on a rigid ground (t_impact = 0, the
+/// plastic impact's limit, the load over the impact dropped): the plant names the failure,
+/// at that landing, with the old stance foot's impulse that the KKT solve computes too; the
+/// same landing in the walk lifts that foot.
 #[test]
-fn the_shipped_gaits_own_landing_cannot_be_the_stop() {
+fn in_the_rigid_limit_the_shipped_gaits_own_landing_cannot_be_the_stop() {
     let model = model();
-    let run = stop::run(&model, &settings(false)).unwrap();
+    let rigid = StopSettings {
+        impact_duration: 0.0,
+        ..settings(false)
+    };
+    let run = stop::run(&model, &rigid).unwrap();
     let Outcome::Failed(failure) = run.trajectory.outcome else {
         panic!("the stop landed: {:?}", run.summary);
     };
     println!("{failure}");
     let FailureKind::StopTrailingFootLifts {
         vertical_impulse,
+        load_impulse,
         heel_toe_velocity,
     } = failure.kind
     else {
         panic!("{failure}");
     };
     assert_eq!(failure.step, 2);
+    assert_eq!(load_impulse, 0.0);
     let touchdown = shipped_touchdown();
     let (_, impulse) = kkt_impact(&model, &touchdown);
     assert!((impulse[4] - vertical_impulse).abs() < 1e-10, "{impulse}");
@@ -180,6 +199,91 @@ fn the_shipped_gaits_own_landing_cannot_be_the_stop() {
     // The record of the landing that would have held both feet says the same.
     let (record, _) = run.summary.if_the_landing_held.as_ref().unwrap();
     assert_eq!(record.trailing_impulse_ns[1], vertical_impulse);
+}
+
+/// On the default ground (t_impact = [`plant::IMPACT_DURATION`], MuJoCo's measured landing
+/// transient) the same landing holds: the old stance foot's impulse still pulls
+/// (Λ_z < 0, the KKT solve's), the 280 N it carries into the landing covers it over the
+/// impact, Λ + F·t_impact presses, on its sole and inside the cone, and `host-sim stop`
+/// completes: the standing half at rest within its settling time and standing, every check
+/// and QP holding. The criterion is Λ_z + F_z·t ≥ 0 exactly: 1 % below the duration
+/// −Λ_z/F_z that record gives, the old failure returns, with both impulses; 1 % above, the
+/// foot no longer lifts and the centre of pressure of Λ + F·t (barely pressing) is what
+/// fails.
+#[test]
+fn with_the_measured_impact_duration_the_shipped_gait_stops_and_stands() {
+    let model = model();
+    let s = settings(true);
+    assert_eq!(s.impact_duration, plant::IMPACT_DURATION);
+    let run = stop::run(&model, &s).unwrap();
+    assert_eq!(
+        run.trajectory.outcome,
+        Outcome::Completed,
+        "{:?}",
+        run.summary.failure
+    );
+    let record = run.summary.stop_landing.as_ref().unwrap();
+    println!("{record:#?}");
+    let (_, impulse) = kkt_impact(&model, &shipped_touchdown());
+    assert!((impulse[4] - record.trailing_impulse_ns[1]).abs() < 1e-10);
+    assert!(record.trailing_impulse_ns[1] < 0.0);
+    let load = record.trailing_load.unwrap();
+    let with_load = record.trailing_with_load_ns.unwrap();
+    for i in 0..3 {
+        let expected = record.trailing_impulse_ns[i] + load[i] * s.impact_duration;
+        assert!((with_load[i] - expected).abs() < 1e-12);
+    }
+    assert!(with_load[1] > 0.0);
+    let foot = model.parameters().foot;
+    let cop = record.trailing_with_load_cop_m.unwrap();
+    assert!(-foot.heel < cop && cop < foot.toe, "{cop}");
+    assert!(record.trailing_with_load_friction_ratio.unwrap() < 0.8);
+    assert!(run.summary.if_the_landing_held.is_none());
+    check_standing_half(run.summary.standing.as_ref().unwrap(), &s);
+
+    // The criterion's edge: the duration at which the load just covers the deficit.
+    let edge = -record.trailing_impulse_ns[1] / load[1];
+    println!("the load covers the deficit from t_impact = {edge:.3e} s");
+    let short = stop::run(
+        &model,
+        &StopSettings {
+            impact_duration: 0.99 * edge,
+            ..settings(false)
+        },
+    )
+    .unwrap();
+    let Outcome::Failed(failure) = short.trajectory.outcome else {
+        panic!("held at 0.99 of the edge: {:?}", short.summary);
+    };
+    let FailureKind::StopTrailingFootLifts {
+        vertical_impulse,
+        load_impulse,
+        ..
+    } = failure.kind
+    else {
+        panic!("{failure}");
+    };
+    assert_eq!(failure.step, 2);
+    assert_eq!(vertical_impulse, record.trailing_impulse_ns[1]);
+    assert!((load_impulse - 0.99 * edge * load[1]).abs() < 1e-12);
+    // 1 % over it the foot no longer lifts; Λ + F·t then barely presses, its centre of
+    // pressure far off the sole: the sole's check on the covered impulse is what fails.
+    let over = stop::run(
+        &model,
+        &StopSettings {
+            impact_duration: 1.01 * edge,
+            ..settings(false)
+        },
+    )
+    .unwrap();
+    let Outcome::Failed(failure) = over.trajectory.outcome else {
+        panic!("held at 1.01 of the edge: {:?}", over.summary);
+    };
+    assert_eq!(failure.step, 2);
+    assert!(
+        matches!(failure.kind, FailureKind::TrailingFootTipping { .. }),
+        "{failure}"
+    );
 }
 
 /// The touchdown velocities (ẋ, ż, φ̇) of the landing foot (the old stance foot at rest) at
@@ -282,7 +386,7 @@ fn the_landings_that_hold_both_feet_are_a_toe_slap() {
     let simulator =
         HybridSimulator::new(model, SimulationSettings::for_model(&model, 3.5)).unwrap();
     let event = simulator
-        .stop_impact(&slap, 0.0, &StepContext::first(&slap.q))
+        .stop_impact(&slap, 0.0, &StepContext::first(&slap.q), &UNLOADED)
         .unwrap();
     let trailing = event.trailing_impulse.unwrap();
     println!(
@@ -338,7 +442,7 @@ fn a_closing_steps_slow_landing_cannot_be_the_stop() {
             }
             let touchdown = model.swing_foot(&Kinematics::new(&x.q, &x.qd)).jacobian * x.qd;
             assert!((touchdown - Vector3::new(0.0, -speed, 0.0)).amax() < 1e-12);
-            let verdict = simulator.stop_impact(&x, 0.0, &StepContext::first(&x.q));
+            let verdict = simulator.stop_impact(&x, 0.0, &StepContext::first(&x.q), &UNLOADED);
             let Err(FailureKind::StopTrailingFootLifts {
                 vertical_impulse, ..
             }) = verdict
@@ -390,11 +494,15 @@ fn check_standing_half(phase: &StandingPhase, s: &StopSettings) {
     }
 }
 
-/// `host-sim stop`'s standing half from the state the shipped landing would leave if both
-/// feet held: at rest and standing, every check holding, every QP agreeing with Clarabel.
+/// `host-sim stop`'s standing half on a rigid ground from the state the shipped landing would
+/// leave if both feet held: at rest and standing, every check holding, every QP agreeing with
+/// Clarabel.
 #[test]
 fn from_the_held_landings_state_the_standing_controller_comes_to_rest() {
-    let s = settings(true);
+    let s = StopSettings {
+        impact_duration: 0.0,
+        ..settings(true)
+    };
     let run = stop::run(&model(), &s).unwrap();
     let (record, phase) = run.summary.if_the_landing_held.as_ref().unwrap();
     println!("{record:#?}");

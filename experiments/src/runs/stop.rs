@@ -8,8 +8,11 @@
 //! run goes on for the standing time once the hip is at rest. Every QP, walking and standing,
 //! is also solved by Clarabel.
 //!
-//! If the stopping landing is not physical (the plant names why: on the shipped gait, the old
-//! stance foot's impulse is negative, [`plant::FailureKind::StopTrailingFootLifts`]), the run says so
+//! The old stance foot's impulse counts with the load it carries over the ground's impact
+//! duration ([`StopSettings::impact_duration`], [`SimulationSettings::impact_duration`]); on
+//! the default ground the shipped gait's landing holds. If the stopping landing is not
+//! physical (the plant names why: on a rigid ground, `impact_duration` 0, the old stance
+//! foot's impulse is negative, [`plant::FailureKind::StopTrailingFootLifts`]), the run says so
 //! and, separately, measures what the standing controller would do from the state that landing
 //! would have left ([`StopSummary::if_the_landing_held`]): the same takeover and trajectory in
 //! [`HybridSimulator::run_standing`] from the six-constraint impact's state, so the second
@@ -61,13 +64,16 @@ pub struct StopSettings {
     pub standing: StandingParameters,
     /// Solve every QP with Clarabel too.
     pub cross_check: bool,
+    /// The ground's impact duration, s ([`SimulationSettings::impact_duration`]): the load
+    /// the old stance foot carries into the stopping landing counts over it.
+    pub impact_duration: f64,
 }
 
 impl StopSettings {
     /// Three steps of the shipped gait, the third's landing the stop: 0.5 s to settle (the
     /// shortest of `scripts/stop-settling-search`'s grid at which neither centre of pressure
     /// comes within twice the QP's margin of its sole's end), 2 s standing, every QP
-    /// cross-checked.
+    /// cross-checked, the plant's default ground ([`plant::IMPACT_DURATION`]).
     pub fn for_model(model: &BipedModel) -> Result<Self, RunError> {
         Ok(Self {
             steps: 3,
@@ -76,6 +82,7 @@ impl StopSettings {
             walking: WalkingParameters::refit(),
             standing: StandingParameters::for_model(model)?,
             cross_check: true,
+            impact_duration: plant::IMPACT_DURATION,
         })
     }
 }
@@ -135,8 +142,8 @@ impl MinimumJerk {
 }
 
 /// The standing half of a stop: the controller, the trajectory from the takeover, and what
-/// each tick did.
-struct Standing {
+/// each tick did. [`crate::mujoco::serve_standing`] runs the same half on MuJoCo's state.
+pub struct Standing {
     controller: StandingController,
     parameters: StandingParameters,
     settling_time: f64,
@@ -148,7 +155,8 @@ struct Standing {
 }
 
 impl Standing {
-    fn new(model: &BipedModel, settings: &StopSettings) -> Result<Self, RunError> {
+    /// The standing controller of `settings`, before its takeover.
+    pub fn new(model: &BipedModel, settings: &StopSettings) -> Result<Self, RunError> {
         Ok(Self {
             controller: StandingController::new(*model, settings.standing)?,
             parameters: settings.standing,
@@ -162,7 +170,7 @@ impl Standing {
 
     /// One tick at `t` in `x` (both feet down): at the first, the trajectory from the
     /// outputs and rates of `x` to the balanced posture on its feet.
-    fn tick(&mut self, model: &BipedModel, t: f64, x: &BipedState) -> Torques {
+    pub fn tick(&mut self, model: &BipedModel, t: f64, x: &BipedState) -> Torques {
         if self.trajectory.is_none() {
             let k = Kinematics::new(&x.q, &x.qd);
             let motion = PostureMotion::new(model, &k);
@@ -220,6 +228,12 @@ impl Standing {
         }
         self.reports.push((t, report, reference));
         report.torques
+    }
+
+    /// The last tick's time, report and reference.
+    #[must_use]
+    pub fn last(&self) -> Option<&(f64, StandingReport, PostureReference)> {
+        self.reports.last()
     }
 }
 
@@ -296,6 +310,18 @@ pub struct LandingRecord {
     /// The vertical velocity of the old stance foot's heel and toe after the walking impact
     /// at the same touchdown (that foot free), m/s: positive, it lifts.
     pub walking_impact_heel_toe_velocity_mps: [f64; 2],
+    /// The ground's impact duration t_impact the plant counted, s.
+    pub impact_duration_s: f64,
+    /// The ground's wrench on the old stance foot just before the landing (F^fx, F^fz, F^my
+    /// at its ankle; N, N·m), when the plant made the landing.
+    pub trailing_load: Option<[f64; 3]>,
+    /// The old stance foot's impulse with its load over the impact, Λ + F·t_impact, N·s,
+    /// its centre of pressure ahead of the ankle (m) and |x|/z: what the plant checks.
+    pub trailing_with_load_ns: Option<[f64; 3]>,
+    /// m.
+    pub trailing_with_load_cop_m: Option<f64>,
+    /// |Λx + F^fx t| / (Λz + F^fz t).
+    pub trailing_with_load_friction_ratio: Option<f64>,
 }
 
 /// The standing half's figures.
@@ -411,6 +437,8 @@ fn landing_record(
     model: &BipedModel,
     t: f64,
     before: &BipedState,
+    trailing_load: Option<[f64; 3]>,
+    impact_duration: f64,
 ) -> Result<(LandingRecord, BipedState), RunError> {
     let k = Kinematics::new(&before.q, &before.qd);
     let both = both_feet_impact(model, &k, FootHold::Flat)?;
@@ -428,6 +456,11 @@ fn landing_record(
     let walking_impact_heel_toe_velocity_mps = model
         .swing_heel_toe(&Kinematics::new(&single.q, &single.qd))
         .map(|point| point.velocity(&single.qd).y);
+    let with_load = trailing_load.map(|f| ContactWrench {
+        horizontal: trailing.horizontal + f[0] * impact_duration,
+        vertical: trailing.vertical + f[1] * impact_duration,
+        moment: trailing.moment + f[2] * impact_duration,
+    });
     Ok((
         LandingRecord {
             t_s: t,
@@ -442,6 +475,11 @@ fn landing_record(
             hip_speed_mps: [hip_speed(model, before), hip_speed(model, &after)],
             touchdown_velocity: [velocity.x, velocity.y, velocity.z],
             walking_impact_heel_toe_velocity_mps,
+            impact_duration_s: impact_duration,
+            trailing_load,
+            trailing_with_load_ns: with_load.map(|w| [w.horizontal, w.vertical, w.moment]),
+            trailing_with_load_cop_m: with_load.map(|w| cop(&w)),
+            trailing_with_load_friction_ratio: with_load.map(|w| ratio(&w)),
         },
         after,
     ))
@@ -463,6 +501,7 @@ pub fn run(model: &BipedModel, settings: &StopSettings) -> Result<StopRun, RunEr
     let duration = walk_time + settings.settling_time + settings.stand_time + 0.5;
     let mut plant_settings = SimulationSettings::for_model(model, duration);
     plant_settings.stop_at_landing = Some(settings.steps);
+    plant_settings.impact_duration = settings.impact_duration;
     let simulator = HybridSimulator::new(*model, plant_settings)?;
     let mut walking = WalkingController::new(*model, settings.walking)?;
     let mut oracle = WalkingOracle {
@@ -517,7 +556,16 @@ pub fn run(model: &BipedModel, settings: &StopSettings) -> Result<StopRun, RunEr
     };
     let mut counterfactual = None;
     if let Some(impact) = stop_impact {
-        summary.stop_landing = Some(landing_record(model, impact.t, &impact.before)?.0);
+        summary.stop_landing = Some(
+            landing_record(
+                model,
+                impact.t,
+                &impact.before,
+                impact.trailing_load,
+                settings.impact_duration,
+            )?
+            .0,
+        );
         summary.standing = Some(standing_phase(
             model,
             settings,
@@ -538,7 +586,13 @@ pub fn run(model: &BipedModel, settings: &StopSettings) -> Result<StopRun, RunEr
             walking.update(x, context).torques
         });
         if let Some(impact) = walked.impacts.get(settings.steps - 1) {
-            let (record, after) = landing_record(model, impact.t, &impact.before)?;
+            let (record, after) = landing_record(
+                model,
+                impact.t,
+                &impact.before,
+                None,
+                settings.impact_duration,
+            )?;
             let mut alone = SimulationSettings::for_model(
                 model,
                 settings.settling_time + settings.stand_time + 0.5,

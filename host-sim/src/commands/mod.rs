@@ -18,6 +18,7 @@ pub mod model;
 pub mod mujoco_figures;
 pub mod poincare;
 pub mod serve;
+pub mod serve_standing;
 pub mod stand;
 pub mod start;
 pub mod stop;
@@ -72,6 +73,12 @@ pub enum Command {
     /// the host's build of the same code (mujoco/walk.py drives MuJoCo's robot through it).
     /// Ends when standard input does.
     Serve(serve::ServeArgs),
+    /// The stop's standing half (`stop`'s takeover, minimum-jerk posture trajectory and
+    /// standing CLF-QP) on states read from standard input, one JSON line each
+    /// (`{"t", "q", "qd"}`, the landing foot the stance foot), each answered with the torques
+    /// on one line: mujoco/stop.py hands MuJoCo's robot to it at the stopping landing. Ends
+    /// when standard input does.
+    ServeStanding(serve_standing::ServeStandingArgs),
     /// The MuJoCo walk's figures from the directory `mujoco/walk.py` wrote (its walk.csv and
     /// summary.json), written beside them: the joint angles, the motor torques, the contact
     /// (each sole's normal force, the centre of pressure against the sole's ends, the ground's
@@ -138,6 +145,7 @@ impl Command {
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
+            Self::ServeStanding(_) => "serve-standing",
             Self::MujocoFigures(_) => "mujoco-figures",
             Self::Hil(_) => "hil",
             Self::Tune(_) => "tune",
@@ -161,6 +169,7 @@ impl Command {
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),
+            Self::ServeStanding(args) => serve_standing::run(&args),
             Self::MujocoFigures(args) => mujoco_figures::run(&args),
             Self::Hil(args) => hil::run(&args),
             Self::Tune(args) => tune::run(&args),

@@ -530,6 +530,7 @@ impl HybridSimulator {
             trailing_foot_velocity: trailing_velocity,
             trailing_impulse: trailing_impulse.map(|v| [v.x, v.y, v.z]),
             trailing_hold,
+            trailing_load: None,
             lift_off: trailing_hold.is_none().then_some(t),
             strike: None,
         })
@@ -560,23 +561,38 @@ impl HybridSimulator {
     /// too, the plastic impact with six constraints ([`both_feet_impact`] with
     /// [`FootHold::Flat`]), then the relabelling. Both feet are at rest after it. The checks:
     /// the swing foot ahead of the stance foot; the landing foot's impulse as at every
-    /// landing (pressing, its centre of pressure on the sole, inside the cone); the old
-    /// stance foot's impulse pressing (a negative normal impulse means that foot would lift:
-    /// [`FailureKind::StopTrailingFootLifts`]), its centre of pressure on its sole
+    /// landing (pressing, its centre of pressure on the sole, inside the cone); and the old
+    /// stance foot's impulse Λ with the load F it carries into the landing (`load`, the
+    /// ground's wrench on it just before, at its ankle) over the impact's duration t_impact
+    /// ([`SimulationSettings::impact_duration`](super::SimulationSettings::impact_duration)):
+    /// the ground's whole impulse on that foot over the impact, Λ + F·t_impact, pressing
+    /// (Λ_z + F_z·t_impact < 0 means the load cannot cover the deficit and that foot would
+    /// lift: [`FailureKind::StopTrailingFootLifts`]), its centre of pressure on its sole
     /// ([`FailureKind::TrailingFootTipping`]) and inside the cone
-    /// ([`FailureKind::TrailingFootSlipping`]). A zero impulse (a landing at rest) presses
-    /// nothing and passes.
+    /// ([`FailureKind::TrailingFootSlipping`]). A plastic impact is the limit of a contact
+    /// whose impulse comes in a short time; over that time the foot's regular load keeps
+    /// acting, which the limit t_impact → 0 drops (and then any pull lifts the foot). A zero
+    /// impulse and load (a landing at rest on an unloaded foot) presses nothing and passes.
     pub fn stop_impact(
         &self,
         x: &BipedState,
         t: f64,
         context: &StepContext,
+        load: &ContactWrench,
     ) -> Result<ImpactEvent, FailureKind> {
         let k = Kinematics::new(&x.q, &x.qd);
         self.landing_ahead(&k)?;
         let both = both_feet_impact(&self.model, &k, FootHold::Flat)?;
         self.landing_limits(&ContactWrench::from_constraint_order(&both.landing))?;
-        let trailing = ContactWrench::from_constraint_order(&both.trailing);
+        let impulse = ContactWrench::from_constraint_order(&both.trailing);
+        let duration = self.settings.impact_duration;
+        // The ground's impulse on the old stance foot over the impact: the plastic impact's
+        // and its load's over the impact's duration.
+        let trailing = ContactWrench {
+            horizontal: impulse.horizontal + load.horizontal * duration,
+            vertical: impulse.vertical + load.vertical * duration,
+            moment: impulse.moment + load.moment * duration,
+        };
         if trailing.vertical < 0.0 {
             // What the landing alone would do to that foot, for the record.
             let single = self.model.impact(&k)?;
@@ -585,7 +601,8 @@ impl HybridSimulator {
                 .swing_heel_toe(&Kinematics::new(&single.q, &single.qd))
                 .map(|point| point.velocity(&single.qd).y);
             return Err(FailureKind::StopTrailingFootLifts {
-                vertical_impulse: trailing.vertical,
+                vertical_impulse: impulse.vertical,
+                load_impulse: load.vertical * duration,
                 heel_toe_velocity,
             });
         }
@@ -628,6 +645,7 @@ impl HybridSimulator {
             trailing_foot_velocity: [0.0; 2],
             trailing_impulse: Some([both.trailing.x, both.trailing.y, both.trailing.z]),
             trailing_hold: Some(FootHold::Flat),
+            trailing_load: Some([load.horizontal, load.vertical, load.moment]),
             lift_off: None,
             strike: None,
         })

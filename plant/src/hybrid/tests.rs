@@ -134,6 +134,7 @@ fn double_support_bears_the_static_load_and_ends_where_it_reaches_zero() {
         trailing_foot_velocity: [0.0; 2],
         trailing_impulse: Some([0.0; 3]),
         trailing_hold: Some(FootHold::Flat),
+        trailing_load: None,
         lift_off: None,
         strike: None,
     });
@@ -377,7 +378,8 @@ fn a_stopping_landing_holds_both_feet_or_names_the_foot_that_would_lift() {
         let both = both_feet_impact(&model, &k, FootHold::Flat).unwrap();
         let landing = ContactWrench::from_constraint_order(&both.landing);
         let landing_holds = simulator.contact_limits(&landing, 0.0).is_ok();
-        match simulator.stop_impact(&x, 0.25, &context) {
+        // An unloaded old stance foot: the rigid impulse alone decides.
+        match simulator.stop_impact(&x, 0.25, &context, &UNLOADED) {
             Err(FailureKind::StopTrailingFootLifts {
                 vertical_impulse, ..
             }) => {
@@ -413,6 +415,101 @@ fn a_stopping_landing_holds_both_feet_or_names_the_foot_that_would_lift() {
     }
     println!("{lifted} stops would lift the old stance foot, {held} held both feet");
     assert!(lifted > 0 && held > 0, "{lifted} {held}");
+}
+
+/// A foot that carries nothing into the landing.
+const UNLOADED: ContactWrench = ContactWrench {
+    horizontal: 0.0,
+    vertical: 0.0,
+    moment: 0.0,
+};
+
+/// The stopping landing's criterion with a loaded old stance foot: where the six-constraint
+/// impact would pull that foot (Λ_z < 0), a load F at its ankle covers the deficit over the
+/// impact's duration t exactly when Λ_z + F_z·t ≥ 0. With a load whose horizontal force and
+/// moment cancel the impulse's over t (so that only the normal component decides), F_z 0.1 %
+/// short of −Λ_z/t fails with `StopTrailingFootLifts` naming both impulses, 0.1 % over holds
+/// both feet with the load in the record; the cone is checked on Λ + F·t (a horizontal load
+/// that puts Λ + F·t outside it slips); with t = 0 (the rigid limit) any load fails again.
+#[test]
+fn a_stopping_landings_deficit_is_covered_by_the_load_over_the_impact_or_the_foot_lifts() {
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let q = relabel_joints(&both_feet_down(&simulator()));
+    let context = StepContext::first(&q);
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let t = IMPACT_DURATION;
+    let ankle_height = model.parameters().foot.ankle_height;
+    let mut settings = SimulationSettings::for_model(&model, 1.0);
+    let simulator = HybridSimulator::new(model, settings).unwrap();
+    settings.impact_duration = 0.0;
+    let rigid = HybridSimulator::new(model, settings).unwrap();
+    let mut checked = 0;
+    for n in 0..400 {
+        let mut qd = Coordinates::zeros();
+        for i in index::JOINT_START..controller::biped::DOF {
+            qd[i] = rng.random::<f64>() - 0.5;
+        }
+        let x = BipedState { q, qd };
+        let both = both_feet_impact(&model, &Kinematics::new(&x.q, &x.qd), FootHold::Flat).unwrap();
+        let landing = ContactWrench::from_constraint_order(&both.landing);
+        if both.trailing.y >= 0.0 || simulator.contact_limits(&landing, 0.0).is_err() {
+            continue;
+        }
+        let deficit = -both.trailing.y;
+        // Λ + F·t = (h·t, (factor − 1)·deficit, a·h·t): its centre of pressure at the ankle.
+        let load = |factor: f64, h: f64| ContactWrench {
+            horizontal: -both.trailing.x / t + h,
+            vertical: factor * deficit / t,
+            moment: -both.trailing.z / t + ankle_height * h,
+        };
+        match simulator.stop_impact(&x, 0.25, &context, &load(0.999, 0.0)) {
+            Err(FailureKind::StopTrailingFootLifts {
+                vertical_impulse,
+                load_impulse,
+                ..
+            }) => {
+                assert_eq!(vertical_impulse, both.trailing.y, "{n}");
+                assert!((load_impulse - 0.999 * deficit).abs() < 1e-12, "{n}");
+            }
+            other => panic!("{n}: a load 0.1 % short of the deficit: {other:?}"),
+        }
+        let covered = load(1.001, 0.0);
+        match simulator.stop_impact(&x, 0.25, &context, &covered) {
+            Ok(event) => {
+                assert_eq!(event.trailing_hold, Some(FootHold::Flat));
+                assert_eq!(
+                    event.trailing_load,
+                    Some([covered.horizontal, covered.vertical, covered.moment])
+                );
+                // The impulse recorded is the impact's own, not the load's.
+                assert_eq!(
+                    event.trailing_impulse,
+                    Some([both.trailing.x, both.trailing.y, both.trailing.z])
+                );
+            }
+            Err(other) => panic!("{n}: a load 0.1 % over the deficit: {other}"),
+        }
+        // Covered twice over, Λ + F·t = (h·t, deficit, a·h·t) with h·t = 1.6·deficit: twice
+        // the cone's μ = 0.8.
+        let sliding = load(2.0, 1.6 * deficit / t);
+        assert!(
+            matches!(
+                simulator.stop_impact(&x, 0.25, &context, &sliding),
+                Err(FailureKind::TrailingFootSlipping { .. })
+            ),
+            "{n}"
+        );
+        assert!(
+            matches!(
+                rigid.stop_impact(&x, 0.25, &context, &load(1000.0, 0.0)),
+                Err(FailureKind::StopTrailingFootLifts { load_impulse, .. }) if load_impulse == 0.0
+            ),
+            "{n}"
+        );
+        checked += 1;
+    }
+    println!("{checked} pulling landings checked");
+    assert!(checked > 50, "{checked}");
 }
 
 /// Gait initiation, the same unloading of the other foot from rest: the plant holds it while
