@@ -2,6 +2,9 @@
 //! prints. The runs themselves are the `experiments` library's.
 
 use clap::Subcommand;
+use controller::biped::{BipedModel, BipedParameters};
+use controller::walking::WalkingParameters;
+use experiments::error::RunError;
 use experiments::runs::walk::WalkSettings;
 
 use crate::args::ConfigArgs;
@@ -197,6 +200,26 @@ pub fn walk_settings(files: &ConfigArgs) -> Result<WalkSettings, CliError> {
     Ok(settings)
 }
 
+/// The model and walking controller of a gait file for the runs that walk one gait (`start`,
+/// `stop`): the file's, or the default model and `None` (the run's own default, the shipped
+/// gait) without one.
+pub fn gait_model(
+    gait: Option<&std::path::Path>,
+) -> Result<(BipedModel, Option<WalkingParameters>), CliError> {
+    let Some(path) = gait else {
+        let model = BipedModel::new(BipedParameters::default()).map_err(RunError::from)?;
+        return Ok((model, None));
+    };
+    let files = ConfigArgs {
+        gait: Some(path.to_owned()),
+        config: None,
+        urdf: None,
+    };
+    let walk = walk_settings(&files)?;
+    let model = BipedModel::new(walk.model).map_err(RunError::from)?;
+    Ok((model, Some(walk.controller)))
+}
+
 /// "wrote a, b, c in DIR".
 pub fn wrote(files: &[String], dir: &std::path::Path) {
     println!("wrote {} in {}", files.join(", "), dir.display());
@@ -211,5 +234,3 @@ pub fn plural(n: usize, thing: &str) -> String {
         format!("{n} {thing}s")
     }
 }
-
-use experiments::error::RunError;

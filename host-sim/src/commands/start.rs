@@ -1,16 +1,16 @@
-//! `start`: gait initiation, from standing to the shipped gait.
+//! `start`: gait initiation, from standing to a walking gait (the shipped one by default).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
-use controller::biped::{BipedModel, BipedParameters};
+use controller::biped::BipedModel;
 use experiments::error::RunError;
 use experiments::output::OutputDir;
 use experiments::runs::start::{self, StartRun, StartSettings};
 use plant::Outcome;
 
 use crate::args::{self, OutArgs};
-use crate::commands::wrote;
+use crate::commands::{gait_model, wrote};
 use crate::error::CliError;
 
 /// The gait-initiation run's options.
@@ -18,6 +18,10 @@ use crate::error::CliError;
 pub struct StartArgs {
     #[command(flatten)]
     out: OutArgs,
+    /// The walking gait: a gait file (e.g. gaits/speed-0.10.toml), its model and walking
+    /// controller (default: the shipped gait, gaits/refit.toml's).
+    #[arg(long, value_name = "FILE")]
+    gait: Option<PathBuf>,
     /// Steps to walk after the lift-off, in [1, 100].
     #[arg(long, value_name = "N", default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=100))]
     steps: u32,
@@ -50,8 +54,11 @@ fn friction(value: &str) -> Result<f64, args::ValueError> {
 
 /// Runs the start and writes its files.
 pub fn run(args: &StartArgs) -> Result<(), CliError> {
-    let model = BipedModel::new(BipedParameters::default()).map_err(RunError::from)?;
+    let (model, walking) = gait_model(args.gait.as_deref())?;
     let mut settings = StartSettings::for_model(&model)?;
+    if let Some(walking) = walking {
+        settings.walking = walking;
+    }
     settings.steps = args.steps as usize;
     settings.initiation_time = args.initiation_time;
     settings.stand_time = args.stand_time;

@@ -1,16 +1,16 @@
 //! `stop`: walk, stop in double support, stand.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
-use controller::biped::{BipedModel, BipedParameters};
+use controller::biped::BipedModel;
 use experiments::error::RunError;
 use experiments::output::OutputDir;
 use experiments::runs::stop::{self, StopRun, StopSettings};
 use plant::Outcome;
 
 use crate::args::{self, OutArgs};
-use crate::commands::wrote;
+use crate::commands::{gait_model, wrote};
 use crate::error::CliError;
 
 /// The stopping run's options.
@@ -18,7 +18,11 @@ use crate::error::CliError;
 pub struct StopArgs {
     #[command(flatten)]
     out: OutArgs,
-    /// Steps of the shipped gait to walk, in [1, 100]; the landing that ends the last is the
+    /// The walking gait: a gait file (e.g. gaits/speed-0.10.toml), its model and walking
+    /// controller (default: the shipped gait, gaits/refit.toml's).
+    #[arg(long, value_name = "FILE")]
+    gait: Option<PathBuf>,
+    /// Steps of the gait to walk, in [1, 100]; the landing that ends the last is the
     /// stop.
     #[arg(long, value_name = "N", default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
     steps: u32,
@@ -41,8 +45,11 @@ fn settle(value: &str) -> Result<f64, args::ValueError> {
 
 /// Runs the stop and writes its files.
 pub fn run(args: &StopArgs) -> Result<(), CliError> {
-    let model = BipedModel::new(BipedParameters::default()).map_err(RunError::from)?;
+    let (model, walking) = gait_model(args.gait.as_deref())?;
     let mut settings = StopSettings::for_model(&model)?;
+    if let Some(walking) = walking {
+        settings.walking = walking;
+    }
     settings.steps = args.steps as usize;
     settings.settling_time = args.settling_time;
     settings.stand_time = args.stand_time;
