@@ -78,11 +78,7 @@ class StandingLink:
         return answer
 
     def close(self):
-        if self.process.poll() is None:
-            self.process.stdin.close()
-            self.process.wait(timeout=30)
-        self.process.stdout.close()
-        self.process.stderr.close()
+        wire.close_process(self.process)
 
 
 def arguments(argv):

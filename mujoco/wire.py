@@ -189,6 +189,16 @@ class FramedLink:
         self.close()
 
 
+def close_process(process):
+    """Ends a host-sim child spoken to over its pipes: stdin closed (its end of input), waited
+    for up to 30 s, its pipes closed."""
+    if process.poll() is None:
+        process.stdin.close()
+        process.wait(timeout=30)
+    process.stdout.close()
+    process.stderr.close()
+
+
 class ServeLink(FramedLink):
     """A running `host-sim serve` on stdin/stdout."""
 
@@ -211,11 +221,7 @@ class ServeLink(FramedLink):
         return chunk
 
     def close(self):
-        if self.process.poll() is None:
-            self.process.stdin.close()
-            self.process.wait(timeout=30)
-        self.process.stdout.close()
-        self.process.stderr.close()
+        close_process(self.process)
 
 
 class QemuLink(FramedLink):

@@ -47,6 +47,21 @@ fn commanded(schedule: &str, speeds: &[f64], per: u32, steps: usize) -> WalkSett
     s
 }
 
+/// `run` walked all `steps` with every physical check, no tick held and no status
+/// disagreement with Clarabel.
+fn walked_every_step(run: &walk::WalkRun, steps: usize) {
+    let s = &run.summary;
+    assert_eq!(
+        run.trajectory.outcome,
+        Outcome::Completed,
+        "{:?}",
+        s.failure
+    );
+    assert_eq!(s.steps_completed, steps);
+    assert_eq!(s.clarabel.status_disagreements, 0);
+    assert_eq!(s.tick_statuses.held, 0);
+}
+
 /// The steps a neighbouring change is claimed to take: the step speeds are within
 /// `SETTLED` of the new command from the `CLAIMED`-th step on the new gait.
 const CLAIMED: usize = 2;
@@ -59,16 +74,7 @@ fn a_switch_between_neighbouring_gaits_walks_and_its_speed_converges() {
     assert!(settings.cross_check);
     assert!(matches!(settings.interface, walk::Interface::Robot(_)));
     let run = walk::run(&settings).unwrap();
-    let s = &run.summary;
-    assert_eq!(
-        run.trajectory.outcome,
-        Outcome::Completed,
-        "{:?}",
-        s.failure
-    );
-    assert_eq!(s.steps_completed, steps);
-    assert_eq!(s.clarabel.status_disagreements, 0);
-    assert_eq!(s.tick_statuses.held, 0);
+    walked_every_step(&run, steps);
     let c = run.command_summary().unwrap();
     // One switch, at the step the schedule says.
     assert_eq!(c.switches.len(), 1);
@@ -106,16 +112,7 @@ fn a_switch_that_tips_when_the_outputs_jump_walks_with_the_transition() {
         "it fails in the switch's step"
     );
     let blended = walk_with(DEFAULT_TRANSITION);
-    let s = &blended.summary;
-    assert_eq!(
-        blended.trajectory.outcome,
-        Outcome::Completed,
-        "{:?}",
-        s.failure
-    );
-    assert_eq!(s.steps_completed, steps);
-    assert_eq!(s.clarabel.status_disagreements, 0);
-    assert_eq!(s.tick_statuses.held, 0);
+    walked_every_step(&blended, steps);
     let c = blended.command_summary().unwrap();
     assert_eq!(c.transition, DEFAULT_TRANSITION);
     // The case the transition is for: the new gait's own outputs are far from the state.

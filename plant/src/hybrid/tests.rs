@@ -8,6 +8,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::*;
 use crate::double_support::both_feet_impact;
+use crate::world::Ground;
 
 fn simulator() -> HybridSimulator {
     let model = BipedModel::new(BipedParameters::default()).unwrap();
