@@ -518,23 +518,30 @@ impl WalkingController {
         }
     }
 
-    /// The correction of the desired outputs on step `step`, given the uncorrected errors
-    /// of this tick: made from them on the switch step's first tick that models its own
-    /// state (not a predicted impact's), then kept for that step.
+    /// The correction of the desired outputs for this tick of step `step`: made on the
+    /// transition step's first tick that models its own state (not a predicted impact's),
+    /// from that tick's uncorrected errors, then kept for that step; none on other steps.
     #[cfg(feature = "gait-switch")]
     fn switch_transition(
         &mut self,
-        step: u32,
+        step: &StepContext,
         after_impact: bool,
-        plain: &OutputErrors,
-    ) -> Option<desired::OutputTransition> {
+        state: &BipedState,
+    ) -> desired::OutputTransition {
         let t = &mut self.transition;
-        if t.step != step {
-            return None;
+        if t.step != step.step {
+            return desired::OutputTransition::NONE;
         }
         if let Some(duration) = t.pending
             && !after_impact
         {
+            let plain = OutputErrors::new(
+                &self.outputs,
+                &self.parameters.gait,
+                &state.q,
+                &state.qd,
+                &step.start_configuration,
+            );
             t.pending = None;
             t.active = Some(desired::OutputTransition::matching(
                 plain.time.tau,
@@ -545,7 +552,7 @@ impl WalkingController {
                 plain.y1,
             ));
         }
-        t.active
+        t.active.unwrap_or(desired::OutputTransition::NONE)
     }
 
     /// With an actuation delay, the state just after the impact if the swing sole, at its
@@ -686,25 +693,18 @@ impl WalkingController {
         observer: &mut impl TickObserver,
     ) -> TickReport {
         observer.enter(Part::Outputs);
-        #[cfg_attr(not(feature = "gait-switch"), expect(unused_mut))]
-        let mut errors = OutputErrors::new(
+        #[cfg(feature = "gait-switch")]
+        let transition = self.switch_transition(step, after_impact, state);
+        #[cfg(not(feature = "gait-switch"))]
+        let transition = desired::OutputTransition::NONE;
+        let errors = OutputErrors::with_transition(
             &self.outputs,
             &self.parameters.gait,
+            &transition,
             &state.q,
             &state.qd,
             &step.start_configuration,
         );
-        #[cfg(feature = "gait-switch")]
-        if let Some(transition) = self.switch_transition(step.step, after_impact, &errors) {
-            errors = OutputErrors::with_transition(
-                &self.outputs,
-                &self.parameters.gait,
-                &transition,
-                &state.q,
-                &state.qd,
-                &step.start_configuration,
-            );
-        }
         let dynamics = &self.dynamics;
         let p = &self.parameters;
         let tau = errors.time.tau;
