@@ -117,6 +117,11 @@ pub enum ValueError {
     },
 }
 
+/// A standing QP's friction coefficient μ_k: (0, 0.8] (the plant's ground is 0.8).
+pub fn friction(value: &str) -> Result<f64, ValueError> {
+    number_in(value, 0.0, 0.8, "")
+}
+
 /// A finite number in `(low, high]`, with its unit in the message.
 pub fn number_in(value: &str, low: f64, high: f64, unit: &str) -> Result<f64, ValueError> {
     let expected = format!("a finite number in ({low}, {high}]{unit}");

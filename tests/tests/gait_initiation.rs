@@ -62,7 +62,7 @@ fn from_standing_the_robot_enters_the_gait_within_three_steps() {
         assert!(step.max_friction_ratio < 0.8 && step.impact_friction_ratio < 0.8);
     }
     let standing = d.clarabel.unwrap();
-    assert_eq!(standing.status_disagreements, 0);
+    assert_eq!(standing.status_disagreements + standing.no_verdict, 0);
     let walking = s.walking_clarabel.unwrap();
     assert_eq!(walking.status_disagreements + walking.no_verdict, 0);
     println!(

@@ -85,7 +85,7 @@ fn stand_for(parameters: StandingParameters, push: Option<Push>) -> StandRun {
     let run = stand::run(&model, &settings).unwrap();
     println!("{}", serde_json::to_string(&run.summary).unwrap());
     let clarabel = run.summary.clarabel.unwrap();
-    assert_eq!(clarabel.status_disagreements, 0);
+    assert_eq!(clarabel.status_disagreements + clarabel.no_verdict, 0);
     assert_eq!(
         clarabel.compared,
         run.summary.qp.solved + run.summary.qp.without_torque_bounds

@@ -487,7 +487,7 @@ fn check_standing_half(phase: &StandingPhase, s: &StopSettings) {
     assert!(phase.max_friction_ratio.held <= s.standing.contact.friction);
     assert_eq!(phase.qp.held + phase.qp.without_torque_bounds, 0);
     if let Some(c) = phase.clarabel {
-        assert_eq!(c.status_disagreements, 0);
+        assert_eq!(c.status_disagreements + c.no_verdict, 0);
         assert!(c.compared > 0);
         let tolerance = tolerances(ProblemClass::SemidefiniteWithEqualities).x;
         assert!(c.worst_x < tolerance, "{}", c.worst_x);

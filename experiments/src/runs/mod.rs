@@ -1,6 +1,7 @@
 //! The runs a user starts from the command line, each a library function that returns its
 //! results and writes its files through [`crate::output`].
 
+pub mod day;
 pub mod estimators;
 pub mod fit_gait;
 pub mod hil;

@@ -107,15 +107,64 @@ pub struct QpCounts {
     pub max_iterations: u32,
 }
 
-/// qp-lite against Clarabel over the run.
+/// qp-lite against Clarabel over the run, as the walk counts it: Clarabel at its reference
+/// tolerances, at its default ones where those do not certify.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct ClarabelAgreement {
     /// QPs compared (every tick whose QP qp-lite solved).
     pub compared: usize,
-    /// Of those, QPs Clarabel did not report solved.
+    /// Of those, QPs Clarabel called infeasible.
     pub status_disagreements: usize,
+    /// Of those, QPs Clarabel reached no verdict on at either tolerance.
+    pub no_verdict: usize,
     /// The largest ‖x − x_Clarabel‖∞ / (1 + ‖x_Clarabel‖∞).
     pub worst_x: f64,
+}
+
+/// What Clarabel made of one QP qp-lite solved.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Verdict {
+    /// Solved: qp-lite's x differs from Clarabel's by this (relative, as `worst_x`).
+    Solved(f64),
+    /// Called it infeasible.
+    Infeasible,
+    /// Reached no verdict at either tolerance.
+    NoVerdict,
+}
+
+impl ClarabelAgreement {
+    /// Solves the standing QP `problem` again with Clarabel and counts it against qp-lite's
+    /// solution in `report`.
+    pub(crate) fn check(
+        &mut self,
+        problem: &controller::standing::layout::StandingQp,
+        report: &StandingReport,
+    ) -> Verdict {
+        let mut reference = oracle::solve(problem, oracle::reference_settings());
+        if reference.status == OracleStatus::Failed {
+            reference = oracle::solve(problem, oracle::default_settings());
+        }
+        let verdict = match reference.status {
+            OracleStatus::Solved => Verdict::Solved(oracle::relative_difference(
+                &solution_of(report),
+                &reference.x,
+            )),
+            OracleStatus::Infeasible => Verdict::Infeasible,
+            OracleStatus::Failed => Verdict::NoVerdict,
+        };
+        self.count(&verdict);
+        verdict
+    }
+
+    /// Counts one verdict.
+    pub(crate) fn count(&mut self, verdict: &Verdict) {
+        self.compared += 1;
+        match *verdict {
+            Verdict::Solved(d) => self.worst_x = self.worst_x.max(d),
+            Verdict::Infeasible => self.status_disagreements += 1,
+            Verdict::NoVerdict => self.no_verdict += 1,
+        }
+    }
 }
 
 /// What a standing run measured.
@@ -196,16 +245,7 @@ pub fn run(model: &BipedModel, settings: &StandSettings) -> Result<StandRun, Run
     let trajectory = simulator.run_standing_controlled(initial, |_, x, _, _, _| {
         let report = controller.update(x);
         if settings.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
-            let reference = oracle::solve(controller.last_problem(), oracle::reference_settings());
-            clarabel.compared += 1;
-            if reference.status == OracleStatus::Solved {
-                let x = solution_of(&report);
-                clarabel.worst_x = clarabel
-                    .worst_x
-                    .max(oracle::relative_difference(&x, &reference.x));
-            } else {
-                clarabel.status_disagreements += 1;
-            }
+            clarabel.check(controller.last_problem(), &report);
         }
         reports.push(report);
         report.torques

@@ -16,7 +16,7 @@
 //! hip's speed, the rear foot's load).
 
 use controller::biped::{
-    BipedModel, BipedState, ContactWrench, Coordinates, Kinematics, StepContext, index,
+    BipedModel, BipedState, ContactWrench, Coordinates, Kinematics, StepContext, Torques, index,
 };
 use controller::standing::posture::balanced_posture;
 use controller::standing::{
@@ -26,12 +26,10 @@ use controller::standing::{
 use controller::walking::initial::initial_condition;
 use controller::walking::{TickStatus, WalkingController, WalkingParameters};
 use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
-use qp_oracle::{self as oracle, OracleStatus};
+
 use serde::Serialize;
 
-use super::stand::{
-    BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin, solution_of,
-};
+use super::stand::{BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin};
 use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
@@ -173,40 +171,176 @@ fn posture_rates(model: &BipedModel, x: &BipedState) -> [f64; 3] {
     rate.into()
 }
 
+/// The double-support half of a start: standing in the balanced posture, moving the hip
+/// back to the ready posture, then the trajectory to the gait's start while the rear foot's
+/// load limit falls to zero; the standing QP of every tick counted, and cross-checked by
+/// Clarabel if asked. [`crate::runs::day`] runs the same half.
+pub struct Initiation {
+    controller: StandingController,
+    cross_check: bool,
+    /// The posture stood in, and the state standing still in it (both feet flat).
+    balanced: Posture,
+    initial: BipedState,
+    /// The ready posture, and the trajectories to it and from it to the gait's start.
+    ready: Posture,
+    prepare: MinimumJerk,
+    jerk: [MinimumJerk; 3],
+    /// The gait's start's posture values.
+    target: [f64; 3],
+    /// When the hip starts back to the ready posture, and when the initiation starts, s.
+    t_ready: f64,
+    t_start: f64,
+    initiation_time: f64,
+    /// The rear foot's load when the unloading began, and on the last tick, N.
+    unloading_from: Option<f64>,
+    last_held_load: f64,
+    counts: DoubleSupportCounts,
+}
+
+impl Initiation {
+    /// The start of `settings` into its walking gait, from `t` = 0.
+    pub fn new(model: &BipedModel, settings: &StartSettings) -> Result<Self, RunError> {
+        controller::ParameterError::require_positive("initiation_time", settings.initiation_time)?;
+        controller::ParameterError::require_non_negative("stand_time", settings.stand_time)?;
+        controller::ParameterError::require_positive("ready_time", settings.ready_time)?;
+        let gait = &settings.walking.gait;
+        let q0 = initial_condition(model, gait)?;
+        let balanced = balanced_posture(model, gait)?;
+        let start_state = BipedState { q: q0.q, qd: q0.qd };
+        let target_value = PostureMotion::new(model, &Kinematics::at_rest(&q0.q)).value;
+        let target_rate = posture_rates(model, &start_state);
+        // The ready posture: the hip back to where a quintic ending at the gait's speed starts
+        // with a zero third-order coefficient, so that its rate never changes sign.
+        let ready = Posture {
+            hip_ahead: target_value[0] - 0.4 * target_rate[0] * settings.initiation_time,
+            ..balanced.posture
+        };
+        let from = ready.outputs();
+        Ok(Self {
+            controller: StandingController::new(*model, settings.standing)?,
+            cross_check: settings.cross_check,
+            balanced: balanced.posture,
+            initial: BipedState {
+                q: balanced.q,
+                qd: Coordinates::zeros(),
+            },
+            ready,
+            prepare: MinimumJerk::new(
+                balanced.posture.hip_ahead,
+                0.0,
+                ready.hip_ahead,
+                settings.ready_time,
+            ),
+            jerk: core::array::from_fn(|i| {
+                MinimumJerk::between(
+                    from[i],
+                    0.0,
+                    target_value[i],
+                    target_rate[i],
+                    settings.initiation_time,
+                )
+            }),
+            target: target_value.into(),
+            t_ready: settings.stand_time,
+            t_start: settings.stand_time + settings.ready_time,
+            initiation_time: settings.initiation_time,
+            unloading_from: None,
+            last_held_load: f64::NAN,
+            counts: DoubleSupportCounts::default(),
+        })
+    }
+
+    /// The state the start begins in: at rest in the balanced posture.
+    #[must_use]
+    pub fn initial_state(&self) -> BipedState {
+        self.initial
+    }
+
+    /// When the initiation (the trajectory to the gait's start) begins, s.
+    #[must_use]
+    pub fn initiation_start(&self) -> f64 {
+        self.t_start
+    }
+
+    /// One tick at `t` in `x`, both feet down: the standing controller's torques.
+    pub fn tick(&mut self, t: f64, x: &BipedState) -> Torques {
+        let elapsed = t - self.t_start;
+        let set = if t < self.t_ready {
+            self.controller.set_posture(self.balanced)
+        } else if elapsed < 0.0 {
+            let [y, v, a] = self.prepare.at(t - self.t_ready);
+            self.controller.set_reference(&PostureReference {
+                value: Posture {
+                    hip_ahead: y,
+                    ..self.balanced
+                },
+                rate: [v, 0.0, 0.0],
+                acceleration: [a, 0.0, 0.0],
+            })
+        } else {
+            let from_load = *self
+                .unloading_from
+                .get_or_insert(self.last_held_load.max(0.0));
+            let samples = self.jerk.map(|j| j.at(elapsed));
+            let reference = PostureReference {
+                value: Posture {
+                    hip_ahead: samples[0][0],
+                    hip_height: samples[1][0],
+                    torso: samples[2][0],
+                },
+                rate: samples.map(|s| s[1]),
+                acceleration: samples.map(|s| s[2]),
+            };
+            let fraction =
+                MinimumJerk::new(1.0, 0.0, 0.0, self.initiation_time).at(elapsed)[0].max(0.0);
+            self.controller.set_reference(&reference).and_then(|()| {
+                self.controller
+                    .set_held_foot_limit(Some(from_load * fraction))
+            })
+        };
+        let report = self.controller.update(x);
+        let counts = &mut self.counts;
+        let status = if set.is_err() {
+            2
+        } else {
+            match report.status {
+                StandingStatus::Solved => 0,
+                StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
+                _ => 2,
+            }
+        };
+        counts.ticks[status] += 1;
+        counts.max_iterations = counts.max_iterations.max(report.qp_iterations);
+        if let Some(w) = report.held_wrench {
+            self.last_held_load = w[1];
+        }
+        if self.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
+            counts
+                .clarabel
+                .check(self.controller.last_problem(), &report);
+        }
+        report.torques
+    }
+
+    /// The ticks it ran: solved, solved without torque bounds, held; the most QP iterations;
+    /// qp-lite against Clarabel.
+    #[must_use]
+    pub fn ticks(&self) -> ([usize; 3], u32, ClarabelAgreement) {
+        (
+            self.counts.ticks,
+            self.counts.max_iterations,
+            self.counts.clarabel,
+        )
+    }
+}
+
 /// Stands, starts and walks `model` as `settings` say.
 pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, RunError> {
-    controller::ParameterError::require_positive("initiation_time", settings.initiation_time)?;
-    controller::ParameterError::require_non_negative("stand_time", settings.stand_time)?;
-    controller::ParameterError::require_positive("ready_time", settings.ready_time)?;
+    let mut initiation = Initiation::new(model, settings)?;
     let gait = &settings.walking.gait;
     let q0 = initial_condition(model, gait)?;
-    let balanced = balanced_posture(model, gait)?;
     let start_state = BipedState { q: q0.q, qd: q0.qd };
     let (cycle, shipped_errors) = periodic_start(model, settings)?;
-    let target_value = PostureMotion::new(model, &Kinematics::at_rest(&q0.q)).value;
-    let target_rate = posture_rates(model, &start_state);
-    // The ready posture: the hip back to where a quintic ending at the gait's speed starts
-    // with a zero third-order coefficient, so that its rate never changes sign.
-    let ready = Posture {
-        hip_ahead: target_value[0] - 0.4 * target_rate[0] * settings.initiation_time,
-        ..balanced.posture
-    };
-    let from = ready.outputs();
-    let prepare = MinimumJerk::new(
-        balanced.posture.hip_ahead,
-        0.0,
-        ready.hip_ahead,
-        settings.ready_time,
-    );
-    let jerk: [MinimumJerk; 3] = core::array::from_fn(|i| {
-        MinimumJerk::between(
-            from[i],
-            0.0,
-            target_value[i],
-            target_rate[i],
-            settings.initiation_time,
-        )
-    });
     let duration = settings.stand_time
         + settings.ready_time
         + settings.initiation_time
@@ -215,109 +349,40 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
     let mut plant_settings = SimulationSettings::for_model(model, duration);
     plant_settings.max_steps = Some(settings.steps);
     let simulator = HybridSimulator::new(*model, plant_settings)?;
-    let mut standing = StandingController::new(*model, settings.standing)?;
     let mut walking = WalkingController::new(*model, settings.walking)?;
     let mut oracle = WalkingOracle {
         enabled: settings.cross_check,
         ..WalkingOracle::default()
     };
-    let mut standing_clarabel = ClarabelAgreement::default();
-    let mut standing_ticks = [0_usize; 3];
-    let mut standing_iterations = 0_u32;
     let mut walking_ticks = [0_usize; 3];
     let mut walking_iterations = 0_u32;
-    let mut unloading_from: Option<f64> = None;
-    let mut last_held_load = f64::NAN;
     let mut first_step: Option<StepContext> = None;
-    let t_ready = settings.stand_time;
-    let t_start = settings.stand_time + settings.ready_time;
-    let initial = BipedState {
-        q: balanced.q,
-        qd: Coordinates::zeros(),
-    };
-    let trajectory =
-        simulator.run_from_double_support_controlled(initial, |t, x, context, support, _| {
-            if support == Support::Single || first_step.is_some() {
-                // Walking: the first step latched at the lift-off, then the plant's steps.
-                let step = if context.step == 0 {
-                    *first_step.get_or_insert(StepContext {
-                        step: 0,
-                        started_at: t,
-                        start_configuration: x.q,
-                    })
-                } else {
-                    *context
-                };
-                let report = walking.update_observed(x, &step, &mut oracle);
-                walking_ticks[match report.status {
-                    TickStatus::Solved => 0,
-                    TickStatus::SolvedWithoutBarriers(_) => 1,
-                    _ => 2,
-                }] += 1;
-                walking_iterations = walking_iterations.max(report.qp_iterations);
-                return report.torques;
+    let trajectory = simulator.run_from_double_support_controlled(
+        initiation.initial_state(),
+        |t, x, context, support, _| {
+            if support != Support::Single && first_step.is_none() {
+                return initiation.tick(t, x);
             }
-            let elapsed = t - t_start;
-            let ok = if t < t_ready {
-                standing.set_posture(balanced.posture)
-            } else if elapsed < 0.0 {
-                let [y, v, a] = prepare.at(t - t_ready);
-                standing.set_reference(&PostureReference {
-                    value: Posture {
-                        hip_ahead: y,
-                        ..balanced.posture
-                    },
-                    rate: [v, 0.0, 0.0],
-                    acceleration: [a, 0.0, 0.0],
+            // Walking: the first step latched at the lift-off, then the plant's steps.
+            let step = if context.step == 0 {
+                *first_step.get_or_insert(StepContext {
+                    step: 0,
+                    started_at: t,
+                    start_configuration: x.q,
                 })
             } else {
-                let from_load = *unloading_from.get_or_insert(last_held_load.max(0.0));
-                let samples = jerk.map(|j| j.at(elapsed));
-                let reference = PostureReference {
-                    value: Posture {
-                        hip_ahead: samples[0][0],
-                        hip_height: samples[1][0],
-                        torso: samples[2][0],
-                    },
-                    rate: samples.map(|s| s[1]),
-                    acceleration: samples.map(|s| s[2]),
-                };
-                let fraction = MinimumJerk::new(1.0, 0.0, 0.0, settings.initiation_time)
-                    .at(elapsed)[0]
-                    .max(0.0);
-                standing
-                    .set_reference(&reference)
-                    .and_then(|()| standing.set_held_foot_limit(Some(from_load * fraction)))
+                *context
             };
-            let report = standing.update(x);
-            let status = if ok.is_err() {
-                2
-            } else {
-                match report.status {
-                    StandingStatus::Solved => 0,
-                    StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
-                    _ => 2,
-                }
-            };
-            standing_ticks[status] += 1;
-            standing_iterations = standing_iterations.max(report.qp_iterations);
-            if let Some(w) = report.held_wrench {
-                last_held_load = w[1];
-            }
-            if settings.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
-                let reference =
-                    oracle::solve(standing.last_problem(), oracle::reference_settings());
-                standing_clarabel.compared += 1;
-                if reference.status == OracleStatus::Solved {
-                    standing_clarabel.worst_x = standing_clarabel.worst_x.max(
-                        oracle::relative_difference(&solution_of(&report), &reference.x),
-                    );
-                } else {
-                    standing_clarabel.status_disagreements += 1;
-                }
-            }
+            let report = walking.update_observed(x, &step, &mut oracle);
+            walking_ticks[match report.status {
+                TickStatus::Solved => 0,
+                TickStatus::SolvedWithoutBarriers(_) => 1,
+                _ => 2,
+            }] += 1;
+            walking_iterations = walking_iterations.max(report.qp_iterations);
             report.torques
-        });
+        },
+    );
     let lift_off = first_step.map(|s| s.started_at);
     let summary = summarise(
         model,
@@ -326,14 +391,7 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
         lift_off,
         &start_state,
         &cycle,
-        [&balanced.posture, &ready],
-        target_value.into(),
-        DoubleSupportCounts {
-            ticks: standing_ticks,
-            max_iterations: standing_iterations,
-            clarabel: standing_clarabel,
-            unloading_from: unloading_from.unwrap_or(f64::NAN),
-        },
+        &initiation,
         shipped_errors,
         (walking_ticks, walking_iterations, oracle.agreement),
     );
@@ -387,11 +445,11 @@ fn distance(a: &BipedState, b: &BipedState) -> [f64; 2] {
     ]
 }
 
+#[derive(Default)]
 struct DoubleSupportCounts {
     ticks: [usize; 3],
     max_iterations: u32,
     clarabel: ClarabelAgreement,
-    unloading_from: f64,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -402,9 +460,7 @@ fn summarise(
     lift_off: Option<f64>,
     start: &BipedState,
     cycle: &BipedState,
-    [stood, ready]: [&Posture; 2],
-    gait_posture: [f64; 3],
-    double: DoubleSupportCounts,
+    initiation: &Initiation,
     shipped_walk_errors: Vec<[f64; 2]>,
     (walking_ticks, walking_max_iterations, walking_clarabel): ([usize; 3], u32, WalkingAgreement),
 ) -> StartSummary {
@@ -474,9 +530,9 @@ fn summarise(
         lift_off_s: lift_off,
         hip_speed_mps: [at_lift_off, hip_speed(model, start)],
         postures: [
-            PostureValues::from_array(stood.outputs()),
-            PostureValues::from_array(ready.outputs()),
-            PostureValues::from_array(gait_posture),
+            PostureValues::from_array(initiation.balanced.outputs()),
+            PostureValues::from_array(initiation.ready.outputs()),
+            PostureValues::from_array(initiation.target),
         ],
         double_support: DoubleSupportPhase {
             duration_s: end_double,
@@ -484,11 +540,11 @@ fn summarise(
             max_friction_ratio: friction,
             normal_force_n: PerFoot {
                 stance: front_normal,
-                held: double.unloading_from,
+                held: initiation.unloading_from.unwrap_or(f64::NAN),
             },
-            ticks: double.ticks,
-            max_iterations: double.max_iterations,
-            clarabel: settings.cross_check.then_some(double.clarabel),
+            ticks: initiation.counts.ticks,
+            max_iterations: initiation.counts.max_iterations,
+            clarabel: settings.cross_check.then_some(initiation.counts.clarabel),
         },
         steps,
         shipped_walk_errors,

@@ -39,8 +39,8 @@ use qp_oracle::{self as oracle, OracleStatus};
 use serde::Serialize;
 
 use super::stand::{
-    BothFeetCop, ClarabelAgreement, DoubleSupportExtremes, PerFoot, PostureValues, cop_margin,
-    solution_of,
+    BothFeetCop, ClarabelAgreement, DoubleSupportExtremes, PerFoot, PostureValues, Verdict,
+    cop_margin,
 };
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
@@ -152,6 +152,8 @@ pub struct Standing {
     trajectory: Option<(f64, [MinimumJerk; 3], Posture)>,
     reports: Vec<(f64, StandingReport, PostureReference)>,
     clarabel: ClarabelAgreement,
+    /// Each cross-checked tick's time and verdict ([`ClarabelAgreement::check`]).
+    verdicts: Vec<(f64, Verdict)>,
 }
 
 impl Standing {
@@ -165,6 +167,7 @@ impl Standing {
             trajectory: None,
             reports: Vec::new(),
             clarabel: ClarabelAgreement::default(),
+            verdicts: Vec::new(),
         })
     }
 
@@ -214,20 +217,30 @@ impl Standing {
             }
         };
         if self.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
-            let reference =
-                oracle::solve(self.controller.last_problem(), oracle::reference_settings());
-            self.clarabel.compared += 1;
-            if reference.status == OracleStatus::Solved {
-                self.clarabel.worst_x = self.clarabel.worst_x.max(oracle::relative_difference(
-                    &solution_of(&report),
-                    &reference.x,
-                ));
-            } else {
-                self.clarabel.status_disagreements += 1;
-            }
+            let verdict = self.clarabel.check(self.controller.last_problem(), &report);
+            self.verdicts.push((t, verdict));
         }
         self.reports.push((t, report, reference));
         report.torques
+    }
+
+    /// The ticks it ran up to `until`, s: solved, solved without torque bounds, held; and
+    /// qp-lite against Clarabel on them.
+    #[must_use]
+    pub fn counts(&self, until: f64) -> ([usize; 3], ClarabelAgreement) {
+        let mut counts = [0; 3];
+        for (_, report, _) in self.reports.iter().filter(|r| r.0 <= until) {
+            counts[match report.status {
+                StandingStatus::Solved => 0,
+                StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
+                _ => 2,
+            }] += 1;
+        }
+        let mut clarabel = ClarabelAgreement::default();
+        for (_, verdict) in self.verdicts.iter().filter(|v| v.0 <= until) {
+            clarabel.count(verdict);
+        }
+        (counts, clarabel)
     }
 
     /// The last tick's time, report and reference.
@@ -433,7 +446,7 @@ pub(crate) fn hip_speed(model: &BipedModel, x: &BipedState) -> f64 {
 }
 
 /// The six-constraint landing at `before` (the swing foot at the guard).
-fn landing_record(
+pub(crate) fn landing_record(
     model: &BipedModel,
     t: f64,
     before: &BipedState,

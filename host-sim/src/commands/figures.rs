@@ -20,7 +20,7 @@ use experiments::runs::sweep::{self, Job};
 use experiments::runs::walk::{self, WalkSettings};
 
 use crate::args::{self, ConfigArgs};
-use crate::commands::{example, stand, start, stop, walk_settings, wrote};
+use crate::commands::{day, example, stand, start, stop, walk_settings, wrote};
 use crate::error::{CliError, UsageError};
 
 /// The sweep's rows whose first run (CLF-CBF-QP, 30 N·m bound) `figures` replays into
@@ -182,6 +182,16 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     let starting = StartSettings::for_model(&model)?;
     print!("starting: ");
     start::write(&model, &starting, &out.join("start"))?;
+    // The day (`day`: stand, start, the speed schedule, stop, stand) into day/.
+    let schedule = day::schedule(day::DAY_SCHEDULE).map_err(|e| {
+        CliError::Usage(UsageError::Combination {
+            options: "the day's schedule".into(),
+            reason: e.to_string(),
+        })
+    })?;
+    let (model, settings) = day::settings(&schedule, day::DAY_STEPS, Path::new("gaits"))?;
+    print!("the day: ");
+    day::write(&model, &settings, &out.join("day"))?;
     Ok(())
 }
 

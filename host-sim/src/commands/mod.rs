@@ -11,6 +11,7 @@ use crate::args::ConfigArgs;
 use crate::error::{CliError, UsageError};
 
 pub mod config;
+pub mod day;
 pub mod estimators;
 pub mod example;
 pub mod figures;
@@ -57,6 +58,13 @@ pub enum Command {
     /// start_cop.svg and start_steps.svg into DIR. Exit code 3 when a check fails (the files
     /// are written).
     Start(start::StartArgs),
+    /// Day: a walking robot's day on the plant's state — stand 2 s, start (into the first
+    /// gait of the schedule), walk the speed schedule (by default 10 steps at 0.10 m/s, 10 at
+    /// 0.32, 10 at 0.08, switching one neighbouring gait a step), stop in double support,
+    /// stand 2 s. Every QP is also solved by Clarabel. Writes summary.json (each phase's
+    /// duration, speed and worst margins), day_speed.svg, day_cop.svg, day_modes.svg and
+    /// day_animation.svg into DIR. Exit code 3 when a check fails (the files are written).
+    Day(day::DayArgs),
     /// Walk the AMBER2 stand-in with the CLF-CBF-QP (4.37) from the gait's initial
     /// condition: write summary.json, walk.csv and the figures into DIR. Every QP is also
     /// solved by Clarabel. Exit code 3 when the robot falls (the files are written).
@@ -145,6 +153,7 @@ impl Command {
             Self::Stand(_) => "stand",
             Self::Stop(_) => "stop",
             Self::Start(_) => "start",
+            Self::Day(_) => "day",
             Self::Poincare(_) => "poincare",
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
@@ -169,6 +178,7 @@ impl Command {
             Self::Stand(args) => stand::run(&args),
             Self::Stop(args) => stop::run(&args),
             Self::Start(args) => start::run(&args),
+            Self::Day(args) => day::run(&args),
             Self::Poincare(args) => poincare::run(&args),
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),

@@ -90,9 +90,9 @@ pub fn write(
     );
     if let Some(c) = &s.clarabel {
         println!(
-            "qp-lite against Clarabel: {} QPs, {} status disagreements, worst relative x \
-             difference {:.2e}",
-            c.compared, c.status_disagreements, c.worst_x
+            "qp-lite against Clarabel: {} QPs, {} status disagreements, {} without a verdict, \
+             worst relative x difference {:.2e}",
+            c.compared, c.status_disagreements, c.no_verdict, c.worst_x
         );
     }
     wrote(&written, dir.path());

@@ -35,7 +35,7 @@ pub struct StartArgs {
     #[arg(long, value_name = "SECONDS", default_value_t = 0.5, value_parser = seconds, allow_negative_numbers = true)]
     stand_time: f64,
     /// The standing QP's friction coefficient μ_k, in (0, 0.8] (the plant's ground is 0.8).
-    #[arg(long, value_name = "MU", default_value_t = 0.7, value_parser = friction)]
+    #[arg(long, value_name = "MU", default_value_t = 0.7, value_parser = args::friction)]
     standing_friction: f64,
     /// Skip the per-QP Clarabel cross-check.
     #[arg(long)]
@@ -45,11 +45,6 @@ pub struct StartArgs {
 /// A phase's duration: (0, 10] s.
 fn seconds(value: &str) -> Result<f64, args::ValueError> {
     args::number_in(value, 0.0, 10.0, " s")
-}
-
-/// A friction coefficient: (0, 0.8].
-fn friction(value: &str) -> Result<f64, args::ValueError> {
-    args::number_in(value, 0.0, 0.8, "")
 }
 
 /// Runs the start and writes its files.

@@ -33,6 +33,9 @@ pub struct StopArgs {
     /// How long to stand once the hip is at rest, s in (0, 3600].
     #[arg(long, value_name = "SECONDS", default_value_t = 2.0, value_parser = args::duration, allow_negative_numbers = true)]
     stand_time: f64,
+    /// The standing QP's friction coefficient μ_k, in (0, 0.8] (the plant's ground is 0.8).
+    #[arg(long, value_name = "MU", value_parser = args::friction)]
+    standing_friction: Option<f64>,
     /// Skip the per-QP Clarabel cross-check.
     #[arg(long)]
     no_clarabel: bool,
@@ -54,6 +57,9 @@ pub fn run(args: &StopArgs) -> Result<(), CliError> {
     settings.settling_time = args.settling_time;
     settings.stand_time = args.stand_time;
     settings.cross_check = !args.no_clarabel;
+    if let Some(mu) = args.standing_friction {
+        settings.standing.contact.friction = mu;
+    }
     let run = write(&model, &settings, &args.out.or_default("stop"))?;
     match run.trajectory.outcome {
         Outcome::Failed(failure) => Err(CliError::DidNotStop(failure)),

@@ -410,7 +410,7 @@ impl SpeedCommand {
 
 /// Switches the walking controller's gait as the plan says, one step ahead.
 #[derive(Clone, Debug)]
-pub(super) struct Switcher {
+pub(crate) struct Switcher {
     plan: Vec<usize>,
     gaits: Vec<GaitParts>,
     transition: f64,
@@ -418,7 +418,7 @@ pub(super) struct Switcher {
 }
 
 impl Switcher {
-    pub(super) fn new(command: &SpeedCommand, steps: usize) -> Self {
+    pub(crate) fn new(command: &SpeedCommand, steps: usize) -> Self {
         Self {
             plan: command.plan(steps + 1),
             gaits: command.gaits.clone(),
@@ -428,7 +428,7 @@ impl Switcher {
     }
 
     /// After a tick on step `step`: schedules the next step's gait if it is another.
-    pub(super) fn after_tick(&mut self, step: u32, controller: &mut WalkingController) {
+    pub(crate) fn after_tick(&mut self, step: u32, controller: &mut WalkingController) {
         let next = step + 1;
         let (Some(&now), Some(&then)) =
             (self.plan.get(step as usize), self.plan.get(next as usize))
