@@ -1,5 +1,5 @@
 //! The day (issue 21, docs/standing.md "The day"): stand, start, walk a speed schedule, stop
-//! and stand, in one run of the plant. A short day — the start into 0.14 m/s, one step there,
+//! and stand, in one run of the plant. A short day — the start into 0.10 m/s, one step there,
 //! the command 0.12 m/s from the second step, the third step's landing the stop — runs every
 //! mode in order, each phase a stretch of the run with its own checks: the lift-off after the
 //! initiation began, the switch on the second step, the stopping landing's old stance foot
@@ -30,16 +30,16 @@ fn gait(speed: f64) -> WalkSettings {
     WalkSettings::from_config(&config, Provenance::compiled_in()).unwrap()
 }
 
-/// A day of `steps` steps on `schedule` over the gaits 0.12 and 0.14 m/s, standing 0.5 s
+/// A day of `steps` steps on `schedule` over the gaits 0.10 and 0.12 m/s, standing 0.5 s
 /// before and after.
 fn short_day(schedule: &str, steps: usize) -> (BipedModel, DaySettings) {
     let schedule = SpeedSchedule::parse(schedule, &SHIPPED_SPEEDS).unwrap();
-    let gaits = [0.12, 0.14]
+    let gaits = [0.10, 0.12]
         .iter()
         .map(|&v| (v, gait(v).controller))
         .collect();
     let command = SpeedCommand::new(gaits, schedule, 1).unwrap();
-    let first = gait(0.14);
+    let first = gait(0.10);
     let model = BipedModel::new(first.model).unwrap();
     let walking = command.first_parameters(&first.controller);
     let mut settings = DaySettings::new(&model, command, walking, steps).unwrap();
@@ -50,7 +50,7 @@ fn short_day(schedule: &str, steps: usize) -> (BipedModel, DaySettings) {
 
 #[test]
 fn a_short_day_runs_every_mode_in_order_and_every_check_holds() {
-    let (model, settings) = short_day("0.14@0,0.12@1", 3);
+    let (model, settings) = short_day("0.10@0,0.12@1", 3);
     let run = day::run(&model, &settings).unwrap();
     let s = &run.summary;
     assert_eq!(
@@ -80,16 +80,18 @@ fn a_short_day_runs_every_mode_in_order_and_every_check_holds() {
     }
     assert_eq!(s.phases[0].from_s, 0.0);
     assert_eq!(s.phases.last().unwrap().to_s, run.trajectory.end_time);
-    // The lift-off after the initiation began (the rear foot unloaded), within it.
-    let lift_off = s.lift_off_s.unwrap();
+    // The walk begins at the initiation's end, the walking controller's first torques
+    // lifting the rear foot (the handover).
+    let lift_off = s.walk_start_s.unwrap();
     let initiation = settings.stand_time + settings.ready_time;
+    let end = initiation + settings.initiation_time;
     assert!(
-        lift_off > initiation && lift_off <= initiation + settings.initiation_time + 2e-3,
+        lift_off > end - 1e-3 && lift_off <= end + 2e-3,
         "{lift_off}"
     );
-    // The first step on 0.14 m/s, the next two on 0.12 (switched at the first landing).
+    // The first step on 0.10 m/s, the next two on 0.12 (switched at the first landing).
     let gaits: Vec<f64> = s.step_speeds.iter().map(|x| x.gait_mps).collect();
-    assert_eq!(gaits, [0.14, 0.12, 0.12]);
+    assert_eq!(gaits, [0.10, 0.12, 0.12]);
     assert_eq!(s.phases[3].gait_reached_step, Some(1));
     // The stop: the old stance foot pressed through the landing with its load, then rest
     // and the asked standing time.
@@ -130,15 +132,15 @@ fn a_short_day_runs_every_mode_in_order_and_every_check_holds() {
 
 #[test]
 fn bad_day_settings_are_refused_by_name() {
-    let (model, mut settings) = short_day("0.14@0", 1);
+    let (model, mut settings) = short_day("0.10@0", 1);
     settings.steps = 0;
     let e = day::run(&model, &settings).err().unwrap().to_string();
     assert!(e.contains("steps"), "{e}");
-    let (model, mut settings) = short_day("0.14@0", 1);
+    let (model, mut settings) = short_day("0.10@0", 1);
     settings.final_stand_time = 0.0;
     let e = day::run(&model, &settings).err().unwrap().to_string();
     assert!(e.contains("final_stand_time"), "{e}");
-    let (model, mut settings) = short_day("0.14@0", 1);
+    let (model, mut settings) = short_day("0.10@0", 1);
     settings.initiation_time = f64::NAN;
     let e = day::run(&model, &settings).err().unwrap().to_string();
     assert!(e.contains("initiation_time"), "{e}");

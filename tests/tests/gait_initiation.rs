@@ -5,7 +5,11 @@
 //! checked by the plant (both feet in double support, the stance foot, every landing), every
 //! QP solved by Clarabel too.
 
+use std::path::Path;
+
 use controller::biped::{BipedModel, BipedParameters};
+use controller::walking::WalkingParameters;
+use experiments::config::Config;
 use experiments::runs::start::{self, StartSettings};
 use plant::{FailureKind, Outcome};
 
@@ -71,13 +75,16 @@ fn from_standing_the_robot_enters_the_gait_within_three_steps() {
     );
 }
 
-/// With the standing QP's μ_k at the plant's μ, the QP keeps the rear foot on its friction
-/// pyramid's edge as its load falls and the plant finds it slipping: the start fails, named,
-/// before the lift-off (why the start's QP uses a smaller μ_k).
+/// With the standing QP's μ_k at the plant's μ and the rear foot unloaded to zero (the old
+/// handover: the plant's lift-off), the QP keeps the rear foot on its friction pyramid's
+/// edge as its load falls and the plant finds it slipping: the start fails, named, before
+/// the lift-off (why the start's QP uses a smaller μ_k, and why the handover now comes with
+/// the rear foot still bearing `handover_load`).
 #[test]
 fn with_the_qps_friction_at_the_grounds_the_rear_foot_slips() {
     let model = model();
     let mut settings = StartSettings::for_model(&model).unwrap();
+    settings.handover_load = None;
     settings.standing.contact.friction = 0.8;
     settings.cross_check = false;
     let run = start::run(&model, &settings).unwrap();
@@ -90,4 +97,87 @@ fn with_the_qps_friction_at_the_grounds_the_rear_foot_slips() {
         "{failure}"
     );
     assert!(run.summary.lift_off_s.is_none());
+}
+
+/// A shipped speed gait's model and walking controller.
+fn speed_gait(speed: &str) -> (BipedModel, WalkingParameters) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../gaits/speed-{speed}.toml"));
+    let config = Config::load(&path, &Config::default()).unwrap();
+    (
+        BipedModel::new(config.biped_parameters()).unwrap(),
+        config.walking_parameters().unwrap(),
+    )
+}
+
+/// Into the slow gaits (docs/start/handover-search.txt): 0.10 and 0.12 m/s from their own q0,
+/// 0.08 with the first step on 0.10's gait (switching at the first landing); each walks three
+/// steps with every check of the plant, the walking torques pulling the resting rear foot off
+/// at the handover, every tick solved, Clarabel disagreeing with no status.
+#[test]
+fn into_the_slow_gaits() {
+    for (speed, first) in [("0.08", Some("0.10")), ("0.10", None), ("0.12", None)] {
+        let (model, walking) = speed_gait(speed);
+        let mut settings = StartSettings::for_model(&model).unwrap();
+        settings.walking = walking;
+        settings.first_gait = first.map(|f| speed_gait(f).1);
+        settings.steps = 3;
+        let run = start::run(&model, &settings).unwrap();
+        let s = &run.summary;
+        assert_eq!(
+            run.trajectory.outcome,
+            Outcome::Completed,
+            "{speed}: {:?}",
+            s.failure
+        );
+        assert_eq!(s.steps.len(), 3, "{speed}");
+        let handover = s.handover.unwrap();
+        assert!(
+            handover.walking_rear_wrench[1] < 0.0,
+            "{speed}: {handover:?}"
+        );
+        assert_eq!(
+            s.double_support.ticks[1] + s.double_support.ticks[2],
+            0,
+            "{speed}"
+        );
+        assert_eq!(s.walking_ticks[1] + s.walking_ticks[2], 0, "{speed}");
+        assert!(s.double_support.rear_friction_slack_n > 0.0, "{speed}");
+        for step in &s.steps {
+            assert!(step.worst_cop_margin_m > 0.0 && step.impact_cop_margin_m > 0.0);
+            assert!(step.max_friction_ratio < 0.8 && step.impact_friction_ratio < 0.8);
+        }
+        let standing = s.double_support.clarabel.unwrap();
+        assert_eq!(standing.status_disagreements + standing.no_verdict, 0);
+        let walking = s.walking_clarabel.unwrap();
+        assert_eq!(walking.status_disagreements, 0, "{speed}");
+        // Clarabel stops without a verdict (insufficient progress at both tolerances) on a
+        // few of these QPs (1 of 3,065 into 0.12; 6 of 2,955 into 0.08, about the 0.10 -> 0.08 switch,
+        // which the walk's speed command `--speed-schedule 0.10@0,0.08@1` shows too: 8 of
+        // 3,905); it disagrees with qp-lite's status on none.
+        println!(
+            "{speed}: Clarabel no verdict on {} of {}, {} over 1e-6, worst {:.1e}",
+            walking.no_verdict, walking.compared, walking.over_agreement_threshold, walking.worst_x
+        );
+    }
+}
+
+/// 0.08 m/s's own walking torques at its q0 press a resting rear foot (its lift-off comes
+/// from the impact's upward rate, which a start from rest does not have): handed over there,
+/// the foot tips in double support on the first walking tick.
+#[test]
+fn the_slowest_gaits_own_torques_do_not_lift_a_resting_foot() {
+    let (model, walking) = speed_gait("0.08");
+    let mut settings = StartSettings::for_model(&model).unwrap();
+    settings.walking = walking;
+    settings.steps = 3;
+    settings.cross_check = false;
+    let run = start::run(&model, &settings).unwrap();
+    let Outcome::Failed(failure) = run.trajectory.outcome else {
+        panic!("it started: {:?}", run.summary);
+    };
+    assert!(
+        matches!(failure.kind, FailureKind::TrailingFootTipping { .. }),
+        "{failure}"
+    );
+    assert!(run.summary.handover.unwrap().walking_rear_wrench[1] > 0.0);
 }

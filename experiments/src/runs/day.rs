@@ -41,6 +41,8 @@ pub struct DaySettings {
     pub initiation_time: f64,
     /// The standing controller of the start (its μ_k is [`StartSettings::for_model`]'s).
     pub start_standing: StandingParameters,
+    /// The rear foot's load at the start's handover, N ([`StartSettings::handover_load`]).
+    pub handover_load: Option<f64>,
     /// The gaits and the schedule; the first step's gait is the one the start enters.
     pub command: SpeedCommand,
     /// The walking controller: the first gait's parameters (the others switch in).
@@ -76,6 +78,7 @@ impl DaySettings {
             ready_time: start.ready_time,
             initiation_time: start.initiation_time,
             start_standing: start.standing,
+            handover_load: start.handover_load,
             command,
             walking,
             steps,
@@ -95,6 +98,12 @@ impl DaySettings {
             steps: self.steps,
             walking: self.walking,
             standing: self.start_standing,
+            lift_off_load: None,
+            first_step_transition: 0.0,
+            handover_load: self.handover_load,
+            phase_from_q0: false,
+            first_gait: None,
+            first_gait_transition: 0.0,
             cross_check: self.cross_check,
         }
     }
@@ -228,8 +237,9 @@ pub struct DaySummary {
     pub ground_friction: f64,
     /// m.
     pub sole_m: [f64; 2],
-    /// When the rear foot lifted off, the stopping landing, and the hip at rest after it, s.
-    pub lift_off_s: Option<f64>,
+    /// The walking controller's first tick (the rear foot lifts off in it), the stopping
+    /// landing, and the hip at rest after it, s.
+    pub walk_start_s: Option<f64>,
     /// s.
     pub stop_landing_s: Option<f64>,
     /// s.
@@ -319,6 +329,13 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
                 let (before, _, _) = initiation.ticks();
                 let u = initiation.tick(t, x);
                 let (after, _, _) = initiation.ticks();
+                if initiation.handed_over() {
+                    first_step = Some(StepContext {
+                        step: 0,
+                        started_at: t,
+                        start_configuration: x.q,
+                    });
+                }
                 let status = (0..3).find(|&i| after[i] > before[i]).unwrap_or(2) as u8;
                 let mode = if t < t_ready {
                     Mode::Standing
@@ -370,7 +387,11 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
         &plan,
         &trajectory,
         &ticks,
-        first_step.map(|s| s.started_at),
+        // The walk begins on its first tick (the handover tick before it is the start's).
+        ticks
+            .iter()
+            .find(|(_, mode, _)| *mode == Mode::Walking)
+            .map(|(t, _, _)| *t),
         Agreements {
             walking: oracle.agreement,
             start: initiation.ticks().2,
@@ -631,7 +652,7 @@ fn summarise(
         steps: [settings.steps, trajectory.impacts.len()],
         ground_friction: SimulationSettings::for_model(model, 1.0).friction,
         sole_m: [-foot.heel, foot.toe],
-        lift_off_s: lift_off,
+        walk_start_s: lift_off,
         stop_landing_s: stop_landing,
         at_rest_s: at_rest,
         hip_speed_after_rest_mps: hip_speed_after_rest,

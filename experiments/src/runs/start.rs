@@ -5,10 +5,16 @@
 //! moves its posture along a minimum-jerk trajectory from rest to the posture and rates of the
 //! gait's first configuration q₀ (its initial condition, the double support the gait begins
 //! each step in) while the rear foot's load limit falls to zero
-//! ([`StandingController::set_held_foot_limit`]), so that the rear foot is unloaded as the
-//! hip reaches the gait's speed. When the plant lets that foot lift off, the walking
-//! controller takes over, its first step latched at the lift-off, and walks. Every QP is also
-//! solved by Clarabel.
+//! ([`StandingController::set_held_foot_limit`]) to `handover_load` (5 N), so that the rear
+//! foot is nearly unloaded as the hip reaches the gait's speed. At the end of that trajectory
+//! (the posture at q₀'s, the hip at q₀'s position, so that the first step's τ is the gait's
+//! own) the walking controller takes over, its first step latched there, and its torques
+//! lift the rear foot at once; it walks. (`handover_load = None`: the old rule, the limit
+//! falling to zero and the plant's lift-off handing over; the standing QP then holds the
+//! rear foot on its friction edge as its load vanishes, and in the slow gaits the plant finds
+//! it slipping.) A gait whose own torques at q₀ press a resting foot (0.08 m/s's) starts with
+//! `first_gait` (the next faster gait's first step). Every QP is also solved by Clarabel.
+//! `docs/start/handover-search.txt` has the search behind these.
 //!
 //! Owns the run, what it measures (each phase's checks, when the rear foot lifted off, and
 //! each step's distance from the gait's periodic start) and its files: `summary.json`,
@@ -52,6 +58,27 @@ pub struct StartSettings {
     pub walking: WalkingParameters,
     /// The standing controller.
     pub standing: StandingParameters,
+    /// Hand the robot to the walking controller once the standing QP's rear-foot load falls
+    /// below this, N (`None`: when the plant lets that foot lift off).
+    pub lift_off_load: Option<f64>,
+    /// The walking controller's first step begun on the outputs of its first tick, for this
+    /// fraction of the gait's step time (0: none).
+    pub first_step_transition: f64,
+    /// Hand over at the end of the initiation trajectory (the posture at q₀'s, the hip at
+    /// q₀'s position), the rear foot's load limit having fallen to this load, N, rather than
+    /// to zero (`None`: the limit falls to zero and the plant's lift-off hands over).
+    pub handover_load: Option<f64>,
+    /// The first step's τ measured from q₀'s hip position (the gait's own τ = 0) rather than
+    /// from the configuration at the handover.
+    pub phase_from_q0: bool,
+    /// The first step walked on this controller's gait (the initiation's target its q₀), the
+    /// walk switching to `walking`'s gait at the first landing
+    /// (`WalkingController::switch_gait_at`, the speed command's switch) with the desired
+    /// outputs blending over `first_gait_transition` of its step time (`None`: every step on
+    /// `walking`'s gait).
+    pub first_gait: Option<WalkingParameters>,
+    /// See `first_gait`.
+    pub first_gait_transition: f64,
     /// Solve every QP with Clarabel too.
     pub cross_check: bool,
 }
@@ -75,6 +102,16 @@ impl StartSettings {
             steps: 6,
             walking: WalkingParameters::refit(),
             standing,
+            lift_off_load: None,
+            first_step_transition: 0.0,
+            // scripts/start-handover-search (docs/start/handover-search.txt): of 0.5-40 N,
+            // the least largest torque jump at the handover over the 0.08, 0.10 and 0.12 m/s
+            // starts, among the loads at which all three walk (0.5 N: the rear foot slips in
+            // the unloading).
+            handover_load: Some(5.0),
+            phase_from_q0: false,
+            first_gait: None,
+            first_gait_transition: crate::runs::walk::speed::DEFAULT_TRANSITION,
             cross_check: true,
         })
     }
@@ -90,6 +127,9 @@ pub struct DoubleSupportPhase {
     pub worst_cop_margin_m: PerFoot,
     /// The largest |F^fx|/F^fz of each foot.
     pub max_friction_ratio: PerFoot,
+    /// The rear foot's least friction slack μ F^fz − |F^fx| (μ the ground's), N, over every
+    /// sample that holds it (at any load: what the plant's slip check measures).
+    pub rear_friction_slack_n: f64,
     /// The smallest F^fz of the front foot, N, and the rear foot's load at the start of the
     /// unloading, N.
     pub normal_force_n: PerFoot,
@@ -149,6 +189,21 @@ pub struct StartSummary {
     pub walking_max_iterations: u32,
     /// qp-lite against Clarabel on the walking QPs.
     pub walking_clarabel: Option<WalkingAgreement>,
+    /// The handover to the walking controller.
+    pub handover: Option<Handover>,
+}
+
+/// The handover to the walking controller, at its first tick.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Handover {
+    /// The standing QP's rear-foot load on its last tick, N.
+    pub standing_rear_load_n: f64,
+    /// The rear foot's wrench (F^fx, F^fz, F^my; N, N, N·m) were the plant to hold it flat
+    /// under the walking controller's first torques: F^fz < 0 pulls it off the ground (the
+    /// plant's lift-off), F^fz > 0 presses it.
+    pub walking_rear_wrench: [f64; 3],
+    /// max_j |u_j(first walking tick) − u_j(last standing tick)|, N·m.
+    pub torque_jump_nm: f64,
 }
 
 /// A gait-initiation run.
@@ -194,16 +249,33 @@ pub struct Initiation {
     /// The rear foot's load when the unloading began, and on the last tick, N.
     unloading_from: Option<f64>,
     last_held_load: f64,
+    /// The load the rear foot's limit falls to, N, and when the walking controller takes
+    /// over: at the initiation's end (`handover_load`), or once the load is below
+    /// `lift_off_load`, or (neither) at the plant's lift-off.
+    end_load: f64,
+    hand_over_at_end: bool,
+    lift_off_load: Option<f64>,
+    handed_over: bool,
+    /// The last tick's torques.
+    last_torques: Torques,
     counts: DoubleSupportCounts,
 }
 
 impl Initiation {
-    /// The start of `settings` into its walking gait, from `t` = 0.
+    /// The start of `settings` into its first step's gait (`first_gait`'s, else
+    /// `walking`'s), from `t` = 0.
     pub fn new(model: &BipedModel, settings: &StartSettings) -> Result<Self, RunError> {
         controller::ParameterError::require_positive("initiation_time", settings.initiation_time)?;
         controller::ParameterError::require_non_negative("stand_time", settings.stand_time)?;
         controller::ParameterError::require_positive("ready_time", settings.ready_time)?;
-        let gait = &settings.walking.gait;
+        if let Some(load) = settings.handover_load {
+            controller::ParameterError::require_non_negative("handover_load", load)?;
+        }
+        let gait = &settings
+            .first_gait
+            .as_ref()
+            .unwrap_or(&settings.walking)
+            .gait;
         let q0 = initial_condition(model, gait)?;
         let balanced = balanced_posture(model, gait)?;
         let start_state = BipedState { q: q0.q, qd: q0.qd };
@@ -246,8 +318,41 @@ impl Initiation {
             initiation_time: settings.initiation_time,
             unloading_from: None,
             last_held_load: f64::NAN,
+            end_load: settings.handover_load.unwrap_or(0.0),
+            hand_over_at_end: settings.handover_load.is_some(),
+            lift_off_load: settings.lift_off_load,
+            handed_over: false,
+            last_torques: Torques::zeros(),
             counts: DoubleSupportCounts::default(),
         })
+    }
+
+    /// Whether the last tick handed the robot to the walking controller: the next tick
+    /// walks (never, under the plant's lift-off rule: the plant's lift-off does).
+    #[must_use]
+    pub fn handed_over(&self) -> bool {
+        self.handed_over
+    }
+
+    /// What the handover was, on the walking controller's first tick in `x` with `torques`.
+    #[must_use]
+    pub fn handover(&self, model: &BipedModel, x: &BipedState, torques: &Torques) -> Handover {
+        let k = Kinematics::new(&x.q, &x.qd);
+        let held = plant::double_support::both_feet_dynamics(
+            model,
+            &k,
+            torques,
+            None,
+            plant::FootHold::Flat,
+        )
+        .map_or([f64::NAN; 3], |b| {
+            [b.held.horizontal, b.held.vertical, b.held.moment]
+        });
+        Handover {
+            standing_rear_load_n: self.last_held_load,
+            walking_rear_wrench: held,
+            torque_jump_nm: (torques - self.last_torques).amax(),
+        }
     }
 
     /// The state the start begins in: at rest in the balanced posture.
@@ -293,10 +398,10 @@ impl Initiation {
             };
             let fraction =
                 MinimumJerk::new(1.0, 0.0, 0.0, self.initiation_time).at(elapsed)[0].max(0.0);
-            self.controller.set_reference(&reference).and_then(|()| {
-                self.controller
-                    .set_held_foot_limit(Some(from_load * fraction))
-            })
+            let limit = self.end_load + (from_load - self.end_load).max(0.0) * fraction;
+            self.controller
+                .set_reference(&reference)
+                .and_then(|()| self.controller.set_held_foot_limit(Some(limit)))
         };
         let report = self.controller.update(x);
         let counts = &mut self.counts;
@@ -314,6 +419,10 @@ impl Initiation {
         if let Some(w) = report.held_wrench {
             self.last_held_load = w[1];
         }
+        self.handed_over = elapsed >= 0.0
+            && ((self.hand_over_at_end && elapsed >= self.initiation_time - 0.5e-3)
+                || self.lift_off_load.is_some_and(|l| self.last_held_load < l));
+        self.last_torques = report.torques;
         if self.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
             counts
                 .clarabel
@@ -337,7 +446,9 @@ impl Initiation {
 /// Stands, starts and walks `model` as `settings` say.
 pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, RunError> {
     let mut initiation = Initiation::new(model, settings)?;
-    let gait = &settings.walking.gait;
+    // The gait of the first step: the initiation ends at its q₀.
+    let first = settings.first_gait.as_ref().unwrap_or(&settings.walking);
+    let gait = &first.gait;
     let q0 = initial_condition(model, gait)?;
     let start_state = BipedState { q: q0.q, qd: q0.qd };
     let (cycle, shipped_errors) = periodic_start(model, settings)?;
@@ -349,7 +460,27 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
     let mut plant_settings = SimulationSettings::for_model(model, duration);
     plant_settings.max_steps = Some(settings.steps);
     let simulator = HybridSimulator::new(*model, plant_settings)?;
-    let mut walking = WalkingController::new(*model, settings.walking)?;
+    let mut walking = WalkingController::new(*model, *first)?;
+    // The first step on `first_gait`, switching to the gait at the first landing; or the
+    // first step begun on the outputs of its first tick (an experiment).
+    let p = &settings.walking;
+    if settings.first_gait.is_some() {
+        walking.switch_gait_at(
+            1,
+            &p.gait,
+            &p.boundaries,
+            &p.barriers,
+            settings.first_gait_transition,
+        )?;
+    } else if settings.first_step_transition > 0.0 {
+        walking.switch_gait_at(
+            0,
+            &p.gait,
+            &p.boundaries,
+            &p.barriers,
+            settings.first_step_transition,
+        )?;
+    }
     let mut oracle = WalkingOracle {
         enabled: settings.cross_check,
         ..WalkingOracle::default()
@@ -357,23 +488,34 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
     let mut walking_ticks = [0_usize; 3];
     let mut walking_iterations = 0_u32;
     let mut first_step: Option<StepContext> = None;
+    let mut handover = None;
+    let first_configuration = |q: &Coordinates| if settings.phase_from_q0 { q0.q } else { *q };
     let trajectory = simulator.run_from_double_support_controlled(
         initiation.initial_state(),
         |t, x, context, support, _| {
             if support != Support::Single && first_step.is_none() {
-                return initiation.tick(t, x);
+                let u = initiation.tick(t, x);
+                if initiation.handed_over() {
+                    first_step = Some(StepContext {
+                        step: 0,
+                        started_at: t,
+                        start_configuration: first_configuration(&x.q),
+                    });
+                }
+                return u;
             }
             // Walking: the first step latched at the lift-off, then the plant's steps.
             let step = if context.step == 0 {
                 *first_step.get_or_insert(StepContext {
                     step: 0,
                     started_at: t,
-                    start_configuration: x.q,
+                    start_configuration: first_configuration(&x.q),
                 })
             } else {
                 *context
             };
             let report = walking.update_observed(x, &step, &mut oracle);
+            handover.get_or_insert_with(|| initiation.handover(model, x, &report.torques));
             walking_ticks[match report.status {
                 TickStatus::Solved => 0,
                 TickStatus::SolvedWithoutBarriers(_) => 1,
@@ -384,7 +526,7 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
         },
     );
     let lift_off = first_step.map(|s| s.started_at);
-    let summary = summarise(
+    let mut summary = summarise(
         model,
         settings,
         &trajectory,
@@ -395,6 +537,7 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
         shipped_errors,
         (walking_ticks, walking_iterations, oracle.agreement),
     );
+    summary.handover = handover;
     Ok(StartRun {
         settings: *settings,
         trajectory,
@@ -472,12 +615,17 @@ fn summarise(
     };
     let mut friction = PerFoot::default();
     let mut front_normal = f64::INFINITY;
+    let mut slack = f64::INFINITY;
+    let ground_friction = SimulationSettings::for_model(model, 1.0).friction;
     for s in trajectory.samples.iter().filter(|s| s.t < end_double) {
         worst.stance = worst.stance.min(cop_margin(&s.wrench, &foot));
         friction.stance = friction
             .stance
             .max(s.wrench.horizontal.abs() / s.wrench.vertical);
         front_normal = front_normal.min(s.wrench.vertical);
+        if let Some(w) = s.held_foot_wrench {
+            slack = slack.min(ground_friction * w.vertical - w.horizontal.abs());
+        }
         // The rear foot's centre of pressure means something only while it bears weight.
         if let Some(w) = s.held_foot_wrench.filter(|w| w.vertical > 1.0) {
             worst.held = worst.held.min(cop_margin(&w, &foot));
@@ -538,6 +686,7 @@ fn summarise(
             duration_s: end_double,
             worst_cop_margin_m: worst,
             max_friction_ratio: friction,
+            rear_friction_slack_n: slack,
             normal_force_n: PerFoot {
                 stance: front_normal,
                 held: initiation.unloading_from.unwrap_or(f64::NAN),
@@ -551,6 +700,7 @@ fn summarise(
         walking_ticks,
         walking_max_iterations,
         walking_clarabel: settings.cross_check.then_some(walking_clarabel),
+        handover: None,
     }
 }
 

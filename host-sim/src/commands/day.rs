@@ -15,14 +15,13 @@ use crate::commands::walk::commanded_settings;
 use crate::commands::wrote;
 use crate::error::{CliError, UsageError};
 
-/// The day's schedule: the start into 0.14 m/s (the slowest gait the start enters
-/// physically: docs/start/speeds.txt), then the issue's day — 10 steps at 0.10 m/s, 10 at
-/// the fastest gait, 0.32, and 10 at 0.08 — each command one neighbouring gait a step away
-/// from the last (2, 10 and 11 steps of switching).
-pub const DAY_SCHEDULE: &str = "0.14@0,0.10@1,0.32@12,0.08@32";
+/// The day's schedule, issue 21's: 10 steps at 0.10 m/s, 10 at the fastest gait, 0.32, and
+/// 10 at 0.08, each command one neighbouring gait a step from the last (10 and 11 steps of
+/// switching between).
+pub const DAY_SCHEDULE: &str = "0.10@0,0.32@10,0.08@30";
 
 /// Its steps: the last ten on 0.08 m/s, the landing of the last the stop.
-pub const DAY_STEPS: u32 = 53;
+pub const DAY_STEPS: u32 = 51;
 
 /// The day's options.
 #[derive(Args)]

@@ -37,6 +37,30 @@ pub struct StartArgs {
     /// The standing QP's friction coefficient μ_k, in (0, 0.8] (the plant's ground is 0.8).
     #[arg(long, value_name = "MU", default_value_t = 0.7, value_parser = args::friction)]
     standing_friction: f64,
+    /// Hand over to the walking controller when the rear foot's load falls below N.
+    #[arg(long, value_name = "N")]
+    lift_off_load: Option<f64>,
+    /// The first step's output transition, a fraction of the step time.
+    #[arg(long, value_name = "F", default_value_t = 0.0)]
+    first_step_transition: f64,
+    /// Hand over at the end of the initiation (the posture at the gait's q0), the rear foot's
+    /// load limit fallen to N rather than to zero (default: 5 N, scripts/start-handover-search).
+    #[arg(long, value_name = "N")]
+    handover_load: Option<f64>,
+    /// The old rule instead: the rear foot's load limit falls to zero and the plant's
+    /// lift-off (or --lift-off-load) hands over.
+    #[arg(long, conflicts_with = "handover_load")]
+    plant_lift_off: bool,
+    /// The first step's τ from q0's hip position rather than the handover's.
+    #[arg(long)]
+    phase_from_q0: bool,
+    /// The first step on this gait file's gait (the initiation ending at its q0), switching
+    /// to --gait's at the first landing (the speed command's switch).
+    #[arg(long, value_name = "FILE")]
+    first_gait: Option<PathBuf>,
+    /// With --first-gait: the switch's output transition, a fraction of the step time.
+    #[arg(long, value_name = "F", default_value_t = experiments::runs::walk::speed::DEFAULT_TRANSITION)]
+    first_gait_transition: f64,
     /// Skip the per-QP Clarabel cross-check.
     #[arg(long)]
     no_clarabel: bool,
@@ -60,6 +84,30 @@ pub fn run(args: &StartArgs) -> Result<(), CliError> {
     settings.ready_time = args.ready_time;
     settings.standing.contact.friction = args.standing_friction;
     settings.cross_check = !args.no_clarabel;
+    settings.lift_off_load = args.lift_off_load;
+    settings.first_step_transition = args.first_step_transition;
+    if args.handover_load.is_some() {
+        settings.handover_load = args.handover_load;
+    } else if args.plant_lift_off || args.lift_off_load.is_some() {
+        settings.handover_load = None;
+    }
+    settings.phase_from_q0 = args.phase_from_q0;
+    settings.first_gait_transition = args.first_gait_transition;
+    if let Some(path) = &args.first_gait {
+        let (first_model, first) = gait_model(Some(path))?;
+        if first_model.parameters() != model.parameters() {
+            return Err(CliError::from(RunError::from(
+                controller::ParameterError::require(
+                    "first_gait",
+                    0.0,
+                    false,
+                    "the same model as --gait's",
+                )
+                .unwrap_err(),
+            )));
+        }
+        settings.first_gait = first;
+    }
     let run = write(&model, &settings, &args.out.or_default("start"))?;
     match run.trajectory.outcome {
         Outcome::Failed(failure) => Err(CliError::Fell(failure)),
