@@ -21,8 +21,8 @@ use serde::Serialize;
 use super::stand::{ClarabelAgreement, cop_margin};
 use super::start::{Initiation, StartSettings};
 use super::stop::{
-    LandingRecord, REST_SPEED, Standing, StopSettings, WalkingAgreement, WalkingOracle, hip_speed,
-    landing_record,
+    LandingRecord, Standing, StopSettings, WalkingAgreement, WalkingOracle, hip_speed,
+    landing_record, rest_time,
 };
 use super::walk::robot::{self, Drawing};
 use super::walk::speed::{SpeedCommand, Switcher};
@@ -372,7 +372,7 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
     if let (Outcome::Completed, Some(landing)) = (
         trajectory.outcome,
         trajectory.impacts.get(settings.steps - 1).map(|i| i.t),
-    ) && let Some(rest) = rest_time(model, &trajectory, landing)
+    ) && let Some(rest) = rest_from(model, &trajectory, landing)
     {
         let end = rest + settings.final_stand_time;
         if end < trajectory.end_time {
@@ -483,14 +483,9 @@ fn checks(
 }
 
 /// The first sample from `from` on after which the hip's speed stays below the rest speed.
-fn rest_time(model: &BipedModel, trajectory: &Trajectory, from: f64) -> Option<f64> {
+fn rest_from(model: &BipedModel, trajectory: &Trajectory, from: f64) -> Option<f64> {
     let after: Vec<_> = trajectory.samples.iter().filter(|s| s.t >= from).collect();
-    after
-        .iter()
-        .rposition(|s| hip_speed(model, &s.state) >= REST_SPEED)
-        .map_or(Some(0), |i| (i + 1 < after.len()).then_some(i + 1))
-        .and_then(|i| after.get(i))
-        .map(|s| s.t)
+    rest_time(model, &after)
 }
 
 /// The hip's horizontal position, m.
@@ -519,7 +514,7 @@ fn summarise(
     let after_landing: Vec<_> = stop_landing.map_or(Vec::new(), |t0| {
         trajectory.samples.iter().filter(|s| s.t >= t0).collect()
     });
-    let at_rest = stop_landing.and_then(|t0| rest_time(model, trajectory, t0));
+    let at_rest = stop_landing.and_then(|t0| rest_from(model, trajectory, t0));
     let hip_speed_after_rest = at_rest.map(|t0| {
         after_landing
             .iter()

@@ -36,7 +36,7 @@ use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
 use serde::Serialize;
 
 use super::stand::{BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin};
-use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed};
+use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed, posture_reference};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::plot::{Panel, Series, colors, panel_grid};
@@ -386,16 +386,7 @@ impl Initiation {
             let from_load = *self
                 .unloading_from
                 .get_or_insert(self.last_held_load.max(0.0));
-            let samples = self.jerk.map(|j| j.at(elapsed));
-            let reference = PostureReference {
-                value: Posture {
-                    hip_ahead: samples[0][0],
-                    hip_height: samples[1][0],
-                    torso: samples[2][0],
-                },
-                rate: samples.map(|s| s[1]),
-                acceleration: samples.map(|s| s[2]),
-            };
+            let reference = posture_reference(&self.jerk, elapsed);
             let fraction =
                 MinimumJerk::new(1.0, 0.0, 0.0, self.initiation_time).at(elapsed)[0].max(0.0);
             let limit = self.end_load + (from_load - self.end_load).max(0.0) * fraction;

@@ -141,6 +141,32 @@ impl MinimumJerk {
     }
 }
 
+/// The posture reference of three minimum-jerk trajectories (hip ahead, hip height, torso)
+/// at `t`.
+pub(crate) fn posture_reference(jerk: &[MinimumJerk; 3], t: f64) -> PostureReference {
+    let samples = jerk.map(|j| j.at(t));
+    PostureReference {
+        value: Posture {
+            hip_ahead: samples[0][0],
+            hip_height: samples[1][0],
+            torso: samples[2][0],
+        },
+        rate: samples.map(|s| s[1]),
+        acceleration: samples.map(|s| s[2]),
+    }
+}
+
+/// The first of `samples` (in time order) after which the hip's speed stays below
+/// [`REST_SPEED`], s (`None`: the hip is still moving at the last).
+pub(crate) fn rest_time(model: &BipedModel, samples: &[&plant::Sample]) -> Option<f64> {
+    samples
+        .iter()
+        .rposition(|s| hip_speed(model, &s.state) >= REST_SPEED)
+        .map_or(Some(0), |i| (i + 1 < samples.len()).then_some(i + 1))
+        .and_then(|i| samples.get(i))
+        .map(|s| s.t)
+}
+
 /// The standing half of a stop: the controller, the trajectory from the takeover, and what
 /// each tick did. [`crate::mujoco::serve_standing`] runs the same half on MuJoCo's state.
 pub struct Standing {
@@ -197,16 +223,7 @@ impl Standing {
         let Some((t0, jerk, _)) = self.trajectory else {
             return Torques::zeros();
         };
-        let samples = jerk.map(|j| j.at(t - t0));
-        let reference = PostureReference {
-            value: Posture {
-                hip_ahead: samples[0][0],
-                hip_height: samples[1][0],
-                torso: samples[2][0],
-            },
-            rate: samples.map(|s| s[1]),
-            acceleration: samples.map(|s| s[2]),
-        };
+        let reference = posture_reference(&jerk, t - t0);
         let report = match self.controller.set_reference(&reference) {
             Ok(()) => self.controller.update(x),
             // A reference the controller refuses (not finite): the last torques, held.
@@ -719,13 +736,7 @@ fn standing_phase(
         normal,
         max_torque,
     } = DoubleSupportExtremes::over(samples.iter().copied(), &foot);
-    // The first sample after which the hip's speed stays below the rest speed.
-    let rest = samples
-        .iter()
-        .rposition(|s| hip_speed(model, &s.state) >= REST_SPEED)
-        .map_or(Some(0), |i| (i + 1 < samples.len()).then_some(i + 1))
-        .and_then(|i| samples.get(i))
-        .map(|s| s.t);
+    let rest = rest_time(model, &samples);
     let after_rest = rest.map(|t0| {
         samples
             .iter()
