@@ -38,6 +38,10 @@ pub struct DayArgs {
     /// The directory of the speed gaits (speed-V.toml).
     #[arg(long, value_name = "DIR", default_value = "gaits")]
     speed_gaits: PathBuf,
+    /// A configuration file over every gait (e.g. configs/torque_limit_30.toml: the walking
+    /// QP's 30 N·m bound); its `controller.torque_limit` also bounds the standing QPs.
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
     /// Skip the per-QP Clarabel cross-check.
     #[arg(long)]
     no_clarabel: bool,
@@ -50,7 +54,11 @@ pub fn schedule(value: &str) -> Result<SpeedSchedule, ScheduleError> {
 
 /// Runs the day and writes its files.
 pub fn run(args: &DayArgs) -> Result<(), CliError> {
-    let (model, mut settings) = settings(&args.schedule, args.steps, &args.speed_gaits)?;
+    let files = ConfigArgs {
+        config: args.config.clone(),
+        ..ConfigArgs::default()
+    };
+    let (model, mut settings) = settings(&files, &args.schedule, args.steps, &args.speed_gaits)?;
     settings.cross_check = !args.no_clarabel;
     let run = write(&model, &settings, &args.out.or_default("day"))?;
     match run.trajectory.outcome {
@@ -59,20 +67,16 @@ pub fn run(args: &DayArgs) -> Result<(), CliError> {
     }
 }
 
-/// The day of `schedule` over `steps` steps on the speed gaits in `gaits`, every QP
-/// cross-checked; `figures` runs the default one.
+/// The day of `schedule` over `steps` steps on the speed gaits in `gaits` with `files` over
+/// each, every QP cross-checked; `figures` runs the default one. The walking QP's torque
+/// bound, if any, bounds the standing QPs too.
 pub fn settings(
+    files: &ConfigArgs,
     schedule: &SpeedSchedule,
     steps: u32,
     gaits: &Path,
 ) -> Result<(BipedModel, DaySettings), CliError> {
-    let walk = commanded_settings(
-        &ConfigArgs::default(),
-        schedule,
-        gaits,
-        1,
-        Some(steps as usize),
-    )?;
+    let walk = commanded_settings(files, schedule, gaits, 1, Some(steps as usize))?;
     let model = BipedModel::new(walk.model).map_err(RunError::from)?;
     // `commanded_settings` always sets the command; without one the day has no gaits.
     let command = walk.speed_command.ok_or_else(|| {
@@ -81,7 +85,9 @@ pub fn settings(
             reason: "no speed command was built".into(),
         })
     })?;
-    let settings = DaySettings::new(&model, command, walk.controller, steps as usize)?;
+    let mut settings = DaySettings::new(&model, command, walk.controller, steps as usize)?;
+    settings.start_standing.torque_limit = walk.controller.torque_limit;
+    settings.stop_standing.torque_limit = walk.controller.torque_limit;
     Ok((model, settings))
 }
 

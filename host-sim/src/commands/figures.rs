@@ -189,7 +189,12 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
             reason: e.to_string(),
         })
     })?;
-    let (model, settings) = day::settings(&schedule, day::DAY_STEPS, Path::new("gaits"))?;
+    let (model, settings) = day::settings(
+        &ConfigArgs::default(),
+        &schedule,
+        day::DAY_STEPS,
+        Path::new("gaits"),
+    )?;
     print!("the day: ");
     day::write(&model, &settings, &out.join("day"))?;
     Ok(())
