@@ -73,14 +73,20 @@ impl StopSettings {
     /// Three steps of the shipped gait, the third's landing the stop: 0.5 s to settle (the
     /// shortest of `scripts/stop-settling-search`'s grid at which neither centre of pressure
     /// comes within twice the QP's margin of its sole's end), 2 s standing, every QP
-    /// cross-checked, the plant's default ground ([`plant::IMPACT_DURATION`]).
+    /// cross-checked, the plant's default ground ([`plant::IMPACT_DURATION`]); the standing
+    /// QP's μ_k 0.7, the start's: of `scripts/stop-friction-search`'s 0.8, 0.75, 0.7 and 0.65
+    /// (`docs/stop/friction_search.txt`), the largest at which the most speed gaits stop (12
+    /// of 13, 0.08–0.30 m/s; at 0.8 and 0.75 the old stance foot slips after the landing from
+    /// 0.30 and 0.32 m/s, 11 of 13).
     pub fn for_model(model: &BipedModel) -> Result<Self, RunError> {
+        let mut standing = StandingParameters::for_model(model)?;
+        standing.contact.friction = 0.7;
         Ok(Self {
             steps: 3,
             settling_time: 0.5,
             stand_time: 2.0,
             walking: WalkingParameters::refit(),
-            standing: StandingParameters::for_model(model)?,
+            standing,
             cross_check: true,
             impact_duration: plant::IMPACT_DURATION,
         })
