@@ -403,3 +403,36 @@ fn model_asks_for_an_export_or_queries_and_a_bad_query_says_what_is_wrong() {
     );
     assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
 }
+
+/// The day's, the start's and the stop's options: a speed with no gait, a schedule beyond the
+/// walk, no steps, a friction coefficient out of (0, 0.8], each refused by name, and nothing
+/// written.
+#[test]
+fn the_days_bad_values_are_usage_errors() {
+    rejected(
+        &["day", "--speed-schedule", "0.11@0"],
+        &["--speed-schedule", "0.11"],
+    );
+    rejected(&["day", "--steps", "0"], &["--steps", "1..=200"]);
+    let gaits = concat!(env!("CARGO_MANIFEST_DIR"), "/../gaits");
+    rejected(
+        &[
+            "day",
+            "--speed-schedule",
+            "0.10@0,0.12@60",
+            "--steps",
+            "20",
+            "--speed-gaits",
+            gaits,
+        ],
+        &["--speed-schedule", "step 60"],
+    );
+    rejected(
+        &["stop", "--standing-friction", "0.9"],
+        &["--standing-friction", "(0, 0.8]"],
+    );
+    rejected(
+        &["start", "--standing-friction", "0"],
+        &["--standing-friction", "(0, 0.8]"],
+    );
+}

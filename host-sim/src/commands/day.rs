@@ -31,7 +31,7 @@ pub struct DayArgs {
     /// The speed schedule, `V@STEP,…` (m/s from the step that begins after STEP landings);
     /// the first entry's gait is the one the start enters.
     #[arg(long, value_name = "SCHEDULE", default_value = DAY_SCHEDULE, value_parser = schedule)]
-    schedule: SpeedSchedule,
+    speed_schedule: SpeedSchedule,
     /// Steps to walk, in [1, 200]; the landing that ends the last is the stop.
     #[arg(long, value_name = "N", default_value_t = DAY_STEPS, value_parser = clap::value_parser!(u32).range(1..=200))]
     steps: u32,
@@ -58,7 +58,8 @@ pub fn run(args: &DayArgs) -> Result<(), CliError> {
         config: args.config.clone(),
         ..ConfigArgs::default()
     };
-    let (model, mut settings) = settings(&files, &args.schedule, args.steps, &args.speed_gaits)?;
+    let (model, mut settings) =
+        settings(&files, &args.speed_schedule, args.steps, &args.speed_gaits)?;
     settings.cross_check = !args.no_clarabel;
     let run = write(&model, &settings, &args.out.or_default("day"))?;
     match run.trajectory.outcome {
@@ -81,7 +82,7 @@ pub fn settings(
     // `commanded_settings` always sets the command; without one the day has no gaits.
     let command = walk.speed_command.ok_or_else(|| {
         CliError::Usage(UsageError::Combination {
-            options: "--schedule".into(),
+            options: "--speed-schedule".into(),
             reason: "no speed command was built".into(),
         })
     })?;
