@@ -127,56 +127,48 @@ class StopRun(walk.Run):
                         "contacts": n, "ends_z": self.ends(leg), "angle": self.foot(leg)[2]}
         rows.append(row)
 
-    def run_stop(self):
+    def walk_until(self, link, t0, rows, ticks, landings, limit):
+        """The walk of walk.Run.run (the contact interrupt on) from MuJoCo's time `t0`, the loop's
+        first frame then, until the loop's touchdown that ends the last step: (takeover, ended),
+        takeover = (t, the landing leg) or None, and why it ended if it did not reach it."""
         m, d = self.robot.model, self.robot.data
-        self.start()
-        hip0 = float(d.qpos[coordinates.Z])
-        ticks, landings, rows, standing_ticks = [], [], [], []
-        self.sequence = 0
         threshold = self.walk["contact"]["load_cells"]["threshold"]
-        walk_limit = self.steps * 3.0 * self.walk["step_time"] + 1.0
-        ended, takeover = None, None
-        link = wire.ServeLink()
-        standing = None
+        hip0 = float(d.qpos[coordinates.Z])
+        k = 0
+        previous = {leg: 0.0 for leg in ("left", "right")}
+        while True:
+            t = t0 + k * self.period
+            reply = self.sample(link, t, ticks, landings, interrupt=False)
+            if reply.step >= self.steps:
+                return (t, reply.stance), None
+            if reply.status != "walking" or reply.supervisor in ("safe_damping", "motors_off"):
+                return None, {"reason": "the loop left walking", "t_s": t, "status": reply.status}
+            if d.qpos[coordinates.Z] < walk.FALLEN_HIP_FRACTION * hip0:
+                return None, {"reason": "fell: the hip below 60 % of its starting height", "t_s": t}
+            if t > limit:
+                return None, {"reason": "time limit walking", "t_s": t}
+            for i in range(self.substeps):
+                mujoco.mj_step(m, d)
+                self.record(rows, "walking")
+                f = self.ground_forces()
+                edge = any(previous[leg] < threshold <= f[leg][1] for leg in previous)
+                previous = {leg: f[leg][1] for leg in previous}
+                if edge and i < self.substeps - 1:
+                    r = self.sample(link, t + (i + 1) * m.opt.timestep, ticks, landings, interrupt=True)
+                    if r.step >= self.steps:
+                        # The rest of this period under the standing half, from now.
+                        return (t + (i + 1) * m.opt.timestep, r.stance), None
+            k += 1
+
+    def stand(self, takeover, rows, standing_ticks, hip0):
+        """The standing half from the takeover: MuJoCo's state in the controller's coordinates,
+        the landing leg standing, every control period; returns why it ended."""
+        m, d = self.robot.model, self.robot.data
+        standing = StandingLink(self.args.settling_time)
+        t_land, stance = takeover
+        limit = t_land + self.args.settling_time + self.args.stand_time + 1.5
+        t = t_land
         try:
-            # The walk, as walk.Run.run (the contact interrupt on), until the loop's touchdown
-            # that ends the last step.
-            k = 0
-            previous = {leg: 0.0 for leg in ("left", "right")}
-            reply = None
-            while takeover is None:
-                t = k * self.period
-                reply = self.sample(link, t, ticks, landings, interrupt=False)
-                if reply.step >= self.steps:
-                    takeover = (t, reply.stance)
-                    break
-                if reply.status != "walking" or reply.supervisor in ("safe_damping", "motors_off"):
-                    ended = {"reason": "the loop left walking", "t_s": t, "status": reply.status}
-                    break
-                if t > walk_limit:
-                    ended = {"reason": "time limit walking", "t_s": t}
-                    break
-                for i in range(self.substeps):
-                    mujoco.mj_step(m, d)
-                    self.record(rows, "walking")
-                    f = self.ground_forces()
-                    edge = any(previous[leg] < threshold <= f[leg][1] for leg in previous)
-                    previous = {leg: f[leg][1] for leg in previous}
-                    if edge and i < self.substeps - 1:
-                        r = self.sample(link, t + (i + 1) * m.opt.timestep, ticks, landings, interrupt=True)
-                        if r.step >= self.steps:
-                            takeover = (t + (i + 1) * m.opt.timestep, r.stance)
-                            # The rest of this period under the standing half, from now.
-                            break
-                k += 1
-            if takeover is None:
-                return rows, landings, standing_ticks, ended, None, hip0
-            # The standing half: MuJoCo's state in the controller's coordinates, the landing
-            # leg standing; every control period from the takeover.
-            standing = StandingLink(self.args.settling_time)
-            t_land, stance = takeover
-            limit = t_land + self.args.settling_time + self.args.stand_time + 1.5
-            t = t_land
             while True:
                 mujoco.mj_forward(m, d)
                 q, qd = self.cmap.from_mujoco(d.qpos, d.qvel, stance)
@@ -186,19 +178,30 @@ class StopRun(walk.Run):
                                        "held_wrench": answer["held_wrench"]})
                 self.robot.apply(coordinates.torques_to_motors(answer["torques"], stance))
                 if d.qpos[coordinates.Z] < walk.FALLEN_HIP_FRACTION * hip0:
-                    ended = {"reason": "fell: the hip below 60 % of its starting height", "t_s": t}
-                    break
+                    return {"reason": "fell: the hip below 60 % of its starting height", "t_s": t}
                 if t >= limit:
-                    ended = {"reason": "time", "t_s": t}
-                    break
+                    return {"reason": "time", "t_s": t}
                 for _ in range(self.substeps):
                     mujoco.mj_step(m, d)
                     self.record(rows, "standing")
                 t += self.period
         finally:
+            standing.close()
+
+    def run_stop(self):
+        d = self.robot.data
+        self.start()
+        hip0 = float(d.qpos[coordinates.Z])
+        ticks, landings, rows, standing_ticks = [], [], [], []
+        self.sequence = 0
+        link = wire.ServeLink()
+        try:
+            takeover, ended = self.walk_until(link, 0.0, rows, ticks, landings,
+                                              self.steps * 3.0 * self.walk["step_time"] + 1.0)
+            if takeover is not None:
+                ended = self.stand(takeover, rows, standing_ticks, hip0)
+        finally:
             link.close()
-            if standing is not None:
-                standing.close()
             self.queries.close()
         return rows, landings, standing_ticks, ended, takeover, hip0
 
@@ -219,7 +222,9 @@ def transient(t, fz, t_first):
             "settling_time_s": settled}
 
 
-def summarise(run, rows, landings, standing_ticks, ended, takeover):
+def summarise(run, rows, landings, standing_ticks, ended, takeover, t_walk=0.0):
+    """The summary; `t_walk` is when the walk began (the first step's landing is looked for
+    after the middle of [t_walk, its touchdown])."""
     t = np.array([r["t"] for r in rows])
     fz = {leg: np.array([r[leg]["fz"] for r in rows]) for leg in ("left", "right")}
     out = {"schema": SCHEMA, "plant": "mujoco", "mujoco_version": mujoco.__version__,
@@ -232,7 +237,7 @@ def summarise(run, rows, landings, standing_ticks, ended, takeover):
     # Every landing: the landing foot's first contact (after mid-step) and its transient, and the
     # old stance foot's force through it.
     out_landings = []
-    previous_t = 0.0
+    previous_t = t_walk
     for j, landing in enumerate(landings):
         leg = landing["leg"]
         old = coordinates.other(leg)

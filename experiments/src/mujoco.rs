@@ -15,6 +15,10 @@
 //!   trajectory and standing CLF-QP, [`crate::runs::stop::Standing`]) on states the harness
 //!   sends, one JSON line each: `mujoco/stop.py` hands MuJoCo's robot to it at the stopping
 //!   landing.
+//! - [`serve_start`] runs the start's double-support half (`host-sim start`'s standing, ready
+//!   posture and initiation, [`crate::runs::start::Initiation`]) the same way, first telling
+//!   the state to start from and then, on each state, whether it handed over: `mujoco/day.py`
+//!   stands and starts MuJoCo's robot on it before the robot loop takes over.
 //!
 //! - [`figures`] draws the MuJoCo walk's figures from the files the harness writes (walk.csv,
 //!   summary.json) with the project's plotting code.
@@ -226,6 +230,57 @@ fn standing_request(line: &str) -> Result<(f64, BipedState), String> {
     ))
 }
 
+/// The start's double-support half ([`crate::runs::start::Initiation`]: standing, the ready
+/// posture, the initiation with the rear foot unloading) on the states of `input`, as
+/// [`serve_standing`] serves the stop's: first, before reading, one line
+/// `{"initial": {"q": [9], "qd": [9]}}`, the state to start from (at rest in the balanced
+/// posture, both feet flat, the front foot the stance foot); then each request
+/// `{"t": s, "q": [9], "qd": [9]}` (t from the start, the front foot the stance foot) is
+/// answered `{"torques": [6], "status": name, "handover": bool, "stance_wrench",
+/// "held_wrench"}`: `handover` true on the tick after which the walking controller takes over
+/// (the robot loop, from the next control period). Returns the number of requests answered
+/// with an error.
+pub fn serve_start(
+    input: impl BufRead,
+    mut output: impl Write,
+    initiation: &mut crate::runs::start::Initiation,
+) -> io::Result<usize> {
+    let x0 = initiation.initial_state();
+    writeln!(
+        output,
+        "{}",
+        json!({ "initial": { "q": x0.q.as_slice(), "qd": x0.qd.as_slice() } })
+    )?;
+    output.flush()?;
+    let mut errors = 0;
+    for line in input.lines() {
+        let line = line?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let answer = match standing_request(&line) {
+            Ok((t, x)) => {
+                let torques = initiation.tick(t, &x);
+                let last = initiation.last_report();
+                json!({
+                    "torques": torques.as_slice(),
+                    "status": last.map_or("not_run", |r| r.status.name()),
+                    "handover": initiation.handed_over(),
+                    "stance_wrench": last.and_then(|r| r.stance_wrench),
+                    "held_wrench": last.and_then(|r| r.held_wrench),
+                })
+            }
+            Err(e) => {
+                errors += 1;
+                json!({ "error": e })
+            }
+        };
+        writeln!(output, "{answer}")?;
+        output.flush()?;
+    }
+    Ok(errors)
+}
+
 /// What a [`serve`] session did.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Served {
@@ -428,6 +483,47 @@ mod tests {
             lines[1]["error"].as_str().unwrap().contains("q"),
             "{}",
             lines[1]
+        );
+    }
+
+    /// `serve_start`: first the state to start from (the initiation's own), then each state
+    /// answered with the start's torques and whether it handed over; fed its own trajectory at
+    /// rest it holds on (no handover before the initiation's end), and a bad request is named.
+    #[test]
+    fn serve_start_gives_its_initial_state_and_answers_each_state() {
+        let model = BipedModel::new(BipedParameters::default()).unwrap();
+        let settings = crate::runs::start::StartSettings::for_model(&model).unwrap();
+        let mut initiation = crate::runs::start::Initiation::new(&model, &settings).unwrap();
+        let x0 = initiation.initial_state();
+        let state = json!({"t": 0.0, "q": x0.q.as_slice(), "qd": x0.qd.as_slice()}).to_string();
+        let input = format!("{state}\n{{\"t\": 0.001, \"q\": [0]}}\n");
+        let mut output = Vec::new();
+        let errors = serve_start(input.as_bytes(), &mut output, &mut initiation).unwrap();
+        assert_eq!(errors, 1);
+        let lines: Vec<Value> = String::from_utf8(output)
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        assert_eq!(lines.len(), 3);
+        let q: Vec<f64> = lines[0]["initial"]["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert_eq!(q.as_slice(), x0.q.as_slice());
+        assert_eq!(lines[1]["status"], "solved", "{}", lines[1]);
+        assert_eq!(lines[1]["handover"], false);
+        let torques = lines[1]["torques"].as_array().unwrap();
+        let expected = initiation.last_report().unwrap().torques;
+        for (a, b) in torques.iter().zip(expected.iter()) {
+            assert_eq!(a.as_f64().unwrap(), *b);
+        }
+        assert!(
+            lines[2]["error"].as_str().unwrap().contains('q'),
+            "{}",
+            lines[2]
         );
     }
 }

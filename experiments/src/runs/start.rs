@@ -5,7 +5,7 @@
 //! moves its posture along a minimum-jerk trajectory from rest to the posture and rates of the
 //! gait's first configuration q₀ (its initial condition, the double support the gait begins
 //! each step in) while the rear foot's load limit falls to zero
-//! ([`StandingController::set_held_foot_limit`]) to `handover_load` (5 N), so that the rear
+//! ([`StandingController::set_held_foot_limit`]) to `handover_load` (10 N), so that the rear
 //! foot is nearly unloaded as the hip reaches the gait's speed. At the end of that trajectory
 //! (the posture at q₀'s, the hip at q₀'s position, so that the first step's τ is the gait's
 //! own) the walking controller takes over, its first step latched there, and its torques
@@ -27,7 +27,7 @@ use controller::biped::{
 use controller::standing::posture::balanced_posture;
 use controller::standing::{
     Posture, PostureMotion, PostureReference, StandingController, StandingParameters,
-    StandingStatus,
+    StandingReport, StandingStatus,
 };
 use controller::walking::initial::initial_condition;
 use controller::walking::{TickStatus, WalkingController, WalkingParameters};
@@ -104,11 +104,14 @@ impl StartSettings {
             standing,
             lift_off_load: None,
             first_step_transition: 0.0,
-            // scripts/start-handover-search (docs/start/handover-search.txt): of 0.5-40 N,
-            // the least largest torque jump at the handover over the 0.08, 0.10 and 0.12 m/s
-            // starts, among the loads at which all three walk (0.5 N: the rear foot slips in
-            // the unloading).
-            handover_load: Some(5.0),
+            // Of 0.5-40 N, the least at which the start holds in both plants: in ours
+            // (scripts/start-handover-search, docs/start/handover-search.txt) 0.08, 0.10 and
+            // 0.12 m/s walk from 1 N (0.5 N: the rear foot slips in the unloading), and in
+            // MuJoCo (scripts/start-handover-mujoco, docs/start/handover-mujoco.txt) the
+            // start, 3 steps and the stop hold on both contacts from 10 N (below, the rear
+            // foot's friction slack, (0.8 − μ_k) L, is less than the soft contact's: it
+            // slides). Of those, 10 N also makes the torque jump at the handover least.
+            handover_load: Some(10.0),
             phase_from_q0: false,
             first_gait: None,
             first_gait_transition: crate::runs::walk::speed::DEFAULT_TRANSITION,
@@ -256,8 +259,9 @@ pub struct Initiation {
     hand_over_at_end: bool,
     lift_off_load: Option<f64>,
     handed_over: bool,
-    /// The last tick's torques.
+    /// The last tick's torques, and its report.
     last_torques: Torques,
+    last_report: Option<StandingReport>,
     counts: DoubleSupportCounts,
 }
 
@@ -323,8 +327,15 @@ impl Initiation {
             lift_off_load: settings.lift_off_load,
             handed_over: false,
             last_torques: Torques::zeros(),
+            last_report: None,
             counts: DoubleSupportCounts::default(),
         })
+    }
+
+    /// The last tick's report, if there was one.
+    #[must_use]
+    pub fn last_report(&self) -> Option<&StandingReport> {
+        self.last_report.as_ref()
     }
 
     /// Whether the last tick handed the robot to the walking controller: the next tick
@@ -414,6 +425,7 @@ impl Initiation {
             && ((self.hand_over_at_end && elapsed >= self.initiation_time - 0.5e-3)
                 || self.lift_off_load.is_some_and(|l| self.last_held_load < l));
         self.last_torques = report.torques;
+        self.last_report = Some(report);
         if self.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
             counts
                 .clarabel

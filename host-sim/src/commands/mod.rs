@@ -23,6 +23,7 @@ pub mod mujoco_figures;
 pub mod poincare;
 pub mod serve;
 pub mod serve_standing;
+pub mod serve_start;
 pub mod stand;
 pub mod start;
 pub mod stop;
@@ -89,6 +90,14 @@ pub enum Command {
     /// (`{"t", "q", "qd"}`, the landing foot the stance foot), each answered with the torques
     /// on one line: mujoco/stop.py hands MuJoCo's robot to it at the stopping landing. Ends
     /// when standard input does.
+    /// The start's double-support half (`start`'s standing, ready posture and initiation with
+    /// the rear foot unloading, to the handover) on states read from standard input, one JSON
+    /// line each (`{"t": s, "q": [9], "qd": [9]}`, the front foot the stance foot), after a
+    /// first line giving the state to start from (`{"initial": {"q", "qd"}}`); each answered
+    /// on one line (`{"torques": [6], "status", "handover", "stance_wrench", "held_wrench"}`,
+    /// `handover` true on the tick after which the walking controller takes over): what
+    /// mujoco/day.py runs MuJoCo's robot on before handing it to the robot loop.
+    ServeStart(serve_start::ServeStartArgs),
     ServeStanding(serve_standing::ServeStandingArgs),
     /// The MuJoCo walk's figures from the directory `mujoco/walk.py` wrote (its walk.csv and
     /// summary.json), written beside them: the joint angles, the motor torques, the contact
@@ -158,6 +167,7 @@ impl Command {
             Self::Model(_) => "model",
             Self::Serve(_) => "serve",
             Self::ServeStanding(_) => "serve-standing",
+            Self::ServeStart(_) => "serve-start",
             Self::MujocoFigures(_) => "mujoco-figures",
             Self::Hil(_) => "hil",
             Self::Tune(_) => "tune",
@@ -183,6 +193,7 @@ impl Command {
             Self::Model(args) => model::run(&args),
             Self::Serve(args) => serve::run(&args),
             Self::ServeStanding(args) => serve_standing::run(&args),
+            Self::ServeStart(args) => serve_start::run(&args),
             Self::MujocoFigures(args) => mujoco_figures::run(&args),
             Self::Hil(args) => hil::run(&args),
             Self::Tune(args) => tune::run(&args),

@@ -44,7 +44,8 @@ pub struct StartArgs {
     #[arg(long, value_name = "F", default_value_t = 0.0)]
     first_step_transition: f64,
     /// Hand over at the end of the initiation (the posture at the gait's q0), the rear foot's
-    /// load limit fallen to N rather than to zero (default: 5 N, scripts/start-handover-search).
+    /// load limit fallen to N rather than to zero (default: 10 N, scripts/start-handover-search and
+    /// scripts/start-handover-mujoco).
     #[arg(long, value_name = "N")]
     handover_load: Option<f64>,
     /// The old rule instead: the rear foot's load limit falls to zero and the plant's
