@@ -31,7 +31,6 @@ until then, then as stop.py), 1 the run could not run, 2 a usage error, 3 it did
 import argparse
 import json
 import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -54,37 +53,12 @@ LIFT_OFF_WITHIN = 0.050
 SETTLE = 0.010
 
 
-class StartLink:
-    """A running `host-sim serve-start`: `initial` the state to start from; tick() sends one
-    state and returns the answer."""
-
-    def __init__(self, stand_time, handover_load=None):
-        extra = [] if handover_load is None else ["--handover-load", repr(handover_load)]
-        self.process = subprocess.Popen(
-            [hostsim.binary(), "serve-start", "--stand-time", repr(stand_time)] + extra,
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        )
-        first = self.process.stdout.readline()
-        if not first:
-            raise RuntimeError(f"host-sim serve-start ended ({self.process.poll()}): "
-                               f"{self.process.stderr.read()}")
-        self.initial = json.loads(first)["initial"]
-
-    def tick(self, t, q, qd):
-        self.process.stdin.write(json.dumps({"t": t, "q": [float(v) for v in q],
-                                             "qd": [float(v) for v in qd]}) + "\n")
-        self.process.stdin.flush()
-        line = self.process.stdout.readline()
-        if not line:
-            raise RuntimeError(f"host-sim serve-start ended ({self.process.poll()}): "
-                               f"{self.process.stderr.read()}")
-        answer = json.loads(line)
-        if "error" in answer:
-            raise RuntimeError(f"host-sim serve-start: {answer['error']}")
-        return answer
-
-    def close(self):
-        wire.close_process(self.process)
+def start_link(stand_time, handover_load=None):
+    """A running `host-sim serve-start` (hostsim.StateServer); its `first` line holds the state
+    to start from."""
+    extra = [] if handover_load is None else ["--handover-load", repr(handover_load)]
+    return hostsim.StateServer(["serve-start", "--stand-time", repr(stand_time)] + extra,
+                               has_first=True)
 
 
 def arguments(argv):
@@ -115,9 +89,9 @@ class DayRun(stop.StopRun):
         """Stands and starts MuJoCo's robot under `host-sim serve-start`; returns the handover's
         time (the first walking control period) and why it ended if it did not hand over."""
         m, d = self.robot.model, self.robot.data
-        link = StartLink(self.args.stand_before, self.args.handover_load)
+        link = start_link(self.args.stand_before, self.args.handover_load)
         try:
-            q0, qd0 = np.array(link.initial["q"]), np.array(link.initial["qd"])
+            q0, qd0 = np.array(link.first["initial"]["q"]), np.array(link.first["initial"]["qd"])
             self.stance = self.walk["stance"]
             qpos, qvel = self.cmap.state_to_mujoco(q0, qd0, self.stance)
             d.qpos[:], d.qvel[:], d.ctrl[:] = qpos, qvel, 0.0

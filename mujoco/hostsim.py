@@ -2,6 +2,8 @@
 
 Owns starting them and talking to them: `Queries` (`host-sim model --query`, one JSON
 request and answer per line: D(q) and H(q, q̇), encoder counts, what a walk needs),
+`StateServer` (`host-sim serve-standing` and `serve-start`: a state in, torques out, a line
+each),
 `export_mjcf` (`host-sim model --export-mjcf`) and `write_figures` (`host-sim
 mujoco-figures`, a run's figures from its walk.csv and summary.json). The robot loop's link (`host-sim serve`) is
 `wire.ServeLink`. Does not own what the answers mean (experiments/src/mujoco.rs).
@@ -115,3 +117,45 @@ class Queries:
 
     def __exit__(self, *exc):
         self.close()
+
+
+def close_process(process):
+    """Ends a host-sim child spoken to over its pipes: stdin closed (its end of input), waited
+    for up to 30 s, its pipes closed."""
+    if process.poll() is None:
+        process.stdin.close()
+        process.wait(timeout=30)
+    process.stdout.close()
+    process.stderr.close()
+
+
+class StateServer:
+    """A running host-sim server that answers states (`serve-standing`, `serve-start`): one
+    JSON line `{"t", "q", "qd"}` in, one answer out. `first` is the line it writes before
+    reading (serve-start's initial state), if `has_first`."""
+
+    def __init__(self, args, has_first=False):
+        self.name = " ".join(["host-sim"] + args[:1])
+        self.process = subprocess.Popen(
+            [binary()] + args,
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        )
+        self.first = json.loads(self._line()) if has_first else None
+
+    def _line(self):
+        line = self.process.stdout.readline()
+        if not line:
+            raise RuntimeError(f"{self.name} ended ({self.process.poll()}): {self.process.stderr.read()}")
+        return line
+
+    def tick(self, t, q, qd):
+        self.process.stdin.write(json.dumps({"t": t, "q": [float(v) for v in q],
+                                             "qd": [float(v) for v in qd]}) + "\n")
+        self.process.stdin.flush()
+        answer = json.loads(self._line())
+        if "error" in answer:
+            raise RuntimeError(f"{self.name}: {answer['error']}")
+        return answer
+
+    def close(self):
+        close_process(self.process)

@@ -33,7 +33,6 @@ import csv
 import json
 import math
 import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -55,30 +54,9 @@ LEVEL_WINDOW = (0.020, 0.050)
 SETTLE_BAND = 0.10
 
 
-class StandingLink:
-    """A running `host-sim serve-standing`: tick() sends one state, returns the answer."""
-
-    def __init__(self, settling_time):
-        self.process = subprocess.Popen(
-            [hostsim.binary(), "serve-standing", "--settling-time", repr(settling_time)],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        )
-
-    def tick(self, t, q, qd):
-        self.process.stdin.write(json.dumps({"t": t, "q": [float(v) for v in q],
-                                             "qd": [float(v) for v in qd]}) + "\n")
-        self.process.stdin.flush()
-        line = self.process.stdout.readline()
-        if not line:
-            raise RuntimeError(f"host-sim serve-standing ended ({self.process.poll()}): "
-                               f"{self.process.stderr.read()}")
-        answer = json.loads(line)
-        if "error" in answer:
-            raise RuntimeError(f"host-sim serve-standing: {answer['error']}")
-        return answer
-
-    def close(self):
-        wire.close_process(self.process)
+def standing_link(settling_time):
+    """A running `host-sim serve-standing` (hostsim.StateServer)."""
+    return hostsim.StateServer(["serve-standing", "--settling-time", repr(settling_time)])
 
 
 def arguments(argv):
@@ -164,7 +142,7 @@ class StopRun(walk.Run):
         """The standing half from the takeover: MuJoCo's state in the controller's coordinates,
         the landing leg standing, every control period; returns why it ended."""
         m, d = self.robot.model, self.robot.data
-        standing = StandingLink(self.args.settling_time)
+        standing = standing_link(self.args.settling_time)
         t_land, stance = takeover
         limit = t_land + self.args.settling_time + self.args.stand_time + 1.5
         t = t_land

@@ -20,7 +20,7 @@ import time
 import zlib
 from dataclasses import dataclass
 
-from hostsim import binary, config_args
+from hostsim import binary, close_process, config_args
 
 VERSION = 2
 SENSOR_KIND, COMMAND_KIND, REPLY_KIND = 0x53, 0x43, 0x52
@@ -187,16 +187,6 @@ class FramedLink:
 
     def __exit__(self, *exc):
         self.close()
-
-
-def close_process(process):
-    """Ends a host-sim child spoken to over its pipes: stdin closed (its end of input), waited
-    for up to 30 s, its pipes closed."""
-    if process.poll() is None:
-        process.stdin.close()
-        process.wait(timeout=30)
-    process.stdout.close()
-    process.stderr.close()
 
 
 class ServeLink(FramedLink):

@@ -176,9 +176,30 @@ fn finite_array<const N: usize>(value: Option<&Value>, what: &str) -> Result<[f6
 /// Returns the number of requests answered with an error.
 pub fn serve_standing(
     input: impl BufRead,
-    mut output: impl Write,
+    output: impl Write,
     model: &BipedModel,
     standing: &mut crate::runs::stop::Standing,
+) -> io::Result<usize> {
+    serve_states(input, output, |t, x| {
+        let torques = standing.tick(model, t, x);
+        let last = standing.last().map(|(_, report, _)| *report);
+        json!({
+            "torques": torques.as_slice(),
+            "status": last.map_or("not_run", |r| r.status.name()),
+            "stance_wrench": last.and_then(|r| r.stance_wrench),
+            "held_wrench": last.and_then(|r| r.held_wrench),
+            "posture_error": last.map(|r| r.posture_error),
+        })
+    })
+}
+
+/// Each state request of `input` (`{"t": s, "q": [9], "qd": [9]}`, one a line) answered on
+/// `output` with `answer`'s line, flushed; a request that is not one answered
+/// `{"error": "..."}`. Returns the number of those.
+fn serve_states(
+    input: impl BufRead,
+    mut output: impl Write,
+    mut answer: impl FnMut(f64, &BipedState) -> Value,
 ) -> io::Result<usize> {
     let mut errors = 0;
     for line in input.lines() {
@@ -186,25 +207,15 @@ pub fn serve_standing(
         if line.trim().is_empty() {
             continue;
         }
-        let answer = match standing_request(&line) {
-            Ok((t, x)) => {
-                let torques = standing.tick(model, t, &x);
-                let last = standing.last().map(|(_, report, _)| *report);
-                json!({
-                    "torques": torques.as_slice(),
-                    "status": last.map_or("not_run", |r| r.status.name()),
-                    "stance_wrench": last.and_then(|r| r.stance_wrench),
-                    "held_wrench": last.and_then(|r| r.held_wrench),
-                    "posture_error": last.map(|r| r.posture_error),
-                })
-            }
+        let reply = match standing_request(&line) {
+            Ok((t, x)) => answer(t, &x),
             Err(e) => {
                 errors += 1;
                 json!({ "error": e })
             }
         };
         // NaN (a tick that did not reach the posture) is not JSON: written as null.
-        writeln!(output, "{answer}")?;
+        writeln!(output, "{reply}")?;
         output.flush()?;
     }
     Ok(errors)
@@ -252,33 +263,17 @@ pub fn serve_start(
         json!({ "initial": { "q": x0.q.as_slice(), "qd": x0.qd.as_slice() } })
     )?;
     output.flush()?;
-    let mut errors = 0;
-    for line in input.lines() {
-        let line = line?;
-        if line.trim().is_empty() {
-            continue;
-        }
-        let answer = match standing_request(&line) {
-            Ok((t, x)) => {
-                let torques = initiation.tick(t, &x);
-                let last = initiation.last_report();
-                json!({
-                    "torques": torques.as_slice(),
-                    "status": last.map_or("not_run", |r| r.status.name()),
-                    "handover": initiation.handed_over(),
-                    "stance_wrench": last.and_then(|r| r.stance_wrench),
-                    "held_wrench": last.and_then(|r| r.held_wrench),
-                })
-            }
-            Err(e) => {
-                errors += 1;
-                json!({ "error": e })
-            }
-        };
-        writeln!(output, "{answer}")?;
-        output.flush()?;
-    }
-    Ok(errors)
+    serve_states(input, output, |t, x| {
+        let torques = initiation.tick(t, x);
+        let last = initiation.last_report();
+        json!({
+            "torques": torques.as_slice(),
+            "status": last.map_or("not_run", |r| r.status.name()),
+            "handover": initiation.handed_over(),
+            "stance_wrench": last.and_then(|r| r.stance_wrench),
+            "held_wrench": last.and_then(|r| r.held_wrench),
+        })
+    })
 }
 
 /// What a [`serve`] session did.
