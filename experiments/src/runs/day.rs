@@ -14,15 +14,15 @@
 
 use controller::biped::{BipedModel, ContactWrench, StepContext, index};
 use controller::standing::StandingParameters;
-use controller::walking::{TickStatus, WalkingController, WalkingParameters};
+use controller::walking::{WalkingController, WalkingParameters};
 use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
 use serde::Serialize;
 
-use super::stand::{ClarabelAgreement, cop_margin};
+use super::stand::{ClarabelAgreement, cop_margin, standing_status_index};
 use super::start::{Initiation, StartSettings};
 use super::stop::{
     LandingRecord, Standing, StopSettings, WalkingAgreement, WalkingOracle, hip_speed,
-    landing_record, rest_time,
+    landing_record, rest_time, walking_status_index,
 };
 use super::walk::robot::{self, Drawing};
 use super::walk::speed::{SpeedCommand, Switcher};
@@ -321,14 +321,12 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
                 let u = standing.tick(model, t, x);
                 let status = standing
                     .last()
-                    .map_or(2, |(_, r, _)| standing_status(r.status));
+                    .map_or(2, |(_, r, _)| standing_status_index(r.status) as u8);
                 ticks.push((t, Mode::Stopping, status));
                 return u;
             }
             if support != Support::Single && first_step.is_none() {
-                let (before, _, _) = initiation.ticks();
                 let u = initiation.tick(t, x);
-                let (after, _, _) = initiation.ticks();
                 if initiation.handed_over() {
                     first_step = Some(StepContext {
                         step: 0,
@@ -336,7 +334,7 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
                         start_configuration: x.q,
                     });
                 }
-                let status = (0..3).find(|&i| after[i] > before[i]).unwrap_or(2) as u8;
+                let status = initiation.last_status() as u8;
                 let mode = if t < t_ready {
                     Mode::Standing
                 } else {
@@ -357,12 +355,7 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
             };
             let report = walking.update_observed(x, &step, &mut oracle);
             switcher.after_tick(step.step, &mut walking);
-            let status = match report.status {
-                TickStatus::Solved => 0,
-                TickStatus::SolvedWithoutBarriers(_) => 1,
-                _ => 2,
-            };
-            ticks.push((t, Mode::Walking, status));
+            ticks.push((t, Mode::Walking, walking_status_index(report.status) as u8));
             report.torques
         },
     );
@@ -404,15 +397,6 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
         ticks,
         summary,
     })
-}
-
-fn standing_status(status: controller::standing::StandingStatus) -> u8 {
-    use controller::standing::StandingStatus;
-    match status {
-        StandingStatus::Solved => 0,
-        StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
-        _ => 2,
-    }
 }
 
 struct Agreements {

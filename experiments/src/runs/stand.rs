@@ -121,6 +121,16 @@ pub struct ClarabelAgreement {
     pub worst_x: f64,
 }
 
+/// Where a standing tick counts by its status: 0 solved, 1 solved without the torque
+/// bounds, 2 held.
+pub(crate) fn standing_status_index(status: StandingStatus) -> usize {
+    match status {
+        StandingStatus::Solved => 0,
+        StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
+        _ => 2,
+    }
+}
+
 /// What Clarabel made of one QP qp-lite solved.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Verdict {

@@ -30,13 +30,18 @@ use controller::standing::{
     StandingReport, StandingStatus,
 };
 use controller::walking::initial::initial_condition;
-use controller::walking::{TickStatus, WalkingController, WalkingParameters};
+use controller::walking::{WalkingController, WalkingParameters};
 use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
 
 use serde::Serialize;
 
-use super::stand::{BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin};
-use super::stop::{MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed, posture_reference};
+use super::stand::{
+    BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin, standing_status_index,
+};
+use super::stop::{
+    MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed, posture_reference,
+    walking_status_index,
+};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::plot::{Panel, Series, colors, panel_grid};
@@ -259,9 +264,11 @@ pub struct Initiation {
     hand_over_at_end: bool,
     lift_off_load: Option<f64>,
     handed_over: bool,
-    /// The last tick's torques, and its report.
+    /// The last tick's torques, its report, and where it counted (0 solved, 1 without
+    /// torque bounds, 2 held or its set-point refused).
     last_torques: Torques,
     last_report: Option<StandingReport>,
+    last_status: usize,
     counts: DoubleSupportCounts,
 }
 
@@ -328,6 +335,7 @@ impl Initiation {
             handed_over: false,
             last_torques: Torques::zeros(),
             last_report: None,
+            last_status: 2,
             counts: DoubleSupportCounts::default(),
         })
     }
@@ -336,6 +344,13 @@ impl Initiation {
     #[must_use]
     pub fn last_report(&self) -> Option<&StandingReport> {
         self.last_report.as_ref()
+    }
+
+    /// Where the last tick counted: 0 solved, 1 solved without torque bounds, 2 held (or its
+    /// set-point refused).
+    #[must_use]
+    pub fn last_status(&self) -> usize {
+        self.last_status
     }
 
     /// Whether the last tick handed the robot to the walking controller: the next tick
@@ -410,13 +425,10 @@ impl Initiation {
         let status = if set.is_err() {
             2
         } else {
-            match report.status {
-                StandingStatus::Solved => 0,
-                StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
-                _ => 2,
-            }
+            standing_status_index(report.status)
         };
         counts.ticks[status] += 1;
+        self.last_status = status;
         counts.max_iterations = counts.max_iterations.max(report.qp_iterations);
         if let Some(w) = report.held_wrench {
             self.last_held_load = w[1];
@@ -519,11 +531,7 @@ pub fn run(model: &BipedModel, settings: &StartSettings) -> Result<StartRun, Run
             };
             let report = walking.update_observed(x, &step, &mut oracle);
             handover.get_or_insert_with(|| initiation.handover(model, x, &report.torques));
-            walking_ticks[match report.status {
-                TickStatus::Solved => 0,
-                TickStatus::SolvedWithoutBarriers(_) => 1,
-                _ => 2,
-            }] += 1;
+            walking_ticks[walking_status_index(report.status)] += 1;
             walking_iterations = walking_iterations.max(report.qp_iterations);
             report.torques
         },

@@ -40,7 +40,7 @@ use serde::Serialize;
 
 use super::stand::{
     BothFeetCop, ClarabelAgreement, DoubleSupportExtremes, PerFoot, PostureValues, Verdict,
-    cop_margin,
+    cop_margin, standing_status_index,
 };
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
@@ -253,11 +253,7 @@ impl Standing {
     pub fn counts(&self, until: f64) -> ([usize; 3], ClarabelAgreement) {
         let mut counts = [0; 3];
         for (_, report, _) in self.reports.iter().filter(|r| r.0 <= until) {
-            counts[match report.status {
-                StandingStatus::Solved => 0,
-                StandingStatus::SolvedWithoutTorqueBounds(_) => 1,
-                _ => 2,
-            }] += 1;
+            counts[standing_status_index(report.status)] += 1;
         }
         let mut clarabel = ClarabelAgreement::default();
         for (_, verdict) in self.verdicts.iter().filter(|v| v.0 <= until) {
@@ -270,6 +266,16 @@ impl Standing {
     #[must_use]
     pub fn last(&self) -> Option<&(f64, StandingReport, PostureReference)> {
         self.reports.last()
+    }
+}
+
+/// Where a walking tick counts by its status: 0 solved, 1 solved without the barriers, 2
+/// held.
+pub(crate) fn walking_status_index(status: TickStatus) -> usize {
+    match status {
+        TickStatus::Solved => 0,
+        TickStatus::SolvedWithoutBarriers(_) => 1,
+        _ => 2,
     }
 }
 
@@ -557,11 +563,7 @@ pub fn run(model: &BipedModel, settings: &StopSettings) -> Result<StopRun, RunEr
             return standing.tick(model, t, x);
         }
         let report = walking.update_observed(x, context, &mut oracle);
-        walking_ticks[match report.status {
-            TickStatus::Solved => 0,
-            TickStatus::SolvedWithoutBarriers(_) => 1,
-            _ => 2,
-        }] += 1;
+        walking_ticks[walking_status_index(report.status)] += 1;
         walking_iterations = walking_iterations.max(report.qp_iterations);
         report.torques
     });
