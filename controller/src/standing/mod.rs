@@ -29,14 +29,20 @@
 //! push the QP cannot see is the plant's to judge.
 //!
 //! Modules: [`layout`], [`dynamics`], [`posture`] (outputs, the configuration of a posture,
-//! the default posture's procedure), [`assemble`], [`parameters`], [`report`].
+//! the default posture's procedure), [`assemble`], [`parameters`], [`report`]; the set-points
+//! a stand, a start and a stop move along: [`trajectory`] (minimum-jerk quintics),
+//! [`settle`] (to the balanced posture on the feet it stands on), [`initiation`] (from
+//! standing to the gait's start, the rear foot unloading).
 
 pub mod assemble;
 pub mod dynamics;
+pub mod initiation;
 pub mod layout;
 pub mod parameters;
 pub mod posture;
 pub mod report;
+pub mod settle;
+pub mod trajectory;
 
 use nalgebra::{SMatrix, SVector, Vector3};
 use qp_lite::Status;
@@ -51,10 +57,13 @@ use assemble::PostureDynamics;
 use dynamics::{InputRow, StandingDynamics};
 use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
 
+pub use initiation::{GaitStart, Initiation, InitiationSettings, InitiationTick};
 pub use layout::{EQUALITIES, INEQUALITIES, VARIABLES};
 pub use parameters::StandingParameters;
 pub use posture::{BalancedPosture, Posture, PostureError, PostureMotion, PostureReference};
 pub use report::{StandingCounters, StandingFault, StandingReport, StandingStatus, WhichFoot};
+pub use settle::Settle;
+pub use trajectory::{MinimumJerk, posture_reference};
 
 /// The standing controller: model, the posture's CLF, the solver, and what it carries
 /// between ticks (warm start, last torques, counters).

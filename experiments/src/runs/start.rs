@@ -26,8 +26,8 @@ use controller::biped::{
 };
 use controller::standing::posture::balanced_posture;
 use controller::standing::{
-    Posture, PostureMotion, PostureReference, StandingController, StandingParameters,
-    StandingReport, StandingStatus,
+    GaitStart, InitiationSettings, StandingController, StandingParameters, StandingReport,
+    StandingStatus,
 };
 use controller::walking::initial::initial_condition;
 use controller::walking::{WalkingController, WalkingParameters};
@@ -38,10 +38,7 @@ use serde::Serialize;
 use super::stand::{
     BothFeetCop, ClarabelAgreement, PerFoot, PostureValues, cop_margin, standing_status_index,
 };
-use super::stop::{
-    MinimumJerk, WalkingAgreement, WalkingOracle, hip_speed, posture_reference,
-    walking_status_index,
-};
+use super::stop::{WalkingAgreement, WalkingOracle, hip_speed, walking_status_index};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::plot::{Panel, Series, colors, panel_grid};
@@ -224,45 +221,17 @@ pub struct StartRun {
     pub summary: StartSummary,
 }
 
-/// The posture rates of a state, the feet's own motion left out (as in double support).
-fn posture_rates(model: &BipedModel, x: &BipedState) -> [f64; 3] {
-    let k = Kinematics::new(&x.q, &x.qd);
-    let motion = PostureMotion::new(model, &k);
-    let mut rate = motion.rate(&x.qd);
-    let held = model.swing_foot(&k);
-    rate.x += 0.5 * (held.jacobian.row(0) * x.qd)[0];
-    rate.into()
-}
-
-/// The double-support half of a start: standing in the balanced posture, moving the hip
-/// back to the ready posture, then the trajectory to the gait's start while the rear foot's
-/// load limit falls to zero; the standing QP of every tick counted, and cross-checked by
+/// The double-support half of a start on the plant's state: the standing controller and the
+/// initiation's plan ([`controller::standing::Initiation`]: standing in the balanced posture,
+/// moving the hip back to the ready posture, then the trajectory to the gait's start while the
+/// rear foot's load limit falls), every tick's standing QP counted, and cross-checked by
 /// Clarabel if asked. [`crate::runs::day`] runs the same half.
 pub struct Initiation {
     controller: StandingController,
+    plan: controller::standing::Initiation,
     cross_check: bool,
-    /// The posture stood in, and the state standing still in it (both feet flat).
-    balanced: Posture,
+    /// The state standing still in the balanced posture (both feet flat).
     initial: BipedState,
-    /// The ready posture, and the trajectories to it and from it to the gait's start.
-    ready: Posture,
-    prepare: MinimumJerk,
-    jerk: [MinimumJerk; 3],
-    /// The gait's start's posture values.
-    target: [f64; 3],
-    /// When the hip starts back to the ready posture, and when the initiation starts, s.
-    t_ready: f64,
-    t_start: f64,
-    initiation_time: f64,
-    /// The rear foot's load when the unloading began, and on the last tick, N.
-    unloading_from: Option<f64>,
-    last_held_load: f64,
-    /// The load the rear foot's limit falls to, N, and when the walking controller takes
-    /// over: at the initiation's end (`handover_load`), or once the load is below
-    /// `lift_off_load`, or (neither) at the plant's lift-off.
-    end_load: f64,
-    hand_over_at_end: bool,
-    lift_off_load: Option<f64>,
     handed_over: bool,
     /// The last tick's torques, its report, and where it counted (0 solved, 1 without
     /// torque bounds, 2 held or its set-point refused).
@@ -276,62 +245,34 @@ impl Initiation {
     /// The start of `settings` into its first step's gait (`first_gait`'s, else
     /// `walking`'s), from `t` = 0.
     pub fn new(model: &BipedModel, settings: &StartSettings) -> Result<Self, RunError> {
-        controller::ParameterError::require_positive("initiation_time", settings.initiation_time)?;
         controller::ParameterError::require_non_negative("stand_time", settings.stand_time)?;
-        controller::ParameterError::require_positive("ready_time", settings.ready_time)?;
-        if let Some(load) = settings.handover_load {
-            controller::ParameterError::require_non_negative("handover_load", load)?;
-        }
+        let initiation = InitiationSettings {
+            ready_time: settings.ready_time,
+            initiation_time: settings.initiation_time,
+            handover_load: settings.handover_load,
+            lift_off_load: settings.lift_off_load,
+        };
+        initiation.validate()?;
         let gait = &settings
             .first_gait
             .as_ref()
             .unwrap_or(&settings.walking)
             .gait;
-        let q0 = initial_condition(model, gait)?;
+        let start = GaitStart::new(model, gait)?;
         let balanced = balanced_posture(model, gait)?;
-        let start_state = BipedState { q: q0.q, qd: q0.qd };
-        let target_value = PostureMotion::new(model, &Kinematics::at_rest(&q0.q)).value;
-        let target_rate = posture_rates(model, &start_state);
-        // The ready posture: the hip back to where a quintic ending at the gait's speed starts
-        // with a zero third-order coefficient, so that its rate never changes sign.
-        let ready = Posture {
-            hip_ahead: target_value[0] - 0.4 * target_rate[0] * settings.initiation_time,
-            ..balanced.posture
-        };
-        let from = ready.outputs();
         Ok(Self {
             controller: StandingController::new(*model, settings.standing)?,
+            plan: controller::standing::Initiation::new(
+                &start,
+                balanced.posture,
+                settings.stand_time,
+                &initiation,
+            )?,
             cross_check: settings.cross_check,
-            balanced: balanced.posture,
             initial: BipedState {
                 q: balanced.q,
                 qd: Coordinates::zeros(),
             },
-            ready,
-            prepare: MinimumJerk::new(
-                balanced.posture.hip_ahead,
-                0.0,
-                ready.hip_ahead,
-                settings.ready_time,
-            ),
-            jerk: core::array::from_fn(|i| {
-                MinimumJerk::between(
-                    from[i],
-                    0.0,
-                    target_value[i],
-                    target_rate[i],
-                    settings.initiation_time,
-                )
-            }),
-            target: target_value.into(),
-            t_ready: settings.stand_time,
-            t_start: settings.stand_time + settings.ready_time,
-            initiation_time: settings.initiation_time,
-            unloading_from: None,
-            last_held_load: f64::NAN,
-            end_load: settings.handover_load.unwrap_or(0.0),
-            hand_over_at_end: settings.handover_load.is_some(),
-            lift_off_load: settings.lift_off_load,
             handed_over: false,
             last_torques: Torques::zeros(),
             last_report: None,
@@ -375,7 +316,7 @@ impl Initiation {
             [b.held.horizontal, b.held.vertical, b.held.moment]
         });
         Handover {
-            standing_rear_load_n: self.last_held_load,
+            standing_rear_load_n: self.plan.last_held_load(),
             walking_rear_wrench: held,
             torque_jump_nm: (torques - self.last_torques).amax(),
         }
@@ -390,52 +331,23 @@ impl Initiation {
     /// When the initiation (the trajectory to the gait's start) begins, s.
     #[must_use]
     pub fn initiation_start(&self) -> f64 {
-        self.t_start
+        self.plan.initiation_start()
     }
 
     /// One tick at `t` in `x`, both feet down: the standing controller's torques.
     pub fn tick(&mut self, t: f64, x: &BipedState) -> Torques {
-        let elapsed = t - self.t_start;
-        let set = if t < self.t_ready {
-            self.controller.set_posture(self.balanced)
-        } else if elapsed < 0.0 {
-            let [y, v, a] = self.prepare.at(t - self.t_ready);
-            self.controller.set_reference(&PostureReference {
-                value: Posture {
-                    hip_ahead: y,
-                    ..self.balanced
-                },
-                rate: [v, 0.0, 0.0],
-                acceleration: [a, 0.0, 0.0],
-            })
-        } else {
-            let from_load = *self
-                .unloading_from
-                .get_or_insert(self.last_held_load.max(0.0));
-            let reference = posture_reference(&self.jerk, elapsed);
-            let fraction =
-                MinimumJerk::new(1.0, 0.0, 0.0, self.initiation_time).at(elapsed)[0].max(0.0);
-            let limit = self.end_load + (from_load - self.end_load).max(0.0) * fraction;
-            self.controller
-                .set_reference(&reference)
-                .and_then(|()| self.controller.set_held_foot_limit(Some(limit)))
-        };
-        let report = self.controller.update(x);
+        let tick = self.plan.tick(&mut self.controller, t, x);
+        let report = tick.report;
         let counts = &mut self.counts;
-        let status = if set.is_err() {
-            2
-        } else {
+        let status = if tick.reference_accepted {
             standing_status_index(report.status)
+        } else {
+            2
         };
         counts.ticks[status] += 1;
         self.last_status = status;
         counts.max_iterations = counts.max_iterations.max(report.qp_iterations);
-        if let Some(w) = report.held_wrench {
-            self.last_held_load = w[1];
-        }
-        self.handed_over = elapsed >= 0.0
-            && ((self.hand_over_at_end && elapsed >= self.initiation_time - 0.5e-3)
-                || self.lift_off_load.is_some_and(|l| self.last_held_load < l));
+        self.handed_over = tick.handed_over;
         self.last_torques = report.torques;
         self.last_report = Some(report);
         if self.cross_check && !matches!(report.status, StandingStatus::Held(_)) {
@@ -689,9 +601,9 @@ fn summarise(
         lift_off_s: lift_off,
         hip_speed_mps: [at_lift_off, hip_speed(model, start)],
         postures: [
-            PostureValues::from_array(initiation.balanced.outputs()),
-            PostureValues::from_array(initiation.ready.outputs()),
-            PostureValues::from_array(initiation.target),
+            PostureValues::from_array(initiation.plan.hold().outputs()),
+            PostureValues::from_array(initiation.plan.ready().outputs()),
+            PostureValues::from_array(initiation.plan.target()),
         ],
         double_support: DoubleSupportPhase {
             duration_s: end_double,
@@ -700,7 +612,7 @@ fn summarise(
             rear_friction_slack_n: slack,
             normal_force_n: PerFoot {
                 stance: front_normal,
-                held: initiation.unloading_from.unwrap_or(f64::NAN),
+                held: initiation.plan.unloading_from().unwrap_or(f64::NAN),
             },
             ticks: initiation.counts.ticks,
             max_iterations: initiation.counts.max_iterations,

@@ -3,8 +3,8 @@
 //! plant's stopping landing ([`SimulationSettings::stop_at_landing`]: both feet held by the
 //! impact, six constraints, both impulses checked), and from that landing on the standing
 //! controller holds both feet, its posture set-point a minimum-jerk trajectory
-//! ([`MinimumJerk`]) from the outputs and rates the landing left to the balanced posture on
-//! the feet where they landed ([`balanced_on_feet`]), for the settling time, then held; the
+//! ([`Settle`]) from the outputs and rates the landing left to the balanced posture on
+//! the feet where they landed, for the settling time, then held; the
 //! run goes on for the standing time once the hip is at rest. Every QP, walking and standing,
 //! is also solved by Clarabel.
 //!
@@ -23,10 +23,9 @@
 //! against their reference).
 
 use controller::biped::{BipedModel, BipedState, ContactWrench, Kinematics, Torques};
-use controller::standing::posture::balanced_on_feet;
 use controller::standing::{
-    Posture, PostureMotion, PostureReference, StandingController, StandingParameters,
-    StandingReport, StandingStatus,
+    PostureReference, Settle, StandingController, StandingParameters, StandingReport,
+    StandingStatus,
 };
 use controller::walking::initial::initial_condition;
 use controller::walking::layout::variable;
@@ -93,75 +92,6 @@ impl StopSettings {
     }
 }
 
-/// A quintic from (y₀, ẏ₀, 0) at t = 0 to (y_T, ẏ_T, 0) at t = T, then y_T moving on at ẏ_T:
-/// the minimum-jerk trajectory between two rates (acceleration continuous at both ends). A
-/// stop ends at rest (ẏ_T = 0); gait initiation starts at rest and ends at the gait's rates.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MinimumJerk {
-    start: f64,
-    rate: f64,
-    target: f64,
-    end_rate: f64,
-    duration: f64,
-}
-
-impl MinimumJerk {
-    /// From `start` at `rate` to `target` at rest over `duration` s.
-    #[must_use]
-    pub fn new(start: f64, rate: f64, target: f64, duration: f64) -> Self {
-        Self::between(start, rate, target, 0.0, duration)
-    }
-
-    /// From `start` at `rate` to `target` at `end_rate` over `duration` s.
-    #[must_use]
-    pub fn between(start: f64, rate: f64, target: f64, end_rate: f64, duration: f64) -> Self {
-        Self {
-            start,
-            rate,
-            target,
-            end_rate,
-            duration,
-        }
-    }
-
-    /// (y, ẏ, ÿ) at `t` s from the start.
-    #[must_use]
-    pub fn at(&self, t: f64) -> [f64; 3] {
-        let big_t = self.duration;
-        if t >= big_t {
-            return [
-                self.target + self.end_rate * (t - big_t),
-                self.end_rate,
-                0.0,
-            ];
-        }
-        let s = t.max(0.0) / big_t;
-        let v = self.rate * big_t;
-        let e = self.target - self.start - v;
-        let w = (self.end_rate - self.rate) * big_t;
-        let (c3, c4, c5) = (10.0 * e - 4.0 * w, 7.0 * w - 15.0 * e, 6.0 * e - 3.0 * w);
-        let y = self.start + v * s + s.powi(3) * (c3 + s * (c4 + s * c5));
-        let rate = (v + s * s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5))) / big_t;
-        let acceleration = s * (6.0 * c3 + s * (12.0 * c4 + s * 20.0 * c5)) / (big_t * big_t);
-        [y, rate, acceleration]
-    }
-}
-
-/// The posture reference of three minimum-jerk trajectories (hip ahead, hip height, torso)
-/// at `t`.
-pub(crate) fn posture_reference(jerk: &[MinimumJerk; 3], t: f64) -> PostureReference {
-    let samples = jerk.map(|j| j.at(t));
-    PostureReference {
-        value: Posture {
-            hip_ahead: samples[0][0],
-            hip_height: samples[1][0],
-            torso: samples[2][0],
-        },
-        rate: samples.map(|s| s[1]),
-        acceleration: samples.map(|s| s[2]),
-    }
-}
-
 /// The first of `samples` (in time order) after which the hip's speed stays below
 /// [`REST_SPEED`], s (`None`: the hip is still moving at the last).
 pub(crate) fn rest_time(model: &BipedModel, samples: &[&plant::Sample]) -> Option<f64> {
@@ -180,8 +110,8 @@ pub struct Standing {
     parameters: StandingParameters,
     settling_time: f64,
     cross_check: bool,
-    /// The takeover's time and the three outputs' trajectories.
-    trajectory: Option<(f64, [MinimumJerk; 3], Posture)>,
+    /// The trajectory from the takeover.
+    trajectory: Option<Settle>,
     reports: Vec<(f64, StandingReport, PostureReference)>,
     clarabel: ClarabelAgreement,
     /// Each cross-checked tick's time and verdict ([`ClarabelAgreement::check`]).
@@ -206,30 +136,10 @@ impl Standing {
     /// One tick at `t` in `x` (both feet down): at the first, the trajectory from the
     /// outputs and rates of `x` to the balanced posture on its feet.
     pub fn tick(&mut self, model: &BipedModel, t: f64, x: &BipedState) -> Torques {
-        if self.trajectory.is_none() {
-            let k = Kinematics::new(&x.q, &x.qd);
-            let motion = PostureMotion::new(model, &k);
-            let rate = motion.rate(&x.qd);
-            let held = self.parameters.posture;
-            let from = Posture {
-                hip_ahead: motion.value.x,
-                hip_height: held.hip_height,
-                torso: held.torso,
-            };
-            // The default posture's height and lean, its hip over the middle of these feet;
-            // the landing's own posture if no balanced one is found (the run then says how
-            // it went).
-            let target = balanced_on_feet(model, from, &x.q).map_or(from, |b| b.posture);
-            let outputs = target.outputs();
-            let jerk = core::array::from_fn(|i| {
-                MinimumJerk::new(motion.value[i], rate[i], outputs[i], self.settling_time)
-            });
-            self.trajectory = Some((t, jerk, target));
-        }
-        let Some((t0, jerk, _)) = self.trajectory else {
-            return Torques::zeros();
-        };
-        let reference = posture_reference(&jerk, t - t0);
+        let settle = *self.trajectory.get_or_insert_with(|| {
+            Settle::new(model, t, x, self.parameters.posture, self.settling_time)
+        });
+        let reference = settle.reference(t);
         let report = match self.controller.set_reference(&reference) {
             Ok(()) => self.controller.update(x),
             // A reference the controller refuses (not finite): the last torques, held.
@@ -775,7 +685,7 @@ fn standing_phase(
     };
     let posture = standing
         .trajectory
-        .map_or([f64::NAN; 3], |(_, _, p)| p.outputs());
+        .map_or([f64::NAN; 3], |s| s.target().outputs());
     let takeover = standing
         .reports
         .first()
@@ -879,28 +789,5 @@ impl StopRun {
             ("stop_hip.svg".to_owned(), hip_svg),
         ];
         Ok(files.write_texts(out)?)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::MinimumJerk;
-
-    /// Both ends: value, rate and zero acceleration, and the rate the derivative of the value.
-    #[test]
-    fn the_quintic_meets_its_ends() {
-        let j = MinimumJerk::between(0.1, -0.2, 0.4, 0.3, 0.7);
-        let [y0, v0, a0] = j.at(0.0);
-        assert!((y0 - 0.1).abs() < 1e-15 && (v0 + 0.2).abs() < 1e-15 && a0 == 0.0);
-        let [y1, v1, a1] = j.at(0.7 - 1e-12);
-        assert!((y1 - 0.4).abs() < 1e-9 && (v1 - 0.3).abs() < 1e-9 && a1.abs() < 1e-8);
-        for k in 1..69 {
-            let t = k as f64 * 0.01;
-            let h = 1e-6;
-            let numeric = (j.at(t + h)[0] - j.at(t - h)[0]) / (2.0 * h);
-            assert!((numeric - j.at(t)[1]).abs() < 1e-8, "{t}");
-            let numeric = (j.at(t + h)[1] - j.at(t - h)[1]) / (2.0 * h);
-            assert!((numeric - j.at(t)[2]).abs() < 1e-6, "{t}");
-        }
     }
 }
