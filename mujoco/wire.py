@@ -36,11 +36,14 @@ REPLY = struct.Struct(
 assert SENSOR.size == 133 and REPLY.size == 261
 
 FLAG_RATES, FLAG_IMU = 1, 2
-ANSWERS = {0: "frame", 1: "rejected", 2: "command", 3: "missing"}
-LOOP_STATUS = {0: "not_set_up", 1: "waiting", 2: "walking", 3: "held", 4: "safe_damping", 5: "motors_off"}
+ANSWERS = {0: "frame", 1: "rejected", 2: "command", 3: "missing", 4: "refused"}
+LOOP_STATUS = {0: "not_set_up", 1: "waiting", 2: "walking", 3: "held", 4: "safe_damping", 5: "motors_off",
+               6: "standing"}
 CONTROL_STATUS = {0: "solved", 1: "fallback", 2: "invalid_state", 3: "held", 4: "outside_domain",
                   5: "ungrounded_wrench", 255: "not_run"}
-SUPERVISOR = {0: "starting", 1: "walking", 2: "safe_damping", 3: "motors_off"}
+SUPERVISOR = {0: "starting", 1: "walking", 2: "safe_damping", 3: "motors_off", 4: "settling",
+              5: "standing", 6: "initiating"}
+COMMANDS = {"reset": 1, "stand": 2, "walk": 3}
 CAUSE = {0: None, 1: "torso_pitch", 2: "hip_height", 3: "foot_roll", 4: "sustained_hold", 5: "watchdog"}
 TOUCHDOWN = {0: None, 1: "contact", 2: "kinematic", 3: "weight_transfer"}
 REJECTION = {0: None, 1: "encoding", 2: "short", 3: "oversized", 4: "crc", 5: "kind", 6: "length",
@@ -101,8 +104,13 @@ def sensor_frame(sequence, time, counts, contact, rates=None, imu=None):
     return frame(SENSOR_KIND, sequence, payload)
 
 
+def command_frame(sequence, command):
+    """A command frame: `reset`, `stand` or `walk` (the robot loop's modes)."""
+    return frame(COMMAND_KIND, sequence, bytes([COMMANDS[command]]))
+
+
 def reset_frame(sequence):
-    return frame(COMMAND_KIND, sequence, b"\x01")
+    return command_frame(sequence, "reset")
 
 
 @dataclass

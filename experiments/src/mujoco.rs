@@ -447,6 +447,81 @@ mod tests {
         assert_eq!(replies[3].answers, Answer::Rejected);
     }
 
+    /// The stand and walk commands over the wire: a loop with its modes set up carries both
+    /// out, and its next frame's reply is a standing tick (settling, the standing QP solved,
+    /// the same output as the loop's own on that frame); a loop without them refuses to
+    /// stand.
+    #[test]
+    fn serve_carries_out_the_stand_command_and_the_next_frame_stands() {
+        use control_tick::protocol::{Command, ControlStatus};
+        let configuration = Configuration::firmware();
+        let model = BipedModel::new(configuration.model).unwrap();
+        let modes =
+            controller::robot::ModeParameters::for_gait(&model, &configuration.walking.gait)
+                .unwrap();
+        let mut served_loop = Box::new(RobotLoop::UNSET);
+        let mut own_loop = Box::new(RobotLoop::UNSET);
+        let mut without = Box::new(RobotLoop::UNSET);
+        for robot in [&mut served_loop, &mut own_loop, &mut without] {
+            configuration.set_up(robot).unwrap();
+        }
+        served_loop.set_up_modes(&modes).unwrap();
+        own_loop.set_up_modes(&modes).unwrap();
+        own_loop
+            .command(controller::robot::RobotCommand::Stand)
+            .unwrap();
+        // Both feet flat at the gait's start, at rest, both loaded.
+        let q = initial_condition(&model, &configuration.walking.gait)
+            .unwrap()
+            .q;
+        let joints = controller::biped::Joint::ALL.map(|j| q[j.coordinate()]);
+        let angles = controller::robot::to_motors(&joints, controller::robot::Leg::Left);
+        let sensors = configuration.robot.sensors;
+        let foot = controller::robot::FootContact {
+            heel: 150.0,
+            toe: 120.0,
+        };
+        let frame = SensorFrame {
+            sequence: 2,
+            time: 0.001,
+            encoder_counts: core::array::from_fn(|i| {
+                sensors.counts(controller::robot::Motor::ALL[i], angles[i])
+            }),
+            contact: [foot, foot],
+            ..SensorFrame::default()
+        };
+        let mut input = encode(1, &Command::Stand).to_vec();
+        input.extend_from_slice(&encode(frame.sequence, &frame));
+        let mut output = Vec::new();
+        serve(&input[..], &mut output, &mut served_loop).unwrap();
+        let mut refused = Vec::new();
+        serve(&encode(1, &Command::Stand)[..], &mut refused, &mut without).unwrap();
+        let decode = |bytes: &[u8]| -> Vec<Reply> {
+            let mut decoder = Decoder::<Reply>::new();
+            bytes
+                .iter()
+                .filter_map(|&b| match decoder.push(b) {
+                    Some(Event::Accepted { payload, .. }) => Some(payload),
+                    _ => None,
+                })
+                .collect()
+        };
+        let replies = decode(&output);
+        assert_eq!(replies.len(), 2);
+        assert_eq!(replies[0].answers, Answer::Command);
+        assert_eq!(replies[1].answers, Answer::Frame);
+        let out = replies[1].output;
+        assert_eq!(out.status, LoopStatus::Standing);
+        assert_eq!(
+            out.robot.supervisor,
+            controller::robot::SupervisorState::Settling
+        );
+        assert_eq!(out.walking.tick, ControlStatus::Solved);
+        let own = TickController::tick(&mut *own_loop, Some(&frame), &mut NoProbe);
+        assert!(out.bits_eq(&own), "{out:?}");
+        assert_eq!(decode(&refused)[0].answers, Answer::Refused);
+    }
+
     /// `serve_standing`: a state answered with the standing half's torques (the same as its
     /// last report's) and its status, a request without `q` answered with an error naming it.
     #[test]

@@ -216,6 +216,20 @@ impl<'s, C: MotorController> Wired<'s, C> {
         (trajectory, self)
     }
 
+    /// [`Wired::run`] from `initial` with both feet flat on the ground and at rest, the
+    /// coordinates' stance foot (`initial_stance`) the front one: the plant's gait
+    /// initiation ([`HybridSimulator::run_from_double_support_controlled`]: the rear foot
+    /// checked as a trailing foot's and free to lift off once unloaded), for a loop that
+    /// stands, starts and walks.
+    pub fn run_from_double_support(mut self, initial: BipedState) -> (Trajectory, Self) {
+        let simulator = self.simulator;
+        let trajectory = simulator
+            .run_from_double_support_controlled(initial, |t, x, step, support, impacts| {
+                self.sample(t, x, step, support, impacts)
+            });
+        (trajectory, self)
+    }
+
     /// One sample: the frame at `t`, the controller's torques, the delay.
     fn sample(
         &mut self,

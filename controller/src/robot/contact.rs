@@ -271,6 +271,18 @@ impl ContactMonitor {
     /// The first frame of a walk: both sensors healthy, the stance leg the one foot that
     /// reads loaded if exactly one does, else `initial_stance`.
     pub fn start(&mut self, contact: &[FootContact; 2]) -> Leg {
+        self.restart(contact);
+        match self.loaded {
+            [true, false] => Leg::Left,
+            [false, true] => Leg::Right,
+            _ => self.parameters.initial_stance,
+        }
+    }
+
+    /// Both feet's readings taken afresh, both sensors healthy, every count cleared: a
+    /// walk's first frame, and each tick with both feet down (standing, where no touchdown
+    /// is looked for; the walk that follows starts from the last).
+    pub fn restart(&mut self, contact: &[FootContact; 2]) {
         for leg in Leg::ALL {
             let i = leg.index();
             self.loaded[i] = self.sensing.loaded(&contact[i], false);
@@ -280,13 +292,7 @@ impl ContactMonitor {
         self.stuck_run = [0; 2];
         self.rest_run = 0;
         self.unloaded_run = 0;
-        let stance = match self.loaded {
-            [true, false] => Leg::Left,
-            [false, true] => Leg::Right,
-            _ => self.parameters.initial_stance,
-        };
         self.loaded_in_stance = self.loaded;
-        stance
     }
 
     /// One tick's contact readings with `stance` the stance leg and `swing` what the

@@ -109,6 +109,7 @@
 
 pub mod contact;
 pub mod estimator;
+pub mod modes;
 pub mod motors;
 pub mod parameters;
 pub mod sensors;
@@ -133,6 +134,9 @@ pub use contact::{
     TouchdownSource,
 };
 pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, ModelGains, RateEstimator};
+#[cfg(feature = "standing")]
+pub use modes::ModeParameters;
+pub use modes::{CommandError, RobotCommand};
 pub use motors::{Leg, LegJoint, MOTORS, Motor, MotorTorques, to_joints, to_motors};
 pub use parameters::{RobotParameters, StartRates};
 pub use sensors::{
@@ -174,6 +178,10 @@ pub enum RobotStatus {
     Walking(TickStatus),
     /// Walking, but no frame to act on: the last torques held.
     Held(FrameProblem),
+    /// Both feet down (settling, standing or initiating: the supervisor's state says
+    /// which): the standing controller ran; its status.
+    #[cfg(feature = "standing")]
+    Standing(crate::standing::StandingStatus),
     /// Damping, and why.
     SafeDamping(SafetyCause),
     /// Motors off, and why.
@@ -189,6 +197,8 @@ impl RobotStatus {
             Self::Waiting => "waiting",
             Self::Walking(_) => "walking",
             Self::Held(_) => "held",
+            #[cfg(feature = "standing")]
+            Self::Standing(_) => "standing",
             Self::SafeDamping(_) => "safe_damping",
             Self::MotorsOff(_) => "motors_off",
         }
@@ -205,6 +215,8 @@ impl fmt::Display for RobotStatus {
             }
             Self::Walking(status) => write!(f, "walking ({})", status.name()),
             Self::Held(problem) => write!(f, "walking, torques held: {problem}"),
+            #[cfg(feature = "standing")]
+            Self::Standing(status) => write!(f, "both feet down ({})", status.name()),
             Self::SafeDamping(cause) => write!(f, "safe damping: {cause}"),
             Self::MotorsOff(cause) => write!(f, "motors off: {cause}"),
         }
@@ -216,6 +228,9 @@ impl fmt::Display for RobotStatus {
 pub struct RobotDiagnostics {
     /// The walking controller's report, when it ran.
     pub report: Option<TickReport>,
+    /// The standing controller's report, when it ran.
+    #[cfg(feature = "standing")]
+    pub standing: Option<crate::standing::StandingReport>,
     /// The supervisor's state after the tick.
     pub supervisor: SupervisorState,
     /// Why the tick had no frame, if it had none.
@@ -317,6 +332,11 @@ pub struct RobotLoop {
     modelled_at: u64,
     has_model: bool,
     ready: bool,
+    /// What the operator asks for.
+    command: RobotCommand,
+    /// The double-support modes, once set up.
+    #[cfg(feature = "standing")]
+    modes: Option<modes::Modes>,
 }
 
 impl RobotLoop {
@@ -356,6 +376,9 @@ impl RobotLoop {
         },
         started_on_gait: false,
         ready: false,
+        command: RobotCommand::Walk,
+        #[cfg(feature = "standing")]
+        modes: None,
     };
 
     /// The loop for the model `model`, the walking controller's `walking` and the robot's
@@ -462,6 +485,26 @@ impl RobotLoop {
         &mut self.controller
     }
 
+    /// Asks the loop to walk or to stand from the next tick on (the modes' table,
+    /// [`modes`]); standing needs the standing controller ([`CommandError`]).
+    pub fn command(&mut self, command: RobotCommand) -> Result<(), CommandError> {
+        #[cfg(feature = "standing")]
+        let can_stand = self.modes.is_some();
+        #[cfg(not(feature = "standing"))]
+        let can_stand = false;
+        if command == RobotCommand::Stand && !can_stand {
+            return Err(CommandError::NoStandingController);
+        }
+        self.command = command;
+        Ok(())
+    }
+
+    /// What the loop was last commanded.
+    #[must_use]
+    pub fn commanded(&self) -> RobotCommand {
+        self.command
+    }
+
     /// The rate estimator.
     #[must_use]
     pub fn estimator(&self) -> &RateEstimator {
@@ -543,12 +586,33 @@ impl RobotLoop {
                 self.motors_off(cause, reading.as_ref(), elapsed)
             }
             (SupervisorState::Starting, Err(problem)) => self.waiting(problem),
+            #[cfg(feature = "standing")]
+            (SupervisorState::Starting, Ok(r)) if self.command == RobotCommand::Stand => {
+                self.begin_standing(&r)
+            }
             (SupervisorState::Starting, Ok(r)) => {
                 self.start(&r);
                 self.walk(&r, self.period, observer)
             }
             (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed, observer),
-            (SupervisorState::Walking, Err(problem)) => self.held_tick(problem),
+            #[cfg(feature = "standing")]
+            (
+                SupervisorState::Settling | SupervisorState::Standing | SupervisorState::Initiating,
+                Ok(r),
+            ) => self.double_support(&r, elapsed),
+            // Without the standing controller nothing enters these states.
+            #[cfg(not(feature = "standing"))]
+            (
+                SupervisorState::Settling | SupervisorState::Standing | SupervisorState::Initiating,
+                Ok(_),
+            ) => self.held_tick(FrameProblem::Missing),
+            (
+                SupervisorState::Walking
+                | SupervisorState::Settling
+                | SupervisorState::Standing
+                | SupervisorState::Initiating,
+                Err(problem),
+            ) => self.held_tick(problem),
             (SupervisorState::SafeDamping { .. }, reading) => {
                 self.safe_damping(reading.as_ref(), elapsed)
             }
@@ -701,6 +765,10 @@ impl RobotLoop {
     /// report (the stack's deepest chain passes through here).
     fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
         let step = self.step_logic(r, elapsed);
+        #[cfg(feature = "standing")]
+        if step.touchdown.is_some() && self.command == RobotCommand::Stand {
+            return self.stop_at_landing(r, step.touchdown);
+        }
         let context = self.step_context();
         let report = self
             .controller
@@ -932,6 +1000,8 @@ impl RobotLoop {
     fn diagnostics(&self, frame: Option<FrameProblem>) -> RobotDiagnostics {
         RobotDiagnostics {
             report: None,
+            #[cfg(feature = "standing")]
+            standing: None,
             supervisor: self.supervisor.state(),
             frame,
             stance: self.stance,

@@ -82,6 +82,16 @@ pub enum SupervisorState {
     Starting,
     /// The walking controller's torques go to the motors.
     Walking,
+    /// Both feet down, the standing controller settling into a balanced posture on them (a
+    /// stop's landing, or the first frame of a loop commanded to stand). This and the next
+    /// two are reached only in a loop built with the feature `standing`
+    /// ([`super::modes`]).
+    Settling,
+    /// Both feet down, holding the balanced posture.
+    Standing,
+    /// Both feet down, gait initiation: the ready posture, then the trajectory to the
+    /// gait's start with the rear foot unloading, then the walk.
+    Initiating,
     /// Joint damping u = −K_d q̇, ramped to zero.
     SafeDamping {
         /// Why.
@@ -95,12 +105,16 @@ pub enum SupervisorState {
 }
 
 impl SupervisorState {
-    /// A stable name: `starting`, `walking`, `safe_damping`, `motors_off`.
+    /// A stable name: `starting`, `walking`, `settling`, `standing`, `initiating`,
+    /// `safe_damping`, `motors_off`.
     #[must_use]
     pub const fn name(&self) -> &'static str {
         match self {
             Self::Starting => "starting",
             Self::Walking => "walking",
+            Self::Settling => "settling",
+            Self::Standing => "standing",
+            Self::Initiating => "initiating",
             Self::SafeDamping { .. } => "safe_damping",
             Self::MotorsOff { .. } => "motors_off",
         }
@@ -282,6 +296,29 @@ impl Supervisor {
         }
     }
 
+    /// Whether the robot is under control: walking or in a double-support mode (the states
+    /// whose ticks the fall and hold checks judge, and the watchdog guards).
+    #[must_use]
+    pub fn controlling(&self) -> bool {
+        matches!(
+            self.state,
+            SupervisorState::Walking
+                | SupervisorState::Settling
+                | SupervisorState::Standing
+                | SupervisorState::Initiating
+        )
+    }
+
+    /// A mode change between the controlling states (a no-op from any other: a fall or the
+    /// watchdog has the last word until a reset); a new mode's hold count starts at zero.
+    #[cfg(feature = "standing")]
+    pub(crate) fn enter(&mut self, state: SupervisorState) {
+        if self.controlling() || self.state == SupervisorState::Starting {
+            self.state = state;
+            self.hold_run = 0;
+        }
+    }
+
     /// Counts a tick with (`true`) or without a valid frame; the watchdog turns the motors
     /// off from [`SupervisorState::Walking`] or [`SupervisorState::SafeDamping`] once there
     /// has been none for `watchdog_time`. (It does not run while starting, where the
@@ -292,10 +329,8 @@ impl Supervisor {
         } else {
             self.without_frame.saturating_add(1)
         };
-        let running = matches!(
-            self.state,
-            SupervisorState::Walking | SupervisorState::SafeDamping { .. }
-        );
+        let running =
+            self.controlling() || matches!(self.state, SupervisorState::SafeDamping { .. });
         if running && self.without_frame >= self.watchdog_ticks {
             self.state = SupervisorState::MotorsOff {
                 cause: SafetyCause::Watchdog {
@@ -309,12 +344,20 @@ impl Supervisor {
     /// `status`; trips to [`SupervisorState::SafeDamping`] (and says why) if one fails.
     /// NaN fails every check.
     pub fn check(&mut self, posture: &Posture, status: &TickStatus) -> Option<SafetyCause> {
-        if self.state != SupervisorState::Walking {
+        self.check_solved(posture, matches!(status, TickStatus::Solved))
+    }
+
+    /// [`Supervisor::check`] with whether this tick's controller `solved` its QP with every
+    /// row (a standing tick without its torque bounds counts as solved: the loop's limits
+    /// still bound what leaves it).
+    pub fn check_solved(&mut self, posture: &Posture, solved: bool) -> Option<SafetyCause> {
+        if !self.controlling() {
             return None;
         }
-        self.hold_run = match status {
-            TickStatus::Solved => 0,
-            _ => self.hold_run.saturating_add(1),
+        self.hold_run = if solved {
+            0
+        } else {
+            self.hold_run.saturating_add(1)
         };
         let p = &self.parameters;
         // Each written as the test that passes, so that NaN fails it.

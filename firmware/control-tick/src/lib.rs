@@ -29,7 +29,7 @@ pub mod sequence;
 mod server;
 pub mod text;
 
-pub use controller::robot::{RobotLoop, SensorFrame, SupervisorState};
+pub use controller::robot::{CommandError, RobotCommand, RobotLoop, SensorFrame, SupervisorState};
 pub use controller::walking::{Part, SolvedClfs, TickObserver};
 /// The standing controller and the types its set-up and tick take, with the feature
 /// `standing` (for measuring the image's footprint with it linked).
@@ -60,6 +60,15 @@ pub trait TickController {
 
     /// Back to waiting for the first frame of a walk (the reset command).
     fn reset(&mut self);
+
+    /// Walk or stand from the next tick on (the stand and walk commands); refused by a loop
+    /// that cannot (no standing controller). A controller without modes walks only.
+    fn command(&mut self, command: RobotCommand) -> Result<(), CommandError> {
+        match command {
+            RobotCommand::Walk => Ok(()),
+            RobotCommand::Stand => Err(CommandError::NoStandingController),
+        }
+    }
 }
 
 /// Where a frame's cost is counted. The controller reports its progress through a tick as a

@@ -18,7 +18,7 @@ use crate::protocol::{
     ControlStatus, Diagnostics, FootState, FrameCheck, LoopDiagnostics, LoopStatus, QpStatus,
     TickOutput,
 };
-use crate::{Probe, TickController};
+use crate::{CommandError, Probe, RobotCommand, TickController};
 
 /// What the firmware runs: the model, the walking controller's parameters and the robot
 /// loop's. Compiled in; a host that compares its own loop with the firmware's runs these.
@@ -119,6 +119,8 @@ pub fn loop_status(status: &RobotStatus) -> LoopStatus {
         RobotStatus::Held(_) => LoopStatus::Held,
         RobotStatus::SafeDamping(_) => LoopStatus::SafeDamping,
         RobotStatus::MotorsOff(_) => LoopStatus::MotorsOff,
+        #[cfg(feature = "standing")]
+        RobotStatus::Standing(_) => LoopStatus::Standing,
         // NotSetUp, and any status the loop adds later: nothing it computed.
         _ => LoopStatus::NotSetUp,
     }
@@ -141,14 +143,49 @@ pub fn frame_check(problem: Option<&FrameProblem>) -> FrameCheck {
     }
 }
 
+/// The reply's controller diagnostics for a standing tick's report, in the walking ones'
+/// fields: `tick` solved, fallback (solved without the torque bounds) or held; the stance
+/// foot's wrench; no barriers (NaN); the posture CLF's relaxation first, then NaN; the
+/// iterations and the QP's status.
+#[cfg(feature = "standing")]
+#[must_use]
+pub fn standing_diagnostics(report: &controller::standing::StandingReport) -> Diagnostics {
+    use controller::standing::StandingStatus;
+    let solved = !matches!(report.status, StandingStatus::Held(_));
+    Diagnostics {
+        tick: match report.status {
+            StandingStatus::Solved => ControlStatus::Solved,
+            StandingStatus::SolvedWithoutTorqueBounds(_) => ControlStatus::Fallback,
+            // Held, and any status the controller adds later.
+            _ => ControlStatus::Held,
+        },
+        wrench: report.stance_wrench.unwrap_or([f64::NAN; 3]),
+        barriers: [f64::NAN; 5],
+        clf_relaxations: [report.relaxation.unwrap_or(f64::NAN), f64::NAN, f64::NAN],
+        qp_iterations: report.qp_iterations,
+        qp_status: if solved || report.qp_iterations > 0 {
+            QpStatus::from(report.qp_status)
+        } else {
+            QpStatus::NotRun
+        },
+    }
+}
+
 /// The reply's output for a loop's tick.
 #[must_use]
 pub fn tick_output(output: &RobotOutput) -> TickOutput {
     let d = &output.diagnostics;
+    #[cfg(feature = "standing")]
+    let walking = match &d.standing {
+        Some(report) => standing_diagnostics(report),
+        None => diagnostics(d.report.as_ref()),
+    };
+    #[cfg(not(feature = "standing"))]
+    let walking = diagnostics(d.report.as_ref());
     TickOutput {
         torques: output.torques,
         status: loop_status(&output.status),
-        walking: diagnostics(d.report.as_ref()),
+        walking,
         robot: LoopDiagnostics {
             stance: d.stance,
             step: d.step,
@@ -173,6 +210,10 @@ impl TickController for RobotLoop {
 
     fn reset(&mut self) {
         RobotLoop::reset(self);
+    }
+
+    fn command(&mut self, command: RobotCommand) -> Result<(), CommandError> {
+        RobotLoop::command(self, command)
     }
 }
 

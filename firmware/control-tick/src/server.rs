@@ -10,6 +10,7 @@
 //! | a frame the wire rejects (corrupt, short, oversized, another version or kind, out of order) | ticks without a frame: it did not arrive (the loop holds, and its watchdog counts the tick) | [`Answer::Rejected`], the rejection count and reason, that tick's output and cost |
 //! | no frame before the board's deadline ([`Server::on_missing`]) | ticks without a frame | [`Answer::Missing`], that tick's output and cost |
 //! | the reset command | [`TickController::reset`], no tick | [`Answer::Command`], the last tick's output (the command in force until the next tick), no cost |
+//! | the stand or walk command | [`TickController::command`], no tick | [`Answer::Command`] if carried out, [`Answer::Refused`] if not (to stand, without the standing controller); the last tick's output, no cost |
 //!
 //! Nothing in a rejected frame is acted on, and the plant stays in lockstep and is told.
 //! Does not own the bytes' transport or the deadline's clock (the firmware's board).
@@ -18,7 +19,7 @@ use crate::protocol::{
     Answer, Command, Decoder, Event, Reply, TickCost, TickOutput, Uplink, WireFrame, encode,
 };
 
-use crate::{Probe, TickController};
+use crate::{Probe, RobotCommand, TickController};
 
 /// Decoder, reply sequence counter and the last tick's output.
 pub struct Server {
@@ -71,11 +72,23 @@ impl Server {
                 (Answer::Frame, probe.cost())
             }
             Event::Accepted {
-                payload: Uplink::Command(Command::Reset),
+                payload: Uplink::Command(command),
                 ..
             } => {
-                controller.reset();
-                (Answer::Command, TickCost::NONE)
+                let carried_out = match command {
+                    Command::Reset => {
+                        controller.reset();
+                        true
+                    }
+                    Command::Stand => controller.command(RobotCommand::Stand).is_ok(),
+                    Command::Walk => controller.command(RobotCommand::Walk).is_ok(),
+                };
+                let answer = if carried_out {
+                    Answer::Command
+                } else {
+                    Answer::Refused
+                };
+                (answer, TickCost::NONE)
             }
             Event::Rejected(_) => {
                 self.last = controller.tick(None, probe);
@@ -274,6 +287,13 @@ mod tests {
         assert_eq!((r[0].echo, r[0].answers), (4, Answer::Command));
         assert_eq!(r[0].output.torques[0], 0.75, "the command in force");
         assert_eq!((c.ticks, c.missing, c.resets), (4, 2, 1));
+        // Walk is what a controller without modes does; stand it refuses. Neither ticks.
+        let r = send(&mut server, &mut c, &encode(5, &Command::Walk));
+        assert_eq!(r[0].answers, Answer::Command);
+        let r = send(&mut server, &mut c, &encode(6, &Command::Stand));
+        assert_eq!(r[0].answers, Answer::Refused);
+        assert_eq!(r[0].output.torques[0], 0.75, "the command in force");
+        assert_eq!((c.ticks, c.resets), (4, 1));
     }
 
     #[test]

@@ -1,10 +1,10 @@
-//! `serve`: the firmware's frame server with the host's build of the robot loop, over
-//! standard input and output.
+//! `serve`: the firmware's frame server with the host's build of the robot loop (its
+//! double-support modes too: the stand and walk commands), over standard input and output.
 
 use std::io;
 
 use clap::Args;
-use controller::robot::RobotLoop;
+use controller::robot::{ModeParameters, RobotLoop};
 use experiments::error::RunError;
 use experiments::mujoco;
 use experiments::runs::walk::Interface;
@@ -34,6 +34,11 @@ pub fn run(args: &ServeArgs) -> Result<(), CliError> {
     robot_loop
         .set_up(&settings.model, &settings.controller, &robot.parameters)
         .map_err(RunError::from)?;
+    // The double-support modes (the stand and walk commands), the host's start and stop.
+    let model = controller::biped::BipedModel::new(settings.model).map_err(RunError::from)?;
+    let modes =
+        ModeParameters::for_gait(&model, &settings.controller.gait).map_err(RunError::from)?;
+    robot_loop.set_up_modes(&modes).map_err(RunError::from)?;
     eprintln!(
         "host-sim serve: the robot loop of {} on standard input's frames",
         settings.name

@@ -249,7 +249,7 @@ mod tests {
     fn a_payload_with_an_unknown_code_is_a_field_rejection() {
         let raw = raw_of(&encode(9, &Command::Reset));
         assert_eq!(
-            parse::<Uplink>(&patched(&raw, HEADER_LEN, 2)),
+            parse::<Uplink>(&patched(&raw, HEADER_LEN, 4)),
             Err(Rejection::Field)
         );
         assert_eq!(Command::LEN, 1);

@@ -29,7 +29,7 @@
 //! | kind | payload | bytes |
 //! |---|---|---|
 //! | `0x53` | the robot loop's `SensorFrame` (sequence, time, six encoder counts, flags, six rates, four loads, the IMU): see its [`Payload`] impl | 133 |
-//! | `0x43` | a [`Command`]: `1` reset | 1 |
+//! | `0x43` | a [`Command`]: `1` reset, `2` stand, `3` walk | 1 |
 //! | `0x52` | a [`Reply`]: echo, [`Answer`], the [`TickOutput`] (motor torques, [`LoopStatus`], [`Diagnostics`], [`LoopDiagnostics`]), rejections, [`TickCost`] | 261 |
 //!
 //! Every `f64` is its IEEE-754 bits in little-endian order, so both sides see bit-identical

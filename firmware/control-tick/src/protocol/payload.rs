@@ -174,6 +174,14 @@ pub enum Command {
     /// (stance leg, q⁺, step 0, odometry at the origin), whatever its sequence number. The
     /// way out of safe damping and motors off.
     Reset = 1,
+    /// `RobotLoop::command(Stand)`: stand (from the first frame, settle on the feet as they
+    /// are; walking, stop at the next landing; starting, settle back). Refused
+    /// ([`Answer::Refused`](super::Answer::Refused)) by a loop without the standing
+    /// controller.
+    Stand = 2,
+    /// `RobotLoop::command(Walk)`: walk (from the first frame, on the gait; standing, by gait
+    /// initiation).
+    Walk = 3,
 }
 
 impl Command {
@@ -182,6 +190,8 @@ impl Command {
     pub const fn from_code(code: u8) -> Option<Self> {
         match code {
             1 => Some(Self::Reset),
+            2 => Some(Self::Stand),
+            3 => Some(Self::Walk),
             _ => None,
         }
     }
@@ -325,8 +335,12 @@ mod tests {
     #[test]
     fn a_command_is_its_code_and_unknown_codes_are_refused() {
         assert_eq!(payload_bytes(&Command::Reset), [1]);
-        assert_eq!(Command::from_code(1), Some(Command::Reset));
-        for code in [0u8, 2, 0x53, 255] {
+        assert_eq!(payload_bytes(&Command::Stand), [2]);
+        assert_eq!(payload_bytes(&Command::Walk), [3]);
+        for command in [Command::Reset, Command::Stand, Command::Walk] {
+            assert_eq!(Command::from_code(command as u8), Some(command));
+        }
+        for code in [0u8, 4, 0x53, 255] {
             assert_eq!(Command::read(&mut Reader::new(&[code])), None, "{code}");
         }
     }

@@ -39,6 +39,9 @@ pub enum LoopStatus {
     SafeDamping = 4,
     /// Motors off until a reset ([`LoopDiagnostics::supervisor`] says why).
     MotorsOff = 5,
+    /// Both feet down, the standing controller ran ([`LoopDiagnostics::supervisor`] says
+    /// in which mode; a loop built with the feature `standing`).
+    Standing = 6,
 }
 
 impl LoopStatus {
@@ -52,6 +55,7 @@ impl LoopStatus {
             3 => Some(Self::Held),
             4 => Some(Self::SafeDamping),
             5 => Some(Self::MotorsOff),
+            6 => Some(Self::Standing),
             _ => None,
         }
     }
@@ -299,7 +303,7 @@ impl FootState {
 /// | 1 | `stance`: 0 left, 1 right |
 /// | 4 | `step`, u32 |
 /// | 8 | `tau`, s |
-/// | 1 + 1 + 8 | `supervisor`: state (0 starting, 1 walking, 2 safe damping, 3 motors off), cause (0 none, 1 torso pitch, 2 hip height, 3 foot roll, 4 sustained hold, 5 watchdog), the cause's value (rad, m, rad, ticks, ticks; +0.0 with no cause) |
+/// | 1 + 1 + 8 | `supervisor`: state (0 starting, 1 walking, 2 safe damping, 3 motors off, 4 settling, 5 standing, 6 initiating: the last three only a loop with the feature `standing` reaches), cause (0 none, 1 torso pitch, 2 hip height, 3 foot roll, 4 sustained hold, 5 watchdog), the cause's value (rad, m, rad, ticks, ticks; +0.0 with no cause) |
 /// | 1 | `frame`: [`FrameCheck`] |
 /// | 1 | `touchdown`: 0 none, 1 contact, 2 kinematic, 3 weight transfer |
 /// | 1 | `feet`: left in bits 0–3, right in bits 4–7 ([`FootState`]: bit 0 loaded, bits 1–2 health) |
@@ -355,7 +359,7 @@ impl LoopDiagnostics {
     }
 
     /// The supervisor's state as its wire code: 0 starting, 1 walking, 2 safe damping, 3
-    /// motors off.
+    /// motors off, 4 settling, 5 standing, 6 initiating.
     #[must_use]
     pub const fn supervisor_code(&self) -> u8 {
         match self.supervisor {
@@ -363,6 +367,9 @@ impl LoopDiagnostics {
             SupervisorState::Walking => 1,
             SupervisorState::SafeDamping { .. } => 2,
             SupervisorState::MotorsOff { .. } => 3,
+            SupervisorState::Settling => 4,
+            SupervisorState::Standing => 5,
+            SupervisorState::Initiating => 6,
         }
     }
 
@@ -382,10 +389,10 @@ impl LoopDiagnostics {
         w.u32(self.step);
         w.f64(self.tau);
         let cause = match self.supervisor {
-            SupervisorState::Starting | SupervisorState::Walking => None,
             SupervisorState::SafeDamping { cause } | SupervisorState::MotorsOff { cause } => {
                 Some(cause)
             }
+            _ => None,
         };
         let (code, value) = match cause {
             None => (0, 0.0),
@@ -444,6 +451,9 @@ impl LoopDiagnostics {
             (1, None) => SupervisorState::Walking,
             (2, Some(cause)) => SupervisorState::SafeDamping { cause },
             (3, Some(cause)) => SupervisorState::MotorsOff { cause },
+            (4, None) => SupervisorState::Settling,
+            (5, None) => SupervisorState::Standing,
+            (6, None) => SupervisorState::Initiating,
             _ => return None,
         };
         let touchdown = match touchdown {
@@ -557,6 +567,9 @@ pub enum Answer {
     Command = 2,
     /// No frame before the deadline: the output is the loop's tick without a frame.
     Missing = 3,
+    /// An accepted command the loop cannot carry out (to stand, without the standing
+    /// controller): nothing changed; the output is the last tick's.
+    Refused = 4,
 }
 
 impl Answer {
@@ -568,6 +581,7 @@ impl Answer {
             1 => Some(Self::Rejected),
             2 => Some(Self::Command),
             3 => Some(Self::Missing),
+            4 => Some(Self::Refused),
             _ => None,
         }
     }
@@ -761,7 +775,13 @@ mod tests {
             SafetyCause::SustainedHold { ticks: 50 },
             SafetyCause::Watchdog { ticks: u32::MAX },
         ];
-        let mut states = std::vec![SupervisorState::Starting, SupervisorState::Walking];
+        let mut states = std::vec![
+            SupervisorState::Starting,
+            SupervisorState::Walking,
+            SupervisorState::Settling,
+            SupervisorState::Standing,
+            SupervisorState::Initiating,
+        ];
         for cause in causes {
             states.push(SupervisorState::SafeDamping { cause });
             states.push(SupervisorState::MotorsOff { cause });
@@ -871,22 +891,24 @@ mod tests {
             LoopStatus::Held,
             LoopStatus::SafeDamping,
             LoopStatus::MotorsOff,
+            LoopStatus::Standing,
         ];
         for (code, status) in statuses.into_iter().enumerate() {
             assert_eq!(LoopStatus::from_code(code as u8), Some(status));
             assert_eq!(status as usize, code);
         }
-        assert_eq!(LoopStatus::from_code(6), None);
+        assert_eq!(LoopStatus::from_code(7), None);
         let answers = [
             Answer::Frame,
             Answer::Rejected,
             Answer::Command,
             Answer::Missing,
+            Answer::Refused,
         ];
         for (code, answer) in answers.into_iter().enumerate() {
             assert_eq!(Answer::from_code(code as u8), Some(answer));
         }
-        assert_eq!(Answer::from_code(4), None);
+        assert_eq!(Answer::from_code(5), None);
         let controls = [
             ControlStatus::Solved,
             ControlStatus::Fallback,

@@ -1,0 +1,426 @@
+//! The robot loop's modes beyond walking — settling, standing and gait initiation, all with
+//! both feet down — and the commands that move it between them.
+//!
+//! Owns [`RobotCommand`] (what the operator asks for: walk or stand), [`CommandError`], and
+//! with the feature `standing` the double-support half of the loop: `ModeParameters`, the
+//! standing controller inside the loop, and the transitions below. Does not own the
+//! standing QP (`crate::standing`), the plans it tracks (`standing::Settle`,
+//! `standing::Initiation`), nor the walk ([`super`]).
+//!
+//! # Modes
+//!
+//! | from | event | to |
+//! |---|---|---|
+//! | Starting | a valid frame, commanded to walk | Walking (on the gait, mid-stride: the loop switched on into a walking robot) |
+//! | Starting | a valid frame, commanded to stand | Settling (the front foot the stance, the rates at rest) |
+//! | Settling | the settle's trajectory ended | Standing |
+//! | Standing | commanded to walk | Initiating |
+//! | Initiating | commanded to stand | Settling (from where it is, the rear foot pressed again) |
+//! | Initiating | the plan's handover | Walking (step 0 latched there) |
+//! | Walking | commanded to stand: the next touchdown | Settling (from the landing) |
+//! | any of these | a fall, a sustained hold, the watchdog | SafeDamping, MotorsOff (the supervisor's) |
+//!
+//! In the double-support modes the state is built as in a walk (the stance foot flat at the
+//! odometry's ankle, the joints from the encoders, the rates estimated), the stance foot the
+//! front one; the other foot is the standing QP's held foot. Every tick runs the standing
+//! QP, and its status is the tick's (`RobotStatus::Standing`); a held standing tick
+//! counts toward the supervisor's sustained hold as a walking one does.
+
+use core::fmt;
+
+/// What the loop is asked to do.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RobotCommand {
+    /// Walk: from the first frame, on the gait (the loop's only mode without the standing
+    /// controller); from standing, by gait initiation.
+    #[default]
+    Walk,
+    /// Stand: from the first frame, settle into the balanced posture on the feet as they
+    /// are; walking, stop at the next landing and settle there; initiating, settle back.
+    Stand,
+}
+
+impl RobotCommand {
+    /// A stable name, for logs and tables.
+    #[must_use]
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Self::Walk => "walk",
+            Self::Stand => "stand",
+        }
+    }
+}
+
+/// Why a command was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CommandError {
+    /// The loop has no standing controller: built without the feature `standing`, or its
+    /// double-support modes not set up (`RobotLoop::set_up_modes`).
+    NoStandingController,
+}
+
+impl fmt::Display for CommandError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NoStandingController => f.write_str(
+                "this loop has no standing controller (built without `standing`, or its modes not set up)",
+            ),
+        }
+    }
+}
+
+#[cfg(feature = "standing")]
+pub use double_support::ModeParameters;
+#[cfg(feature = "standing")]
+pub(crate) use double_support::Modes;
+
+#[cfg(feature = "standing")]
+mod double_support {
+    use super::RobotCommand;
+    use crate::biped::{BipedModel, BipedState, Coordinates, Kinematics, index};
+    use crate::robot::contact::Touchdown;
+    use crate::robot::motors::{Leg, MOTORS, to_joints, to_motors};
+    use crate::robot::sensors::Reading;
+    use crate::robot::supervisor::{Posture, SupervisorState};
+    use crate::robot::{RobotLoop, RobotOutput, RobotStatus};
+    use crate::standing::{
+        GaitStart, Initiation, InitiationSettings, PostureError, Settle, StandingController,
+        StandingFault, StandingParameters, StandingReport, StandingStatus,
+    };
+    use crate::walking::Gait;
+    use crate::{ParameterError, SetupError};
+
+    /// The double-support modes' parameters.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct ModeParameters {
+        /// The standing controller (its posture the one stood in: the hip height and torso
+        /// angle every settle goes to).
+        pub standing: StandingParameters,
+        /// Gait initiation's timing and handover.
+        pub initiation: InitiationSettings,
+        /// A settle's trajectory to the balanced posture, s.
+        pub settling_time: f64,
+    }
+
+    impl ModeParameters {
+        /// The host's start and stop (`host-sim start`, `stop`, `day`): the standing
+        /// controller of [`StandingParameters::for_gait`] with μ_k 0.7 (the start's and the
+        /// stop's searches, `docs/start/search.txt`, `docs/stop/friction_search.txt`), the
+        /// ready posture in 0.5 s, the initiation in 0.7 s handing over at 10 N
+        /// (`docs/start/handover-mujoco.txt`), and 0.5 s to settle
+        /// (`docs/stop/settling_search.txt`).
+        pub fn for_gait(model: &BipedModel, gait: &Gait) -> Result<Self, PostureError> {
+            let mut standing = StandingParameters::for_gait(model, gait)?;
+            standing.contact.friction = 0.7;
+            Ok(Self {
+                standing,
+                initiation: InitiationSettings {
+                    ready_time: 0.5,
+                    initiation_time: 0.7,
+                    handover_load: Some(10.0),
+                    lift_off_load: None,
+                },
+                settling_time: 0.5,
+            })
+        }
+
+        /// Checks every value's range for `model`; the error names the field.
+        pub fn validate(&self, model: &BipedModel) -> Result<(), ParameterError> {
+            self.standing.validate(model)?;
+            self.initiation.validate()?;
+            ParameterError::require_positive("settling_time", self.settling_time)
+        }
+    }
+
+    /// The standing controller in the loop and where its plans are.
+    #[derive(Clone, Debug)]
+    pub(crate) struct Modes {
+        controller: StandingController,
+        parameters: ModeParameters,
+        start: GaitStart,
+        /// Settling and standing: the trajectory from the mode's start.
+        settle: Option<Settle>,
+        /// Initiating: the plan.
+        plan: Option<Initiation>,
+    }
+
+    impl Modes {
+        pub(crate) fn new(
+            model: &BipedModel,
+            gait: &Gait,
+            parameters: &ModeParameters,
+        ) -> Result<Self, SetupError> {
+            parameters.validate(model)?;
+            Ok(Self {
+                controller: StandingController::new(*model, parameters.standing)?,
+                parameters: *parameters,
+                start: GaitStart::new(model, gait).map_err(SetupError::InitialCondition)?,
+                settle: None,
+                plan: None,
+            })
+        }
+
+        /// The standing controller (its last QP, for a host's cross-check).
+        pub(crate) fn controller(&self) -> &StandingController {
+            &self.controller
+        }
+
+        /// The settle from `x` at `t` (the rear foot pressed again).
+        fn settle_from(&mut self, t: f64, x: &BipedState) {
+            let model = *self.controller.model();
+            self.settle = Some(Settle::new(
+                &model,
+                t,
+                x,
+                self.parameters.standing.posture,
+                self.parameters.settling_time,
+            ));
+            self.plan = None;
+            // Only a negative limit is refused, and `None` is none.
+            let _ = self.controller.set_held_foot_limit(None);
+        }
+    }
+
+    impl RobotLoop {
+        /// Gives the loop its double-support modes (stand, start, stop) with `parameters`,
+        /// the gait initiation entering the walking controller's gait. Until this is called
+        /// [`RobotLoop::command`] refuses [`RobotCommand::Stand`].
+        pub fn set_up_modes(&mut self, parameters: &ModeParameters) -> Result<(), SetupError> {
+            let model = *self.controller.model();
+            let gait = self.controller.parameters().gait;
+            self.modes = Some(Modes::new(&model, &gait, parameters)?);
+            Ok(())
+        }
+
+        /// The standing controller, once the modes are set up.
+        #[must_use]
+        pub fn standing_controller(&self) -> Option<&StandingController> {
+            self.modes.as_ref().map(Modes::controller)
+        }
+
+        /// A first frame commanded to stand: the front foot the stance, step 0, the
+        /// odometry at the origin, the rates at rest, settling.
+        pub(in crate::robot) fn begin_standing(&mut self, r: &Reading) -> RobotOutput {
+            self.supervisor.enter(SupervisorState::Settling);
+            self.estimator.reset();
+            self.estimator.start(&r.angles, &[0.0; MOTORS]);
+            self.rates = [0.0; MOTORS];
+            self.started_on_gait = false;
+            let ankle_height = self.controller.model().parameters().foot.ankle_height;
+            self.ankle = [0.0, ankle_height];
+            self.step = 0;
+            self.landed = false;
+            self.has_prediction = false;
+            // The stance foot is the front one: the other is behind it in this labelling.
+            self.stance = Leg::Left;
+            let q = self.configuration(&r.angles);
+            let held = self.controller.model().swing_foot(&Kinematics::at_rest(&q));
+            if held.pose.x > q[index::PX] {
+                self.stance = Leg::Right;
+            }
+            self.contact.restart(&r.contact);
+            let state = BipedState {
+                q: self.configuration(&r.angles),
+                qd: Coordinates::zeros(),
+            };
+            let now = self.time();
+            if let Some(modes) = self.modes.as_mut() {
+                modes.settle_from(now, &state);
+            }
+            self.double_support(r, self.period)
+        }
+
+        /// A walking touchdown while commanded to stand: the landing holds both feet, and
+        /// the settle starts from the state the touchdown left (`self.state`).
+        pub(in crate::robot) fn stop_at_landing(
+            &mut self,
+            r: &Reading,
+            touchdown: Option<Touchdown>,
+        ) -> RobotOutput {
+            self.supervisor.enter(SupervisorState::Settling);
+            let now = self.time();
+            let state = self.state;
+            if let Some(modes) = self.modes.as_mut() {
+                modes.settle_from(now, &state);
+            }
+            self.contact.restart(&r.contact);
+            self.double_support_tick(r, touchdown)
+        }
+
+        /// A double-support tick on a valid reading: the rates, the state, then the mode's
+        /// standing tick.
+        pub(in crate::robot) fn double_support(
+            &mut self,
+            r: &Reading,
+            elapsed: f64,
+        ) -> RobotOutput {
+            self.rates = self.rates_from(r, elapsed, true);
+            self.state = BipedState {
+                q: self.configuration(&self.angles_for(r)),
+                qd: self.velocity(&self.rates),
+            };
+            self.contact.restart(&r.contact);
+            self.double_support_tick(r, None)
+        }
+
+        /// The mode's transition and its standing QP on `self.state`, then the fall checks,
+        /// the limits and the diagnostics (with the `touchdown` this tick saw, if any).
+        fn double_support_tick(
+            &mut self,
+            r: &Reading,
+            touchdown: Option<Touchdown>,
+        ) -> RobotOutput {
+            let now = self.time();
+            let state = self.state;
+            let command = self.command;
+            let mode = self.supervisor.state();
+            let Some(modes) = self.modes.as_mut() else {
+                return self.damp(None);
+            };
+            let mut handed_over = false;
+            let report: StandingReport = match mode {
+                SupervisorState::Initiating if command == RobotCommand::Stand => {
+                    modes.settle_from(now, &state);
+                    self.supervisor.enter(SupervisorState::Settling);
+                    settle_tick(modes, now, &state)
+                }
+                SupervisorState::Initiating => {
+                    let (report, handover) = plan_tick(modes, now, &state);
+                    handed_over = handover;
+                    report
+                }
+                SupervisorState::Standing if command == RobotCommand::Walk => {
+                    let hold = modes
+                        .settle
+                        .map_or(modes.parameters.standing.posture, |s| s.target());
+                    match Initiation::new(&modes.start, hold, now, &modes.parameters.initiation) {
+                        Ok(plan) => {
+                            modes.plan = Some(plan);
+                            self.supervisor.enter(SupervisorState::Initiating);
+                            let (report, handover) = plan_tick(modes, now, &state);
+                            handed_over = handover;
+                            report
+                        }
+                        Err(_) => settle_tick(modes, now, &state),
+                    }
+                }
+                _ => {
+                    let report = settle_tick(modes, now, &state);
+                    if mode == SupervisorState::Settling
+                        && modes.settle.is_some_and(|s| s.ended(now))
+                    {
+                        self.supervisor.enter(SupervisorState::Standing);
+                    }
+                    report
+                }
+            };
+            let mut output = self.after_standing(r, &report, handed_over);
+            output.diagnostics.touchdown = touchdown;
+            output
+        }
+
+        /// The standing tick after its QP: the fall checks, the limits, the prediction, the
+        /// handover to the walk, the diagnostics.
+        fn after_standing(
+            &mut self,
+            r: &Reading,
+            report: &StandingReport,
+            handed_over: bool,
+        ) -> RobotOutput {
+            let [sa, sk, sh, ..] = to_joints(&r.angles, self.stance);
+            let chain = sa + sk + sh;
+            let (pitch, roll) = match r.imu {
+                Some(imu) => (imu.pitch, Some(imu.pitch - chain)),
+                None => (chain, None),
+            };
+            let hip_height = {
+                let p = self.controller.model().parameters();
+                p.foot.ankle_height
+                    + p.calf.length * libm::cos(sa)
+                    + p.thigh.length * libm::cos(sa + sk)
+            };
+            let posture = Posture {
+                pitch,
+                hip_height,
+                roll,
+            };
+            let solved = !matches!(report.status, StandingStatus::Held(_));
+            if self.supervisor.check_solved(&posture, solved).is_some() {
+                return self.damp(None);
+            }
+            let wanted = if solved {
+                let joints: [f64; 6] = report.torques.into();
+                to_motors(&joints, self.stance)
+            } else {
+                self.last_output
+            };
+            let (torques, limits) = self.limit(&wanted);
+            match report.predicted_accelerations {
+                Some(a) if solved && !limits.any() => {
+                    let mut joints = [0.0; 6];
+                    for (slot, value) in joints.iter_mut().zip(a.iter().skip(index::JOINT_START)) {
+                        *slot = *value;
+                    }
+                    self.prediction = to_motors(&joints, self.stance);
+                    self.has_prediction = true;
+                }
+                _ => self.has_prediction = false,
+            }
+            if handed_over {
+                // The walk's first step starts here: the next tick is a walking one.
+                self.supervisor.enter(SupervisorState::Walking);
+                self.step = 0;
+                self.started_at = self.time();
+                self.start_configuration = self.state.q;
+                self.has_model = false;
+                if let Some(modes) = self.modes.as_mut() {
+                    modes.plan = None;
+                    let _ = modes.controller.set_held_foot_limit(None);
+                }
+            }
+            let mut d = self.diagnostics(None);
+            d.standing = Some(*report);
+            d.torso_pitch = pitch;
+            d.stance_foot_roll = roll;
+            d.hip_height = hip_height;
+            d.limits = limits;
+            RobotOutput {
+                torques,
+                status: RobotStatus::Standing(report.status),
+                diagnostics: d,
+            }
+        }
+    }
+
+    /// The settle's set-point at `now` and the standing QP on `x`.
+    fn settle_tick(modes: &mut Modes, now: f64, x: &BipedState) -> StandingReport {
+        let accepted = match modes.settle {
+            Some(settle) => modes
+                .controller
+                .set_reference(&settle.reference(now))
+                .is_ok(),
+            None => true,
+        };
+        let mut report = modes.controller.update(x);
+        if !accepted {
+            report.status = StandingStatus::Held(StandingFault::NotSetUp);
+        }
+        report
+    }
+
+    /// The plan's tick at `now` on `x`: the report (held if its set-point was refused) and
+    /// whether it handed over.
+    fn plan_tick(modes: &mut Modes, now: f64, x: &BipedState) -> (StandingReport, bool) {
+        match modes.plan.as_mut() {
+            Some(plan) => {
+                let tick = plan.tick(&mut modes.controller, now, x);
+                let mut report = tick.report;
+                if !tick.reference_accepted {
+                    report.status = StandingStatus::Held(StandingFault::NotSetUp);
+                }
+                (report, tick.handed_over)
+            }
+            None => (settle_tick(modes, now, x), false),
+        }
+    }
+}
