@@ -16,6 +16,13 @@ landings, and the stop as stop.py measures it. Writes summary.json and robot.xml
 
     python3 mujoco/robot_day.py --solref 0.002 1 --out out/mujoco/robot-day-stiff
     python3 mujoco/robot_day.py --out out/mujoco/robot-day-default
+    python3 mujoco/robot_day.py --solref 0.002 1 --steps 51 \
+        --speed-schedule 0.10@0,0.32@10,0.08@30 --out out/mujoco/robot-day-schedule
+
+With --speed-schedule (host-sim serve's: SPEED@STEP,…, the steps from the walk's start) the
+loop walks the shipped speed gaits (--speed-gaits, default gaits/) as `host-sim day` does,
+switching at impacts one neighbour a step, its start into the first speed's gait (and MuJoCo's
+robot placed in that gait's balanced posture).
 
 Exit codes: 0 the robot stood, started, walked its steps, stopped and stood (the modes in
 order, every double-support tick's QP solved (a walking tick's status is counted, as walk.py
@@ -58,7 +65,9 @@ class RobotDay(stop.StopRun):
 
     def run_day(self):
         m, d = self.robot.model, self.robot.data
-        first = day.start_link(self.args.stand_before)
+        first = hostsim.StateServer(["serve-start", "--stand-time", repr(self.args.stand_before)]
+                                    + (["--gait", str(self.args.first_gait)] if self.args.first_gait else []),
+                                    has_first=True)
         try:
             q0, qd0 = np.array(first.first["initial"]["q"]), np.array(first.first["initial"]["qd"])
         finally:
@@ -74,7 +83,10 @@ class RobotDay(stop.StopRun):
         limit = self.args.stand_before + 1.2 + self.steps * 3.0 * self.walk["step_time"] + 1.0 \
             + self.args.settling_time + self.args.stand_time + 1.5
         self.sequence = 0
-        link = wire.ServeLink()
+        extra = [] if self.args.speed_schedule is None else [
+            "--speed-schedule", self.args.speed_schedule, "--speed-gaits", str(self.args.speed_gaits),
+            "--steps", str(self.steps)]
+        link = wire.ServeLink(extra=extra)
         try:
             self.command(link, "stand")
             commanded = "stand"
@@ -136,11 +148,36 @@ class RobotDay(stop.StopRun):
         return rows, ticks, landings, modes, ended, takeover, t_walk
 
 
+def take(rest, name, default):
+    """`name`'s value out of `rest` (removed), or `default`."""
+    if name not in rest:
+        return default
+    i = rest.index(name)
+    if i + 1 >= len(rest):
+        raise walk.UsageError(f"{name} needs a value")
+    value = rest[i + 1]
+    del rest[i:i + 2]
+    return value
+
+
 def main(argv=None):
     try:
-        args = day.arguments(sys.argv[1:] if argv is None else argv)
-        if "--out" not in (sys.argv[1:] if argv is None else argv):
+        rest = list(sys.argv[1:] if argv is None else argv)
+        schedule = take(rest, "--speed-schedule", None)
+        gaits = Path(take(rest, "--speed-gaits", "gaits"))
+        out_given = "--out" in rest
+        args = day.arguments(rest)
+        if not out_given:
             args.out = Path("out/mujoco/robot-day")
+        args.speed_schedule, args.speed_gaits, args.first_gait = schedule, gaits, None
+        if schedule is not None:
+            try:
+                first = float(schedule.split(",")[0].split("@")[0])
+            except ValueError:
+                raise walk.UsageError(f"--speed-schedule: not SPEED@STEP,…: {schedule!r}") from None
+            args.first_gait = gaits / f"speed-{first:.2f}.toml"
+            if not args.first_gait.is_file():
+                raise walk.UsageError(f"--speed-schedule: no gait file {args.first_gait}")
     except walk.UsageError as e:
         print(f"mujoco/robot_day.py: {e}", file=sys.stderr)
         return 2
@@ -167,6 +204,7 @@ def main(argv=None):
     summary["schema"] = SCHEMA
     summary["options"]["stand_before_s"] = args.stand_before
     summary["options"]["loop_rest_speed_mps"] = LOOP_REST_SPEED
+    summary["options"]["speed_schedule"] = args.speed_schedule
     summary["interface"] = "robot loop: encoder counts and heel and toe loads in, motor torques out"
     summary["modes"] = modes
     summary["ticks"] = len(ticks)

@@ -198,12 +198,13 @@ class FramedLink:
 
 
 class ServeLink(FramedLink):
-    """A running `host-sim serve` on stdin/stdout."""
+    """A running `host-sim serve` on stdin/stdout (`extra`: more of its options, e.g. a speed
+    schedule)."""
 
-    def __init__(self, config=None, urdf=None):
+    def __init__(self, config=None, urdf=None, extra=()):
         super().__init__()
         self.process = subprocess.Popen(
-            [binary(), "serve", *config_args(config, urdf)],
+            [binary(), "serve", *config_args(config, urdf), *extra],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
         )
 

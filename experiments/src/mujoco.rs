@@ -30,9 +30,15 @@ pub mod figures;
 
 use std::io::{self, BufRead, Read, Write};
 
-use control_tick::{NoProbe, Server};
+use control_tick::protocol::TickOutput;
+use control_tick::{NoProbe, Probe, SensorFrame, Server, TickController};
 use controller::biped::{BipedModel, BipedState, Coordinates, DOF, Kinematics};
-use controller::robot::{ContactSensing, Leg, MOTORS, Motor, RateSource, RobotLoop, SensorConfig};
+use controller::robot::{
+    CommandError, ContactSensing, Leg, MOTORS, Motor, RateSource, RobotCommand, RobotLoop,
+    SensorConfig,
+};
+
+use crate::runs::walk::speed::{SpeedCommand, Switcher};
 use serde_json::{Value, json};
 
 /// What the queries answer from: the configuration's model, its encoders and the walk's
@@ -287,14 +293,21 @@ pub struct Served {
 
 /// The firmware's frame server on `robot` (set up) over a byte stream: each byte of `input`
 /// to [`Server::on_byte`], each reply frame written to `output` and flushed at once (the
-/// peer waits for it), until `input` ends.
+/// peer waits for it), until `input` ends. With `speed`, the walking controller's gait
+/// follows that command's plan over that many steps, switched one step ahead as
+/// `host-sim walk --speed-schedule` does (the loop's step count from the walk's start).
 pub fn serve(
     mut input: impl Read,
     mut output: impl Write,
     robot: &mut RobotLoop,
+    speed: Option<(&SpeedCommand, usize)>,
 ) -> io::Result<Served> {
     let mut server = Server::new();
     let mut served = Served::default();
+    let mut scheduled = Scheduled {
+        switcher: speed.map(|(command, steps)| Switcher::new(command, steps)),
+        robot,
+    };
     let mut buffer = [0u8; 4096];
     loop {
         let n = match input.read(&mut buffer) {
@@ -305,7 +318,7 @@ pub fn serve(
         };
         let mut wrote = false;
         for &byte in buffer.get(..n).unwrap_or(&[]) {
-            if let Some(frame) = server.on_byte(byte, robot, &mut NoProbe) {
+            if let Some(frame) = server.on_byte(byte, &mut scheduled, &mut NoProbe) {
                 output.write_all(&frame)?;
                 served.replies += 1;
                 wrote = true;
@@ -317,6 +330,30 @@ pub fn serve(
     }
     served.rejected = server.rejected();
     Ok(served)
+}
+
+/// The loop with its gait switched after each tick as a speed command's plan says.
+struct Scheduled<'a> {
+    robot: &'a mut RobotLoop,
+    switcher: Option<Switcher>,
+}
+
+impl TickController for Scheduled<'_> {
+    fn tick<P: Probe>(&mut self, frame: Option<&SensorFrame>, probe: &mut P) -> TickOutput {
+        let out = TickController::tick(&mut *self.robot, frame, probe);
+        if let Some(switcher) = &mut self.switcher {
+            switcher.after_tick(out.robot.step, self.robot.controller_mut());
+        }
+        out
+    }
+
+    fn reset(&mut self) {
+        TickController::reset(&mut *self.robot);
+    }
+
+    fn command(&mut self, command: RobotCommand) -> Result<(), CommandError> {
+        TickController::command(&mut *self.robot, command)
+    }
 }
 
 #[cfg(test)]
@@ -421,7 +458,7 @@ mod tests {
         }
         input.extend_from_slice(&[0x11, 0x22, 0x00]); // garbage: a rejected frame
         let mut output = Vec::new();
-        let served = serve(&input[..], &mut output, &mut served_loop).unwrap();
+        let served = serve(&input[..], &mut output, &mut served_loop, None).unwrap();
         assert_eq!(
             served,
             Served {
@@ -493,9 +530,15 @@ mod tests {
         let mut input = encode(1, &Command::Stand).to_vec();
         input.extend_from_slice(&encode(frame.sequence, &frame));
         let mut output = Vec::new();
-        serve(&input[..], &mut output, &mut served_loop).unwrap();
+        serve(&input[..], &mut output, &mut served_loop, None).unwrap();
         let mut refused = Vec::new();
-        serve(&encode(1, &Command::Stand)[..], &mut refused, &mut without).unwrap();
+        serve(
+            &encode(1, &Command::Stand)[..],
+            &mut refused,
+            &mut without,
+            None,
+        )
+        .unwrap();
         let decode = |bytes: &[u8]| -> Vec<Reply> {
             let mut decoder = Decoder::<Reply>::new();
             bytes

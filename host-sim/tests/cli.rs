@@ -435,4 +435,13 @@ fn the_days_bad_values_are_usage_errors() {
         &["start", "--standing-friction", "0"],
         &["--standing-friction", "(0, 0.8]"],
     );
+    // The frame server's speed schedule, as the day's; its gaits and steps only with one.
+    rejected(
+        &["serve", "--speed-schedule", "0.11@0"],
+        &["--speed-schedule", "0.11"],
+    );
+    rejected(
+        &["serve", "--steps", "20"],
+        &["--steps", "--speed-schedule"],
+    );
 }

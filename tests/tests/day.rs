@@ -12,10 +12,10 @@ use std::path::{Path, PathBuf};
 
 use controller::biped::BipedModel;
 use experiments::config::{Config, Provenance};
-use experiments::runs::day::{self, DaySettings, Mode};
+use experiments::runs::day::{self, DayRun, DaySettings, LOOP_REST_SPEED, Mode};
 use experiments::runs::stop::REST_SPEED;
-use experiments::runs::walk::WalkSettings;
 use experiments::runs::walk::speed::{SHIPPED_SPEEDS, SpeedCommand, SpeedSchedule, gait_file_name};
+use experiments::runs::walk::{RobotInterface, WalkSettings};
 use plant::Outcome;
 
 fn gait_file(speed: f64) -> PathBuf {
@@ -52,6 +52,31 @@ fn short_day(schedule: &str, steps: usize) -> (BipedModel, DaySettings) {
 fn a_short_day_runs_every_mode_in_order_and_every_check_holds() {
     let (model, settings) = short_day("0.10@0,0.12@1", 3);
     let run = day::run(&model, &settings).unwrap();
+    assert_eq!(run.summary.interface, None);
+    every_mode_in_order_and_every_check_holds(&run, &settings, REST_SPEED);
+}
+
+/// The same day through the robot loop alone (`day::run_robot_loop`: 4096-count encoders,
+/// load cells, told only "stand", "walk", "stand"): the same phases in the same order, every
+/// check and tick as on the plant's state, at rest by the loop's rest speed. It stands the
+/// day's own 2 s before the start (`host-sim day`'s): after 0.5 s its stopping landing tips
+/// the old stance foot 0.5 mm past its toe (docs/standing.md, "The day through the robot
+/// loop").
+#[test]
+fn the_short_day_through_the_robot_loop_alone_runs_the_same_modes_and_holds() {
+    let (model, mut settings) = short_day("0.10@0,0.12@1", 3);
+    settings.stand_time = 2.0;
+    let robot = RobotInterface::default_at(&plant::ControlClock::DEFAULT);
+    let run = day::run_robot_loop(&model, &settings, &robot).unwrap();
+    assert_eq!(run.summary.interface.as_deref(), Some("robot loop"));
+    every_mode_in_order_and_every_check_holds(&run, &settings, LOOP_REST_SPEED);
+}
+
+fn every_mode_in_order_and_every_check_holds(
+    run: &DayRun,
+    settings: &DaySettings,
+    rest_speed: f64,
+) {
     let s = &run.summary;
     assert_eq!(
         run.trajectory.outcome,
@@ -103,7 +128,7 @@ fn a_short_day_runs_every_mode_in_order_and_every_check_holds() {
     let rest = s.at_rest_s.unwrap();
     assert!(rest > s.stop_landing_s.unwrap());
     assert!((run.trajectory.end_time - rest - settings.final_stand_time).abs() < 1e-9);
-    assert!(s.hip_speed_after_rest_mps.unwrap() < REST_SPEED);
+    assert!(s.hip_speed_after_rest_mps.unwrap() < rest_speed);
     // Every check's worst margin on the right side of its limit, every tick solved.
     let w = &s.worst;
     assert!(w.stance_cop_margin_m > 0.0, "{w:?}");

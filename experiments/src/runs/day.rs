@@ -12,20 +12,28 @@
 //! foot's centre of pressure on its sole), `day_modes.svg` (the mode timeline) and
 //! `day_animation.svg`.
 
-use controller::biped::{BipedModel, ContactWrench, StepContext, index};
+use controller::biped::{BipedModel, BipedState, ContactWrench, StepContext, index};
+use controller::robot::{
+    ModeParameters, MotorTorques, RobotCommand, RobotLoop, RobotStatus, SensorFrame,
+    SupervisorState,
+};
+use controller::standing::InitiationSettings;
 use controller::standing::StandingParameters;
 use controller::walking::{WalkingController, WalkingParameters};
-use plant::{HybridSimulator, Outcome, SimulationSettings, Support, Trajectory};
+use plant::{
+    HybridSimulator, MotorController, Outcome, SimulationSettings, Support, Trajectory, Wired,
+};
 use serde::Serialize;
 
-use super::stand::{ClarabelAgreement, cop_margin, standing_status_index};
+use super::stand::{ClarabelAgreement, Verdict, cop_margin, standing_status_index};
 use super::start::{Initiation, StartSettings};
 use super::stop::{
-    LandingRecord, Standing, StopSettings, WalkingAgreement, WalkingOracle, hip_speed,
+    LandingRecord, REST_SPEED, Standing, StopSettings, WalkingAgreement, WalkingOracle, hip_speed,
     landing_record, rest_time, walking_status_index,
 };
 use super::walk::robot::{self, Drawing};
 use super::walk::speed::{SpeedCommand, Switcher};
+use super::walk::{INITIAL_STANCE, RobotInterface};
 use crate::error::RunError;
 use crate::output::{RunFiles, pretty_json};
 use crate::plot::{Panel, Series, colors, panel_grid};
@@ -59,7 +67,15 @@ pub struct DaySettings {
     pub impact_duration: f64,
     /// Solve every QP with Clarabel too.
     pub cross_check: bool,
+    /// The hip's speed below which the robot is at rest, m/s: [`REST_SPEED`] on the plant's
+    /// state; through the robot loop [`LOOP_REST_SPEED`].
+    pub rest_speed: f64,
 }
+
+/// The robot loop's rest, m/s: on rates estimated from 4096-count encoders the standing QP
+/// holds the hip in a limit cycle of about ±0.1 mm with peaks of 5–7 mm/s
+/// (`tests/tests/robot_modes.rs`), so the plant-state 1 mm/s is never reached.
+pub const LOOP_REST_SPEED: f64 = 0.01;
 
 impl DaySettings {
     /// The day of `command` over `steps` steps, walking with `walking` (the first gait's
@@ -87,6 +103,7 @@ impl DaySettings {
             final_stand_time: 2.0,
             impact_duration: stop.impact_duration,
             cross_check: true,
+            rest_speed: REST_SPEED,
         })
     }
 
@@ -260,6 +277,10 @@ pub struct DaySummary {
     pub start_clarabel: Option<ClarabelAgreement>,
     /// The stop's.
     pub stop_clarabel: Option<ClarabelAgreement>,
+    /// How the controllers were fed, when not the plant's state: `robot loop` (sensor frames;
+    /// [`run_robot_loop`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interface: Option<String>,
 }
 
 /// A day's run.
@@ -287,18 +308,7 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
     let stop = settings.stop_settings();
     let mut initiation = Initiation::new(model, &start)?;
     let plan = settings.command.plan(settings.steps);
-    let walking_time: f64 = plan
-        .iter()
-        .map(|&g| settings.command.gaits[g].gait.step_time)
-        .sum();
-    // Steps may run long (the start's first, the switches'): a fifth longer at most (the
-    // default day's ran 1.5 % over the plan); the run is cut at its end below.
-    let duration = initiation.initiation_start()
-        + settings.initiation_time
-        + 1.2 * walking_time
-        + settings.settling_time
-        + settings.final_stand_time
-        + 1.0;
+    let duration = day_duration(settings, &plan);
     let mut plant_settings = SimulationSettings::for_model(model, duration);
     plant_settings.stop_at_landing = Some(settings.steps);
     plant_settings.impact_duration = settings.impact_duration;
@@ -359,13 +369,204 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
             report.torques
         },
     );
-    // The day ends `final_stand_time` after the hip came to rest: the plant ran for the
-    // longest the steps could take, and what it recorded after that end is not the day's.
-    let mut trajectory = trajectory;
+    let (walking, start) = (oracle.agreement, initiation.ticks().2);
+    finish(
+        model,
+        settings,
+        &plan,
+        trajectory,
+        ticks,
+        |end| Agreements {
+            walking,
+            start,
+            stop: standing.counts(end).1,
+        },
+        None,
+    )
+}
+
+/// The plant's duration for the day of `settings` over `plan`: the start, the steps a fifth
+/// longer than planned at most (the start's first, the switches': the default day's ran 1.5 %
+/// over), the settle, the final stand and a second; the run is cut at its end.
+fn day_duration(settings: &DaySettings, plan: &[usize]) -> f64 {
+    let walking_time: f64 = plan
+        .iter()
+        .map(|&g| settings.command.gaits[g].gait.step_time)
+        .sum();
+    settings.stand_time
+        + settings.ready_time
+        + settings.initiation_time
+        + 1.2 * walking_time
+        + settings.settling_time
+        + settings.final_stand_time
+        + 1.0
+}
+
+/// The day of `settings` through the robot loop alone, on our plant: the loop reads `robot`'s
+/// sensors (encoder counts, heel and toe loads) and is told only "stand" (from its first frame
+/// on), "walk" (at `stand_time`) and "stand" again (once it has counted `steps − 1` landings):
+/// its own modes settle, stand, start, walk the speed schedule (its walking controller's gait
+/// switched as [`run`]'s), stop at the next landing and stand
+/// ([`controller::robot::modes`]). The plant's stopping landing is that one, as in [`run`]; the
+/// phases are the loop's supervisor's (settling and standing before the walk are the day's
+/// standing, initiating its start, after the walk its stop), the rest speed
+/// [`LOOP_REST_SPEED`]; every QP, walking and standing, cross-checked by Clarabel if asked.
+pub fn run_robot_loop(
+    model: &BipedModel,
+    settings: &DaySettings,
+    robot: &RobotInterface,
+) -> Result<DayRun, RunError> {
+    controller::ParameterError::require(
+        "steps",
+        settings.steps as f64,
+        settings.steps >= 1,
+        ">= 1",
+    )?;
+    controller::ParameterError::require_positive("final_stand_time", settings.final_stand_time)?;
+    let settings = &DaySettings {
+        rest_speed: LOOP_REST_SPEED,
+        ..settings.clone()
+    };
+    let plan = settings.command.plan(settings.steps);
+    let mut plant_settings = SimulationSettings::for_model(model, day_duration(settings, &plan));
+    plant_settings.stop_at_landing = Some(settings.steps);
+    plant_settings.impact_duration = settings.impact_duration;
+    let simulator = HybridSimulator::new(*model, plant_settings)?;
+    let mut robot_loop = Box::new(RobotLoop::UNSET);
+    robot_loop.set_up(model.parameters(), &settings.walking, &robot.parameters)?;
+    robot_loop.set_up_modes(&ModeParameters {
+        standing: settings.start_standing,
+        initiation: InitiationSettings {
+            ready_time: settings.ready_time,
+            initiation_time: settings.initiation_time,
+            handover_load: settings.handover_load,
+            lift_off_load: None,
+        },
+        settling_time: settings.settling_time,
+    })?;
+    let initial = Initiation::new(model, &settings.start_settings())?.initial_state();
+    let day = LoopDay {
+        robot: robot_loop,
+        switcher: Switcher::new(&settings.command, settings.steps),
+        oracle: WalkingOracle {
+            enabled: settings.cross_check,
+            ..WalkingOracle::default()
+        },
+        start: ClarabelAgreement::default(),
+        stop: Vec::new(),
+        cross_check: settings.cross_check,
+        walk_at: settings.stand_time,
+        steps: settings.steps as u32,
+        walked: false,
+        ticks: Vec::new(),
+    };
+    let wired = Wired::new(&simulator, day, robot.sensors, INITIAL_STANCE);
+    let (trajectory, wired) = wired.run_from_double_support(BipedState {
+        q: initial.q,
+        qd: initial.qd,
+    });
+    let day = wired.into_controller();
+    let (walking, start, stop) = (day.oracle.agreement, day.start, day.stop);
+    finish(
+        model,
+        settings,
+        &plan,
+        trajectory,
+        day.ticks,
+        |end| {
+            let mut agreement = ClarabelAgreement::default();
+            for (_, verdict) in stop.iter().filter(|(t, _)| *t <= end) {
+                agreement.count(verdict);
+            }
+            Agreements {
+                walking,
+                start,
+                stop: agreement,
+            }
+        },
+        Some("robot loop".into()),
+    )
+}
+
+/// The robot loop through the day: commanded by time and its own step count, its gait
+/// switched by the plan, every tick's mode and status recorded.
+struct LoopDay {
+    robot: Box<RobotLoop>,
+    switcher: Switcher,
+    oracle: WalkingOracle,
+    start: ClarabelAgreement,
+    /// The stop's standing QPs' verdicts, with their times (the day is cut at its end).
+    stop: Vec<(f64, Verdict)>,
+    cross_check: bool,
+    walk_at: f64,
+    steps: u32,
+    /// Whether the loop has walked (the double-support modes after it are the stop).
+    walked: bool,
+    ticks: Vec<(f64, Mode, u8)>,
+}
+
+impl MotorController for LoopDay {
+    fn motor_torques(&mut self, t: f64, frame: &SensorFrame) -> MotorTorques {
+        let step = self.robot.step_context().step;
+        let command = if t >= self.walk_at && !(self.walked && step + 1 >= self.steps) {
+            RobotCommand::Walk
+        } else {
+            RobotCommand::Stand
+        };
+        // The loop has its modes set up: neither command is refused.
+        let _ = self.robot.command(command);
+        let output = self.robot.tick_observed(Some(frame), &mut self.oracle);
+        let d = &output.diagnostics;
+        self.switcher
+            .after_tick(d.step, self.robot.controller_mut());
+        let state = self.robot.supervisor_state();
+        self.walked |= state == SupervisorState::Walking;
+        let mode = match state {
+            SupervisorState::Initiating => Mode::Starting,
+            SupervisorState::Settling | SupervisorState::Standing if self.walked => Mode::Stopping,
+            SupervisorState::Settling | SupervisorState::Standing => Mode::Standing,
+            _ => Mode::Walking,
+        };
+        let status = match output.status {
+            RobotStatus::Walking(s) => walking_status_index(s),
+            RobotStatus::Standing(s) => standing_status_index(s),
+            _ => 2,
+        };
+        if let (true, Some(report), Some(standing)) = (
+            self.cross_check,
+            d.standing,
+            self.robot.standing_controller(),
+        ) && !matches!(report.status, controller::standing::StandingStatus::Held(_))
+        {
+            let problem = standing.last_problem();
+            if mode == Mode::Stopping {
+                let verdict = ClarabelAgreement::default().check(problem, &report);
+                self.stop.push((t, verdict));
+            } else {
+                self.start.check(problem, &report);
+            }
+        }
+        self.ticks.push((t, mode, status as u8));
+        output.torques
+    }
+}
+
+/// The day cut at its end (`final_stand_time` after the hip came to rest: the plant ran for
+/// the longest the steps could take, and what it recorded after that end is not the day's)
+/// and summarised.
+fn finish(
+    model: &BipedModel,
+    settings: &DaySettings,
+    plan: &[usize],
+    mut trajectory: Trajectory,
+    mut ticks: Vec<(f64, Mode, u8)>,
+    agreements: impl FnOnce(f64) -> Agreements,
+    interface: Option<String>,
+) -> Result<DayRun, RunError> {
     if let (Outcome::Completed, Some(landing)) = (
         trajectory.outcome,
         trajectory.impacts.get(settings.steps - 1).map(|i| i.t),
-    ) && let Some(rest) = rest_from(model, &trajectory, landing)
+    ) && let Some(rest) = rest_from(model, &trajectory, landing, settings.rest_speed)
     {
         let end = rest + settings.final_stand_time;
         if end < trajectory.end_time {
@@ -374,10 +575,11 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
             trajectory.end_time = end;
         }
     }
-    let summary = summarise(
+    let agreements = agreements(trajectory.end_time);
+    let mut summary = summarise(
         model,
         settings,
-        &plan,
+        plan,
         &trajectory,
         &ticks,
         // The walk begins on its first tick (the handover tick before it is the start's).
@@ -385,12 +587,9 @@ pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunErro
             .iter()
             .find(|(_, mode, _)| *mode == Mode::Walking)
             .map(|(t, _, _)| *t),
-        Agreements {
-            walking: oracle.agreement,
-            start: initiation.ticks().2,
-            stop: standing.counts(trajectory.end_time).1,
-        },
+        agreements,
     )?;
+    summary.interface = interface;
     Ok(DayRun {
         settings: settings.clone(),
         trajectory,
@@ -467,9 +666,9 @@ fn checks(
 }
 
 /// The first sample from `from` on after which the hip's speed stays below the rest speed.
-fn rest_from(model: &BipedModel, trajectory: &Trajectory, from: f64) -> Option<f64> {
+fn rest_from(model: &BipedModel, trajectory: &Trajectory, from: f64, speed: f64) -> Option<f64> {
     let after: Vec<_> = trajectory.samples.iter().filter(|s| s.t >= from).collect();
-    rest_time(model, &after)
+    rest_time(model, &after, speed)
 }
 
 /// The hip's horizontal position, m.
@@ -498,7 +697,7 @@ fn summarise(
     let after_landing: Vec<_> = stop_landing.map_or(Vec::new(), |t0| {
         trajectory.samples.iter().filter(|s| s.t >= t0).collect()
     });
-    let at_rest = stop_landing.and_then(|t0| rest_from(model, trajectory, t0));
+    let at_rest = stop_landing.and_then(|t0| rest_from(model, trajectory, t0, settings.rest_speed));
     let hip_speed_after_rest = at_rest.map(|t0| {
         after_landing
             .iter()
@@ -642,6 +841,7 @@ fn summarise(
         walking_clarabel: cross.then_some(agreements.walking),
         start_clarabel: cross.then_some(agreements.start),
         stop_clarabel: cross.then_some(agreements.stop),
+        interface: None,
     })
 }
 

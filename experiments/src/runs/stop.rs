@@ -92,12 +92,12 @@ impl StopSettings {
     }
 }
 
-/// The first of `samples` (in time order) after which the hip's speed stays below
-/// [`REST_SPEED`], s (`None`: the hip is still moving at the last).
-pub(crate) fn rest_time(model: &BipedModel, samples: &[&plant::Sample]) -> Option<f64> {
+/// The first of `samples` (in time order) after which the hip's speed stays below `speed`
+/// ([`REST_SPEED`] on the plant's state), s (`None`: the hip is still moving at the last).
+pub(crate) fn rest_time(model: &BipedModel, samples: &[&plant::Sample], speed: f64) -> Option<f64> {
     samples
         .iter()
-        .rposition(|s| hip_speed(model, &s.state) >= REST_SPEED)
+        .rposition(|s| hip_speed(model, &s.state) >= speed)
         .map_or(Some(0), |i| (i + 1 < samples.len()).then_some(i + 1))
         .and_then(|i| samples.get(i))
         .map(|s| s.t)
@@ -654,7 +654,7 @@ fn standing_phase(
         normal,
         max_torque,
     } = DoubleSupportExtremes::over(samples.iter().copied(), &foot);
-    let rest = rest_time(model, &samples);
+    let rest = rest_time(model, &samples, REST_SPEED);
     let after_rest = rest.map(|t0| {
         samples
             .iter()

@@ -8,6 +8,7 @@ use experiments::error::RunError;
 use experiments::output::OutputDir;
 use experiments::runs::day::{self, DayRun, DaySettings};
 use experiments::runs::walk::speed::{SHIPPED_SPEEDS, ScheduleError, SpeedSchedule};
+use experiments::runs::walk::{Interface, RobotInterface};
 use plant::Outcome;
 
 use crate::args::{ConfigArgs, OutArgs};
@@ -45,6 +46,12 @@ pub struct DayArgs {
     /// Skip the per-QP Clarabel cross-check.
     #[arg(long)]
     no_clarabel: bool,
+    /// Through the robot loop alone: the loop reads the plant's sensors (the configuration's
+    /// `[robot]` and `[sensors]`) and is told only "stand", "walk" and "stand" again; its own
+    /// modes do the rest (docs/robot_loop.md). Without it, the controllers get the plant's
+    /// state.
+    #[arg(long)]
+    robot_loop: bool,
 }
 
 /// A speed schedule over the shipped gaits.
@@ -58,10 +65,29 @@ pub fn run(args: &DayArgs) -> Result<(), CliError> {
         config: args.config.clone(),
         ..ConfigArgs::default()
     };
-    let (model, mut settings) =
+    let (model, mut settings, interface) =
         settings(&files, &args.speed_schedule, args.steps, &args.speed_gaits)?;
     settings.cross_check = !args.no_clarabel;
-    let run = write(&model, &settings, &args.out.or_default("day"))?;
+    let robot = if args.robot_loop {
+        match interface {
+            Interface::Robot(robot) => Some(robot),
+            Interface::Privileged => {
+                return Err(UsageError::Combination {
+                    options: "--robot-loop with robot.interface = \"privileged\"".into(),
+                    reason: "the robot loop reads sensors".into(),
+                }
+                .into());
+            }
+        }
+    } else {
+        None
+    };
+    let run = write(
+        &model,
+        &settings,
+        robot.as_ref(),
+        &args.out.or_default("day"),
+    )?;
     match run.trajectory.outcome {
         Outcome::Failed(failure) => Err(CliError::Fell(failure)),
         Outcome::Completed => Ok(()),
@@ -76,7 +102,7 @@ pub fn settings(
     schedule: &SpeedSchedule,
     steps: u32,
     gaits: &Path,
-) -> Result<(BipedModel, DaySettings), CliError> {
+) -> Result<(BipedModel, DaySettings, Interface), CliError> {
     let walk = commanded_settings(files, schedule, gaits, 1, Some(steps as usize))?;
     let model = BipedModel::new(walk.model).map_err(RunError::from)?;
     // `commanded_settings` always sets the command; without one the day has no gaits.
@@ -89,13 +115,21 @@ pub fn settings(
     let mut settings = DaySettings::new(&model, command, walk.controller, steps as usize)?;
     settings.start_standing.torque_limit = walk.controller.torque_limit;
     settings.stop_standing.torque_limit = walk.controller.torque_limit;
-    Ok((model, settings))
+    Ok((model, settings, walk.interface))
 }
 
 /// Runs the day as `settings` say, writes its files into `out` and prints its phases.
-pub fn write(model: &BipedModel, settings: &DaySettings, out: &Path) -> Result<DayRun, CliError> {
+pub fn write(
+    model: &BipedModel,
+    settings: &DaySettings,
+    robot: Option<&RobotInterface>,
+    out: &Path,
+) -> Result<DayRun, CliError> {
     let dir = OutputDir::check(out).map_err(RunError::from)?;
-    let run = day::run(model, settings)?;
+    let run = match robot {
+        Some(robot) => day::run_robot_loop(model, settings, robot)?,
+        None => day::run(model, settings)?,
+    };
     let mut files = dir.open().map_err(RunError::from)?;
     run.write(model, &mut files)?;
     let written = files.finish().map_err(RunError::from)?;

@@ -189,14 +189,14 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
             reason: e.to_string(),
         })
     })?;
-    let (model, settings) = day::settings(
+    let (model, settings, _) = day::settings(
         &ConfigArgs::default(),
         &schedule,
         day::DAY_STEPS,
         Path::new("gaits"),
     )?;
     print!("the day: ");
-    day::write(&model, &settings, &out.join("day"))?;
+    day::write(&model, &settings, None, &out.join("day"))?;
     Ok(())
 }
 
