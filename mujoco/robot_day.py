@@ -183,11 +183,6 @@ def main(argv=None):
         return 2
     try:
         run = RobotDay(args)
-        d, m = run.robot.data, run.robot.model
-        mujoco.mj_forward(m, d)
-        ends = [m.site_pos[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"left_{e}")][0]
-                for e in ("heel", "toe")]
-        run.foot_heel, run.foot_toe = float(-ends[0]), float(ends[1])
         rows, ticks, landings, modes, ended, takeover, t_walk = run.run_day()
     except walk.UsageError as e:
         print(f"mujoco/robot_day.py: {e}", file=sys.stderr)

@@ -88,6 +88,14 @@ def arguments(argv):
 class StopRun(walk.Run):
     """The walk of walk.Run to the stopping landing, then the standing half."""
 
+    def __init__(self, args):
+        super().__init__(args)
+        m, d = self.robot.model, self.robot.data
+        mujoco.mj_forward(m, d)
+        # The sole's ends ahead of the ankle (the touch sites' centres), from the model.
+        ends = [m.site_pos[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"left_{e}")][0] for e in ("heel", "toe")]
+        self.foot_heel, self.foot_toe = float(-ends[0]), float(ends[1])
+
     def ends(self, leg):
         """The heel's and toe's heights (their touch sites' centres), m."""
         d, m = self.robot.data, self.robot.model
@@ -318,11 +326,6 @@ def main(argv=None):
     args = arguments(sys.argv[1:] if argv is None else argv)
     try:
         run = StopRun(args)
-        d, m = run.robot.data, run.robot.model
-        mujoco.mj_forward(m, d)
-        # The sole's ends ahead of the ankle (the touch sites' centres), from the model.
-        ends = [m.site_pos[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"left_{e}")][0] for e in ("heel", "toe")]
-        run.foot_heel, run.foot_toe = float(-ends[0]), float(ends[1])
         rows, landings, standing_ticks, ended, takeover, _ = run.run_stop()
     except walk.UsageError as e:
         print(f"mujoco/stop.py: {e}", file=sys.stderr)

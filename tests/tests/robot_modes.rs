@@ -42,6 +42,25 @@ fn robot_loop(model: &BipedModel, walking: &WalkingParameters) -> Box<RobotLoop>
     robot
 }
 
+/// The loop of `robot_loop` on `simulator` from `initial` (both feet down) on exact 4096-count
+/// sensors, commanded by `script`: the plant's record and every tick's.
+fn run_scripted<S: FnMut(f64, Option<&RobotOutput>) -> RobotCommand>(
+    simulator: &HybridSimulator,
+    robot: Box<RobotLoop>,
+    initial: BipedState,
+    script: S,
+) -> (plant::Trajectory, Vec<(f64, SupervisorState, RobotOutput)>) {
+    let controller = Scripted {
+        robot,
+        script,
+        ticks: Vec::new(),
+    };
+    let sensors = SensorModel::exact(RobotParameters::DEFAULT.sensors);
+    let wired = Wired::new(simulator, controller, sensors, controller::robot::Leg::Left);
+    let (trajectory, wired) = wired.run_from_double_support(initial);
+    (trajectory, wired.into_controller().ticks)
+}
+
 /// The states in the order the run went through them, each once per stretch.
 fn sequence(ticks: &[(f64, SupervisorState, RobotOutput)]) -> Vec<(&'static str, f64)> {
     let mut out: Vec<(&'static str, f64)> = Vec::new();
@@ -76,20 +95,9 @@ fn the_loop_stands_starts_walks_stops_and_stands_again_on_sensor_frames() {
             RobotCommand::Stand
         }
     };
-    let controller = Scripted {
-        robot: robot_loop(&model, &walking),
-        script,
-        ticks: Vec::new(),
-    };
-    let sensors = SensorModel::exact(RobotParameters::DEFAULT.sensors);
-    let wired = Wired::new(
-        &simulator,
-        controller,
-        sensors,
-        controller::robot::Leg::Left,
-    );
-    let (trajectory, wired) = wired.run_from_double_support(initial);
-    let ticks = &wired.controller().ticks;
+    let (trajectory, ticks) =
+        run_scripted(&simulator, robot_loop(&model, &walking), initial, script);
+    let ticks = &ticks;
     assert_eq!(
         trajectory.outcome,
         Outcome::Completed,
@@ -181,20 +189,9 @@ fn told_to_stand_while_starting_the_loop_settles_back_and_stands() {
             RobotCommand::Stand
         }
     };
-    let controller = Scripted {
-        robot: robot_loop(&model, &walking),
-        script,
-        ticks: Vec::new(),
-    };
-    let sensors = SensorModel::exact(RobotParameters::DEFAULT.sensors);
-    let wired = Wired::new(
-        &simulator,
-        controller,
-        sensors,
-        controller::robot::Leg::Left,
-    );
-    let (trajectory, wired) = wired.run_from_double_support(initial);
-    let ticks = &wired.controller().ticks;
+    let (trajectory, ticks) =
+        run_scripted(&simulator, robot_loop(&model, &walking), initial, script);
+    let ticks = &ticks;
     assert_eq!(trajectory.outcome, Outcome::Completed);
     assert!(trajectory.impacts.is_empty());
     let modes = sequence(ticks);

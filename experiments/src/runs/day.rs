@@ -107,6 +107,13 @@ impl DaySettings {
         })
     }
 
+    /// Checks the day's own values (the start's and the stop's are checked where they are
+    /// used); the error names the field.
+    pub fn validate(&self) -> Result<(), controller::ParameterError> {
+        controller::ParameterError::require("steps", self.steps as f64, self.steps >= 1, ">= 1")?;
+        controller::ParameterError::require_positive("final_stand_time", self.final_stand_time)
+    }
+
     fn start_settings(&self) -> StartSettings {
         StartSettings {
             stand_time: self.stand_time,
@@ -297,13 +304,7 @@ pub struct DayRun {
 
 /// Runs the day of `settings` on `model`.
 pub fn run(model: &BipedModel, settings: &DaySettings) -> Result<DayRun, RunError> {
-    controller::ParameterError::require(
-        "steps",
-        settings.steps as f64,
-        settings.steps >= 1,
-        ">= 1",
-    )?;
-    controller::ParameterError::require_positive("final_stand_time", settings.final_stand_time)?;
+    settings.validate()?;
     let start = settings.start_settings();
     let stop = settings.stop_settings();
     let mut initiation = Initiation::new(model, &start)?;
@@ -416,13 +417,7 @@ pub fn run_robot_loop(
     settings: &DaySettings,
     robot: &RobotInterface,
 ) -> Result<DayRun, RunError> {
-    controller::ParameterError::require(
-        "steps",
-        settings.steps as f64,
-        settings.steps >= 1,
-        ">= 1",
-    )?;
-    controller::ParameterError::require_positive("final_stand_time", settings.final_stand_time)?;
+    settings.validate()?;
     let settings = &DaySettings {
         rest_speed: LOOP_REST_SPEED,
         ..settings.clone()
