@@ -48,25 +48,22 @@ pub fn controller() -> Option<&'static mut Controller> {
     let slot = place!(Controller = RobotLoop::UNSET)?;
     CONFIGURATION.set_up_solved(slot, &SOLVED_CLFS).ok()?;
     #[cfg(feature = "standing")]
-    link_standing();
+    set_up_modes(slot)?;
     Some(slot)
 }
 
-/// With the feature `standing` (not shipped): the standing controller's set-up and tick,
-/// referenced, not called, so that every binary carries them — for measuring the footprint
-/// of an image with both controllers (`scripts/flash-breakdown`) and the walking tick's
-/// instructions and golden run beside them.
+/// With the feature `standing` (not shipped: the image is over the flash budget): the loop's
+/// double-support modes, the standing controller set up from the CLF build.rs solved, so that
+/// the stand and walk commands are carried out (`host-sim hil --day`). The modes' parameters
+/// are the host's (`ModeParameters::for_gait` on the compiled-in gait). The walk without a
+/// command is the shipped image's, tick for tick.
 #[cfg(feature = "standing")]
 #[inline(never)]
-fn link_standing() {
-    use control_tick::standing::{StandingController, StandingParameters, StandingReport};
-    use control_tick::{BipedModel, BipedState, SetupError};
-    type New = fn(BipedModel, StandingParameters) -> Result<StandingController, SetupError>;
-    type Update = fn(&mut StandingController, &BipedState) -> StandingReport;
-    let new: New =
-        |model, parameters| StandingController::new_solved(model, parameters, &SOLVED_STANDING_CLF);
-    let update: Update = StandingController::update;
-    core::hint::black_box((new, update));
+fn set_up_modes(slot: &mut Controller) -> Option<()> {
+    use control_tick::{BipedModel, ModeParameters};
+    let model = BipedModel::new(CONFIGURATION.model).ok()?;
+    let modes = ModeParameters::for_gait(&model, &CONFIGURATION.walking.gait).ok()?;
+    slot.set_up_modes_solved(&modes, &SOLVED_STANDING_CLF).ok()
 }
 
 /// The configuration compiled in, in flash: built at compile time, so neither the code that

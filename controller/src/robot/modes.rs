@@ -84,8 +84,8 @@ mod double_support {
     use crate::robot::supervisor::{Posture, SupervisorState};
     use crate::robot::{RobotLoop, RobotOutput, RobotStatus};
     use crate::standing::{
-        GaitStart, Initiation, InitiationSettings, PostureError, Settle, StandingController,
-        StandingFault, StandingParameters, StandingReport, StandingStatus,
+        GaitStart, Initiation, InitiationSettings, PostureError, Settle, SolvedStandingClf,
+        StandingController, StandingFault, StandingParameters, StandingReport, StandingStatus,
     };
     use crate::walking::Gait;
     use crate::{ParameterError, SetupError};
@@ -149,10 +149,17 @@ mod double_support {
             model: &BipedModel,
             gait: &Gait,
             parameters: &ModeParameters,
+            solved: Option<&SolvedStandingClf>,
         ) -> Result<Self, SetupError> {
             parameters.validate(model)?;
+            let controller = match solved {
+                Some(solved) => {
+                    StandingController::new_solved(*model, parameters.standing, solved)?
+                }
+                None => StandingController::new(*model, parameters.standing)?,
+            };
             Ok(Self {
-                controller: StandingController::new(*model, parameters.standing)?,
+                controller,
                 parameters: *parameters,
                 start: GaitStart::new(model, gait).map_err(SetupError::InitialCondition)?,
                 settle: None,
@@ -186,9 +193,29 @@ mod double_support {
         /// the gait initiation entering the walking controller's gait. Until this is called
         /// [`RobotLoop::command`] refuses [`RobotCommand::Stand`].
         pub fn set_up_modes(&mut self, parameters: &ModeParameters) -> Result<(), SetupError> {
+            self.set_up_modes_with(parameters, None)
+        }
+
+        /// [`RobotLoop::set_up_modes`] with the standing CLF's CARE already solved
+        /// ([`SolvedStandingClf::solve`] for these parameters): the same modes bit for bit,
+        /// without the CARE solver in the image (how a firmware with the standing controller
+        /// sets them up at boot).
+        pub fn set_up_modes_solved(
+            &mut self,
+            parameters: &ModeParameters,
+            solved: &SolvedStandingClf,
+        ) -> Result<(), SetupError> {
+            self.set_up_modes_with(parameters, Some(solved))
+        }
+
+        fn set_up_modes_with(
+            &mut self,
+            parameters: &ModeParameters,
+            solved: Option<&SolvedStandingClf>,
+        ) -> Result<(), SetupError> {
             let model = *self.controller.model();
             let gait = self.controller.parameters().gait;
-            self.modes = Some(Modes::new(&model, &gait, parameters)?);
+            self.modes = Some(Modes::new(&model, &gait, parameters, solved)?);
             Ok(())
         }
 

@@ -14,7 +14,7 @@
 
 use controller::biped::{BipedModel, BipedState, ContactWrench, StepContext, index};
 use controller::robot::{
-    ModeParameters, MotorTorques, RobotCommand, RobotLoop, RobotStatus, SensorFrame,
+    ModeParameters, MotorTorques, RobotCommand, RobotLoop, RobotOutput, RobotStatus, SensorFrame,
     SupervisorState,
 };
 use controller::standing::InitiationSettings;
@@ -417,6 +417,30 @@ pub fn run_robot_loop(
     settings: &DaySettings,
     robot: &RobotInterface,
 ) -> Result<DayRun, RunError> {
+    run_robot_loop_with(model, settings, robot, |tick| tick.output.torques)
+}
+
+/// One tick of the day through the robot loop: what the loop was told and read, and what it
+/// answered.
+#[derive(Clone, Copy, Debug)]
+pub struct LoopTick<'a> {
+    /// The command in force for this tick (given before it).
+    pub command: RobotCommand,
+    /// The frame it read.
+    pub frame: &'a SensorFrame,
+    /// What it answered.
+    pub output: &'a RobotOutput,
+}
+
+/// [`run_robot_loop`] with the motors' torques `apply`'s for each tick (the loop's own, or
+/// the firmware's in the host-in-the-loop day, which `apply` tells the same commands and
+/// frames).
+pub fn run_robot_loop_with(
+    model: &BipedModel,
+    settings: &DaySettings,
+    robot: &RobotInterface,
+    apply: impl FnMut(&LoopTick) -> MotorTorques,
+) -> Result<DayRun, RunError> {
     settings.validate()?;
     let settings = &DaySettings {
         rest_speed: LOOP_REST_SPEED,
@@ -454,6 +478,7 @@ pub fn run_robot_loop(
         steps: settings.steps as u32,
         walked: false,
         ticks: Vec::new(),
+        apply,
     };
     let wired = Wired::new(&simulator, day, robot.sensors, INITIAL_STANCE);
     let (trajectory, wired) = wired.run_from_double_support(BipedState {
@@ -485,7 +510,7 @@ pub fn run_robot_loop(
 
 /// The robot loop through the day: commanded by time and its own step count, its gait
 /// switched by the plan, every tick's mode and status recorded.
-struct LoopDay {
+struct LoopDay<A> {
     robot: Box<RobotLoop>,
     switcher: Switcher,
     oracle: WalkingOracle,
@@ -498,9 +523,10 @@ struct LoopDay {
     /// Whether the loop has walked (the double-support modes after it are the stop).
     walked: bool,
     ticks: Vec<(f64, Mode, u8)>,
+    apply: A,
 }
 
-impl MotorController for LoopDay {
+impl<A: FnMut(&LoopTick) -> MotorTorques> MotorController for LoopDay<A> {
     fn motor_torques(&mut self, t: f64, frame: &SensorFrame) -> MotorTorques {
         let step = self.robot.step_context().step;
         let command = if t >= self.walk_at && !(self.walked && step + 1 >= self.steps) {
@@ -542,7 +568,11 @@ impl MotorController for LoopDay {
             }
         }
         self.ticks.push((t, mode, status as u8));
-        output.torques
+        (self.apply)(&LoopTick {
+            command,
+            frame,
+            output: &output,
+        })
     }
 }
 

@@ -31,12 +31,14 @@ pub mod text;
 
 pub use controller::robot::{CommandError, RobotCommand, RobotLoop, SensorFrame, SupervisorState};
 pub use controller::walking::{Part, SolvedClfs, TickObserver};
-/// The standing controller and the types its set-up and tick take, with the feature
-/// `standing` (for measuring the image's footprint with it linked).
+/// The standing controller, the loop's double-support modes and the types their set-up
+/// takes, with the feature `standing` (an image that carries out the stand and walk
+/// commands; not the shipped one, whose flash has no room for them).
 #[cfg(feature = "standing")]
 pub use controller::{
     SetupError,
     biped::{BipedModel, BipedState},
+    robot::ModeParameters,
     standing,
 };
 pub use protocol::{

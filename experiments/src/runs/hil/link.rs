@@ -132,6 +132,16 @@ pub enum HilError {
         /// The last frame the firmware had accepted.
         echo: u32,
     },
+    /// The firmware did not carry out a command (to stand, an image without the standing
+    /// controller: build it with the feature `standing`).
+    #[error(
+        "the firmware answered a command with {answer:?}: an image without the standing \
+         controller refuses to stand (build it with --features standing)"
+    )]
+    CommandRefused {
+        /// Its answer.
+        answer: Answer,
+    },
     /// The QEMU monitor did not answer as expected.
     #[error("QEMU monitor: {0}")]
     Monitor(String),

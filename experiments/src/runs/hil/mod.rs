@@ -27,9 +27,9 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use control_tick::Configuration;
-use control_tick::protocol::{Answer, Reply, TickCost};
+use control_tick::protocol::{Answer, TickCost};
 use controller::biped::BipedParameters;
-use controller::robot::{MotorTorques, RobotParameters};
+use controller::robot::{MotorTorques, RobotOutput, RobotParameters, SensorFrame};
 use controller::walking::WalkingParameters;
 use serde::Serialize;
 
@@ -400,6 +400,53 @@ pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
     Ok(HilRun { walk, comparison })
 }
 
+/// The day of `settings` through the robot loop ([`crate::runs::day::run_robot_loop`]) with
+/// the firmware in the loop: each tick's command (when it changes) and sensor frame go to the
+/// image in QEMU — one built with the feature `standing`, whose loop has the double-support
+/// modes — and the motors get its torques; the host's loop beside it on the same commands and
+/// frames, every reply compared bit for bit. The day walks the firmware's one gait (its
+/// compiled-in configuration's; the speed schedule is the host's, whose gaits the image does
+/// not carry).
+pub fn run_day(
+    model: &controller::biped::BipedModel,
+    settings: &crate::runs::day::DaySettings,
+    robot: &walk::RobotInterface,
+    link: &HilConfig,
+) -> Result<(crate::runs::day::DayRun, Comparison), RunError> {
+    let link = HilLink::start(link)?;
+    let mut exchange = Exchange {
+        link,
+        error: None,
+        comparison: Comparison::default(),
+    };
+    let mut sent: Option<controller::robot::RobotCommand> = None;
+    let day = crate::runs::day::run_robot_loop_with(model, settings, robot, |tick| {
+        if sent != Some(tick.command) && exchange.error.is_none() {
+            let command = match tick.command {
+                controller::robot::RobotCommand::Walk => control_tick::protocol::Command::Walk,
+                controller::robot::RobotCommand::Stand => control_tick::protocol::Command::Stand,
+            };
+            match exchange.link.command(command) {
+                Ok((_, reply)) if reply.answers == Answer::Command => sent = Some(tick.command),
+                Ok((_, reply)) => {
+                    exchange.error = Some(HilError::CommandRefused {
+                        answer: reply.answers,
+                    });
+                }
+                Err(e) => exchange.error = Some(e),
+            }
+        }
+        exchange.compare(tick.frame, tick.output)
+    });
+    if let Some(error) = exchange.error.take() {
+        return Err(error.into());
+    }
+    let day = day?;
+    exchange.comparison.replies_rejected = exchange.link.replies_rejected();
+    exchange.link.shutdown()?;
+    Ok((day, exchange.comparison))
+}
+
 /// The link and what it has seen.
 struct Exchange {
     link: HilLink,
@@ -412,14 +459,26 @@ impl Exchange {
     /// returns the firmware's motor torques (NaN after a link failure: the simulator then
     /// stops, naming a non-finite torque, and [`run`] reports the link's error instead).
     fn tick(&mut self, log: &mut TickLog) -> MotorTorques {
+        let Some(host) = log.robot else {
+            return [f64::NAN; controller::robot::MOTORS];
+        };
+        let torques = self.compare(&host.frame, &host.output);
+        if let Some(robot) = &mut log.robot {
+            // Where the firmware differs, the record takes the torques the motors got.
+            robot.output.torques = torques;
+        }
+        torques
+    }
+
+    /// Sends `frame`, compares the reply with the host loop's `host` output, and returns the
+    /// firmware's motor torques (NaN after a link failure: the simulator then stops, naming a
+    /// non-finite torque, and the run reports the link's error instead).
+    fn compare(&mut self, frame: &SensorFrame, host: &RobotOutput) -> MotorTorques {
         let failed = [f64::NAN; controller::robot::MOTORS];
         if self.error.is_some() {
             return failed;
         }
-        let Some(host) = log.robot else {
-            return failed;
-        };
-        let reply = match self.link.exchange(&host.frame) {
+        let reply = match self.link.exchange(frame) {
             Ok((_, reply)) => reply,
             Err(e) => {
                 self.error = Some(e);
@@ -431,28 +490,18 @@ impl Exchange {
         c.frames_rejected = reply.rejected;
         if reply.answers == Answer::Frame {
             c.costs.push(reply.cost);
-            if host.output.diagnostics.touchdown.is_some() {
+            if host.diagnostics.touchdown.is_some() {
                 c.touchdown_costs.push(reply.cost);
             }
         }
-        for (u_fw, u_host) in reply.output.torques.iter().zip(&host.output.torques) {
+        for (u_fw, u_host) in reply.output.torques.iter().zip(&host.torques) {
             c.max_torque_deviation = c.max_torque_deviation.max((u_fw - u_host).abs());
         }
-        let expected = control_tick::tick_output(&host.output);
+        let expected = control_tick::tick_output(host);
         if reply.answers == Answer::Frame && reply.output.bits_eq(&expected) {
             c.bit_identical_ticks += 1;
-        } else {
-            amend(log, &reply);
         }
         reply.output.torques
-    }
-}
-
-/// A tick where the firmware differs from the host: the record takes the torques the motors
-/// got, the firmware's, so that the summary describes the walk that happened.
-fn amend(log: &mut TickLog, reply: &Reply) {
-    if let Some(robot) = &mut log.robot {
-        robot.output.torques = reply.output.torques;
     }
 }
 
@@ -535,20 +584,35 @@ fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
 
 /// Where the documented build command puts the firmware ELF, relative to a checkout.
 const ELF: &str = "firmware/target/thumbv7em-none-eabihf/release/firmware";
+/// Where the image with the standing controller goes (`--target-dir target/standing`).
+const STANDING_ELF: &str = "firmware/target/standing/thumbv7em-none-eabihf/release/firmware";
 
 /// The ELF the documented build command produces: in the checkout that holds the current
 /// directory (the nearest ancestor with `firmware/Cargo.toml`), else in the one this
 /// program was built from.
 #[must_use]
 pub fn default_elf() -> PathBuf {
-    let checkout = std::env::current_dir().ok().and_then(|dir| {
-        dir.ancestors()
-            .find(|d| d.join("firmware/Cargo.toml").is_file())
-            .map(Path::to_path_buf)
-    });
-    checkout
+    checkout().join(ELF)
+}
+
+/// [`default_elf`]'s image built with the feature `standing` (its own target directory:
+/// `(cd firmware && scripts/cargo build --release --features standing --target-dir
+/// target/standing)`), for [`run_day`].
+#[must_use]
+pub fn default_standing_elf() -> PathBuf {
+    checkout().join(STANDING_ELF)
+}
+
+/// The checkout that holds the current directory, else the one host-sim was built from.
+fn checkout() -> PathBuf {
+    std::env::current_dir()
+        .ok()
+        .and_then(|dir| {
+            dir.ancestors()
+                .find(|d| d.join("firmware/Cargo.toml").is_file())
+                .map(Path::to_path_buf)
+        })
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."))
-        .join(ELF)
 }
 
 /// What the per-part figures look like on the terminal: every tick's, and the touchdown
