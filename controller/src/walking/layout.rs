@@ -17,6 +17,11 @@
 //! rows, 2 friction rows and the 5 CBFs. A row that a mode switches off (torque bounds by
 //! default, the CBFs in the CLF-QP) stays in place as the inert row 0 ≤ 1, so the shape and
 //! every index are the same in every mode.
+//!
+//! With the host's feature `stale-rows`, 5 more after those (29 in all): the new stance
+//! foot's contact just after an impact under this tick's torques (normal force, centre of
+//! pressure behind the toe and ahead of the heel, friction both ways), inert except in the
+//! last part of a step ([`super::stale`]). The first 24 keep their indices.
 
 use qp_lite::{ActiveSet, Problem, Solution, Solver};
 
@@ -25,7 +30,11 @@ pub const VARIABLES: usize = 12;
 /// Number of equality rows.
 pub const EQUALITIES: usize = 3;
 /// Number of inequality rows.
+#[cfg(not(feature = "stale-rows"))]
 pub const INEQUALITIES: usize = 24;
+/// Number of inequality rows: the 24 of the CLF-CBF-QP and the 5 stale-torque rows.
+#[cfg(feature = "stale-rows")]
+pub const INEQUALITIES: usize = 29;
 
 /// The CLF-CBF-QP of one control tick.
 pub type WalkingQp = Problem<VARIABLES, EQUALITIES, INEQUALITIES>;
@@ -85,6 +94,25 @@ pub mod row {
     pub const FRICTION_BACKWARD: usize = 18;
     /// CBF1–CBF5 (hip velocity, swing foot above f_l, below f_u, stance knee, swing slope).
     pub const CBF: Range<usize> = 19..24;
+    /// The new stance foot just after an impact, its wrench F⁺(u) = a + Bu under this
+    /// tick's torques relabelled (feature `stale-rows`): the rows below, in this order.
+    #[cfg(feature = "stale-rows")]
+    pub const STALE: Range<usize> = 24..29;
+    /// −F⁺z ≤ −F_min: the new stance foot pressed on the ground.
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_NORMAL: usize = 24;
+    /// Its centre of pressure behind the toe (with margin).
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_COP_TOE: usize = 25;
+    /// Its centre of pressure ahead of the heel (with margin).
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_COP_HEEL: usize = 26;
+    /// F⁺x ≤ μ F⁺z.
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_FRICTION_FORWARD: usize = 27;
+    /// −F⁺x ≤ μ F⁺z.
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_FRICTION_BACKWARD: usize = 28;
 }
 
 /// The CBFs in row order.
@@ -135,7 +163,14 @@ impl Barrier {
 const _: () = {
     assert!(variable::RELAXATIONS.end == VARIABLES);
     assert!(equality::CONTACT.end == EQUALITIES);
+    #[cfg(not(feature = "stale-rows"))]
     assert!(row::CBF.end == INEQUALITIES);
+    #[cfg(feature = "stale-rows")]
+    assert!(row::STALE.start == row::CBF.end && row::STALE.end == INEQUALITIES);
+    #[cfg(feature = "stale-rows")]
+    assert!(
+        row::STALE_NORMAL == row::STALE.start && row::STALE_FRICTION_BACKWARD + 1 == row::STALE.end
+    );
     assert!(row::TORQUE_UPPER.start == row::CLF.end);
     assert!(row::TORQUE_LOWER.start == row::TORQUE_UPPER.end);
     assert!(row::COP_TOE == row::TORQUE_LOWER.end);

@@ -25,7 +25,8 @@
 //! [`boundary`] (f_l, f_u), [`dynamics`] (q̈ in ū), [`tracking`] (output errors, CLFs),
 //! [`barriers`] (CBF1–CBF5), [`assemble`] (the QP), [`parameters`], [`initial`] (the
 //! thesis's initial condition), [`report`] (what a tick reports, its parts and their
-//! observer).
+//! observer); with the host's feature `stale-rows`, `stale` (rows for the torques left in
+//! force just after an impact, `WalkingController::set_stale_rows`).
 
 pub mod assemble;
 pub mod barriers;
@@ -36,6 +37,8 @@ pub mod initial;
 pub mod layout;
 pub mod parameters;
 pub mod report;
+#[cfg(feature = "stale-rows")]
+pub mod stale;
 pub mod tracking;
 
 use nalgebra::{ArrayStorage, SMatrix};
@@ -67,6 +70,8 @@ pub use report::{
     BarrierReading, Fault, PHASE_RANGE, Part, TickCounters, TickObserver, TickReport, TickStatus,
     WrenchViolation,
 };
+#[cfg(feature = "stale-rows")]
+pub use stale::{StaleCounters, StaleReading, StaleRows};
 pub use tracking::SolvedClfs;
 
 /// A torque bound must at least hold the gait's first posture q₀ still: with q̇ = 0 and
@@ -133,6 +138,14 @@ pub struct WalkingController {
     /// [`WalkingController::set_step_transition`]'s fraction (0: none).
     #[cfg(feature = "gait-switch")]
     step_transition: f64,
+    /// [`WalkingController::set_stale_rows`]'s setting.
+    #[cfg(feature = "stale-rows")]
+    stale: StaleRows,
+    /// The state just after the impact this tick's stale-torque rows are for, if they are on.
+    #[cfg(feature = "stale-rows")]
+    stale_after: Option<BipedState>,
+    #[cfg(feature = "stale-rows")]
+    stale_counters: StaleCounters,
 }
 
 /// The correction of a switch's step: `pending` (its duration in τ) until the step's first
@@ -266,6 +279,16 @@ impl WalkingController {
         transition: SwitchTransition::NONE,
         #[cfg(feature = "gait-switch")]
         step_transition: 0.0,
+        #[cfg(feature = "stale-rows")]
+        stale: StaleRows::OFF,
+        #[cfg(feature = "stale-rows")]
+        stale_after: None,
+        #[cfg(feature = "stale-rows")]
+        stale_counters: StaleCounters {
+            ticks: 0,
+            binding: 0,
+            dropped: 0,
+        },
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -344,6 +367,12 @@ impl WalkingController {
             self.transition = SwitchTransition::NONE;
             self.step_transition = 0.0;
         }
+        #[cfg(feature = "stale-rows")]
+        {
+            self.stale = StaleRows::OFF;
+            self.stale_after = None;
+            self.stale_counters = StaleCounters::default();
+        }
         self.ready = true;
         Ok(())
     }
@@ -397,6 +426,25 @@ impl WalkingController {
         crate::ParameterError::require_non_negative("step_transition", fraction)?;
         self.step_transition = fraction;
         Ok(())
+    }
+
+    /// Turns the stale-torque rows on (`rows.horizon` > 0) or off ([`StaleRows::OFF`], the
+    /// default): in the last part of each step, five QP rows keep the new stance foot's
+    /// contact physical should this tick's torques still drive the motors just after the
+    /// impact ([`stale`]). Host only (feature `stale-rows`): a robustness experiment, not the
+    /// firmware's. On an invalid setting nothing changes.
+    #[cfg(feature = "stale-rows")]
+    pub fn set_stale_rows(&mut self, rows: StaleRows) -> Result<(), SetupError> {
+        rows.validate()?;
+        self.stale = rows;
+        Ok(())
+    }
+
+    /// Counts of the ticks that turned the stale-torque rows on.
+    #[cfg(feature = "stale-rows")]
+    #[must_use]
+    pub fn stale_counters(&self) -> &StaleCounters {
+        &self.stale_counters
     }
 
     /// The step from which a switch not yet made takes effect, if one is pending.
@@ -475,6 +523,15 @@ impl WalkingController {
         };
         if after_impact.is_some() {
             self.counters.after_impact += 1;
+        }
+        #[cfg(feature = "stale-rows")]
+        {
+            self.stale_after = match after_impact {
+                None => self
+                    .impact_within(state, step, self.stale.horizon)
+                    .map(|(after, _)| after),
+                Some(_) => None,
+            };
         }
         let report = self.compute(planned, planned_step, after_impact.is_some(), observer);
         match report.status {
@@ -569,7 +626,20 @@ impl WalkingController {
         state: &BipedState,
         step: &StepContext,
     ) -> Option<(BipedState, StepContext)> {
-        let delay = self.parameters.actuation_delay;
+        self.impact_within(state, step, self.parameters.actuation_delay)
+    }
+
+    /// The impact prediction with `delay` for the actuation delay: the told delay's
+    /// ([`Self::impact_within_delay`]) and the stale-torque rows' horizon's.
+    // Always inlined: the firmware's one call site compiles as the function did before it
+    // had a second.
+    #[inline(always)]
+    fn impact_within(
+        &self,
+        state: &BipedState,
+        step: &StepContext,
+        delay: f64,
+    ) -> Option<(BipedState, StepContext)> {
         if !(self.ready && delay > 0.0) {
             return None;
         }
@@ -637,6 +707,8 @@ impl WalkingController {
             },
             qp_iterations: 0,
             predicted_accelerations: None,
+            #[cfg(feature = "stale-rows")]
+            stale: None,
         }
     }
 
@@ -748,6 +820,13 @@ impl WalkingController {
         }
         observer.enter(Part::QpAssembly);
 
+        // The post-impact contact the stale-torque rows hold, when this tick has them (never
+        // on a tick that already plans for the state after a predicted impact).
+        #[cfg(feature = "stale-rows")]
+        let stale_contact = match self.stale_after {
+            Some(after) if !after_impact => stale::PostImpactContact::new(&self.model, &after).ok(),
+            _ => None,
+        };
         let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
         assemble::contact_equalities(problem, dynamics);
@@ -755,6 +834,14 @@ impl WalkingController {
         assemble::torque_rows(problem, p.torque_limit);
         assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);
         assemble::barrier_rows(problem, &rows);
+        #[cfg(feature = "stale-rows")]
+        stale::rows(
+            problem,
+            stale_contact.as_ref(),
+            &p.contact,
+            &self.stale,
+            &self.model.parameters().foot,
+        );
         observer.enter(Part::QpSolve);
 
         let warm_start = self.warm.then_some(&self.warm_start);
@@ -762,6 +849,23 @@ impl WalkingController {
         observer.qp_solved(&self.problem, &solution);
         let mut iterations = solution.iterations;
         let mut status = TickStatus::Solved;
+        // The stale-torque rows are a prediction: a QP they make unsolvable is solved again
+        // without them, barriers and bounds kept, before the fallback of the fault table.
+        #[cfg(feature = "stale-rows")]
+        let stale_dropped = stale_contact.is_some() && !solution.status.is_solved();
+        #[cfg(feature = "stale-rows")]
+        if stale_dropped {
+            stale::rows(
+                &mut self.problem,
+                None,
+                &self.parameters.contact,
+                &self.stale,
+                &self.model.parameters().foot,
+            );
+            solution = self.solver.solve(&self.problem, None);
+            observer.qp_solved(&self.problem, &solution);
+            iterations = iterations.saturating_add(solution.iterations);
+        }
         // A solve stopped by the iteration cap leaves a dual-feasible active set on the way
         // to the optimum: the next tick starts from it, so a long solve is spread over ticks.
         let mut capped = None;
@@ -806,6 +910,23 @@ impl WalkingController {
         if !torques.iter().all(|u| u.is_finite()) {
             return self.held(Fault::Qp(solution.status));
         }
+        #[cfg(feature = "stale-rows")]
+        let stale = stale_contact.map(|contact| {
+            let binding = !stale_dropped
+                && layout::row::STALE
+                    .clone()
+                    .any(|r| solution.active_set.contains(r));
+            let c = &mut self.stale_counters;
+            c.ticks += 1;
+            c.binding += u64::from(binding);
+            c.dropped += u64::from(stale_dropped);
+            let f = contact.wrench(&torques);
+            StaleReading {
+                wrench: [f.x, f.y, f.z],
+                binding,
+                dropped: stale_dropped,
+            }
+        });
         let pick = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
         let [f0, f1, f2] = [
             layout::variable::FORCE_X,
@@ -852,6 +973,8 @@ impl WalkingController {
             qp_status: solution.status,
             qp_iterations: iterations,
             predicted_accelerations,
+            #[cfg(feature = "stale-rows")]
+            stale,
         }
     }
 }

@@ -232,6 +232,9 @@ pub struct TickReport {
     /// predicted impact ([`WalkingParameters::actuation_delay`](super::WalkingParameters::actuation_delay)) they are the post-impact
     /// state's, in the torques' labelling.
     pub predicted_accelerations: Option<Torques>,
+    /// The stale-torque rows, on a tick that had them (feature `stale-rows`).
+    #[cfg(feature = "stale-rows")]
+    pub stale: Option<super::stale::StaleReading>,
 }
 
 /// The parts of a tick, the walking controller's in the order it runs them (thesis (4.37)'s

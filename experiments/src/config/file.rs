@@ -213,6 +213,9 @@ pub(super) fn file_name(name: &'static str) -> &'static str {
         "contact.min_normal_force" => "controller.min_normal_force",
         "torque_limit" => "controller.torque_limit",
         "actuation_delay" => "controller.actuation_delay",
+        "stale_rows.horizon" => "controller.stale_horizon",
+        "stale_rows.min_normal_force" => "controller.stale_min_normal_force",
+        "stale_rows.friction" => "controller.stale_friction",
         other => other,
     }
 }

@@ -15,7 +15,7 @@ use controller::biped::{BipedParameters, Foot, LegLink, Torso};
 use controller::clf::ResClfSettings;
 use controller::walking::{
     BarrierParameters, BoundaryFunctions, CanonicalWalkingFunction, ClfParameters,
-    ContactParameters, ControlMode, Gait, WalkingParameters,
+    ContactParameters, ControlMode, Gait, StaleRows, WalkingParameters,
 };
 use controller::{ParameterError, SetupError};
 use serde::{Deserialize, Serialize};
@@ -132,6 +132,31 @@ pub struct ControllerSection {
     pub actuation_delay: f64,
     /// `clf-cbf-qp` (4.37) or `clf-qp` (4.33).
     pub mode: ModeName,
+    /// The stale-torque rows' horizon, s (0: off, the default, and then not written):
+    /// from a tick whose swing sole is predicted on the ground within it, the QP keeps the
+    /// new stance foot's contact physical under the tick's torques just after the impact
+    /// (`WalkingController::set_stale_rows`, host only).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub stale_horizon: f64,
+    /// The least normal force those rows leave the new stance foot, N (default 1; written
+    /// only when not).
+    #[serde(skip_serializing_if = "is_default_stale_force")]
+    pub stale_min_normal_force: f64,
+    /// μ of those rows' friction cone (default 0.8, μ_k's; written only when not).
+    #[serde(skip_serializing_if = "is_default_stale_friction")]
+    pub stale_friction: f64,
+}
+
+fn is_zero(value: &f64) -> bool {
+    *value == 0.0
+}
+
+fn is_default_stale_force(value: &f64) -> bool {
+    *value == StaleRows::OFF.min_normal_force
+}
+
+fn is_default_stale_friction(value: &f64) -> bool {
+    *value == StaleRows::OFF.friction
 }
 
 /// The QP a configuration file names, as it spells it (serde refuses any other spelling,
@@ -412,6 +437,9 @@ impl Config {
                 torque_limit: p.torque_limit.unwrap_or(0.0),
                 actuation_delay: p.actuation_delay,
                 mode: p.mode.into(),
+                stale_horizon: StaleRows::OFF.horizon,
+                stale_min_normal_force: StaleRows::OFF.min_normal_force,
+                stale_friction: StaleRows::OFF.friction,
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -482,6 +510,23 @@ impl Config {
         })
     }
 
+    /// The stale-torque rows' setting (not yet validated).
+    #[must_use]
+    pub fn stale_rows(&self) -> StaleRows {
+        StaleRows {
+            horizon: self.controller.stale_horizon,
+            min_normal_force: self.controller.stale_min_normal_force,
+            friction: self.controller.stale_friction,
+        }
+    }
+
+    /// Writes `rows` into the controller's section.
+    pub fn set_stale_rows(&mut self, rows: &StaleRows) {
+        self.controller.stale_horizon = rows.horizon;
+        self.controller.stale_min_normal_force = rows.min_normal_force;
+        self.controller.stale_friction = rows.friction;
+    }
+
     /// The model's parameters (not yet validated).
     #[must_use]
     pub fn biped_parameters(&self) -> BipedParameters {
@@ -545,6 +590,9 @@ impl Config {
         let rename = |e: ParameterError, name: &'static str| ParameterError { name, ..e };
         let walking = self.walking_parameters()?;
         walking
+            .validate()
+            .map_err(|e| rename(e, file_name(e.name)))?;
+        self.stale_rows()
             .validate()
             .map_err(|e| rename(e, file_name(e.name)))?;
         self.biped_parameters()

@@ -608,6 +608,9 @@ pub struct RunRecord {
     pub infeasible_ticks: usize,
     /// Ticks that held the last torques.
     pub held_ticks: usize,
+    /// The stale-torque rows' ticks, when they are on (not written otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stale_rows: Option<walk::summary::StaleRowTicks>,
     /// What the run drew.
     pub draws: Draws,
 }
@@ -678,6 +681,7 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
         cbf_binding_ticks: BTreeMap::new(),
         infeasible_ticks: 0,
         held_ticks: 0,
+        stale_rows: None,
         draws,
     };
     match walk::run(&walk_settings) {
@@ -699,6 +703,7 @@ fn run_job(settings: &SweepSettings, job: &Job) -> RunRecord {
                     .insert(barrier.name().into(), ticks);
             }
             record.infeasible_ticks = s.infeasible_ticks;
+            record.stale_rows = s.stale_rows;
             record.held_ticks = run
                 .ticks
                 .iter()

@@ -241,6 +241,7 @@ mod tests {
             cbf_binding_ticks: binding.iter().map(|&(b, n)| (b.into(), n)).collect(),
             infeasible_ticks: 0,
             held_ticks: 0,
+            stale_rows: None,
             draws: Draws::default(),
         }
     }

@@ -5,9 +5,10 @@
 //! Owns the observer that the tick calls at each solve and what one comparison records.
 //! Does not own the Clarabel translation (`qp-oracle`) or what a summary makes of it.
 
-use controller::walking::layout::variable;
+use controller::walking::layout::{EQUALITIES, VARIABLES, row, variable};
 use controller::walking::{TickObserver, WalkingQp, WalkingSolution};
-use qp_oracle::{self as oracle, OracleStatus, relative_difference};
+use qp_lite::Problem;
+use qp_oracle::{self as oracle, OracleSolution, OracleStatus, relative_difference};
 
 /// The Clarabel comparison of one QP solve.
 #[derive(Clone, Debug, PartialEq)]
@@ -62,11 +63,11 @@ impl TickObserver for ClarabelObserver {
         if !self.cross_check {
             return;
         }
-        let mut reference = oracle::solve(problem, oracle::reference_settings());
+        let mut reference = solve_reference(problem, true);
         let mut reference_failed = false;
         if reference.status == OracleStatus::Failed {
             reference_failed = true;
-            reference = oracle::solve(problem, oracle::default_settings());
+            reference = solve_reference(problem, false);
         }
         let ours_solved = solution.status.is_solved();
         let deviation = (ours_solved && reference.status == OracleStatus::Solved).then(|| {
@@ -104,4 +105,42 @@ impl TickObserver for ClarabelObserver {
             exception,
         });
     }
+}
+
+/// The rows before the stale-torque rows.
+const BEFORE_STALE: usize = row::STALE.start;
+
+/// Clarabel's answer to `problem` at its reference tolerances (`tight`) or its defaults;
+/// with the stale-torque rows inert (0 ≤ 1, as whenever they
+/// are off), Clarabel's of the problem without them, their multipliers zero: rows that change
+/// nothing in the solution still move an interior-point method's iterates by round-off, and
+/// the cross-check of a walk without the rows is then the one it was before they existed.
+fn solve_reference(problem: &WalkingQp, tight: bool) -> OracleSolution {
+    let settings = || {
+        if tight {
+            oracle::reference_settings()
+        } else {
+            oracle::default_settings()
+        }
+    };
+    let inert = row::STALE
+        .clone()
+        .all(|r| problem.ineq_matrix[r].iter().all(|a| *a == 0.0) && problem.ineq_rhs[r] == 1.0);
+    if !inert {
+        return oracle::solve(problem, settings());
+    }
+    let mut before = Problem::<VARIABLES, EQUALITIES, BEFORE_STALE>::zeroed();
+    before.hessian = problem.hessian;
+    before.linear = problem.linear;
+    before.eq_matrix = problem.eq_matrix;
+    before.eq_rhs = problem.eq_rhs;
+    before
+        .ineq_matrix
+        .copy_from_slice(&problem.ineq_matrix[..BEFORE_STALE]);
+    before
+        .ineq_rhs
+        .copy_from_slice(&problem.ineq_rhs[..BEFORE_STALE]);
+    let mut solution = oracle::solve(&before, settings());
+    solution.ineq_multipliers.resize(row::STALE.end, 0.0);
+    solution
 }

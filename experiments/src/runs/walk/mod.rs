@@ -27,7 +27,9 @@ use controller::ParameterError;
 use controller::biped::{BipedModel, BipedParameters, BipedState, Torques};
 use controller::robot::{Leg, MOTORS, MotorTorques, RobotLoop, RobotParameters};
 use controller::walking::initial::{InitialCondition, initial_condition};
-use controller::walking::{ControlMode, WalkingController, WalkingParameters, WalkingQp};
+use controller::walking::{
+    ControlMode, StaleRows, WalkingController, WalkingParameters, WalkingQp,
+};
 use indicatif::{ProgressBar, ProgressStyle};
 use plant::{
     ControlClock, Ground, HybridSimulator, Push, Sensed, Sensing, SensorModel, SimulationSettings,
@@ -87,6 +89,10 @@ pub struct WalkSettings {
     /// left, blending into the gait's over this fraction of its step time (0: none;
     /// `WalkingController::set_step_transition`, host only).
     pub step_transition: f64,
+    /// The stale-torque rows (`WalkingController::set_stale_rows`, host only; off by
+    /// default): the configuration's `controller.stale_horizon` and
+    /// `controller.stale_min_normal_force`.
+    pub stale_rows: StaleRows,
 }
 
 /// What the controller is given each tick.
@@ -209,6 +215,7 @@ impl WalkSettings {
             interface: Interface::Robot(RobotInterface::default_at(&ControlClock::DEFAULT)),
             speed_command: None,
             step_transition: 0.0,
+            stale_rows: StaleRows::OFF,
         }
     }
 
@@ -238,6 +245,7 @@ impl WalkSettings {
             interface: config.interface(),
             speed_command: None,
             step_transition: 0.0,
+            stale_rows: config.stale_rows(),
         })
     }
 
@@ -270,6 +278,7 @@ impl WalkSettings {
         );
         config.simulation.resample_at_impact = self.resample_at_impact;
         config.simulation.ground_friction = self.ground_friction;
+        config.set_stale_rows(&self.stale_rows);
         match &self.interface {
             Interface::Robot(robot) => {
                 config.robot = RobotSection::of(&robot.parameters, true);
@@ -417,6 +426,9 @@ fn run_either(
             robot_loop
                 .controller_mut()
                 .set_step_transition(settings.step_transition)?;
+            robot_loop
+                .controller_mut()
+                .set_stale_rows(settings.stale_rows)?;
             let recorder = RobotRecorder {
                 switcher: settings
                     .speed_command
@@ -452,6 +464,7 @@ fn run_either(
                 controller: {
                     let mut c = WalkingController::new(model, settings.controller)?;
                     c.set_step_transition(settings.step_transition)?;
+                    c.set_stale_rows(settings.stale_rows)?;
                     c
                 },
                 cross_check: settings.cross_check,

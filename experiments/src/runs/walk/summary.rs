@@ -386,6 +386,32 @@ pub struct WalkSummary {
     /// The firmware against the host (`hil`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hil: Option<HilSummary>,
+    /// The stale-torque rows' ticks, when the rows are on (`controller.stale_horizon`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stale_rows: Option<StaleRowTicks>,
+}
+
+/// What the stale-torque rows did over a walk.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
+pub struct StaleRowTicks {
+    /// Ticks that had the rows in their QP.
+    pub on: usize,
+    /// Of those, ticks with one of them active in the solution.
+    pub binding: usize,
+    /// Of those, ticks whose QP with them was not solved, solved again without them.
+    pub dropped: usize,
+}
+
+impl StaleRowTicks {
+    pub(crate) fn count(ticks: &[TickLog]) -> Self {
+        let mut counts = Self::default();
+        for reading in ticks.iter().filter_map(|t| t.report.as_ref()?.stale) {
+            counts.on += 1;
+            counts.binding += usize::from(reading.binding);
+            counts.dropped += usize::from(reading.dropped);
+        }
+        counts
+    }
 }
 
 fn steps(model: &BipedModel, trajectory: &Trajectory) -> Vec<StepSummary> {
@@ -553,6 +579,10 @@ pub(super) fn summarise(
             Interface::Privileged => None,
         },
         hil: None,
+        stale_rows: settings
+            .stale_rows
+            .is_on()
+            .then(|| StaleRowTicks::count(ticks)),
     }
 }
 
