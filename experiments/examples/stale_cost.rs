@@ -14,7 +14,7 @@ use std::time::Instant;
 use controller::biped::{BipedModel, BipedState, Kinematics};
 use controller::walking::dynamics::InputDynamics;
 use controller::walking::layout::{self, WalkingSolver, row};
-use controller::walking::stale::{self, PostImpactContact};
+use controller::walking::stale::{self, LandingImpulse, PostImpactContact};
 use experiments::config::{Config, Provenance};
 use experiments::runs::walk::{self, WalkSettings};
 
@@ -64,18 +64,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let _ = black_box(PostImpactContact::new(black_box(&model), black_box(&after)));
     });
     let contact = PostImpactContact::new(&model, &after)?;
+    dynamics.update(&model, &k)?;
+    let landing_ns = per_call(|| {
+        let _ = black_box(LandingImpulse::new(
+            black_box(&model),
+            black_box(&k),
+            black_box(&dynamics),
+            0.003,
+        ));
+    });
     let mut problem = layout::WalkingQp::zeroed();
     let rows_ns = per_call(|| {
         stale::rows(
             black_box(&mut problem),
             Some(&contact),
+            None,
             &settings.controller.contact,
             &settings.stale_rows,
             &settings.model.foot,
         );
     });
     println!(
-        "host ns per call: the tick's model {model_ns:.0}; the rows' impact prediction {impact_ns:.0}, post-impact map {map_ns:.0}, rows {rows_ns:.0}: {:.2} of the model's",
+        "host ns per call: the tick's model {model_ns:.0}; the rows' impact prediction {impact_ns:.0}, post-impact map {map_ns:.0}, rows {rows_ns:.0}: {:.2} of the model's; the landing's impulse {landing_ns:.0}",
         (impact_ns + map_ns + rows_ns) / model_ns
     );
     // The QPs of the ticks with the rows on (one per such tick: the rows' QP is the first
@@ -113,6 +123,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         it_with as f64 / n,
         t_without / n * 1e9,
         it_without as f64 / n
+    );
+    let bytes = |rows: usize| match rows {
+        24 => {
+            std::mem::size_of::<qp_lite::Solver<12, 3, 24>>()
+                + std::mem::size_of::<qp_lite::Problem<12, 3, 24>>()
+        }
+        _ => std::mem::size_of::<WalkingSolver>() + std::mem::size_of::<layout::WalkingQp>(),
+    };
+    println!(
+        "solver and QP: {} B with the rows' layout ({} rows), {} B with 24",
+        bytes(layout::INEQUALITIES),
+        layout::INEQUALITIES,
+        bytes(24)
     );
     Ok(())
 }

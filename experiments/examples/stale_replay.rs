@@ -71,8 +71,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             };
             let stale = report.stale.map_or("off".to_owned(), |s| {
                 let w = ContactWrench::from_constraint_order(&s.wrench.into());
+                let landing = s.landing.map_or(String::new(), |l| {
+                    format!(
+                        " Λ ({:.3}, {:.3}) |Λx|/Λz {:.3}",
+                        l[0],
+                        l[1],
+                        l[0].abs() / l[1]
+                    )
+                });
                 format!(
-                    "on {}{} F⁺ ({:7.2}, {:7.2}, {:6.2}) cop {:+.4} μ {:.2}",
+                    "on {}{} F⁺ ({:7.2}, {:7.2}, {:6.2}) cop {:+.4} μ {:.2}{landing}",
                     if s.binding { "B" } else { "-" },
                     if s.dropped { "D" } else { "-" },
                     s.wrench[0],

@@ -26,6 +26,7 @@ const ROWS: StaleRows = StaleRows {
     horizon: 0.005,
     min_normal_force: 1.0,
     friction: 0.6,
+    impact_friction: 0.0,
 };
 
 #[test]

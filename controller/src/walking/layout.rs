@@ -18,10 +18,11 @@
 //! default, the CBFs in the CLF-QP) stays in place as the inert row 0 ≤ 1, so the shape and
 //! every index are the same in every mode.
 //!
-//! With the host's feature `stale-rows`, 5 more after those (29 in all): the new stance
+//! With the host's feature `stale-rows`, 7 more after those (31 in all): the new stance
 //! foot's contact just after an impact under this tick's torques (normal force, centre of
-//! pressure behind the toe and ahead of the heel, friction both ways), inert except in the
-//! last part of a step ([`super::stale`]). The first 24 keep their indices.
+//! pressure behind the toe and ahead of the heel, friction both ways) and the landing's
+//! impulse in its cone both ways, inert except in the last part of a step
+//! (`walking::stale`). The first 24 keep their indices.
 
 use qp_lite::{ActiveSet, Problem, Solution, Solver};
 
@@ -32,9 +33,9 @@ pub const EQUALITIES: usize = 3;
 /// Number of inequality rows.
 #[cfg(not(feature = "stale-rows"))]
 pub const INEQUALITIES: usize = 24;
-/// Number of inequality rows: the 24 of the CLF-CBF-QP and the 5 stale-torque rows.
+/// Number of inequality rows: the 24 of the CLF-CBF-QP and the 7 stale-torque rows.
 #[cfg(feature = "stale-rows")]
-pub const INEQUALITIES: usize = 29;
+pub const INEQUALITIES: usize = 31;
 
 /// The CLF-CBF-QP of one control tick.
 pub type WalkingQp = Problem<VARIABLES, EQUALITIES, INEQUALITIES>;
@@ -95,9 +96,10 @@ pub mod row {
     /// CBF1–CBF5 (hip velocity, swing foot above f_l, below f_u, stance knee, swing slope).
     pub const CBF: Range<usize> = 19..24;
     /// The new stance foot just after an impact, its wrench F⁺(u) = a + Bu under this
-    /// tick's torques relabelled (feature `stale-rows`): the rows below, in this order.
+    /// tick's torques relabelled, and the landing's impulse Λ(ū) (feature `stale-rows`): the
+    /// rows below, in this order.
     #[cfg(feature = "stale-rows")]
-    pub const STALE: Range<usize> = 24..29;
+    pub const STALE: Range<usize> = 24..31;
     /// −F⁺z ≤ −F_min: the new stance foot pressed on the ground.
     #[cfg(feature = "stale-rows")]
     pub const STALE_NORMAL: usize = 24;
@@ -113,6 +115,12 @@ pub mod row {
     /// −F⁺x ≤ μ F⁺z.
     #[cfg(feature = "stale-rows")]
     pub const STALE_FRICTION_BACKWARD: usize = 28;
+    /// Λx ≤ μ_i Λz: the landing's impulse, were this tick's accelerations to hold until it.
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_IMPACT_FORWARD: usize = 29;
+    /// −Λx ≤ μ_i Λz.
+    #[cfg(feature = "stale-rows")]
+    pub const STALE_IMPACT_BACKWARD: usize = 30;
 }
 
 /// The CBFs in row order.
@@ -169,7 +177,9 @@ const _: () = {
     assert!(row::STALE.start == row::CBF.end && row::STALE.end == INEQUALITIES);
     #[cfg(feature = "stale-rows")]
     assert!(
-        row::STALE_NORMAL == row::STALE.start && row::STALE_FRICTION_BACKWARD + 1 == row::STALE.end
+        row::STALE_NORMAL == row::STALE.start
+            && row::STALE_IMPACT_FORWARD == row::STALE_FRICTION_BACKWARD + 1
+            && row::STALE_IMPACT_BACKWARD + 1 == row::STALE.end
     );
     assert!(row::TORQUE_UPPER.start == row::CLF.end);
     assert!(row::TORQUE_LOWER.start == row::TORQUE_UPPER.end);

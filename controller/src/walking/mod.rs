@@ -431,7 +431,8 @@ impl WalkingController {
     /// Turns the stale-torque rows on (`rows.horizon` > 0) or off ([`StaleRows::OFF`], the
     /// default): in the last part of each step, five QP rows keep the new stance foot's
     /// contact physical should this tick's torques still drive the motors just after the
-    /// impact ([`stale`]). Host only (feature `stale-rows`): a robustness experiment, not the
+    /// impact, and with `rows.impact_friction` > 0 two more keep the landing's impulse in its
+    /// cone ([`stale`]). Host only (feature `stale-rows`): a robustness experiment, not the
     /// firmware's. On an invalid setting nothing changes.
     #[cfg(feature = "stale-rows")]
     pub fn set_stale_rows(&mut self, rows: StaleRows) -> Result<(), SetupError> {
@@ -827,6 +828,22 @@ impl WalkingController {
             Some(after) if !after_impact => stale::PostImpactContact::new(&self.model, &after).ok(),
             _ => None,
         };
+        // And the landing's impulse under the tick's accelerations, when its rows are asked.
+        #[cfg(feature = "stale-rows")]
+        let stale_landing = match stale_contact {
+            Some(_) if self.stale.impact_friction > 0.0 => {
+                let sole = self.model.swing_height(k);
+                let height = sole.value - self.stance_sole(&state.q);
+                let rate = sole.rate(&state.qd);
+                let time = if rate < 0.0 {
+                    (-height / rate).clamp(0.0, self.stale.horizon)
+                } else {
+                    0.0
+                };
+                stale::LandingImpulse::new(&self.model, k, &self.dynamics, time).ok()
+            }
+            _ => None,
+        };
         let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
         assemble::contact_equalities(problem, dynamics);
@@ -838,6 +855,7 @@ impl WalkingController {
         stale::rows(
             problem,
             stale_contact.as_ref(),
+            stale_landing.as_ref(),
             &p.contact,
             &self.stale,
             &self.model.parameters().foot,
@@ -857,6 +875,7 @@ impl WalkingController {
         if stale_dropped {
             stale::rows(
                 &mut self.problem,
+                None,
                 None,
                 &self.parameters.contact,
                 &self.stale,
@@ -921,8 +940,13 @@ impl WalkingController {
             c.binding += u64::from(binding);
             c.dropped += u64::from(stale_dropped);
             let f = contact.wrench(&torques);
+            let inputs = dynamics::InputRow::from_fn(|i, _| x.get(i).copied().unwrap_or(0.0));
             StaleReading {
                 wrench: [f.x, f.y, f.z],
+                landing: stale_landing.map(|l| {
+                    let impulse = l.impulse(&inputs);
+                    [impulse.x, impulse.y, impulse.z]
+                }),
                 binding,
                 dropped: stale_dropped,
             }

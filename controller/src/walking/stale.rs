@@ -1,10 +1,13 @@
 //! The stale-torque rows (the host's feature `stale-rows`): in the last part of a step, five
 //! rows that keep the new stance foot's contact physical if this tick's torques are still on
 //! the motors just after the impact, as they are under a delay or a motor lag the
-//! controller cannot know of (`docs/robustness.md`, "Across the impact").
+//! controller cannot know of (`docs/robustness.md`, "Across the impact"), and optionally two
+//! that keep the landing's impulse inside its cone ([`LandingImpulse`]): the first five move
+//! the swing leg's last milliseconds, and with them the landing.
 //!
 //! Owns the setting ([`StaleRows`]), the post-impact contact wrench as an affine function of
-//! this tick's torques ([`PostImpactContact`]), its rows in the QP ([`rows`]) and what a tick
+//! this tick's torques ([`PostImpactContact`]), the landing's impulse as one of the tick's
+//! inputs ([`LandingImpulse`]), their rows in the QP ([`rows`]) and what a tick
 //! reports of them ([`StaleReading`], [`StaleCounters`]). Does not own the impact prediction
 //! (the walking controller's, the one the told actuation delay uses), the sole's rows'
 //! coefficients (`assemble::sole_rows`) nor the rows' indices ([`super::layout::row`]).
@@ -16,17 +19,18 @@
 //!
 //! F⁺(u) = a + B u,  B = D₁₂D₂₂⁻¹P,  a = H₁ − D₁₂D₂₂⁻¹H₂  (D, H at x⁺),
 //!
-//! and the rows are F⁺z ≥ F_min, −l_h + m ≤ x_cop(F⁺) ≤ l_t − m and |F⁺x| ≤ μ_k F⁺z, linear
-//! in u.
+//! and the rows are F⁺z ≥ F_min, −l_h + m ≤ x_cop(F⁺) ≤ l_t − m and |F⁺x| ≤ μ_s F⁺z, linear
+//! in u; the landing's, |Λx| ≤ μ_i Λz with Λ(ū) affine in ū = (u, F) through q̈(ū).
 
 use nalgebra::{Cholesky, Const, SMatrix, Vector3};
 
 use super::assemble::sole_rows;
+use super::dynamics::{INPUTS, InputDynamics, InputRow};
 use super::layout::{self, WalkingQp, row, variable};
 use super::parameters::{ContactParameters, MAX_ACTUATION_DELAY};
 use crate::ParameterError;
 use crate::biped::{
-    BipedModel, BipedState, DynamicsError, Foot, JOINTS, Kinematics, Torques, index,
+    BipedModel, BipedState, DOF, DynamicsError, Foot, JOINTS, Kinematics, Torques, index,
     relabel_torques,
 };
 
@@ -42,6 +46,9 @@ pub struct StaleRows {
     /// μ of those rows' |F⁺x| ≤ μ F⁺z (the QP's own μ_k, 0.8, is the plant's floor: rows
     /// met at their bound leave a contact on the edge of sliding).
     pub friction: f64,
+    /// μ_i of |Λx| ≤ μ_i Λz on the landing's impulse Λ(ū), were this tick's accelerations
+    /// to hold until the predicted touchdown ([`LandingImpulse`]); 0: no such rows.
+    pub impact_friction: f64,
 }
 
 impl StaleRows {
@@ -50,6 +57,7 @@ impl StaleRows {
         horizon: 0.0,
         min_normal_force: 1.0,
         friction: 0.8,
+        impact_friction: 0.0,
     };
 
     /// Whether a tick can turn the rows on.
@@ -67,7 +75,8 @@ impl StaleRows {
             "in [0, 0.1] s",
         )?;
         ParameterError::require_positive("stale_rows.min_normal_force", self.min_normal_force)?;
-        ParameterError::require_positive("stale_rows.friction", self.friction)
+        ParameterError::require_positive("stale_rows.friction", self.friction)?;
+        ParameterError::require_non_negative("stale_rows.impact_friction", self.impact_friction)
     }
 }
 
@@ -122,12 +131,56 @@ impl PostImpactContact {
     }
 }
 
+/// Λ(ū) = c + Eū: the impulse (Λx, Λz, Λφ) of a landing `time` from now at this
+/// configuration, were the tick's accelerations q̈(ū) to hold until it: q̇⁻ = q̇ + time·q̈(ū)
+/// and Λ = −(J D⁻¹Jᵀ)⁻¹J q̇⁻ (`BipedModel::impact`, J the swing foot's Jacobian), D⁻¹ the
+/// tick's own.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LandingImpulse {
+    /// E, one column per input of ū = (u, F).
+    pub gain: SMatrix<f64, 3, INPUTS>,
+    /// c, the impulse at ū = 0.
+    pub drift: Vector3<f64>,
+}
+
+impl LandingImpulse {
+    /// At the tick's kinematics `k` and dynamics, for a landing `time` s away.
+    pub fn new(
+        model: &BipedModel,
+        k: &Kinematics,
+        dynamics: &InputDynamics,
+        time: f64,
+    ) -> Result<Self, DynamicsError> {
+        if !(k.is_finite() && time.is_finite()) {
+            return Err(DynamicsError::NonFinite);
+        }
+        let mut inverse = SMatrix::<f64, DOF, DOF>::zeros();
+        dynamics.write_inverse_inertia(&mut inverse);
+        let j = model.swing_foot(k).jacobian;
+        let schur =
+            Cholesky::new(j * inverse * j.transpose()).ok_or(DynamicsError::SingularInertia)?;
+        let w = schur.solve(&j);
+        Ok(Self {
+            gain: -(w * dynamics.gain) * time,
+            drift: -(w * (k.qd() + dynamics.drift * time)),
+        })
+    }
+
+    /// Λ(ū).
+    #[must_use]
+    pub fn impulse(&self, inputs: &InputRow) -> Vector3<f64> {
+        self.gain * inputs + self.drift
+    }
+}
+
 /// What a tick did with the stale-torque rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StaleReading {
     /// F⁺ (F^fx, F^fz, F^my) under the torques the QP returned, N and N·m.
     pub wrench: [f64; 3],
-    /// Any of the five rows active in the solution.
+    /// The landing's impulse Λ(ū) at the QP's ū, N·s, when its rows were on.
+    pub landing: Option<[f64; 3]>,
+    /// Any of the rows active in the solution.
     pub binding: bool,
     /// The QP with them was not solved and the tick solved it again without them.
     pub dropped: bool,
@@ -144,18 +197,45 @@ pub struct StaleCounters {
     pub dropped: u64,
 }
 
-/// The five rows for `contact` (`None`: the inert rows): −F⁺z ≤ −F_min, and the stance sole's
-/// centre-of-pressure and friction rows of [`sole_rows`] on F⁺ in place of the QP's wrench
-/// (`parameters`' centre-of-pressure margin, `setting`'s μ and F_min).
+/// The seven rows for `contact` and `landing` (`None`: their inert rows): −F⁺z ≤ −F_min,
+/// the stance sole's centre-of-pressure and friction rows of `assemble::sole_rows` on F⁺ in place of
+/// the QP's wrench (`parameters`' centre-of-pressure margin, `setting`'s μ and F_min), and
+/// ±Λx ≤ μ_i Λz.
 pub fn rows(
     problem: &mut WalkingQp,
     contact: Option<&PostImpactContact>,
+    landing: Option<&LandingImpulse>,
     parameters: &ContactParameters,
     setting: &StaleRows,
     foot: &Foot,
 ) {
+    match landing {
+        Some(landing) => {
+            let mu = setting.impact_friction;
+            for (r, sign) in [
+                (row::STALE_IMPACT_FORWARD, 1.0),
+                (row::STALE_IMPACT_BACKWARD, -1.0),
+            ] {
+                // sign·Λx − μΛz ≤ 0 with Λ = c + Eū.
+                if let (Some(a), Some(b)) =
+                    (problem.ineq_matrix.get_mut(r), problem.ineq_rhs.get_mut(r))
+                {
+                    a.fill(0.0);
+                    for (j, entry) in a.iter_mut().take(INPUTS).enumerate() {
+                        let e = |i: usize| landing.gain.get((i, j)).copied().unwrap_or(0.0);
+                        *entry = sign * e(0) - mu * e(1);
+                    }
+                    *b = -(sign * landing.drift.x - mu * landing.drift.y);
+                }
+            }
+        }
+        None => {
+            layout::disable_row(problem, row::STALE_IMPACT_FORWARD);
+            layout::disable_row(problem, row::STALE_IMPACT_BACKWARD);
+        }
+    }
     let Some(contact) = contact else {
-        for r in row::STALE {
+        for r in row::STALE.start..row::STALE_IMPACT_FORWARD {
             layout::disable_row(problem, r);
         }
         return;
@@ -298,6 +378,34 @@ mod tests {
         assert!((full(&u0) - contact.wrench(&u0)).abs().max() < 1e-9);
     }
 
+    /// Λ(ū) is the impact map's impulse at the rates q̇ + t·q̈(ū), for any ū and t.
+    #[test]
+    fn the_landing_impulse_is_the_impact_map_at_the_rates_the_accelerations_reach() {
+        let model = model();
+        let state = after_impact(&model);
+        let k = Kinematics::new(&state.q, &state.qd);
+        let dynamics = InputDynamics::new(&model, &k).unwrap();
+        for time in [0.0, 0.002, 0.005] {
+            let landing = LandingImpulse::new(&model, &k, &dynamics, time).unwrap();
+            for seed in [0.3, 1.7, 2.9] {
+                let inputs = InputRow::from_fn(|i, _| 40.0 * libm::sin(seed * (i as f64 + 1.0)));
+                let qd = state.qd + (dynamics.gain * inputs + dynamics.drift) * time;
+                let direct = model
+                    .impact(&Kinematics::new(&state.q, &qd))
+                    .unwrap()
+                    .impulse;
+                let affine = landing.impulse(&inputs);
+                assert!(
+                    (direct - affine).abs().max() < 1e-9 * (1.0 + direct.abs().max()),
+                    "t {time}: {direct} against {affine}"
+                );
+            }
+        }
+        // The accelerations matter: 5 ms of them move the impulse.
+        let landing = LandingImpulse::new(&model, &k, &dynamics, 0.005).unwrap();
+        assert!(landing.gain.abs().max() > 1e-4);
+    }
+
     /// The rows hold exactly when the wrench F⁺(u) is inside the sole's limits.
     #[test]
     fn the_rows_are_the_contact_limits_of_the_post_impact_wrench() {
@@ -311,9 +419,17 @@ mod tests {
             horizon: 0.01,
             min_normal_force: 2.0,
             friction: 0.6,
+            impact_friction: 0.0,
         };
         let f_min = setting.min_normal_force;
-        rows(&mut problem, Some(&contact), &p.contact, &setting, &foot);
+        rows(
+            &mut problem,
+            Some(&contact),
+            None,
+            &p.contact,
+            &setting,
+            &foot,
+        );
         for seed in 0..40 {
             let u = torques(0.37 * seed as f64) * (0.2 * (seed % 7) as f64);
             let f = contact.wrench(&u);
@@ -343,7 +459,7 @@ mod tests {
                 assert_eq!(holds, expected, "row {r}, seed {seed}, F⁺ {f}");
             }
         }
-        rows(&mut problem, None, &p.contact, &setting, &foot);
+        rows(&mut problem, None, None, &p.contact, &setting, &foot);
         for r in row::STALE {
             assert_eq!(problem.ineq_matrix[r], [0.0; layout::VARIABLES]);
             assert_eq!(problem.ineq_rhs[r], 1.0);

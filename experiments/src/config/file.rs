@@ -216,6 +216,7 @@ pub(super) fn file_name(name: &'static str) -> &'static str {
         "stale_rows.horizon" => "controller.stale_horizon",
         "stale_rows.min_normal_force" => "controller.stale_min_normal_force",
         "stale_rows.friction" => "controller.stale_friction",
+        "stale_rows.impact_friction" => "controller.stale_impact_friction",
         other => other,
     }
 }

@@ -145,6 +145,10 @@ pub struct ControllerSection {
     /// μ of those rows' friction cone (default 0.8, μ_k's; written only when not).
     #[serde(skip_serializing_if = "is_default_stale_friction")]
     pub stale_friction: f64,
+    /// μ_i of the rows that keep the landing's impulse, were the tick's accelerations to
+    /// hold until it, inside |Λx| ≤ μ_i Λz (0: none, the default; written only when not).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub stale_impact_friction: f64,
 }
 
 fn is_zero(value: &f64) -> bool {
@@ -440,6 +444,7 @@ impl Config {
                 stale_horizon: StaleRows::OFF.horizon,
                 stale_min_normal_force: StaleRows::OFF.min_normal_force,
                 stale_friction: StaleRows::OFF.friction,
+                stale_impact_friction: StaleRows::OFF.impact_friction,
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -517,6 +522,7 @@ impl Config {
             horizon: self.controller.stale_horizon,
             min_normal_force: self.controller.stale_min_normal_force,
             friction: self.controller.stale_friction,
+            impact_friction: self.controller.stale_impact_friction,
         }
     }
 
@@ -525,6 +531,7 @@ impl Config {
         self.controller.stale_horizon = rows.horizon;
         self.controller.stale_min_normal_force = rows.min_normal_force;
         self.controller.stale_friction = rows.friction;
+        self.controller.stale_impact_friction = rows.impact_friction;
     }
 
     /// The model's parameters (not yet validated).
