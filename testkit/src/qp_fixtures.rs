@@ -49,7 +49,7 @@ impl ProblemClass {
             ProblemClass::InfeasibleEqualities => me >= 1,
             ProblemClass::InfeasibleInequalities => mi >= 1,
             ProblemClass::Amber2Shape => {
-                (n, me, mi) == (layout::VARIABLES, layout::EQUALITIES, layout::INEQUALITIES)
+                (n, me, mi) == (layout::VARIABLES, layout::EQUALITIES, AMBER2_INEQUALITIES)
             }
             _ => true,
         }
@@ -322,7 +322,7 @@ impl ProblemGenerator {
     fn amber2_shape<const N: usize, const ME: usize, const MI: usize>(
         &mut self,
     ) -> Problem<N, ME, MI> {
-        if (N, ME, MI) != (layout::VARIABLES, layout::EQUALITIES, layout::INEQUALITIES) {
+        if (N, ME, MI) != (layout::VARIABLES, layout::EQUALITIES, AMBER2_INEQUALITIES) {
             return self.well_scaled();
         }
         let data = self.amber2_data();
@@ -396,6 +396,10 @@ struct Amber2Shape {
 }
 
 /// Torque bound (N·m) and the contact-model constants of (4.37).
+/// The AMBER2 shape's inequality rows: the CLF-CBF-QP's 24, through the CBFs (the walking
+/// layout has more only with the host's feature `stale-rows`, and the shape is the same).
+pub const AMBER2_INEQUALITIES: usize = row::CBF.end;
+
 const U_MAX: f64 = 30.0;
 const MU_FRICTION: f64 = 1000.0;
 const TOE: f64 = 0.1524;
@@ -549,6 +553,11 @@ impl Amber2Shape {
         for ((r, cbf), slack) in row::CBF.zip(&self.cbf).zip(self.cbf_slack) {
             problem.ineq_matrix[r][inputs.clone()].copy_from_slice(cbf);
             problem.ineq_rhs[r] = dot(cbf, &self.point) + slack;
+        }
+        // Rows after the CBFs (the host's stale-torque rows, feature `stale-rows`) as the
+        // controller leaves them off their window: inert.
+        for r in AMBER2_INEQUALITIES..layout::INEQUALITIES {
+            layout::disable_row(&mut problem, r);
         }
         problem
     }
