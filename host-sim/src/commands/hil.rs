@@ -91,22 +91,9 @@ fn run_day(args: &HilArgs) -> Result<(), CliError> {
         s.steps[1],
         s.steps[0]
     );
-    println!(
-        "{} ticks computed by the firmware, {} bit-identical to the host's; largest |u_firmware - u_host| = {:e} N·m; frames rejected by the firmware {}, replies rejected by the host {}",
-        c.ticks,
-        c.bit_identical_ticks,
-        c.max_torque_deviation,
-        c.frames_rejected,
-        c.replies_rejected
-    );
-    print!("{}", hil::cost_table(&c));
+    let check = compared(&c);
     wrote(&written, dir.path());
-    if c.max_torque_deviation > hil::TORQUE_AGREEMENT || !c.max_torque_deviation.is_finite() {
-        return Err(CliError::Check(CheckFailed::FirmwareDiffers {
-            deviation: c.max_torque_deviation,
-            limit: hil::TORQUE_AGREEMENT,
-        }));
-    }
+    check?;
     match run.trajectory.outcome {
         plant::Outcome::Failed(failure) => Err(CliError::Fell(failure)),
         plant::Outcome::Completed => Ok(()),
@@ -140,6 +127,15 @@ pub fn run(args: &HilArgs) -> Result<(), CliError> {
         &run.walk,
         &format!("with the firmware in the loop ({elapsed:.1} s wall)"),
     );
+    let check = compared(c);
+    wrote(&written, dir.path());
+    check?;
+    fell(&run.walk)
+}
+
+/// Prints the firmware against the host and its costs; an error if a torque differs by more
+/// than [`hil::TORQUE_AGREEMENT`].
+fn compared(c: &hil::Comparison) -> Result<(), CliError> {
     println!(
         "{} ticks computed by the firmware, {} bit-identical to the host's; largest |u_firmware - u_host| = {:e} N·m; frames rejected by the firmware {}, replies rejected by the host {}",
         c.ticks,
@@ -149,12 +145,11 @@ pub fn run(args: &HilArgs) -> Result<(), CliError> {
         c.replies_rejected
     );
     print!("{}", hil::cost_table(c));
-    wrote(&written, dir.path());
     if c.max_torque_deviation > hil::TORQUE_AGREEMENT || !c.max_torque_deviation.is_finite() {
         return Err(CliError::Check(CheckFailed::FirmwareDiffers {
             deviation: c.max_torque_deviation,
             limit: hil::TORQUE_AGREEMENT,
         }));
     }
-    fell(&run.walk)
+    Ok(())
 }
