@@ -218,9 +218,10 @@ impl TickObserver for WalkingOracle {
         if !self.enabled || !solution.status.is_solved() {
             return;
         }
-        let mut reference = oracle::solve(problem, oracle::reference_settings());
+        // The walk's cross-check's own solve (the stale-torque rows left out when inert).
+        let mut reference = crate::runs::walk::cross_check::solve_reference(problem, true);
         if reference.status == OracleStatus::Failed {
-            reference = oracle::solve(problem, oracle::default_settings());
+            reference = crate::runs::walk::cross_check::solve_reference(problem, false);
         }
         let a = &mut self.agreement;
         a.compared += 1;

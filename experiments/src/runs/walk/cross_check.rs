@@ -115,7 +115,7 @@ const BEFORE_STALE: usize = row::STALE.start;
 /// are off), Clarabel's of the problem without them, their multipliers zero: rows that change
 /// nothing in the solution still move an interior-point method's iterates by round-off, and
 /// the cross-check of a walk without the rows is then the one it was before they existed.
-fn solve_reference(problem: &WalkingQp, tight: bool) -> OracleSolution {
+pub(crate) fn solve_reference(problem: &WalkingQp, tight: bool) -> OracleSolution {
     let settings = || {
         if tight {
             oracle::reference_settings()
