@@ -74,28 +74,6 @@ pub use report::{
 pub use stale::{StaleCounters, StaleReading, StaleRows};
 pub use tracking::SolvedClfs;
 
-/// A torque bound must at least hold the gait's first posture q₀ still: with q̇ = 0 and
-/// the stance foot held (B = [0; I], J_h = [I 0]), the joint rows of D q̈ + H = B u + J_hᵀF
-/// at q̈ = 0 give u = G_joints(q₀).
-fn check_torque_limit(model: &BipedModel, gait: &Gait, limit: f64) -> Result<(), SetupError> {
-    let start = initial::initial_condition(model, gait).map_err(SetupError::InitialCondition)?;
-    let gravity = model.bias_forces(&Kinematics::at_rest(&start.q));
-    let (joint, needed) = (0..crate::biped::JOINTS)
-        .map(|j| (j, gravity[index::JOINT_START + j].abs()))
-        .fold(
-            (0, 0.0),
-            |best, next| if next.1 > best.1 { next } else { best },
-        );
-    if needed > limit {
-        return Err(SetupError::TorqueLimitBelowGravity {
-            limit,
-            needed,
-            joint,
-        });
-    }
-    Ok(())
-}
-
 /// The walking controller: model, outputs, CLFs, barriers and solver, with the state it
 /// carries between ticks (warm start, last torques, counters). The step latch q⁺ comes in
 /// with every tick's [`StepContext`].
@@ -301,7 +279,7 @@ impl WalkingController {
     pub fn new(model: BipedModel, parameters: WalkingParameters) -> Result<Self, SetupError> {
         if let Some(limit) = parameters.torque_limit {
             parameters.validate()?;
-            check_torque_limit(&model, &parameters.gait, limit)?;
+            parameters::check_torque_limit(&model, &parameters.gait, limit)?;
         }
         let mut controller = Self::UNSET;
         controller.set_up(model.parameters(), &parameters)?;

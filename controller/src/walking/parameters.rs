@@ -7,7 +7,8 @@ use qp_lite::Settings;
 use super::boundary::BoundaryFunctions;
 use super::desired::Gait;
 use crate::ParameterError;
-use crate::biped::Domain;
+use crate::SetupError;
+use crate::biped::{BipedModel, Domain, Kinematics, index};
 use crate::clf::ResClfSettings;
 
 /// Which QP the controller solves.
@@ -249,4 +250,31 @@ impl Default for WalkingParameters {
     fn default() -> Self {
         Self::refit()
     }
+}
+
+/// A torque bound must at least hold the gait's first posture q₀ still: with q̇ = 0 and
+/// the stance foot held (B = [0; I], J_h = [I 0]), the joint rows of D q̈ + H = B u + J_hᵀF
+/// at q̈ = 0 give u = G_joints(q₀).
+pub(crate) fn check_torque_limit(
+    model: &BipedModel,
+    gait: &Gait,
+    limit: f64,
+) -> Result<(), SetupError> {
+    let start =
+        super::initial::initial_condition(model, gait).map_err(SetupError::InitialCondition)?;
+    let gravity = model.bias_forces(&Kinematics::at_rest(&start.q));
+    let (joint, needed) = (0..crate::biped::JOINTS)
+        .map(|j| (j, gravity[index::JOINT_START + j].abs()))
+        .fold(
+            (0, 0.0),
+            |best, next| if next.1 > best.1 { next } else { best },
+        );
+    if needed > limit {
+        return Err(SetupError::TorqueLimitBelowGravity {
+            limit,
+            needed,
+            joint,
+        });
+    }
+    Ok(())
 }
