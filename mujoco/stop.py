@@ -199,13 +199,27 @@ def transient(t, fz, t_first):
     window = (t >= t_first) & (t <= t_first + LEVEL_WINDOW[1])
     tw, fw = t[window], fz[window]
     level_mask = (tw >= t_first + LEVEL_WINDOW[0])
-    level = float(np.mean(fw[level_mask]))
     i_peak = int(np.argmax(fw))
+    if not level_mask.any():
+        # The run ended (a fall) before the level's window: no level, no settling.
+        return {"first_contact_s": float(t_first), "peak_n": float(fw[i_peak]),
+                "time_to_peak_s": float(tw[i_peak] - t_first), "level_n": None,
+                "settling_time_s": None}
+    level = float(np.mean(fw[level_mask]))
     outside = np.nonzero(np.abs(fw - level) > SETTLE_BAND * level)[0]
     settled = float(tw[outside[-1]] - t_first) if outside.size else 0.0
     return {"first_contact_s": float(t_first), "peak_n": float(fw[i_peak]),
             "time_to_peak_s": float(tw[i_peak] - t_first), "level_n": level,
             "settling_time_s": settled}
+
+
+def settling_or_end(stop):
+    """The landing foot's settling time, s: 0 without a stop; to the run's end when the run
+    ended (a fall) before the force had a level to settle to."""
+    if not stop:
+        return 0.0
+    settled = stop["landing_foot"]["settling_time_s"]
+    return float("inf") if settled is None else settled
 
 
 def summarise(run, rows, landings, standing_ticks, ended, takeover, t_walk=0.0):
@@ -277,7 +291,7 @@ def summarise(run, rows, landings, standing_ticks, ended, takeover, t_walk=0.0):
             # Through the landing's transient: from first contact until the landing foot's
             # force has settled.
             "old_stance_fz_min_transient_n": float(fz[old][from_contact & (
-                t <= t_contact + (stop["landing_foot"]["settling_time_s"] if stop else 0.0))].min()),
+                t <= t_contact + settling_or_end(stop))].min()),
             "old_stance_fz_min_at_s": float(t[from_contact][int(np.argmin(fz[old][from_contact]))]),
             "landing_fz_min_after_settling_n": float(fz[stance][t >= t_contact + LEVEL_WINDOW[1]].min())
             if (t >= t_contact + LEVEL_WINDOW[1]).any() else None,

@@ -617,6 +617,26 @@ impl BipedModel {
         weighted / self.parameters.total_mass()
     }
 
+    /// Position, Jacobian and J̇q̇ of the whole robot's centre of mass: the bodies' motions
+    /// weighted by their masses.
+    #[must_use]
+    pub fn center_of_mass_motion(&self, k: &Kinematics) -> PointMotion {
+        let total = self.parameters.total_mass();
+        let mut com = PointMotion {
+            position: Vector2::zeros(),
+            jacobian: SMatrix::zeros(),
+            bias: Vector2::zeros(),
+        };
+        for b in &self.bodies {
+            let m = point_motion(k, &b.com);
+            let w = b.mass / total;
+            com.position += m.position * w;
+            com.jacobian += m.jacobian * w;
+            com.bias += m.bias * w;
+        }
+        com
+    }
+
     /// Position, Jacobian and J̇q̇ of the hip.
     #[must_use]
     pub fn hip_motion(&self, k: &Kinematics) -> PointMotion {

@@ -2,7 +2,7 @@
 //! current step (the configuration latched at its start), and the interface every torque
 //! law implements, on the host and on the microcontroller alike.
 
-use super::model::{Coordinates, Torques};
+use super::model::{Coordinates, DOF, Torques};
 use crate::integrate::OdeState;
 
 /// Position and velocity of the biped in extended coordinates.
@@ -15,6 +15,12 @@ pub struct BipedState {
 }
 
 impl BipedState {
+    /// Every coordinate and rate zero (a placeholder for storage not yet set up).
+    pub const ZERO: Self = {
+        let zero = Coordinates::from_array_storage(nalgebra::ArrayStorage([[0.0; DOF]; 1]));
+        Self { q: zero, qd: zero }
+    };
+
     /// Whether every entry of q and q̇ is finite.
     #[must_use]
     pub fn is_finite(&self) -> bool {

@@ -201,7 +201,7 @@ pub struct RobotLoop {
     command: RobotCommand,
     /// The double-support modes, once set up.
     #[cfg(feature = "standing")]
-    modes: Option<modes::Modes>,
+    modes: modes::Modes,
 }
 
 impl RobotLoop {
@@ -243,7 +243,7 @@ impl RobotLoop {
         ready: false,
         command: RobotCommand::Walk,
         #[cfg(feature = "standing")]
-        modes: None,
+        modes: modes::Modes::UNSET,
     };
 
     /// The loop for the model `model`, the walking controller's `walking` and the robot's
@@ -354,7 +354,7 @@ impl RobotLoop {
     /// [`modes`]); standing needs the standing controller ([`CommandError`]).
     pub fn command(&mut self, command: RobotCommand) -> Result<(), CommandError> {
         #[cfg(feature = "standing")]
-        let can_stand = self.modes.is_some();
+        let can_stand = self.modes.active().is_some();
         #[cfg(not(feature = "standing"))]
         let can_stand = false;
         if command == RobotCommand::Stand && !can_stand {

@@ -77,7 +77,7 @@ pub(crate) use double_support::Modes;
 #[cfg(feature = "standing")]
 mod double_support {
     use super::RobotCommand;
-    use crate::biped::{BipedModel, BipedState, Coordinates, Kinematics, index};
+    use crate::biped::{BipedModel, BipedState, Kinematics, index};
     use crate::robot::contact::Touchdown;
     use crate::robot::motors::{Leg, MOTORS, to_joints, to_motors};
     use crate::robot::sensors::Reading;
@@ -103,6 +103,18 @@ mod double_support {
     }
 
     impl ModeParameters {
+        /// All zero (not valid): the storage of modes not set up.
+        pub(crate) const UNSET: Self = Self {
+            standing: StandingParameters::UNSET,
+            initiation: InitiationSettings {
+                ready_time: 0.0,
+                initiation_time: 0.0,
+                handover_load: None,
+                lift_off_load: None,
+            },
+            settling_time: 0.0,
+        };
+
         /// The host's start and stop (`host-sim start`, `stop`, `day`): the standing
         /// controller of [`StandingParameters::for_gait`] with μ_k 0.7 (the start's and the
         /// stop's searches, `docs/start/search.txt`, `docs/stop/friction_search.txt`), the
@@ -133,18 +145,55 @@ mod double_support {
     }
 
     /// The standing controller in the loop and where its plans are.
+    ///
+    /// Every byte of [`Modes::UNSET`] is zero, so the loop's `static` stays in `.bss`: flags
+    /// say what is set up and which settle and plan are on, where an `Option` of these would
+    /// encode its `None` in a niche (a `bool`'s spare values) with non-zero bytes, and put
+    /// the whole static, 40 KB, in `.data` (its initial image in flash; `.ci/firmware`
+    /// checks the standing image for it too).
     #[derive(Clone, Debug)]
     pub(crate) struct Modes {
         controller: StandingController,
         parameters: ModeParameters,
         start: GaitStart,
-        /// Settling and standing: the trajectory from the mode's start.
-        settle: Option<Settle>,
-        /// Initiating: the plan.
-        plan: Option<Initiation>,
+        /// Settling and standing: the trajectory from the mode's start, when `settled` (the
+        /// first settle sets it).
+        settle: Settle,
+        settled: bool,
+        /// A settle was asked for on the last tick (which held the posture as measured):
+        /// this tick plans its trajectory.
+        settle_next: bool,
+        /// Initiating: the plan, when `planning`.
+        plan: Initiation,
+        planning: bool,
+        /// Whether [`Modes::new`] built these (the loop has double-support modes).
+        set_up: bool,
     }
 
     impl Modes {
+        /// No modes: all zero.
+        pub(crate) const UNSET: Self = Self {
+            controller: StandingController::UNSET,
+            parameters: ModeParameters::UNSET,
+            start: GaitStart::UNSET,
+            settle: Settle::UNSET,
+            settled: false,
+            settle_next: false,
+            plan: Initiation::UNSET,
+            planning: false,
+            set_up: false,
+        };
+
+        /// The modes, if set up.
+        pub(crate) fn active(&self) -> Option<&Self> {
+            if self.set_up { Some(self) } else { None }
+        }
+
+        /// The modes, if set up, to change.
+        pub(crate) fn active_mut(&mut self) -> Option<&mut Self> {
+            if self.set_up { Some(self) } else { None }
+        }
+
         pub(crate) fn new(
             model: &BipedModel,
             gait: &Gait,
@@ -162,8 +211,12 @@ mod double_support {
                 controller,
                 parameters: *parameters,
                 start: GaitStart::new(model, gait).map_err(SetupError::InitialCondition)?,
-                settle: None,
-                plan: None,
+                settle: Settle::UNSET,
+                settled: false,
+                settle_next: false,
+                plan: Initiation::UNSET,
+                planning: false,
+                set_up: true,
             })
         }
 
@@ -172,17 +225,14 @@ mod double_support {
             &self.controller
         }
 
-        /// The settle from `x` at `t` (the rear foot pressed again).
-        fn settle_from(&mut self, t: f64, x: &BipedState) {
-            let model = *self.controller.model();
-            self.settle = Some(Settle::new(
-                &model,
-                t,
-                x,
-                self.parameters.standing.posture,
-                self.parameters.settling_time,
-            ));
-            self.plan = None;
+        /// A settle from here (the rear foot pressed again): this tick holds the posture as
+        /// measured, and the next plans the trajectory from its state (a stopping landing's
+        /// tick holds the impact map and the first standing QP, with no room for more).
+        fn settle_from(&mut self) {
+            self.settled = false;
+            self.settle_next = true;
+            self.controller.hold_as_measured();
+            self.planning = false;
             // Only a negative limit is refused, and `None` is none.
             let _ = self.controller.set_held_foot_limit(None);
         }
@@ -215,14 +265,14 @@ mod double_support {
         ) -> Result<(), SetupError> {
             let model = *self.controller.model();
             let gait = self.controller.parameters().gait;
-            self.modes = Some(Modes::new(&model, &gait, parameters, solved)?);
+            self.modes = Modes::new(&model, &gait, parameters, solved)?;
             Ok(())
         }
 
         /// The standing controller, once the modes are set up.
         #[must_use]
         pub fn standing_controller(&self) -> Option<&StandingController> {
-            self.modes.as_ref().map(Modes::controller)
+            self.modes.active().map(Modes::controller)
         }
 
         /// A first frame commanded to stand: the front foot the stance, step 0, the
@@ -246,29 +296,23 @@ mod double_support {
                 self.stance = Leg::Right;
             }
             self.contact.restart(&r.contact);
-            let state = BipedState {
-                q: self.configuration(&r.angles),
-                qd: Coordinates::zeros(),
-            };
-            let now = self.time();
-            if let Some(modes) = self.modes.as_mut() {
-                modes.settle_from(now, &state);
+            if let Some(modes) = self.modes.active_mut() {
+                modes.settle_from();
             }
             self.double_support(r, self.period)
         }
 
-        /// A walking touchdown while commanded to stand: the landing holds both feet, and
-        /// the settle starts from the state the touchdown left (`self.state`).
+        /// A walking touchdown while commanded to stand: the landing holds both feet, this
+        /// tick holds the posture the touchdown left (`self.state`) as measured, and the
+        /// settle starts from the next tick's state.
         pub(in crate::robot) fn stop_at_landing(
             &mut self,
             r: &Reading,
             touchdown: Option<Touchdown>,
         ) -> RobotOutput {
             self.supervisor.enter(SupervisorState::Settling);
-            let now = self.time();
-            let state = self.state;
-            if let Some(modes) = self.modes.as_mut() {
-                modes.settle_from(now, &state);
+            if let Some(modes) = self.modes.active_mut() {
+                modes.settle_from();
             }
             self.contact.restart(&r.contact);
             self.double_support_tick(r, touchdown)
@@ -301,13 +345,13 @@ mod double_support {
             let state = self.state;
             let command = self.command;
             let mode = self.supervisor.state();
-            let Some(modes) = self.modes.as_mut() else {
+            let Some(modes) = self.modes.active_mut() else {
                 return self.damp(None);
             };
             let mut handed_over = false;
             let report: StandingReport = match mode {
                 SupervisorState::Initiating if command == RobotCommand::Stand => {
-                    modes.settle_from(now, &state);
+                    modes.settle_from();
                     self.supervisor.enter(SupervisorState::Settling);
                     settle_tick(modes, now, &state)
                 }
@@ -317,12 +361,15 @@ mod double_support {
                     report
                 }
                 SupervisorState::Standing if command == RobotCommand::Walk => {
-                    let hold = modes
-                        .settle
-                        .map_or(modes.parameters.standing.posture, |s| s.target());
+                    let hold = if modes.settled {
+                        modes.settle.target()
+                    } else {
+                        modes.parameters.standing.posture
+                    };
                     match Initiation::new(&modes.start, hold, now, &modes.parameters.initiation) {
                         Ok(plan) => {
-                            modes.plan = Some(plan);
+                            modes.plan = plan;
+                            modes.planning = true;
                             self.supervisor.enter(SupervisorState::Initiating);
                             let (report, handover) = plan_tick(modes, now, &state);
                             handed_over = handover;
@@ -333,8 +380,7 @@ mod double_support {
                 }
                 _ => {
                     let report = settle_tick(modes, now, &state);
-                    if mode == SupervisorState::Settling
-                        && modes.settle.is_some_and(|s| s.ended(now))
+                    if mode == SupervisorState::Settling && modes.settled && modes.settle.ended(now)
                     {
                         self.supervisor.enter(SupervisorState::Standing);
                     }
@@ -400,8 +446,8 @@ mod double_support {
                 self.started_at = self.time();
                 self.start_configuration = self.state.q;
                 self.has_model = false;
-                if let Some(modes) = self.modes.as_mut() {
-                    modes.plan = None;
+                if let Some(modes) = self.modes.active_mut() {
+                    modes.planning = false;
                     let _ = modes.controller.set_held_foot_limit(None);
                 }
             }
@@ -419,14 +465,28 @@ mod double_support {
         }
     }
 
-    /// The settle's set-point at `now` and the standing QP on `x`.
+    /// The settle's target refined a step, its set-point at `now`, and the standing QP on
+    /// `x`.
     fn settle_tick(modes: &mut Modes, now: f64, x: &BipedState) -> StandingReport {
-        let accepted = match modes.settle {
-            Some(settle) => modes
+        if modes.settle_next && !modes.controller.holds_as_measured() {
+            modes.settle = Settle::new(
+                modes.controller.model(),
+                now,
+                x,
+                modes.parameters.standing.posture,
+                modes.parameters.settling_time,
+            );
+            modes.settled = true;
+            modes.settle_next = false;
+        }
+        let accepted = if modes.settled {
+            modes.settle.refine(modes.controller.model(), now);
+            modes
                 .controller
-                .set_reference(&settle.reference(now))
-                .is_ok(),
-            None => true,
+                .set_reference(&modes.settle.reference(now))
+                .is_ok()
+        } else {
+            true
         };
         let mut report = modes.controller.update(x);
         if !accepted {
@@ -438,16 +498,16 @@ mod double_support {
     /// The plan's tick at `now` on `x`: the report (held if its set-point was refused) and
     /// whether it handed over.
     fn plan_tick(modes: &mut Modes, now: f64, x: &BipedState) -> (StandingReport, bool) {
-        match modes.plan.as_mut() {
-            Some(plan) => {
-                let tick = plan.tick(&mut modes.controller, now, x);
+        match modes.planning {
+            true => {
+                let tick = modes.plan.tick(&mut modes.controller, now, x);
                 let mut report = tick.report;
                 if !tick.reference_accepted {
                     report.status = StandingStatus::Held(StandingFault::NotSetUp);
                 }
                 (report, tick.handed_over)
             }
-            None => (settle_tick(modes, now, x), false),
+            false => (settle_tick(modes, now, x), false),
         }
     }
 }

@@ -1,13 +1,19 @@
 //! The double-support dynamics as the standing QP sees them: both feet flat and held,
 //! D q̈ + H = B u + J_sᵀF_s + J_wᵀF_w with J_s q̈ = 0 and J_w q̈ + J̇_w q̇ = 0 (the plant's
-//! `double_support` module writes the same equations), q̈ an affine function of
-//! ū = (u, F_s, F_w).
+//! `double_support` module writes the same equations).
 //!
-//! Owns that map, the six constraint rows, and the solve of the constraints for given
-//! torques (what the plant would do with them, which the tests compare with the plant's own
-//! two-foot dynamics). The single-support part D⁻¹[B J_sᵀ] is the walking controller's
-//! [`InputDynamics`]: one factorisation of D serves both, and D⁻¹J_wᵀ is D⁻¹ times the held
-//! foot's Jacobian.
+//! Owns the held foot's elimination. For given torques and stance wrench z = (u, F_s) the
+//! held foot's wrench is the one that keeps it still,
+//!
+//! ```text
+//! F_w = G z + g,   (J_w D⁻¹J_wᵀ) F_w = −J̇_w q̇ − J_w (D⁻¹[B J_sᵀ] z − D⁻¹H),
+//! ```
+//!
+//! so q̈ is an affine function of z alone and only the stance foot's three constraints are
+//! left to the QP as equalities: the walking QP's shape (u, F and three equalities), which
+//! lets one solver serve both controllers ([`super::layout`]). The single-support part
+//! D⁻¹[B J_sᵀ] is the walking controller's [`InputDynamics`]: one factorisation of D serves
+//! both, and D⁻¹J_wᵀ is D⁻¹ times the held foot's Jacobian.
 
 use nalgebra::{Cholesky, SMatrix, SVector, Vector3};
 
@@ -18,23 +24,42 @@ use crate::biped::{
 };
 use crate::walking::dynamics::InputDynamics;
 
-/// Number of the QP's inputs ū = (u, F_s, F_w).
-pub const INPUTS: usize = 12;
+/// Number of the QP's inputs z = (u, F_s): the walking QP's ū.
+pub const INPUTS: usize = 9;
 
-/// Coefficients of an affine function of ū.
+/// Coefficients of an affine function of z.
 pub type InputRow = SVector<f64, INPUTS>;
 
-/// The six constraints C q̈ + c = 0 of both feet held flat: C = [J_s; J_w], c = [0; J̇_w q̇].
-pub const CONSTRAINTS: usize = 6;
+/// The stance foot's constraints J_s q̈ = 0, the QP's equalities.
+pub const CONSTRAINTS: usize = 3;
 
-/// q̈ = gain · ū + drift, with gain = D⁻¹[B J_sᵀ J_wᵀ] and drift = −D⁻¹H, and the held
-/// foot's pose rows.
+/// The held foot's wrench as the affine function of z that keeps the foot still.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldWrench {
+    /// G = ∂F_w/∂z, rows (F^fx, F^fz, F^my).
+    pub gain: SMatrix<f64, 3, INPUTS>,
+    /// g: F_w at z = 0.
+    pub offset: Vector3<f64>,
+}
+
+impl HeldWrench {
+    /// F_w at `z`.
+    #[must_use]
+    pub fn at(&self, z: &InputRow) -> Vector3<f64> {
+        self.gain * z + self.offset
+    }
+}
+
+/// q̈ = gain · z + drift with the held foot held, the held foot's wrench, and its pose rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StandingDynamics {
-    /// ∂q̈/∂ū: column j is the acceleration per unit of ū_j.
+    /// ∂q̈/∂z: column j is the acceleration per unit of z_j, the held foot's wrench
+    /// following z.
     pub gain: SMatrix<f64, DOF, INPUTS>,
-    /// q̈ at ū = 0.
+    /// q̈ at z = 0.
     pub drift: Coordinates,
+    /// F_w = G z + g.
+    pub held_wrench: HeldWrench,
     /// The held (swing) foot's pose, J_w and J̇_w q̇.
     pub held_foot: SwingFootMotion,
 }
@@ -57,41 +82,39 @@ impl StandingDynamics {
         let mut inverse = SMatrix::<f64, DOF, DOF>::zeros();
         single.write_inverse_inertia(&mut inverse);
         let held_foot = model.swing_foot(k);
-        let mut gain = SMatrix::<f64, DOF, INPUTS>::zeros();
-        gain.fixed_columns_mut::<9>(0).copy_from(&single.gain);
-        gain.fixed_columns_mut::<3>(variable::HELD_WRENCH.start)
-            .copy_from(&(inverse * held_foot.jacobian.transpose()));
+        let toward_held = inverse * held_foot.jacobian.transpose();
+        let schur = Cholesky::new(held_foot.jacobian * toward_held)
+            .ok_or(DynamicsError::SingularInertia)?;
+        let held_wrench = HeldWrench {
+            gain: -schur.solve(&(held_foot.jacobian * single.gain)),
+            offset: -schur.solve(&(held_foot.jacobian * single.drift + held_foot.bias)),
+        };
         Ok(Self {
-            gain,
-            drift: single.drift,
+            gain: single.gain + toward_held * held_wrench.gain,
+            drift: single.drift + toward_held * held_wrench.offset,
+            held_wrench,
             held_foot,
         })
     }
 
-    /// C = [J_s; J_w] and c = [0; J̇_w q̇] of C q̈ + c = 0.
-    #[must_use]
-    pub fn constraints(&self) -> (SMatrix<f64, CONSTRAINTS, DOF>, SVector<f64, CONSTRAINTS>) {
-        let mut c = SMatrix::<f64, CONSTRAINTS, DOF>::zeros();
-        for (row, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
-            c[(row, coordinate)] = 1.0;
-        }
-        c.fixed_rows_mut::<3>(3).copy_from(&self.held_foot.jacobian);
-        let mut bias = SVector::<f64, CONSTRAINTS>::zeros();
-        bias.fixed_rows_mut::<3>(3).copy_from(&self.held_foot.bias);
-        (c, bias)
-    }
-
-    /// The constraint rows in ū: (C·gain) ū = −(C·drift + c), one row per constraint.
+    /// The equality rows in z: J_s q̈ = 0 is (gain z + drift) = 0 on the stance foot's
+    /// coordinates (p_x, p_z, θ_sf), one row per constraint.
     #[must_use]
     pub fn constraint_rows(
         &self,
     ) -> (SMatrix<f64, CONSTRAINTS, INPUTS>, SVector<f64, CONSTRAINTS>) {
-        let (c, bias) = self.constraints();
-        (c * self.gain, -(c * self.drift + bias))
+        let mut rows = SMatrix::<f64, CONSTRAINTS, INPUTS>::zeros();
+        let mut rhs = SVector::<f64, CONSTRAINTS>::zeros();
+        for (r, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
+            rows.set_row(r, &self.gain.row(coordinate));
+            rhs[r] = -self.drift[coordinate];
+        }
+        (rows, rhs)
     }
 
-    /// What the held feet do with `torques`: the wrenches (F_s, F_w) that keep both feet
-    /// still, from the 6 × 6 system C D⁻¹Cᵀ F = −c − C(D⁻¹Bu − D⁻¹H), and q̈.
+    /// What the held feet do with `torques`: the stance wrench that keeps the stance foot
+    /// still (the 3 × 3 system of [`Self::constraint_rows`] for given u), the held foot's
+    /// that keeps it still, and q̈.
     pub fn with_torques(&self, torques: &Torques) -> Result<HeldFeet, DynamicsError> {
         if !torques.iter().all(|u| u.is_finite()) {
             return Err(DynamicsError::NonFinite);
@@ -102,17 +125,14 @@ impl StandingDynamics {
             .fixed_columns::<CONSTRAINTS>(variable::STANCE_WRENCH.start)
             .into_owned();
         let schur = Cholesky::new(wrench_part).ok_or(DynamicsError::SingularInertia)?;
-        let wrenches = schur.solve(&(rhs - torque_part));
-        let mut inputs = InputRow::zeros();
-        inputs.fixed_rows_mut::<6>(0).copy_from(torques);
-        inputs.fixed_rows_mut::<CONSTRAINTS>(6).copy_from(&wrenches);
-        let wrench = |i: usize| {
-            ContactWrench::from_constraint_order(&Vector3::from_fn(|r, _| wrenches[i + r]))
-        };
+        let stance = schur.solve(&(rhs - torque_part));
+        let mut z = InputRow::zeros();
+        z.fixed_rows_mut::<6>(0).copy_from(torques);
+        z.fixed_rows_mut::<CONSTRAINTS>(6).copy_from(&stance);
         Ok(HeldFeet {
-            acceleration: self.gain * inputs + self.drift,
-            stance: wrench(0),
-            held: wrench(3),
+            acceleration: self.gain * z + self.drift,
+            stance: ContactWrench::from_constraint_order(&stance),
+            held: ContactWrench::from_constraint_order(&self.held_wrench.at(&z)),
         })
     }
 }

@@ -42,6 +42,13 @@ pub struct GaitStart {
 }
 
 impl GaitStart {
+    /// All zero: a placeholder for storage not yet set up.
+    pub(crate) const UNSET: Self = Self {
+        state: BipedState::ZERO,
+        value: [0.0; POSTURE_OUTPUTS],
+        rate: [0.0; POSTURE_OUTPUTS],
+    };
+
     /// The start of `gait` on `model` (its initial condition, by Newton's method).
     pub fn new(model: &BipedModel, gait: &Gait) -> Result<Self, InitialConditionError> {
         let q0 = initial_condition(model, gait)?;
@@ -131,6 +138,31 @@ pub struct Initiation {
 }
 
 impl Initiation {
+    /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
+    /// in place with a flag beside it, as an `Option`'s `None` would not be zero bytes).
+    pub(crate) const UNSET: Self = {
+        let zero = Posture {
+            hip_ahead: 0.0,
+            hip_height: 0.0,
+            torso: 0.0,
+        };
+        Self {
+            hold: zero,
+            ready: zero,
+            target: [0.0; POSTURE_OUTPUTS],
+            prepare: MinimumJerk::UNSET,
+            jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
+            t_ready: 0.0,
+            t_start: 0.0,
+            initiation_time: 0.0,
+            unloading_from: None,
+            last_held_load: 0.0,
+            end_load: 0.0,
+            hand_over_at_end: false,
+            lift_off_load: None,
+        }
+    };
+
     /// The start from standing still in `hold` to `start`, its ready phase beginning at
     /// `begin` s (on the clock of the ticks' `t`).
     pub fn new(

@@ -16,10 +16,12 @@
 //!
 //! # The QP
 //!
-//! Variables ū = (u, F_s, F_w) and one relaxation δ ([`layout`]): 13 variables, 6
-//! equalities (both feet's constrained dynamics, [`dynamics`]), 23 inequalities (the CLF,
-//! the torque bounds, and per foot the centre of pressure inside the sole with a margin,
-//! the friction pyramid and a least normal force). The outputs are the hip's position
+//! Variables z = (u, F_s) and one relaxation δ on the walking QP's shape ([`layout`]: 12
+//! variables, 3 equalities, so one solver's code serves both controllers): the held foot's
+//! wrench is the affine function of z that keeps it still ([`dynamics`]), the stance foot's
+//! constrained dynamics are the equalities, and 23 inequalities are the CLF, the torque
+//! bounds, and per foot the centre of pressure inside the sole with a margin, the friction
+//! pyramid and a least normal force. The outputs are the hip's position
 //! relative to the feet and the torso's angle ([`posture`]), on one RES-CLF (the crate's
 //! [`ResClf`], its CARE solved at set-up) of their errors and rates.
 //!
@@ -44,7 +46,7 @@ pub mod report;
 pub mod settle;
 pub mod trajectory;
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{ArrayStorage, SMatrix, SVector, Vector3};
 use qp_lite::Status;
 
 use crate::SetupError;
@@ -53,7 +55,7 @@ use crate::biped::{
 };
 use crate::clf::{ClfError, ResClf, output_dynamics};
 use crate::walking::{ContactParameters, WrenchViolation};
-use assemble::PostureDynamics;
+use assemble::{PostureDynamics, WrenchIn};
 use dynamics::{InputRow, StandingDynamics};
 use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
 
@@ -74,7 +76,10 @@ pub struct StandingController {
     clf: ResClf<6, 3>,
     solver: StandingSolver,
     problem: StandingQp,
-    warm_start: Option<StandingActiveSet>,
+    /// The last solved tick's active set, when `warm` (a flag beside it rather than an
+    /// `Option`, whose `None` would not be zero bytes: see [`Self::UNSET`]).
+    warm_start: StandingActiveSet,
+    warm: bool,
     last_torques: Torques,
     counters: StandingCounters,
     /// The set-point's rate and acceleration ([`Self::set_reference`]); zero for a fixed
@@ -83,9 +88,35 @@ pub struct StandingController {
     /// The held foot's most normal force, when it is being unloaded
     /// ([`Self::set_held_foot_limit`]).
     held_load_limit: Option<f64>,
+    /// The next tick holds the posture as measured ([`Self::hold_as_measured`]).
+    hold_measured: bool,
 }
 
 impl StandingController {
+    /// Not set up: every field zero, every byte of it zero, so the robot loop's `static`
+    /// holding one still lies in `.bss` (no flash for its initial value). Its
+    /// [`Self::update`] before a set-up holds zero torques (a zero-settings solver answers
+    /// with a status).
+    pub(crate) const UNSET: Self = Self {
+        model: BipedModel::UNSET,
+        parameters: StandingParameters::UNSET,
+        clf: ResClf::UNSET,
+        solver: StandingSolver::zeroed(),
+        problem: StandingQp::zeroed(),
+        warm_start: StandingActiveSet::empty(),
+        warm: false,
+        last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
+        counters: StandingCounters {
+            ticks: 0,
+            solved: 0,
+            without_torque_bounds: 0,
+            held: 0,
+        },
+        reference_motion: [Vector3::from_array_storage(ArrayStorage([[0.0; 3]; 1])); 2],
+        held_load_limit: None,
+        hold_measured: false,
+    };
+
     /// Validates `parameters`, solves the CLF's CARE and builds the solver.
     pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
         parameters.validate(&model)?;
@@ -133,11 +164,13 @@ impl StandingController {
             clf,
             solver,
             problem: StandingQp::zeroed(),
-            warm_start: None,
+            warm_start: StandingActiveSet::empty(),
+            warm: false,
             last_torques: Torques::zeros(),
             counters: StandingCounters::default(),
             reference_motion: [Vector3::zeros(); 2],
             held_load_limit: None,
+            hold_measured: false,
         })
     }
 
@@ -221,10 +254,27 @@ impl StandingController {
         Ok(())
     }
 
+    /// For the next tick only, the set-point is the posture as measured, at its measured
+    /// rate, with no acceleration: the CLF sees no error, and the QP asks for the least
+    /// output acceleration that the contacts allow. For the tick a settle is asked on (a
+    /// stopping landing's, which also holds the impact map), so that its trajectory can be
+    /// planned on the next (`robot::modes`); the set-point set before is kept for the ticks
+    /// after.
+    pub fn hold_as_measured(&mut self) {
+        self.hold_measured = true;
+    }
+
+    /// Whether the next tick holds the posture as measured ([`Self::hold_as_measured`]).
+    #[must_use]
+    pub fn holds_as_measured(&self) -> bool {
+        self.hold_measured
+    }
+
     /// One control tick.
     pub fn update(&mut self, state: &BipedState) -> StandingReport {
         self.counters.ticks += 1;
         let report = self.compute(state);
+        self.hold_measured = false;
         match report.status {
             StandingStatus::Solved => self.counters.solved += 1,
             StandingStatus::SolvedWithoutTorqueBounds(_) => {
@@ -265,10 +315,17 @@ impl StandingController {
             Err(e) => return self.held(StandingFault::Dynamics(e)),
         };
         let posture = PostureMotion::new(&self.model, &k);
-        let desired = Vector3::from(self.parameters.posture.outputs());
+        let measured_rate = posture.rate(&state.qd);
+        let (desired, [desired_rate, desired_acceleration]) = if self.hold_measured {
+            (posture.value, [measured_rate, Vector3::zeros()])
+        } else {
+            (
+                Vector3::from(self.parameters.posture.outputs()),
+                self.reference_motion,
+            )
+        };
         let error = posture.value - desired;
-        let [desired_rate, desired_acceleration] = self.reference_motion;
-        let rate = posture.rate(&state.qd) - desired_rate;
+        let rate = measured_rate - desired_rate;
         let eta = SVector::<f64, 6>::from([error.x, error.y, error.z, rate.x, rate.y, rate.z]);
         let condition = match self.clf.condition(&eta) {
             Ok(c) => c,
@@ -285,13 +342,17 @@ impl StandingController {
         assemble::contact_equalities(problem, &dynamics);
         assemble::clf_row(problem, &condition, &outputs);
         assemble::torque_rows(problem, p.torque_limit);
-        assemble::foot_rows(problem, &row::STANCE_FOOT, &p.contact, &foot);
-        assemble::foot_rows(problem, &row::HELD_FOOT, &p.contact, &foot);
+        let stance_wrench = WrenchIn::Columns(variable::STANCE_WRENCH.start);
+        let held_wrench = WrenchIn::Affine(&dynamics.held_wrench);
+        assemble::foot_rows(problem, &row::STANCE_FOOT, stance_wrench, &p.contact, &foot);
+        assemble::foot_rows(problem, &row::HELD_FOOT, held_wrench, &p.contact, &foot);
         if let Some(limit) = self.held_load_limit {
-            assemble::held_load_limit(problem, limit);
+            assemble::held_load_limit(problem, &dynamics.held_wrench, limit);
         }
+        assemble::inert_rows(problem);
 
-        let mut solution = self.solver.solve(&self.problem, self.warm_start.as_ref());
+        let warm_start = self.warm.then_some(&self.warm_start);
+        let mut solution = self.solver.solve(&self.problem, warm_start);
         let mut iterations = solution.iterations;
         let mut status = StandingStatus::Solved;
         if !solution.status.is_solved() && p.torque_limit.is_some() {
@@ -301,19 +362,21 @@ impl StandingController {
             iterations = iterations.saturating_add(solution.iterations);
         }
         if !solution.status.is_solved() {
-            self.warm_start = None;
+            self.warm = false;
             let mut report = self.held(StandingFault::Qp(solution.status));
             report.qp_iterations = iterations;
             return report;
         }
-        self.warm_start = Some(solution.active_set);
+        self.warm_start = solution.active_set;
+        self.warm = true;
 
         let x = &solution.x;
         let pick = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
         let torques = Torques::from_fn(|j, _| pick(variable::TORQUES.start + j));
-        let wrench = |first: usize| [first, first + 1, first + 2].map(pick);
-        let stance = wrench(variable::STANCE_WRENCH.start);
-        let held = wrench(variable::HELD_WRENCH.start);
+        let inputs = InputRow::from_fn(|i, _| pick(i));
+        let first = variable::STANCE_WRENCH.start;
+        let stance = [first, first + 1, first + 2].map(pick);
+        let held: [f64; 3] = dynamics.held_wrench.at(&inputs).into();
         // An unloaded held foot may bear nothing.
         let held_contact = ContactParameters {
             min_normal_force: if self.held_load_limit.is_some() {
@@ -354,7 +417,6 @@ impl StandingController {
             Some(fault) => (self.last_torques, StandingStatus::Held(fault)),
             None => (torques, status),
         };
-        let inputs = InputRow::from_fn(|i, _| pick(i));
         let predicted_accelerations = match status {
             StandingStatus::Held(_) => None,
             _ => Some(dynamics.gain * inputs + dynamics.drift),

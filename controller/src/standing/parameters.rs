@@ -42,6 +42,22 @@ pub struct StandingParameters {
 pub type ForModelError = PostureError;
 
 impl StandingParameters {
+    /// Every number zero (not valid): the storage of a standing controller not yet set up.
+    pub(crate) const UNSET: Self = Self {
+        posture: Posture {
+            hip_ahead: 0.0,
+            hip_height: 0.0,
+            torso: 0.0,
+        },
+        res_clf: crate::walking::UNSET_PARAMETERS.clf.res_clf,
+        state_weight: 0.0,
+        relaxation_weight: 0.0,
+        torque_weight: 0.0,
+        contact: crate::walking::UNSET_PARAMETERS.contact,
+        torque_limit: None,
+        qp: crate::walking::UNSET_PARAMETERS.qp,
+    };
+
     /// The parameters for `model`: the posture of [`balanced_posture`] from the walking
     /// controller's gait ([`WalkingParameters::refit`]), and
     ///

@@ -25,15 +25,16 @@
 //! has both feet flat on the ground, the swing foot one step behind: it is the gait's own
 //! double support. The default posture keeps those feet, q₀'s hip height and torso angle,
 //! and moves the hip horizontally until the whole robot's centre of mass is over the middle
-//! of the support polygon (rear heel to front toe), by the secant method on y₀ with the
-//! configuration of each trial posture found by Newton's method ([`configuration`]). So it
-//! is the gait's stance with its weight centred between the feet, computed, not typed in.
+//! of the support polygon (rear heel to front toe): the six joints solve six equations
+//! (height, torso, the held foot's pose, the centre of mass's x) by Newton's method
+//! ([`balanced_on_feet`]). So it is the gait's stance with its weight centred between the
+//! feet, computed, not typed in.
 
 use core::fmt;
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::biped::{BipedModel, Coordinates, DOF, JOINTS, Kinematics, Link, index};
+use crate::biped::{BipedModel, BipedState, Coordinates, DOF, JOINTS, Kinematics, Link, index};
 use crate::walking::Gait;
 use crate::walking::initial::{InitialConditionError, initial_condition};
 
@@ -126,7 +127,7 @@ impl PostureMotion {
 pub enum PostureError {
     /// The walking gait has no initial condition to take the feet from.
     InitialCondition(InitialConditionError),
-    /// Newton's method (or the outer secant) did not converge: the posture is out of the
+    /// Newton's method did not converge: the posture is out of the
     /// legs' reach from these feet, or a knee is straight. Its last residual.
     NotConverged {
         /// The largest residual at the last iterate (m or rad).
@@ -204,9 +205,14 @@ pub fn configuration(
 /// front toe), m.
 #[must_use]
 pub fn support_middle(model: &BipedModel, q: &Coordinates) -> f64 {
-    let foot = model.parameters().foot;
     let held = model.swing_foot(&Kinematics::at_rest(q)).pose.x;
-    let (rear, front) = (q[index::PX].min(held), q[index::PX].max(held));
+    support_middle_of(model, q[index::PX], held)
+}
+
+/// The support polygon's middle of two flat feet whose ankles are at `stance` and `held` m.
+fn support_middle_of(model: &BipedModel, stance: f64, held: f64) -> f64 {
+    let foot = model.parameters().foot;
+    let (rear, front) = (stance.min(held), stance.max(held));
     0.5 * ((rear - foot.heel) + (front + foot.toe))
 }
 
@@ -217,8 +223,8 @@ pub struct BalancedPosture {
     pub posture: Posture,
     /// Its configuration: the gait's q₀ feet, the centre of mass over [`support_middle`].
     pub q: Coordinates,
-    /// The centre of mass's horizontal distance from the support polygon's middle, m (the
-    /// secant's residual).
+    /// The centre of mass's horizontal distance from the support polygon's middle at the
+    /// last Newton iterate, m.
     pub residual: f64,
 }
 
@@ -238,41 +244,117 @@ pub fn balanced_posture(model: &BipedModel, gait: &Gait) -> Result<BalancedPostu
 
 /// The posture with `posture`'s hip height and torso angle on the feet of `q` (both flat on
 /// the ground; `q` is also Newton's first guess, which chooses the knees' bend), the hip
-/// moved horizontally from `posture.hip_ahead` until the centre of mass is over the middle of
-/// the support polygon: [`balanced_posture`]'s procedure on any feet (a stop's, for one).
+/// where the centre of mass is over the middle of the support polygon: [`balanced_posture`]'s
+/// procedure on any feet (a stop's, for one), [`BalanceSearch`] run to its end.
 pub fn balanced_on_feet(
     model: &BipedModel,
     posture: Posture,
     q: &Coordinates,
 ) -> Result<BalancedPosture, PostureError> {
-    let middle = support_middle(model, q);
-    let mut posture = posture;
-    let held_pose = model.swing_foot(&Kinematics::at_rest(q)).pose;
-    // The configuration of the starting posture (`q` itself when it has that posture).
-    let mut q = configuration(model, &posture, &held_pose, q)?;
-    // g(y₀) = x_com − middle, nearly linear in y₀ (the legs' and torso's mass moves with the
-    // hip): the secant from y₀ and y₀ + 1 cm.
-    let offset = |q: &Coordinates| model.center_of_mass(&Kinematics::at_rest(q)).x - middle;
-    let mut previous = (posture.hip_ahead, offset(&q));
-    posture.hip_ahead += 0.01;
-    for _ in 0..NEWTON_ITERATIONS {
-        q = configuration(model, &posture, &held_pose, &q)?;
-        let g = offset(&q);
-        if g.abs() < NEWTON_TOLERANCE {
-            return Ok(BalancedPosture {
-                posture,
-                q,
-                residual: g,
-            });
+    let mut search = BalanceSearch::new(posture, q);
+    loop {
+        if let Some(found) = search.step(model)? {
+            return Ok(found);
         }
-        let slope = (g - previous.1) / (posture.hip_ahead - previous.0);
-        if !(slope.is_finite() && slope != 0.0) {
+    }
+}
+
+/// Newton's method for a balanced posture on given feet, one step at a time, so that a
+/// controller can take it a step a tick (a settle's target, [`super::Settle`]): with the
+/// feet held the six joints meet six equations (the hip's height and the torso's angle, the
+/// held foot's pose, the centre of mass's x over the support polygon's middle), solved
+/// together; it converges quadratically, a few steps from a stopping landing's posture. The
+/// feet do not move while it runs, so neither does its answer. The feet's geometry (the held
+/// foot's pose, the support polygon's middle) is read at the first step, from the
+/// kinematics that step evaluates anyway: setting a search up costs nothing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BalanceSearch {
+    posture: Posture,
+    held_pose: Vector3<f64>,
+    middle: f64,
+    q: Coordinates,
+    steps: u32,
+}
+
+impl BalanceSearch {
+    /// All zero: a placeholder for storage not yet set up.
+    pub(crate) const UNSET: Self = Self {
+        posture: Posture {
+            hip_ahead: 0.0,
+            hip_height: 0.0,
+            torso: 0.0,
+        },
+        held_pose: Vector3::new(0.0, 0.0, 0.0),
+        middle: 0.0,
+        q: BipedState::ZERO.q,
+        steps: 0,
+    };
+
+    /// The search on the feet of `q`, from `q`, for `posture`'s hip height and torso angle.
+    #[must_use]
+    pub fn new(posture: Posture, q: &Coordinates) -> Self {
+        Self {
+            posture,
+            held_pose: Vector3::new(0.0, 0.0, 0.0),
+            middle: 0.0,
+            q: *q,
+            steps: 0,
+        }
+    }
+
+    /// One Newton step: `Some` balanced posture once the residual is below the tolerance
+    /// (the iterate is then the answer's configuration, unchanged), `None` while it is not,
+    /// an error for a singular Jacobian or when the iteration cap has passed.
+    pub fn step(&mut self, model: &BipedModel) -> Result<Option<BalancedPosture>, PostureError> {
+        let k = Kinematics::at_rest(&self.q);
+        let outputs = PostureMotion::new(model, &k);
+        let foot = model.swing_foot(&k);
+        let com = model.center_of_mass_motion(&k);
+        if self.steps == 0 {
+            // The first iterate is the feet's own configuration.
+            self.held_pose = foot.pose;
+            self.middle = support_middle_of(model, self.q[index::PX], foot.pose.x);
+        }
+        let mut r = SVector::<f64, JOINTS>::zeros();
+        let mut j = SMatrix::<f64, JOINTS, JOINTS>::zeros();
+        r[0] = outputs.value[1] - self.posture.hip_height;
+        r[1] = outputs.value[2] - self.posture.torso;
+        r[5] = com.position.x - self.middle;
+        for c in 0..JOINTS {
+            let column = index::JOINT_START + c;
+            j[(0, c)] = outputs.jacobian[(1, column)];
+            j[(1, c)] = outputs.jacobian[(2, column)];
+            j[(5, c)] = com.jacobian[(0, column)];
+        }
+        for i in 0..3 {
+            r[2 + i] = foot.pose[i] - self.held_pose[i];
+            for c in 0..JOINTS {
+                j[(2 + i, c)] = foot.jacobian[(i, index::JOINT_START + c)];
+            }
+        }
+        let residual = r.amax();
+        if residual < NEWTON_TOLERANCE {
+            return Ok(Some(BalancedPosture {
+                posture: Posture {
+                    hip_ahead: outputs.value[0],
+                    ..self.posture
+                },
+                q: self.q,
+                residual: r[5],
+            }));
+        }
+        if self.steps >= NEWTON_ITERATIONS {
+            return Err(PostureError::NotConverged { residual });
+        }
+        self.steps += 1;
+        let mut work = [0.0; JOINTS * JOINTS];
+        if !crate::dense::invert(j.as_mut_slice(), &mut work, JOINTS) {
             return Err(PostureError::Singular);
         }
-        previous = (posture.hip_ahead, g);
-        posture.hip_ahead -= g / slope;
+        let step = j * r;
+        for (i, s) in step.iter().enumerate() {
+            self.q[index::JOINT_START + i] -= s;
+        }
+        Ok(None)
     }
-    Err(PostureError::NotConverged {
-        residual: previous.1.abs(),
-    })
 }

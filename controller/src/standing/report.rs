@@ -6,6 +6,7 @@ use core::fmt;
 
 use qp_lite::Status;
 
+use super::layout::{VARIABLES, variable};
 use crate::biped::{Coordinates, DynamicsError, Torques};
 use crate::clf::ClfStateError;
 use crate::walking::WrenchViolation;
@@ -137,6 +138,23 @@ pub struct StandingReport {
     pub qp_iterations: u32,
     /// q̈ the model predicts for the returned torques (`None` when they are held).
     pub predicted_accelerations: Option<Coordinates>,
+}
+
+impl StandingReport {
+    /// The QP's x in the layout's order as the report gives it (torques, stance wrench,
+    /// relaxation; NaN for what it has none of, zero for the unused variables), to compare
+    /// with another solver's answer to [`super::StandingController::last_problem`].
+    #[must_use]
+    pub fn qp_variables(&self) -> [f64; VARIABLES] {
+        let mut x = [0.0; VARIABLES];
+        for (v, u) in x[variable::TORQUES].iter_mut().zip(self.torques.iter()) {
+            *v = *u;
+        }
+        let stance = self.stance_wrench.unwrap_or([f64::NAN; 3]);
+        x[variable::STANCE_WRENCH].copy_from_slice(&stance);
+        x[variable::RELAXATION] = self.relaxation.unwrap_or(f64::NAN);
+        x
+    }
 }
 
 /// Tick counts by status.

@@ -2,50 +2,115 @@
 //! of a stop (from the landing's outputs and rates) and a standing robot's first posture
 //! (from wherever it was switched on).
 //!
-//! Owns [`Settle`]: the target (a posture's hip height and torso angle on these feet, the hip
-//! over the middle of the support polygon, [`balanced_on_feet`]) and the minimum-jerk
-//! trajectory to it. Does not own the QP that tracks it ([`super::StandingController`]).
+//! Owns [`Settle`]: the target (a posture's hip height and torso angle on these feet, the
+//! centre of mass over the middle of the support polygon, [`BalanceSearch`]) and the
+//! minimum-jerk trajectory to it. The target's Newton search runs one step a tick
+//! ([`Settle::refine`]) rather than all at once: the tick that starts a settle (a stopping
+//! landing's, with its impact map and the first standing QP) has no room for it, and the
+//! feet, hence the target, do not move while the robot settles. Until it ends the trajectory
+//! goes to a provisional target (the hip where it is, the posture's height and torso); then
+//! it is planned again from its set-point of that tick to the balanced target, ending when
+//! the settle was to end. Does not own the QP that tracks it ([`super::StandingController`]).
 
-use super::posture::{POSTURE_OUTPUTS, Posture, PostureMotion, PostureReference, balanced_on_feet};
+use super::posture::{BalanceSearch, POSTURE_OUTPUTS, Posture, PostureMotion, PostureReference};
 use super::trajectory::{MinimumJerk, posture_reference};
 use crate::biped::{BipedModel, BipedState, Kinematics};
 
 /// A trajectory from a state's posture to the balanced posture on its feet.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settle {
-    /// When it starts, s.
+    /// When the settle began, s: its search starts on the tick after (the first tick holds
+    /// a stopping landing's impact map, or a first frame's start, and the first QP).
+    began: f64,
+    /// When the trajectory starts, s (the settle's start, or the tick it was planned again).
     start: f64,
     jerk: [MinimumJerk; POSTURE_OUTPUTS],
     target: Posture,
     duration: f64,
+    /// The balanced target's search, while `searching`.
+    search: BalanceSearch,
+    searching: bool,
 }
 
 impl Settle {
-    /// From the posture outputs and rates of `x` (both feet flat) at `t` s to `hold`'s hip
-    /// height and torso angle with the hip over the middle of `x`'s feet, rest at the end,
-    /// over `duration` s. If no balanced posture is found on these feet (Newton's method
-    /// fails: a configuration the posture outputs cannot reach), the target is `x`'s hip
-    /// with `hold`'s height and torso, and the caller's checks judge how it goes.
+    /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
+    /// in place with a flag beside it: an `Option` of it would encode `None` in its `bool`'s
+    /// niche, with non-zero bytes).
+    pub(crate) const UNSET: Self = Self {
+        began: 0.0,
+        start: 0.0,
+        jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
+        target: Posture {
+            hip_ahead: 0.0,
+            hip_height: 0.0,
+            torso: 0.0,
+        },
+        duration: 0.0,
+        search: BalanceSearch::UNSET,
+        searching: false,
+    };
+
+    /// From the posture outputs and rates of `x` (both feet flat) at `t` s toward `hold`'s
+    /// hip height and torso angle, rest at the end, over `duration` s: first to the
+    /// provisional target (`x`'s hip), then, once [`Self::refine`] has found it, to the
+    /// balanced posture on `x`'s feet. If none is found (a straight knee), the provisional
+    /// target stays, and the caller's checks judge how it goes.
     #[must_use]
     pub fn new(model: &BipedModel, t: f64, x: &BipedState, hold: Posture, duration: f64) -> Self {
         let k = Kinematics::new(&x.q, &x.qd);
         let motion = PostureMotion::new(model, &k);
         let rate = motion.rate(&x.qd);
-        let from = Posture {
+        let target = Posture {
             hip_ahead: motion.value.x,
             hip_height: hold.hip_height,
             torso: hold.torso,
         };
-        let target = balanced_on_feet(model, from, &x.q).map_or(from, |b| b.posture);
         let outputs = target.outputs();
         Self {
+            began: t,
             start: t,
             jerk: core::array::from_fn(|i| {
                 MinimumJerk::new(motion.value[i], rate[i], outputs[i], duration)
             }),
             target,
             duration,
+            search: BalanceSearch::new(target, &x.q),
+            searching: true,
         }
+    }
+
+    /// One step of the balanced target's search, at `t` s (once a tick, before
+    /// [`Self::reference`]): when it finds the target, the trajectory is planned again from
+    /// its set-point at `t` (value and rate) to it, to end when the settle was to end.
+    /// Nothing on the settle's own first tick (`t` its start) and once the search has ended.
+    pub fn refine(&mut self, model: &BipedModel, t: f64) {
+        if !self.searching || t <= self.began {
+            return;
+        }
+        match self.search.step(model) {
+            Ok(None) => {}
+            Ok(Some(balanced)) => {
+                self.searching = false;
+                let now = self.reference(t);
+                let from = now.value.outputs();
+                let to = balanced.posture.outputs();
+                let remaining = (self.start + self.duration - t).max(0.0);
+                self.jerk = core::array::from_fn(|i| {
+                    MinimumJerk::new(from[i], now.rate[i], to[i], remaining)
+                });
+                self.start = t;
+                self.duration = remaining;
+                self.target = balanced.posture;
+            }
+            Err(_) => self.searching = false,
+        }
+    }
+
+    /// Whether the balanced target is still being searched for (the trajectory goes to the
+    /// provisional one).
+    #[must_use]
+    pub fn searching(&self) -> bool {
+        self.searching
     }
 
     /// The set-point at `t` s (held at the target from the end on).
@@ -54,13 +119,14 @@ impl Settle {
         posture_reference(&self.jerk, t - self.start)
     }
 
-    /// The posture it ends in.
+    /// The posture it ends in (the provisional one while [`Self::searching`]).
     #[must_use]
     pub fn target(&self) -> Posture {
         self.target
     }
 
-    /// When it started, s.
+    /// When its trajectory started, s (the settle's start, or the tick it was planned again
+    /// to the balanced target).
     #[must_use]
     pub fn start(&self) -> f64 {
         self.start

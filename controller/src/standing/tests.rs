@@ -124,11 +124,7 @@ fn the_qp_solution_satisfies_its_own_double_support_dynamics() {
             assert!(qdd[i].abs() < 1e-9 * scale, "{qdd}");
         }
         let problem = controller.last_problem();
-        let mut x = [0.0; VARIABLES];
-        x[..6].copy_from_slice(report.torques.as_slice());
-        x[6..9].copy_from_slice(&report.stance_wrench.unwrap());
-        x[9..12].copy_from_slice(&report.held_wrench.unwrap());
-        x[12] = report.relaxation.unwrap();
+        let x = report.qp_variables();
         for (a, b) in problem.eq_matrix.iter().zip(&problem.eq_rhs) {
             let lhs: f64 = a.iter().zip(&x).map(|(a, x)| a * x).sum();
             assert!((lhs - b).abs() < 1e-9 * (1.0 + b.abs()), "{lhs} {b}");
@@ -288,6 +284,106 @@ fn a_posture_balanced_on_given_feet_centres_the_mass_over_them() {
     assert!((com - support_middle(&model, &again.q)).abs() < 1e-9);
     assert!((again.posture.hip_ahead - b.posture.hip_ahead).abs() < 1e-9);
     assert_eq!(again.posture.hip_height, off.hip_height);
+}
+
+/// The centre of mass's Jacobian is its position's central difference, coordinate by
+/// coordinate, at a configuration away from the default posture.
+#[test]
+fn the_centre_of_mass_jacobian_is_its_finite_difference() {
+    let model = model();
+    let mut q = balanced(&model).q;
+    for i in index::JOINT_START..DOF {
+        q[i] += 0.05 * (i as f64 - 5.0);
+    }
+    let motion = model.center_of_mass_motion(&Kinematics::at_rest(&q));
+    let at = |q: &Coordinates| model.center_of_mass(&Kinematics::at_rest(q));
+    assert!((motion.position - at(&q)).amax() < 1e-15);
+    let h = 1e-6;
+    for c in 0..DOF {
+        let (mut plus, mut minus) = (q, q);
+        plus[c] += h;
+        minus[c] -= h;
+        let difference = (at(&plus) - at(&minus)) / (2.0 * h);
+        for r in 0..2 {
+            let e = (motion.jacobian[(r, c)] - difference[r]).abs();
+            assert!(e < 1e-8, "∂com_{r}/∂q_{c}: {e:e}");
+        }
+    }
+}
+
+/// A settle from a moving state away from balance (the hip 3 cm ahead of it, 2 cm low,
+/// moving at 0.1 m/s): on its first tick the target is provisional (the hip where it is) and
+/// no search step runs; a step a tick finds the balanced posture within six ticks, the exact
+/// procedure's; the trajectory planned again then is continuous in value and rate, and the
+/// settle ends when it was to end, at rest on that posture.
+#[test]
+fn a_settle_finds_its_balanced_target_a_newton_step_a_tick() {
+    let model = model();
+    let b = balanced(&model);
+    let held = model.swing_foot(&Kinematics::at_rest(&b.q)).pose;
+    let landing = Posture {
+        hip_ahead: b.posture.hip_ahead + 0.03,
+        hip_height: b.posture.hip_height - 0.02,
+        torso: b.posture.torso,
+    };
+    let q = configuration(&model, &landing, &held, &b.q).unwrap();
+    let mut qd = Coordinates::zeros();
+    qd[index::JOINT_START] = 0.3;
+    let x = BipedState { q, qd };
+    let (t0, period, duration) = (1.0, 1e-3, 0.5);
+    let mut settle = Settle::new(&model, t0, &x, b.posture, duration);
+    settle.refine(&model, t0);
+    assert!(settle.searching());
+    let provisional = settle.target();
+    assert!((provisional.hip_ahead - landing.hip_ahead).abs() < 1e-9);
+    let exact = super::posture::balanced_on_feet(&model, b.posture, &q).unwrap();
+    let mut found_at = None;
+    for tick in 1..=6 {
+        let t = t0 + f64::from(tick) * period;
+        let before = settle.reference(t);
+        settle.refine(&model, t);
+        if !settle.searching() {
+            let after = settle.reference(t);
+            for i in 0..3 {
+                assert!((after.value.outputs()[i] - before.value.outputs()[i]).abs() < 1e-12);
+                assert!((after.rate[i] - before.rate[i]).abs() < 1e-12);
+            }
+            found_at = Some(tick);
+            break;
+        }
+    }
+    println!("the balanced target found on tick {found_at:?} after the settle's first");
+    assert!(found_at.is_some());
+    assert!((settle.target().hip_ahead - exact.posture.hip_ahead).abs() < 1e-9);
+    assert!(!settle.ended(t0 + duration - period) && settle.ended(t0 + duration));
+    let end = settle.reference(t0 + duration);
+    assert!((end.value.hip_ahead - exact.posture.hip_ahead).abs() < 1e-12);
+    assert!(end.rate.iter().all(|r| r.abs() < 1e-12));
+}
+
+/// Held as measured for one tick: away from the set-point and moving, the CLF sees no
+/// error on that tick (V = 0, the posture error zero) and the QP is solved; the tick after,
+/// the set-point is the one set before (V > 0 again).
+#[test]
+fn a_tick_held_as_measured_sees_no_error_and_only_that_tick() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let mut controller = StandingController::new(model, parameters).unwrap();
+    let mut q = b.q;
+    q[index::JOINT_START + 1] += 0.01;
+    let mut qd = Coordinates::zeros();
+    qd[index::JOINT_START] = 0.2;
+    let x = BipedState { q, qd };
+    controller.hold_as_measured();
+    assert!(controller.holds_as_measured());
+    let held = controller.update(&x);
+    assert_eq!(held.status, StandingStatus::Solved);
+    assert!(held.clf_value.abs() < 1e-15, "{}", held.clf_value);
+    assert!(held.posture_error.iter().all(|e| *e == 0.0));
+    assert!(!controller.holds_as_measured());
+    let next = controller.update(&x);
+    assert!(next.clf_value > 1e-6, "{}", next.clf_value);
 }
 
 /// A moving set-point: the CLF acts on the rate error. At the default posture at rest, a

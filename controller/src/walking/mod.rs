@@ -170,7 +170,7 @@ struct ModelledInertia {
 }
 
 /// Every parameter zero (not valid): the placeholder of [`WalkingController::UNSET`].
-const UNSET_PARAMETERS: WalkingParameters = WalkingParameters {
+pub(crate) const UNSET_PARAMETERS: WalkingParameters = WalkingParameters {
     gait: Gait {
         v_hip: 0.0,
         step_time: 0.0,

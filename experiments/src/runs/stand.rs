@@ -271,14 +271,10 @@ pub fn run(model: &BipedModel, settings: &StandSettings) -> Result<StandRun, Run
     })
 }
 
-/// The QP's x as qp-lite solved it, from a tick's report: torques, both wrenches, δ.
+/// The QP's x as qp-lite solved it, from a tick's report (`StandingReport::qp_variables`).
 #[must_use]
 pub fn solution_of(report: &StandingReport) -> Vec<f64> {
-    let mut x = report.torques.as_slice().to_vec();
-    x.extend(report.stance_wrench.unwrap_or([f64::NAN; 3]));
-    x.extend(report.held_wrench.unwrap_or([f64::NAN; 3]));
-    x.push(report.relaxation.unwrap_or(f64::NAN));
-    x
+    report.qp_variables().to_vec()
 }
 
 fn summarise(

@@ -134,11 +134,13 @@ impl Standing {
     }
 
     /// One tick at `t` in `x` (both feet down): at the first, the trajectory from the
-    /// outputs and rates of `x` to the balanced posture on its feet.
+    /// outputs and rates of `x` to the balanced posture on its feet, that target refined a
+    /// Newton step a tick as the robot loop's (`Settle::refine`).
     pub fn tick(&mut self, model: &BipedModel, t: f64, x: &BipedState) -> Torques {
-        let settle = *self.trajectory.get_or_insert_with(|| {
+        let settle = self.trajectory.get_or_insert_with(|| {
             Settle::new(model, t, x, self.parameters.posture, self.settling_time)
         });
+        settle.refine(model, t);
         let reference = settle.reference(t);
         let report = match self.controller.set_reference(&reference) {
             Ok(()) => self.controller.update(x),

@@ -94,6 +94,9 @@ pub struct Comparison {
     pub replies_rejected: u32,
     /// The cost of every tick the firmware computed, in reply order.
     pub costs: Vec<TickCost>,
+    /// For each of `costs`, the host loop's supervisor state after that tick and whether it
+    /// saw a touchdown: where the largest ticks are.
+    pub tick_kinds: Vec<(controller::robot::SupervisorState, bool)>,
     /// The cost of each tick on which the loop detected a touchdown (the impact map and the
     /// new stance's first tick), in order.
     pub touchdown_costs: Vec<TickCost>,
@@ -490,6 +493,10 @@ impl Exchange {
         c.frames_rejected = reply.rejected;
         if reply.answers == Answer::Frame {
             c.costs.push(reply.cost);
+            c.tick_kinds.push((
+                host.diagnostics.supervisor,
+                host.diagnostics.touchdown.is_some(),
+            ));
             if host.diagnostics.touchdown.is_some() {
                 c.touchdown_costs.push(reply.cost);
             }
@@ -648,6 +655,35 @@ pub fn cost_table(c: &Comparison) -> String {
         for (name, s) in names.zip(&touchdowns) {
             row(&mut out, name, s);
         }
+    }
+    out.push_str(&largest_ticks(c, 5));
+    out
+}
+
+/// The `count` largest ticks: their instructions, their place in the run, and the host
+/// loop's supervisor state after them (a touchdown marked).
+fn largest_ticks(c: &Comparison, count: usize) -> String {
+    let mut order: Vec<usize> = (0..c.costs.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(c.costs[i].total()));
+    let instructions = |i: usize| c.costs[i].total() * u64::from(QEMU_INSTRUCTIONS_PER_COUNT);
+    let mut out = format!(
+        "the {} largest ticks:
+",
+        count.min(order.len())
+    );
+    for &i in order.iter().take(count) {
+        let (state, touchdown) = c.tick_kinds.get(i).copied().unzip();
+        out.push_str(&format!(
+            "  {:>7} instructions, tick {i} of {}, then {}{}\n",
+            instructions(i),
+            c.costs.len(),
+            state.map_or("?", |s| s.name()),
+            if touchdown == Some(true) {
+                ", a touchdown"
+            } else {
+                ""
+            },
+        ));
     }
     out
 }
