@@ -223,3 +223,24 @@ fn a_loop_without_the_standing_controller_refuses_to_stand() {
     );
     assert_eq!(robot.commanded(), RobotCommand::Walk);
 }
+
+/// The standing QP is solved by the walking controller's solver (one in the image): modes
+/// whose standing QP asks other solver settings are refused by name, and the loop is left
+/// without them (it still refuses to stand).
+#[test]
+fn modes_with_other_solver_settings_than_the_walks_are_refused() {
+    let walking = WalkingParameters::refit();
+    let model = BipedModel::new(BipedParameters::default()).unwrap();
+    let mut robot = Box::new(RobotLoop::UNSET);
+    robot
+        .set_up(model.parameters(), &walking, &RobotParameters::DEFAULT)
+        .unwrap();
+    let mut modes = ModeParameters::for_gait(&model, &walking.gait).unwrap();
+    modes.standing.qp.max_iterations += 1;
+    let error = robot.set_up_modes(&modes).unwrap_err();
+    assert!(error.to_string().contains("standing.qp"), "{error}");
+    assert_eq!(
+        robot.command(RobotCommand::Stand),
+        Err(CommandError::NoStandingController)
+    );
+}

@@ -85,9 +85,9 @@ mod double_support {
     use crate::robot::{RobotLoop, RobotOutput, RobotStatus};
     use crate::standing::{
         GaitStart, Initiation, InitiationSettings, PostureError, Settle, SolvedStandingClf,
-        StandingController, StandingFault, StandingParameters, StandingReport, StandingStatus,
+        StandingCore, StandingFault, StandingParameters, StandingReport, StandingStatus,
     };
-    use crate::walking::Gait;
+    use crate::walking::{Gait, QpWorkspace};
     use crate::{ParameterError, SetupError};
 
     /// The double-support modes' parameters.
@@ -153,7 +153,7 @@ mod double_support {
     /// checks the standing image for it too).
     #[derive(Clone, Debug)]
     pub(crate) struct Modes {
-        controller: StandingController,
+        controller: StandingCore,
         parameters: ModeParameters,
         start: GaitStart,
         /// Settling and standing: the trajectory from the mode's start, when `settled` (the
@@ -173,7 +173,7 @@ mod double_support {
     impl Modes {
         /// No modes: all zero.
         pub(crate) const UNSET: Self = Self {
-            controller: StandingController::UNSET,
+            controller: StandingCore::UNSET,
             parameters: ModeParameters::UNSET,
             start: GaitStart::UNSET,
             settle: Settle::UNSET,
@@ -202,10 +202,8 @@ mod double_support {
         ) -> Result<Self, SetupError> {
             parameters.validate(model)?;
             let controller = match solved {
-                Some(solved) => {
-                    StandingController::new_solved(*model, parameters.standing, solved)?
-                }
-                None => StandingController::new(*model, parameters.standing)?,
+                Some(solved) => StandingCore::new_solved(*model, parameters.standing, solved)?,
+                None => StandingCore::new(*model, parameters.standing)?,
             };
             Ok(Self {
                 controller,
@@ -221,7 +219,7 @@ mod double_support {
         }
 
         /// The standing controller (its last QP, for a host's cross-check).
-        pub(crate) fn controller(&self) -> &StandingController {
+        pub(crate) fn controller(&self) -> &StandingCore {
             &self.controller
         }
 
@@ -264,14 +262,24 @@ mod double_support {
             solved: Option<&SolvedStandingClf>,
         ) -> Result<(), SetupError> {
             let model = *self.controller.model();
-            let gait = self.controller.parameters().gait;
+            let walking = self.controller.parameters();
+            let gait = walking.gait;
+            // The standing QP is solved by the walking controller's solver.
+            ParameterError::require(
+                "standing.qp",
+                f64::from(parameters.standing.qp.max_iterations),
+                parameters.standing.qp == walking.qp,
+                "the walking controller's qp settings (the loop's one solver serves both)",
+            )?;
             self.modes = Modes::new(&model, &gait, parameters, solved)?;
             Ok(())
         }
 
-        /// The standing controller, once the modes are set up.
+        /// The standing controller, once the modes are set up (its QP is the walking
+        /// controller's storage: [`RobotLoop::controller`]'s `last_problem` after a standing
+        /// tick).
         #[must_use]
-        pub fn standing_controller(&self) -> Option<&StandingController> {
+        pub fn standing_controller(&self) -> Option<&StandingCore> {
             self.modes.active().map(Modes::controller)
         }
 
@@ -348,15 +356,18 @@ mod double_support {
             let Some(modes) = self.modes.active_mut() else {
                 return self.damp(None);
             };
+            // The standing QP is solved in the walking controller's storage: one solver and
+            // one problem in the image for both.
+            let qp = self.controller.qp_mut();
             let mut handed_over = false;
             let report: StandingReport = match mode {
                 SupervisorState::Initiating if command == RobotCommand::Stand => {
                     modes.settle_from();
                     self.supervisor.enter(SupervisorState::Settling);
-                    settle_tick(modes, now, &state)
+                    settle_tick(modes, qp, now, &state)
                 }
                 SupervisorState::Initiating => {
-                    let (report, handover) = plan_tick(modes, now, &state);
+                    let (report, handover) = plan_tick(modes, qp, now, &state);
                     handed_over = handover;
                     report
                 }
@@ -371,15 +382,15 @@ mod double_support {
                             modes.plan = plan;
                             modes.planning = true;
                             self.supervisor.enter(SupervisorState::Initiating);
-                            let (report, handover) = plan_tick(modes, now, &state);
+                            let (report, handover) = plan_tick(modes, qp, now, &state);
                             handed_over = handover;
                             report
                         }
-                        Err(_) => settle_tick(modes, now, &state),
+                        Err(_) => settle_tick(modes, qp, now, &state),
                     }
                 }
                 _ => {
-                    let report = settle_tick(modes, now, &state);
+                    let report = settle_tick(modes, qp, now, &state);
                     if mode == SupervisorState::Settling && modes.settled && modes.settle.ended(now)
                     {
                         self.supervisor.enter(SupervisorState::Standing);
@@ -467,7 +478,12 @@ mod double_support {
 
     /// The settle's target refined a step, its set-point at `now`, and the standing QP on
     /// `x`.
-    fn settle_tick(modes: &mut Modes, now: f64, x: &BipedState) -> StandingReport {
+    fn settle_tick(
+        modes: &mut Modes,
+        qp: &mut QpWorkspace,
+        now: f64,
+        x: &BipedState,
+    ) -> StandingReport {
         if modes.settle_next && !modes.controller.holds_as_measured() {
             modes.settle = Settle::new(
                 modes.controller.model(),
@@ -488,7 +504,7 @@ mod double_support {
         } else {
             true
         };
-        let mut report = modes.controller.update(x);
+        let mut report = modes.controller.update(qp, x);
         if !accepted {
             report.status = StandingStatus::Held(StandingFault::NotSetUp);
         }
@@ -497,17 +513,22 @@ mod double_support {
 
     /// The plan's tick at `now` on `x`: the report (held if its set-point was refused) and
     /// whether it handed over.
-    fn plan_tick(modes: &mut Modes, now: f64, x: &BipedState) -> (StandingReport, bool) {
+    fn plan_tick(
+        modes: &mut Modes,
+        qp: &mut QpWorkspace,
+        now: f64,
+        x: &BipedState,
+    ) -> (StandingReport, bool) {
         match modes.planning {
             true => {
-                let tick = modes.plan.tick(&mut modes.controller, now, x);
+                let tick = modes.plan.tick(&mut modes.controller, qp, now, x);
                 let mut report = tick.report;
                 if !tick.reference_accepted {
                     report.status = StandingStatus::Held(StandingFault::NotSetUp);
                 }
                 (report, tick.handed_over)
             }
-            false => (settle_tick(modes, now, x), false),
+            false => (settle_tick(modes, qp, now, x), false),
         }
     }
 }

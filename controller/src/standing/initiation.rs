@@ -3,7 +3,7 @@
 //!
 //! Owns the plan ([`Initiation`]: the ready posture, the trajectories to it and from it to
 //! the gait's start, the rear foot's falling load limit, the handover rule) and its tick on
-//! a [`StandingController`]. Does not own the standing QP ([`super`]), what happens after the
+//! a [`StandingCore`]. Does not own the standing QP ([`super`]), what happens after the
 //! handover (the walking controller's first step, latched where the handover leaves the
 //! robot), nor the counting and cross-checking a host does around each tick.
 //!
@@ -20,13 +20,14 @@
 //! lift-off (or to `lift_off_load`): the old rule, kept for the experiments that measured it
 //! (`docs/standing.md`).
 
-use super::StandingController;
+use super::StandingCore;
 use super::posture::{POSTURE_OUTPUTS, Posture, PostureMotion};
 use super::report::StandingReport;
 use super::trajectory::{MinimumJerk, posture_reference};
 use crate::ParameterError;
 use crate::biped::{BipedModel, BipedState, Kinematics};
 use crate::walking::Gait;
+use crate::walking::QpWorkspace;
 use crate::walking::initial::{InitialConditionError, initial_condition};
 
 /// The gait's start as the posture outputs see it: their values and rates at the gait's
@@ -235,10 +236,12 @@ impl Initiation {
     }
 
     /// One tick at `t` in `x` (both feet down, the front foot the coordinates' stance foot)
-    /// on `controller`: the set-point and rear-foot limit of the plan at `t`, then the QP.
+    /// on `controller`, its QP in `qp`: the set-point and rear-foot limit of the plan at `t`,
+    /// then the QP.
     pub fn tick(
         &mut self,
-        controller: &mut StandingController,
+        controller: &mut StandingCore,
+        qp: &mut QpWorkspace,
         t: f64,
         x: &BipedState,
     ) -> InitiationTick {
@@ -267,7 +270,7 @@ impl Initiation {
                 .set_reference(&reference)
                 .and_then(|()| controller.set_held_foot_limit(Some(limit)))
         };
-        let report = controller.update(x);
+        let report = controller.update(qp, x);
         if let Some(w) = report.held_wrench {
             self.last_held_load = w[1];
         }

@@ -54,10 +54,11 @@ use crate::biped::{
     BipedModel, BipedState, JOINTS, Kinematics, StepContext, TorqueController, Torques,
 };
 use crate::clf::{ClfError, ResClf, output_dynamics};
+use crate::walking::QpWorkspace;
 use crate::walking::{ContactParameters, WrenchViolation};
 use assemble::{PostureDynamics, WrenchIn};
 use dynamics::{InputRow, StandingDynamics};
-use layout::{StandingActiveSet, StandingQp, StandingSolver, row, variable};
+use layout::{StandingActiveSet, StandingQp, row, variable};
 
 pub use initiation::{GaitStart, Initiation, InitiationSettings, InitiationTick};
 pub use layout::{EQUALITIES, INEQUALITIES, VARIABLES};
@@ -67,15 +68,25 @@ pub use report::{StandingCounters, StandingFault, StandingReport, StandingStatus
 pub use settle::Settle;
 pub use trajectory::{MinimumJerk, posture_reference};
 
-/// The standing controller: model, the posture's CLF, the solver, and what it carries
-/// between ticks (warm start, last torques, counters).
+/// The standing controller: its [`StandingCore`] and the solver and problem storage of its
+/// QP, its own (the host's runs and tests). The robot loop keeps only the core and lends it
+/// the walking controller's.
 #[derive(Clone, Debug)]
 pub struct StandingController {
+    core: StandingCore,
+    qp: QpWorkspace,
+}
+
+/// The standing controller without its QP's storage: model, the posture's CLF, and what it
+/// carries between ticks (warm start, last torques, counters, the set-point). Each tick is
+/// lent a [`QpWorkspace`] (the walking QP's shape, [`layout`]): in the robot loop, the
+/// walking controller's, so the image holds one solver and one problem for both, ≈ 12 KB of
+/// RAM.
+#[derive(Clone, Debug)]
+pub struct StandingCore {
     model: BipedModel,
     parameters: StandingParameters,
     clf: ResClf<6, 3>,
-    solver: StandingSolver,
-    problem: StandingQp,
     /// The last solved tick's active set, when `warm` (a flag beside it rather than an
     /// `Option`, whose `None` would not be zero bytes: see [`Self::UNSET`]).
     warm_start: StandingActiveSet,
@@ -93,16 +104,107 @@ pub struct StandingController {
 }
 
 impl StandingController {
+    /// Validates `parameters`, solves the CLF's CARE and builds the solver.
+    pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
+        Self::with_core(StandingCore::new(model, parameters)?)
+    }
+
+    /// [`Self::new`] with the CLF's CARE already solved ([`StandingCore::new_solved`]).
+    pub fn new_solved(
+        model: BipedModel,
+        parameters: StandingParameters,
+        solved: &SolvedStandingClf,
+    ) -> Result<Self, SetupError> {
+        Self::with_core(StandingCore::new_solved(model, parameters, solved)?)
+    }
+
+    fn with_core(core: StandingCore) -> Result<Self, SetupError> {
+        let qp = QpWorkspace::new(core.parameters.qp)?;
+        Ok(Self { core, qp })
+    }
+
+    /// One control tick ([`StandingCore::update`] on the controller's own QP storage).
+    pub fn update(&mut self, state: &BipedState) -> StandingReport {
+        self.core.update(&mut self.qp, state)
+    }
+
+    /// The core, and the QP storage it is lent (gait initiation's tick takes both).
+    pub fn parts_mut(&mut self) -> (&mut StandingCore, &mut QpWorkspace) {
+        (&mut self.core, &mut self.qp)
+    }
+
+    /// The core: the parameters, the model, the CLF, the counters.
+    #[must_use]
+    pub fn core(&self) -> &StandingCore {
+        &self.core
+    }
+
+    /// The QP of the last tick (the fallback's, if it ran), for cross-checking.
+    #[must_use]
+    pub fn last_problem(&self) -> &StandingQp {
+        self.qp.problem()
+    }
+
+    /// The parameters in use.
+    #[must_use]
+    pub fn parameters(&self) -> &StandingParameters {
+        self.core.parameters()
+    }
+
+    /// The model the controller plans with.
+    #[must_use]
+    pub fn model(&self) -> &BipedModel {
+        self.core.model()
+    }
+
+    /// The posture's RES-CLF.
+    #[must_use]
+    pub fn clf(&self) -> &ResClf<6, 3> {
+        self.core.clf()
+    }
+
+    /// Tick counts by status.
+    #[must_use]
+    pub fn counters(&self) -> &StandingCounters {
+        self.core.counters()
+    }
+
+    /// [`StandingCore::set_posture`].
+    pub fn set_posture(&mut self, posture: Posture) -> Result<(), SetupError> {
+        self.core.set_posture(posture)
+    }
+
+    /// [`StandingCore::set_reference`].
+    pub fn set_reference(&mut self, reference: &PostureReference) -> Result<(), SetupError> {
+        self.core.set_reference(reference)
+    }
+
+    /// [`StandingCore::set_held_foot_limit`].
+    pub fn set_held_foot_limit(&mut self, limit: Option<f64>) -> Result<(), SetupError> {
+        self.core.set_held_foot_limit(limit)
+    }
+
+    /// [`StandingCore::hold_as_measured`].
+    pub fn hold_as_measured(&mut self) {
+        self.core.hold_as_measured();
+    }
+
+    /// [`StandingCore::holds_as_measured`].
+    #[must_use]
+    pub fn holds_as_measured(&self) -> bool {
+        self.core.holds_as_measured()
+    }
+}
+
+impl StandingCore {
     /// Not set up: every field zero, every byte of it zero, so the robot loop's `static`
     /// holding one still lies in `.bss` (no flash for its initial value). Its
-    /// [`Self::update`] before a set-up holds zero torques (a zero-settings solver answers
-    /// with a status).
+    /// [`Self::update`] before a set-up holds zero torques (the workspace's solver, zero
+    /// too, answers with a status).
     pub(crate) const UNSET: Self = Self {
         model: BipedModel::UNSET,
         parameters: StandingParameters::UNSET,
         clf: ResClf::UNSET,
-        solver: StandingSolver::zeroed(),
-        problem: StandingQp::zeroed(),
         warm_start: StandingActiveSet::empty(),
         warm: false,
         last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
@@ -117,7 +219,8 @@ impl StandingController {
         hold_measured: false,
     };
 
-    /// Validates `parameters`, solves the CLF's CARE and builds the solver.
+    /// Validates `parameters` and solves the CLF's CARE (the solver's settings,
+    /// `parameters.qp`, are the workspace's the caller lends).
     pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
         parameters.validate(&model)?;
         Self::with_clf(model, parameters, posture_clf(&parameters)?)
@@ -157,13 +260,10 @@ impl StandingController {
         parameters: StandingParameters,
         clf: ResClf<6, 3>,
     ) -> Result<Self, SetupError> {
-        let solver = StandingSolver::new(parameters.qp)?;
         Ok(Self {
             model,
             parameters,
             clf,
-            solver,
-            problem: StandingQp::zeroed(),
             warm_start: StandingActiveSet::empty(),
             warm: false,
             last_torques: Torques::zeros(),
@@ -190,12 +290,6 @@ impl StandingController {
     #[must_use]
     pub fn clf(&self) -> &ResClf<6, 3> {
         &self.clf
-    }
-
-    /// The QP of the last tick (the fallback's, if it ran), for cross-checking.
-    #[must_use]
-    pub fn last_problem(&self) -> &StandingQp {
-        &self.problem
     }
 
     /// Tick counts by status.
@@ -270,10 +364,10 @@ impl StandingController {
         self.hold_measured
     }
 
-    /// One control tick.
-    pub fn update(&mut self, state: &BipedState) -> StandingReport {
+    /// One control tick, its QP assembled and solved in `qp`.
+    pub fn update(&mut self, qp: &mut QpWorkspace, state: &BipedState) -> StandingReport {
         self.counters.ticks += 1;
-        let report = self.compute(state);
+        let report = self.compute(qp, state);
         self.hold_measured = false;
         match report.status {
             StandingStatus::Solved => self.counters.solved += 1,
@@ -305,7 +399,7 @@ impl StandingController {
         }
     }
 
-    fn compute(&mut self, state: &BipedState) -> StandingReport {
+    fn compute(&mut self, qp: &mut QpWorkspace, state: &BipedState) -> StandingReport {
         if !state.is_finite() {
             return self.held(StandingFault::NonFiniteState);
         }
@@ -337,7 +431,7 @@ impl StandingController {
 
         let p = &self.parameters;
         let foot = self.model.parameters().foot;
-        let problem = &mut self.problem;
+        let problem = &mut qp.problem;
         assemble::cost(problem, &outputs, p.torque_weight, p.relaxation_weight);
         assemble::contact_equalities(problem, &dynamics);
         assemble::clf_row(problem, &condition, &outputs);
@@ -352,13 +446,13 @@ impl StandingController {
         assemble::inert_rows(problem);
 
         let warm_start = self.warm.then_some(&self.warm_start);
-        let mut solution = self.solver.solve(&self.problem, warm_start);
+        let mut solution = qp.solver.solve(&qp.problem, warm_start);
         let mut iterations = solution.iterations;
         let mut status = StandingStatus::Solved;
         if !solution.status.is_solved() && p.torque_limit.is_some() {
             status = StandingStatus::SolvedWithoutTorqueBounds(solution.status);
-            assemble::torque_rows(&mut self.problem, None);
-            solution = self.solver.solve(&self.problem, None);
+            assemble::torque_rows(&mut qp.problem, None);
+            solution = qp.solver.solve(&qp.problem, None);
             iterations = iterations.saturating_add(solution.iterations);
         }
         if !solution.status.is_solved() {

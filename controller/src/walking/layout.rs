@@ -24,7 +24,7 @@
 //! impulse in its cone both ways, inert except in the last part of a step
 //! (`walking::stale`). The first 24 keep their indices.
 
-use qp_lite::{ActiveSet, Problem, Solution, Solver};
+use qp_lite::{ActiveSet, Problem, Settings, SettingsError, Solution, Solver};
 
 /// Number of QP variables.
 pub const VARIABLES: usize = 12;
@@ -45,6 +45,55 @@ pub type WalkingSolver = Solver<VARIABLES, EQUALITIES, INEQUALITIES>;
 pub type WalkingSolution = Solution<VARIABLES, EQUALITIES, INEQUALITIES>;
 /// A set of its inequality rows (the warm start).
 pub type WalkingActiveSet = ActiveSet<INEQUALITIES>;
+
+/// The solver and the problem storage of this shape: scratch memory that every tick's
+/// assembly and solve rewrite whole (the solver keeps nothing from one solve to the next; a
+/// warm start is passed in). The walking controller owns one; the standing controller, whose
+/// QP has this shape too, is lent it in the robot loop (`standing::StandingCore`), so that the
+/// image holds one copy of each, ≈ 12 KB.
+#[derive(Clone, Debug)]
+pub struct QpWorkspace {
+    pub(crate) solver: WalkingSolver,
+    pub(crate) problem: WalkingQp,
+}
+
+impl QpWorkspace {
+    /// All zero (the solver's settings too, so a solve answers with a status): storage to be
+    /// set up in place.
+    #[must_use]
+    pub const fn zeroed() -> Self {
+        Self {
+            solver: WalkingSolver::zeroed(),
+            problem: WalkingQp::zeroed(),
+        }
+    }
+
+    /// A solver with `settings` and a zero problem.
+    pub fn new(settings: Settings) -> Result<Self, SettingsError> {
+        let mut qp = Self::zeroed();
+        qp.set_up(settings)?;
+        Ok(qp)
+    }
+
+    /// [`Self::new`] in place.
+    pub fn set_up(&mut self, settings: Settings) -> Result<(), SettingsError> {
+        self.solver.set_up(settings)?;
+        self.problem = WalkingQp::zeroed();
+        Ok(())
+    }
+
+    /// The QP last assembled here (the last solve's, for cross-checking).
+    #[must_use]
+    pub fn problem(&self) -> &WalkingQp {
+        &self.problem
+    }
+
+    /// The solver's settings.
+    #[must_use]
+    pub fn settings(&self) -> &Settings {
+        self.solver.settings()
+    }
+}
 
 /// Where each variable is.
 pub mod variable {

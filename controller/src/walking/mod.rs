@@ -60,8 +60,8 @@ use tracking::{OutputErrors, StateTime, WalkingClfs};
 pub use boundary::{BoundaryFunctions, BoundaryShape};
 pub use desired::{CanonicalWalkingFunction, Gait, OutputTransition};
 pub use layout::{
-    Barrier, EQUALITIES, INEQUALITIES, VARIABLES, WalkingActiveSet, WalkingQp, WalkingSolution,
-    WalkingSolver,
+    Barrier, EQUALITIES, INEQUALITIES, QpWorkspace, VARIABLES, WalkingActiveSet, WalkingQp,
+    WalkingSolution, WalkingSolver,
 };
 pub use parameters::{
     BarrierParameters, ClfParameters, ContactParameters, ControlMode, WalkingParameters,
@@ -89,8 +89,8 @@ pub struct WalkingController {
     parameters: WalkingParameters,
     clfs: WalkingClfs,
     barriers: WalkingBarriers,
-    solver: WalkingSolver,
-    problem: WalkingQp,
+    /// The QP's solver and problem (lent to the standing controller in the robot loop).
+    qp: QpWorkspace,
     /// The previous tick's active set, used when `warm` (a flag beside the set rather than an
     /// `Option`, whose `None` would not be all-zero bytes: see [`WalkingController::UNSET`]).
     warm_start: WalkingActiveSet,
@@ -232,8 +232,7 @@ impl WalkingController {
         parameters: UNSET_PARAMETERS,
         clfs: WalkingClfs::UNSET,
         barriers: WalkingBarriers::UNSET,
-        solver: WalkingSolver::zeroed(),
-        problem: WalkingQp::zeroed(),
+        qp: QpWorkspace::zeroed(),
         warm_start: WalkingActiveSet::empty(),
         warm: false,
         last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
@@ -329,10 +328,9 @@ impl WalkingController {
         parameters: &WalkingParameters,
     ) -> Result<(), SetupError> {
         self.barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
-        self.solver.set_up(parameters.qp)?;
+        self.qp.set_up(parameters.qp)?;
         self.set_up_model(model)?;
         self.parameters = *parameters;
-        self.problem = WalkingQp::zeroed();
         self.warm_start = WalkingActiveSet::empty();
         self.warm = false;
         self.last_torques = Torques::zeros();
@@ -457,7 +455,12 @@ impl WalkingController {
     /// The QP of the last tick (the fallback's, if it ran), for cross-checking.
     #[must_use]
     pub fn last_problem(&self) -> &WalkingQp {
-        &self.problem
+        &self.qp.problem
+    }
+
+    /// The QP's solver and problem storage, to lend (the robot loop's standing ticks).
+    pub(crate) fn qp_mut(&mut self) -> &mut QpWorkspace {
+        &mut self.qp
     }
 
     /// D⁻¹(q) of the configuration the last tick modelled, if that tick reached its model
@@ -822,7 +825,7 @@ impl WalkingController {
             }
             _ => None,
         };
-        let problem = &mut self.problem;
+        let problem = &mut self.qp.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
         assemble::contact_equalities(problem, dynamics);
         assemble::clf_rows(problem, &conditions, &output_dynamics);
@@ -841,8 +844,8 @@ impl WalkingController {
         observer.enter(Part::QpSolve);
 
         let warm_start = self.warm.then_some(&self.warm_start);
-        let mut solution = self.solver.solve(&self.problem, warm_start);
-        observer.qp_solved(&self.problem, &solution);
+        let mut solution = self.qp.solver.solve(&self.qp.problem, warm_start);
+        observer.qp_solved(&self.qp.problem, &solution);
         let mut iterations = solution.iterations;
         let mut status = TickStatus::Solved;
         // The stale-torque rows are a prediction: a QP they make unsolvable is solved again
@@ -852,15 +855,15 @@ impl WalkingController {
         #[cfg(feature = "stale-rows")]
         if stale_dropped {
             stale::rows(
-                &mut self.problem,
+                &mut self.qp.problem,
                 None,
                 None,
                 &self.parameters.contact,
                 &self.stale,
                 &self.model.parameters().foot,
             );
-            solution = self.solver.solve(&self.problem, None);
-            observer.qp_solved(&self.problem, &solution);
+            solution = self.qp.solver.solve(&self.qp.problem, None);
+            observer.qp_solved(&self.qp.problem, &solution);
             iterations = iterations.saturating_add(solution.iterations);
         }
         // A solve stopped by the iteration cap leaves a dual-feasible active set on the way
@@ -873,13 +876,13 @@ impl WalkingController {
             if cause == Status::MaxIterations {
                 capped = Some(solution.active_set);
             }
-            assemble::torque_rows(&mut self.problem, None);
-            assemble::barrier_rows(&mut self.problem, &[None; 5]);
+            assemble::torque_rows(&mut self.qp.problem, None);
+            assemble::barrier_rows(&mut self.qp.problem, &[None; 5]);
             for reading in &mut readings {
                 reading.enforced = false;
             }
-            solution = self.solver.solve(&self.problem, None);
-            observer.qp_solved(&self.problem, &solution);
+            solution = self.qp.solver.solve(&self.qp.problem, None);
+            observer.qp_solved(&self.qp.problem, &solution);
             iterations = iterations.saturating_add(solution.iterations);
             status = TickStatus::SolvedWithoutBarriers(cause);
         }

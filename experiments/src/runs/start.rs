@@ -336,7 +336,8 @@ impl Initiation {
 
     /// One tick at `t` in `x`, both feet down: the standing controller's torques.
     pub fn tick(&mut self, t: f64, x: &BipedState) -> Torques {
-        let tick = self.plan.tick(&mut self.controller, t, x);
+        let (core, qp) = self.controller.parts_mut();
+        let tick = self.plan.tick(core, qp, t, x);
         let report = tick.report;
         let counts = &mut self.counts;
         let status = if tick.reference_accepted {

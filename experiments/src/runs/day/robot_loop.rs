@@ -156,13 +156,11 @@ impl<A: FnMut(&LoopTick) -> MotorTorques> MotorController for LoopDay<A> {
             RobotStatus::Standing(s) => standing_status_index(s),
             _ => 2,
         };
-        if let (true, Some(report), Some(standing)) = (
-            self.cross_check,
-            d.standing,
-            self.robot.standing_controller(),
-        ) && !matches!(report.status, controller::standing::StandingStatus::Held(_))
+        if let (true, Some(report)) = (self.cross_check, d.standing)
+            && !matches!(report.status, controller::standing::StandingStatus::Held(_))
         {
-            let problem = standing.last_problem();
+            // The standing QP was solved in the walking controller's storage.
+            let problem = self.robot.controller().last_problem();
             if mode == Mode::Stopping {
                 let verdict = ClarabelAgreement::default().check(problem, &report);
                 self.stop.push((t, verdict));
