@@ -635,6 +635,17 @@ impl RobotLoop {
             return self.stop_at_landing(r, step.touchdown);
         }
         let context = self.step_context();
+        // The estimator's d̂ (zero unless its model-error state is on, and from each
+        // touchdown, where the estimator forgets it, until it has seen the new step), for
+        // the controller's feedforward.
+        #[cfg(feature = "model-error")]
+        self.controller.set_model_error(
+            Some(&crate::biped::Torques::from(to_joints(
+                self.estimator.model_error(),
+                self.stance,
+            ))),
+            context.step,
+        );
         let report = self
             .controller
             .update_observed(&self.state, &context, observer);

@@ -26,7 +26,9 @@
 //! [`barriers`] (CBF1–CBF5), [`assemble`] (the QP), [`parameters`], [`initial`] (the
 //! thesis's initial condition), [`report`] (what a tick reports, its parts and their
 //! observer); with the host's feature `stale-rows`, `stale` (rows for the torques left in
-//! force just after an impact, `WalkingController::set_stale_rows`).
+//! force just after an impact, `WalkingController::set_stale_rows`); with `model-error`,
+//! `model_error` (the model's acceleration error fed forward,
+//! `WalkingController::set_model_error_feedforward`).
 
 pub mod assemble;
 pub mod barriers;
@@ -35,6 +37,8 @@ pub mod desired;
 pub mod dynamics;
 pub mod initial;
 pub mod layout;
+#[cfg(feature = "model-error")]
+pub mod model_error;
 pub mod parameters;
 pub mod report;
 #[cfg(feature = "stale-rows")]
@@ -63,6 +67,8 @@ pub use layout::{
     Barrier, EQUALITIES, INEQUALITIES, VARIABLES, WalkingActiveSet, WalkingQp, WalkingSolution,
     WalkingSolver,
 };
+#[cfg(feature = "model-error")]
+pub use model_error::ModelErrorFeedforward;
 pub use parameters::{
     BarrierParameters, ClfParameters, ContactParameters, ControlMode, WalkingParameters,
 };
@@ -124,6 +130,9 @@ pub struct WalkingController {
     stale_after: Option<BipedState>,
     #[cfg(feature = "stale-rows")]
     stale_counters: StaleCounters,
+    /// [`WalkingController::set_model_error_feedforward`]'s gain and the tick's d̂.
+    #[cfg(feature = "model-error")]
+    model_error: ModelErrorFeedforward,
 }
 
 /// The correction of a switch's step: `pending` (its duration in τ) until the step's first
@@ -267,6 +276,8 @@ impl WalkingController {
             binding: 0,
             dropped: 0,
         },
+        #[cfg(feature = "model-error")]
+        model_error: ModelErrorFeedforward::OFF,
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -351,6 +362,10 @@ impl WalkingController {
             self.stale_after = None;
             self.stale_counters = StaleCounters::default();
         }
+        #[cfg(feature = "model-error")]
+        {
+            self.model_error = ModelErrorFeedforward::OFF;
+        }
         self.ready = true;
         Ok(())
     }
@@ -417,6 +432,41 @@ impl WalkingController {
         rows.validate()?;
         self.stale = rows;
         Ok(())
+    }
+
+    /// Feeds `gain` (each in [0, 1]: the stance leg's joints, the swing leg's; 0 and 0, the
+    /// default: off) of the model's acceleration error d̂
+    /// ([`WalkingController::set_model_error`], each tick) forward into the QP's joint
+    /// accelerations ([`model_error`]). Host only (feature `model-error`): a robustness
+    /// experiment, not the firmware's. On an invalid gain nothing changes.
+    #[cfg(feature = "model-error")]
+    pub fn set_model_error_feedforward(
+        &mut self,
+        gain: [f64; 2],
+        smoothing: f64,
+    ) -> Result<(), SetupError> {
+        ModelErrorFeedforward::validate_gain(gain)?;
+        ModelErrorFeedforward::validate_smoothing(smoothing)?;
+        self.model_error.gain = gain;
+        self.model_error.smoothing = smoothing;
+        Ok(())
+    }
+
+    /// The model's acceleration error measured for the coming tick of step `step`, rad/s²,
+    /// in the labelling of the state that tick is given (the robot loop's, each tick: its
+    /// rate estimator's d̂, `EstimatorParameters::model_error_drift` > 0), into the
+    /// setting's filter; `None`: nothing measured, the filter kept. A new step starts
+    /// the filter from zero (the legs have swapped roles).
+    #[cfg(feature = "model-error")]
+    pub fn set_model_error(&mut self, measured: Option<&Torques>, step: u32) {
+        self.model_error.set(measured, step != self.last_step);
+    }
+
+    /// The feedforward's setting and what the last tick added to the joint accelerations.
+    #[cfg(feature = "model-error")]
+    #[must_use]
+    pub fn model_error(&self) -> &ModelErrorFeedforward {
+        &self.model_error
     }
 
     /// Counts of the ticks that turned the stale-torque rows on.
@@ -688,6 +738,8 @@ impl WalkingController {
             predicted_accelerations: None,
             #[cfg(feature = "stale-rows")]
             stale: None,
+            #[cfg(feature = "model-error")]
+            model_error: Torques::zeros(),
         }
     }
 
@@ -724,6 +776,8 @@ impl WalkingController {
         if let Err(e) = self.dynamics.update(&self.model, &k) {
             return self.held(Fault::Dynamics(e));
         }
+        #[cfg(feature = "model-error")]
+        self.model_error.apply(&mut self.dynamics, !after_impact);
         if !after_impact {
             self.inertia.step = step.step;
             self.inertia.valid = true;
@@ -957,6 +1011,9 @@ impl WalkingController {
         let inputs = dynamics::InputRow::from_fn(|i, _| pick(i));
         let qdd = dynamics.gain.fixed_rows::<JOINTS>(index::JOINT_START) * inputs
             + dynamics.drift.fixed_rows::<JOINTS>(index::JOINT_START);
+        // The nominal model's prediction (what the estimator measures d̂ against).
+        #[cfg(feature = "model-error")]
+        let qdd = self.model_error.nominal(&qdd);
         let predicted_accelerations = match status {
             TickStatus::Held(_) => None,
             _ if after_impact => Some(relabel_torques(&qdd)),
@@ -977,6 +1034,12 @@ impl WalkingController {
             predicted_accelerations,
             #[cfg(feature = "stale-rows")]
             stale,
+            #[cfg(feature = "model-error")]
+            model_error: match status {
+                TickStatus::Held(_) => Torques::zeros(),
+                _ if after_impact => Torques::zeros(),
+                _ => *self.model_error.applied(),
+            },
         }
     }
 }

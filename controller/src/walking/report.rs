@@ -235,6 +235,11 @@ pub struct TickReport {
     /// The stale-torque rows, on a tick that had them (feature `stale-rows`).
     #[cfg(feature = "stale-rows")]
     pub stale: Option<super::stale::StaleReading>,
+    /// What the model-error feedforward added to the joint accelerations this tick, rad/s²
+    /// (zero when off; feature `model-error`): `predicted_accelerations` plus it is what the
+    /// QP planned.
+    #[cfg(feature = "model-error")]
+    pub model_error: Torques,
 }
 
 /// The parts of a tick, the walking controller's in the order it runs them (thesis (4.37)'s

@@ -149,6 +149,23 @@ pub struct ControllerSection {
     /// hold until it, inside |Λx| ≤ μ_i Λz (0: none, the default; written only when not).
     #[serde(skip_serializing_if = "is_zero")]
     pub stale_impact_friction: f64,
+    /// The fraction k in [0, 1] of the robot loop's measured model error d̂ (its estimator's
+    /// third state: `[robot] model_error_drift` > 0) fed forward into the QP's swing-leg joint
+    /// accelerations (`WalkingController::set_model_error_feedforward`, host only; 0: off,
+    /// the default, and then not written).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub model_error_feedforward: f64,
+    /// The same on the stance leg's joints (0: off, the default, and then not written).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub model_error_feedforward_stance: f64,
+    /// β in (0, 1] of the fed-forward error's filter: each tick it moves this fraction of
+    /// the way to the estimator's d̂ (1, the default: unfiltered, and then not written).
+    #[serde(skip_serializing_if = "is_one")]
+    pub model_error_smoothing: f64,
+}
+
+fn is_one(value: &f64) -> bool {
+    *value == 1.0
 }
 
 fn is_zero(value: &f64) -> bool {
@@ -445,6 +462,9 @@ impl Config {
                 stale_min_normal_force: StaleRows::OFF.min_normal_force,
                 stale_friction: StaleRows::OFF.friction,
                 stale_impact_friction: StaleRows::OFF.impact_friction,
+                model_error_feedforward: 0.0,
+                model_error_feedforward_stance: 0.0,
+                model_error_smoothing: 1.0,
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -526,6 +546,15 @@ impl Config {
         }
     }
 
+    /// The model error's feedforward gains, (stance leg, swing leg) (not yet validated).
+    #[must_use]
+    pub fn model_error_feedforward(&self) -> [f64; 2] {
+        [
+            self.controller.model_error_feedforward_stance,
+            self.controller.model_error_feedforward,
+        ]
+    }
+
     /// Writes `rows` into the controller's section.
     pub fn set_stale_rows(&mut self, rows: &StaleRows) {
         self.controller.stale_horizon = rows.horizon;
@@ -602,6 +631,19 @@ impl Config {
         self.stale_rows()
             .validate()
             .map_err(|e| rename(e, file_name(e.name)))?;
+        controller::walking::ModelErrorFeedforward::validate_gain(self.model_error_feedforward())
+            .map_err(|e| {
+            let name = if e.name == "model_error_feedforward" {
+                "controller.model_error_feedforward"
+            } else {
+                "controller.model_error_feedforward_stance"
+            };
+            rename(e, name)
+        })?;
+        controller::walking::ModelErrorFeedforward::validate_smoothing(
+            self.controller.model_error_smoothing,
+        )
+        .map_err(|e| rename(e, "controller.model_error_smoothing"))?;
         self.biped_parameters()
             .validate()
             .map_err(|e| rename(e, model_name(e.name)))?;

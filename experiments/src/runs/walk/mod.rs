@@ -93,6 +93,14 @@ pub struct WalkSettings {
     /// default): the configuration's `controller.stale_horizon` and
     /// `controller.stale_min_normal_force`.
     pub stale_rows: StaleRows,
+    /// The fractions (stance leg, swing leg) of the robot loop's measured model error fed
+    /// forward into the QP (`WalkingController::set_model_error_feedforward`, host only; 0:
+    /// off, the default): the configuration's `controller.model_error_feedforward_stance`
+    /// and `controller.model_error_feedforward`. On the privileged interface
+    /// there is no estimate, so nothing is fed forward.
+    pub model_error_feedforward: [f64; 2],
+    /// β of the fed-forward error's filter (`controller.model_error_smoothing`; 1: none).
+    pub model_error_smoothing: f64,
 }
 
 /// What the controller is given each tick.
@@ -216,6 +224,8 @@ impl WalkSettings {
             speed_command: None,
             step_transition: 0.0,
             stale_rows: StaleRows::OFF,
+            model_error_feedforward: [0.0; 2],
+            model_error_smoothing: 1.0,
         }
     }
 
@@ -246,6 +256,8 @@ impl WalkSettings {
             speed_command: None,
             step_transition: 0.0,
             stale_rows: config.stale_rows(),
+            model_error_feedforward: config.model_error_feedforward(),
+            model_error_smoothing: config.controller.model_error_smoothing,
         })
     }
 
@@ -279,6 +291,11 @@ impl WalkSettings {
         config.simulation.resample_at_impact = self.resample_at_impact;
         config.simulation.ground_friction = self.ground_friction;
         config.set_stale_rows(&self.stale_rows);
+        [
+            config.controller.model_error_feedforward_stance,
+            config.controller.model_error_feedforward,
+        ] = self.model_error_feedforward;
+        config.controller.model_error_smoothing = self.model_error_smoothing;
         match &self.interface {
             Interface::Robot(robot) => {
                 config.robot = RobotSection::of(&robot.parameters, true);
@@ -429,6 +446,10 @@ fn run_either(
             robot_loop
                 .controller_mut()
                 .set_stale_rows(settings.stale_rows)?;
+            robot_loop.controller_mut().set_model_error_feedforward(
+                settings.model_error_feedforward,
+                settings.model_error_smoothing,
+            )?;
             let recorder = RobotRecorder {
                 switcher: settings
                     .speed_command
