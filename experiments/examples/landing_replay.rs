@@ -89,12 +89,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let (p, pp) = foot(&plant, &sample.state, level);
             let clevel = tick.state.q[index::PZ] - ankle;
             let (c, cp) = foot(&nominal, &tick.state, clevel);
-            let (tau, nsf, nsf_d) = tick
-                .report
-                .as_ref()
-                .map_or((f64::NAN, f64::NAN, f64::NAN), |r| {
-                    (r.tau, r.outputs[r.outputs.len() - 1], 0.0)
-                });
+            let (tau, nsf, nsf_d) =
+                tick.report
+                    .as_ref()
+                    .map_or((f64::NAN, f64::NAN, f64::NAN), |r| {
+                        (
+                            r.tau,
+                            r.outputs[r.outputs.len() - 1],
+                            r.desired[r.desired.len() - 1],
+                        )
+                    });
             println!(
                 "  {:.4} {:.4} | {:+7.4} {:+6.3} {:+6.3}; {:+7.4} {:+6.3} {:+6.3}; {:+.4} | {:+7.4} {:+6.3} {:+6.3}; {:+7.4} {:+6.3} {:+6.3}; {:+.4} | {:+.4} {:+.4}",
                 tick.t,
