@@ -209,14 +209,20 @@ fn told_to_stand_while_starting_the_loop_settles_back_and_stands() {
     assert!(held[1] > 20.0, "{held:?}");
 }
 
-#[test]
-fn a_loop_without_the_standing_controller_refuses_to_stand() {
+/// The refit gait's loop, set up without the standing controller.
+fn walking_loop() -> (BipedModel, WalkingParameters, Box<RobotLoop>) {
     let walking = WalkingParameters::refit();
     let model = BipedModel::new(BipedParameters::default()).unwrap();
     let mut robot = Box::new(RobotLoop::UNSET);
     robot
         .set_up(model.parameters(), &walking, &RobotParameters::DEFAULT)
         .unwrap();
+    (model, walking, robot)
+}
+
+#[test]
+fn a_loop_without_the_standing_controller_refuses_to_stand() {
+    let (_, _, mut robot) = walking_loop();
     assert_eq!(
         robot.command(RobotCommand::Stand),
         Err(CommandError::NoStandingController)
@@ -229,12 +235,7 @@ fn a_loop_without_the_standing_controller_refuses_to_stand() {
 /// without them (it still refuses to stand).
 #[test]
 fn modes_with_other_solver_settings_than_the_walks_are_refused() {
-    let walking = WalkingParameters::refit();
-    let model = BipedModel::new(BipedParameters::default()).unwrap();
-    let mut robot = Box::new(RobotLoop::UNSET);
-    robot
-        .set_up(model.parameters(), &walking, &RobotParameters::DEFAULT)
-        .unwrap();
+    let (model, walking, mut robot) = walking_loop();
     let mut modes = ModeParameters::for_gait(&model, &walking.gait).unwrap();
     modes.standing.qp.max_iterations += 1;
     let error = robot.set_up_modes(&modes).unwrap_err();

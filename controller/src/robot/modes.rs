@@ -98,8 +98,11 @@ mod double_support {
         pub standing: StandingParameters,
         /// Gait initiation's timing and handover.
         pub initiation: InitiationSettings,
-        /// A settle's trajectory to the balanced posture, s.
+        /// A settle's trajectory to the balanced posture, s (the shortest).
         pub settling_time: f64,
+        /// The largest mean deceleration of the hip a settle plans, m/s²: a settle lasts at
+        /// least the hip's rate over it (`standing::Settle::new`).
+        pub settling_deceleration: f64,
     }
 
     impl ModeParameters {
@@ -113,6 +116,7 @@ mod double_support {
                 lift_off_load: None,
             },
             settling_time: 0.0,
+            settling_deceleration: 0.0,
         };
 
         /// The host's start and stop (`host-sim start`, `stop`, `day`): the standing
@@ -120,7 +124,8 @@ mod double_support {
         /// stop's searches, `docs/start/search.txt`, `docs/stop/friction_search.txt`), the
         /// ready posture in 0.5 s, the initiation in 0.7 s handing over at 10 N
         /// (`docs/start/handover-mujoco.txt`), and 0.5 s to settle
-        /// (`docs/stop/settling_search.txt`).
+        /// (`docs/stop/settling_search.txt`), longer from a hip faster than 0.5 m/s² × 0.5 s
+        /// (`docs/stop/speeds_search.txt`).
         pub fn for_gait(model: &BipedModel, gait: &Gait) -> Result<Self, PostureError> {
             let mut standing = StandingParameters::for_gait(model, gait)?;
             standing.contact.friction = 0.7;
@@ -133,6 +138,7 @@ mod double_support {
                     lift_off_load: None,
                 },
                 settling_time: 0.5,
+                settling_deceleration: 0.5,
             })
         }
 
@@ -140,7 +146,8 @@ mod double_support {
         pub fn validate(&self, model: &BipedModel) -> Result<(), ParameterError> {
             self.standing.validate(model)?;
             self.initiation.validate()?;
-            ParameterError::require_positive("settling_time", self.settling_time)
+            ParameterError::require_positive("settling_time", self.settling_time)?;
+            ParameterError::require_positive("settling_deceleration", self.settling_deceleration)
         }
     }
 
@@ -491,6 +498,7 @@ mod double_support {
                 x,
                 modes.parameters.standing.posture,
                 modes.parameters.settling_time,
+                modes.parameters.settling_deceleration,
             );
             modes.settled = true;
             modes.settle_next = false;

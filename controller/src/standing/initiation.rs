@@ -141,27 +141,20 @@ pub struct Initiation {
 impl Initiation {
     /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
     /// in place with a flag beside it, as an `Option`'s `None` would not be zero bytes).
-    pub(crate) const UNSET: Self = {
-        let zero = Posture {
-            hip_ahead: 0.0,
-            hip_height: 0.0,
-            torso: 0.0,
-        };
-        Self {
-            hold: zero,
-            ready: zero,
-            target: [0.0; POSTURE_OUTPUTS],
-            prepare: MinimumJerk::UNSET,
-            jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
-            t_ready: 0.0,
-            t_start: 0.0,
-            initiation_time: 0.0,
-            unloading_from: None,
-            last_held_load: 0.0,
-            end_load: 0.0,
-            hand_over_at_end: false,
-            lift_off_load: None,
-        }
+    pub(crate) const UNSET: Self = Self {
+        hold: Posture::ZERO,
+        ready: Posture::ZERO,
+        target: [0.0; POSTURE_OUTPUTS],
+        prepare: MinimumJerk::UNSET,
+        jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
+        t_ready: 0.0,
+        t_start: 0.0,
+        initiation_time: 0.0,
+        unloading_from: None,
+        last_held_load: 0.0,
+        end_load: 0.0,
+        hand_over_at_end: false,
+        lift_off_load: None,
     };
 
     /// The start from standing still in `hold` to `start`, its ready phase beginning at

@@ -44,11 +44,7 @@ pub type ForModelError = PostureError;
 impl StandingParameters {
     /// Every number zero (not valid): the storage of a standing controller not yet set up.
     pub(crate) const UNSET: Self = Self {
-        posture: Posture {
-            hip_ahead: 0.0,
-            hip_height: 0.0,
-            torso: 0.0,
-        },
+        posture: Posture::ZERO,
         res_clf: crate::walking::UNSET_PARAMETERS.clf.res_clf,
         state_weight: 0.0,
         relaxation_weight: 0.0,

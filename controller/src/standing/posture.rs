@@ -54,6 +54,13 @@ pub struct Posture {
 }
 
 impl Posture {
+    /// Every output zero (a placeholder for storage not yet set up).
+    pub const ZERO: Self = Self {
+        hip_ahead: 0.0,
+        hip_height: 0.0,
+        torso: 0.0,
+    };
+
     /// The outputs in order (y₀, y₁, y₂).
     #[must_use]
     pub const fn outputs(&self) -> [f64; POSTURE_OUTPUTS] {
@@ -279,11 +286,7 @@ pub struct BalanceSearch {
 impl BalanceSearch {
     /// All zero: a placeholder for storage not yet set up.
     pub(crate) const UNSET: Self = Self {
-        posture: Posture {
-            hip_ahead: 0.0,
-            hip_height: 0.0,
-            torso: 0.0,
-        },
+        posture: Posture::ZERO,
         held_pose: Vector3::new(0.0, 0.0, 0.0),
         middle: 0.0,
         q: BipedState::ZERO.q,

@@ -40,23 +40,29 @@ impl Settle {
         began: 0.0,
         start: 0.0,
         jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
-        target: Posture {
-            hip_ahead: 0.0,
-            hip_height: 0.0,
-            torso: 0.0,
-        },
+        target: Posture::ZERO,
         duration: 0.0,
         search: BalanceSearch::UNSET,
         searching: false,
     };
 
     /// From the posture outputs and rates of `x` (both feet flat) at `t` s toward `hold`'s
-    /// hip height and torso angle, rest at the end, over `duration` s: first to the
+    /// hip height and torso angle, rest at the end, over `duration` s, or longer if the hip
+    /// is fast: at least its rate over `deceleration` (m/s², the largest mean deceleration
+    /// the settle plans, so that a stop from a fast gait does not brake harder than the soles'
+    /// centres of pressure allow): first to the
     /// provisional target (`x`'s hip), then, once [`Self::refine`] has found it, to the
     /// balanced posture on `x`'s feet. If none is found (a straight knee), the provisional
     /// target stays, and the caller's checks judge how it goes.
     #[must_use]
-    pub fn new(model: &BipedModel, t: f64, x: &BipedState, hold: Posture, duration: f64) -> Self {
+    pub fn new(
+        model: &BipedModel,
+        t: f64,
+        x: &BipedState,
+        hold: Posture,
+        duration: f64,
+        deceleration: f64,
+    ) -> Self {
         let k = Kinematics::new(&x.q, &x.qd);
         let motion = PostureMotion::new(model, &k);
         let rate = motion.rate(&x.qd);
@@ -66,6 +72,7 @@ impl Settle {
             torso: hold.torso,
         };
         let outputs = target.outputs();
+        let duration = duration.max(libm::fabs(rate.x) / deceleration);
         Self {
             began: t,
             start: t,

@@ -331,7 +331,7 @@ fn a_settle_finds_its_balanced_target_a_newton_step_a_tick() {
     qd[index::JOINT_START] = 0.3;
     let x = BipedState { q, qd };
     let (t0, period, duration) = (1.0, 1e-3, 0.5);
-    let mut settle = Settle::new(&model, t0, &x, b.posture, duration);
+    let mut settle = Settle::new(&model, t0, &x, b.posture, duration, 0.5);
     settle.refine(&model, t0);
     assert!(settle.searching());
     let provisional = settle.target();

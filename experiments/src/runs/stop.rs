@@ -53,8 +53,12 @@ pub const REST_SPEED: f64 = 1e-3;
 pub struct StopSettings {
     /// Steps walked; the landing that ends the last is the stop.
     pub steps: usize,
-    /// The posture trajectory's duration from the landing to the balanced posture, s.
+    /// The posture trajectory's duration from the landing to the balanced posture, s (the
+    /// shortest).
     pub settling_time: f64,
+    /// The largest mean deceleration of the hip it plans, m/s² (it lasts at least the hip's
+    /// rate over this, `Settle::new`).
+    pub settling_deceleration: f64,
     /// How long to stand once the hip is at rest, s.
     pub stand_time: f64,
     /// The walking controller.
@@ -83,6 +87,7 @@ impl StopSettings {
         Ok(Self {
             steps: 3,
             settling_time: 0.5,
+            settling_deceleration: 0.5,
             stand_time: 2.0,
             walking: WalkingParameters::refit(),
             standing,
@@ -109,6 +114,7 @@ pub struct Standing {
     controller: StandingController,
     parameters: StandingParameters,
     settling_time: f64,
+    settling_deceleration: f64,
     cross_check: bool,
     /// The trajectory from the takeover.
     trajectory: Option<Settle>,
@@ -125,6 +131,7 @@ impl Standing {
             controller: StandingController::new(*model, settings.standing)?,
             parameters: settings.standing,
             settling_time: settings.settling_time,
+            settling_deceleration: settings.settling_deceleration,
             cross_check: settings.cross_check,
             trajectory: None,
             reports: Vec::new(),
@@ -138,7 +145,14 @@ impl Standing {
     /// Newton step a tick as the robot loop's (`Settle::refine`).
     pub fn tick(&mut self, model: &BipedModel, t: f64, x: &BipedState) -> Torques {
         let settle = self.trajectory.get_or_insert_with(|| {
-            Settle::new(model, t, x, self.parameters.posture, self.settling_time)
+            Settle::new(
+                model,
+                t,
+                x,
+                self.parameters.posture,
+                self.settling_time,
+                self.settling_deceleration,
+            )
         });
         settle.refine(model, t);
         let reference = settle.reference(t);
@@ -449,6 +463,10 @@ pub fn run(model: &BipedModel, settings: &StopSettings) -> Result<StopRun, RunEr
         ">= 1",
     )?;
     controller::ParameterError::require_positive("settling_time", settings.settling_time)?;
+    controller::ParameterError::require_positive(
+        "settling_deceleration",
+        settings.settling_deceleration,
+    )?;
     controller::ParameterError::require_positive("stand_time", settings.stand_time)?;
     let gait = &settings.walking.gait;
     let start = initial_condition(model, gait)?;

@@ -30,6 +30,10 @@ pub struct StopArgs {
     /// (0, 10].
     #[arg(long, value_name = "SECONDS", default_value_t = 0.5, value_parser = settle, allow_negative_numbers = true)]
     settling_time: f64,
+    /// The largest mean deceleration of the hip the settle plans, m/s² in (0, 100]: it lasts
+    /// at least the hip's rate at the landing over this.
+    #[arg(long, value_name = "M_PER_S2", default_value_t = 0.5, value_parser = deceleration, allow_negative_numbers = true)]
+    settling_deceleration: f64,
     /// How long to stand once the hip is at rest, s in (0, 3600].
     #[arg(long, value_name = "SECONDS", default_value_t = 2.0, value_parser = args::duration, allow_negative_numbers = true)]
     stand_time: f64,
@@ -39,6 +43,11 @@ pub struct StopArgs {
     /// Skip the per-QP Clarabel cross-check.
     #[arg(long)]
     no_clarabel: bool,
+}
+
+/// A settling deceleration: (0, 100] m/s².
+fn deceleration(value: &str) -> Result<f64, args::ValueError> {
+    args::number_in(value, 0.0, 100.0, " m/s²")
 }
 
 /// A settling time: (0, 10] s.
@@ -55,6 +64,7 @@ pub fn run(args: &StopArgs) -> Result<(), CliError> {
     }
     settings.steps = args.steps as usize;
     settings.settling_time = args.settling_time;
+    settings.settling_deceleration = args.settling_deceleration;
     settings.stand_time = args.stand_time;
     settings.cross_check = !args.no_clarabel;
     if let Some(mu) = args.standing_friction {

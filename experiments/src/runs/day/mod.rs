@@ -63,6 +63,8 @@ pub struct DaySettings {
     pub steps: usize,
     /// The stop's posture trajectory to rest over the feet, s ([`StopSettings`]).
     pub settling_time: f64,
+    /// The largest mean hip deceleration the stop's trajectory plans, m/s² ([`StopSettings`]).
+    pub settling_deceleration: f64,
     /// The standing controller of the stop.
     pub stop_standing: StandingParameters,
     /// How long to stand once at rest after the stop, s.
@@ -103,6 +105,7 @@ impl DaySettings {
             walking,
             steps,
             settling_time: stop.settling_time,
+            settling_deceleration: stop.settling_deceleration,
             stop_standing: stop.standing,
             final_stand_time: 2.0,
             impact_duration: stop.impact_duration,
@@ -140,6 +143,7 @@ impl DaySettings {
         StopSettings {
             steps: self.steps,
             settling_time: self.settling_time,
+            settling_deceleration: self.settling_deceleration,
             stand_time: self.final_stand_time,
             walking: self.walking,
             standing: self.stop_standing,

@@ -65,6 +65,7 @@ pub fn run_robot_loop_with(
             lift_off_load: None,
         },
         settling_time: settings.settling_time,
+        settling_deceleration: settings.settling_deceleration,
     })?;
     let initial = Initiation::new(model, &settings.start_settings())?.initial_state();
     let day = LoopDay {
