@@ -44,6 +44,7 @@ pub struct GaitStart {
 
 impl GaitStart {
     /// All zero: a placeholder for storage not yet set up.
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         state: BipedState::ZERO,
         value: [0.0; POSTURE_OUTPUTS],
@@ -141,6 +142,7 @@ pub struct Initiation {
 impl Initiation {
     /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
     /// in place with a flag beside it, as an `Option`'s `None` would not be zero bytes).
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         hold: Posture::ZERO,
         ready: Posture::ZERO,

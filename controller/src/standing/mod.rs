@@ -46,7 +46,7 @@ pub mod report;
 pub mod settle;
 pub mod trajectory;
 
-use nalgebra::{ArrayStorage, SMatrix, SVector, Vector3};
+use nalgebra::{SMatrix, SVector, Vector3};
 use qp_lite::Status;
 
 use crate::SetupError;
@@ -201,20 +201,21 @@ impl StandingCore {
     /// holding one still lies in `.bss` (no flash for its initial value). Its
     /// [`Self::update`] before a set-up holds zero torques (the workspace's solver, zero
     /// too, answers with a status).
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         model: BipedModel::UNSET,
         parameters: StandingParameters::UNSET,
         clf: ResClf::UNSET,
         warm_start: StandingActiveSet::empty(),
         warm: false,
-        last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
+        last_torques: Torques::from_array_storage(nalgebra::ArrayStorage([[0.0; JOINTS]; 1])),
         counters: StandingCounters {
             ticks: 0,
             solved: 0,
             without_torque_bounds: 0,
             held: 0,
         },
-        reference_motion: [Vector3::from_array_storage(ArrayStorage([[0.0; 3]; 1])); 2],
+        reference_motion: [Vector3::new(0.0, 0.0, 0.0); 2],
         held_load_limit: None,
         hold_measured: false,
     };

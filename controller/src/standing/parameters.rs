@@ -43,6 +43,7 @@ pub type ForModelError = PostureError;
 
 impl StandingParameters {
     /// Every number zero (not valid): the storage of a standing controller not yet set up.
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         posture: Posture::ZERO,
         res_clf: crate::walking::UNSET_PARAMETERS.clf.res_clf,

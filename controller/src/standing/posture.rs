@@ -34,7 +34,7 @@ use core::fmt;
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::biped::{BipedModel, BipedState, Coordinates, DOF, JOINTS, Kinematics, Link, index};
+use crate::biped::{BipedModel, Coordinates, DOF, JOINTS, Kinematics, Link, index};
 use crate::walking::Gait;
 use crate::walking::initial::{InitialConditionError, initial_condition};
 
@@ -285,11 +285,12 @@ pub struct BalanceSearch {
 
 impl BalanceSearch {
     /// All zero: a placeholder for storage not yet set up.
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         posture: Posture::ZERO,
         held_pose: Vector3::new(0.0, 0.0, 0.0),
         middle: 0.0,
-        q: BipedState::ZERO.q,
+        q: crate::biped::BipedState::ZERO.q,
         steps: 0,
     };
 

@@ -36,6 +36,7 @@ impl Settle {
     /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
     /// in place with a flag beside it: an `Option` of it would encode `None` in its `bool`'s
     /// niche, with non-zero bytes).
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         began: 0.0,
         start: 0.0,

@@ -22,6 +22,7 @@ pub struct MinimumJerk {
 
 impl MinimumJerk {
     /// All zero: a placeholder for storage not yet set up.
+    #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
         start: 0.0,
         rate: 0.0,

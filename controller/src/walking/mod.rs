@@ -509,6 +509,7 @@ impl WalkingController {
     }
 
     /// The QP's solver and problem storage, to lend (the robot loop's standing ticks).
+    #[cfg(feature = "standing")]
     pub(crate) fn qp_mut(&mut self) -> &mut QpWorkspace {
         &mut self.qp
     }
