@@ -487,7 +487,7 @@ mod double_support {
     /// `x`.
     fn settle_tick(
         modes: &mut Modes,
-        qp: &mut QpWorkspace,
+        qp: QpWorkspace<'_>,
         now: f64,
         x: &BipedState,
     ) -> StandingReport {
@@ -523,7 +523,7 @@ mod double_support {
     /// whether it handed over.
     fn plan_tick(
         modes: &mut Modes,
-        qp: &mut QpWorkspace,
+        qp: QpWorkspace<'_>,
         now: f64,
         x: &BipedState,
     ) -> (StandingReport, bool) {

@@ -236,7 +236,7 @@ impl Initiation {
     pub fn tick(
         &mut self,
         controller: &mut StandingCore,
-        qp: &mut QpWorkspace,
+        qp: QpWorkspace<'_>,
         t: f64,
         x: &BipedState,
     ) -> InitiationTick {

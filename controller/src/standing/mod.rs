@@ -54,8 +54,8 @@ use crate::biped::{
     BipedModel, BipedState, JOINTS, Kinematics, StepContext, TorqueController, Torques,
 };
 use crate::clf::{ClfError, ResClf, output_dynamics};
-use crate::walking::QpWorkspace;
 use crate::walking::{ContactParameters, WrenchViolation};
+use crate::walking::{QpStorage, QpWorkspace};
 use assemble::{PostureDynamics, WrenchIn};
 use dynamics::{InputRow, StandingDynamics};
 use layout::{StandingActiveSet, StandingQp, row, variable};
@@ -74,7 +74,7 @@ pub use trajectory::{MinimumJerk, posture_reference};
 #[derive(Clone, Debug)]
 pub struct StandingController {
     core: StandingCore,
-    qp: QpWorkspace,
+    qp: QpStorage,
 }
 
 /// The standing controller without its QP's storage: model, the posture's CLF, and what it
@@ -119,18 +119,18 @@ impl StandingController {
     }
 
     fn with_core(core: StandingCore) -> Result<Self, SetupError> {
-        let qp = QpWorkspace::new(core.parameters.qp)?;
+        let qp = QpStorage::new(core.parameters.qp)?;
         Ok(Self { core, qp })
     }
 
     /// One control tick ([`StandingCore::update`] on the controller's own QP storage).
     pub fn update(&mut self, state: &BipedState) -> StandingReport {
-        self.core.update(&mut self.qp, state)
+        self.core.update(self.qp.workspace(), state)
     }
 
     /// The core, and the QP storage it is lent (gait initiation's tick takes both).
-    pub fn parts_mut(&mut self) -> (&mut StandingCore, &mut QpWorkspace) {
-        (&mut self.core, &mut self.qp)
+    pub fn parts_mut(&mut self) -> (&mut StandingCore, QpWorkspace<'_>) {
+        (&mut self.core, self.qp.workspace())
     }
 
     /// The core: the parameters, the model, the CLF, the counters.
@@ -366,9 +366,9 @@ impl StandingCore {
     }
 
     /// One control tick, its QP assembled and solved in `qp`.
-    pub fn update(&mut self, qp: &mut QpWorkspace, state: &BipedState) -> StandingReport {
+    pub fn update(&mut self, mut qp: QpWorkspace<'_>, state: &BipedState) -> StandingReport {
         self.counters.ticks += 1;
-        let report = self.compute(qp, state);
+        let report = self.compute(&mut qp, state);
         self.hold_measured = false;
         match report.status {
             StandingStatus::Solved => self.counters.solved += 1,
@@ -400,7 +400,7 @@ impl StandingCore {
         }
     }
 
-    fn compute(&mut self, qp: &mut QpWorkspace, state: &BipedState) -> StandingReport {
+    fn compute(&mut self, qp: &mut QpWorkspace<'_>, state: &BipedState) -> StandingReport {
         if !state.is_finite() {
             return self.held(StandingFault::NonFiniteState);
         }
@@ -432,7 +432,7 @@ impl StandingCore {
 
         let p = &self.parameters;
         let foot = self.model.parameters().foot;
-        let problem = &mut qp.problem;
+        let problem = &mut *qp.problem;
         assemble::cost(problem, &outputs, p.torque_weight, p.relaxation_weight);
         assemble::contact_equalities(problem, &dynamics);
         assemble::clf_row(problem, &condition, &outputs);
@@ -447,13 +447,13 @@ impl StandingCore {
         assemble::inert_rows(problem);
 
         let warm_start = self.warm.then_some(&self.warm_start);
-        let mut solution = qp.solver.solve(&qp.problem, warm_start);
+        let mut solution = qp.solver.solve(qp.problem, warm_start);
         let mut iterations = solution.iterations;
         let mut status = StandingStatus::Solved;
         if !solution.status.is_solved() && p.torque_limit.is_some() {
             status = StandingStatus::SolvedWithoutTorqueBounds(solution.status);
-            assemble::torque_rows(&mut qp.problem, None);
-            solution = qp.solver.solve(&qp.problem, None);
+            assemble::torque_rows(qp.problem, None);
+            solution = qp.solver.solve(qp.problem, None);
             iterations = iterations.saturating_add(solution.iterations);
         }
         if !solution.status.is_solved() {

@@ -24,7 +24,9 @@
 //! impulse in its cone both ways, inert except in the last part of a step
 //! (`walking::stale`). The first 24 keep their indices.
 
-use qp_lite::{ActiveSet, Problem, Settings, SettingsError, Solution, Solver};
+use qp_lite::{ActiveSet, Problem, Solution, Solver};
+#[cfg(any(test, feature = "standing"))]
+use qp_lite::{Settings, SettingsError};
 
 /// Number of QP variables.
 pub const VARIABLES: usize = 12;
@@ -46,52 +48,49 @@ pub type WalkingSolution = Solution<VARIABLES, EQUALITIES, INEQUALITIES>;
 /// A set of its inequality rows (the warm start).
 pub type WalkingActiveSet = ActiveSet<INEQUALITIES>;
 
-/// The solver and the problem storage of this shape: scratch memory that every tick's
-/// assembly and solve rewrite whole (the solver keeps nothing from one solve to the next; a
-/// warm start is passed in). The walking controller owns one; the standing controller, whose
-/// QP has this shape too, is lent it in the robot loop (`standing::StandingCore`), so that the
-/// image holds one copy of each, ≈ 12 KB.
-#[derive(Clone, Debug)]
-pub struct QpWorkspace {
-    pub(crate) solver: WalkingSolver,
-    pub(crate) problem: WalkingQp,
+/// The solver and the problem of this shape, lent for a tick: scratch memory that every
+/// tick's assembly and solve rewrite whole (the solver keeps nothing from one solve to the
+/// next; a warm start is passed in). In the robot loop the standing controller, whose QP has
+/// this shape too, is lent the walking controller's (`standing::StandingCore`), so that the
+/// image holds one solver and one problem, ≈ 12 KB; on the host a standing controller owns
+/// a [`QpStorage`].
+#[cfg(any(test, feature = "standing"))]
+#[derive(Debug)]
+pub struct QpWorkspace<'a> {
+    pub(crate) solver: &'a mut WalkingSolver,
+    pub(crate) problem: &'a mut WalkingQp,
 }
 
-impl QpWorkspace {
-    /// All zero (the solver's settings too, so a solve answers with a status): storage to be
-    /// set up in place.
-    #[must_use]
-    pub const fn zeroed() -> Self {
-        Self {
-            solver: WalkingSolver::zeroed(),
-            problem: WalkingQp::zeroed(),
-        }
-    }
+/// A solver and a problem of this shape of one's own, lent as a [`QpWorkspace`].
+#[cfg(any(test, feature = "standing"))]
+#[derive(Clone, Debug)]
+pub struct QpStorage {
+    solver: WalkingSolver,
+    problem: WalkingQp,
+}
 
+#[cfg(any(test, feature = "standing"))]
+impl QpStorage {
     /// A solver with `settings` and a zero problem.
     pub fn new(settings: Settings) -> Result<Self, SettingsError> {
-        let mut qp = Self::zeroed();
-        qp.set_up(settings)?;
-        Ok(qp)
+        Ok(Self {
+            solver: WalkingSolver::new(settings)?,
+            problem: WalkingQp::zeroed(),
+        })
     }
 
-    /// [`Self::new`] in place.
-    pub fn set_up(&mut self, settings: Settings) -> Result<(), SettingsError> {
-        self.solver.set_up(settings)?;
-        self.problem = WalkingQp::zeroed();
-        Ok(())
+    /// Lent for a tick.
+    pub fn workspace(&mut self) -> QpWorkspace<'_> {
+        QpWorkspace {
+            solver: &mut self.solver,
+            problem: &mut self.problem,
+        }
     }
 
     /// The QP last assembled here (the last solve's, for cross-checking).
     #[must_use]
     pub fn problem(&self) -> &WalkingQp {
         &self.problem
-    }
-
-    /// The solver's settings.
-    #[must_use]
-    pub fn settings(&self) -> &Settings {
-        self.solver.settings()
     }
 }
 

@@ -64,9 +64,11 @@ use tracking::{OutputErrors, StateTime, WalkingClfs};
 pub use boundary::{BoundaryFunctions, BoundaryShape};
 pub use desired::{CanonicalWalkingFunction, Gait, OutputTransition};
 pub use layout::{
-    Barrier, EQUALITIES, INEQUALITIES, QpWorkspace, VARIABLES, WalkingActiveSet, WalkingQp,
-    WalkingSolution, WalkingSolver,
+    Barrier, EQUALITIES, INEQUALITIES, VARIABLES, WalkingActiveSet, WalkingQp, WalkingSolution,
+    WalkingSolver,
 };
+#[cfg(any(test, feature = "standing"))]
+pub use layout::{QpStorage, QpWorkspace};
 #[cfg(feature = "model-error")]
 pub use model_error::ModelErrorFeedforward;
 pub use parameters::{
@@ -95,8 +97,8 @@ pub struct WalkingController {
     parameters: WalkingParameters,
     clfs: WalkingClfs,
     barriers: WalkingBarriers,
-    /// The QP's solver and problem (lent to the standing controller in the robot loop).
-    qp: QpWorkspace,
+    solver: WalkingSolver,
+    problem: WalkingQp,
     /// The previous tick's active set, used when `warm` (a flag beside the set rather than an
     /// `Option`, whose `None` would not be all-zero bytes: see [`WalkingController::UNSET`]).
     warm_start: WalkingActiveSet,
@@ -241,7 +243,8 @@ impl WalkingController {
         parameters: UNSET_PARAMETERS,
         clfs: WalkingClfs::UNSET,
         barriers: WalkingBarriers::UNSET,
-        qp: QpWorkspace::zeroed(),
+        solver: WalkingSolver::zeroed(),
+        problem: WalkingQp::zeroed(),
         warm_start: WalkingActiveSet::empty(),
         warm: false,
         last_torques: Torques::from_array_storage(ArrayStorage([[0.0; JOINTS]; 1])),
@@ -339,9 +342,10 @@ impl WalkingController {
         parameters: &WalkingParameters,
     ) -> Result<(), SetupError> {
         self.barriers = WalkingBarriers::new(&parameters.barriers, &parameters.boundaries)?;
-        self.qp.set_up(parameters.qp)?;
+        self.solver.set_up(parameters.qp)?;
         self.set_up_model(model)?;
         self.parameters = *parameters;
+        self.problem = WalkingQp::zeroed();
         self.warm_start = WalkingActiveSet::empty();
         self.warm = false;
         self.last_torques = Torques::zeros();
@@ -505,13 +509,16 @@ impl WalkingController {
     /// The QP of the last tick (the fallback's, if it ran), for cross-checking.
     #[must_use]
     pub fn last_problem(&self) -> &WalkingQp {
-        &self.qp.problem
+        &self.problem
     }
 
     /// The QP's solver and problem storage, to lend (the robot loop's standing ticks).
     #[cfg(feature = "standing")]
-    pub(crate) fn qp_mut(&mut self) -> &mut QpWorkspace {
-        &mut self.qp
+    pub(crate) fn qp_mut(&mut self) -> QpWorkspace<'_> {
+        QpWorkspace {
+            solver: &mut self.solver,
+            problem: &mut self.problem,
+        }
     }
 
     /// D⁻¹(q) of the configuration the last tick modelled, if that tick reached its model
@@ -880,7 +887,7 @@ impl WalkingController {
             }
             _ => None,
         };
-        let problem = &mut self.qp.problem;
+        let problem = &mut self.problem;
         assemble::cost(problem, &output_dynamics, &p.clf.relaxation_weight);
         assemble::contact_equalities(problem, dynamics);
         assemble::clf_rows(problem, &conditions, &output_dynamics);
@@ -899,8 +906,8 @@ impl WalkingController {
         observer.enter(Part::QpSolve);
 
         let warm_start = self.warm.then_some(&self.warm_start);
-        let mut solution = self.qp.solver.solve(&self.qp.problem, warm_start);
-        observer.qp_solved(&self.qp.problem, &solution);
+        let mut solution = self.solver.solve(&self.problem, warm_start);
+        observer.qp_solved(&self.problem, &solution);
         let mut iterations = solution.iterations;
         let mut status = TickStatus::Solved;
         // The stale-torque rows are a prediction: a QP they make unsolvable is solved again
@@ -910,15 +917,15 @@ impl WalkingController {
         #[cfg(feature = "stale-rows")]
         if stale_dropped {
             stale::rows(
-                &mut self.qp.problem,
+                &mut self.problem,
                 None,
                 None,
                 &self.parameters.contact,
                 &self.stale,
                 &self.model.parameters().foot,
             );
-            solution = self.qp.solver.solve(&self.qp.problem, None);
-            observer.qp_solved(&self.qp.problem, &solution);
+            solution = self.solver.solve(&self.problem, None);
+            observer.qp_solved(&self.problem, &solution);
             iterations = iterations.saturating_add(solution.iterations);
         }
         // A solve stopped by the iteration cap leaves a dual-feasible active set on the way
@@ -931,13 +938,13 @@ impl WalkingController {
             if cause == Status::MaxIterations {
                 capped = Some(solution.active_set);
             }
-            assemble::torque_rows(&mut self.qp.problem, None);
-            assemble::barrier_rows(&mut self.qp.problem, &[None; 5]);
+            assemble::torque_rows(&mut self.problem, None);
+            assemble::barrier_rows(&mut self.problem, &[None; 5]);
             for reading in &mut readings {
                 reading.enforced = false;
             }
-            solution = self.qp.solver.solve(&self.qp.problem, None);
-            observer.qp_solved(&self.qp.problem, &solution);
+            solution = self.solver.solve(&self.problem, None);
+            observer.qp_solved(&self.problem, &solution);
             iterations = iterations.saturating_add(solution.iterations);
             status = TickStatus::SolvedWithoutBarriers(cause);
         }
