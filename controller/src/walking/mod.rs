@@ -28,7 +28,8 @@
 //! observer); with the host's feature `stale-rows`, `stale` (rows for the torques left in
 //! force just after an impact, `WalkingController::set_stale_rows`); with `model-error`,
 //! `model_error` (the model's acceleration error fed forward,
-//! `WalkingController::set_model_error_feedforward`).
+//! `WalkingController::set_model_error_feedforward`); with `gait-switch`, `switch` (a gait
+//! switched at a step, `WalkingController::switch_gait_at`).
 
 pub mod assemble;
 pub mod barriers;
@@ -43,6 +44,8 @@ pub mod parameters;
 pub mod report;
 #[cfg(feature = "stale-rows")]
 pub mod stale;
+#[cfg(feature = "gait-switch")]
+mod switch;
 pub mod tracking;
 
 use nalgebra::{ArrayStorage, SMatrix};
@@ -59,6 +62,8 @@ use assemble::OutputDynamics;
 use barriers::{BarrierRow, WalkingBarriers};
 use desired::RELATIVE_DEGREE_TWO;
 use dynamics::InputDynamics;
+#[cfg(feature = "gait-switch")]
+use switch::{GaitSwitch, SwitchTransition};
 use tracking::{OutputErrors, StateTime, WalkingClfs};
 
 pub use boundary::{BoundaryFunctions, BoundaryShape};
@@ -135,40 +140,6 @@ pub struct WalkingController {
     /// [`WalkingController::set_model_error_feedforward`]'s gain and the tick's d̂.
     #[cfg(feature = "model-error")]
     model_error: ModelErrorFeedforward,
-}
-
-/// The correction of a switch's step: `pending` (its duration in τ) until the step's first
-/// solved state is seen, then `active` for the rest of step `step`.
-#[cfg(feature = "gait-switch")]
-#[derive(Clone, Copy, Debug)]
-struct SwitchTransition {
-    step: u32,
-    pending: Option<f64>,
-    active: Option<desired::OutputTransition>,
-}
-
-#[cfg(feature = "gait-switch")]
-impl SwitchTransition {
-    const NONE: Self = Self {
-        step: 0,
-        pending: None,
-        active: None,
-    };
-}
-
-/// A gait the controller switches to on the first tick of step `from_step` or later: the
-/// parts of [`WalkingParameters`] a gait file carries that differ between gaits (the desired
-/// outputs, f_l and f_u, the barriers' V_max and γ), with the barriers built from them.
-#[cfg(feature = "gait-switch")]
-#[derive(Clone, Copy, Debug)]
-struct GaitSwitch {
-    from_step: u32,
-    /// The transition's duration as a fraction of `gait`'s step time (0: none).
-    transition: f64,
-    gait: Gait,
-    boundaries: BoundaryFunctions,
-    barrier_parameters: BarrierParameters,
-    barriers: WalkingBarriers,
 }
 
 /// For which step (whose parity is the labelling it is in) the last tick's model, the
@@ -372,119 +343,6 @@ impl WalkingController {
         Ok(())
     }
 
-    /// Switches the gait (the desired outputs `gait`, f_l and f_u `boundaries`, V_max and the
-    /// γ of `barriers`) on the first tick whose step count is `from_step` or more: at the
-    /// impact that starts that step, the tick that first sees it. Every other parameter, the
-    /// CLFs, the warm start and the counters stay. Validated now (the parameters the
-    /// controller would then have, and the barriers built from them); on an error nothing
-    /// changes. A second call replaces a switch not yet made. The host's commanded speed
-    /// (feature `gait-switch`), not the firmware's.
-    ///
-    /// `transition`, a fraction of the new gait's step time (0 for none; not negative, and
-    /// finite): for that long in τ, the new step's desired outputs carry an
-    /// [`OutputTransition`] matching the outputs and their rates at the step's first tick
-    /// (`SetupError::Parameter` for another value).
-    #[cfg(feature = "gait-switch")]
-    pub fn switch_gait_at(
-        &mut self,
-        from_step: u32,
-        gait: &Gait,
-        boundaries: &BoundaryFunctions,
-        barriers: &BarrierParameters,
-        transition: f64,
-    ) -> Result<(), SetupError> {
-        crate::ParameterError::require_non_negative("switch.transition", transition)?;
-        let mut next = self.parameters;
-        next.gait = *gait;
-        next.boundaries = *boundaries;
-        next.barriers = *barriers;
-        next.validate()?;
-        let built = WalkingBarriers::new(barriers, boundaries)?;
-        self.switch = Some(GaitSwitch {
-            from_step,
-            transition,
-            gait: *gait,
-            boundaries: *boundaries,
-            barrier_parameters: *barriers,
-            barriers: built,
-        });
-        Ok(())
-    }
-
-    /// Starts every step after the first with an [`OutputTransition`] of `fraction` of the
-    /// gait's step time (0 for none, the default; not negative, and finite): the desired
-    /// outputs begin each step on the outputs and rates the impact left, as a switch's step
-    /// does. A switch's own transition takes precedence on its step. Host only (feature
-    /// `gait-switch`): a robustness experiment, not the firmware's.
-    #[cfg(feature = "gait-switch")]
-    pub fn set_step_transition(&mut self, fraction: f64) -> Result<(), SetupError> {
-        crate::ParameterError::require_non_negative("step_transition", fraction)?;
-        self.step_transition = fraction;
-        Ok(())
-    }
-
-    /// Turns the stale-torque rows on (`rows.horizon` > 0) or off ([`StaleRows::OFF`], the
-    /// default): in the last part of each step, five QP rows keep the new stance foot's
-    /// contact physical should this tick's torques still drive the motors just after the
-    /// impact, and with `rows.impact_friction` > 0 two more keep the landing's impulse in its
-    /// cone ([`stale`]). Host only (feature `stale-rows`): a robustness experiment, not the
-    /// firmware's. On an invalid setting nothing changes.
-    #[cfg(feature = "stale-rows")]
-    pub fn set_stale_rows(&mut self, rows: StaleRows) -> Result<(), SetupError> {
-        rows.validate()?;
-        self.stale = rows;
-        Ok(())
-    }
-
-    /// Feeds `gain` (each in [0, 1]: the stance leg's joints, the swing leg's; 0 and 0, the
-    /// default: off) of the model's acceleration error d̂
-    /// ([`WalkingController::set_model_error`], each tick) forward into the QP's joint
-    /// accelerations ([`model_error`]). Host only (feature `model-error`): a robustness
-    /// experiment, not the firmware's. On an invalid gain nothing changes.
-    #[cfg(feature = "model-error")]
-    pub fn set_model_error_feedforward(
-        &mut self,
-        gain: [f64; 2],
-        smoothing: f64,
-    ) -> Result<(), SetupError> {
-        ModelErrorFeedforward::validate_gain(gain)?;
-        ModelErrorFeedforward::validate_smoothing(smoothing)?;
-        self.model_error.gain = gain;
-        self.model_error.smoothing = smoothing;
-        Ok(())
-    }
-
-    /// The model's acceleration error measured for the coming tick of step `step`, rad/s²,
-    /// in the labelling of the state that tick is given (the robot loop's, each tick: its
-    /// rate estimator's d̂, `EstimatorParameters::model_error_drift` > 0), into the
-    /// setting's filter; `None`: nothing measured, the filter kept. A new step starts
-    /// the filter from zero (the legs have swapped roles).
-    #[cfg(feature = "model-error")]
-    pub fn set_model_error(&mut self, measured: Option<&Torques>, step: u32) {
-        self.model_error.set(measured, step != self.last_step);
-    }
-
-    /// The feedforward's setting and what the last tick added to the joint accelerations.
-    #[cfg(feature = "model-error")]
-    #[must_use]
-    pub fn model_error(&self) -> &ModelErrorFeedforward {
-        &self.model_error
-    }
-
-    /// Counts of the ticks that turned the stale-torque rows on.
-    #[cfg(feature = "stale-rows")]
-    #[must_use]
-    pub fn stale_counters(&self) -> &StaleCounters {
-        &self.stale_counters
-    }
-
-    /// The step from which a switch not yet made takes effect, if one is pending.
-    #[cfg(feature = "gait-switch")]
-    #[must_use]
-    pub fn pending_switch(&self) -> Option<u32> {
-        self.switch.as_ref().map(|s| s.from_step)
-    }
-
     /// The model and its outputs, in a call of its own so that the model's temporary
     /// (3 KiB) is off the stack while the CAREs are solved.
     #[inline(never)]
@@ -613,43 +471,6 @@ impl WalkingController {
                 active: None,
             };
         }
-    }
-
-    /// The correction of the desired outputs for this tick of step `step`: made on the
-    /// transition step's first tick that models its own state (not a predicted impact's),
-    /// from that tick's uncorrected errors, then kept for that step; none on other steps.
-    #[cfg(feature = "gait-switch")]
-    fn switch_transition(
-        &mut self,
-        step: &StepContext,
-        after_impact: bool,
-        state: &BipedState,
-    ) -> desired::OutputTransition {
-        let t = &mut self.transition;
-        if t.step != step.step {
-            return desired::OutputTransition::NONE;
-        }
-        if let Some(duration) = t.pending
-            && !after_impact
-        {
-            let plain = OutputErrors::new(
-                &self.outputs,
-                &self.parameters.gait,
-                &state.q,
-                &state.qd,
-                &step.start_configuration,
-            );
-            t.pending = None;
-            t.active = Some(desired::OutputTransition::matching(
-                plain.time.tau,
-                duration,
-                plain.time.rate,
-                &plain.y2,
-                &plain.y2_rate,
-                plain.y1,
-            ));
-        }
-        t.active.unwrap_or(desired::OutputTransition::NONE)
     }
 
     /// With an actuation delay, the state just after the impact if the swing sole, at its

@@ -18,6 +18,7 @@
 //! controller reports ([`super::TickReport::predicted_accelerations`], the estimator's
 //! prediction) stay the nominal model's, so d̂ keeps measuring the model, not itself.
 
+use super::WalkingController;
 use super::dynamics::InputDynamics;
 use crate::ParameterError;
 use crate::biped::{Coordinates, JOINTS, Torques, index};
@@ -142,6 +143,41 @@ impl Default for ModelErrorFeedforward {
 pub fn joint_drift(dynamics: &InputDynamics) -> Torques {
     let drift: &Coordinates = &dynamics.drift;
     drift.fixed_rows::<JOINTS>(index::JOINT_START).into_owned()
+}
+
+/// The feedforward's setting, its tick input and its record, on the walking controller.
+impl WalkingController {
+    /// Feeds `gain` (each in [0, 1]: the stance leg's joints, the swing leg's; 0 and 0, the
+    /// default: off) of the model's acceleration error d̂
+    /// ([`WalkingController::set_model_error`], each tick) forward into the QP's joint
+    /// accelerations ([`super::model_error`]). Host only (feature `model-error`): a robustness
+    /// experiment, not the firmware's. On an invalid gain nothing changes.
+    pub fn set_model_error_feedforward(
+        &mut self,
+        gain: [f64; 2],
+        smoothing: f64,
+    ) -> Result<(), crate::SetupError> {
+        ModelErrorFeedforward::validate_gain(gain)?;
+        ModelErrorFeedforward::validate_smoothing(smoothing)?;
+        self.model_error.gain = gain;
+        self.model_error.smoothing = smoothing;
+        Ok(())
+    }
+
+    /// The model's acceleration error measured for the coming tick of step `step`, rad/s²,
+    /// in the labelling of the state that tick is given (the robot loop's, each tick: its
+    /// rate estimator's d̂, `EstimatorParameters::model_error_drift` > 0), into the
+    /// setting's filter; `None`: nothing measured, the filter kept. A new step starts
+    /// the filter from zero (the legs have swapped roles).
+    pub fn set_model_error(&mut self, measured: Option<&Torques>, step: u32) {
+        self.model_error.set(measured, step != self.last_step);
+    }
+
+    /// The feedforward's setting and what the last tick added to the joint accelerations.
+    #[must_use]
+    pub fn model_error(&self) -> &ModelErrorFeedforward {
+        &self.model_error
+    }
 }
 
 #[cfg(test)]

@@ -22,6 +22,7 @@
 //! and the rows are F⁺z ≥ F_min, −l_h + m ≤ x_cop(F⁺) ≤ l_t − m and |F⁺x| ≤ μ_s F⁺z, linear
 //! in u; the landing's, |Λx| ≤ μ_i Λz with Λ(ū) affine in ū = (u, F) through q̈(ū).
 
+use super::WalkingController;
 use nalgebra::{Cholesky, Const, SMatrix, Vector3};
 
 use super::assemble::sole_rows;
@@ -272,6 +273,27 @@ pub fn rows(
     );
     for (r, entries) in sole {
         put(r, &entries, 0.0);
+    }
+}
+
+/// The rows' setting and their counts, on the walking controller.
+impl WalkingController {
+    /// Turns the stale-torque rows on (`rows.horizon` > 0) or off ([`StaleRows::OFF`], the
+    /// default): in the last part of each step, five QP rows keep the new stance foot's
+    /// contact physical should this tick's torques still drive the motors just after the
+    /// impact, and with `rows.impact_friction` > 0 two more keep the landing's impulse in its
+    /// cone ([`super::stale`]). Host only (feature `stale-rows`): a robustness experiment, not the
+    /// firmware's. On an invalid setting nothing changes.
+    pub fn set_stale_rows(&mut self, rows: StaleRows) -> Result<(), crate::SetupError> {
+        rows.validate()?;
+        self.stale = rows;
+        Ok(())
+    }
+
+    /// Counts of the ticks that turned the stale-torque rows on.
+    #[must_use]
+    pub fn stale_counters(&self) -> &StaleCounters {
+        &self.stale_counters
     }
 }
 
