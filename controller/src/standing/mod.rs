@@ -447,13 +447,13 @@ impl StandingCore {
         assemble::inert_rows(problem);
 
         let warm_start = self.warm.then_some(&self.warm_start);
-        let mut solution = qp.solver.solve(qp.problem, warm_start);
+        let mut solution = crate::walking::layout::solve(qp.solver, qp.problem, warm_start);
         let mut iterations = solution.iterations;
         let mut status = StandingStatus::Solved;
         if !solution.status.is_solved() && p.torque_limit.is_some() {
             status = StandingStatus::SolvedWithoutTorqueBounds(solution.status);
             assemble::torque_rows(qp.problem, None);
-            solution = qp.solver.solve(qp.problem, None);
+            solution = crate::walking::layout::solve(qp.solver, qp.problem, None);
             iterations = iterations.saturating_add(solution.iterations);
         }
         if !solution.status.is_solved() {

@@ -84,27 +84,39 @@ pub fn initial_condition(
         let c = outputs.matrix();
         // Rows 0–3: the four joint outputs after relabelling. ∂(C Δθ)/∂θ = C Δ, and Δ only
         // permutes the joints, so column j of the result is column Δ(j) of C.
-        for (i, row) in [
-            output::STANCE_KNEE,
-            output::SWING_KNEE,
-            output::SWING_SLOPE,
-            output::TORSO,
-        ]
-        .into_iter()
-        .enumerate()
+        // Zipped, and the rows taken at constant indices: inlined into the standing image's
+        // set-up, the bounds checks of indices taken from an array were not all proved away
+        // and linked a panic.
+        let rows = [
+            (y_after[output::STANCE_KNEE], c.row(output::STANCE_KNEE)),
+            (y_after[output::SWING_KNEE], c.row(output::SWING_KNEE)),
+            (y_after[output::SWING_SLOPE], c.row(output::SWING_SLOPE)),
+            (y_after[output::TORSO], c.row(output::TORSO)),
+        ];
+        for (((residual, mut jacobian_row), (value, c_row)), wanted) in r
+            .iter_mut()
+            .zip(j.row_iter_mut())
+            .zip(rows)
+            .zip(desired.value.iter())
         {
-            r[i] = y_after[row] - desired.value[i];
-            for col in 0..JOINTS {
+            *residual = value - wanted;
+            for (col, entry) in jacobian_row.iter_mut().enumerate() {
                 let mut unit = Coordinates::zeros();
-                unit[index::JOINT_START + col] = 1.0;
-                j[(i, col)] = c.row(row).dot(&relabel_joints(&unit).transpose());
+                if let Some(u) = unit.get_mut(index::JOINT_START + col) {
+                    *u = 1.0;
+                }
+                *entry = c_row.dot(&relabel_joints(&unit).transpose());
             }
         }
         r[4] = height.value;
         r[5] = y[output::SWING_FOOT_ANGLE];
-        for col in 0..JOINTS {
-            j[(4, col)] = height.jacobian[index::JOINT_START + col];
-            j[(5, col)] = c[(output::SWING_FOOT_ANGLE, index::JOINT_START + col)];
+        let joints = index::JOINT_START..index::JOINT_START + JOINTS;
+        for (col, coordinate) in joints.enumerate() {
+            j[(4, col)] = height.jacobian.get(coordinate).copied().unwrap_or(0.0);
+            j[(5, col)] = c
+                .get((output::SWING_FOOT_ANGLE, coordinate))
+                .copied()
+                .unwrap_or(0.0);
         }
         (r, j)
     };

@@ -48,6 +48,21 @@ pub type WalkingSolution = Solution<VARIABLES, EQUALITIES, INEQUALITIES>;
 /// A set of its inequality rows (the warm start).
 pub type WalkingActiveSet = ActiveSet<INEQUALITIES>;
 
+/// Solves `problem`, warm-started at `warm_start`: every solve of this shape goes through
+/// here, walking and standing alike. `Solver::solve` is generic, so each crate that calls it
+/// directly compiles its own copy, and the walking tick is instantiated in the firmware
+/// crate (it is generic over its observer) while the standing tick is not: the image then
+/// held the solver twice, 30 KB. Called through this one function, whose body is compiled
+/// here, it holds it once.
+#[inline(never)]
+pub fn solve(
+    solver: &mut WalkingSolver,
+    problem: &WalkingQp,
+    warm_start: Option<&WalkingActiveSet>,
+) -> WalkingSolution {
+    solver.solve(problem, warm_start)
+}
+
 /// The solver and the problem of this shape, lent for a tick: scratch memory that every
 /// tick's assembly and solve rewrite whole (the solver keeps nothing from one solve to the
 /// next; a warm start is passed in). In the robot loop the standing controller, whose QP has

@@ -727,7 +727,7 @@ impl WalkingController {
         observer.enter(Part::QpSolve);
 
         let warm_start = self.warm.then_some(&self.warm_start);
-        let mut solution = self.solver.solve(&self.problem, warm_start);
+        let mut solution = layout::solve(&mut self.solver, &self.problem, warm_start);
         observer.qp_solved(&self.problem, &solution);
         let mut iterations = solution.iterations;
         let mut status = TickStatus::Solved;
@@ -745,7 +745,7 @@ impl WalkingController {
                 &self.stale,
                 &self.model.parameters().foot,
             );
-            solution = self.solver.solve(&self.problem, None);
+            solution = layout::solve(&mut self.solver, &self.problem, None);
             observer.qp_solved(&self.problem, &solution);
             iterations = iterations.saturating_add(solution.iterations);
         }
@@ -764,7 +764,7 @@ impl WalkingController {
             for reading in &mut readings {
                 reading.enforced = false;
             }
-            solution = self.solver.solve(&self.problem, None);
+            solution = layout::solve(&mut self.solver, &self.problem, None);
             observer.qp_solved(&self.problem, &solution);
             iterations = iterations.saturating_add(solution.iterations);
             status = TickStatus::SolvedWithoutBarriers(cause);
