@@ -245,3 +245,26 @@ fn modes_with_other_solver_settings_than_the_walks_are_refused() {
         Err(CommandError::NoStandingController)
     );
 }
+
+/// The modes are set up in place in the loop's storage: a second set-up that is refused
+/// leaves the first one's modes, which still stand.
+#[test]
+fn refused_modes_leave_the_modes_set_up_before() {
+    let (model, walking, mut robot) = walking_loop();
+    let modes = ModeParameters::for_gait(&model, &walking.gait).unwrap();
+    robot.set_up_modes(&modes).unwrap();
+    let before = format!("{:?}", robot.standing_controller().unwrap());
+
+    let mut refused = modes;
+    refused.settling_deceleration = -1.0;
+    assert!(robot.set_up_modes(&refused).is_err());
+    let mut refused = modes;
+    refused.standing.state_weight = f64::NAN;
+    assert!(robot.set_up_modes(&refused).is_err());
+
+    assert_eq!(
+        format!("{:?}", robot.standing_controller().unwrap()),
+        before
+    );
+    assert_eq!(robot.command(RobotCommand::Stand), Ok(()));
+}

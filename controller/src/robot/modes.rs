@@ -201,28 +201,29 @@ mod double_support {
             if self.set_up { Some(self) } else { None }
         }
 
-        pub(crate) fn new(
+        /// Sets the modes up in place (the loop's static: built and moved in, they were a
+        /// 16 KB frame on the boot's stack). Everything that can fail is checked before
+        /// anything is written, so on an error the modes are as they were.
+        pub(crate) fn set_up(
+            &mut self,
             model: &BipedModel,
             gait: &Gait,
             parameters: &ModeParameters,
             solved: Option<&SolvedStandingClf>,
-        ) -> Result<Self, SetupError> {
+        ) -> Result<(), SetupError> {
             parameters.validate(model)?;
-            let controller = match solved {
-                Some(solved) => StandingCore::new_solved(*model, parameters.standing, solved)?,
-                None => StandingCore::new(*model, parameters.standing)?,
-            };
-            Ok(Self {
-                controller,
-                parameters: *parameters,
-                start: GaitStart::new(model, gait).map_err(SetupError::InitialCondition)?,
-                settle: Settle::UNSET,
-                settled: false,
-                settle_next: false,
-                plan: Initiation::UNSET,
-                planning: false,
-                set_up: true,
-            })
+            let start = GaitStart::new(model, gait).map_err(SetupError::InitialCondition)?;
+            self.controller
+                .set_up(model, &parameters.standing, solved)?;
+            self.parameters = *parameters;
+            self.start = start;
+            self.settle = Settle::UNSET;
+            self.settled = false;
+            self.settle_next = false;
+            self.plan = Initiation::UNSET;
+            self.planning = false;
+            self.set_up = true;
+            Ok(())
         }
 
         /// The standing controller (its last QP, for a host's cross-check).
@@ -268,9 +269,7 @@ mod double_support {
             parameters: &ModeParameters,
             solved: Option<&SolvedStandingClf>,
         ) -> Result<(), SetupError> {
-            let model = *self.controller.model();
             let walking = self.controller.parameters();
-            let gait = walking.gait;
             // The standing QP is solved by the walking controller's solver.
             ParameterError::require(
                 "standing.qp",
@@ -278,8 +277,8 @@ mod double_support {
                 parameters.standing.qp == walking.qp,
                 "the walking controller's qp settings (the loop's one solver serves both)",
             )?;
-            self.modes = Modes::new(&model, &gait, parameters, solved)?;
-            Ok(())
+            let model = self.controller.model();
+            self.modes.set_up(model, &walking.gait, parameters, solved)
         }
 
         /// The standing controller, once the modes are set up (its QP is the walking

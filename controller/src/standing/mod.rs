@@ -238,22 +238,30 @@ impl StandingCore {
         solved: &SolvedStandingClf,
     ) -> Result<Self, SetupError> {
         parameters.validate(&model)?;
-        let (header, words) = solved.words.split_at(SolvedStandingClf::INPUT_WORDS);
-        let inputs = SolvedStandingClf::inputs(&parameters);
-        let other = || SetupError::from(ClfError::SolvedForOtherSettings);
-        if header
-            .iter()
-            .map(|w| w.to_bits())
-            .ne(inputs.map(f64::to_bits))
-        {
-            return Err(other());
-        }
-        let (f, g, _) = output_dynamics::<6, 3>();
-        let mut clf = ResClf::UNSET;
-        if !clf.read_solution(&f, &g, words) {
-            return Err(other());
-        }
-        Self::with_clf(model, parameters, clf)
+        Self::with_clf(model, parameters, read_solved_clf(&parameters, solved)?)
+    }
+
+    /// [`Self::new`] (`solved` `None`) or [`Self::new_solved`] in place, as the robot loop
+    /// sets up its static: built and moved in, the controller was a 4.6 KB temporary on the
+    /// boot's stack, twice. Everything that can fail is checked first, so on an error
+    /// nothing is written.
+    #[cfg(feature = "standing")]
+    pub(crate) fn set_up(
+        &mut self,
+        model: &BipedModel,
+        parameters: &StandingParameters,
+        solved: Option<&SolvedStandingClf>,
+    ) -> Result<(), SetupError> {
+        parameters.validate(model)?;
+        let clf = match solved {
+            Some(solved) => read_solved_clf(parameters, solved)?,
+            None => posture_clf(parameters)?,
+        };
+        self.model = *model;
+        self.parameters = *parameters;
+        self.clf = clf;
+        self.restart();
+        Ok(())
     }
 
     fn with_clf(
@@ -273,6 +281,19 @@ impl StandingCore {
             held_load_limit: None,
             hold_measured: false,
         })
+    }
+
+    /// What a controller carries between ticks, as [`Self::with_clf`] sets it: no warm start,
+    /// zero torques and counters, a fixed set-point, no load limit.
+    #[cfg(feature = "standing")]
+    fn restart(&mut self) {
+        self.warm_start = StandingActiveSet::empty();
+        self.warm = false;
+        self.last_torques = Torques::zeros();
+        self.counters = StandingCounters::default();
+        self.reference_motion = [Vector3::zeros(); 2];
+        self.held_load_limit = None;
+        self.hold_measured = false;
     }
 
     /// The parameters in use.
@@ -537,6 +558,30 @@ fn posture_clf(parameters: &StandingParameters) -> Result<ResClf<6, 3>, ClfError
     let (f, g, positions) = output_dynamics::<6, 3>();
     let q = SMatrix::identity() * parameters.state_weight;
     ResClf::new(f, g, q, positions, &parameters.res_clf)
+}
+
+/// The posture CLF from `solved`, if it was solved for these parameters' CLF settings and
+/// state weights.
+fn read_solved_clf(
+    parameters: &StandingParameters,
+    solved: &SolvedStandingClf,
+) -> Result<ResClf<6, 3>, SetupError> {
+    let (header, words) = solved.words.split_at(SolvedStandingClf::INPUT_WORDS);
+    let inputs = SolvedStandingClf::inputs(parameters);
+    let other = || SetupError::from(ClfError::SolvedForOtherSettings);
+    if header
+        .iter()
+        .map(|w| w.to_bits())
+        .ne(inputs.map(f64::to_bits))
+    {
+        return Err(other());
+    }
+    let (f, g, _) = output_dynamics::<6, 3>();
+    let mut clf = ResClf::UNSET;
+    if !clf.read_solution(&f, &g, words) {
+        return Err(other());
+    }
+    Ok(clf)
 }
 
 /// The standing CLF's CARE solution as plain numbers, headed by the CLF settings and state

@@ -491,3 +491,35 @@ fn a_controller_from_its_solved_clf_is_the_one_new_builds() {
         );
     }
 }
+
+/// The robot loop sets its standing controller up in place: over a used controller, the
+/// result is the freshly built one, field for field; refused parameters write nothing.
+#[cfg(feature = "standing")]
+#[test]
+fn a_controller_set_up_in_place_is_the_one_built() {
+    let model = model();
+    let b = balanced(&model);
+    let parameters = StandingParameters::for_model(&model).unwrap();
+    let built = StandingCore::new(model, parameters).unwrap();
+
+    let mut core = StandingCore::UNSET;
+    core.set_up(&model, &parameters, None).unwrap();
+    assert_eq!(format!("{core:?}"), format!("{built:?}"));
+
+    let mut qp = QpStorage::new(parameters.qp).unwrap();
+    core.set_held_foot_limit(Some(5.0)).unwrap();
+    assert_eq!(
+        core.update(qp.workspace(), &at_rest(b.q)).status,
+        StandingStatus::Solved
+    );
+    let used = format!("{core:?}");
+    assert_ne!(used, format!("{built:?}"));
+
+    let mut refused = parameters;
+    refused.state_weight = f64::NAN;
+    assert!(core.set_up(&model, &refused, None).is_err());
+    assert_eq!(format!("{core:?}"), used);
+
+    core.set_up(&model, &parameters, None).unwrap();
+    assert_eq!(format!("{core:?}"), format!("{built:?}"));
+}
