@@ -412,7 +412,7 @@ impl RobotLoop {
     pub fn tick_observed(
         &mut self,
         frame: Option<&SensorFrame>,
-        observer: &mut impl TickObserver,
+        observer: &mut dyn TickObserver,
     ) -> RobotOutput {
         observer.enter(Part::Robot);
         if !self.ready {
@@ -628,7 +628,7 @@ impl RobotLoop {
     /// supervisor and the limits. The parts before and after the controller are out of
     /// line, so that while the controller runs, this frame holds little more than its
     /// report (the stack's deepest chain passes through here).
-    fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut impl TickObserver) -> RobotOutput {
+    fn walk(&mut self, r: &Reading, elapsed: f64, observer: &mut dyn TickObserver) -> RobotOutput {
         let step = self.step_logic(r, elapsed);
         #[cfg(feature = "standing")]
         if step.touchdown.is_some() && self.command == RobotCommand::Stand {

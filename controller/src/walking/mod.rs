@@ -409,7 +409,7 @@ impl WalkingController {
         &mut self,
         state: &BipedState,
         step: &StepContext,
-        observer: &mut impl TickObserver,
+        observer: &mut dyn TickObserver,
     ) -> TickReport {
         observer.enter(Part::Model);
         self.counters.ticks += 1;
@@ -586,7 +586,7 @@ impl WalkingController {
         state: &BipedState,
         step: &StepContext,
         after_impact: bool,
-        observer: &mut impl TickObserver,
+        observer: &mut dyn TickObserver,
     ) -> TickReport {
         self.inertia.valid = false;
         if !self.ready {
@@ -627,7 +627,7 @@ impl WalkingController {
         step: &StepContext,
         after_impact: bool,
         k: &Kinematics,
-        observer: &mut impl TickObserver,
+        observer: &mut dyn TickObserver,
     ) -> TickReport {
         observer.enter(Part::Outputs);
         #[cfg(feature = "gait-switch")]

@@ -332,6 +332,11 @@ const _: () = {
 /// Watches a tick from inside: told as each [`Part`] begins and shown every QP solved (the
 /// main one and the fallback). The firmware counts instructions per part with it; the host
 /// cross-checks every QP against Clarabel with it. Both methods default to nothing.
+///
+/// The tick takes it as `&mut dyn TickObserver`: a tick generic over its observer is
+/// compiled in the crate that names the observer's type (the firmware's probe), with that
+/// crate's optimisation level; taken as a trait object, the tick is compiled once, here,
+/// for every caller, at the cost of a few indirect calls a tick.
 pub trait TickObserver {
     /// The tick's work from here on, until the next `enter` or the tick's end, belongs to
     /// `part`.
