@@ -138,7 +138,7 @@ pub(crate) fn norm(a: &[f64], rows: usize) -> f64 {
     for col in a.chunks_exact(rows) {
         total += column_squared_norm(col);
     }
-    libm::sqrt(total)
+    fpu_sqrt::sqrt(total)
 }
 
 fn column_squared_norm(col: &[f64]) -> f64 {
@@ -329,7 +329,7 @@ pub(crate) fn is_positive_definite(a: &[f64], work: &mut [f64], n: usize) -> boo
         if diag.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
             return false;
         }
-        let denominator = libm::sqrt(diag);
+        let denominator = fpu_sqrt::sqrt(diag);
         if let Some(d) = col_j.get_mut(j) {
             *d = denominator;
         }

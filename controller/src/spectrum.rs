@@ -41,7 +41,7 @@ fn eigenvalue_range(m: &[f64], a: &mut [f64], t: &mut [f64], n: usize) -> Option
                 off += at(a, p, q) * at(a, p, q);
             }
         }
-        if libm::sqrt(off) <= 1e-15 * scale {
+        if fpu_sqrt::sqrt(off) <= 1e-15 * scale {
             let mut diagonal = (0..n).map(|i| at(a, i, i));
             let first = diagonal.next()?;
             let (lo, hi) = diagonal.fold((first, first), |(lo, hi), d| (lo.min(d), hi.max(d)));
@@ -55,8 +55,8 @@ fn eigenvalue_range(m: &[f64], a: &mut [f64], t: &mut [f64], n: usize) -> Option
                 }
                 // Rotation angle that zeroes a[p][q] (Golub & Van Loan, alg. 8.4.1).
                 let tau = (at(a, q, q) - at(a, p, p)) / (2.0 * apq);
-                let t = libm::copysign(1.0, tau) / (tau.abs() + libm::sqrt(1.0 + tau * tau));
-                let c = 1.0 / libm::sqrt(1.0 + t * t);
+                let t = libm::copysign(1.0, tau) / (tau.abs() + fpu_sqrt::sqrt(1.0 + tau * tau));
+                let c = 1.0 / fpu_sqrt::sqrt(1.0 + t * t);
                 let s = t * c;
                 // Columns p and q (p < q): a[:, p], a[:, q].
                 let (left, right) = a.split_at_mut_checked(q * n)?;

@@ -146,25 +146,6 @@ impl Probe for TickProbe<'_> {
     }
 }
 
-/// The FPU's square root, VSQRT.F64: IEEE-754 correctly rounded, like libm's `sqrt`.
-#[must_use]
-#[inline(always)]
-pub fn vsqrt(x: f64) -> f64 {
-    let root: f64;
-    // SAFETY: VSQRT.F64 reads one D register and writes one; it touches no memory and no
-    // flags but the FPSCR's cumulative exception bits. The image is built for cortex-m7,
-    // whose FPU has double precision (the soft-float check in .ci/firmware confirms it).
-    unsafe {
-        core::arch::asm!(
-            "vsqrt.f64 {root}, {x}",
-            root = lateout(dreg_low16) root,
-            x = in(dreg_low16) x,
-            options(pure, nomem, nostack, preserves_flags)
-        );
-    }
-    root
-}
-
 /// What the stack paint says.
 #[derive(Clone, Copy, Debug)]
 pub struct StackUse {

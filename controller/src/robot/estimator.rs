@@ -192,7 +192,7 @@ impl FilterGains {
     #[must_use]
     pub fn steady_state(sigma_a: f64, sigma_m: f64, period: f64) -> Self {
         let lambda = sigma_a * period * period / sigma_m;
-        let root = libm::sqrt(lambda * lambda + 8.0 * lambda);
+        let root = fpu_sqrt::sqrt(lambda * lambda + 8.0 * lambda);
         Self {
             alpha: -(lambda * lambda + 8.0 * lambda - (lambda + 4.0) * root) / 8.0,
             beta: (lambda * lambda + 4.0 * lambda - lambda * root) / 4.0,
@@ -300,7 +300,7 @@ impl ModelGains {
 #[must_use]
 pub fn angle_sigma(sensors: &SensorConfig, motor: Motor, angle_noise: f64) -> f64 {
     let quantum = sensors.quantum(motor);
-    libm::sqrt(quantum * quantum / 12.0 + angle_noise * angle_noise)
+    fpu_sqrt::sqrt(quantum * quantum / 12.0 + angle_noise * angle_noise)
 }
 
 /// The joints' rate estimator.

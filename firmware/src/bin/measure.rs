@@ -190,7 +190,7 @@ fn run_frames(
 fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> ! {
     let (baseline, b) = time_sqrt(timer, |x| x);
     let (soft, s) = time_sqrt(timer, libm::sqrt);
-    let (hard, h) = time_sqrt(timer, timing::vsqrt);
+    let (hard, h) = time_sqrt(timer, fpu_sqrt::sqrt);
     black_box((b, s, h));
     let per_call = |c: u32| u64::from(c.saturating_sub(baseline) * INSTRUCTIONS_PER_COUNT);
     line(uart, "sqrt_calls", u64::from(SQRT_CALLS));
@@ -225,12 +225,12 @@ fn finish(uart: &mut Uart, timer: &Timer, boot: StackUse, ticking: StackUse) -> 
             .wrapping_mul(6_364_136_223_846_793_005)
             .wrapping_add(1_442_695_040_888_963_407);
         let x = f64::from_bits((seed >> 1) % 0x7FF0_0000_0000_0000);
-        if libm::sqrt(x).to_bits() != timing::vsqrt(x).to_bits() {
+        if libm::sqrt(x).to_bits() != fpu_sqrt::sqrt(x).to_bits() {
             mismatches += 1;
         }
     }
     for x in specials {
-        if libm::sqrt(x).to_bits() != timing::vsqrt(x).to_bits() {
+        if libm::sqrt(x).to_bits() != fpu_sqrt::sqrt(x).to_bits() {
             mismatches += 1;
         }
     }

@@ -27,7 +27,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
             for (col, (s, u)) in scale.iter_mut().zip(&mut unscale).enumerate() {
                 let diagonal = problem.hessian[col][col];
                 all_positive &= diagonal > 0.0;
-                *u = libm::sqrt(diagonal);
+                *u = fpu_sqrt::sqrt(diagonal);
                 *s = 1.0 / *u;
             }
         }
@@ -41,7 +41,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 // strong negative curvature would dwarf the rest of H̃ and push the weight
                 // the augmentation needs beyond what the elimination resolves.
                 if diagonal < 0.0 {
-                    *u = libm::sqrt(-diagonal);
+                    *u = fpu_sqrt::sqrt(-diagonal);
                     *s = 1.0 / *u;
                     continue;
                 }
@@ -171,7 +171,7 @@ fn scale_rows<const N: usize, const M: usize>(
     }
     for (e, sq) in row_scale.iter_mut().zip(&squared) {
         *e = if equilibrate && *sq > 0.0 {
-            1.0 / libm::sqrt(*sq)
+            1.0 / fpu_sqrt::sqrt(*sq)
         } else {
             1.0
         };
@@ -193,7 +193,7 @@ fn scale_rows<const N: usize, const M: usize>(
         // The scaled bound, not b: a finite b times a large row scale can overflow.
         finite &= sq.is_finite() && c.is_finite();
     }
-    (libm::sqrt(largest), finite)
+    (fpu_sqrt::sqrt(largest), finite)
 }
 
 fn column_max_abs<const N: usize, const M: usize>(matrix: &[[f64; N]; M], col: usize) -> f64 {

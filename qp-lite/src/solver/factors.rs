@@ -98,7 +98,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         if q >= N {
             return Err(Status::NumericalError(fault(row)));
         }
-        let tail_norm = libm::sqrt(self.d_outside_squared);
+        let tail_norm = fpu_sqrt::sqrt(self.d_outside_squared);
         // R's new column: d₁, then the entry the reflection leaves at q. Entries below R's
         // diagonal are never read, so the column is d copied whole (a partial copy or a
         // zeroed tail costs more than the rows it saves).
@@ -176,7 +176,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         self.n_active = q;
         for k in position..q {
             let (a, b) = (self.r[k][k], self.r[k][k + 1]);
-            let h = libm::sqrt(a * a + b * b);
+            let h = fpu_sqrt::sqrt(a * a + b * b);
             if h == 0.0 {
                 continue;
             }

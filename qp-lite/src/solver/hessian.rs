@@ -126,7 +126,7 @@ fn augment<const N: usize, const ME: usize, const MI: usize>(
 ) -> bool {
     // √ρ·ñ, so that ρñ_rñ_c is one product of two factors whichever triangle it
     // lands in: H̄ comes out exactly symmetric, which the elimination relies on.
-    let root = libm::sqrt(rho);
+    let root = fpu_sqrt::sqrt(rho);
     let mut weighted = [[0.0; N]; ME];
     for (w, normal) in weighted.iter_mut().zip(eq_normal) {
         for (w_k, n_k) in w.iter_mut().zip(normal) {
@@ -214,7 +214,7 @@ fn eliminate_in_place<const N: usize>(
             return Err(k);
         }
         let inverse = 1.0 / pivot;
-        inverse_sqrt_pivot[k] = 1.0 / libm::sqrt(pivot);
+        inverse_sqrt_pivot[k] = 1.0 / fpu_sqrt::sqrt(pivot);
         let pivot_row = a[k];
         for row in a.iter_mut().skip(k + 1) {
             let multiplier = row[k] * inverse;

@@ -235,7 +235,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                 continue;
             }
             let slack = value - bound;
-            let own = libm::sqrt(dot(normal, normal));
+            let own = fpu_sqrt::sqrt(dot(normal, normal));
             let noise = ROUND_OFF * (N as f64) * (own * size + libm::fabs(*bound));
             if slack < -noise && worst.is_none_or(|(_, w)| slack < w) {
                 worst = Some((row, slack));
@@ -259,7 +259,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         for ((v, n), u) in unscaled.iter_mut().zip(normal).zip(&self.col_unscale) {
             *v = n * u;
         }
-        libm::sqrt(dot(&unscaled, &unscaled))
+        fpu_sqrt::sqrt(dot(&unscaled, &unscaled))
     }
 
     /// The inactive inequality violated the most (beyond tolerance), if any.

@@ -95,7 +95,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
         for k in 0..N {
             self.x[k] += dx[k];
         }
-        self.refine_step = libm::sqrt(dot(&dx, &dx));
+        self.refine_step = fpu_sqrt::sqrt(dot(&dx, &dx));
         self.refined_size = abs_sum(&self.x);
         for position in 0..q {
             self.u[position] += self.dual_step[position];

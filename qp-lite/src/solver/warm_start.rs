@@ -56,7 +56,7 @@ impl<const N: usize, const ME: usize, const MI: usize> Solver<N, ME, MI> {
                         .iter()
                         .zip(&self.x)
                         .fold(0.0, |sum, (n, x)| sum + libm::fabs(n * x));
-                    let spread = libm::sqrt(dot(&normal, &normal) * dot(&self.x, &self.x));
+                    let spread = fpu_sqrt::sqrt(dot(&normal, &normal) * dot(&self.x, &self.x));
                     let round_off = ROUND_OFF * (N as f64) * (touched + libm::fabs(bound))
                         + 2.0 * f64::EPSILON * spread;
                     if libm::fabs(slack) > tolerance * (size + libm::fabs(bound)) + round_off {
