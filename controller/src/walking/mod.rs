@@ -31,6 +31,8 @@
 //! `WalkingController::set_model_error_feedforward`); with `gait-switch`, `switch` (a gait
 //! switched at a step, `WalkingController::switch_gait_at`).
 
+#[cfg(feature = "landing-approach")]
+pub mod approach;
 pub mod assemble;
 pub mod barriers;
 pub mod boundary;
@@ -66,6 +68,8 @@ use dynamics::InputDynamics;
 use switch::{GaitSwitch, SwitchTransition};
 use tracking::{OutputErrors, StateTime, WalkingClfs};
 
+#[cfg(feature = "landing-approach")]
+pub use approach::LandingApproach;
 pub use boundary::{BoundaryFunctions, BoundaryShape};
 pub use desired::{CanonicalWalkingFunction, Gait, OutputTransition};
 pub use layout::{
@@ -140,6 +144,18 @@ pub struct WalkingController {
     /// [`WalkingController::set_model_error_feedforward`]'s gain and the tick's d̂.
     #[cfg(feature = "model-error")]
     model_error: ModelErrorFeedforward,
+    /// [`WalkingController::set_landing_approach`]'s setting.
+    #[cfg(feature = "landing-approach")]
+    approach: LandingApproach,
+    /// Whether a tick of the present step has been past the approach's τ_a.
+    #[cfg(feature = "landing-approach")]
+    approach_reached: bool,
+    /// Where the steps take their phase from (the approach's anchor).
+    #[cfg(feature = "landing-approach")]
+    anchor: approach::PhaseAnchor,
+    /// The stance sole's levels CBF2 may measure from.
+    #[cfg(feature = "landing-approach")]
+    soles: approach::Soles,
 }
 
 /// For which step (whose parity is the labelling it is in) the last tick's model, the
@@ -251,6 +267,14 @@ impl WalkingController {
         },
         #[cfg(feature = "model-error")]
         model_error: ModelErrorFeedforward::OFF,
+        #[cfg(feature = "landing-approach")]
+        approach: LandingApproach::OFF,
+        #[cfg(feature = "landing-approach")]
+        approach_reached: false,
+        #[cfg(feature = "landing-approach")]
+        anchor: approach::PhaseAnchor::NONE,
+        #[cfg(feature = "landing-approach")]
+        soles: approach::Soles::NONE,
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -339,6 +363,13 @@ impl WalkingController {
         {
             self.model_error = ModelErrorFeedforward::OFF;
         }
+        #[cfg(feature = "landing-approach")]
+        {
+            self.approach = LandingApproach::OFF;
+            self.approach_reached = false;
+            self.anchor = approach::PhaseAnchor::NONE;
+            self.soles = approach::Soles::NONE;
+        }
         self.ready = true;
         Ok(())
     }
@@ -414,6 +445,12 @@ impl WalkingController {
         observer.enter(Part::Model);
         self.counters.ticks += 1;
         self.follow_step(step);
+        // The step after a landing made in the approach, its phase anchored (feature
+        // `landing-approach`).
+        #[cfg(feature = "landing-approach")]
+        let anchored = self.anchored(step);
+        #[cfg(feature = "landing-approach")]
+        let step = anchored.as_ref().unwrap_or(step);
         let after_impact = self.impact_within_delay(state, step);
         let (planned, planned_step) = match &after_impact {
             Some((after, next)) => (after, next),
@@ -454,6 +491,21 @@ impl WalkingController {
                 pending: Some(self.step_transition * self.parameters.gait.step_time),
                 active: None,
             };
+        }
+        // A step after a landing made in the landing approach begins on the outputs the
+        // impact left (feature `landing-approach`).
+        #[cfg(feature = "landing-approach")]
+        if step.step != self.last_step || !self.anchor.start_hip.is_finite() {
+            let reached = core::mem::take(&mut self.approach_reached);
+            let fraction = self.approach.transition;
+            if reached && fraction > 0.0 {
+                self.transition = SwitchTransition {
+                    step: step.step,
+                    pending: Some(fraction * self.parameters.gait.step_time),
+                    active: None,
+                };
+            }
+            self.follow_approach(step, reached);
         }
         self.last_step = step.step;
         #[cfg(feature = "gait-switch")]
@@ -634,6 +686,7 @@ impl WalkingController {
         let transition = self.switch_transition(step, after_impact, state);
         #[cfg(not(feature = "gait-switch"))]
         let transition = desired::OutputTransition::NONE;
+        #[cfg(not(feature = "landing-approach"))]
         let errors = OutputErrors::with_transition(
             &self.outputs,
             &self.parameters.gait,
@@ -642,6 +695,22 @@ impl WalkingController {
             &state.qd,
             &step.start_configuration,
         );
+        // The landing approach past its phase, after any transition (feature
+        // `landing-approach`).
+        #[cfg(feature = "landing-approach")]
+        let errors = OutputErrors::with_correction(
+            &self.outputs,
+            &self.parameters.gait,
+            &transition,
+            &state.q,
+            &state.qd,
+            &step.start_configuration,
+            |tau, desired| self.approach.apply(&self.parameters.gait, tau, desired),
+        );
+        #[cfg(feature = "landing-approach")]
+        if !after_impact && self.approach.active(&self.parameters.gait, errors.time.tau) {
+            self.approach_reached = true;
+        }
         let dynamics = &self.dynamics;
         let p = &self.parameters;
         let tau = errors.time.tau;
@@ -661,6 +730,16 @@ impl WalkingController {
         let signals = self
             .barriers
             .signals(&self.model, &self.outputs, &p.gait, k, &errors);
+        // CBF2 and CBF3 from the stance sole's level (feature `landing-approach`).
+        #[cfg(feature = "landing-approach")]
+        let signals = if self.approach.sole_level && !after_impact {
+            let sole = self.stance_sole(&state.q);
+            let lower = self.soles.lower_level(step.step, sole, self.approach.ledge);
+            approach::from_stance_sole(signals, sole, lower)
+        } else {
+            signals
+        };
+        let p = &self.parameters;
         let with_barriers = p.mode == ControlMode::ClfCbfQp;
         let mut rows: [Option<BarrierRow>; 5] = [None; 5];
         let mut readings = [BarrierReading {

@@ -95,6 +95,21 @@ impl OutputErrors {
         qd: &Coordinates,
         start: &Coordinates,
     ) -> Self {
+        Self::with_correction(outputs, gait, transition, q, qd, start, |_, _| {})
+    }
+
+    /// The errors with the desired outputs corrected by `transition` and then, at τ, by
+    /// `correct` (the landing approach) before anything is computed from them.
+    #[must_use]
+    pub fn with_correction(
+        outputs: &WalkingOutputs,
+        gait: &Gait,
+        transition: &OutputTransition,
+        q: &Coordinates,
+        qd: &Coordinates,
+        start: &Coordinates,
+        correct: impl FnOnce(f64, &mut DesiredOutputs),
+    ) -> Self {
         let actual = outputs.values(q);
         let actual_rate = outputs.rates(qd);
         let v = gait.v_hip;
@@ -106,6 +121,7 @@ impl OutputErrors {
         );
         let mut desired = gait.desired(time.tau);
         transition.apply(time.tau, &mut desired);
+        correct(time.tau, &mut desired);
         let c = outputs.matrix();
         let hip_row = c.row(output::HIP_POSITION);
         let mut acceleration_map = *c;

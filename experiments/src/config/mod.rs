@@ -15,7 +15,7 @@ use controller::biped::{BipedParameters, Foot, LegLink, Torso};
 use controller::clf::ResClfSettings;
 use controller::walking::{
     BarrierParameters, BoundaryFunctions, CanonicalWalkingFunction, ClfParameters,
-    ContactParameters, ControlMode, Gait, StaleRows, WalkingParameters,
+    ContactParameters, ControlMode, Gait, LandingApproach, StaleRows, WalkingParameters,
 };
 use controller::{ParameterError, SetupError};
 use serde::{Deserialize, Serialize};
@@ -162,6 +162,46 @@ pub struct ControllerSection {
     /// the way to the estimator's d̂ (1, the default: unfiltered, and then not written).
     #[serde(skip_serializing_if = "is_one")]
     pub model_error_smoothing: f64,
+    /// The landing approach's start τ_a over the gait's nominal step, in [0, 3)
+    /// (`WalkingController::set_landing_approach`, host only; 0: off, the default, and then
+    /// not written): from there the swing foot stops moving forward and comes straight down
+    /// until a touchdown.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub approach_start: f64,
+    /// The blend from the gait into the approach, s of τ (default 0.05; written only when
+    /// the approach is on).
+    #[serde(skip_serializing_if = "is_default_approach_blend")]
+    pub approach_blend: f64,
+    /// The swing knee's extension rate in the approach, rad/s (default 0; written only when
+    /// not).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub approach_knee_rate: f64,
+    /// The fraction of the hip's advance the swing slope takes back in the approach, in
+    /// [0, 2] (1, the default: the swing ankle held in place; written only when not).
+    #[serde(skip_serializing_if = "is_one")]
+    pub approach_stop: f64,
+    /// The step after a landing made in the approach begins on the outputs the impact left,
+    /// blending into the gait's over this fraction of its step time (0: none, the default,
+    /// and then not written).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub approach_transition: f64,
+    /// The step after a landing made in the approach takes its phase from the hip's place at
+    /// the start of the last ordinary step, not from its own q⁺ (false, the default, and
+    /// then not written).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub approach_anchor: bool,
+    /// CBF2 and CBF3 measure the swing sole from the stance sole's level, not from z = 0
+    /// (`LandingApproach::sole_level`; false, the default, and then not written).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub barriers_from_stance_sole: bool,
+    /// With that, CBF2 measures from the higher of the stance sole and the last step's sole
+    /// (`LandingApproach::ledge`; false, the default, and then not written).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub lower_barrier_over_last_sole: bool,
+}
+
+fn is_default_approach_blend(value: &f64) -> bool {
+    *value == controller::walking::LandingApproach::OFF.blend
 }
 
 fn is_one(value: &f64) -> bool {
@@ -465,6 +505,14 @@ impl Config {
                 model_error_feedforward: 0.0,
                 model_error_feedforward_stance: 0.0,
                 model_error_smoothing: 1.0,
+                approach_start: LandingApproach::OFF.start,
+                approach_blend: LandingApproach::OFF.blend,
+                approach_knee_rate: LandingApproach::OFF.knee_rate,
+                approach_stop: LandingApproach::OFF.stop,
+                approach_transition: LandingApproach::OFF.transition,
+                approach_anchor: LandingApproach::OFF.anchor,
+                barriers_from_stance_sole: LandingApproach::OFF.sole_level,
+                lower_barrier_over_last_sole: LandingApproach::OFF.ledge,
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -553,6 +601,35 @@ impl Config {
             self.controller.model_error_feedforward_stance,
             self.controller.model_error_feedforward,
         ]
+    }
+
+    /// The landing approach (not yet validated; its leg length is the controller's model's,
+    /// set by `WalkingController::set_landing_approach`).
+    #[must_use]
+    pub fn landing_approach(&self) -> LandingApproach {
+        LandingApproach {
+            start: self.controller.approach_start,
+            blend: self.controller.approach_blend,
+            knee_rate: self.controller.approach_knee_rate,
+            stop: self.controller.approach_stop,
+            transition: self.controller.approach_transition,
+            anchor: self.controller.approach_anchor,
+            sole_level: self.controller.barriers_from_stance_sole,
+            ledge: self.controller.lower_barrier_over_last_sole,
+            ..LandingApproach::OFF
+        }
+    }
+
+    /// Writes `approach` into the controller's section.
+    pub fn set_landing_approach(&mut self, approach: &LandingApproach) {
+        self.controller.approach_start = approach.start;
+        self.controller.approach_blend = approach.blend;
+        self.controller.approach_knee_rate = approach.knee_rate;
+        self.controller.approach_stop = approach.stop;
+        self.controller.approach_transition = approach.transition;
+        self.controller.approach_anchor = approach.anchor;
+        self.controller.barriers_from_stance_sole = approach.sole_level;
+        self.controller.lower_barrier_over_last_sole = approach.ledge;
     }
 
     /// Writes `rows` into the controller's section.
@@ -644,6 +721,16 @@ impl Config {
             self.controller.model_error_smoothing,
         )
         .map_err(|e| rename(e, "controller.model_error_smoothing"))?;
+        self.landing_approach().validate().map_err(|e| {
+            let name = match e.name {
+                "approach_start" => "controller.approach_start",
+                "approach_blend" => "controller.approach_blend",
+                "approach_knee_rate" => "controller.approach_knee_rate",
+                "approach_transition" => "controller.approach_transition",
+                _ => "controller.approach_stop",
+            };
+            rename(e, name)
+        })?;
         self.biped_parameters()
             .validate()
             .map_err(|e| rename(e, model_name(e.name)))?;

@@ -28,7 +28,7 @@ use controller::biped::{BipedModel, BipedParameters, BipedState, Torques};
 use controller::robot::{Leg, MOTORS, MotorTorques, RobotLoop, RobotParameters};
 use controller::walking::initial::{InitialCondition, initial_condition};
 use controller::walking::{
-    ControlMode, StaleRows, WalkingController, WalkingParameters, WalkingQp,
+    ControlMode, LandingApproach, StaleRows, WalkingController, WalkingParameters, WalkingQp,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use plant::{
@@ -101,6 +101,9 @@ pub struct WalkSettings {
     pub model_error_feedforward: [f64; 2],
     /// β of the fed-forward error's filter (`controller.model_error_smoothing`; 1: none).
     pub model_error_smoothing: f64,
+    /// The landing approach (`WalkingController::set_landing_approach`, host only; off by
+    /// default): the configuration's `controller.approach_*`.
+    pub landing_approach: LandingApproach,
 }
 
 /// What the controller is given each tick.
@@ -226,6 +229,7 @@ impl WalkSettings {
             stale_rows: StaleRows::OFF,
             model_error_feedforward: [0.0; 2],
             model_error_smoothing: 1.0,
+            landing_approach: LandingApproach::OFF,
         }
     }
 
@@ -258,6 +262,7 @@ impl WalkSettings {
             stale_rows: config.stale_rows(),
             model_error_feedforward: config.model_error_feedforward(),
             model_error_smoothing: config.controller.model_error_smoothing,
+            landing_approach: config.landing_approach(),
         })
     }
 
@@ -296,6 +301,7 @@ impl WalkSettings {
             config.controller.model_error_feedforward,
         ] = self.model_error_feedforward;
         config.controller.model_error_smoothing = self.model_error_smoothing;
+        config.set_landing_approach(&self.landing_approach);
         match &self.interface {
             Interface::Robot(robot) => {
                 config.robot = RobotSection::of(&robot.parameters, true);
@@ -450,6 +456,9 @@ fn run_either(
                 settings.model_error_feedforward,
                 settings.model_error_smoothing,
             )?;
+            robot_loop
+                .controller_mut()
+                .set_landing_approach(settings.landing_approach)?;
             let recorder = RobotRecorder {
                 switcher: settings
                     .speed_command
@@ -486,6 +495,7 @@ fn run_either(
                     let mut c = WalkingController::new(model, settings.controller)?;
                     c.set_step_transition(settings.step_transition)?;
                     c.set_stale_rows(settings.stale_rows)?;
+                    c.set_landing_approach(settings.landing_approach)?;
                     c
                 },
                 cross_check: settings.cross_check,
