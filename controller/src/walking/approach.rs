@@ -69,7 +69,8 @@ pub struct LandingApproach {
     pub sole_level: bool,
     /// With `sole_level`, CBF2 measures from the higher of the stance sole and the sole the
     /// last step stood on (the swing foot's own ground at its lift-off): after a step down
-    /// the swing foot's lane stays at the old level up to the ledge under the stance sole.
+    /// the swing foot's lane stays at the old level up to a ledge under the middle of the
+    /// stance sole, which the nominal swing passes 9 mm above the stance sole's level.
     pub ledge: bool,
     /// L_c + L_t of the controller's model, m (set with the model).
     pub leg_length: f64,
@@ -154,9 +155,10 @@ impl Default for LandingApproach {
     }
 }
 
-/// The barriers' signals with CBF2 (h_R − f_l) measured from `lower_level` and CBF3
-/// (f_u − h_R) from the stance sole at height `stance_sole` (the stance foot is held still, so only the margins move:
-/// the stance sole's rate and acceleration are zero in the QP's contact rows).
+/// The barriers' signals with CBF2 (h_R − f_l) measured from the level `lower_level` and
+/// CBF3 (f_u − h_R) from the stance sole at height `stance_sole` (the stance foot is held
+/// still, so only the margins move: the stance sole's rate and acceleration are zero in the
+/// QP's contact rows).
 #[must_use]
 pub fn from_stance_sole(
     mut signals: [ConstrainedSignal; 5],
@@ -170,6 +172,16 @@ pub fn from_stance_sole(
         upper.margin += stance_sole;
     }
     signals
+}
+
+/// The level CBF2 measures from with the stance sole at `stance_sole` and the last step's at
+/// `before` (if known): the stance sole, or with `ledge` the higher of the two.
+#[must_use]
+pub fn lower_level(before: Option<f64>, stance_sole: f64, ledge: bool) -> f64 {
+    match before {
+        Some(before) if ledge => stance_sole.max(before),
+        _ => stance_sole,
+    }
 }
 
 /// The quintic smoothstep 10x³ − 15x⁴ + 6x⁵ on x clamped to [0, 1], with its first two
@@ -213,20 +225,15 @@ impl Soles {
         before: f64::NAN,
     };
 
-    /// The level CBF2 measures from on this tick of `step`, with the stance sole at
-    /// `stance_sole`: it, or with `ledge` the higher of it and the last step's. Records the
-    /// tick, so that a new step knows the last one's sole.
-    pub(super) fn lower_level(&mut self, step: u32, stance_sole: f64, ledge: bool) -> f64 {
+    /// Records this tick of `step` with the stance sole at `stance_sole`; the sole the last
+    /// step stood on, if known.
+    pub(super) fn update(&mut self, step: u32, stance_sole: f64) -> Option<f64> {
         if self.step != step {
             self.before = self.last;
             self.step = step;
         }
         self.last = stance_sole;
-        if ledge && self.before.is_finite() {
-            stance_sole.max(self.before)
-        } else {
-            stance_sole
-        }
+        self.before.is_finite().then_some(self.before)
     }
 }
 
@@ -385,6 +392,104 @@ mod tests {
             assert!((just.rate[i] - plain.rate[i]).abs() < 1e-8);
             assert!((just.acceleration[i] - plain.acceleration[i]).abs() < 1e-4);
         }
+    }
+
+    fn signals() -> [ConstrainedSignal; 5] {
+        core::array::from_fn(|i| ConstrainedSignal {
+            margin: 0.01 * (i as f64 + 1.0),
+            rate: -0.1,
+            acceleration_gain: crate::biped::Coordinates::zeros(),
+            acceleration_bias: 0.0,
+        })
+    }
+
+    fn walking_state() -> (crate::biped::BipedModel, crate::biped::Kinematics) {
+        use crate::biped::{BipedModel, BipedParameters, Kinematics};
+        use crate::walking::WalkingParameters;
+        use crate::walking::initial::initial_condition;
+        let model = BipedModel::new(BipedParameters::default()).unwrap();
+        let x = initial_condition(&model, &WalkingParameters::refit().gait).unwrap();
+        let k = Kinematics::new(&x.q, &x.qd);
+        (model, k)
+    }
+
+    /// CBF2's margin falls by the level it measures from and CBF3's rises by the stance
+    /// sole's height; the others and every rate stay.
+    #[test]
+    fn from_the_stance_sole_the_foot_barriers_margins_move_by_its_height() {
+        let plain = signals();
+        let moved = from_stance_sole(plain, -0.01, 0.005);
+        for (i, (m, p)) in moved.iter().zip(&plain).enumerate() {
+            let shift = match i {
+                1 => -0.005,
+                2 => -0.01,
+                _ => 0.0,
+            };
+            assert!((m.margin - p.margin - shift).abs() < 1e-15, "{i}");
+            assert_eq!(m.rate, p.rate);
+            assert_eq!(m.acceleration_gain, p.acceleration_gain);
+        }
+    }
+
+    /// The level CBF2 measures from: the stance sole, or with the ledge the higher of it and
+    /// the last step's (known from the second step on).
+    #[test]
+    fn the_lower_barriers_level_is_the_higher_of_the_stance_and_the_last_sole() {
+        let mut soles = Soles::NONE;
+        assert_eq!(soles.update(0, 0.0), None);
+        assert_eq!(soles.update(0, 0.0001), None);
+        // A step down of 1 cm: the last step's sole is 1 cm higher.
+        assert_eq!(soles.update(1, -0.0099), Some(0.0001));
+        assert_eq!(soles.update(1, -0.0099), Some(0.0001));
+        // Then a step on the same ground.
+        assert_eq!(soles.update(2, -0.0098), Some(-0.0099));
+        assert_eq!(lower_level(Some(0.0001), -0.0099, true), 0.0001);
+        assert_eq!(lower_level(Some(0.0001), -0.0099, false), -0.0099);
+        assert_eq!(lower_level(Some(-0.02), -0.0099, true), -0.0099);
+        assert_eq!(lower_level(None, -0.0099, true), -0.0099);
+    }
+
+    /// The step after a landing made in the approach takes its phase from the hip of the
+    /// last step begun after an ordinary landing: its q⁺ moved in the stance ankle only, its
+    /// δp_hip that step's; the next ordinary step is its own again.
+    #[test]
+    fn the_step_after_an_approach_landing_takes_its_phase_from_the_last_ordinary_step() {
+        use crate::biped::{StepContext, index, output};
+        use crate::walking::{WalkingController, WalkingParameters};
+        let (model, k) = walking_state();
+        let mut c = WalkingController::new(model, WalkingParameters::refit()).unwrap();
+        c.set_landing_approach(LandingApproach {
+            anchor: true,
+            ..approach()
+        })
+        .unwrap();
+        let first = StepContext::first(k.q());
+        c.follow_approach(&first, false);
+        assert_eq!(c.anchored(&first), None);
+        // A late landing: the hip 1.6 cm further ahead of the new stance ankle.
+        let mut late = first;
+        late.step = 1;
+        late.start_configuration[index::SA] -= 0.02;
+        c.follow_approach(&late, true);
+        let anchored = c.anchored(&late).unwrap();
+        let hip = |q: &crate::biped::Coordinates| c.outputs.values(q)[output::HIP_POSITION];
+        assert!((hip(&late.start_configuration) - hip(k.q())).abs() > 0.01);
+        assert!((hip(&anchored.start_configuration) - hip(k.q())).abs() < 1e-12);
+        for i in 0..crate::biped::DOF {
+            if i != index::SA {
+                assert_eq!(anchored.start_configuration[i], late.start_configuration[i]);
+            }
+        }
+        let mut next = late;
+        next.step = 2;
+        c.follow_approach(&next, false);
+        assert_eq!(c.anchored(&next), None);
+        // Without the anchor, a late landing's step is its own.
+        c.set_landing_approach(approach()).unwrap();
+        let mut after = next;
+        after.step = 3;
+        c.follow_approach(&after, true);
+        assert_eq!(c.anchored(&after), None);
     }
 
     #[test]

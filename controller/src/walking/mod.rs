@@ -734,7 +734,8 @@ impl WalkingController {
         #[cfg(feature = "landing-approach")]
         let signals = if self.approach.sole_level && !after_impact {
             let sole = self.stance_sole(&state.q);
-            let lower = self.soles.lower_level(step.step, sole, self.approach.ledge);
+            let before = self.soles.update(step.step, sole);
+            let lower = approach::lower_level(before, sole, self.approach.ledge);
             approach::from_stance_sole(signals, sole, lower)
         } else {
             signals
