@@ -669,6 +669,16 @@ impl WalkingController {
         self.compute_with(state, step, after_impact, &k, observer)
     }
 
+    /// The landing approach's correction of the desired outputs at τ (none without the
+    /// feature `landing-approach`).
+    #[cfg_attr(not(feature = "landing-approach"), allow(clippy::unused_self))]
+    fn landing_correction(&self, tau: f64, desired: &mut desired::DesiredOutputs) {
+        #[cfg(feature = "landing-approach")]
+        self.approach.apply(&self.parameters.gait, tau, desired);
+        #[cfg(not(feature = "landing-approach"))]
+        let _ = (tau, desired);
+    }
+
     /// The tick after the model: outputs, CLFs, CBFs, the QP and the report. Out of line,
     /// so that the model's temporaries (`InputDynamics::update`'s 9×9 matrices) and the QP
     /// solve's are never on the stack together.
@@ -686,18 +696,8 @@ impl WalkingController {
         let transition = self.switch_transition(step, after_impact, state);
         #[cfg(not(feature = "gait-switch"))]
         let transition = desired::OutputTransition::NONE;
-        #[cfg(not(feature = "landing-approach"))]
-        let errors = OutputErrors::with_transition(
-            &self.outputs,
-            &self.parameters.gait,
-            &transition,
-            &state.q,
-            &state.qd,
-            &step.start_configuration,
-        );
-        // The landing approach past its phase, after any transition (feature
-        // `landing-approach`).
-        #[cfg(feature = "landing-approach")]
+        // The landing approach corrects the desired outputs past its phase, after any
+        // transition (feature `landing-approach`; without it the correction is none).
         let errors = OutputErrors::with_correction(
             &self.outputs,
             &self.parameters.gait,
@@ -705,7 +705,7 @@ impl WalkingController {
             &state.q,
             &state.qd,
             &step.start_configuration,
-            |tau, desired| self.approach.apply(&self.parameters.gait, tau, desired),
+            |tau, desired| self.landing_correction(tau, desired),
         );
         #[cfg(feature = "landing-approach")]
         if !after_impact && self.approach.active(&self.parameters.gait, errors.time.tau) {

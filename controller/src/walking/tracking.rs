@@ -82,20 +82,15 @@ impl OutputErrors {
         qd: &Coordinates,
         start: &Coordinates,
     ) -> Self {
-        Self::with_transition(outputs, gait, &OutputTransition::NONE, q, qd, start)
-    }
-
-    /// The errors with the desired outputs corrected by `transition`.
-    #[must_use]
-    pub fn with_transition(
-        outputs: &WalkingOutputs,
-        gait: &Gait,
-        transition: &OutputTransition,
-        q: &Coordinates,
-        qd: &Coordinates,
-        start: &Coordinates,
-    ) -> Self {
-        Self::with_correction(outputs, gait, transition, q, qd, start, |_, _| {})
+        Self::with_correction(
+            outputs,
+            gait,
+            &OutputTransition::NONE,
+            q,
+            qd,
+            start,
+            |_, _| {},
+        )
     }
 
     /// The errors with the desired outputs corrected by `transition` and then, at τ, by
