@@ -13,7 +13,9 @@
 //! falling to zero and the plant's lift-off handing over; the standing QP then holds the
 //! rear foot on its friction edge as its load vanishes, and in the slow gaits the plant finds
 //! it slipping.) A gait whose own torques at q₀ press a resting foot (0.08 m/s's) starts with
-//! `first_gait` (the next faster gait's first step). Every QP is also solved by Clarabel.
+//! `first_gait` (the next faster gait's first step), and so does a gait faster than the
+//! initiation can accelerate the hip to in double support (0.20-0.32 m/s: a slower gait's
+//! first step, `scripts/start-stop-speeds`). Every QP is also solved by Clarabel.
 //! `docs/start/handover-search.txt` has the search behind these.
 //!
 //! Owns the run, what it measures (each phase's checks, when the rear foot lifted off, and
