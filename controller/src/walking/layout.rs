@@ -50,10 +50,11 @@ pub type WalkingActiveSet = ActiveSet<INEQUALITIES>;
 
 /// Solves `problem`, warm-started at `warm_start`: every solve of this shape goes through
 /// here, walking and standing alike. `Solver::solve` is generic, so each crate that calls it
-/// directly compiles its own copy, and the walking tick is instantiated in the firmware
-/// crate (it is generic over its observer) while the standing tick is not: the image then
-/// held the solver twice, 30 KB. Called through this one function, whose body is compiled
-/// here, it holds it once.
+/// directly compiles its own copy: when the walking tick was generic over its observer (and
+/// so compiled in the firmware crate) and the standing tick was not, the image held the
+/// solver twice, 30 KB. The tick now takes its observer as a trait object, but the solve
+/// stays one function out of line, compiled here once at this crate's optimisation level
+/// whoever calls it (the firmware builds its own crate at "s").
 #[inline(never)]
 pub fn solve(
     solver: &mut WalkingSolver,
