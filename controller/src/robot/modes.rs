@@ -87,7 +87,7 @@ mod double_support {
         GaitStart, Initiation, InitiationSettings, PostureError, Settle, SolvedStandingClf,
         StandingCore, StandingFault, StandingParameters, StandingReport, StandingStatus,
     };
-    use crate::walking::{Gait, QpWorkspace};
+    use crate::walking::{Gait, TickWorkspace};
     use crate::{ParameterError, SetupError};
 
     /// The double-support modes' parameters.
@@ -364,7 +364,7 @@ mod double_support {
             };
             // The standing QP is solved in the walking controller's storage: one solver and
             // one problem in the image for both.
-            let qp = self.controller.qp_mut();
+            let qp = self.controller.lend();
             let mut handed_over = false;
             let report: StandingReport = match mode {
                 SupervisorState::Initiating if command == RobotCommand::Stand => {
@@ -486,13 +486,13 @@ mod double_support {
     /// `x`.
     fn settle_tick(
         modes: &mut Modes,
-        qp: QpWorkspace<'_>,
+        qp: TickWorkspace<'_>,
         now: f64,
         x: &BipedState,
     ) -> StandingReport {
         if modes.settle_next && !modes.controller.holds_as_measured() {
             modes.settle = Settle::new(
-                modes.controller.model(),
+                qp.model,
                 now,
                 x,
                 modes.parameters.standing.posture,
@@ -503,7 +503,7 @@ mod double_support {
             modes.settle_next = false;
         }
         let accepted = if modes.settled {
-            modes.settle.refine(modes.controller.model(), now);
+            modes.settle.refine(qp.model, now);
             modes
                 .controller
                 .set_reference(&modes.settle.reference(now))
@@ -522,7 +522,7 @@ mod double_support {
     /// whether it handed over.
     fn plan_tick(
         modes: &mut Modes,
-        qp: QpWorkspace<'_>,
+        qp: TickWorkspace<'_>,
         now: f64,
         x: &BipedState,
     ) -> (StandingReport, bool) {

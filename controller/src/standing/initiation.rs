@@ -27,7 +27,7 @@ use super::trajectory::{MinimumJerk, posture_reference};
 use crate::ParameterError;
 use crate::biped::{BipedModel, BipedState, Kinematics};
 use crate::walking::Gait;
-use crate::walking::QpWorkspace;
+use crate::walking::TickWorkspace;
 use crate::walking::initial::{InitialConditionError, initial_condition};
 
 /// The gait's start as the posture outputs see it: their values and rates at the gait's
@@ -236,7 +236,7 @@ impl Initiation {
     pub fn tick(
         &mut self,
         controller: &mut StandingCore,
-        qp: QpWorkspace<'_>,
+        qp: TickWorkspace<'_>,
         t: f64,
         x: &BipedState,
     ) -> InitiationTick {

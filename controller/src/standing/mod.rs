@@ -55,7 +55,7 @@ use crate::biped::{
 };
 use crate::clf::{ClfError, ResClf, output_dynamics};
 use crate::walking::{ContactParameters, WrenchViolation};
-use crate::walking::{QpStorage, QpWorkspace};
+use crate::walking::{QpStorage, TickWorkspace};
 use assemble::{PostureDynamics, WrenchIn};
 use dynamics::{InputRow, StandingDynamics};
 use layout::{StandingActiveSet, StandingQp, row, variable};
@@ -68,23 +68,23 @@ pub use report::{StandingCounters, StandingFault, StandingReport, StandingStatus
 pub use settle::Settle;
 pub use trajectory::{MinimumJerk, posture_reference};
 
-/// The standing controller: its [`StandingCore`] and the solver and problem storage of its
-/// QP, its own (the host's runs and tests). The robot loop keeps only the core and lends it
-/// the walking controller's.
+/// The standing controller: its [`StandingCore`], and the model and the solver and problem
+/// storage of its QP, its own (the host's runs and tests). The robot loop keeps only the
+/// core and lends it the walking controller's.
 #[derive(Clone, Debug)]
 pub struct StandingController {
+    model: BipedModel,
     core: StandingCore,
     qp: QpStorage,
 }
 
-/// The standing controller without its QP's storage: model, the posture's CLF, and what it
-/// carries between ticks (warm start, last torques, counters, the set-point). Each tick is
-/// lent a [`QpWorkspace`] (the walking QP's shape, [`layout`]): in the robot loop, the
-/// walking controller's, so the image holds one solver and one problem for both, ≈ 12 KB of
-/// RAM.
+/// The standing controller without its model and its QP's storage: the posture's CLF, and
+/// what it carries between ticks (warm start, last torques, counters, the set-point). Each
+/// tick is lent a [`TickWorkspace`] (a model and the walking QP's shape, [`layout`]): in the
+/// robot loop, the walking controller's, so the image holds one model, one solver and one
+/// problem for both, ≈ 15 KB of RAM.
 #[derive(Clone, Debug)]
 pub struct StandingCore {
-    model: BipedModel,
     parameters: StandingParameters,
     clf: ResClf<6, 3>,
     /// The last solved tick's active set, when `warm` (a flag beside it rather than an
@@ -106,7 +106,8 @@ pub struct StandingCore {
 impl StandingController {
     /// Validates `parameters`, solves the CLF's CARE and builds the solver.
     pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
-        Self::with_core(StandingCore::new(model, parameters)?)
+        let core = StandingCore::new(&model, parameters)?;
+        Self::with_core(model, core)
     }
 
     /// [`Self::new`] with the CLF's CARE already solved ([`StandingCore::new_solved`]).
@@ -115,25 +116,28 @@ impl StandingController {
         parameters: StandingParameters,
         solved: &SolvedStandingClf,
     ) -> Result<Self, SetupError> {
-        Self::with_core(StandingCore::new_solved(model, parameters, solved)?)
+        let core = StandingCore::new_solved(&model, parameters, solved)?;
+        Self::with_core(model, core)
     }
 
-    fn with_core(core: StandingCore) -> Result<Self, SetupError> {
+    fn with_core(model: BipedModel, core: StandingCore) -> Result<Self, SetupError> {
         let qp = QpStorage::new(core.parameters.qp)?;
-        Ok(Self { core, qp })
+        Ok(Self { model, core, qp })
     }
 
-    /// One control tick ([`StandingCore::update`] on the controller's own QP storage).
+    /// One control tick ([`StandingCore::update`] on the controller's own model and QP
+    /// storage).
     pub fn update(&mut self, state: &BipedState) -> StandingReport {
-        self.core.update(self.qp.workspace(), state)
+        self.core.update(self.qp.workspace(&self.model), state)
     }
 
-    /// The core, and the QP storage it is lent (gait initiation's tick takes both).
-    pub fn parts_mut(&mut self) -> (&mut StandingCore, QpWorkspace<'_>) {
-        (&mut self.core, self.qp.workspace())
+    /// The core, and the model and QP storage it is lent (gait initiation's tick takes
+    /// both).
+    pub fn parts_mut(&mut self) -> (&mut StandingCore, TickWorkspace<'_>) {
+        (&mut self.core, self.qp.workspace(&self.model))
     }
 
-    /// The core: the parameters, the model, the CLF, the counters.
+    /// The core: the parameters, the CLF, the counters.
     #[must_use]
     pub fn core(&self) -> &StandingCore {
         &self.core
@@ -154,7 +158,7 @@ impl StandingController {
     /// The model the controller plans with.
     #[must_use]
     pub fn model(&self) -> &BipedModel {
-        self.core.model()
+        &self.model
     }
 
     /// The posture's RES-CLF.
@@ -203,7 +207,6 @@ impl StandingCore {
     /// too, answers with a status).
     #[cfg(feature = "standing")]
     pub(crate) const UNSET: Self = Self {
-        model: BipedModel::UNSET,
         parameters: StandingParameters::UNSET,
         clf: ResClf::UNSET,
         warm_start: StandingActiveSet::empty(),
@@ -222,9 +225,9 @@ impl StandingCore {
 
     /// Validates `parameters` and solves the CLF's CARE (the solver's settings,
     /// `parameters.qp`, are the workspace's the caller lends).
-    pub fn new(model: BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
-        parameters.validate(&model)?;
-        Self::with_clf(model, parameters, posture_clf(&parameters)?)
+    pub fn new(model: &BipedModel, parameters: StandingParameters) -> Result<Self, SetupError> {
+        parameters.validate(model)?;
+        Ok(Self::with_clf(parameters, posture_clf(&parameters)?))
     }
 
     /// [`Self::new`] with the CLF's CARE already solved ([`SolvedStandingClf::solve`], for
@@ -233,12 +236,15 @@ impl StandingCore {
     /// the host). Refused ([`ClfError::SolvedForOtherSettings`](crate::clf::ClfError)) if
     /// `solved` was solved for another CLF setting or state weight.
     pub fn new_solved(
-        model: BipedModel,
+        model: &BipedModel,
         parameters: StandingParameters,
         solved: &SolvedStandingClf,
     ) -> Result<Self, SetupError> {
-        parameters.validate(&model)?;
-        Self::with_clf(model, parameters, read_solved_clf(&parameters, solved)?)
+        parameters.validate(model)?;
+        Ok(Self::with_clf(
+            parameters,
+            read_solved_clf(&parameters, solved)?,
+        ))
     }
 
     /// [`Self::new`] (`solved` `None`) or [`Self::new_solved`] in place, as the robot loop
@@ -257,20 +263,14 @@ impl StandingCore {
             Some(solved) => read_solved_clf(parameters, solved)?,
             None => posture_clf(parameters)?,
         };
-        self.model = *model;
         self.parameters = *parameters;
         self.clf = clf;
         self.restart();
         Ok(())
     }
 
-    fn with_clf(
-        model: BipedModel,
-        parameters: StandingParameters,
-        clf: ResClf<6, 3>,
-    ) -> Result<Self, SetupError> {
-        Ok(Self {
-            model,
+    fn with_clf(parameters: StandingParameters, clf: ResClf<6, 3>) -> Self {
+        Self {
             parameters,
             clf,
             warm_start: StandingActiveSet::empty(),
@@ -280,7 +280,7 @@ impl StandingCore {
             reference_motion: [Vector3::zeros(); 2],
             held_load_limit: None,
             hold_measured: false,
-        })
+        }
     }
 
     /// What a controller carries between ticks, as [`Self::with_clf`] sets it: no warm start,
@@ -302,12 +302,6 @@ impl StandingCore {
         &self.parameters
     }
 
-    /// The model the controller plans with.
-    #[must_use]
-    pub fn model(&self) -> &BipedModel {
-        &self.model
-    }
-
     /// The posture's RES-CLF.
     #[must_use]
     pub fn clf(&self) -> &ResClf<6, 3> {
@@ -323,10 +317,8 @@ impl StandingCore {
     /// Changes the posture to hold from the next tick on (the CLF's CARE does not depend on
     /// it).
     pub fn set_posture(&mut self, posture: Posture) -> Result<(), SetupError> {
-        let mut parameters = self.parameters;
-        parameters.posture = posture;
-        parameters.validate(&self.model)?;
-        self.parameters = parameters;
+        posture.validate()?;
+        self.parameters.posture = posture;
         self.reference_motion = [Vector3::zeros(); 2];
         Ok(())
     }
@@ -387,7 +379,7 @@ impl StandingCore {
     }
 
     /// One control tick, its QP assembled and solved in `qp`.
-    pub fn update(&mut self, mut qp: QpWorkspace<'_>, state: &BipedState) -> StandingReport {
+    pub fn update(&mut self, mut qp: TickWorkspace<'_>, state: &BipedState) -> StandingReport {
         self.counters.ticks += 1;
         let report = self.compute(&mut qp, state);
         self.hold_measured = false;
@@ -421,16 +413,17 @@ impl StandingCore {
         }
     }
 
-    fn compute(&mut self, qp: &mut QpWorkspace<'_>, state: &BipedState) -> StandingReport {
+    fn compute(&mut self, qp: &mut TickWorkspace<'_>, state: &BipedState) -> StandingReport {
         if !state.is_finite() {
             return self.held(StandingFault::NonFiniteState);
         }
         let k = Kinematics::new(&state.q, &state.qd);
-        let dynamics = match StandingDynamics::new(&self.model, &k) {
+        let model = qp.model;
+        let dynamics = match StandingDynamics::new(model, &k) {
             Ok(d) => d,
             Err(e) => return self.held(StandingFault::Dynamics(e)),
         };
-        let posture = PostureMotion::new(&self.model, &k);
+        let posture = PostureMotion::new(model, &k);
         let measured_rate = posture.rate(&state.qd);
         let (desired, [desired_rate, desired_acceleration]) = if self.hold_measured {
             (posture.value, [measured_rate, Vector3::zeros()])
@@ -452,7 +445,7 @@ impl StandingCore {
         outputs.drift -= desired_acceleration;
 
         let p = &self.parameters;
-        let foot = self.model.parameters().foot;
+        let foot = model.parameters().foot;
         let problem = &mut *qp.problem;
         assemble::cost(problem, &outputs, p.torque_weight, p.relaxation_weight);
         assemble::contact_equalities(problem, &dynamics);

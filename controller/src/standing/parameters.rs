@@ -97,15 +97,7 @@ impl StandingParameters {
 
     /// Checks every value against its range for `model`; the error names the field.
     pub fn validate(&self, model: &BipedModel) -> Result<(), ParameterError> {
-        let p = &self.posture;
-        ParameterError::require_finite("posture.hip_ahead", p.hip_ahead)?;
-        ParameterError::require_positive("posture.hip_height", p.hip_height)?;
-        ParameterError::require(
-            "posture.torso",
-            p.torso,
-            p.torso.is_finite() && p.torso.abs() < core::f64::consts::FRAC_PI_2,
-            "finite and within ±π/2 rad of upright",
-        )?;
+        self.posture.validate()?;
         self.res_clf.validate()?;
         ParameterError::require_positive("state_weight", self.state_weight)?;
         ParameterError::require_positive("relaxation_weight", self.relaxation_weight)?;

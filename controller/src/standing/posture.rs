@@ -34,6 +34,7 @@ use core::fmt;
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
+use crate::ParameterError;
 use crate::biped::{BipedModel, Coordinates, DOF, JOINTS, Kinematics, Link, index};
 use crate::walking::Gait;
 use crate::walking::initial::{InitialConditionError, initial_condition};
@@ -60,6 +61,18 @@ impl Posture {
         hip_height: 0.0,
         torso: 0.0,
     };
+
+    /// Checks each output's range; the error names the field (`posture.…`).
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::require_finite("posture.hip_ahead", self.hip_ahead)?;
+        ParameterError::require_positive("posture.hip_height", self.hip_height)?;
+        ParameterError::require(
+            "posture.torso",
+            self.torso,
+            self.torso.is_finite() && self.torso.abs() < core::f64::consts::FRAC_PI_2,
+            "finite and within ±π/2 rad of upright",
+        )
+    }
 
     /// The outputs in order (y₀, y₁, y₂).
     #[must_use]

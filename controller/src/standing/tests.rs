@@ -500,7 +500,7 @@ fn a_controller_set_up_in_place_is_the_one_built() {
     let model = model();
     let b = balanced(&model);
     let parameters = StandingParameters::for_model(&model).unwrap();
-    let built = StandingCore::new(model, parameters).unwrap();
+    let built = StandingCore::new(&model, parameters).unwrap();
 
     let mut core = StandingCore::UNSET;
     core.set_up(&model, &parameters, None).unwrap();
@@ -509,7 +509,7 @@ fn a_controller_set_up_in_place_is_the_one_built() {
     let mut qp = QpStorage::new(parameters.qp).unwrap();
     core.set_held_foot_limit(Some(5.0)).unwrap();
     assert_eq!(
-        core.update(qp.workspace(), &at_rest(b.q)).status,
+        core.update(qp.workspace(&model), &at_rest(b.q)).status,
         StandingStatus::Solved
     );
     let used = format!("{core:?}");

@@ -28,6 +28,9 @@ use qp_lite::{ActiveSet, Problem, Solution, Solver};
 #[cfg(any(test, feature = "standing"))]
 use qp_lite::{Settings, SettingsError};
 
+#[cfg(any(test, feature = "standing"))]
+use crate::biped::BipedModel;
+
 /// Number of QP variables.
 pub const VARIABLES: usize = 12;
 /// Number of equality rows.
@@ -64,20 +67,22 @@ pub fn solve(
     solver.solve(problem, warm_start)
 }
 
-/// The solver and the problem of this shape, lent for a tick: scratch memory that every
-/// tick's assembly and solve rewrite whole (the solver keeps nothing from one solve to the
-/// next; a warm start is passed in). In the robot loop the standing controller, whose QP has
-/// this shape too, is lent the walking controller's (`standing::StandingCore`), so that the
-/// image holds one solver and one problem, ≈ 12 KB; on the host a standing controller owns
-/// a [`QpStorage`].
+/// What a standing tick is lent: the model it plans with, and the solver and the problem of
+/// this shape, scratch memory that every tick's assembly and solve rewrite whole (the solver
+/// keeps nothing from one solve to the next; a warm start is passed in). In the robot loop
+/// the standing controller (`standing::StandingCore`) is lent the walking controller's, so
+/// that the image holds one model, one solver and one problem, ≈ 15 KB; on the host a
+/// standing controller owns its model and a [`QpStorage`].
 #[cfg(any(test, feature = "standing"))]
 #[derive(Debug)]
-pub struct QpWorkspace<'a> {
+pub struct TickWorkspace<'a> {
+    pub(crate) model: &'a BipedModel,
     pub(crate) solver: &'a mut WalkingSolver,
     pub(crate) problem: &'a mut WalkingQp,
 }
 
-/// A solver and a problem of this shape of one's own, lent as a [`QpWorkspace`].
+/// A solver and a problem of this shape of one's own, lent with a model as a
+/// [`TickWorkspace`].
 #[cfg(any(test, feature = "standing"))]
 #[derive(Clone, Debug)]
 pub struct QpStorage {
@@ -95,9 +100,10 @@ impl QpStorage {
         })
     }
 
-    /// Lent for a tick.
-    pub fn workspace(&mut self) -> QpWorkspace<'_> {
-        QpWorkspace {
+    /// Lent for a tick on `model`.
+    pub fn workspace<'a>(&'a mut self, model: &'a BipedModel) -> TickWorkspace<'a> {
+        TickWorkspace {
+            model,
             solver: &mut self.solver,
             problem: &mut self.problem,
         }

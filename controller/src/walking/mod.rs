@@ -77,7 +77,7 @@ pub use layout::{
     WalkingSolver,
 };
 #[cfg(any(test, feature = "standing"))]
-pub use layout::{QpStorage, QpWorkspace};
+pub use layout::{QpStorage, TickWorkspace};
 #[cfg(feature = "model-error")]
 pub use model_error::ModelErrorFeedforward;
 pub use parameters::{
@@ -401,10 +401,12 @@ impl WalkingController {
         &self.problem
     }
 
-    /// The QP's solver and problem storage, to lend (the robot loop's standing ticks).
+    /// The model, and the QP's solver and problem storage, to lend (the robot loop's
+    /// standing ticks).
     #[cfg(feature = "standing")]
-    pub(crate) fn qp_mut(&mut self) -> QpWorkspace<'_> {
-        QpWorkspace {
+    pub(crate) fn lend(&mut self) -> TickWorkspace<'_> {
+        TickWorkspace {
+            model: &self.model,
             solver: &mut self.solver,
             problem: &mut self.problem,
         }
