@@ -30,8 +30,8 @@ impl PostureDynamics {
     #[must_use]
     pub fn new(posture: &PostureMotion, dynamics: &StandingDynamics) -> Self {
         Self {
-            gain: posture.jacobian * dynamics.gain,
-            drift: posture.jacobian * dynamics.drift + posture.bias,
+            gain: posture.jacobian * dynamics.motion.gain,
+            drift: posture.jacobian * dynamics.motion.drift + posture.bias,
         }
     }
 }

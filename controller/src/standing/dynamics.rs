@@ -15,7 +15,7 @@
 //! D⁻¹[B J_sᵀ] is the walking controller's [`InputDynamics`]: one factorisation of D serves
 //! both, and D⁻¹J_wᵀ is D⁻¹ times the held foot's Jacobian.
 
-use nalgebra::{Cholesky, SMatrix, SVector, Vector3};
+use nalgebra::{ArrayStorage, Cholesky, SMatrix, SVector, Vector3};
 
 use super::layout::variable;
 use crate::biped::{
@@ -53,11 +53,9 @@ impl HeldWrench {
 /// q̈ = gain · z + drift with the held foot held, the held foot's wrench, and its pose rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StandingDynamics {
-    /// ∂q̈/∂z: column j is the acceleration per unit of z_j, the held foot's wrench
-    /// following z.
-    pub gain: SMatrix<f64, DOF, INPUTS>,
-    /// q̈ at z = 0.
-    pub drift: Coordinates,
+    /// q̈ = gain z + drift, the held foot's wrench following z (the gain's column j the
+    /// acceleration per unit of z_j).
+    pub motion: InputDynamics,
     /// F_w = G z + g.
     pub held_wrench: HeldWrench,
     /// The held (swing) foot's pose, J_w and J̇_w q̇.
@@ -76,25 +74,48 @@ pub struct HeldFeet {
 }
 
 impl StandingDynamics {
+    /// All zero (not a model's): storage for [`Self::update`].
+    pub const ZERO: Self = Self {
+        motion: InputDynamics::ZERO,
+        held_wrench: HeldWrench {
+            gain: SMatrix::from_array_storage(ArrayStorage([[0.0; 3]; INPUTS])),
+            offset: Vector3::new(0.0, 0.0, 0.0),
+        },
+        held_foot: SwingFootMotion {
+            pose: Vector3::new(0.0, 0.0, 0.0),
+            jacobian: SMatrix::from_array_storage(ArrayStorage([[0.0; 3]; DOF])),
+            bias: Vector3::new(0.0, 0.0, 0.0),
+        },
+    };
+
     /// From the model at the tick's kinematics.
     pub fn new(model: &BipedModel, k: &Kinematics) -> Result<Self, DynamicsError> {
-        let single = InputDynamics::new(model, k)?;
+        let mut dynamics = Self::ZERO;
+        dynamics.update(model, k)?;
+        Ok(dynamics)
+    }
+
+    /// [`Self::new`] where `self` lies, out of line: the factorisations' temporaries take
+    /// the stack only while it runs, not for the whole of the standing tick that calls it.
+    /// On an error `self` is left partly written (the caller holds its torques).
+    #[inline(never)]
+    pub fn update(&mut self, model: &BipedModel, k: &Kinematics) -> Result<(), DynamicsError> {
+        // The single-support part first, in place: D⁻¹[B J_sᵀ] and −D⁻¹H.
+        self.motion.update(model, k)?;
         let mut inverse = SMatrix::<f64, DOF, DOF>::zeros();
-        single.write_inverse_inertia(&mut inverse);
-        let held_foot = model.swing_foot(k);
-        let toward_held = inverse * held_foot.jacobian.transpose();
-        let schur = Cholesky::new(held_foot.jacobian * toward_held)
-            .ok_or(DynamicsError::SingularInertia)?;
-        let held_wrench = HeldWrench {
-            gain: -schur.solve(&(held_foot.jacobian * single.gain)),
-            offset: -schur.solve(&(held_foot.jacobian * single.drift + held_foot.bias)),
+        self.motion.write_inverse_inertia(&mut inverse);
+        self.held_foot = model.swing_foot(k);
+        let jacobian = &self.held_foot.jacobian;
+        let toward_held = inverse * jacobian.transpose();
+        let schur = Cholesky::new(jacobian * toward_held).ok_or(DynamicsError::SingularInertia)?;
+        self.held_wrench = HeldWrench {
+            gain: -schur.solve(&(jacobian * self.motion.gain)),
+            offset: -schur.solve(&(jacobian * self.motion.drift + self.held_foot.bias)),
         };
-        Ok(Self {
-            gain: single.gain + toward_held * held_wrench.gain,
-            drift: single.drift + toward_held * held_wrench.offset,
-            held_wrench,
-            held_foot,
-        })
+        // Plus D⁻¹J_wᵀ·(G, g), summed into place (the same sums as `a + b`).
+        self.motion.gain += toward_held * self.held_wrench.gain;
+        self.motion.drift += toward_held * self.held_wrench.offset;
+        Ok(())
     }
 
     /// The equality rows in z: J_s q̈ = 0 is (gain z + drift) = 0 on the stance foot's
@@ -106,8 +127,8 @@ impl StandingDynamics {
         let mut rows = SMatrix::<f64, CONSTRAINTS, INPUTS>::zeros();
         let mut rhs = SVector::<f64, CONSTRAINTS>::zeros();
         for (r, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
-            rows.set_row(r, &self.gain.row(coordinate));
-            rhs[r] = -self.drift[coordinate];
+            rows.set_row(r, &self.motion.gain.row(coordinate));
+            rhs[r] = -self.motion.drift[coordinate];
         }
         (rows, rhs)
     }
@@ -130,7 +151,7 @@ impl StandingDynamics {
         z.fixed_rows_mut::<6>(0).copy_from(torques);
         z.fixed_rows_mut::<CONSTRAINTS>(6).copy_from(&stance);
         Ok(HeldFeet {
-            acceleration: self.gain * z + self.drift,
+            acceleration: self.motion.gain * z + self.motion.drift,
             stance: ContactWrench::from_constraint_order(&stance),
             held: ContactWrench::from_constraint_order(&self.held_wrench.at(&z)),
         })

@@ -419,10 +419,10 @@ impl StandingCore {
         }
         let k = Kinematics::new(&state.q, &state.qd);
         let model = qp.model;
-        let dynamics = match StandingDynamics::new(model, &k) {
-            Ok(d) => d,
-            Err(e) => return self.held(StandingFault::Dynamics(e)),
-        };
+        let mut dynamics = StandingDynamics::ZERO;
+        if let Err(e) = dynamics.update(model, &k) {
+            return self.held(StandingFault::Dynamics(e));
+        }
         let posture = PostureMotion::new(model, &k);
         let measured_rate = posture.rate(&state.qd);
         let (desired, [desired_rate, desired_acceleration]) = if self.hold_measured {
@@ -528,7 +528,7 @@ impl StandingCore {
         };
         let predicted_accelerations = match status {
             StandingStatus::Held(_) => None,
-            _ => Some(dynamics.gain * inputs + dynamics.drift),
+            _ => Some(dynamics.motion.gain * inputs + dynamics.motion.drift),
         };
         StandingReport {
             torques,

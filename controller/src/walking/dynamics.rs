@@ -56,8 +56,9 @@ impl InputDynamics {
             return Err(DynamicsError::NonFinite);
         }
         let eom = model.equations_of_motion(k);
-        let cholesky = Cholesky::new(eom.mass_matrix).ok_or(DynamicsError::SingularInertia)?;
-        let inverse = cholesky.inverse();
+        let cholesky = positive_definite_cholesky(eom.mass_matrix)?;
+        let mut inverse = SMatrix::<f64, DOF, DOF>::identity();
+        cholesky.solve_mut(&mut inverse);
         for (j, column) in variable::TORQUES.enumerate() {
             self.gain
                 .set_column(column, &inverse.column(index::JOINT_START + j));
@@ -87,5 +88,24 @@ impl InputDynamics {
             row: self.gain.tr_mul(g),
             constant: g.dot(&self.drift) + b,
         }
+    }
+}
+
+/// nalgebra's `Cholesky::new(d)` without the `Option` it returns, whose moves kept three
+/// more 9 × 9 copies on the tick's stack: `new_unchecked` does the same arithmetic, and where
+/// `new` would return `None` (a pivot zero, negative or NaN) it leaves that pivot's square
+/// root not above zero, which is how it is found here.
+fn positive_definite_cholesky(
+    d: SMatrix<f64, DOF, DOF>,
+) -> Result<Cholesky<f64, nalgebra::Const<DOF>>, DynamicsError> {
+    let cholesky = Cholesky::new_unchecked(d);
+    match cholesky
+        .l_dirty()
+        .diagonal()
+        .iter()
+        .all(|&pivot| pivot > 0.0)
+    {
+        true => Ok(cholesky),
+        false => Err(DynamicsError::SingularInertia),
     }
 }
