@@ -57,16 +57,27 @@ impl InputDynamics {
         }
         let eom = model.equations_of_motion(k);
         let cholesky = positive_definite_cholesky(eom.mass_matrix)?;
-        let mut inverse = SMatrix::<f64, DOF, DOF>::identity();
-        cholesky.solve_mut(&mut inverse);
-        for (j, column) in variable::TORQUES.enumerate() {
-            self.gain
-                .set_column(column, &inverse.column(index::JOINT_START + j));
+        // D⁻¹ with its columns reordered is D⁻¹ times the identity with its columns
+        // reordered: solved in place, column by column as nalgebra's inverse is, so each
+        // column has the inverse's bits, and no 9 × 9 inverse on the tick's stack.
+        self.gain.fill(0.0);
+        for (column, coordinate) in input_coordinates() {
+            if let Some(entry) = self.gain.get_mut((coordinate, column)) {
+                *entry = 1.0;
+            }
         }
-        for (i, column) in variable::WRENCH.enumerate() {
-            self.gain.set_column(column, &inverse.column(i));
+        cholesky.solve_mut(&mut self.gain);
+        // −D⁻¹H, D⁻¹'s columns taken in the coordinates' order as nalgebra's product takes
+        // them: the first column times its coefficient, then each next one added.
+        let mut product = Coordinates::zeros();
+        for (coordinate, &h) in eom.bias_forces.iter().enumerate() {
+            let column = self.gain.column(input_of(coordinate));
+            match coordinate {
+                0 => product = column * h,
+                _ => product += column * h,
+            }
         }
-        self.drift = -(inverse * eom.bias_forces);
+        self.drift = -product;
         Ok(())
     }
 
@@ -91,6 +102,22 @@ impl InputDynamics {
     }
 }
 
+/// (input, coordinate) pairs: the input ū_input acts on the coordinate's row of D q̈
+/// (B̄ places u on the joints' rows and F on the stance foot's).
+fn input_coordinates() -> impl Iterator<Item = (usize, usize)> {
+    variable::TORQUES
+        .zip(index::JOINT_START..DOF)
+        .chain(variable::WRENCH.zip(0..index::JOINT_START))
+}
+
+/// The input acting on `coordinate`'s row ([`input_coordinates`]).
+fn input_of(coordinate: usize) -> usize {
+    match coordinate {
+        c if c < index::JOINT_START => variable::WRENCH.start + c,
+        c => variable::TORQUES.start + (c - index::JOINT_START),
+    }
+}
+
 /// nalgebra's `Cholesky::new(d)` without the `Option` it returns, whose moves kept three
 /// more 9 × 9 copies on the tick's stack: `new_unchecked` does the same arithmetic, and where
 /// `new` would return `None` (a pivot zero, negative or NaN) it leaves that pivot's square
@@ -107,5 +134,40 @@ fn positive_definite_cholesky(
     {
         true => Ok(cholesky),
         false => Err(DynamicsError::SingularInertia),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::biped::{BipedParameters, Coordinates};
+
+    /// The gain and drift solved in place are, bit for bit, D⁻¹ (nalgebra's inverse) with
+    /// its columns reordered and −(D⁻¹H) (nalgebra's product), as the tick computed them.
+    #[test]
+    fn the_dynamics_solved_in_place_are_nalgebras_bit_for_bit() {
+        let model = BipedModel::new(BipedParameters::default()).unwrap();
+        for seed in 0..20u32 {
+            let value = |i: usize, scale: f64| {
+                let x = (f64::from(seed) * 7.31 + i as f64 * 1.97).sin();
+                x * scale
+            };
+            let q = Coordinates::from_fn(|i, _| value(i, 0.6));
+            let qd = Coordinates::from_fn(|i, _| value(i + 9, 2.0));
+            let k = Kinematics::new(&q, &qd);
+            let ours = InputDynamics::new(&model, &k).unwrap();
+
+            let eom = model.equations_of_motion(&k);
+            let inverse = Cholesky::new(eom.mass_matrix).unwrap().inverse();
+            let mut from_inverse = SMatrix::<f64, DOF, DOF>::zeros();
+            ours.write_inverse_inertia(&mut from_inverse);
+            let drift = -(inverse * eom.bias_forces);
+            for (a, b) in from_inverse.iter().zip(inverse.iter()) {
+                assert_eq!(a.to_bits(), b.to_bits(), "seed {seed}");
+            }
+            for (a, b) in ours.drift.iter().zip(drift.iter()) {
+                assert_eq!(a.to_bits(), b.to_bits(), "seed {seed}");
+            }
+        }
     }
 }
