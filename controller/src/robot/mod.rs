@@ -634,6 +634,19 @@ impl RobotLoop {
         if step.touchdown.is_some() && self.command == RobotCommand::Stand {
             return self.stop_at_landing(r, step.touchdown);
         }
+        self.walking_tick(r, &step, observer)
+    }
+
+    /// The walking controller's tick after the step logic. Out of line so that its frame
+    /// (the controller's report) is not on the stack under a stopping landing's standing
+    /// tick, which `walk` calls instead.
+    #[cfg_attr(feature = "standing", inline(never))]
+    fn walking_tick(
+        &mut self,
+        r: &Reading,
+        step: &StepLogic,
+        observer: &mut dyn TickObserver,
+    ) -> RobotOutput {
         let context = self.step_context();
         // The estimator's d̂ (zero unless its model-error state is on, and from each
         // touchdown, where the estimator forgets it, until it has seen the new step), for
@@ -652,7 +665,7 @@ impl RobotLoop {
         self.modelled_at = self.ticks;
         self.has_model = true;
         observer.enter(Part::Robot);
-        self.after_controller(r, &step, &report)
+        self.after_controller(r, step, &report)
     }
 
     /// The walking tick's step logic before the controller: rates, kinematics, the swing

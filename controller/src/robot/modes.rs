@@ -410,7 +410,9 @@ mod double_support {
         }
 
         /// The standing tick after its QP: the fall checks, the limits, the prediction, the
-        /// handover to the walk, the diagnostics.
+        /// handover to the walk, the diagnostics. Out of line: its diagnostics take the stack
+        /// after the QP's tick has returned, not beside it.
+        #[inline(never)]
         fn after_standing(
             &mut self,
             r: &Reading,

@@ -102,18 +102,28 @@ impl StandingDynamics {
     pub fn update(&mut self, model: &BipedModel, k: &Kinematics) -> Result<(), DynamicsError> {
         // The single-support part first, in place: D⁻¹[B J_sᵀ] and −D⁻¹H.
         self.motion.update(model, k)?;
-        let mut inverse = SMatrix::<f64, DOF, DOF>::zeros();
-        self.motion.write_inverse_inertia(&mut inverse);
         self.held_foot = model.swing_foot(k);
         let jacobian = &self.held_foot.jacobian;
-        let toward_held = inverse * jacobian.transpose();
+        // D⁻¹J_wᵀ a column at a time (nalgebra's product is one), without D⁻¹ written out.
+        let mut toward_held = SMatrix::<f64, DOF, 3>::zeros();
+        for (mut column, row) in toward_held.column_iter_mut().zip(jacobian.row_iter()) {
+            column.copy_from(&self.motion.inverse_inertia_times(&row.transpose()));
+        }
         let schur = Cholesky::new(jacobian * toward_held).ok_or(DynamicsError::SingularInertia)?;
         self.held_wrench = HeldWrench {
             gain: -schur.solve(&(jacobian * self.motion.gain)),
             offset: -schur.solve(&(jacobian * self.motion.drift + self.held_foot.bias)),
         };
-        // Plus D⁻¹J_wᵀ·(G, g), summed into place (the same sums as `a + b`).
-        self.motion.gain += toward_held * self.held_wrench.gain;
+        // Plus D⁻¹J_wᵀ·(G, g), summed into place a column at a time (the same sums as
+        // `a + b`, and nalgebra's product is a column at a time).
+        for (mut column, g) in self
+            .motion
+            .gain
+            .column_iter_mut()
+            .zip(self.held_wrench.gain.column_iter())
+        {
+            column += toward_held * g;
+        }
         self.motion.drift += toward_held * self.held_wrench.offset;
         Ok(())
     }
@@ -155,5 +165,48 @@ impl StandingDynamics {
             stance: ContactWrench::from_constraint_order(&stance),
             held: ContactWrench::from_constraint_order(&self.held_wrench.at(&z)),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::biped::BipedParameters;
+
+    /// The dynamics computed in place are, bit for bit, the nalgebra expressions they
+    /// replace: D⁻¹ written out, D⁻¹J_wᵀ, the held wrench, and gain + D⁻¹J_wᵀG.
+    #[test]
+    fn the_dynamics_computed_in_place_are_the_nalgebra_expressions_bit_for_bit() {
+        let model = BipedModel::new(BipedParameters::default()).unwrap();
+        for seed in 0..20u32 {
+            let value =
+                |i: usize, scale: f64| scale * (f64::from(seed) * 3.17 + i as f64 * 0.83).sin();
+            let q = Coordinates::from_fn(|i, _| value(i, 0.5));
+            let qd = Coordinates::from_fn(|i, _| value(i + 9, 1.5));
+            let k = Kinematics::new(&q, &qd);
+            let ours = StandingDynamics::new(&model, &k).unwrap();
+
+            let single = InputDynamics::new(&model, &k).unwrap();
+            let mut inverse = SMatrix::<f64, DOF, DOF>::zeros();
+            single.write_inverse_inertia(&mut inverse);
+            let held_foot = model.swing_foot(&k);
+            let toward_held = inverse * held_foot.jacobian.transpose();
+            let schur = Cholesky::new(held_foot.jacobian * toward_held).unwrap();
+            let gain = -schur.solve(&(held_foot.jacobian * single.gain));
+            let offset = -schur.solve(&(held_foot.jacobian * single.drift + held_foot.bias));
+            let motion_gain = single.gain + toward_held * gain;
+            let motion_drift = single.drift + toward_held * offset;
+            let expected = [
+                (ours.held_wrench.gain.as_slice(), gain.as_slice()),
+                (ours.held_wrench.offset.as_slice(), offset.as_slice()),
+                (ours.motion.gain.as_slice(), motion_gain.as_slice()),
+                (ours.motion.drift.as_slice(), motion_drift.as_slice()),
+            ];
+            for (a, b) in expected {
+                for (x, y) in a.iter().zip(b) {
+                    assert_eq!(x.to_bits(), y.to_bits(), "seed {seed}");
+                }
+            }
+        }
     }
 }

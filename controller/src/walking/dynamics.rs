@@ -67,18 +67,24 @@ impl InputDynamics {
             }
         }
         cholesky.solve_mut(&mut self.gain);
-        // −D⁻¹H, D⁻¹'s columns taken in the coordinates' order as nalgebra's product takes
-        // them: the first column times its coefficient, then each next one added.
+        self.drift = -self.inverse_inertia_times(&eom.bias_forces);
+        Ok(())
+    }
+
+    /// D⁻¹v, bit for bit nalgebra's `inverse * v` (which takes D⁻¹'s columns in the
+    /// coordinates' order: the first times its coefficient, then each next one added), from
+    /// the gain's columns, so that no 9 × 9 inverse need be written out.
+    #[must_use]
+    pub fn inverse_inertia_times(&self, v: &Coordinates) -> Coordinates {
         let mut product = Coordinates::zeros();
-        for (coordinate, &h) in eom.bias_forces.iter().enumerate() {
+        for (coordinate, &coefficient) in v.iter().enumerate() {
             let column = self.gain.column(input_of(coordinate));
             match coordinate {
-                0 => product = column * h,
-                _ => product += column * h,
+                0 => product = column * coefficient,
+                _ => product += column * coefficient,
             }
         }
-        self.drift = -product;
-        Ok(())
+        product
     }
 
     /// Writes D⁻¹ into `inverse`: the gain's columns put back in the coordinates' order
