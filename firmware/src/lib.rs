@@ -60,9 +60,11 @@ pub fn controller() -> Option<&'static mut Controller> {
 #[cfg(feature = "standing")]
 #[inline(never)]
 fn set_up_modes(slot: &mut Controller) -> Option<()> {
-    use control_tick::{BipedModel, ModeParameters};
-    let model = BipedModel::new(CONFIGURATION.model).ok()?;
-    let modes = ModeParameters::for_gait(&model, &CONFIGURATION.walking.gait).ok()?;
+    use control_tick::ModeParameters;
+    // The loop's own model (the walking controller's, set up from the same configuration):
+    // a second one would be 2.9 KB more on the boot's stack.
+    let model = slot.controller().model();
+    let modes = ModeParameters::for_gait(model, &CONFIGURATION.walking.gait).ok()?;
     slot.set_up_modes_solved(&modes, &SOLVED_STANDING_CLF).ok()
 }
 

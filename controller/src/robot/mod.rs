@@ -120,8 +120,7 @@ use nalgebra::ArrayStorage;
 
 use crate::SetupError;
 use crate::biped::{
-    BipedParameters, BipedState, Coordinates, DOF, Impact, JOINTS, Kinematics, StepContext,
-    WalkingOutputs, index,
+    BipedParameters, BipedState, Coordinates, DOF, Impact, JOINTS, Kinematics, StepContext, index,
 };
 use crate::walking::tracking::StateTime;
 use crate::walking::{
@@ -167,7 +166,6 @@ struct StepLogic {
 #[derive(Clone, Debug)]
 pub struct RobotLoop {
     controller: WalkingController,
-    outputs: WalkingOutputs,
     parameters: RobotParameters,
     period: f64,
     estimator: RateEstimator,
@@ -211,7 +209,6 @@ impl RobotLoop {
     /// [`RobotLoop::set_up`] then builds the loop in place.
     pub const UNSET: Self = Self {
         controller: WalkingController::UNSET,
-        outputs: WalkingOutputs::UNSET,
         parameters: RobotParameters::UNSET,
         period: 0.0,
         estimator: RateEstimator::UNSET,
@@ -297,7 +294,6 @@ impl RobotLoop {
         self.contact = ContactMonitor::new(&robot.touchdown, robot.sensors.contact, robot.rate)?;
         self.supervisor = Supervisor::new(&robot.supervisor, robot.rate)?;
         set_up_controller(&mut self.controller)?;
-        self.outputs = WalkingOutputs::new(self.controller.model());
         self.parameters = *robot;
         self.period = period;
         self.ticks = 0;
@@ -565,7 +561,7 @@ impl RobotLoop {
         self.start_configuration = self.configuration(&r.angles);
         if self.parameters.start_rates == StartRates::OnGait
             && let Some(qd) = crate::walking::initial::gait_rates(
-                &self.outputs,
+                self.controller.outputs(),
                 &self.controller.parameters().gait,
                 0.0,
             )
@@ -680,7 +676,13 @@ impl RobotLoop {
             let model = self.controller.model();
             let gait = &self.controller.parameters().gait;
             let foot = model.swing_foot(&k);
-            let time = StateTime::new(&self.outputs, gait, &q, &qd, &self.start_configuration);
+            let time = StateTime::new(
+                self.controller.outputs(),
+                gait,
+                &q,
+                &qd,
+                &self.start_configuration,
+            );
             let swing = SwingFoot {
                 phase: time.tau / gait.step_time,
                 height: foot.pose.y - q[index::PZ],

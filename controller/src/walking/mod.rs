@@ -389,6 +389,12 @@ impl WalkingController {
         &self.parameters
     }
 
+    /// The outputs the controller tracks, on its model.
+    #[must_use]
+    pub fn outputs(&self) -> &WalkingOutputs {
+        &self.outputs
+    }
+
     /// The model the controller plans with.
     #[must_use]
     pub fn model(&self) -> &BipedModel {
