@@ -710,7 +710,7 @@ fn bad_frames_are_held_with_their_reason_and_the_next_valid_frame_recovers() {
     assert_eq!(status(403), RobotStatus::Held(FrameProblem::Missing));
     for k in 400..404 {
         assert_eq!(run.ticks[k].output.torques, held, "tick {k}");
-        assert_eq!(run.ticks[k].output.diagnostics.report, None);
+        assert_eq!(run.ticks[k].output.diagnostics.walking(), None);
     }
     assert_eq!(status(404), RobotStatus::Walking(TickStatus::Solved));
     assert_eq!(run.ticks[404].output.diagnostics.ticks_without_frame, 0);
@@ -733,8 +733,8 @@ fn relabelling_at_touchdown_keeps_each_torque_on_its_motor() {
             // The motor of each coordinate before and after.
             let was = Motor::for_coordinate(joint, old);
             let (r0, r1) = (
-                before.diagnostics.report.unwrap(),
-                after.diagnostics.report.unwrap(),
+                before.diagnostics.walking().copied().unwrap(),
+                after.diagnostics.walking().copied().unwrap(),
             );
             assert_eq!(before.torques[was.index()], r0.torques[joint as usize]);
             let is = Motor::for_coordinate(joint, new);
@@ -744,10 +744,10 @@ fn relabelling_at_touchdown_keeps_each_torque_on_its_motor() {
         assert_eq!(swing_hip, Motor::for_coordinate(Joint::StanceHip, new));
         assert_eq!(
             after.torques[swing_hip.index()],
-            after.diagnostics.report.unwrap().torques[Joint::StanceHip as usize]
+            after.diagnostics.walking().copied().unwrap().torques[Joint::StanceHip as usize]
         );
         // The new stance's torques start at the sample that detects it: τ of the new step.
-        assert!(after.diagnostics.report.unwrap().tau.abs() < 0.01);
+        assert!(after.diagnostics.walking().copied().unwrap().tau.abs() < 0.01);
         assert!(!after.diagnostics.limits.any());
     }
 }
@@ -786,7 +786,7 @@ fn a_slow_touchdown_with_a_bounce_counts_once_from_its_first_loaded_sample() {
     assert!(offsets.iter().all(|&o| o == 1), "{offsets:?}");
     for k in run.touchdowns() {
         let out = &run.ticks[k].output;
-        let report = out.diagnostics.report.unwrap();
+        let report = out.diagnostics.walking().copied().unwrap();
         assert_eq!(out.status, RobotStatus::Walking(TickStatus::Solved));
         assert_eq!(out.diagnostics.stance, run.ticks[k].stance);
         assert!(report.tau.abs() < 0.01, "{}", report.tau);

@@ -282,7 +282,7 @@ fn torques_are_saturated_and_rate_limited_and_the_limits_say_so() {
     let (mut saturated, mut slowed) = (0, 0);
     for k in 0..30 {
         let out = s.tick(&q0, None);
-        let report = out.diagnostics.report.unwrap();
+        let report = out.diagnostics.walking().copied().unwrap();
         let wanted = match report.status {
             TickStatus::Held(_) => last,
             _ => to_motors(&report.torques.into(), Leg::Left),

@@ -205,7 +205,7 @@ fn told_to_stand_while_starting_the_loop_settles_back_and_stands() {
     assert!((modes[3].1 - 1.4).abs() < 1.5 * dt, "{modes:?}");
     // Back on both feet: the rear foot pressed again by the end.
     let (_, _, last) = ticks.last().unwrap();
-    let held = last.diagnostics.standing.unwrap().held_wrench.unwrap();
+    let held = last.diagnostics.standing().unwrap().held_wrench.unwrap();
     assert!(held[1] > 20.0, "{held:?}");
 }
 

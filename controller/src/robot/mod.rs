@@ -136,7 +136,7 @@ pub use estimator::{EstimatorKind, EstimatorParameters, FilterGains, ModelGains,
 pub use modes::ModeParameters;
 pub use modes::{CommandError, RobotCommand};
 pub use motors::{Leg, LegJoint, MOTORS, Motor, MotorTorques, to_joints, to_motors};
-pub use output::{FrameProblem, RobotDiagnostics, RobotOutput, RobotStatus};
+pub use output::{ControllerReport, FrameProblem, RobotDiagnostics, RobotOutput, RobotStatus};
 pub use parameters::{RobotParameters, StartRates};
 pub use sensors::{
     ContactSensing, Direction, FootContact, FrameError, FrameField, Imu, RateSource, Reading,
@@ -775,7 +775,7 @@ impl RobotLoop {
             (torques, RobotStatus::Walking(report.status), limits)
         };
         let mut d = self.diagnostics(None);
-        d.report = Some(*report);
+        d.controller = ControllerReport::Walking(*report);
         d.touchdown = touchdown;
         d.tau = report.tau;
         d.torso_pitch = pitch;
@@ -890,9 +890,7 @@ impl RobotLoop {
     #[inline(never)]
     fn diagnostics(&self, frame: Option<FrameProblem>) -> RobotDiagnostics {
         RobotDiagnostics {
-            report: None,
-            #[cfg(feature = "standing")]
-            standing: None,
+            controller: ControllerReport::None,
             supervisor: self.supervisor.state(),
             frame,
             stance: self.stance,

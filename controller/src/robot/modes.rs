@@ -78,6 +78,7 @@ pub(crate) use double_support::Modes;
 mod double_support {
     use super::RobotCommand;
     use crate::biped::{BipedModel, BipedState, Kinematics, index};
+    use crate::robot::ControllerReport;
     use crate::robot::contact::Touchdown;
     use crate::robot::motors::{Leg, MOTORS, to_joints, to_motors};
     use crate::robot::sensors::Reading;
@@ -471,7 +472,7 @@ mod double_support {
                 }
             }
             let mut d = self.diagnostics(None);
-            d.standing = Some(*report);
+            d.controller = ControllerReport::Standing(*report);
             d.torso_pitch = pitch;
             d.stance_foot_roll = roll;
             d.hip_height = hip_height;

@@ -85,14 +85,25 @@ impl fmt::Display for RobotStatus {
     }
 }
 
+/// The report of the controller that ran on a tick, if one did: one or the other, so a
+/// tick's output holds one report's storage, not both (it is on every tick's stack).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ControllerReport {
+    /// Neither ran.
+    None,
+    /// The walking controller's.
+    Walking(TickReport),
+    /// The standing controller's.
+    #[cfg(feature = "standing")]
+    Standing(crate::standing::StandingReport),
+}
+
 /// What the loop knew on one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RobotDiagnostics {
-    /// The walking controller's report, when it ran.
-    pub report: Option<TickReport>,
-    /// The standing controller's report, when it ran.
-    #[cfg(feature = "standing")]
-    pub standing: Option<crate::standing::StandingReport>,
+    /// The report of the controller that ran, if one did ([`Self::walking`],
+    /// [`Self::standing`]).
+    pub controller: ControllerReport,
     /// The supervisor's state after the tick.
     pub supervisor: SupervisorState,
     /// Why the tick had no frame, if it had none.
@@ -132,6 +143,27 @@ pub struct RobotDiagnostics {
     pub hold_run: u32,
     /// Consecutive ticks without a valid frame.
     pub ticks_without_frame: u32,
+}
+
+impl RobotDiagnostics {
+    /// The walking controller's report, when it ran.
+    #[must_use]
+    pub fn walking(&self) -> Option<&TickReport> {
+        match &self.controller {
+            ControllerReport::Walking(report) => Some(report),
+            _ => None,
+        }
+    }
+
+    /// The standing controller's report, when it ran.
+    #[cfg(feature = "standing")]
+    #[must_use]
+    pub fn standing(&self) -> Option<&crate::standing::StandingReport> {
+        match &self.controller {
+            ControllerReport::Standing(report) => Some(report),
+            _ => None,
+        }
+    }
 }
 
 /// One tick's result.

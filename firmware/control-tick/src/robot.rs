@@ -176,12 +176,12 @@ pub fn standing_diagnostics(report: &controller::standing::StandingReport) -> Di
 pub fn tick_output(output: &RobotOutput) -> TickOutput {
     let d = &output.diagnostics;
     #[cfg(feature = "standing")]
-    let walking = match &d.standing {
+    let walking = match d.standing() {
         Some(report) => standing_diagnostics(report),
-        None => diagnostics(d.report.as_ref()),
+        None => diagnostics(d.walking()),
     };
     #[cfg(not(feature = "standing"))]
-    let walking = diagnostics(d.report.as_ref());
+    let walking = diagnostics(d.walking());
     TickOutput {
         torques: output.torques,
         status: loop_status(&output.status),

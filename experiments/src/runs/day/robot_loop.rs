@@ -157,7 +157,7 @@ impl<A: FnMut(&LoopTick) -> MotorTorques> MotorController for LoopDay<A> {
             RobotStatus::Standing(s) => standing_status_index(s),
             _ => 2,
         };
-        if let (true, Some(report)) = (self.cross_check, d.standing)
+        if let (true, Some(report)) = (self.cross_check, d.standing().copied())
             && !matches!(report.status, controller::standing::StandingStatus::Held(_))
         {
             // The standing QP was solved in the walking controller's storage.

@@ -134,7 +134,7 @@ impl<A: FnMut(&mut TickLog) -> MotorTorques> MotorController for RobotRecorder<A
             step: d.step,
             state: *self.robot.state(),
             context: self.robot.step_context(),
-            report: d.report,
+            report: d.walking().copied(),
             robot: Some(RobotTick {
                 frame: *frame,
                 output,
