@@ -442,25 +442,26 @@ impl RobotLoop {
             self.angles = r.angles;
         }
         self.supervisor.frame(reading.is_ok());
-        match (self.supervisor.state(), reading) {
+        // Matched by reference: one reading in the frame, not a copy for each arm.
+        match (self.supervisor.state(), &reading) {
             (SupervisorState::MotorsOff { cause }, reading) => {
                 self.motors_off(cause, reading.as_ref(), elapsed)
             }
-            (SupervisorState::Starting, Err(problem)) => self.waiting(problem),
+            (SupervisorState::Starting, Err(problem)) => self.waiting(*problem),
             #[cfg(feature = "standing")]
             (SupervisorState::Starting, Ok(r)) if self.command == RobotCommand::Stand => {
-                self.begin_standing(&r)
+                self.begin_standing(r)
             }
             (SupervisorState::Starting, Ok(r)) => {
-                self.start(&r);
-                self.walk(&r, self.period, observer)
+                self.start(r);
+                self.walk(r, self.period, observer)
             }
-            (SupervisorState::Walking, Ok(r)) => self.walk(&r, elapsed, observer),
+            (SupervisorState::Walking, Ok(r)) => self.walk(r, elapsed, observer),
             #[cfg(feature = "standing")]
             (
                 SupervisorState::Settling | SupervisorState::Standing | SupervisorState::Initiating,
                 Ok(r),
-            ) => self.double_support(&r, elapsed),
+            ) => self.double_support(r, elapsed),
             // Without the standing controller nothing enters these states.
             #[cfg(not(feature = "standing"))]
             (
@@ -473,7 +474,7 @@ impl RobotLoop {
                 | SupervisorState::Standing
                 | SupervisorState::Initiating,
                 Err(problem),
-            ) => self.held_tick(problem),
+            ) => self.held_tick(*problem),
             (SupervisorState::SafeDamping { .. }, reading) => {
                 self.safe_damping(reading.as_ref(), elapsed)
             }

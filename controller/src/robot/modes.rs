@@ -127,6 +127,9 @@ mod double_support {
         /// (`docs/start/handover-mujoco.txt`), and 0.5 s to settle
         /// (`docs/stop/settling_search.txt`), longer from a hip faster than 0.5 m/s² × 0.5 s
         /// (`docs/stop/speeds_search.txt`).
+        // Out of line, as the set-up's steps below: each step's temporaries take the boot's
+        // stack in turn, not all at once.
+        #[inline(never)]
         pub fn for_gait(model: &BipedModel, gait: &Gait) -> Result<Self, PostureError> {
             let mut standing = StandingParameters::for_gait(model, gait)?;
             standing.contact.friction = 0.7;

@@ -52,6 +52,7 @@ impl GaitStart {
     };
 
     /// The start of `gait` on `model` (its initial condition, by Newton's method).
+    #[inline(never)]
     pub fn new(model: &BipedModel, gait: &Gait) -> Result<Self, InitialConditionError> {
         let q0 = initial_condition(model, gait)?;
         let state = BipedState { q: q0.q, qd: q0.qd };

@@ -252,6 +252,7 @@ impl StandingCore {
     /// boot's stack, twice. Everything that can fail is checked first, so on an error
     /// nothing is written.
     #[cfg(feature = "standing")]
+    #[inline(never)]
     pub(crate) fn set_up(
         &mut self,
         model: &BipedModel,
