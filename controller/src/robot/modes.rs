@@ -377,7 +377,7 @@ mod double_support {
                     settle_tick(modes, qp, now, &state)
                 }
                 SupervisorState::Initiating => {
-                    let (report, handover) = plan_tick(modes, qp, now, &state);
+                    let (report, handover) = initiating_tick(modes, qp, now, &state);
                     handed_over = handover;
                     report
                 }
@@ -392,7 +392,7 @@ mod double_support {
                             modes.plan = plan;
                             modes.planning = true;
                             self.supervisor.enter(SupervisorState::Initiating);
-                            let (report, handover) = plan_tick(modes, qp, now, &state);
+                            let (report, handover) = initiating_tick(modes, qp, now, &state);
                             handed_over = handover;
                             report
                         }
@@ -490,6 +490,7 @@ mod double_support {
 
     /// The settle's target refined a step, its set-point at `now`, and the standing QP on
     /// `x`.
+    #[inline(never)]
     fn settle_tick(
         modes: &mut Modes,
         qp: TickWorkspace<'_>,
@@ -524,24 +525,34 @@ mod double_support {
         report
     }
 
-    /// The plan's tick at `now` on `x`: the report (held if its set-point was refused) and
-    /// whether it handed over.
-    fn plan_tick(
+    /// The plan's tick at `now` on `x`, if a plan is running (else the settle's): the
+    /// report (held if its set-point was refused) and whether it handed over.
+    fn initiating_tick(
         modes: &mut Modes,
         qp: TickWorkspace<'_>,
         now: f64,
         x: &BipedState,
     ) -> (StandingReport, bool) {
         match modes.planning {
-            true => {
-                let tick = modes.plan.tick(&mut modes.controller, qp, now, x);
-                let mut report = tick.report;
-                if !tick.reference_accepted {
-                    report.status = StandingStatus::Held(StandingFault::NotSetUp);
-                }
-                (report, tick.handed_over)
-            }
+            true => plan_tick(modes, qp, now, x),
             false => (settle_tick(modes, qp, now, x), false),
         }
+    }
+
+    /// The running plan's tick. Out of line, as `settle_tick`: the double-support tick's
+    /// frame then holds one report, not each arm's.
+    #[inline(never)]
+    fn plan_tick(
+        modes: &mut Modes,
+        qp: TickWorkspace<'_>,
+        now: f64,
+        x: &BipedState,
+    ) -> (StandingReport, bool) {
+        let tick = modes.plan.tick(&mut modes.controller, qp, now, x);
+        let mut report = tick.report;
+        if !tick.reference_accepted {
+            report.status = StandingStatus::Held(StandingFault::NotSetUp);
+        }
+        (report, tick.handed_over)
     }
 }
