@@ -5,7 +5,7 @@
 //! affine function of ū through [`InputDynamics::affine`], which is how every CLF and CBF
 //! row and the contact equalities are built.
 
-use nalgebra::{ArrayStorage, Cholesky, SMatrix, SVector};
+use nalgebra::{ArrayStorage, SMatrix, SVector, SimdComplexField};
 
 use super::layout::variable;
 use crate::biped::{BipedModel, Coordinates, DOF, DynamicsError, Kinematics, index};
@@ -55,8 +55,11 @@ impl InputDynamics {
         if !k.is_finite() {
             return Err(DynamicsError::NonFinite);
         }
-        let eom = model.equations_of_motion(k);
-        let cholesky = positive_definite_cholesky(eom.mass_matrix)?;
+        let mut eom = model.equations_of_motion(k);
+        let factor = &mut eom.mass_matrix;
+        if !factor_in_place(factor) {
+            return Err(DynamicsError::SingularInertia);
+        }
         // D⁻¹ with its columns reordered is D⁻¹ times the identity with its columns
         // reordered: solved in place, column by column as nalgebra's inverse is, so each
         // column has the inverse's bits, and no 9 × 9 inverse on the tick's stack.
@@ -66,7 +69,9 @@ impl InputDynamics {
                 *entry = 1.0;
             }
         }
-        cholesky.solve_mut(&mut self.gain);
+        // nalgebra's `Cholesky::solve_mut`: L then Lᴴ, on the factor's lower triangle.
+        factor.solve_lower_triangular_unchecked_mut(&mut self.gain);
+        factor.ad_solve_lower_triangular_unchecked_mut(&mut self.gain);
         self.drift = -self.inverse_inertia_times(&eom.bias_forces);
         Ok(())
     }
@@ -124,29 +129,37 @@ fn input_of(coordinate: usize) -> usize {
     }
 }
 
-/// nalgebra's `Cholesky::new(d)` without the `Option` it returns, whose moves kept three
-/// more 9 × 9 copies on the tick's stack: `new_unchecked` does the same arithmetic, and where
-/// `new` would return `None` (a pivot zero, negative or NaN) it leaves that pivot's square
-/// root not above zero, which is how it is found here.
-fn positive_definite_cholesky(
-    d: SMatrix<f64, DOF, DOF>,
-) -> Result<Cholesky<f64, nalgebra::Const<DOF>>, DynamicsError> {
-    let cholesky = Cholesky::new_unchecked(d);
-    match cholesky
-        .l_dirty()
-        .diagonal()
-        .iter()
-        .all(|&pivot| pivot > 0.0)
-    {
-        true => Ok(cholesky),
-        false => Err(DynamicsError::SingularInertia),
+/// Factors `d` where it lies into its Cholesky factor L (the lower triangle; the upper is
+/// left as it was), the operations of nalgebra's `Cholesky::new_unchecked` in its order, so
+/// the factor has the bits nalgebra's would; `false` where `Cholesky::new` would return
+/// `None` (a pivot zero, negative or NaN leaves its square root not above zero). In place,
+/// because nalgebra's factorisation takes the matrix by value, and its moves kept three more
+/// 9 × 9 copies on the tick's stack.
+fn factor_in_place(d: &mut SMatrix<f64, DOF, DOF>) -> bool {
+    for j in 0..DOF {
+        for k in 0..j {
+            let factor = -d.get((j, k)).copied().unwrap_or(f64::NAN);
+            let (mut col_j, col_k) = d.columns_range_pair_mut(j, k);
+            let mut col_j = col_j.rows_range_mut(j..);
+            let col_k = col_k.rows_range(j..);
+            col_j.axpy(factor, &col_k, 1.0);
+        }
+        let Some(pivot) = d.get_mut((j, j)) else {
+            return false;
+        };
+        let denominator = pivot.simd_sqrt();
+        *pivot = denominator;
+        let mut column = d.view_range_mut(j + 1.., j);
+        column /= denominator;
     }
+    d.diagonal().iter().all(|&pivot| pivot > 0.0)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::biped::{BipedParameters, Coordinates};
+    use nalgebra::Cholesky;
 
     /// The gain and drift solved in place are, bit for bit, D⁻¹ (nalgebra's inverse) with
     /// its columns reordered and −(D⁻¹H) (nalgebra's product), as the tick computed them.
@@ -174,6 +187,26 @@ mod tests {
             for (a, b) in ours.drift.iter().zip(drift.iter()) {
                 assert_eq!(a.to_bits(), b.to_bits(), "seed {seed}");
             }
+        }
+    }
+
+    /// The factor in place is nalgebra's, bit for bit, and it refuses what nalgebra
+    /// refuses: a zero, negative or NaN pivot, first or later.
+    #[test]
+    fn the_factor_in_place_is_nalgebras_and_refuses_what_it_refuses() {
+        let a = SMatrix::<f64, DOF, DOF>::from_fn(|i, j| ((i * 7 + j * 3) as f64).sin());
+        let spd = a * a.transpose() + SMatrix::identity() * 0.1;
+        let mut ours = spd;
+        assert!(factor_in_place(&mut ours));
+        let theirs = Cholesky::new(spd).unwrap();
+        for (x, y) in ours.lower_triangle().iter().zip(theirs.l().iter()) {
+            assert_eq!(x.to_bits(), y.to_bits());
+        }
+        for (pivot, value) in [(0, -1.0), (4, 0.0), (8, f64::NAN), (8, -1e-3)] {
+            let mut bad = SMatrix::<f64, DOF, DOF>::identity();
+            bad[(pivot, pivot)] = value;
+            assert!(Cholesky::new(bad).is_none());
+            assert!(!factor_in_place(&mut bad), "pivot {pivot} = {value}");
         }
     }
 }
