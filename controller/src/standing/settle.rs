@@ -56,6 +56,7 @@ impl Settle {
     /// balanced posture on `x`'s feet. If none is found (a straight knee), the provisional
     /// target stays, and the caller's checks judge how it goes.
     #[must_use]
+    #[inline(never)]
     pub fn new(
         model: &BipedModel,
         t: f64,
@@ -91,6 +92,8 @@ impl Settle {
     /// [`Self::reference`]): when it finds the target, the trajectory is planned again from
     /// its set-point at `t` (value and rate) to it, to end when the settle was to end.
     /// Nothing on the settle's own first tick (`t` its start) and once the search has ended.
+    // Out of line: its kinematics take the stack beside the standing tick's, not under it.
+    #[inline(never)]
     pub fn refine(&mut self, model: &BipedModel, t: f64) {
         if !self.searching || t <= self.began {
             return;
