@@ -8,13 +8,14 @@
 
 use nalgebra::{SMatrix, Vector3};
 
-use super::dynamics::{HeldWrench, INPUTS, StandingDynamics};
+use super::dynamics::{HeldWrench, INPUTS, constraint_rows};
 use super::layout::{self, FootRows, StandingQp, equality, row, variable};
 use super::posture::{POSTURE_OUTPUTS, PostureMotion};
 use crate::biped::Foot;
 use crate::clf::ClfCondition;
 use crate::walking::ContactParameters;
 use crate::walking::assemble::sole_rows;
+use crate::walking::dynamics::InputDynamics;
 
 /// μ = Az + L_f: the posture outputs' accelerations in z = (u, F_s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,10 +29,10 @@ pub struct PostureDynamics {
 impl PostureDynamics {
     /// From the outputs' motion and the dynamics at the same state.
     #[must_use]
-    pub fn new(posture: &PostureMotion, dynamics: &StandingDynamics) -> Self {
+    pub fn new(posture: &PostureMotion, motion: &InputDynamics) -> Self {
         Self {
-            gain: posture.jacobian * dynamics.motion.gain,
-            drift: posture.jacobian * dynamics.motion.drift + posture.bias,
+            gain: posture.jacobian * motion.gain,
+            drift: posture.jacobian * motion.drift + posture.bias,
         }
     }
 }
@@ -74,8 +75,8 @@ pub fn cost(
 }
 
 /// J_s q̈ = 0 with the held foot held: the stance foot does not accelerate.
-pub fn contact_equalities(problem: &mut StandingQp, dynamics: &StandingDynamics) {
-    let (rows, rhs) = dynamics.constraint_rows();
+pub fn contact_equalities(problem: &mut StandingQp, motion: &InputDynamics) {
+    let (rows, rhs) = constraint_rows(motion);
     for (e, (a, b)) in problem
         .eq_matrix
         .iter_mut()

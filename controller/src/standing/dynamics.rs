@@ -56,10 +56,20 @@ pub struct StandingDynamics {
     /// q̈ = gain z + drift, the held foot's wrench following z (the gain's column j the
     /// acceleration per unit of z_j).
     pub motion: InputDynamics,
+    /// The held foot's wrench and pose.
+    pub held: HeldFoot,
+}
+
+/// The held foot's part of the double-support dynamics: its wrench as the affine function
+/// of z that keeps it still, and its pose rows. Computed beside the q̈ = gain z + drift it
+/// changes ([`Self::update`]), whose storage is the caller's (in the robot loop, the walking
+/// controller's, lent for a standing tick).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldFoot {
     /// F_w = G z + g.
-    pub held_wrench: HeldWrench,
+    pub wrench: HeldWrench,
     /// The held (swing) foot's pose, J_w and J̇_w q̇.
-    pub held_foot: SwingFootMotion,
+    pub pose: SwingFootMotion,
 }
 
 /// q̈ and both feet's wrenches for given torques, both feet held.
@@ -74,83 +84,24 @@ pub struct HeldFeet {
 }
 
 impl StandingDynamics {
-    /// All zero (not a model's): storage for [`Self::update`].
-    pub const ZERO: Self = Self {
-        motion: InputDynamics::ZERO,
-        held_wrench: HeldWrench {
-            gain: SMatrix::from_array_storage(ArrayStorage([[0.0; 3]; INPUTS])),
-            offset: Vector3::new(0.0, 0.0, 0.0),
-        },
-        held_foot: SwingFootMotion {
-            pose: Vector3::new(0.0, 0.0, 0.0),
-            jacobian: SMatrix::from_array_storage(ArrayStorage([[0.0; 3]; DOF])),
-            bias: Vector3::new(0.0, 0.0, 0.0),
-        },
-    };
-
     /// From the model at the tick's kinematics.
     pub fn new(model: &BipedModel, k: &Kinematics) -> Result<Self, DynamicsError> {
-        let mut dynamics = Self::ZERO;
-        dynamics.update(model, k)?;
+        let mut dynamics = Self {
+            motion: InputDynamics::ZERO,
+            held: HeldFoot::ZERO,
+        };
+        dynamics.held.update(&mut dynamics.motion, model, k)?;
         Ok(dynamics)
     }
 
-    /// [`Self::new`] where `self` lies, out of line: the factorisations' temporaries take
-    /// the stack only while it runs, not for the whole of the standing tick that calls it.
-    /// On an error `self` is left partly written (the caller holds its torques).
-    #[inline(never)]
-    pub fn update(&mut self, model: &BipedModel, k: &Kinematics) -> Result<(), DynamicsError> {
-        // The single-support part first, in place: D⁻¹[B J_sᵀ] and −D⁻¹H.
-        self.motion.update(model, k)?;
-        self.held_foot = model.swing_foot(k);
-        let jacobian = &self.held_foot.jacobian;
-        // D⁻¹J_wᵀ a column at a time (nalgebra's product is one), without D⁻¹ written out.
-        let mut toward_held = SMatrix::<f64, DOF, 3>::zeros();
-        for (mut column, row) in toward_held.column_iter_mut().zip(jacobian.row_iter()) {
-            column.copy_from(&self.motion.inverse_inertia_times(&row.transpose()));
-        }
-        let schur = Cholesky::new(jacobian * toward_held).ok_or(DynamicsError::SingularInertia)?;
-        self.held_wrench = HeldWrench {
-            gain: -schur.solve(&(jacobian * self.motion.gain)),
-            offset: -schur.solve(&(jacobian * self.motion.drift + self.held_foot.bias)),
-        };
-        // Plus D⁻¹J_wᵀ·(G, g), summed into place a column at a time (the same sums as
-        // `a + b`, and nalgebra's product is a column at a time).
-        for (mut column, g) in self
-            .motion
-            .gain
-            .column_iter_mut()
-            .zip(self.held_wrench.gain.column_iter())
-        {
-            column += toward_held * g;
-        }
-        self.motion.drift += toward_held * self.held_wrench.offset;
-        Ok(())
-    }
-
-    /// The equality rows in z: J_s q̈ = 0 is (gain z + drift) = 0 on the stance foot's
-    /// coordinates (p_x, p_z, θ_sf), one row per constraint.
-    #[must_use]
-    pub fn constraint_rows(
-        &self,
-    ) -> (SMatrix<f64, CONSTRAINTS, INPUTS>, SVector<f64, CONSTRAINTS>) {
-        let mut rows = SMatrix::<f64, CONSTRAINTS, INPUTS>::zeros();
-        let mut rhs = SVector::<f64, CONSTRAINTS>::zeros();
-        for (r, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
-            rows.set_row(r, &self.motion.gain.row(coordinate));
-            rhs[r] = -self.motion.drift[coordinate];
-        }
-        (rows, rhs)
-    }
-
     /// What the held feet do with `torques`: the stance wrench that keeps the stance foot
-    /// still (the 3 × 3 system of [`Self::constraint_rows`] for given u), the held foot's
-    /// that keeps it still, and q̈.
+    /// still (the 3 × 3 system of [`constraint_rows`] for given u), the held foot's that
+    /// keeps it still, and q̈.
     pub fn with_torques(&self, torques: &Torques) -> Result<HeldFeet, DynamicsError> {
         if !torques.iter().all(|u| u.is_finite()) {
             return Err(DynamicsError::NonFinite);
         }
-        let (rows, rhs) = self.constraint_rows();
+        let (rows, rhs) = constraint_rows(&self.motion);
         let torque_part = rows.fixed_columns::<6>(variable::TORQUES.start) * torques;
         let wrench_part = rows
             .fixed_columns::<CONSTRAINTS>(variable::STANCE_WRENCH.start)
@@ -163,9 +114,78 @@ impl StandingDynamics {
         Ok(HeldFeet {
             acceleration: self.motion.gain * z + self.motion.drift,
             stance: ContactWrench::from_constraint_order(&stance),
-            held: ContactWrench::from_constraint_order(&self.held_wrench.at(&z)),
+            held: ContactWrench::from_constraint_order(&self.held.wrench.at(&z)),
         })
     }
+}
+
+impl HeldFoot {
+    /// All zero (not a model's): storage for [`Self::update`].
+    pub const ZERO: Self = Self {
+        wrench: HeldWrench {
+            gain: SMatrix::from_array_storage(ArrayStorage([[0.0; 3]; INPUTS])),
+            offset: Vector3::new(0.0, 0.0, 0.0),
+        },
+        pose: SwingFootMotion {
+            pose: Vector3::new(0.0, 0.0, 0.0),
+            jacobian: SMatrix::from_array_storage(ArrayStorage([[0.0; 3]; DOF])),
+            bias: Vector3::new(0.0, 0.0, 0.0),
+        },
+    };
+
+    /// The model at the tick's kinematics, in place: `motion` becomes q̈ = gain z + drift
+    /// with the held foot held (its single-support part, D⁻¹[B J_sᵀ] and −D⁻¹H, computed
+    /// there first) and `self` the held foot's wrench and pose. Out of line: the
+    /// factorisations' temporaries take the stack only while it runs, not for the whole of
+    /// the standing tick that calls it. On an error both are left partly written (the
+    /// caller holds its torques).
+    #[inline(never)]
+    pub fn update(
+        &mut self,
+        motion: &mut InputDynamics,
+        model: &BipedModel,
+        k: &Kinematics,
+    ) -> Result<(), DynamicsError> {
+        motion.update(model, k)?;
+        self.pose = model.swing_foot(k);
+        let jacobian = &self.pose.jacobian;
+        // D⁻¹J_wᵀ a column at a time (nalgebra's product is one), without D⁻¹ written out.
+        let mut toward_held = SMatrix::<f64, DOF, 3>::zeros();
+        for (mut column, row) in toward_held.column_iter_mut().zip(jacobian.row_iter()) {
+            column.copy_from(&motion.inverse_inertia_times(&row.transpose()));
+        }
+        let schur = Cholesky::new(jacobian * toward_held).ok_or(DynamicsError::SingularInertia)?;
+        self.wrench = HeldWrench {
+            gain: -schur.solve(&(jacobian * motion.gain)),
+            offset: -schur.solve(&(jacobian * motion.drift + self.pose.bias)),
+        };
+        // Plus D⁻¹J_wᵀ·(G, g), summed into place a column at a time (the same sums as
+        // `a + b`, and nalgebra's product is a column at a time).
+        for (mut column, g) in motion
+            .gain
+            .column_iter_mut()
+            .zip(self.wrench.gain.column_iter())
+        {
+            column += toward_held * g;
+        }
+        motion.drift += toward_held * self.wrench.offset;
+        Ok(())
+    }
+}
+
+/// The equality rows in z: J_s q̈ = 0 is (gain z + drift) = 0 on the stance foot's
+/// coordinates (p_x, p_z, θ_sf) of `motion` (the held foot held), one row per constraint.
+#[must_use]
+pub fn constraint_rows(
+    motion: &InputDynamics,
+) -> (SMatrix<f64, CONSTRAINTS, INPUTS>, SVector<f64, CONSTRAINTS>) {
+    let mut rows = SMatrix::<f64, CONSTRAINTS, INPUTS>::zeros();
+    let mut rhs = SVector::<f64, CONSTRAINTS>::zeros();
+    for (r, coordinate) in [index::PX, index::PZ, index::SF].into_iter().enumerate() {
+        rows.set_row(r, &motion.gain.row(coordinate));
+        rhs[r] = -motion.drift[coordinate];
+    }
+    (rows, rhs)
 }
 
 #[cfg(test)]
@@ -197,8 +217,8 @@ mod tests {
             let motion_gain = single.gain + toward_held * gain;
             let motion_drift = single.drift + toward_held * offset;
             let expected = [
-                (ours.held_wrench.gain.as_slice(), gain.as_slice()),
-                (ours.held_wrench.offset.as_slice(), offset.as_slice()),
+                (ours.held.wrench.gain.as_slice(), gain.as_slice()),
+                (ours.held.wrench.offset.as_slice(), offset.as_slice()),
                 (ours.motion.gain.as_slice(), motion_gain.as_slice()),
                 (ours.motion.drift.as_slice(), motion_drift.as_slice()),
             ];

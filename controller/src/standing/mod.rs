@@ -55,9 +55,9 @@ use crate::biped::{
 };
 use crate::clf::{ClfError, ResClf, output_dynamics};
 use crate::walking::{ContactParameters, WrenchViolation};
-use crate::walking::{QpStorage, TickWorkspace};
+use crate::walking::{TickStorage, TickWorkspace};
 use assemble::{PostureDynamics, WrenchIn};
-use dynamics::{InputRow, StandingDynamics};
+use dynamics::{HeldFoot, InputRow};
 use layout::{StandingActiveSet, StandingQp, row, variable};
 
 pub use initiation::{GaitStart, Initiation, InitiationSettings, InitiationTick};
@@ -75,7 +75,7 @@ pub use trajectory::{MinimumJerk, posture_reference};
 pub struct StandingController {
     model: BipedModel,
     core: StandingCore,
-    qp: QpStorage,
+    qp: TickStorage,
 }
 
 /// The standing controller without its model and its QP's storage: the posture's CLF, and
@@ -121,7 +121,7 @@ impl StandingController {
     }
 
     fn with_core(model: BipedModel, core: StandingCore) -> Result<Self, SetupError> {
-        let qp = QpStorage::new(core.parameters.qp)?;
+        let qp = TickStorage::new(core.parameters.qp)?;
         Ok(Self { model, core, qp })
     }
 
@@ -420,10 +420,13 @@ impl StandingCore {
         }
         let k = Kinematics::new(&state.q, &state.qd);
         let model = qp.model;
-        let mut dynamics = StandingDynamics::ZERO;
-        if let Err(e) = dynamics.update(model, &k) {
+        // q̈ in the lent storage (the walking controller's, in the robot loop).
+        let motion = &mut *qp.dynamics;
+        let mut held_foot = HeldFoot::ZERO;
+        if let Err(e) = held_foot.update(motion, model, &k) {
             return self.held(StandingFault::Dynamics(e));
         }
+        let motion = &*motion;
         let posture = PostureMotion::new(model, &k);
         let measured_rate = posture.rate(&state.qd);
         let (desired, [desired_rate, desired_acceleration]) = if self.hold_measured {
@@ -441,7 +444,7 @@ impl StandingCore {
             Ok(c) => c,
             Err(e) => return self.held(StandingFault::Clf(e)),
         };
-        let mut outputs = PostureDynamics::new(&posture, &dynamics);
+        let mut outputs = PostureDynamics::new(&posture, motion);
         // The CLF's input is the error's acceleration ÿ − ÿ_d.
         outputs.drift -= desired_acceleration;
 
@@ -449,15 +452,15 @@ impl StandingCore {
         let foot = model.parameters().foot;
         let problem = &mut *qp.problem;
         assemble::cost(problem, &outputs, p.torque_weight, p.relaxation_weight);
-        assemble::contact_equalities(problem, &dynamics);
+        assemble::contact_equalities(problem, motion);
         assemble::clf_row(problem, &condition, &outputs);
         assemble::torque_rows(problem, p.torque_limit);
         let stance_wrench = WrenchIn::Columns(variable::STANCE_WRENCH.start);
-        let held_wrench = WrenchIn::Affine(&dynamics.held_wrench);
+        let held_wrench = WrenchIn::Affine(&held_foot.wrench);
         assemble::foot_rows(problem, &row::STANCE_FOOT, stance_wrench, &p.contact, &foot);
         assemble::foot_rows(problem, &row::HELD_FOOT, held_wrench, &p.contact, &foot);
         if let Some(limit) = self.held_load_limit {
-            assemble::held_load_limit(problem, &dynamics.held_wrench, limit);
+            assemble::held_load_limit(problem, &held_foot.wrench, limit);
         }
         assemble::inert_rows(problem);
 
@@ -486,7 +489,7 @@ impl StandingCore {
         let inputs = InputRow::from_fn(|i, _| pick(i));
         let first = variable::STANCE_WRENCH.start;
         let stance = [first, first + 1, first + 2].map(pick);
-        let held: [f64; 3] = dynamics.held_wrench.at(&inputs).into();
+        let held: [f64; 3] = held_foot.wrench.at(&inputs).into();
         // An unloaded held foot may bear nothing.
         let held_contact = ContactParameters {
             min_normal_force: if self.held_load_limit.is_some() {
@@ -529,7 +532,7 @@ impl StandingCore {
         };
         let predicted_accelerations = match status {
             StandingStatus::Held(_) => None,
-            _ => Some(dynamics.motion.gain * inputs + dynamics.motion.drift),
+            _ => Some(motion.gain * inputs + motion.drift),
         };
         StandingReport {
             torques,

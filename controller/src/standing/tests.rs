@@ -506,7 +506,7 @@ fn a_controller_set_up_in_place_is_the_one_built() {
     core.set_up(&model, &parameters, None).unwrap();
     assert_eq!(format!("{core:?}"), format!("{built:?}"));
 
-    let mut qp = QpStorage::new(parameters.qp).unwrap();
+    let mut qp = TickStorage::new(parameters.qp).unwrap();
     core.set_held_foot_limit(Some(5.0)).unwrap();
     assert_eq!(
         core.update(qp.workspace(&model), &at_rest(b.q)).status,

@@ -29,6 +29,8 @@ use qp_lite::{ActiveSet, Problem, Solution, Solver};
 use qp_lite::{Settings, SettingsError};
 
 #[cfg(any(test, feature = "standing"))]
+use super::dynamics::InputDynamics;
+#[cfg(any(test, feature = "standing"))]
 use crate::biped::BipedModel;
 
 /// Number of QP variables.
@@ -67,34 +69,38 @@ pub fn solve(
     solver.solve(problem, warm_start)
 }
 
-/// What a standing tick is lent: the model it plans with, and the solver and the problem of
-/// this shape, scratch memory that every tick's assembly and solve rewrite whole (the solver
-/// keeps nothing from one solve to the next; a warm start is passed in). In the robot loop
-/// the standing controller (`standing::StandingCore`) is lent the walking controller's, so
-/// that the image holds one model, one solver and one problem, ≈ 15 KB; on the host a
-/// standing controller owns its model and a [`QpStorage`].
+/// What a standing tick is lent: the model it plans with, the storage of the tick's
+/// q̈ = gain ū + drift, and the solver and the problem of this shape — scratch memory that
+/// every tick rewrites whole (the solver keeps nothing from one solve to the next; a warm
+/// start is passed in). In the robot loop the standing controller (`standing::StandingCore`)
+/// is lent the walking controller's, so that the image holds one model, one set of tick
+/// dynamics, one solver and one problem, ≈ 16 KB; on the host a standing controller owns its
+/// model and a [`TickStorage`].
 #[cfg(any(test, feature = "standing"))]
 #[derive(Debug)]
 pub struct TickWorkspace<'a> {
     pub(crate) model: &'a BipedModel,
+    pub(crate) dynamics: &'a mut InputDynamics,
     pub(crate) solver: &'a mut WalkingSolver,
     pub(crate) problem: &'a mut WalkingQp,
 }
 
-/// A solver and a problem of this shape of one's own, lent with a model as a
-/// [`TickWorkspace`].
+/// Tick dynamics, a solver and a problem of this shape of one's own, lent with a model as
+/// a [`TickWorkspace`].
 #[cfg(any(test, feature = "standing"))]
 #[derive(Clone, Debug)]
-pub struct QpStorage {
+pub struct TickStorage {
+    dynamics: InputDynamics,
     solver: WalkingSolver,
     problem: WalkingQp,
 }
 
 #[cfg(any(test, feature = "standing"))]
-impl QpStorage {
-    /// A solver with `settings` and a zero problem.
+impl TickStorage {
+    /// A solver with `settings`, zero dynamics and a zero problem.
     pub fn new(settings: Settings) -> Result<Self, SettingsError> {
         Ok(Self {
+            dynamics: InputDynamics::ZERO,
             solver: WalkingSolver::new(settings)?,
             problem: WalkingQp::zeroed(),
         })
@@ -104,6 +110,7 @@ impl QpStorage {
     pub fn workspace<'a>(&'a mut self, model: &'a BipedModel) -> TickWorkspace<'a> {
         TickWorkspace {
             model,
+            dynamics: &mut self.dynamics,
             solver: &mut self.solver,
             problem: &mut self.problem,
         }

@@ -77,7 +77,7 @@ pub use layout::{
     WalkingSolver,
 };
 #[cfg(any(test, feature = "standing"))]
-pub use layout::{QpStorage, TickWorkspace};
+pub use layout::{TickStorage, TickWorkspace};
 #[cfg(feature = "model-error")]
 pub use model_error::ModelErrorFeedforward;
 pub use parameters::{
@@ -407,12 +407,15 @@ impl WalkingController {
         &self.problem
     }
 
-    /// The model, and the QP's solver and problem storage, to lend (the robot loop's
-    /// standing ticks).
+    /// The model, and the tick dynamics', the QP's solver's and problem's storage, to lend
+    /// (the robot loop's standing ticks). The dynamics lent are rewritten, so no D⁻¹ of this
+    /// controller's is modelled any more ([`Self::modelled_inverse_inertia`]).
     #[cfg(feature = "standing")]
     pub(crate) fn lend(&mut self) -> TickWorkspace<'_> {
+        self.inertia.valid = false;
         TickWorkspace {
             model: &self.model,
+            dynamics: &mut self.dynamics,
             solver: &mut self.solver,
             problem: &mut self.problem,
         }
