@@ -170,10 +170,11 @@ pub struct ClfCondition<const M: usize> {
     pub psi1: SVector<f64, M>,
 }
 
-/// A RES-CLF V_ε(η) = ηᵀP_εη for η̇ = Fη + Gμ, with η ∈ R^N and μ ∈ R^M.
+/// A RES-CLF V_ε(η) = ηᵀP_εη for η̇ = Fη + Gμ, with η ∈ R^N and μ ∈ R^M. F enters only
+/// through FᵀP_ε + P_εF, computed at set-up, so it is not kept (N × N words of RAM each in
+/// the robot loop's static).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ResClf<const N: usize, const M: usize> {
-    f: SMatrix<f64, N, N>,
     g: SMatrix<f64, N, M>,
     p: SMatrix<f64, N, N>,
     p_epsilon: SMatrix<f64, N, N>,
@@ -185,7 +186,6 @@ pub struct ResClf<const N: usize, const M: usize> {
 impl<const N: usize, const M: usize> ResClf<N, M> {
     /// All zero: the storage of a controller that is not set up yet, never evaluated.
     pub(crate) const UNSET: Self = Self {
-        f: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
         g: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; M])),
         p: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
         p_epsilon: SMatrix::from_array_storage(ArrayStorage([[0.0; N]; N])),
@@ -253,7 +253,6 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
         dense::mul(t.as_mut_slice(), s.as_slice(), p_epsilon, N, N);
         dense::mul(s.as_mut_slice(), p_epsilon, f.as_slice(), N, N);
         dense::add(self.drift_form.as_mut_slice(), t.as_slice(), s.as_slice());
-        self.f = *f;
         self.g = *g;
         self.p = care.p;
         self.decay = c3 / epsilon;
@@ -281,14 +280,10 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
     }
 
     /// The CLF for (F, G) from a solution [`ResClf::write_solution`] wrote (the firmware's,
-    /// solved when its image was built) where `self` lies: none of the CARE's work. False,
-    /// leaving `self` not usable, if `words` is shorter than [`Self::SOLUTION_WORDS`].
-    pub(crate) fn read_solution(
-        &mut self,
-        f: &SMatrix<f64, N, N>,
-        g: &SMatrix<f64, N, M>,
-        words: &[f64],
-    ) -> bool {
+    /// solved when its image was built, F in its FᵀP_ε + P_εF) where `self` lies: none of
+    /// the CARE's work. False, leaving `self` not usable, if `words` is shorter than
+    /// [`Self::SOLUTION_WORDS`].
+    pub(crate) fn read_solution(&mut self, g: &SMatrix<f64, N, M>, words: &[f64]) -> bool {
         let Some(words) = words.get(..Self::SOLUTION_WORDS) else {
             return false;
         };
@@ -306,7 +301,6 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
             self.decay = *decay;
             self.care_residual = *residual;
         }
-        self.f = *f;
         self.g = *g;
         true
     }
@@ -333,12 +327,6 @@ impl<const N: usize, const M: usize> ResClf<N, M> {
     #[must_use]
     pub fn decay_rate(&self) -> f64 {
         self.decay
-    }
-
-    /// F and G of the output dynamics.
-    #[must_use]
-    pub fn dynamics(&self) -> (&SMatrix<f64, N, N>, &SMatrix<f64, N, M>) {
-        (&self.f, &self.g)
     }
 
     /// V_ε, ψ₀ and ψ₁ at η.

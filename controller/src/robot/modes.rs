@@ -157,28 +157,36 @@ mod double_support {
 
     /// The standing controller in the loop and where its plans are.
     ///
-    /// Every byte of [`Modes::UNSET`] is zero, so the loop's `static` stays in `.bss`: flags
-    /// say what is set up and which settle and plan are on, where an `Option` of these would
-    /// encode its `None` in a niche (a `bool`'s spare values) with non-zero bytes, and put
-    /// the whole static, 40 KB, in `.data` (its initial image in flash; `.ci/firmware`
-    /// checks the standing image for it too).
+    /// Every byte of [`Modes::UNSET`] is zero, so the loop's `static` stays in `.bss`: a flag
+    /// says whether the modes are set up, and the trajectory's tag is explicit, where an
+    /// `Option` would encode its `None` in a niche (a `bool`'s spare values) with non-zero
+    /// bytes, and put the whole static, 40 KB, in `.data` (its initial image in flash;
+    /// `.ci/firmware` checks the standing image for it too).
     #[derive(Clone, Debug)]
     pub(crate) struct Modes {
         controller: StandingCore,
         parameters: ModeParameters,
         start: GaitStart,
-        /// Settling and standing: the trajectory from the mode's start, when `settled` (the
-        /// first settle sets it).
-        settle: Settle,
-        settled: bool,
+        /// The settle's trajectory or the initiation's plan being carried out.
+        trajectory: Trajectory,
         /// A settle was asked for on the last tick (which held the posture as measured):
         /// this tick plans its trajectory.
         settle_next: bool,
-        /// Initiating: the plan, when `planning`.
-        plan: Initiation,
-        planning: bool,
         /// Whether [`Modes::new`] built these (the loop has double-support modes).
         set_up: bool,
+    }
+
+    /// What the modes carry out: a settle (settling and standing: the trajectory from the
+    /// mode's start, once the first settle has set it) or a plan (initiating), never both —
+    /// a plan starts from a settle's target, a settle replaces a plan — so they share one
+    /// storage (312 B of the loop's static).
+    #[derive(Clone, Debug)]
+    #[repr(u8)]
+    enum Trajectory {
+        /// Neither yet (or a settle asked for, planned on the next tick).
+        None = 0,
+        Settle(Settle) = 1,
+        Plan(Initiation) = 2,
     }
 
     impl Modes {
@@ -187,11 +195,8 @@ mod double_support {
             controller: StandingCore::UNSET,
             parameters: ModeParameters::UNSET,
             start: GaitStart::UNSET,
-            settle: Settle::UNSET,
-            settled: false,
+            trajectory: Trajectory::None,
             settle_next: false,
-            plan: Initiation::UNSET,
-            planning: false,
             set_up: false,
         };
 
@@ -221,11 +226,8 @@ mod double_support {
                 .set_up(model, &parameters.standing, solved)?;
             self.parameters = *parameters;
             self.start = start;
-            self.settle = Settle::UNSET;
-            self.settled = false;
+            self.trajectory = Trajectory::None;
             self.settle_next = false;
-            self.plan = Initiation::UNSET;
-            self.planning = false;
             self.set_up = true;
             Ok(())
         }
@@ -239,10 +241,9 @@ mod double_support {
         /// measured, and the next plans the trajectory from its state (a stopping landing's
         /// tick holds the impact map and the first standing QP, with no room for more).
         fn settle_from(&mut self) {
-            self.settled = false;
+            self.trajectory = Trajectory::None;
             self.settle_next = true;
             self.controller.hold_as_measured();
-            self.planning = false;
             // Only a negative limit is refused, and `None` is none.
             let _ = self.controller.set_held_foot_limit(None);
         }
@@ -382,15 +383,13 @@ mod double_support {
                     report
                 }
                 SupervisorState::Standing if command == RobotCommand::Walk => {
-                    let hold = if modes.settled {
-                        modes.settle.target()
-                    } else {
-                        modes.parameters.standing.posture
+                    let hold = match &modes.trajectory {
+                        Trajectory::Settle(settle) => settle.target(),
+                        _ => modes.parameters.standing.posture,
                     };
                     match Initiation::new(&modes.start, hold, now, &modes.parameters.initiation) {
                         Ok(plan) => {
-                            modes.plan = plan;
-                            modes.planning = true;
+                            modes.trajectory = Trajectory::Plan(plan);
                             self.supervisor.enter(SupervisorState::Initiating);
                             let (report, handover) = initiating_tick(modes, qp, now, &state);
                             handed_over = handover;
@@ -401,8 +400,9 @@ mod double_support {
                 }
                 _ => {
                     let report = settle_tick(modes, qp, now, &state);
-                    if mode == SupervisorState::Settling && modes.settled && modes.settle.ended(now)
-                    {
+                    let ended = matches!(&modes.trajectory,
+                        Trajectory::Settle(settle) if settle.ended(now));
+                    if mode == SupervisorState::Settling && ended {
                         self.supervisor.enter(SupervisorState::Standing);
                     }
                     report
@@ -470,7 +470,7 @@ mod double_support {
                 self.start_configuration = self.state.q;
                 self.has_model = false;
                 if let Some(modes) = self.modes.active_mut() {
-                    modes.planning = false;
+                    modes.trajectory = Trajectory::None;
                     let _ = modes.controller.set_held_foot_limit(None);
                 }
             }
@@ -498,31 +498,39 @@ mod double_support {
         x: &BipedState,
     ) -> StandingReport {
         if modes.settle_next && !modes.controller.holds_as_measured() {
-            modes.settle = Settle::new(
-                qp.model,
-                now,
-                x,
-                modes.parameters.standing.posture,
-                modes.parameters.settling_time,
-                modes.parameters.settling_deceleration,
-            );
-            modes.settled = true;
+            begin_settle(modes, qp.model, now, x);
             modes.settle_next = false;
         }
-        let accepted = if modes.settled {
-            modes.settle.refine(qp.model, now);
-            modes
-                .controller
-                .set_reference(&modes.settle.reference(now))
-                .is_ok()
-        } else {
-            true
+        let accepted = match &mut modes.trajectory {
+            Trajectory::Settle(settle) => {
+                settle.refine(qp.model, now);
+                modes
+                    .controller
+                    .set_reference(&settle.reference(now))
+                    .is_ok()
+            }
+            _ => true,
         };
         let mut report = modes.controller.update(qp, x);
         if !accepted {
             report.status = StandingStatus::Held(StandingFault::NotSetUp);
         }
         report
+    }
+
+    /// The settle from `x` at `now`, in the modes' trajectory. Out of line: the settle is
+    /// built on its own frame's stack, beside the standing tick's, not under it.
+    #[inline(never)]
+    fn begin_settle(modes: &mut Modes, model: &BipedModel, now: f64, x: &BipedState) {
+        let p = &modes.parameters;
+        modes.trajectory = Trajectory::Settle(Settle::new(
+            model,
+            now,
+            x,
+            p.standing.posture,
+            p.settling_time,
+            p.settling_deceleration,
+        ));
     }
 
     /// The plan's tick at `now` on `x`, if a plan is running (else the settle's): the
@@ -533,9 +541,9 @@ mod double_support {
         now: f64,
         x: &BipedState,
     ) -> (StandingReport, bool) {
-        match modes.planning {
-            true => plan_tick(modes, qp, now, x),
-            false => (settle_tick(modes, qp, now, x), false),
+        match &mut modes.trajectory {
+            Trajectory::Plan(plan) => plan_tick(plan, &mut modes.controller, qp, now, x),
+            _ => (settle_tick(modes, qp, now, x), false),
         }
     }
 
@@ -543,12 +551,13 @@ mod double_support {
     /// frame then holds one report, not each arm's.
     #[inline(never)]
     fn plan_tick(
-        modes: &mut Modes,
+        plan: &mut Initiation,
+        controller: &mut StandingCore,
         qp: TickWorkspace<'_>,
         now: f64,
         x: &BipedState,
     ) -> (StandingReport, bool) {
-        let tick = modes.plan.tick(&mut modes.controller, qp, now, x);
+        let tick = plan.tick(controller, qp, now, x);
         let mut report = tick.report;
         if !tick.reference_accepted {
             report.status = StandingStatus::Held(StandingFault::NotSetUp);

@@ -141,25 +141,6 @@ pub struct Initiation {
 }
 
 impl Initiation {
-    /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
-    /// in place with a flag beside it, as an `Option`'s `None` would not be zero bytes).
-    #[cfg(feature = "standing")]
-    pub(crate) const UNSET: Self = Self {
-        hold: Posture::ZERO,
-        ready: Posture::ZERO,
-        target: [0.0; POSTURE_OUTPUTS],
-        prepare: MinimumJerk::UNSET,
-        jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
-        t_ready: 0.0,
-        t_start: 0.0,
-        initiation_time: 0.0,
-        unloading_from: None,
-        last_held_load: 0.0,
-        end_load: 0.0,
-        hand_over_at_end: false,
-        lift_off_load: None,
-    };
-
     /// The start from standing still in `hold` to `start`, its ready phase beginning at
     /// `begin` s (on the clock of the ticks' `t`).
     pub fn new(

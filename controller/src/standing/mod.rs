@@ -573,9 +573,9 @@ fn read_solved_clf(
     {
         return Err(other());
     }
-    let (f, g, _) = output_dynamics::<6, 3>();
+    let (_, g, _) = output_dynamics::<6, 3>();
     let mut clf = ResClf::UNSET;
-    if !clf.read_solution(&f, &g, words) {
+    if !clf.read_solution(&g, words) {
         return Err(other());
     }
     Ok(clf)

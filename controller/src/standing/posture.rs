@@ -297,16 +297,6 @@ pub struct BalanceSearch {
 }
 
 impl BalanceSearch {
-    /// All zero: a placeholder for storage not yet set up.
-    #[cfg(feature = "standing")]
-    pub(crate) const UNSET: Self = Self {
-        posture: Posture::ZERO,
-        held_pose: Vector3::new(0.0, 0.0, 0.0),
-        middle: 0.0,
-        q: crate::biped::BipedState::ZERO.q,
-        steps: 0,
-    };
-
     /// The search on the feet of `q`, from `q`, for `posture`'s hip height and torso angle.
     #[must_use]
     pub fn new(posture: Posture, q: &Coordinates) -> Self {

@@ -33,20 +33,6 @@ pub struct Settle {
 }
 
 impl Settle {
-    /// All zero: a placeholder for storage not yet set up (the robot loop's modes keep one
-    /// in place with a flag beside it: an `Option` of it would encode `None` in its `bool`'s
-    /// niche, with non-zero bytes).
-    #[cfg(feature = "standing")]
-    pub(crate) const UNSET: Self = Self {
-        began: 0.0,
-        start: 0.0,
-        jerk: [MinimumJerk::UNSET; POSTURE_OUTPUTS],
-        target: Posture::ZERO,
-        duration: 0.0,
-        search: BalanceSearch::UNSET,
-        searching: false,
-    };
-
     /// From the posture outputs and rates of `x` (both feet flat) at `t` s toward `hold`'s
     /// hip height and torso angle, rest at the end, over `duration` s, or longer if the hip
     /// is fast: at least its rate over `deceleration` (m/s², the largest mean deceleration

@@ -21,16 +21,6 @@ pub struct MinimumJerk {
 }
 
 impl MinimumJerk {
-    /// All zero: a placeholder for storage not yet set up.
-    #[cfg(feature = "standing")]
-    pub(crate) const UNSET: Self = Self {
-        start: 0.0,
-        rate: 0.0,
-        target: 0.0,
-        end_rate: 0.0,
-        duration: 0.0,
-    };
-
     /// From `start` at `rate` to `target` at rest over `duration` s.
     #[must_use]
     pub fn new(start: f64, rate: f64, target: f64, duration: f64) -> Self {

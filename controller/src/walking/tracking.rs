@@ -341,12 +341,12 @@ impl WalkingClfs {
         let (joints, foot) = rest
             .split_at_checked(ResClf::<8, 4>::SOLUTION_WORDS)
             .ok_or(mismatch)?;
-        let (f1, g1, _) = output_dynamics::<1, 1>();
-        let (f2, g2, _) = output_dynamics::<8, 4>();
-        let (f3, g3, _) = output_dynamics::<2, 1>();
-        let read = self.hip.read_solution(&f1, &g1, hip)
-            && self.joints.read_solution(&f2, &g2, joints)
-            && self.swing_foot.read_solution(&f3, &g3, foot);
+        let (_, g1, _) = output_dynamics::<1, 1>();
+        let (_, g2, _) = output_dynamics::<8, 4>();
+        let (_, g3, _) = output_dynamics::<2, 1>();
+        let read = self.hip.read_solution(&g1, hip)
+            && self.joints.read_solution(&g2, joints)
+            && self.swing_foot.read_solution(&g3, foot);
         if read { Ok(()) } else { Err(mismatch) }
     }
 
