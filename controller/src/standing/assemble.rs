@@ -14,7 +14,7 @@ use super::posture::{POSTURE_OUTPUTS, PostureMotion};
 use crate::biped::Foot;
 use crate::clf::ClfCondition;
 use crate::walking::ContactParameters;
-use crate::walking::assemble::sole_rows;
+use crate::walking::assemble::{sole_rows, write_gram};
 use crate::walking::dynamics::InputDynamics;
 
 /// μ = Az + L_f: the posture outputs' accelerations in z = (u, F_s).
@@ -45,16 +45,8 @@ pub fn cost(
     torque_weight: f64,
     relaxation_weight: f64,
 ) {
-    let gram = outputs.gain.tr_mul(&outputs.gain) * 2.0;
+    write_gram(problem, &outputs.gain);
     let linear = outputs.gain.tr_mul(&outputs.drift) * 2.0;
-    for (i, h_row) in problem.hessian.iter_mut().enumerate() {
-        h_row.fill(0.0);
-        if i < INPUTS {
-            for (j, entry) in h_row.iter_mut().take(INPUTS).enumerate() {
-                *entry = gram[(i, j)];
-            }
-        }
-    }
     for u in variable::TORQUES {
         if let Some(entry) = problem.hessian.get_mut(u).and_then(|r| r.get_mut(u)) {
             *entry += 2.0 * torque_weight;

@@ -37,22 +37,30 @@ impl OutputDynamics {
 
 /// H = 2 blkdiag(ĀᵀĀ, p) and f = (2ĀᵀL_f, 0).
 pub fn cost(problem: &mut WalkingQp, outputs: &OutputDynamics, relaxation_weight: &[f64; 3]) {
-    let gram = outputs.gain.tr_mul(&outputs.gain) * 2.0;
+    write_gram(problem, &outputs.gain);
     let linear = outputs.gain.tr_mul(&outputs.drift) * 2.0;
-    for (i, h_row) in problem.hessian.iter_mut().enumerate() {
-        h_row.fill(0.0);
-        if i < INPUTS {
-            for (j, entry) in h_row.iter_mut().take(INPUTS).enumerate() {
-                *entry = gram[(i, j)];
-            }
-        }
-    }
     for (i, f) in problem.linear.iter_mut().enumerate() {
         *f = if i < INPUTS { linear[i] } else { 0.0 };
     }
     for (k, weight) in variable::RELAXATIONS.zip(relaxation_weight) {
         if let Some(entry) = problem.hessian.get_mut(k).and_then(|r| r.get_mut(k)) {
             *entry = 2.0 * weight;
+        }
+    }
+}
+
+/// H = 2AᵀA on the inputs' rows and columns and zero elsewhere (both QPs' cost; the
+/// standing one's `A` has the posture outputs' rows). Each entry is 2 (column i · column j),
+/// bit for bit nalgebra's `a.tr_mul(&a) * 2.0` (whose product takes those dot products), and
+/// no 9 × 9 product is on the tick's stack.
+pub(crate) fn write_gram<const R: usize>(problem: &mut WalkingQp, a: &SMatrix<f64, R, INPUTS>) {
+    for (i, h_row) in problem.hessian.iter_mut().enumerate() {
+        h_row.fill(0.0);
+        if i < INPUTS {
+            let column = a.column(i);
+            for (j, entry) in h_row.iter_mut().take(INPUTS).enumerate() {
+                *entry = column.dot(&a.column(j)) * 2.0;
+            }
         }
     }
 }
@@ -190,6 +198,34 @@ pub fn barrier_rows(problem: &mut WalkingQp, rows: &[Option<BarrierRow>; 5]) {
                 }
             }
             None => layout::disable_row(problem, r),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cost's H is, entry for entry and bit for bit, nalgebra's `a.tr_mul(&a) * 2.0` on
+    /// the inputs' block, zero elsewhere.
+    #[test]
+    fn the_gram_written_in_place_is_nalgebras_bit_for_bit() {
+        let a = SMatrix::<f64, OUTPUTS, INPUTS>::from_fn(|i, j| {
+            ((i * 5 + j * 11) as f64 * 0.37).sin() * 10f64.powi((i + j) as i32 % 5 - 2)
+        });
+        let mut problem = WalkingQp::zeroed();
+        problem.hessian = [[f64::NAN; layout::VARIABLES]; layout::VARIABLES];
+        write_gram(&mut problem, &a);
+        let expected = a.tr_mul(&a) * 2.0;
+        for (i, row) in problem.hessian.iter().enumerate() {
+            for (j, entry) in row.iter().enumerate() {
+                let want = if i < INPUTS && j < INPUTS {
+                    expected[(i, j)]
+                } else {
+                    0.0
+                };
+                assert_eq!(entry.to_bits(), want.to_bits(), "({i}, {j})");
+            }
         }
     }
 }
