@@ -371,6 +371,8 @@ mod double_support {
             // one problem in the image for both.
             let qp = self.controller.lend();
             let mut handed_over = false;
+            // Every arm's report is a call's: one report in this frame, on the stack under
+            // the standing QP's tick.
             let report: StandingReport = match mode {
                 SupervisorState::Initiating if command == RobotCommand::Stand => {
                     modes.settle_from();
@@ -378,36 +380,23 @@ mod double_support {
                     settle_tick(modes, qp, now, &state)
                 }
                 SupervisorState::Initiating => {
-                    let (report, handover) = initiating_tick(modes, qp, now, &state);
-                    handed_over = handover;
-                    report
+                    initiating_tick(modes, qp, now, &state, &mut handed_over)
                 }
                 SupervisorState::Standing if command == RobotCommand::Walk => {
-                    let hold = match &modes.trajectory {
-                        Trajectory::Settle(settle) => settle.target(),
-                        _ => modes.parameters.standing.posture,
-                    };
-                    match Initiation::new(&modes.start, hold, now, &modes.parameters.initiation) {
-                        Ok(plan) => {
-                            modes.trajectory = Trajectory::Plan(plan);
-                            self.supervisor.enter(SupervisorState::Initiating);
-                            let (report, handover) = initiating_tick(modes, qp, now, &state);
-                            handed_over = handover;
-                            report
-                        }
-                        Err(_) => settle_tick(modes, qp, now, &state),
+                    if begin_plan(modes, now) {
+                        self.supervisor.enter(SupervisorState::Initiating);
+                        initiating_tick(modes, qp, now, &state, &mut handed_over)
+                    } else {
+                        settle_tick(modes, qp, now, &state)
                     }
                 }
-                _ => {
-                    let report = settle_tick(modes, qp, now, &state);
-                    let ended = matches!(&modes.trajectory,
-                        Trajectory::Settle(settle) if settle.ended(now));
-                    if mode == SupervisorState::Settling && ended {
-                        self.supervisor.enter(SupervisorState::Standing);
-                    }
-                    report
-                }
+                _ => settle_tick(modes, qp, now, &state),
             };
+            let ended =
+                matches!(&modes.trajectory, Trajectory::Settle(settle) if settle.ended(now));
+            if mode == SupervisorState::Settling && ended {
+                self.supervisor.enter(SupervisorState::Standing);
+            }
             let mut output = self.after_standing(r, &report, handed_over);
             output.diagnostics.touchdown = touchdown;
             output
@@ -533,17 +522,38 @@ mod double_support {
         ));
     }
 
+    /// The initiation's plan from the settle's target (or the standing posture), beginning
+    /// at `now`, in the modes' trajectory; false, leaving the trajectory, if the plan is
+    /// refused. Out of line, as `begin_settle`.
+    #[inline(never)]
+    fn begin_plan(modes: &mut Modes, now: f64) -> bool {
+        let hold = match &modes.trajectory {
+            Trajectory::Settle(settle) => settle.target(),
+            _ => modes.parameters.standing.posture,
+        };
+        match Initiation::new(&modes.start, hold, now, &modes.parameters.initiation) {
+            Ok(plan) => {
+                modes.trajectory = Trajectory::Plan(plan);
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     /// The plan's tick at `now` on `x`, if a plan is running (else the settle's): the
-    /// report (held if its set-point was refused) and whether it handed over.
+    /// report (held if its set-point was refused), `handed_over` set if it handed over.
     fn initiating_tick(
         modes: &mut Modes,
         qp: TickWorkspace<'_>,
         now: f64,
         x: &BipedState,
-    ) -> (StandingReport, bool) {
+        handed_over: &mut bool,
+    ) -> StandingReport {
         match &mut modes.trajectory {
-            Trajectory::Plan(plan) => plan_tick(plan, &mut modes.controller, qp, now, x),
-            _ => (settle_tick(modes, qp, now, x), false),
+            Trajectory::Plan(plan) => {
+                plan_tick(plan, &mut modes.controller, qp, now, x, handed_over)
+            }
+            _ => settle_tick(modes, qp, now, x),
         }
     }
 
@@ -556,12 +566,14 @@ mod double_support {
         qp: TickWorkspace<'_>,
         now: f64,
         x: &BipedState,
-    ) -> (StandingReport, bool) {
+        handed_over: &mut bool,
+    ) -> StandingReport {
         let tick = plan.tick(controller, qp, now, x);
         let mut report = tick.report;
         if !tick.reference_accepted {
             report.status = StandingStatus::Held(StandingFault::NotSetUp);
         }
-        (report, tick.handed_over)
+        *handed_over = tick.handed_over;
+        report
     }
 }

@@ -155,10 +155,14 @@ impl HeldFoot {
             column.copy_from(&motion.inverse_inertia_times(&row.transpose()));
         }
         let schur = Cholesky::new(jacobian * toward_held).ok_or(DynamicsError::SingularInertia)?;
-        self.wrench = HeldWrench {
-            gain: -schur.solve(&(jacobian * motion.gain)),
-            offset: -schur.solve(&(jacobian * motion.drift + self.pose.bias)),
-        };
+        // G = −(J_w D⁻¹J_wᵀ)⁻¹J_w·gain and g likewise, solved and negated where they lie
+        // (`solve` is a copy solved in place, `-` a negation of each entry).
+        self.wrench.gain = jacobian * motion.gain;
+        schur.solve_mut(&mut self.wrench.gain);
+        self.wrench.gain.neg_mut();
+        self.wrench.offset = jacobian * motion.drift + self.pose.bias;
+        schur.solve_mut(&mut self.wrench.offset);
+        self.wrench.offset.neg_mut();
         // Plus D⁻¹J_wᵀ·(G, g), summed into place a column at a time (the same sums as
         // `a + b`, and nalgebra's product is a column at a time).
         for (mut column, g) in motion
