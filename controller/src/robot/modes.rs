@@ -297,6 +297,14 @@ mod double_support {
         /// A first frame commanded to stand: the front foot the stance, step 0, the
         /// odometry at the origin, the rates at rest, settling.
         pub(in crate::robot) fn begin_standing(&mut self, r: &Reading) -> RobotOutput {
+            self.begin_standing_state(r);
+            self.double_support(r, self.period)
+        }
+
+        /// [`Self::begin_standing`]'s state. Out of line: its kinematics take the stack
+        /// before the standing tick, not under it.
+        #[inline(never)]
+        fn begin_standing_state(&mut self, r: &Reading) {
             self.supervisor.enter(SupervisorState::Settling);
             self.estimator.reset();
             self.estimator.start(&r.angles, &[0.0; MOTORS]);
@@ -318,7 +326,6 @@ mod double_support {
             if let Some(modes) = self.modes.active_mut() {
                 modes.settle_from();
             }
-            self.double_support(r, self.period)
         }
 
         /// A walking touchdown while commanded to stand: the landing holds both feet, this
