@@ -145,6 +145,15 @@ fn compared(c: &hil::Comparison) -> Result<(), CliError> {
         c.replies_rejected
     );
     print!("{}", hil::cost_table(c));
+    if let Some(ram) = c.ram {
+        println!(
+            "firmware RAM: {} B static + {} B of stack at its deepest (painted, of a {} B region) = {} B",
+            ram.static_bytes,
+            ram.stack_bytes,
+            ram.stack_region_bytes,
+            ram.total()
+        );
+    }
     if c.max_torque_deviation > hil::TORQUE_AGREEMENT || !c.max_torque_deviation.is_finite() {
         return Err(CliError::Check(CheckFailed::FirmwareDiffers {
             deviation: c.max_torque_deviation,

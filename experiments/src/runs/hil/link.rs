@@ -221,6 +221,44 @@ impl std::fmt::Debug for HilLink {
     }
 }
 
+/// How much of the firmware's RAM a run used: the static (`.data` and `.bss`, from RAM's
+/// start to cortex-m-rt's `_stack_end`) and the deepest the stack went (cortex-m-rt paints
+/// `_stack_end.._stack_start` at reset; the lowest word no longer painted is the deepest the
+/// run reached, interrupts included).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct RamUse {
+    /// `.data` and `.bss`, bytes.
+    pub static_bytes: u32,
+    /// The deepest the stack went, bytes.
+    pub stack_bytes: u32,
+    /// The stack's region, bytes (what the static leaves of RAM).
+    pub stack_region_bytes: u32,
+}
+
+impl RamUse {
+    /// Static and stack, bytes.
+    #[must_use]
+    pub fn total(&self) -> u32 {
+        self.static_bytes + self.stack_bytes
+    }
+}
+
+/// The ELF's RAM bounds: RAM's start (`__sdata`), the static's end (`_stack_end`) and the
+/// stack's top (`_stack_start`), cortex-m-rt's symbols.
+fn ram_symbols(elf: &Path) -> Result<[u32; 3], HilError> {
+    use object::{Object, ObjectSymbol};
+    let bad = |why: String| HilError::Io(io::Error::other(format!("{}: {why}", elf.display())));
+    let data = std::fs::read(elf)?;
+    let file = object::File::parse(&*data).map_err(|e| bad(e.to_string()))?;
+    let find = |name: &str| {
+        file.symbols()
+            .find(|s| s.name() == Ok(name))
+            .and_then(|s| u32::try_from(s.address()).ok())
+            .ok_or_else(|| bad(format!("no symbol {name}")))
+    };
+    Ok([find("__sdata")?, find("_stack_end")?, find("_stack_start")?])
+}
+
 impl HilLink {
     /// Starts QEMU on the ELF and connects to its UART and monitor.
     pub fn start(config: &HilConfig) -> Result<Self, HilError> {
@@ -391,6 +429,24 @@ impl HilLink {
             )));
         }
         Ok(bytes)
+    }
+
+    /// The RAM the run has used so far ([`RamUse`]), read from the target's memory; `elf`
+    /// is the image QEMU runs.
+    pub fn ram_use(&mut self, elf: &Path) -> Result<RamUse, HilError> {
+        let [ram, bottom, top] = ram_symbols(elf)?;
+        let region = top.saturating_sub(bottom);
+        let painted = self.read_memory(bottom, region)?;
+        let untouched = painted
+            .chunks_exact(4)
+            .take_while(|w| *w == [0xCC; 4])
+            .count();
+        let untouched = u32::try_from(untouched * 4).unwrap_or(u32::MAX);
+        Ok(RamUse {
+            static_bytes: bottom.saturating_sub(ram),
+            stack_bytes: region.saturating_sub(untouched),
+            stack_region_bytes: region,
+        })
     }
 
     /// Kills QEMU and waits for it; returns how it ended. (Dropping the link does the same.)

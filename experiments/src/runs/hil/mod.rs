@@ -100,6 +100,8 @@ pub struct Comparison {
     /// The cost of each tick on which the loop detected a touchdown (the impact map and the
     /// new stance's first tick), in order.
     pub touchdown_costs: Vec<TickCost>,
+    /// The firmware's RAM at the run's end: its static and the deepest its stack went.
+    pub ram: Option<link::RamUse>,
 }
 
 /// Median and maximum of one quantity over the walk.
@@ -397,6 +399,7 @@ pub fn run(settings: &HilSettings) -> Result<HilRun, RunError> {
     }
     let mut walk = walk?;
     exchange.comparison.replies_rejected = exchange.link.replies_rejected();
+    exchange.comparison.ram = Some(exchange.link.ram_use(&settings.link.elf)?);
     exchange.link.shutdown()?;
     let comparison = exchange.comparison;
     walk.summary.hil = Some(summary_fields(&comparison, settings));
@@ -414,9 +417,9 @@ pub fn run_day(
     model: &controller::biped::BipedModel,
     settings: &crate::runs::day::DaySettings,
     robot: &walk::RobotInterface,
-    link: &HilConfig,
+    config: &HilConfig,
 ) -> Result<(crate::runs::day::DayRun, Comparison), RunError> {
-    let link = HilLink::start(link)?;
+    let link = HilLink::start(config)?;
     let mut exchange = Exchange {
         link,
         error: None,
@@ -446,6 +449,7 @@ pub fn run_day(
     }
     let day = day?;
     exchange.comparison.replies_rejected = exchange.link.replies_rejected();
+    exchange.comparison.ram = Some(exchange.link.ram_use(&config.elf)?);
     exchange.link.shutdown()?;
     Ok((day, exchange.comparison))
 }
@@ -550,6 +554,8 @@ pub struct HilSummary {
     pub touchdown_instructions: std::collections::BTreeMap<String, PartInstructions>,
     /// How the instructions were counted.
     pub instructions_note: &'static str,
+    /// The firmware's RAM: its static and the deepest its stack went in the run (painted).
+    pub ram: Option<link::RamUse>,
 }
 
 /// Each part's spread (and the whole tick's, as `tick`), by name, in instructions and µs.
@@ -586,6 +592,7 @@ fn summary_fields(c: &Comparison, settings: &HilSettings) -> HilSummary {
         touchdown_ticks: c.touchdown_costs.len(),
         touchdown_instructions: by_part(c.touchdown_instructions()),
         instructions_note: "SysTick counts x 40 under -icount shift=0 (resolution 40); µs at 480 MHz assume one instruction per cycle: an estimate",
+        ram: c.ram,
     }
 }
 
