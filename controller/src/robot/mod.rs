@@ -109,6 +109,8 @@
 
 pub mod contact;
 pub mod estimator;
+#[cfg(feature = "motor-lag")]
+pub mod lag;
 pub mod modes;
 pub mod motors;
 pub mod output;
@@ -202,6 +204,10 @@ pub struct RobotLoop {
     /// The double-support modes, once set up.
     #[cfg(feature = "standing")]
     modes: modes::Modes,
+    /// The motors' lag as the loop is told it, and its estimate of their torques
+    /// ([`RobotLoop::set_motor_time_constant`]).
+    #[cfg(feature = "motor-lag")]
+    lag: Option<lag::MotorLagModel>,
 }
 
 impl RobotLoop {
@@ -244,6 +250,8 @@ impl RobotLoop {
         command: RobotCommand::Walk,
         #[cfg(feature = "standing")]
         modes: modes::Modes::UNSET,
+        #[cfg(feature = "motor-lag")]
+        lag: None,
     };
 
     /// The loop for the model `model`, the walking controller's `walking` and the robot's
@@ -302,9 +310,82 @@ impl RobotLoop {
         self.period = period;
         self.ticks = 0;
         self.last_output = [0.0; MOTORS];
+        #[cfg(feature = "motor-lag")]
+        {
+            self.lag = None;
+        }
         self.restart();
         self.ready = true;
         Ok(())
+    }
+
+    /// Tells the loop its motors are first-order lags with time constant `time_constant`
+    /// (s; 0: none, the default), the motors at rest now (feature `motor-lag`; after a set-up,
+    /// which forgets it). The loop then estimates the torques the motors have from its own
+    /// commands, gives the walking QP the torques the coming period can deliver under the
+    /// limits and the torque bound as its torque bounds, and sends the command that delivers
+    /// the QP's torques ([`lag`]). A time constant that is negative or not finite is an
+    /// error, and the setting is left as it was.
+    #[cfg(feature = "motor-lag")]
+    pub fn set_motor_time_constant(&mut self, time_constant: f64) -> Result<(), SetupError> {
+        crate::ParameterError::require_non_negative(
+            "controller.motor_time_constant",
+            time_constant,
+        )?;
+        self.lag = if time_constant == 0.0 {
+            None
+        } else {
+            Some(lag::MotorLagModel::new(time_constant, self.period)?)
+        };
+        Ok(())
+    }
+
+    /// The motors' lag as the loop is told it, with its torque estimate (feature `motor-lag`).
+    #[cfg(feature = "motor-lag")]
+    #[must_use]
+    pub fn motor_lag(&self) -> Option<&lag::MotorLagModel> {
+        self.lag.as_ref()
+    }
+
+    /// The walking QP's torque bounds for this tick under the told lag: from the estimated
+    /// torques, what the commands within the limits (±`max_torque`, the torque bound, and
+    /// `max_rate` from the last output) deliver over the coming period, in the present
+    /// stance's labelling.
+    #[cfg(feature = "motor-lag")]
+    fn tell_torque_interval(&mut self) {
+        let Some(lag) = &self.lag else {
+            return;
+        };
+        let limits = &self.parameters.limits;
+        let bound = self
+            .controller
+            .parameters()
+            .torque_limit
+            .unwrap_or(f64::INFINITY);
+        let mut lower = [0.0; MOTORS];
+        let mut upper = [0.0; MOTORS];
+        for i in 0..MOTORS {
+            let (Some(max), Some(rate), Some(last), Some(lo), Some(hi)) = (
+                limits.max_torque.get(i),
+                limits.max_rate.get(i),
+                self.last_output.get(i),
+                lower.get_mut(i),
+                upper.get_mut(i),
+            ) else {
+                continue;
+            };
+            let reach = max.min(bound);
+            let step = rate * self.period;
+            *hi = reach.min(last + step);
+            *lo = (-reach).max(last - step).min(*hi);
+        }
+        let [lower, upper] = lag.reachable(&lower, &upper);
+        self.controller
+            .set_torque_interval(Some(crate::walking::TorqueInterval {
+                lower: to_joints(&lower, self.stance),
+                upper: to_joints(&upper, self.stance),
+                present: to_joints(lag.torques(), self.stance),
+            }));
     }
 
     /// Back to starting: the step logic and the estimator start again at the next valid
@@ -409,6 +490,7 @@ impl RobotLoop {
     // Out of line: a caller that converts the output (the firmware's reply) then keeps only
     // the output on the stack beside this tick's frame.
     #[inline(never)]
+    #[cfg_attr(not(feature = "motor-lag"), allow(clippy::let_and_return))]
     pub fn tick_observed(
         &mut self,
         frame: Option<&SensorFrame>,
@@ -446,7 +528,14 @@ impl RobotLoop {
             self.angles = r.angles;
         }
         self.supervisor.frame(reading.is_ok());
-        match (self.supervisor.state(), reading) {
+        #[cfg(feature = "motor-lag")]
+        if let Some(lag) = &mut self.lag {
+            match &reading {
+                Ok(r) => lag.advance(r.time),
+                Err(_) => lag.advance_by(self.period),
+            }
+        }
+        let output = match (self.supervisor.state(), reading) {
             (SupervisorState::MotorsOff { cause }, reading) => {
                 self.motors_off(cause, reading.as_ref(), elapsed)
             }
@@ -481,7 +570,13 @@ impl RobotLoop {
             (SupervisorState::SafeDamping { .. }, reading) => {
                 self.safe_damping(reading.as_ref(), elapsed)
             }
+        };
+        // The estimate follows what leaves the loop (feature `motor-lag`).
+        #[cfg(feature = "motor-lag")]
+        if let Some(lag) = &mut self.lag {
+            lag.commanded(&output.torques);
         }
+        output
     }
 
     // The ticks on which the robot does not walk, each out of line, so that the walking
@@ -646,6 +741,8 @@ impl RobotLoop {
             ))),
             context.step,
         );
+        #[cfg(feature = "motor-lag")]
+        self.tell_torque_interval();
         let report = self
             .controller
             .update_observed(&self.state, &context, observer);
@@ -746,6 +843,15 @@ impl RobotLoop {
                 // (after a reset or a limit, those are not the same).
                 TickStatus::Held(_) => self.last_output,
                 _ => to_motors(&report.torques.into(), self.stance),
+            };
+            // Lagging motors told: the QP's torques are what the coming period is to
+            // deliver, and the command is the lag's inverse (feature `motor-lag`).
+            #[cfg(feature = "motor-lag")]
+            let wanted = match (&self.lag, report.status) {
+                (Some(lag), TickStatus::Solved | TickStatus::SolvedWithoutBarriers(_)) => {
+                    lag.command_for(&wanted)
+                }
+                _ => wanted,
             };
             let (torques, limits) = self.limit(&wanted);
             // The prediction is for the torques the controller returned: it holds only

@@ -48,6 +48,8 @@ pub mod report;
 pub mod stale;
 #[cfg(feature = "gait-switch")]
 mod switch;
+#[cfg(feature = "motor-lag")]
+pub mod torque_interval;
 pub mod tracking;
 
 use nalgebra::{ArrayStorage, SMatrix};
@@ -89,6 +91,8 @@ pub use report::{
 };
 #[cfg(feature = "stale-rows")]
 pub use stale::{StaleCounters, StaleReading, StaleRows};
+#[cfg(feature = "motor-lag")]
+pub use torque_interval::TorqueInterval;
 pub use tracking::SolvedClfs;
 
 /// The walking controller: model, outputs, CLFs, barriers and solver, with the state it
@@ -156,6 +160,15 @@ pub struct WalkingController {
     /// The stance sole's levels CBF2 may measure from.
     #[cfg(feature = "landing-approach")]
     soles: approach::Soles,
+    /// The next tick's torque bounds ([`WalkingController::set_torque_interval`]).
+    #[cfg(feature = "motor-lag")]
+    torque_interval: Option<TorqueInterval>,
+    /// [`WalkingController::set_lag_horizon`]'s horizon, s (0: none).
+    #[cfg(feature = "motor-lag")]
+    lag_horizon: f64,
+    /// [`WalkingController::set_lag_change_weight`]'s weight (0: none).
+    #[cfg(feature = "motor-lag")]
+    lag_change_weight: f64,
 }
 
 /// For which step (whose parity is the labelling it is in) the last tick's model, the
@@ -275,6 +288,12 @@ impl WalkingController {
         anchor: approach::PhaseAnchor::NONE,
         #[cfg(feature = "landing-approach")]
         soles: approach::Soles::NONE,
+        #[cfg(feature = "motor-lag")]
+        torque_interval: None,
+        #[cfg(feature = "motor-lag")]
+        lag_horizon: 0.0,
+        #[cfg(feature = "motor-lag")]
+        lag_change_weight: 0.0,
     };
 
     /// Validates `parameters`, solves the three CAREs and builds the solver. (The model is
@@ -370,6 +389,12 @@ impl WalkingController {
             self.anchor = approach::PhaseAnchor::NONE;
             self.soles = approach::Soles::NONE;
         }
+        #[cfg(feature = "motor-lag")]
+        {
+            self.torque_interval = None;
+            self.lag_horizon = 0.0;
+            self.lag_change_weight = 0.0;
+        }
         self.ready = true;
         Ok(())
     }
@@ -430,6 +455,45 @@ impl WalkingController {
         &self.counters
     }
 
+    /// Bounds on the next tick's torques (feature `motor-lag`), in place of ±`torque_limit`:
+    /// the robot loop's reachable interval of lagging motors, in the labelling of the state
+    /// the next tick is given. Used by that one tick only; `None`, or an interval that is
+    /// not finite or not ordered, leaves the torque bounds the parameters'.
+    #[cfg(feature = "motor-lag")]
+    pub fn set_torque_interval(&mut self, interval: Option<TorqueInterval>) {
+        self.torque_interval = interval.filter(TorqueInterval::is_valid);
+    }
+
+    /// For lagging motors (feature `motor-lag`): a tick whose swing sole, at its present
+    /// rate of descent, reaches the stance sole's level within `horizon` (s, in [0, 0.1]; 0:
+    /// never, the default) plans for the state just after that impact, as a told
+    /// actuation delay's tick does, so that the torques the lag carries across the impact
+    /// are already moving to the new step's. After a set-up, which forgets it.
+    #[cfg(feature = "motor-lag")]
+    pub fn set_lag_horizon(&mut self, horizon: f64) -> Result<(), SetupError> {
+        crate::ParameterError::require(
+            "controller.motor_lag_horizon",
+            horizon,
+            horizon.is_finite() && (0.0..=0.1).contains(&horizon),
+            "in [0, 0.1] s",
+        )?;
+        self.lag_horizon = horizon;
+        Ok(())
+    }
+
+    /// For lagging motors (feature `motor-lag`): on a tick told a torque interval, the cost
+    /// gains w|u − u₀|², u₀ the motors' present torques (w ≥ 0, finite; 0: none, the
+    /// default). A change of the delivered torque leaves the lagging motor's torque at the
+    /// period's end past it by nearly as much again (the lag's inverse overshoots), so a
+    /// tick that changes its torques fast commits the next ticks to them; the term damps
+    /// that. After a set-up, which forgets it.
+    #[cfg(feature = "motor-lag")]
+    pub fn set_lag_change_weight(&mut self, weight: f64) -> Result<(), SetupError> {
+        crate::ParameterError::require_non_negative("controller.motor_lag_change_weight", weight)?;
+        self.lag_change_weight = weight;
+        Ok(())
+    }
+
     /// One control tick.
     pub fn update(&mut self, state: &BipedState, step: &StepContext) -> TickReport {
         self.update_observed(state, step, &mut ())
@@ -452,6 +516,10 @@ impl WalkingController {
         #[cfg(feature = "landing-approach")]
         let step = anchored.as_ref().unwrap_or(step);
         let after_impact = self.impact_within_delay(state, step);
+        // Lagging motors plan across an impact within their horizon (feature `motor-lag`).
+        #[cfg(feature = "motor-lag")]
+        let after_impact =
+            after_impact.or_else(|| self.impact_within(state, step, self.lag_horizon));
         let (planned, planned_step) = match &after_impact {
             Some((after, next)) => (after, next),
             None => (state, step),
@@ -469,6 +537,11 @@ impl WalkingController {
             };
         }
         let report = self.compute(planned, planned_step, after_impact.is_some(), observer);
+        // A told interval is this tick's only (feature `motor-lag`).
+        #[cfg(feature = "motor-lag")]
+        {
+            self.torque_interval = None;
+        }
         match report.status {
             TickStatus::Solved => self.counters.solved += 1,
             TickStatus::SolvedWithoutBarriers(_) => self.counters.without_barriers += 1,
@@ -793,6 +866,17 @@ impl WalkingController {
         assemble::contact_equalities(problem, dynamics);
         assemble::clf_rows(problem, &conditions, &output_dynamics);
         assemble::torque_rows(problem, p.torque_limit);
+        // The told reachable interval replaces the bound, in the planned state's labelling.
+        #[cfg(feature = "motor-lag")]
+        if let Some(interval) = self.torque_interval.take() {
+            let interval = if after_impact {
+                interval.relabelled()
+            } else {
+                interval
+            };
+            torque_interval::rows(problem, &interval);
+            torque_interval::change_cost(problem, &interval, self.lag_change_weight);
+        }
         assemble::contact_rows(problem, &p.contact, &self.model.parameters().foot);
         assemble::barrier_rows(problem, &rows);
         #[cfg(feature = "stale-rows")]
