@@ -290,6 +290,11 @@ fn the_new_conditions_perturb_what_they_name() {
         Condition::Friction { coefficient: 0.5 },
         Condition::MotorLag {
             time_constant: 0.005,
+            known: false,
+        },
+        Condition::MotorLag {
+            time_constant: 0.005,
+            known: true,
         },
     ];
     for c in &conditions {
@@ -356,8 +361,13 @@ fn the_new_conditions_perturb_what_they_name() {
                     base.controller.contact.friction
                 );
             }
-            Condition::MotorLag { time_constant } => {
+            Condition::MotorLag {
+                time_constant,
+                known,
+            } => {
                 assert_eq!(p.motor_time_constant, time_constant);
+                let told = if known { time_constant } else { 0.0 };
+                assert_eq!(walk.motor_time_constant, told);
             }
             other => panic!("{other:?}"),
         }

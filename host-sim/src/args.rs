@@ -253,11 +253,12 @@ pub fn condition(value: &str) -> Result<Condition, ValueError> {
     })
 }
 
-/// The standard conditions' keys, comma-separated, for messages and `--help`.
+/// The standard and named-only conditions' keys, comma-separated, for messages and `--help`.
 #[must_use]
 pub fn condition_keys() -> String {
     Condition::standard()
         .iter()
+        .chain(&Condition::named_only())
         .map(Condition::name)
         .collect::<Vec<_>>()
         .join(", ")

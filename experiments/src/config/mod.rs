@@ -198,6 +198,23 @@ pub struct ControllerSection {
     /// (`LandingApproach::ledge`; false, the default, and then not written).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub lower_barrier_over_last_sole: bool,
+    /// The motors' time constant as the robot loop is told it, s (0: none, the default, and
+    /// then not written): the loop estimates the motors' torques as first-order lags, the
+    /// QP's torques are what the coming period delivers (bounded by the lag's reachable
+    /// interval) and the command is the lag's inverse (`RobotLoop::set_motor_time_constant`,
+    /// host only; the robot interface only).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub motor_time_constant: f64,
+    /// With the lag told: a tick whose touchdown is predicted within this horizon plans for
+    /// the state after it, s (`WalkingController::set_lag_horizon`, host only; 0: none, the
+    /// default, and then not written).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub motor_lag_horizon: f64,
+    /// With the lag told: the weight w of the QP's cost term w|u − u₀|² on the change from
+    /// the motors' present torques, (rad/s²)²/(N·m)² (`WalkingController::set_lag_change_weight`,
+    /// host only; 0: none, the default, and then not written).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub motor_lag_change_weight: f64,
 }
 
 fn is_default_approach_blend(value: &f64) -> bool {
@@ -513,6 +530,9 @@ impl Config {
                 approach_anchor: LandingApproach::OFF.anchor,
                 barriers_from_stance_sole: LandingApproach::OFF.sole_level,
                 lower_barrier_over_last_sole: LandingApproach::OFF.ledge,
+                motor_time_constant: 0.0,
+                motor_lag_horizon: 0.0,
+                motor_lag_change_weight: 0.0,
             },
             model: ModelSection::from(m),
             simulation: SimulationSection {
@@ -721,6 +741,20 @@ impl Config {
             self.controller.model_error_smoothing,
         )
         .map_err(|e| rename(e, "controller.model_error_smoothing"))?;
+        ParameterError::require_non_negative(
+            "controller.motor_time_constant",
+            self.controller.motor_time_constant,
+        )?;
+        ParameterError::require(
+            "controller.motor_lag_horizon",
+            self.controller.motor_lag_horizon,
+            (0.0..=0.1).contains(&self.controller.motor_lag_horizon),
+            "in [0, 0.1] s",
+        )?;
+        ParameterError::require_non_negative(
+            "controller.motor_lag_change_weight",
+            self.controller.motor_lag_change_weight,
+        )?;
         self.landing_approach().validate().map_err(|e| {
             let name = match e.name {
                 "approach_start" => "controller.approach_start",

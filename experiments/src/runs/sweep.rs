@@ -39,6 +39,10 @@ pub use table::{TableRow, table};
 /// The record file inside a sweep directory, one JSON object per finished run.
 pub const RUNS_FILE: &str = "runs.jsonl";
 
+/// Where the named-only conditions' streams start, past the standard conditions'
+/// ([`Condition::named_only`]).
+const NAMED_ONLY_STREAMS: usize = 1000;
+
 /// How long a push lasts, s: a shove, short against a step of 0.84 s.
 const PUSH_DURATION: f64 = 0.1;
 
@@ -110,6 +114,8 @@ pub enum Condition {
     MotorLag {
         /// Time constant, s.
         time_constant: f64,
+        /// The robot loop is told the time constant (`controller.motor_time_constant`).
+        known: bool,
     },
 }
 
@@ -162,14 +168,31 @@ impl Condition {
             Self::Friction { coefficient: 0.5 },
             Self::MotorLag {
                 time_constant: 0.005,
+                known: false,
             },
         ]
     }
 
-    /// The standard condition called `name` ([`Self::name`]), if there is one.
+    /// Conditions a sweep runs only when they are named (`--conditions`), so the whole
+    /// sweep's table stays the standard conditions': the motor lag told to the robot loop
+    /// (`controller.motor_time_constant`, host feature `motor-lag`). Their draws follow the
+    /// standard conditions' streams, in this order.
+    #[must_use]
+    pub fn named_only() -> Vec<Self> {
+        vec![Self::MotorLag {
+            time_constant: 0.005,
+            known: true,
+        }]
+    }
+
+    /// The standard or named-only condition called `name` ([`Self::name`]), if there is
+    /// one.
     #[must_use]
     pub fn from_name(name: &str) -> Option<Self> {
-        Self::standard().into_iter().find(|c| c.name() == name)
+        Self::standard()
+            .into_iter()
+            .chain(Self::named_only())
+            .find(|c| c.name() == name)
     }
 
     /// A stable name for tables and records.
@@ -194,9 +217,14 @@ impl Condition {
             Self::MisjudgedDelay { ticks, told } => format!("delay_{ticks}_tick_told_{told}"),
             Self::Geometry { spread } => format!("lengths_com_pm{:.0}pct", spread * 100.0),
             Self::Friction { coefficient } => format!("floor_mu_{coefficient}"),
-            Self::MotorLag { time_constant } => {
-                format!("motor_lag_{:.0}ms", time_constant * 1000.0)
-            }
+            Self::MotorLag {
+                time_constant,
+                known,
+            } => format!(
+                "motor_lag_{:.0}ms{}",
+                time_constant * 1000.0,
+                if *known { "_known" } else { "" }
+            ),
         }
     }
 
@@ -240,9 +268,13 @@ impl Condition {
             Self::Friction { coefficient } => {
                 format!("floor μ = {coefficient} (the controller assumes 0.8)")
             }
-            Self::MotorLag { time_constant } => format!(
-                "motors a first-order lag, τ = {:.0} ms",
-                time_constant * 1000.0
+            Self::MotorLag {
+                time_constant,
+                known,
+            } => format!(
+                "motors a first-order lag, τ = {:.0} ms{}",
+                time_constant * 1000.0,
+                if *known { ", the loop told" } else { "" }
             ),
         }
     }
@@ -332,7 +364,9 @@ impl Condition {
                 perturbation.plant_model = Some(plant);
             }
             Self::Friction { coefficient } => perturbation.ground_friction = Some(coefficient),
-            Self::MotorLag { time_constant } => perturbation.motor_time_constant = time_constant,
+            Self::MotorLag { time_constant, .. } => {
+                perturbation.motor_time_constant = time_constant;
+            }
         }
         (perturbation, draws)
     }
@@ -534,10 +568,18 @@ impl SweepSettings {
     /// them draws what the whole sweep draws (any other condition's follows those).
     #[must_use]
     pub fn walk_settings(&self, job: &Job) -> (WalkSettings, Draws) {
+        // A named-only condition's stream lies past any sweep's own conditions', so that
+        // those keep theirs.
         let standard = Condition::standard();
         let stream = standard
             .iter()
             .position(|c| *c == job.condition)
+            .or_else(|| {
+                Condition::named_only()
+                    .iter()
+                    .position(|c| *c == job.condition)
+                    .map(|i| standard.len() + NAMED_ONLY_STREAMS + i)
+            })
             .or_else(|| {
                 self.conditions
                     .iter()
@@ -565,6 +607,13 @@ impl SweepSettings {
         };
         if let Some(told) = told {
             settings.controller.actuation_delay = told as f64 / settings.clock.rate;
+        }
+        if let Condition::MotorLag {
+            time_constant,
+            known: true,
+        } = job.condition
+        {
+            settings.motor_time_constant = time_constant;
         }
         settings.controller.torque_limit = job.torque_limit;
         settings.cross_check = false;

@@ -104,6 +104,15 @@ pub struct WalkSettings {
     /// The landing approach (`WalkingController::set_landing_approach`, host only; off by
     /// default): the configuration's `controller.approach_*`.
     pub landing_approach: LandingApproach,
+    /// The motors' time constant the robot loop is told, s (`RobotLoop::set_motor_time_constant`,
+    /// host only; 0: none, the default): the configuration's `controller.motor_time_constant`.
+    pub motor_time_constant: f64,
+    /// The told lag's impact horizon, s (`WalkingController::set_lag_horizon`, host only; 0:
+    /// none): the configuration's `controller.motor_lag_horizon`.
+    pub motor_lag_horizon: f64,
+    /// The told lag's change weight (`WalkingController::set_lag_change_weight`, host only;
+    /// 0: none): the configuration's `controller.motor_lag_change_weight`.
+    pub motor_lag_change_weight: f64,
 }
 
 /// What the controller is given each tick.
@@ -230,6 +239,9 @@ impl WalkSettings {
             model_error_feedforward: [0.0; 2],
             model_error_smoothing: 1.0,
             landing_approach: LandingApproach::OFF,
+            motor_time_constant: 0.0,
+            motor_lag_horizon: 0.0,
+            motor_lag_change_weight: 0.0,
         }
     }
 
@@ -263,6 +275,9 @@ impl WalkSettings {
             model_error_feedforward: config.model_error_feedforward(),
             model_error_smoothing: config.controller.model_error_smoothing,
             landing_approach: config.landing_approach(),
+            motor_time_constant: config.controller.motor_time_constant,
+            motor_lag_horizon: config.controller.motor_lag_horizon,
+            motor_lag_change_weight: config.controller.motor_lag_change_weight,
         })
     }
 
@@ -302,6 +317,9 @@ impl WalkSettings {
         ] = self.model_error_feedforward;
         config.controller.model_error_smoothing = self.model_error_smoothing;
         config.set_landing_approach(&self.landing_approach);
+        config.controller.motor_time_constant = self.motor_time_constant;
+        config.controller.motor_lag_horizon = self.motor_lag_horizon;
+        config.controller.motor_lag_change_weight = self.motor_lag_change_weight;
         match &self.interface {
             Interface::Robot(robot) => {
                 config.robot = RobotSection::of(&robot.parameters, true);
@@ -459,6 +477,13 @@ fn run_either(
             robot_loop
                 .controller_mut()
                 .set_landing_approach(settings.landing_approach)?;
+            robot_loop.set_motor_time_constant(settings.motor_time_constant)?;
+            robot_loop
+                .controller_mut()
+                .set_lag_horizon(settings.motor_lag_horizon)?;
+            robot_loop
+                .controller_mut()
+                .set_lag_change_weight(settings.motor_lag_change_weight)?;
             let recorder = RobotRecorder {
                 switcher: settings
                     .speed_command
@@ -477,6 +502,15 @@ fn run_either(
             (trajectory, r.ticks, r.qps, r.progress)
         }
         Interface::Privileged => {
+            if settings.motor_time_constant != 0.0 {
+                return Err(ParameterError {
+                    name: "controller.motor_time_constant",
+                    value: settings.motor_time_constant,
+                    requirement: "0 on the privileged interface (the motors' lag is told to \
+                                  the robot loop)",
+                }
+                .into());
+            }
             if perturbation.motor_time_constant != 0.0 {
                 return Err(ParameterError {
                     name: "perturbation.motor_time_constant",
