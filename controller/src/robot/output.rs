@@ -88,6 +88,9 @@ impl fmt::Display for RobotStatus {
 /// The report of the controller that ran on a tick, if one did: one or the other, so a
 /// tick's output holds one report's storage, not both (it is on every tick's stack).
 #[derive(Clone, Copy, Debug, PartialEq)]
+// One storage for the variants is the point (no heap to box the larger one in; with the
+// host's features the walking report grows past the lint's threshold).
+#[allow(clippy::large_enum_variant)]
 pub enum ControllerReport {
     /// Neither ran.
     None,
