@@ -125,6 +125,15 @@ pub struct TouchdownParameters {
     pub rest_time: f64,
     /// The stance leg at the first frame when not exactly one foot reads loaded.
     pub initial_stance: Leg,
+    /// At a touchdown the new stance foot's pitch θ_sf is the landing foot's, as the
+    /// kinematics measure it (the model's impact map leaves the foot at the pitch it
+    /// landed with, and the odometry carries it as it carries the landing ankle's height);
+    /// false: the stance foot is taken flat. The swing sole's height over the ground, and
+    /// so a told actuation delay's touchdown prediction, is off by about the pitch times
+    /// the step's length when the pitch is not carried (0.9 mrad after nine steps of the
+    /// told one-tick delay's walk: 0.1 mm, a period of descent).
+    #[cfg(feature = "told-delay")]
+    pub carry_pitch: bool,
 }
 
 impl TouchdownParameters {
@@ -138,6 +147,8 @@ impl TouchdownParameters {
         rest_band: 0.0,
         rest_time: 0.0,
         initial_stance: Leg::Left,
+        #[cfg(feature = "told-delay")]
+        carry_pitch: false,
     };
 
     /// Checks every value's range; the error names the field.
@@ -182,6 +193,8 @@ impl TouchdownParameters {
         rest_band: 1e-3,
         rest_time: 0.03,
         initial_stance: Leg::Left,
+        #[cfg(feature = "told-delay")]
+        carry_pitch: false,
     };
 }
 

@@ -25,7 +25,9 @@
 //!
 //! The state it builds: the stance foot flat (θ_sf = 0) with its ankle at the odometry's
 //! (p_x, p_z), which starts at x = 0 with the sole at z = 0 and at each touchdown moves to
-//! where the kinematics put the landing ankle; the joints from the encoders, mapped by the
+//! where the kinematics put the landing ankle (with the feature `told-delay` and
+//! `touchdown.carry_pitch`, θ_sf too is the odometry's: the landing foot's pitch, where the
+//! model's impact map leaves it); the joints from the encoders, mapped by the
 //! stance leg; their rates estimated (or measured), the stance foot's zero.
 //!
 //! # The supervisor
@@ -148,6 +150,12 @@ pub use supervisor::{
     TorqueLimits,
 };
 
+#[cfg(feature = "told-delay")]
+/// The longest told actuation delay, in frames, for which the rate estimator predicts with
+/// the torques in force over the coming period (the ones computed that many frames before;
+/// feature `told-delay`); beyond it a delayed loop's estimator runs on its α–β gains.
+pub const MAX_DELAYED_PREDICTIONS: usize = 2;
+
 const ZERO_COORDINATES: Coordinates =
     Coordinates::from_array_storage(ArrayStorage([[0.0; DOF]; 1]));
 
@@ -178,6 +186,9 @@ pub struct RobotLoop {
     start_configuration: Coordinates,
     started_at: f64,
     ankle: [f64; 2],
+    /// θ_sf: the landing foot's pitch with `touchdown.carry_pitch`, else 0.
+    #[cfg(feature = "told-delay")]
+    foot_pitch: f64,
     landing_height: f64,
     landed: bool,
     ticks: u64,
@@ -189,6 +200,11 @@ pub struct RobotLoop {
     last_output: MotorTorques,
     prediction: MotorTorques,
     has_prediction: bool,
+    /// With a told actuation delay of d frames (at most [`MAX_DELAYED_PREDICTIONS`]), the
+    /// predictions of the last frames' torques, the newest last: the torques in force over
+    /// the coming period are the ones computed d frames ago, and so is their prediction.
+    #[cfg(feature = "told-delay")]
+    delayed: [Option<MotorTorques>; MAX_DELAYED_PREDICTIONS],
     state: BipedState,
     /// The rate estimate started on the gait at this frame (not yet updated by it).
     started_on_gait: bool,
@@ -222,6 +238,8 @@ impl RobotLoop {
         start_configuration: ZERO_COORDINATES,
         started_at: 0.0,
         ankle: [0.0; 2],
+        #[cfg(feature = "told-delay")]
+        foot_pitch: 0.0,
         landing_height: 0.0,
         landed: false,
         ticks: 0,
@@ -235,6 +253,8 @@ impl RobotLoop {
         last_output: [0.0; MOTORS],
         prediction: [0.0; MOTORS],
         has_prediction: false,
+        #[cfg(feature = "told-delay")]
+        delayed: [None; MAX_DELAYED_PREDICTIONS],
         state: BipedState {
             q: ZERO_COORDINATES,
             qd: ZERO_COORDINATES,
@@ -323,9 +343,15 @@ impl RobotLoop {
         self.step = 0;
         self.started_at = 0.0;
         self.ankle = [0.0; 2];
+        #[cfg(feature = "told-delay")]
+        {
+            self.foot_pitch = 0.0;
+        }
         self.landed = false;
         self.landing_height = 0.0;
         self.has_prediction = false;
+        #[cfg(feature = "told-delay")]
+        self.forget_delayed();
         self.has_model = false;
         self.rates = [0.0; MOTORS];
     }
@@ -528,6 +554,8 @@ impl RobotLoop {
         let held = self.last_output;
         let (torques, limits) = self.limit(&held);
         self.has_prediction = false;
+        #[cfg(feature = "told-delay")]
+        self.forget_delayed();
         let mut d = self.diagnostics(Some(problem));
         d.limits = limits;
         RobotOutput {
@@ -560,8 +588,14 @@ impl RobotLoop {
         self.started_at = self.time();
         let ankle_height = self.controller.model().parameters().foot.ankle_height;
         self.ankle = [0.0, ankle_height];
+        #[cfg(feature = "told-delay")]
+        {
+            self.foot_pitch = 0.0;
+        }
         self.landed = false;
         self.has_prediction = false;
+        #[cfg(feature = "told-delay")]
+        self.forget_delayed();
         self.start_configuration = self.configuration(&r.angles);
         if self.parameters.start_rates == StartRates::OnGait
             && let Some(qd) = crate::walking::initial::gait_rates(
@@ -586,7 +620,11 @@ impl RobotLoop {
     fn configuration(&self, angles: &MotorTorques) -> Coordinates {
         let [sa, sk, sh, nsh, nsk, nsa] = to_joints(angles, self.stance);
         let [px, pz] = self.ankle;
-        Coordinates::from([px, pz, 0.0, sa, sk, sh, nsh, nsk, nsa])
+        #[cfg(feature = "told-delay")]
+        let pitch = self.foot_pitch;
+        #[cfg(not(feature = "told-delay"))]
+        let pitch = 0.0;
+        Coordinates::from([px, pz, pitch, sa, sk, sh, nsh, nsk, nsa])
     }
 
     /// q̇ for `rates` in the present stance, the stance foot still.
@@ -663,10 +701,16 @@ impl RobotLoop {
         let q = self.configuration(&self.angles_for(r));
         let qd = self.velocity(&self.rates);
         let k = Kinematics::new(&q, &qd);
+        #[cfg(feature = "told-delay")]
+        let swing_pitch;
         let (swing, swing_ankle) = {
             let model = self.controller.model();
             let gait = &self.controller.parameters().gait;
             let foot = model.swing_foot(&k);
+            #[cfg(feature = "told-delay")]
+            {
+                swing_pitch = foot.pose.z;
+            }
             let time = StateTime::new(&self.outputs, gait, &q, &qd, &self.start_configuration);
             let swing = SwingFoot {
                 phase: time.tau / gait.step_time,
@@ -695,6 +739,12 @@ impl RobotLoop {
             } else {
                 None
             };
+            // The landing foot's pitch becomes the stance foot's, as the impact map has it
+            // (before `land`, whose q⁺ is built with it).
+            #[cfg(feature = "told-delay")]
+            if self.parameters.touchdown.carry_pitch {
+                self.foot_pitch = swing_pitch;
+            }
             self.land(t, swing_ankle, impact.as_ref(), r);
         }
         self.state = if touchdown.is_some() {
@@ -757,6 +807,8 @@ impl RobotLoop {
                 }
                 _ => self.has_prediction = false,
             }
+            #[cfg(feature = "told-delay")]
+            self.delay_prediction();
             (torques, RobotStatus::Walking(report.status), limits)
         };
         let mut d = self.diagnostics(None);
@@ -824,11 +876,48 @@ impl RobotLoop {
         self.contact.landed(t.leg);
         // The prediction was for the old stance's torques.
         self.has_prediction = false;
+        #[cfg(feature = "told-delay")]
+        self.forget_delayed();
+    }
+
+    /// With a told actuation delay of d ≥ 1 frames, replaces the prediction just set for
+    /// this frame's torques (none when they are not the controller's) by the one for the
+    /// torques computed d frames ago: those are the motors' over the coming period (none
+    /// beyond [`MAX_DELAYED_PREDICTIONS`] frames: the α–β gains then). Without a delay the
+    /// prediction stays as it is.
+    #[cfg(feature = "told-delay")]
+    fn delay_prediction(&mut self) {
+        let delay = self.controller.parameters().actuation_delay * self.parameters.rate;
+        if delay < 0.5 {
+            return;
+        }
+        let fresh = self.has_prediction.then_some(self.prediction);
+        // The entry d frames old, then the newest pushed in.
+        let old = MAX_DELAYED_PREDICTIONS
+            .checked_sub(libm::round(delay) as usize)
+            .and_then(|i| self.delayed.get(i).copied().flatten());
+        self.delayed.rotate_left(1);
+        if let Some(newest) = self.delayed.last_mut() {
+            *newest = fresh;
+        }
+        match old {
+            Some(p) => self.prediction = p,
+            None => self.has_prediction = false,
+        }
+    }
+
+    /// No delayed prediction from the frames before (a reset, a touchdown's relabelling,
+    /// held or damped torques).
+    #[cfg(feature = "told-delay")]
+    fn forget_delayed(&mut self) {
+        self.delayed = [None; MAX_DELAYED_PREDICTIONS];
     }
 
     /// A SafeDamping tick (or its end).
     fn damp(&mut self, problem: Option<FrameProblem>) -> RobotOutput {
         self.has_prediction = false;
+        #[cfg(feature = "told-delay")]
+        self.forget_delayed();
         match self.supervisor.damping(&self.rates) {
             Some(wanted) => {
                 let (torques, limits) = self.limit(&wanted);

@@ -299,6 +299,11 @@ mod double_support {
             self.started_on_gait = false;
             let ankle_height = self.controller.model().parameters().foot.ankle_height;
             self.ankle = [0.0, ankle_height];
+            #[cfg(feature = "told-delay")]
+            {
+                self.foot_pitch = 0.0;
+                self.forget_delayed();
+            }
             self.step = 0;
             self.landed = false;
             self.has_prediction = false;

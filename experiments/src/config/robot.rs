@@ -85,6 +85,10 @@ pub struct RobotSection {
     pub max_torque_rate: f64,
     /// The leg the walk starts standing on, when the contacts do not say: `left` or `right`.
     pub initial_stance: LegName,
+    /// The odometry carries the landing foot's pitch into the stance foot's θ_sf (false,
+    /// the default: the stance foot flat; then not written).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub carry_pitch: bool,
 }
 
 /// A leg by name.
@@ -221,6 +225,7 @@ impl RobotSection {
                 Leg::Left => LegName::Left,
                 Leg::Right => LegName::Right,
             },
+            carry_pitch: p.touchdown.carry_pitch,
         }
     }
 }
@@ -295,6 +300,7 @@ pub fn interface(robot: &RobotSection, sensors: &SensorsSection, rate: f64) -> I
         LegName::Left => Leg::Left,
         LegName::Right => Leg::Right,
     };
+    p.touchdown.carry_pitch = robot.carry_pitch;
     p.supervisor.pitch_limit = robot.pitch_limit;
     p.supervisor.min_hip_height = robot.min_hip_height;
     p.supervisor.hold_time = robot.hold_time;
