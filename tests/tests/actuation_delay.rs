@@ -113,3 +113,50 @@ fn two_ticks_of_delay_slip_at_the_first_impact_unknown_and_walk_known() {
         );
     }
 }
+
+/// Through the robot loop (encoder counts and load cells in), told one tick of delay: the
+/// walk's fate rides on the touchdown prediction, the swing sole's height over the ground at
+/// its rate of descent, to a fraction of a period (0.1 mm at 0.1 m/s is a period). The model's
+/// impact map, and so the plant, leaves each landing foot at the pitch it landed with (within
+/// the sole's give), and those pitches add up step by step; a loop that takes its stance
+/// foot flat measures the swing sole from a tilted ground, about the pitch times the step's
+/// length too high (0.9 mrad after nine steps of the 4096-count walk: 0.1 mm). Fine
+/// encoders, so that the kinematics' own error is a few µm: with the stance foot taken
+/// flat the walk slides within a few steps, with the landing pitch carried
+/// (`touchdown.carry_pitch`) it walks every step.
+#[test]
+fn through_the_loop_the_told_delay_walks_once_the_landing_pitch_is_carried() {
+    let mut settings = WalkSettings::main_job();
+    settings.cross_check = false;
+    settings.perturbation.sensing = Sensing {
+        encoder_counts: Some(65_536),
+        delay_ticks: 1,
+        ..Sensing::PERFECT
+    };
+    settings.controller.actuation_delay = 1.0 / settings.clock.rate;
+    let Interface::Robot(robot) = &mut settings.interface else {
+        panic!("the main job runs through the robot loop");
+    };
+    assert!(!robot.parameters.touchdown.carry_pitch, "off by default");
+    let flat = walk::run(&settings).unwrap();
+    match &flat.trajectory.outcome {
+        Outcome::Failed(failure) => assert!(failure.step < 10, "{failure}"),
+        Outcome::Completed => panic!("the stance foot taken flat was expected to fail"),
+    }
+
+    if let Interface::Robot(robot) = &mut settings.interface {
+        robot.parameters.touchdown.carry_pitch = true;
+    }
+    let carried = walk::run(&settings).unwrap();
+    assert_eq!(
+        carried.trajectory.outcome,
+        Outcome::Completed,
+        "{:?}",
+        carried.trajectory.outcome
+    );
+    assert_eq!(carried.trajectory.impacts.len(), settings.steps);
+    println!(
+        "flat: {} steps; carried: {} steps",
+        flat.summary.steps_completed, carried.summary.steps_completed
+    );
+}
