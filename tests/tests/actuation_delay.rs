@@ -123,7 +123,8 @@ fn two_ticks_of_delay_slip_at_the_first_impact_unknown_and_walk_known() {
 /// length too high (0.9 mrad after nine steps of the 4096-count walk: 0.1 mm). Fine
 /// encoders, so that the kinematics' own error is a few µm: with the stance foot taken
 /// flat the walk slides within a few steps, with the landing pitch carried
-/// (`touchdown.carry_pitch`) it walks every step.
+/// (`touchdown.carry_pitch`) it walks every step (the rate estimator predicting, in both,
+/// with the torques in force: `estimator.delayed_prediction`).
 #[test]
 fn through_the_loop_the_told_delay_walks_once_the_landing_pitch_is_carried() {
     let mut settings = WalkSettings::main_job();
@@ -138,6 +139,8 @@ fn through_the_loop_the_told_delay_walks_once_the_landing_pitch_is_carried() {
         panic!("the main job runs through the robot loop");
     };
     assert!(!robot.parameters.touchdown.carry_pitch, "off by default");
+    // The estimator predicting with the torques in force (the last tick's), in both walks.
+    robot.parameters.estimator.delayed_prediction = true;
     let flat = walk::run(&settings).unwrap();
     match &flat.trajectory.outcome {
         Outcome::Failed(failure) => assert!(failure.step < 10, "{failure}"),

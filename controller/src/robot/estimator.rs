@@ -101,6 +101,13 @@ pub struct EstimatorParameters {
     /// σ_j of the model-based filter, rad/s³ (per √s): how fast the model's acceleration
     /// error drifts; 0 leaves it out (a two-state filter).
     pub model_error_drift: f64,
+    /// With the walking controller told an actuation delay of d frames (feature
+    /// `told-delay`; d ≤ [`MAX_DELAYED_PREDICTIONS`](super::MAX_DELAYED_PREDICTIONS)), the
+    /// model-based filter predicts each period with the accelerations of the torques in
+    /// force over it, the ones computed d frames before, not this frame's (which reach the
+    /// motors d frames later). False: this frame's, as without a delay.
+    #[cfg(feature = "told-delay")]
+    pub delayed_prediction: bool,
 }
 
 impl EstimatorParameters {
@@ -111,6 +118,8 @@ impl EstimatorParameters {
         acceleration_noise: 0.0,
         model_acceleration_noise: 0.0,
         model_error_drift: 0.0,
+        #[cfg(feature = "told-delay")]
+        delayed_prediction: false,
     };
 
     /// σ_θ and σ_j finite and not negative, both σ_a finite and positive.
@@ -150,6 +159,8 @@ impl EstimatorParameters {
         acceleration_noise: 10.0,
         model_acceleration_noise: 2.0,
         model_error_drift: MODEL_ERROR_DRIFT,
+        #[cfg(feature = "told-delay")]
+        delayed_prediction: false,
     };
 }
 

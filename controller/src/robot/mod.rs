@@ -880,7 +880,8 @@ impl RobotLoop {
         self.forget_delayed();
     }
 
-    /// With a told actuation delay of d ≥ 1 frames, replaces the prediction just set for
+    /// With a told actuation delay of d ≥ 1 frames and `estimator.delayed_prediction`,
+    /// replaces the prediction just set for
     /// this frame's torques (none when they are not the controller's) by the one for the
     /// torques computed d frames ago: those are the motors' over the coming period (none
     /// beyond [`MAX_DELAYED_PREDICTIONS`] frames: the α–β gains then). Without a delay the
@@ -888,7 +889,7 @@ impl RobotLoop {
     #[cfg(feature = "told-delay")]
     fn delay_prediction(&mut self) {
         let delay = self.controller.parameters().actuation_delay * self.parameters.rate;
-        if delay < 0.5 {
+        if delay < 0.5 || !self.parameters.estimator.delayed_prediction {
             return;
         }
         let fresh = self.has_prediction.then_some(self.prediction);

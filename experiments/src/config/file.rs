@@ -261,6 +261,7 @@ pub(super) fn robot_name(name: &'static str) -> &'static str {
         "touchdown.phase_gate" => "robot.phase_gate",
         "touchdown.landing_tolerance" => "robot.landing_tolerance",
         "touchdown.carry_pitch" => "robot.carry_pitch",
+        "estimator.delayed_prediction" => "robot.delayed_prediction",
         "supervisor.pitch_limit" => "robot.pitch_limit",
         "supervisor.min_hip_height" => "robot.min_hip_height",
         "supervisor.hold_time" => "robot.hold_time",

@@ -89,6 +89,11 @@ pub struct RobotSection {
     /// the default: the stance foot flat; then not written).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub carry_pitch: bool,
+    /// With a told actuation delay, the model-based estimator predicts with the torques in
+    /// force, the ones computed the delay before (false, the default: this frame's; then
+    /// not written).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub delayed_prediction: bool,
 }
 
 /// A leg by name.
@@ -226,6 +231,7 @@ impl RobotSection {
                 Leg::Right => LegName::Right,
             },
             carry_pitch: p.touchdown.carry_pitch,
+            delayed_prediction: p.estimator.delayed_prediction,
         }
     }
 }
@@ -301,6 +307,7 @@ pub fn interface(robot: &RobotSection, sensors: &SensorsSection, rate: f64) -> I
         LegName::Right => Leg::Right,
     };
     p.touchdown.carry_pitch = robot.carry_pitch;
+    p.estimator.delayed_prediction = robot.delayed_prediction;
     p.supervisor.pitch_limit = robot.pitch_limit;
     p.supervisor.min_hip_height = robot.min_hip_height;
     p.supervisor.hold_time = robot.hold_time;
