@@ -9,13 +9,8 @@
 //! cargo run --release -p experiments --example delay_replay -- 'delay_1_tick_known|clf-cbf-qp|none|0' [CONFIG|-]
 //! ```
 
-use std::path::Path;
-
 use controller::biped::{BipedModel, BipedState, Kinematics, index};
-use experiments::config::Config;
-use experiments::config::Provenance;
-use experiments::runs::sweep::{self, Job};
-use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::sweep;
 
 /// How long before an impact the ticks are printed, s.
 const WINDOW: f64 = 0.004;
@@ -31,15 +26,7 @@ fn sole(model: &BipedModel, x: &BipedState) -> (f64, f64) {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let key = args.next().ok_or("usage: delay_replay KEY [CONFIG|-]")?;
-    let config = match args.next().as_deref() {
-        Some("-") | None => Config::default(),
-        Some(path) => Config::load(Path::new(path), &Config::default())?,
-    };
-    let mut settings = WalkSettings::from_config(&config, Provenance::compiled_in())?;
-    settings.cross_check = false;
-    let job = Job::from_key(&key)?;
-    let settings = sweep::replay(&settings, &job, 1);
-    let run = walk::run(&settings)?;
+    let (settings, run) = sweep::replay_key(&key, args.next().as_deref())?;
     let model = BipedModel::new(settings.model)?;
     let delay = settings.controller.actuation_delay;
     println!(

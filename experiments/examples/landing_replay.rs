@@ -10,13 +10,8 @@
 //! cargo run --release -p experiments --example landing_replay -- 'mass_inertia_pm10pct|clf-cbf-qp|30Nm|0' [CONFIG] [EVERY_MS]
 //! ```
 
-use std::path::Path;
-
 use controller::biped::{BipedModel, BipedState, Kinematics, index};
-use experiments::config::Config;
-use experiments::config::Provenance;
-use experiments::runs::sweep::{self, Job};
-use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::sweep;
 
 /// How long before a landing the samples are printed, s.
 const WINDOW: f64 = 0.06;
@@ -46,16 +41,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let key = args
         .next()
         .ok_or("usage: landing_replay KEY [CONFIG|-] [EVERY_MS]")?;
-    let config = match args.next().as_deref() {
-        Some("-") | None => Config::default(),
-        Some(path) => Config::load(Path::new(path), &Config::default())?,
-    };
+    let config = args.next();
     let every: f64 = args.next().map_or(Ok(5.0), |s| s.parse())? * 1e-3;
-    let mut settings = WalkSettings::from_config(&config, Provenance::compiled_in())?;
-    settings.cross_check = false;
-    let job = Job::from_key(&key)?;
-    let settings = sweep::replay(&settings, &job, 1);
-    let run = walk::run(&settings)?;
+    let (settings, run) = sweep::replay_key(&key, config.as_deref())?;
     let nominal = BipedModel::new(settings.model)?;
     let plant = BipedModel::new(settings.perturbation.plant_model.unwrap_or(settings.model))?;
     let ankle = settings.model.foot.ankle_height;

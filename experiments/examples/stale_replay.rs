@@ -13,14 +13,9 @@
 //!
 //! The second argument (a configuration file over the compiled-in one) is optional.
 
-use std::path::Path;
-
 use controller::biped::{BipedModel, ContactWrench, relabel_torques};
 use controller::walking::stale::PostImpactContact;
-use experiments::config::Config;
-use experiments::config::Provenance;
-use experiments::runs::sweep::{self, Job};
-use experiments::runs::walk::{self, WalkSettings};
+use experiments::runs::sweep;
 
 /// How long before an impact the ticks are printed, s.
 const WINDOW: f64 = 0.012;
@@ -33,16 +28,8 @@ fn cop(w: &ContactWrench, ankle_height: f64) -> f64 {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let key = args.next().ok_or("usage: stale_replay KEY [CONFIG]")?;
-    let config = match args.next() {
-        Some(path) => Config::load(Path::new(&path), &Config::default())?,
-        None => Config::default(),
-    };
-    let mut settings = WalkSettings::from_config(&config, Provenance::compiled_in())?;
-    settings.cross_check = false;
-    let job = Job::from_key(&key)?;
-    let settings = sweep::replay(&settings, &job, 1);
-    let run = walk::run(&settings)?;
+    let key = args.next().ok_or("usage: stale_replay KEY [CONFIG|-]")?;
+    let (settings, run) = sweep::replay_key(&key, args.next().as_deref())?;
     let model = BipedModel::new(settings.model)?;
     let ankle = settings.model.foot.ankle_height;
     println!(

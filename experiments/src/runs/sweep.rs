@@ -685,6 +685,26 @@ pub struct SweepRun {
     pub draws: Draws,
 }
 
+/// The replay examples' start (`experiments/examples/*_replay.rs`): the sweep run recorded
+/// under `key` (`condition|controller|bound|run`), seed 1, on the configuration at `config`
+/// (`None` or `-`: the compiled-in one), without the Clarabel cross-check — its settings and
+/// its walk.
+pub fn replay_key(
+    key: &str,
+    config: Option<&str>,
+) -> Result<(WalkSettings, walk::WalkRun), Box<dyn std::error::Error>> {
+    use crate::config::{Config, Provenance};
+    let config = match config {
+        Some("-") | None => Config::default(),
+        Some(path) => Config::load(std::path::Path::new(path), &Config::default())?,
+    };
+    let mut base = WalkSettings::from_config(&config, Provenance::compiled_in())?;
+    base.cross_check = false;
+    let settings = replay(&base, &Job::from_key(key)?, 1);
+    let run = walk::run(&settings)?;
+    Ok((settings, run))
+}
+
 /// One run of the sweep over `base` from `seed`, alone, for a closer look than its record
 /// gives: the world and the controller that run met (drawn as the whole sweep draws them,
 /// so its record's key names it), with `base`'s own Clarabel cross-check, progress bar and
