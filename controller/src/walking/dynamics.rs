@@ -81,12 +81,16 @@ impl InputDynamics {
     /// the gain's columns, so that no 9 × 9 inverse need be written out.
     #[must_use]
     pub fn inverse_inertia_times(&self, v: &Coordinates) -> Coordinates {
+        // Entry by entry (a column view times a scalar would go through nalgebra's
+        // iterator-built matrix, whose length check is a panic the image must not link).
         let mut product = Coordinates::zeros();
         for (coordinate, &coefficient) in v.iter().enumerate() {
             let column = self.gain.column(input_of(coordinate));
-            match coordinate {
-                0 => product = column * coefficient,
-                _ => product += column * coefficient,
+            for (p, g) in product.iter_mut().zip(column.iter()) {
+                *p = match coordinate {
+                    0 => g * coefficient,
+                    _ => *p + g * coefficient,
+                };
             }
         }
         product
