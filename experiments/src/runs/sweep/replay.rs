@@ -14,7 +14,7 @@ pub struct SweepRun {
     pub key: String,
     /// The sweep's seed.
     pub seed: u64,
-    /// [`Condition::description`].
+    /// [`Condition::description`](super::Condition::description).
     pub condition: String,
     /// What the run drew.
     pub draws: Draws,
